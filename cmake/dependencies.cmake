@@ -1,0 +1,20 @@
+# Every dependency comes from a Debian 12 package (scripts/setup.sh installs them).
+find_package(PkgConfig REQUIRED)
+
+# Bullet in double precision: contacts and integration are as exact as the solver allows.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# OMPL's config exports variables, not a target: wrap them, with its headers as system headers.
+find_package(ompl REQUIRED)
+set(faultbench_ompl_includes ${OMPL_INCLUDE_DIRS})
+list(REMOVE_ITEM faultbench_ompl_includes /usr/include)  # -isystem /usr/include breaks #include_next
+add_library(faultbench_ompl INTERFACE)
+target_include_directories(faultbench_ompl SYSTEM INTERFACE ${faultbench_ompl_includes})
+target_link_libraries(faultbench_ompl INTERFACE ${OMPL_LIBRARIES})

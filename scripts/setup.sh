@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs faultbench's build and run dependencies from Debian 12 packages.
+# Idempotent: it asks apt only for the packages that are not installed yet.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libbullet-dev liburdfdom-dev libeigen3-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libosmesa6-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

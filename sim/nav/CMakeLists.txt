@@ -1,0 +1,8 @@
+# The robot's onboard navigation software: EKF, localisation, planner, controller, goals.
+add_library(faultbench_nav
+  pose2.cc
+  known_map.cc
+)
+add_library(faultbench::nav ALIAS faultbench_nav)
+target_include_directories(faultbench_nav PUBLIC ${FAULTBENCH_ROOT})
+target_link_libraries(faultbench_nav PUBLIC faultbench::base Eigen3::Eigen PRIVATE faultbench_ompl)

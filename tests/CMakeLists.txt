@@ -1,0 +1,13 @@
+include(GoogleTest)
+
+# faultbench_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with ctest.
+function(faultbench_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(base)
+add_subdirectory(sim/nav)
