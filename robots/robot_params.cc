@@ -1,0 +1,93 @@
+#include "robots/robot_params.h"
+
+#include <filesystem>
+
+namespace faultbench::robots {
+
+void read_drive_params(const ConfigNode& n, DriveParams& p) {
+  n.read("left_joints", p.left_joints);
+  n.read("right_joints", p.right_joints);
+  n.read("gear_ratio", p.gear_ratio, 1e-3, 1e4);
+  n.read("torque_constant", p.torque_constant, 1e-6, 10.0);
+  n.read("winding_resistance", p.winding_resistance, 1e-6, 100.0);
+  n.read("gearbox_efficiency", p.gearbox_efficiency, 0.01, 1.0);
+  n.read("no_load_current", p.no_load_current, 0.0, 100.0);
+  n.read("max_current", p.max_current, 0.01, 1000.0);
+  n.read("wheel_friction", p.wheel_friction, 0.0, 10.0);
+  n.read("rolling_resistance", p.rolling_resistance, 0.0, 1.0);
+  n.read("motor_thermal_resistance", p.motor_thermal_resistance, 1e-3, 1e3);
+  n.read("motor_thermal_capacity", p.motor_thermal_capacity, 1e-3, 1e6);
+  n.read("bridge_resistance", p.bridge_resistance, 0.0, 10.0);
+  n.read("bridge_thermal_resistance", p.bridge_thermal_resistance, 1e-3, 1e3);
+  n.read("bridge_thermal_capacity", p.bridge_thermal_capacity, 1e-3, 1e6);
+  n.read("ambient_temperature", p.ambient_temperature, -50.0, 100.0);
+  n.read("feedback_rate", p.feedback_rate, 0.1, 1000.0);
+  if (p.left_joints.empty() || p.right_joints.empty()) {
+    n.fail("left_joints and right_joints must each name at least one wheel joint");
+  }
+  n.finish();
+}
+
+void read_encoder_params(const ConfigNode& n, EncoderParams& p) {
+  n.read("rate", p.rate, 0.1, 1000.0);
+  n.read("ticks_per_revolution", p.ticks_per_revolution, 1, 1 << 24);
+  n.read("velocity_noise", p.velocity_noise, 0.0, 100.0);
+  n.finish();
+}
+
+void read_imu_params(const ConfigNode& n, ImuParams& p) {
+  n.read("frame", p.frame);
+  n.read("rate", p.rate, 0.1, 1000.0);
+  n.read("gyro_noise", p.gyro_noise, 0.0, 10.0);
+  n.read("gyro_bias_walk", p.gyro_bias_walk, 0.0, 10.0);
+  n.read("accel_noise", p.accel_noise, 0.0, 100.0);
+  n.read("orientation_noise", p.orientation_noise, 0.0, 10.0);
+  n.read("yaw_drift_walk", p.yaw_drift_walk, 0.0, 10.0);
+  n.finish();
+}
+
+void read_lidar_params(const ConfigNode& n, LidarParams& p) {
+  n.read("frame", p.frame);
+  n.read("channels", p.channels, 1, 128);
+  n.read("vertical_fov", p.vertical_fov, 0.0, 180.0);
+  n.read("columns", p.columns, 8, 4096);
+  n.read("rate", p.rate, 0.1, 100.0);
+  n.read("range_min", p.range_min, 0.0, 1000.0);
+  n.read("range_max", p.range_max, 0.0, 10000.0);
+  n.read("range_noise", p.range_noise, 0.0, 10.0);
+  n.read("scan_ring", p.scan_ring, 0, 127);
+  if (p.range_max <= p.range_min) n.fail("range_max must be greater than range_min");
+  if (p.scan_ring >= p.channels) n.fail_at("scan_ring", "must be below channels");
+  n.finish();
+}
+
+void read_power_params(const ConfigNode& n, PowerParams& p) {
+  n.read("rate", p.rate, 0.01, 1000.0);
+  n.read("open_circuit_full", p.open_circuit_full, 1.0, 100.0);
+  n.read("open_circuit_empty", p.open_circuit_empty, 0.0, 100.0);
+  n.read("capacity", p.capacity, 1e-3, 1e6);
+  n.read("internal_resistance", p.internal_resistance, 0.0, 10.0);
+  n.read("computer_current", p.computer_current, 0.0, 100.0);
+  n.read("user_current", p.user_current, 0.0, 100.0);
+  n.read("mcu_current", p.mcu_current, 0.0, 100.0);
+  n.finish();
+}
+
+RobotParams load_robot_params(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  RobotParams p;
+  root.require("urdf", p.urdf_path);
+  const std::filesystem::path urdf(p.urdf_path);
+  if (urdf.is_relative()) p.urdf_path = (std::filesystem::path(path).parent_path() / urdf).string();
+  root.read("base_link", p.base_link);
+  root.read("base_height", p.base_height, 0.0, 10.0);
+  if (auto n = root.optional_child("drive")) read_drive_params(*n, p.drive);
+  if (auto n = root.optional_child("encoders")) read_encoder_params(*n, p.encoders);
+  if (auto n = root.optional_child("imu")) read_imu_params(*n, p.imu);
+  if (auto n = root.optional_child("lidar")) read_lidar_params(*n, p.lidar);
+  if (auto n = root.optional_child("power")) read_power_params(*n, p.power);
+  root.finish();
+  return p;
+}
+
+}  // namespace faultbench::robots

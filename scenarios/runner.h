@@ -1,0 +1,69 @@
+#pragma once
+// Runs one scenario headless: a fresh simulated world, the robot's navigation software, the
+// telemetry bus and recorder, the fault triggers, and a summary of what happened.
+//   world.step -> sensor messages -> bus (recorder, navigation) -> navigation.tick -> cmd_drive
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario_spec.h"
+
+namespace faultbench::scenarios {
+
+// When the robot reached a waypoint (move_base SUCCEEDED).
+struct WaypointArrival {
+  std::string waypoint;
+  int lap = 0;        // the lap it belongs to (1-based)
+  double time = 0.0;  // s
+};
+
+// A fault as it happened: the ground truth of the run.
+struct FaultRecord {
+  std::string type;                // lidar_loss, ...
+  std::string label;               // AbNormal<label> in the data sets: Flatyre, ...
+  std::optional<double> onset;     // s, absent if the run ended first
+  std::optional<double> end;       // s, absent when it lasts to the end
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::string output_dir;
+  std::uint64_t seed = 0;
+  double simulated_seconds = 0.0;
+  double wall_seconds = 0.0;
+  int laps = 0;
+  int goals_aborted = 0;
+  std::vector<WaypointArrival> arrivals;
+  // Localisation error: |map pose estimate - ground truth| in the plane (m), sampled at 50 Hz.
+  double localisation_error_mean = 0.0;
+  double localisation_error_max = 0.0;
+  double localisation_error_mean_before_fault = 0.0;
+  double localisation_error_mean_after_fault = 0.0;
+  std::vector<FaultRecord> faults;
+  std::map<std::string, std::uint64_t> message_counts;  // per topic
+
+  double real_time_factor() const {
+    return wall_seconds > 0 ? simulated_seconds / wall_seconds : 0.0;
+  }
+};
+
+// progress(simulated seconds so far, total simulated seconds).
+using ProgressCallback = std::function<void(double, double)>;
+
+struct RunOptions {
+  // Where telemetry and run.json go. Written to DIR.partial and renamed when complete, so a run
+  // that fails leaves nothing half-written. Empty: write nothing.
+  std::string output_dir;
+  ProgressCallback progress;
+  // Every message, as published, for callers that watch a run (tests, the diagnoser).
+  std::function<void(const robots::TopicMessage&)> observer;
+};
+
+// Runs the scenario to its duration. Throws base::InputError for unusable outputs.
+RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options);
+
+}  // namespace faultbench::scenarios

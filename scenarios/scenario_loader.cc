@@ -1,0 +1,307 @@
+#include "scenarios/scenario_loader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "base/error.h"
+#include "base/sha256.h"
+#include "robots/config_node.h"
+#include "scenarios/navigation_loader.h"
+
+namespace faultbench::scenarios {
+
+namespace {
+
+using robots::ConfigNode;
+
+std::string resolve(const std::string& base_dir, const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_relative() ? (std::filesystem::path(base_dir) / p).lexically_normal().string() : path;
+}
+
+void read_arena(const ConfigNode& n, sim::ArenaSpec& a) {
+  n.read("size_x", a.size_x, 1.0, 100.0);
+  n.read("size_y", a.size_y, 1.0, 100.0);
+  n.read("wall_height", a.wall_height, 0.05, 10.0);
+  n.read("wall_thickness", a.wall_thickness, 0.01, 2.0);
+  n.read("floor_friction", a.floor_friction, 0.0, 10.0);
+  if (auto list = n.optional_child("obstacles")) {
+    a.obstacles.clear();
+    for (const ConfigNode& item : list->items()) {
+      sim::ArenaBox b;
+      item.require("name", b.name);
+      item.require("x", b.x, -100.0, 100.0);
+      item.require("y", b.y, -100.0, 100.0);
+      item.read("yaw", b.yaw, -10.0, 10.0);
+      item.read("size_x", b.size_x, 0.01, 100.0);
+      item.read("size_y", b.size_y, 0.01, 100.0);
+      item.read("size_z", b.size_z, 0.01, 100.0);
+      item.finish();
+      a.obstacles.push_back(b);
+    }
+  }
+  n.finish();
+}
+
+void read_physics(const ConfigNode& n, sim::PhysicsSpec& p) {
+  n.read("rate", p.rate, 50.0, 10000.0);
+  n.read("solver_iterations", p.solver_iterations, 1, 1000);
+  n.read("gravity", p.gravity, 0.0, 100.0);
+  n.finish();
+}
+
+void read_mission(const ConfigNode& n, MissionSpec& m) {
+  n.read("duration", m.duration, 1.0, 86400.0);
+  n.read("nominal_laps", m.nominal_laps, 0, 10000);
+  if (auto list = n.optional_child("waypoints")) {
+    m.waypoints.clear();
+    for (const ConfigNode& item : list->items()) {
+      Waypoint w;
+      item.require("name", w.name);
+      item.require("x", w.x, -100.0, 100.0);
+      item.require("y", w.y, -100.0, 100.0);
+      item.finish();
+      m.waypoints.push_back(w);
+    }
+    if (m.waypoints.size() < 2) list->fail("a route needs at least two waypoints");
+  }
+  n.finish();
+}
+
+void read_payload(const ConfigNode& n, sim::Payload& p) {
+  n.read("name", p.name);
+  n.read("link", p.link);
+  n.require("mass", p.mass, 0.001, 1000.0);
+  n.read("x", p.x, -10.0, 10.0);
+  n.read("y", p.y, -10.0, 10.0);
+  n.read("z", p.z, -10.0, 10.0);
+  n.read("size_x", p.size_x, 0.001, 10.0);
+  n.read("size_y", p.size_y, 0.001, 10.0);
+  n.read("size_z", p.size_z, 0.001, 10.0);
+  n.finish();
+}
+
+void read_fault_params(const ConfigNode& n, sim::FaultSpec& f) {
+  switch (f.type) {
+    case sim::FaultType::kLidarLoss: {
+      std::string mode = "no_messages";
+      n.read("mode", mode);
+      if (mode == "no_messages") {
+        f.lidar_loss.mode = sim::LidarLossMode::kNoMessages;
+      } else if (mode == "invalid_ranges") {
+        f.lidar_loss.mode = sim::LidarLossMode::kInvalidRanges;
+      } else {
+        n.fail_at("mode", "unknown lidar_loss mode '" + mode + "' (no_messages, invalid_ranges)");
+      }
+      n.read("invalid_fraction", f.lidar_loss.invalid_fraction, 0.0, 1.0);
+      break;
+    }
+    case sim::FaultType::kImuLoss: {
+      std::string mode = "no_messages";
+      n.read("mode", mode);
+      if (mode == "no_messages") {
+        f.imu_loss.mode = sim::ImuLossMode::kNoMessages;
+      } else if (mode == "frozen") {
+        f.imu_loss.mode = sim::ImuLossMode::kFrozen;
+      } else {
+        n.fail_at("mode", "unknown imu_loss mode '" + mode + "' (no_messages, frozen)");
+      }
+      break;
+    }
+    case sim::FaultType::kOdometryDrift: {
+      std::string side = "left";
+      n.read("side", side);
+      if (side == "left") {
+        f.odometry_drift.side = sim::WheelSide::kLeft;
+      } else if (side == "right") {
+        f.odometry_drift.side = sim::WheelSide::kRight;
+      } else if (side == "both") {
+        f.odometry_drift.side = sim::WheelSide::kBoth;
+      } else {
+        n.fail_at("side", "unknown side '" + side + "' (left, right, both)");
+      }
+      n.read("scale_rate", f.odometry_drift.scale_rate, -1.0, 1.0);
+      n.read("bias", f.odometry_drift.bias, -100.0, 100.0);
+      break;
+    }
+    case sim::FaultType::kDeflatedTyre:
+      n.read("joint", f.deflated_tyre.joint);
+      n.read("radius_loss", f.deflated_tyre.radius_loss, 0.0, 0.5);
+      n.read("deflation_time", f.deflated_tyre.deflation_time, 0.001, 1e5);
+      n.read("rolling_resistance", f.deflated_tyre.rolling_resistance, 0.0, 1.0);
+      break;
+    case sim::FaultType::kUnseenObstacle: {
+      auto& o = f.unseen_obstacle;
+      if (n.has("x") || n.has("y")) {
+        double x = 0.0, y = 0.0;
+        n.require("x", x, -100.0, 100.0);
+        n.require("y", y, -100.0, 100.0);
+        o.x = x;
+        o.y = y;
+      }
+      n.read("yaw", o.yaw, -10.0, 10.0);
+      n.read("size_x", o.size_x, 0.01, 10.0);
+      n.read("size_y", o.size_y, 0.01, 10.0);
+      n.read("size_z", o.size_z, 0.01, 10.0);
+      n.read("mass", o.mass, 0.01, 10000.0);
+      n.read("friction", o.friction, 0.0, 10.0);
+      break;
+    }
+  }
+  n.finish();
+}
+
+sim::FaultSpec read_fault(const ConfigNode& n, const MissionSpec& mission) {
+  sim::FaultSpec f;
+  std::string type;
+  n.require("type", type);
+  const auto parsed = sim::parse_fault_type(type);
+  if (!parsed) {
+    n.fail_at("type", "unknown fault type '" + type +
+                          "' (lidar_loss, imu_loss, odometry_drift, deflated_tyre, "
+                          "unseen_obstacle)");
+  }
+  f.type = *parsed;
+  if (auto onset = n.optional_child("onset")) {
+    if (onset->has("time") == onset->has("lap")) onset->fail("give exactly one of 'time' or 'lap'");
+    if (onset->has("time")) {
+      double t = 0.0;
+      onset->read("time", t, 0.0, 86400.0);
+      f.onset.time = t;
+    } else {
+      int lap = 0;
+      onset->read("lap", lap, 0, 10000);
+      f.onset.lap = lap;
+    }
+    onset->finish();
+  } else {
+    f.onset.lap = mission.nominal_laps;
+  }
+  if (n.has("duration")) {
+    double d = 0.0;
+    n.read("duration", d, 0.001, 86400.0);
+    f.duration = d;
+  }
+  if (auto pattern = n.optional_child("intermittent")) {
+    double on = 0.0, off = 0.0;
+    pattern->require("on", on, 0.001, 86400.0);
+    pattern->require("off", off, 0.001, 86400.0);
+    pattern->finish();
+    f.intermittent_on = on;
+    f.intermittent_off = off;
+  }
+  const bool physical =
+      f.type == sim::FaultType::kDeflatedTyre || f.type == sim::FaultType::kUnseenObstacle;
+  if (physical && f.intermittent_on) {
+    n.fail_at("intermittent", std::string("a ") + sim::fault_type_name(f.type) +
+                                  " cannot come and go; only sensor faults are intermittent");
+  }
+  if (f.type == sim::FaultType::kUnseenObstacle && f.duration) {
+    n.fail_at("duration", "an unseen obstacle stays where it falls; remove 'duration'");
+  }
+  if (auto params = n.optional_child("params")) {
+    read_fault_params(*params, f);
+  } else {
+    read_fault_params(ConfigNode::load_string("{}", n.source()), f);
+  }
+  n.finish();
+  return f;
+}
+
+void read_sensors(const ConfigNode& n, robots::RobotParams& p) {
+  if (auto s = n.optional_child("encoders")) robots::read_encoder_params(*s, p.encoders);
+  if (auto s = n.optional_child("imu")) robots::read_imu_params(*s, p.imu);
+  if (auto s = n.optional_child("lidar")) robots::read_lidar_params(*s, p.lidar);
+  if (auto s = n.optional_child("power")) robots::read_power_params(*s, p.power);
+  n.finish();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw base::InputError(path + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+ScenarioSpec load_scenario(const std::string& path) {
+  const std::string text = read_file(path);
+  ScenarioSpec spec =
+      load_scenario_text(text, path, std::filesystem::path(path).parent_path().string());
+  return spec;
+}
+
+ScenarioSpec load_scenario_text(const std::string& text, const std::string& source_name,
+                                const std::string& base_dir) {
+  const ConfigNode root = ConfigNode::load_string(text, source_name);
+  ScenarioSpec spec;
+  spec.source_path = source_name;
+  spec.source_sha256 = base::sha256_hex(text);
+  root.require("name", spec.name);
+  root.read("description", spec.description);
+  std::string robot = "../robots/jackal.yaml";
+  root.read("robot", robot);
+  spec.robot_path = resolve(base_dir, robot);
+  try {
+    spec.world.params = robots::load_robot_params(spec.robot_path);
+    spec.world.robot = robots::RobotModel::from_urdf_file(spec.world.params.urdf_path);
+  } catch (const base::InputError& e) {
+    root.fail_at("robot", e.what());
+  }
+  root.read("seed", spec.world.seed);
+  if (auto n = root.optional_child("mission")) read_mission(*n, spec.mission);
+  if (auto n = root.optional_child("arena")) read_arena(*n, spec.world.arena);
+  if (auto n = root.optional_child("physics")) read_physics(*n, spec.world.physics);
+  if (auto n = root.optional_child("sensors")) read_sensors(*n, spec.world.params);
+  if (auto n = root.optional_child("navigation")) read_navigation(*n, spec.navigation);
+  if (auto n = root.optional_child("payloads")) {
+    for (const ConfigNode& item : n->items()) {
+      sim::Payload p;
+      read_payload(item, p);
+      spec.world.payloads.push_back(p);
+    }
+  }
+  if (auto n = root.optional_child("faults")) {
+    for (const ConfigNode& item : n->items()) {
+      sim::FaultSpec f = read_fault(item, spec.mission);
+      if (f.type == sim::FaultType::kDeflatedTyre &&
+          !spec.world.robot.has_link(f.deflated_tyre.joint + "_link")) {
+        bool found = false;
+        for (const auto& j : spec.world.robot.joints()) found |= j.name == f.deflated_tyre.joint;
+        if (!found) item.fail("deflated_tyre: the robot has no joint '" + f.deflated_tyre.joint + "'");
+      }
+      spec.world.faults.push_back(f);
+    }
+  }
+  if (auto n = root.optional_child("outputs")) {
+    n->read("telemetry", spec.outputs.telemetry);
+    n->finish();
+  }
+  root.finish();
+
+  // Cross-checks that no single key can make.
+  const auto& params = spec.world.params;
+  const double physics = spec.world.physics.rate;
+  for (double rate : {params.encoders.rate, params.imu.rate, params.lidar.rate, params.power.rate,
+                      params.drive.feedback_rate}) {
+    if (rate > physics) {
+      root.fail_at("physics", "every sensor rate must be at most the physics rate");
+    }
+  }
+  for (const Waypoint& w : spec.mission.waypoints) {
+    spec.world.waypoints.emplace_back(w.x, w.y);
+    if (std::abs(w.x) >= spec.world.arena.size_x / 2 || std::abs(w.y) >= spec.world.arena.size_y / 2) {
+      root.fail_at("mission", "waypoint " + w.name + " lies outside the arena");
+    }
+  }
+  spec.world.start = {spec.mission.waypoints[0].x, spec.mission.waypoints[0].y,
+                      std::atan2(spec.mission.waypoints[1].y - spec.mission.waypoints[0].y,
+                                 spec.mission.waypoints[1].x - spec.mission.waypoints[0].x)};
+  return spec;
+}
+
+}  // namespace faultbench::scenarios

@@ -1,0 +1,66 @@
+#include "sim/faults.h"
+
+#include <cmath>
+
+namespace faultbench::sim {
+
+namespace {
+constexpr double kNsPerS = 1e9;
+}
+
+const char* fault_type_name(FaultType type) {
+  switch (type) {
+    case FaultType::kLidarLoss: return "lidar_loss";
+    case FaultType::kImuLoss: return "imu_loss";
+    case FaultType::kOdometryDrift: return "odometry_drift";
+    case FaultType::kDeflatedTyre: return "deflated_tyre";
+    case FaultType::kUnseenObstacle: return "unseen_obstacle";
+  }
+  return "unknown";
+}
+
+const char* fault_label(FaultType type) {
+  switch (type) {
+    case FaultType::kLidarLoss: return "LidarIntercept";
+    case FaultType::kImuLoss: return "ImuIntercept";
+    case FaultType::kOdometryDrift: return "OdomDrift";
+    case FaultType::kDeflatedTyre: return "Flatyre";
+    case FaultType::kUnseenObstacle: return "UnseenObstacle";
+  }
+  return "Unknown";
+}
+
+std::optional<FaultType> parse_fault_type(const std::string& name) {
+  for (FaultType t : {FaultType::kLidarLoss, FaultType::kImuLoss, FaultType::kOdometryDrift,
+                      FaultType::kDeflatedTyre, FaultType::kUnseenObstacle}) {
+    if (name == fault_type_name(t)) return t;
+  }
+  return std::nullopt;
+}
+
+ScheduledFault::ScheduledFault(FaultSpec spec) : spec_(std::move(spec)) {
+  if (spec_.onset.time) onset_ns_ = std::llround(*spec_.onset.time * kNsPerS);
+}
+
+bool ScheduledFault::active(std::int64_t t_ns) const {
+  if (!onset_ns_ || t_ns < *onset_ns_) return false;
+  if (const auto end = end_ns(); end && t_ns >= *end) return false;
+  if (spec_.intermittent_on && spec_.intermittent_off) {
+    const std::int64_t on = std::llround(*spec_.intermittent_on * kNsPerS);
+    const std::int64_t period = on + std::llround(*spec_.intermittent_off * kNsPerS);
+    return (t_ns - *onset_ns_) % period < on;
+  }
+  return true;
+}
+
+double ScheduledFault::seconds_since_onset(std::int64_t t_ns) const {
+  if (!onset_ns_ || t_ns < *onset_ns_) return 0.0;
+  return static_cast<double>(t_ns - *onset_ns_) / kNsPerS;
+}
+
+std::optional<std::int64_t> ScheduledFault::end_ns() const {
+  if (!onset_ns_ || !spec_.duration) return std::nullopt;
+  return *onset_ns_ + std::llround(*spec_.duration * kNsPerS);
+}
+
+}  // namespace faultbench::sim

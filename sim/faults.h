@@ -1,0 +1,101 @@
+#pragma once
+// The faults the bench injects and their ground-truth schedule. Each fault has an onset (a
+// time, or the end of a lap, resolved while the run goes), an optional duration and an optional
+// on/off pattern, and parameters of its own. Physical faults change the Bullet world before a
+// step; sensor faults change or drop messages after the sensor models.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace faultbench::sim {
+
+enum class FaultType { kLidarLoss, kImuLoss, kOdometryDrift, kDeflatedTyre, kUnseenObstacle };
+
+// Scenario spelling: lidar_loss, imu_loss, odometry_drift, deflated_tyre, unseen_obstacle.
+const char* fault_type_name(FaultType type);
+// The reference experiment's label suffix: Lidar, Imu, OdomDrift, Flatyre, UnseenObstacle.
+const char* fault_label(FaultType type);
+// nullopt for an unknown name.
+std::optional<FaultType> parse_fault_type(const std::string& name);
+
+enum class LidarLossMode { kNoMessages, kInvalidRanges };
+enum class ImuLossMode { kNoMessages, kFrozen };
+enum class WheelSide { kLeft, kRight, kBoth };
+
+struct LidarLossParams {
+  LidarLossMode mode = LidarLossMode::kNoMessages;
+  double invalid_fraction = 1.0;  // 0..1, beams turned NaN in kInvalidRanges mode
+};
+
+struct ImuLossParams {
+  ImuLossMode mode = ImuLossMode::kNoMessages;
+};
+
+// The encoder of `side` reads (1 + scale_rate * t) times its true travel plus bias * t,
+// t being the time since onset: an error that grows, as a slipping or failing encoder gives.
+struct OdometryDriftParams {
+  WheelSide side = WheelSide::kLeft;
+  double scale_rate = 0.002;  // 1/s
+  double bias = 0.0;          // rad/s added to the measured wheel velocity
+};
+
+// A tyre loses pressure: its rolling radius falls linearly over deflation_time and its rolling
+// resistance rises, a physical change of the wheel's collision shape and torque.
+struct DeflatedTyreParams {
+  std::string joint = "front_right_wheel";
+  double radius_loss = 0.06;         // fraction of the radius lost when flat (0..0.5)
+  double deflation_time = 10.0;      // s from onset to flat
+  double rolling_resistance = 0.08;  // coefficient when flat (force / load)
+};
+
+// A heavy low object dropped on the route, absent from the map and below the lidar's beams.
+struct UnseenObstacleParams {
+  std::optional<double> x, y;         // m, world frame; default the midpoint of WP4 -> WP1
+  double yaw = 0.0;                   // rad; default across the leg
+  double size_x = 0.40, size_y = 0.30, size_z = 0.10;  // m, a bag of stone chippings
+  double mass = 25.0;                 // kg
+  double friction = 0.9;
+};
+
+// How a fault's onset is given: at a time, or when the robot completes a lap.
+struct FaultOnset {
+  std::optional<double> time;  // s of simulated time
+  std::optional<int> lap;      // after this many completed laps
+};
+
+struct FaultSpec {
+  FaultType type = FaultType::kLidarLoss;
+  FaultOnset onset;
+  std::optional<double> duration;  // s; absent: until the end of the run
+  // Intermittent: active for `on` s, then inactive for `off` s, repeating from onset.
+  std::optional<double> intermittent_on, intermittent_off;
+  LidarLossParams lidar_loss;
+  ImuLossParams imu_loss;
+  OdometryDriftParams odometry_drift;
+  DeflatedTyreParams deflated_tyre;
+  UnseenObstacleParams unseen_obstacle;
+};
+
+// A fault with its resolved onset: the ground truth the scorer compares against.
+class ScheduledFault {
+ public:
+  explicit ScheduledFault(FaultSpec spec);
+  const FaultSpec& spec() const { return spec_; }
+  // The onset once known (ns of simulated time).
+  std::optional<std::int64_t> onset_ns() const { return onset_ns_; }
+  void set_onset(std::int64_t onset_ns) { onset_ns_ = onset_ns; }
+  // Whether the fault acts at time t (ns): after onset, within the duration, in an `on` phase.
+  bool active(std::int64_t t_ns) const;
+  // Seconds since onset at t (0 before onset).
+  double seconds_since_onset(std::int64_t t_ns) const;
+  // The end of the fault (ns), if it has a duration and a known onset.
+  std::optional<std::int64_t> end_ns() const;
+
+ private:
+  FaultSpec spec_;
+  std::optional<std::int64_t> onset_ns_;
+};
+
+}  // namespace faultbench::sim

@@ -1,0 +1,393 @@
+#include "sim/internal/bullet_scene.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+#include "base/check.h"
+#include "base/error.h"
+
+namespace faultbench::sim::internal {
+
+namespace {
+
+// Collision groups: rays ignore the robot's own bodies.
+constexpr int kGroupRobot = 1 << 6;
+constexpr int kGroupEnvironment = 1 << 7;
+constexpr int kGroupRay = 1 << 8;
+constexpr int kMaskAll = -1;
+
+// Thin collision margins keep contact geometry within a few mm of the URDF's shapes.
+constexpr double kShapeMargin = 0.002;  // m
+// Speed scale below which rolling resistance fades out, so it never drives a wheel backwards.
+constexpr double kRollingResistanceSpeedScale = 0.5;  // rad/s
+
+btVector3 to_bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d to_eigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btTransform to_bt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  const btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                          R(2, 2));
+  return btTransform(basis, to_bt(Eigen::Vector3d(X.translation())));
+}
+
+Eigen::Isometry3d to_eigen(const btTransform& T) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const btMatrix3x3& B = T.getBasis();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = B[r][c];
+  }
+  X.translation() = to_eigen(T.getOrigin());
+  return X;
+}
+
+Eigen::Matrix3d box_inertia(double mass, const Eigen::Vector3d& size) {
+  const Eigen::Vector3d s2 = size.cwiseProduct(size);
+  return Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()).asDiagonal() *
+         (mass / 12.0);
+}
+
+// Mass properties in the link frame, payloads merged by the parallel-axis theorem.
+struct MassProperties {
+  double mass = 0.0;
+  Eigen::Vector3d com_L = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_L = Eigen::Matrix3d::Zero();  // about com_L, link axes
+};
+
+MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<Payload>& payloads) {
+  struct Part {
+    double m;
+    Eigen::Vector3d c;
+    Eigen::Matrix3d I;
+  };
+  std::vector<Part> parts;
+  const Eigen::Matrix3d R = inertial.X_LI.linear();
+  parts.push_back({inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()});
+  for (const Payload& p : payloads) {
+    parts.push_back({p.mass, Eigen::Vector3d(p.x, p.y, p.z),
+                     box_inertia(p.mass, Eigen::Vector3d(p.size_x, p.size_y, p.size_z))});
+  }
+  MassProperties out;
+  for (const Part& p : parts) {
+    out.mass += p.m;
+    out.com_L += p.m * p.c;
+  }
+  out.com_L /= out.mass;
+  for (const Part& p : parts) {
+    const Eigen::Vector3d d = p.c - out.com_L;
+    out.inertia_L += p.I + p.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  return out;
+}
+
+}  // namespace
+
+struct BulletScene::Impl {
+  // Bullet objects are destroyed in ~Impl in an order Bullet accepts.
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btTypedConstraint>> constraints;
+
+  struct Wheel {
+    btRigidBody* body = nullptr;
+    btHingeConstraint* hinge = nullptr;
+    btJointFeedback feedback;
+    btCylinderShape* cylinder = nullptr;
+    btCompoundShape* compound = nullptr;
+    Eigen::Vector3d axis_C = Eigen::Vector3d::UnitY();  // axle in the chassis body frame
+    double urdf_radius = 0.0;
+    double rolling_resistance = 0.0;
+    int side_wheel_count = 1;
+  };
+  std::vector<std::unique_ptr<Wheel>> wheels;
+  btRigidBody* chassis = nullptr;
+  Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  // chassis body frame in base_link
+  std::vector<btRigidBody*> dropped;
+
+  ~Impl() {
+    for (auto& c : constraints) world.removeConstraint(c.get());
+    for (auto& b : bodies) world.removeRigidBody(b.get());
+  }
+
+  btCollisionShape* own(std::unique_ptr<btCollisionShape> shape) {
+    shapes.push_back(std::move(shape));
+    return shapes.back().get();
+  }
+
+  btRigidBody* add_body(double mass, const Eigen::Vector3d& inertia, btCollisionShape* shape,
+                        const Eigen::Isometry3d& X_W, double friction, int group) {
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, to_bt(inertia));
+    info.m_friction = friction;
+    info.m_startWorldTransform = to_bt(X_W);
+    auto body = std::make_unique<btRigidBody>(info);
+    if (mass > 0.0) body->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(body.get(), group, kMaskAll);
+    bodies.push_back(std::move(body));
+    return bodies.back().get();
+  }
+
+  btRigidBody* add_static_box(const Eigen::Isometry3d& X_W, const Eigen::Vector3d& size,
+                              double friction) {
+    auto box = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(size / 2.0)));
+    box->setMargin(kShapeMargin);
+    return add_body(0.0, Eigen::Vector3d::Zero(), own(std::move(box)), X_W, friction,
+                    kGroupEnvironment);
+  }
+
+  // A URDF link as a rigid body: body frame at the CoM on the principal axes (as Bullet needs),
+  // collision shapes placed in a compound relative to it.
+  btRigidBody* add_link(const robots::Link& link, const Eigen::Isometry3d& X_WL,
+                        const std::vector<Payload>& payloads, double friction,
+                        Eigen::Isometry3d* X_LB_out, btCylinderShape** first_cylinder) {
+    if (!link.inertial) throw base::InputError("link '" + link.name + "' has no <inertial>");
+    if (link.collisions.empty()) {
+      throw base::InputError("link '" + link.name + "' has no <collision> to touch the world");
+    }
+    const MassProperties mp = merged_mass(*link.inertial, payloads);
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d principal = mp.inertia_L.diagonal();
+    const Eigen::Matrix3d off = mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
+    if (off.cwiseAbs().maxCoeff() > 1e-12 * mp.inertia_L.trace()) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mp.inertia_L);
+      R = eig.eigenvectors();
+      if (R.determinant() < 0.0) R.col(2) = -R.col(2);
+      principal = eig.eigenvalues();
+    }
+    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
+    X_LB.linear() = R;
+    X_LB.translation() = mp.com_L;
+
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const robots::PlacedGeometry& c : link.collisions) {
+      std::unique_ptr<btCollisionShape> shape;
+      switch (c.geometry.kind) {
+        case robots::Geometry::Kind::kBox:
+          shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(c.geometry.box_size / 2.0)));
+          break;
+        case robots::Geometry::Kind::kCylinder: {
+          auto cyl = std::make_unique<btCylinderShapeZ>(
+              btVector3(c.geometry.radius, c.geometry.radius, c.geometry.length / 2.0));
+          if (first_cylinder != nullptr && *first_cylinder == nullptr) *first_cylinder = cyl.get();
+          shape = std::move(cyl);
+          break;
+        }
+        case robots::Geometry::Kind::kSphere:
+          shape = std::make_unique<btSphereShape>(c.geometry.radius);
+          break;
+        case robots::Geometry::Kind::kMesh:
+          throw base::InputError("link '" + link.name +
+                                 "': mesh collision geometry is not supported; use primitives");
+      }
+      shape->setMargin(kShapeMargin);
+      compound->addChildShape(to_bt(X_LB.inverse() * c.X_LS), own(std::move(shape)));
+    }
+    btCollisionShape* shape = own(std::move(compound));
+    *X_LB_out = X_LB;
+    return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot);
+  }
+};
+
+BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  dt_ = 1.0 / spec.physics.rate;
+  s.world.setGravity(btVector3(0, 0, -spec.physics.gravity));
+  s.world.getSolverInfo().m_numIterations = spec.physics.solver_iterations;
+  s.world.getDispatchInfo().m_deterministicOverlappingPairs = true;
+
+  // Arena: floor top at z = 0, walls with inner faces at +-size/2, known obstacles.
+  const ArenaSpec& a = spec.arena;
+  const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
+  auto at = [](double x, double y, double z, double yaw) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(x, y, z);
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return X;
+  };
+  s.add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
+                   a.floor_friction);
+  const double hz = a.wall_height / 2, t = a.wall_thickness;
+  s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
+  s.add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
+  s.add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height), 0.5);
+  s.add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height), 0.5);
+  for (const ArenaBox& b : a.obstacles) {
+    s.add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw), Eigen::Vector3d(b.size_x, b.size_y, b.size_z),
+                     0.5);
+  }
+
+  // Robot: the chassis (root link) and one body per wheel joint; fixed links carry no body.
+  const robots::RobotModel& model = spec.robot;
+  const robots::DriveParams& drive = spec.params.drive;
+  const Eigen::Isometry3d X_WBase =
+      at(spec.start.x, spec.start.y, spec.params.base_height + 0.001, spec.start.yaw);
+  std::vector<Payload> chassis_payloads;
+  for (const Payload& p : spec.payloads) {
+    if (p.link != model.root_link()) {
+      throw base::InputError("payload '" + p.name + "': only the root link '" + model.root_link() +
+                             "' can carry a payload");
+    }
+    chassis_payloads.push_back(p);
+  }
+  s.chassis = s.add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &s.X_LC,
+                         nullptr);
+
+  auto add_side = [&](const std::vector<std::string>& joints, bool left) {
+    for (const std::string& joint_name : joints) {
+      const robots::Joint& joint = model.joint(joint_name);
+      if (joint.parent_link != model.root_link()) {
+        throw base::InputError(model.source() + ": wheel joint '" + joint_name +
+                               "' must hang from the root link");
+      }
+      if (joint.type != robots::Joint::Type::kContinuous &&
+          joint.type != robots::Joint::Type::kRevolute) {
+        throw base::InputError(model.source() + ": wheel joint '" + joint_name +
+                               "' must be continuous");
+      }
+      auto w = std::make_unique<Impl::Wheel>();
+      Eigen::Isometry3d X_LB;
+      w->body = s.add_link(model.link(joint.child_link), X_WBase * joint.X_PJ, {},
+                           drive.wheel_friction, &X_LB, &w->cylinder);
+      if (w->cylinder == nullptr) {
+        throw base::InputError(model.source() + ": wheel link '" + joint.child_link +
+                               "' needs a cylinder collision");
+      }
+      w->compound = static_cast<btCompoundShape*>(w->body->getCollisionShape());
+      w->urdf_radius = w->cylinder->getHalfExtentsWithMargin().x();
+      w->rolling_resistance = drive.rolling_resistance;
+      w->side_wheel_count = static_cast<int>(joints.size());
+      const Eigen::Vector3d axis_base = joint.X_PJ.linear() * joint.axis;
+      w->axis_C = s.X_LC.linear().transpose() * axis_base;
+      const Eigen::Vector3d pivot_C = s.X_LC.inverse() * joint.X_PJ.translation();
+      const Eigen::Vector3d pivot_in_wheel = X_LB.inverse().translation();
+      const Eigen::Vector3d axis_in_wheel = X_LB.linear().transpose() * joint.axis;
+      auto hinge = std::make_unique<btHingeConstraint>(*s.chassis, *w->body, to_bt(pivot_C),
+                                                       to_bt(pivot_in_wheel), to_bt(w->axis_C),
+                                                       to_bt(axis_in_wheel), false);
+      hinge->setJointFeedback(&w->feedback);
+      hinge->enableFeedback(true);
+      w->hinge = hinge.get();
+      s.world.addConstraint(hinge.get(), true);
+      s.constraints.push_back(std::move(hinge));
+      w->body->setUserIndex(static_cast<int>(s.wheels.size()));
+      s.wheels.push_back(std::move(w));
+      WheelState state;
+      state.joint = joint_name;
+      state.left = left;
+      state.radius = s.wheels.back()->urdf_radius;
+      wheels_.push_back(state);
+    }
+  };
+  add_side(drive.left_joints, true);
+  add_side(drive.right_joints, false);
+  read_state();
+}
+
+BulletScene::~BulletScene() = default;
+
+void BulletScene::set_drive(double left, double right, double max_torque_per_side) {
+  for (std::size_t i = 0; i < impl_->wheels.size(); ++i) {
+    Impl::Wheel& w = *impl_->wheels[i];
+    const double target = wheels_[i].left ? left : right;
+    // btHingeConstraint's motor drives body A relative to body B; the wheel is body B.
+    w.hinge->enableAngularMotor(true, -target, max_torque_per_side / w.side_wheel_count * dt_);
+  }
+}
+
+void BulletScene::set_wheel_radius_scale(std::size_t i, double scale) {
+  Impl::Wheel& w = *impl_->wheels.at(i);
+  w.cylinder->setLocalScaling(btVector3(scale, scale, 1.0));
+  w.compound->recalculateLocalAabb();
+  impl_->world.updateSingleAabb(w.body);
+  wheels_[i].radius = w.urdf_radius * scale;
+}
+
+void BulletScene::set_rolling_resistance(std::size_t i, double coefficient) {
+  impl_->wheels.at(i)->rolling_resistance = coefficient;
+}
+
+void BulletScene::drop_box(const DroppedBox& box) {
+  auto shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(box.size / 2.0)));
+  shape->setMargin(kShapeMargin);
+  const Eigen::Matrix3d I = box_inertia(box.mass, box.size);
+  btRigidBody* body = impl_->add_body(box.mass, I.diagonal(), impl_->own(std::move(shape)),
+                                      box.X_WO, box.friction, kGroupEnvironment);
+  impl_->dropped.push_back(body);
+}
+
+std::size_t BulletScene::dropped_box_count() const { return impl_->dropped.size(); }
+
+Eigen::Isometry3d BulletScene::dropped_box_pose(std::size_t i) const {
+  return to_eigen(impl_->dropped.at(i)->getWorldTransform());
+}
+
+void BulletScene::step() {
+  Impl& s = *impl_;
+  const btMatrix3x3& R_WC = s.chassis->getWorldTransform().getBasis();
+  for (std::size_t i = 0; i < s.wheels.size(); ++i) {
+    Impl::Wheel& w = *s.wheels[i];
+    // Rolling resistance: the ground's torque against the wheel's spin, proportional to load.
+    const double tau = -w.rolling_resistance * wheels_[i].normal_force * wheels_[i].radius *
+                       std::tanh(wheels_[i].angular_velocity / kRollingResistanceSpeedScale);
+    w.body->applyTorque(R_WC * to_bt(w.axis_C) * tau);
+  }
+  s.world.stepSimulation(dt_, 0);
+  read_state();
+}
+
+void BulletScene::read_state() {
+  Impl& s = *impl_;
+  const btTransform& T_WC = s.chassis->getWorldTransform();
+  const Eigen::Isometry3d X_WC = to_eigen(T_WC);
+  base_.X_WB = X_WC * s.X_LC.inverse();
+  const Eigen::Vector3d w = to_eigen(s.chassis->getAngularVelocity());
+  base_.w_WB = w;
+  base_.v_WB = to_eigen(s.chassis->getLinearVelocity()) +
+               w.cross(base_.X_WB.translation() - X_WC.translation());
+
+  for (auto& state : wheels_) state.normal_force = 0.0;
+  const int manifolds = s.dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = s.dispatcher.getManifoldByIndexInternal(m);
+    double impulse = 0.0;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      impulse += manifold->getContactPoint(p).getAppliedImpulse();
+    }
+    for (const btCollisionObject* o : {manifold->getBody0(), manifold->getBody1()}) {
+      const int i = o->getUserIndex();
+      if (i >= 0 && i < static_cast<int>(wheels_.size()) && o == s.wheels[i]->body) {
+        wheels_[i].normal_force += impulse / dt_;
+      }
+    }
+  }
+
+  for (std::size_t i = 0; i < s.wheels.size(); ++i) {
+    const Impl::Wheel& wheel = *s.wheels[i];
+    const btVector3 axis = T_WC.getBasis() * to_bt(wheel.axis_C);
+    WheelState& state = wheels_[i];
+    state.angular_velocity =
+        (wheel.body->getAngularVelocity() - s.chassis->getAngularVelocity()).dot(axis);
+    state.travel += state.angular_velocity * dt_;
+    state.motor_torque = wheel.feedback.m_appliedTorqueBodyB.dot(axis);
+  }
+}
+
+double BulletScene::cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  const btVector3 a = to_bt(from), b = to_bt(to);
+  btCollisionWorld::ClosestRayResultCallback hit(a, b);
+  hit.m_collisionFilterGroup = kGroupRay;
+  hit.m_collisionFilterMask = ~kGroupRobot;
+  impl_->world.rayTest(a, b, hit);
+  if (!hit.hasHit()) return std::numeric_limits<double>::infinity();
+  return hit.m_closestHitFraction * (to - from).norm();
+}
+
+}  // namespace faultbench::sim::internal

@@ -1,0 +1,82 @@
+#pragma once
+// The Bullet world of one run: the arena, the robot's rigid bodies and wheel hinges built from
+// its URDF model, and any objects dropped in later. The only file set that sees Bullet types.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/world_spec.h"
+
+namespace faultbench::sim::internal {
+
+// One wheel's state after a step. Angles and speeds are about the axle, relative to the
+// chassis, positive when the wheel drives the robot forward.
+struct WheelState {
+  std::string joint;
+  bool left = true;
+  double angular_velocity = 0.0;  // rad/s
+  double travel = 0.0;            // rad, cumulative
+  double radius = 0.0;            // m, current rolling radius
+  double normal_force = 0.0;      // N, from the contact impulses of the last step
+  double motor_torque = 0.0;      // N m, applied by the motor on the wheel
+};
+
+// The chassis (base_link frame) after a step.
+struct BaseState {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();  // m/s, base_link origin, world frame
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();  // rad/s, world frame
+};
+
+// A dynamic object added during the run (the unseen obstacle), world frame.
+struct DroppedBox {
+  std::string name;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  double friction = 0.5;
+};
+
+class BulletScene {
+ public:
+  explicit BulletScene(const WorldSpec& spec);
+  ~BulletScene();
+  BulletScene(const BulletScene&) = delete;
+  BulletScene& operator=(const BulletScene&) = delete;
+
+  // Velocity targets (rad/s) for the left and right motors, each limited to max_torque (N m
+  // per side at the wheels, shared by the side's wheels).
+  void set_drive(double left, double right, double max_torque_per_side);
+  // Rolling radius of wheel i as a fraction of its URDF radius (tyre deflation).
+  void set_wheel_radius_scale(std::size_t i, double scale);
+  // Rolling resistance coefficient of wheel i (force / load).
+  void set_rolling_resistance(std::size_t i, double coefficient);
+  // Adds a dynamic box resting where it is put.
+  void drop_box(const DroppedBox& box);
+
+  // Advances one fixed step of dt seconds.
+  void step();
+
+  double dt() const { return dt_; }
+  const BaseState& base() const { return base_; }
+  const std::vector<WheelState>& wheels() const { return wheels_; }
+  // Pose of a dropped box (world frame), by index of drop order.
+  Eigen::Isometry3d dropped_box_pose(std::size_t i) const;
+  std::size_t dropped_box_count() const;
+  // The distance (m) along the ray from `from` to `to` (world frame) to the first surface that
+  // is not part of the robot, or +inf when nothing is hit.
+  double cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+
+ private:
+  struct Impl;
+  void read_state();
+
+  std::unique_ptr<Impl> impl_;
+  double dt_ = 0.002;
+  BaseState base_;
+  std::vector<WheelState> wheels_;
+};
+
+}  // namespace faultbench::sim::internal

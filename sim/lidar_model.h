@@ -1,0 +1,37 @@
+#pragma once
+// A spinning multi-beam lidar (Ouster OS1-16) cast by ray tests against the world. The 2D
+// `scan` is its ring nearest the horizon, a sensor_msgs/LaserScan over 360 degrees with
+// REP 117 values: +inf for no return, -inf for a return nearer than range_min.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "base/random.h"
+#include "robots/messages.h"
+#include "robots/robot_params.h"
+
+namespace faultbench::sim {
+
+// Casts one ray in the world frame: the distance (m) to the first surface or +inf.
+class RayCaster {
+ public:
+  virtual ~RayCaster() = default;
+  virtual double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const = 0;
+};
+
+class LidarModel {
+ public:
+  LidarModel(const robots::LidarParams& params, base::Rng rng);
+  // One turn of the scan ring from the lidar pose X_WL; fills everything but the header.
+  // The turn is cast at one instant (motion during the 0.1 s turn is neglected).
+  robots::LaserScan scan(const Eigen::Isometry3d& X_WL, const RayCaster& world);
+  // The scan ring's elevation (rad above the horizon).
+  double ring_elevation(int ring) const;
+
+ private:
+  robots::LidarParams params_;
+  base::Rng rng_;
+  std::vector<Eigen::Vector3d> directions_L_;  // unit beam directions of the scan ring
+};
+
+}  // namespace faultbench::sim

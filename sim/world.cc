@@ -1,0 +1,315 @@
+#include "sim/world.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "base/check.h"
+#include "base/error.h"
+#include "robots/topics.h"
+#include "sim/encoder_model.h"
+#include "sim/imu_model.h"
+#include "sim/internal/bullet_scene.h"
+#include "sim/lidar_model.h"
+#include "sim/power_model.h"
+
+namespace faultbench::sim {
+
+namespace {
+
+constexpr double kNsPerS = 1e9;
+constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
+
+std::int64_t period_ns(double rate_hz) { return std::llround(kNsPerS / rate_hz); }
+
+class SceneRayCaster : public RayCaster {
+ public:
+  explicit SceneRayCaster(const internal::BulletScene& scene) : scene_(scene) {}
+  double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const override {
+    return scene_.cast_ray(from, to);
+  }
+
+ private:
+  const internal::BulletScene& scene_;
+};
+
+robots::Pose to_pose(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return {{X.translation().x(), X.translation().y(), X.translation().z()},
+          {q.x(), q.y(), q.z(), q.w()}};
+}
+
+}  // namespace
+
+World::World(WorldSpec spec)
+    : spec_(std::move(spec)),
+      dt_ns_(period_ns(spec_.physics.rate)),
+      drives_{DriveModel(spec_.params.drive), DriveModel(spec_.params.drive)},
+      lidar_fault_rng_(base::Rng(spec_.seed).child("lidar_fault")) {
+  const base::Rng rng(spec_.seed);
+  scene_ = std::make_unique<internal::BulletScene>(spec_);
+  encoders_ = std::make_unique<EncoderModel>(spec_.params.encoders, rng.child("encoders"));
+  imu_ = std::make_unique<ImuModel>(spec_.params.imu, rng.child("imu"));
+  lidar_ = std::make_unique<LidarModel>(spec_.params.lidar, rng.child("lidar"));
+  power_ = std::make_unique<PowerModel>(spec_.params.power);
+  X_BL_ = spec_.robot.X_RootL(spec_.params.lidar.frame);
+  X_BI_ = spec_.robot.X_RootL(spec_.params.imu.frame);
+  for (const FaultSpec& f : spec_.faults) faults_.emplace_back(f);
+  obstacle_dropped_.assign(faults_.size(), false);
+  update_truth_and_models(0.0);
+  last_imu_velocity_W_ = truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
+  // First samples one period after the start, as a driver that has just come up.
+  next_feedback_ns_ = period_ns(spec_.params.drive.feedback_rate);
+  next_imu_ns_ = period_ns(spec_.params.imu.rate);
+  next_scan_ns_ = period_ns(spec_.params.lidar.rate);
+  next_status_ns_ = period_ns(spec_.params.power.rate);
+  next_truth_ns_ = period_ns(spec_.params.encoders.rate);
+}
+
+World::~World() = default;
+
+void World::trigger_fault(std::size_t index) {
+  FB_CHECK(index < faults_.size());
+  if (!faults_[index].onset_ns()) faults_[index].set_onset(time_ns_);
+}
+
+StepRecord World::step(const Inputs& inputs) {
+  apply_physical_faults();
+  const double max_torque = drives_[0].max_wheel_torque();
+  const bool velocity_mode = inputs.cmd_drive.mode == robots::Drive::kModeVelocity;
+  scene_->set_drive(velocity_mode ? inputs.cmd_drive.drivers[0] : 0.0,
+                    velocity_mode ? inputs.cmd_drive.drivers[1] : 0.0, max_torque);
+  scene_->step();
+  time_ns_ += dt_ns_;
+  update_truth_and_models(static_cast<double>(dt_ns_) / kNsPerS);
+  StepRecord record;
+  record.time_ns = time_ns_;
+  emit_sensors(record);
+  return record;
+}
+
+void World::apply_physical_faults() {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const ScheduledFault& f = faults_[i];
+    const bool active = f.active(time_ns_);
+    if (f.spec().type == FaultType::kDeflatedTyre) {
+      const DeflatedTyreParams& p = f.spec().deflated_tyre;
+      std::size_t wheel = truth_.wheels.size();
+      for (std::size_t w = 0; w < truth_.wheels.size(); ++w) {
+        if (truth_.wheels[w].joint == p.joint) wheel = w;
+      }
+      FB_CHECK(wheel < truth_.wheels.size());  // the loader checked the joint name
+      const double progress =
+          active ? std::min(1.0, f.seconds_since_onset(time_ns_) / p.deflation_time) : 0.0;
+      scene_->set_wheel_radius_scale(wheel, 1.0 - p.radius_loss * progress);
+      const double base = spec_.params.drive.rolling_resistance;
+      scene_->set_rolling_resistance(wheel, base + (p.rolling_resistance - base) * progress);
+    } else if (f.spec().type == FaultType::kUnseenObstacle && active && !obstacle_dropped_[i]) {
+      const UnseenObstacleParams& p = f.spec().unseen_obstacle;
+      double x = p.x.value_or(0.0), y = p.y.value_or(0.0), yaw = p.yaw;
+      if ((!p.x || !p.y) && spec_.waypoints.size() >= 2) {
+        // Default: across the middle of the last leg, WPn -> WP1.
+        const auto& a = spec_.waypoints.back();
+        const auto& b = spec_.waypoints.front();
+        x = p.x.value_or((a.first + b.first) / 2);
+        y = p.y.value_or((a.second + b.second) / 2);
+        yaw = std::atan2(b.second - a.second, b.first - a.first) + std::numbers::pi / 2;
+      }
+      internal::DroppedBox box;
+      box.name = "unseen_obstacle";
+      box.X_WO.translation() = Eigen::Vector3d(x, y, p.size_z / 2 + 0.001);
+      box.X_WO.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      box.size = Eigen::Vector3d(p.size_x, p.size_y, p.size_z);
+      box.mass = p.mass;
+      box.friction = p.friction;
+      scene_->drop_box(box);
+      obstacle_dropped_[i] = true;
+    }
+  }
+}
+
+void World::update_truth_and_models(double dt) {
+  const internal::BaseState& base = scene_->base();
+  truth_.time_ns = time_ns_;
+  truth_.X_WB = base.X_WB;
+  truth_.v_WB = base.v_WB;
+  truth_.w_WB = base.w_WB;
+  const auto& wheels = scene_->wheels();
+  truth_.wheels.resize(wheels.size());
+  std::array<double, 2> torque{0.0, 0.0}, speed{0.0, 0.0}, travel{0.0, 0.0};
+  std::array<int, 2> count{0, 0};
+  for (std::size_t i = 0; i < wheels.size(); ++i) {
+    const internal::WheelState& w = wheels[i];
+    truth_.wheels[i] = {w.joint, w.left, w.angular_velocity, w.travel, w.radius, w.normal_force,
+                        w.motor_torque};
+    const int side = w.left ? 0 : 1;
+    torque[side] += w.motor_torque;
+    speed[side] += w.angular_velocity;
+    travel[side] += w.travel;
+    ++count[side];
+  }
+  for (int s = 0; s < 2; ++s) {
+    speed[s] /= count[s];
+    travel[s] /= count[s];
+  }
+  side_speed_ = speed;
+  if (dt > 0.0) {
+    std::array<double, 2> scale, bias;
+    drift_errors(scale, bias);
+    encoders_->integrate({travel[0] - previous_side_travel_[0], travel[1] - previous_side_travel_[1]},
+                         dt, scale, bias);
+    double drive_current = 0.0;
+    for (int s = 0; s < 2; ++s) {
+      drive_current +=
+          drives_[s].update(torque[s], speed[s], power_->battery_voltage(), dt).battery_current;
+    }
+    power_->update(drive_current, dt);
+  }
+  previous_side_travel_ = travel;
+  truth_.drives = {drives_[0].state(), drives_[1].state()};
+  truth_.battery_voltage = power_->battery_voltage();
+  truth_.X_WO.clear();
+  for (std::size_t i = 0; i < scene_->dropped_box_count(); ++i) {
+    truth_.X_WO.push_back(scene_->dropped_box_pose(i));
+  }
+}
+
+void World::drift_errors(std::array<double, 2>& scale, std::array<double, 2>& bias) const {
+  scale = {0.0, 0.0};
+  bias = {0.0, 0.0};
+  for (const ScheduledFault& f : faults_) {
+    if (f.spec().type != FaultType::kOdometryDrift || !f.active(time_ns_)) continue;
+    const OdometryDriftParams& p = f.spec().odometry_drift;
+    const double t = f.seconds_since_onset(time_ns_);
+    for (int s = 0; s < 2; ++s) {
+      const bool hit = p.side == WheelSide::kBoth || (s == 0) == (p.side == WheelSide::kLeft);
+      if (hit) {
+        scale[s] += p.scale_rate * t;
+        bias[s] += p.bias;
+      }
+    }
+  }
+}
+
+bool World::sensor_fault_active(FaultType type, const ScheduledFault** fault) const {
+  for (const ScheduledFault& f : faults_) {
+    if (f.spec().type == type && f.active(time_ns_)) {
+      *fault = &f;
+      return true;
+    }
+  }
+  return false;
+}
+
+robots::Header World::header(std::uint32_t& seq, const char* frame_id) const {
+  return {seq++, time_ns_, frame_id};
+}
+
+void World::publish(StepRecord& record, const char* topic, robots::AnyMessage message) const {
+  record.messages.push_back({topic, time_ns_, std::move(message)});
+}
+
+void World::emit_sensors(StepRecord& record) {
+  if (time_ns_ >= next_feedback_ns_) {
+    emit_feedback(record);
+    next_feedback_ns_ += period_ns(spec_.params.drive.feedback_rate);
+  }
+  if (time_ns_ >= next_imu_ns_) {
+    emit_imu(record);
+    next_imu_ns_ += period_ns(spec_.params.imu.rate);
+  }
+  if (time_ns_ >= next_scan_ns_) {
+    emit_scan(record);
+    next_scan_ns_ += period_ns(spec_.params.lidar.rate);
+  }
+  if (time_ns_ >= next_status_ns_) {
+    emit_status(record);
+    next_status_ns_ += period_ns(spec_.params.power.rate);
+  }
+  if (time_ns_ >= next_truth_ns_) {
+    emit_ground_truth(record);
+    next_truth_ns_ += period_ns(spec_.params.encoders.rate);
+  }
+}
+
+void World::emit_feedback(StepRecord& record) {
+  std::array<double, 2> scale, bias;
+  drift_errors(scale, bias);
+  const SidePair travel = encoders_->travel();
+  const SidePair velocity = encoders_->velocity(side_speed_, scale, bias);
+  robots::Feedback m;
+  m.header = header(feedback_seq_, "");
+  for (int s = 0; s < 2; ++s) {
+    const DriveElectrics& e = drives_[s].state();
+    robots::DriveFeedback& d = m.drivers[s];
+    d.current = static_cast<float>(e.current);
+    d.duty_cycle = static_cast<float>(e.duty_cycle);
+    d.bridge_temperature = static_cast<float>(e.bridge_temperature);
+    d.motor_temperature = static_cast<float>(e.motor_temperature);
+    d.measured_velocity = static_cast<float>(velocity[s]);
+    d.measured_travel = static_cast<float>(travel[s]);
+    d.driver_fault = e.driver_fault;
+  }
+  m.pcb_temperature = static_cast<float>(spec_.params.drive.ambient_temperature + kBoardTemperatureRise);
+  m.mcu_temperature = m.pcb_temperature;
+  publish(record, robots::topics::kFeedback, std::move(m));
+}
+
+void World::emit_imu(StepRecord& record) {
+  const Eigen::Isometry3d X_WI = truth_.X_WB * X_BI_;
+  const Eigen::Vector3d v_W = truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
+  const double dt = static_cast<double>(time_ns_ - last_imu_ns_) / kNsPerS;
+  // The mean acceleration over the sample period, as an IMU's anti-alias filter gives it.
+  const Eigen::Vector3d a_W = (v_W - last_imu_velocity_W_) / dt;
+  last_imu_velocity_W_ = v_W;
+  last_imu_ns_ = time_ns_;
+  ImuTruth truth;
+  truth.q_WI = Eigen::Quaterniond(X_WI.linear());
+  truth.w_I = X_WI.linear().transpose() * truth_.w_WB;
+  truth.f_I = X_WI.linear().transpose() * (a_W + Eigen::Vector3d(0, 0, spec_.physics.gravity));
+  robots::Imu m = imu_->sample(truth, dt);
+  const ScheduledFault* fault = nullptr;
+  if (sensor_fault_active(FaultType::kImuLoss, &fault)) {
+    if (fault->spec().imu_loss.mode == ImuLossMode::kNoMessages || !have_good_imu_) return;
+    m = last_good_imu_;  // frozen: the last good values, newly stamped
+  } else {
+    last_good_imu_ = m;
+    have_good_imu_ = true;
+  }
+  m.header = header(imu_seq_, spec_.params.imu.frame.c_str());
+  publish(record, robots::topics::kImu, std::move(m));
+}
+
+void World::emit_scan(StepRecord& record) {
+  const SceneRayCaster caster(*scene_);
+  robots::LaserScan m = lidar_->scan(truth_.X_WB * X_BL_, caster);
+  const ScheduledFault* fault = nullptr;
+  if (sensor_fault_active(FaultType::kLidarLoss, &fault)) {
+    const LidarLossParams& p = fault->spec().lidar_loss;
+    if (p.mode == LidarLossMode::kNoMessages) return;
+    for (float& r : m.ranges) {
+      if (lidar_fault_rng_.uniform() < p.invalid_fraction) r = std::nanf("");
+    }
+  }
+  m.header = header(scan_seq_, spec_.params.lidar.frame.c_str());
+  publish(record, robots::topics::kScan, std::move(m));
+}
+
+void World::emit_status(StepRecord& record) {
+  robots::Status m = power_->status(time_ns_);
+  m.header = header(status_seq_, "");
+  publish(record, robots::topics::kStatus, std::move(m));
+}
+
+void World::emit_ground_truth(StepRecord& record) {
+  robots::Odometry m;
+  m.header = header(truth_seq_, "map");
+  m.child_frame_id = spec_.params.base_link;
+  m.pose.pose = to_pose(truth_.X_WB);
+  const Eigen::Matrix3d R_BW = truth_.X_WB.linear().transpose();
+  const Eigen::Vector3d v_B = R_BW * truth_.v_WB, w_B = R_BW * truth_.w_WB;
+  m.twist.twist.linear = {v_B.x(), v_B.y(), v_B.z()};
+  m.twist.twist.angular = {w_B.x(), w_B.y(), w_B.z()};
+  publish(record, robots::topics::kGroundTruth, std::move(m));
+}
+
+}  // namespace faultbench::sim
