@@ -2,6 +2,10 @@
 add_library(faultbench_nav
   pose2.cc
   known_map.cc
+  global_planner.cc
+  path_follower.cc
+  goal_manager.cc
+  diff_drive.cc
 )
 add_library(faultbench::nav ALIAS faultbench_nav)
 target_include_directories(faultbench_nav PUBLIC ${FAULTBENCH_ROOT})

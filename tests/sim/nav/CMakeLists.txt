@@ -1,3 +1,7 @@
 faultbench_add_test(nav_test
   SOURCES pose2_test.cc known_map_test.cc
+  global_planner_test.cc
+  path_follower_test.cc
+  goal_manager_test.cc
+  diff_drive_test.cc
   LIBS faultbench::nav)
