@@ -15,6 +15,8 @@ drive:                       # one motor and driver per side; left = front + rea
   max_current: 20.0          # the driver limit: 12.6 N m per side at the wheels
   wheel_friction: 1.0
   rolling_resistance: 0.01
+  tyre_stiffness: 20000.0    # N/m: about 2 mm of tyre deflection under the robot's weight
+  tyre_damping: 400.0
   motor_thermal_resistance: 3.0
   motor_thermal_capacity: 150.0
   bridge_resistance: 0.02

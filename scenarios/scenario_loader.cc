@@ -1,5 +1,7 @@
 #include "scenarios/scenario_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -268,11 +270,13 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   if (auto n = root.optional_child("faults")) {
     for (const ConfigNode& item : n->items()) {
       sim::FaultSpec f = read_fault(item, spec.mission);
-      if (f.type == sim::FaultType::kDeflatedTyre &&
-          !spec.world.robot.has_link(f.deflated_tyre.joint + "_link")) {
-        bool found = false;
-        for (const auto& j : spec.world.robot.joints()) found |= j.name == f.deflated_tyre.joint;
-        if (!found) item.fail("deflated_tyre: the robot has no joint '" + f.deflated_tyre.joint + "'");
+      if (f.type == sim::FaultType::kDeflatedTyre) {
+        const auto& d = spec.world.params.drive;
+        const std::string& joint = f.deflated_tyre.joint;
+        if (std::find(d.left_joints.begin(), d.left_joints.end(), joint) == d.left_joints.end() &&
+            std::find(d.right_joints.begin(), d.right_joints.end(), joint) == d.right_joints.end()) {
+          item.fail("deflated_tyre: '" + joint + "' is not one of the robot's wheel joints");
+        }
       }
       spec.world.faults.push_back(f);
     }

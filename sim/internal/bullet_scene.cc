@@ -261,6 +261,9 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
                                "' needs a cylinder collision");
       }
       w->compound = static_cast<btCompoundShape*>(w->body->getCollisionShape());
+      // A pneumatic tyre is compliant: without it a rigid four-wheeled chassis stands on two
+      // diagonal wheels as soon as one radius changes.
+      w->body->setContactStiffnessAndDamping(drive.tyre_stiffness, drive.tyre_damping);
       w->urdf_radius = w->cylinder->getHalfExtentsWithMargin().x();
       w->rolling_resistance = drive.rolling_resistance;
       w->side_wheel_count = static_cast<int>(joints.size());

@@ -1,0 +1,38 @@
+// faultbench: a simulation-in-the-loop fault-injection test bench for mobile robots.
+// The command line only parses arguments and calls the libraries.
+// Exit codes: 0 success, 1 unexpected failure, 2 bad input (usage, files, keys).
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "app/command.h"
+#include "app/run_command.h"
+#include "base/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"faultbench: simulation-in-the-loop fault-injection test bench for mobile robots"};
+  app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
+  app.require_subcommand(1);
+  const std::vector<faultbench::app::Command> commands = {faultbench::app::add_run_command(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (const auto& command : commands) {
+      if (command.parser->parsed()) return command.run();
+    }
+  } catch (const faultbench::base::InputError& e) {
+    std::cerr << "faultbench: error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "faultbench: unexpected failure: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,139 @@
+#include "app/run_command.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenarios/runner.h"
+#include "scenarios/scenario_loader.h"
+
+namespace faultbench::app {
+
+namespace {
+
+struct RunArguments {
+  std::vector<std::string> scenarios;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration;
+  bool no_telemetry = false;
+  bool quiet = false;
+};
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+scenarios::ProgressCallback progress_printer(const std::string& name, bool quiet) {
+  if (quiet) return {};
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  return [name, tty](double done, double total) {
+    const int percent = static_cast<int>(100.0 * done / total);
+    if (tty) {
+      std::fprintf(stderr, "\r[%s] %6.1f / %.1f s simulated (%3d%%)", name.c_str(), done, total,
+                   percent);
+      std::fflush(stderr);
+    } else if (static_cast<long>(done) % 60 == 0) {
+      std::fprintf(stderr, "[%s] %.0f / %.0f s simulated (%d%%)\n", name.c_str(), done, total,
+                   percent);
+    }
+  };
+}
+
+void print_summary(const scenarios::RunSummary& s) {
+  std::cout << "scenario      " << s.scenario << " (seed " << s.seed << ")\n";
+  std::cout << "simulated     " << fixed(s.simulated_seconds, 1) << " s in "
+            << fixed(s.wall_seconds, 2) << " s wall (" << fixed(s.real_time_factor(), 0)
+            << "x real time)\n";
+  std::cout << "laps          " << s.laps << " completed, " << s.goals_aborted
+            << " goals aborted\n";
+  int lap = 0;
+  for (const auto& a : s.arrivals) {
+    if (a.lap != lap) {
+      lap = a.lap;
+      std::cout << (lap == 1 ? "waypoints     " : "\n              ") << "lap " << lap << ":";
+    }
+    std::cout << ' ' << a.waypoint << ' ' << fixed(a.time, 2) << " s";
+  }
+  if (lap != 0) std::cout << '\n';
+  std::cout << "localisation  error mean " << fixed(s.localisation_error_mean, 3) << " m, max "
+            << fixed(s.localisation_error_max, 3) << " m";
+  if (!s.faults.empty()) {
+    std::cout << " (before fault " << fixed(s.localisation_error_mean_before_fault, 3)
+              << " m, after " << fixed(s.localisation_error_mean_after_fault, 3) << " m)";
+  }
+  std::cout << '\n';
+  for (const auto& f : s.faults) {
+    std::cout << "fault         " << f.type << " (" << f.label << ") onset "
+              << (f.onset ? fixed(*f.onset, 3) + " s" : std::string("not reached"));
+    if (f.end) std::cout << ", ends " << fixed(*f.end, 3) << " s";
+    std::cout << '\n';
+  }
+  if (s.faults.empty()) std::cout << "fault         none (base case)\n";
+  if (!s.output_dir.empty()) std::cout << "output        " << s.output_dir << '\n';
+}
+
+void print_table(const std::vector<scenarios::RunSummary>& runs) {
+  std::printf("\n%-26s %5s %8s %8s %10s %10s %10s %7s\n", "scenario", "laps", "aborted",
+              "onset_s", "loc_mean_m", "loc_max_m", "after_m", "rtf");
+  for (const auto& s : runs) {
+    std::string onset = "-";
+    if (!s.faults.empty() && s.faults[0].onset) onset = fixed(*s.faults[0].onset, 2);
+    std::printf("%-26s %5d %8d %8s %10.3f %10.3f %10.3f %6.0fx\n", s.scenario.c_str(), s.laps,
+                s.goals_aborted, onset.c_str(), s.localisation_error_mean,
+                s.localisation_error_max, s.localisation_error_mean_after_fault,
+                s.real_time_factor());
+  }
+}
+
+int run(const RunArguments& args) {
+  // Load everything first: a bad file fails before any run starts.
+  std::vector<scenarios::ScenarioSpec> specs;
+  for (const std::string& path : args.scenarios) {
+    specs.push_back(scenarios::load_scenario(path));
+    if (args.seed) specs.back().world.seed = *args.seed;
+    if (args.duration) specs.back().mission.duration = *args.duration;
+    if (args.no_telemetry) specs.back().outputs.telemetry = false;
+  }
+  std::vector<scenarios::RunSummary> runs;
+  for (const scenarios::ScenarioSpec& spec : specs) {
+    scenarios::RunOptions options;
+    if (!args.out.empty()) {
+      options.output_dir = specs.size() == 1 ? args.out : args.out + "/" + spec.name;
+    }
+    options.progress = progress_printer(spec.name, args.quiet);
+    runs.push_back(scenarios::run_scenario(spec, options));
+    if (!args.quiet && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+    if (specs.size() > 1) std::cout << '\n';
+    print_summary(runs.back());
+  }
+  if (runs.size() > 1) print_table(runs);
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run scenarios headless and write their telemetry (one CSV per topic) and run.json");
+  cmd->add_option("scenarios", args->scenarios, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", args->out,
+                  "Output directory (with several scenarios, one subdirectory each)");
+  cmd->add_option("--seed", args->seed, "Override the scenarios' seed");
+  cmd->add_option("--duration", args->duration, "Override the mission duration (s)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
+  return {cmd, [args]() { return run(*args); }};
+}
+
+}  // namespace faultbench::app

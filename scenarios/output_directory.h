@@ -1,0 +1,28 @@
+#pragma once
+// A run's output directory, written whole or not at all: files go to DIR.partial, which
+// replaces DIR on commit() and is removed if the run fails before that.
+
+#include <string>
+
+namespace faultbench::scenarios {
+
+class OutputDirectory {
+ public:
+  // Checks that DIR can be replaced (absent, empty, or an earlier run's directory with a
+  // run.json) and creates DIR.partial; throws base::InputError otherwise.
+  explicit OutputDirectory(std::string final_path);
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  const std::string& staging_path() const { return staging_; }
+  // Replaces DIR with the staged directory.
+  void commit();
+
+ private:
+  std::string final_;
+  std::string staging_;
+  bool committed_ = false;
+};
+
+}  // namespace faultbench::scenarios

@@ -1,0 +1,204 @@
+#include "scenarios/runner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+#include "robots/telemetry_bus.h"
+#include "robots/telemetry_csv.h"
+#include "robots/topics.h"
+#include "scenarios/known_map.h"
+#include "scenarios/output_directory.h"
+#include "sim/nav/navigation_stack.h"
+#include "sim/world.h"
+
+namespace faultbench::scenarios {
+
+namespace {
+
+constexpr double kNsPerS = 1e9;
+constexpr std::int64_t kLocalisationSamplePeriodNs = 20'000'000;  // 50 Hz
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) / kNsPerS; }
+
+sim::nav::Pose2 planar(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  return {X.translation().x(), X.translation().y(), std::atan2(R(1, 0), R(0, 0))};
+}
+
+// Running mean and maximum of a sampled error.
+struct ErrorStats {
+  double sum = 0.0, max = 0.0;
+  std::uint64_t n = 0;
+  void add(double e) {
+    sum += e;
+    max = std::max(max, e);
+    ++n;
+  }
+  double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
+};
+
+nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
+                        const std::vector<sim::ScheduledFault>& faults) {
+  nlohmann::json j;
+  j["faultbench_version"] = FAULTBENCH_VERSION;
+  j["scenario"] = {{"name", spec.name},
+                   {"description", spec.description},
+                   {"file", spec.source_path},
+                   {"sha256", spec.source_sha256},
+                   {"robot", spec.robot_path},
+                   {"urdf", spec.world.params.urdf_path}};
+  j["seed"] = spec.world.seed;
+  j["physics_rate_hz"] = spec.world.physics.rate;
+  j["duration_s"] = spec.mission.duration;
+  nlohmann::json schedule = nlohmann::json::array();
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const sim::FaultSpec& f = faults[i].spec();
+    nlohmann::json entry = {{"type", sim::fault_type_name(f.type)},
+                            {"label", std::string("AbNormal") + sim::fault_label(f.type)}};
+    if (f.onset.lap) entry["onset_rule"] = "after lap " + std::to_string(*f.onset.lap);
+    if (f.onset.time) entry["onset_rule"] = "at time";
+    if (faults[i].onset_ns()) {
+      entry["onset_ns"] = *faults[i].onset_ns();
+      entry["onset_s"] = seconds(*faults[i].onset_ns());
+    } else {
+      entry["onset_ns"] = nullptr;
+    }
+    if (faults[i].end_ns()) entry["end_s"] = seconds(*faults[i].end_ns());
+    if (f.intermittent_on) entry["intermittent"] = {{"on_s", *f.intermittent_on}, {"off_s", *f.intermittent_off}};
+    schedule.push_back(entry);
+  }
+  j["faults"] = schedule;
+  nlohmann::json arrivals = nlohmann::json::array();
+  for (const WaypointArrival& a : summary.arrivals) {
+    arrivals.push_back({{"waypoint", a.waypoint}, {"lap", a.lap}, {"time_s", a.time}});
+  }
+  j["summary"] = {{"laps", summary.laps},
+                  {"goals_aborted", summary.goals_aborted},
+                  {"arrivals", arrivals},
+                  {"localisation_error_mean_m", summary.localisation_error_mean},
+                  {"localisation_error_max_m", summary.localisation_error_max},
+                  {"localisation_error_mean_before_fault_m", summary.localisation_error_mean_before_fault},
+                  {"localisation_error_mean_after_fault_m", summary.localisation_error_mean_after_fault}};
+  j["topics"] = summary.message_counts;
+  return j;
+}
+
+}  // namespace
+
+RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::optional<OutputDirectory> output;
+  if (!options.output_dir.empty()) output.emplace(options.output_dir);
+
+  sim::World world(spec.world);
+  const sim::nav::KnownMap map = known_map(spec.world.arena);
+  std::vector<sim::nav::Pose2> waypoints;
+  for (const Waypoint& w : spec.mission.waypoints) waypoints.push_back({w.x, w.y, 0.0});
+  const sim::nav::Pose2 X_MB0{spec.world.start.x, spec.world.start.y, spec.world.start.yaw};
+  sim::nav::NavigationStack navigation(spec.navigation, map, waypoints, X_MB0, planar(world.X_BL()),
+                                       base::Rng(spec.world.seed).child("planner").next_u64());
+
+  robots::TelemetryBus bus;
+  std::optional<robots::TelemetryRecorder> recorder;
+  if (output && spec.outputs.telemetry) {
+    recorder.emplace(output->staging_path());
+    bus.subscribe_all([&](const robots::TopicMessage& m) { recorder->record(m); });
+  }
+  std::map<std::string, std::uint64_t> counts;
+  bus.subscribe_all([&](const robots::TopicMessage& m) { ++counts[m.topic]; });
+  if (options.observer) bus.subscribe_all(options.observer);
+
+  RunSummary summary;
+  summary.scenario = spec.name;
+  summary.seed = spec.world.seed;
+  ErrorStats all, before, after;
+  const std::int64_t end_ns = std::llround(spec.mission.duration * kNsPerS);
+  const std::int64_t progress_period_ns = std::llround(1.0 * kNsPerS);
+  std::int64_t next_progress_ns = progress_period_ns;
+  std::int64_t next_error_ns = 0;
+  std::vector<robots::TopicMessage> derived;
+  sim::Inputs inputs;
+  inputs.cmd_drive = navigation.cmd_drive();
+
+  auto trigger_lap_faults = [&]() {
+    for (std::size_t i = 0; i < world.faults().size(); ++i) {
+      const auto& lap = world.faults()[i].spec().onset.lap;
+      if (lap && navigation.goals().laps_completed() >= *lap) world.trigger_fault(i);
+    }
+  };
+  trigger_lap_faults();
+
+  while (world.time_ns() < end_ns) {
+    sim::StepRecord record = world.step(inputs);
+    derived.clear();
+    for (const robots::TopicMessage& m : record.messages) {
+      bus.publish(m);
+      navigation.on_message(m, derived);
+    }
+    navigation.tick(record.time_ns, derived);
+    for (const robots::TopicMessage& m : derived) bus.publish(m);
+    inputs.cmd_drive = navigation.cmd_drive();
+    trigger_lap_faults();
+
+    if (record.time_ns >= next_error_ns) {
+      const sim::nav::Pose2 estimate = navigation.X_MB();
+      const Eigen::Vector3d truth = world.truth().X_WB.translation();
+      const double e = std::hypot(estimate.x - truth.x(), estimate.y - truth.y());
+      all.add(e);
+      bool any_fault = false;
+      for (const auto& f : world.faults()) any_fault |= f.onset_ns() && record.time_ns >= *f.onset_ns();
+      (any_fault ? after : before).add(e);
+      next_error_ns += kLocalisationSamplePeriodNs;
+    }
+    if (options.progress && record.time_ns >= next_progress_ns) {
+      options.progress(seconds(record.time_ns), spec.mission.duration);
+      next_progress_ns += progress_period_ns;
+    }
+  }
+
+  summary.simulated_seconds = seconds(world.time_ns());
+  summary.laps = navigation.goals().laps_completed();
+  int lap = 1;
+  for (const sim::nav::GoalEvent& e : navigation.goals().events()) {
+    if (e.status == sim::nav::GoalStatus::kAborted) {
+      ++summary.goals_aborted;
+      continue;
+    }
+    if (e.status != sim::nav::GoalStatus::kSucceeded) continue;
+    summary.arrivals.push_back({spec.mission.waypoints[e.waypoint_index].name, lap, e.stamp});
+    if (e.waypoint_index == 0) ++lap;
+  }
+  summary.localisation_error_mean = all.mean();
+  summary.localisation_error_max = all.max;
+  summary.localisation_error_mean_before_fault = before.mean();
+  summary.localisation_error_mean_after_fault = after.mean();
+  for (const sim::ScheduledFault& f : world.faults()) {
+    FaultRecord r;
+    r.type = sim::fault_type_name(f.spec().type);
+    r.label = std::string("AbNormal") + sim::fault_label(f.spec().type);
+    if (f.onset_ns()) r.onset = seconds(*f.onset_ns());
+    if (f.end_ns()) r.end = seconds(*f.end_ns());
+    summary.faults.push_back(r);
+  }
+  summary.message_counts = counts;
+
+  if (output) {
+    if (recorder) recorder->close();
+    std::ofstream json(output->staging_path() + "/run.json");
+    json << run_json(spec, summary, world.faults()).dump(2) << '\n';
+    json.close();
+    if (!json) throw base::InputError(output->staging_path() + "/run.json: write failed");
+    output->commit();
+    summary.output_dir = options.output_dir;
+  }
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace faultbench::scenarios

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/drive_model.h"
+#include "sim/encoder_model.h"
+#include "sim/lidar_model.h"
+
+namespace faultbench::sim {
+
+TEST(EncoderModel, QuantisesTravelToTicks) {
+  robots::EncoderParams p;
+  p.ticks_per_revolution = 4;
+  EncoderModel enc(p, base::Rng(1));
+  enc.integrate({1.0, 2.0}, 0.01, {0, 0}, {0, 0});
+  const double tick = std::numbers::pi / 2;
+  EXPECT_DOUBLE_EQ(enc.travel()[0], 0.0);  // 1 rad < one tick
+  EXPECT_DOUBLE_EQ(enc.travel()[1], tick);
+}
+
+TEST(EncoderModel, ScaleErrorAccumulatesInTheReportedTravel) {
+  robots::EncoderParams p;
+  p.ticks_per_revolution = 1 << 20;
+  EncoderModel enc(p, base::Rng(1));
+  for (int i = 0; i < 100; ++i) enc.integrate({0.1, 0.1}, 0.01, {0.05, 0.0}, {0.0, 0.0});
+  EXPECT_NEAR(enc.travel()[0], 10.5, 1e-4);
+  EXPECT_NEAR(enc.travel()[1], 10.0, 1e-4);
+}
+
+TEST(DriveModel, CurrentFollowsTorqueAndHeatsTheWinding) {
+  robots::DriveParams p;
+  DriveModel drive(p);
+  const double torque = 2.0;  // N m at the wheel
+  const DriveElectrics& e = drive.update(torque, 0.0, 28.0, 1.0);
+  EXPECT_NEAR(e.current, torque / (p.gear_ratio * p.gearbox_efficiency * p.torque_constant), 1e-9);
+  EXPECT_GT(e.motor_temperature, p.ambient_temperature);
+}
+
+TEST(DriveModel, HeldAtTheCurrentLimitItRaisesTheDriverFault) {
+  robots::DriveParams p;
+  DriveModel drive(p);
+  for (int i = 0; i < 300; ++i) drive.update(100.0, 0.0, 28.0, 0.01);
+  EXPECT_DOUBLE_EQ(drive.state().current, p.max_current);
+  EXPECT_TRUE(drive.state().driver_fault);
+}
+
+namespace {
+// A world of one wall: the plane x = 2.
+class WallAtX2 : public RayCaster {
+ public:
+  double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const override {
+    const Eigen::Vector3d d = to - from;
+    if (d.x() <= 0) return std::numeric_limits<double>::infinity();
+    const double s = (2.0 - from.x()) / d.x();
+    return s <= 1.0 ? s * d.norm() : std::numeric_limits<double>::infinity();
+  }
+};
+}  // namespace
+
+TEST(LidarModel, RangesFollowTheGeometryAndReportNoReturnAsInfinity) {
+  robots::LidarParams p;
+  p.range_noise = 0.0;
+  LidarModel lidar(p, base::Rng(1));
+  const robots::LaserScan scan = lidar.scan(Eigen::Isometry3d::Identity(), WallAtX2());
+  const double el = lidar.ring_elevation(p.scan_ring);
+  EXPECT_NEAR(scan.ranges[256], 2.0 / std::cos(el), 1e-5);  // straight ahead
+  EXPECT_TRUE(std::isinf(scan.ranges[0]) && scan.ranges[0] > 0);  // looking backwards
+  EXPECT_FLOAT_EQ(scan.angle_min, static_cast<float>(-std::numbers::pi));
+}
+
+TEST(LidarModel, ReturnsNearerThanRangeMinAreMinusInfinity) {
+  robots::LidarParams p;
+  p.range_noise = 0.0;
+  p.range_min = 2.5;
+  LidarModel lidar(p, base::Rng(1));
+  const robots::LaserScan scan = lidar.scan(Eigen::Isometry3d::Identity(), WallAtX2());
+  EXPECT_TRUE(std::isinf(scan.ranges[256]) && scan.ranges[256] < 0);
+}
+
+}  // namespace faultbench::sim

@@ -1,0 +1,175 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "robots/topics.h"
+
+namespace faultbench::sim {
+
+namespace {
+
+WorldSpec jackal_world() {
+  WorldSpec spec;
+  spec.params = robots::load_robot_params(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml");
+  spec.robot = robots::RobotModel::from_urdf_file(spec.params.urdf_path);
+  spec.waypoints = {{-0.8, -0.8}, {0.8, -0.8}, {0.8, 0.8}, {-0.8, 0.8}};
+  return spec;
+}
+
+double yaw_of(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
+
+// Drives constant wheel speeds for a time; returns the truth at the end.
+TruthState drive(World& world, double left, double right, double seconds) {
+  Inputs in;
+  in.cmd_drive.drivers = {static_cast<float>(left), static_cast<float>(right)};
+  const std::int64_t end = world.time_ns() + std::llround(seconds * 1e9);
+  while (world.time_ns() < end) world.step(in);
+  return world.truth();
+}
+
+double mean_side_current(World& world, int side, double left, double right, double seconds) {
+  Inputs in;
+  in.cmd_drive.drivers = {static_cast<float>(left), static_cast<float>(right)};
+  const std::int64_t end = world.time_ns() + std::llround(seconds * 1e9);
+  double sum = 0.0;
+  int n = 0;
+  while (world.time_ns() < end) {
+    world.step(in);
+    sum += world.truth().drives[side].current;
+    ++n;
+  }
+  return sum / n;
+}
+
+}  // namespace
+
+TEST(World, RestsOnItsWheelsAtTheUrdfHeight) {
+  const WorldSpec spec = jackal_world();
+  World world(spec);
+  const TruthState t = drive(world, 0, 0, 1.0);
+  // The tyres deflect, by no more than one contact spring carrying a quarter of the weight.
+  const double weight = (16.523 + 4 * 0.477) * 9.81;
+  const double max_deflection = weight / 4 / spec.params.drive.tyre_stiffness;
+  EXPECT_LT(t.X_WB.translation().z(), 0.0635);
+  EXPECT_GT(t.X_WB.translation().z(), 0.0635 - max_deflection - 0.0005);
+  double load = 0.0;
+  for (const auto& w : t.wheels) load += w.normal_force;
+  // The wheels carry the whole robot's weight through their contacts.
+  EXPECT_NEAR(load, weight, 0.05 * weight);
+}
+
+TEST(World, EqualWheelSpeedsDriveStraightAtRadiusTimesSpeed) {
+  World world(jackal_world());
+  drive(world, 5, 5, 1.0);
+  const double x0 = world.truth().X_WB.translation().x();
+  const TruthState t = drive(world, 5, 5, 2.0);
+  EXPECT_NEAR((t.X_WB.translation().x() - x0) / 2.0, 5 * 0.098, 0.02);
+  EXPECT_NEAR(t.X_WB.translation().y(), -0.8, 0.02);
+  EXPECT_NEAR(yaw_of(t.X_WB), 0.0, 0.02);
+}
+
+TEST(World, SkidSteerTurnsInPlaceSlowerThanAnIdealDifferentialDrive) {
+  World world(jackal_world());
+  drive(world, -4, 4, 0.5);
+  const double yaw0 = yaw_of(world.truth().X_WB);
+  const TruthState t = drive(world, -4, 4, 0.25);
+  const double rate = std::remainder(yaw_of(t.X_WB) - yaw0, 2 * M_PI) / 0.25;
+  const double ideal = 2 * 4 * 0.098 / 0.37559;
+  // Tyres scrub sideways: the turn is slower than the ideal, by roughly the Jackal's 1.5.
+  EXPECT_GT(rate, 0.3 * ideal);
+  EXPECT_LT(rate, 0.9 * ideal);
+  EXPECT_NEAR(t.X_WB.translation().x(), -0.8, 0.05);
+}
+
+TEST(World, MotorCurrentRisesWithLoad) {
+  World light(jackal_world());
+  WorldSpec heavy_spec = jackal_world();
+  heavy_spec.payloads.push_back(Payload{});
+  World heavy(heavy_spec);
+  drive(light, -4, 4, 0.5);
+  drive(heavy, -4, 4, 0.5);
+  // Turning in place scrubs the tyres: a heavier robot needs more torque, so more current.
+  const double i_light = mean_side_current(light, 1, -4, 4, 1.0);
+  const double i_heavy = mean_side_current(heavy, 1, -4, 4, 1.0);
+  EXPECT_GT(i_light, 1.0);
+  EXPECT_GT(i_heavy, 1.1 * i_light);
+}
+
+TEST(World, SensorsPublishAtTheirRates) {
+  World world(jackal_world());
+  std::map<std::string, int> counts;
+  Inputs in;
+  while (world.time_ns() < 2'000'000'000) {
+    for (const auto& m : world.step(in).messages) ++counts[m.topic];
+  }
+  EXPECT_EQ(counts[robots::topics::kFeedback], 100);
+  EXPECT_EQ(counts[robots::topics::kImu], 100);
+  EXPECT_EQ(counts[robots::topics::kScan], 20);
+  EXPECT_EQ(counts[robots::topics::kStatus], 2);
+  EXPECT_EQ(counts[robots::topics::kGroundTruth], 100);
+}
+
+TEST(World, LidarSeesTheArenaWallsAtTheirDistance) {
+  World world(jackal_world());
+  Inputs in;
+  robots::LaserScan scan;
+  while (world.time_ns() < 200'000'000) {
+    for (auto& m : world.step(in).messages) {
+      if (m.topic == robots::topics::kScan) scan = std::get<robots::LaserScan>(m.message);
+    }
+  }
+  ASSERT_EQ(scan.ranges.size(), 512u);
+  // Beam at angle 0 (index 256) looks along +x from x = -0.8 at the east wall's face (x = 2.2),
+  // through the ring's -1.1 deg elevation; beam at -pi/2 (index 128) looks at y = -2.0.
+  EXPECT_NEAR(scan.ranges[256], 3.0 / std::cos(1.1067 * M_PI / 180), 0.12);
+  EXPECT_NEAR(scan.ranges[128], 1.2 / std::cos(1.1067 * M_PI / 180), 0.12);
+}
+
+TEST(DeflatedTyre, ShrinksTheWheelAndPullsTheRobotToTheRight) {
+  WorldSpec spec = jackal_world();
+  FaultSpec f;
+  f.type = FaultType::kDeflatedTyre;
+  f.onset.time = 0.5;
+  f.deflated_tyre.deflation_time = 1.0;
+  spec.faults.push_back(f);
+  World flat(spec);
+  World nominal(jackal_world());
+  const TruthState a = drive(flat, 5, 5, 4.0);
+  const TruthState b = drive(nominal, 5, 5, 4.0);
+  double fr_radius = 0.0;
+  for (const auto& w : a.wheels) {
+    if (w.joint == "front_right_wheel") fr_radius = w.radius;
+  }
+  EXPECT_NEAR(fr_radius, 0.098 * (1 - 0.06), 1e-9);
+  // Heading turns clockwise (right) relative to the nominal run.
+  EXPECT_LT(yaw_of(a.X_WB) - yaw_of(b.X_WB), -0.02);
+  EXPECT_LT(a.X_WB.translation().y(), b.X_WB.translation().y());
+}
+
+TEST(UnseenObstacle, StopsTheRobotWhileItsWheelsTurn) {
+  WorldSpec spec = jackal_world();
+  spec.start = {-0.8, 0.8, -M_PI / 2};  // at WP4, facing WP1
+  FaultSpec f;
+  f.type = FaultType::kUnseenObstacle;
+  f.onset.time = 0.0;
+  spec.faults.push_back(f);
+  World world(spec);
+  const TruthState t = drive(world, 5, 5, 6.0);
+  ASSERT_EQ(t.X_WO.size(), 1u);
+  // Stalled before the bag's far side, near it, wheels still spinning.
+  EXPECT_GT(t.X_WB.translation().y(), t.X_WO[0].translation().y());
+  EXPECT_LT(t.X_WB.translation().y() - t.X_WO[0].translation().y(), 0.5);
+  EXPECT_LT(std::abs(t.v_WB.y()), 0.05);
+  EXPECT_GT(std::abs(t.wheels[0].angular_velocity), 2.0);
+}
+
+TEST(Determinism, SameSeedGivesTheSameTrajectoryBitForBit) {
+  World a(jackal_world()), b(jackal_world());
+  const TruthState ta = drive(a, 3, 5, 3.0);
+  const TruthState tb = drive(b, 3, 5, 3.0);
+  EXPECT_EQ(ta.X_WB.matrix(), tb.X_WB.matrix());
+}
+
+}  // namespace faultbench::sim
