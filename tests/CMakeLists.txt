@@ -11,3 +11,4 @@ endfunction()
 
 add_subdirectory(base)
 add_subdirectory(sim/nav)
+add_subdirectory(bench)

@@ -2,6 +2,9 @@
 add_library(faultbench_nav
   pose2.cc
   known_map.cc
+  ekf.cc
+  scan_matcher.cc
+  internal/ekf_motion_model.cc
 )
 add_library(faultbench::nav ALIAS faultbench_nav)
 target_include_directories(faultbench_nav PUBLIC ${FAULTBENCH_ROOT})
