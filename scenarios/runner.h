@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "robots/messages.h"
 #include "scenarios/scenario_spec.h"
 
 namespace faultbench::scenarios {

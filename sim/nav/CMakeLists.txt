@@ -6,7 +6,13 @@ add_library(faultbench_nav
   path_follower.cc
   goal_manager.cc
   diff_drive.cc
+  ekf.cc
+  scan_matcher.cc
+  internal/ekf_motion_model.cc
+  navigation_stack.cc
 )
 add_library(faultbench::nav ALIAS faultbench_nav)
 target_include_directories(faultbench_nav PUBLIC ${FAULTBENCH_ROOT})
-target_link_libraries(faultbench_nav PUBLIC faultbench::base Eigen3::Eigen PRIVATE faultbench_ompl)
+target_link_libraries(faultbench_nav
+  PUBLIC faultbench::base faultbench::robots Eigen3::Eigen
+  PRIVATE faultbench_ompl)

@@ -4,4 +4,7 @@ faultbench_add_test(nav_test
   path_follower_test.cc
   goal_manager_test.cc
   diff_drive_test.cc
+  ekf_test.cc
+  scan_matcher_test.cc
+  internal/ekf_motion_model_test.cc
   LIBS faultbench::nav)
