@@ -82,15 +82,14 @@ void print_summary(const scenarios::RunSummary& s) {
 }
 
 void print_table(const std::vector<scenarios::RunSummary>& runs) {
-  std::printf("\n%-26s %5s %8s %8s %10s %10s %10s %7s\n", "scenario", "laps", "aborted",
-              "onset_s", "loc_mean_m", "loc_max_m", "after_m", "rtf");
+  std::printf("\n%-26s %5s %8s %8s %10s %10s %10s %7s\n", "scenario", "laps", "aborted", "onset_s",
+              "loc_mean_m", "loc_max_m", "after_m", "rtf");
   for (const auto& s : runs) {
     std::string onset = "-";
     if (!s.faults.empty() && s.faults[0].onset) onset = fixed(*s.faults[0].onset, 2);
     std::printf("%-26s %5d %8d %8s %10.3f %10.3f %10.3f %6.0fx\n", s.scenario.c_str(), s.laps,
-                s.goals_aborted, onset.c_str(), s.localisation_error_mean,
-                s.localisation_error_max, s.localisation_error_mean_after_fault,
-                s.real_time_factor());
+                s.goals_aborted, onset.c_str(), s.localisation_error_mean, s.localisation_error_max,
+                s.localisation_error_mean_after_fault, s.real_time_factor());
   }
 }
 
@@ -125,7 +124,9 @@ Command add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* cmd = app.add_subcommand(
       "run", "Run scenarios headless and write their telemetry (one CSV per topic) and run.json");
-  cmd->add_option("scenarios", args->scenarios, "Scenario YAML files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenarios", args->scenarios, "Scenario YAML files")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", args->out,
                   "Output directory (with several scenarios, one subdirectory each)");
   cmd->add_option("--seed", args->seed, "Override the scenarios' seed");

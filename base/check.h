@@ -12,7 +12,7 @@ namespace faultbench::base::internal {
 }  // namespace faultbench::base::internal
 
 // FB_CHECK(cond): aborts with the expression and location when cond is false, in every build.
-#define FB_CHECK(cond)                                                             \
-  do {                                                                             \
+#define FB_CHECK(cond)                                                                  \
+  do {                                                                                  \
     if (!(cond)) ::faultbench::base::internal::check_failed(#cond, __FILE__, __LINE__); \
   } while (false)

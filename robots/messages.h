@@ -124,13 +124,13 @@ struct Status {
   bool drivers_active = false;
   bool driver_external_stop_present = false;
   bool driver_external_stop_stopped = false;
-  float measured_battery = 0;  // V
-  float measured_12v = 0;      // V
-  float measured_5v = 0;       // V
-  float drive_current = 0;     // A
-  float user_current = 0;      // A
-  float computer_current = 0;  // A
-  float total_current = 0;     // A
+  float measured_battery = 0;       // V
+  float measured_12v = 0;           // V
+  float measured_5v = 0;            // V
+  float drive_current = 0;          // A
+  float user_current = 0;           // A
+  float computer_current = 0;       // A
+  float total_current = 0;          // A
   float total_current_peak = 0;     // A
   double total_power_consumed = 0;  // Wh
 };
@@ -190,8 +190,8 @@ struct DiagnosticArray {
 };
 
 // Any one telemetry message.
-using AnyMessage = std::variant<Drive, Twist, Odometry, PoseStamped, PoseWithCovarianceStamped,
-                                Imu, LaserScan, Feedback, Status, GoalStatusArray,
+using AnyMessage = std::variant<Drive, Twist, Odometry, PoseStamped, PoseWithCovarianceStamped, Imu,
+                                LaserScan, Feedback, Status, GoalStatusArray,
                                 MoveBaseActionFeedback, MoveBaseActionResult, DiagnosticArray>;
 
 // A message as it travelled: its topic and the time it was published (ns).

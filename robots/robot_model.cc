@@ -31,10 +31,10 @@ class CapturingOutputHandler : public console_bridge::OutputHandler {
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return X;
 }
 
@@ -74,13 +74,20 @@ Geometry to_geometry(const urdf::Geometry& g, const std::string& where) {
 
 Joint::Type to_joint_type(int type, const std::string& where) {
   switch (type) {
-    case urdf::Joint::FIXED: return Joint::Type::kFixed;
-    case urdf::Joint::CONTINUOUS: return Joint::Type::kContinuous;
-    case urdf::Joint::REVOLUTE: return Joint::Type::kRevolute;
-    case urdf::Joint::PRISMATIC: return Joint::Type::kPrismatic;
-    case urdf::Joint::FLOATING: return Joint::Type::kFloating;
-    case urdf::Joint::PLANAR: return Joint::Type::kPlanar;
-    default: throw base::InputError(where + ": unknown joint type");
+    case urdf::Joint::FIXED:
+      return Joint::Type::kFixed;
+    case urdf::Joint::CONTINUOUS:
+      return Joint::Type::kContinuous;
+    case urdf::Joint::REVOLUTE:
+      return Joint::Type::kRevolute;
+    case urdf::Joint::PRISMATIC:
+      return Joint::Type::kPrismatic;
+    case urdf::Joint::FLOATING:
+      return Joint::Type::kFloating;
+    case urdf::Joint::PLANAR:
+      return Joint::Type::kPlanar;
+    default:
+      throw base::InputError(where + ": unknown joint type");
   }
 }
 
@@ -94,8 +101,9 @@ Inertial to_inertial(const urdf::Inertial& in, const std::string& where) {
   const Eigen::Vector3d d = eig.eigenvalues();
   // A physical inertia is positive definite and obeys the triangle inequality.
   if (d.minCoeff() <= 0.0 || d(0) + d(1) < d(2) * (1 - 1e-9)) {
-    throw base::InputError(where + ": inertia is not physically valid (must be positive "
-                                   "definite with Ixx + Iyy >= Izz for every ordering)");
+    throw base::InputError(where +
+                           ": inertia is not physically valid (must be positive "
+                           "definite with Ixx + Iyy >= Izz for every ordering)");
   }
   return out;
 }

@@ -27,7 +27,7 @@ struct PlacedGeometry {
 
 // Mass properties of a link: X_LI is the inertial frame (origin at the centre of mass).
 struct Inertial {
-  double mass = 0.0;                                    // kg
+  double mass = 0.0;  // kg
   Eigen::Isometry3d X_LI = Eigen::Isometry3d::Identity();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the CoM, frame I
 };
@@ -46,9 +46,9 @@ struct Joint {
   std::string parent_link;
   std::string child_link;
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  // joint (= child) frame in parent
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();          // unit axis, joint frame
-  double effort_limit = 0.0;                                // N m (revolute), 0 = unset
-  double velocity_limit = 0.0;                              // rad/s, 0 = unset
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();         // unit axis, joint frame
+  double effort_limit = 0.0;                               // N m (revolute), 0 = unset
+  double velocity_limit = 0.0;                             // rad/s, 0 = unset
 };
 
 // A robot's kinematic tree as read from URDF.

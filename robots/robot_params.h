@@ -13,73 +13,73 @@ namespace faultbench::robots {
 struct DriveParams {
   std::vector<std::string> left_joints{"front_left_wheel", "rear_left_wheel"};
   std::vector<std::string> right_joints{"front_right_wheel", "rear_right_wheel"};
-  double gear_ratio = 20.0;               // motor turns per wheel turn
-  double torque_constant = 0.035;         // N m / A at the motor shaft (= back-EMF V s/rad)
-  double winding_resistance = 0.25;       // ohm
-  double gearbox_efficiency = 0.9;        // 0..1
-  double no_load_current = 0.3;           // A, friction and iron losses
-  double max_current = 20.0;              // A, the driver's current limit per side
-  double wheel_friction = 1.0;            // Coulomb friction coefficient of the tyres
-  double rolling_resistance = 0.01;       // rolling resistance coefficient (force / load)
-  double tyre_stiffness = 20000.0;        // N/m, radial stiffness of one tyre
-  double tyre_damping = 400.0;            // N s/m, radial damping of one tyre
-  double motor_thermal_resistance = 3.0;  // K/W, winding to ambient
-  double motor_thermal_capacity = 150.0;  // J/K
-  double bridge_resistance = 0.02;        // ohm, H-bridge conduction losses
-  double bridge_thermal_resistance = 2.0; // K/W
-  double bridge_thermal_capacity = 40.0;  // J/K
-  double ambient_temperature = 25.0;      // deg C
-  double feedback_rate = 50.0;            // Hz, jackal_msgs/Feedback
+  double gear_ratio = 20.0;                // motor turns per wheel turn
+  double torque_constant = 0.035;          // N m / A at the motor shaft (= back-EMF V s/rad)
+  double winding_resistance = 0.25;        // ohm
+  double gearbox_efficiency = 0.9;         // 0..1
+  double no_load_current = 0.3;            // A, friction and iron losses
+  double max_current = 20.0;               // A, the driver's current limit per side
+  double wheel_friction = 1.0;             // Coulomb friction coefficient of the tyres
+  double rolling_resistance = 0.01;        // rolling resistance coefficient (force / load)
+  double tyre_stiffness = 20000.0;         // N/m, radial stiffness of one tyre
+  double tyre_damping = 400.0;             // N s/m, radial damping of one tyre
+  double motor_thermal_resistance = 3.0;   // K/W, winding to ambient
+  double motor_thermal_capacity = 150.0;   // J/K
+  double bridge_resistance = 0.02;         // ohm, H-bridge conduction losses
+  double bridge_thermal_resistance = 2.0;  // K/W
+  double bridge_thermal_capacity = 40.0;   // J/K
+  double ambient_temperature = 25.0;       // deg C
+  double feedback_rate = 50.0;             // Hz, jackal_msgs/Feedback
 };
 
 // Wheel encoders, one per side, read by the velocity controller.
 struct EncoderParams {
-  double rate = 50.0;                   // Hz, jackal_velocity_controller/odom
-  int ticks_per_revolution = 4096;      // wheel travel is quantised to these ticks
-  double velocity_noise = 0.01;         // rad/s, standard deviation per sample
+  double rate = 50.0;               // Hz, jackal_velocity_controller/odom
+  int ticks_per_revolution = 4096;  // wheel travel is quantised to these ticks
+  double velocity_noise = 0.01;     // rad/s, standard deviation per sample
 };
 
 // An IMU: gyro, accelerometer and an orientation filter whose yaw drifts slowly.
 struct ImuParams {
   std::string frame = "imu_link";
-  double rate = 50.0;                   // Hz, imu/data
-  double gyro_noise = 0.003;            // rad/s, standard deviation per sample
-  double gyro_bias_walk = 0.0002;       // rad/s per sqrt(s), random walk of the gyro bias
-  double accel_noise = 0.03;            // m/s^2, standard deviation per sample
-  double orientation_noise = 0.002;     // rad, roll/pitch/yaw standard deviation per sample
-  double yaw_drift_walk = 0.001;        // rad per sqrt(s), random walk of the filter's yaw
+  double rate = 50.0;                // Hz, imu/data
+  double gyro_noise = 0.003;         // rad/s, standard deviation per sample
+  double gyro_bias_walk = 0.0002;    // rad/s per sqrt(s), random walk of the gyro bias
+  double accel_noise = 0.03;         // m/s^2, standard deviation per sample
+  double orientation_noise = 0.002;  // rad, roll/pitch/yaw standard deviation per sample
+  double yaw_drift_walk = 0.001;     // rad per sqrt(s), random walk of the filter's yaw
 };
 
 // A spinning multi-beam lidar (Ouster OS1-16, first generation) cast by ray tests.
 struct LidarParams {
   std::string frame = "os1_sensor";
-  int channels = 16;                    // beams, evenly spread over the vertical field of view
-  double vertical_fov = 33.2;           // deg, total (+-16.6)
-  int columns = 512;                    // azimuth samples per turn: 512, 1024 or 2048
-  double rate = 10.0;                   // Hz, turns per second: 10 or 20
-  double range_min = 0.8;               // m
-  double range_max = 120.0;             // m
-  double range_noise = 0.03;            // m, standard deviation
-  int scan_ring = 7;                    // the channel published as the 2D scan (0 = lowest)
+  int channels = 16;           // beams, evenly spread over the vertical field of view
+  double vertical_fov = 33.2;  // deg, total (+-16.6)
+  int columns = 512;           // azimuth samples per turn: 512, 1024 or 2048
+  double rate = 10.0;          // Hz, turns per second: 10 or 20
+  double range_min = 0.8;      // m
+  double range_max = 120.0;    // m
+  double range_noise = 0.03;   // m, standard deviation
+  int scan_ring = 7;           // the channel published as the 2D scan (0 = lowest)
 };
 
 // Battery and power rails, reported on `status`.
 struct PowerParams {
-  double rate = 1.0;                    // Hz, jackal_msgs/Status
-  double open_circuit_full = 29.0;      // V, charged battery
-  double open_circuit_empty = 24.0;     // V, at the end of the capacity
-  double capacity = 270.0;              // Wh
-  double internal_resistance = 0.1;     // ohm
-  double computer_current = 1.5;        // A, onboard computer
-  double user_current = 0.4;            // A, user power (the lidar)
-  double mcu_current = 0.2;             // A, MCU and user port
+  double rate = 1.0;                 // Hz, jackal_msgs/Status
+  double open_circuit_full = 29.0;   // V, charged battery
+  double open_circuit_empty = 24.0;  // V, at the end of the capacity
+  double capacity = 270.0;           // Wh
+  double internal_resistance = 0.1;  // ohm
+  double computer_current = 1.5;     // A, onboard computer
+  double user_current = 0.4;         // A, user power (the lidar)
+  double mcu_current = 0.2;          // A, MCU and user port
 };
 
 // All of a robot's non-URDF parameters.
 struct RobotParams {
-  std::string urdf_path;                // the robot's URDF, relative paths from the YAML file
+  std::string urdf_path;  // the robot's URDF, relative paths from the YAML file
   std::string base_link = "base_link";
-  double base_height = 0.0635;          // m, base_link above the ground when resting
+  double base_height = 0.0635;  // m, base_link above the ground when resting
   DriveParams drive;
   EncoderParams encoders;
   ImuParams imu;

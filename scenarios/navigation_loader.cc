@@ -96,7 +96,8 @@ void read_navigation(const ConfigNode& n, sim::nav::NavigationConfig& c) {
   if (auto s = n.optional_child("planner")) read_planner(*s, c.planner);
   if (auto s = n.optional_child("controller")) read_controller(*s, c.controller);
   if (auto s = n.optional_child("goals")) read_goals(*s, c.goals);
-  if (auto s = n.optional_child("velocity_controller")) read_velocity_controller(*s, c.velocity_controller);
+  if (auto s = n.optional_child("velocity_controller"))
+    read_velocity_controller(*s, c.velocity_controller);
   n.finish();
 }
 

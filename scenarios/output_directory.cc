@@ -14,7 +14,8 @@ namespace {
 void check_replaceable(const fs::path& dir) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw base::InputError(dir.string() + ": exists and is not a directory");
+  if (!fs::is_directory(dir, ec))
+    throw base::InputError(dir.string() + ": exists and is not a directory");
   if (fs::is_empty(dir, ec) || fs::exists(dir / "run.json", ec)) return;
   throw base::InputError(dir.string() +
                          ": exists and is not an earlier faultbench run (no run.json); "
@@ -44,7 +45,8 @@ void OutputDirectory::commit() {
   std::error_code ec;
   fs::remove_all(final_, ec);
   fs::rename(staging_, final_, ec);
-  if (ec) throw base::InputError(final_ + ": cannot move the finished run into place: " + ec.message());
+  if (ec)
+    throw base::InputError(final_ + ": cannot move the finished run into place: " + ec.message());
   committed_ = true;
 }
 

@@ -46,12 +46,9 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
                         const std::vector<sim::ScheduledFault>& faults) {
   nlohmann::json j;
   j["faultbench_version"] = FAULTBENCH_VERSION;
-  j["scenario"] = {{"name", spec.name},
-                   {"description", spec.description},
-                   {"file", spec.source_path},
-                   {"sha256", spec.source_sha256},
-                   {"robot", spec.robot_path},
-                   {"urdf", spec.world.params.urdf_path}};
+  j["scenario"] = {{"name", spec.name},        {"description", spec.description},
+                   {"file", spec.source_path}, {"sha256", spec.source_sha256},
+                   {"robot", spec.robot_path}, {"urdf", spec.world.params.urdf_path}};
   j["seed"] = spec.world.seed;
   j["physics_rate_hz"] = spec.world.physics.rate;
   j["duration_s"] = spec.mission.duration;
@@ -69,7 +66,8 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
       entry["onset_ns"] = nullptr;
     }
     if (faults[i].end_ns()) entry["end_s"] = seconds(*faults[i].end_ns());
-    if (f.intermittent_on) entry["intermittent"] = {{"on_s", *f.intermittent_on}, {"off_s", *f.intermittent_off}};
+    if (f.intermittent_on)
+      entry["intermittent"] = {{"on_s", *f.intermittent_on}, {"off_s", *f.intermittent_off}};
     schedule.push_back(entry);
   }
   j["faults"] = schedule;
@@ -77,13 +75,14 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
   for (const WaypointArrival& a : summary.arrivals) {
     arrivals.push_back({{"waypoint", a.waypoint}, {"lap", a.lap}, {"time_s", a.time}});
   }
-  j["summary"] = {{"laps", summary.laps},
-                  {"goals_aborted", summary.goals_aborted},
-                  {"arrivals", arrivals},
-                  {"localisation_error_mean_m", summary.localisation_error_mean},
-                  {"localisation_error_max_m", summary.localisation_error_max},
-                  {"localisation_error_mean_before_fault_m", summary.localisation_error_mean_before_fault},
-                  {"localisation_error_mean_after_fault_m", summary.localisation_error_mean_after_fault}};
+  j["summary"] = {
+      {"laps", summary.laps},
+      {"goals_aborted", summary.goals_aborted},
+      {"arrivals", arrivals},
+      {"localisation_error_mean_m", summary.localisation_error_mean},
+      {"localisation_error_max_m", summary.localisation_error_max},
+      {"localisation_error_mean_before_fault_m", summary.localisation_error_mean_before_fault},
+      {"localisation_error_mean_after_fault_m", summary.localisation_error_mean_after_fault}};
   j["topics"] = summary.message_counts;
   return j;
 }
@@ -144,6 +143,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     for (const robots::TopicMessage& m : derived) bus.publish(m);
     inputs.cmd_drive = navigation.cmd_drive();
     trigger_lap_faults();
+    if (options.truth_observer) options.truth_observer(world.truth());
 
     if (record.time_ns >= next_error_ns) {
       const sim::nav::Pose2 estimate = navigation.X_MB();
@@ -151,7 +151,8 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       const double e = std::hypot(estimate.x - truth.x(), estimate.y - truth.y());
       all.add(e);
       bool any_fault = false;
-      for (const auto& f : world.faults()) any_fault |= f.onset_ns() && record.time_ns >= *f.onset_ns();
+      for (const auto& f : world.faults())
+        any_fault |= f.onset_ns() && record.time_ns >= *f.onset_ns();
       (any_fault ? after : before).add(e);
       next_error_ns += kLocalisationSamplePeriodNs;
     }

@@ -12,6 +12,7 @@
 
 #include "robots/messages.h"
 #include "scenarios/scenario_spec.h"
+#include "sim/world.h"
 
 namespace faultbench::scenarios {
 
@@ -24,10 +25,10 @@ struct WaypointArrival {
 
 // A fault as it happened: the ground truth of the run.
 struct FaultRecord {
-  std::string type;                // lidar_loss, ...
-  std::string label;               // AbNormal<label> in the data sets: Flatyre, ...
-  std::optional<double> onset;     // s, absent if the run ended first
-  std::optional<double> end;       // s, absent when it lasts to the end
+  std::string type;             // lidar_loss, ...
+  std::string label;            // AbNormal<label> in the data sets: Flatyre, ...
+  std::optional<double> onset;  // s, absent if the run ended first
+  std::optional<double> end;    // s, absent when it lasts to the end
 };
 
 struct RunSummary {
@@ -62,6 +63,8 @@ struct RunOptions {
   ProgressCallback progress;
   // Every message, as published, for callers that watch a run (tests, the diagnoser).
   std::function<void(const robots::TopicMessage&)> observer;
+  // The simulator's truth after every physics step: for the scorer and tests only.
+  std::function<void(const sim::TruthState&)> truth_observer;
 };
 
 // Runs the scenario to its duration. Throws base::InputError for unusable outputs.

@@ -274,7 +274,8 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
         const auto& d = spec.world.params.drive;
         const std::string& joint = f.deflated_tyre.joint;
         if (std::find(d.left_joints.begin(), d.left_joints.end(), joint) == d.left_joints.end() &&
-            std::find(d.right_joints.begin(), d.right_joints.end(), joint) == d.right_joints.end()) {
+            std::find(d.right_joints.begin(), d.right_joints.end(), joint) ==
+                d.right_joints.end()) {
           item.fail("deflated_tyre: '" + joint + "' is not one of the robot's wheel joints");
         }
       }
@@ -298,7 +299,8 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   }
   for (const Waypoint& w : spec.mission.waypoints) {
     spec.world.waypoints.emplace_back(w.x, w.y);
-    if (std::abs(w.x) >= spec.world.arena.size_x / 2 || std::abs(w.y) >= spec.world.arena.size_y / 2) {
+    if (std::abs(w.x) >= spec.world.arena.size_x / 2 ||
+        std::abs(w.y) >= spec.world.arena.size_y / 2) {
       root.fail_at("mission", "waypoint " + w.name + " lies outside the arena");
     }
   }

@@ -20,10 +20,10 @@ struct Waypoint {
 
 // The mission: drive the waypoints in order, continuously, from the first one.
 struct MissionSpec {
-  std::vector<Waypoint> waypoints{{"WP1", -0.8, -0.8}, {"WP2", 0.8, -0.8}, {"WP3", 0.8, 0.8},
-                                  {"WP4", -0.8, 0.8}};
-  int nominal_laps = 2;    // laps before a fault with the default onset
-  double duration = 300.0; // s of simulated time
+  std::vector<Waypoint> waypoints{
+      {"WP1", -0.8, -0.8}, {"WP2", 0.8, -0.8}, {"WP3", 0.8, 0.8}, {"WP4", -0.8, 0.8}};
+  int nominal_laps = 2;     // laps before a fault with the default onset
+  double duration = 300.0;  // s of simulated time
 };
 
 // What a run writes besides its summary.

@@ -159,9 +159,11 @@ void World::update_truth_and_models(double dt) {
                          dt, scale, bias);
     double drive_current = 0.0;
     for (int s = 0; s < 2; ++s) {
-      drive_current +=
-          drives_[s].update(torque[s], speed[s], power_->battery_voltage(), dt).battery_current;
+      const DriveElectrics& e = drives_[s].update(torque[s], speed[s], power_->battery_voltage(), dt);
+      drive_current += e.battery_current;
+      current_sum_[s] += e.current;
     }
+    ++current_samples_;
     power_->update(drive_current, dt);
   }
   previous_side_travel_ = travel;
@@ -241,7 +243,8 @@ void World::emit_feedback(StepRecord& record) {
   for (int s = 0; s < 2; ++s) {
     const DriveElectrics& e = drives_[s].state();
     robots::DriveFeedback& d = m.drivers[s];
-    d.current = static_cast<float>(e.current);
+    d.current = static_cast<float>(current_samples_ > 0 ? current_sum_[s] / current_samples_
+                                                        : e.current);
     d.duty_cycle = static_cast<float>(e.duty_cycle);
     d.bridge_temperature = static_cast<float>(e.bridge_temperature);
     d.motor_temperature = static_cast<float>(e.motor_temperature);
@@ -249,6 +252,8 @@ void World::emit_feedback(StepRecord& record) {
     d.measured_travel = static_cast<float>(travel[s]);
     d.driver_fault = e.driver_fault;
   }
+  current_sum_ = {0.0, 0.0};
+  current_samples_ = 0;
   m.pcb_temperature = static_cast<float>(spec_.params.drive.ambient_temperature + kBoardTemperatureRise);
   m.mcu_temperature = m.pcb_temperature;
   publish(record, robots::topics::kFeedback, std::move(m));

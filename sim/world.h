@@ -111,6 +111,10 @@ class World {
   Eigen::Isometry3d X_BI_ = Eigen::Isometry3d::Identity();
   std::array<double, 2> previous_side_travel_{0.0, 0.0};
   std::array<double, 2> side_speed_{0.0, 0.0};
+  // Motor current summed over the physics steps since the last feedback: the MCU reports
+  // each period's mean, as its current sense averages.
+  std::array<double, 2> current_sum_{0.0, 0.0};
+  int current_samples_ = 0;
 
   // Sample clocks (ns) and header sequence numbers per topic.
   std::int64_t next_feedback_ns_ = 0, next_imu_ns_ = 0, next_scan_ns_ = 0, next_status_ns_ = 0,

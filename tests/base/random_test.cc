@@ -1,7 +1,7 @@
 #include "base/random.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace faultbench::base {
 

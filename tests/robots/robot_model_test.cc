@@ -90,12 +90,13 @@ TEST(RobotModel, NonPositiveMassNamesTheLink) {
 }
 
 TEST(RobotModel, TheJackalUrdfHasItsPublishedFacts) {
-  const RobotModel m = RobotModel::from_urdf_file(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.urdf");
+  const RobotModel m =
+      RobotModel::from_urdf_file(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.urdf");
   EXPECT_NEAR(m.total_mass(), 16.523 + 4 * 0.477, 1e-9);
   const Eigen::Vector3d fl = m.X_RootL("front_left_wheel_link").translation();
   const Eigen::Vector3d rr = m.X_RootL("rear_right_wheel_link").translation();
-  EXPECT_NEAR(fl.x() - rr.x(), 0.262, 1e-9);     // wheelbase
-  EXPECT_NEAR(fl.y() - rr.y(), 0.37559, 1e-9);   // track
+  EXPECT_NEAR(fl.x() - rr.x(), 0.262, 1e-9);    // wheelbase
+  EXPECT_NEAR(fl.y() - rr.y(), 0.37559, 1e-9);  // track
   const Geometry& tyre = m.link("front_left_wheel_link").collisions[0].geometry;
   EXPECT_DOUBLE_EQ(tyre.radius, 0.098);
   EXPECT_DOUBLE_EQ(tyre.length, 0.040);

@@ -13,13 +13,15 @@ namespace faultbench::robots {
 using ::testing::HasSubstr;
 
 TEST(RobotParams, TheJackalFileLoadsAndPointsAtItsUrdf) {
-  const RobotParams p = load_robot_params(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml");
+  const RobotParams p =
+      load_robot_params(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml");
   EXPECT_TRUE(std::filesystem::exists(p.urdf_path));
   EXPECT_EQ(p.lidar.channels, 16);
   EXPECT_DOUBLE_EQ(p.lidar.range_min, 0.8);
   EXPECT_DOUBLE_EQ(p.imu.rate, 50.0);
   EXPECT_DOUBLE_EQ(p.power.rate, 1.0);
-  EXPECT_EQ(p.drive.right_joints, (std::vector<std::string>{"front_right_wheel", "rear_right_wheel"}));
+  EXPECT_EQ(p.drive.right_joints,
+            (std::vector<std::string>{"front_right_wheel", "rear_right_wheel"}));
 }
 
 TEST(RobotParams, MisspeltSensorKeyFailsWithItsPath) {

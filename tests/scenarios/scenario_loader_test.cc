@@ -1,0 +1,132 @@
+#include "scenarios/scenario_loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "base/error.h"
+
+namespace faultbench::scenarios {
+
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kScenarioDir = std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios";
+
+std::string error_of(const std::string& yaml) {
+  try {
+    load_scenario_text(yaml, "bad.yaml", kScenarioDir);
+  } catch (const base::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(ScenarioLoader, LoadsTheSevenReferenceScenarios) {
+  const std::map<std::string, std::vector<sim::FaultType>> expected = {
+      {"baseline_jackal", {}},
+      {"weightedbaseline_jackal", {}},
+      {"flatyre_jackal", {sim::FaultType::kDeflatedTyre}},
+      {"imuIntercept_jackal", {sim::FaultType::kImuLoss}},
+      {"lidarIntercept_jackal", {sim::FaultType::kLidarLoss}},
+      {"odomDrift_jackal", {sim::FaultType::kOdometryDrift}},
+      {"unseenObstacle_jackal", {sim::FaultType::kUnseenObstacle}}};
+  for (const auto& [name, faults] : expected) {
+    const ScenarioSpec spec = load_scenario(kScenarioDir + "/" + name + ".yaml");
+    EXPECT_EQ(spec.name, name);
+    ASSERT_EQ(spec.world.faults.size(), faults.size()) << name;
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      EXPECT_EQ(spec.world.faults[i].type, faults[i]);
+      EXPECT_EQ(spec.world.faults[i].onset.lap, 2) << name << ": the fault follows two laps";
+    }
+    EXPECT_EQ(spec.mission.waypoints.size(), 4u);
+    EXPECT_DOUBLE_EQ(spec.mission.duration, 300.0);
+    EXPECT_EQ(spec.source_sha256.size(), 64u);
+  }
+  EXPECT_EQ(load_scenario(kScenarioDir + "/weightedbaseline_jackal.yaml").world.payloads.at(0).mass,
+            5.0);
+}
+
+TEST(ScenarioLoader, TheRouteIsTheSixteenDecimetreSquare) {
+  const ScenarioSpec spec = load_scenario(kScenarioDir + "/baseline_jackal.yaml");
+  const auto& w = spec.mission.waypoints;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const auto& a = w[i];
+    const auto& b = w[(i + 1) % w.size()];
+    EXPECT_DOUBLE_EQ(std::hypot(b.x - a.x, b.y - a.y), 1.6);
+  }
+  EXPECT_DOUBLE_EQ(spec.world.start.x, w[0].x);
+}
+
+TEST(ScenarioLoader, UnknownTopLevelKeyNamesFileLineAndKey) {
+  EXPECT_EQ(error_of("name: x\nsede: 3\n"), "bad.yaml:2:1: sede: unknown key 'sede'");
+}
+
+TEST(ScenarioLoader, MisspeltFaultParameterFailsInsteadOfRunningFaultFree) {
+  const std::string yaml =
+      "name: x\nfaults:\n  - type: deflated_tyre\n    params: {radius_los: 0.1}\n";
+  EXPECT_THAT(error_of(yaml), HasSubstr("bad.yaml:4:14: faults[0].params.radius_los: unknown key"));
+}
+
+TEST(ScenarioLoader, UnknownFaultTypeListsTheKnownOnes) {
+  EXPECT_THAT(error_of("name: x\nfaults:\n  - type: flat_tire\n"),
+              HasSubstr("bad.yaml:3:11: faults[0].type: unknown fault type 'flat_tire'"));
+}
+
+TEST(ScenarioLoader, WrongTypeAndOutOfRangeAreErrorsAtTheirKey) {
+  EXPECT_THAT(error_of("name: x\nmission:\n  duration: long\n"),
+              HasSubstr("bad.yaml:3:13: mission.duration: expected a number"));
+  EXPECT_THAT(error_of("name: x\nphysics:\n  rate: 5\n"),
+              HasSubstr("bad.yaml:3:9: physics.rate: value 5 is out of range"));
+}
+
+TEST(ScenarioLoader, MissingNameIsAnError) {
+  EXPECT_THAT(error_of("seed: 3\n"), HasSubstr("missing required key 'name'"));
+}
+
+TEST(ScenarioLoader, SensorFasterThanPhysicsIsRejected) {
+  EXPECT_THAT(error_of("name: x\nphysics: {rate: 100}\nsensors:\n  imu: {rate: 200}\n"),
+              HasSubstr("every sensor rate must be at most the physics rate"));
+}
+
+TEST(ScenarioLoader, OnsetTakesExactlyOneOfTimeOrLap) {
+  EXPECT_THAT(error_of("name: x\nfaults:\n  - type: imu_loss\n    onset: {time: 3, lap: 1}\n"),
+              HasSubstr("faults[0].onset: give exactly one of 'time' or 'lap'"));
+}
+
+TEST(ScenarioLoader, PhysicalFaultsCannotBeIntermittent) {
+  EXPECT_THAT(
+      error_of("name: x\nfaults:\n  - type: unseen_obstacle\n    intermittent: {on: 1, off: 1}\n"),
+      HasSubstr("only sensor faults are intermittent"));
+}
+
+TEST(ScenarioLoader, DeflatedTyreMustNameAWheelJoint) {
+  EXPECT_THAT(
+      error_of(
+          "name: x\nfaults:\n  - type: deflated_tyre\n    params: {joint: os1_sensor_joint}\n"),
+      HasSubstr("'os1_sensor_joint' is not one of the robot's wheel joints"));
+}
+
+TEST(ScenarioLoader, BadRobotFileIsNamedThroughTheRobotKey) {
+  EXPECT_THAT(error_of("name: x\nrobot: missing.yaml\n"), HasSubstr("robot: "));
+  EXPECT_THAT(error_of("name: x\nrobot: missing.yaml\n"),
+              HasSubstr("missing.yaml: cannot open file"));
+}
+
+TEST(ScenarioLoader, IntermittentSensorFaultAndTimedOnsetAreRead) {
+  const ScenarioSpec spec = load_scenario_text(
+      "name: x\nfaults:\n  - type: lidar_loss\n    onset: {time: 12.5}\n    duration: 30\n"
+      "    intermittent: {on: 2, off: 1}\n    params: {mode: invalid_ranges, invalid_fraction: "
+      "0.5}\n",
+      "ok.yaml", kScenarioDir);
+  const sim::FaultSpec& f = spec.world.faults.at(0);
+  EXPECT_EQ(f.onset.time, 12.5);
+  EXPECT_EQ(f.duration, 30.0);
+  EXPECT_EQ(f.intermittent_on, 2.0);
+  EXPECT_EQ(f.lidar_loss.mode, sim::LidarLossMode::kInvalidRanges);
+  EXPECT_DOUBLE_EQ(f.lidar_loss.invalid_fraction, 0.5);
+}
+
+}  // namespace faultbench::scenarios

@@ -1,7 +1,7 @@
 #include "sim/nav/pose2.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 #include <numbers>
 
 namespace faultbench::sim::nav {

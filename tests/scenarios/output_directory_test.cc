@@ -1,0 +1,53 @@
+#include "scenarios/output_directory.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+
+namespace faultbench::scenarios {
+
+namespace fs = std::filesystem;
+
+TEST(OutputDirectory, NothingIsLeftWhenTheRunDoesNotCommit) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "od_abandoned";
+  fs::remove_all(dir);
+  {
+    OutputDirectory out(dir.string());
+    std::ofstream(out.staging_path() + "/half.csv") << "x";
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  EXPECT_FALSE(fs::exists(dir.string() + ".partial"));
+}
+
+TEST(OutputDirectory, CommitReplacesAnEarlierRun) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "od_replace";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "run.json") << "{}";
+  std::ofstream(dir / "stale.csv") << "old";
+  OutputDirectory out(dir.string());
+  std::ofstream(out.staging_path() + "/run.json") << "{\"new\": 1}";
+  out.commit();
+  EXPECT_TRUE(fs::exists(dir / "run.json"));
+  EXPECT_FALSE(fs::exists(dir / "stale.csv"));
+}
+
+TEST(OutputDirectory, RefusesToReplaceSomethingThatIsNotARun) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "od_precious";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "thesis.tex") << "precious";
+  try {
+    OutputDirectory out(dir.string());
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("refusing to replace it"));
+  }
+  EXPECT_TRUE(fs::exists(dir / "thesis.tex"));
+}
+
+}  // namespace faultbench::scenarios

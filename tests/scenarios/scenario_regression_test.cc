@@ -1,0 +1,176 @@
+// One regression test per shipped scenario: the base cases complete their laps with bounded
+// localisation error, and each fault shows its physical signature after its onset and not
+// before. Runs are shortened to 150 s (the fault comes after two laps, at about 36 s).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "recorded_run.h"
+
+namespace faultbench::scenarios {
+
+namespace {
+
+constexpr double kDuration = 150.0;  // s
+
+double abs_current(const robots::Feedback& f, int side) {
+  return std::abs(f.drivers[side].current);
+}
+
+double yaw_variance(const robots::Odometry& o) { return o.pose.covariance[35]; }
+
+// Mean signed current (A) of a side while both sides drive forward (out of the turns).
+double mean_forward_current(const RecordedRun& run, int side, double t0, double t1) {
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& s : run.feedback) {
+    const auto& d = s.msg.drivers;
+    if (s.t < t0 || s.t >= t1 || d[0].measured_velocity < 3.0 || d[1].measured_velocity < 3.0) {
+      continue;
+    }
+    sum += d[side].current;
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
+// Expects every waypoint of every completed lap to have been reached, in order.
+void expect_every_waypoint_reached(const RecordedRun& run) {
+  const char* order[] = {"WP2", "WP3", "WP4", "WP1"};
+  ASSERT_GE(run.summary.arrivals.size(), 4u * run.summary.laps);
+  for (std::size_t i = 0; i < run.summary.arrivals.size(); ++i) {
+    EXPECT_EQ(run.summary.arrivals[i].waypoint, order[i % 4]) << "arrival " << i;
+  }
+}
+
+}  // namespace
+
+TEST(BaselineScenario, CompletesItsLapsWithBoundedLocalisationError) {
+  const RecordedRun run = run_recorded("baseline_jackal", kDuration);
+  // About 19 s a lap at move_base's 0.5 m/s.
+  EXPECT_GE(run.summary.laps, 6);
+  EXPECT_EQ(run.summary.goals_aborted, 0);
+  expect_every_waypoint_reached(run);
+  EXPECT_LT(run.summary.localisation_error_mean, 0.03);
+  EXPECT_LT(run.summary.localisation_error_max, 0.10);
+  EXPECT_TRUE(run.summary.faults.empty());
+}
+
+TEST(WeightedBaselineScenario, CompletesItsLapsAndDrawsMoreCurrent) {
+  const RecordedRun weighted = run_recorded("weightedbaseline_jackal", kDuration);
+  const RecordedRun baseline = run_recorded("baseline_jackal", kDuration);
+  EXPECT_GE(weighted.summary.laps, 6);
+  EXPECT_EQ(weighted.summary.goals_aborted, 0);
+  expect_every_waypoint_reached(weighted);
+  EXPECT_LT(weighted.summary.localisation_error_max, 0.10);
+  // 5 kg more on the tyres (+26 % load): more rolling resistance, and more scrub in the turns,
+  // so more current on both sides.
+  for (int side : {0, 1}) {
+    const auto current = [side](const robots::Feedback& f) { return abs_current(f, side); };
+    EXPECT_GT(mean_over(weighted.feedback, 0, kDuration, current),
+              1.05 * mean_over(baseline.feedback, 0, kDuration, current))
+        << "side " << side;
+  }
+}
+
+TEST(FlatyreScenario, RightWheelShrinksPullsAndDrawsMoreCurrentAfterOnset) {
+  const RecordedRun run = run_recorded("flatyre_jackal", kDuration);
+  const double onset = run.onset();
+  const double flat = onset + 10.0;  // deflation_time
+  for (const auto& s : run.truth) {
+    for (const auto& w : s.msg.wheels) {
+      if (w.joint != "front_right_wheel") continue;
+      if (s.t < onset) {
+        EXPECT_DOUBLE_EQ(w.radius, 0.098);
+      } else if (s.t >= flat) {
+        EXPECT_NEAR(w.radius, 0.098 * (1 - 0.06), 1e-12);
+      }
+    }
+  }
+  // To hold its course the controller must now drive the right side faster than before.
+  const auto differential = [](const robots::Drive& d) { return d.drivers[1] - d.drivers[0]; };
+  EXPECT_GT(mean_over(run.cmd_drive, flat, kDuration, differential),
+            mean_over(run.cmd_drive, 0, onset, differential) + 0.05);
+  // Driving forward, the right motor now also works against the flat tyre's rolling
+  // resistance and the scrub between its two wheels of different radius.
+  EXPECT_GT(mean_forward_current(run, 1, flat, kDuration),
+            mean_forward_current(run, 1, 0, onset) + 0.5);
+  EXPECT_GE(run.summary.laps, 6);
+}
+
+TEST(ImuInterceptScenario, ImuFallsSilentAndTheEkfYawCovarianceGrows) {
+  const RecordedRun run = run_recorded("imuIntercept_jackal", kDuration);
+  const double onset = run.onset();
+  const auto before = std::count_if(run.imu_times.begin(), run.imu_times.end(),
+                                    [&](double t) { return t < onset; });
+  EXPECT_NEAR(static_cast<double>(before), onset * 50.0, 2.0);
+  EXPECT_EQ(static_cast<std::size_t>(before), run.imu_times.size()) << "imu/data after onset";
+  const double var_before = mean_over(run.filtered, onset - 10, onset, yaw_variance);
+  const double var_end = mean_over(run.filtered, kDuration - 5, kDuration, yaw_variance);
+  EXPECT_GT(var_end, 100.0 * var_before);
+  // The mission goes on with wheel odometry and the lidar.
+  EXPECT_GE(run.summary.laps, 6);
+}
+
+TEST(LidarInterceptScenario, ScansStopAndLocalisationErrorGrows) {
+  const RecordedRun run = run_recorded("lidarIntercept_jackal", kDuration);
+  const double onset = run.onset();
+  ASSERT_FALSE(run.scan_times.empty());
+  EXPECT_LT(run.scan_times.back(), onset);
+  EXPECT_NEAR(static_cast<double>(run.scan_times.size()), onset * 10.0, 1.0);
+  EXPECT_GT(run.summary.localisation_error_mean_after_fault,
+            3.0 * run.summary.localisation_error_mean_before_fault);
+}
+
+TEST(OdomDriftScenario, WheelOdometryDivergesFromGroundTruthAfterOnset) {
+  const RecordedRun run = run_recorded("odomDrift_jackal", kDuration);
+  const double onset = run.onset();
+  // The ratio of wheel-odometry speed to true speed, over the straight-line driving.
+  const auto speed_ratio = [&](double t0, double t1) {
+    double odom = 0.0, truth = 0.0;
+    for (std::size_t i = 0; i < std::min(run.wheel_odom.size(), run.ground_truth.size()); ++i) {
+      if (run.wheel_odom[i].t < t0 || run.wheel_odom[i].t >= t1) continue;
+      odom += std::abs(run.wheel_odom[i].msg.twist.twist.linear.x);
+      truth += std::abs(run.ground_truth[i].msg.twist.twist.linear.x);
+    }
+    return odom / truth;
+  };
+  EXPECT_NEAR(speed_ratio(5, onset), 1.0, 0.03);
+  // Left scale error 0.002/s: +0.16 at 80 s after onset, so the mean speed reads ~+8 %.
+  EXPECT_GT(speed_ratio(onset + 70, onset + 90), 1.05);
+}
+
+TEST(UnseenObstacleScenario, RobotStallsAtTheObstacleWithWheelsTurningAndGoalsAbort) {
+  const RecordedRun run = run_recorded("unseenObstacle_jackal", kDuration);
+  const double onset = run.onset();
+  ASSERT_FALSE(run.truth.empty());
+  const auto& last = run.truth.back().msg;
+  ASSERT_EQ(last.X_WO.size(), 1u);
+  // Stuck against the bag (mid-way between WP4 and WP1) for the rest of the run.
+  const Eigen::Vector3d p = last.X_WB.translation(), o = last.X_WO[0].translation();
+  EXPECT_LT(std::hypot(p.x() - o.x(), p.y() - o.y()), 0.6);
+  EXPECT_LT(last.v_WB.head<2>().norm(), 0.05);
+  EXPECT_EQ(run.summary.laps, 2);
+  // The wheels still turn at times while the robot does not move: it keeps trying.
+  bool spinning_in_place = false;
+  for (const auto& s : run.truth) {
+    if (s.t > onset + 30 && s.msg.v_WB.head<2>().norm() < 0.02 &&
+        std::abs(s.msg.wheels[0].angular_velocity) > 1.0) {
+      spinning_in_place = true;
+    }
+  }
+  EXPECT_TRUE(spinning_in_place);
+  bool aborted_before = false, aborted_after = false;
+  for (const auto& s : run.status) {
+    for (const auto& g : s.msg.status_list) {
+      if (g.status != robots::GoalStatus::kAborted) continue;
+      (s.t < onset ? aborted_before : aborted_after) = true;
+    }
+  }
+  EXPECT_FALSE(aborted_before);
+  EXPECT_TRUE(aborted_after);
+}
+
+}  // namespace faultbench::scenarios
