@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
-exec build/app/faultbench run-all scenarios --out out "$@"
+exec build/app/faultbench run scenarios/*.yaml --out out "$@"
