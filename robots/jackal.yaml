@@ -49,6 +49,7 @@ lidar:                       # Ouster OS1-16, first generation
   range_max: 120.0
   range_noise: 0.03
   scan_ring: 7
+  cloud_rings: []            # channels for os1_cloud_node/points, e.g. [0, 1, ..., 15]; none by default
 
 power:
   rate: 1.0

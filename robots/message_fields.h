@@ -116,6 +116,30 @@ void visit_fields(V& v, M& m) {
   v("intensities", m.intensities);
 }
 
+template <class V, MessageOf<PointField> M>
+void visit_fields(V& v, M& m) {
+  v("name", m.name);
+  v("offset", m.offset);
+  v("datatype", m.datatype);
+  v("count", m.count);
+}
+
+template <class V, class Container>
+void visit_message_array(V& v, const char* name, Container& elements);
+
+template <class V, MessageOf<PointCloud2> M>
+void visit_fields(V& v, M& m) {
+  visit_nested(v, "header", m.header);
+  v("height", m.height);
+  v("width", m.width);
+  visit_message_array(v, "fields", m.fields);
+  v("is_bigendian", m.is_bigendian);
+  v("point_step", m.point_step);
+  v("row_step", m.row_step);
+  v("data", m.data);
+  v("is_dense", m.is_dense);
+}
+
 template <class V, MessageOf<Drive> M>
 void visit_fields(V& v, M& m) {
   v("mode", m.mode);

@@ -87,6 +87,26 @@ struct LaserScan {
   std::vector<float> intensities;
 };
 
+// sensor_msgs/PointField: one field of a point cloud's points.
+struct PointField {
+  static constexpr std::uint8_t kUint16 = 4, kFloat32 = 7;
+  std::string name;
+  std::uint32_t offset = 0;  // bytes from the start of a point
+  std::uint8_t datatype = kFloat32;
+  std::uint32_t count = 1;
+};
+
+// sensor_msgs/PointCloud2: an organised cloud (height rings x width columns), little-endian.
+struct PointCloud2 {
+  Header header;
+  std::uint32_t height = 0, width = 0;
+  std::vector<PointField> fields;
+  bool is_bigendian = false;
+  std::uint32_t point_step = 0, row_step = 0;  // bytes
+  std::vector<std::uint8_t> data;
+  bool is_dense = false;  // false: no-return points are NaN
+};
+
 // jackal_msgs/Drive: wheel commands, MODE_VELOCITY in rad/s, drivers[0] left, [1] right.
 struct Drive {
   static constexpr std::int8_t kModeNone = -1, kModeVelocity = 0, kModePwm = 1, kModeEffort = 2;
@@ -191,7 +211,7 @@ struct DiagnosticArray {
 
 // Any one telemetry message.
 using AnyMessage = std::variant<Drive, Twist, Odometry, PoseStamped, PoseWithCovarianceStamped, Imu,
-                                LaserScan, Feedback, Status, GoalStatusArray,
+                                LaserScan, PointCloud2, Feedback, Status, GoalStatusArray,
                                 MoveBaseActionFeedback, MoveBaseActionResult, DiagnosticArray>;
 
 // A message as it travelled: its topic and the time it was published (ns).

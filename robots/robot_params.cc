@@ -1,5 +1,6 @@
 #include "robots/robot_params.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace faultbench::robots {
@@ -58,6 +59,15 @@ void read_lidar_params(const ConfigNode& n, LidarParams& p) {
   n.read("range_max", p.range_max, 0.0, 10000.0);
   n.read("range_noise", p.range_noise, 0.0, 10.0);
   n.read("scan_ring", p.scan_ring, 0, 127);
+  std::vector<double> rings;
+  n.read("cloud_rings", rings);
+  if (n.has("cloud_rings")) p.cloud_rings.clear();
+  for (double r : rings) {
+    if (r != std::floor(r) || r < 0 || r >= p.channels) {
+      n.fail_at("cloud_rings", "each ring must be a channel index in [0, channels)");
+    }
+    p.cloud_rings.push_back(static_cast<int>(r));
+  }
   if (p.range_max <= p.range_min) n.fail("range_max must be greater than range_min");
   if (p.scan_ring >= p.channels) n.fail_at("scan_ring", "must be below channels");
   n.finish();

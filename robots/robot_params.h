@@ -61,6 +61,8 @@ struct LidarParams {
   double range_max = 120.0;    // m
   double range_noise = 0.03;   // m, standard deviation
   int scan_ring = 7;           // the channel published as the 2D scan (0 = lowest)
+  // Channels cast each turn for the 3D cloud (os1_cloud_node/points); empty: no cloud.
+  std::vector<int> cloud_rings;
 };
 
 // Battery and power rails, reported on `status`.

@@ -12,6 +12,8 @@ inline constexpr const char* kFeedback = "feedback";
 inline constexpr const char* kStatus = "status";
 inline constexpr const char* kImu = "imu/data";
 inline constexpr const char* kScan = "scan";
+// The lidar's 3D rings, when configured (robots/jackal.yaml lidar.cloud_rings).
+inline constexpr const char* kPoints = "os1_cloud_node/points";
 inline constexpr const char* kAmclPose = "amcl_pose";
 inline constexpr const char* kMoveBaseStatus = "move_base/status";
 inline constexpr const char* kMoveBaseCurrentGoal = "move_base/current_goal";

@@ -1,6 +1,7 @@
 #include "sim/lidar_model.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -8,19 +9,30 @@ namespace faultbench::sim {
 
 LidarModel::LidarModel(const robots::LidarParams& params, base::Rng rng)
     : params_(params), rng_(rng) {
-  const double elevation = ring_elevation(params.scan_ring);
-  const double increment = 2.0 * std::numbers::pi / params.columns;
-  for (int c = 0; c < params.columns; ++c) {
-    const double azimuth = -std::numbers::pi + c * increment;
-    directions_L_.emplace_back(std::cos(elevation) * std::cos(azimuth),
-                               std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
-  }
+  for (int c = 0; c < params.columns; ++c) directions_L_.push_back(direction(params.scan_ring, c));
 }
 
 double LidarModel::ring_elevation(int ring) const {
   const double fov = params_.vertical_fov * std::numbers::pi / 180.0;
   if (params_.channels == 1) return 0.0;
   return -fov / 2.0 + ring * fov / (params_.channels - 1);
+}
+
+Eigen::Vector3d LidarModel::direction(int ring, int column) const {
+  const double elevation = ring_elevation(ring);
+  const double azimuth = -std::numbers::pi + column * 2.0 * std::numbers::pi / params_.columns;
+  return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+          std::sin(elevation)};
+}
+
+float LidarModel::measure(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction_W,
+                          const RayCaster& world) {
+  const double d = world.cast(origin, origin + direction_W * params_.range_max);
+  if (!std::isfinite(d)) return std::numeric_limits<float>::infinity();
+  const double noisy = d + rng_.normal(0.0, params_.range_noise);
+  if (noisy < params_.range_min) return -std::numeric_limits<float>::infinity();
+  if (noisy > params_.range_max) return std::numeric_limits<float>::infinity();
+  return static_cast<float>(noisy);
 }
 
 robots::LaserScan LidarModel::scan(const Eigen::Isometry3d& X_WL, const RayCaster& world) {
@@ -34,20 +46,46 @@ robots::LaserScan LidarModel::scan(const Eigen::Isometry3d& X_WL, const RayCaste
   m.range_min = static_cast<float>(params_.range_min);
   m.range_max = static_cast<float>(params_.range_max);
   m.ranges.resize(directions_L_.size());
-  const Eigen::Vector3d origin = X_WL.translation();
   for (std::size_t c = 0; c < directions_L_.size(); ++c) {
-    const Eigen::Vector3d end = origin + X_WL.linear() * directions_L_[c] * params_.range_max;
-    const double d = world.cast(origin, end);
-    float range = std::numeric_limits<float>::infinity();
-    if (std::isfinite(d)) {
-      const double noisy = d + rng_.normal(0.0, params_.range_noise);
-      if (noisy < params_.range_min) {
-        range = -std::numeric_limits<float>::infinity();
-      } else if (noisy <= params_.range_max) {
-        range = static_cast<float>(noisy);
-      }
+    m.ranges[c] = measure(X_WL.translation(), X_WL.linear() * directions_L_[c], world);
+  }
+  return m;
+}
+
+namespace {
+void put(std::vector<std::uint8_t>& data, std::size_t at, const void* value, std::size_t bytes) {
+  std::memcpy(data.data() + at, value, bytes);  // x86-64 and ARM64 are little-endian
+}
+}  // namespace
+
+robots::PointCloud2 LidarModel::cloud(const Eigen::Isometry3d& X_WL, const RayCaster& world) {
+  using robots::PointField;
+  robots::PointCloud2 m;
+  m.height = static_cast<std::uint32_t>(params_.cloud_rings.size());
+  m.width = static_cast<std::uint32_t>(params_.columns);
+  m.fields = {{"x", 0, PointField::kFloat32, 1},
+              {"y", 4, PointField::kFloat32, 1},
+              {"z", 8, PointField::kFloat32, 1},
+              {"range", 12, PointField::kFloat32, 1},
+              {"ring", 16, PointField::kUint16, 1}};
+  m.point_step = 18;
+  m.row_step = m.point_step * m.width;
+  m.data.assign(static_cast<std::size_t>(m.row_step) * m.height, 0);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t r = 0; r < params_.cloud_rings.size(); ++r) {
+    const int ring = params_.cloud_rings[r];
+    for (int c = 0; c < params_.columns; ++c) {
+      const Eigen::Vector3d dir = direction(ring, c);
+      const float range = measure(X_WL.translation(), X_WL.linear() * dir, world);
+      const bool valid = std::isfinite(range);
+      const float xyz[4] = {valid ? static_cast<float>(dir.x() * range) : nan,
+                            valid ? static_cast<float>(dir.y() * range) : nan,
+                            valid ? static_cast<float>(dir.z() * range) : nan, valid ? range : nan};
+      const std::uint16_t ring16 = static_cast<std::uint16_t>(ring);
+      const std::size_t at = r * m.row_step + static_cast<std::size_t>(c) * m.point_step;
+      put(m.data, at, xyz, sizeof xyz);
+      put(m.data, at + 16, &ring16, sizeof ring16);
     }
-    m.ranges[c] = range;
   }
   return m;
 }

@@ -25,8 +25,16 @@ class LidarModel {
   // One turn of the scan ring from the lidar pose X_WL; fills everything but the header.
   // The turn is cast at one instant (motion during the 0.1 s turn is neglected).
   robots::LaserScan scan(const Eigen::Isometry3d& X_WL, const RayCaster& world);
-  // The scan ring's elevation (rad above the horizon).
+  // One turn of the configured cloud rings as an organised cloud (rings x columns) of
+  // little-endian float32 x, y, z, range (m, lidar frame) and uint16 ring; NaN for no return.
+  robots::PointCloud2 cloud(const Eigen::Isometry3d& X_WL, const RayCaster& world);
+  // A ring's elevation (rad above the horizon).
   double ring_elevation(int ring) const;
+  // The beam direction of a ring and column, lidar frame.
+  Eigen::Vector3d direction(int ring, int column) const;
+  // One return: the measured range (m) with noise, or +inf (none) / -inf (nearer than range_min).
+  float measure(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction_W,
+                const RayCaster& world);
 
  private:
   robots::LidarParams params_;

@@ -1,6 +1,8 @@
 #include "sim/world.h"
 
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <numbers>
 
 #include "base/check.h"
@@ -286,17 +288,32 @@ void World::emit_imu(StepRecord& record) {
 
 void World::emit_scan(StepRecord& record) {
   const SceneRayCaster caster(*scene_);
-  robots::LaserScan m = lidar_->scan(truth_.X_WB * X_BL_, caster);
+  const Eigen::Isometry3d X_WL = truth_.X_WB * X_BL_;
+  robots::LaserScan scan = lidar_->scan(X_WL, caster);
+  std::optional<robots::PointCloud2> cloud;
+  if (!spec_.params.lidar.cloud_rings.empty()) cloud = lidar_->cloud(X_WL, caster);
   const ScheduledFault* fault = nullptr;
   if (sensor_fault_active(FaultType::kLidarLoss, &fault)) {
     const LidarLossParams& p = fault->spec().lidar_loss;
     if (p.mode == LidarLossMode::kNoMessages) return;
-    for (float& r : m.ranges) {
+    for (float& r : scan.ranges) {
       if (lidar_fault_rng_.uniform() < p.invalid_fraction) r = std::nanf("");
     }
+    if (cloud) {
+      const float nan[4] = {std::nanf(""), std::nanf(""), std::nanf(""), std::nanf("")};
+      for (std::size_t at = 0; at < cloud->data.size(); at += cloud->point_step) {
+        if (lidar_fault_rng_.uniform() < p.invalid_fraction) {
+          std::memcpy(cloud->data.data() + at, nan, sizeof nan);  // x, y, z, range
+        }
+      }
+    }
   }
-  m.header = header(scan_seq_, spec_.params.lidar.frame.c_str());
-  publish(record, robots::topics::kScan, std::move(m));
+  scan.header = header(scan_seq_, spec_.params.lidar.frame.c_str());
+  publish(record, robots::topics::kScan, std::move(scan));
+  if (cloud) {
+    cloud->header = header(cloud_seq_, spec_.params.lidar.frame.c_str());
+    publish(record, robots::topics::kPoints, std::move(*cloud));
+  }
 }
 
 void World::emit_status(StepRecord& record) {

@@ -119,7 +119,8 @@ class World {
   // Sample clocks (ns) and header sequence numbers per topic.
   std::int64_t next_feedback_ns_ = 0, next_imu_ns_ = 0, next_scan_ns_ = 0, next_status_ns_ = 0,
                next_truth_ns_ = 0;
-  std::uint32_t feedback_seq_ = 0, imu_seq_ = 0, scan_seq_ = 0, status_seq_ = 0, truth_seq_ = 0;
+  std::uint32_t feedback_seq_ = 0, imu_seq_ = 0, scan_seq_ = 0, cloud_seq_ = 0, status_seq_ = 0,
+                truth_seq_ = 0;
   std::int64_t last_imu_ns_ = 0;
   Eigen::Vector3d last_imu_velocity_W_ = Eigen::Vector3d::Zero();
   robots::Imu last_good_imu_;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "sim/drive_model.h"
@@ -76,6 +77,37 @@ TEST(LidarModel, ReturnsNearerThanRangeMinAreMinusInfinity) {
   LidarModel lidar(p, base::Rng(1));
   const robots::LaserScan scan = lidar.scan(Eigen::Isometry3d::Identity(), WallAtX2());
   EXPECT_TRUE(std::isinf(scan.ranges[256]) && scan.ranges[256] < 0);
+}
+
+}  // namespace faultbench::sim
+
+namespace faultbench::sim {
+
+TEST(LidarModel, CloudRingsGiveAnOrganisedCloudOfLittleEndianPoints) {
+  robots::LidarParams p;
+  p.range_noise = 0.0;
+  p.columns = 8;
+  p.cloud_rings = {0, 7, 15};
+  LidarModel lidar(p, base::Rng(1));
+  const robots::PointCloud2 cloud = lidar.cloud(Eigen::Isometry3d::Identity(), WallAtX2());
+  EXPECT_EQ(cloud.height, 3u);
+  EXPECT_EQ(cloud.width, 8u);
+  ASSERT_EQ(cloud.data.size(), 3u * 8u * cloud.point_step);
+  // Column 4 looks along +x: every ring's point lies on the wall x = 2 at its own elevation.
+  for (std::uint32_t r = 0; r < cloud.height; ++r) {
+    float xyz_range[4];
+    std::uint16_t ring;
+    const std::size_t at = r * cloud.row_step + 4 * cloud.point_step;
+    std::memcpy(xyz_range, cloud.data.data() + at, sizeof xyz_range);
+    std::memcpy(&ring, cloud.data.data() + at + 16, sizeof ring);
+    EXPECT_EQ(ring, p.cloud_rings[r]);
+    EXPECT_NEAR(xyz_range[0], 2.0, 1e-5);
+    EXPECT_NEAR(xyz_range[2], 2.0 * std::tan(lidar.ring_elevation(ring)), 1e-5);
+  }
+  // Column 0 looks backwards at nothing: no return is NaN.
+  float x;
+  std::memcpy(&x, cloud.data.data(), sizeof x);
+  EXPECT_TRUE(std::isnan(x));
 }
 
 }  // namespace faultbench::sim

@@ -173,3 +173,26 @@ TEST(Determinism, SameSeedGivesTheSameTrajectoryBitForBit) {
 }
 
 }  // namespace faultbench::sim
+
+namespace faultbench::sim {
+
+TEST(World, ConfiguredCloudRingsPublishAPointCloudWithEveryScan) {
+  WorldSpec spec = jackal_world();
+  spec.params.lidar.cloud_rings = {0, 7, 15};
+  World world(spec);
+  int scans = 0, clouds = 0;
+  Inputs in;
+  while (world.time_ns() < 1'000'000'000) {
+    for (const auto& m : world.step(in).messages) {
+      scans += m.topic == robots::topics::kScan;
+      if (m.topic == robots::topics::kPoints) {
+        ++clouds;
+        EXPECT_EQ(std::get<robots::PointCloud2>(m.message).height, 3u);
+      }
+    }
+  }
+  EXPECT_EQ(scans, 10);
+  EXPECT_EQ(clouds, 10);
+}
+
+}  // namespace faultbench::sim
