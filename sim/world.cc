@@ -136,13 +136,10 @@ void World::update_truth_and_models(double dt) {
   truth_.v_WB = base.v_WB;
   truth_.w_WB = base.w_WB;
   const auto& wheels = scene_->wheels();
-  truth_.wheels.resize(wheels.size());
+  truth_.wheels = wheels;
   std::array<double, 2> torque{0.0, 0.0}, speed{0.0, 0.0}, travel{0.0, 0.0};
   std::array<int, 2> count{0, 0};
-  for (std::size_t i = 0; i < wheels.size(); ++i) {
-    const internal::WheelState& w = wheels[i];
-    truth_.wheels[i] = {w.joint, w.left, w.angular_velocity, w.travel, w.radius, w.normal_force,
-                        w.motor_torque};
+  for (const WheelTruth& w : wheels) {
     const int side = w.left ? 0 : 1;
     torque[side] += w.motor_torque;
     speed[side] += w.angular_velocity;

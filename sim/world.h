@@ -13,6 +13,7 @@
 #include "robots/messages.h"
 #include "sim/drive_model.h"
 #include "sim/faults.h"
+#include "sim/wheel_truth.h"
 #include "sim/world_spec.h"
 
 namespace faultbench::sim {
@@ -28,17 +29,6 @@ class PowerModel;
 // What the robot's software commands for a step: jackal_msgs/Drive (MODE_VELOCITY, rad/s).
 struct Inputs {
   robots::Drive cmd_drive;
-};
-
-// One wheel's truth after a step (about the axle, relative to the chassis, + drives forward).
-struct WheelTruth {
-  std::string joint;
-  bool left = true;
-  double angular_velocity = 0.0;  // rad/s
-  double travel = 0.0;            // rad, cumulative
-  double radius = 0.0;            // m, rolling radius now
-  double normal_force = 0.0;      // N
-  double motor_torque = 0.0;      // N m
 };
 
 // The simulator's truth after a step. Only the scorer and the renders may read it.

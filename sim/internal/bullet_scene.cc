@@ -282,7 +282,7 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
       s.constraints.push_back(std::move(hinge));
       w->body->setUserIndex(static_cast<int>(s.wheels.size()));
       s.wheels.push_back(std::move(w));
-      WheelState state;
+      WheelTruth state;
       state.joint = joint_name;
       state.left = left;
       state.radius = s.wheels.back()->urdf_radius;
@@ -375,7 +375,7 @@ void BulletScene::read_state() {
   for (std::size_t i = 0; i < s.wheels.size(); ++i) {
     const Impl::Wheel& wheel = *s.wheels[i];
     const btVector3 axis = T_WC.getBasis() * to_bt(wheel.axis_C);
-    WheelState& state = wheels_[i];
+    WheelTruth& state = wheels_[i];
     state.angular_velocity =
         (wheel.body->getAngularVelocity() - s.chassis->getAngularVelocity()).dot(axis);
     state.travel += state.angular_velocity * dt_;

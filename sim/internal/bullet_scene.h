@@ -7,21 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "sim/wheel_truth.h"
 #include "sim/world_spec.h"
 
 namespace faultbench::sim::internal {
-
-// One wheel's state after a step. Angles and speeds are about the axle, relative to the
-// chassis, positive when the wheel drives the robot forward.
-struct WheelState {
-  std::string joint;
-  bool left = true;
-  double angular_velocity = 0.0;  // rad/s
-  double travel = 0.0;            // rad, cumulative
-  double radius = 0.0;            // m, current rolling radius
-  double normal_force = 0.0;      // N, from the contact impulses of the last step
-  double motor_torque = 0.0;      // N m, applied by the motor on the wheel
-};
 
 // The chassis (base_link frame) after a step.
 struct BaseState {
@@ -61,7 +50,7 @@ class BulletScene {
 
   double dt() const { return dt_; }
   const BaseState& base() const { return base_; }
-  const std::vector<WheelState>& wheels() const { return wheels_; }
+  const std::vector<WheelTruth>& wheels() const { return wheels_; }
   // Pose of a dropped box (world frame), by index of drop order.
   Eigen::Isometry3d dropped_box_pose(std::size_t i) const;
   std::size_t dropped_box_count() const;
@@ -76,7 +65,7 @@ class BulletScene {
   std::unique_ptr<Impl> impl_;
   double dt_ = 0.002;
   BaseState base_;
-  std::vector<WheelState> wheels_;
+  std::vector<WheelTruth> wheels_;
 };
 
 }  // namespace faultbench::sim::internal
