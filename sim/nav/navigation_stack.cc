@@ -212,9 +212,8 @@ void NavigationStack::run_controller(std::int64_t now_ns, std::vector<robots::To
     emit(out, robots::topics::kMoveBaseCurrentGoal, now_ns, current);
   }
   const double dt = 1.0 / config_.controller_rate;
-  const VelocityCommand cmd = goals_.status() == GoalStatus::kActive
-                                  ? follower_.compute(X_MB_now, dt)
-                                  : follower_.compute(X_MB_now, dt);
+  // Between an abort and its retry the path is empty, so the follower brakes to rest.
+  const VelocityCommand cmd = follower_.compute(X_MB_now, dt);
   robots::Twist twist;
   twist.linear.x = cmd.linear_x;
   twist.angular.z = cmd.angular_z;
