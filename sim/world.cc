@@ -9,6 +9,7 @@
 #include "sim/encoder_model.h"
 #include "sim/imu_model.h"
 #include "sim/internal/bullet_scene.h"
+#include "sim/internal/scene_ray_caster.h"
 #include "sim/lidar_model.h"
 #include "sim/power_model.h"
 
@@ -20,17 +21,6 @@ constexpr double kNsPerS = 1e9;
 constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
 
 std::int64_t period_ns(double rate_hz) { return std::llround(kNsPerS / rate_hz); }
-
-class SceneRayCaster : public RayCaster {
- public:
-  explicit SceneRayCaster(const internal::BulletScene& scene) : scene_(scene) {}
-  double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const override {
-    return scene_.cast_ray(from, to);
-  }
-
- private:
-  const internal::BulletScene& scene_;
-};
 
 robots::Pose to_pose(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
@@ -280,7 +270,7 @@ void World::emit_imu(StepRecord& record) {
 }
 
 void World::emit_scan(StepRecord& record) {
-  const SceneRayCaster caster(*scene_);
+  const internal::SceneRayCaster caster(*scene_);
   robots::LaserScan m = lidar_->scan(truth_.X_WB * X_BL_, caster);
   const ScheduledFault* fault = nullptr;
   if (sensor_fault_active(FaultType::kLidarLoss, &fault)) {

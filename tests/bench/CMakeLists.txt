@@ -2,3 +2,10 @@
 add_executable(faultbench_bench_nav scan_matcher_bench.cc)
 target_link_libraries(faultbench_bench_nav
   PRIVATE faultbench::nav benchmark::benchmark benchmark::benchmark_main)
+
+# Simulator benchmarks: the 300 s baseline mission (real-time factor, peak memory), one lidar
+# scan and one physics step, for docs/performance.md.
+add_executable(faultbench_bench_sim mission_bench.cc)
+target_link_libraries(faultbench_bench_sim
+  PRIVATE faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_sim PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
