@@ -65,7 +65,8 @@ MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<P
   };
   std::vector<Part> parts;
   const Eigen::Matrix3d R = inertial.X_LI.linear();
-  parts.push_back({inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()});
+  parts.push_back(
+      {inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()});
   for (const Payload& p : payloads) {
     parts.push_back({p.mass, Eigen::Vector3d(p.x, p.y, p.z),
                      box_inertia(p.mass, Eigen::Vector3d(p.size_x, p.size_y, p.size_z))});
@@ -78,7 +79,8 @@ MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<P
   out.com_L /= out.mass;
   for (const Part& p : parts) {
     const Eigen::Vector3d d = p.c - out.com_L;
-    out.inertia_L += p.I + p.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    out.inertia_L +=
+        p.I + p.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   return out;
 }
@@ -155,7 +157,8 @@ struct BulletScene::Impl {
     const MassProperties mp = merged_mass(*link.inertial, payloads);
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     Eigen::Vector3d principal = mp.inertia_L.diagonal();
-    const Eigen::Matrix3d off = mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
+    const Eigen::Matrix3d off =
+        mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
     if (off.cwiseAbs().maxCoeff() > 1e-12 * mp.inertia_L.trace()) {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mp.inertia_L);
       R = eig.eigenvectors();
@@ -215,13 +218,17 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   s.add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
                    a.floor_friction);
   const double hz = a.wall_height / 2, t = a.wall_thickness;
-  s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
-  s.add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
-  s.add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height), 0.5);
-  s.add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height), 0.5);
+  s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
+                   0.5);
+  s.add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
+                   0.5);
+  s.add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
+                   0.5);
+  s.add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
+                   0.5);
   for (const ArenaBox& b : a.obstacles) {
-    s.add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw), Eigen::Vector3d(b.size_x, b.size_y, b.size_z),
-                     0.5);
+    s.add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw),
+                     Eigen::Vector3d(b.size_x, b.size_y, b.size_z), 0.5);
   }
 
   // Robot: the chassis (root link) and one body per wheel joint; fixed links carry no body.
@@ -237,8 +244,8 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
     }
     chassis_payloads.push_back(p);
   }
-  s.chassis = s.add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &s.X_LC,
-                         nullptr);
+  s.chassis =
+      s.add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &s.X_LC, nullptr);
 
   auto add_side = [&](const std::vector<std::string>& joints, bool left) {
     for (const std::string& joint_name : joints) {
