@@ -1,5 +1,6 @@
 #include "sim/internal/bullet_scene.h"
 
+#include <LinearMath/btAabbUtil2.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -18,6 +19,7 @@ constexpr int kGroupRobot = 1 << 6;
 constexpr int kGroupEnvironment = 1 << 7;
 constexpr int kGroupRay = 1 << 8;
 constexpr int kMaskAll = -1;
+constexpr int kRayMask = ~kGroupRobot;
 
 // Thin collision margins keep contact geometry within a few mm of the URDF's shapes.
 constexpr double kShapeMargin = 0.002;  // m
@@ -391,13 +393,47 @@ void BulletScene::read_state() {
 }
 
 double BulletScene::cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  // The scene holds a handful of objects, nearly all boxes: testing each one is cheaper than
+  // the broadphase's ray walk, and a box's slab test in its own frame is exact where the
+  // general convex cast (btSubsimplexConvexCast) stops within its tolerance of the surface.
   const btVector3 a = to_bt(from), b = to_bt(to);
-  btCollisionWorld::ClosestRayResultCallback hit(a, b);
-  hit.m_collisionFilterGroup = kGroupRay;
-  hit.m_collisionFilterMask = ~kGroupRobot;
-  impl_->world.rayTest(a, b, hit);
-  if (!hit.hasHit()) return std::numeric_limits<double>::infinity();
-  return hit.m_closestHitFraction * (to - from).norm();
+  btScalar closest = 1.0;  // fraction of the ray
+  bool hit = false;
+  const btCollisionObjectArray& objects = impl_->world.getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btCollisionObject* object = objects[i];
+    const btBroadphaseProxy* proxy = object->getBroadphaseHandle();
+    // The filter a ray test applies: rays (kGroupRay) see everything but the robot.
+    if ((proxy->m_collisionFilterGroup & kRayMask) == 0 ||
+        (kGroupRay & proxy->m_collisionFilterMask) == 0) {
+      continue;
+    }
+    const btCollisionShape* shape = object->getCollisionShape();
+    const btTransform& T_WO = object->getWorldTransform();
+    if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+      const btVector3 h = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+      btScalar fraction = closest;
+      btVector3 normal;
+      if (btRayAabb(T_WO.invXform(a), T_WO.invXform(b), -h, h, fraction, normal)) {
+        closest = fraction;
+        hit = true;
+      }
+    } else {
+      btCollisionWorld::ClosestRayResultCallback result(a, b);
+      result.m_closestHitFraction = closest;
+      btTransform T_from = btTransform::getIdentity(), T_to = btTransform::getIdentity();
+      T_from.setOrigin(a);
+      T_to.setOrigin(b);
+      btCollisionWorld::rayTestSingle(T_from, T_to, const_cast<btCollisionObject*>(object), shape,
+                                      T_WO, result);
+      if (result.hasHit()) {
+        closest = result.m_closestHitFraction;
+        hit = true;
+      }
+    }
+  }
+  if (!hit) return std::numeric_limits<double>::infinity();
+  return closest * (to - from).norm();
 }
 
 }  // namespace faultbench::sim::internal
