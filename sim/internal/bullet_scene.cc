@@ -18,6 +18,7 @@ namespace {
 constexpr int kGroupRobot = 1 << 6;
 constexpr int kGroupEnvironment = 1 << 7;
 constexpr int kGroupRay = 1 << 8;
+constexpr int kGroupFloorPlane = 1 << 9;
 constexpr int kMaskAll = -1;
 constexpr int kRayMask = ~kGroupRobot;
 
@@ -128,23 +129,24 @@ struct BulletScene::Impl {
   }
 
   btRigidBody* add_body(double mass, const Eigen::Vector3d& inertia, btCollisionShape* shape,
-                        const Eigen::Isometry3d& X_W, double friction, int group) {
+                        const Eigen::Isometry3d& X_W, double friction, int group,
+                        int mask = kMaskAll) {
     btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, to_bt(inertia));
     info.m_friction = friction;
     info.m_startWorldTransform = to_bt(X_W);
     auto body = std::make_unique<btRigidBody>(info);
     if (mass > 0.0) body->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(body.get(), group, kMaskAll);
+    world.addRigidBody(body.get(), group, mask);
     bodies.push_back(std::move(body));
     return bodies.back().get();
   }
 
   btRigidBody* add_static_box(const Eigen::Isometry3d& X_W, const Eigen::Vector3d& size,
-                              double friction) {
+                              double friction, int mask = kMaskAll) {
     auto box = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(size / 2.0)));
     box->setMargin(kShapeMargin);
     return add_body(0.0, Eigen::Vector3d::Zero(), own(std::move(box)), X_W, friction,
-                    kGroupEnvironment);
+                    kGroupEnvironment, mask);
   }
 
   // A URDF link as a rigid body: body frame at the CoM on the principal axes (as Bullet needs),
@@ -208,7 +210,11 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   s.world.getSolverInfo().m_numIterations = spec.physics.solver_iterations;
   s.world.getDispatchInfo().m_deterministicOverlappingPairs = true;
 
-  // Arena: floor top at z = 0, walls with inner faces at +-size/2, known obstacles.
+  // Arena: the floor's top at z = 0, walls with inner faces at +-size/2, known obstacles. The
+  // floor is there twice, as one surface. The robot alone rolls on a plane, which Bullet
+  // collides with a convex shape by one support point (a wheel's cylinder on a box costs a GJK
+  // query per step, a third of the step's time). Everything else, rays and dropped boxes,
+  // meets a box, whose box-box manifolds hold a box resting on the floor as they always have.
   const ArenaSpec& a = spec.arena;
   const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
   auto at = [](double x, double y, double z, double yaw) {
@@ -217,8 +223,11 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
     X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return X;
   };
+  s.add_body(0.0, Eigen::Vector3d::Zero(),
+             s.own(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0)),
+             Eigen::Isometry3d::Identity(), a.floor_friction, kGroupFloorPlane, kGroupRobot);
   s.add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
-                   a.floor_friction);
+                   a.floor_friction, ~kGroupRobot);
   const double hz = a.wall_height / 2, t = a.wall_thickness;
   s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
                    0.5);
