@@ -35,9 +35,13 @@ robots::LaserScan LidarModel::scan(const Eigen::Isometry3d& X_WL, const RayCaste
   m.range_max = static_cast<float>(params_.range_max);
   m.ranges.resize(directions_L_.size());
   const Eigen::Vector3d origin = X_WL.translation();
+  beam_ends_W_.resize(directions_L_.size());
   for (std::size_t c = 0; c < directions_L_.size(); ++c) {
-    const Eigen::Vector3d end = origin + X_WL.linear() * directions_L_[c] * params_.range_max;
-    const double d = world.cast(origin, end);
+    beam_ends_W_[c] = origin + X_WL.linear() * directions_L_[c] * params_.range_max;
+  }
+  world.cast_all(origin, beam_ends_W_, distances_);
+  for (std::size_t c = 0; c < directions_L_.size(); ++c) {
+    const double d = distances_[c];
     float range = std::numeric_limits<float>::infinity();
     if (std::isfinite(d)) {
       const double noisy = d + rng_.normal(0.0, params_.range_noise);

@@ -12,11 +12,18 @@
 
 namespace faultbench::sim {
 
-// Casts one ray in the world frame: the distance (m) to the first surface or +inf.
+// Casts rays in the world frame: the distance (m) to the first surface or +inf.
 class RayCaster {
  public:
   virtual ~RayCaster() = default;
   virtual double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const = 0;
+  // distances[i] = cast(from, to[i]) for every i (resized to match); one origin, as a scan has,
+  // lets a caster do its per-origin work once.
+  virtual void cast_all(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& to,
+                        std::vector<double>& distances) const {
+    distances.resize(to.size());
+    for (std::size_t i = 0; i < to.size(); ++i) distances[i] = cast(from, to[i]);
+  }
 };
 
 class LidarModel {
@@ -32,6 +39,8 @@ class LidarModel {
   robots::LidarParams params_;
   base::Rng rng_;
   std::vector<Eigen::Vector3d> directions_L_;  // unit beam directions of the scan ring
+  std::vector<Eigen::Vector3d> beam_ends_W_;   // scratch: beam ends of the scan being cast
+  std::vector<double> distances_;              // scratch: their distances (m)
 };
 
 }  // namespace faultbench::sim

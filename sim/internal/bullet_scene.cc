@@ -402,12 +402,25 @@ void BulletScene::read_state() {
 }
 
 double BulletScene::cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  std::vector<double> distance;
+  cast_rays(from, {to}, distance);
+  return distance[0];
+}
+
+void BulletScene::cast_rays(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& to,
+                            std::vector<double>& distances) const {
   // The scene holds a handful of objects, nearly all boxes: testing each one is cheaper than
   // the broadphase's ray walk, and a box's slab test in its own frame is exact where the
   // general convex cast (btSubsimplexConvexCast) stops within its tolerance of the surface.
-  const btVector3 a = to_bt(from), b = to_bt(to);
-  btScalar closest = 1.0;  // fraction of the ray
-  bool hit = false;
+  struct Target {
+    const btCollisionObject* object;
+    btVector3 bounds_W[2];  // the broadphase's AABB (min, max): it holds the shape with margin
+    bool box;
+    btVector3 half_extents;  // box only
+    btVector3 from_O;        // box only: the rays' origin in the box's frame
+  };
+  std::vector<Target> targets;
+  const btVector3 a = to_bt(from);
   const btCollisionObjectArray& objects = impl_->world.getCollisionObjectArray();
   for (int i = 0; i < objects.size(); ++i) {
     const btCollisionObject* object = objects[i];
@@ -418,31 +431,58 @@ double BulletScene::cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d&
       continue;
     }
     const btCollisionShape* shape = object->getCollisionShape();
-    const btTransform& T_WO = object->getWorldTransform();
+    Target target{object, {proxy->m_aabbMin, proxy->m_aabbMax}, false, {}, {}};
     if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
-      const btVector3 h = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
-      btScalar fraction = closest;
-      btVector3 normal;
-      if (btRayAabb(T_WO.invXform(a), T_WO.invXform(b), -h, h, fraction, normal)) {
-        closest = fraction;
-        hit = true;
+      target.box = true;
+      target.half_extents = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+      target.from_O = object->getWorldTransform().invXform(a);
+    }
+    targets.push_back(target);
+  }
+
+  distances.resize(to.size());
+  for (std::size_t r = 0; r < to.size(); ++r) {
+    const btVector3 b = to_bt(to[r]);
+    const btVector3 direction = b - a;
+    btVector3 inverse_direction;
+    unsigned int sign[3];
+    for (int k = 0; k < 3; ++k) {
+      inverse_direction[k] = direction[k] == 0.0 ? BT_LARGE_FLOAT : 1.0 / direction[k];
+      sign[k] = inverse_direction[k] < 0.0;
+    }
+    btScalar closest = 1.0;  // fraction of the ray
+    bool hit = false;
+    for (const Target& target : targets) {
+      // Only a ray through the object's AABB before the closest hit so far can hit it there.
+      btScalar aabb_entry;
+      if (!btRayAabb2(a, inverse_direction, sign, target.bounds_W, aabb_entry, 0.0, closest)) {
+        continue;
       }
-    } else {
-      btCollisionWorld::ClosestRayResultCallback result(a, b);
-      result.m_closestHitFraction = closest;
-      btTransform T_from = btTransform::getIdentity(), T_to = btTransform::getIdentity();
-      T_from.setOrigin(a);
-      T_to.setOrigin(b);
-      btCollisionWorld::rayTestSingle(T_from, T_to, const_cast<btCollisionObject*>(object), shape,
-                                      T_WO, result);
-      if (result.hasHit()) {
-        closest = result.m_closestHitFraction;
-        hit = true;
+      const btTransform& T_WO = target.object->getWorldTransform();
+      if (target.box) {
+        btScalar fraction = closest;
+        btVector3 normal;
+        if (btRayAabb(target.from_O, T_WO.invXform(b), -target.half_extents, target.half_extents,
+                      fraction, normal)) {
+          closest = fraction;
+          hit = true;
+        }
+      } else {
+        btCollisionWorld::ClosestRayResultCallback result(a, b);
+        result.m_closestHitFraction = closest;
+        btTransform T_from = btTransform::getIdentity(), T_to = btTransform::getIdentity();
+        T_from.setOrigin(a);
+        T_to.setOrigin(b);
+        btCollisionWorld::rayTestSingle(T_from, T_to, const_cast<btCollisionObject*>(target.object),
+                                        target.object->getCollisionShape(), T_WO, result);
+        if (result.hasHit()) {
+          closest = result.m_closestHitFraction;
+          hit = true;
+        }
       }
     }
+    distances[r] = hit ? closest * (to[r] - from).norm() : std::numeric_limits<double>::infinity();
   }
-  if (!hit) return std::numeric_limits<double>::infinity();
-  return closest * (to - from).norm();
 }
 
 }  // namespace faultbench::sim::internal

@@ -68,6 +68,9 @@ class BulletScene {
   // The distance (m) along the ray from `from` to `to` (world frame) to the first surface that
   // is not part of the robot, or +inf when nothing is hit.
   double cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  // distances[i] = cast_ray(from, to[i]) for every i, bit for bit (resized to match).
+  void cast_rays(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& to,
+                 std::vector<double>& distances) const;
 
  private:
   struct Impl;

@@ -14,6 +14,10 @@ class SceneRayCaster : public RayCaster {
   double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const override {
     return scene_.cast_ray(from, to);
   }
+  void cast_all(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& to,
+                std::vector<double>& distances) const override {
+    scene_.cast_rays(from, to, distances);
+  }
 
  private:
   const BulletScene& scene_;
