@@ -209,6 +209,8 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   s.world.setGravity(btVector3(0, 0, -spec.physics.gravity));
   s.world.getSolverInfo().m_numIterations = spec.physics.solver_iterations;
   s.world.getDispatchInfo().m_deterministicOverlappingPairs = true;
+  // Static objects never move: only active bodies need their AABBs recomputed each step.
+  s.world.setForceUpdateAllAabbs(false);
 
   // Arena: the floor's top at z = 0, walls with inner faces at +-size/2, known obstacles. The
   // floor is there twice, as one surface. The robot alone rolls on a plane, which Bullet
