@@ -3,6 +3,8 @@
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <concepts>
 #include <cstring>
 #include <vector>
 
@@ -16,13 +18,14 @@ namespace {
 
 constexpr std::size_t kFlushBytes = 1 << 20;
 
-void append_number(std::string& out, double value) {
-  char buf[32];
-  const auto result = std::to_chars(buf, buf + sizeof buf, value);
-  out.append(buf, result.ptr);
-}
-
-void append_number(std::string& out, float value) {
+// Shortest round-trip text (std::to_chars). Zero, most of the covariance columns, is written
+// directly: "0", as std::to_chars writes +0.
+template <std::floating_point F>
+void append_number(std::string& out, F value) {
+  if (value == F(0) && !std::signbit(value)) {
+    out += '0';
+    return;
+  }
   char buf[32];
   const auto result = std::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, result.ptr);

@@ -22,6 +22,16 @@ TEST(TelemetryCsv, DriveHeaderAndRowMatchRostopicEchoP) {
   EXPECT_EQ(csv_row(1234567890, d), "1234567890,0,1.5,-0.25");
 }
 
+TEST(TelemetryCsv, ZeroIsWrittenAsToCharsWritesIt) {
+  Drive d;
+  d.drivers = {0.0f, -0.0f};
+  EXPECT_EQ(csv_row(0, d), "0,0,0,-0");
+  Twist t;
+  t.linear.y = -0.0;
+  t.angular.z = 1e-300;
+  EXPECT_EQ(csv_row(5, t), "5,0,-0,0,0,0,1e-300");
+}
+
 TEST(TelemetryCsv, OdometryColumnsAreNestedFieldPaths) {
   Odometry o;
   const std::string header = csv_header(o);
