@@ -199,7 +199,9 @@ struct BulletScene::Impl {
     }
     btCollisionShape* shape = own(std::move(compound));
     *X_LB_out = X_LB;
-    return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot);
+    // The robot's links never touch one another (hinges hold the wheels clear of the chassis
+    // and of each other), so the broadphase pairs them with everything but the robot.
+    return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot, ~kGroupRobot);
   }
 };
 
