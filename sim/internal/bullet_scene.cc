@@ -418,7 +418,7 @@ void BulletScene::cast_rays(const Eigen::Vector3d& from, const std::vector<Eigen
   // general convex cast (btSubsimplexConvexCast) stops within its tolerance of the surface.
   struct Target {
     const btCollisionObject* object;
-    btVector3 bounds_W[2];  // the broadphase's AABB (min, max): it holds the shape with margin
+    btVector3 bounds_W[2];  // AABB (min, max) of the shape with its margin, padded
     bool box;
     btVector3 half_extents;  // box only
     btVector3 from_O;        // box only: the rays' origin in the box's frame
@@ -435,7 +435,12 @@ void BulletScene::cast_rays(const Eigen::Vector3d& from, const std::vector<Eigen
       continue;
     }
     const btCollisionShape* shape = object->getCollisionShape();
-    Target target{object, {proxy->m_aabbMin, proxy->m_aabbMax}, false, {}, {}};
+    Target target{object, {}, false, {}, {}};
+    // Padded so that no rounding can cull a ray that the exact test below would find.
+    const btVector3 pad(kShapeMargin, kShapeMargin, kShapeMargin);
+    shape->getAabb(object->getWorldTransform(), target.bounds_W[0], target.bounds_W[1]);
+    target.bounds_W[0] -= pad;
+    target.bounds_W[1] += pad;
     if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
       target.box = true;
       target.half_extents = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
