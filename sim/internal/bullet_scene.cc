@@ -217,7 +217,7 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   // Arena: the floor's top at z = 0, walls with inner faces at +-size/2, known obstacles. The
   // floor is there twice, as one surface. The robot alone rolls on a plane, which Bullet
   // collides with a convex shape by one support point (a wheel's cylinder on a box costs a GJK
-  // query per step, a third of the step's time). Everything else, rays and dropped boxes,
+  // query per step, over a third of the step's time). Everything else, rays and dropped boxes,
   // meets a box, whose box-box manifolds hold a box resting on the floor as they always have.
   const ArenaSpec& a = spec.arena;
   const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
@@ -414,8 +414,9 @@ double BulletScene::cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d&
 void BulletScene::cast_rays(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& to,
                             std::vector<double>& distances) const {
   // The scene holds a handful of objects, nearly all boxes: testing each one is cheaper than
-  // the broadphase's ray walk, and a box's slab test in its own frame is exact where the
-  // general convex cast (btSubsimplexConvexCast) stops within its tolerance of the surface.
+  // the broadphase's ray walk, and a box's slab test in its own frame is exact where Bullet's
+  // iterative convex cast (btSubsimplexConvexCast) is not. The origin's per-object work is done
+  // once for all the rays.
   struct Target {
     const btCollisionObject* object;
     btVector3 bounds_W[2];  // AABB (min, max) of the shape with its margin, padded
