@@ -46,7 +46,8 @@ World::World(WorldSpec spec)
   for (const FaultSpec& f : spec_.faults) faults_.emplace_back(f);
   obstacle_dropped_.assign(faults_.size(), false);
   update_truth_and_models(0.0);
-  last_imu_velocity_W_ = truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
+  last_imu_velocity_W_ =
+      truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
   // First samples one period after the start, as a driver that has just come up.
   next_feedback_ns_ = period_ns(spec_.params.drive.feedback_rate);
   next_imu_ns_ = period_ns(spec_.params.imu.rate);
@@ -129,8 +130,8 @@ void World::update_truth_and_models(double dt) {
   std::array<int, 2> count{0, 0};
   for (std::size_t i = 0; i < wheels.size(); ++i) {
     const internal::WheelState& w = wheels[i];
-    truth_.wheels[i] = {w.joint, w.left, w.angular_velocity, w.travel, w.radius, w.normal_force,
-                        w.motor_torque};
+    truth_.wheels[i] = {w.joint,  w.left,         w.angular_velocity, w.travel,
+                        w.radius, w.normal_force, w.motor_torque};
     const int side = w.left ? 0 : 1;
     torque[side] += w.motor_torque;
     speed[side] += w.angular_velocity;
@@ -145,8 +146,9 @@ void World::update_truth_and_models(double dt) {
   if (dt > 0.0) {
     std::array<double, 2> scale, bias;
     drift_errors(scale, bias);
-    encoders_->integrate({travel[0] - previous_side_travel_[0], travel[1] - previous_side_travel_[1]},
-                         dt, scale, bias);
+    encoders_->integrate(
+        {travel[0] - previous_side_travel_[0], travel[1] - previous_side_travel_[1]}, dt, scale,
+        bias);
     double drive_current = 0.0;
     for (int s = 0; s < 2; ++s) {
       drive_current +=
@@ -239,14 +241,16 @@ void World::emit_feedback(StepRecord& record) {
     d.measured_travel = static_cast<float>(travel[s]);
     d.driver_fault = e.driver_fault;
   }
-  m.pcb_temperature = static_cast<float>(spec_.params.drive.ambient_temperature + kBoardTemperatureRise);
+  m.pcb_temperature =
+      static_cast<float>(spec_.params.drive.ambient_temperature + kBoardTemperatureRise);
   m.mcu_temperature = m.pcb_temperature;
   publish(record, robots::topics::kFeedback, std::move(m));
 }
 
 void World::emit_imu(StepRecord& record) {
   const Eigen::Isometry3d X_WI = truth_.X_WB * X_BI_;
-  const Eigen::Vector3d v_W = truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
+  const Eigen::Vector3d v_W =
+      truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
   const double dt = static_cast<double>(time_ns_ - last_imu_ns_) / kNsPerS;
   // The mean acceleration over the sample period, as an IMU's anti-alias filter gives it.
   const Eigen::Vector3d a_W = (v_W - last_imu_velocity_W_) / dt;
