@@ -122,8 +122,8 @@ void BM_LidarScan(benchmark::State& state) {
 BENCHMARK(BM_LidarScan)->Unit(benchmark::kMicrosecond);
 
 // One fixed 2 ms Bullet step (wheel torques, stepSimulation, state read-back) of the Jackal
-// driving a 1 m circle on the floor. A fresh scene every 10 s of simulated time keeps the robot
-// away from the walls; its construction is not timed.
+// driving a circle about 1.6 m across from its start pose, on the floor and clear of the walls
+// and crates. A fresh scene every 10 s of simulated time (not timed) keeps it there.
 void BM_PhysicsStep(benchmark::State& state) {
   const sim::WorldSpec& spec = baseline().world;
   const double max_torque = sim::DriveModel(spec.params.drive).max_wheel_torque();
@@ -137,7 +137,7 @@ void BM_PhysicsStep(benchmark::State& state) {
       steps = 0;
       state.ResumeTiming();
     }
-    scene->set_drive(4.0, 6.0, max_torque);
+    scene->set_drive(3.0, 6.0, max_torque);
     scene->step();
     ++steps;
   }
