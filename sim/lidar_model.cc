@@ -25,14 +25,22 @@ Eigen::Vector3d LidarModel::direction(int ring, int column) const {
           std::sin(elevation)};
 }
 
-float LidarModel::measure(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction_W,
-                          const RayCaster& world) {
-  const double d = world.cast(origin, origin + direction_W * params_.range_max);
-  if (!std::isfinite(d)) return std::numeric_limits<float>::infinity();
-  const double noisy = d + rng_.normal(0.0, params_.range_noise);
+float LidarModel::noisy_range(double distance) {
+  if (!std::isfinite(distance)) return std::numeric_limits<float>::infinity();
+  const double noisy = distance + rng_.normal(0.0, params_.range_noise);
   if (noisy < params_.range_min) return -std::numeric_limits<float>::infinity();
   if (noisy > params_.range_max) return std::numeric_limits<float>::infinity();
   return static_cast<float>(noisy);
+}
+
+void LidarModel::cast_ring(const Eigen::Isometry3d& X_WL, const std::vector<Eigen::Vector3d>& dirs_L,
+                           const RayCaster& world) {
+  const Eigen::Vector3d origin = X_WL.translation();
+  beam_ends_W_.resize(dirs_L.size());
+  for (std::size_t c = 0; c < dirs_L.size(); ++c) {
+    beam_ends_W_[c] = origin + X_WL.linear() * dirs_L[c] * params_.range_max;
+  }
+  world.cast_all(origin, beam_ends_W_, distances_);
 }
 
 robots::LaserScan LidarModel::scan(const Eigen::Isometry3d& X_WL, const RayCaster& world) {
@@ -45,10 +53,9 @@ robots::LaserScan LidarModel::scan(const Eigen::Isometry3d& X_WL, const RayCaste
   m.time_increment = static_cast<float>(1.0 / params_.rate / params_.columns);
   m.range_min = static_cast<float>(params_.range_min);
   m.range_max = static_cast<float>(params_.range_max);
+  cast_ring(X_WL, directions_L_, world);
   m.ranges.resize(directions_L_.size());
-  for (std::size_t c = 0; c < directions_L_.size(); ++c) {
-    m.ranges[c] = measure(X_WL.translation(), X_WL.linear() * directions_L_[c], world);
-  }
+  for (std::size_t c = 0; c < directions_L_.size(); ++c) m.ranges[c] = noisy_range(distances_[c]);
   return m;
 }
 
@@ -72,11 +79,14 @@ robots::PointCloud2 LidarModel::cloud(const Eigen::Isometry3d& X_WL, const RayCa
   m.row_step = m.point_step * m.width;
   m.data.assign(static_cast<std::size_t>(m.row_step) * m.height, 0);
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Eigen::Vector3d> dirs_L(params_.columns);
   for (std::size_t r = 0; r < params_.cloud_rings.size(); ++r) {
     const int ring = params_.cloud_rings[r];
+    for (int c = 0; c < params_.columns; ++c) dirs_L[c] = direction(ring, c);
+    cast_ring(X_WL, dirs_L, world);
     for (int c = 0; c < params_.columns; ++c) {
-      const Eigen::Vector3d dir = direction(ring, c);
-      const float range = measure(X_WL.translation(), X_WL.linear() * dir, world);
+      const Eigen::Vector3d& dir = dirs_L[c];
+      const float range = noisy_range(distances_[c]);
       const bool valid = std::isfinite(range);
       const float xyz[4] = {valid ? static_cast<float>(dir.x() * range) : nan,
                             valid ? static_cast<float>(dir.y() * range) : nan,

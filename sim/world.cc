@@ -11,6 +11,7 @@
 #include "sim/encoder_model.h"
 #include "sim/imu_model.h"
 #include "sim/internal/bullet_scene.h"
+#include "sim/internal/scene_ray_caster.h"
 #include "sim/lidar_model.h"
 #include "sim/power_model.h"
 
@@ -22,17 +23,6 @@ constexpr double kNsPerS = 1e9;
 constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
 
 std::int64_t period_ns(double rate_hz) { return std::llround(kNsPerS / rate_hz); }
-
-class SceneRayCaster : public RayCaster {
- public:
-  explicit SceneRayCaster(const internal::BulletScene& scene) : scene_(scene) {}
-  double cast(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const override {
-    return scene_.cast_ray(from, to);
-  }
-
- private:
-  const internal::BulletScene& scene_;
-};
 
 robots::Pose to_pose(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
@@ -58,7 +48,8 @@ World::World(WorldSpec spec)
   for (const FaultSpec& f : spec_.faults) faults_.emplace_back(f);
   obstacle_dropped_.assign(faults_.size(), false);
   update_truth_and_models(0.0);
-  last_imu_velocity_W_ = truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
+  last_imu_velocity_W_ =
+      truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
   // First samples one period after the start, as a driver that has just come up.
   next_feedback_ns_ = period_ns(spec_.params.drive.feedback_rate);
   next_imu_ns_ = period_ns(spec_.params.imu.rate);
@@ -154,8 +145,9 @@ void World::update_truth_and_models(double dt) {
   if (dt > 0.0) {
     std::array<double, 2> scale, bias;
     drift_errors(scale, bias);
-    encoders_->integrate({travel[0] - previous_side_travel_[0], travel[1] - previous_side_travel_[1]},
-                         dt, scale, bias);
+    encoders_->integrate(
+        {travel[0] - previous_side_travel_[0], travel[1] - previous_side_travel_[1]}, dt, scale,
+        bias);
     double drive_current = 0.0;
     for (int s = 0; s < 2; ++s) {
       const DriveElectrics& e = drives_[s].update(torque[s], speed[s], power_->battery_voltage(), dt);
@@ -253,14 +245,16 @@ void World::emit_feedback(StepRecord& record) {
   }
   current_sum_ = {0.0, 0.0};
   current_samples_ = 0;
-  m.pcb_temperature = static_cast<float>(spec_.params.drive.ambient_temperature + kBoardTemperatureRise);
+  m.pcb_temperature =
+      static_cast<float>(spec_.params.drive.ambient_temperature + kBoardTemperatureRise);
   m.mcu_temperature = m.pcb_temperature;
   publish(record, robots::topics::kFeedback, std::move(m));
 }
 
 void World::emit_imu(StepRecord& record) {
   const Eigen::Isometry3d X_WI = truth_.X_WB * X_BI_;
-  const Eigen::Vector3d v_W = truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
+  const Eigen::Vector3d v_W =
+      truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
   const double dt = static_cast<double>(time_ns_ - last_imu_ns_) / kNsPerS;
   // The mean acceleration over the sample period, as an IMU's anti-alias filter gives it.
   const Eigen::Vector3d a_W = (v_W - last_imu_velocity_W_) / dt;
@@ -284,7 +278,7 @@ void World::emit_imu(StepRecord& record) {
 }
 
 void World::emit_scan(StepRecord& record) {
-  const SceneRayCaster caster(*scene_);
+  const internal::SceneRayCaster caster(*scene_);
   const Eigen::Isometry3d X_WL = truth_.X_WB * X_BL_;
   robots::LaserScan scan = lidar_->scan(X_WL, caster);
   std::optional<robots::PointCloud2> cloud;

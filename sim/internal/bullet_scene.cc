@@ -1,5 +1,6 @@
 #include "sim/internal/bullet_scene.h"
 
+#include <LinearMath/btAabbUtil2.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -17,7 +18,9 @@ namespace {
 constexpr int kGroupRobot = 1 << 6;
 constexpr int kGroupEnvironment = 1 << 7;
 constexpr int kGroupRay = 1 << 8;
+constexpr int kGroupFloorPlane = 1 << 9;
 constexpr int kMaskAll = -1;
+constexpr int kRayMask = ~kGroupRobot;
 
 // Thin collision margins keep contact geometry within a few mm of the URDF's shapes.
 constexpr double kShapeMargin = 0.002;  // m
@@ -65,7 +68,8 @@ MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<P
   };
   std::vector<Part> parts;
   const Eigen::Matrix3d R = inertial.X_LI.linear();
-  parts.push_back({inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()});
+  parts.push_back(
+      {inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()});
   for (const Payload& p : payloads) {
     parts.push_back({p.mass, Eigen::Vector3d(p.x, p.y, p.z),
                      box_inertia(p.mass, Eigen::Vector3d(p.size_x, p.size_y, p.size_z))});
@@ -78,7 +82,8 @@ MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<P
   out.com_L /= out.mass;
   for (const Part& p : parts) {
     const Eigen::Vector3d d = p.c - out.com_L;
-    out.inertia_L += p.I + p.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    out.inertia_L +=
+        p.I + p.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   }
   return out;
 }
@@ -124,23 +129,24 @@ struct BulletScene::Impl {
   }
 
   btRigidBody* add_body(double mass, const Eigen::Vector3d& inertia, btCollisionShape* shape,
-                        const Eigen::Isometry3d& X_W, double friction, int group) {
+                        const Eigen::Isometry3d& X_W, double friction, int group,
+                        int mask = kMaskAll) {
     btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, to_bt(inertia));
     info.m_friction = friction;
     info.m_startWorldTransform = to_bt(X_W);
     auto body = std::make_unique<btRigidBody>(info);
     if (mass > 0.0) body->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(body.get(), group, kMaskAll);
+    world.addRigidBody(body.get(), group, mask);
     bodies.push_back(std::move(body));
     return bodies.back().get();
   }
 
   btRigidBody* add_static_box(const Eigen::Isometry3d& X_W, const Eigen::Vector3d& size,
-                              double friction) {
+                              double friction, int mask = kMaskAll) {
     auto box = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(size / 2.0)));
     box->setMargin(kShapeMargin);
     return add_body(0.0, Eigen::Vector3d::Zero(), own(std::move(box)), X_W, friction,
-                    kGroupEnvironment);
+                    kGroupEnvironment, mask);
   }
 
   // A URDF link as a rigid body: body frame at the CoM on the principal axes (as Bullet needs),
@@ -155,7 +161,8 @@ struct BulletScene::Impl {
     const MassProperties mp = merged_mass(*link.inertial, payloads);
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     Eigen::Vector3d principal = mp.inertia_L.diagonal();
-    const Eigen::Matrix3d off = mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
+    const Eigen::Matrix3d off =
+        mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
     if (off.cwiseAbs().maxCoeff() > 1e-12 * mp.inertia_L.trace()) {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mp.inertia_L);
       R = eig.eigenvectors();
@@ -192,7 +199,9 @@ struct BulletScene::Impl {
     }
     btCollisionShape* shape = own(std::move(compound));
     *X_LB_out = X_LB;
-    return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot);
+    // The robot's links never touch one another (hinges hold the wheels clear of the chassis
+    // and of each other), so the broadphase pairs them with everything but the robot.
+    return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot, ~kGroupRobot);
   }
 };
 
@@ -202,8 +211,14 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   s.world.setGravity(btVector3(0, 0, -spec.physics.gravity));
   s.world.getSolverInfo().m_numIterations = spec.physics.solver_iterations;
   s.world.getDispatchInfo().m_deterministicOverlappingPairs = true;
+  // Static objects never move: only active bodies need their AABBs recomputed each step.
+  s.world.setForceUpdateAllAabbs(false);
 
-  // Arena: floor top at z = 0, walls with inner faces at +-size/2, known obstacles.
+  // Arena: the floor's top at z = 0, walls with inner faces at +-size/2, known obstacles. The
+  // floor is there twice, as one surface. The robot alone rolls on a plane, which Bullet
+  // collides with a convex shape by one support point (a wheel's cylinder on a box costs a GJK
+  // query per step, over a third of the step's time). Everything else, rays and dropped boxes,
+  // meets a box, whose box-box manifolds hold a box resting on the floor as they always have.
   const ArenaSpec& a = spec.arena;
   const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
   auto at = [](double x, double y, double z, double yaw) {
@@ -212,16 +227,23 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
     X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return X;
   };
+  s.add_body(0.0, Eigen::Vector3d::Zero(),
+             s.own(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0)),
+             Eigen::Isometry3d::Identity(), a.floor_friction, kGroupFloorPlane, kGroupRobot);
   s.add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
-                   a.floor_friction);
+                   a.floor_friction, ~kGroupRobot);
   const double hz = a.wall_height / 2, t = a.wall_thickness;
-  s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
-  s.add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
-  s.add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height), 0.5);
-  s.add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height), 0.5);
+  s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
+                   0.5);
+  s.add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
+                   0.5);
+  s.add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
+                   0.5);
+  s.add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
+                   0.5);
   for (const ArenaBox& b : a.obstacles) {
-    s.add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw), Eigen::Vector3d(b.size_x, b.size_y, b.size_z),
-                     0.5);
+    s.add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw),
+                     Eigen::Vector3d(b.size_x, b.size_y, b.size_z), 0.5);
   }
 
   // Robot: the chassis (root link) and one body per wheel joint; fixed links carry no body.
@@ -237,8 +259,8 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
     }
     chassis_payloads.push_back(p);
   }
-  s.chassis = s.add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &s.X_LC,
-                         nullptr);
+  s.chassis =
+      s.add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &s.X_LC, nullptr);
 
   auto add_side = [&](const std::vector<std::string>& joints, bool left) {
     for (const std::string& joint_name : joints) {
@@ -384,13 +406,93 @@ void BulletScene::read_state() {
 }
 
 double BulletScene::cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
-  const btVector3 a = to_bt(from), b = to_bt(to);
-  btCollisionWorld::ClosestRayResultCallback hit(a, b);
-  hit.m_collisionFilterGroup = kGroupRay;
-  hit.m_collisionFilterMask = ~kGroupRobot;
-  impl_->world.rayTest(a, b, hit);
-  if (!hit.hasHit()) return std::numeric_limits<double>::infinity();
-  return hit.m_closestHitFraction * (to - from).norm();
+  std::vector<double> distance;
+  cast_rays(from, {to}, distance);
+  return distance[0];
+}
+
+void BulletScene::cast_rays(const Eigen::Vector3d& from, const std::vector<Eigen::Vector3d>& to,
+                            std::vector<double>& distances) const {
+  // The scene holds a handful of objects, nearly all boxes: testing each one is cheaper than
+  // the broadphase's ray walk, and a box's slab test in its own frame is exact where Bullet's
+  // iterative convex cast (btSubsimplexConvexCast) is not. The origin's per-object work is done
+  // once for all the rays.
+  struct Target {
+    const btCollisionObject* object;
+    btVector3 bounds_W[2];  // AABB (min, max) of the shape with its margin, padded
+    bool box;
+    btVector3 half_extents;  // box only
+    btVector3 from_O;        // box only: the rays' origin in the box's frame
+  };
+  std::vector<Target> targets;
+  const btVector3 a = to_bt(from);
+  const btCollisionObjectArray& objects = impl_->world.getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    const btCollisionObject* object = objects[i];
+    const btBroadphaseProxy* proxy = object->getBroadphaseHandle();
+    // The filter a ray test applies: rays (kGroupRay) see everything but the robot.
+    if ((proxy->m_collisionFilterGroup & kRayMask) == 0 ||
+        (kGroupRay & proxy->m_collisionFilterMask) == 0) {
+      continue;
+    }
+    const btCollisionShape* shape = object->getCollisionShape();
+    Target target{object, {}, false, {}, {}};
+    // Padded so that no rounding can cull a ray that the exact test below would find.
+    const btVector3 pad(kShapeMargin, kShapeMargin, kShapeMargin);
+    shape->getAabb(object->getWorldTransform(), target.bounds_W[0], target.bounds_W[1]);
+    target.bounds_W[0] -= pad;
+    target.bounds_W[1] += pad;
+    if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+      target.box = true;
+      target.half_extents = static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin();
+      target.from_O = object->getWorldTransform().invXform(a);
+    }
+    targets.push_back(target);
+  }
+
+  distances.resize(to.size());
+  for (std::size_t r = 0; r < to.size(); ++r) {
+    const btVector3 b = to_bt(to[r]);
+    const btVector3 direction = b - a;
+    btVector3 inverse_direction;
+    unsigned int sign[3];
+    for (int k = 0; k < 3; ++k) {
+      inverse_direction[k] = direction[k] == 0.0 ? BT_LARGE_FLOAT : 1.0 / direction[k];
+      sign[k] = inverse_direction[k] < 0.0;
+    }
+    btScalar closest = 1.0;  // fraction of the ray
+    bool hit = false;
+    for (const Target& target : targets) {
+      // Only a ray through the object's AABB before the closest hit so far can hit it there.
+      btScalar aabb_entry;
+      if (!btRayAabb2(a, inverse_direction, sign, target.bounds_W, aabb_entry, 0.0, closest)) {
+        continue;
+      }
+      const btTransform& T_WO = target.object->getWorldTransform();
+      if (target.box) {
+        btScalar fraction = closest;
+        btVector3 normal;
+        if (btRayAabb(target.from_O, T_WO.invXform(b), -target.half_extents, target.half_extents,
+                      fraction, normal)) {
+          closest = fraction;
+          hit = true;
+        }
+      } else {
+        btCollisionWorld::ClosestRayResultCallback result(a, b);
+        result.m_closestHitFraction = closest;
+        btTransform T_from = btTransform::getIdentity(), T_to = btTransform::getIdentity();
+        T_from.setOrigin(a);
+        T_to.setOrigin(b);
+        btCollisionWorld::rayTestSingle(T_from, T_to, const_cast<btCollisionObject*>(target.object),
+                                        target.object->getCollisionShape(), T_WO, result);
+        if (result.hasHit()) {
+          closest = result.m_closestHitFraction;
+          hit = true;
+        }
+      }
+    }
+    distances[r] = hit ? closest * (to[r] - from).norm() : std::numeric_limits<double>::infinity();
+  }
 }
 
 }  // namespace faultbench::sim::internal
