@@ -36,6 +36,7 @@ imu:
   gyro_noise: 0.003
   gyro_bias_walk: 0.0002
   accel_noise: 0.03
+  accel_bias: 0.05           # each axis' constant bias is drawn once from N(0, 0.05^2)
   orientation_noise: 0.002
   yaw_drift_walk: 0.001
 

@@ -44,6 +44,7 @@ void read_imu_params(const ConfigNode& n, ImuParams& p) {
   n.read("gyro_noise", p.gyro_noise, 0.0, 10.0);
   n.read("gyro_bias_walk", p.gyro_bias_walk, 0.0, 10.0);
   n.read("accel_noise", p.accel_noise, 0.0, 100.0);
+  n.read("accel_bias", p.accel_bias, 0.0, 100.0);
   n.read("orientation_noise", p.orientation_noise, 0.0, 10.0);
   n.read("yaw_drift_walk", p.yaw_drift_walk, 0.0, 10.0);
   n.finish();

@@ -46,6 +46,7 @@ struct ImuParams {
   double gyro_noise = 0.003;         // rad/s, standard deviation per sample
   double gyro_bias_walk = 0.0002;    // rad/s per sqrt(s), random walk of the gyro bias
   double accel_noise = 0.03;         // m/s^2, standard deviation per sample
+  double accel_bias = 0.05;          // m/s^2, standard deviation of each axis' constant bias
   double orientation_noise = 0.002;  // rad, roll/pitch/yaw standard deviation per sample
   double yaw_drift_walk = 0.001;     // rad per sqrt(s), random walk of the filter's yaw
 };

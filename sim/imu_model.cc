@@ -4,7 +4,9 @@
 
 namespace faultbench::sim {
 
-ImuModel::ImuModel(const robots::ImuParams& params, base::Rng rng) : params_(params), rng_(rng) {}
+ImuModel::ImuModel(const robots::ImuParams& params, base::Rng rng) : params_(params), rng_(rng) {
+  for (int k = 0; k < 3; ++k) accel_bias_[k] = rng_.normal(0.0, params_.accel_bias);
+}
 
 robots::Imu ImuModel::sample(const ImuTruth& truth, double dt) {
   const double walk = std::sqrt(std::max(dt, 0.0));
@@ -23,9 +25,9 @@ robots::Imu ImuModel::sample(const ImuTruth& truth, double dt) {
   m.angular_velocity = {truth.w_I.x() + gyro_bias_.x() + rng_.normal(0.0, params_.gyro_noise),
                         truth.w_I.y() + gyro_bias_.y() + rng_.normal(0.0, params_.gyro_noise),
                         truth.w_I.z() + gyro_bias_.z() + rng_.normal(0.0, params_.gyro_noise)};
-  m.linear_acceleration = {truth.f_I.x() + rng_.normal(0.0, params_.accel_noise),
-                           truth.f_I.y() + rng_.normal(0.0, params_.accel_noise),
-                           truth.f_I.z() + rng_.normal(0.0, params_.accel_noise)};
+  m.linear_acceleration = {truth.f_I.x() + accel_bias_.x() + rng_.normal(0.0, params_.accel_noise),
+                           truth.f_I.y() + accel_bias_.y() + rng_.normal(0.0, params_.accel_noise),
+                           truth.f_I.z() + accel_bias_.z() + rng_.normal(0.0, params_.accel_noise)};
   const double vo = sigma_o * sigma_o, vg = params_.gyro_noise * params_.gyro_noise,
                va = params_.accel_noise * params_.accel_noise;
   for (int k = 0; k < 3; ++k) {

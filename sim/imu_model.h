@@ -27,7 +27,8 @@ class ImuModel {
  private:
   robots::ImuParams params_;
   base::Rng rng_;
-  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();  // rad/s
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();   // rad/s, random walk
+  Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();  // m/s^2, constant, drawn at start
   double yaw_drift_ = 0.0;                               // rad
 };
 

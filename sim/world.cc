@@ -62,7 +62,9 @@ World::~World() = default;
 
 void World::trigger_fault(std::size_t index) {
   FB_CHECK(index < faults_.size());
-  if (!faults_[index].onset_ns()) faults_[index].set_onset(time_ns_);
+  // This step's messages are already out: the fault acts from the next step on, so every
+  // message stamped before the onset is nominal and every one from it on is not.
+  if (!faults_[index].onset_ns()) faults_[index].set_onset(time_ns_ + dt_ns_);
 }
 
 StepRecord World::step(const Inputs& inputs) {

@@ -58,7 +58,7 @@ class World {
   World& operator=(const World&) = delete;
 
   StepRecord step(const Inputs& inputs);
-  // Sets the onset of fault `index` to now, if it has none yet (lap-triggered faults).
+  // Sets the onset of fault `index` to the next step, if it has none yet (lap-triggered).
   void trigger_fault(std::size_t index);
 
   std::int64_t time_ns() const { return time_ns_; }

@@ -82,9 +82,10 @@ TEST(FlatyreScenario, RightWheelShrinksPullsAndDrawsMoreCurrentAfterOnset) {
   for (const auto& s : run.truth) {
     for (const auto& w : s.msg.wheels) {
       if (w.joint != "front_right_wheel") continue;
+      // The truth at t follows the step that began at t - 2 ms, which used that time's radius.
       if (s.t < onset) {
         EXPECT_DOUBLE_EQ(w.radius, 0.098);
-      } else if (s.t >= flat) {
+      } else if (s.t > flat + 0.001) {
         EXPECT_NEAR(w.radius, 0.098 * (1 - 0.06), 1e-12);
       }
     }

@@ -6,6 +6,7 @@
 
 #include "sim/drive_model.h"
 #include "sim/encoder_model.h"
+#include "sim/imu_model.h"
 #include "sim/lidar_model.h"
 
 namespace faultbench::sim {
@@ -65,7 +66,7 @@ TEST(LidarModel, RangesFollowTheGeometryAndReportNoReturnAsInfinity) {
   LidarModel lidar(p, base::Rng(1));
   const robots::LaserScan scan = lidar.scan(Eigen::Isometry3d::Identity(), WallAtX2());
   const double el = lidar.ring_elevation(p.scan_ring);
-  EXPECT_NEAR(scan.ranges[256], 2.0 / std::cos(el), 1e-5);  // straight ahead
+  EXPECT_NEAR(scan.ranges[256], 2.0 / std::cos(el), 1e-5);        // straight ahead
   EXPECT_TRUE(std::isinf(scan.ranges[0]) && scan.ranges[0] > 0);  // looking backwards
   EXPECT_FLOAT_EQ(scan.angle_min, static_cast<float>(-std::numbers::pi));
 }
@@ -108,6 +109,32 @@ TEST(LidarModel, CloudRingsGiveAnOrganisedCloudOfLittleEndianPoints) {
   float x;
   std::memcpy(&x, cloud.data.data(), sizeof x);
   EXPECT_TRUE(std::isnan(x));
+}
+
+}  // namespace faultbench::sim
+
+namespace faultbench::sim {
+
+TEST(ImuModel, AtRestReadsGravityOffsetByAConstantBias) {
+  robots::ImuParams p;
+  p.accel_noise = 0.03;
+  p.accel_bias = 0.05;
+  ImuModel imu(p, base::Rng(3));
+  ImuTruth truth;
+  truth.f_I = Eigen::Vector3d(0, 0, 9.81);
+  Eigen::Vector3d first = Eigen::Vector3d::Zero(), second = Eigen::Vector3d::Zero();
+  const int n = 2000;
+  for (int i = 0; i < 2 * n; ++i) {
+    const robots::Imu m = imu.sample(truth, 0.02);
+    const Eigen::Vector3d a(m.linear_acceleration.x, m.linear_acceleration.y,
+                            m.linear_acceleration.z);
+    (i < n ? first : second) += (a - truth.f_I) / n;
+  }
+  // The offset is the same in both halves (a constant bias, not noise: the noise of a mean of
+  // 2000 samples is 0.03 / sqrt(2000) = 0.0007), and it is not zero.
+  EXPECT_LT((first - second).cwiseAbs().maxCoeff(), 0.004);
+  EXPECT_GT(first.norm(), 0.004);
+  EXPECT_LT(first.norm(), 5 * 0.05);
 }
 
 }  // namespace faultbench::sim
