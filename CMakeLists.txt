@@ -33,6 +33,7 @@ add_subdirectory(robots)
 add_subdirectory(sim/nav)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
+add_subdirectory(ml)
 add_subdirectory(app)
 
 enable_testing()

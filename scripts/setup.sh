@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
+  libsvm-dev liblinear-dev
 )
 
 missing=()

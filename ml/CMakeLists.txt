@@ -1,0 +1,12 @@
+# The learning tier: data sets (ARFF, CSV), classifiers and their evaluation as Weka reports it.
+# It knows nothing of robots or the simulator.
+add_library(faultbench_ml
+  arff.cc
+  csv.cc
+  dataset.cc
+  internal/date_format.cc
+  internal/text.cc
+)
+add_library(faultbench::ml ALIAS faultbench_ml)
+target_include_directories(faultbench_ml PUBLIC ${FAULTBENCH_ROOT})
+target_link_libraries(faultbench_ml PUBLIC faultbench::base PRIVATE Eigen3::Eigen)

@@ -1,0 +1,1 @@
+faultbench_add_test(ml_data_test SOURCES arff_test.cc csv_test.cc LIBS faultbench::ml)

@@ -1,0 +1,60 @@
+#include "ml/csv.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "base/error.h"
+
+namespace faultbench::ml {
+namespace {
+
+Dataset parse(const std::string& text) {
+  std::istringstream in(text);
+  return parse_csv(in, "t.csv");
+}
+
+TEST(Csv, InfersNumericAndNominalColumnsWithMissingValues) {
+  const Dataset d = parse("speed,\"fault label\",x\n0.5,none,1\n?,lidar,\n2e-1,\"none\",3\n");
+  ASSERT_EQ(d.num_attributes(), 3u);
+  EXPECT_EQ(d.attributes[0].type, AttributeType::kNumeric);
+  EXPECT_EQ(d.attributes[1].type, AttributeType::kNominal);
+  EXPECT_EQ(d.attributes[1].name, "fault label");
+  EXPECT_EQ(d.attributes[1].values, (std::vector<std::string>{"none", "lidar"}));
+  EXPECT_EQ(d.attributes[2].type, AttributeType::kNumeric);
+  ASSERT_EQ(d.num_rows(), 3u);
+  EXPECT_TRUE(is_missing(d.rows[1][0]));
+  EXPECT_TRUE(is_missing(d.rows[1][2]));
+  EXPECT_EQ(d.rows[2][0], 0.2);
+  EXPECT_EQ(d.rows[2][1], 0.0);
+  EXPECT_EQ(d.class_index, 2u);
+}
+
+TEST(CsvBadInput, ShortAndLongRowsNameFileAndLine) {
+  try {
+    parse("a,b\n1,2\n\n3\n");
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_STREQ(e.what(), "t.csv:4: 1 values, expected 2");
+  }
+  try {
+    parse("a,b\n1,2,3\n");
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_STREQ(e.what(), "t.csv:2: 3 values, expected 2");
+  }
+}
+
+TEST(CsvBadInput, HeaderFaults) {
+  EXPECT_THROW(parse(""), base::InputError);
+  EXPECT_THROW(parse("a,,b\n1,2,3\n"), base::InputError);
+  EXPECT_THROW(parse("a,a\n1,2\n"), base::InputError);
+  EXPECT_THROW(parse("a,b\n1,\"2\n"), base::InputError);
+}
+
+TEST(CsvBadInput, UnknownExtension) {
+  EXPECT_THROW(read_dataset("data.xlsx"), base::InputError);
+}
+
+}  // namespace
+}  // namespace faultbench::ml
