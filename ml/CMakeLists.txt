@@ -3,9 +3,13 @@
 add_library(faultbench_ml
   arff.cc
   csv.cc
+  classifier.cc
   dataset.cc
+  internal/c45.cc
+  internal/model_io.cc
   internal/date_format.cc
   internal/text.cc
+  j48.cc
 )
 add_library(faultbench::ml ALIAS faultbench_ml)
 target_include_directories(faultbench_ml PUBLIC ${FAULTBENCH_ROOT})

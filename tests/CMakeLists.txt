@@ -1,12 +1,13 @@
 include(GoogleTest)
 
-# faultbench_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered with ctest.
+# faultbench_add_test(NAME SOURCES... LIBS ... [PREFIX p]): one GoogleTest executable registered
+# with ctest; PREFIX is put before each test's name (`ctest -R ml` selects the ML tier's).
 function(faultbench_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(base)
