@@ -5,6 +5,7 @@ add_library(faultbench_ml
   csv.cc
   classifier.cc
   dataset.cc
+  evaluation.cc
   internal/c45.cc
   internal/model_io.cc
   internal/date_format.cc
