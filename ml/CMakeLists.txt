@@ -11,6 +11,7 @@ add_library(faultbench_ml
   internal/date_format.cc
   internal/text.cc
   j48.cc
+  naive_bayes.cc
 )
 add_library(faultbench::ml ALIAS faultbench_ml)
 target_include_directories(faultbench_ml PUBLIC ${FAULTBENCH_ROOT})

@@ -8,6 +8,7 @@
 #include "ml/arff.h"
 #include "ml/internal/model_io.h"
 #include "ml/j48.h"
+#include "ml/naive_bayes.h"
 
 namespace faultbench::ml {
 
@@ -56,10 +57,11 @@ void Classifier::save(const std::string& path) const {
   if (!out) throw base::InputError(path + ": writing the model file failed");
 }
 
-std::vector<std::string> algorithm_names() { return {"j48"}; }
+std::vector<std::string> algorithm_names() { return {"j48", "nb"}; }
 
 std::unique_ptr<Classifier> make_classifier(std::string_view algorithm) {
   if (algorithm == "j48") return std::make_unique<J48>();
+  if (algorithm == "nb") return std::make_unique<NaiveBayes>();
   std::string known;
   for (const auto& n : algorithm_names()) known += (known.empty() ? "" : ", ") + n;
   throw base::InputError("unknown algorithm '" + std::string(algorithm) + "' (known: " + known +
