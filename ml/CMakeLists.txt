@@ -9,10 +9,17 @@ add_library(faultbench_ml
   internal/c45.cc
   internal/model_io.cc
   internal/date_format.cc
+  internal/input_encoding.cc
   internal/text.cc
   j48.cc
+  logistic.cc
+  mlp.cc
   naive_bayes.cc
+  svm.cc
 )
 add_library(faultbench::ml ALIAS faultbench_ml)
 target_include_directories(faultbench_ml PUBLIC ${FAULTBENCH_ROOT})
-target_link_libraries(faultbench_ml PUBLIC faultbench::base PRIVATE Eigen3::Eigen)
+target_link_libraries(faultbench_ml PUBLIC faultbench::base Eigen3::Eigen)
+# LIBSVM's CMake-less package: the library and its header under libsvm/.
+find_library(FAULTBENCH_LIBSVM svm REQUIRED)
+target_link_libraries(faultbench_ml PRIVATE ${FAULTBENCH_LIBSVM})

@@ -8,7 +8,10 @@
 #include "ml/arff.h"
 #include "ml/internal/model_io.h"
 #include "ml/j48.h"
+#include "ml/logistic.h"
+#include "ml/mlp.h"
 #include "ml/naive_bayes.h"
+#include "ml/svm.h"
 
 namespace faultbench::ml {
 
@@ -57,11 +60,14 @@ void Classifier::save(const std::string& path) const {
   if (!out) throw base::InputError(path + ": writing the model file failed");
 }
 
-std::vector<std::string> algorithm_names() { return {"j48", "nb"}; }
+std::vector<std::string> algorithm_names() { return {"j48", "nb", "svm", "logistic", "mlp"}; }
 
 std::unique_ptr<Classifier> make_classifier(std::string_view algorithm) {
   if (algorithm == "j48") return std::make_unique<J48>();
   if (algorithm == "nb") return std::make_unique<NaiveBayes>();
+  if (algorithm == "svm") return std::make_unique<Svm>();
+  if (algorithm == "logistic") return std::make_unique<Logistic>();
+  if (algorithm == "mlp") return std::make_unique<Mlp>();
   std::string known;
   for (const auto& n : algorithm_names()) known += (known.empty() ? "" : ", ") + n;
   throw base::InputError("unknown algorithm '" + std::string(algorithm) + "' (known: " + known +

@@ -27,6 +27,21 @@ std::vector<std::string> ModelReader::next(const std::string& key) {
   return values;
 }
 
+std::vector<double> ModelReader::next_any(std::string* key) {
+  std::string raw;
+  ++line_;
+  if (!std::getline(in_, raw)) fail("the model ends early");
+  std::istringstream words(raw);
+  words >> *key;
+  std::vector<double> values;
+  for (std::string w; words >> w;) {
+    const auto v = w == "nan" ? std::optional<double>(kNan) : parse_number(w);
+    if (!v) fail("'" + w + "' is not a number");
+    values.push_back(*v);
+  }
+  return values;
+}
+
 std::vector<double> ModelReader::numbers(const std::string& key, long count) {
   const auto words = next(key);
   if (count >= 0 && words.size() != static_cast<std::size_t>(count)) {

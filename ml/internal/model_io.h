@@ -16,6 +16,8 @@ class ModelReader {
 
   // The values of the next line, which must start with `key`.
   std::vector<std::string> next(const std::string& key);
+  // The next line's key and values as doubles, whatever the key.
+  std::vector<double> next_any(std::string* key);
   // The next line's values as doubles (its key must be `key`), `count` of them unless -1.
   std::vector<double> numbers(const std::string& key, long count = -1);
   // The next line's single value as a double / non-negative integer.

@@ -1,0 +1,186 @@
+#include "ml/mlp.h"
+
+#include <algorithm>
+#include <numeric>
+#include <ostream>
+
+#include "base/check.h"
+#include "base/random.h"
+#include "base/error.h"
+
+namespace faultbench::ml {
+
+namespace {
+
+void sigmoid_in_place(Eigen::MatrixXd* m) {
+  *m = (1.0 + (-m->array()).exp()).inverse().matrix();
+}
+
+}  // namespace
+
+std::vector<int> Mlp::layer_sizes() const {
+  std::vector<int> sizes;
+  if (weights_.empty()) return sizes;
+  sizes.push_back(static_cast<int>(weights_[0].rows()));
+  for (const auto& w : weights_) sizes.push_back(static_cast<int>(w.cols()));
+  return sizes;
+}
+
+void Mlp::do_train(const Dataset& data) {
+  if (options_.epochs < 0 || options_.batch_size < 1 || !(options_.learning_rate > 0) ||
+      options_.momentum < 0) {
+    throw base::InputError("mlp: epochs >= 0, batch size >= 1, learning rate > 0 and momentum "
+                           ">= 0 are required");
+  }
+  encoder_.fit(data, internal::Scaling::kSymmetric);
+  std::vector<int> y;
+  std::vector<double> row_weights;
+  const Eigen::MatrixXd x_all = encoder_.encode_all(data, &y, &row_weights);
+  const auto classes = static_cast<Eigen::Index>(data.num_classes());
+  const auto inputs = static_cast<Eigen::Index>(encoder_.width());
+  std::vector<Eigen::Index> sizes = {inputs};
+  if (options_.hidden.empty()) {
+    sizes.push_back(std::max<Eigen::Index>(1, (inputs + classes) / 2));
+  } else {
+    for (int h : options_.hidden) {
+      if (h < 1) throw base::InputError("mlp: hidden layers need at least one unit");
+      sizes.push_back(h);
+    }
+  }
+  sizes.push_back(classes);
+  const std::size_t layers = sizes.size() - 1;
+  base::Rng weight_rng = base::Rng(options_.seed).child("mlp_weights");
+  weights_.clear();
+  biases_.clear();
+  for (std::size_t l = 0; l < layers; ++l) {
+    Eigen::MatrixXd w(sizes[l], sizes[l + 1]);
+    Eigen::RowVectorXd b(sizes[l + 1]);
+    for (Eigen::Index j = 0; j < w.cols(); ++j) {
+      b(j) = weight_rng.uniform(-0.05, 0.05);
+      for (Eigen::Index i = 0; i < w.rows(); ++i) w(i, j) = weight_rng.uniform(-0.05, 0.05);
+    }
+    weights_.push_back(std::move(w));
+    biases_.push_back(std::move(b));
+  }
+  const Eigen::Index n = x_all.rows();
+  if (n == 0) return;
+  // One shuffle of the rows before training, as Weka's randomize.
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  base::Rng shuffle_rng = base::Rng(options_.seed).child("mlp_shuffle");
+  for (std::size_t i = order.size(); i-- > 1;) {
+    std::swap(order[i], order[shuffle_rng.next_u64() % (i + 1)]);
+  }
+  Eigen::MatrixXd x(n, inputs), t = Eigen::MatrixXd::Zero(n, classes);
+  Eigen::VectorXd w_rows(n);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    const auto src = order[static_cast<std::size_t>(r)];
+    x.row(r) = x_all.row(src);
+    t(r, y[static_cast<std::size_t>(src)]) = 1.0;
+    w_rows(r) = row_weights[static_cast<std::size_t>(src)];
+  }
+  std::vector<Eigen::MatrixXd> dw(layers), activations(layers + 1), deltas(layers);
+  std::vector<Eigen::RowVectorXd> db(layers);
+  for (std::size_t l = 0; l < layers; ++l) {
+    dw[l] = Eigen::MatrixXd::Zero(weights_[l].rows(), weights_[l].cols());
+    db[l] = Eigen::RowVectorXd::Zero(weights_[l].cols());
+  }
+  const Eigen::Index batch = options_.batch_size;
+  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+    for (Eigen::Index start = 0; start < n; start += batch) {
+      const Eigen::Index rows = std::min(batch, n - start);
+      activations[0] = x.middleRows(start, rows);
+      for (std::size_t l = 0; l < layers; ++l) {
+        activations[l + 1] = (activations[l] * weights_[l]).rowwise() + biases_[l];
+        sigmoid_in_place(&activations[l + 1]);
+      }
+      // Errors of the sigmoid units for the squared error, weighted by instance weight.
+      const Eigen::MatrixXd& out = activations[layers];
+      deltas[layers - 1] = ((t.middleRows(start, rows) - out).array() * out.array() *
+                            (1.0 - out.array()))
+                               .colwise() *
+                           w_rows.segment(start, rows).array();
+      for (std::size_t l = layers - 1; l > 0; --l) {
+        const Eigen::MatrixXd& h = activations[l];
+        deltas[l - 1] = ((deltas[l] * weights_[l].transpose()).array() * h.array() *
+                         (1.0 - h.array()))
+                            .matrix();
+      }
+      const double rate = options_.learning_rate / static_cast<double>(rows);
+      for (std::size_t l = 0; l < layers; ++l) {
+        dw[l] = options_.momentum * dw[l] + rate * (activations[l].transpose() * deltas[l]);
+        db[l] = options_.momentum * db[l] + rate * deltas[l].colwise().sum();
+        weights_[l] += dw[l];
+        biases_[l] += db[l];
+      }
+    }
+  }
+}
+
+std::vector<double> Mlp::do_distribution(const std::vector<double>& row) const {
+  Eigen::MatrixXd a(1, static_cast<Eigen::Index>(encoder_.width()));
+  encoder_.encode(row, a.data());
+  for (std::size_t l = 0; l < weights_.size(); ++l) {
+    a = (a * weights_[l]).rowwise() + biases_[l];
+    sigmoid_in_place(&a);
+  }
+  std::vector<double> d(a.data(), a.data() + a.size());
+  const double sum = std::accumulate(d.begin(), d.end(), 0.0);
+  for (double& v : d) v = sum > 0 ? v / sum : 1.0 / static_cast<double>(d.size());
+  return d;
+}
+
+void Mlp::write_model(std::ostream& out) const {
+  std::vector<double> hidden(options_.hidden.begin(), options_.hidden.end());
+  out << internal::model_line("options", {options_.learning_rate, options_.momentum,
+                                          static_cast<double>(options_.epochs),
+                                          static_cast<double>(options_.batch_size),
+                                          static_cast<double>(options_.seed)})
+      << '\n';
+  out << internal::model_line("hidden", hidden) << '\n';
+  encoder_.write(out);
+  const auto sizes = layer_sizes();
+  out << internal::model_line("layers", std::vector<double>(sizes.begin(), sizes.end())) << '\n';
+  for (std::size_t l = 0; l < weights_.size(); ++l) {
+    const Eigen::RowVectorXd b = biases_[l];
+    out << internal::model_line("bias", std::vector<double>(b.data(), b.data() + b.size())) << '\n';
+    for (Eigen::Index i = 0; i < weights_[l].rows(); ++i) {
+      const Eigen::RowVectorXd r = weights_[l].row(i);
+      out << internal::model_line("weights", std::vector<double>(r.data(), r.data() + r.size()))
+          << '\n';
+    }
+  }
+}
+
+void Mlp::read_model(internal::ModelReader& in) {
+  const auto o = in.numbers("options", 5);
+  options_.learning_rate = o[0];
+  options_.momentum = o[1];
+  options_.epochs = static_cast<int>(o[2]);
+  options_.batch_size = static_cast<int>(o[3]);
+  options_.seed = static_cast<std::uint64_t>(o[4]);
+  options_.hidden.clear();
+  for (double h : in.numbers("hidden")) options_.hidden.push_back(static_cast<int>(h));
+  encoder_.read(in, header());
+  const auto sizes = in.numbers("layers");
+  if (sizes.size() < 2 || sizes.front() != static_cast<double>(encoder_.width()) ||
+      sizes.back() != static_cast<double>(header().num_classes())) {
+    in.fail("the layers do not fit the header");
+  }
+  weights_.clear();
+  biases_.clear();
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    if (sizes[l + 1] < 1 || sizes[l + 1] > 1e6) in.fail("bad layer size");
+    const auto rows = static_cast<Eigen::Index>(sizes[l]), cols = static_cast<Eigen::Index>(sizes[l + 1]);
+    const auto b = in.numbers("bias", cols);
+    biases_.push_back(Eigen::Map<const Eigen::RowVectorXd>(b.data(), cols));
+    Eigen::MatrixXd w(rows, cols);
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      const auto r = in.numbers("weights", cols);
+      w.row(i) = Eigen::Map<const Eigen::RowVectorXd>(r.data(), cols);
+    }
+    weights_.push_back(std::move(w));
+  }
+}
+
+}  // namespace faultbench::ml

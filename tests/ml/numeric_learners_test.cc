@@ -1,0 +1,167 @@
+// Logistic regression, SVM and MLP on small data sets whose answers are known, and their
+// model files.
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "base/error.h"
+#include "ml/arff.h"
+#include "ml/logistic.h"
+#include "ml/mlp.h"
+#include "ml/svm.h"
+
+namespace faultbench::ml {
+namespace {
+
+Dataset parse(const std::string& text) {
+  std::istringstream in(text);
+  return parse_arff(in, "t.arff");
+}
+
+// Two classes split at x = 5, with a nominal input that says nothing and a missing value.
+constexpr const char* kLine = R"(@relation line
+@attribute x numeric
+@attribute colour {red, green, blue}
+@attribute c {low, high}
+@data
+1,red,low
+2,green,low
+3,blue,low
+4,?,low
+6,red,high
+7,green,high
+8,blue,high
+?,red,high
+9,green,high
+)";
+
+template <typename T>
+void expect_separates_the_line(T& model) {
+  model.train(parse(kLine));
+  for (double x : {0.0, 1.0, 2.5, 4.0}) {
+    EXPECT_EQ(model.predict({x, 0, kMissing}), 0u) << model.algorithm() << " x=" << x;
+  }
+  for (double x : {6.0, 7.5, 9.0, 12.0}) {
+    EXPECT_EQ(model.predict({x, 2, kMissing}), 1u) << model.algorithm() << " x=" << x;
+  }
+  const auto d = model.distribution({5.0, kMissing, kMissing});
+  EXPECT_NEAR(d[0] + d[1], 1.0, 1e-12);
+}
+
+TEST(Logistic, SeparatesALineAndItsProbabilityRisesWithX) {
+  Logistic model;
+  expect_separates_the_line(model);
+  double last = 0.0;
+  for (double x = 0; x <= 10; x += 0.5) {
+    const double p = model.distribution({x, 0, kMissing})[1];
+    EXPECT_GE(p, last);
+    last = p;
+  }
+}
+
+// Without a ridge the unpenalised fit on overlapping classes is the closed form: one binary
+// input, P(high | flag) equals the observed share of high among rows with that flag.
+TEST(Logistic, UnpenalisedFitReproducesObservedShares) {
+  const Dataset d = parse(
+      "@relation r\n@attribute f {no,yes}\n@attribute c {a,b}\n@data\n"
+      "no,a\nno,a\nno,a\nno,b\nyes,a\nyes,b\nyes,b\n");
+  Logistic model(LogisticOptions{0.0, 200});
+  model.train(d);
+  EXPECT_NEAR(model.distribution({0, kMissing})[1], 1.0 / 4, 1e-6);
+  EXPECT_NEAR(model.distribution({1, kMissing})[1], 2.0 / 3, 1e-6);
+}
+
+TEST(Svm, SeparatesALine) {
+  Svm model;
+  expect_separates_the_line(model);
+  // Platt scaling fits on LIBSVM's internal 5-fold CV, which needs more than nine rows.
+  Dataset more = parse(kLine);
+  const Dataset once = more;
+  for (int rep = 0; rep < 5; ++rep) {
+    for (const auto& row : once.rows) more.add_row(row);
+  }
+  SvmOptions probabilistic;
+  probabilistic.probability = true;
+  Svm with_probabilities(probabilistic);
+  with_probabilities.train(more);
+  EXPECT_GT(with_probabilities.distribution({9.0, 0, kMissing})[1], 0.8);
+  EXPECT_LT(with_probabilities.distribution({1.0, 0, kMissing})[1], 0.2);
+}
+
+TEST(Mlp, SeparatesALineWithWekasDefaultLayout) {
+  Mlp model;
+  expect_separates_the_line(model);
+  // x, two indicator columns... three for three colours; (4 inputs + 2 classes) / 2 = 3 hidden.
+  EXPECT_EQ(model.layer_sizes(), (std::vector<int>{4, 3, 2}));
+}
+
+// XOR needs the hidden layer: a linear model cannot separate it.
+TEST(Mlp, LearnsXor) {
+  std::string text = "@relation xor\n@attribute a numeric\n@attribute b numeric\n@attribute c {f,t}\n@data\n";
+  for (int rep = 0; rep < 5; ++rep) text += "0,0,f\n0,1,t\n1,0,t\n1,1,f\n";
+  MlpOptions o;
+  o.hidden = {4};
+  o.epochs = 2000;
+  Mlp model(o);
+  model.train(parse(text));
+  EXPECT_EQ(model.predict({0, 0, kMissing}), 0u);
+  EXPECT_EQ(model.predict({0, 1, kMissing}), 1u);
+  EXPECT_EQ(model.predict({1, 0, kMissing}), 1u);
+  EXPECT_EQ(model.predict({1, 1, kMissing}), 0u);
+}
+
+TEST(Mlp, SameSeedSameModelAndBatchesAreEquivalentInLayout) {
+  const Dataset d = parse(kLine);
+  Mlp a, b;
+  a.train(d);
+  b.train(d);
+  for (const auto& row : d.rows) EXPECT_EQ(a.distribution(row), b.distribution(row));
+  MlpOptions batched;
+  batched.batch_size = 4;
+  batched.epochs = 3000;
+  Mlp c(batched);
+  c.train(d);
+  EXPECT_EQ(c.predict({1.0, 0, kMissing}), 0u);
+  EXPECT_EQ(c.predict({9.0, 0, kMissing}), 1u);
+}
+
+TEST(MlpBadInput, OptionsOutOfRange) {
+  MlpOptions o;
+  o.batch_size = 0;
+  Mlp model(o);
+  EXPECT_THROW(model.train(parse(kLine)), base::InputError);
+}
+
+TEST(NumericLearners, SavedModelsPredictIdentically) {
+  const Dataset d = parse(kLine);
+  for (const char* name : {"logistic", "svm", "mlp"}) {
+    auto model = make_classifier(name);
+    model->train(d);
+    const std::string path = ::testing::TempDir() + "/line_" + name + ".model";
+    model->save(path);
+    const auto loaded = load_classifier(path);
+    EXPECT_EQ(loaded->algorithm(), name);
+    for (const auto& row : d.rows) EXPECT_EQ(loaded->distribution(row), model->distribution(row)) << name;
+  }
+  SvmOptions p;
+  p.probability = true;
+  Svm svm(p);
+  svm.train(d);
+  svm.save(::testing::TempDir() + "/line_svm_p.model");
+  const auto loaded = load_classifier(::testing::TempDir() + "/line_svm_p.model");
+  for (const auto& row : d.rows) EXPECT_EQ(loaded->distribution(row), svm.distribution(row));
+}
+
+TEST(NumericLearnersBadInput, StringAttributesAndNumericClassesAreRejected) {
+  const Dataset s = parse("@relation r\n@attribute s string\n@attribute c {a,b}\n@data\nx,a\n");
+  const Dataset n = parse("@relation r\n@attribute x numeric\n@attribute y numeric\n@data\n1,2\n");
+  for (const char* name : {"j48", "nb", "logistic", "svm", "mlp"}) {
+    EXPECT_THROW(make_classifier(name)->train(s), base::InputError) << name;
+    EXPECT_THROW(make_classifier(name)->train(n), base::InputError) << name;
+  }
+  EXPECT_THROW(make_classifier("c45"), base::InputError);
+}
+
+}  // namespace
+}  // namespace faultbench::ml
