@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/ml_command.h"
 #include "app/run_command.h"
 #include "base/error.h"
 
@@ -16,7 +17,8 @@ int main(int argc, char** argv) {
   CLI::App app{"faultbench: simulation-in-the-loop fault-injection test bench for mobile robots"};
   app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
   app.require_subcommand(1);
-  const std::vector<faultbench::app::Command> commands = {faultbench::app::add_run_command(app)};
+  const std::vector<faultbench::app::Command> commands = {faultbench::app::add_run_command(app),
+                                                          faultbench::app::add_ml_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -71,49 +71,58 @@ void Mlp::do_train(const Dataset& data) {
   for (std::size_t i = order.size(); i-- > 1;) {
     std::swap(order[i], order[shuffle_rng.next_u64() % (i + 1)]);
   }
-  Eigen::MatrixXd x(n, inputs), t = Eigen::MatrixXd::Zero(n, classes);
-  Eigen::VectorXd w_rows(n);
+  // Column per row, so that a batch is a contiguous block of columns for the products.
+  Eigen::MatrixXd x(inputs, n), t = Eigen::MatrixXd::Zero(classes, n);
+  Eigen::RowVectorXd w_rows(n);
   for (Eigen::Index r = 0; r < n; ++r) {
     const auto src = order[static_cast<std::size_t>(r)];
-    x.row(r) = x_all.row(src);
-    t(r, y[static_cast<std::size_t>(src)]) = 1.0;
+    x.col(r) = x_all.row(src).transpose();
+    t(y[static_cast<std::size_t>(src)], r) = 1.0;
     w_rows(r) = row_weights[static_cast<std::size_t>(src)];
   }
-  std::vector<Eigen::MatrixXd> dw(layers), activations(layers + 1), deltas(layers);
-  std::vector<Eigen::RowVectorXd> db(layers);
+  // Per layer, transposed weights (outputs x inputs) for the column layout.
+  std::vector<Eigen::MatrixXd> wt(layers), dwt(layers), activations(layers + 1), deltas(layers);
+  std::vector<Eigen::VectorXd> b(layers), db(layers);
   for (std::size_t l = 0; l < layers; ++l) {
-    dw[l] = Eigen::MatrixXd::Zero(weights_[l].rows(), weights_[l].cols());
-    db[l] = Eigen::RowVectorXd::Zero(weights_[l].cols());
+    wt[l] = weights_[l].transpose();
+    b[l] = biases_[l].transpose();
+    dwt[l] = Eigen::MatrixXd::Zero(wt[l].rows(), wt[l].cols());
+    db[l] = Eigen::VectorXd::Zero(wt[l].rows());
   }
   const Eigen::Index batch = options_.batch_size;
   for (int epoch = 0; epoch < options_.epochs; ++epoch) {
     for (Eigen::Index start = 0; start < n; start += batch) {
       const Eigen::Index rows = std::min(batch, n - start);
-      activations[0] = x.middleRows(start, rows);
+      activations[0] = x.middleCols(start, rows);
       for (std::size_t l = 0; l < layers; ++l) {
-        activations[l + 1] = (activations[l] * weights_[l]).rowwise() + biases_[l];
+        activations[l + 1].noalias() = wt[l] * activations[l];
+        activations[l + 1].colwise() += b[l];
         sigmoid_in_place(&activations[l + 1]);
       }
       // Errors of the sigmoid units for the squared error, weighted by instance weight.
       const Eigen::MatrixXd& out = activations[layers];
-      deltas[layers - 1] = ((t.middleRows(start, rows) - out).array() * out.array() *
+      deltas[layers - 1] = ((t.middleCols(start, rows) - out).array() * out.array() *
                             (1.0 - out.array()))
-                               .colwise() *
+                               .rowwise() *
                            w_rows.segment(start, rows).array();
       for (std::size_t l = layers - 1; l > 0; --l) {
         const Eigen::MatrixXd& h = activations[l];
-        deltas[l - 1] = ((deltas[l] * weights_[l].transpose()).array() * h.array() *
-                         (1.0 - h.array()))
-                            .matrix();
+        deltas[l - 1].noalias() = wt[l].transpose() * deltas[l];
+        deltas[l - 1].array() *= h.array() * (1.0 - h.array());
       }
       const double rate = options_.learning_rate / static_cast<double>(rows);
       for (std::size_t l = 0; l < layers; ++l) {
-        dw[l] = options_.momentum * dw[l] + rate * (activations[l].transpose() * deltas[l]);
-        db[l] = options_.momentum * db[l] + rate * deltas[l].colwise().sum();
-        weights_[l] += dw[l];
-        biases_[l] += db[l];
+        dwt[l] *= options_.momentum;
+        dwt[l].noalias() += rate * (deltas[l] * activations[l].transpose());
+        db[l] = options_.momentum * db[l] + rate * deltas[l].rowwise().sum();
+        wt[l] += dwt[l];
+        b[l] += db[l];
       }
     }
+  }
+  for (std::size_t l = 0; l < layers; ++l) {
+    weights_[l] = wt[l].transpose();
+    biases_[l] = b[l].transpose();
   }
 }
 

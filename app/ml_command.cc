@@ -1,0 +1,211 @@
+#include "app/ml_command.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "ml/csv.h"
+#include "ml/evaluation.h"
+#include "ml/j48.h"
+
+namespace faultbench::app {
+
+namespace {
+
+struct MlArguments {
+  std::string data;
+  std::string algorithms = "j48,nb,svm,logistic,mlp";
+  int folds = 10;
+  std::int64_t seed = 1;
+  std::string test;
+  std::optional<double> split;
+  bool json = false;
+  std::string algorithm = "j48";
+  std::string model;
+};
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  if (out.empty()) throw base::InputError("--algorithms: no algorithm given");
+  return out;
+}
+
+struct Row {
+  std::string algorithm;
+  ml::Evaluation eval;
+  double build_seconds;
+};
+
+int evaluate(const MlArguments& args) {
+  const ml::Dataset data = ml::read_dataset(args.data);
+  const std::vector<std::string> names = split_list(args.algorithms);
+  for (const auto& n : names) ml::make_classifier(n);  // unknown names fail before any work
+  std::optional<ml::Dataset> test;
+  if (!args.test.empty()) test = ml::read_dataset(args.test);
+  std::string protocol;
+  if (test) {
+    protocol = "test set " + args.test;
+  } else if (args.split) {
+    protocol = std::to_string(static_cast<int>(*args.split)) + " % split, seed " +
+               std::to_string(args.seed);
+  } else {
+    protocol = std::to_string(args.folds) + "-fold cross-validation, seed " +
+               std::to_string(args.seed);
+  }
+  std::vector<Row> rows;
+  for (const auto& name : names) {
+    const ml::ClassifierFactory make = [name] { return ml::make_classifier(name); };
+    ml::Evaluation eval = test ? ml::train_test(make, data, *test)
+                          : args.split ? ml::percentage_split(make, data, *args.split, args.seed)
+                                       : ml::cross_validate(make, data, args.folds, args.seed);
+    rows.push_back(Row{name, std::move(eval), ml::build_seconds(make, data)});
+  }
+  if (args.json) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const Row& r : rows) {
+      out.push_back({{"algorithm", r.algorithm},
+                     {"correct_pct", r.eval.correct_pct()},
+                     {"incorrect_pct", r.eval.incorrect_pct()},
+                     {"kappa", r.eval.kappa()},
+                     {"mae", r.eval.mean_absolute_error()},
+                     {"rmse", r.eval.root_mean_squared_error()},
+                     {"rae_pct", r.eval.relative_absolute_error_pct()},
+                     {"rrse_pct", r.eval.root_relative_squared_error_pct()},
+                     {"build_seconds", r.build_seconds},
+                     {"confusion", r.eval.confusion()}});
+    }
+    std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  std::printf("%s: %zu instances, %zu attributes, class '%s'; %s\n\n", args.data.c_str(),
+              data.num_rows(), data.num_attributes(), data.class_attribute().name.c_str(),
+              protocol.c_str());
+  std::printf("%-9s %10s %12s %7s %7s %7s %9s %9s %10s\n", "algorithm", "correct_%",
+              "incorrect_%", "kappa", "mae", "rmse", "rae_%", "rrse_%", "build_s");
+  for (const Row& r : rows) {
+    std::printf("%-9s %10.4f %12.4f %7.4f %7.4f %7.4f %9.4f %9.4f %10.6f\n",
+                r.algorithm.c_str(), r.eval.correct_pct(), r.eval.incorrect_pct(), r.eval.kappa(),
+                r.eval.mean_absolute_error(), r.eval.root_mean_squared_error(),
+                r.eval.relative_absolute_error_pct(), r.eval.root_relative_squared_error_pct(),
+                r.build_seconds);
+  }
+  for (const Row& r : rows) {
+    std::printf("\n=== %s ===\n%s\n%s\n%s", r.algorithm.c_str(), r.eval.summary_text().c_str(),
+                r.eval.confusion_text().c_str(), r.eval.class_details_text().c_str());
+  }
+  return 0;
+}
+
+int tree(const MlArguments& args) {
+  ml::J48 j48;
+  j48.train(ml::read_dataset(args.data));
+  std::cout << j48.to_string();
+  return 0;
+}
+
+int train(const MlArguments& args) {
+  const ml::Dataset data = ml::read_dataset(args.data);
+  auto model = ml::make_classifier(args.algorithm);
+  model->train(data);
+  model->save(args.model);
+  std::cout << "trained " << args.algorithm << " on " << data.num_rows() << " instances of "
+            << args.data << ", saved " << args.model << '\n';
+  return 0;
+}
+
+int predict(const MlArguments& args) {
+  const auto model = ml::load_classifier(args.model);
+  const ml::Dataset data = ml::read_dataset(args.data);
+  ml::require_same_header(model->header(), data, args.data);
+  const auto& labels = model->header().class_attribute().values;
+  nlohmann::json out = nlohmann::json::array();
+  if (!args.json) std::printf("%6s %-24s %-24s %s\n", "inst#", "actual", "predicted", "probability");
+  for (std::size_t i = 0; i < data.num_rows(); ++i) {
+    const auto dist = model->distribution(data.rows[i]);
+    const std::size_t p = model->predict(data.rows[i]);
+    const int actual = data.class_of(i);
+    const std::string actual_name = actual < 0 ? "?" : labels[static_cast<std::size_t>(actual)];
+    if (args.json) {
+      out.push_back({{"instance", i + 1}, {"actual", actual_name}, {"predicted", labels[p]},
+                     {"distribution", dist}});
+    } else {
+      std::printf("%6zu %-24s %-24s %.4f\n", i + 1, actual_name.c_str(), labels[p].c_str(), dist[p]);
+    }
+  }
+  if (args.json) std::cout << out.dump(2) << '\n';
+  return 0;
+}
+
+}  // namespace
+
+Command add_ml_command(CLI::App& app) {
+  auto args = std::make_shared<MlArguments>();
+  CLI::App* ml = app.add_subcommand(
+      "ml", "Learning tier: evaluate J48, Naive Bayes, SVM, logistic regression and MLP as Weka "
+            "does; print the J48 tree; train and apply models");
+  ml->require_subcommand(1);
+
+  CLI::App* ev = ml->add_subcommand(
+      "evaluate", "Table 2 figures (correct %, incorrect %, Kappa, MAE, RMSE, RAE %, RRSE %) "
+                  "and build times, per algorithm");
+  ev->add_option("data", args->data, "Data set (.arff or .csv; the class is the last attribute)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  ev->add_option("--algorithms", args->algorithms,
+                 "Comma-separated: j48, nb, svm, logistic, mlp")
+      ->capture_default_str();
+  ev->add_option("--folds", args->folds, "Cross-validation folds")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000000));
+  ev->add_option("--seed", args->seed, "Seed of the fold assignment (Weka's -s)")
+      ->capture_default_str();
+  auto* test = ev->add_option("--test", args->test, "Separate test set instead of CV")
+                   ->check(CLI::ExistingFile);
+  ev->add_option("--split", args->split, "Percentage split (train %) instead of CV")
+      ->check(CLI::Range(0.0, 100.0))
+      ->excludes(test);
+  ev->add_flag("--json", args->json, "JSON list of objects instead of text");
+
+  CLI::App* tr = ml->add_subcommand("tree", "Print the J48 pruned tree in Weka's layout");
+  tr->add_option("data", args->data, "Data set (.arff or .csv)")
+      ->required()
+      ->check(CLI::ExistingFile);
+
+  CLI::App* tn = ml->add_subcommand("train", "Train a classifier and save it to a model file");
+  tn->add_option("data", args->data, "Data set (.arff or .csv)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  tn->add_option("-a,--algorithm", args->algorithm, "j48, nb, svm, logistic or mlp")
+      ->capture_default_str();
+  tn->add_option("-o,--model", args->model, "Model file to write")->required();
+
+  CLI::App* pr = ml->add_subcommand("predict", "Apply a saved model to a data set");
+  pr->add_option("model", args->model, "Model file from `ml train`")
+      ->required()
+      ->check(CLI::ExistingFile);
+  pr->add_option("data", args->data, "Data set with the model's attributes")
+      ->required()
+      ->check(CLI::ExistingFile);
+  pr->add_flag("--json", args->json, "JSON list of predictions");
+
+  return {ml, [args, ev, tr, tn, pr]() {
+            if (ev->parsed()) return evaluate(*args);
+            if (tr->parsed()) return tree(*args);
+            if (tn->parsed()) return train(*args);
+            if (pr->parsed()) return predict(*args);
+            return 2;
+          }};
+}
+
+}  // namespace faultbench::app
