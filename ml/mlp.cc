@@ -1,6 +1,7 @@
 #include "ml/mlp.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <ostream>
 
@@ -17,6 +18,72 @@ void sigmoid_in_place(Eigen::MatrixXd* m) {
 }
 
 }  // namespace
+
+void Mlp::train_online(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                       const Eigen::RowVectorXd& row_weights, std::vector<Eigen::MatrixXd>* wt,
+                       std::vector<Eigen::VectorXd>* b) const {
+  // Weka's per-instance backpropagation as plain loops: for layers this small, the per-call
+  // cost of matrix expressions outweighs the arithmetic. Inner loops run down contiguous columns.
+  const std::size_t layers = wt->size();
+  std::vector<Eigen::VectorXd> a(layers + 1), delta(layers), db(layers);
+  std::vector<Eigen::MatrixXd> dwt(layers);
+  for (std::size_t l = 0; l < layers; ++l) {
+    a[l + 1].resize((*wt)[l].rows());
+    delta[l].resize((*wt)[l].rows());
+    db[l] = Eigen::VectorXd::Zero((*wt)[l].rows());
+    dwt[l] = Eigen::MatrixXd::Zero((*wt)[l].rows(), (*wt)[l].cols());
+  }
+  const double lr = options_.learning_rate, momentum = options_.momentum;
+  for (int epoch = 0; epoch < options_.epochs; ++epoch) {
+    for (Eigen::Index r = 0; r < x.cols(); ++r) {
+      a[0] = x.col(r);
+      for (std::size_t l = 0; l < layers; ++l) {
+        const Eigen::MatrixXd& w = (*wt)[l];
+        double* z = a[l + 1].data();
+        const double* in = a[l].data();
+        for (Eigen::Index j = 0; j < w.rows(); ++j) z[j] = (*b)[l](j);
+        for (Eigen::Index i = 0; i < w.cols(); ++i) {
+          const double* col = w.data() + i * w.rows();
+          const double v = in[i];
+          for (Eigen::Index j = 0; j < w.rows(); ++j) z[j] += col[j] * v;
+        }
+        for (Eigen::Index j = 0; j < w.rows(); ++j) z[j] = 1.0 / (1.0 + std::exp(-z[j]));
+      }
+      const Eigen::VectorXd& out = a[layers];
+      for (Eigen::Index j = 0; j < out.size(); ++j) {
+        delta[layers - 1](j) = (t(j, r) - out(j)) * out(j) * (1.0 - out(j)) * row_weights(r);
+      }
+      for (std::size_t l = layers - 1; l > 0; --l) {
+        const Eigen::MatrixXd& w = (*wt)[l];
+        for (Eigen::Index i = 0; i < w.cols(); ++i) {
+          const double* col = w.data() + i * w.rows();
+          double s = 0.0;
+          for (Eigen::Index j = 0; j < w.rows(); ++j) s += col[j] * delta[l](j);
+          const double h = a[l](i);
+          delta[l - 1](i) = s * h * (1.0 - h);
+        }
+      }
+      for (std::size_t l = 0; l < layers; ++l) {
+        Eigen::MatrixXd& w = (*wt)[l];
+        Eigen::MatrixXd& dw = dwt[l];
+        const double* d = delta[l].data();
+        for (Eigen::Index i = 0; i < w.cols(); ++i) {
+          double* col = w.data() + i * w.rows();
+          double* dcol = dw.data() + i * w.rows();
+          const double v = lr * a[l](i);
+          for (Eigen::Index j = 0; j < w.rows(); ++j) {
+            dcol[j] = momentum * dcol[j] + v * d[j];
+            col[j] += dcol[j];
+          }
+        }
+        for (Eigen::Index j = 0; j < w.rows(); ++j) {
+          db[l](j) = momentum * db[l](j) + lr * d[j];
+          (*b)[l](j) += db[l](j);
+        }
+      }
+    }
+  }
+}
 
 std::vector<int> Mlp::layer_sizes() const {
   std::vector<int> sizes;
@@ -90,6 +157,14 @@ void Mlp::do_train(const Dataset& data) {
     db[l] = Eigen::VectorXd::Zero(wt[l].rows());
   }
   const Eigen::Index batch = options_.batch_size;
+  if (batch == 1) {
+    train_online(x, t, w_rows, &wt, &b);
+    for (std::size_t l = 0; l < layers; ++l) {
+      weights_[l] = wt[l].transpose();
+      biases_[l] = b[l].transpose();
+    }
+    return;
+  }
   for (int epoch = 0; epoch < options_.epochs; ++epoch) {
     for (Eigen::Index start = 0; start < n; start += batch) {
       const Eigen::Index rows = std::min(batch, n - start);

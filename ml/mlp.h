@@ -40,6 +40,11 @@ class Mlp : public Classifier {
   void read_model(internal::ModelReader& in) override;
 
  private:
+  // Batch size 1: per-row updates of the transposed weights `wt` and biases `b`.
+  void train_online(const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
+                    const Eigen::RowVectorXd& row_weights, std::vector<Eigen::MatrixXd>* wt,
+                    std::vector<Eigen::VectorXd>* b) const;
+
   MlpOptions options_;
   internal::InputEncoder encoder_;
   std::vector<Eigen::MatrixXd> weights_;  // [layer]: inputs x outputs

@@ -2,3 +2,9 @@
 add_executable(faultbench_bench_nav scan_matcher_bench.cc)
 target_link_libraries(faultbench_bench_nav
   PRIVATE faultbench::nav benchmark::benchmark benchmark::benchmark_main)
+
+# Learning-tier benchmarks (ml): build time on glass per algorithm, MLP throughput.
+add_executable(faultbench_bench_ml ml_bench.cc)
+target_link_libraries(faultbench_bench_ml
+  PRIVATE faultbench::ml benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_ml PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
