@@ -98,6 +98,40 @@ TEST(Evaluation, J48CrossValidationOnGlassIsWekas) {
   EXPECT_EQ(e.confusion(), weka_confusion);
 }
 
+// Weka 3.6's 10-fold CV (-s 1) where missing values and nominal attributes decide the result.
+struct WekaFigures {
+  const char* data;
+  const char* algorithm;
+  double correct, kappa, mae, rmse, rae_pct, rrse_pct;
+};
+
+class WekaCrossValidation : public ::testing::TestWithParam<WekaFigures> {};
+
+TEST_P(WekaCrossValidation, FiguresAreWekas) {
+  const WekaFigures w = GetParam();
+  const Evaluation e =
+      cross_validate([&] { return make_classifier(w.algorithm); },
+                     read_arff(std::string(FAULTBENCH_SOURCE_DIR "/ml/data/") + w.data), 10, 1);
+  EXPECT_EQ(e.correct(), w.correct);
+  EXPECT_NEAR(e.kappa(), w.kappa, 5e-5);
+  EXPECT_NEAR(e.mean_absolute_error(), w.mae, 5e-5);
+  EXPECT_NEAR(e.root_mean_squared_error(), w.rmse, 5e-5);
+  EXPECT_NEAR(e.relative_absolute_error_pct(), w.rae_pct, 5e-4);
+  EXPECT_NEAR(e.root_relative_squared_error_pct(), w.rrse_pct, 5e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    MissingValues, WekaCrossValidation,
+    ::testing::Values(WekaFigures{"vote.arff", "j48", 419, 0.9224, 0.0611, 0.1748, 12.887, 35.9085},
+                      WekaFigures{"vote.arff", "nb", 392, 0.7949, 0.0995, 0.2977, 20.9815, 61.1406},
+                      WekaFigures{"labor.arff", "j48", 42, 0.4415, 0.3192, 0.4669, 69.7715, 97.7888},
+                      WekaFigures{"labor.arff", "nb", 51, 0.7741, 0.1042, 0.2637, 22.7763, 55.2266}),
+    [](const auto& info) {
+      std::string name = std::string(info.param.data).substr(0, 4);
+      name.push_back('_');
+      return name.append(info.param.algorithm);
+    });
+
 TEST(Evaluation, PercentageSplitAndTestSetUseTrainingPriors) {
   const Dataset g = glass();
   const Evaluation split = percentage_split(j48(), g, 66, 1);

@@ -250,3 +250,52 @@ TEST(WekaDecimal, RoundsAndDropsTrailingZeros) {
 
 }  // namespace
 }  // namespace faultbench::ml
+
+namespace faultbench::ml {
+namespace {
+
+// Weka 3.6 on the UCI voting records (nominal attributes, many missing values): the counts at
+// the leaves are fractional instances. `J48 -t vote.arff -x 10 -s 1`.
+TEST(J48, VoteTreeWithMissingValuesIsWekas) {
+  J48 j48;
+  j48.train(read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/vote.arff"));
+  EXPECT_EQ(j48.to_string(), R"(J48 pruned tree
+------------------
+
+physician-fee-freeze = n: democrat (253.41/3.75)
+physician-fee-freeze = y
+|   synfuels-corporation-cutback = n: republican (145.71/4.0)
+|   synfuels-corporation-cutback = y
+|   |   mx-missile = n
+|   |   |   adoption-of-the-budget-resolution = n: republican (22.61/3.32)
+|   |   |   adoption-of-the-budget-resolution = y
+|   |   |   |   anti-satellite-test-ban = n: democrat (5.04/0.02)
+|   |   |   |   anti-satellite-test-ban = y: republican (2.21)
+|   |   mx-missile = y: democrat (6.03/1.03)
+
+Number of Leaves  : 	6
+
+Size of the tree : 	11
+)");
+}
+
+// Weka 3.6 on the UCI labour relations (numeric and nominal, a third of the values missing).
+TEST(J48, LaborTreeWithMissingValuesIsWekas) {
+  J48 j48;
+  j48.train(read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/labor.arff"));
+  EXPECT_EQ(j48.to_string(), R"(J48 pruned tree
+------------------
+
+wage-increase-first-year <= 2.5: bad (15.27/2.27)
+wage-increase-first-year > 2.5
+|   statutory-holidays <= 10: bad (10.77/4.77)
+|   statutory-holidays > 10: good (30.96/1.0)
+
+Number of Leaves  : 	3
+
+Size of the tree : 	5
+)");
+}
+
+}  // namespace
+}  // namespace faultbench::ml
