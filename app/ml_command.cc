@@ -28,6 +28,7 @@ struct MlArguments {
   std::optional<double> split;
   bool json = false;
   std::string algorithm = "j48";
+  ml::J48Options j48;
   std::string model;
 };
 
@@ -60,13 +61,13 @@ int evaluate(const MlArguments& args) {
     protocol = std::to_string(static_cast<int>(*args.split)) + " % split, seed " +
                std::to_string(args.seed);
   } else {
-    protocol = std::to_string(args.folds) + "-fold cross-validation, seed " +
-               std::to_string(args.seed);
+    protocol =
+        std::to_string(args.folds) + "-fold cross-validation, seed " + std::to_string(args.seed);
   }
   std::vector<Row> rows;
   for (const auto& name : names) {
     const ml::ClassifierFactory make = [name] { return ml::make_classifier(name); };
-    ml::Evaluation eval = test ? ml::train_test(make, data, *test)
+    ml::Evaluation eval = test         ? ml::train_test(make, data, *test)
                           : args.split ? ml::percentage_split(make, data, *args.split, args.seed)
                                        : ml::cross_validate(make, data, args.folds, args.seed);
     rows.push_back(Row{name, std::move(eval), ml::build_seconds(make, data)});
@@ -91,11 +92,11 @@ int evaluate(const MlArguments& args) {
   std::printf("%s: %zu instances, %zu attributes, class '%s'; %s\n\n", args.data.c_str(),
               data.num_rows(), data.num_attributes(), data.class_attribute().name.c_str(),
               protocol.c_str());
-  std::printf("%-9s %10s %12s %7s %7s %7s %9s %9s %10s\n", "algorithm", "correct_%",
-              "incorrect_%", "kappa", "mae", "rmse", "rae_%", "rrse_%", "build_s");
+  std::printf("%-9s %10s %12s %7s %7s %7s %9s %9s %10s\n", "algorithm", "correct_%", "incorrect_%",
+              "kappa", "mae", "rmse", "rae_%", "rrse_%", "build_s");
   for (const Row& r : rows) {
-    std::printf("%-9s %10.4f %12.4f %7.4f %7.4f %7.4f %9.4f %9.4f %10.6f\n",
-                r.algorithm.c_str(), r.eval.correct_pct(), r.eval.incorrect_pct(), r.eval.kappa(),
+    std::printf("%-9s %10.4f %12.4f %7.4f %7.4f %7.4f %9.4f %9.4f %10.6f\n", r.algorithm.c_str(),
+                r.eval.correct_pct(), r.eval.incorrect_pct(), r.eval.kappa(),
                 r.eval.mean_absolute_error(), r.eval.root_mean_squared_error(),
                 r.eval.relative_absolute_error_pct(), r.eval.root_relative_squared_error_pct(),
                 r.build_seconds);
@@ -108,7 +109,7 @@ int evaluate(const MlArguments& args) {
 }
 
 int tree(const MlArguments& args) {
-  ml::J48 j48;
+  ml::J48 j48(args.j48);
   j48.train(ml::read_dataset(args.data));
   std::cout << j48.to_string();
   return 0;
@@ -130,17 +131,21 @@ int predict(const MlArguments& args) {
   ml::require_same_header(model->header(), data, args.data);
   const auto& labels = model->header().class_attribute().values;
   nlohmann::json out = nlohmann::json::array();
-  if (!args.json) std::printf("%6s %-24s %-24s %s\n", "inst#", "actual", "predicted", "probability");
+  if (!args.json)
+    std::printf("%6s %-24s %-24s %s\n", "inst#", "actual", "predicted", "probability");
   for (std::size_t i = 0; i < data.num_rows(); ++i) {
     const auto dist = model->distribution(data.rows[i]);
     const std::size_t p = model->predict(data.rows[i]);
     const int actual = data.class_of(i);
     const std::string actual_name = actual < 0 ? "?" : labels[static_cast<std::size_t>(actual)];
     if (args.json) {
-      out.push_back({{"instance", i + 1}, {"actual", actual_name}, {"predicted", labels[p]},
+      out.push_back({{"instance", i + 1},
+                     {"actual", actual_name},
+                     {"predicted", labels[p]},
                      {"distribution", dist}});
     } else {
-      std::printf("%6zu %-24s %-24s %.4f\n", i + 1, actual_name.c_str(), labels[p].c_str(), dist[p]);
+      std::printf("%6zu %-24s %-24s %.4f\n", i + 1, actual_name.c_str(), labels[p].c_str(),
+                  dist[p]);
     }
   }
   if (args.json) std::cout << out.dump(2) << '\n';
@@ -152,18 +157,19 @@ int predict(const MlArguments& args) {
 Command add_ml_command(CLI::App& app) {
   auto args = std::make_shared<MlArguments>();
   CLI::App* ml = app.add_subcommand(
-      "ml", "Learning tier: evaluate J48, Naive Bayes, SVM, logistic regression and MLP as Weka "
-            "does; print the J48 tree; train and apply models");
+      "ml",
+      "Learning tier: evaluate J48, Naive Bayes, SVM, logistic regression and MLP as Weka "
+      "does; print the J48 tree; train and apply models");
   ml->require_subcommand(1);
 
   CLI::App* ev = ml->add_subcommand(
-      "evaluate", "Table 2 figures (correct %, incorrect %, Kappa, MAE, RMSE, RAE %, RRSE %) "
-                  "and build times, per algorithm");
+      "evaluate",
+      "Table 2 figures (correct %, incorrect %, Kappa, MAE, RMSE, RAE %, RRSE %) "
+      "and build times, per algorithm");
   ev->add_option("data", args->data, "Data set (.arff or .csv; the class is the last attribute)")
       ->required()
       ->check(CLI::ExistingFile);
-  ev->add_option("--algorithms", args->algorithms,
-                 "Comma-separated: j48, nb, svm, logistic, mlp")
+  ev->add_option("--algorithms", args->algorithms, "Comma-separated: j48, nb, svm, logistic, mlp")
       ->capture_default_str();
   ev->add_option("--folds", args->folds, "Cross-validation folds")
       ->capture_default_str()
@@ -181,6 +187,18 @@ Command add_ml_command(CLI::App& app) {
   tr->add_option("data", args->data, "Data set (.arff or .csv)")
       ->required()
       ->check(CLI::ExistingFile);
+  tr->add_option("-C,--confidence", args->j48.confidence, "Pruning confidence (Weka's -C)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 0.5));
+  tr->add_option("-M,--min-obj", args->j48.min_num_obj,
+                 "Minimum instances in two branches of a split (Weka's -M)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
+  tr->add_flag(
+      "-U,--unpruned", [args](std::int64_t) { args->j48.prune = false; }, "No pruning (Weka's -U)");
+  tr->add_flag(
+      "-S,--no-subtree-raising", [args](std::int64_t) { args->j48.subtree_raising = false; },
+      "No subtree raising (Weka's -S)");
 
   CLI::App* tn = ml->add_subcommand("train", "Train a classifier and save it to a model file");
   tn->add_option("data", args->data, "Data set (.arff or .csv)")

@@ -111,8 +111,9 @@ Attribute parse_attribute(std::string_view rest, const std::string& source, int 
     }
     att.date_format = format.empty() ? std::string(internal::kDefaultDateFormat) : format;
     if (!internal::is_supported_date_format(att.date_format)) {
-      fail(source, line, "date format '" + att.date_format + "' of '" + att.name +
-                             "' uses letters other than y M d H m s S");
+      fail(source, line,
+           "date format '" + att.date_format + "' of '" + att.name +
+               "' uses letters other than y M d H m s S");
     }
     return att;
   } else if (word == "relational") {
@@ -147,8 +148,8 @@ double parse_value(Attribute& att, const Token& token, const std::string& source
     case AttributeType::kDate: {
       const auto v = internal::parse_date(token.text, att.date_format);
       if (!v) {
-        fail(source, line, where + ": '" + token.text + "' is not a date of format '" +
-                               att.date_format + "'");
+        fail(source, line,
+             where + ": '" + token.text + "' is not a date of format '" + att.date_format + "'");
       }
       return *v;
     }
@@ -236,9 +237,15 @@ void write_arff(const Dataset& data, std::ostream& out) {
   for (const Attribute& att : data.attributes) {
     out << "@attribute " << arff_quote(att.name) << ' ';
     switch (att.type) {
-      case AttributeType::kNumeric: out << "numeric"; break;
-      case AttributeType::kString: out << "string"; break;
-      case AttributeType::kDate: out << "date " << arff_quote(att.date_format); break;
+      case AttributeType::kNumeric:
+        out << "numeric";
+        break;
+      case AttributeType::kString:
+        out << "string";
+        break;
+      case AttributeType::kDate:
+        out << "date " << arff_quote(att.date_format);
+        break;
       case AttributeType::kNominal: {
         out << '{';
         for (std::size_t i = 0; i < att.values.size(); ++i) {

@@ -15,8 +15,7 @@ namespace {
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         internal::lower(s.substr(s.size() - suffix.size())) == suffix;
+  return s.size() >= suffix.size() && internal::lower(s.substr(s.size() - suffix.size())) == suffix;
 }
 
 }  // namespace
@@ -48,8 +47,9 @@ Dataset parse_csv(std::istream& in, const std::string& source) {
       continue;
     }
     if (row->size() != data.attributes.size()) {
-      fail(source, line, std::to_string(row->size()) + " values, expected " +
-                             std::to_string(data.attributes.size()));
+      fail(source, line,
+           std::to_string(row->size()) + " values, expected " +
+               std::to_string(data.attributes.size()));
     }
     cells.push_back(std::move(*row));
     lines.push_back(line);

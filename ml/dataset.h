@@ -23,7 +23,9 @@ struct Attribute {
   std::vector<std::string> values;  // nominal labels, or the string values seen so far
   std::string date_format;          // Java SimpleDateFormat pattern (date attributes)
 
-  bool is_numeric() const { return type == AttributeType::kNumeric || type == AttributeType::kDate; }
+  bool is_numeric() const {
+    return type == AttributeType::kNumeric || type == AttributeType::kDate;
+  }
   bool is_nominal() const { return type == AttributeType::kNominal; }
   // The index of a nominal or string value, or nullopt when it is not declared.
   std::optional<std::size_t> index_of(std::string_view value) const;

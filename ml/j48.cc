@@ -96,10 +96,10 @@ std::size_t count_nodes(const C45Node& n) {
 
 void write_node(const C45Node& n, std::ostream& out) {
   const auto& d = n.model.distribution;
-  out << internal::model_line("node", {n.is_leaf ? 1.0 : 0.0, n.is_empty ? 1.0 : 0.0,
-                                       static_cast<double>(n.model.attribute),
-                                       n.model.numeric ? 1.0 : 0.0, n.model.split_point,
-                                       static_cast<double>(d.num_bags())})
+  out << internal::model_line(
+             "node",
+             {n.is_leaf ? 1.0 : 0.0, n.is_empty ? 1.0 : 0.0, static_cast<double>(n.model.attribute),
+              n.model.numeric ? 1.0 : 0.0, n.model.split_point, static_cast<double>(d.num_bags())})
       << '\n';
   for (const auto& bag : d.per_class_per_bag) out << internal::model_line("bag", bag) << '\n';
   for (const auto& s : n.sons) write_node(*s, out);
@@ -161,9 +161,12 @@ std::string weka_decimal(double value, int decimals) {
 
 std::string TreeCondition::text() const {
   switch (op) {
-    case Op::kLessOrEqual: return attribute_name + " <= " + weka_decimal(threshold, 6);
-    case Op::kGreater: return attribute_name + " > " + weka_decimal(threshold, 6);
-    case Op::kEquals: return attribute_name + " = " + value_name;
+    case Op::kLessOrEqual:
+      return attribute_name + " <= " + weka_decimal(threshold, 6);
+    case Op::kGreater:
+      return attribute_name + " > " + weka_decimal(threshold, 6);
+    case Op::kEquals:
+      return attribute_name + " = " + value_name;
   }
   return {};
 }
@@ -213,9 +216,9 @@ std::vector<TreeLeaf> J48::leaves() const {
 }
 
 void J48::write_model(std::ostream& out) const {
-  out << internal::model_line("options", {options_.confidence, options_.min_num_obj,
-                                          options_.prune ? 1.0 : 0.0,
-                                          options_.subtree_raising ? 1.0 : 0.0})
+  out << internal::model_line(
+             "options", {options_.confidence, options_.min_num_obj, options_.prune ? 1.0 : 0.0,
+                         options_.subtree_raising ? 1.0 : 0.0})
       << '\n';
   write_node(*root_, out);
 }

@@ -106,11 +106,12 @@ std::vector<double> Logistic::do_distribution(const std::vector<double>& row) co
 }
 
 void Logistic::write_model(std::ostream& out) const {
-  out << internal::model_line("options", {options_.ridge, static_cast<double>(options_.max_iterations)})
+  out << internal::model_line("options",
+                              {options_.ridge, static_cast<double>(options_.max_iterations)})
       << '\n';
   encoder_.write(out);
-  out << internal::model_line("beta", {static_cast<double>(beta_.rows()),
-                                       static_cast<double>(beta_.cols())})
+  out << internal::model_line(
+             "beta", {static_cast<double>(beta_.rows()), static_cast<double>(beta_.cols())})
       << '\n';
   for (Eigen::Index j = 0; j < beta_.cols(); ++j) {
     const Eigen::VectorXd col = beta_.col(j);

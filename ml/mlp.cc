@@ -6,16 +6,14 @@
 #include <ostream>
 
 #include "base/check.h"
-#include "base/random.h"
 #include "base/error.h"
+#include "base/random.h"
 
 namespace faultbench::ml {
 
 namespace {
 
-void sigmoid_in_place(Eigen::MatrixXd* m) {
-  *m = (1.0 + (-m->array()).exp()).inverse().matrix();
-}
+void sigmoid_in_place(Eigen::MatrixXd* m) { *m = (1.0 + (-m->array()).exp()).inverse().matrix(); }
 
 }  // namespace
 
@@ -96,8 +94,9 @@ std::vector<int> Mlp::layer_sizes() const {
 void Mlp::do_train(const Dataset& data) {
   if (options_.epochs < 0 || options_.batch_size < 1 || !(options_.learning_rate > 0) ||
       options_.momentum < 0) {
-    throw base::InputError("mlp: epochs >= 0, batch size >= 1, learning rate > 0 and momentum "
-                           ">= 0 are required");
+    throw base::InputError(
+        "mlp: epochs >= 0, batch size >= 1, learning rate > 0 and momentum "
+        ">= 0 are required");
   }
   encoder_.fit(data, internal::Scaling::kSymmetric);
   std::vector<int> y;
@@ -176,10 +175,10 @@ void Mlp::do_train(const Dataset& data) {
       }
       // Errors of the sigmoid units for the squared error, weighted by instance weight.
       const Eigen::MatrixXd& out = activations[layers];
-      deltas[layers - 1] = ((t.middleCols(start, rows) - out).array() * out.array() *
-                            (1.0 - out.array()))
-                               .rowwise() *
-                           w_rows.segment(start, rows).array();
+      deltas[layers - 1] =
+          ((t.middleCols(start, rows) - out).array() * out.array() * (1.0 - out.array()))
+              .rowwise() *
+          w_rows.segment(start, rows).array();
       for (std::size_t l = layers - 1; l > 0; --l) {
         const Eigen::MatrixXd& h = activations[l];
         deltas[l - 1].noalias() = wt[l].transpose() * deltas[l];
@@ -216,10 +215,10 @@ std::vector<double> Mlp::do_distribution(const std::vector<double>& row) const {
 
 void Mlp::write_model(std::ostream& out) const {
   std::vector<double> hidden(options_.hidden.begin(), options_.hidden.end());
-  out << internal::model_line("options", {options_.learning_rate, options_.momentum,
-                                          static_cast<double>(options_.epochs),
-                                          static_cast<double>(options_.batch_size),
-                                          static_cast<double>(options_.seed)})
+  out << internal::model_line(
+             "options",
+             {options_.learning_rate, options_.momentum, static_cast<double>(options_.epochs),
+              static_cast<double>(options_.batch_size), static_cast<double>(options_.seed)})
       << '\n';
   out << internal::model_line("hidden", hidden) << '\n';
   encoder_.write(out);
@@ -255,7 +254,8 @@ void Mlp::read_model(internal::ModelReader& in) {
   biases_.clear();
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
     if (sizes[l + 1] < 1 || sizes[l + 1] > 1e6) in.fail("bad layer size");
-    const auto rows = static_cast<Eigen::Index>(sizes[l]), cols = static_cast<Eigen::Index>(sizes[l + 1]);
+    const auto rows = static_cast<Eigen::Index>(sizes[l]),
+               cols = static_cast<Eigen::Index>(sizes[l + 1]);
     const auto b = in.numbers("bias", cols);
     biases_.push_back(Eigen::Map<const Eigen::RowVectorXd>(b.data(), cols));
     Eigen::MatrixXd w(rows, cols);

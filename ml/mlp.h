@@ -21,8 +21,8 @@ struct MlpOptions {
   double learning_rate = 0.3;  // per update, for the summed squared error of a batch's mean
   double momentum = 0.2;
   int epochs = 500;
-  int batch_size = 1;          // rows per weight update; 1 is Weka's online backpropagation
-  std::uint64_t seed = 0;      // initial weights and the one shuffle of the training rows
+  int batch_size = 1;      // rows per weight update; 1 is Weka's online backpropagation
+  std::uint64_t seed = 0;  // initial weights and the one shuffle of the training rows
 };
 
 // The MLP classifier.

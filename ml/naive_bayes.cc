@@ -135,9 +135,8 @@ void NaiveBayes::write_model(std::ostream& out) const {
   out << internal::model_line("classes", class_counts_) << '\n';
   for (std::size_t a = 0; a < normals_.size(); ++a) {
     for (const auto& n : normals_[a]) {
-      out << internal::model_line("normal", {static_cast<double>(a), n.precision,
-                                             n.sum_of_weights, n.sum_of_values, n.sum_of_squares,
-                                             n.mean, n.stddev})
+      out << internal::model_line("normal", {static_cast<double>(a), n.precision, n.sum_of_weights,
+                                             n.sum_of_values, n.sum_of_squares, n.mean, n.stddev})
           << '\n';
     }
     for (const auto& c : counts_[a]) out << internal::model_line("counts", c) << '\n';

@@ -43,9 +43,9 @@ class NaiveBayes : public Classifier {
   void read_model(internal::ModelReader& in) override;
 
  private:
-  std::vector<double> class_counts_;                       // Laplace: 1 + weight per class
-  std::vector<std::vector<NormalEstimator>> normals_;      // [attribute][class], numeric ones
-  std::vector<std::vector<std::vector<double>>> counts_;   // [attribute][class][value], nominal
+  std::vector<double> class_counts_;                      // Laplace: 1 + weight per class
+  std::vector<std::vector<NormalEstimator>> normals_;     // [attribute][class], numeric ones
+  std::vector<std::vector<std::vector<double>>> counts_;  // [attribute][class][value], nominal
 };
 
 // The standard normal cumulative distribution as Weka's Statistics.normalProbability.

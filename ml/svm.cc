@@ -18,7 +18,7 @@ namespace internal {
 // into the training problem's `nodes`, which are kept) or by read_model (LIBSVM's layout).
 struct SvmModelHandle {
   svm_model* model = nullptr;
-  std::vector<svm_node> nodes;       // the training problem's nodes (svm_train's SVs point here)
+  std::vector<svm_node> nodes;  // the training problem's nodes (svm_train's SVs point here)
   std::vector<svm_node*> rows;
   std::vector<double> labels;
   ~SvmModelHandle() {
@@ -120,7 +120,8 @@ std::vector<double> Svm::do_distribution(const std::vector<double>& row) const {
   if (options_.probability && svm_check_probability_model(m)) {
     std::vector<double> p(static_cast<std::size_t>(k));
     svm_predict_probability(m, nodes.data(), p.data());
-    for (int i = 0; i < k; ++i) dist[static_cast<std::size_t>(m->label[i])] = p[static_cast<std::size_t>(i)];
+    for (int i = 0; i < k; ++i)
+      dist[static_cast<std::size_t>(m->label[i])] = p[static_cast<std::size_t>(i)];
     return dist;
   }
   // One-vs-one votes, normalised (Weka SMO's distribution without logistic models).
@@ -137,9 +138,10 @@ std::vector<double> Svm::do_distribution(const std::vector<double>& row) const {
 }
 
 void Svm::write_model(std::ostream& out) const {
-  out << internal::model_line("options", {options_.c, options_.tolerance, options_.linear ? 1.0 : 0.0,
-                                          options_.gamma, options_.probability ? 1.0 : 0.0,
-                                          static_cast<double>(options_.seed)})
+  out << internal::model_line(
+             "options",
+             {options_.c, options_.tolerance, options_.linear ? 1.0 : 0.0, options_.gamma,
+              options_.probability ? 1.0 : 0.0, static_cast<double>(options_.seed)})
       << '\n';
   encoder_.write(out);
   if (model_ == nullptr) {
@@ -149,7 +151,8 @@ void Svm::write_model(std::ostream& out) const {
   const svm_model* m = model_->model;
   const int k = m->nr_class, l = m->l, pairs = k * (k - 1) / 2;
   const bool prob = m->probA != nullptr && m->probB != nullptr;
-  out << internal::model_line("libsvm", {static_cast<double>(k), static_cast<double>(l), prob ? 1.0 : 0.0})
+  out << internal::model_line("libsvm",
+                              {static_cast<double>(k), static_cast<double>(l), prob ? 1.0 : 0.0})
       << '\n';
   std::vector<double> labels, nsv;
   for (int i = 0; i < k; ++i) {
@@ -175,7 +178,8 @@ void Svm::write_model(std::ostream& out) const {
 
 void Svm::read_model(internal::ModelReader& in) {
   const auto o = in.numbers("options", 6);
-  options_ = SvmOptions{o[0], o[1], o[2] != 0.0, o[3], o[4] != 0.0, static_cast<std::uint64_t>(o[5])};
+  options_ =
+      SvmOptions{o[0], o[1], o[2] != 0.0, o[3], o[4] != 0.0, static_cast<std::uint64_t>(o[5])};
   encoder_.read(in, header());
   model_.reset();
   std::string key;
@@ -207,12 +211,16 @@ void Svm::read_model(internal::ModelReader& in) {
   std::size_t node_count = 0;
   for (int i = 0; i < l; ++i) {
     vectors.push_back(in.numbers("sv"));
-    const std::size_t extra = vectors.back().size() - std::min<std::size_t>(vectors.back().size(), static_cast<std::size_t>(k - 1));
-    if (vectors.back().size() < static_cast<std::size_t>(k - 1) || extra % 2 != 0) in.fail("bad support vector");
+    const std::size_t extra =
+        vectors.back().size() -
+        std::min<std::size_t>(vectors.back().size(), static_cast<std::size_t>(k - 1));
+    if (vectors.back().size() < static_cast<std::size_t>(k - 1) || extra % 2 != 0)
+      in.fail("bad support vector");
     node_count += extra / 2 + 1;
   }
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] < 0 || labels[i] >= static_cast<double>(classes) || nsv[i] < 0) in.fail("bad labels");
+    if (labels[i] < 0 || labels[i] >= static_cast<double>(classes) || nsv[i] < 0)
+      in.fail("bad labels");
   }
   // Laid out as svm_load_model lays it out (free_sv = 1), so that LIBSVM frees it.
   auto handle = std::make_unique<internal::SvmModelHandle>();
@@ -248,7 +256,8 @@ void Svm::read_model(internal::ModelReader& in) {
     for (int j = 0; j < k - 1; ++j) m->sv_coef[j][i] = v[static_cast<std::size_t>(j)];
     m->SV[i] = space + at;
     for (std::size_t p = static_cast<std::size_t>(k - 1); p + 1 < v.size(); p += 2) {
-      if (v[p] < 1 || v[p] > static_cast<double>(encoder_.width())) in.fail("bad support vector index");
+      if (v[p] < 1 || v[p] > static_cast<double>(encoder_.width()))
+        in.fail("bad support vector index");
       space[at++] = svm_node{static_cast<int>(v[p]), v[p + 1]};
     }
     space[at++] = svm_node{-1, 0.0};

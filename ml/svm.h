@@ -19,12 +19,12 @@ struct SvmModelHandle;
 
 // Options of the SVM (Weka SMO's defaults where they exist).
 struct SvmOptions {
-  double c = 1.0;               // soft-margin cost
-  double tolerance = 1e-3;      // LIBSVM's stopping tolerance (SMO's -L)
-  bool linear = true;           // false: RBF kernel exp(-gamma |x - y|^2)
-  double gamma = 0.01;          // RBF kernel width (SMO's RBF default)
+  double c = 1.0;            // soft-margin cost
+  double tolerance = 1e-3;   // LIBSVM's stopping tolerance (SMO's -L)
+  bool linear = true;        // false: RBF kernel exp(-gamma |x - y|^2)
+  double gamma = 0.01;       // RBF kernel width (SMO's RBF default)
   bool probability = false;  // true: LIBSVM's Platt-scaled distributions; false: vote shares (SMO)
-  std::uint64_t seed = 1;       // LIBSVM's internal folds for the probability model
+  std::uint64_t seed = 1;    // LIBSVM's internal folds for the probability model
 };
 
 // The SVM classifier.

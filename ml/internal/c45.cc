@@ -82,8 +82,8 @@ struct Candidate {
   bool valid = false;
 };
 
-Candidate evaluate_nominal(const Context& c, const std::vector<WeightedRow>& rows,
-                           std::size_t att, double total_weight) {
+Candidate evaluate_nominal(const Context& c, const std::vector<WeightedRow>& rows, std::size_t att,
+                           double total_weight) {
   Candidate cand;
   Distribution d(c.data.attributes[att].values.size(), c.classes);
   for (const auto& r : rows) {
@@ -103,8 +103,8 @@ Candidate evaluate_nominal(const Context& c, const std::vector<WeightedRow>& row
   return cand;
 }
 
-Candidate evaluate_numeric(const Context& c, const std::vector<WeightedRow>& rows,
-                           std::size_t att, double total_weight) {
+Candidate evaluate_numeric(const Context& c, const std::vector<WeightedRow>& rows, std::size_t att,
+                           double total_weight) {
   Candidate cand;
   // Known values in ascending order, then the missing ones.
   std::vector<std::size_t> order(rows.size());
@@ -186,7 +186,8 @@ void add_with_unknown(const Context& c, Distribution* d, const std::vector<Weigh
                       std::size_t att) {
   std::vector<double> probs(d->num_bags());
   for (std::size_t b = 0; b < probs.size(); ++b) {
-    probs[b] = eq(d->total, 0.0) ? 1.0 / static_cast<double>(probs.size()) : d->per_bag[b] / d->total;
+    probs[b] =
+        eq(d->total, 0.0) ? 1.0 / static_cast<double>(probs.size()) : d->per_bag[b] / d->total;
   }
   for (const auto& r : rows) {
     if (!is_missing(r.values[att])) continue;
@@ -231,9 +232,8 @@ SplitModel select_model(const Context& c, const std::vector<WeightedRow>& rows) 
     const Attribute& att = c.data.attributes[a];
     cands[a] = att.is_numeric() ? evaluate_numeric(c, rows, a, total_weight)
                                 : evaluate_nominal(c, rows, a, total_weight);
-    if (cands[a].valid &&
-        (att.is_numeric() || multi_val ||
-         sm(static_cast<double>(att.values.size()), 0.3 * all_count))) {
+    if (cands[a].valid && (att.is_numeric() || multi_val ||
+                           sm(static_cast<double>(att.values.size()), 0.3 * all_count))) {
       average_gain += cands[a].info_gain;
       ++valid_models;
     }
@@ -543,8 +543,9 @@ double add_errs(double n, double e, double cf) {
   if (e + 0.5 >= n) return std::max(n - e, 0.0);
   const double z = normal_inverse(1.0 - cf);
   const double f = (e + 0.5) / n;
-  const double r = (f + (z * z) / (2 * n) + z * std::sqrt((f / n) - (f * f / n) + (z * z / (4 * n * n)))) /
-                   (1 + (z * z) / n);
+  const double r =
+      (f + (z * z) / (2 * n) + z * std::sqrt((f / n) - (f * f / n) + (z * z / (4 * n * n)))) /
+      (1 + (z * z) / n);
   return (r * n) - e;
 }
 
@@ -559,7 +560,7 @@ double normal_inverse(double p) {
                                  -1.328068155288572e+01};
   static constexpr double cc[] = {-7.784894002430293e-03, -3.223964580411365e-01,
                                   -2.400758277161838e+00, -2.549732539343734e+00,
-                                  4.374664141464968e+00, 2.938163982698783e+00};
+                                  4.374664141464968e+00,  2.938163982698783e+00};
   static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
                                  2.445134137142996e+00, 3.754408661907416e+00};
   double x = 0.0;

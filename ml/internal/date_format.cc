@@ -94,13 +94,27 @@ std::optional<double> parse_date(std::string_view text, std::string_view pattern
     if (pos == start) return std::nullopt;
     const std::int64_t v = std::stoll(std::string(text.substr(start, pos - start)));
     switch (p.field) {
-      case 'y': year = v; break;
-      case 'M': month = v; break;
-      case 'd': day = v; break;
-      case 'H': hour = v; break;
-      case 'm': minute = v; break;
-      case 's': second = v; break;
-      default: milli = v; break;
+      case 'y':
+        year = v;
+        break;
+      case 'M':
+        month = v;
+        break;
+      case 'd':
+        day = v;
+        break;
+      case 'H':
+        hour = v;
+        break;
+      case 'm':
+        minute = v;
+        break;
+      case 's':
+        second = v;
+        break;
+      default:
+        milli = v;
+        break;
     }
   }
   if (pos != text.size() || month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 ||
@@ -130,13 +144,27 @@ std::string format_date(double millis, std::string_view pattern) {
     }
     std::int64_t v = 0;
     switch (p.field) {
-      case 'y': v = year; break;
-      case 'M': v = month; break;
-      case 'd': v = day; break;
-      case 'H': v = ms_of_day / 3600000; break;
-      case 'm': v = ms_of_day / 60000 % 60; break;
-      case 's': v = ms_of_day / 1000 % 60; break;
-      default: v = ms_of_day % 1000; break;
+      case 'y':
+        v = year;
+        break;
+      case 'M':
+        v = month;
+        break;
+      case 'd':
+        v = day;
+        break;
+      case 'H':
+        v = ms_of_day / 3600000;
+        break;
+      case 'm':
+        v = ms_of_day / 60000 % 60;
+        break;
+      case 's':
+        v = ms_of_day / 1000 % 60;
+        break;
+      default:
+        v = ms_of_day % 1000;
+        break;
     }
     char buf[32];
     std::snprintf(buf, sizeof buf, "%0*lld", p.width, static_cast<long long>(v));

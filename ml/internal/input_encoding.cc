@@ -80,8 +80,8 @@ void InputEncoder::fit(const Dataset& data, Scaling scaling) {
         break;
       case Scaling::kStandard: {
         const double mean = sum[c] / weight;
-        const double var = std::max(0.0, sum_sq[c] / weight - mean * mean) * weight /
-                           std::max(weight - 1.0, 1.0);
+        const double var =
+            std::max(0.0, sum_sq[c] / weight - mean * mean) * weight / std::max(weight - 1.0, 1.0);
         col.offset = mean;
         col.scale = var > 0 ? 1.0 / std::sqrt(var) : 0.0;
         break;

@@ -12,7 +12,8 @@ namespace faultbench::ml::internal {
 // Reads `key values...` lines of a model file.
 class ModelReader {
  public:
-  ModelReader(std::istream& in, std::string source, int line) : in_(in), source_(std::move(source)), line_(line) {}
+  ModelReader(std::istream& in, std::string source, int line)
+      : in_(in), source_(std::move(source)), line_(line) {}
 
   // The values of the next line, which must start with `key`.
   std::vector<std::string> next(const std::string& key);

@@ -118,16 +118,20 @@ TEST(CliMl, EvaluatePrintsTable2RowsPerAlgorithm) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("10-fold cross-validation, seed 1"));
   // Weka 3.6's figures for J48 and Naive Bayes on glass.
-  EXPECT_THAT(r.output, HasSubstr("j48          66.8224      33.1776  0.5500  0.1026  0.2897   48.4507   89.2727"));
-  EXPECT_THAT(r.output, HasSubstr("nb           48.5981      51.4019  0.3168  0.1541  0.3399   72.7766  104.7431"));
+  EXPECT_THAT(
+      r.output,
+      HasSubstr("j48          66.8224      33.1776  0.5500  0.1026  0.2897   48.4507   89.2727"));
+  EXPECT_THAT(
+      r.output,
+      HasSubstr("nb           48.5981      51.4019  0.3168  0.1541  0.3399   72.7766  104.7431"));
 }
 
 TEST(CliMl, EvaluateJsonHasTheTable2Keys) {
   const Result r = faultbench("ml evaluate " + kGlass + " --algorithms j48 --json");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* key : {"\"algorithm\": \"j48\"", "\"correct_pct\"", "\"incorrect_pct\"",
-                          "\"kappa\"", "\"mae\"", "\"rmse\"", "\"rae_pct\"", "\"rrse_pct\"",
-                          "\"build_seconds\""}) {
+  for (const char* key :
+       {"\"algorithm\": \"j48\"", "\"correct_pct\"", "\"incorrect_pct\"", "\"kappa\"", "\"mae\"",
+        "\"rmse\"", "\"rae_pct\"", "\"rrse_pct\"", "\"build_seconds\""}) {
     EXPECT_THAT(r.output, HasSubstr(key));
   }
   EXPECT_THAT(r.output, HasSubstr("66.822429906"));
@@ -136,7 +140,8 @@ TEST(CliMl, EvaluateJsonHasTheTable2Keys) {
 TEST(CliMl, TreePrintsWekasGlassTree) {
   const Result r = faultbench("ml tree " + kGlass);
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.output.rfind("J48 pruned tree\n------------------\n\nBa <= 0.27\n|   Mg <= 2.41\n", 0), 0u);
+  EXPECT_EQ(
+      r.output.rfind("J48 pruned tree\n------------------\n\nBa <= 0.27\n|   Mg <= 2.41\n", 0), 0u);
   EXPECT_THAT(r.output, HasSubstr("Number of Leaves  : \t30"));
   EXPECT_THAT(r.output, HasSubstr("Size of the tree : \t59"));
 }
@@ -159,10 +164,22 @@ TEST(CliMl, BadInputIsOneLineAndExitCodeTwo) {
       "bad.arff", "@relation r\n@attribute x numeric\n@attribute c {a,b}\n@data\n1,a\n2,z\n");
   const Result r = faultbench("ml evaluate " + bad);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("bad.arff:6: column 2 ('c'): 'z' is not one of its nominal values"));
+  EXPECT_THAT(r.output,
+              HasSubstr("bad.arff:6: column 2 ('c'): 'z' is not one of its nominal values"));
   const Result unknown = faultbench("ml evaluate " + kGlass + " --algorithms j48,c45");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_THAT(unknown.output, HasSubstr("unknown algorithm 'c45'"));
   const Result no_sub = faultbench("ml");
   EXPECT_EQ(no_sub.exit_code, 2);
+}
+
+TEST(CliMl, TreeTakesWekasJ48Options) {
+  const Result r =
+      faultbench("ml tree " + std::string(FAULTBENCH_SOURCE_DIR) + "/ml/data/labor.arff -S");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("wage-increase-first-year > 2.5: good (41.73/7.0)"));
+  const Result u = faultbench("ml tree " + kGlass + " -U");
+  EXPECT_THAT(u.output, HasSubstr("J48 unpruned tree"));
+  const Result bad = faultbench("ml tree " + kGlass + " -C 0.9");
+  EXPECT_EQ(bad.exit_code, 2);
 }

@@ -72,8 +72,9 @@ void BM_MlpSynthetic50kx40(benchmark::State& state) {
     mlp.train(data);
     benchmark::DoNotOptimize(mlp);
   }
-  state.counters["rows_x_epochs_per_s"] = benchmark::Counter(
-      static_cast<double>(data.num_rows()) * o.epochs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rows_x_epochs_per_s"] =
+      benchmark::Counter(static_cast<double>(data.num_rows()) * o.epochs,
+                         benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_MlpSynthetic50kx40)
     ->Args({500, 1})

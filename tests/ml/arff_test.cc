@@ -99,22 +99,26 @@ TEST(Arff, GlassDataSetHas214InstancesAndSevenDeclaredClasses) {
 }
 
 TEST(ArffBadInput, ShortRowNamesFileAndLine) {
-  const std::string e = error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n1,x\n2\n");
+  const std::string e =
+      error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n1,x\n2\n");
   EXPECT_EQ(e, "t.arff:6: 1 values, expected 2");
 }
 
 TEST(ArffBadInput, UnknownNominalValueNamesColumnAndLine) {
-  const std::string e = error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n1,z\n");
+  const std::string e =
+      error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n1,z\n");
   EXPECT_EQ(e, "t.arff:5: column 2 ('b'): 'z' is not one of its nominal values");
 }
 
 TEST(ArffBadInput, NonNumberInNumericColumn) {
-  const std::string e = error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n1.5x,y\n");
+  const std::string e =
+      error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n1.5x,y\n");
   EXPECT_EQ(e, "t.arff:5: column 1 ('a'): '1.5x' is not a number");
 }
 
 TEST(ArffBadInput, SparseRowsAreRejectedClearly) {
-  const std::string e = error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n{0 1, 1 y}\n");
+  const std::string e =
+      error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n{0 1, 1 y}\n");
   EXPECT_NE(e.find("t.arff:5: sparse rows"), std::string::npos) << e;
 }
 

@@ -52,9 +52,7 @@ TEST(CsvBadInput, HeaderFaults) {
   EXPECT_THROW(parse("a,b\n1,\"2\n"), base::InputError);
 }
 
-TEST(CsvBadInput, UnknownExtension) {
-  EXPECT_THROW(read_dataset("data.xlsx"), base::InputError);
-}
+TEST(CsvBadInput, UnknownExtension) { EXPECT_THROW(read_dataset("data.xlsx"), base::InputError); }
 
 }  // namespace
 }  // namespace faultbench::ml

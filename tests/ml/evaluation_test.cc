@@ -38,8 +38,7 @@ TEST(JavaRandom, MatchesJavaUtilRandom) {
 
 // Figures worked by hand: priors (3 + 1, 1 + 1) / 6 from the training data, three predictions.
 TEST(Evaluation, SevenFiguresAgainstTheClassPriorPredictor) {
-  const Dataset train =
-      parse("@relation r\n@attribute c {a,b}\n@data\na\na\na\nb\n");
+  const Dataset train = parse("@relation r\n@attribute c {a,b}\n@data\na\na\na\nb\n");
   Evaluation e(train);
   e.set_priors(train);
   e.add({0.8, 0.2}, 0);
@@ -51,8 +50,8 @@ TEST(Evaluation, SevenFiguresAgainstTheClassPriorPredictor) {
   EXPECT_NEAR(e.mean_absolute_error(), 1.1 / 3, 1e-12);
   EXPECT_NEAR(e.root_mean_squared_error(), std::sqrt(0.49 / 3), 1e-12);
   EXPECT_NEAR(e.relative_absolute_error_pct(), 82.5, 1e-10);
-  EXPECT_NEAR(e.root_relative_squared_error_pct(),
-              100 * std::sqrt(0.49 / 3) / std::sqrt(2.0 / 9), 1e-10);
+  EXPECT_NEAR(e.root_relative_squared_error_pct(), 100 * std::sqrt(0.49 / 3) / std::sqrt(2.0 / 9),
+              1e-10);
   EXPECT_EQ(e.confusion(), (std::vector<std::vector<double>>{{1, 1}, {0, 1}}));
   EXPECT_DOUBLE_EQ(e.precision(0), 1.0);
   EXPECT_DOUBLE_EQ(e.recall(0), 0.5);
@@ -122,10 +121,11 @@ TEST_P(WekaCrossValidation, FiguresAreWekas) {
 
 INSTANTIATE_TEST_SUITE_P(
     MissingValues, WekaCrossValidation,
-    ::testing::Values(WekaFigures{"vote.arff", "j48", 419, 0.9224, 0.0611, 0.1748, 12.887, 35.9085},
-                      WekaFigures{"vote.arff", "nb", 392, 0.7949, 0.0995, 0.2977, 20.9815, 61.1406},
-                      WekaFigures{"labor.arff", "j48", 42, 0.4415, 0.3192, 0.4669, 69.7715, 97.7888},
-                      WekaFigures{"labor.arff", "nb", 51, 0.7741, 0.1042, 0.2637, 22.7763, 55.2266}),
+    ::testing::Values(
+        WekaFigures{"vote.arff", "j48", 419, 0.9224, 0.0611, 0.1748, 12.887, 35.9085},
+        WekaFigures{"vote.arff", "nb", 392, 0.7949, 0.0995, 0.2977, 20.9815, 61.1406},
+        WekaFigures{"labor.arff", "j48", 42, 0.4415, 0.3192, 0.4669, 69.7715, 97.7888},
+        WekaFigures{"labor.arff", "nb", 51, 0.7741, 0.1042, 0.2637, 22.7763, 55.2266}),
     [](const auto& info) {
       std::string name = std::string(info.param.data).substr(0, 4);
       name.push_back('_');

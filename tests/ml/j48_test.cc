@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "ml/arff.h"
+#include "ml/evaluation.h"
 #include "ml/internal/c45.h"
 
 namespace faultbench::ml {
@@ -295,6 +296,47 @@ Number of Leaves  : 	3
 
 Size of the tree : 	5
 )");
+}
+
+}  // namespace
+}  // namespace faultbench::ml
+
+namespace faultbench::ml {
+namespace {
+
+// Weka 3.6 `J48 -S` (no subtree raising) on labour: raising is what keeps the default's third
+// leaf, so without it the tree is Weka's two-leaf one.
+TEST(J48, WithoutSubtreeRaisingLaborTreeIsWekas) {
+  J48Options o;
+  o.subtree_raising = false;
+  J48 j48(o);
+  j48.train(read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/labor.arff"));
+  EXPECT_EQ(j48.to_string(), R"(J48 pruned tree
+------------------
+
+wage-increase-first-year <= 2.5: bad (15.27/2.27)
+wage-increase-first-year > 2.5: good (41.73/7.0)
+
+Number of Leaves  : 	2
+
+Size of the tree : 	3
+)");
+}
+
+// Weka 3.6 `J48 -C 0.1 -M 5 -x 10 -s 1` on the voting records: 5 leaves, size 9, 416 correct.
+TEST(J48, ConfidenceAndMinimumLeafSizeAreWekas) {
+  J48Options o;
+  o.confidence = 0.1;
+  o.min_num_obj = 5;
+  const Dataset vote = read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/vote.arff");
+  J48 j48(o);
+  j48.train(vote);
+  EXPECT_EQ(j48.num_leaves(), 5u);
+  EXPECT_EQ(j48.tree_size(), 9u);
+  const Evaluation e = cross_validate([&] { return std::make_unique<J48>(o); }, vote, 10, 1);
+  EXPECT_EQ(e.correct(), 416.0);
+  EXPECT_NEAR(e.kappa(), 0.908, 5e-5);
+  EXPECT_NEAR(e.root_relative_squared_error_pct(), 39.0424, 5e-5);
 }
 
 }  // namespace

@@ -98,7 +98,8 @@ TEST(Mlp, SeparatesALineWithWekasDefaultLayout) {
 
 // XOR needs the hidden layer: a linear model cannot separate it.
 TEST(Mlp, LearnsXor) {
-  std::string text = "@relation xor\n@attribute a numeric\n@attribute b numeric\n@attribute c {f,t}\n@data\n";
+  std::string text =
+      "@relation xor\n@attribute a numeric\n@attribute b numeric\n@attribute c {f,t}\n@data\n";
   for (int rep = 0; rep < 5; ++rep) text += "0,0,f\n0,1,t\n1,0,t\n1,1,f\n";
   MlpOptions o;
   o.hidden = {4};
@@ -142,7 +143,8 @@ TEST(NumericLearners, SavedModelsPredictIdentically) {
     model->save(path);
     const auto loaded = load_classifier(path);
     EXPECT_EQ(loaded->algorithm(), name);
-    for (const auto& row : d.rows) EXPECT_EQ(loaded->distribution(row), model->distribution(row)) << name;
+    for (const auto& row : d.rows)
+      EXPECT_EQ(loaded->distribution(row), model->distribution(row)) << name;
   }
   SvmOptions p;
   p.probability = true;

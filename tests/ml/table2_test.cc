@@ -21,8 +21,7 @@ class Table2 : public ::testing::TestWithParam<Reference> {};
 TEST_P(Table2, GlassCrossValidationIsNearTheReference) {
   const Reference ref = GetParam();
   const Dataset glass = read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/glass.arff");
-  const Evaluation e =
-      cross_validate([&] { return make_classifier(ref.algorithm); }, glass, 10, 1);
+  const Evaluation e = cross_validate([&] { return make_classifier(ref.algorithm); }, glass, 10, 1);
   EXPECT_NEAR(e.correct_pct(), ref.correct_pct, 3.0) << ref.algorithm;
   EXPECT_NEAR(e.kappa(), ref.kappa, 0.05) << ref.algorithm;
   EXPECT_NEAR(e.correct_pct() + e.incorrect_pct(), 100.0, 1e-9);
