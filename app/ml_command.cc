@@ -75,6 +75,13 @@ int evaluate(const MlArguments& args) {
   if (args.json) {
     nlohmann::json out = nlohmann::json::array();
     for (const Row& r : rows) {
+      nlohmann::json classes = nlohmann::json::array();
+      for (std::size_t k = 0; k < r.eval.num_classes(); ++k) {
+        classes.push_back({{"class", r.eval.class_names()[k]},
+                           {"precision", r.eval.precision(k)},
+                           {"recall", r.eval.recall(k)},
+                           {"f_measure", r.eval.f_measure(k)}});
+      }
       out.push_back({{"algorithm", r.algorithm},
                      {"correct_pct", r.eval.correct_pct()},
                      {"incorrect_pct", r.eval.incorrect_pct()},
@@ -84,7 +91,8 @@ int evaluate(const MlArguments& args) {
                      {"rae_pct", r.eval.relative_absolute_error_pct()},
                      {"rrse_pct", r.eval.root_relative_squared_error_pct()},
                      {"build_seconds", r.build_seconds},
-                     {"confusion", r.eval.confusion()}});
+                     {"confusion", r.eval.confusion()},
+                     {"classes", classes}});
     }
     std::cout << out.dump(2) << '\n';
     return 0;

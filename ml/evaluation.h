@@ -30,6 +30,8 @@ class Evaluation {
   void add_predictions(const Classifier& model, const Dataset& test);
 
   std::size_t num_classes() const { return num_classes_; }
+  // The class values, in the order of the confusion matrix.
+  const std::vector<std::string>& class_names() const { return class_names_; }
   double total_weight() const { return with_class_; }
   double correct() const { return correct_; }
   double correct_pct() const;

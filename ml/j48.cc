@@ -145,8 +145,9 @@ std::unique_ptr<C45Node> read_node(internal::ModelReader& in, const Dataset& h, 
 std::string weka_decimal(double value, int decimals) {
   const double scaled = value * std::pow(10.0, decimals);
   if (!(std::fabs(scaled) < 9.2e18)) return internal::format_number(value);
-  const long long p = scaled > 0 ? static_cast<long long>(scaled + 0.5)
-                                 : -static_cast<long long>(std::fabs(scaled) + 0.5);
+  // Java's (long)(x + 0.5) truncation, as Weka rounds, not lround's half-away rule.
+  const long long p = scaled > 0 ? static_cast<long long>(scaled + 0.5)               // NOLINT
+                                 : -static_cast<long long>(std::fabs(scaled) + 0.5);  // NOLINT
   std::string digits = std::to_string(p < 0 ? -p : p);
   if (decimals > 0) {
     if (digits.size() <= static_cast<std::size_t>(decimals)) {

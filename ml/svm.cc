@@ -49,7 +49,9 @@ void append_nodes(const double* x, std::size_t width, std::vector<svm_node>* nod
 
 template <typename T>
 T* c_array(std::size_t n) {
-  T* p = static_cast<T*>(std::calloc(n == 0 ? 1 : n, sizeof(T)));
+  // T may itself be a pointer (LIBSVM's arrays of rows): sizeof(T) is meant.
+  T* p = static_cast<T*>(
+      std::calloc(n == 0 ? 1 : n, sizeof(T)));  // NOLINT(bugprone-sizeof-expression)
   FB_CHECK(p != nullptr);
   return p;
 }
@@ -125,7 +127,8 @@ std::vector<double> Svm::do_distribution(const std::vector<double>& row) const {
     return dist;
   }
   // One-vs-one votes, normalised (Weka SMO's distribution without logistic models).
-  std::vector<double> decision(static_cast<std::size_t>(k * (k - 1) / 2));
+  const int pairs = k * (k - 1) / 2;
+  std::vector<double> decision(static_cast<std::size_t>(pairs));
   svm_predict_values(m, nodes.data(), decision.data());
   std::size_t pair = 0;
   for (int i = 0; i < k; ++i) {
@@ -133,7 +136,7 @@ std::vector<double> Svm::do_distribution(const std::vector<double>& row) const {
       dist[static_cast<std::size_t>(m->label[decision[pair] > 0 ? i : j])] += 1.0;
     }
   }
-  for (double& d : dist) d /= static_cast<double>(k * (k - 1) / 2);
+  for (double& d : dist) d /= static_cast<double>(pairs);
   return dist;
 }
 
@@ -167,6 +170,7 @@ void Svm::write_model(std::ostream& out) const {
   }
   for (int i = 0; i < l; ++i) {
     std::vector<double> v;
+    v.reserve(static_cast<std::size_t>(k - 1));
     for (int j = 0; j < k - 1; ++j) v.push_back(m->sv_coef[j][i]);
     for (const svm_node* p = m->SV[i]; p->index != -1; ++p) {
       v.push_back(p->index);

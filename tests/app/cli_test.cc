@@ -135,6 +135,9 @@ TEST(CliMl, EvaluateJsonHasTheTable2Keys) {
     EXPECT_THAT(r.output, HasSubstr(key));
   }
   EXPECT_THAT(r.output, HasSubstr("66.822429906"));
+  // Weka's per-class detail for J48 on glass: headlamps recall 23 / 29.
+  EXPECT_THAT(r.output, HasSubstr("\"class\": \"headlamps\""));
+  EXPECT_THAT(r.output, HasSubstr("\"recall\": 0.793103448"));
 }
 
 TEST(CliMl, TreePrintsWekasGlassTree) {

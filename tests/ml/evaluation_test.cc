@@ -95,6 +95,15 @@ TEST(Evaluation, J48CrossValidationOnGlassIsWekas) {
       {0, 0, 0, 0, 0, 0, 0},   {0, 2, 0, 0, 10, 0, 1},  {1, 1, 0, 0, 0, 7, 0},
       {3, 2, 0, 0, 0, 1, 23}};
   EXPECT_EQ(e.confusion(), weka_confusion);
+  // Weka's "Detailed Accuracy By Class" (-i): precision, recall, F-measure per class.
+  const double weka_prf[7][3] = {
+      {0.667, 0.714, 0.69}, {0.653, 0.618, 0.635}, {0.4, 0.353, 0.375},  {0, 0, 0},
+      {0.833, 0.769, 0.8},  {0.538, 0.778, 0.636}, {0.852, 0.793, 0.821}};
+  for (std::size_t k = 0; k < 7; ++k) {
+    EXPECT_NEAR(e.precision(k), weka_prf[k][0], 5e-4) << k;
+    EXPECT_NEAR(e.recall(k), weka_prf[k][1], 5e-4) << k;
+    EXPECT_NEAR(e.f_measure(k), weka_prf[k][2], 5e-4) << k;
+  }
 }
 
 // Weka 3.6's 10-fold CV (-s 1) where missing values and nominal attributes decide the result.
