@@ -33,7 +33,7 @@ Dataset parse_csv(std::istream& in, const std::string& source) {
     if (!raw.empty() && raw.back() == '\r') raw.pop_back();
     if (internal::trim(raw).empty()) continue;
     std::string error;
-    auto row = internal::split_cells(raw, ',', &error);
+    auto row = internal::split_cells(raw, ',', &error, internal::Quoting::kCsv);
     if (!row) fail(source, line, error);
     if (!have_header) {
       for (const auto& t : *row) {

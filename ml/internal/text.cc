@@ -19,7 +19,7 @@ std::string lower(std::string_view s) {
 }
 
 std::optional<std::vector<Token>> split_cells(std::string_view line, char separator,
-                                              std::string* error) {
+                                              std::string* error, Quoting quoting) {
   std::vector<Token> cells;
   std::size_t i = 0;
   const std::size_t n = line.size();
@@ -32,7 +32,10 @@ std::optional<std::vector<Token>> split_cells(std::string_view line, char separa
       bool closed = false;
       while (i < n) {
         const char c = line[i++];
-        if (c == '\\' && i < n) {
+        if (quoting == Quoting::kCsv && c == quote && i < n && line[i] == quote) {
+          token.text += quote;
+          ++i;
+        } else if (quoting == Quoting::kArff && c == '\\' && i < n) {
           const char e = line[i++];
           token.text += e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e;
         } else if (c == quote) {

@@ -19,10 +19,14 @@ struct Token {
   bool quoted = false;
 };
 
+// How quoted cells escape their quote: ARFF with a backslash (`'it\'s'`), CSV as RFC 4180
+// by doubling it (`"say ""hi"""`, backslashes literal).
+enum class Quoting { kArff, kCsv };
+
 // Splits a line at `separator` outside quotes (' or "), trimming blanks around unquoted cells.
 // Returns nullopt with `error` set when a quote is not closed.
 std::optional<std::vector<Token>> split_cells(std::string_view line, char separator,
-                                              std::string* error);
+                                              std::string* error, Quoting quoting = Quoting::kArff);
 
 // Parses a whole string as a double (leading/trailing blanks allowed); nullopt if it is not one.
 std::optional<double> parse_number(std::string_view text);

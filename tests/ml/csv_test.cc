@@ -30,6 +30,16 @@ TEST(Csv, InfersNumericAndNominalColumnsWithMissingValues) {
   EXPECT_EQ(d.class_index, 2u);
 }
 
+// Quotes as the telemetry recorder writes them (RFC 4180): doubled inside a quoted cell.
+TEST(Csv, QuotedCellsDoubleTheirQuotes) {
+  const Dataset d = parse(
+      "%time,field.header.frame_id,x\n1,\"os1,sensor\",2\n"
+      "2,\"say \"\"hi\"\" C:\\tmp\",3\n");
+  ASSERT_EQ(d.num_rows(), 2u);
+  EXPECT_EQ(d.attributes[0].name, "%time");
+  EXPECT_EQ(d.attributes[1].values, (std::vector<std::string>{"os1,sensor", "say \"hi\" C:\\tmp"}));
+}
+
 TEST(CsvBadInput, ShortAndLongRowsNameFileAndLine) {
   try {
     parse("a,b\n1,2\n\n3\n");
