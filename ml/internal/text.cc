@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 
 namespace faultbench::ml::internal {
@@ -77,6 +78,8 @@ std::optional<double> parse_number(std::string_view text) {
 }
 
 std::string format_number(double v) {
+  // Java's spelling, which Weka parses (it does not read C's "inf").
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
   char buf[64];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, end);

@@ -31,7 +31,7 @@ std::optional<std::vector<Token>> split_cells(std::string_view line, char separa
 // Parses a whole string as a double (leading/trailing blanks allowed); nullopt if it is not one.
 std::optional<double> parse_number(std::string_view text);
 
-// The shortest decimal text that reads back as the same double ("0.27", "1.0E-5" style avoided).
+// The shortest decimal text that reads back as the same double; infinities as Java spells them.
 std::string format_number(double v);
 
 // Strips blanks at both ends.

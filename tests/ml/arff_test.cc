@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -87,6 +88,17 @@ TEST(Arff, WrittenFileReadsBackIdentically) {
   EXPECT_EQ(e.weights, d.weights);
   EXPECT_NE(out.str().find("@attribute 'temp C' numeric"), std::string::npos);
   EXPECT_NE(out.str().find("'2024-02-29 12:30'"), std::string::npos);
+}
+
+// Lidar ranges can be infinite: written as Java spells them, so that Weka reads them.
+TEST(Arff, InfinitiesAreWrittenAsJavaSpellsThem) {
+  const Dataset d = parse("@relation r\n@attribute range numeric\n@data\ninf\n-Infinity\n0.5\n");
+  std::ostringstream out;
+  write_arff(d, out);
+  EXPECT_NE(out.str().find("@data\nInfinity\n-Infinity\n0.5\n"), std::string::npos) << out.str();
+  const Dataset e = parse(out.str());
+  EXPECT_EQ(e.rows[0][0], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(e.rows[1][0], -std::numeric_limits<double>::infinity());
 }
 
 TEST(Arff, GlassDataSetHas214InstancesAndSevenDeclaredClasses) {

@@ -112,7 +112,7 @@ TEST(Mlp, LearnsXor) {
   EXPECT_EQ(model.predict({1, 1, kMissing}), 0u);
 }
 
-TEST(Mlp, SameSeedSameModelAndBatchesAreEquivalentInLayout) {
+TEST(Mlp, SameSeedGivesTheSameModelAndBatchesAlsoLearn) {
   const Dataset d = parse(kLine);
   Mlp a, b;
   a.train(d);
