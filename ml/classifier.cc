@@ -85,7 +85,12 @@ std::unique_ptr<Classifier> load_classifier(const std::string& path) {
                            std::to_string(kFormatVersion) + ")");
   }
   in.ignore(1 << 20, '\n');
-  std::unique_ptr<Classifier> model = make_classifier(algorithm);
+  std::unique_ptr<Classifier> model;
+  try {
+    model = make_classifier(algorithm);
+  } catch (const base::InputError& e) {
+    throw base::InputError(path + ":1: " + e.what());
+  }
   internal::ModelReader reader(in, path, 1);
   const std::size_t class_index = reader.count("class_index");
   const std::size_t header_lines = reader.count("header_lines");

@@ -221,6 +221,17 @@ TEST(J48, SavedModelPredictsIdentically) {
   }
 }
 
+TEST(J48, ModelOfAnUnknownAlgorithmNamesTheFile) {
+  const std::string path = ::testing::TempDir() + "/c45.model";
+  std::ofstream(path) << "faultbench-ml-model 1 c45\n";
+  try {
+    load_classifier(path);
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":1: unknown algorithm 'c45'", 0), 0u) << e.what();
+  }
+}
+
 TEST(J48, CorruptModelFileNamesFileAndLine) {
   const std::string path = ::testing::TempDir() + "/bad.model";
   std::ofstream(path) << "faultbench-ml-model 1 j48\nclass_index 0\nheader_lines 1\n@relation x\n";
