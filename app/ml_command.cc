@@ -135,8 +135,7 @@ int train(const MlArguments& args) {
 
 int predict(const MlArguments& args) {
   const auto model = ml::load_classifier(args.model);
-  const ml::Dataset data = ml::read_dataset(args.data);
-  ml::require_same_header(model->header(), data, args.data);
+  const ml::Dataset data = ml::conform_to(model->header(), ml::read_dataset(args.data), args.data);
   const auto& labels = model->header().class_attribute().values;
   nlohmann::json out = nlohmann::json::array();
   if (!args.json)

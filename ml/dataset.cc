@@ -71,4 +71,42 @@ void require_same_header(const Dataset& header, const Dataset& other, const std:
   }
 }
 
+Dataset conform_to(const Dataset& header, const Dataset& other, const std::string& what) {
+  if (header.attributes.size() != other.attributes.size()) {
+    throw base::InputError(what + ": " + std::to_string(other.attributes.size()) +
+                           " attributes, the model expects " +
+                           std::to_string(header.attributes.size()));
+  }
+  const std::size_t n = header.attributes.size();
+  std::vector<std::vector<double>> remap(n);  // per nominal attribute: other's index -> header's
+  for (std::size_t a = 0; a < n; ++a) {
+    const Attribute& x = header.attributes[a];
+    const Attribute& y = other.attributes[a];
+    if (x.name != y.name || x.is_numeric() != y.is_numeric() || x.is_nominal() != y.is_nominal()) {
+      throw base::InputError(what + ": attribute " + std::to_string(a + 1) + " ('" + y.name +
+                             "') differs from the model's ('" + x.name + "')");
+    }
+    if (!x.is_nominal()) continue;
+    for (const std::string& v : y.values) {
+      const auto i = x.index_of(v);
+      if (!i) {
+        throw base::InputError(what + ": attribute '" + y.name + "' has the value '" + v +
+                               "', which the model does not know");
+      }
+      remap[a].push_back(static_cast<double>(*i));
+    }
+  }
+  Dataset out = header.empty_copy();
+  out.relation = other.relation;
+  for (std::size_t r = 0; r < other.num_rows(); ++r) {
+    std::vector<double> row = other.rows[r];
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!remap[a].empty() && !is_missing(row[a]))
+        row[a] = remap[a][static_cast<std::size_t>(row[a])];
+    }
+    out.add_row(std::move(row), other.weights[r]);
+  }
+  return out;
+}
+
 }  // namespace faultbench::ml

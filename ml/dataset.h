@@ -65,4 +65,10 @@ void require_classifiable(const Dataset& data, const std::string& what);
 // a model trained on one applies to the other. Throws base::InputError naming `what` otherwise.
 void require_same_header(const Dataset& header, const Dataset& other, const std::string& what);
 
+// `other` laid out as `header`: the same attributes by name and kind, its nominal values
+// re-indexed to the header's (CSV files declare values in order of appearance, so two files of
+// one kind may list them differently). Throws base::InputError naming `what` and the attribute
+// or value that does not fit.
+Dataset conform_to(const Dataset& header, const Dataset& other, const std::string& what);
+
 }  // namespace faultbench::ml

@@ -286,12 +286,13 @@ Evaluation percentage_split(const ClassifierFactory& make, const Dataset& data, 
 }
 
 Evaluation train_test(const ClassifierFactory& make, const Dataset& train, const Dataset& test) {
-  require_same_header(train, test, test.relation.empty() ? "test data" : test.relation);
+  const Dataset conformed =
+      conform_to(train, test, test.relation.empty() ? "test data" : test.relation);
   Evaluation eval(train);
   eval.set_priors(train);
   std::unique_ptr<Classifier> model = make();
   model->train(train);
-  eval.add_predictions(*model, test);
+  eval.add_predictions(*model, conformed);
   return eval;
 }
 

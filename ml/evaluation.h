@@ -80,7 +80,7 @@ Evaluation cross_validate(const ClassifierFactory& make, const Dataset& data, in
 Evaluation percentage_split(const ClassifierFactory& make, const Dataset& data, double percent,
                             std::int64_t seed);
 
-// Train on `train`, test on `test` (which must have the same header).
+// Train on `train`, test on `test` (the same attributes; nominal values matched by label).
 Evaluation train_test(const ClassifierFactory& make, const Dataset& train, const Dataset& test);
 
 // The instances of `data` in Weka's cross-validation order for `seed` (shuffled, stratified),

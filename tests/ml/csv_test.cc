@@ -40,6 +40,26 @@ TEST(Csv, QuotedCellsDoubleTheirQuotes) {
   EXPECT_EQ(d.attributes[1].values, (std::vector<std::string>{"os1,sensor", "say \"hi\" C:\\tmp"}));
 }
 
+// Two CSV files of one kind list their nominal values in different orders: a test set is
+// conformed to the training header by label.
+TEST(Csv, TestSetsConformToTheTrainingHeaderByLabel) {
+  const Dataset train = parse("x,fault\n1,none\n2,lidar\n");
+  const Dataset test = parse("x,fault\n3,lidar\n4,none\n5,?\n");
+  const Dataset t = conform_to(train, test, "test.csv");
+  EXPECT_EQ(t.attributes[1].values, train.attributes[1].values);
+  EXPECT_EQ(t.rows[0][1], 1.0);
+  EXPECT_EQ(t.rows[1][1], 0.0);
+  EXPECT_TRUE(is_missing(t.rows[2][1]));
+  const Dataset unknown = parse("x,fault\n3,imu\n");
+  try {
+    conform_to(train, unknown, "test.csv");
+    FAIL();
+  } catch (const base::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "test.csv: attribute 'fault' has the value 'imu', which the model does not know");
+  }
+}
+
 TEST(CsvBadInput, ShortAndLongRowsNameFileAndLine) {
   try {
     parse("a,b\n1,2\n\n3\n");
