@@ -13,7 +13,9 @@
 #include "app/run_command.h"
 #include "base/error.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"faultbench: simulation-in-the-loop fault-injection test bench for mobile robots"};
   app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
   app.require_subcommand(1);
@@ -25,16 +27,25 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  for (const auto& command : commands) {
+    if (command.parser->parsed()) return command.run();
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   try {
-    for (const auto& command : commands) {
-      if (command.parser->parsed()) return command.run();
-    }
+    return run(argc, argv);
   } catch (const faultbench::base::InputError& e) {
     std::cerr << "faultbench: error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "faultbench: unexpected failure: " << e.what() << '\n';
     return 1;
+  } catch (...) {
+    std::cerr << "faultbench: unexpected failure\n";
+    return 1;
   }
-  return 0;
 }

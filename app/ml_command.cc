@@ -14,6 +14,7 @@
 #include "ml/csv.h"
 #include "ml/evaluation.h"
 #include "ml/j48.h"
+#include "ml/mlp.h"
 
 namespace faultbench::app {
 
@@ -29,8 +30,31 @@ struct MlArguments {
   bool json = false;
   std::string algorithm = "j48";
   ml::J48Options j48;
+  ml::MlpOptions mlp;
+  std::string mlp_hidden;  // comma-separated units per hidden layer
   std::string model;
 };
+
+// A classifier by name, the MLP with the options given on the command line.
+std::unique_ptr<ml::Classifier> make(const std::string& name, const MlArguments& args) {
+  if (name != "mlp") return ml::make_classifier(name);
+  ml::MlpOptions options = args.mlp;
+  std::stringstream in(args.mlp_hidden);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    int units = 0;
+    try {
+      units = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || units < 1) {
+      throw base::InputError("--mlp-hidden: '" + item + "' is not a positive number of units");
+    }
+    options.hidden.push_back(units);
+  }
+  return std::make_unique<ml::Mlp>(options);
+}
 
 std::vector<std::string> split_list(const std::string& list) {
   std::vector<std::string> out;
@@ -51,7 +75,7 @@ struct Row {
 int evaluate(const MlArguments& args) {
   const ml::Dataset data = ml::read_dataset(args.data);
   const std::vector<std::string> names = split_list(args.algorithms);
-  for (const auto& n : names) ml::make_classifier(n);  // unknown names fail before any work
+  for (const auto& n : names) make(n, args);  // unknown names and options fail before any work
   std::optional<ml::Dataset> test;
   if (!args.test.empty()) test = ml::read_dataset(args.test);
   std::string protocol;
@@ -66,11 +90,11 @@ int evaluate(const MlArguments& args) {
   }
   std::vector<Row> rows;
   for (const auto& name : names) {
-    const ml::ClassifierFactory make = [name] { return ml::make_classifier(name); };
-    ml::Evaluation eval = test         ? ml::train_test(make, data, *test)
-                          : args.split ? ml::percentage_split(make, data, *args.split, args.seed)
-                                       : ml::cross_validate(make, data, args.folds, args.seed);
-    rows.push_back(Row{name, std::move(eval), ml::build_seconds(make, data)});
+    const ml::ClassifierFactory factory = [&name, &args] { return make(name, args); };
+    ml::Evaluation eval = test         ? ml::train_test(factory, data, *test)
+                          : args.split ? ml::percentage_split(factory, data, *args.split, args.seed)
+                                       : ml::cross_validate(factory, data, args.folds, args.seed);
+    rows.push_back(Row{name, std::move(eval), ml::build_seconds(factory, data)});
   }
   if (args.json) {
     nlohmann::json out = nlohmann::json::array();
@@ -125,7 +149,7 @@ int tree(const MlArguments& args) {
 
 int train(const MlArguments& args) {
   const ml::Dataset data = ml::read_dataset(args.data);
-  auto model = ml::make_classifier(args.algorithm);
+  auto model = make(args.algorithm, args);
   model->train(data);
   model->save(args.model);
   std::cout << "trained " << args.algorithm << " on " << data.num_rows() << " instances of "
@@ -214,6 +238,26 @@ Command add_ml_command(CLI::App& app) {
   tn->add_option("-a,--algorithm", args->algorithm, "j48, nb, svm, logistic or mlp")
       ->capture_default_str();
   tn->add_option("-o,--model", args->model, "Model file to write")->required();
+
+  // The MLP's settings, for evaluate and train (Weka's -H, -L, -M, -N).
+  for (CLI::App* cmd : {ev, tn}) {
+    cmd->add_option("--mlp-hidden", args->mlp_hidden,
+                    "MLP hidden layers, units each, comma-separated (default (attributes + "
+                    "classes) / 2 in one layer)");
+    cmd->add_option("--mlp-rate", args->mlp.learning_rate, "MLP learning rate")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-9, 10.0));
+    cmd->add_option("--mlp-momentum", args->mlp.momentum, "MLP momentum")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--mlp-epochs", args->mlp.epochs, "MLP training epochs")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000000));
+    cmd->add_option("--mlp-batch", args->mlp.batch_size,
+                    "MLP rows per weight update (1: Weka's online updates)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000000));
+  }
 
   CLI::App* pr = ml->add_subcommand("predict", "Apply a saved model to a data set");
   pr->add_option("model", args->model, "Model file from `ml train`")

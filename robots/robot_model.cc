@@ -98,7 +98,7 @@ Inertial to_inertial(const urdf::Inertial& in, const std::string& where) {
   out.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   if (!(out.mass > 0.0)) throw base::InputError(where + ": mass must be > 0");
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(out.inertia);
-  const Eigen::Vector3d d = eig.eigenvalues();
+  const Eigen::Vector3d& d = eig.eigenvalues();
   // A physical inertia is positive definite and obeys the triangle inequality.
   if (d.minCoeff() <= 0.0 || d(0) + d(1) < d(2) * (1 - 1e-9)) {
     throw base::InputError(where +

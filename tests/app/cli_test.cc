@@ -186,3 +186,17 @@ TEST(CliMl, TreeTakesWekasJ48Options) {
   const Result bad = faultbench("ml tree " + kGlass + " -C 0.9");
   EXPECT_EQ(bad.exit_code, 2);
 }
+
+TEST(CliMl, MlpSettingsShapeTheTrainedNetwork) {
+  const std::string model = ::testing::TempDir() + "/glass.mlp";
+  const Result t =
+      faultbench("ml train " + kGlass + " -a mlp --mlp-hidden 7,4 --mlp-epochs 20 -o " + model);
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  // The saved model lists its layers: 9 inputs, the two hidden layers, 7 class outputs.
+  std::ifstream in(model);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("9 7 4 7"));
+  const Result bad = faultbench("ml evaluate " + kGlass + " --algorithms mlp --mlp-hidden 7,x");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--mlp-hidden: 'x' is not a positive number of units"));
+}
