@@ -15,6 +15,7 @@
 #include "ml/evaluation.h"
 #include "ml/j48.h"
 #include "ml/mlp.h"
+#include "ml/svm.h"
 
 namespace faultbench::app {
 
@@ -32,11 +33,13 @@ struct MlArguments {
   ml::J48Options j48;
   ml::MlpOptions mlp;
   std::string mlp_hidden;  // comma-separated units per hidden layer
+  ml::SvmOptions svm;
   std::string model;
 };
 
-// A classifier by name, the MLP with the options given on the command line.
+// A classifier by name, the MLP and the SVM with the options given on the command line.
 std::unique_ptr<ml::Classifier> make(const std::string& name, const MlArguments& args) {
+  if (name == "svm") return std::make_unique<ml::Svm>(args.svm);
   if (name != "mlp") return ml::make_classifier(name);
   ml::MlpOptions options = args.mlp;
   std::stringstream in(args.mlp_hidden);
@@ -239,8 +242,14 @@ Command add_ml_command(CLI::App& app) {
       ->capture_default_str();
   tn->add_option("-o,--model", args->model, "Model file to write")->required();
 
-  // The MLP's settings, for evaluate and train (Weka's -H, -L, -M, -N).
+  // The MLP's settings (Weka's -H, -L, -M, -N) and the SVM's, for evaluate and train.
   for (CLI::App* cmd : {ev, tn}) {
+    cmd->add_option("--svm-c", args->svm.c, "SVM soft-margin cost")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-9, 1e9));
+    cmd->add_flag("--svm-probability", args->svm.probability,
+                  "SVM class distributions from LIBSVM's probability estimates (Platt scaling) "
+                  "instead of one-vs-one vote shares");
     cmd->add_option("--mlp-hidden", args->mlp_hidden,
                     "MLP hidden layers, units each, comma-separated (default (attributes + "
                     "classes) / 2 in one layer)");

@@ -200,3 +200,17 @@ TEST(CliMl, MlpSettingsShapeTheTrainedNetwork) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("--mlp-hidden: 'x' is not a positive number of units"));
 }
+
+TEST(CliMl, SvmProbabilityEstimatesChangeTheDistributions) {
+  const Result votes = faultbench("ml evaluate " + kGlass + " --algorithms svm --json");
+  const Result platt =
+      faultbench("ml evaluate " + kGlass + " --algorithms svm --svm-probability --json");
+  ASSERT_EQ(votes.exit_code, 0) << votes.output;
+  ASSERT_EQ(platt.exit_code, 0) << platt.output;
+  // Same training, other class distributions: the error figures differ.
+  const auto mae = [](const std::string& json) {
+    const auto at = json.find("\"mae\": ");
+    return json.substr(at, json.find(',', at) - at);
+  };
+  EXPECT_NE(mae(votes.output), mae(platt.output));
+}
