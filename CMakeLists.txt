@@ -34,6 +34,7 @@ add_subdirectory(sim/nav)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(ml)
+add_subdirectory(kb)
 add_subdirectory(app)
 
 enable_testing()

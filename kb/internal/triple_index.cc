@@ -1,0 +1,175 @@
+#include "kb/internal/triple_index.h"
+
+#include "base/check.h"
+
+namespace faultbench::kb::internal {
+
+namespace {
+
+constexpr std::uint32_t kTombstone = 0xfffffffeu;
+
+std::size_t hash_of(const Triple& t) {
+  // 64-bit mix of the three ids (a SplitMix64 finaliser), so linear probing stays short.
+  std::uint64_t h = (std::uint64_t{t.s} << 32) ^ (std::uint64_t{t.p} << 16) ^ t.o;
+  h ^= std::uint64_t{t.p} * 0x9e3779b97f4a7c15ull;
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  h ^= h >> 31;
+  return static_cast<std::size_t>(h);
+}
+
+TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
+
+}  // namespace
+
+std::size_t TripleIndex::find_slot(const Triple& t) const {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t i = hash_of(t) & mask;
+  std::size_t first_tombstone = slots_.size();
+  for (;;) {
+    const RowId id = slots_[i];
+    if (id == kNoRow) return first_tombstone < slots_.size() ? first_tombstone : i;
+    if (id == kTombstone) {
+      if (first_tombstone == slots_.size()) first_tombstone = i;
+    } else {
+      const Row& r = row(id);
+      if (r.s == t.s && r.p == t.p && r.o == t.o) return i;
+    }
+    i = (i + 1) & mask;
+  }
+}
+
+void TripleIndex::grow_hash() {
+  std::size_t capacity = slots_.empty() ? 16 : slots_.size();
+  // Grow only when live rows fill half; otherwise rehashing just clears tombstones.
+  while (size_ * 2 >= capacity) capacity *= 2;
+  slots_.assign(capacity, kNoRow);
+  used_slots_ = 0;
+  const std::size_t mask = capacity - 1;
+  for (RowId id = 0; id < row_count_; ++id) {
+    const Row& r = row(id);
+    if (r.s == kAnyTerm) continue;
+    std::size_t i = hash_of(Triple{r.s, r.p, r.o}) & mask;
+    while (slots_[i] != kNoRow) i = (i + 1) & mask;
+    slots_[i] = id;
+    ++used_slots_;
+  }
+}
+
+void TripleIndex::link(RowId id) {
+  Row& r = row(id);
+  const Triple t{r.s, r.p, r.o};
+  for (int pos = 0; pos < 3; ++pos) {
+    const TermId bound = position(t, pos);
+    std::vector<RowId>& heads = heads_for(pos, bound);
+    const TermId term = bound & ~kLiteralIdBit;
+    if (term >= heads.size()) heads.resize(std::size_t{term} + term / 4 + 16, kNoRow);
+    r.next[pos] = heads[term];
+    heads[term] = id;
+  }
+}
+
+bool TripleIndex::insert(const Triple& t) {
+  FB_CHECK(t.s != kAnyTerm && t.p != kAnyTerm && t.o != kAnyTerm);
+  FB_CHECK(!is_literal_id(t.s) && !is_literal_id(t.p));
+  // Linear probing over 4-byte slots stays within a cache line or two up to 80 % load.
+  if ((used_slots_ + 1) * 5 > slots_.size() * 4) grow_hash();
+  const std::size_t slot = find_slot(t);
+  if (slots_[slot] != kNoRow && slots_[slot] != kTombstone) return false;
+  FB_CHECK(row_count_ < kTombstone);
+  if ((row_count_ >> kPageBits) == pages_.size()) {
+    pages_.push_back(std::make_unique<Row[]>(kPageSize));
+  }
+  const RowId id = row_count_++;
+  row(id) = Row{t.s, t.p, t.o, {kNoRow, kNoRow, kNoRow}};
+  link(id);
+  if (slots_[slot] == kNoRow) ++used_slots_;
+  slots_[slot] = id;
+  ++size_;
+  return true;
+}
+
+bool TripleIndex::erase(const Triple& t) {
+  if (slots_.empty()) return false;
+  const std::size_t slot = find_slot(t);
+  const RowId id = slots_[slot];
+  if (id == kNoRow || id == kTombstone) return false;
+  row(id).s = kAnyTerm;
+  slots_[slot] = kTombstone;
+  --size_;
+  if (row_count_ >= 1024 && size_ * 2 < row_count_) compact();
+  return true;
+}
+
+bool TripleIndex::contains(const Triple& t) const {
+  if (slots_.empty()) return false;
+  const RowId id = slots_[find_slot(t)];
+  return id != kNoRow && id != kTombstone;
+}
+
+void TripleIndex::compact() {
+  RowId kept = 0;
+  for (RowId id = 0; id < row_count_; ++id) {
+    const Row& r = row(id);
+    if (r.s != kAnyTerm) row(kept++) = r;
+  }
+  row_count_ = kept;
+  pages_.resize((std::size_t{kept} + kPageSize - 1) >> kPageBits);
+  for (auto& heads : heads_) heads.assign(heads.size(), kNoRow);
+  literal_heads_.assign(literal_heads_.size(), kNoRow);
+  for (RowId id = 0; id < row_count_; ++id) link(id);
+  grow_hash();
+}
+
+void TripleIndex::for_each(const TriplePattern& pattern,
+                           const std::function<void(const Triple&)>& visit) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    if (contains(pattern)) visit(pattern);
+    return;
+  }
+  const auto matches = [&pattern](const Row& r) {
+    return r.s != kAnyTerm && (pattern.p == kAnyTerm || r.p == pattern.p) &&
+           (pattern.o == kAnyTerm || r.o == pattern.o) &&
+           (pattern.s == kAnyTerm || r.s == pattern.s);
+  };
+  const int pos = pattern.s != kAnyTerm   ? 0
+                  : pattern.o != kAnyTerm ? 2
+                  : pattern.p != kAnyTerm ? 1
+                                          : -1;
+  if (pos < 0) {
+    for (RowId id = 0; id < row_count_; ++id) {
+      const Row& r = row(id);
+      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
+    }
+    return;
+  }
+  const TermId bound = position(pattern, pos);
+  const std::vector<RowId>& heads = heads_for(pos, bound);
+  const TermId term = bound & ~kLiteralIdBit;
+  if (term >= heads.size()) return;
+  for (RowId id = heads[term]; id != kNoRow;) {
+    const Row& r = row(id);
+    if (matches(r)) visit(Triple{r.s, r.p, r.o});
+    id = r.next[pos];
+  }
+}
+
+void TripleIndex::clear() {
+  pages_.clear();
+  row_count_ = 0;
+  size_ = 0;
+  slots_.clear();
+  used_slots_ = 0;
+  for (auto& heads : heads_) heads.clear();
+  literal_heads_.clear();
+}
+
+std::size_t TripleIndex::memory_bytes() const {
+  std::size_t bytes = pages_.size() * kPageSize * sizeof(Row) + slots_.capacity() * sizeof(RowId);
+  for (const auto& heads : heads_) bytes += heads.capacity() * sizeof(RowId);
+  return bytes + literal_heads_.capacity() * sizeof(RowId);
+}
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,217 @@
+#include "kb/store.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "base/random.h"
+
+namespace faultbench::kb {
+namespace {
+
+TEST(Dictionary, RoundTripsEveryKindOfTerm) {
+  const std::vector<Term> terms = {
+      Term::iri("http://example.org/robot#Jackal"),
+      Term::blank("b0"),
+      Term::literal("0.5", kXsdDouble),
+      Term::literal("0.5", kXsdFloat),
+      Term::literal("42", kXsdInteger),
+      Term::literal("true", kXsdBoolean),
+      Term::literal("left motor"),
+      Term::literal("2026-12-13T17:00:00Z", kXsdDateTime),
+      Term::lang_literal("moteur", "FR"),
+      Term::literal("P1D", "http://www.w3.org/2001/XMLSchema#duration"),
+  };
+  Dictionary dictionary;
+  std::vector<TermId> ids;
+  for (const Term& t : terms) ids.push_back(dictionary.intern(t));
+  EXPECT_EQ(dictionary.size(), terms.size());
+  EXPECT_EQ(std::set<TermId>(ids.begin(), ids.end()).size(), terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    EXPECT_NE(ids[i], kAnyTerm);
+    EXPECT_EQ(dictionary.term(ids[i]), terms[i]);
+    EXPECT_EQ(dictionary.intern(terms[i]), ids[i]);
+    EXPECT_EQ(dictionary.find(terms[i]), ids[i]);
+  }
+  EXPECT_EQ(dictionary.term(ids[8]).language, "fr");
+  EXPECT_FALSE(dictionary.find(Term::literal("0.50", kXsdDouble)));
+  // An IRI and a literal with the same text are different terms.
+  EXPECT_NE(dictionary.intern(Term::literal("http://example.org/robot#Jackal")), ids[0]);
+}
+
+TEST(Dictionary, FreshBlankNodesAvoidLabelsInUse) {
+  Dictionary dictionary;
+  const TermId taken = dictionary.intern(Term::blank("g1"));
+  const TermId fresh = dictionary.fresh_blank();
+  EXPECT_NE(fresh, taken);
+  EXPECT_EQ(dictionary.term(fresh), Term::blank("g2"));
+}
+
+TEST(Term, ReadsNumericAndBooleanValues) {
+  EXPECT_EQ(numeric_value(Term::literal("1.52101", kXsdFloat)), 1.52101);
+  EXPECT_EQ(numeric_value(Term::literal("+3", kXsdInteger)), 3.0);
+  EXPECT_EQ(numeric_value(Term::literal("-1E3", kXsdDouble)), -1000.0);
+  EXPECT_EQ(numeric_value(Term::literal("-INF", kXsdDouble)), -INFINITY);
+  EXPECT_TRUE(std::isnan(*numeric_value(Term::literal("NaN", kXsdDouble))));
+  EXPECT_FALSE(numeric_value(Term::literal("1.5", kXsdInteger)));
+  EXPECT_FALSE(numeric_value(Term::literal("inf", kXsdDouble)));
+  EXPECT_FALSE(numeric_value(Term::literal("1e3", kXsdDecimal)));
+  EXPECT_FALSE(numeric_value(Term::literal("2")));
+  EXPECT_EQ(boolean_value(Term::literal("1", kXsdBoolean)), true);
+  EXPECT_EQ(boolean_value(Term::literal("false", kXsdBoolean)), false);
+  EXPECT_FALSE(boolean_value(Term::literal("yes", kXsdBoolean)));
+}
+
+// A brute-force reference: every triple of the graph, filtered by the pattern.
+std::vector<Triple> reference_match(const std::set<Triple>& graph, const TriplePattern& p) {
+  std::vector<Triple> out;
+  for (const Triple& t : graph) {
+    if ((p.s == kAnyTerm || p.s == t.s) && (p.p == kAnyTerm || p.p == t.p) &&
+        (p.o == kAnyTerm || p.o == t.o)) {
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
+std::vector<Triple> sorted(std::vector<Triple> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+TEST(Store, EveryPatternMatchesABruteForceReference) {
+  base::Rng rng(7);
+  Store store;
+  std::set<Triple> reference;
+  for (int i = 1; i <= 12; ++i)
+    store.intern(Term::iri(std::string("urn:t").append(std::to_string(i))));
+  const auto draw = [&rng]() { return static_cast<TermId>(1 + rng.next_u64() % 12); };
+  for (int i = 0; i < 600; ++i) {
+    const Triple t{draw(), draw(), draw()};
+    EXPECT_EQ(store.add(Graph::kAsserted, t), reference.insert(t).second);
+  }
+  // Remove a third, so the lists also hold removed rows that must be skipped.
+  for (int i = 0; i < 300; ++i) {
+    const Triple t{draw(), draw(), draw()};
+    EXPECT_EQ(store.remove(Graph::kAsserted, t), reference.erase(t) == 1);
+  }
+  ASSERT_EQ(store.size(Graph::kAsserted), reference.size());
+  for (int mask = 0; mask < 8; ++mask) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const TriplePattern p{(mask & 1) ? draw() : kAnyTerm, (mask & 2) ? draw() : kAnyTerm,
+                            (mask & 4) ? draw() : kAnyTerm};
+      EXPECT_EQ(sorted(store.match(Graph::kAsserted, p)), reference_match(reference, p))
+          << "pattern mask " << mask;
+    }
+  }
+  EXPECT_EQ(store.triples(Graph::kAsserted),
+            std::vector<Triple>(reference.begin(), reference.end()));
+}
+
+TEST(Store, KeepsTheThreeGraphsApart) {
+  Store store;
+  const Term jackal = Term::iri("urn:jackal");
+  const Term type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const Term robot = Term::iri("urn:Robot");
+  const Term temperature = Term::iri("urn:motor_temperature");
+  EXPECT_TRUE(store.add(Graph::kAsserted, jackal, type, robot));
+  EXPECT_TRUE(store.add(Graph::kInferred, jackal, type, Term::iri("urn:Thing")));
+  EXPECT_TRUE(store.add(Graph::kLive, jackal, temperature, Term::literal("41.5", kXsdDouble)));
+  // The same fact may sit in two graphs; each keeps its own copy.
+  EXPECT_TRUE(store.add(Graph::kInferred, jackal, type, robot));
+  EXPECT_FALSE(store.add(Graph::kAsserted, jackal, type, robot));
+
+  EXPECT_EQ(store.size(Graph::kAsserted), 1u);
+  EXPECT_EQ(store.size(Graph::kInferred), 2u);
+  EXPECT_EQ(store.size(Graph::kLive), 1u);
+  EXPECT_FALSE(
+      store.contains(Graph::kAsserted, jackal, temperature, Term::literal("41.5", kXsdDouble)));
+  EXPECT_TRUE(store.contains(Graph::kLive, jackal, temperature, Term::literal("41.5", kXsdDouble)));
+
+  store.clear(Graph::kInferred);
+  EXPECT_EQ(store.size(Graph::kInferred), 0u);
+  EXPECT_TRUE(store.match(Graph::kInferred, TriplePattern{}).empty());
+  EXPECT_TRUE(store.contains(Graph::kAsserted, jackal, type, robot));
+  EXPECT_EQ(store.size(Graph::kLive), 1u);
+  // Dropping a graph keeps the dictionary: ids stay valid.
+  EXPECT_EQ(store.dictionary().term(*store.dictionary().find(robot)), robot);
+}
+
+TEST(Store, RemovalWithdrawsExactlyTheFactAndSurvivesCompaction) {
+  Store store;
+  const TermId p = store.intern(Term::iri("urn:has_value"));
+  std::vector<Triple> all;
+  for (TermId i = 0; i < 5000; ++i) {
+    const Triple t{store.intern(Term::iri(std::string("urn:obs").append(std::to_string(i)))), p,
+                   store.intern(Term::literal(std::to_string(i), kXsdInteger))};
+    ASSERT_TRUE(store.add(Graph::kLive, t));
+    all.push_back(t);
+  }
+  // A sliding window: the oldest 4000 leave, which compacts the rows on the way.
+  for (std::size_t i = 0; i < 4000; ++i) {
+    ASSERT_TRUE(store.remove(Graph::kLive, all[i]));
+    ASSERT_FALSE(store.remove(Graph::kLive, all[i]));
+    ASSERT_FALSE(store.contains(Graph::kLive, all[i]));
+  }
+  EXPECT_EQ(store.size(Graph::kLive), 1000u);
+  EXPECT_EQ(store.triples(Graph::kLive), std::vector<Triple>(all.begin() + 4000, all.end()));
+  EXPECT_EQ(store.match(Graph::kLive, TriplePattern{kAnyTerm, p, kAnyTerm}).size(), 1000u);
+  EXPECT_TRUE(store.match(Graph::kLive, TriplePattern{all[10].s, kAnyTerm, kAnyTerm}).empty());
+  EXPECT_EQ(store.match(Graph::kLive, TriplePattern{kAnyTerm, kAnyTerm, all[4100].o}),
+            std::vector<Triple>{all[4100]});
+  // A removed fact can come back.
+  EXPECT_TRUE(store.add(Graph::kLive, all[10]));
+  EXPECT_TRUE(store.contains(Graph::kLive, all[10]));
+}
+
+// Telemetry-shaped data (one observation, ten readings, each a distinct literal) stays within
+// the 40 bytes a triple that the knowledge tier aims for (RDFox: 36.9), dictionary excluded.
+TEST(Store, IndexesTelemetryInAtMostFortyBytesATriple) {
+  for (const int observations : {5000, 30000}) {
+    Store store;
+    std::vector<TermId> predicates;
+    for (int k = 0; k < 10; ++k) {
+      predicates.push_back(store.intern(Term::iri(std::string("urn:p").append(std::to_string(k)))));
+    }
+    for (int i = 0; i < observations; ++i) {
+      const TermId obs = store.intern(Term::iri(std::string("urn:obs").append(std::to_string(i))));
+      for (int k = 0; k < 10; ++k) {
+        const TermId value = store.intern(Term::literal(std::to_string(i * 10 + k), kXsdDouble));
+        store.add(Graph::kLive, Triple{obs, predicates[k], value});
+      }
+    }
+    const double bytes_per_triple = static_cast<double>(store.index_bytes(Graph::kLive)) /
+                                    static_cast<double>(store.size(Graph::kLive));
+    std::printf("%zu triples: %.1f index bytes per triple\n", store.size(Graph::kLive),
+                bytes_per_triple);
+    EXPECT_LE(bytes_per_triple, 40.0) << observations << " observations";
+  }
+}
+
+TEST(Store, KeepsLiteralsOutOfSubjectAndPredicateIds) {
+  Store store;
+  const TermId iri = store.intern(Term::iri("urn:a"));
+  const TermId literal = store.intern(Term::literal("urn:a"));
+  EXPECT_FALSE(is_literal_id(iri));
+  EXPECT_TRUE(is_literal_id(literal));
+  store.add(Graph::kAsserted, Triple{iri, iri, literal});
+  store.add(Graph::kAsserted, Triple{iri, iri, iri});
+  EXPECT_EQ(store.match(Graph::kAsserted, TriplePattern{kAnyTerm, kAnyTerm, literal}),
+            std::vector<Triple>{(Triple{iri, iri, literal})});
+  EXPECT_EQ(store.match(Graph::kAsserted, TriplePattern{kAnyTerm, kAnyTerm, iri}),
+            std::vector<Triple>{(Triple{iri, iri, iri})});
+  std::vector<TermId> visited;
+  store.dictionary().for_each([&](TermId id, const Term& t) {
+    visited.push_back(id);
+    EXPECT_EQ(store.dictionary().term(id), t);
+  });
+  EXPECT_EQ(visited, (std::vector<TermId>{iri, literal}));
+}
+
+}  // namespace
+}  // namespace faultbench::kb
