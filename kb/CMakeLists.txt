@@ -2,10 +2,15 @@
 # SPARQL. It knows nothing of robots or the simulator.
 add_library(faultbench_kb
   dictionary.cc
+  internal/raptor_io.cc
+  internal/serd_io.cc
   internal/triple_index.cc
+  rdf_io.cc
   store.cc
   term.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)
 target_include_directories(faultbench_kb PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_kb PUBLIC faultbench::base)
+# Serd and Raptor stay private: no type of theirs appears in a public header.
+target_link_libraries(faultbench_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2)

@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   libsvm-dev
+  libserd-dev libraptor2-dev
 )
 
 missing=()
