@@ -2,6 +2,7 @@
 
 #include <raptor2/raptor2.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -109,9 +110,15 @@ void raptor_read(std::string_view text, const std::string& source, const std::st
   raptor_parser_set_statement_handler(parser.get(), &ctx, &on_statement);
   UriPtr base(raptor_new_uri(world.get(), bytes(base_iri)), &raptor_free_uri);
   int failed = raptor_parser_parse_start(parser.get(), base.get());
-  if (failed == 0) {
+  // libxml2 refuses one huge push ("Huge input lookup"), so feed the text in pieces.
+  constexpr std::size_t kChunk = 64 * 1024;
+  for (std::size_t at = 0; failed == 0 && ctx.error.empty();) {
+    const std::size_t n = std::min(kChunk, text.size() - at);
+    const bool last = at + n == text.size();
     failed = raptor_parser_parse_chunk(
-        parser.get(), reinterpret_cast<const unsigned char*>(text.data()), text.size(), 1);
+        parser.get(), reinterpret_cast<const unsigned char*>(text.data() + at), n, last ? 1 : 0);
+    at += n;
+    if (last) break;
   }
   if (!ctx.error.empty()) throw base::InputError(source + ":" + ctx.error);
   if (failed != 0) throw base::InputError(source + ": RDF/XML parse failed");

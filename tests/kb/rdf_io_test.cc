@@ -125,6 +125,26 @@ TEST(RdfIo, RoundTripsTurtleThroughRdfXmlWithoutLoss) {
   EXPECT_EQ(canonical(from_nt, Graph::kAsserted), canonical(original, Graph::kAsserted));
 }
 
+// Raptor is fed in 64 KiB pieces (libxml2 rejects one huge push): terms cut at a piece
+// boundary must still arrive whole.
+TEST(RdfIo, ReadsRdfXmlMuchLargerThanOnePiece) {
+  Store store;
+  for (int i = 0; i < 4000; ++i) {
+    const Term obs =
+        Term::iri(std::string("http://example.org/robot#obs").append(std::to_string(i)));
+    store.add(Graph::kAsserted, obs, Term::iri("http://example.org/robot#value"),
+              Term::literal(std::to_string(i * 0.25), kXsdDouble));
+    store.add(Graph::kAsserted, obs, Term::iri("http://example.org/robot#label"),
+              Term::lang_literal(std::string("reading ").append(std::to_string(i)), "en"));
+  }
+  const std::string xml = write_rdf_string(store, Graph::kAsserted, RdfSyntax::kRdfXml, kPrefixes);
+  ASSERT_GT(xml.size(), 4u * 64 * 1024);
+  Store back;
+  EXPECT_EQ(read_rdf_string(back, Graph::kAsserted, xml, RdfSyntax::kRdfXml, "big.rdf", "urn:x"),
+            8000u);
+  EXPECT_EQ(canonical(back, Graph::kAsserted), canonical(store, Graph::kAsserted));
+}
+
 TEST(RdfIo, SavesAndReloadsOneGraphThroughAFile) {
   Store store;
   store.add(Graph::kAsserted, Term::iri("urn:a"), Term::iri("urn:p"), Term::iri("urn:b"));
