@@ -6,6 +6,7 @@ add_library(faultbench_kb
   internal/serd_io.cc
   internal/triple_index.cc
   rdf_io.cc
+  reasoner.cc
   store.cc
   term.cc
 )

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "kb/rdf_io.h"
+#include "kb/reasoner.h"
 #include "kb/store.h"
 
 namespace faultbench::kb {
@@ -72,6 +73,40 @@ void BM_AddThenRemove(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * triples.size()));
 }
 BENCHMARK(BM_AddThenRemove)->Unit(benchmark::kMillisecond);
+
+// "prefix" followed by n (spelt out: GCC 12 warns falsely on "literal" + std::string).
+std::string numbered(const char* prefix, int n) {
+  return std::string(prefix).append(std::to_string(n));
+}
+
+// Full materialisation: 20 k individuals typed with the leaf of a 9-class subClassOf chain, each
+// linked to the next through a sub-property of a property with a domain (cax-sco, scm-sco,
+// prp-spo1, prp-dom): about 220 k inferred triples.
+void BM_Materialise(benchmark::State& state) {
+  Store store;
+  const std::string ex = "http://example.org/jackal#";
+  const auto iri = [&](const std::string& local) { return Term::iri(ex + local); };
+  const Term type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const Term sco = Term::iri("http://www.w3.org/2000/01/rdf-schema#subClassOf");
+  const Term spo = Term::iri("http://www.w3.org/2000/01/rdf-schema#subPropertyOf");
+  const Term domain = Term::iri("http://www.w3.org/2000/01/rdf-schema#domain");
+  for (int c = 0; c < 8; ++c) {
+    store.add(Graph::kAsserted, iri(numbered("C", c)), sco, iri(numbered("C", c + 1)));
+  }
+  store.add(Graph::kAsserted, iri("next_reading"), spo, iri("related_to"));
+  store.add(Graph::kAsserted, iri("related_to"), domain, iri("Reading"));
+  for (int i = 0; i < 20000; ++i) {
+    const Term x = iri(numbered("obs", i));
+    store.add(Graph::kAsserted, x, type, iri("C0"));
+    store.add(Graph::kAsserted, x, iri("next_reading"), iri(numbered("obs", i + 1)));
+  }
+  Reasoner reasoner(store);
+  std::size_t inferred = 0;
+  for (auto _ : state) inferred = reasoner.materialise().inferred;
+  state.counters["inferred"] = static_cast<double>(inferred);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * inferred));
+}
+BENCHMARK(BM_Materialise)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace faultbench::kb

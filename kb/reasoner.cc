@@ -1,0 +1,191 @@
+#include "kb/reasoner.h"
+
+#include <utility>
+
+namespace faultbench::kb {
+
+namespace {
+
+constexpr const char* kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
+constexpr const char* kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
+constexpr const char* kOwl = "http://www.w3.org/2002/07/owl#";
+
+TermId vocabulary(Store& store, const char* ns, const char* local) {
+  return store.intern(Term::iri(std::string(ns).append(local)));
+}
+
+}  // namespace
+
+std::string_view rule_name(Rule rule) {
+  switch (rule) {
+    case Rule::kCaxSco:
+      return "cax-sco";
+    case Rule::kScmSco:
+      return "scm-sco";
+    case Rule::kPrpDom:
+      return "prp-dom";
+    case Rule::kPrpRng:
+      return "prp-rng";
+    case Rule::kPrpSpo1:
+      return "prp-spo1";
+    case Rule::kPrpInv1:
+      return "prp-inv1";
+    case Rule::kPrpInv2:
+      return "prp-inv2";
+    case Rule::kPrpSymp:
+      return "prp-symp";
+    case Rule::kPrpTrp:
+      return "prp-trp";
+  }
+  return "?";
+}
+
+Reasoner::Reasoner(Store& store)
+    : store_(store),
+      type_(vocabulary(store, kRdf, "type")),
+      sub_class_of_(vocabulary(store, kRdfs, "subClassOf")),
+      sub_property_of_(vocabulary(store, kRdfs, "subPropertyOf")),
+      domain_(vocabulary(store, kRdfs, "domain")),
+      range_(vocabulary(store, kRdfs, "range")),
+      inverse_of_(vocabulary(store, kOwl, "inverseOf")),
+      symmetric_(vocabulary(store, kOwl, "SymmetricProperty")),
+      transitive_(vocabulary(store, kOwl, "TransitiveProperty")) {}
+
+bool Reasoner::holds(const Triple& t) const {
+  for (Graph g : kAllGraphs) {
+    if (store_.contains(g, t)) return true;
+  }
+  return false;
+}
+
+template <typename Visit>
+void Reasoner::for_each_fact(const TriplePattern& pattern, Visit visit) const {
+  for (Graph g : kAllGraphs) store_.for_each_match(g, pattern, visit);
+}
+
+void Reasoner::fire(const Triple& t, std::vector<std::pair<Triple, Explanation>>* out) const {
+  const auto conclude = [out](Rule rule, Triple conclusion, std::vector<Triple> premises) {
+    out->emplace_back(conclusion, Explanation{rule, std::move(premises)});
+  };
+  const auto objects = [this](TermId s, TermId p) {
+    std::vector<TermId> found;
+    for_each_fact(TriplePattern{s, p, kAnyTerm},
+                  [&found](const Triple& m) { found.push_back(m.o); });
+    return found;
+  };
+  const auto subjects = [this](TermId p, TermId o) {
+    std::vector<TermId> found;
+    for_each_fact(TriplePattern{kAnyTerm, p, o},
+                  [&found](const Triple& m) { found.push_back(m.s); });
+    return found;
+  };
+  const auto uses_of = [this](TermId p) {
+    std::vector<Triple> found;
+    for_each_fact(TriplePattern{kAnyTerm, p, kAnyTerm},
+                  [&found](const Triple& m) { found.push_back(m); });
+    return found;
+  };
+
+  // Schema triples as the first premise: join with the facts that use the class or property.
+  if (t.p == sub_class_of_) {
+    for (TermId x : subjects(type_, t.s)) {
+      conclude(Rule::kCaxSco, {x, type_, t.o}, {t, {x, type_, t.s}});
+    }
+    for (TermId c3 : objects(t.o, sub_class_of_)) {
+      conclude(Rule::kScmSco, {t.s, sub_class_of_, c3}, {t, {t.o, sub_class_of_, c3}});
+    }
+    for (TermId c1 : subjects(sub_class_of_, t.s)) {
+      conclude(Rule::kScmSco, {c1, sub_class_of_, t.o}, {{c1, sub_class_of_, t.s}, t});
+    }
+  }
+  if (t.p == domain_) {
+    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpDom, {u.s, type_, t.o}, {t, u});
+  }
+  if (t.p == range_) {
+    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpRng, {u.o, type_, t.o}, {t, u});
+  }
+  if (t.p == sub_property_of_) {
+    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpSpo1, {u.s, t.o, u.o}, {t, u});
+  }
+  if (t.p == inverse_of_) {
+    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpInv1, {u.o, t.o, u.s}, {t, u});
+    for (const Triple& u : uses_of(t.o)) conclude(Rule::kPrpInv2, {u.o, t.s, u.s}, {t, u});
+  }
+  if (t.p == type_ && t.o == symmetric_) {
+    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpSymp, {u.o, t.s, u.s}, {t, u});
+  }
+  if (t.p == type_ && t.o == transitive_) {
+    for (const Triple& u : uses_of(t.s)) {
+      for (TermId z : objects(u.o, t.s)) {
+        conclude(Rule::kPrpTrp, {u.s, t.s, z}, {t, u, {u.o, t.s, z}});
+      }
+    }
+  }
+
+  // `t` as the data premise: join with the schema triples about its class or property.
+  if (t.p == type_) {
+    for (TermId c2 : objects(t.o, sub_class_of_)) {
+      conclude(Rule::kCaxSco, {t.s, type_, c2}, {{t.o, sub_class_of_, c2}, t});
+    }
+  }
+  for (TermId c : objects(t.p, domain_)) {
+    conclude(Rule::kPrpDom, {t.s, type_, c}, {{t.p, domain_, c}, t});
+  }
+  for (TermId c : objects(t.p, range_)) {
+    conclude(Rule::kPrpRng, {t.o, type_, c}, {{t.p, range_, c}, t});
+  }
+  for (TermId p2 : objects(t.p, sub_property_of_)) {
+    conclude(Rule::kPrpSpo1, {t.s, p2, t.o}, {{t.p, sub_property_of_, p2}, t});
+  }
+  for (TermId p2 : objects(t.p, inverse_of_)) {
+    conclude(Rule::kPrpInv1, {t.o, p2, t.s}, {{t.p, inverse_of_, p2}, t});
+  }
+  for (TermId p1 : subjects(inverse_of_, t.p)) {
+    conclude(Rule::kPrpInv2, {t.o, p1, t.s}, {{p1, inverse_of_, t.p}, t});
+  }
+  const Triple symmetric{t.p, type_, symmetric_};
+  if (holds(symmetric)) conclude(Rule::kPrpSymp, {t.o, t.p, t.s}, {symmetric, t});
+  const Triple transitive{t.p, type_, transitive_};
+  if (holds(transitive)) {
+    for (TermId z : objects(t.o, t.p)) {
+      conclude(Rule::kPrpTrp, {t.s, t.p, z}, {transitive, t, {t.o, t.p, z}});
+    }
+    for (TermId w : subjects(t.p, t.s)) {
+      conclude(Rule::kPrpTrp, {w, t.p, t.o}, {transitive, {w, t.p, t.s}, t});
+    }
+  }
+}
+
+MaterialiseStats Reasoner::materialise() {
+  store_.clear(Graph::kInferred);
+  explanations_.clear();
+  MaterialiseStats stats;
+  std::vector<Triple> delta = store_.triples(Graph::kAsserted);
+  for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
+  std::vector<std::pair<Triple, Explanation>> conclusions;
+  while (!delta.empty()) {
+    ++stats.rounds;
+    std::vector<Triple> next;
+    for (const Triple& t : delta) {
+      conclusions.clear();
+      fire(t, &conclusions);
+      for (auto& [conclusion, explanation] : conclusions) {
+        if (is_literal_id(conclusion.s) || is_literal_id(conclusion.p)) continue;
+        if (holds(conclusion)) continue;
+        store_.add(Graph::kInferred, conclusion);
+        explanations_.emplace(conclusion, std::move(explanation));
+        next.push_back(conclusion);
+      }
+    }
+    stats.inferred += next.size();
+    delta = std::move(next);
+  }
+  return stats;
+}
+
+const Explanation* Reasoner::explain(const Triple& triple) const {
+  const auto it = explanations_.find(triple);
+  return it == explanations_.end() ? nullptr : &it->second;
+}
+
+}  // namespace faultbench::kb

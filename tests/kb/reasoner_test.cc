@@ -1,0 +1,274 @@
+#include "kb/reasoner.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "base/random.h"
+
+namespace faultbench::kb {
+namespace {
+
+const std::string kEx = "http://example.org/robot#";
+const std::string kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
+const std::string kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
+const std::string kOwl = "http://www.w3.org/2002/07/owl#";
+
+// The vocabulary ids of a store, for writing triples by hand.
+struct Vocab {
+  explicit Vocab(Store& s)
+      : type(s.intern(Term::iri(kRdfType))),
+        sco(s.intern(Term::iri(kRdfs + "subClassOf"))),
+        spo(s.intern(Term::iri(kRdfs + "subPropertyOf"))),
+        domain(s.intern(Term::iri(kRdfs + "domain"))),
+        range(s.intern(Term::iri(kRdfs + "range"))),
+        inverse(s.intern(Term::iri(kOwl + "inverseOf"))),
+        symmetric(s.intern(Term::iri(kOwl + "SymmetricProperty"))),
+        transitive(s.intern(Term::iri(kOwl + "TransitiveProperty"))) {}
+  TermId type, sco, spo, domain, range, inverse, symmetric, transitive;
+};
+
+TermId ex(Store& s, const std::string& local) { return s.intern(Term::iri(kEx + local)); }
+
+std::set<Triple> inferred(const Store& s) {
+  const auto v = s.triples(Graph::kInferred);
+  return {v.begin(), v.end()};
+}
+
+// One step of one rule over a set of facts, by brute force over all pairs (an independent
+// restatement of the W3C rule table, not the reasoner's indexed joins).
+std::set<Triple> consequences(Rule rule, const std::set<Triple>& facts, const Vocab& v) {
+  std::set<Triple> out;
+  const auto add = [&out](Triple t) {
+    if (!is_literal_id(t.s) && !is_literal_id(t.p)) out.insert(t);
+  };
+  for (const Triple& a : facts) {
+    for (const Triple& b : facts) {
+      switch (rule) {
+        case Rule::kCaxSco:
+          if (a.p == v.sco && b.p == v.type && b.o == a.s) add({b.s, v.type, a.o});
+          break;
+        case Rule::kScmSco:
+          if (a.p == v.sco && b.p == v.sco && a.o == b.s) add({a.s, v.sco, b.o});
+          break;
+        case Rule::kPrpDom:
+          if (a.p == v.domain && b.p == a.s) add({b.s, v.type, a.o});
+          break;
+        case Rule::kPrpRng:
+          if (a.p == v.range && b.p == a.s) add({b.o, v.type, a.o});
+          break;
+        case Rule::kPrpSpo1:
+          if (a.p == v.spo && b.p == a.s) add({b.s, a.o, b.o});
+          break;
+        case Rule::kPrpInv1:
+          if (a.p == v.inverse && b.p == a.s) add({b.o, a.o, b.s});
+          break;
+        case Rule::kPrpInv2:
+          if (a.p == v.inverse && b.p == a.o) add({b.o, a.s, b.s});
+          break;
+        case Rule::kPrpSymp:
+          if (a.p == v.type && a.o == v.symmetric && b.p == a.s) add({b.o, b.p, b.s});
+          break;
+        case Rule::kPrpTrp:
+          if (a.p == v.type && a.o == v.transitive && b.p == a.s) {
+            for (const Triple& c : facts) {
+              if (c.p == a.s && c.s == b.o) add({b.s, a.s, c.o});
+            }
+          }
+          break;
+      }
+    }
+  }
+  return out;
+}
+
+constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,
+                           Rule::kPrpRng,  Rule::kPrpSpo1, Rule::kPrpInv1,
+                           Rule::kPrpInv2, Rule::kPrpSymp, Rule::kPrpTrp};
+
+// The naive fixpoint: every rule over every fact until nothing changes.
+std::set<Triple> naive_closure(std::set<Triple> facts, const Vocab& v) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (Rule rule : kRules) {
+      for (const Triple& t : consequences(rule, facts, v)) changed |= facts.insert(t).second;
+    }
+  }
+  return facts;
+}
+
+// Every inferred triple's explanation names premises that hold and a rule that yields it.
+void expect_sound_explanations(const Store& store, const Reasoner& reasoner, const Vocab& v) {
+  for (const Triple& t : store.triples(Graph::kInferred)) {
+    const Explanation* why = reasoner.explain(t);
+    ASSERT_NE(why, nullptr);
+    const std::set<Triple> premises(why->premises.begin(), why->premises.end());
+    for (const Triple& p : premises) {
+      EXPECT_TRUE(store.contains(Graph::kAsserted, p) || store.contains(Graph::kInferred, p));
+    }
+    EXPECT_EQ(consequences(why->rule, premises, v).count(t), 1u) << rule_name(why->rule);
+  }
+}
+
+TEST(Reasoner, ClosesAClassHierarchy) {
+  Store s;
+  const Vocab v(s);
+  const TermId motor = ex(s, "Motor"), actuator = ex(s, "Actuator"), device = ex(s, "Device");
+  const TermId left = ex(s, "left_motor");
+  s.add(Graph::kAsserted, {motor, v.sco, actuator});
+  s.add(Graph::kAsserted, {actuator, v.sco, device});
+  s.add(Graph::kAsserted, {left, v.type, motor});
+  Reasoner reasoner(s);
+  const MaterialiseStats stats = reasoner.materialise();
+  EXPECT_EQ(
+      inferred(s),
+      (std::set<Triple>{{motor, v.sco, device}, {left, v.type, actuator}, {left, v.type, device}}));
+  EXPECT_EQ(stats.inferred, 3u);
+  const Explanation* why = reasoner.explain({left, v.type, actuator});
+  ASSERT_NE(why, nullptr);
+  EXPECT_EQ(rule_name(why->rule), "cax-sco");
+  EXPECT_EQ(why->premises, (std::vector<Triple>{{motor, v.sco, actuator}, {left, v.type, motor}}));
+  EXPECT_EQ(reasoner.explain({left, v.type, motor}), nullptr);  // asserted, not inferred
+  expect_sound_explanations(s, reasoner, v);
+}
+
+TEST(Reasoner, AppliesDomainRangeSubPropertyInverseAndSymmetry) {
+  Store s;
+  const Vocab v(s);
+  const TermId has_motor = ex(s, "has_motor"), has_part = ex(s, "has_part");
+  const TermId part_of = ex(s, "part_of"), linked = ex(s, "is_linked_to");
+  const TermId robot = ex(s, "Robot"), motor = ex(s, "Motor");
+  const TermId jackal = ex(s, "jackal"), left = ex(s, "left_motor"), driver = ex(s, "driver");
+  const TermId temperature = ex(s, "temperature");
+  const TermId reading = s.intern(Term::literal("41.5", kXsdDouble));
+  s.add(Graph::kAsserted, {has_motor, v.domain, robot});
+  s.add(Graph::kAsserted, {has_motor, v.range, motor});
+  s.add(Graph::kAsserted, {has_motor, v.spo, has_part});
+  s.add(Graph::kAsserted, {part_of, v.inverse, has_part});
+  s.add(Graph::kAsserted, {linked, v.type, v.symmetric});
+  s.add(Graph::kAsserted, {temperature, v.range, ex(s, "Celsius")});
+  s.add(Graph::kAsserted, {jackal, has_motor, left});
+  s.add(Graph::kAsserted, {left, linked, driver});
+  s.add(Graph::kLive, {left, temperature, reading});  // live facts take part too
+  Reasoner reasoner(s);
+  reasoner.materialise();
+  // prp-rng on the data property would type a literal: RDF has no such triple, so none.
+  EXPECT_EQ(inferred(s), (std::set<Triple>{{jackal, v.type, robot},
+                                           {left, v.type, motor},
+                                           {jackal, has_part, left},
+                                           {left, part_of, jackal},
+                                           {driver, linked, left}}));
+  EXPECT_EQ(rule_name(reasoner.explain({left, part_of, jackal})->rule), "prp-inv2");
+  EXPECT_EQ(rule_name(reasoner.explain({driver, linked, left})->rule), "prp-symp");
+  expect_sound_explanations(s, reasoner, v);
+}
+
+TEST(Reasoner, ClosesATransitiveChain) {
+  Store s;
+  const Vocab v(s);
+  const TermId connected = ex(s, "is_connected_to");
+  const TermId a = ex(s, "battery"), b = ex(s, "mcu"), c = ex(s, "motor_driver"),
+               d = ex(s, "motor");
+  s.add(Graph::kAsserted, {connected, v.type, v.transitive});
+  s.add(Graph::kAsserted, {a, connected, b});
+  s.add(Graph::kAsserted, {b, connected, c});
+  s.add(Graph::kAsserted, {c, connected, d});
+  Reasoner reasoner(s);
+  reasoner.materialise();
+  EXPECT_EQ(inferred(s),
+            (std::set<Triple>{{a, connected, c}, {b, connected, d}, {a, connected, d}}));
+  expect_sound_explanations(s, reasoner, v);
+}
+
+TEST(Reasoner, RematerialisingDropsWhatNoLongerFollows) {
+  Store s;
+  const Vocab v(s);
+  const TermId motor = ex(s, "Motor"), device = ex(s, "Device"), left = ex(s, "left_motor");
+  s.add(Graph::kAsserted, {motor, v.sco, device});
+  s.add(Graph::kLive, {left, v.type, motor});
+  Reasoner reasoner(s);
+  reasoner.materialise();
+  EXPECT_TRUE(s.contains(Graph::kInferred, {left, v.type, device}));
+  s.clear(Graph::kLive);
+  reasoner.materialise();
+  EXPECT_EQ(s.size(Graph::kInferred), 0u);
+  EXPECT_EQ(reasoner.explain({left, v.type, device}), nullptr);
+}
+
+// Random small ontologies: the semi-naive closure equals the naive fixpoint, exactly.
+TEST(Reasoner, EqualsTheNaiveFixpointOnRandomOntologies) {
+  base::Rng rng(2026);
+  for (int trial = 0; trial < 400; ++trial) {
+    Store s;
+    const Vocab v(s);
+    std::vector<TermId> classes, properties, individuals;
+    for (int i = 0; i < 4; ++i) {
+      classes.push_back(ex(s, std::string("C").append(std::to_string(i))));
+      properties.push_back(ex(s, std::string("P").append(std::to_string(i))));
+      individuals.push_back(ex(s, std::string("i").append(std::to_string(i))));
+    }
+    const TermId literal = s.intern(Term::literal("1.5", kXsdDouble));
+    const auto pick = [&rng](const std::vector<TermId>& from) {
+      return from[rng.next_u64() % from.size()];
+    };
+    std::set<Triple> asserted;
+    const int facts = 6 + static_cast<int>(rng.next_u64() % 12);
+    for (int k = 0; k < facts; ++k) {
+      Triple t;
+      switch (rng.next_u64() % 10) {
+        case 0:
+          t = {pick(classes), v.sco, pick(classes)};
+          break;
+        case 1:
+          t = {pick(properties), v.domain, pick(classes)};
+          break;
+        case 2:
+          t = {pick(properties), v.range, pick(classes)};
+          break;
+        case 3:
+          t = {pick(properties), v.spo, pick(properties)};
+          break;
+        case 4:
+          t = {pick(properties), v.inverse, pick(properties)};
+          break;
+        case 5:
+          t = {pick(properties), v.type, v.symmetric};
+          break;
+        case 6:
+          t = {pick(properties), v.type, v.transitive};
+          break;
+        case 7:
+          t = {pick(individuals), v.type, pick(classes)};
+          break;
+        case 8:
+          t = {pick(individuals), pick(properties), literal};
+          break;
+        default:
+          t = {pick(individuals), pick(properties), pick(individuals)};
+          break;
+      }
+      asserted.insert(t);
+      s.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, t);
+    }
+    Reasoner reasoner(s);
+    reasoner.materialise();
+    std::set<Triple> expected;
+    const std::set<Triple> closure = naive_closure(asserted, v);
+    for (const Triple& t : closure) {
+      if (!asserted.count(t)) expected.insert(t);
+    }
+    ASSERT_EQ(inferred(s), expected) << "trial " << trial;
+    for (const Triple& t : s.triples(Graph::kInferred)) {
+      const Explanation* why = reasoner.explain(t);
+      ASSERT_NE(why, nullptr);
+      for (const Triple& p : why->premises) EXPECT_EQ(closure.count(p), 1u);
+      const std::set<Triple> premises(why->premises.begin(), why->premises.end());
+      EXPECT_EQ(consequences(why->rule, premises, v).count(t), 1u) << rule_name(why->rule);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace faultbench::kb
