@@ -1,5 +1,6 @@
 #include "kb/reasoner.h"
 
+#include <unordered_set>
 #include <utility>
 
 namespace faultbench::kb {
@@ -52,10 +53,16 @@ Reasoner::Reasoner(Store& store)
       transitive_(vocabulary(store, kOwl, "TransitiveProperty")) {}
 
 bool Reasoner::holds(const Triple& t) const {
-  for (Graph g : kAllGraphs) {
-    if (store_.contains(g, t)) return true;
-  }
-  return false;
+  // Conclusions are mostly re-derivations of inferred facts: look there first.
+  return store_.contains(Graph::kInferred, t) || store_.contains(Graph::kAsserted, t) ||
+         store_.contains(Graph::kLive, t);
+}
+
+std::unordered_set<TermId> Reasoner::typed(TermId property_class) const {
+  std::unordered_set<TermId> found;
+  for_each_fact(TriplePattern{kAnyTerm, type_, property_class},
+                [&found](const Triple& m) { found.insert(m.s); });
+  return found;
 }
 
 template <typename Visit>
@@ -143,10 +150,11 @@ void Reasoner::fire(const Triple& t, std::vector<std::pair<Triple, Explanation>>
   for (TermId p1 : subjects(inverse_of_, t.p)) {
     conclude(Rule::kPrpInv2, {t.o, p1, t.s}, {{p1, inverse_of_, t.p}, t});
   }
-  const Triple symmetric{t.p, type_, symmetric_};
-  if (holds(symmetric)) conclude(Rule::kPrpSymp, {t.o, t.p, t.s}, {symmetric, t});
-  const Triple transitive{t.p, type_, transitive_};
-  if (holds(transitive)) {
+  if (symmetric_properties_.count(t.p) != 0) {
+    conclude(Rule::kPrpSymp, {t.o, t.p, t.s}, {{t.p, type_, symmetric_}, t});
+  }
+  if (transitive_properties_.count(t.p) != 0) {
+    const Triple transitive{t.p, type_, transitive_};
     for (TermId z : objects(t.o, t.p)) {
       conclude(Rule::kPrpTrp, {t.s, t.p, z}, {transitive, t, {t.o, t.p, z}});
     }
@@ -165,6 +173,10 @@ MaterialiseStats Reasoner::materialise() {
   std::vector<std::pair<Triple, Explanation>> conclusions;
   while (!delta.empty()) {
     ++stats.rounds;
+    // A property typed symmetric or transitive during this round is joined with its uses when
+    // that type triple itself fires, next round; so a snapshot per round loses nothing.
+    symmetric_properties_ = typed(symmetric_);
+    transitive_properties_ = typed(transitive_);
     std::vector<Triple> next;
     for (const Triple& t : delta) {
       conclusions.clear();

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <map>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include "kb/store.h"
@@ -56,6 +57,8 @@ class Reasoner {
 
  private:
   bool holds(const Triple& t) const;
+  // The subjects of (x rdf:type property_class) in any graph.
+  std::unordered_set<TermId> typed(TermId property_class) const;
   // Calls `visit` for every triple of any graph matching `pattern`.
   template <typename Visit>
   void for_each_fact(const TriplePattern& pattern, Visit visit) const;
@@ -66,6 +69,8 @@ class Reasoner {
   TermId type_, sub_class_of_, sub_property_of_, domain_, range_, inverse_of_;
   TermId symmetric_, transitive_;
   std::map<Triple, Explanation> explanations_;
+  std::unordered_set<TermId> symmetric_properties_;   // this round's snapshot
+  std::unordered_set<TermId> transitive_properties_;  // this round's snapshot
 };
 
 }  // namespace faultbench::kb

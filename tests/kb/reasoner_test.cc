@@ -182,6 +182,30 @@ TEST(Reasoner, ClosesATransitiveChain) {
   expect_sound_explanations(s, reasoner, v);
 }
 
+// A property that is only inferred to be symmetric or transitive (through cax-sco) still has
+// its rule applied to uses that were joined before the type was known.
+TEST(Reasoner, AppliesCharacteristicsThatAreThemselvesInferred) {
+  Store s;
+  const Vocab v(s);
+  const TermId wiring = ex(s, "WiringProperty"), chain = ex(s, "ChainProperty");
+  const TermId wired = ex(s, "is_wired_to"), feeds = ex(s, "feeds");
+  const TermId a = ex(s, "battery"), b = ex(s, "mcu"), c = ex(s, "motor");
+  s.add(Graph::kAsserted, {wiring, v.sco, v.symmetric});
+  s.add(Graph::kAsserted, {chain, v.sco, v.transitive});
+  s.add(Graph::kAsserted, {wired, v.type, wiring});
+  s.add(Graph::kAsserted, {feeds, v.type, chain});
+  s.add(Graph::kAsserted, {a, wired, b});
+  s.add(Graph::kAsserted, {a, feeds, b});
+  s.add(Graph::kAsserted, {b, feeds, c});
+  Reasoner reasoner(s);
+  reasoner.materialise();
+  EXPECT_EQ(inferred(s), (std::set<Triple>{{wired, v.type, v.symmetric},
+                                           {feeds, v.type, v.transitive},
+                                           {b, wired, a},
+                                           {a, feeds, c}}));
+  expect_sound_explanations(s, reasoner, v);
+}
+
 TEST(Reasoner, RematerialisingDropsWhatNoLongerFollows) {
   Store s;
   const Vocab v(s);
