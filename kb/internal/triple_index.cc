@@ -123,6 +123,22 @@ void TripleIndex::compact() {
   grow_hash();
 }
 
+TripleIndex::RowId TripleIndex::first_row(int pos, TermId term) const {
+  const std::vector<RowId>& heads = heads_for(pos, term);
+  const TermId index = term & ~kLiteralIdBit;
+  return index < heads.size() ? heads[index] : kNoRow;
+}
+
+int TripleIndex::shorter_list(int pos_a, TermId a, int pos_b, TermId b) const {
+  RowId ra = first_row(pos_a, a);
+  RowId rb = first_row(pos_b, b);
+  while (ra != kNoRow && rb != kNoRow) {
+    ra = row(ra).next[pos_a];
+    rb = row(rb).next[pos_b];
+  }
+  return ra == kNoRow ? pos_a : pos_b;
+}
+
 void TripleIndex::for_each(const TriplePattern& pattern,
                            const std::function<void(const Triple&)>& visit) const {
   if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
@@ -134,10 +150,21 @@ void TripleIndex::for_each(const TriplePattern& pattern,
            (pattern.o == kAnyTerm || r.o == pattern.o) &&
            (pattern.s == kAnyTerm || r.s == pattern.s);
   };
-  const int pos = pattern.s != kAnyTerm   ? 0
-                  : pattern.o != kAnyTerm ? 2
-                  : pattern.p != kAnyTerm ? 1
-                                          : -1;
+  // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
+  // walk every (x, type, Motor) row. Lengths are not stored (4 bytes a term); racing the two
+  // lists costs at most twice the shorter one.
+  int pos = -1;
+  const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
+  const bool o_bound = pattern.o != kAnyTerm;
+  if (s_bound && o_bound) {
+    pos = shorter_list(0, pattern.s, 2, pattern.o);
+  } else if (s_bound && p_bound) {
+    pos = shorter_list(0, pattern.s, 1, pattern.p);
+  } else if (p_bound && o_bound) {
+    pos = shorter_list(2, pattern.o, 1, pattern.p);
+  } else {
+    pos = s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
+  }
   if (pos < 0) {
     for (RowId id = 0; id < row_count_; ++id) {
       const Row& r = row(id);
@@ -145,11 +172,7 @@ void TripleIndex::for_each(const TriplePattern& pattern,
     }
     return;
   }
-  const TermId bound = position(pattern, pos);
-  const std::vector<RowId>& heads = heads_for(pos, bound);
-  const TermId term = bound & ~kLiteralIdBit;
-  if (term >= heads.size()) return;
-  for (RowId id = heads[term]; id != kNoRow;) {
+  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
     const Row& r = row(id);
     if (matches(r)) visit(Triple{r.s, r.p, r.o});
     id = r.next[pos];

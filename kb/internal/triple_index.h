@@ -23,7 +23,7 @@ class TripleIndex {
   // True when `t` is present.
   bool contains(const Triple& t) const;
   // Calls `visit` for every triple matching `pattern`, through the list of a bound position
-  // (subject first, then object, then predicate). `visit` must not change this index.
+  // (the shorter one when two are bound). `visit` must not change this index.
   void for_each(const TriplePattern& pattern,
                 const std::function<void(const Triple&)>& visit) const;
   // How many triples are present.
@@ -57,6 +57,10 @@ class TripleIndex {
   const std::vector<RowId>& heads_for(int pos, TermId term) const {
     return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
   }
+  // The first row of the list of `term` in position `pos`, or kNoRow.
+  RowId first_row(int pos, TermId term) const;
+  // Which of two lists is shorter (pos_a on a tie or when both are empty).
+  int shorter_list(int pos_a, TermId a, int pos_b, TermId b) const;
   std::vector<RowId>& heads_for(int pos, TermId term) {
     return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
   }
