@@ -37,6 +37,20 @@ std::string_view rule_name(Rule rule) {
       return "prp-symp";
     case Rule::kPrpTrp:
       return "prp-trp";
+    case Rule::kCaxEqc1:
+      return "cax-eqc1";
+    case Rule::kCaxEqc2:
+      return "cax-eqc2";
+    case Rule::kScmSpo:
+      return "scm-spo";
+    case Rule::kScmDom1:
+      return "scm-dom1";
+    case Rule::kScmDom2:
+      return "scm-dom2";
+    case Rule::kScmRng1:
+      return "scm-rng1";
+    case Rule::kScmRng2:
+      return "scm-rng2";
   }
   return "?";
 }
@@ -49,6 +63,7 @@ Reasoner::Reasoner(Store& store)
       domain_(vocabulary(store, kRdfs, "domain")),
       range_(vocabulary(store, kRdfs, "range")),
       inverse_of_(vocabulary(store, kOwl, "inverseOf")),
+      equivalent_class_(vocabulary(store, kOwl, "equivalentClass")),
       symmetric_(vocabulary(store, kOwl, "SymmetricProperty")),
       transitive_(vocabulary(store, kOwl, "TransitiveProperty")) {}
 
@@ -129,10 +144,59 @@ void Reasoner::fire(const Triple& t, std::vector<std::pair<Triple, Explanation>>
     }
   }
 
+  if (t.p == equivalent_class_) {
+    for (TermId x : subjects(type_, t.s)) {
+      conclude(Rule::kCaxEqc1, {x, type_, t.o}, {t, {x, type_, t.s}});
+    }
+    for (TermId x : subjects(type_, t.o)) {
+      conclude(Rule::kCaxEqc2, {x, type_, t.s}, {t, {x, type_, t.o}});
+    }
+  }
+  // The schema rules: subClassOf and subPropertyOf chains carry domains and ranges along.
+  if (t.p == sub_property_of_) {
+    for (TermId p3 : objects(t.o, sub_property_of_)) {
+      conclude(Rule::kScmSpo, {t.s, sub_property_of_, p3}, {t, {t.o, sub_property_of_, p3}});
+    }
+    for (TermId p1 : subjects(sub_property_of_, t.s)) {
+      conclude(Rule::kScmSpo, {p1, sub_property_of_, t.o}, {{p1, sub_property_of_, t.s}, t});
+    }
+    for (TermId c : objects(t.o, domain_)) {
+      conclude(Rule::kScmDom2, {t.s, domain_, c}, {{t.o, domain_, c}, t});
+    }
+    for (TermId c : objects(t.o, range_)) {
+      conclude(Rule::kScmRng2, {t.s, range_, c}, {{t.o, range_, c}, t});
+    }
+  }
+  if (t.p == domain_ || t.p == range_) {
+    const bool dom = t.p == domain_;
+    for (TermId c2 : objects(t.o, sub_class_of_)) {
+      conclude(dom ? Rule::kScmDom1 : Rule::kScmRng1, {t.s, t.p, c2},
+               {t, {t.o, sub_class_of_, c2}});
+    }
+    for (TermId p1 : subjects(sub_property_of_, t.s)) {
+      conclude(dom ? Rule::kScmDom2 : Rule::kScmRng2, {p1, t.p, t.o},
+               {t, {p1, sub_property_of_, t.s}});
+    }
+  }
+  if (t.p == sub_class_of_) {
+    for (TermId p : subjects(domain_, t.s)) {
+      conclude(Rule::kScmDom1, {p, domain_, t.o}, {{p, domain_, t.s}, t});
+    }
+    for (TermId p : subjects(range_, t.s)) {
+      conclude(Rule::kScmRng1, {p, range_, t.o}, {{p, range_, t.s}, t});
+    }
+  }
+
   // `t` as the data premise: join with the schema triples about its class or property.
   if (t.p == type_) {
     for (TermId c2 : objects(t.o, sub_class_of_)) {
       conclude(Rule::kCaxSco, {t.s, type_, c2}, {{t.o, sub_class_of_, c2}, t});
+    }
+    for (TermId c2 : objects(t.o, equivalent_class_)) {
+      conclude(Rule::kCaxEqc1, {t.s, type_, c2}, {{t.o, equivalent_class_, c2}, t});
+    }
+    for (TermId c1 : subjects(equivalent_class_, t.o)) {
+      conclude(Rule::kCaxEqc2, {t.s, type_, c1}, {{c1, equivalent_class_, t.o}, t});
     }
   }
   for (TermId c : objects(t.p, domain_)) {

@@ -24,6 +24,13 @@ enum class Rule : unsigned char {
   kPrpInv2,  // p1 inverseOf p2, x p2 y -> y p1 x
   kPrpSymp,  // p type SymmetricProperty, x p y -> y p x
   kPrpTrp,   // p type TransitiveProperty, x p y, y p z -> x p z
+  kCaxEqc1,  // c1 equivalentClass c2, x type c1 -> x type c2
+  kCaxEqc2,  // c1 equivalentClass c2, x type c2 -> x type c1
+  kScmSpo,   // p1 subPropertyOf p2, p2 subPropertyOf p3 -> p1 subPropertyOf p3
+  kScmDom1,  // p domain c1, c1 subClassOf c2 -> p domain c2
+  kScmDom2,  // p2 domain c, p1 subPropertyOf p2 -> p1 domain c
+  kScmRng1,  // p range c1, c1 subClassOf c2 -> p range c2
+  kScmRng2,  // p2 range c, p1 subPropertyOf p2 -> p1 range c
 };
 
 // The rule's W3C name ("cax-sco", ...).
@@ -66,7 +73,7 @@ class Reasoner {
   void fire(const Triple& t, std::vector<std::pair<Triple, Explanation>>* out) const;
 
   Store& store_;
-  TermId type_, sub_class_of_, sub_property_of_, domain_, range_, inverse_of_;
+  TermId type_, sub_class_of_, sub_property_of_, domain_, range_, inverse_of_, equivalent_class_;
   TermId symmetric_, transitive_;
   std::map<Triple, Explanation> explanations_;
   std::unordered_set<TermId> symmetric_properties_;   // this round's snapshot

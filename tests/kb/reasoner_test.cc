@@ -25,9 +25,10 @@ struct Vocab {
         domain(s.intern(Term::iri(kRdfs + "domain"))),
         range(s.intern(Term::iri(kRdfs + "range"))),
         inverse(s.intern(Term::iri(kOwl + "inverseOf"))),
+        eqc(s.intern(Term::iri(kOwl + "equivalentClass"))),
         symmetric(s.intern(Term::iri(kOwl + "SymmetricProperty"))),
         transitive(s.intern(Term::iri(kOwl + "TransitiveProperty"))) {}
-  TermId type, sco, spo, domain, range, inverse, symmetric, transitive;
+  TermId type, sco, spo, domain, range, inverse, eqc, symmetric, transitive;
 };
 
 TermId ex(Store& s, const std::string& local) { return s.intern(Term::iri(kEx + local)); }
@@ -71,6 +72,27 @@ std::set<Triple> consequences(Rule rule, const std::set<Triple>& facts, const Vo
         case Rule::kPrpSymp:
           if (a.p == v.type && a.o == v.symmetric && b.p == a.s) add({b.o, b.p, b.s});
           break;
+        case Rule::kCaxEqc1:
+          if (a.p == v.eqc && b.p == v.type && b.o == a.s) add({b.s, v.type, a.o});
+          break;
+        case Rule::kCaxEqc2:
+          if (a.p == v.eqc && b.p == v.type && b.o == a.o) add({b.s, v.type, a.s});
+          break;
+        case Rule::kScmSpo:
+          if (a.p == v.spo && b.p == v.spo && a.o == b.s) add({a.s, v.spo, b.o});
+          break;
+        case Rule::kScmDom1:
+          if (a.p == v.domain && b.p == v.sco && b.s == a.o) add({a.s, v.domain, b.o});
+          break;
+        case Rule::kScmDom2:
+          if (a.p == v.domain && b.p == v.spo && b.o == a.s) add({b.s, v.domain, a.o});
+          break;
+        case Rule::kScmRng1:
+          if (a.p == v.range && b.p == v.sco && b.s == a.o) add({a.s, v.range, b.o});
+          break;
+        case Rule::kScmRng2:
+          if (a.p == v.range && b.p == v.spo && b.o == a.s) add({b.s, v.range, a.o});
+          break;
         case Rule::kPrpTrp:
           if (a.p == v.type && a.o == v.transitive && b.p == a.s) {
             for (const Triple& c : facts) {
@@ -84,9 +106,10 @@ std::set<Triple> consequences(Rule rule, const std::set<Triple>& facts, const Vo
   return out;
 }
 
-constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,
-                           Rule::kPrpRng,  Rule::kPrpSpo1, Rule::kPrpInv1,
-                           Rule::kPrpInv2, Rule::kPrpSymp, Rule::kPrpTrp};
+constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,  Rule::kPrpRng,
+                           Rule::kPrpSpo1, Rule::kPrpInv1, Rule::kPrpInv2, Rule::kPrpSymp,
+                           Rule::kPrpTrp,  Rule::kCaxEqc1, Rule::kCaxEqc2, Rule::kScmSpo,
+                           Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2};
 
 // The naive fixpoint: every rule over every fact until nothing changes.
 std::set<Triple> naive_closure(std::set<Triple> facts, const Vocab& v) {
@@ -206,6 +229,33 @@ TEST(Reasoner, AppliesCharacteristicsThatAreThemselvesInferred) {
   expect_sound_explanations(s, reasoner, v);
 }
 
+TEST(Reasoner, CarriesDomainsAlongSchemaChainsAndEquivalentClasses) {
+  Store s;
+  const Vocab v(s);
+  const TermId has_motor = ex(s, "has_motor"), has_part = ex(s, "has_part");
+  const TermId connected = ex(s, "is_connected_to");
+  const TermId device = ex(s, "Device"), thing = ex(s, "Thing");
+  const TermId motor = ex(s, "Motor"), engine = ex(s, "Engine"), m = ex(s, "m1");
+  s.add(Graph::kAsserted, {has_motor, v.spo, has_part});
+  s.add(Graph::kAsserted, {has_part, v.spo, connected});
+  s.add(Graph::kAsserted, {connected, v.domain, device});
+  s.add(Graph::kAsserted, {device, v.sco, thing});
+  s.add(Graph::kAsserted, {motor, v.eqc, engine});
+  s.add(Graph::kAsserted, {m, v.type, engine});
+  Reasoner reasoner(s);
+  reasoner.materialise();
+  EXPECT_EQ(inferred(s), (std::set<Triple>{{has_motor, v.spo, connected},
+                                           {connected, v.domain, thing},
+                                           {has_part, v.domain, device},
+                                           {has_part, v.domain, thing},
+                                           {has_motor, v.domain, device},
+                                           {has_motor, v.domain, thing},
+                                           {m, v.type, motor}}));
+  EXPECT_EQ(rule_name(reasoner.explain({m, v.type, motor})->rule), "cax-eqc2");
+  EXPECT_EQ(rule_name(reasoner.explain({has_motor, v.spo, connected})->rule), "scm-spo");
+  expect_sound_explanations(s, reasoner, v);
+}
+
 TEST(Reasoner, RematerialisingDropsWhatNoLongerFollows) {
   Store s;
   const Vocab v(s);
@@ -241,9 +291,12 @@ TEST(Reasoner, EqualsTheNaiveFixpointOnRandomOntologies) {
     const int facts = 6 + static_cast<int>(rng.next_u64() % 12);
     for (int k = 0; k < facts; ++k) {
       Triple t;
-      switch (rng.next_u64() % 10) {
+      switch (rng.next_u64() % 11) {
         case 0:
           t = {pick(classes), v.sco, pick(classes)};
+          break;
+        case 10:
+          t = {pick(classes), v.eqc, pick(classes)};
           break;
         case 1:
           t = {pick(properties), v.domain, pick(classes)};
