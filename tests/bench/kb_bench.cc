@@ -1,0 +1,112 @@
+// The knowledge tier's speed, for docs/kb.md: reading telemetry-shaped Turtle (Serd) and
+// RDF/XML (Raptor2) into the store, and adding and removing triples of known ids.
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "kb/rdf_io.h"
+#include "kb/reasoner.h"
+#include "kb/store.h"
+
+namespace faultbench::kb {
+namespace {
+
+// `observations` observations of ten xsd:double readings each, as Turtle.
+std::string telemetry_turtle(int observations) {
+  std::string text =
+      "@prefix ex: <http://example.org/jackal#> .\n"
+      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n";
+  for (int i = 0; i < observations; ++i) {
+    text.append("ex:obs").append(std::to_string(i)).append(" a ex:Observation");
+    for (int k = 0; k < 9; ++k) {
+      text.append(" ;\n  ex:p").append(std::to_string(k)).append(" \"");
+      text.append(std::to_string(i * 0.001 + k)).append("\"^^xsd:double");
+    }
+    text.append(" .\n");
+  }
+  return text;
+}
+
+void BM_ReadTurtle(benchmark::State& state) {
+  const std::string text = telemetry_turtle(static_cast<int>(state.range(0)));
+  std::size_t triples = 0;
+  for (auto _ : state) {
+    Store store;
+    triples = read_rdf_string(store, Graph::kAsserted, text, RdfSyntax::kTurtle, "bench.ttl",
+                              "http://example.org/");
+    benchmark::DoNotOptimize(store);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * triples));
+}
+BENCHMARK(BM_ReadTurtle)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void BM_ReadRdfXml(benchmark::State& state) {
+  Store source;
+  read_rdf_string(source, Graph::kAsserted, telemetry_turtle(static_cast<int>(state.range(0))),
+                  RdfSyntax::kTurtle, "bench.ttl", "http://example.org/");
+  const std::string xml = write_rdf_string(source, Graph::kAsserted, RdfSyntax::kRdfXml);
+  std::size_t triples = 0;
+  for (auto _ : state) {
+    Store store;
+    triples = read_rdf_string(store, Graph::kAsserted, xml, RdfSyntax::kRdfXml, "bench.rdf",
+                              "http://example.org/");
+    benchmark::DoNotOptimize(store);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * triples));
+}
+BENCHMARK(BM_ReadRdfXml)->Arg(20000)->Unit(benchmark::kMillisecond);
+
+// Adds 1 M triples of known ids to an empty graph, then removes them all.
+void BM_AddThenRemove(benchmark::State& state) {
+  std::vector<Triple> triples;
+  for (TermId s = 1; s <= 100000; ++s) {
+    for (TermId p = 1; p <= 10; ++p) triples.push_back(Triple{s, p, (s * 10 + p) | kLiteralIdBit});
+  }
+  for (auto _ : state) {
+    Store store;
+    for (const Triple& t : triples) store.add(Graph::kLive, t);
+    for (const Triple& t : triples) store.remove(Graph::kLive, t);
+    benchmark::DoNotOptimize(store);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * triples.size()));
+}
+BENCHMARK(BM_AddThenRemove)->Unit(benchmark::kMillisecond);
+
+// "prefix" followed by n (spelt out: GCC 12 warns falsely on "literal" + std::string).
+std::string numbered(const char* prefix, int n) {
+  return std::string(prefix).append(std::to_string(n));
+}
+
+// Full materialisation: 20 k individuals typed with the leaf of a 9-class subClassOf chain, each
+// linked to the next through a sub-property of a property with a domain (cax-sco, scm-sco,
+// prp-spo1, prp-dom): about 220 k inferred triples.
+void BM_Materialise(benchmark::State& state) {
+  Store store;
+  const std::string ex = "http://example.org/jackal#";
+  const auto iri = [&](const std::string& local) { return Term::iri(ex + local); };
+  const Term type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const Term sco = Term::iri("http://www.w3.org/2000/01/rdf-schema#subClassOf");
+  const Term spo = Term::iri("http://www.w3.org/2000/01/rdf-schema#subPropertyOf");
+  const Term domain = Term::iri("http://www.w3.org/2000/01/rdf-schema#domain");
+  for (int c = 0; c < 8; ++c) {
+    store.add(Graph::kAsserted, iri(numbered("C", c)), sco, iri(numbered("C", c + 1)));
+  }
+  store.add(Graph::kAsserted, iri("next_reading"), spo, iri("related_to"));
+  store.add(Graph::kAsserted, iri("related_to"), domain, iri("Reading"));
+  for (int i = 0; i < 20000; ++i) {
+    const Term x = iri(numbered("obs", i));
+    store.add(Graph::kAsserted, x, type, iri("C0"));
+    store.add(Graph::kAsserted, x, iri("next_reading"), iri(numbered("obs", i + 1)));
+  }
+  Reasoner reasoner(store);
+  std::size_t inferred = 0;
+  for (auto _ : state) inferred = reasoner.materialise().inferred;
+  state.counters["inferred"] = static_cast<double>(inferred);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * inferred));
+}
+BENCHMARK(BM_Materialise)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace faultbench::kb
