@@ -31,11 +31,13 @@ const DriveElectrics& DriveModel::update(double wheel_torque, double wheel_speed
   current = std::clamp(current, -p.max_current, p.max_current);
   const double voltage = p.torque_constant * motor_speed + current * p.winding_resistance;
   state_.current = current;
-  state_.duty_cycle = battery_voltage > 0.0 ? std::clamp(voltage / battery_voltage, -1.0, 1.0) : 0.0;
+  state_.duty_cycle =
+      battery_voltage > 0.0 ? std::clamp(voltage / battery_voltage, -1.0, 1.0) : 0.0;
   // Power drawn from the battery: the motor's electrical power plus the bridge's losses.
   const double bridge_loss = current * current * p.bridge_resistance;
   const double electrical = voltage * current + bridge_loss;
-  state_.battery_current = battery_voltage > 0.0 ? std::max(0.0, electrical) / battery_voltage : 0.0;
+  state_.battery_current =
+      battery_voltage > 0.0 ? std::max(0.0, electrical) / battery_voltage : 0.0;
 
   const double winding_loss = current * current * p.winding_resistance;
   state_.motor_temperature += dt / p.motor_thermal_capacity *
@@ -44,7 +46,8 @@ const DriveElectrics& DriveModel::update(double wheel_torque, double wheel_speed
   state_.bridge_temperature += dt / p.bridge_thermal_capacity *
                                (bridge_loss - (state_.bridge_temperature - p.ambient_temperature) /
                                                   p.bridge_thermal_resistance);
-  time_at_limit_ = std::abs(current) >= kAtLimitFraction * p.max_current ? time_at_limit_ + dt : 0.0;
+  time_at_limit_ =
+      std::abs(current) >= kAtLimitFraction * p.max_current ? time_at_limit_ + dt : 0.0;
   state_.driver_fault = time_at_limit_ > kFaultAfterSecondsAtLimit;
   return state_;
 }

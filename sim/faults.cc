@@ -10,22 +10,32 @@ constexpr double kNsPerS = 1e9;
 
 const char* fault_type_name(FaultType type) {
   switch (type) {
-    case FaultType::kLidarLoss: return "lidar_loss";
-    case FaultType::kImuLoss: return "imu_loss";
-    case FaultType::kOdometryDrift: return "odometry_drift";
-    case FaultType::kDeflatedTyre: return "deflated_tyre";
-    case FaultType::kUnseenObstacle: return "unseen_obstacle";
+    case FaultType::kLidarLoss:
+      return "lidar_loss";
+    case FaultType::kImuLoss:
+      return "imu_loss";
+    case FaultType::kOdometryDrift:
+      return "odometry_drift";
+    case FaultType::kDeflatedTyre:
+      return "deflated_tyre";
+    case FaultType::kUnseenObstacle:
+      return "unseen_obstacle";
   }
   return "unknown";
 }
 
 const char* fault_label(FaultType type) {
   switch (type) {
-    case FaultType::kLidarLoss: return "LidarIntercept";
-    case FaultType::kImuLoss: return "ImuIntercept";
-    case FaultType::kOdometryDrift: return "OdomDrift";
-    case FaultType::kDeflatedTyre: return "Flatyre";
-    case FaultType::kUnseenObstacle: return "UnseenObstacle";
+    case FaultType::kLidarLoss:
+      return "LidarIntercept";
+    case FaultType::kImuLoss:
+      return "ImuIntercept";
+    case FaultType::kOdometryDrift:
+      return "OdomDrift";
+    case FaultType::kDeflatedTyre:
+      return "Flatyre";
+    case FaultType::kUnseenObstacle:
+      return "UnseenObstacle";
   }
   return "Unknown";
 }

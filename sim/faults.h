@@ -52,10 +52,10 @@ struct DeflatedTyreParams {
 
 // A heavy low object dropped on the route, absent from the map and below the lidar's beams.
 struct UnseenObstacleParams {
-  std::optional<double> x, y;         // m, world frame; default the midpoint of WP4 -> WP1
-  double yaw = 0.0;                   // rad; default across the leg
+  std::optional<double> x, y;  // m, world frame; default the midpoint of WP4 -> WP1
+  double yaw = 0.0;            // rad; default across the leg
   double size_x = 0.40, size_y = 0.30, size_z = 0.10;  // m, a bag of stone chippings
-  double mass = 25.0;                 // kg
+  double mass = 25.0;                                  // kg
   double friction = 0.9;
 };
 

@@ -14,7 +14,7 @@ namespace faultbench::sim {
 // What the IMU experiences, from the simulator's truth.
 struct ImuTruth {
   Eigen::Quaterniond q_WI = Eigen::Quaterniond::Identity();  // IMU frame in the world
-  Eigen::Vector3d w_I = Eigen::Vector3d::Zero();  // rad/s, angular velocity, IMU frame
+  Eigen::Vector3d w_I = Eigen::Vector3d::Zero();             // rad/s, angular velocity, IMU frame
   Eigen::Vector3d f_I = Eigen::Vector3d::Zero();  // m/s^2, specific force (a - g), IMU frame
 };
 
@@ -29,7 +29,7 @@ class ImuModel {
   base::Rng rng_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();   // rad/s, random walk
   Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();  // m/s^2, constant, drawn at start
-  double yaw_drift_ = 0.0;                               // rad
+  double yaw_drift_ = 0.0;                                // rad
 };
 
 }  // namespace faultbench::sim

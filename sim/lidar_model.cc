@@ -33,8 +33,8 @@ float LidarModel::noisy_range(double distance) {
   return static_cast<float>(noisy);
 }
 
-void LidarModel::cast_ring(const Eigen::Isometry3d& X_WL, const std::vector<Eigen::Vector3d>& dirs_L,
-                           const RayCaster& world) {
+void LidarModel::cast_ring(const Eigen::Isometry3d& X_WL,
+                           const std::vector<Eigen::Vector3d>& dirs_L, const RayCaster& world) {
   const Eigen::Vector3d origin = X_WL.translation();
   beam_ends_W_.resize(dirs_L.size());
   for (std::size_t c = 0; c < dirs_L.size(); ++c) {

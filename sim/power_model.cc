@@ -12,7 +12,8 @@ void PowerModel::update(double drive_current, double dt) {
   drive_current_ = drive_current;
   const double total = drive_current + p.computer_current + p.user_current + p.mcu_current;
   const double used = std::min(consumed_wh_ / p.capacity, 1.0);
-  const double open_circuit = p.open_circuit_full - (p.open_circuit_full - p.open_circuit_empty) * used;
+  const double open_circuit =
+      p.open_circuit_full - (p.open_circuit_full - p.open_circuit_empty) * used;
   voltage_ = open_circuit - p.internal_resistance * total;
   consumed_wh_ += voltage_ * total * dt / 3600.0;
   peak_current_ = std::max(peak_current_, total);

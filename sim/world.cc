@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 #include "base/check.h"
 #include "base/error.h"
@@ -152,7 +152,8 @@ void World::update_truth_and_models(double dt) {
         bias);
     double drive_current = 0.0;
     for (int s = 0; s < 2; ++s) {
-      const DriveElectrics& e = drives_[s].update(torque[s], speed[s], power_->battery_voltage(), dt);
+      const DriveElectrics& e =
+          drives_[s].update(torque[s], speed[s], power_->battery_voltage(), dt);
       drive_current += e.battery_current;
       current_sum_[s] += e.current;
     }
@@ -236,8 +237,8 @@ void World::emit_feedback(StepRecord& record) {
   for (int s = 0; s < 2; ++s) {
     const DriveElectrics& e = drives_[s].state();
     robots::DriveFeedback& d = m.drivers[s];
-    d.current = static_cast<float>(current_samples_ > 0 ? current_sum_[s] / current_samples_
-                                                        : e.current);
+    d.current =
+        static_cast<float>(current_samples_ > 0 ? current_sum_[s] / current_samples_ : e.current);
     d.duty_cycle = static_cast<float>(e.duty_cycle);
     d.bridge_temperature = static_cast<float>(e.bridge_temperature);
     d.motor_temperature = static_cast<float>(e.motor_temperature);

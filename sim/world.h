@@ -38,9 +38,9 @@ struct TruthState {
   Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();          // m/s, world frame
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();          // rad/s, world frame
   std::vector<WheelTruth> wheels;
-  std::array<DriveElectrics, 2> drives{};                   // [0] left, [1] right
-  double battery_voltage = 0.0;                             // V
-  std::vector<Eigen::Isometry3d> X_WO;                      // dropped obstacles
+  std::array<DriveElectrics, 2> drives{};  // [0] left, [1] right
+  double battery_voltage = 0.0;            // V
+  std::vector<Eigen::Isometry3d> X_WO;     // dropped obstacles
 };
 
 // The messages a step produced (sensor topics and ground_truth), in publication order.

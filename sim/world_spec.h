@@ -24,11 +24,11 @@ struct ArenaBox {
 // The enclosed test arena: a floor, four walls around [-size_x/2, size_x/2] x [-size_y/2,
 // size_y/2] (inner faces) and the obstacles the robot's map knows.
 struct ArenaSpec {
-  double size_x = 4.4;           // m, inner length along world x
-  double size_y = 4.0;           // m, inner width along world y
-  double wall_height = 0.6;      // m
-  double wall_thickness = 0.1;   // m
-  double floor_friction = 0.8;   // Coulomb coefficient (Bullet multiplies it by the tyre's)
+  double size_x = 4.4;          // m, inner length along world x
+  double size_y = 4.0;          // m, inner width along world y
+  double wall_height = 0.6;     // m
+  double wall_thickness = 0.1;  // m
+  double floor_friction = 0.8;  // Coulomb coefficient (Bullet multiplies it by the tyre's)
   std::vector<ArenaBox> obstacles{{"crate_ne", 1.7, 1.5, 0.0, 0.4, 0.4, 0.5},
                                   {"crate_sw", -1.7, -1.5, 0.0, 0.4, 0.4, 0.5}};
 };
@@ -44,8 +44,8 @@ struct PhysicsSpec {
 struct Payload {
   std::string name = "payload";
   std::string link = "base_link";
-  double mass = 5.0;                                 // kg
-  double x = 0.12, y = -0.10, z = 0.20;              // m, centre in the link frame
+  double mass = 5.0;                                   // kg
+  double x = 0.12, y = -0.10, z = 0.20;                // m, centre in the link frame
   double size_x = 0.15, size_y = 0.10, size_z = 0.08;  // m, a solid box
 };
 

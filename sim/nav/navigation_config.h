@@ -19,11 +19,11 @@ struct NavigationConfig {
   FollowerConfig controller;
   GoalManagerConfig goals;
   DiffDriveConfig velocity_controller;
-  double ekf_rate = 50.0;          // Hz, odometry/filtered
-  double controller_rate = 20.0;   // Hz, cmd_vel
-  double drive_rate = 50.0;        // Hz, cmd_drive
-  double status_rate = 5.0;        // Hz, move_base/status
-  double diagnostics_rate = 1.0;   // Hz, diagnostics
+  double ekf_rate = 50.0;         // Hz, odometry/filtered
+  double controller_rate = 20.0;  // Hz, cmd_vel
+  double drive_rate = 50.0;       // Hz, cmd_drive
+  double status_rate = 5.0;       // Hz, move_base/status
+  double diagnostics_rate = 1.0;  // Hz, diagnostics
   // Wheel-odometry twist variances fused by the EKF (the Jackal's twist_covariance_diagonal).
   double wheel_vx_variance = 0.001;  // (m/s)^2
   double wheel_vy_variance = 0.001;  // (m/s)^2, the non-holonomic vy = 0

@@ -101,8 +101,9 @@ void NavigationStack::on_feedback(std::int64_t t_ns, const robots::Feedback& m,
   odom.twist.twist.angular.z = w;
   // The Jackal's pose and twist covariance diagonals (jackal_control/config/control.yaml).
   const double pose_diag[6] = {0.001, 0.001, 1e6, 1e6, 1e6, 0.03};
-  const double twist_diag[6] = {config_.wheel_vx_variance, config_.wheel_vy_variance, 0.001,
-                                1e6, 1e6, config_.wheel_wz_variance};
+  const double twist_diag[6] = {
+      config_.wheel_vx_variance, config_.wheel_vy_variance, 0.001, 1e6, 1e6,
+      config_.wheel_wz_variance};
   for (int k = 0; k < 6; ++k) {
     odom.pose.covariance[k * 7] = pose_diag[k];
     odom.twist.covariance[k * 7] = twist_diag[k];
@@ -157,7 +158,8 @@ void NavigationStack::tick(std::int64_t now_ns, std::vector<robots::TopicMessage
   }
 }
 
-void NavigationStack::publish_filtered(std::int64_t now_ns, std::vector<robots::TopicMessage>& out) {
+void NavigationStack::publish_filtered(std::int64_t now_ns,
+                                       std::vector<robots::TopicMessage>& out) {
   ekf_.predict_to(seconds(now_ns));
   const EkfState& s = ekf_.state();
   robots::Odometry m;
@@ -201,7 +203,8 @@ void NavigationStack::run_controller(std::int64_t now_ns, std::vector<robots::To
     const Pose2& goal = goals_.goal_pose();
     PlannedPath path = planner_.plan(X_MB_now, goal, seed_ + seen_goal_sequence_);
     if (!path.found) {
-      // Drive at the goal directly: move_base would re-plan; the goal manager aborts on no progress.
+      // Drive at the goal directly: move_base would re-plan; the goal manager aborts on no
+      // progress.
       ++plans_failed_;
       path.poses = {X_MB_now, goal};
     }

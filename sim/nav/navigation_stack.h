@@ -19,9 +19,8 @@ class NavigationStack {
  public:
   // map: what the robot knows; waypoints: WP1..WPn (map); X_MB0: the start pose it is told
   // (as AMCL's initial pose); X_BL: the lidar's mount on the base; seed: the planner's stream.
-  NavigationStack(const NavigationConfig& config, const KnownMap& map,
-                  std::vector<Pose2> waypoints, const Pose2& X_MB0, const Pose2& X_BL,
-                  std::uint64_t seed);
+  NavigationStack(const NavigationConfig& config, const KnownMap& map, std::vector<Pose2> waypoints,
+                  const Pose2& X_MB0, const Pose2& X_BL, std::uint64_t seed);
 
   // Takes a sensor message (feedback, imu/data, scan); other topics are ignored. Messages
   // derived from it (wheel odometry, amcl_pose) are appended to out.
@@ -62,8 +61,8 @@ class NavigationStack {
   std::int64_t next_ekf_ns_ = 0, next_controller_ns_ = 0, next_drive_ns_ = 0, next_status_ns_ = 0,
                next_diagnostics_ns_ = 0;
   std::uint64_t seen_goal_sequence_ = 0, seen_result_sequence_ = 0;
-  std::uint32_t odom_seq_ = 0, filtered_seq_ = 0, amcl_seq_ = 0, status_seq_ = 0,
-                goal_seq_ = 0, feedback_seq_ = 0, result_seq_ = 0, diagnostics_seq_ = 0;
+  std::uint32_t odom_seq_ = 0, filtered_seq_ = 0, amcl_seq_ = 0, status_seq_ = 0, goal_seq_ = 0,
+                feedback_seq_ = 0, result_seq_ = 0, diagnostics_seq_ = 0;
   // Last arrival (ns) of each input topic, for the frequency diagnostics; -1: never.
   std::int64_t last_feedback_ns_ = -1, last_imu_ns_ = -1, last_scan_ns_ = -1;
   std::int64_t last_valid_scan_ns_ = -1;

@@ -12,7 +12,8 @@ namespace {
 
 WorldSpec jackal_world() {
   WorldSpec spec;
-  spec.params = robots::load_robot_params(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml");
+  spec.params =
+      robots::load_robot_params(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml");
   spec.robot = robots::RobotModel::from_urdf_file(spec.params.urdf_path);
   spec.waypoints = {{-0.8, -0.8}, {0.8, -0.8}, {0.8, 0.8}, {-0.8, 0.8}};
   return spec;
