@@ -47,6 +47,18 @@ World::World(WorldSpec spec)
   X_BI_ = spec_.robot.X_RootL(spec_.params.imu.frame);
   for (const FaultSpec& f : spec_.faults) faults_.emplace_back(f);
   obstacle_dropped_.assign(faults_.size(), false);
+  fault_wheel_.assign(faults_.size(), 0);
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    if (faults_[i].spec().type != FaultType::kDeflatedTyre) continue;
+    const auto& wheels = scene_->wheels();
+    std::size_t w = 0;
+    while (w < wheels.size() && wheels[w].joint != faults_[i].spec().deflated_tyre.joint) ++w;
+    if (w == wheels.size()) {
+      throw base::InputError("deflated_tyre: '" + faults_[i].spec().deflated_tyre.joint +
+                             "' is not one of the robot's wheel joints");
+    }
+    fault_wheel_[i] = w;
+  }
   update_truth_and_models(0.0);
   last_imu_velocity_W_ =
       truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
@@ -88,11 +100,7 @@ void World::apply_physical_faults() {
     const bool active = f.active(time_ns_);
     if (f.spec().type == FaultType::kDeflatedTyre) {
       const DeflatedTyreParams& p = f.spec().deflated_tyre;
-      std::size_t wheel = truth_.wheels.size();
-      for (std::size_t w = 0; w < truth_.wheels.size(); ++w) {
-        if (truth_.wheels[w].joint == p.joint) wheel = w;
-      }
-      FB_CHECK(wheel < truth_.wheels.size());  // the loader checked the joint name
+      const std::size_t wheel = fault_wheel_[i];
       const double progress =
           active ? std::min(1.0, f.seconds_since_onset(time_ns_) / p.deflation_time) : 0.0;
       scene_->set_wheel_radius_scale(wheel, 1.0 - p.radius_loss * progress);

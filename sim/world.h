@@ -95,6 +95,7 @@ class World {
   std::array<DriveModel, 2> drives_;
   std::vector<ScheduledFault> faults_;
   std::vector<bool> obstacle_dropped_;
+  std::vector<std::size_t> fault_wheel_;  // per fault: the wheel a deflated tyre acts on
   base::Rng lidar_fault_rng_;
   TruthState truth_;
   Eigen::Isometry3d X_BL_ = Eigen::Isometry3d::Identity();

@@ -329,6 +329,8 @@ void BulletScene::set_drive(double left, double right, double max_torque_per_sid
 
 void BulletScene::set_wheel_radius_scale(std::size_t i, double scale) {
   Impl::Wheel& w = *impl_->wheels.at(i);
+  // Called every step by a deflation fault: rebuild the shape's bounds only when it changes.
+  if (w.cylinder->getLocalScaling().x() == scale) return;
   w.cylinder->setLocalScaling(btVector3(scale, scale, 1.0));
   w.compound->recalculateLocalAabb();
   impl_->world.updateSingleAabb(w.body);
