@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "robots/telemetry_bus.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
@@ -20,10 +21,10 @@ namespace faultbench::scenarios {
 
 namespace {
 
-constexpr double kNsPerS = 1e9;
-constexpr std::int64_t kLocalisationSamplePeriodNs = 20'000'000;  // 50 Hz
+using base::kNsPerS;
+using base::seconds;
 
-double seconds(std::int64_t ns) { return static_cast<double>(ns) / kNsPerS; }
+constexpr std::int64_t kLocalisationSamplePeriodNs = 20'000'000;  // 50 Hz
 
 sim::nav::Pose2 planar(const Eigen::Isometry3d& X) {
   const Eigen::Matrix3d& R = X.linear();

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "base/sim_time.h"
+
 namespace faultbench::sim {
 
-namespace {
-constexpr double kNsPerS = 1e9;
-}
+using base::kNsPerS;
 
 const char* fault_type_name(FaultType type) {
   switch (type) {

@@ -7,6 +7,7 @@
 
 #include "base/check.h"
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "robots/topics.h"
 #include "sim/encoder_model.h"
 #include "sim/imu_model.h"
@@ -19,10 +20,10 @@ namespace faultbench::sim {
 
 namespace {
 
-constexpr double kNsPerS = 1e9;
-constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
+using base::kNsPerS;
+using base::period_ns;
 
-std::int64_t period_ns(double rate_hz) { return std::llround(kNsPerS / rate_hz); }
+constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
 
 robots::Pose to_pose(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());

@@ -3,18 +3,19 @@
 #include <charconv>
 #include <cmath>
 
+#include "base/sim_time.h"
 #include "robots/topics.h"
 
 namespace faultbench::sim::nav {
 
 namespace {
 
-constexpr double kNsPerS = 1e9;
+using base::kNsPerS;
+using base::period_ns;
+using base::seconds;
+
 // Variance reported for the unobserved axes of a planar estimate (z, roll, pitch).
 constexpr double kUnobservedVariance = 1e6;
-
-double seconds(std::int64_t ns) { return static_cast<double>(ns) / kNsPerS; }
-std::int64_t period_ns(double rate) { return std::llround(kNsPerS / rate); }
 
 robots::Pose to_pose(const Pose2& p) {
   return {{p.x, p.y, 0.0}, {0.0, 0.0, std::sin(p.yaw / 2), std::cos(p.yaw / 2)}};
