@@ -7,6 +7,7 @@ add_library(faultbench_kb
   internal/triple_index.cc
   rdf_io.cc
   reasoner.cc
+  rule.cc
   store.cc
   term.cc
 )

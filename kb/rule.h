@@ -1,0 +1,78 @@
+#pragma once
+// Rules as the reasoner evaluates them: datalog over triples. The OWL 2 RL rules and the SWRL
+// rules read from an ontology are both compiled to this one form, so one engine evaluates,
+// explains and incrementally maintains them all.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kb/triple.h"
+
+namespace faultbench::kb {
+
+// A position of an atom: a rule variable (numbered from 0 within its rule) or a constant term.
+struct RuleTerm {
+  bool is_variable = false;
+  std::uint32_t variable = 0;  // when is_variable
+  TermId constant = kAnyTerm;  // otherwise
+
+  static RuleTerm var(std::uint32_t index) { return {true, index, kAnyTerm}; }
+  static RuleTerm term(TermId id) { return {false, 0, id}; }
+  bool operator==(const RuleTerm&) const = default;
+};
+
+// One triple pattern of a rule: (s p o), each a variable or a constant.
+struct TripleAtom {
+  RuleTerm s, p, o;
+  bool operator==(const TripleAtom&) const = default;
+};
+
+// The SWRL built-ins (namespace http://www.w3.org/2003/11/swrlb#) the reasoner evaluates, with
+// Pellet's semantics, plus the reasoner's own tests that the OWL 2 RL datatype rules need.
+enum class Builtin : unsigned char {
+  kEqual,               // swrlb:equal(a, b)
+  kNotEqual,            // swrlb:notEqual(a, b)
+  kLessThan,            // swrlb:lessThan(a, b): a < b
+  kLessThanOrEqual,     // swrlb:lessThanOrEqual(a, b)
+  kGreaterThan,         // swrlb:greaterThan(a, b)
+  kGreaterThanOrEqual,  // swrlb:greaterThanOrEqual(a, b)
+  kAdd,                 // swrlb:add(r, a, b...): r = a + b + ... (binds r when unbound)
+  kSubtract,            // swrlb:subtract(r, a, b): r = a - b
+  kMultiply,            // swrlb:multiply(r, a, b...): r = a * b * ...
+  kDivide,              // swrlb:divide(r, a, b): r = a / b
+  kAbs,                 // swrlb:abs(r, a): r = |a|
+  // Internal tests (no SWRL name), for dt-diff and dt-not-type.
+  kDifferentLiteralValues,  // (a, b): both literals, with different data values
+  kIllTypedLiteral,         // (a): a literal not in its datatype's value space
+};
+
+// One built-in atom: the operation and its arguments (variables or literal constants).
+struct BuiltinAtom {
+  Builtin op = Builtin::kEqual;
+  std::vector<RuleTerm> args;
+  bool operator==(const BuiltinAtom&) const = default;
+};
+
+// One rule: when every body atom matches and every built-in holds, every head atom holds. A
+// rule with no head atom concludes false: each match is an inconsistency.
+struct DatalogRule {
+  std::string name;  // "cax-sco", or the SWRL rule's label (its IRI when it has none)
+  std::vector<TripleAtom> body;
+  std::vector<BuiltinAtom> builtins;
+  std::vector<TripleAtom> head;
+  std::vector<std::string> variable_names;  // index -> name ("x", "ba"), for messages and printing
+  bool operator==(const DatalogRule&) const = default;
+};
+
+// The built-in's SWRL name ("swrlb:lessThan"), or its internal name for the reasoner's own tests.
+std::string_view builtin_name(Builtin op);
+
+// Throws base::InputError naming the rule when it cannot be evaluated safely (Pellet's DL-safety
+// for SWRL): a head variable or a built-in argument that no body atom binds and no earlier
+// binding built-in (add, subtract, multiply, divide, abs: first argument) binds, a built-in with
+// the wrong number of arguments, or a variable index beyond `variable_names`.
+void validate_rule(const DatalogRule& rule);
+
+}  // namespace faultbench::kb
