@@ -36,6 +36,7 @@ add_subdirectory(scenarios)
 add_subdirectory(ml)
 add_subdirectory(kb)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)

@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev
   libsvm-dev
   libserd-dev libraptor2-dev
+  konclude libowlapi-java default-jdk-headless
 )
 
 missing=()
