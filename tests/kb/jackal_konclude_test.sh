@@ -3,14 +3,14 @@
 # OWL/XML, not Turtle). Each case builds its input from the ontology, sometimes with a few
 # triples appended, and asserts what the converter and Konclude report.
 #
-# usage: jackal_konclude_test.sh CASE OWL_CONVERT KONCLUDE ONTOLOGY.ttl WORKDIR
+# usage: jackal_konclude_test.sh CASE OWL_CONVERT KONCLUDE RDF_REWRITE ONTOLOGY.ttl WORKDIR
 set -uo pipefail
 
-if [ $# -ne 5 ]; then
-  echo "usage: $0 CASE OWL_CONVERT KONCLUDE ONTOLOGY.ttl WORKDIR" >&2
+if [ $# -ne 6 ]; then
+  echo "usage: $0 CASE OWL_CONVERT KONCLUDE RDF_REWRITE ONTOLOGY.ttl WORKDIR" >&2
   exit 2
 fi
-case_name=$1 owl_convert=$2 konclude=$3 ontology=$4 work=$5/$1
+case_name=$1 owl_convert=$2 konclude=$3 rdf_rewrite=$4 ontology=$5 work=$6/$1
 mkdir -p "$work"
 
 fail() {
@@ -72,6 +72,19 @@ case "$case_name" in
   ontology_consistent)
     variant </dev/null
     convert --require-rl
+    expect_verdict consistent
+    ;;
+  rdfxml_as_the_bench_writes_it)
+    # The store's RDF/XML writer (Raptor) must give the OWL API the very axioms of the Turtle:
+    # both are written in functional syntax and compared, prefix declarations aside.
+    "$rdf_rewrite" "$ontology" "$work/written.owl" || fail "rdf_rewrite failed"
+    "$owl_convert" --functional "$ontology" "$work/from_turtle.ofn" || fail "OwlConvert failed"
+    "$owl_convert" --functional --require-rl "$work/written.owl" "$work/from_rdfxml.ofn" ||
+      fail "OwlConvert failed on the bench's RDF/XML"
+    diff <(grep -v '^Prefix' "$work/from_turtle.ofn") <(grep -v '^Prefix' "$work/from_rdfxml.ofn") ||
+      fail "the bench's RDF/XML holds other axioms than the Turtle"
+    "$owl_convert" "$work/written.owl" "$work/input.owx"
+    convert_rc=$?
     expect_verdict consistent
     ;;
   disjoint_classes_clash)
