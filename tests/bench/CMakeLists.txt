@@ -16,7 +16,9 @@ target_link_libraries(faultbench_bench_ml
   PRIVATE faultbench::ml benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_ml PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
 
-# Knowledge-tier benchmarks (kb): Turtle and RDF/XML reading, store insertion and removal.
+# Knowledge-tier benchmarks (kb): Turtle and RDF/XML reading, store insertion and removal,
+# materialisation, the Jackal ontology.
 add_executable(faultbench_bench_kb kb_bench.cc)
 target_link_libraries(faultbench_bench_kb
   PRIVATE faultbench::kb benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_kb PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")

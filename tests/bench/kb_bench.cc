@@ -1,5 +1,6 @@
 // The knowledge tier's speed, for docs/kb.md: reading telemetry-shaped Turtle (Serd) and
-// RDF/XML (Raptor2) into the store, and adding and removing triples of known ids.
+// RDF/XML (Raptor2) into the store, adding and removing triples of known ids, materialising,
+// and the Jackal ontology.
 
 #include <benchmark/benchmark.h>
 
@@ -107,6 +108,29 @@ void BM_Materialise(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * inferred));
 }
 BENCHMARK(BM_Materialise)->Unit(benchmark::kMillisecond);
+
+// The Jackal ontology (kb/ontologies/jackal.ttl): reading it, and materialising it.
+void BM_ReadJackalOntology(benchmark::State& state) {
+  const std::string path = std::string(FAULTBENCH_SOURCE_DIR).append("/kb/ontologies/jackal.ttl");
+  std::size_t triples = 0;
+  for (auto _ : state) {
+    Store store;
+    triples = read_rdf_file(store, Graph::kAsserted, path);
+  }
+  state.counters["triples"] = static_cast<double>(triples);
+}
+BENCHMARK(BM_ReadJackalOntology)->Unit(benchmark::kMillisecond);
+
+void BM_MaterialiseJackalOntology(benchmark::State& state) {
+  Store store;
+  read_rdf_file(store, Graph::kAsserted,
+                std::string(FAULTBENCH_SOURCE_DIR).append("/kb/ontologies/jackal.ttl"));
+  Reasoner reasoner(store);
+  std::size_t inferred = 0;
+  for (auto _ : state) inferred = reasoner.materialise().inferred;
+  state.counters["inferred"] = static_cast<double>(inferred);
+}
+BENCHMARK(BM_MaterialiseJackalOntology)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace faultbench::kb
