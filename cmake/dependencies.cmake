@@ -8,9 +8,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# The knowledge tier's RDF files: Serd for Turtle and N-Triples, Raptor2 for RDF/XML.
+# The knowledge tier's RDF files: Serd for Turtle and N-Triples, Raptor2 for RDF/XML; Rasqal
+# parses SPARQL.
 pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
 pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
+pkg_check_modules(RASQAL REQUIRED IMPORTED_TARGET rasqal)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

@@ -1,18 +1,21 @@
-# The knowledge tier: RDF store, RDF file reading and writing, and (to come) the reasoner and
+# The knowledge tier: RDF store, RDF file reading and writing, the reasoner and
 # SPARQL. It knows nothing of robots or the simulator.
 add_library(faultbench_kb
   dictionary.cc
   internal/raptor_io.cc
+  internal/rasqal_query.cc
   internal/serd_io.cc
+  internal/sparql_eval.cc
   internal/triple_index.cc
   rdf_io.cc
   reasoner.cc
   rule.cc
+  sparql.cc
   store.cc
   term.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)
 target_include_directories(faultbench_kb PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_kb PUBLIC faultbench::base)
-# Serd and Raptor stay private: no type of theirs appears in a public header.
-target_link_libraries(faultbench_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2)
+# Serd, Raptor and Rasqal stay private: no type of theirs appears in a public header.
+target_link_libraries(faultbench_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2 PkgConfig::RASQAL)

@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   libsvm-dev
-  libserd-dev libraptor2-dev
+  libserd-dev libraptor2-dev librasqal3-dev
 )
 
 missing=()

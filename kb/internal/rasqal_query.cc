@@ -1,0 +1,445 @@
+#include "kb/internal/rasqal_query.h"
+
+#include <rasqal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "base/error.h"
+
+namespace faultbench::kb::internal {
+
+namespace {
+
+[[noreturn]] void unsupported(const std::string& what) {
+  throw base::InputError(std::string("SPARQL query: ").append(what).append(" is not supported"));
+}
+
+// A malloc'd copy of `s`: Rasqal frees the strings it is given with free().
+unsigned char* rasqal_copy(const std::string& s) {
+  auto* out = static_cast<unsigned char*>(std::malloc(s.size() + 1));
+  std::memcpy(out, s.c_str(), s.size() + 1);
+  return out;
+}
+
+const char* uri_string(raptor_uri* uri) {
+  return reinterpret_cast<const char*>(raptor_uri_as_string(uri));
+}
+
+// The RDF term a constant of the query denotes.
+Term term_of(rasqal_literal* l) {
+  const auto text = [l] { return std::string(reinterpret_cast<const char*>(l->string)); };
+  switch (l->type) {
+    case RASQAL_LITERAL_URI:
+      return Term::iri(uri_string(l->value.uri));
+    case RASQAL_LITERAL_BLANK:
+      return Term::blank(text());
+    case RASQAL_LITERAL_STRING:
+      if (l->language != nullptr) return Term::lang_literal(text(), l->language);
+      if (l->datatype != nullptr) return Term::literal(text(), uri_string(l->datatype));
+      return Term::literal(text());
+    case RASQAL_LITERAL_XSD_STRING:
+    case RASQAL_LITERAL_BOOLEAN:
+    case RASQAL_LITERAL_INTEGER:
+    case RASQAL_LITERAL_FLOAT:
+    case RASQAL_LITERAL_DOUBLE:
+    case RASQAL_LITERAL_DECIMAL:
+    case RASQAL_LITERAL_DATETIME:
+    case RASQAL_LITERAL_DATE:
+    case RASQAL_LITERAL_UDT:
+    case RASQAL_LITERAL_INTEGER_SUBTYPE: {
+      raptor_uri* datatype = l->datatype != nullptr ? l->datatype : rasqal_literal_datatype(l);
+      if (datatype == nullptr) unsupported("a literal without a datatype");
+      return Term::literal(text(), uri_string(datatype));
+    }
+    default:
+      unsupported("this kind of constant");
+  }
+}
+
+// SPARQL's effective boolean value of an expression's result.
+Truth effective_boolean(rasqal_literal* l) {
+  switch (l->type) {
+    case RASQAL_LITERAL_BOOLEAN:
+    case RASQAL_LITERAL_INTEGER:
+    case RASQAL_LITERAL_INTEGER_SUBTYPE:
+      return l->value.integer != 0 ? Truth::kTrue : Truth::kFalse;
+    case RASQAL_LITERAL_FLOAT:
+    case RASQAL_LITERAL_DOUBLE:
+      return l->value.floating != 0 && !std::isnan(l->value.floating) ? Truth::kTrue
+                                                                      : Truth::kFalse;
+    case RASQAL_LITERAL_DECIMAL:
+      return rasqal_xsd_decimal_is_zero(l->value.decimal) ? Truth::kFalse : Truth::kTrue;
+    case RASQAL_LITERAL_STRING:
+    case RASQAL_LITERAL_XSD_STRING:
+      return l->string_len > 0 ? Truth::kTrue : Truth::kFalse;
+    default:
+      return Truth::kError;
+  }
+}
+
+bool is_variable(rasqal_expression* e) {
+  return e != nullptr && e->op == RASQAL_EXPR_LITERAL && e->literal != nullptr &&
+         e->literal->type == RASQAL_LITERAL_VARIABLE;
+}
+
+}  // namespace
+
+struct RasqalQuery::Impl {
+  explicit Impl(const Dictionary& d) : dictionary(d) {}
+  ~Impl() {
+    for (const auto& [variable, index] : variables) {
+      if (variable->value != nullptr) rasqal_variable_set_value(variable, nullptr);
+    }
+    for (const auto& [id, literal] : literals) rasqal_free_literal(literal);
+    if (context != nullptr) rasqal_free_evaluation_context(context);
+    if (rasqal != nullptr) rasqal_free_query(rasqal);
+    if (world != nullptr) rasqal_free_world(world);
+  }
+
+  // Collects Rasqal's error messages (warnings, such as unused variables, are dropped).
+  static void log(void* user_data, raptor_log_message* message) {
+    if (message->level < RAPTOR_LOG_LEVEL_ERROR) return;
+    auto* self = static_cast<Impl*>(user_data);
+    if (!self->error.empty()) return;
+    const std::string text = message->text != nullptr ? message->text : "error";
+    int line = message->locator != nullptr ? message->locator->line : -1;
+    int column = message->locator != nullptr ? message->locator->column : -1;
+    if (line <= 0) self->locate_quoted(text, line, column);
+    std::string where = "SPARQL query";
+    if (line > 0) {
+      where.append(", line ").append(std::to_string(line));
+      if (column >= 0) where.append(", column ").append(std::to_string(column));
+    }
+    self->error = where.append(": ").append(text);
+  }
+
+  // Rasqal reports some errors (an undeclared prefix) without a place but quoting the token:
+  // the line and column of the token's first occurrence in the query.
+  void locate_quoted(const std::string& message, int& line, int& column) const {
+    const std::size_t open = message.find('"');
+    const std::size_t close = open == std::string::npos ? open : message.find('"', open + 1);
+    if (close == std::string::npos || close == open + 1) return;
+    const std::size_t at = text.find(message.substr(open + 1, close - open - 1));
+    if (at == std::string::npos) return;
+    const std::size_t line_start = text.rfind('\n', at);
+    line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    column = 1 + static_cast<int>(line_start == std::string::npos ? at : at - line_start - 1);
+  }
+
+  void parse(std::string_view query_text) {
+    world = rasqal_new_world();
+    if (world == nullptr || rasqal_world_open(world) != 0) {
+      throw base::InputError("SPARQL query: Rasqal could not start");
+    }
+    rasqal_world_set_log_handler(world, this, &Impl::log);
+    rasqal = rasqal_new_query(world, "sparql", nullptr);
+    text = query_text;
+    if (rasqal_query_prepare(rasqal, reinterpret_cast<const unsigned char*>(text.c_str()),
+                             nullptr) != 0) {
+      throw base::InputError(error.empty() ? "SPARQL query: Rasqal could not parse it" : error);
+    }
+    translate();
+  }
+
+  void translate() {
+    const rasqal_query_verb verb = rasqal_query_get_verb(rasqal);
+    if (verb != RASQAL_QUERY_VERB_SELECT && verb != RASQAL_QUERY_VERB_ASK) {
+      unsupported("a query other than SELECT or ASK");
+    }
+    query.is_ask = verb == RASQAL_QUERY_VERB_ASK;
+    if (rasqal_query_get_data_graph(rasqal, 0) != nullptr) unsupported("FROM");
+    if (rasqal_query_get_group_condition(rasqal, 0) != nullptr) unsupported("GROUP BY");
+    if (rasqal_query_get_having_condition(rasqal, 0) != nullptr) unsupported("HAVING");
+    if (rasqal_query_get_bindings_variable(rasqal, 0) != nullptr) unsupported("VALUES");
+    if (!query.is_ask) {
+      raptor_sequence* projected = rasqal_query_get_bound_variable_sequence(rasqal);
+      const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
+      for (int i = 0; i < n; ++i) {
+        auto* v = static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
+        if (v->expression != nullptr) unsupported("a SELECT expression (... AS ?var)");
+        query.projection.push_back(variable(v));
+      }
+    }
+    query.distinct = rasqal_query_get_distinct(rasqal) != 0;
+    if (const int limit = rasqal_query_get_limit(rasqal); limit >= 0) query.limit = limit;
+    if (const int offset = rasqal_query_get_offset(rasqal); offset > 0) query.offset = offset;
+    for (int i = 0; rasqal_expression* e = rasqal_query_get_order_condition(rasqal, i); ++i) {
+      OrderKey key;
+      rasqal_expression* target = e;
+      if (e->op == RASQAL_EXPR_ORDER_COND_ASC || e->op == RASQAL_EXPR_ORDER_COND_DESC) {
+        key.descending = e->op == RASQAL_EXPR_ORDER_COND_DESC;
+        target = e->arg1;
+      }
+      if (!is_variable(target)) unsupported("ORDER BY an expression (only variables)");
+      key.variable = variable(target->literal->value.variable);
+      query.order.push_back(key);
+    }
+    rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
+    if (where != nullptr) {
+      query.where = pattern(where);
+    } else {
+      query.where = std::make_unique<PatternNode>();
+      query.where->kind = PatternNode::Kind::kGroup;
+    }
+  }
+
+  // The index of a Rasqal variable in Query::variables, adding it when new.
+  int variable(rasqal_variable* v) {
+    const auto [it, fresh] = variables.try_emplace(v, static_cast<int>(query.variables.size()));
+    if (fresh) query.variables.emplace_back(reinterpret_cast<const char*>(v->name));
+    return it->second;
+  }
+
+  Slot slot(rasqal_literal* l) {
+    Slot s;
+    if (l->type == RASQAL_LITERAL_VARIABLE) {
+      s.variable = variable(l->value.variable);
+    } else if (const auto id = dictionary.find(term_of(l))) {
+      s.constant = *id;
+    }
+    return s;
+  }
+
+  std::unique_ptr<PatternNode> pattern(rasqal_graph_pattern* gp) {
+    auto node = std::make_unique<PatternNode>();
+    const auto children = [&] {
+      for (int i = 0; rasqal_graph_pattern* sub = rasqal_graph_pattern_get_sub_graph_pattern(gp, i);
+           ++i) {
+        node->children.push_back(pattern(sub));
+      }
+    };
+    const rasqal_graph_pattern_operator op = rasqal_graph_pattern_get_operator(gp);
+    switch (op) {
+      case RASQAL_GRAPH_PATTERN_OPERATOR_BASIC:
+        node->kind = PatternNode::Kind::kBasic;
+        for (int i = 0; rasqal_triple* t = rasqal_graph_pattern_get_triple(gp, i); ++i) {
+          if (t->origin != nullptr) unsupported("GRAPH");
+          node->triples.push_back(
+              TriplePatternSlots{slot(t->subject), slot(t->predicate), slot(t->object)});
+        }
+        if (rasqal_graph_pattern_get_sub_graph_pattern(gp, 0) != nullptr) {
+          unsupported("a nested pattern in a basic graph pattern");
+        }
+        break;
+      case RASQAL_GRAPH_PATTERN_OPERATOR_GROUP:
+        node->kind = PatternNode::Kind::kGroup;
+        children();
+        break;
+      case RASQAL_GRAPH_PATTERN_OPERATOR_UNION:
+        node->kind = PatternNode::Kind::kUnion;
+        children();
+        break;
+      case RASQAL_GRAPH_PATTERN_OPERATOR_OPTIONAL:
+        node->kind = PatternNode::Kind::kOptional;
+        children();
+        if (node->children.size() != 1) {
+          // OPTIONAL over several patterns: their group.
+          auto group = std::make_unique<PatternNode>();
+          group->kind = PatternNode::Kind::kGroup;
+          group->children = std::move(node->children);
+          node->children.clear();
+          node->children.push_back(std::move(group));
+        }
+        break;
+      case RASQAL_GRAPH_PATTERN_OPERATOR_FILTER:
+        node->kind = PatternNode::Kind::kFilter;
+        node->filter = expression(rasqal_graph_pattern_get_filter_expression(gp));
+        return node;
+      case RASQAL_GRAPH_PATTERN_OPERATOR_GRAPH:
+        unsupported("GRAPH");
+      case RASQAL_GRAPH_PATTERN_OPERATOR_LET:
+        unsupported("BIND");
+      case RASQAL_GRAPH_PATTERN_OPERATOR_SELECT:
+        unsupported("a sub-query");
+      case RASQAL_GRAPH_PATTERN_OPERATOR_SERVICE:
+        unsupported("SERVICE");
+      case RASQAL_GRAPH_PATTERN_OPERATOR_MINUS:
+        unsupported("MINUS");
+      case RASQAL_GRAPH_PATTERN_OPERATOR_VALUES:
+        unsupported("VALUES");
+      default:
+        unsupported("this graph pattern");
+    }
+    if (rasqal_expression* f = rasqal_graph_pattern_get_filter_expression(gp)) {
+      // A filter attached to the pattern itself: the group of the pattern and the filter.
+      if (node->kind != PatternNode::Kind::kBasic && node->kind != PatternNode::Kind::kGroup) {
+        unsupported("a filter attached to OPTIONAL or UNION");
+      }
+      auto filter = std::make_unique<PatternNode>();
+      filter->kind = PatternNode::Kind::kFilter;
+      filter->filter = expression(f);
+      auto group = std::make_unique<PatternNode>();
+      group->kind = PatternNode::Kind::kGroup;
+      group->children.push_back(std::move(node));
+      group->children.push_back(std::move(filter));
+      return group;
+    }
+    return node;
+  }
+
+  // Every variable `e` mentions, into `out` (once each).
+  void mentioned(rasqal_expression* e, std::vector<int>& out) {
+    if (e == nullptr) return;
+    if (e->literal != nullptr && e->literal->type == RASQAL_LITERAL_VARIABLE) {
+      const int v = variable(e->literal->value.variable);
+      if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+    }
+    for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) mentioned(arg, out);
+    for (raptor_sequence* seq : {e->args, e->params}) {
+      const int n = seq != nullptr ? raptor_sequence_size(seq) : 0;
+      for (int i = 0; i < n; ++i) {
+        mentioned(static_cast<rasqal_expression*>(raptor_sequence_get_at(seq, i)), out);
+      }
+    }
+  }
+
+  // Registers `e` for Rasqal to evaluate; returns its number.
+  int fallback(rasqal_expression* e, const std::vector<int>& vars) {
+    std::vector<std::pair<rasqal_variable*, int>> bindings;
+    for (const auto& [v, index] : variables) {
+      if (std::find(vars.begin(), vars.end(), index) != vars.end()) bindings.emplace_back(v, index);
+    }
+    fallbacks.push_back(Fallback{e, std::move(bindings)});
+    return static_cast<int>(fallbacks.size()) - 1;
+  }
+
+  // A comparison operand the algebra can compute: a variable or a constant.
+  bool operand(rasqal_expression* e, FilterExpr::Operand& out) {
+    if (e == nullptr || e->op != RASQAL_EXPR_LITERAL || e->literal == nullptr) return false;
+    if (e->literal->type == RASQAL_LITERAL_VARIABLE) {
+      out.variable = variable(e->literal->value.variable);
+      return true;
+    }
+    out.number = numeric_value(term_of(e->literal));
+    return true;
+  }
+
+  std::unique_ptr<FilterExpr> expression(rasqal_expression* e) {
+    auto node = std::make_unique<FilterExpr>();
+    mentioned(e, node->variables);
+    switch (e->op) {
+      case RASQAL_EXPR_AND:
+      case RASQAL_EXPR_OR:
+        node->op = e->op == RASQAL_EXPR_AND ? FilterExpr::Op::kAnd : FilterExpr::Op::kOr;
+        node->args.push_back(expression(e->arg1));
+        node->args.push_back(expression(e->arg2));
+        return node;
+      case RASQAL_EXPR_BANG:
+        node->op = FilterExpr::Op::kNot;
+        node->args.push_back(expression(e->arg1));
+        return node;
+      case RASQAL_EXPR_BOUND:
+        if (is_variable(e->arg1)) {
+          node->op = FilterExpr::Op::kBound;
+          node->bound_variable = variable(e->arg1->literal->value.variable);
+          return node;
+        }
+        break;
+      case RASQAL_EXPR_EQ:
+      case RASQAL_EXPR_NEQ:
+      case RASQAL_EXPR_LT:
+      case RASQAL_EXPR_GT:
+      case RASQAL_EXPR_LE:
+      case RASQAL_EXPR_GE:
+        if (operand(e->arg1, node->lhs) && operand(e->arg2, node->rhs)) {
+          node->op = FilterExpr::Op::kCompare;
+          node->compare = e->op == RASQAL_EXPR_EQ    ? FilterExpr::Compare::kEq
+                          : e->op == RASQAL_EXPR_NEQ ? FilterExpr::Compare::kNe
+                          : e->op == RASQAL_EXPR_LT  ? FilterExpr::Compare::kLt
+                          : e->op == RASQAL_EXPR_GT  ? FilterExpr::Compare::kGt
+                          : e->op == RASQAL_EXPR_LE  ? FilterExpr::Compare::kLe
+                                                     : FilterExpr::Compare::kGe;
+        }
+        break;
+      default:
+        break;
+    }
+    // Computed by Rasqal: everything else, and comparisons whose operands are not numbers.
+    node->fallback = fallback(e, node->variables);
+    return node;
+  }
+
+  // The Rasqal form of a stored term, made once per term and query.
+  rasqal_literal* literal(TermId id) {
+    const auto [it, fresh] = literals.try_emplace(id, nullptr);
+    if (!fresh) return it->second;
+    const Term& t = dictionary.term(id);
+    raptor_world* raptor = rasqal_world_get_raptor(world);
+    const auto bytes = [](const std::string& s) {
+      return reinterpret_cast<const unsigned char*>(s.c_str());
+    };
+    rasqal_literal* l = nullptr;
+    if (t.is_iri()) {
+      l = rasqal_new_uri_literal(world, raptor_new_uri(raptor, bytes(t.value)));
+    } else if (t.is_blank()) {
+      l = rasqal_new_simple_literal(world, RASQAL_LITERAL_BLANK, rasqal_copy(t.value));
+    } else {
+      // xsd:string and language-tagged literals go in plain, as RDF 1.1 equates them.
+      const bool plain = t.datatype == kXsdString || t.datatype == kRdfLangString;
+      char* language =
+          t.language.empty() ? nullptr : reinterpret_cast<char*>(rasqal_copy(t.language));
+      raptor_uri* datatype = plain ? nullptr : raptor_new_uri(raptor, bytes(t.datatype));
+      l = rasqal_new_string_literal(world, rasqal_copy(t.value), language, datatype, nullptr);
+    }
+    it->second = l;
+    return l;
+  }
+
+  Truth evaluate(int index, const TermId* row) {
+    const Fallback& f = fallbacks[static_cast<std::size_t>(index)];
+    for (const auto& [v, column] : f.bindings) {
+      rasqal_literal* value = row[column] != kAnyTerm ? literal(row[column]) : nullptr;
+      if (row[column] != kAnyTerm && value == nullptr) return Truth::kError;
+      rasqal_variable_set_value(
+          v, value != nullptr ? rasqal_new_literal_from_literal(value) : nullptr);
+    }
+    if (context == nullptr) {
+      context =
+          rasqal_new_evaluation_context(world, nullptr, RASQAL_COMPARE_XQUERY | RASQAL_COMPARE_URI);
+    }
+    int error = 0;
+    rasqal_literal* result = rasqal_expression_evaluate2(f.expression, context, &error);
+    const Truth truth = error != 0 || result == nullptr ? Truth::kError : effective_boolean(result);
+    if (result != nullptr) rasqal_free_literal(result);
+    return truth;
+  }
+
+  struct Fallback {
+    rasqal_expression* expression;
+    std::vector<std::pair<rasqal_variable*, int>> bindings;  // its variables and their columns
+  };
+
+  const Dictionary& dictionary;
+  rasqal_world* world = nullptr;
+  rasqal_query* rasqal = nullptr;
+  rasqal_evaluation_context* context = nullptr;
+  std::string text;   // the query
+  std::string error;  // Rasqal's first error
+  Query query;
+  std::unordered_map<rasqal_variable*, int> variables;
+  std::vector<Fallback> fallbacks;
+  std::unordered_map<TermId, rasqal_literal*> literals;
+};
+
+RasqalQuery::RasqalQuery(std::string_view text, const Dictionary& dictionary)
+    : impl_(std::make_unique<Impl>(dictionary)) {
+  impl_->parse(text);
+}
+
+RasqalQuery::~RasqalQuery() = default;
+
+const Query& RasqalQuery::query() const { return impl_->query; }
+
+Truth RasqalQuery::evaluate(int fallback, const TermId* row) {
+  return impl_->evaluate(fallback, row);
+}
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,36 @@
+#pragma once
+// A SPARQL query parsed by Rasqal and translated into the store's algebra
+// (sparql_algebra.h). Rasqal also evaluates the filter expressions the algebra does not compute
+// itself (regex, str, arithmetic, comparisons of non-numbers).
+
+#include <memory>
+#include <string_view>
+
+#include "kb/dictionary.h"
+#include "kb/internal/sparql_algebra.h"
+
+namespace faultbench::kb::internal {
+
+class RasqalQuery : public FilterFallback {
+ public:
+  // Parses `text` as SPARQL 1.1. Constants are looked up in `dictionary` (never added: a term
+  // it lacks matches nothing); `dictionary` must outlive this object. Throws base::InputError
+  // with Rasqal's line and message when the query is malformed, and naming the construct when
+  // it parses but is not supported.
+  RasqalQuery(std::string_view text, const Dictionary& dictionary);
+  ~RasqalQuery() override;
+  RasqalQuery(const RasqalQuery&) = delete;
+  RasqalQuery& operator=(const RasqalQuery&) = delete;
+
+  // The translated query.
+  const Query& query() const;
+
+  // Evaluates the expression `fallback` with Rasqal on `row`.
+  Truth evaluate(int fallback, const TermId* row) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,91 @@
+#pragma once
+// A parsed SPARQL query in the store's own terms: graph patterns over term ids and variable
+// slots, filters as small expression trees. The parser (rasqal_query.cc) builds it; the
+// evaluator (sparql_eval.cc) runs it on the store. No Rasqal type appears here.
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kb/dictionary.h"
+#include "kb/term.h"
+
+namespace faultbench::kb::internal {
+
+// One position of a triple pattern: a variable, or a constant term.
+struct Slot {
+  int variable = -1;           // index into Query::variables, or -1 for a constant
+  TermId constant = kAnyTerm;  // the constant's id; kAnyTerm when the store lacks the term
+  bool is_variable() const { return variable >= 0; }
+};
+
+// A triple pattern of a basic graph pattern.
+struct TriplePatternSlots {
+  Slot s, p, o;
+};
+
+// The three-valued logic of SPARQL filters: an error (an unbound variable, a type mismatch)
+// is neither true nor false; || and && absorb it where the other side decides.
+enum class Truth : unsigned char { kFalse, kTrue, kError };
+
+// One node of a filter expression. The comparisons, the connectives and bound() are computed
+// here; anything else (regex, str, arithmetic, a comparison of non-numbers) is handed to the
+// parser's own evaluator through `fallback`.
+struct FilterExpr {
+  enum class Op : unsigned char { kAnd, kOr, kNot, kBound, kCompare, kFallback };
+  enum class Compare : unsigned char { kEq, kNe, kLt, kGt, kLe, kGe };
+  // An operand of a comparison: a variable, or a constant with its numeric value (if any).
+  struct Operand {
+    int variable = -1;
+    std::optional<double> number;  // constants only
+  };
+
+  Op op = Op::kFallback;
+  Compare compare = Compare::kEq;
+  std::vector<std::unique_ptr<FilterExpr>> args;  // kAnd, kOr (two), kNot (one)
+  Operand lhs, rhs;                               // kCompare
+  int bound_variable = -1;                        // kBound
+  int fallback = -1;                              // the parser's expression, for kFallback and
+                                                  // for kCompare on operands that are not numbers
+  std::vector<int> variables;                     // every variable the expression mentions
+};
+
+// A graph pattern: the algebra of SPARQL 1.1 section 18 restricted to what is supported.
+struct PatternNode {
+  enum class Kind : unsigned char { kBasic, kGroup, kOptional, kUnion, kFilter };
+  Kind kind = Kind::kBasic;
+  std::vector<TriplePatternSlots> triples;             // kBasic
+  std::vector<std::unique_ptr<PatternNode>> children;  // kGroup (in order), kOptional (one),
+                                                       // kUnion (the alternatives)
+  std::unique_ptr<FilterExpr> filter;                  // kFilter
+};
+
+// A sort key of ORDER BY.
+struct OrderKey {
+  int variable = -1;
+  bool descending = false;
+};
+
+// A whole SELECT or ASK query.
+struct Query {
+  bool is_ask = false;
+  std::vector<std::string> variables;  // every variable; anonymous ones too (names unused)
+  std::vector<int> projection;         // SELECT: the variables returned, in order
+  bool distinct = false;               // DISTINCT or REDUCED
+  std::vector<OrderKey> order;
+  std::optional<std::size_t> limit;
+  std::size_t offset = 0;
+  std::unique_ptr<PatternNode> where;
+};
+
+// Evaluates the expressions the algebra could not: `fallback` is FilterExpr::fallback,
+// `row` holds a term id (or kAnyTerm when unbound) per variable of the query.
+class FilterFallback {
+ public:
+  virtual ~FilterFallback() = default;
+  virtual Truth evaluate(int fallback, const TermId* row) = 0;
+};
+
+}  // namespace faultbench::kb::internal

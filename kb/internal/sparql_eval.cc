@@ -1,0 +1,530 @@
+#include "kb/internal/sparql_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+namespace faultbench::kb::internal {
+
+namespace {
+
+// Solutions of a pattern: `rows` rows of one id per query variable (kAnyTerm when unbound),
+// stored flat. A row count of its own, since a query without variables has width 0.
+struct Table {
+  std::size_t width = 0;
+  std::size_t rows = 0;
+  std::vector<TermId> cells;
+
+  const TermId* row(std::size_t i) const { return cells.data() + i * width; }
+  void add(const TermId* r) {
+    cells.insert(cells.end(), r, r + width);
+    ++rows;
+  }
+  // The join identity: one solution binding nothing.
+  static Table unit(std::size_t width) {
+    Table t{width, 0, {}};
+    t.cells.assign(width, kAnyTerm);
+    t.rows = 1;
+    return t;
+  }
+  bool is_unit() const {
+    return rows == 1 && std::all_of(cells.begin(), cells.end(), [](TermId c) { return c == 0; });
+  }
+};
+
+// Two solutions agree on every variable both bind (SPARQL's compatibility).
+bool compatible(const TermId* a, const TermId* b, std::size_t width) {
+  for (std::size_t v = 0; v < width; ++v) {
+    if (a[v] != kAnyTerm && b[v] != kAnyTerm && a[v] != b[v]) return false;
+  }
+  return true;
+}
+
+// The variables bound in every row of `t`.
+std::vector<bool> always_bound(const Table& t) {
+  std::vector<bool> out(t.width, true);
+  for (std::size_t i = 0; i < t.rows; ++i) {
+    const TermId* r = t.row(i);
+    for (std::size_t v = 0; v < t.width; ++v) out[v] = out[v] && r[v] != kAnyTerm;
+  }
+  return out;
+}
+
+// Hashes the ids of a row at the key variables.
+std::uint64_t key_hash(const TermId* r, const std::vector<int>& key) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int v : key) h = (h ^ r[v]) * 0x100000001b3ull;
+  return h;
+}
+
+Truth truth_and(Truth a, Truth b) {
+  if (a == Truth::kFalse || b == Truth::kFalse) return Truth::kFalse;
+  if (a == Truth::kError || b == Truth::kError) return Truth::kError;
+  return Truth::kTrue;
+}
+
+Truth truth_or(Truth a, Truth b) {
+  if (a == Truth::kTrue || b == Truth::kTrue) return Truth::kTrue;
+  if (a == Truth::kError || b == Truth::kError) return Truth::kError;
+  return Truth::kFalse;
+}
+
+Truth truth_of(bool b) { return b ? Truth::kTrue : Truth::kFalse; }
+
+// True when every variable in `needed` is in `bound`.
+bool covers(const std::vector<bool>& bound, const std::vector<int>& needed) {
+  return std::all_of(needed.begin(), needed.end(), [&bound](int v) { return bound[v]; });
+}
+
+class Evaluator {
+ public:
+  Evaluator(const Store& store, const Query& query, FilterFallback& fallback)
+      : store_(store), width_(query.variables.size()), fallback_(fallback) {
+    for (Graph g : kAllGraphs) {
+      if (store.size(g) > 0) graphs_.push_back(g);
+    }
+  }
+
+  Table eval(const PatternNode& node) {
+    if (node.kind == PatternNode::Kind::kGroup) return eval_group(pointers(node.children), nullptr);
+    return eval_group({&node}, nullptr);
+  }
+
+  // SPARQL's effective boolean value of a filter on a row.
+  Truth test(const FilterExpr& e, const TermId* row) {
+    switch (e.op) {
+      case FilterExpr::Op::kAnd: {
+        const Truth a = test(*e.args[0], row);
+        if (a == Truth::kFalse) return a;
+        return truth_and(a, test(*e.args[1], row));
+      }
+      case FilterExpr::Op::kOr: {
+        const Truth a = test(*e.args[0], row);
+        if (a == Truth::kTrue) return a;
+        return truth_or(a, test(*e.args[1], row));
+      }
+      case FilterExpr::Op::kNot: {
+        const Truth a = test(*e.args[0], row);
+        return a == Truth::kError ? a : truth_of(a == Truth::kFalse);
+      }
+      case FilterExpr::Op::kBound:
+        return truth_of(row[e.bound_variable] != kAnyTerm);
+      case FilterExpr::Op::kCompare: {
+        const std::optional<double> a = operand_number(e.lhs, row);
+        const std::optional<double> b = operand_number(e.rhs, row);
+        if (!a || !b) break;  // not two numbers: the parser's evaluator knows the other types
+        switch (e.compare) {
+          case FilterExpr::Compare::kEq:
+            return truth_of(*a == *b);
+          case FilterExpr::Compare::kNe:
+            return truth_of(*a != *b);
+          case FilterExpr::Compare::kLt:
+            return truth_of(*a < *b);
+          case FilterExpr::Compare::kGt:
+            return truth_of(*a > *b);
+          case FilterExpr::Compare::kLe:
+            return truth_of(*a <= *b);
+          case FilterExpr::Compare::kGe:
+            return truth_of(*a >= *b);
+        }
+        break;
+      }
+      case FilterExpr::Op::kFallback:
+        break;
+    }
+    return fallback_.evaluate(e.fallback, row);
+  }
+
+ private:
+  static std::vector<const PatternNode*> pointers(
+      const std::vector<std::unique_ptr<PatternNode>>& nodes) {
+    std::vector<const PatternNode*> out;
+    for (const auto& n : nodes) out.push_back(n.get());
+    return out;
+  }
+
+  // The number a comparison operand holds on `row`; nullopt for unbound, non-numeric terms and
+  // integers too large for a double to hold exactly (those the parser's evaluator compares).
+  std::optional<double> operand_number(const FilterExpr::Operand& x, const TermId* row) {
+    if (x.variable < 0) return x.number;
+    const TermId id = row[x.variable];
+    if (id == kAnyTerm || !is_literal_id(id)) return std::nullopt;
+    const auto [it, fresh] = numbers_.try_emplace(id);
+    if (fresh) {
+      const Term& term = store_.dictionary().term(id);
+      std::optional<double> v = numeric_value(term);
+      if (v && term.datatype != kXsdDouble && term.datatype != kXsdFloat &&
+          std::fabs(*v) > 9007199254740992.0) {
+        v.reset();
+      }
+      it->second = v;
+    }
+    return it->second;
+  }
+
+  // A group: its elements joined left to right (OPTIONAL as a left join), then its filters.
+  // A filter whose variables one basic pattern of the group always binds is tested inside that
+  // pattern's join instead, as soon as they are bound: Filter(e, Join(A, B)) equals
+  // Join(A, Filter(e, B)) when B binds every variable of e, and likewise for LeftJoin. When
+  // `conditions` is given (the group of an OPTIONAL), the remaining filters are returned there,
+  // as the left join's condition, instead of being applied.
+  Table eval_group(const std::vector<const PatternNode*>& children,
+                   std::vector<const FilterExpr*>* conditions) {
+    std::vector<std::vector<const FilterExpr*>> pushed(children.size());
+    std::vector<const FilterExpr*> late;
+    for (const PatternNode* child : children) {
+      if (child->kind != PatternNode::Kind::kFilter) continue;
+      const FilterExpr* f = child->filter.get();
+      bool placed = false;
+      for (std::size_t i = 0; i < children.size() && !placed; ++i) {
+        if (children[i]->kind != PatternNode::Kind::kBasic) continue;
+        if (covers(variables_of(children[i]->triples), f->variables)) {
+          pushed[i].push_back(f);
+          placed = true;
+        }
+      }
+      if (!placed) late.push_back(f);
+    }
+    Table result = Table::unit(width_);
+    for (std::size_t i = 0; i < children.size(); ++i) {
+      const PatternNode& child = *children[i];
+      switch (child.kind) {
+        case PatternNode::Kind::kFilter:
+          break;
+        case PatternNode::Kind::kBasic:
+          result = join(std::move(result), eval_basic(child.triples, pushed[i]));
+          break;
+        case PatternNode::Kind::kGroup:
+          result = join(std::move(result), eval_group(pointers(child.children), nullptr));
+          break;
+        case PatternNode::Kind::kUnion: {
+          Table all = Table::unit(width_);
+          all.rows = 0;
+          all.cells.clear();
+          for (const auto& branch : child.children) {
+            const Table t = eval(*branch);
+            all.cells.insert(all.cells.end(), t.cells.begin(), t.cells.end());
+            all.rows += t.rows;
+          }
+          result = join(std::move(result), std::move(all));
+          break;
+        }
+        case PatternNode::Kind::kOptional: {
+          const PatternNode& inner = *child.children[0];
+          std::vector<const FilterExpr*> condition;
+          Table right = inner.kind == PatternNode::Kind::kGroup
+                            ? eval_group(pointers(inner.children), &condition)
+                            : eval_group({&inner}, &condition);
+          result = left_join(result, right, condition);
+          break;
+        }
+      }
+    }
+    if (conditions != nullptr) {
+      conditions->insert(conditions->end(), late.begin(), late.end());
+      return result;
+    }
+    if (late.empty()) return result;
+    Table kept{width_, 0, {}};
+    for (std::size_t i = 0; i < result.rows; ++i) {
+      if (passes(late, result.row(i))) kept.add(result.row(i));
+    }
+    return kept;
+  }
+
+  bool passes(const std::vector<const FilterExpr*>& filters, const TermId* row) {
+    for (const FilterExpr* f : filters) {
+      if (test(*f, row) != Truth::kTrue) return false;
+    }
+    return true;
+  }
+
+  std::vector<bool> variables_of(const std::vector<TriplePatternSlots>& triples) const {
+    std::vector<bool> out(width_, false);
+    for (const auto& t : triples) {
+      for (const Slot* s : {&t.s, &t.p, &t.o}) {
+        if (s->is_variable()) out[s->variable] = true;
+      }
+    }
+    return out;
+  }
+
+  // One step of a basic pattern's join: a triple pattern and the filters that become testable
+  // once it is matched.
+  struct JoinStep {
+    TriplePatternSlots triple;
+    std::vector<const FilterExpr*> filters;
+  };
+
+  // The order of a basic pattern's joins: greedily the pattern with the most positions already
+  // bound (a subject or object counts double: their lists are short, a predicate's is long),
+  // so each step walks an index list as short as possible.
+  std::vector<JoinStep> plan(const std::vector<TriplePatternSlots>& triples,
+                             const std::vector<const FilterExpr*>& filters) const {
+    std::vector<bool> bound(width_, false);
+    std::vector<bool> used(triples.size(), false);
+    std::vector<bool> scheduled(filters.size(), false);
+    std::vector<JoinStep> steps;
+    const auto score = [&bound](const TriplePatternSlots& t) {
+      const auto known = [&bound](const Slot& s) { return !s.is_variable() || bound[s.variable]; };
+      return 2 * known(t.s) + known(t.p) + 2 * known(t.o);
+    };
+    for (std::size_t k = 0; k < triples.size(); ++k) {
+      std::size_t best = triples.size();
+      for (std::size_t i = 0; i < triples.size(); ++i) {
+        if (!used[i] && (best == triples.size() || score(triples[i]) > score(triples[best]))) {
+          best = i;
+        }
+      }
+      used[best] = true;
+      const TriplePatternSlots& t = triples[best];
+      for (const Slot* s : {&t.s, &t.p, &t.o}) {
+        if (s->is_variable()) bound[s->variable] = true;
+      }
+      JoinStep step{t, {}};
+      for (std::size_t f = 0; f < filters.size(); ++f) {
+        if (!scheduled[f] && covers(bound, filters[f]->variables)) {
+          scheduled[f] = true;
+          step.filters.push_back(filters[f]);
+        }
+      }
+      steps.push_back(std::move(step));
+    }
+    return steps;
+  }
+
+  // A basic graph pattern by index nested-loop joins, with `filters` (each over variables the
+  // pattern binds) tested at the first step where they can be.
+  Table eval_basic(const std::vector<TriplePatternSlots>& triples,
+                   const std::vector<const FilterExpr*>& filters) {
+    Table out{width_, 0, {}};
+    std::vector<TermId> row(width_, kAnyTerm);
+    for (const auto& t : triples) {
+      for (const Slot* s : {&t.s, &t.p, &t.o}) {
+        if (!s->is_variable() && s->constant == kAnyTerm) return out;  // a term the store lacks
+      }
+    }
+    if (triples.empty()) {
+      if (passes(filters, row.data())) out.add(row.data());
+      return out;
+    }
+    const std::vector<JoinStep> steps = plan(triples, filters);
+    match_step(steps, 0, row, out);
+    return out;
+  }
+
+  void match_step(const std::vector<JoinStep>& steps, std::size_t k, std::vector<TermId>& row,
+                  Table& out) {
+    if (k == steps.size()) {
+      out.add(row.data());
+      return;
+    }
+    const JoinStep& step = steps[k];
+    const auto value = [&row](const Slot& s) {
+      return s.is_variable() ? row[s.variable] : s.constant;
+    };
+    const TriplePattern pattern{value(step.triple.s), value(step.triple.p), value(step.triple.o)};
+    // Subjects and predicates are never literals: a variable bound to one matches nothing there.
+    if (is_literal_id(pattern.s) || is_literal_id(pattern.p)) return;
+    // The positions this step binds; a variable repeated in the pattern binds at its first.
+    const Slot* slots[3] = {&step.triple.s, &step.triple.p, &step.triple.o};
+    int opened[3];
+    int open_count = 0;
+    for (const Slot* s : slots) {
+      if (s->is_variable() && row[s->variable] == kAnyTerm) {
+        bool repeated = false;
+        for (int i = 0; i < open_count; ++i) repeated = repeated || opened[i] == s->variable;
+        if (!repeated) opened[open_count++] = s->variable;
+      }
+    }
+    for (std::size_t gi = 0; gi < graphs_.size(); ++gi) {
+      store_.for_each_match(graphs_[gi], pattern, [&](const Triple& t) {
+        for (std::size_t earlier = 0; earlier < gi; ++earlier) {
+          if (store_.contains(graphs_[earlier], t)) return;  // counted in that graph already
+        }
+        const TermId ids[3] = {t.s, t.p, t.o};
+        bool consistent = true;
+        for (int pos = 0; pos < 3; ++pos) {
+          const Slot& s = *slots[pos];
+          if (!s.is_variable()) continue;
+          TermId& cell = row[s.variable];
+          if (cell == kAnyTerm) {
+            cell = ids[pos];
+          } else if (cell != ids[pos]) {
+            consistent = false;  // ?x p ?x meeting a triple with two different ends
+          }
+        }
+        if (consistent && passes(step.filters, row.data())) match_step(steps, k + 1, row, out);
+        for (int i = 0; i < open_count; ++i) row[opened[i]] = kAnyTerm;
+      });
+    }
+  }
+
+  // The variables a hash join can key on: bound in every row of both sides.
+  std::vector<int> join_key(const Table& a, const Table& b) const {
+    const std::vector<bool> in_a = always_bound(a), in_b = always_bound(b);
+    std::vector<int> key;
+    for (std::size_t v = 0; v < width_; ++v) {
+      if (in_a[v] && in_b[v]) key.push_back(static_cast<int>(v));
+    }
+    return key;
+  }
+
+  // Merges two compatible rows into `merged`.
+  void merge(const TermId* a, const TermId* b, std::vector<TermId>& merged) const {
+    for (std::size_t v = 0; v < width_; ++v) merged[v] = a[v] != kAnyTerm ? a[v] : b[v];
+  }
+
+  // The rows of `right` by the hash of their key, for the joins.
+  std::unordered_multimap<std::uint64_t, std::size_t> hash_rows(const Table& right,
+                                                                const std::vector<int>& key) {
+    std::unordered_multimap<std::uint64_t, std::size_t> by_key;
+    by_key.reserve(right.rows);
+    for (std::size_t j = 0; j < right.rows; ++j) by_key.emplace(key_hash(right.row(j), key), j);
+    return by_key;
+  }
+
+  // SPARQL's Join: every merge of compatible rows.
+  Table join(Table left, Table right) {
+    if (left.is_unit()) return right;
+    if (right.is_unit()) return left;
+    Table out{width_, 0, {}};
+    const std::vector<int> key = join_key(left, right);
+    const auto by_key = hash_rows(right, key);
+    std::vector<TermId> merged(width_);
+    for (std::size_t i = 0; i < left.rows; ++i) {
+      const TermId* l = left.row(i);
+      const auto [begin, end] = by_key.equal_range(key_hash(l, key));
+      for (auto it = begin; it != end; ++it) {
+        const TermId* r = right.row(it->second);
+        if (!compatible(l, r, width_)) continue;
+        merge(l, r, merged);
+        out.add(merged.data());
+      }
+    }
+    return out;
+  }
+
+  // SPARQL's LeftJoin: each left row merged with every compatible right row for which the
+  // condition holds, or kept alone when there is none.
+  Table left_join(const Table& left, const Table& right,
+                  const std::vector<const FilterExpr*>& condition) {
+    Table out{width_, 0, {}};
+    const std::vector<int> key = join_key(left, right);
+    const auto by_key = hash_rows(right, key);
+    std::vector<TermId> merged(width_);
+    for (std::size_t i = 0; i < left.rows; ++i) {
+      const TermId* l = left.row(i);
+      bool extended = false;
+      const auto [begin, end] = by_key.equal_range(key_hash(l, key));
+      for (auto it = begin; it != end; ++it) {
+        const TermId* r = right.row(it->second);
+        if (!compatible(l, r, width_)) continue;
+        merge(l, r, merged);
+        if (!passes(condition, merged.data())) continue;
+        out.add(merged.data());
+        extended = true;
+      }
+      if (!extended) out.add(l);
+    }
+    return out;
+  }
+
+  const Store& store_;
+  std::size_t width_;
+  FilterFallback& fallback_;
+  std::vector<Graph> graphs_;  // the non-empty graphs, in kAllGraphs order
+  std::unordered_map<TermId, std::optional<double>> numbers_;
+};
+
+// SPARQL's ORDER BY order of terms: unbound, blank nodes, IRIs, literals; numbers by value,
+// other literals by lexical form, then datatype.
+class TermOrder {
+ public:
+  explicit TermOrder(const Dictionary& dictionary) : dictionary_(dictionary) {}
+
+  int compare(TermId a, TermId b) {
+    if (a == b) return 0;
+    if (a == kAnyTerm || b == kAnyTerm) return a == kAnyTerm ? -1 : 1;
+    const Term& x = dictionary_.term(a);
+    const Term& y = dictionary_.term(b);
+    const int rank_x = rank(x), rank_y = rank(y);
+    if (rank_x != rank_y) return rank_x < rank_y ? -1 : 1;
+    if (x.is_literal()) {
+      const std::optional<double> nx = number(a, x), ny = number(b, y);
+      if (nx && ny && *nx != *ny) return *nx < *ny ? -1 : 1;
+      if (nx.has_value() != ny.has_value()) return nx ? -1 : 1;
+    }
+    if (const int c = x.value.compare(y.value); c != 0) return c < 0 ? -1 : 1;
+    if (const int c = x.datatype.compare(y.datatype); c != 0) return c < 0 ? -1 : 1;
+    return x.language.compare(y.language) < 0 ? -1 : 1;
+  }
+
+ private:
+  static int rank(const Term& t) { return t.is_blank() ? 0 : t.is_iri() ? 1 : 2; }
+  std::optional<double> number(TermId id, const Term& t) {
+    const auto [it, fresh] = numbers_.try_emplace(id);
+    if (fresh) it->second = numeric_value(t);
+    return it->second;
+  }
+
+  const Dictionary& dictionary_;
+  std::unordered_map<TermId, std::optional<double>> numbers_;
+};
+
+struct RowHash {
+  std::size_t operator()(const std::vector<TermId>& r) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (TermId id : r) h = (h ^ id) * 0x100000001b3ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+}  // namespace
+
+std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
+                                                FilterFallback& fallback) {
+  Evaluator evaluator(store, query, fallback);
+  const Table solutions = evaluator.eval(*query.where);
+  std::vector<std::vector<TermId>> rows;
+  if (query.is_ask) {
+    if (solutions.rows > 0) rows.emplace_back();
+    return rows;
+  }
+  std::vector<std::size_t> order(solutions.rows);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (!query.order.empty()) {
+    TermOrder term_order(store.dictionary());
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      for (const OrderKey& key : query.order) {
+        const int c =
+            term_order.compare(solutions.row(a)[key.variable], solutions.row(b)[key.variable]);
+        if (c != 0) return key.descending ? c > 0 : c < 0;
+      }
+      return false;
+    });
+  }
+  std::unordered_set<std::vector<TermId>, RowHash> seen;
+  std::size_t skipped = 0;
+  const std::size_t limit = query.limit.value_or(std::numeric_limits<std::size_t>::max());
+  for (std::size_t i : order) {
+    if (rows.size() >= limit) break;
+    std::vector<TermId> projected;
+    projected.reserve(query.projection.size());
+    for (int v : query.projection) projected.push_back(solutions.row(i)[v]);
+    if (query.distinct && !seen.insert(projected).second) continue;
+    if (skipped < query.offset) {
+      ++skipped;
+      continue;
+    }
+    rows.push_back(std::move(projected));
+  }
+  return rows;
+}
+
+}  // namespace faultbench::kb::internal

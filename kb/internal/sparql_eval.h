@@ -1,0 +1,20 @@
+#pragma once
+// Evaluates a parsed SPARQL query on the store's indexes: basic graph patterns by index
+// nested-loop joins in a greedy order, filters as soon as their variables are bound, groups,
+// OPTIONAL and UNION by the SPARQL 1.1 algebra (Join, LeftJoin, Union, Filter).
+
+#include <vector>
+
+#include "kb/internal/sparql_algebra.h"
+#include "kb/store.h"
+
+namespace faultbench::kb::internal {
+
+// The answers of `query` over the union of the store's graphs (a triple holds when any graph
+// has it; one held by two graphs counts once): one row per solution with the projected
+// variables' ids in order (kAnyTerm when unbound), after ORDER BY, DISTINCT, OFFSET and LIMIT.
+// For an ASK query, at most one (empty) row: whether the pattern has a solution.
+std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
+                                                FilterFallback& fallback);
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,34 @@
+#pragma once
+// SPARQL 1.1 SELECT and ASK over the store: every graph at once (a fact holds when any graph
+// has it), so asserted, inferred and live facts answer together. Rasqal parses the query; the
+// store's own indexes evaluate it.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "kb/store.h"
+#include "kb/term.h"
+
+namespace faultbench::kb {
+
+// The answer of a query: a truth value for ASK, a table of bindings for SELECT.
+struct SparqlResult {
+  bool is_ask = false;
+  bool ask = false;                    // ASK: whether the pattern has a solution
+  std::vector<std::string> variables;  // SELECT: the projected variables (names without '?')
+  std::vector<std::vector<std::optional<Term>>> rows;  // SELECT: one per solution; nullopt is
+                                                       // an unbound variable
+};
+
+// Runs a SELECT or ASK query over every graph of `store`. Supported: PREFIX/BASE, SELECT (with
+// *, DISTINCT, REDUCED, projection), ASK, basic graph patterns, groups, OPTIONAL, UNION,
+// FILTER (any SPARQL expression Rasqal evaluates: comparisons, regex, bound, &&, ||, !, str,
+// arithmetic ...), ORDER BY variables, LIMIT, OFFSET. Throws base::InputError with Rasqal's
+// line and message for a malformed query, and naming the construct for one that parses but is
+// not supported (CONSTRUCT, DESCRIBE, GRAPH, FROM, MINUS, BIND, VALUES, sub-queries,
+// aggregates, ORDER BY an expression).
+SparqlResult sparql_query(const Store& store, std::string_view query);
+
+}  // namespace faultbench::kb

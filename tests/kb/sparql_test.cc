@@ -1,0 +1,322 @@
+#include "kb/sparql.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "base/error.h"
+#include "kb/rdf_io.h"
+#include "kb/reasoner.h"
+
+namespace faultbench::kb {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kEx = "http://example.org/robot#";
+
+const char* kRobot = R"(
+@prefix ex: <http://example.org/robot#> .
+@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+ex:Motor rdfs:subClassOf ex:Actuator .
+ex:Actuator rdfs:subClassOf ex:Component .
+ex:drives rdfs:domain ex:Motor .
+ex:left_motor a ex:Motor ; ex:temperature "41.5"^^xsd:double ; ex:drives ex:left_wheel ;
+  ex:label "left" .
+ex:right_motor a ex:Motor ; ex:temperature "38"^^xsd:integer ; ex:drives ex:right_wheel ;
+  ex:label "right" .
+ex:front_motor ex:drives ex:front_wheel ; ex:temperature "55.25"^^xsd:double ;
+  ex:enabled "true"^^xsd:boolean .
+ex:lidar a ex:Sensor ; ex:label "Lidar" ; ex:rate "10"^^xsd:integer .
+ex:left_wheel ex:diameter "0.196"^^xsd:double .
+)";
+
+const std::string kPrefixes =
+    "PREFIX ex: <http://example.org/robot#>\n"
+    "PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>\n"
+    "PREFIX xsd: <http://www.w3.org/2001/XMLSchema#>\n";
+
+Store robot_store() {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, kRobot, RdfSyntax::kTurtle, "robot.ttl",
+                  "http://example.org/");
+  return store;
+}
+
+SparqlResult query(const Store& store, const std::string& text) {
+  return sparql_query(store, kPrefixes + text);
+}
+
+// The rows of a result as N-Triples strings ("-" for unbound), in order.
+std::vector<std::vector<std::string>> strings(const SparqlResult& r) {
+  std::vector<std::vector<std::string>> out;
+  for (const auto& row : r.rows) {
+    auto& o = out.emplace_back();
+    for (const auto& cell : row) o.push_back(cell ? to_ntriples(*cell) : "-");
+  }
+  return out;
+}
+
+std::multiset<std::vector<std::string>> bag(const SparqlResult& r) {
+  const auto rows = strings(r);
+  return {rows.begin(), rows.end()};
+}
+
+std::string iri(const std::string& local) { return "<" + kEx + local + ">"; }
+
+TEST(Sparql, SelectsAssertedFacts) {
+  const Store store = robot_store();
+  const SparqlResult r = query(store, "SELECT ?m WHERE { ?m a ex:Motor }");
+  EXPECT_FALSE(r.is_ask);
+  EXPECT_EQ(r.variables, std::vector<std::string>{"m"});
+  EXPECT_EQ(bag(r),
+            (std::multiset<std::vector<std::string>>{{iri("left_motor")}, {iri("right_motor")}}));
+}
+
+TEST(Sparql, AskTellsWhetherThePatternHasASolution) {
+  const Store store = robot_store();
+  const SparqlResult yes = query(store, "ASK { ex:left_motor ex:drives ?w }");
+  EXPECT_TRUE(yes.is_ask);
+  EXPECT_TRUE(yes.ask);
+  const SparqlResult no = query(store, "ASK { ex:lidar ex:drives ?w }");
+  EXPECT_TRUE(no.is_ask);
+  EXPECT_FALSE(no.ask);
+  EXPECT_FALSE(query(store, "ASK { ex:left_motor ex:no_such_property ?w }").ask);
+}
+
+TEST(Sparql, AnswersOverInferredFacts) {
+  Store store = robot_store();
+  const std::string q = "SELECT ?c WHERE { ?c a ex:Component }";
+  EXPECT_TRUE(query(store, q).rows.empty());
+  EXPECT_FALSE(query(store, "ASK { ex:front_motor a ex:Actuator }").ask);
+  Reasoner(store).materialise();
+  // front_motor is a Motor by the domain of ex:drives, then an Actuator and a Component.
+  EXPECT_EQ(bag(query(store, q)),
+            (std::multiset<std::vector<std::string>>{
+                {iri("left_motor")}, {iri("right_motor")}, {iri("front_motor")}}));
+  EXPECT_TRUE(query(store, "ASK { ex:front_motor a ex:Actuator }").ask);
+}
+
+TEST(Sparql, AnswersOverLiveFactsAndCountsAFactInTwoGraphsOnce) {
+  Store store = robot_store();
+  const Term left = Term::iri(kEx + "left_motor"), type = Term::iri(
+                                                       "http://www.w3.org/1999/02/"
+                                                       "22-rdf-syntax-ns#type");
+  store.add(Graph::kLive, left, type, Term::iri(kEx + "Motor"));  // also asserted
+  store.add(Graph::kLive, Term::iri(kEx + "obs1"), Term::iri(kEx + "current"),
+            Term::literal("2.5", kXsdDouble));
+  EXPECT_EQ(query(store, "SELECT ?m WHERE { ?m a ex:Motor }").rows.size(), 2u);
+  const SparqlResult live = query(store, "SELECT ?o ?v WHERE { ?o ex:current ?v }");
+  EXPECT_EQ(strings(live),
+            (std::vector<std::vector<std::string>>{
+                {iri("obs1"), "\"2.5\"^^<http://www.w3.org/2001/XMLSchema#double>"}}));
+}
+
+TEST(Sparql, JoinsPatternsOnSharedVariables) {
+  const Store store = robot_store();
+  const SparqlResult r =
+      query(store, "SELECT ?m ?d WHERE { ?m ex:drives ?w . ?w ex:diameter ?d . ?m a ex:Motor }");
+  EXPECT_EQ(r.variables, (std::vector<std::string>{"m", "d"}));
+  EXPECT_EQ(strings(r),
+            (std::vector<std::vector<std::string>>{
+                {iri("left_motor"), "\"0.196\"^^<http://www.w3.org/2001/XMLSchema#double>"}}));
+}
+
+TEST(Sparql, FiltersOnNumbersOfMixedTypes) {
+  const Store store = robot_store();
+  const auto motors_over = [&store](const std::string& condition) {
+    std::set<std::string> out;
+    const SparqlResult r =
+        query(store, "SELECT ?m WHERE { ?m ex:temperature ?t FILTER(" + condition + ") }");
+    for (const auto& row : r.rows) out.insert(row[0]->value.substr(kEx.size()));
+    return out;
+  };
+  EXPECT_EQ(motors_over("?t > 40"), (std::set<std::string>{"left_motor", "front_motor"}));
+  EXPECT_EQ(motors_over("?t <= 41.5"), (std::set<std::string>{"left_motor", "right_motor"}));
+  EXPECT_EQ(motors_over("?t = 38.0"), (std::set<std::string>{"right_motor"}));
+  EXPECT_EQ(motors_over("?t != 38"), (std::set<std::string>{"left_motor", "front_motor"}));
+  EXPECT_EQ(motors_over("?t > 40 && ?t < 50"), (std::set<std::string>{"left_motor"}));
+  EXPECT_EQ(motors_over("?t < 39 || ?t > 50"),
+            (std::set<std::string>{"right_motor", "front_motor"}));
+  EXPECT_EQ(motors_over("!(?t > 40)"), (std::set<std::string>{"right_motor"}));
+  EXPECT_EQ(motors_over("?t * 2 > 100"), (std::set<std::string>{"front_motor"}));  // by Rasqal
+  EXPECT_EQ(motors_over("?t >= \"40\"^^xsd:double"),
+            (std::set<std::string>{"left_motor", "front_motor"}));
+}
+
+TEST(Sparql, FiltersOnStringsRegexAndBound) {
+  const Store store = robot_store();
+  const SparqlResult regex =
+      query(store, "SELECT ?x WHERE { ?x ex:label ?l FILTER regex(?l, \"^l\", \"i\") }");
+  EXPECT_EQ(bag(regex),
+            (std::multiset<std::vector<std::string>>{{iri("left_motor")}, {iri("lidar")}}));
+  const SparqlResult equal =
+      query(store, "SELECT ?x WHERE { ?x ex:label ?l FILTER(?l = \"right\") }");
+  EXPECT_EQ(strings(equal), (std::vector<std::vector<std::string>>{{iri("right_motor")}}));
+  const SparqlResult unbound = query(store,
+                                     "SELECT ?x WHERE { ?x ex:temperature ?t "
+                                     "OPTIONAL { ?x ex:label ?l } FILTER(!bound(?l)) }");
+  EXPECT_EQ(strings(unbound), (std::vector<std::vector<std::string>>{{iri("front_motor")}}));
+}
+
+TEST(Sparql, TypedLiteralsComeBackWithTheirDatatype) {
+  const Store store = robot_store();
+  const SparqlResult r = query(store,
+                               "SELECT ?t ?e WHERE { ex:front_motor ex:temperature ?t ; "
+                               "ex:enabled ?e }");
+  ASSERT_EQ(r.rows.size(), 1u);
+  EXPECT_EQ(*r.rows[0][0], Term::literal("55.25", kXsdDouble));
+  EXPECT_EQ(*r.rows[0][1], Term::literal("true", kXsdBoolean));
+  const SparqlResult rate =
+      query(store, "SELECT ?r ?l WHERE { ex:lidar ex:rate ?r ; ex:label ?l }");
+  ASSERT_EQ(rate.rows.size(), 1u);
+  EXPECT_EQ(*rate.rows[0][0], Term::literal("10", kXsdInteger));
+  EXPECT_EQ(*rate.rows[0][1], Term::literal("Lidar", kXsdString));
+  // A typed constant in a pattern matches the stored literal.
+  EXPECT_TRUE(query(store, "ASK { ?x ex:rate \"10\"^^xsd:integer }").ask);
+  EXPECT_TRUE(query(store, "ASK { ?x ex:rate 10 }").ask);
+  EXPECT_TRUE(query(store, "ASK { ?x ex:label \"Lidar\" }").ask);
+}
+
+TEST(Sparql, NoAnswersIsAnEmptyTableWithItsVariables) {
+  const Store store = robot_store();
+  const SparqlResult r = query(store, "SELECT ?x ?y WHERE { ?x ex:unknown ?y }");
+  EXPECT_EQ(r.variables, (std::vector<std::string>{"x", "y"}));
+  EXPECT_TRUE(r.rows.empty());
+  EXPECT_TRUE(
+      query(store, "SELECT ?x WHERE { ?x ex:temperature ?t FILTER(?t > 100) }").rows.empty());
+  EXPECT_TRUE(sparql_query(Store(), "SELECT * WHERE { ?s ?p ?o }").rows.empty());
+}
+
+TEST(Sparql, SelectStarDistinctOrderLimitOffset) {
+  const Store store = robot_store();
+  const SparqlResult star = query(store, "SELECT * WHERE { ?m ex:drives ?w }");
+  EXPECT_EQ(star.variables, (std::vector<std::string>{"m", "w"}));
+  EXPECT_EQ(star.rows.size(), 3u);
+  const SparqlResult types = query(store, "SELECT DISTINCT ?p WHERE { ?s ?p ?o } ORDER BY ?p");
+  std::set<std::string> distinct;
+  for (const auto& row : types.rows) distinct.insert(row[0]->value);
+  EXPECT_EQ(distinct.size(), types.rows.size());
+  EXPECT_EQ(types.rows.size(), 9u);  // type, subClassOf, domain and six ex: properties
+  const SparqlResult ordered =
+      query(store, "SELECT ?m ?t WHERE { ?m ex:temperature ?t } ORDER BY DESC(?t) LIMIT 2");
+  ASSERT_EQ(ordered.rows.size(), 2u);
+  EXPECT_EQ(ordered.rows[0][0]->value, kEx + "front_motor");  // 55.25
+  EXPECT_EQ(ordered.rows[1][0]->value, kEx + "left_motor");   // 41.5
+  const SparqlResult offset =
+      query(store, "SELECT ?m WHERE { ?m ex:temperature ?t } ORDER BY ?t LIMIT 5 OFFSET 1");
+  EXPECT_EQ(strings(offset),
+            (std::vector<std::vector<std::string>>{{iri("left_motor")}, {iri("front_motor")}}));
+}
+
+TEST(Sparql, OptionalLeavesUnboundAndUnionAddsAlternatives) {
+  const Store store = robot_store();
+  const SparqlResult opt = query(
+      store, "SELECT ?m ?d WHERE { ?m ex:drives ?w OPTIONAL { ?w ex:diameter ?d } } ORDER BY ?m");
+  EXPECT_EQ(strings(opt),
+            (std::vector<std::vector<std::string>>{
+                {iri("front_motor"), "-"},
+                {iri("left_motor"), "\"0.196\"^^<http://www.w3.org/2001/XMLSchema#double>"},
+                {iri("right_motor"), "-"}}));
+  // The OPTIONAL's filter sees the outer variables (SPARQL's LeftJoin condition).
+  const SparqlResult cond = query(store,
+                                  "SELECT ?m ?l WHERE { ?m ex:temperature ?t "
+                                  "OPTIONAL { ?m ex:label ?l FILTER(?t > 40) } }");
+  EXPECT_EQ(bag(cond), (std::multiset<std::vector<std::string>>{{iri("left_motor"), "\"left\""},
+                                                                {iri("right_motor"), "-"},
+                                                                {iri("front_motor"), "-"}}));
+  const SparqlResult both =
+      query(store, "SELECT ?x WHERE { { ?x a ex:Sensor } UNION { ?x ex:enabled true } }");
+  EXPECT_EQ(bag(both),
+            (std::multiset<std::vector<std::string>>{{iri("lidar")}, {iri("front_motor")}}));
+}
+
+TEST(Sparql, MalformedQueryIsAnInputErrorWithItsLine) {
+  const Store store = robot_store();
+  try {
+    sparql_query(store, "SELECT ?x\nWHERE {\n  ?x <http://e/p> ?y .\n  FILTER(?y > )\n}");
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("SPARQL query, line 4"));
+  }
+  try {
+    sparql_query(store, "SELECT ?x WHERE {\n  ?x undefined:p ?y }");
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("SPARQL query, line 2, column 6"));
+    EXPECT_THAT(e.what(), HasSubstr("undefined"));
+  }
+}
+
+TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
+  const Store store = robot_store();
+  const auto error_of = [&store](const std::string& q) -> std::string {
+    try {
+      query(store, q);
+    } catch (const base::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_THAT(error_of("CONSTRUCT { ?x a ex:Thing } WHERE { ?x a ex:Motor }"),
+              HasSubstr("SELECT or ASK"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x a ex:Motor MINUS { ?x ex:label \"left\" } }"),
+              HasSubstr("MINUS is not supported"));
+  EXPECT_THAT(error_of("SELECT (COUNT(?x) AS ?n) WHERE { ?x a ex:Motor }"),
+              HasSubstr("not supported"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ex:temperature ?t } ORDER BY (?t + 1)"),
+              HasSubstr("ORDER BY an expression"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
+}
+
+// 20 k observations of ten facts: 200 k triples, readings p0 = i / 1000, p1 = i / 1000 + 1.
+Store observations(int n) {
+  Store store;
+  const Term type = Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const Term observation = Term::iri(kEx + "Observation");
+  for (int i = 0; i < n; ++i) {
+    const Term obs = Term::iri(kEx + std::string("obs").append(std::to_string(i)));
+    store.add(Graph::kAsserted, obs, type, observation);
+    for (int k = 0; k < 9; ++k) {
+      store.add(Graph::kAsserted, obs, Term::iri(kEx + std::string("p").append(std::to_string(k))),
+                Term::literal(std::to_string(i * 0.001 + k), kXsdDouble));
+    }
+  }
+  return store;
+}
+
+TEST(Sparql, JoinWithFilterOver200kTriplesEqualsBruteForce) {
+  const Store store = observations(20000);
+  ASSERT_EQ(store.size(Graph::kAsserted), 200000u);
+  const SparqlResult r =
+      query(store, "SELECT ?obs ?a ?b WHERE { ?obs ex:p0 ?a . ?obs ex:p1 ?b . FILTER(?a < 10.0) }");
+  // Brute force: every pair of triples of the graph with the same subject.
+  const TermId p0 = *store.dictionary().find(Term::iri(kEx + "p0"));
+  const TermId p1 = *store.dictionary().find(Term::iri(kEx + "p1"));
+  std::map<TermId, std::vector<TermId>> a_of, b_of;
+  for (const Triple& t : store.triples(Graph::kAsserted)) {
+    if (t.p == p0) a_of[t.s].push_back(t.o);
+    if (t.p == p1) b_of[t.s].push_back(t.o);
+  }
+  std::multiset<std::vector<std::string>> expected;
+  const Dictionary& d = store.dictionary();
+  for (const auto& [s, as] : a_of) {
+    for (TermId a : as) {
+      if (!(*numeric_value(d.term(a)) < 10.0)) continue;
+      for (TermId b : b_of[s]) {
+        expected.insert({to_ntriples(d.term(s)), to_ntriples(d.term(a)), to_ntriples(d.term(b))});
+      }
+    }
+  }
+  EXPECT_EQ(expected.size(), 10000u);
+  EXPECT_EQ(bag(r), expected);
+}
+
+}  // namespace
+}  // namespace faultbench::kb
