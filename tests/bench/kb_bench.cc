@@ -1,5 +1,6 @@
 // The knowledge tier's speed, for docs/kb.md: reading telemetry-shaped Turtle (Serd) and
-// RDF/XML (Raptor2) into the store, and adding and removing triples of known ids.
+// RDF/XML (Raptor2) into the store, adding and removing triples of known ids, materialising,
+// and a SPARQL join with a filter.
 
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,7 @@
 
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
+#include "kb/sparql.h"
 #include "kb/store.h"
 
 namespace faultbench::kb {
@@ -107,6 +109,27 @@ void BM_Materialise(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * inferred));
 }
 BENCHMARK(BM_Materialise)->Unit(benchmark::kMillisecond);
+
+// A two-pattern join with a FILTER over range(0) triples of telemetry (range(0) / 10
+// observations of a type and nine readings): half the observations pass the filter. The same
+// query and data as the Rasqal-alone reference in docs/kb.md (roqet on its own store).
+void BM_SparqlJoinFilter(benchmark::State& state) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, telemetry_turtle(static_cast<int>(state.range(0) / 10)),
+                  RdfSyntax::kTurtle, "bench.ttl", "http://example.org/");
+  const std::string query =
+      "PREFIX ex: <http://example.org/jackal#>\n"
+      "SELECT ?obs ?a ?b WHERE { ?obs ex:p0 ?a . ?obs ex:p1 ?b . FILTER(?a < 10.0) }";
+  std::size_t rows = 0;
+  for (auto _ : state) {
+    const SparqlResult result = sparql_query(store, query);
+    rows = result.rows.size();
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["triples"] = static_cast<double>(store.size(Graph::kAsserted));
+  state.counters["rows"] = static_cast<double>(rows);
+}
+BENCHMARK(BM_SparqlJoinFilter)->Arg(200000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace faultbench::kb
