@@ -1,3 +1,6 @@
 faultbench_add_test(cli_test SOURCES cli_test.cc LIBS)
 target_compile_definitions(cli_test PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
 add_dependencies(cli_test faultbench)
+faultbench_add_test(kb_query_cli_test SOURCES kb_query_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(kb_query_cli_test PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
+add_dependencies(kb_query_cli_test faultbench)

@@ -1,0 +1,103 @@
+#include "app/kb_query_command.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "kb/rdf_io.h"
+#include "kb/reasoner.h"
+#include "kb/sparql.h"
+#include "kb/store.h"
+
+namespace faultbench::app {
+
+namespace {
+
+struct KbQueryArguments {
+  std::string file;
+  std::string query;
+  bool json = false;
+};
+
+// A term in the SPARQL 1.1 Query Results JSON Format: IRIs as "uri", blank nodes as "bnode",
+// literals with their datatype (none for xsd:string) or language.
+nlohmann::json json_term(const kb::Term& t) {
+  if (t.is_iri()) return {{"type", "uri"}, {"value", t.value}};
+  if (t.is_blank()) return {{"type", "bnode"}, {"value", t.value}};
+  nlohmann::json out = {{"type", "literal"}, {"value", t.value}};
+  if (!t.language.empty()) {
+    out["xml:lang"] = t.language;
+  } else if (t.datatype != kb::kXsdString) {
+    out["datatype"] = t.datatype;
+  }
+  return out;
+}
+
+void print_json(const kb::SparqlResult& result) {
+  nlohmann::json out;
+  if (result.is_ask) {
+    out = {{"head", nlohmann::json::object()}, {"boolean", result.ask}};
+  } else {
+    nlohmann::json bindings = nlohmann::json::array();
+    for (const auto& row : result.rows) {
+      nlohmann::json binding = nlohmann::json::object();
+      for (std::size_t i = 0; i < row.size(); ++i) {
+        if (row[i]) binding[result.variables[i]] = json_term(*row[i]);  // unbound: left out
+      }
+      bindings.push_back(std::move(binding));
+    }
+    out = {{"head", {{"vars", result.variables}}}, {"results", {{"bindings", bindings}}}};
+  }
+  std::cout << out.dump(2) << '\n';
+}
+
+// The SPARQL 1.1 tab-separated results layout: a header of ?names, then one row per solution
+// with terms in N-Triples notation and unbound cells empty. ASK prints true or false.
+void print_table(const kb::SparqlResult& result) {
+  if (result.is_ask) {
+    std::cout << (result.ask ? "true" : "false") << '\n';
+    return;
+  }
+  for (std::size_t i = 0; i < result.variables.size(); ++i) {
+    std::cout << (i > 0 ? "\t" : "") << '?' << result.variables[i];
+  }
+  std::cout << '\n';
+  for (const auto& row : result.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      std::cout << (i > 0 ? "\t" : "") << (row[i] ? kb::to_ntriples(*row[i]) : "");
+    }
+    std::cout << '\n';
+  }
+}
+
+int run_query(const KbQueryArguments& args) {
+  kb::Store store;
+  kb::read_rdf_file(store, kb::Graph::kAsserted, args.file);
+  kb::Reasoner(store).materialise();
+  const kb::SparqlResult result = kb::sparql_query(store, args.query);
+  if (args.json) {
+    print_json(result);
+  } else {
+    print_table(result);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command add_kb_query_command(CLI::App& kb_parent) {
+  auto args = std::make_shared<KbQueryArguments>();
+  CLI::App* query = kb_parent.add_subcommand(
+      "query",
+      "Answer a SPARQL SELECT or ASK query over an ontology's asserted and inferred facts");
+  query->add_option("file", args->file, "Ontology (.ttl, .nt, or RDF/XML .rdf/.owl/.xml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  query->add_option("query", args->query, "The SPARQL query")->required();
+  query->add_flag("--json", args->json, "SPARQL 1.1 Query Results JSON instead of a table");
+  return {query, [args]() { return run_query(*args); }};
+}
+
+}  // namespace faultbench::app

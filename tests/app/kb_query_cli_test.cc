@@ -1,0 +1,109 @@
+// `faultbench kb query` as a user meets it: a table, SPARQL JSON results, ASK, exit code 2 on a
+// bad query or file.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs the faultbench binary; `args` is given to the shell as it is.
+Result faultbench(const std::string& args) {
+  const std::string cmd = std::string(FAULTBENCH_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// A small robot ontology: two motors by type, a third by the domain of ex:drives.
+std::string robot_file() {
+  const std::string path = ::testing::TempDir() + "/kb_query_robot.ttl";
+  std::ofstream(path) << R"(
+@prefix ex: <http://example.org/robot#> .
+@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+ex:Motor rdfs:subClassOf ex:Actuator .
+ex:drives rdfs:domain ex:Motor .
+ex:left_motor a ex:Motor ; ex:temperature "41.5"^^xsd:double ; ex:label "left" .
+ex:right_motor a ex:Motor ; ex:temperature "38"^^xsd:integer .
+ex:front_motor ex:drives ex:front_wheel ; ex:temperature "55.25"^^xsd:double .
+)";
+  return path;
+}
+
+const std::string kQuery =
+    "'PREFIX ex: <http://example.org/robot#> SELECT ?m ?t ?l WHERE { ?m a ex:Actuator ; "
+    "ex:temperature ?t OPTIONAL { ?m ex:label ?l } FILTER(?t > 40) } ORDER BY ?t'";
+
+}  // namespace
+
+TEST(CliKbQuery, PrintsATabSeparatedTableOverInferredFacts) {
+  const Result r = faultbench("kb query " + robot_file() + " " + kQuery);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output,
+            "?m\t?t\t?l\n"
+            "<http://example.org/robot#left_motor>\t"
+            "\"41.5\"^^<http://www.w3.org/2001/XMLSchema#double>\t\"left\"\n"
+            "<http://example.org/robot#front_motor>\t"
+            "\"55.25\"^^<http://www.w3.org/2001/XMLSchema#double>\t\n");
+}
+
+TEST(CliKbQuery, JsonFollowsTheSparqlResultsFormat) {
+  const Result r = faultbench("kb query " + robot_file() + " " + kQuery + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["head"]["vars"], nlohmann::json({"m", "t", "l"}));
+  const nlohmann::json& rows = j["results"]["bindings"];
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["m"],
+            nlohmann::json({{"type", "uri"}, {"value", "http://example.org/robot#left_motor"}}));
+  EXPECT_EQ(rows[0]["t"],
+            nlohmann::json({{"type", "literal"},
+                            {"value", "41.5"},
+                            {"datatype", "http://www.w3.org/2001/XMLSchema#double"}}));
+  EXPECT_EQ(rows[0]["l"], nlohmann::json({{"type", "literal"}, {"value", "left"}}));
+  EXPECT_FALSE(rows[1].contains("l"));  // unbound
+}
+
+TEST(CliKbQuery, AskPrintsTheTruthValue) {
+  const std::string ask =
+      "'PREFIX ex: <http://example.org/robot#> ASK { ex:front_motor a ex:Actuator }'";
+  const Result text = faultbench("kb query " + robot_file() + " " + ask);
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_EQ(text.output, "true\n");
+  const Result json = faultbench("kb query " + robot_file() + " " + ask + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_EQ(nlohmann::json::parse(json.output)["boolean"], true);
+}
+
+TEST(CliKbQuery, BadQueryOrFileExitsWithTwo) {
+  const Result query = faultbench("kb query " + robot_file() + " 'SELECT ?x WHERE { ?x'");
+  EXPECT_EQ(query.exit_code, 2);
+  EXPECT_THAT(query.output, HasSubstr("SPARQL query, line 1"));
+  const Result missing = faultbench("kb query /nonexistent.ttl 'ASK { ?s ?p ?o }'");
+  EXPECT_EQ(missing.exit_code, 2);
+  const std::string broken = ::testing::TempDir() + "/kb_query_broken.ttl";
+  std::ofstream(broken) << "@prefix ex: <http://e/> .\nex:a ex:b .\n";
+  const Result malformed = faultbench("kb query " + broken + " 'ASK { ?s ?p ?o }'");
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_THAT(malformed.output, HasSubstr("kb_query_broken.ttl:2"));
+}
