@@ -16,7 +16,9 @@ target_link_libraries(faultbench_bench_ml
   PRIVATE faultbench::ml benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_ml PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
 
-# Knowledge-tier benchmarks (kb): Turtle and RDF/XML reading, store insertion and removal.
-add_executable(faultbench_bench_kb kb_bench.cc)
+# Knowledge-tier benchmarks (kb): Turtle and RDF/XML reading, store insertion and removal,
+# materialisation, SPARQL; kb_rasqal_engine_bench.cc measures the alternative of binding the
+# store to Rasqal's own query engine, so it uses Rasqal directly.
+add_executable(faultbench_bench_kb kb_bench.cc kb_rasqal_engine_bench.cc)
 target_link_libraries(faultbench_bench_kb
-  PRIVATE faultbench::kb benchmark::benchmark benchmark::benchmark_main)
+  PRIVATE faultbench::kb PkgConfig::RASQAL benchmark::benchmark benchmark::benchmark_main)
