@@ -131,5 +131,18 @@ void BM_SparqlJoinFilter(benchmark::State& state) {
 }
 BENCHMARK(BM_SparqlJoinFilter)->Arg(200000)->Unit(benchmark::kMillisecond);
 
+// The fixed cost of one query: Rasqal's start-up and parse, translation, one index lookup.
+void BM_SparqlAskOneFact(benchmark::State& state) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, telemetry_turtle(1000), RdfSyntax::kTurtle, "bench.ttl",
+                  "http://example.org/");
+  const std::string query =
+      "PREFIX ex: <http://example.org/jackal#>\nASK { ex:obs500 ex:p0 ?a FILTER(?a > 0.4) }";
+  bool ask = false;
+  for (auto _ : state) ask = sparql_query(store, query).ask;
+  state.counters["ask"] = ask ? 1 : 0;
+}
+BENCHMARK(BM_SparqlAskOneFact)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace faultbench::kb

@@ -165,6 +165,25 @@ TEST(Sparql, FiltersOnStringsRegexAndBound) {
   EXPECT_EQ(strings(unbound), (std::vector<std::vector<std::string>>{{iri("front_motor")}}));
 }
 
+TEST(Sparql, FiltersOnDatesAndLanguagesThroughRasqal) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, R"(
+@prefix ex: <http://example.org/robot#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+ex:run1 ex:started "2026-01-05T10:00:00Z"^^xsd:dateTime ; ex:name "essai"@fr .
+ex:run2 ex:started "2026-03-01T08:30:00Z"^^xsd:dateTime ; ex:name "trial"@en .
+)",
+                  RdfSyntax::kTurtle, "runs.ttl", "http://example.org/");
+  const SparqlResult late = query(store,
+                                  "SELECT ?r WHERE { ?r ex:started ?t "
+                                  "FILTER(?t > \"2026-02-01T00:00:00Z\"^^xsd:dateTime) }");
+  EXPECT_EQ(strings(late), (std::vector<std::vector<std::string>>{{iri("run2")}}));
+  const SparqlResult english =
+      query(store, "SELECT ?n WHERE { ?r ex:name ?n FILTER(lang(?n) = \"en\") }");
+  ASSERT_EQ(english.rows.size(), 1u);
+  EXPECT_EQ(*english.rows[0][0], Term::lang_literal("trial", "en"));
+}
+
 TEST(Sparql, TypedLiteralsComeBackWithTheirDatatype) {
   const Store store = robot_store();
   const SparqlResult r = query(store,
