@@ -24,6 +24,7 @@ struct Source {
   const Store* store = nullptr;
   rasqal_world* world = nullptr;
   std::unordered_map<TermId, rasqal_literal*> literals;
+  std::unordered_map<const rasqal_literal*, TermId> ids;  // the reverse, for bound variables
 };
 
 unsigned char* c_copy(const std::string& s) {
@@ -50,6 +51,7 @@ rasqal_literal* literal_of(Source& source, TermId id) {
       it->second =
           rasqal_new_string_literal(source.world, c_copy(t.value), nullptr, datatype, nullptr);
     }
+    source.ids.emplace(it->second, id);
   }
   return rasqal_new_literal_from_literal(it->second);
 }
@@ -58,6 +60,8 @@ rasqal_literal* literal_of(Source& source, TermId id) {
 // nullopt when the store lacks the term.
 std::optional<TermId> id_of(const Source& source, rasqal_literal* l) {
   if (l == nullptr) return kAnyTerm;
+  // A value this source bound is one of its own literals (Rasqal copies them by reference).
+  if (const auto known = source.ids.find(l); known != source.ids.end()) return known->second;
   Term term;
   const std::string text = reinterpret_cast<const char*>(rasqal_literal_as_string(l));
   if (l->type == RASQAL_LITERAL_URI) {
