@@ -200,6 +200,9 @@ TEST(Sparql, TypedLiteralsComeBackWithTheirDatatype) {
   // A typed constant in a pattern matches the stored literal.
   EXPECT_TRUE(query(store, "ASK { ?x ex:rate \"10\"^^xsd:integer }").ask);
   EXPECT_TRUE(query(store, "ASK { ?x ex:rate 10 }").ask);
+  EXPECT_TRUE(query(store, "ASK { ?x ex:diameter \"0.196\"^^xsd:double }").ask);
+  // Patterns match terms, not values: another lexical form of the same double is another term.
+  EXPECT_FALSE(query(store, "ASK { ?x ex:diameter \"0.1960\"^^xsd:double }").ask);
   EXPECT_TRUE(query(store, "ASK { ?x ex:label \"Lidar\" }").ask);
 }
 
