@@ -2,3 +2,4 @@ faultbench_add_test(kb_store_test SOURCES store_test.cc LIBS faultbench::kb PREF
 faultbench_add_test(kb_rdf_io_test SOURCES rdf_io_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_reasoner_test SOURCES reasoner_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_sparql_test SOURCES sparql_test.cc LIBS faultbench::kb PREFIX kb.)
+faultbench_add_test(kb_sparql_vs_rasqal_test SOURCES sparql_vs_rasqal_test.cc LIBS faultbench::kb PkgConfig::RASQAL PREFIX kb.)
