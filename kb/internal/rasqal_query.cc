@@ -285,9 +285,23 @@ struct RasqalQuery::Impl {
     return node;
   }
 
-  // Every variable `e` mentions, into `out` (once each).
+  // Every variable `e` mentions, into `out` (once each). Aggregates have no meaning outside
+  // GROUP BY, which is not supported: they are refused here rather than evaluated to an error.
   void mentioned(rasqal_expression* e, std::vector<int>& out) {
     if (e == nullptr) return;
+    switch (e->op) {
+      case RASQAL_EXPR_COUNT:
+      case RASQAL_EXPR_SUM:
+      case RASQAL_EXPR_AVG:
+      case RASQAL_EXPR_MIN:
+      case RASQAL_EXPR_MAX:
+      case RASQAL_EXPR_SAMPLE:
+      case RASQAL_EXPR_GROUP_CONCAT:
+      case RASQAL_EXPR_VARSTAR:
+        unsupported("an aggregate");
+      default:
+        break;
+    }
     if (e->literal != nullptr && e->literal->type == RASQAL_LITERAL_VARIABLE) {
       const int v = variable(e->literal->value.variable);
       if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);

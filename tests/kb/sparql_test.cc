@@ -295,6 +295,10 @@ TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
   EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ex:temperature ?t } ORDER BY (?t + 1)"),
               HasSubstr("ORDER BY an expression"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o FILTER(COUNT(?o) > 1) }"),
+              HasSubstr("an aggregate is not supported"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o . BIND(1 AS ?y) }"), HasSubstr("BIND"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o } GROUP BY ?x"), HasSubstr("GROUP BY"));
 }
 
 // 20 k observations of ten facts: 200 k triples, readings p0 = i / 1000, p1 = i / 1000 + 1.
