@@ -179,7 +179,17 @@ TEST(SparqlVsRasqal, RandomQueriesGiveRasqalsOwnAnswers) {
     const std::string turtle = write_rdf_string(store, Graph::kAsserted, RdfSyntax::kTurtle);
     for (int k = 0; k < 5; ++k) {
       const std::string query = random_query(rng);
-      const Rows expected = rasqal_alone(turtle, query);
+      // DISTINCT is applied here to Rasqal's plain answer: its own DISTINCT leaks memory.
+      const std::size_t distinct = query.find("SELECT DISTINCT");
+      Rows expected;
+      if (distinct == std::string::npos) {
+        expected = rasqal_alone(turtle, query);
+      } else {
+        const std::string plain = std::string(query).erase(distinct + 6, 9);
+        const Rows all = rasqal_alone(turtle, plain);
+        const std::set<std::vector<std::string>> unique(all.begin(), all.end());
+        expected = Rows(unique.begin(), unique.end());
+      }
       ASSERT_EQ(ours(store, query), expected) << query << "\nover\n" << turtle;
       ++compared;
       nonempty += expected.empty() ? 0 : 1;
