@@ -9,6 +9,8 @@ add_library(faultbench_kb
   reasoner.cc
   rule.cc
   store.cc
+  swrl.cc
+  swrl_write.cc
   term.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)
