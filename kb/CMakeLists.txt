@@ -12,6 +12,7 @@ add_library(faultbench_kb
   swrl.cc
   swrl_write.cc
   term.cc
+  tree_rules.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)
 target_include_directories(faultbench_kb PUBLIC ${FAULTBENCH_ROOT})

@@ -1,0 +1,59 @@
+#pragma once
+// SWRL rules from a decision tree, one per leaf, with no human step: the path's tests become
+// data-property atoms and swrlb comparisons, the leaf's class the head. The tree arrives in a
+// neutral form, so kb/ does not depend on the learning tier.
+
+#include <string>
+#include <vector>
+
+#include "kb/store.h"
+#include "kb/swrl.h"
+
+namespace faultbench::kb {
+
+// One test on the path from the root to a leaf.
+struct PathCondition {
+  enum class Op { kLessOrEqual, kGreater, kEquals };
+  std::string attribute;  // "Ba"
+  Op op = Op::kLessOrEqual;
+  double threshold = 0.0;  // numeric tests
+  std::string value;       // kEquals: the nominal value
+};
+
+// One leaf: the conditions that lead to it, its class and its training counts.
+struct DecisionPath {
+  std::vector<PathCondition> conditions;
+  std::string class_name;  // "tableware"
+  double weight = 0.0;     // training weight that reaches the leaf
+  double errors = 0.0;     // of it, the weight not of the leaf's class
+};
+
+// How the rules' terms are named.
+struct TreeRuleOptions {
+  std::string ns = "http://example.org/tree#";  // namespace of properties, classes and rules
+  std::string property_prefix = "has_";         // attribute Ba -> property ns + "has_Ba"
+  std::string rule_prefix = "rule_";            // leaf 3 -> rule ns + "rule_3", label "rule_3"
+  std::string datatype = kXsdFloat;             // of the threshold literals
+  // A leaf with no condition (a one-leaf tree) has no atom to bind ?x: its rule's body is then
+  // the class atom <subject_class>(?x). Empty: such a leaf is an error.
+  std::string subject_class;
+};
+
+// The IRI-safe local name of a class or attribute: each character outside [A-Za-z0-9_-] is '_'
+// ("build wind float" -> "build_wind_float").
+std::string iri_safe_name(const std::string& name);
+
+// The literal a threshold or data value is written as: the shortest decimal form that reads
+// back as exactly the same double, so the reasoner compares the tree's own numbers.
+Term number_literal(double value, const std::string& datatype);
+
+// One rule per path, in order: body has_<attr>(?x, ?<attr in lower case>) for each attribute on
+// the path (one variable per attribute, reused when it repeats), then the comparison
+// (swrlb:lessThanOrEqual / greaterThan / equal) with the threshold or value; head
+// <class>(?x). Each rule has IRI and label ns + rule_prefix + (index from 1) and, as comment,
+// the leaf's counts as Weka prints them ("(9.0/1.0)", or "(9.0)" without errors). Interns its
+// terms in `store`. Throws base::InputError for a leaf with no condition and no subject_class.
+std::vector<SwrlRule> rules_from_tree(Store& store, const std::vector<DecisionPath>& paths,
+                                      const TreeRuleOptions& options);
+
+}  // namespace faultbench::kb
