@@ -35,6 +35,7 @@ add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(ml)
 add_subdirectory(kb)
+add_subdirectory(diagnosis)
 add_subdirectory(app)
 
 enable_testing()
