@@ -2,9 +2,14 @@
 # SPARQL. It knows nothing of robots or the simulator.
 add_library(faultbench_kb
   dictionary.cc
+  internal/builtins.cc
+  internal/join.cc
   internal/raptor_io.cc
+  internal/rule_plan.cc
+  internal/rule_text.cc
   internal/serd_io.cc
   internal/triple_index.cc
+  owl_rl_rules.cc
   rdf_io.cc
   reasoner.cc
   rule.cc

@@ -1,267 +1,263 @@
 #include "kb/reasoner.h"
 
-#include <unordered_set>
+#include <set>
+#include <unordered_map>
 #include <utility>
+
+#include "kb/internal/join.h"
+#include "kb/internal/rule_plan.h"
+#include "kb/owl_rl_rules.h"
 
 namespace faultbench::kb {
 
 namespace {
 
-constexpr const char* kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
-constexpr const char* kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
-constexpr const char* kOwl = "http://www.w3.org/2002/07/owl#";
+// Where a rule atom sits: which rule, which atom.
+struct AtomRef {
+  std::uint32_t rule;
+  std::uint32_t atom;
+};
 
-TermId vocabulary(Store& store, const char* ns, const char* local) {
-  return store.intern(Term::iri(std::string(ns).append(local)));
-}
+// Rule atoms indexed by what a fact must have to unify with them: a constant predicate (and for
+// rdf:type a constant class), or nothing (a variable predicate meets every fact).
+class AtomIndex {
+ public:
+  void add(const TripleAtom& atom, AtomRef ref, TermId type) {
+    if (atom.p.is_variable) {
+      any_predicate_.push_back(ref);
+    } else if (atom.p.constant == type && !atom.o.is_variable) {
+      by_class_[atom.o.constant].push_back(ref);
+    } else {
+      by_predicate_[atom.p.constant].push_back(ref);
+    }
+  }
+  void clear() {
+    by_predicate_.clear();
+    by_class_.clear();
+    any_predicate_.clear();
+  }
+  // Calls `visit` for every atom `t` may unify with (constants still to be checked by unify).
+  template <typename Visit>
+  void for_each(const Triple& t, TermId type, Visit visit) const {
+    if (const auto it = by_predicate_.find(t.p); it != by_predicate_.end()) {
+      for (const AtomRef& r : it->second) visit(r);
+    }
+    if (t.p == type) {
+      if (const auto it = by_class_.find(t.o); it != by_class_.end()) {
+        for (const AtomRef& r : it->second) visit(r);
+      }
+    }
+    for (const AtomRef& r : any_predicate_) visit(r);
+  }
+
+ private:
+  std::unordered_map<TermId, std::vector<AtomRef>> by_predicate_;
+  std::unordered_map<TermId, std::vector<AtomRef>> by_class_;
+  std::vector<AtomRef> any_predicate_;
+};
+
+// A conclusion waiting to be stored once the walk that found it is over.
+struct Conclusion {
+  Triple triple;
+  std::uint32_t rule;
+  std::vector<Triple> premises;
+};
 
 }  // namespace
 
-std::string_view rule_name(Rule rule) {
-  switch (rule) {
-    case Rule::kCaxSco:
-      return "cax-sco";
-    case Rule::kScmSco:
-      return "scm-sco";
-    case Rule::kPrpDom:
-      return "prp-dom";
-    case Rule::kPrpRng:
-      return "prp-rng";
-    case Rule::kPrpSpo1:
-      return "prp-spo1";
-    case Rule::kPrpInv1:
-      return "prp-inv1";
-    case Rule::kPrpInv2:
-      return "prp-inv2";
-    case Rule::kPrpSymp:
-      return "prp-symp";
-    case Rule::kPrpTrp:
-      return "prp-trp";
-    case Rule::kCaxEqc1:
-      return "cax-eqc1";
-    case Rule::kCaxEqc2:
-      return "cax-eqc2";
-    case Rule::kScmSpo:
-      return "scm-spo";
-    case Rule::kScmDom1:
-      return "scm-dom1";
-    case Rule::kScmDom2:
-      return "scm-dom2";
-    case Rule::kScmRng1:
-      return "scm-rng1";
-    case Rule::kScmRng2:
-      return "scm-rng2";
+class Reasoner::Engine {
+ public:
+  explicit Engine(Store& store)
+      : store_(store),
+        type_(store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"))),
+        same_as_(store.intern(Term::iri("http://www.w3.org/2002/07/owl#sameAs"))),
+        owl_rules_(owl_rl_rules(store)) {}
+
+  void add_rules(std::vector<DatalogRule> rules) {
+    for (const DatalogRule& r : rules) validate_rule(r);
+    for (DatalogRule& r : rules) extra_rules_.push_back(std::move(r));
+    compiled_valid_ = false;
   }
-  return "?";
-}
 
-Reasoner::Reasoner(Store& store)
-    : store_(store),
-      type_(vocabulary(store, kRdf, "type")),
-      sub_class_of_(vocabulary(store, kRdfs, "subClassOf")),
-      sub_property_of_(vocabulary(store, kRdfs, "subPropertyOf")),
-      domain_(vocabulary(store, kRdfs, "domain")),
-      range_(vocabulary(store, kRdfs, "range")),
-      inverse_of_(vocabulary(store, kOwl, "inverseOf")),
-      equivalent_class_(vocabulary(store, kOwl, "equivalentClass")),
-      symmetric_(vocabulary(store, kOwl, "SymmetricProperty")),
-      transitive_(vocabulary(store, kOwl, "TransitiveProperty")) {}
-
-bool Reasoner::holds(const Triple& t) const {
-  // Conclusions are mostly re-derivations of inferred facts: look there first.
-  return store_.contains(Graph::kInferred, t) || store_.contains(Graph::kAsserted, t) ||
-         store_.contains(Graph::kLive, t);
-}
-
-std::unordered_set<TermId> Reasoner::typed(TermId property_class) const {
-  std::unordered_set<TermId> found;
-  for_each_fact(TriplePattern{kAnyTerm, type_, property_class},
-                [&found](const Triple& m) { found.insert(m.s); });
-  return found;
-}
-
-template <typename Visit>
-void Reasoner::for_each_fact(const TriplePattern& pattern, Visit visit) const {
-  for (Graph g : kAllGraphs) store_.for_each_match(g, pattern, visit);
-}
-
-void Reasoner::fire(const Triple& t, std::vector<std::pair<Triple, Explanation>>* out) const {
-  const auto conclude = [out](Rule rule, Triple conclusion, std::vector<Triple> premises) {
-    out->emplace_back(conclusion, Explanation{rule, std::move(premises)});
-  };
-  const auto objects = [this](TermId s, TermId p) {
-    std::vector<TermId> found;
-    for_each_fact(TriplePattern{s, p, kAnyTerm},
-                  [&found](const Triple& m) { found.push_back(m.o); });
-    return found;
-  };
-  const auto subjects = [this](TermId p, TermId o) {
-    std::vector<TermId> found;
-    for_each_fact(TriplePattern{kAnyTerm, p, o},
-                  [&found](const Triple& m) { found.push_back(m.s); });
-    return found;
-  };
-  const auto uses_of = [this](TermId p) {
-    std::vector<Triple> found;
-    for_each_fact(TriplePattern{kAnyTerm, p, kAnyTerm},
-                  [&found](const Triple& m) { found.push_back(m); });
-    return found;
-  };
-
-  // Schema triples as the first premise: join with the facts that use the class or property.
-  if (t.p == sub_class_of_) {
-    for (TermId x : subjects(type_, t.s)) {
-      conclude(Rule::kCaxSco, {x, type_, t.o}, {t, {x, type_, t.s}});
+  MaterialiseStats materialise() {
+    compile();
+    store_.clear(Graph::kInferred);
+    explanations_.clear();
+    clashes_.clear();
+    std::vector<Triple> delta = store_.triples(Graph::kAsserted);
+    for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
+    MaterialiseStats stats;
+    // Rules whose body is all constants have no variable to seed: match them once.
+    const internal::FactView view(store_);
+    internal::Joiner joiner(store_, view);
+    std::vector<Conclusion> pending;
+    MatchContext ctx{&view, &pending};
+    const internal::Joiner::OnMatch on_match = collector(ctx);
+    for (std::uint32_t r = 0; r < rules_.size(); ++r) {
+      if (has_variables(rules_[r].rule)) continue;
+      ctx.rule = r;
+      joiner.all(rules_[r], on_match);
     }
-    for (TermId c3 : objects(t.o, sub_class_of_)) {
-      conclude(Rule::kScmSco, {t.s, sub_class_of_, c3}, {t, {t.o, sub_class_of_, c3}});
+    for (Conclusion& c : pending) store_conclusion(std::move(c), &delta);
+    stats.inferred = pending.size();
+    const auto [inferred, rounds] = saturate(std::move(delta));
+    stats.inferred += inferred;
+    stats.rounds = rounds;
+    return stats;
+  }
+
+  const Explanation* explain(const Triple& t) const {
+    const auto it = explanations_.find(t);
+    return it == explanations_.end() ? nullptr : &it->second;
+  }
+
+  const std::vector<Inconsistency>& inconsistencies() const {
+    if (!listed_valid_) {
+      listed_.assign(clashes_.begin(), clashes_.end());
+      listed_valid_ = true;
     }
-    for (TermId c1 : subjects(sub_class_of_, t.s)) {
-      conclude(Rule::kScmSco, {c1, sub_class_of_, t.o}, {{c1, sub_class_of_, t.s}, t});
-    }
+    return listed_;
   }
-  if (t.p == domain_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpDom, {u.s, type_, t.o}, {t, u});
-  }
-  if (t.p == range_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpRng, {u.o, type_, t.o}, {t, u});
-  }
-  if (t.p == sub_property_of_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpSpo1, {u.s, t.o, u.o}, {t, u});
-  }
-  if (t.p == inverse_of_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpInv1, {u.o, t.o, u.s}, {t, u});
-    for (const Triple& u : uses_of(t.o)) conclude(Rule::kPrpInv2, {u.o, t.s, u.s}, {t, u});
-  }
-  if (t.p == type_ && t.o == symmetric_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpSymp, {u.o, t.s, u.s}, {t, u});
-  }
-  if (t.p == type_ && t.o == transitive_) {
-    for (const Triple& u : uses_of(t.s)) {
-      for (TermId z : objects(u.o, t.s)) {
-        conclude(Rule::kPrpTrp, {u.s, t.s, z}, {t, u, {u.o, t.s, z}});
+
+ private:
+  static bool has_variables(const DatalogRule& rule) { return !rule.variable_names.empty(); }
+
+  void compile() {
+    if (compiled_valid_) return;
+    rules_.clear();
+    body_index_.clear();
+    for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r));
+    for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r));
+    for (std::uint32_t r = 0; r < rules_.size(); ++r) {
+      const DatalogRule& rule = rules_[r].rule;
+      for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
+        body_index_.add(rule.body[a], AtomRef{r, a}, type_);
       }
     }
+    active_.assign(rules_.size(), 1);
+    compiled_valid_ = true;
   }
 
-  if (t.p == equivalent_class_) {
-    for (TermId x : subjects(type_, t.s)) {
-      conclude(Rule::kCaxEqc1, {x, type_, t.o}, {t, {x, type_, t.s}});
-    }
-    for (TermId x : subjects(type_, t.o)) {
-      conclude(Rule::kCaxEqc2, {x, type_, t.s}, {t, {x, type_, t.o}});
-    }
-  }
-  // The schema rules: subClassOf and subPropertyOf chains carry domains and ranges along.
-  if (t.p == sub_property_of_) {
-    for (TermId p3 : objects(t.o, sub_property_of_)) {
-      conclude(Rule::kScmSpo, {t.s, sub_property_of_, p3}, {t, {t.o, sub_property_of_, p3}});
-    }
-    for (TermId p1 : subjects(sub_property_of_, t.s)) {
-      conclude(Rule::kScmSpo, {p1, sub_property_of_, t.o}, {{p1, sub_property_of_, t.s}, t});
-    }
-    for (TermId c : objects(t.o, domain_)) {
-      conclude(Rule::kScmDom2, {t.s, domain_, c}, {{t.o, domain_, c}, t});
-    }
-    for (TermId c : objects(t.o, range_)) {
-      conclude(Rule::kScmRng2, {t.s, range_, c}, {{t.o, range_, c}, t});
-    }
-  }
-  if (t.p == domain_ || t.p == range_) {
-    const bool dom = t.p == domain_;
-    for (TermId c2 : objects(t.o, sub_class_of_)) {
-      conclude(dom ? Rule::kScmDom1 : Rule::kScmRng1, {t.s, t.p, c2},
-               {t, {t.o, sub_class_of_, c2}});
-    }
-    for (TermId p1 : subjects(sub_property_of_, t.s)) {
-      conclude(dom ? Rule::kScmDom2 : Rule::kScmRng2, {p1, t.p, t.o},
-               {t, {p1, sub_property_of_, t.s}});
-    }
-  }
-  if (t.p == sub_class_of_) {
-    for (TermId p : subjects(domain_, t.s)) {
-      conclude(Rule::kScmDom1, {p, domain_, t.o}, {{p, domain_, t.s}, t});
-    }
-    for (TermId p : subjects(range_, t.s)) {
-      conclude(Rule::kScmRng1, {p, range_, t.o}, {{p, range_, t.s}, t});
+  // A rule can only fire when each body atom, read as a pattern of its constants, has a match.
+  // Checked once a round: a fact that activates a rule mid-round is itself fired next round,
+  // when the rule is active, and joins with everything stored by then.
+  void refresh_activity(const internal::FactView& view) {
+    for (std::size_t r = 0; r < rules_.size(); ++r) {
+      bool active = true;
+      for (const TripleAtom& atom : rules_[r].rule.body) {
+        const Triple pattern = internal::instantiate(atom, no_bindings(rules_[r].rule));
+        if (!view.any(pattern)) {
+          active = false;
+          break;
+        }
+      }
+      active_[r] = active;
     }
   }
 
-  // `t` as the data premise: join with the schema triples about its class or property.
-  if (t.p == type_) {
-    for (TermId c2 : objects(t.o, sub_class_of_)) {
-      conclude(Rule::kCaxSco, {t.s, type_, c2}, {{t.o, sub_class_of_, c2}, t});
-    }
-    for (TermId c2 : objects(t.o, equivalent_class_)) {
-      conclude(Rule::kCaxEqc1, {t.s, type_, c2}, {{t.o, equivalent_class_, c2}, t});
-    }
-    for (TermId c1 : subjects(equivalent_class_, t.o)) {
-      conclude(Rule::kCaxEqc2, {t.s, type_, c1}, {{c1, equivalent_class_, t.o}, t});
-    }
+  const std::vector<TermId>& no_bindings(const DatalogRule& rule) {
+    if (unbound_.size() < rule.variable_names.size()) unbound_.resize(rule.variable_names.size());
+    return unbound_;
   }
-  for (TermId c : objects(t.p, domain_)) {
-    conclude(Rule::kPrpDom, {t.s, type_, c}, {{t.p, domain_, c}, t});
-  }
-  for (TermId c : objects(t.p, range_)) {
-    conclude(Rule::kPrpRng, {t.o, type_, c}, {{t.p, range_, c}, t});
-  }
-  for (TermId p2 : objects(t.p, sub_property_of_)) {
-    conclude(Rule::kPrpSpo1, {t.s, p2, t.o}, {{t.p, sub_property_of_, p2}, t});
-  }
-  for (TermId p2 : objects(t.p, inverse_of_)) {
-    conclude(Rule::kPrpInv1, {t.o, p2, t.s}, {{t.p, inverse_of_, p2}, t});
-  }
-  for (TermId p1 : subjects(inverse_of_, t.p)) {
-    conclude(Rule::kPrpInv2, {t.o, p1, t.s}, {{p1, inverse_of_, t.p}, t});
-  }
-  if (symmetric_properties_.count(t.p) != 0) {
-    conclude(Rule::kPrpSymp, {t.o, t.p, t.s}, {{t.p, type_, symmetric_}, t});
-  }
-  if (transitive_properties_.count(t.p) != 0) {
-    const Triple transitive{t.p, type_, transitive_};
-    for (TermId z : objects(t.o, t.p)) {
-      conclude(Rule::kPrpTrp, {t.s, t.p, z}, {transitive, t, {t.o, t.p, z}});
-    }
-    for (TermId w : subjects(t.p, t.s)) {
-      conclude(Rule::kPrpTrp, {w, t.p, t.o}, {transitive, {w, t.p, t.s}, t});
-    }
-  }
-}
 
-MaterialiseStats Reasoner::materialise() {
-  store_.clear(Graph::kInferred);
-  explanations_.clear();
-  MaterialiseStats stats;
-  std::vector<Triple> delta = store_.triples(Graph::kAsserted);
-  for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
-  std::vector<std::pair<Triple, Explanation>> conclusions;
-  while (!delta.empty()) {
-    ++stats.rounds;
-    // A property typed symmetric or transitive during this round is joined with its uses when
-    // that type triple itself fires, next round; so a snapshot per round loses nothing.
-    symmetric_properties_ = typed(symmetric_);
-    transitive_properties_ = typed(transitive_);
+  // Whether a conclusion may be stored: RDF has no literal subjects or predicates, and
+  // (x owl:sameAs x) is left implicit (eq-ref).
+  bool storable(const Triple& t) const {
+    if (is_literal_id(t.s) || is_literal_id(t.p)) return false;
+    return !(t.p == same_as_ && t.s == t.o);
+  }
+
+  // What a match handler needs: it queues new conclusions of rule `rule` into `pending` and
+  // records the clashes of headless rules. One per walk, so the handler is made once.
+  struct MatchContext {
+    const internal::FactView* view;
+    std::vector<Conclusion>* pending;
+    std::uint32_t rule = 0;
+  };
+
+  internal::Joiner::OnMatch collector(MatchContext& ctx) {
+    return [this, &ctx](const std::vector<Triple>& premises, const std::vector<TermId>& bindings) {
+      const DatalogRule& rule = rules_[ctx.rule].rule;
+      if (rule.head.empty()) {
+        if (clashes_.insert(Inconsistency{rule.name, premises}).second) listed_valid_ = false;
+        return true;
+      }
+      for (const TripleAtom& atom : rule.head) {
+        const Triple h = internal::instantiate(atom, bindings);
+        if (!storable(h) || ctx.view->contains(h)) continue;
+        ctx.pending->push_back(Conclusion{h, ctx.rule, premises});
+      }
+      return true;
+    };
+  }
+
+  // Stores `c` when no graph holds it yet; the stored triple joins `next`.
+  bool store_conclusion(Conclusion&& c, std::vector<Triple>* next) {
+    if (store_.contains(Graph::kInferred, c.triple) ||
+        store_.contains(Graph::kAsserted, c.triple) || store_.contains(Graph::kLive, c.triple)) {
+      return false;
+    }
+    store_.add(Graph::kInferred, c.triple);
+    explanations_.insert_or_assign(c.triple,
+                                   Explanation{rules_[c.rule].rule.name, std::move(c.premises)});
+    next->push_back(c.triple);
+    return true;
+  }
+
+  // Fires every fact of `delta` in each body atom it unifies with, the other atoms matched
+  // against every fact stored; then the facts that added, until nothing new follows.
+  std::pair<std::size_t, std::size_t> saturate(std::vector<Triple> delta) {
+    const internal::FactView view(store_);
+    internal::Joiner joiner(store_, view);
+    std::size_t inferred = 0, rounds = 0;
+    std::vector<Conclusion> pending;
+    MatchContext ctx{&view, &pending};
+    const internal::Joiner::OnMatch on_match = collector(ctx);
     std::vector<Triple> next;
-    for (const Triple& t : delta) {
-      conclusions.clear();
-      fire(t, &conclusions);
-      for (auto& [conclusion, explanation] : conclusions) {
-        if (is_literal_id(conclusion.s) || is_literal_id(conclusion.p)) continue;
-        if (holds(conclusion)) continue;
-        store_.add(Graph::kInferred, conclusion);
-        explanations_.emplace(conclusion, std::move(explanation));
-        next.push_back(conclusion);
+    while (!delta.empty()) {
+      ++rounds;
+      refresh_activity(view);
+      next.clear();
+      for (const Triple& t : delta) {
+        pending.clear();
+        body_index_.for_each(t, type_, [&](const AtomRef& ref) {
+          if (!active_[ref.rule]) return;
+          ctx.rule = ref.rule;
+          joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
+        });
+        for (Conclusion& c : pending) store_conclusion(std::move(c), &next);
       }
+      inferred += next.size();
+      delta.swap(next);
     }
-    stats.inferred += next.size();
-    delta = std::move(next);
+    return {inferred, rounds};
   }
-  return stats;
-}
 
+  Store& store_;
+  TermId type_, same_as_;
+  std::vector<DatalogRule> owl_rules_;
+  std::vector<DatalogRule> extra_rules_;
+  std::vector<internal::CompiledRule> rules_;
+  bool compiled_valid_ = false;
+  AtomIndex body_index_;
+  std::vector<char> active_;
+  std::vector<TermId> unbound_;
+  std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
+  std::set<Inconsistency> clashes_;
+  mutable std::vector<Inconsistency> listed_;
+  mutable bool listed_valid_ = true;
+};
+
+Reasoner::Reasoner(Store& store) : engine_(std::make_unique<Engine>(store)) {}
+Reasoner::~Reasoner() = default;
+
+void Reasoner::add_rules(std::vector<DatalogRule> rules) { engine_->add_rules(std::move(rules)); }
+MaterialiseStats Reasoner::materialise() { return engine_->materialise(); }
 const Explanation* Reasoner::explain(const Triple& triple) const {
-  const auto it = explanations_.find(triple);
-  return it == explanations_.end() ? nullptr : &it->second;
+  return engine_->explain(triple);
+}
+const std::vector<Inconsistency>& Reasoner::inconsistencies() const {
+  return engine_->inconsistencies();
 }
 
 }  // namespace faultbench::kb

@@ -47,6 +47,10 @@ class Store {
   // `visit` must not change that graph.
   void for_each_match(Graph graph, const TriplePattern& pattern,
                       const std::function<void(const Triple&)>& visit) const;
+  // True when some triple of `graph` matches `pattern` (found without listing them all).
+  bool any_match(Graph graph, const TriplePattern& pattern) const {
+    return index(graph).any(pattern);
+  }
   // The triples of `graph` matching `pattern`, in the index's order.
   std::vector<Triple> match(Graph graph, const TriplePattern& pattern) const;
   // Every triple of `graph`, sorted by (s, p, o) id.

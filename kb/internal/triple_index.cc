@@ -139,32 +139,34 @@ int TripleIndex::shorter_list(int pos_a, TermId a, int pos_b, TermId b) const {
   return ra == kNoRow ? pos_a : pos_b;
 }
 
+namespace {
+
+bool row_matches(const TriplePattern& pattern, TermId s, TermId p, TermId o) {
+  return s != kAnyTerm && (pattern.p == kAnyTerm || p == pattern.p) &&
+         (pattern.o == kAnyTerm || o == pattern.o) && (pattern.s == kAnyTerm || s == pattern.s);
+}
+
+}  // namespace
+
+int TripleIndex::walk_position(const TriplePattern& pattern) const {
+  // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
+  // walk every (x, type, Motor) row. Lengths are not stored (4 bytes a term); racing the two
+  // lists costs at most twice the shorter one.
+  const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
+  const bool o_bound = pattern.o != kAnyTerm;
+  if (s_bound && o_bound) return shorter_list(0, pattern.s, 2, pattern.o);
+  if (s_bound && p_bound) return shorter_list(0, pattern.s, 1, pattern.p);
+  if (p_bound && o_bound) return shorter_list(2, pattern.o, 1, pattern.p);
+  return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
+}
+
 void TripleIndex::for_each(const TriplePattern& pattern,
                            const std::function<void(const Triple&)>& visit) const {
   if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
     if (contains(pattern)) visit(pattern);
     return;
   }
-  const auto matches = [&pattern](const Row& r) {
-    return r.s != kAnyTerm && (pattern.p == kAnyTerm || r.p == pattern.p) &&
-           (pattern.o == kAnyTerm || r.o == pattern.o) &&
-           (pattern.s == kAnyTerm || r.s == pattern.s);
-  };
-  // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
-  // walk every (x, type, Motor) row. Lengths are not stored (4 bytes a term); racing the two
-  // lists costs at most twice the shorter one.
-  int pos = -1;
-  const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
-  const bool o_bound = pattern.o != kAnyTerm;
-  if (s_bound && o_bound) {
-    pos = shorter_list(0, pattern.s, 2, pattern.o);
-  } else if (s_bound && p_bound) {
-    pos = shorter_list(0, pattern.s, 1, pattern.p);
-  } else if (p_bound && o_bound) {
-    pos = shorter_list(2, pattern.o, 1, pattern.p);
-  } else {
-    pos = s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
-  }
+  const int pos = walk_position(pattern);
   if (pos < 0) {
     for (RowId id = 0; id < row_count_; ++id) {
       const Row& r = row(id);
@@ -174,9 +176,23 @@ void TripleIndex::for_each(const TriplePattern& pattern,
   }
   for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
     const Row& r = row(id);
-    if (matches(r)) visit(Triple{r.s, r.p, r.o});
+    if (row_matches(pattern, r.s, r.p, r.o)) visit(Triple{r.s, r.p, r.o});
     id = r.next[pos];
   }
+}
+
+bool TripleIndex::any(const TriplePattern& pattern) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    return contains(pattern);
+  }
+  const int pos = walk_position(pattern);
+  if (pos < 0) return size_ != 0;
+  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+    const Row& r = row(id);
+    if (row_matches(pattern, r.s, r.p, r.o)) return true;
+    id = r.next[pos];
+  }
+  return false;
 }
 
 void TripleIndex::clear() {

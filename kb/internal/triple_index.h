@@ -26,6 +26,8 @@ class TripleIndex {
   // (the shorter one when two are bound). `visit` must not change this index.
   void for_each(const TriplePattern& pattern,
                 const std::function<void(const Triple&)>& visit) const;
+  // True when some triple matches `pattern`; stops at the first.
+  bool any(const TriplePattern& pattern) const;
   // How many triples are present.
   std::size_t size() const { return size_; }
   // Removes every triple.
@@ -59,6 +61,8 @@ class TripleIndex {
   }
   // The first row of the list of `term` in position `pos`, or kNoRow.
   RowId first_row(int pos, TermId term) const;
+  // The position whose list answers `pattern` (-1: no position bound, scan the rows).
+  int walk_position(const TriplePattern& pattern) const;
   // Which of two lists is shorter (pos_a on a tie or when both are empty).
   int shorter_list(int pos_a, TermId a, int pos_b, TermId b) const;
   std::vector<RowId>& heads_for(int pos, TermId term) {

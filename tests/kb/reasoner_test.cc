@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,6 +31,44 @@ struct Vocab {
         transitive(s.intern(Term::iri(kOwl + "TransitiveProperty"))) {}
   TermId type, sco, spo, domain, range, inverse, eqc, symmetric, transitive;
 };
+
+// The 16 OWL 2 RL rules this file restates by brute force, by their W3C names.
+enum class Rule : unsigned char {
+  kCaxSco,
+  kScmSco,
+  kPrpDom,
+  kPrpRng,
+  kPrpSpo1,
+  kPrpInv1,
+  kPrpInv2,
+  kPrpSymp,
+  kPrpTrp,
+  kCaxEqc1,
+  kCaxEqc2,
+  kScmSpo,
+  kScmDom1,
+  kScmDom2,
+  kScmRng1,
+  kScmRng2,
+};
+
+constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,  Rule::kPrpRng,
+                           Rule::kPrpSpo1, Rule::kPrpInv1, Rule::kPrpInv2, Rule::kPrpSymp,
+                           Rule::kPrpTrp,  Rule::kCaxEqc1, Rule::kCaxEqc2, Rule::kScmSpo,
+                           Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2};
+
+constexpr const char* kRuleNames[] = {
+    "cax-sco", "scm-sco",  "prp-dom",  "prp-rng", "prp-spo1", "prp-inv1", "prp-inv2", "prp-symp",
+    "prp-trp", "cax-eqc1", "cax-eqc2", "scm-spo", "scm-dom1", "scm-dom2", "scm-rng1", "scm-rng2"};
+
+// The rule an explanation names; fails the test on a name this file does not know.
+Rule rule_named(const std::string& name) {
+  for (std::size_t i = 0; i < std::size(kRuleNames); ++i) {
+    if (name == kRuleNames[i]) return kRules[i];
+  }
+  ADD_FAILURE() << "unknown rule " << name;
+  return Rule::kCaxSco;
+}
 
 TermId ex(Store& s, const std::string& local) { return s.intern(Term::iri(kEx + local)); }
 
@@ -106,11 +145,6 @@ std::set<Triple> consequences(Rule rule, const std::set<Triple>& facts, const Vo
   return out;
 }
 
-constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,  Rule::kPrpRng,
-                           Rule::kPrpSpo1, Rule::kPrpInv1, Rule::kPrpInv2, Rule::kPrpSymp,
-                           Rule::kPrpTrp,  Rule::kCaxEqc1, Rule::kCaxEqc2, Rule::kScmSpo,
-                           Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2};
-
 // The naive fixpoint: every rule over every fact until nothing changes.
 std::set<Triple> naive_closure(std::set<Triple> facts, const Vocab& v) {
   for (bool changed = true; changed;) {
@@ -131,7 +165,7 @@ void expect_sound_explanations(const Store& store, const Reasoner& reasoner, con
     for (const Triple& p : premises) {
       EXPECT_TRUE(store.contains(Graph::kAsserted, p) || store.contains(Graph::kInferred, p));
     }
-    EXPECT_EQ(consequences(why->rule, premises, v).count(t), 1u) << rule_name(why->rule);
+    EXPECT_EQ(consequences(rule_named(why->rule), premises, v).count(t), 1u) << why->rule;
   }
 }
 
@@ -151,7 +185,7 @@ TEST(Reasoner, ClosesAClassHierarchy) {
   EXPECT_EQ(stats.inferred, 3u);
   const Explanation* why = reasoner.explain({left, v.type, actuator});
   ASSERT_NE(why, nullptr);
-  EXPECT_EQ(rule_name(why->rule), "cax-sco");
+  EXPECT_EQ(why->rule, "cax-sco");
   EXPECT_EQ(why->premises, (std::vector<Triple>{{motor, v.sco, actuator}, {left, v.type, motor}}));
   EXPECT_EQ(reasoner.explain({left, v.type, motor}), nullptr);  // asserted, not inferred
   expect_sound_explanations(s, reasoner, v);
@@ -183,8 +217,8 @@ TEST(Reasoner, AppliesDomainRangeSubPropertyInverseAndSymmetry) {
                                            {jackal, has_part, left},
                                            {left, part_of, jackal},
                                            {driver, linked, left}}));
-  EXPECT_EQ(rule_name(reasoner.explain({left, part_of, jackal})->rule), "prp-inv2");
-  EXPECT_EQ(rule_name(reasoner.explain({driver, linked, left})->rule), "prp-symp");
+  EXPECT_EQ(reasoner.explain({left, part_of, jackal})->rule, "prp-inv2");
+  EXPECT_EQ(reasoner.explain({driver, linked, left})->rule, "prp-symp");
   expect_sound_explanations(s, reasoner, v);
 }
 
@@ -251,8 +285,8 @@ TEST(Reasoner, CarriesDomainsAlongSchemaChainsAndEquivalentClasses) {
                                            {has_motor, v.domain, device},
                                            {has_motor, v.domain, thing},
                                            {m, v.type, motor}}));
-  EXPECT_EQ(rule_name(reasoner.explain({m, v.type, motor})->rule), "cax-eqc2");
-  EXPECT_EQ(rule_name(reasoner.explain({has_motor, v.spo, connected})->rule), "scm-spo");
+  EXPECT_EQ(reasoner.explain({m, v.type, motor})->rule, "cax-eqc2");
+  EXPECT_EQ(reasoner.explain({has_motor, v.spo, connected})->rule, "scm-spo");
   expect_sound_explanations(s, reasoner, v);
 }
 
@@ -342,7 +376,7 @@ TEST(Reasoner, EqualsTheNaiveFixpointOnRandomOntologies) {
       ASSERT_NE(why, nullptr);
       for (const Triple& p : why->premises) EXPECT_EQ(closure.count(p), 1u);
       const std::set<Triple> premises(why->premises.begin(), why->premises.end());
-      EXPECT_EQ(consequences(why->rule, premises, v).count(t), 1u) << rule_name(why->rule);
+      EXPECT_EQ(consequences(rule_named(why->rule), premises, v).count(t), 1u) << why->rule;
     }
   }
 }

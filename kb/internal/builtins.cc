@@ -1,0 +1,226 @@
+#include "kb/internal/builtins.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace faultbench::kb::internal {
+
+namespace {
+
+// XPath's numeric type promotion order: integer < decimal < float < double.
+enum class NumericType : unsigned char { kInteger, kDecimal, kFloat, kDouble };
+
+struct Number {
+  double value = 0;
+  NumericType type = NumericType::kInteger;
+};
+
+std::optional<Number> number_of(const Term& term) {
+  const std::optional<double> value = numeric_value(term);
+  if (!value) return std::nullopt;
+  if (term.datatype == kXsdInteger) return Number{*value, NumericType::kInteger};
+  if (term.datatype == kXsdDecimal) return Number{*value, NumericType::kDecimal};
+  if (term.datatype == kXsdFloat) return Number{*value, NumericType::kFloat};
+  return Number{*value, NumericType::kDouble};
+}
+
+bool is_string(const Term& term) {
+  return term.is_literal() && (term.datatype == kXsdString || term.datatype == kRdfLangString);
+}
+
+TermId value_of(const RuleTerm& arg, const std::vector<TermId>& bindings) {
+  return arg.is_variable ? bindings[arg.variable] : arg.constant;
+}
+
+// -1, 0, 1 for a < b, a == b, a > b; nullopt when the two cannot be ordered (Pellet: the
+// comparison then fails).
+std::optional<int> order(const Term& a, const Term& b) {
+  const auto na = number_of(a), nb = number_of(b);
+  if (na && nb) {
+    if (std::isnan(na->value) || std::isnan(nb->value)) return std::nullopt;
+    return na->value < nb->value ? -1 : na->value > nb->value ? 1 : 0;
+  }
+  if (is_string(a) && is_string(b)) {
+    const int c = a.value.compare(b.value);
+    return c < 0 ? -1 : c > 0 ? 1 : 0;
+  }
+  return std::nullopt;
+}
+
+// The shortest lexical form that reads back to the same value, in the datatype's own syntax.
+std::optional<std::string> lexical_form(double value, NumericType type) {
+  if (type == NumericType::kInteger || type == NumericType::kDecimal) {
+    if (!std::isfinite(value)) return std::nullopt;
+  }
+  if (type == NumericType::kInteger) {
+    if (value != std::trunc(value) || std::fabs(value) > 9.007199254740992e15) return std::nullopt;
+    return std::to_string(static_cast<long long>(value));
+  }
+  if (std::isnan(value)) return std::string("NaN");
+  if (std::isinf(value)) return std::string(value > 0 ? "INF" : "-INF");
+  char buffer[64];
+  std::to_chars_result r{};
+  if (type == NumericType::kDecimal) {
+    r = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  } else if (type == NumericType::kFloat) {
+    r = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(value));
+  } else {
+    r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  }
+  if (r.ec != std::errc()) return std::nullopt;
+  std::string text(buffer, r.ptr);
+  if (type == NumericType::kDecimal && text.find('.') == std::string::npos) text.append(".0");
+  if (text == "-0" || text == "-0.0") text.erase(0, 1);
+  return text;
+}
+
+const char* datatype_iri(NumericType type) {
+  switch (type) {
+    case NumericType::kInteger:
+      return kXsdInteger;
+    case NumericType::kDecimal:
+      return kXsdDecimal;
+    case NumericType::kFloat:
+      return kXsdFloat;
+    case NumericType::kDouble:
+      return kXsdDouble;
+  }
+  return kXsdDouble;
+}
+
+// add, subtract, multiply, divide, abs: the value of arguments 1.. combined, tested against or
+// bound to argument 0.
+bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
+                std::vector<std::uint32_t>& trail) {
+  const Dictionary& dictionary = store.dictionary();
+  std::vector<Number> inputs;
+  NumericType type = NumericType::kInteger;
+  for (std::size_t i = 1; i < builtin.args.size(); ++i) {
+    const TermId id = value_of(builtin.args[i], bindings);
+    if (id == kAnyTerm || !is_literal_id(id)) return false;
+    const auto number = number_of(dictionary.term(id));
+    if (!number) return false;
+    inputs.push_back(*number);
+    if (number->type > type) type = number->type;
+  }
+  double result = 0;
+  switch (builtin.op) {
+    case Builtin::kAdd:
+      for (const Number& n : inputs) result += n.value;
+      break;
+    case Builtin::kMultiply:
+      result = 1;
+      for (const Number& n : inputs) result *= n.value;
+      break;
+    case Builtin::kSubtract:
+      result = inputs[0].value - inputs[1].value;
+      break;
+    case Builtin::kDivide:
+      if (inputs[1].value == 0) return false;
+      result = inputs[0].value / inputs[1].value;
+      // XPath op:numeric-divide: integer by integer is a decimal.
+      if (type == NumericType::kInteger) type = NumericType::kDecimal;
+      break;
+    case Builtin::kAbs:
+      result = std::fabs(inputs[0].value);
+      break;
+    default:
+      return false;
+  }
+  if (type == NumericType::kFloat) result = static_cast<float>(result);
+  const RuleTerm& target = builtin.args[0];
+  const TermId bound = value_of(target, bindings);
+  if (bound != kAnyTerm) {
+    if (!is_literal_id(bound)) return false;
+    const auto number = number_of(dictionary.term(bound));
+    return number && number->value == result;
+  }
+  const std::optional<std::string> lexical = lexical_form(result, type);
+  if (!lexical) return false;
+  bindings[target.variable] = store.intern(Term::literal(*lexical, datatype_iri(type)));
+  trail.push_back(target.variable);
+  return true;
+}
+
+// OWL 2's value spaces: integer and decimal share owl:real; float and double are disjoint from it
+// and from each other.
+int value_space(NumericType type) {
+  return type == NumericType::kFloat ? 1 : type == NumericType::kDouble ? 2 : 0;
+}
+
+bool different_values(const Term& a, const Term& b) {
+  const auto na = number_of(a), nb = number_of(b);
+  if (na && nb) {
+    if (value_space(na->type) != value_space(nb->type)) return true;
+    if (std::isnan(na->value) && std::isnan(nb->value)) return false;
+    return na->value != nb->value;
+  }
+  const auto ba = boolean_value(a), bb = boolean_value(b);
+  if (ba && bb) return *ba != *bb;
+  // Other datatypes: distinct literals (this dictionary holds each lexical form once) differ.
+  return !(a == b);
+}
+
+bool ill_typed(const Term& term) {
+  if (!term.is_literal()) return false;
+  const std::string& dt = term.datatype;
+  if (dt == kXsdDouble || dt == kXsdFloat || dt == kXsdDecimal || dt == kXsdInteger) {
+    return !numeric_value(term).has_value();
+  }
+  if (dt == kXsdBoolean) return !boolean_value(term).has_value();
+  return false;
+}
+
+}  // namespace
+
+bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
+                      std::vector<std::uint32_t>& trail) {
+  const Dictionary& dictionary = store.dictionary();
+  switch (builtin.op) {
+    case Builtin::kAdd:
+    case Builtin::kSubtract:
+    case Builtin::kMultiply:
+    case Builtin::kDivide:
+    case Builtin::kAbs:
+      return arithmetic(store, builtin, bindings, trail);
+    case Builtin::kIllTypedLiteral: {
+      const TermId id = value_of(builtin.args[0], bindings);
+      return id != kAnyTerm && is_literal_id(id) && ill_typed(dictionary.term(id));
+    }
+    default:
+      break;
+  }
+  const TermId a = value_of(builtin.args[0], bindings);
+  const TermId b = value_of(builtin.args[1], bindings);
+  if (a == kAnyTerm || b == kAnyTerm) return false;
+  const Term& ta = dictionary.term(a);
+  const Term& tb = dictionary.term(b);
+  switch (builtin.op) {
+    case Builtin::kEqual:
+    case Builtin::kNotEqual: {
+      const auto na = number_of(ta), nb = number_of(tb);
+      const bool equal = na && nb ? na->value == nb->value : a == b;
+      return builtin.op == Builtin::kEqual ? equal : !equal;
+    }
+    case Builtin::kLessThan:
+    case Builtin::kLessThanOrEqual:
+    case Builtin::kGreaterThan:
+    case Builtin::kGreaterThanOrEqual: {
+      const std::optional<int> c = order(ta, tb);
+      if (!c) return false;
+      if (builtin.op == Builtin::kLessThan) return *c < 0;
+      if (builtin.op == Builtin::kLessThanOrEqual) return *c <= 0;
+      if (builtin.op == Builtin::kGreaterThan) return *c > 0;
+      return *c >= 0;
+    }
+    case Builtin::kDifferentLiteralValues:
+      return a != b && is_literal_id(a) && is_literal_id(b) && different_values(ta, tb);
+    default:
+      return false;
+  }
+}
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,95 @@
+#include "kb/internal/join.h"
+
+#include "kb/internal/builtins.h"
+
+namespace faultbench::kb::internal {
+
+void FactView::for_each(const TriplePattern& pattern,
+                        const std::function<void(const Triple&)>& visit) const {
+  for (Graph g : kAllGraphs) {
+    if (store_.size(g) != 0) store_.for_each_match(g, pattern, visit);
+  }
+  if (extra_ != nullptr && extra_->size() != 0) extra_->for_each(pattern, visit);
+}
+
+bool FactView::contains(const Triple& t) const {
+  // Conclusions are mostly re-derivations of inferred facts: look there first.
+  return store_.contains(Graph::kInferred, t) || store_.contains(Graph::kAsserted, t) ||
+         store_.contains(Graph::kLive, t) || (extra_ != nullptr && extra_->contains(t));
+}
+
+bool FactView::any(const TriplePattern& pattern) const {
+  for (Graph g : kAllGraphs) {
+    if (store_.any_match(g, pattern)) return true;
+  }
+  return extra_ != nullptr && extra_->any(pattern);
+}
+
+void Joiner::undo(std::size_t mark) {
+  while (trail_.size() > mark) {
+    bindings_[trail_.back()] = kAnyTerm;
+    trail_.pop_back();
+  }
+}
+
+bool Joiner::run_builtins(const CompiledRule& rule, const std::vector<std::uint32_t>& which) {
+  for (std::uint32_t b : which) {
+    if (!evaluate_builtin(store_, rule.rule.builtins[b], bindings_, trail_)) return false;
+  }
+  return true;
+}
+
+bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
+                  const OnMatch& on_match) {
+  if (k == plan.steps.size()) return on_match(premises_, bindings_);
+  const PlanStep& s = plan.steps[k];
+  const TripleAtom& atom = rule.rule.body[s.atom];
+  bool go = true;
+  // Walks nest (read-only); built-ins only ever add to the dictionary, never to a graph.
+  view_.for_each(instantiate(atom, bindings_), [&](const Triple& m) {
+    if (!go) return;
+    const std::size_t mark = trail_.size();
+    if (unify(atom, m, bindings_, trail_)) {
+      premises_[s.atom] = m;
+      if (run_builtins(rule, s.builtins)) go = step(rule, plan, k + 1, on_match);
+    }
+    undo(mark);
+  });
+  return go;
+}
+
+bool Joiner::start(const CompiledRule& rule, const Plan& plan, const OnMatch& on_match) {
+  const std::size_t mark = trail_.size();
+  bool go = true;
+  if (run_builtins(rule, plan.first_builtins)) go = step(rule, plan, 0, on_match);
+  undo(mark);
+  return go;
+}
+
+void Joiner::from_body(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& seed,
+                       const OnMatch& on_match) {
+  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
+  premises_.assign(rule.rule.body.size(), Triple{});
+  trail_.clear();
+  if (!unify(rule.rule.body[seed_atom], seed, bindings_, trail_)) return;
+  premises_[seed_atom] = seed;
+  start(rule, rule.from_body[seed_atom], on_match);
+}
+
+void Joiner::from_head(const CompiledRule& rule, std::uint32_t head_atom, const Triple& fact,
+                       const OnMatch& on_match) {
+  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
+  premises_.assign(rule.rule.body.size(), Triple{});
+  trail_.clear();
+  if (!unify(rule.rule.head[head_atom], fact, bindings_, trail_)) return;
+  start(rule, rule.from_head[head_atom], on_match);
+}
+
+void Joiner::all(const CompiledRule& rule, const OnMatch& on_match) {
+  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
+  premises_.assign(rule.rule.body.size(), Triple{});
+  trail_.clear();
+  start(rule, rule.from_nothing, on_match);
+}
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,62 @@
+#pragma once
+// Matching a compiled rule's body against the facts that count: every graph of the store, plus
+// optionally facts just removed (over-deletion still sees the state before the removal).
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "kb/internal/rule_plan.h"
+#include "kb/internal/triple_index.h"
+#include "kb/store.h"
+
+namespace faultbench::kb::internal {
+
+// The facts a join sees: any graph of `store`, and `extra` when given.
+class FactView {
+ public:
+  explicit FactView(const Store& store, const TripleIndex* extra = nullptr)
+      : store_(store), extra_(extra) {}
+  void for_each(const TriplePattern& pattern,
+                const std::function<void(const Triple&)>& visit) const;
+  bool contains(const Triple& t) const;
+  bool any(const TriplePattern& pattern) const;
+
+ private:
+  const Store& store_;
+  const TripleIndex* extra_;
+};
+
+// Enumerates the matches of rule bodies, one plan at a time. Built-ins may intern new literals
+// into the store (a dictionary change, never a graph change, so walks stay valid).
+class Joiner {
+ public:
+  // Called with the premises (one per body atom) and the bindings; return false to stop.
+  using OnMatch =
+      std::function<bool(const std::vector<Triple>& premises, const std::vector<TermId>& bindings)>;
+
+  Joiner(Store& store, const FactView& view) : store_(store), view_(view) {}
+
+  // Every match of `rule` with atom `seed_atom` of its body equal to `seed`.
+  void from_body(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& seed,
+                 const OnMatch& on_match);
+  // Every match of `rule`'s body that concludes `fact` through head atom `head_atom`.
+  void from_head(const CompiledRule& rule, std::uint32_t head_atom, const Triple& fact,
+                 const OnMatch& on_match);
+  // Every match of `rule`'s body.
+  void all(const CompiledRule& rule, const OnMatch& on_match);
+
+ private:
+  bool start(const CompiledRule& rule, const Plan& plan, const OnMatch& on_match);
+  bool run_builtins(const CompiledRule& rule, const std::vector<std::uint32_t>& which);
+  bool step(const CompiledRule& rule, const Plan& plan, std::size_t k, const OnMatch& on_match);
+  void undo(std::size_t mark);
+
+  Store& store_;
+  const FactView& view_;
+  std::vector<TermId> bindings_;
+  std::vector<Triple> premises_;
+  std::vector<std::uint32_t> trail_;
+};
+
+}  // namespace faultbench::kb::internal

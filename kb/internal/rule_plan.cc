@@ -1,0 +1,116 @@
+#include "kb/internal/rule_plan.h"
+
+#include <utility>
+
+namespace faultbench::kb::internal {
+
+namespace {
+
+bool is_bound(const RuleTerm& t, const std::vector<bool>& bound) {
+  return !t.is_variable || bound[t.variable];
+}
+
+void bind_variables(const TripleAtom& atom, std::vector<bool>& bound) {
+  for (const RuleTerm* t : {&atom.s, &atom.p, &atom.o}) {
+    if (t->is_variable) bound[t->variable] = true;
+  }
+}
+
+// How selective the atom is once `bound` holds: bound positions first, and a bound predicate
+// only breaks ties (it alone selects whole property extensions).
+int selectivity(const TripleAtom& atom, const std::vector<bool>& bound) {
+  const int s = is_bound(atom.s, bound), p = is_bound(atom.p, bound), o = is_bound(atom.o, bound);
+  return 4 * (s + o) + 2 * p + (s && o ? 4 : 0);
+}
+
+// Whether every input of the built-in is bound (a binding built-in's first argument need not be).
+bool ready(const BuiltinAtom& b, const std::vector<bool>& bound) {
+  const bool binds = b.op == Builtin::kAdd || b.op == Builtin::kSubtract ||
+                     b.op == Builtin::kMultiply || b.op == Builtin::kDivide ||
+                     b.op == Builtin::kAbs;
+  for (std::size_t i = binds ? 1 : 0; i < b.args.size(); ++i) {
+    if (!is_bound(b.args[i], bound)) return false;
+  }
+  return true;
+}
+
+// Places the built-ins, in their order, as soon as their inputs are bound.
+void place_builtins(const DatalogRule& rule, std::vector<bool>& bound, std::size_t& next,
+                    std::vector<std::uint32_t>& out) {
+  while (next < rule.builtins.size() && ready(rule.builtins[next], bound)) {
+    const RuleTerm& first = rule.builtins[next].args.front();
+    if (first.is_variable) bound[first.variable] = true;
+    out.push_back(static_cast<std::uint32_t>(next++));
+  }
+}
+
+Plan plan(const DatalogRule& rule, std::vector<bool> bound, std::vector<bool> done) {
+  Plan result;
+  std::size_t next_builtin = 0;
+  place_builtins(rule, bound, next_builtin, result.first_builtins);
+  for (;;) {
+    int best = -1, best_score = -1;
+    for (std::size_t i = 0; i < rule.body.size(); ++i) {
+      if (done[i]) continue;
+      const int score = selectivity(rule.body[i], bound);
+      if (score > best_score) best = static_cast<int>(i), best_score = score;
+    }
+    if (best < 0) break;
+    done[best] = true;
+    bind_variables(rule.body[best], bound);
+    PlanStep step;
+    step.atom = static_cast<std::uint32_t>(best);
+    place_builtins(rule, bound, next_builtin, step.builtins);
+    result.steps.push_back(std::move(step));
+  }
+  return result;
+}
+
+}  // namespace
+
+CompiledRule compile_rule(DatalogRule rule) {
+  CompiledRule compiled;
+  const std::size_t n = rule.variable_names.size();
+  const std::vector<bool> none(rule.body.size(), false);
+  for (std::size_t i = 0; i < rule.body.size(); ++i) {
+    std::vector<bool> bound(n, false), done = none;
+    bind_variables(rule.body[i], bound);
+    done[i] = true;
+    compiled.from_body.push_back(plan(rule, bound, done));
+  }
+  for (const TripleAtom& head : rule.head) {
+    std::vector<bool> bound(n, false);
+    bind_variables(head, bound);
+    compiled.from_head.push_back(plan(rule, bound, none));
+  }
+  compiled.from_nothing = plan(rule, std::vector<bool>(n, false), none);
+  compiled.rule = std::move(rule);
+  return compiled;
+}
+
+bool unify(const TripleAtom& atom, const Triple& t, std::vector<TermId>& bindings,
+           std::vector<std::uint32_t>& trail) {
+  const RuleTerm* terms[3] = {&atom.s, &atom.p, &atom.o};
+  const TermId values[3] = {t.s, t.p, t.o};
+  for (int i = 0; i < 3; ++i) {
+    const RuleTerm& term = *terms[i];
+    if (!term.is_variable) {
+      if (term.constant != values[i]) return false;
+    } else if (bindings[term.variable] == kAnyTerm) {
+      bindings[term.variable] = values[i];
+      trail.push_back(term.variable);
+    } else if (bindings[term.variable] != values[i]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+Triple instantiate(const TripleAtom& atom, const std::vector<TermId>& bindings) {
+  const auto value = [&bindings](const RuleTerm& t) {
+    return t.is_variable ? bindings[t.variable] : t.constant;
+  };
+  return Triple{value(atom.s), value(atom.p), value(atom.o)};
+}
+
+}  // namespace faultbench::kb::internal

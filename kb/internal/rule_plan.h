@@ -1,0 +1,55 @@
+#pragma once
+// A rule compiled for evaluation: for each way a fact can enter it (as one body atom, when new;
+// as one head atom, when it must be re-derived) the order in which to match the other atoms,
+// most-bound first, and the point after which each built-in has its inputs.
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include "kb/rule.h"
+
+namespace faultbench::kb::internal {
+
+struct TripleHash {
+  std::size_t operator()(const Triple& t) const {
+    std::uint64_t h = t.s * 0x9E3779B97F4A7C15ull;
+    h ^= (h >> 29) + t.p * 0xBF58476D1CE4E5B9ull;
+    h ^= (h >> 31) + t.o * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
+};
+using TripleSet = std::unordered_set<Triple, TripleHash>;
+
+// One body atom to match, then the built-ins (indexes into rule.builtins) it makes evaluable.
+struct PlanStep {
+  std::uint32_t atom = 0;
+  std::vector<std::uint32_t> builtins;
+};
+
+// Built-ins evaluable from the seed bindings alone, then the atoms in matching order.
+struct Plan {
+  std::vector<std::uint32_t> first_builtins;
+  std::vector<PlanStep> steps;
+};
+
+struct CompiledRule {
+  DatalogRule rule;
+  std::vector<Plan> from_body;  // [i]: body atom i is the seed (the new or removed fact)
+  std::vector<Plan> from_head;  // [k]: head atom k is bound to the fact to re-derive
+  Plan from_nothing;            // no seed: every atom (a rule whose body is all constants)
+};
+
+// Plans the rule, which validate_rule accepts.
+CompiledRule compile_rule(DatalogRule rule);
+
+// Binds the variables of `atom` to the positions of `t`; false when a constant or an already
+// bound variable disagrees. Variables it binds are appended to `trail`.
+bool unify(const TripleAtom& atom, const Triple& t, std::vector<TermId>& bindings,
+           std::vector<std::uint32_t>& trail);
+
+// The atom with bound variables replaced by their terms and unbound ones by kAnyTerm.
+Triple instantiate(const TripleAtom& atom, const std::vector<TermId>& bindings);
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,179 @@
+// The SWRL built-ins as the reasoner evaluates them (Pellet's semantics), each on hand-worked
+// values, through rules added to a Reasoner.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "kb/internal/rule_text.h"
+#include "kb/reasoner.h"
+
+namespace faultbench::kb {
+namespace {
+
+const std::string kEx = "http://example.org/robot#";
+const std::string kXsd = "http://www.w3.org/2001/XMLSchema#";
+
+class BuiltinsTest : public ::testing::Test {
+ protected:
+  TermId ex(const std::string& local) { return store_.intern(Term::iri(kEx + local)); }
+  TermId lit(const std::string& lexical, const char* datatype) {
+    return store_.intern(Term::literal(lexical, datatype));
+  }
+  // Whether the rule "?x ex:a ?a . ?x ex:b ?b . <builtin> -> ?x rdf:type ex:Hit" concludes
+  // for one individual with values a and b.
+  bool holds(const std::string& builtin, TermId a, TermId b) {
+    Store store;
+    store.add(Graph::kAsserted,
+              {store.intern(Term::iri(kEx + "x")), store.intern(Term::iri(kEx + "a")),
+               store.intern(store_.dictionary().term(a))});
+    store.add(Graph::kAsserted,
+              {store.intern(Term::iri(kEx + "x")), store.intern(Term::iri(kEx + "b")),
+               store.intern(store_.dictionary().term(b))});
+    Reasoner reasoner(store);
+    reasoner.add_rules({internal::parse_rule(
+        store, "test", "?x ex:a ?a . ?x ex:b ?b . " + builtin + " -> ?x rdf:type ex:Hit")});
+    reasoner.materialise();
+    return store.contains(Graph::kInferred, Term::iri(kEx + "x"),
+                          Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"),
+                          Term::iri(kEx + "Hit"));
+  }
+  // The value the binding built-in gives ?r from a and b, as its N-Triples form, or "" when the
+  // built-in fails.
+  std::string computed(const std::string& builtin, TermId a, TermId b) {
+    Store store;
+    const TermId x = store.intern(Term::iri(kEx + "x"));
+    store.add(Graph::kAsserted,
+              {x, store.intern(Term::iri(kEx + "a")), store.intern(store_.dictionary().term(a))});
+    store.add(Graph::kAsserted,
+              {x, store.intern(Term::iri(kEx + "b")), store.intern(store_.dictionary().term(b))});
+    Reasoner reasoner(store);
+    reasoner.add_rules({internal::parse_rule(
+        store, "test", "?x ex:a ?a . ?x ex:b ?b . " + builtin + " -> ?x ex:r ?r")});
+    reasoner.materialise();
+    const auto found = store.match(Graph::kInferred,
+                                   TriplePattern{x, store.intern(Term::iri(kEx + "r")), kAnyTerm});
+    if (found.empty()) return "";
+    EXPECT_EQ(found.size(), 1u);
+    return to_ntriples(store.dictionary().term(found[0].o));
+  }
+
+  Store store_;  // holds the terms the tests write
+};
+
+std::string typed(const std::string& lexical, const std::string& local) {
+  return "\"" + lexical + "\"^^<" + kXsd + local + ">";
+}
+
+TEST_F(BuiltinsTest, ComparesNumbersByValueAcrossDatatypes) {
+  const TermId d027 = lit("0.27", kXsdDouble), i1 = lit("1", kXsdInteger);
+  const TermId f1 = lit("1.0", kXsdFloat), dec05 = lit("0.5", kXsdDecimal);
+  EXPECT_TRUE(holds("swrlb:lessThan ?a ?b", d027, i1));
+  EXPECT_FALSE(holds("swrlb:lessThan ?a ?b", i1, d027));
+  EXPECT_FALSE(holds("swrlb:lessThan ?a ?b", i1, f1));
+  EXPECT_TRUE(holds("swrlb:lessThanOrEqual ?a ?b", i1, f1));
+  EXPECT_TRUE(holds("swrlb:greaterThan ?a ?b", dec05, d027));
+  EXPECT_TRUE(holds("swrlb:greaterThanOrEqual ?a ?b", f1, i1));
+  EXPECT_FALSE(holds("swrlb:greaterThanOrEqual ?a ?b", d027, dec05));
+  EXPECT_TRUE(holds("swrlb:equal ?a ?b", i1, f1));  // 1 = 1.0 by value
+  EXPECT_FALSE(holds("swrlb:notEqual ?a ?b", i1, f1));
+  EXPECT_TRUE(holds("swrlb:notEqual ?a ?b", i1, d027));
+}
+
+TEST_F(BuiltinsTest, ComparesStringsLexicographicallyAndFailsOnMixedKinds) {
+  const TermId abc = lit("abc", kXsdString), abd = lit("abd", kXsdString);
+  const TermId one = lit("1", kXsdInteger), iri = ex("motor");
+  EXPECT_TRUE(holds("swrlb:lessThan ?a ?b", abc, abd));
+  EXPECT_FALSE(holds("swrlb:greaterThan ?a ?b", abc, abd));
+  // A string and a number, or an IRI, cannot be ordered: neither < nor >= holds.
+  EXPECT_FALSE(holds("swrlb:lessThan ?a ?b", abc, one));
+  EXPECT_FALSE(holds("swrlb:greaterThanOrEqual ?a ?b", abc, one));
+  EXPECT_FALSE(holds("swrlb:lessThan ?a ?b", iri, one));
+  // An ill-typed number is no number: the comparison fails rather than erring.
+  EXPECT_FALSE(holds("swrlb:lessThan ?a ?b", lit("abc", kXsdDouble), one));
+}
+
+TEST_F(BuiltinsTest, EqualOnNonNumbersComparesTerms) {
+  const TermId motor = ex("motor"), wheel = ex("wheel"), s = lit("motor", kXsdString);
+  EXPECT_TRUE(holds("swrlb:equal ?a ?b", motor, motor));
+  EXPECT_FALSE(holds("swrlb:equal ?a ?b", motor, wheel));
+  EXPECT_TRUE(holds("swrlb:notEqual ?a ?b", motor, s));
+  EXPECT_FALSE(holds("swrlb:notEqual ?a ?b", s, s));
+}
+
+TEST_F(BuiltinsTest, ArithmeticBindsTheWidestTypeInCanonicalForm) {
+  const TermId i2 = lit("2", kXsdInteger), i3 = lit("03", kXsdInteger);
+  const TermId dec = lit("1.50", kXsdDecimal), f = lit("0.5", kXsdFloat);
+  const TermId d = lit("2.5", kXsdDouble), zero = lit("0", kXsdInteger);
+  EXPECT_EQ(computed("swrlb:add ?r ?a ?b", i2, i3), typed("5", "integer"));
+  EXPECT_EQ(computed("swrlb:add ?r ?a ?b", i2, dec), typed("3.5", "decimal"));
+  EXPECT_EQ(computed("swrlb:add ?r ?a ?b", dec, f), typed("2", "float"));
+  EXPECT_EQ(computed("swrlb:subtract ?r ?a ?b", i2, i3), typed("-1", "integer"));
+  EXPECT_EQ(computed("swrlb:subtract ?r ?a ?b", f, d), typed("-2", "double"));
+  EXPECT_EQ(computed("swrlb:multiply ?r ?a ?b", i3, d), typed("7.5", "double"));
+  EXPECT_EQ(computed("swrlb:multiply ?r ?a ?b", dec, i2), typed("3.0", "decimal"));
+  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", i3, i2), typed("1.5", "decimal"));
+  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", d, f), typed("5", "double"));
+  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", d, zero), "");  // by zero: fails
+  EXPECT_EQ(computed("swrlb:abs ?r ?a", lit("-2.5", kXsdDouble), zero), typed("2.5", "double"));
+  EXPECT_EQ(computed("swrlb:add ?r ?a ?b", i2, lit("x", kXsdString)), "");  // not a number
+}
+
+TEST_F(BuiltinsTest, ArithmeticWithABoundResultTestsIt) {
+  const TermId i2 = lit("2", kXsdInteger), i3 = lit("3", kXsdInteger);
+  EXPECT_TRUE(holds("swrlb:add \"5.0\"^^xsd:double ?a ?b", i2, i3));
+  EXPECT_FALSE(holds("swrlb:add \"6\"^^xsd:integer ?a ?b", i2, i3));
+  EXPECT_TRUE(holds("swrlb:multiply \"6\"^^xsd:integer ?a ?b", i2, i3));
+  EXPECT_TRUE(holds("swrlb:subtract ?b ?b \"0\"^^xsd:integer", i2, i3));
+  EXPECT_TRUE(holds("swrlb:abs ?b \"-3\"^^xsd:integer", i2, i3));
+  EXPECT_FALSE(holds("swrlb:abs ?a \"-3\"^^xsd:integer", i2, i3));
+  EXPECT_FALSE(holds("swrlb:divide ?a ?b \"0\"^^xsd:integer", i2, i3));
+}
+
+TEST_F(BuiltinsTest, RuleWithAnUnboundHeadVariableIsRejectedByName) {
+  Store store;
+  Reasoner reasoner(store);
+  DatalogRule rule;
+  rule.name = "has_Ba_rule";
+  rule.variable_names = {"x", "y"};
+  rule.body = {{RuleTerm::var(0), RuleTerm::term(store.intern(Term::iri(kEx + "p"))),
+                RuleTerm::term(store.intern(Term::iri(kEx + "o")))}};
+  rule.head = {
+      {RuleTerm::var(1), RuleTerm::term(store.intern(Term::iri(kEx + "p"))), RuleTerm::var(0)}};
+  try {
+    reasoner.add_rules({rule});
+    FAIL() << "an unsafe rule was accepted";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has_Ba_rule"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(BuiltinsTest, SwrlRuleConclusionsChainWithOwlRulesAndAreExplained) {
+  Store store;
+  const TermId x = store.intern(Term::iri(kEx + "glass1"));
+  store.add(Graph::kAsserted, {x, store.intern(Term::iri(kEx + "has_Ba")),
+                               store.intern(Term::literal("0.1", kXsdFloat))});
+  store.add(Graph::kAsserted,
+            {store.intern(Term::iri(kEx + "Tableware")),
+             store.intern(Term::iri("http://www.w3.org/2000/01/rdf-schema#subClassOf")),
+             store.intern(Term::iri(kEx + "Glass"))});
+  Reasoner reasoner(store);
+  reasoner.add_rules({internal::parse_rule(
+      store, "leaf-3",
+      "?x ex:has_Ba ?ba . swrlb:lessThanOrEqual ?ba \"0.27\"^^xsd:double -> ?x rdf:type "
+      "ex:Tableware")});
+  reasoner.materialise();
+  const TermId type = store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"));
+  const Triple tableware{x, type, store.intern(Term::iri(kEx + "Tableware"))};
+  const Triple glass{x, type, store.intern(Term::iri(kEx + "Glass"))};
+  ASSERT_TRUE(store.contains(Graph::kInferred, tableware));
+  ASSERT_TRUE(store.contains(Graph::kInferred, glass));
+  EXPECT_EQ(reasoner.explain(tableware)->rule, "leaf-3");
+  EXPECT_EQ(reasoner.explain(glass)->rule, "cax-sco");
+  EXPECT_EQ(reasoner.explain(glass)->premises[1], tableware);
+}
+
+}  // namespace
+}  // namespace faultbench::kb
