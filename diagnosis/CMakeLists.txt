@@ -1,6 +1,7 @@
 # The diagnoser: the learning tier's models turned into the knowledge tier's rules, and the
 # experiments that couple the two. It knows nothing of the simulator.
 add_library(faultbench_diagnosis
+  glass_experiment.cc
   glass_ontology.cc
   tree_to_rules.cc
 )
