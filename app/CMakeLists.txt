@@ -1,5 +1,6 @@
 # The faultbench command line: thin, it parses arguments and calls the libraries.
-add_executable(faultbench main.cc ml_command.cc run_command.cc)
+add_executable(faultbench kb_command.cc main.cc ml_command.cc run_command.cc)
 target_include_directories(faultbench PRIVATE ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench
-  PRIVATE faultbench::scenarios faultbench::ml CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE faultbench::scenarios faultbench::ml faultbench::kb faultbench::diagnosis CLI11::CLI11
+  nlohmann_json::nlohmann_json)

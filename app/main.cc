@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/kb_command.h"
 #include "app/ml_command.h"
 #include "app/run_command.h"
 #include "base/error.h"
@@ -20,7 +21,8 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
   app.require_subcommand(1);
   const std::vector<faultbench::app::Command> commands = {faultbench::app::add_run_command(app),
-                                                          faultbench::app::add_ml_command(app)};
+                                                          faultbench::app::add_ml_command(app),
+                                                          faultbench::app::add_kb_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

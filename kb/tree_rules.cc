@@ -50,7 +50,6 @@ SwrlRule rule_of(Store& store, const DecisionPath& path, std::size_t number,
                  const TreeRuleOptions& options) {
   SwrlRule out;
   out.label = options.rule_prefix + std::to_string(number);
-  out.iri = options.ns + out.label;
   out.comment = std::string("(").append(weka_count(path.weight));
   if (path.errors > 1e-6) out.comment.append("/").append(weka_count(path.errors));
   out.comment += ")";

@@ -30,9 +30,9 @@ struct DecisionPath {
 
 // How the rules' terms are named.
 struct TreeRuleOptions {
-  std::string ns = "http://example.org/tree#";  // namespace of properties, classes and rules
+  std::string ns = "http://example.org/tree#";  // namespace of properties and classes
   std::string property_prefix = "has_";         // attribute Ba -> property ns + "has_Ba"
-  std::string rule_prefix = "rule_";            // leaf 3 -> rule ns + "rule_3", label "rule_3"
+  std::string rule_prefix = "rule_";            // leaf 3 -> rule label "rule_3"
   std::string datatype = kXsdFloat;             // of the threshold literals
   // A leaf with no condition (a one-leaf tree) has no atom to bind ?x: its rule's body is then
   // the class atom <subject_class>(?x). Empty: such a leaf is an error.
@@ -50,9 +50,11 @@ Term number_literal(double value, const std::string& datatype);
 // One rule per path, in order: body has_<attr>(?x, ?<attr in lower case>) for each attribute on
 // the path (one variable per attribute, reused when it repeats), then the comparison
 // (swrlb:lessThanOrEqual / greaterThan / equal) with the threshold or value; head
-// <class>(?x). Each rule has IRI and label ns + rule_prefix + (index from 1) and, as comment,
-// the leaf's counts as Weka prints them ("(9.0/1.0)", or "(9.0)" without errors). Interns its
-// terms in `store`. Throws base::InputError for a leaf with no condition and no subject_class.
+// <class>(?x). Each rule has the label rule_prefix + (index from 1) and, as comment, the leaf's
+// counts as Weka prints them ("(9.0/1.0)", or "(9.0)" without errors). Like Protégé's, the rules
+// have no IRI (they are written as blank nodes): the OWL API 5.1 drops the body and head of an
+// IRI-named swrl:Imp it reads from Turtle or N-Triples. Interns its terms in `store`. Throws
+// base::InputError for a leaf with no condition and no subject_class.
 std::vector<SwrlRule> rules_from_tree(Store& store, const std::vector<DecisionPath>& paths,
                                       const TreeRuleOptions& options);
 

@@ -214,3 +214,115 @@ TEST(CliMl, SvmProbabilityEstimatesChangeTheDistributions) {
   };
   EXPECT_NE(mae(votes.output), mae(platt.output));
 }
+
+const std::string kTurtlePrefixes =
+    R"ttl(@prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .
+@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+@prefix swrl: <http://www.w3.org/2003/11/swrl#> .
+@prefix swrlb: <http://www.w3.org/2003/11/swrlb#> .
+@prefix : <http://example.org/robot#> .
+)ttl";
+
+// A motor hotter than 80 degrees is overheating (a SWRL rule), an overheating motor is faulty.
+const std::string kMotorRule = R"ttl(
+:Overheating rdfs:subClassOf :Faulty .
+:m :temperature "85.5"^^xsd:double .
+:x a swrl:Variable . :t a swrl:Variable .
+:hot a swrl:Imp ; rdfs:label "hot motor" ;
+  swrl:body ( [ a swrl:DatavaluedPropertyAtom ; swrl:propertyPredicate :temperature ;
+                swrl:argument1 :x ; swrl:argument2 :t ]
+              [ a swrl:BuiltinAtom ; swrl:builtin swrlb:greaterThan ;
+                swrl:arguments ( :t "80"^^xsd:integer ) ] ) ;
+  swrl:head ( [ a swrl:ClassAtom ; swrl:classPredicate :Overheating ; swrl:argument1 :x ] ) .
+)ttl";
+
+TEST(CliKb, ReasonAppliesTheFilesSwrlRulesAndExplainsEachInferredTriple) {
+  const std::string path = write_file("kb_motor.ttl", kTurtlePrefixes + kMotorRule);
+  const Result r = faultbench("kb reason " + path + " --explain");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1 SWRL rules (1 enabled)"));
+  EXPECT_THAT(r.output, HasSubstr("<http://example.org/robot#m> "
+                                  "<http://www.w3.org/1999/02/22-rdf-syntax-ns#type> "
+                                  "<http://example.org/robot#Overheating> .\n  by hot motor from\n"
+                                  "    <http://example.org/robot#m> "
+                                  "<http://example.org/robot#temperature> "
+                                  "\"85.5\"^^<http://www.w3.org/2001/XMLSchema#double> ."));
+  EXPECT_THAT(r.output, HasSubstr("<http://example.org/robot#Faulty> .\n  by cax-sco from"));
+  const Result json = faultbench("kb reason " + path + " --json");
+  EXPECT_EQ(json.exit_code, 0);
+  EXPECT_THAT(json.output, HasSubstr("\"inferred\": 2"));
+  EXPECT_THAT(json.output, HasSubstr("\"swrl_rules\": 1"));
+}
+
+TEST(CliKb, CheckReportsEachClashWithItsFactsAndExitsThree) {
+  const std::string clash = R"ttl(
+:w a :Wheel , :Motor .
+:x a swrl:Variable .
+:disjoint a swrl:Imp ; rdfs:label "wheel and motor are disjoint" ;
+  swrl:body ( [ a swrl:ClassAtom ; swrl:classPredicate :Wheel ; swrl:argument1 :x ]
+              [ a swrl:ClassAtom ; swrl:classPredicate :Motor ; swrl:argument1 :x ] ) ;
+  swrl:head () .
+)ttl";
+  const std::string bad = write_file("kb_clash.ttl", kTurtlePrefixes + clash);
+  const Result r = faultbench("kb check " + bad);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("inconsistent, 1 clashes"));
+  EXPECT_THAT(r.output, HasSubstr("wheel and motor are disjoint:\n    "
+                                  "<http://example.org/robot#w> "
+                                  "<http://www.w3.org/1999/02/22-rdf-syntax-ns#type> "
+                                  "<http://example.org/robot#Wheel> ."));
+  const Result json = faultbench("kb check " + bad + " --json");
+  EXPECT_EQ(json.exit_code, 3);
+  EXPECT_THAT(json.output, HasSubstr("\"consistent\": false"));
+  const Result good =
+      faultbench("kb check " + write_file("kb_motor.ttl", kTurtlePrefixes + kMotorRule));
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_THAT(good.output, HasSubstr(": consistent ("));
+}
+
+TEST(CliKb, GlassAgreesWithTheTreeOnEverySample) {
+  const Result r = faultbench("kb glass --data " + kGlass + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("\"instances\": 214"));
+  EXPECT_THAT(r.output, HasSubstr("\"agreement\": 214"));
+  EXPECT_THAT(r.output, HasSubstr("\"rules\": 30"));
+  for (const char* step :
+       {"\"train\"", "\"generate_rules\"", "\"populate\"", "\"reason\"", "\"read_back\""}) {
+    EXPECT_THAT(r.output, HasSubstr(step));
+  }
+  const Result text = faultbench("kb glass --data " + kGlass);
+  EXPECT_THAT(text.output, HasSubstr("agrees with the tree on 214/214 instances (100.00 %)"));
+}
+
+TEST(CliKb, GlassOutWritesAnOntologyThatReasonsAgainInBothSyntaxes) {
+  const std::string out = ::testing::TempDir() + "/kb_glass_out";
+  fs::remove_all(out);
+  const Result r = faultbench("kb glass --data " + kGlass + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"glass.ttl", "glass.owl"}) {
+    const Result again = faultbench("kb reason " + out + "/" + file);
+    EXPECT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_THAT(again.output, HasSubstr("30 SWRL rules (30 enabled)")) << file;
+  }
+  std::ifstream rules(out + "/rules.txt");
+  std::string first;
+  std::getline(rules, first);
+  EXPECT_EQ(first.rfind("has_Ba(?x, ?ba) ^ swrlb:lessThanOrEqual(?ba, 0.27) ^ ", 0), 0u) << first;
+}
+
+TEST(CliKb, BadInputIsOneLineAndExitCodeTwo) {
+  const Result malformed =
+      faultbench("kb reason " + write_file("kb_bad.ttl", kTurtlePrefixes + ":a :b .\n"));
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_THAT(malformed.output, HasSubstr("kb_bad.ttl:7"));
+  std::string unknown = kMotorRule;
+  unknown.replace(unknown.find("swrlb:greaterThan"), 17, "swrlb:hotterThan");
+  const Result builtin =
+      faultbench("kb check " + write_file("kb_unknown_builtin.ttl", kTurtlePrefixes + unknown));
+  EXPECT_EQ(builtin.exit_code, 2);
+  EXPECT_THAT(builtin.output, HasSubstr("SWRL rule 'hot motor'"));
+  EXPECT_THAT(builtin.output, HasSubstr("unknown built-in"));
+  EXPECT_EQ(faultbench("kb reason /nonexistent.ttl").exit_code, 2);
+  EXPECT_EQ(faultbench("kb").exit_code, 2);
+}

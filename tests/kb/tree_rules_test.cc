@@ -55,7 +55,7 @@ TEST(TreeRules, OneRulePerLeafInProtegeSyntax) {
 TEST(TreeRules, NamesRulesAndKeepsTheLeafCountsAsWekaPrintsThem) {
   Store store;
   const std::vector<SwrlRule> rules = rules_from_tree(store, hand_made_tree(), kGlass);
-  EXPECT_EQ(rules[0].iri, "http://example.org/glass#rule_1");
+  EXPECT_TRUE(rules[0].iri.empty());  // a blank node, as Protégé writes rules
   EXPECT_EQ(rules[0].label, "rule_1");
   EXPECT_EQ(rules[0].rule.name, "rule_1");
   EXPECT_EQ(rules[0].comment, "(9.0/1.0)");
