@@ -13,4 +13,13 @@ namespace faultbench::kb {
 // their vocabulary into `store`.
 std::vector<DatalogRule> owl_rl_rules(Store& store);
 
+// The rules over RDF lists, instantiated from the lists the asserted and live graphs hold now:
+// cax-adc for each owl:AllDisjointClasses (one rule per pair of members), eq-diff2 and eq-diff3
+// for each owl:AllDifferent (owl:members, owl:distinctMembers). A malformed list gives no rule.
+std::vector<DatalogRule> owl_rl_list_rules(Store& store);
+
+// Whether a change to `t` can change what owl_rl_list_rules builds (a list triple, owl:members,
+// owl:distinctMembers, or the type AllDisjointClasses / AllDifferent).
+bool is_list_vocabulary(const Store& store, const Triple& t);
+
 }  // namespace faultbench::kb

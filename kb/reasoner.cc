@@ -1,5 +1,6 @@
 #include "kb/reasoner.h"
 
+#include <algorithm>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -80,6 +81,7 @@ class Reasoner::Engine {
   }
 
   MaterialiseStats materialise() {
+    compiled_valid_ = false;  // the list rules follow the store's lists
     compile();
     store_.clear(Graph::kInferred);
     explanations_.clear();
@@ -127,6 +129,9 @@ class Reasoner::Engine {
     rules_.clear();
     body_index_.clear();
     for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r));
+    for (DatalogRule& r : owl_rl_list_rules(store_)) {
+      rules_.push_back(internal::compile_rule(std::move(r)));
+    }
     for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r));
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
       const DatalogRule& rule = rules_[r].rule;
@@ -179,7 +184,12 @@ class Reasoner::Engine {
     return [this, &ctx](const std::vector<Triple>& premises, const std::vector<TermId>& bindings) {
       const DatalogRule& rule = rules_[ctx.rule].rule;
       if (rule.head.empty()) {
-        if (clashes_.insert(Inconsistency{rule.name, premises}).second) listed_valid_ = false;
+        std::vector<Triple> facts = premises;
+        std::sort(facts.begin(), facts.end());
+        facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+        if (clashes_.insert(Inconsistency{rule.name, std::move(facts)}).second) {
+          listed_valid_ = false;
+        }
         return true;
       }
       for (const TripleAtom& atom : rule.head) {

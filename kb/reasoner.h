@@ -21,7 +21,8 @@ struct Explanation {
   std::vector<Triple> premises;
 };
 
-// A rule with no head matched: the rule's name and the facts (its body's premises) that clash.
+// A rule with no head matched: the rule's name and the facts (its body's premises, sorted, each
+// once) that clash.
 struct Inconsistency {
   std::string rule;
   std::vector<Triple> facts;

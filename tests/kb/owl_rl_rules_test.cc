@@ -1,0 +1,263 @@
+// Each family of OWL 2 RL rules beyond the first sixteen, and each kind of inconsistency, on
+// small hand-worked ontologies written as Turtle.
+#include "kb/owl_rl_rules.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "kb/rdf_io.h"
+#include "kb/reasoner.h"
+
+namespace faultbench::kb {
+namespace {
+
+const std::string kPrefixes =
+    "@prefix ex: <http://example.org/robot#> .\n"
+    "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
+    "@prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .\n"
+    "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+    "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n";
+
+class OwlRlRules : public ::testing::Test {
+ protected:
+  // Loads the Turtle (prefixes ex, owl, rdf, rdfs, xsd predeclared) and materialises.
+  void reason(const std::string& turtle) {
+    read_rdf_string(store_, Graph::kAsserted, kPrefixes + turtle, RdfSyntax::kTurtle, "test.ttl",
+                    "http://example.org/");
+    reasoner_.materialise();
+  }
+  // A term written as ex:x, owl:x, rdf:x, rdfs:x.
+  TermId id(const std::string& curie) {
+    const std::size_t colon = curie.find(':');
+    const std::string prefix = curie.substr(0, colon), local = curie.substr(colon + 1);
+    std::string ns = "http://example.org/robot#";
+    if (prefix == "owl") ns = "http://www.w3.org/2002/07/owl#";
+    if (prefix == "rdf") ns = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
+    if (prefix == "rdfs") ns = "http://www.w3.org/2000/01/rdf-schema#";
+    return store_.intern(Term::iri(ns + local));
+  }
+  Triple t(const std::string& s, const std::string& p, const std::string& o) {
+    return {id(s), id(p), id(o)};
+  }
+  bool inferred(const Triple& triple) const { return store_.contains(Graph::kInferred, triple); }
+  std::string rule_of(const Triple& triple) const {
+    const Explanation* why = reasoner_.explain(triple);
+    return why == nullptr ? "(none)" : why->rule;
+  }
+  // The names of the rules of the inconsistencies found.
+  std::multiset<std::string> clashes() const {
+    std::multiset<std::string> names;
+    for (const Inconsistency& i : reasoner_.inconsistencies()) names.insert(i.rule);
+    return names;
+  }
+
+  Store store_;
+  Reasoner reasoner_{store_};
+};
+
+TEST_F(OwlRlRules, FunctionalAndInverseFunctionalPropertiesMakeIndividualsTheSame) {
+  reason(R"(
+    ex:drives a owl:FunctionalProperty .
+    ex:serial a owl:InverseFunctionalProperty .
+    ex:driver1 ex:drives ex:left_motor, ex:motor_A .
+    ex:imu1 ex:serial ex:s42 . ex:imu_base ex:serial ex:s42 .
+  )");
+  EXPECT_TRUE(inferred(t("ex:left_motor", "owl:sameAs", "ex:motor_A")));
+  EXPECT_TRUE(inferred(t("ex:motor_A", "owl:sameAs", "ex:left_motor")));
+  EXPECT_EQ(rule_of(t("ex:left_motor", "owl:sameAs", "ex:motor_A")), "prp-fp");
+  EXPECT_TRUE(inferred(t("ex:imu1", "owl:sameAs", "ex:imu_base")));
+  EXPECT_EQ(rule_of(t("ex:imu1", "owl:sameAs", "ex:imu_base")), "prp-ifp");
+  // eq-ref stays implicit: no (x owl:sameAs x) is stored.
+  EXPECT_FALSE(inferred(t("ex:left_motor", "owl:sameAs", "ex:left_motor")));
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+}
+
+TEST_F(OwlRlRules, SameAsIsSymmetricTransitiveAndReplacesInEveryPosition) {
+  reason(R"(
+    ex:a owl:sameAs ex:b . ex:b owl:sameAs ex:c .
+    ex:a ex:feeds ex:mcu .
+    ex:robot ex:has_part ex:c .
+    ex:feeds owl:sameAs ex:powers .
+  )");
+  EXPECT_TRUE(inferred(t("ex:b", "owl:sameAs", "ex:a")));
+  EXPECT_EQ(rule_of(t("ex:b", "owl:sameAs", "ex:a")), "eq-sym");
+  EXPECT_TRUE(inferred(t("ex:a", "owl:sameAs", "ex:c")));
+  EXPECT_EQ(rule_of(t("ex:a", "owl:sameAs", "ex:c")), "eq-trans");
+  EXPECT_TRUE(inferred(t("ex:c", "ex:feeds", "ex:mcu")));
+  EXPECT_TRUE(inferred(t("ex:robot", "ex:has_part", "ex:a")));
+  EXPECT_EQ(rule_of(t("ex:robot", "ex:has_part", "ex:a")), "eq-rep-o");
+  EXPECT_TRUE(inferred(t("ex:a", "ex:powers", "ex:mcu")));
+  EXPECT_EQ(rule_of(t("ex:a", "ex:powers", "ex:mcu")), "eq-rep-p");
+  EXPECT_TRUE(inferred(t("ex:b", "ex:powers", "ex:mcu")));
+  EXPECT_EQ(rule_of(t("ex:b", "ex:feeds", "ex:mcu")), "eq-rep-s");
+  EXPECT_FALSE(inferred(t("ex:a", "owl:sameAs", "ex:a")));
+}
+
+TEST_F(OwlRlRules, HasValueRestrictionsWorkBothWays) {
+  reason(R"(
+    ex:LeftSide owl:hasValue ex:left ; owl:onProperty ex:side .
+    ex:m1 a ex:LeftSide .
+    ex:m2 ex:side ex:left .
+  )");
+  EXPECT_TRUE(inferred(t("ex:m1", "ex:side", "ex:left")));
+  EXPECT_EQ(rule_of(t("ex:m1", "ex:side", "ex:left")), "cls-hv1");
+  EXPECT_TRUE(inferred(t("ex:m2", "rdf:type", "ex:LeftSide")));
+  EXPECT_EQ(rule_of(t("ex:m2", "rdf:type", "ex:LeftSide")), "cls-hv2");
+}
+
+TEST_F(OwlRlRules, SomeAndAllValuesFromRestrictions) {
+  reason(R"(
+    ex:HasHotMotor owl:someValuesFrom ex:HotMotor ; owl:onProperty ex:has_motor .
+    ex:HasAnyPart owl:someValuesFrom owl:Thing ; owl:onProperty ex:has_part .
+    ex:AllWheelsRubber owl:allValuesFrom ex:Rubber ; owl:onProperty ex:has_wheel .
+    ex:jackal ex:has_motor ex:m1 . ex:m1 a ex:HotMotor .
+    ex:husky ex:has_motor ex:m2 .
+    ex:jackal ex:has_part ex:lidar .
+    ex:jackal a ex:AllWheelsRubber ; ex:has_wheel ex:w1 .
+  )");
+  EXPECT_TRUE(inferred(t("ex:jackal", "rdf:type", "ex:HasHotMotor")));
+  EXPECT_EQ(rule_of(t("ex:jackal", "rdf:type", "ex:HasHotMotor")), "cls-svf1");
+  EXPECT_FALSE(inferred(t("ex:husky", "rdf:type", "ex:HasHotMotor")));  // m2 is not hot
+  EXPECT_TRUE(inferred(t("ex:jackal", "rdf:type", "ex:HasAnyPart")));
+  EXPECT_EQ(rule_of(t("ex:jackal", "rdf:type", "ex:HasAnyPart")), "cls-svf2");
+  EXPECT_TRUE(inferred(t("ex:w1", "rdf:type", "ex:Rubber")));
+  EXPECT_EQ(rule_of(t("ex:w1", "rdf:type", "ex:Rubber")), "cls-avf");
+}
+
+// Each kind of inconsistency, reported with exactly the facts that cause it.
+TEST_F(OwlRlRules, DisjointClassesClash) {
+  reason(R"(
+    ex:Motor owl:disjointWith ex:Sensor .
+    ex:m1 a ex:Motor . ex:Encoder rdfs:subClassOf ex:Sensor . ex:m1 a ex:Encoder .
+  )");
+  ASSERT_EQ(reasoner_.inconsistencies().size(), 1u);
+  const Inconsistency& clash = reasoner_.inconsistencies()[0];
+  EXPECT_EQ(clash.rule, "cax-dw");
+  EXPECT_EQ(
+      std::set<Triple>(clash.facts.begin(), clash.facts.end()),
+      (std::set<Triple>{t("ex:Motor", "owl:disjointWith", "ex:Sensor"),
+                        t("ex:m1", "rdf:type", "ex:Motor"), t("ex:m1", "rdf:type", "ex:Sensor")}));
+  // The inferred fact among them is itself explained.
+  EXPECT_EQ(rule_of(t("ex:m1", "rdf:type", "ex:Sensor")), "cax-sco");
+}
+
+TEST_F(OwlRlRules, AllDisjointClassesClashPairwise) {
+  reason(R"(
+    [] a owl:AllDisjointClasses ; owl:members ( ex:Wheel ex:Motor ex:Lidar ) .
+    ex:x a ex:Wheel , ex:Lidar .
+    ex:y a ex:Motor .
+  )");
+  ASSERT_EQ(clashes(), (std::multiset<std::string>{"cax-adc"}));
+  const Inconsistency& clash = reasoner_.inconsistencies()[0];
+  EXPECT_EQ(clash.facts.size(), 4u);  // the axiom's type and members triples, x's two types
+  const std::set<Triple> facts(clash.facts.begin(), clash.facts.end());
+  EXPECT_EQ(facts.count(t("ex:x", "rdf:type", "ex:Wheel")), 1u);
+  EXPECT_EQ(facts.count(t("ex:x", "rdf:type", "ex:Lidar")), 1u);
+}
+
+TEST_F(OwlRlRules, PropertyCharacteristicsClash) {
+  reason(R"(
+    ex:is_connected_to owl:propertyDisjointWith ex:is_isolated_from .
+    ex:a ex:is_connected_to ex:b . ex:a ex:is_isolated_from ex:b .
+    ex:powers a owl:IrreflexiveProperty . ex:battery ex:powers ex:battery .
+    ex:drives a owl:AsymmetricProperty . ex:d1 ex:drives ex:m1 . ex:m1 ex:drives ex:d1 .
+  )");
+  EXPECT_EQ(clashes(), (std::multiset<std::string>{"prp-asyp", "prp-irp", "prp-pdw"}));
+  for (const Inconsistency& clash : reasoner_.inconsistencies()) {
+    if (clash.rule == "prp-irp") {
+      EXPECT_EQ(std::set<Triple>(clash.facts.begin(), clash.facts.end()),
+                (std::set<Triple>{t("ex:battery", "ex:powers", "ex:battery"),
+                                  t("ex:powers", "rdf:type", "owl:IrreflexiveProperty")}));
+    }
+    if (clash.rule == "prp-asyp" || clash.rule == "prp-pdw") {
+      EXPECT_EQ(clash.facts.size(), 3u);
+    }
+  }
+}
+
+TEST_F(OwlRlRules, NothingAndDifferentIndividualsClash) {
+  reason(R"(
+    ex:Broken rdfs:subClassOf owl:Nothing . ex:z a ex:Broken .
+    ex:a owl:sameAs ex:b . ex:b owl:differentFrom ex:a .
+    ex:c owl:differentFrom ex:c .
+    [] a owl:AllDifferent ; owl:members ( ex:p ex:q ) .
+    [] a owl:AllDifferent ; owl:distinctMembers ( ex:r ex:s ) .
+    ex:p owl:sameAs ex:q . ex:s owl:sameAs ex:r .
+  )");
+  // eq-diff1 five times: (b sameAs a, b differentFrom a) through eq-sym, (a differentFrom a)
+  // and (b differentFrom b) through eq-rep-s/o, each against the implicit (x sameAs x), and c.
+  EXPECT_EQ(clashes(),
+            (std::multiset<std::string>{"cls-nothing2", "eq-diff1", "eq-diff1", "eq-diff1",
+                                        "eq-diff1", "eq-diff1", "eq-diff2", "eq-diff3"}));
+  const Inconsistency self{"eq-diff1", {t("ex:c", "owl:differentFrom", "ex:c")}};
+  const Inconsistency derived{"eq-diff1", {t("ex:a", "owl:differentFrom", "ex:a")}};
+  const auto& all = reasoner_.inconsistencies();
+  EXPECT_NE(std::find(all.begin(), all.end(), self), all.end());
+  EXPECT_NE(std::find(all.begin(), all.end(), derived), all.end());
+  EXPECT_EQ(rule_of(t("ex:a", "owl:differentFrom", "ex:a")).substr(0, 6), "eq-rep");
+  for (const Inconsistency& clash : reasoner_.inconsistencies()) {
+    if (clash.rule == "cls-nothing2") {
+      EXPECT_EQ(clash.facts, (std::vector<Triple>{t("ex:z", "rdf:type", "owl:Nothing")}));
+    }
+    if (clash.rule == "eq-diff3") {
+      const std::set<Triple> facts(clash.facts.begin(), clash.facts.end());
+      EXPECT_EQ(facts.count(t("ex:r", "owl:sameAs", "ex:s")), 1u);  // by eq-sym
+    }
+  }
+}
+
+TEST_F(OwlRlRules, AFunctionalDataPropertyWithTwoValuesClashes) {
+  reason(R"(
+    ex:has_temperature a owl:FunctionalProperty .
+    ex:m1 ex:has_temperature "41.5"^^xsd:double , "41.50"^^xsd:double .
+    ex:m2 ex:has_temperature "40.0"^^xsd:double , "42.0"^^xsd:double .
+  )");
+  // 41.5 and 41.50 are one value: no clash for m1; m2 has two values.
+  ASSERT_EQ(clashes(), (std::multiset<std::string>{"dt-diff"}));
+  const Inconsistency& clash = reasoner_.inconsistencies()[0];
+  const std::set<Triple> facts(clash.facts.begin(), clash.facts.end());
+  EXPECT_EQ(facts, (std::set<Triple>{t("ex:has_temperature", "rdf:type", "owl:FunctionalProperty"),
+                                     {id("ex:m2"), id("ex:has_temperature"),
+                                      store_.intern(Term::literal("40.0", kXsdDouble))},
+                                     {id("ex:m2"), id("ex:has_temperature"),
+                                      store_.intern(Term::literal("42.0", kXsdDouble))}}));
+  // No sameAs between literals is stored.
+  for (const Triple& x : store_.triples(Graph::kInferred)) EXPECT_FALSE(is_literal_id(x.s));
+}
+
+TEST_F(OwlRlRules, AnIllTypedLiteralClashes) {
+  reason(R"(
+    ex:m1 ex:has_temperature "abc"^^xsd:double .
+    ex:m1 ex:has_speed "1.5"^^xsd:double ; ex:ok "true"^^xsd:boolean ; ex:bad "yes"^^xsd:boolean .
+  )");
+  ASSERT_EQ(clashes(), (std::multiset<std::string>{"dt-not-type", "dt-not-type"}));
+  std::set<TermId> literals;
+  for (const Inconsistency& clash : reasoner_.inconsistencies()) {
+    ASSERT_EQ(clash.facts.size(), 1u);
+    literals.insert(clash.facts[0].o);
+  }
+  EXPECT_EQ(literals, (std::set<TermId>{store_.intern(Term::literal("abc", kXsdDouble)),
+                                        store_.intern(Term::literal("yes", kXsdBoolean))}));
+}
+
+TEST_F(OwlRlRules, ListRulesAreBuiltFromTheStoresLists) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted,
+                  kPrefixes +
+                      "[] a owl:AllDisjointClasses ; owl:members ( ex:A ex:B ex:C ) .\n"
+                      "[] a owl:AllDifferent ; owl:members ( ex:x ex:y ) .\n"
+                      "[] a owl:AllDifferent ; owl:distinctMembers ( ex:x ex:y ) .\n"
+                      "[] a owl:AllDisjointClasses ; owl:members ex:not_a_list .\n",
+                  RdfSyntax::kTurtle, "lists.ttl", "http://example.org/");
+  std::multiset<std::string> names;
+  for (const DatalogRule& r : owl_rl_list_rules(store)) names.insert(r.name);
+  EXPECT_EQ(names,
+            (std::multiset<std::string>{"cax-adc", "cax-adc", "cax-adc", "eq-diff2", "eq-diff3"}));
+}
+
+}  // namespace
+}  // namespace faultbench::kb
