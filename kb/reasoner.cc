@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "base/check.h"
 #include "kb/internal/join.h"
 #include "kb/internal/rule_plan.h"
 #include "kb/owl_rl_rules.h"
@@ -78,14 +79,17 @@ class Reasoner::Engine {
     for (const DatalogRule& r : rules) validate_rule(r);
     for (DatalogRule& r : rules) extra_rules_.push_back(std::move(r));
     compiled_valid_ = false;
+    materialised_ = false;
   }
 
   MaterialiseStats materialise() {
+    materialised_ = true;
     compiled_valid_ = false;  // the list rules follow the store's lists
     compile();
     store_.clear(Graph::kInferred);
     explanations_.clear();
     clashes_.clear();
+    listed_valid_ = false;
     std::vector<Triple> delta = store_.triples(Graph::kAsserted);
     for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
     MaterialiseStats stats;
@@ -100,11 +104,73 @@ class Reasoner::Engine {
       ctx.rule = r;
       joiner.all(rules_[r], on_match);
     }
-    for (Conclusion& c : pending) store_conclusion(std::move(c), &delta);
-    stats.inferred = pending.size();
+    for (Conclusion& c : pending) stats.inferred += store_conclusion(std::move(c), &delta);
     const auto [inferred, rounds] = saturate(std::move(delta));
     stats.inferred += inferred;
     stats.rounds = rounds;
+    return stats;
+  }
+
+  UpdateStats add(Graph graph, const std::vector<Triple>& triples) {
+    FB_CHECK(graph != Graph::kInferred);
+    UpdateStats stats;
+    bool lists_changed = false;
+    std::vector<Triple> delta;
+    for (const Triple& t : triples) {
+      if (!store_.add(graph, t)) continue;
+      ++stats.changed;
+      lists_changed |= is_list_vocabulary(store_, t);
+      if (store_.contains(other(graph), t)) continue;  // held already
+      if (store_.remove(Graph::kInferred, t)) {
+        // It followed already: now it is stated instead, and its consequences are all there.
+        explanations_.erase(t);
+        ++stats.withdrawn;
+        continue;
+      }
+      delta.push_back(t);
+    }
+    if (!materialised_ || lists_changed) return recompute(stats);
+    stats.inferred = saturate(std::move(delta)).first;
+    return stats;
+  }
+
+  UpdateStats remove(Graph graph, const std::vector<Triple>& triples) {
+    FB_CHECK(graph != Graph::kInferred);
+    UpdateStats stats;
+    bool lists_changed = false;
+    std::vector<Triple> seeds;
+    for (const Triple& t : triples) {
+      if (!store_.remove(graph, t)) continue;
+      ++stats.changed;
+      lists_changed |= is_list_vocabulary(store_, t);
+      if (!store_.contains(other(graph), t)) seeds.push_back(t);
+    }
+    if (!materialised_ || lists_changed) return recompute(stats);
+    if (seeds.empty()) return stats;
+
+    // 1. Over-delete: every inferred triple with a derivation, in the state before the removal,
+    // that uses a removed or over-deleted triple.
+    internal::TripleIndex removed;
+    for (const Triple& t : seeds) removed.insert(t);
+    std::vector<Triple> doomed = overdelete(seeds, removed);
+    stats.overdeleted = doomed.size();
+    for (const Triple& t : doomed) {
+      store_.remove(Graph::kInferred, t);
+      explanations_.erase(t);
+    }
+    // 2. Re-derive, in one step from what remains, each over-deleted triple (and each removed
+    // one, which may still follow) that has another derivation.
+    std::vector<Triple> delta;
+    for (const Triple& t : seeds) doomed.push_back(t);
+    rederive(doomed, &delta);
+    stats.rederived = delta.size();
+    // 3. Propagate the re-derived triples: what they derive, over-deleted or not, follows again.
+    const std::size_t propagated = saturate(delta).first;
+    stats.inferred = delta.size() + propagated;
+    for (std::size_t i = 0; i < stats.overdeleted; ++i) {
+      if (!store_.contains(Graph::kInferred, doomed[i])) ++stats.withdrawn;
+    }
+    drop_clashes_that_no_longer_hold();
     return stats;
   }
 
@@ -122,12 +188,101 @@ class Reasoner::Engine {
   }
 
  private:
+  static Graph other(Graph g) { return g == Graph::kAsserted ? Graph::kLive : Graph::kAsserted; }
+
+  bool holds_explicitly(const Triple& t) const {
+    return store_.contains(Graph::kAsserted, t) || store_.contains(Graph::kLive, t);
+  }
+
+  UpdateStats recompute(UpdateStats stats) {
+    stats.withdrawn = store_.size(Graph::kInferred);
+    stats.inferred = materialise().inferred;
+    stats.recomputed = true;
+    return stats;
+  }
+
+  std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
+                                 const internal::TripleIndex& removed) {
+    const internal::FactView before(store_, &removed);
+    internal::Joiner joiner(store_, before);
+    refresh_activity(before);
+    internal::TripleSet doomed;
+    std::vector<Triple> order;
+    std::vector<Triple> work = seeds;
+    std::uint32_t rule = 0;
+    const internal::Joiner::OnMatch on_match = [&](const std::vector<Triple>&,
+                                                   const std::vector<TermId>& bindings) {
+      for (const TripleAtom& atom : rules_[rule].rule.head) {
+        const Triple h = internal::instantiate(atom, bindings);
+        if (store_.contains(Graph::kInferred, h) && doomed.insert(h).second) {
+          order.push_back(h);
+          work.push_back(h);
+        }
+      }
+      return true;
+    };
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      const Triple t = work[i];
+      body_index_.for_each(t, type_, [&](const AtomRef& ref) {
+        if (!active_[ref.rule] || rules_[ref.rule].rule.head.empty()) return;
+        rule = ref.rule;
+        joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
+      });
+    }
+    return order;
+  }
+
+  // Stores each candidate that has a derivation from the facts stored now; they join `delta`.
+  void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
+    const internal::FactView now(store_);
+    internal::Joiner joiner(store_, now);
+    refresh_activity(now);
+    std::uint32_t rule = 0;
+    bool found = false;
+    std::vector<Triple> why;
+    const internal::Joiner::OnMatch on_match = [&](const std::vector<Triple>& premises,
+                                                   const std::vector<TermId>&) {
+      found = true;
+      why = premises;
+      return false;
+    };
+    for (const Triple& t : candidates) {
+      if (!storable(t) || now.contains(t)) continue;
+      found = false;
+      head_index_.for_each(t, type_, [&](const AtomRef& ref) {
+        if (found || !active_[ref.rule]) return;
+        rule = ref.rule;
+        joiner.from_head(rules_[ref.rule], ref.atom, t, on_match);
+        if (found) {
+          store_.add(Graph::kInferred, t);
+          explanations_.insert_or_assign(t, Explanation{rules_[rule].rule.name, why});
+          delta->push_back(t);
+        }
+      });
+    }
+  }
+
+  void drop_clashes_that_no_longer_hold() {
+    for (auto it = clashes_.begin(); it != clashes_.end();) {
+      bool holds = true;
+      for (const Triple& f : it->facts)
+        holds = holds && (store_.contains(Graph::kInferred, f) || holds_explicitly(f));
+      if (holds) {
+        ++it;
+      } else {
+        it = clashes_.erase(it);
+        listed_valid_ = false;
+      }
+    }
+  }
+
   static bool has_variables(const DatalogRule& rule) { return !rule.variable_names.empty(); }
 
   void compile() {
     if (compiled_valid_) return;
     rules_.clear();
     body_index_.clear();
+    head_index_.clear();
     for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r));
     for (DatalogRule& r : owl_rl_list_rules(store_)) {
       rules_.push_back(internal::compile_rule(std::move(r)));
@@ -137,6 +292,9 @@ class Reasoner::Engine {
       const DatalogRule& rule = rules_[r].rule;
       for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
         body_index_.add(rule.body[a], AtomRef{r, a}, type_);
+      }
+      for (std::uint32_t a = 0; a < rule.head.size(); ++a) {
+        head_index_.add(rule.head[a], AtomRef{r, a}, type_);
       }
     }
     active_.assign(rules_.size(), 1);
@@ -250,6 +408,8 @@ class Reasoner::Engine {
   std::vector<internal::CompiledRule> rules_;
   bool compiled_valid_ = false;
   AtomIndex body_index_;
+  AtomIndex head_index_;
+  bool materialised_ = false;
   std::vector<char> active_;
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
@@ -265,6 +425,12 @@ void Reasoner::add_rules(std::vector<DatalogRule> rules) { engine_->add_rules(st
 MaterialiseStats Reasoner::materialise() { return engine_->materialise(); }
 const Explanation* Reasoner::explain(const Triple& triple) const {
   return engine_->explain(triple);
+}
+UpdateStats Reasoner::add(Graph graph, const std::vector<Triple>& triples) {
+  return engine_->add(graph, triples);
+}
+UpdateStats Reasoner::remove(Graph graph, const std::vector<Triple>& triples) {
+  return engine_->remove(graph, triples);
 }
 const std::vector<Inconsistency>& Reasoner::inconsistencies() const {
   return engine_->inconsistencies();

@@ -36,6 +36,18 @@ struct MaterialiseStats {
   std::size_t rounds = 0;    // semi-naive rounds until nothing new followed
 };
 
+// What one incremental update did.
+struct UpdateStats {
+  std::size_t changed = 0;    // triples of the batch the graph did not hold (add) or held (remove)
+  std::size_t inferred = 0;   // triples added to the inferred graph
+  std::size_t withdrawn = 0;  // triples leaving the inferred graph (stated now, or not following)
+  std::size_t overdeleted = 0;  // remove: inferred triples with a derivation using a removed fact
+  std::size_t rederived = 0;    // remove: over-deleted or removed triples that still follow
+  // A change to the lists the list rules read (or no materialisation yet): the inferred graph
+  // was recomputed, and `withdrawn` / `inferred` count the whole old and new inferred graphs.
+  bool recomputed = false;
+};
+
 // Computes and explains the inferred graph of one store. A triple holds when any graph has it;
 // the inferred graph only holds what the other two do not. Conclusions with a literal subject
 // or predicate (prp-rng on a data property, say) are not stored: RDF has no such triples.
@@ -54,6 +66,17 @@ class Reasoner {
 
   // Drops the inferred graph and recomputes it from the asserted and live graphs.
   MaterialiseStats materialise();
+
+  // Adds `triples` to `graph` (asserted or live) and derives only their consequences,
+  // semi-naively from them. A triple that was inferred moves out of the inferred graph. Before
+  // the first materialise() (or after add_rules), materialises instead.
+  UpdateStats add(Graph graph, const std::vector<Triple>& triples);
+
+  // Removes `triples` from `graph` (asserted or live) and withdraws exactly the inferred triples
+  // that no longer follow (DRed: over-delete what has a derivation using a removed fact,
+  // re-derive what still has one, propagate). A removed triple that still follows from the rest
+  // becomes inferred.
+  UpdateStats remove(Graph graph, const std::vector<Triple>& triples);
 
   // The explanation of an inferred triple, or nullptr when the triple was not inferred.
   const Explanation* explain(const Triple& triple) const;

@@ -3,3 +3,4 @@ faultbench_add_test(kb_rdf_io_test SOURCES rdf_io_test.cc LIBS faultbench::kb PR
 faultbench_add_test(kb_reasoner_test SOURCES reasoner_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_builtins_test SOURCES builtins_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_owl_rl_rules_test SOURCES owl_rl_rules_test.cc LIBS faultbench::kb PREFIX kb.)
+faultbench_add_test(kb_incremental_test SOURCES incremental_test.cc LIBS faultbench::kb PREFIX kb.)

@@ -1,0 +1,306 @@
+// Incremental maintenance: after every batch of additions and removals, on the asserted and
+// the live graphs, the inferred graph and the inconsistencies equal a fresh materialisation of
+// the same asserted and live facts, and every explanation is a valid derivation.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "base/random.h"
+#include "kb/internal/rule_plan.h"
+#include "kb/owl_rl_rules.h"
+#include "kb/reasoner.h"
+
+namespace faultbench::kb {
+namespace {
+
+const std::string kEx = "http://example.org/robot#";
+const std::string kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
+const std::string kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
+const std::string kOwl = "http://www.w3.org/2002/07/owl#";
+
+std::set<Triple> graph_set(const Store& s, Graph g) {
+  const auto v = s.triples(g);
+  return {v.begin(), v.end()};
+}
+
+// A store with the same dictionary (same ids) and the same asserted and live graphs.
+Store copy_explicit(const Store& from) {
+  Store to;
+  from.dictionary().for_each([&to](TermId, const Term& term) { to.intern(term); });
+  for (Graph g : {Graph::kAsserted, Graph::kLive}) {
+    for (const Triple& t : from.triples(g)) to.add(g, t);
+  }
+  return to;
+}
+
+// Whether some rule named `name` derives `fact` from exactly `premises` (in body order).
+bool derives(const std::vector<DatalogRule>& rules, const std::string& name,
+             const std::vector<Triple>& premises, const Triple& fact) {
+  for (const DatalogRule& rule : rules) {
+    if (rule.name != name || rule.body.size() != premises.size()) continue;
+    std::vector<TermId> bindings(rule.variable_names.size(), kAnyTerm);
+    std::vector<std::uint32_t> trail;
+    bool ok = true;
+    for (std::size_t i = 0; i < premises.size() && ok; ++i) {
+      ok = internal::unify(rule.body[i], premises[i], bindings, trail);
+    }
+    if (!ok) continue;
+    for (const TripleAtom& head : rule.head) {
+      if (internal::instantiate(head, bindings) == fact) return true;
+    }
+  }
+  return false;
+}
+
+// Checks the reasoner's state against a fresh full materialisation.
+void expect_equals_recomputation(Store& store, const Reasoner& reasoner, const std::string& when) {
+  Store fresh = copy_explicit(store);
+  Reasoner full(fresh);
+  full.materialise();
+  ASSERT_EQ(graph_set(store, Graph::kInferred), graph_set(fresh, Graph::kInferred)) << when;
+  ASSERT_EQ(reasoner.inconsistencies(), full.inconsistencies()) << when;
+  std::vector<DatalogRule> rules = owl_rl_rules(store);
+  for (DatalogRule& r : owl_rl_list_rules(store)) rules.push_back(std::move(r));
+  for (const Triple& t : store.triples(Graph::kInferred)) {
+    const Explanation* why = reasoner.explain(t);
+    ASSERT_NE(why, nullptr) << when;
+    for (const Triple& p : why->premises) {
+      ASSERT_TRUE(store.contains(Graph::kAsserted, p) || store.contains(Graph::kLive, p) ||
+                  store.contains(Graph::kInferred, p))
+          << when << ": a premise of " << why->rule << " does not hold";
+    }
+    ASSERT_TRUE(derives(rules, why->rule, why->premises, t)) << when << ": " << why->rule;
+  }
+  for (const Triple& t : store.triples(Graph::kAsserted)) {
+    ASSERT_EQ(reasoner.explain(t), nullptr) << when;
+  }
+}
+
+class Vocabulary {
+ public:
+  explicit Vocabulary(Store& s) : s_(s) {}
+  TermId rdf(const std::string& l) { return s_.intern(Term::iri(kRdf + l)); }
+  TermId rdfs(const std::string& l) { return s_.intern(Term::iri(kRdfs + l)); }
+  TermId owl(const std::string& l) { return s_.intern(Term::iri(kOwl + l)); }
+  TermId ex(const std::string& l) { return s_.intern(Term::iri(kEx + l)); }
+  TermId ex(const char* prefix, int i) { return ex(std::string(prefix).append(std::to_string(i))); }
+
+ private:
+  Store& s_;
+};
+
+// Random triples over a small vocabulary: schema (hierarchies, domains, characteristics,
+// restrictions, disjointness) and data (types, links, values, sameAs), so rules chain.
+class RandomOntology {
+ public:
+  RandomOntology(Store& s, base::Rng& rng) : v_(s), rng_(rng) {
+    for (int i = 0; i < 4; ++i) classes_.push_back(v_.ex("C", i));
+    for (int i = 0; i < 4; ++i) properties_.push_back(v_.ex("P", i));
+    for (int i = 0; i < 5; ++i) individuals_.push_back(v_.ex("i", i));
+    for (int i = 0; i < 2; ++i) restrictions_.push_back(v_.ex("R", i));
+    literals_ = {s.intern(Term::literal("1.5", kXsdDouble)),
+                 s.intern(Term::literal("2.5", kXsdDouble)),
+                 s.intern(Term::literal("1.50", kXsdDouble))};
+    ill_typed_ = s.intern(Term::literal("abc", kXsdDouble));
+    // A list axiom in some ontologies (changing its type triple forces a recomputation).
+    list_ = s.intern(Term::blank("list1"));
+    list_tail_ = s.intern(Term::blank("list2"));
+    axiom_ = s.intern(Term::blank("axiom1"));
+  }
+
+  // The triples of an AllDisjointClasses (C2 C3) axiom.
+  std::vector<Triple> list_axiom() {
+    return {{axiom_, v_.rdf("type"), v_.owl("AllDisjointClasses")},
+            {axiom_, v_.owl("members"), list_},
+            {list_, v_.rdf("first"), classes_[2]},
+            {list_, v_.rdf("rest"), list_tail_},
+            {list_tail_, v_.rdf("first"), classes_[3]},
+            {list_tail_, v_.rdf("rest"), v_.rdf("nil")}};
+  }
+
+  Triple next() {
+    const TermId type = v_.rdf("type");
+    switch (rng_.next_u64() % 26) {
+      case 0:
+      case 1:
+        return {pick(classes_), v_.rdfs("subClassOf"), pick(classes_)};
+      case 2:
+        return {pick(classes_), v_.owl("equivalentClass"), pick(classes_)};
+      case 3:
+        return {pick(properties_), v_.rdfs("domain"), pick(classes_)};
+      case 4:
+        return {pick(properties_), v_.rdfs("range"), pick(classes_)};
+      case 5:
+        return {pick(properties_), v_.rdfs("subPropertyOf"), pick(properties_)};
+      case 6:
+        return {pick(properties_), v_.owl("inverseOf"), pick(properties_)};
+      case 7: {
+        static const char* kinds[] = {"SymmetricProperty",   "TransitiveProperty",
+                                      "FunctionalProperty",  "InverseFunctionalProperty",
+                                      "IrreflexiveProperty", "AsymmetricProperty"};
+        return {pick(properties_), type, v_.owl(kinds[rng_.next_u64() % 6])};
+      }
+      case 8:
+        return {pick(classes_), v_.owl("disjointWith"), pick(classes_)};
+      case 9:
+        return {pick(properties_), v_.owl("propertyDisjointWith"), pick(properties_)};
+      case 10:
+        return {pick(restrictions_), v_.owl("onProperty"), pick(properties_)};
+      case 11: {
+        static const char* kinds[] = {"hasValue", "someValuesFrom", "allValuesFrom"};
+        const int k = static_cast<int>(rng_.next_u64() % 3);
+        const TermId filler = k == 0                     ? pick(individuals_)
+                              : rng_.next_u64() % 4 == 0 ? v_.owl("Thing")
+                                                         : pick(classes_);
+        return {pick(restrictions_), v_.owl(kinds[k]), filler};
+      }
+      case 12:
+        return {pick(individuals_), type, pick(restrictions_)};
+      case 13:
+        return {pick(individuals_), v_.owl("sameAs"), pick(individuals_)};
+      case 14:
+        return {pick(individuals_), v_.owl("differentFrom"), pick(individuals_)};
+      case 15:
+        return {pick(individuals_), type,
+                rng_.next_u64() % 8 == 0 ? v_.owl("Nothing") : pick(classes_)};
+      case 16:
+      case 17:
+        return {pick(individuals_), pick(properties_),
+                rng_.next_u64() % 10 == 0 ? ill_typed_ : pick(literals_)};
+      case 18:
+        return {pick(restrictions_), v_.rdfs("subClassOf"), pick(classes_)};
+      default:
+        return {pick(individuals_), pick(properties_), pick(individuals_)};
+    }
+  }
+
+ private:
+  TermId pick(const std::vector<TermId>& from) { return from[rng_.next_u64() % from.size()]; }
+
+  Vocabulary v_;
+  base::Rng& rng_;
+  std::vector<TermId> classes_, properties_, individuals_, restrictions_, literals_;
+  TermId ill_typed_, list_, list_tail_, axiom_;
+};
+
+TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
+  base::Rng rng(4);
+  std::size_t rederived = 0, recomputed = 0, clashes = 0;
+  for (int trial = 0; trial < 250; ++trial) {
+    Store store;
+    RandomOntology ontology(store, rng);
+    Reasoner reasoner(store);
+    const int initial = 4 + static_cast<int>(rng.next_u64() % 10);
+    for (int k = 0; k < initial; ++k) {
+      store.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, ontology.next());
+    }
+    if (trial % 5 == 0) {
+      for (const Triple& t : ontology.list_axiom()) store.add(Graph::kAsserted, t);
+    }
+    reasoner.materialise();
+    for (int step = 0; step < 10; ++step) {
+      const Graph graph = rng.next_u64() % 2 == 0 ? Graph::kAsserted : Graph::kLive;
+      std::vector<Triple> batch;
+      const int size = 1 + static_cast<int>(rng.next_u64() % 4);
+      const bool adding = rng.next_u64() % 2 == 0;
+      for (int k = 0; k < size; ++k) {
+        if (adding) {
+          // Sometimes state what was inferred: it must move out of the inferred graph.
+          const auto inferred = store.triples(Graph::kInferred);
+          if (!inferred.empty() && rng.next_u64() % 4 == 0) {
+            batch.push_back(inferred[rng.next_u64() % inferred.size()]);
+          } else {
+            batch.push_back(ontology.next());
+          }
+        } else {
+          const auto held = store.triples(graph);
+          if (!held.empty()) batch.push_back(held[rng.next_u64() % held.size()]);
+        }
+      }
+      if (trial % 5 == 0 && step == 5) batch.push_back(ontology.list_axiom()[0]);
+      const UpdateStats stats = adding ? reasoner.add(graph, batch) : reasoner.remove(graph, batch);
+      rederived += stats.rederived;
+      recomputed += stats.recomputed;
+      clashes += reasoner.inconsistencies().size();
+      expect_equals_recomputation(store, reasoner,
+                                  std::string("trial ")
+                                      .append(std::to_string(trial))
+                                      .append(" step ")
+                                      .append(std::to_string(step)));
+      if (testing::Test::HasFatalFailure()) return;
+    }
+  }
+  // The sequences exercised what they are meant to.
+  EXPECT_GT(rederived, 50u);
+  EXPECT_GT(recomputed, 20u);
+  EXPECT_GT(clashes, 100u);
+}
+
+class IncrementalCase : public ::testing::Test {
+ protected:
+  IncrementalCase() : v_(store_) {}
+  Triple type(const std::string& x, const std::string& c) {
+    return {v_.ex(x), v_.rdf("type"), v_.ex(c)};
+  }
+  Triple sco(const std::string& a, const std::string& b) {
+    return {v_.ex(a), v_.rdfs("subClassOf"), v_.ex(b)};
+  }
+
+  Store store_;
+  Vocabulary v_;
+  Reasoner reasoner_{store_};
+};
+
+TEST_F(IncrementalCase, AddingDerivesOnlyTheNewConsequences) {
+  store_.add(Graph::kAsserted, sco("Motor", "Actuator"));
+  store_.add(Graph::kAsserted, sco("Actuator", "Device"));
+  reasoner_.materialise();
+  const UpdateStats stats = reasoner_.add(Graph::kLive, {type("m1", "Motor")});
+  EXPECT_EQ(stats.changed, 1u);
+  EXPECT_EQ(stats.inferred, 2u);  // m1 an Actuator and a Device
+  EXPECT_FALSE(stats.recomputed);
+  EXPECT_EQ(reasoner_.explain(type("m1", "Device"))->rule, "cax-sco");
+  // Stating an inferred fact moves it out of the inferred graph; removing it brings it back.
+  const UpdateStats moved = reasoner_.add(Graph::kAsserted, {type("m1", "Device")});
+  EXPECT_EQ(moved.withdrawn, 1u);
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("m1", "Device")));
+  EXPECT_EQ(reasoner_.explain(type("m1", "Device")), nullptr);
+  reasoner_.remove(Graph::kAsserted, {type("m1", "Device")});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("m1", "Device")));
+  EXPECT_NE(reasoner_.explain(type("m1", "Device")), nullptr);
+}
+
+TEST_F(IncrementalCase, RemovingWithdrawsWhatNoLongerFollowsAndKeepsWhatStillDoes) {
+  store_.add(Graph::kAsserted, sco("Motor", "Device"));
+  store_.add(Graph::kAsserted, sco("Sensor", "Device"));
+  store_.add(Graph::kAsserted, type("x", "Motor"));
+  store_.add(Graph::kAsserted, type("x", "Sensor"));
+  store_.add(Graph::kAsserted, type("y", "Motor"));
+  reasoner_.materialise();
+  const UpdateStats stats = reasoner_.remove(Graph::kAsserted, {sco("Motor", "Device")});
+  EXPECT_EQ(stats.overdeleted, 2u);  // x and y Devices: both had a derivation through Motor
+  EXPECT_EQ(stats.rederived, 1u);    // x still is one, through Sensor
+  EXPECT_EQ(stats.withdrawn, 1u);
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("x", "Device")));
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("y", "Device")));
+  EXPECT_EQ(reasoner_.explain(type("x", "Device"))->premises[0], sco("Sensor", "Device"));
+  EXPECT_EQ(reasoner_.explain(type("y", "Device")), nullptr);
+}
+
+TEST_F(IncrementalCase, InconsistenciesComeAndGoWithTheirFacts) {
+  store_.add(Graph::kAsserted, {v_.ex("Motor"), v_.owl("disjointWith"), v_.ex("Sensor")});
+  store_.add(Graph::kAsserted, sco("Encoder", "Sensor"));
+  store_.add(Graph::kAsserted, type("m1", "Motor"));
+  reasoner_.materialise();
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+  reasoner_.add(Graph::kLive, {type("m1", "Encoder")});
+  ASSERT_EQ(reasoner_.inconsistencies().size(), 1u);
+  EXPECT_EQ(reasoner_.inconsistencies()[0].rule, "cax-dw");
+  reasoner_.remove(Graph::kLive, {type("m1", "Encoder")});
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+}
+
+}  // namespace
+}  // namespace faultbench::kb
