@@ -8,6 +8,7 @@
 
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
+#include "kb/rule.h"
 #include "kb/store.h"
 
 namespace faultbench::kb {
@@ -107,6 +108,122 @@ void BM_Materialise(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * inferred));
 }
 BENCHMARK(BM_Materialise)->Unit(benchmark::kMillisecond);
+
+// A telemetry store: a small robot schema (a sample class hierarchy, nine functional reading
+// properties under one with a domain, a component range) plus one SWRL-style threshold rule,
+// and `samples` samples of 12 live triples each, materialised.
+class TelemetryStore {
+ public:
+  explicit TelemetryStore(int samples) : reasoner_(store_) {
+    const Term type = rdf("type"), sco = rdfs("subClassOf"), spo = rdfs("subPropertyOf");
+    add(Graph::kAsserted, iri("MotorSample"), sco, iri("Sample"));
+    add(Graph::kAsserted, iri("Sample"), sco, iri("Observation"));
+    add(Graph::kAsserted, iri("HotSample"), sco, iri("Alarm"));
+    add(Graph::kAsserted, iri("reading"), rdfs("domain"), iri("Sample"));
+    add(Graph::kAsserted, iri("of_component"), rdfs("range"), iri("Component"));
+    add(Graph::kAsserted, iri("left_motor"), type, iri("Motor"));
+    add(Graph::kAsserted, iri("Motor"), sco, iri("Component"));
+    for (int k = 0; k < 9; ++k) {
+      add(Graph::kAsserted, iri(numbered("p", k)), spo, iri("reading"));
+      add(Graph::kAsserted, iri(numbered("p", k)), type,
+          Term::iri("http://www.w3.org/2002/07/owl#FunctionalProperty"));
+    }
+    DatalogRule hot;
+    hot.name = "hot-motor";
+    hot.variable_names = {"x", "t"};
+    hot.body = {{RuleTerm::var(0), RuleTerm::term(id(iri("p0"))), RuleTerm::var(1)}};
+    hot.builtins = {{Builtin::kGreaterThan,
+                     {RuleTerm::var(1), RuleTerm::term(id(Term::literal("80", kXsdDouble)))}}};
+    hot.head = {{RuleTerm::var(0), RuleTerm::term(id(type)), RuleTerm::term(id(iri("HotSample")))}};
+    reasoner_.add_rules({hot});
+    for (int i = 0; i < samples; ++i) {
+      for (const Triple& t : sample(i)) store_.add(Graph::kLive, t);
+    }
+    reasoner_.materialise();
+  }
+
+  // Sample i: its class, component, time and nine readings (p0 a temperature, hot every 7th).
+  std::vector<Triple> sample(int i) {
+    const Term obs = iri(numbered("obs", i));
+    std::vector<Triple> out;
+    out.push_back({id(obs), id(rdf("type")), id(iri("MotorSample"))});
+    out.push_back({id(obs), id(iri("of_component")), id(iri("left_motor"))});
+    out.push_back(
+        {id(obs), id(iri("has_time")), id(Term::literal(std::to_string(i * 0.05), kXsdDouble))});
+    for (int k = 0; k < 9; ++k) {
+      const double value = k == 0 ? (i % 7 == 0 ? 85.0 : 40.0 + i % 10) : k + i * 0.001;
+      out.push_back({id(obs), id(iri(numbered("p", k))),
+                     id(Term::literal(std::to_string(value), kXsdDouble))});
+    }
+    return out;
+  }
+
+  Store& store() { return store_; }
+  Reasoner& reasoner() { return reasoner_; }
+
+ private:
+  static Term iri(const std::string& local) {
+    return Term::iri("http://example.org/jackal#" + local);
+  }
+  static Term rdf(const char* local) {
+    return Term::iri(std::string("http://www.w3.org/1999/02/22-rdf-syntax-ns#").append(local));
+  }
+  static Term rdfs(const char* local) {
+    return Term::iri(std::string("http://www.w3.org/2000/01/rdf-schema#").append(local));
+  }
+  TermId id(const Term& t) { return store_.intern(t); }
+  void add(Graph g, const Term& s, const Term& p, const Term& o) { store_.add(g, s, p, o); }
+
+  Store store_;
+  Reasoner reasoner_;
+};
+
+constexpr int kWindowSamples = 2200;  // 26 k live triples, 50 k with what follows
+
+// One telemetry sample entering a sliding window of samples, added incrementally to the live
+// graph of the materialised store; the oldest sample leaves, untimed, so the store stays the
+// same size.
+void BM_AddSample(benchmark::State& state) {
+  TelemetryStore telemetry(kWindowSamples);
+  int next = kWindowSamples;
+  std::size_t inferred = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const std::vector<Triple> entering = telemetry.sample(next);
+    const std::vector<Triple> leaving = telemetry.sample(next - kWindowSamples);
+    state.ResumeTiming();
+    inferred = telemetry.reasoner().add(Graph::kLive, entering).inferred;
+    state.PauseTiming();
+    telemetry.reasoner().remove(Graph::kLive, leaving);
+    ++next;
+    state.ResumeTiming();
+  }
+  state.counters["store_triples"] = static_cast<double>(telemetry.store().size(Graph::kAsserted) +
+                                                        telemetry.store().size(Graph::kLive) +
+                                                        telemetry.store().size(Graph::kInferred));
+  state.counters["inferred_per_sample"] = static_cast<double>(inferred);
+}
+BENCHMARK(BM_AddSample)->Unit(benchmark::kMicrosecond);
+
+// The oldest sample leaving the window, removed incrementally (DRed); a new one enters, untimed.
+void BM_RemoveSample(benchmark::State& state) {
+  TelemetryStore telemetry(kWindowSamples);
+  int next = kWindowSamples;
+  std::size_t withdrawn = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const std::vector<Triple> entering = telemetry.sample(next);
+    const std::vector<Triple> leaving = telemetry.sample(next - kWindowSamples);
+    state.ResumeTiming();
+    withdrawn = telemetry.reasoner().remove(Graph::kLive, leaving).withdrawn;
+    state.PauseTiming();
+    telemetry.reasoner().add(Graph::kLive, entering);
+    ++next;
+    state.ResumeTiming();
+  }
+  state.counters["withdrawn_per_sample"] = static_cast<double>(withdrawn);
+}
+BENCHMARK(BM_RemoveSample)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace faultbench::kb
