@@ -359,13 +359,11 @@ class Reasoner::Engine {
     };
   }
 
-  // Stores `c` when no graph holds it yet; the stored triple joins `next`.
+  // Stores `c` when no graph holds it yet; the stored triple joins `next`. The asserted and live
+  // graphs were checked when `c` was queued and do not change while the rules run; only the
+  // inferred graph may have gained it since.
   bool store_conclusion(Conclusion&& c, std::vector<Triple>* next) {
-    if (store_.contains(Graph::kInferred, c.triple) ||
-        store_.contains(Graph::kAsserted, c.triple) || store_.contains(Graph::kLive, c.triple)) {
-      return false;
-    }
-    store_.add(Graph::kInferred, c.triple);
+    if (!store_.add(Graph::kInferred, c.triple)) return false;
     explanations_.insert_or_assign(c.triple,
                                    Explanation{rules_[c.rule].rule.name, std::move(c.premises)});
     next->push_back(c.triple);
