@@ -5,10 +5,13 @@
 
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "base/random.h"
+#include "kb/internal/builtins.h"
 #include "kb/internal/rule_plan.h"
+#include "kb/internal/rule_text.h"
 #include "kb/owl_rl_rules.h"
 #include "kb/reasoner.h"
 
@@ -20,11 +23,6 @@ const std::string kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
 const std::string kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
 const std::string kOwl = "http://www.w3.org/2002/07/owl#";
 
-std::set<Triple> graph_set(const Store& s, Graph g) {
-  const auto v = s.triples(g);
-  return {v.begin(), v.end()};
-}
-
 // A store with the same dictionary (same ids) and the same asserted and live graphs.
 Store copy_explicit(const Store& from) {
   Store to;
@@ -35,8 +33,43 @@ Store copy_explicit(const Store& from) {
   return to;
 }
 
-// Whether some rule named `name` derives `fact` from exactly `premises` (in body order).
-bool derives(const std::vector<DatalogRule>& rules, const std::string& name,
+std::string text(const Store& s, const Triple& t) {
+  const Dictionary& d = s.dictionary();
+  return to_ntriples(d.term(t.s)) + " " + to_ntriples(d.term(t.p)) + " " + to_ntriples(d.term(t.o));
+}
+
+// A graph as N-Triples lines: built-ins may intern literals in a different order in two stores.
+std::set<std::string> graph_text(const Store& s, Graph g) {
+  std::set<std::string> out;
+  for (const Triple& t : s.triples(g)) out.insert(text(s, t));
+  return out;
+}
+
+std::set<std::pair<std::string, std::set<std::string>>> clash_text(const Store& s,
+                                                                   const Reasoner& r) {
+  std::set<std::pair<std::string, std::set<std::string>>> out;
+  for (const Inconsistency& i : r.inconsistencies()) {
+    std::set<std::string> facts;
+    for (const Triple& t : i.facts) facts.insert(text(s, t));
+    out.insert({i.rule, facts});
+  }
+  return out;
+}
+
+// SWRL-style rules for the random ontologies: a threshold, and arithmetic binding a new literal
+// into a property no other rule reads (so the rules stay finite).
+std::vector<DatalogRule> swrl_rules(Store& store) {
+  return {
+      internal::parse_rule(
+          store, "hot",
+          "?x ex:P0 ?v . swrlb:greaterThan ?v \"2.0\"^^xsd:double -> ?x rdf:type ex:C1"),
+      internal::parse_rule(store, "offset",
+                           "?x ex:P1 ?v . swrlb:add ?r ?v \"1\"^^xsd:integer -> ?x ex:offset ?r")};
+}
+
+// Whether some rule named `name` derives `fact` from exactly `premises` (in body order), its
+// built-ins holding.
+bool derives(Store& store, const std::vector<DatalogRule>& rules, const std::string& name,
              const std::vector<Triple>& premises, const Triple& fact) {
   for (const DatalogRule& rule : rules) {
     if (rule.name != name || rule.body.size() != premises.size()) continue;
@@ -45,6 +78,9 @@ bool derives(const std::vector<DatalogRule>& rules, const std::string& name,
     bool ok = true;
     for (std::size_t i = 0; i < premises.size() && ok; ++i) {
       ok = internal::unify(rule.body[i], premises[i], bindings, trail);
+    }
+    for (std::size_t i = 0; i < rule.builtins.size() && ok; ++i) {
+      ok = internal::evaluate_builtin(store, rule.builtins[i], bindings, trail);
     }
     if (!ok) continue;
     for (const TripleAtom& head : rule.head) {
@@ -55,13 +91,18 @@ bool derives(const std::vector<DatalogRule>& rules, const std::string& name,
 }
 
 // Checks the reasoner's state against a fresh full materialisation.
-void expect_equals_recomputation(Store& store, const Reasoner& reasoner, const std::string& when) {
+void expect_equals_recomputation(Store& store, const Reasoner& reasoner, bool with_swrl,
+                                 const std::string& when) {
   Store fresh = copy_explicit(store);
   Reasoner full(fresh);
+  if (with_swrl) full.add_rules(swrl_rules(fresh));
   full.materialise();
-  ASSERT_EQ(graph_set(store, Graph::kInferred), graph_set(fresh, Graph::kInferred)) << when;
-  ASSERT_EQ(reasoner.inconsistencies(), full.inconsistencies()) << when;
+  ASSERT_EQ(graph_text(store, Graph::kInferred), graph_text(fresh, Graph::kInferred)) << when;
+  ASSERT_EQ(clash_text(store, reasoner), clash_text(fresh, full)) << when;
   std::vector<DatalogRule> rules = owl_rl_rules(store);
+  if (with_swrl) {
+    for (DatalogRule& r : swrl_rules(store)) rules.push_back(std::move(r));
+  }
   for (DatalogRule& r : owl_rl_list_rules(store)) rules.push_back(std::move(r));
   for (const Triple& t : store.triples(Graph::kInferred)) {
     const Explanation* why = reasoner.explain(t);
@@ -71,7 +112,7 @@ void expect_equals_recomputation(Store& store, const Reasoner& reasoner, const s
                   store.contains(Graph::kInferred, p))
           << when << ": a premise of " << why->rule << " does not hold";
     }
-    ASSERT_TRUE(derives(rules, why->rule, why->premises, t)) << when << ": " << why->rule;
+    ASSERT_TRUE(derives(store, rules, why->rule, why->premises, t)) << when << ": " << why->rule;
   }
   for (const Triple& t : store.triples(Graph::kAsserted)) {
     ASSERT_EQ(reasoner.explain(t), nullptr) << when;
@@ -187,11 +228,13 @@ class RandomOntology {
 
 TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
   base::Rng rng(4);
-  std::size_t rederived = 0, recomputed = 0, clashes = 0;
+  std::size_t rederived = 0, recomputed = 0, clashes = 0, swrl_conclusions = 0;
   for (int trial = 0; trial < 250; ++trial) {
     Store store;
     RandomOntology ontology(store, rng);
     Reasoner reasoner(store);
+    const bool with_swrl = trial % 2 == 1;
+    if (with_swrl) reasoner.add_rules(swrl_rules(store));
     const int initial = 4 + static_cast<int>(rng.next_u64() % 10);
     for (int k = 0; k < initial; ++k) {
       store.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, ontology.next());
@@ -224,7 +267,11 @@ TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
       rederived += stats.rederived;
       recomputed += stats.recomputed;
       clashes += reasoner.inconsistencies().size();
-      expect_equals_recomputation(store, reasoner,
+      for (const Triple& t : store.triples(Graph::kInferred)) {
+        const std::string& rule = reasoner.explain(t)->rule;
+        swrl_conclusions += rule == "hot" || rule == "offset";
+      }
+      expect_equals_recomputation(store, reasoner, with_swrl,
                                   std::string("trial ")
                                       .append(std::to_string(trial))
                                       .append(" step ")
@@ -236,6 +283,7 @@ TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
   EXPECT_GT(rederived, 50u);
   EXPECT_GT(recomputed, 20u);
   EXPECT_GT(clashes, 100u);
+  EXPECT_GT(swrl_conclusions, 100u);
 }
 
 class IncrementalCase : public ::testing::Test {
