@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -104,8 +105,9 @@ int reason(const KbArguments& args) {
   std::printf("inferred %zu triples in %zu rounds, %.6f s\n", r->stats.inferred, r->stats.rounds,
               r->seconds);
   if (!r->reasoner->inconsistencies().empty()) {
-    std::printf("inconsistent: %zu clashes (see `faultbench kb check`)\n",
-                r->reasoner->inconsistencies().size());
+    std::printf("inconsistent: %zu %s (see `faultbench kb check`)\n",
+                r->reasoner->inconsistencies().size(),
+                r->reasoner->inconsistencies().size() == 1 ? "clash" : "clashes");
   }
   if (!args.explain) return 0;
   for (const kb::Triple& t : inferred) {
@@ -118,6 +120,29 @@ int reason(const KbArguments& args) {
   return 0;
 }
 
+// Prints `fact` and, when it was inferred, how: its rule and premises, each derived the same
+// way, indented one level per step. `shown` stops a fact from being derived twice.
+void print_derivation(const Reasoned& r, const kb::Triple& fact, int depth,
+                      std::set<kb::Triple>& shown) {
+  const std::string indent(static_cast<std::size_t>(4 + 4 * depth), ' ');
+  std::printf("%s%s\n", indent.c_str(), text_of(r.store, fact).c_str());
+  const kb::Explanation* why = r.reasoner->explain(fact);
+  if (why == nullptr || !shown.insert(fact).second) return;
+  std::printf("%s  by %s from\n", indent.c_str(), why->rule.c_str());
+  for (const kb::Triple& p : why->premises) print_derivation(r, p, depth + 1, shown);
+}
+
+// Every inferred fact under `fact`'s derivation, with its rule and premises, for JSON.
+void json_derivations(const Reasoned& r, const kb::Triple& fact, std::set<kb::Triple>& shown,
+                      nlohmann::json& out) {
+  const kb::Explanation* why = r.reasoner->explain(fact);
+  if (why == nullptr || !shown.insert(fact).second) return;
+  nlohmann::json premises = nlohmann::json::array();
+  for (const kb::Triple& p : why->premises) premises.push_back(json_of(r.store, p));
+  out.push_back({{"triple", json_of(r.store, fact)}, {"rule", why->rule}, {"premises", premises}});
+  for (const kb::Triple& p : why->premises) json_derivations(r, p, shown, out);
+}
+
 int check(const KbArguments& args) {
   const auto r = load_and_reason(args.file);
   const std::vector<kb::Inconsistency>& clashes = r->reasoner->inconsistencies();
@@ -125,8 +150,13 @@ int check(const KbArguments& args) {
     nlohmann::json list = nlohmann::json::array();
     for (const kb::Inconsistency& c : clashes) {
       nlohmann::json facts = nlohmann::json::array();
-      for (const kb::Triple& f : c.facts) facts.push_back(json_of(r->store, f));
-      list.push_back({{"rule", c.rule}, {"facts", facts}});
+      nlohmann::json derivations = nlohmann::json::array();
+      std::set<kb::Triple> shown;
+      for (const kb::Triple& f : c.facts) {
+        facts.push_back(json_of(r->store, f));
+        json_derivations(*r, f, shown, derivations);
+      }
+      list.push_back({{"rule", c.rule}, {"facts", facts}, {"derivations", derivations}});
     }
     const nlohmann::json out = {
         {"file", args.file}, {"consistent", clashes.empty()}, {"inconsistencies", list}};
@@ -136,10 +166,12 @@ int check(const KbArguments& args) {
                 args.file.c_str(), r->store.size(kb::Graph::kAsserted), r->stats.inferred,
                 r->rules.size());
   } else {
-    std::printf("%s: inconsistent, %zu clashes\n", args.file.c_str(), clashes.size());
+    std::printf("%s: inconsistent, %zu %s\n", args.file.c_str(), clashes.size(),
+                clashes.size() == 1 ? "clash" : "clashes");
     for (const kb::Inconsistency& c : clashes) {
       std::printf("\n%s:\n", c.rule.c_str());
-      for (const kb::Triple& f : c.facts) std::printf("    %s\n", text_of(r->store, f).c_str());
+      std::set<kb::Triple> shown;
+      for (const kb::Triple& f : c.facts) print_derivation(*r, f, 0, shown);
     }
   }
   return clashes.empty() ? 0 : kInconsistent;

@@ -267,7 +267,7 @@ TEST(CliKb, CheckReportsEachClashWithItsFactsAndExitsThree) {
   const std::string bad = write_file("kb_clash.ttl", kTurtlePrefixes + clash);
   const Result r = faultbench("kb check " + bad);
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("inconsistent, 1 clashes"));
+  EXPECT_THAT(r.output, HasSubstr("inconsistent, 1 clash\n"));
   EXPECT_THAT(r.output, HasSubstr("wheel and motor are disjoint:\n    "
                                   "<http://example.org/robot#w> "
                                   "<http://www.w3.org/1999/02/22-rdf-syntax-ns#type> "
@@ -279,6 +279,30 @@ TEST(CliKb, CheckReportsEachClashWithItsFactsAndExitsThree) {
       faultbench("kb check " + write_file("kb_motor.ttl", kTurtlePrefixes + kMotorRule));
   EXPECT_EQ(good.exit_code, 0) << good.output;
   EXPECT_THAT(good.output, HasSubstr(": consistent ("));
+}
+
+TEST(CliKb, CheckExplainsHowEachInferredFactOfAClashFollows) {
+  const std::string disjoint = R"ttl(
+@prefix owl: <http://www.w3.org/2002/07/owl#> .
+:Wheel owl:disjointWith :Motor .
+:LeftWheel rdfs:subClassOf :Wheel .
+:w a :LeftWheel , :Motor .
+)ttl";
+  const Result r =
+      faultbench("kb check " + write_file("kb_disjoint.ttl", kTurtlePrefixes + disjoint));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cax-dw:\n"
+                                  "    <http://example.org/robot#Wheel> "
+                                  "<http://www.w3.org/2002/07/owl#disjointWith> "
+                                  "<http://example.org/robot#Motor> .\n"));
+  // (w type Wheel) is inferred: its derivation follows, one level deeper.
+  EXPECT_THAT(r.output, HasSubstr("<http://example.org/robot#Wheel> .\n      by cax-sco from\n"
+                                  "        <http://example.org/robot#LeftWheel> "
+                                  "<http://www.w3.org/2000/01/rdf-schema#subClassOf> "
+                                  "<http://example.org/robot#Wheel> .\n"));
+  const Result json = faultbench(
+      "kb check " + write_file("kb_disjoint.ttl", kTurtlePrefixes + disjoint) + " --json");
+  EXPECT_THAT(json.output, HasSubstr("\"rule\": \"cax-sco\""));
 }
 
 TEST(CliKb, GlassAgreesWithTheTreeOnEverySample) {
