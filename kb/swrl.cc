@@ -185,7 +185,8 @@ class RuleReader {
         std::string(in_head ? "head" : "body") + " atom " + std::to_string(position + 1);
     if (is_literal_id(atom)) fail(where + " is a literal");
     std::vector<TripleAtom>& out = in_head ? rule_.head : rule_.body;
-    switch (kind_of(atom, where)) {
+    const AtomKind kind = kind_of(atom, where);
+    switch (kind) {
       case AtomKind::kClass: {
         const TermId c = predicate(atom, class_predicate_, where);
         out.push_back({rule_term(required_object(atom, argument1_, where)), RuleTerm::term(type_),
@@ -201,7 +202,7 @@ class RuleReader {
       }
       case AtomKind::kSame:
       case AtomKind::kDifferent: {
-        const bool same = kind_of(atom, where) == AtomKind::kSame;
+        const bool same = kind == AtomKind::kSame;
         const RuleTerm s = rule_term(required_object(atom, argument1_, where));
         out.push_back({s, RuleTerm::term(same ? same_as_ : different_from_),
                        rule_term(required_object(atom, argument2_, where))});
