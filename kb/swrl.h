@@ -38,8 +38,8 @@ std::vector<DatalogRule> enabled_rules(const std::vector<SwrlRule>& rules);
 // Writes `rules` (their terms ids of `store`) into `graph` as Protégé does: a swrl:Imp (the
 // rule's IRI, else a fresh blank node, as Protégé writes rules; prefer that: the OWL API 5.1
 // loses the body and head of an IRI-named rule read from Turtle) with swrl:body / swrl:head lists
-// typed swrl:AtomList, variables `variable_namespace` + name typed swrl:Variable, built-ins typed
-// swrl:Builtin with swrl:arguments as an rdf:List, swrla:isRuleEnabled, rdfs:label and
+// typed swrl:AtomList, variables `variable_namespace` + name typed swrl:Variable, built-in
+// swrl:arguments as an rdf:List (nodes typed rdf:List), swrla:isRuleEnabled, rdfs:label and
 // rdfs:comment. A property atom is data-valued when its object is a literal, a built-in argument or
 // the property is an owl:DatatypeProperty in any graph. Each built-in is written right after the
 // body atom that binds the last of its inputs. Throws base::InputError naming the rule when it has

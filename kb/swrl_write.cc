@@ -98,8 +98,8 @@ class RuleWriter {
     }
     std::vector<TermId> head;
     for (const TripleAtom& atom : r.rule.head) head.push_back(triple_atom(atom));
-    add(imp, id(kSwrlNs + "body"), list(body, true));
-    add(imp, id(kSwrlNs + "head"), list(head, true));
+    add(imp, id(kSwrlNs + "body"), list(body, atom_list_));
+    add(imp, id(kSwrlNs + "head"), list(head, atom_list_));
   }
 
  private:
@@ -113,12 +113,13 @@ class RuleWriter {
     throw base::InputError("SWRL rule '" + rule_->name + "': " + why);
   }
 
-  // An rdf:List of `items`; Protégé types the nodes of atom lists swrl:AtomList.
-  TermId list(const std::vector<TermId>& items, bool atom_list) {
+  // An rdf:List of `items`, its nodes typed as Protégé (the OWL API 5) types them: swrl:AtomList
+  // for atoms, rdf:List for built-in arguments.
+  TermId list(const std::vector<TermId>& items, TermId node_type) {
     TermId rest = nil_;
     for (auto item = items.rbegin(); item != items.rend(); ++item) {
       const TermId node = store_.dictionary().fresh_blank();
-      if (atom_list) add(node, type_, atom_list_);
+      add(node, type_, node_type);
       add(node, first_, *item);
       add(node, rest_, rest);
       rest = node;
@@ -178,13 +179,12 @@ class RuleWriter {
     if (name.rfind("swrlb:", 0) != 0)
       fail("the internal test " + std::string(name) + " is not SWRL");
     const TermId builtin = id(std::string(kSwrlb).append(name.substr(6)));
-    add(builtin, type_, id(kSwrlNs + "Builtin"));
     const TermId node = store_.dictionary().fresh_blank();
     add(node, type_, id(kSwrlNs + "BuiltinAtom"));
     add(node, id(kSwrlNs + "builtin"), builtin);
     std::vector<TermId> args;
     for (const RuleTerm& arg : atom.args) args.push_back(node_of(arg));
-    add(node, id(kSwrlNs + "arguments"), list(args, false));
+    add(node, id(kSwrlNs + "arguments"), list(args, id(kRdfNs + "List")));
     return node;
   }
 

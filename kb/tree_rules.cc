@@ -114,7 +114,10 @@ std::string iri_safe_name(const std::string& name) {
 Term number_literal(double value, const std::string& datatype) {
   if (std::isnan(value)) return Term::literal("NaN", datatype);
   if (std::isinf(value)) return Term::literal(value > 0 ? "INF" : "-INF", datatype);
-  return Term::literal(shortest(value), datatype);
+  // An integral value keeps a decimal point ("13.0", not "13"), as the OWL API writes floats.
+  std::string lexical = shortest(value);
+  if (lexical.find_first_of(".e") == std::string::npos) lexical += ".0";
+  return Term::literal(lexical, datatype);
 }
 
 std::vector<SwrlRule> rules_from_tree(Store& store, const std::vector<DecisionPath>& paths,

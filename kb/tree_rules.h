@@ -44,7 +44,8 @@ struct TreeRuleOptions {
 std::string iri_safe_name(const std::string& name);
 
 // The literal a threshold or data value is written as: the shortest decimal form that reads
-// back as exactly the same double, so the reasoner compares the tree's own numbers.
+// back as exactly the same double, so the reasoner compares the tree's own numbers; integral
+// values keep a decimal point ("13.0"), as the OWL API (Protégé) writes them.
 Term number_literal(double value, const std::string& datatype);
 
 // One rule per path, in order: body has_<attr>(?x, ?<attr in lower case>) for each attribute on

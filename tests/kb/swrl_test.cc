@@ -285,7 +285,8 @@ TEST(Swrl, WritesTheVocabularyProtegeWrites) {
   const std::string swrl = kSwrl;
   EXPECT_TRUE(has("http://example.org/glass#rule_3", rdf + "type", Term::iri(swrl + "Imp")));
   EXPECT_TRUE(has("urn:swrl:var#ba", rdf + "type", Term::iri(swrl + "Variable")));
-  EXPECT_TRUE(
+  // The OWL API 5 does not type built-ins swrl:Builtin; it types argument list nodes rdf:List.
+  EXPECT_FALSE(
       has(std::string(kSwrlb) + "lessThanOrEqual", rdf + "type", Term::iri(swrl + "Builtin")));
   EXPECT_TRUE(has("http://example.org/glass#rule_3", std::string(kSwrla) + "isRuleEnabled",
                   Term::literal("true", kXsdBoolean)));
@@ -302,6 +303,8 @@ TEST(Swrl, WritesTheVocabularyProtegeWrites) {
   EXPECT_EQ(count("IndividualPropertyAtom"), 2u);  // next, linked
   EXPECT_EQ(count("BuiltinAtom"), 3u);
   EXPECT_EQ(count("ClassAtom"), 1u);
+  const TermId list = *store.dictionary().find(Term::iri(rdf + "List"));
+  EXPECT_EQ(store.match(Graph::kAsserted, {kAnyTerm, type, list}).size(), 7u);  // 2 + 2 + 3 args
 }
 
 TEST(Swrl, RefusesToWriteWhatSwrlCannotSay) {

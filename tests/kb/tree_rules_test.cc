@@ -93,6 +93,8 @@ TEST(TreeRules, WritesNumbersThatReadBackAsTheSameDouble) {
     EXPECT_EQ(*numeric_value(t), v) << t.value;
   }
   EXPECT_EQ(number_literal(0.27, kXsdFloat).value, "0.27");
+  EXPECT_EQ(number_literal(13.0, kXsdFloat).value, "13.0");
+  EXPECT_EQ(number_literal(0.0, kXsdFloat).value, "0.0");
   EXPECT_EQ(number_literal(0.1 + 0.2, kXsdDouble).value, "0.30000000000000004");
   EXPECT_EQ(number_literal(-INFINITY, kXsdDouble).value, "-INF");
 }

@@ -25,3 +25,12 @@ for saved in "$work/saved/owlapi.owl" "$work/saved/owlapi.ttl"; do
     || { echo "$saved: expected 30 enabled SWRL rules"; exit 1; }
   [ "$(summary "$saved")" = "$expected" ] || { echo "$saved: other conclusions"; exit 1; }
 done
+# With rapper (raptor2-utils), compare the triples themselves: the bench's file and the OWL API's
+# save of it hold the same triples, blank node labels aside.
+if command -v rapper > /dev/null; then
+  triples() { rapper -q -i "$1" -o ntriples "$2" | sed 's/_:[A-Za-z0-9]*/_:b/g' | sort; }
+  triples turtle "$work/out/glass.ttl" > "$work/ours.nt"
+  triples rdfxml "$work/saved/owlapi.owl" > "$work/owlapi.nt"
+  cmp -s "$work/ours.nt" "$work/owlapi.nt" || { echo "the OWL API saved other triples"; exit 1; }
+  echo "same $(wc -l < "$work/ours.nt") triples as the OWL API writes"
+fi
