@@ -253,6 +253,10 @@ TEST(CliKb, ReasonAppliesTheFilesSwrlRulesAndExplainsEachInferredTriple) {
   EXPECT_EQ(json.exit_code, 0);
   EXPECT_THAT(json.output, HasSubstr("\"inferred\": 2"));
   EXPECT_THAT(json.output, HasSubstr("\"swrl_rules\": 1"));
+  const Result explained = faultbench("kb reason " + path + " --explain --json");
+  EXPECT_EQ(explained.exit_code, 0);
+  EXPECT_THAT(explained.output, HasSubstr("\"rule\": \"hot motor\""));
+  EXPECT_THAT(explained.output, HasSubstr("\"premises\": ["));
 }
 
 TEST(CliKb, CheckReportsEachClashWithItsFactsAndExitsThree) {

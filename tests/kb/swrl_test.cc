@@ -115,6 +115,91 @@ TEST(Swrl, ReadsARuleAsProtegeWritesIt) {
             "has_Ba(?x, ?ba) ^ swrlb:lessThanOrEqual(?ba, 0.27) -> Tableware(?x)");
 }
 
+// The layout the OWL API 5 (Protégé) saves RDF/XML in: nested rdf:Descriptions, argument list
+// nodes typed rdf:List, literals with rdf:datatype.
+TEST(Swrl, ReadsRdfXmlAsTheOwlApiSavesIt) {
+  const std::string xml = R"xml(<?xml version="1.0"?>
+<rdf:RDF xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#"
+         xmlns:rdfs="http://www.w3.org/2000/01/rdf-schema#"
+         xmlns:swrl="http://www.w3.org/2003/11/swrl#"
+         xmlns:swrla="http://swrl.stanford.edu/ontologies/3.3/swrla.owl#">
+  <rdf:Description rdf:about="urn:swrl:var#x">
+    <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#Variable"/>
+  </rdf:Description>
+  <rdf:Description rdf:about="urn:swrl:var#si">
+    <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#Variable"/>
+  </rdf:Description>
+  <rdf:Description>
+    <swrla:isRuleEnabled rdf:datatype="http://www.w3.org/2001/XMLSchema#boolean">true</swrla:isRuleEnabled>
+    <rdfs:comment>(2.0/1.0)</rdfs:comment>
+    <rdfs:label>rule_29</rdfs:label>
+    <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#Imp"/>
+    <swrl:body>
+      <rdf:Description>
+        <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#AtomList"/>
+        <rdf:first>
+          <rdf:Description>
+            <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#DatavaluedPropertyAtom"/>
+            <swrl:propertyPredicate rdf:resource="http://example.org/glass#has_Si"/>
+            <swrl:argument1 rdf:resource="urn:swrl:var#x"/>
+            <swrl:argument2 rdf:resource="urn:swrl:var#si"/>
+          </rdf:Description>
+        </rdf:first>
+        <rdf:rest>
+          <rdf:Description>
+            <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#AtomList"/>
+            <rdf:first>
+              <rdf:Description>
+                <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#BuiltinAtom"/>
+                <swrl:builtin rdf:resource="http://www.w3.org/2003/11/swrlb#lessThanOrEqual"/>
+                <swrl:arguments>
+                  <rdf:Description>
+                    <rdf:type rdf:resource="http://www.w3.org/1999/02/22-rdf-syntax-ns#List"/>
+                    <rdf:first rdf:resource="urn:swrl:var#si"/>
+                    <rdf:rest>
+                      <rdf:Description>
+                        <rdf:type rdf:resource="http://www.w3.org/1999/02/22-rdf-syntax-ns#List"/>
+                        <rdf:first rdf:datatype="http://www.w3.org/2001/XMLSchema#float">70.16</rdf:first>
+                        <rdf:rest rdf:resource="http://www.w3.org/1999/02/22-rdf-syntax-ns#nil"/>
+                      </rdf:Description>
+                    </rdf:rest>
+                  </rdf:Description>
+                </swrl:arguments>
+              </rdf:Description>
+            </rdf:first>
+            <rdf:rest rdf:resource="http://www.w3.org/1999/02/22-rdf-syntax-ns#nil"/>
+          </rdf:Description>
+        </rdf:rest>
+      </rdf:Description>
+    </swrl:body>
+    <swrl:head>
+      <rdf:Description>
+        <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#AtomList"/>
+        <rdf:first>
+          <rdf:Description>
+            <rdf:type rdf:resource="http://www.w3.org/2003/11/swrl#ClassAtom"/>
+            <swrl:classPredicate rdf:resource="http://example.org/glass#build_wind_non-float"/>
+            <swrl:argument1 rdf:resource="urn:swrl:var#x"/>
+          </rdf:Description>
+        </rdf:first>
+        <rdf:rest rdf:resource="http://www.w3.org/1999/02/22-rdf-syntax-ns#nil"/>
+      </rdf:Description>
+    </swrl:head>
+  </rdf:Description>
+</rdf:RDF>
+)xml";
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, xml, RdfSyntax::kRdfXml, "rule.owl",
+                  "http://example.org/glass");
+  const std::vector<SwrlRule> rules = read_swrl_rules(store, Graph::kAsserted);
+  ASSERT_EQ(rules.size(), 1u);
+  EXPECT_TRUE(rules[0].iri.empty());
+  EXPECT_EQ(rules[0].rule.name, "rule_29");
+  EXPECT_EQ(rules[0].comment, "(2.0/1.0)");
+  EXPECT_EQ(to_protege_syntax(rules[0].rule, store.dictionary()),
+            "has_Si(?x, ?si) ^ swrlb:lessThanOrEqual(?si, 70.16) -> build_wind_non-float(?x)");
+}
+
 TEST(Swrl, FollowsListsWithoutAtomListTypes) {
   // Raptor's Turtle writer abbreviates the lists as collections and drops their types.
   Store store = load(R"ttl(
