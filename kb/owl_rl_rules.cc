@@ -184,17 +184,18 @@ std::vector<DatalogRule> owl_rl_list_rules(Store& store) {
   return rules;
 }
 
-bool is_list_vocabulary(const Store& store, const Triple& t) {
-  const Dictionary& d = store.dictionary();
-  const auto id = [&d](const char* ns, const char* local) {
-    return d.find(Term::iri(std::string(ns).append(local))).value_or(kAnyTerm);
-  };
-  if (t.p == id(kRdf, "first") || t.p == id(kRdf, "rest") || t.p == id(kOwl, "members") ||
-      t.p == id(kOwl, "distinctMembers")) {
-    return true;
-  }
-  return t.p == id(kRdf, "type") &&
-         (t.o == id(kOwl, "AllDisjointClasses") || t.o == id(kOwl, "AllDifferent"));
+ListVocabulary::ListVocabulary(Store& store)
+    : type_(vocabulary(store, kRdf, "type")),
+      first_(vocabulary(store, kRdf, "first")),
+      rest_(vocabulary(store, kRdf, "rest")),
+      members_(vocabulary(store, kOwl, "members")),
+      distinct_members_(vocabulary(store, kOwl, "distinctMembers")),
+      all_disjoint_(vocabulary(store, kOwl, "AllDisjointClasses")),
+      all_different_(vocabulary(store, kOwl, "AllDifferent")) {}
+
+bool ListVocabulary::touches(const Triple& t) const {
+  if (t.p == first_ || t.p == rest_ || t.p == members_ || t.p == distinct_members_) return true;
+  return t.p == type_ && (t.o == all_disjoint_ || t.o == all_different_);
 }
 
 }  // namespace faultbench::kb

@@ -18,8 +18,16 @@ std::vector<DatalogRule> owl_rl_rules(Store& store);
 // for each owl:AllDifferent (owl:members, owl:distinctMembers). A malformed list gives no rule.
 std::vector<DatalogRule> owl_rl_list_rules(Store& store);
 
-// Whether a change to `t` can change what owl_rl_list_rules builds (a list triple, owl:members,
-// owl:distinctMembers, or the type AllDisjointClasses / AllDifferent).
-bool is_list_vocabulary(const Store& store, const Triple& t);
+// The terms whose triples owl_rl_list_rules reads, interned once.
+class ListVocabulary {
+ public:
+  explicit ListVocabulary(Store& store);
+  // Whether a change to `t` can change what owl_rl_list_rules builds (a list triple, owl:members,
+  // owl:distinctMembers, or the type AllDisjointClasses / AllDifferent).
+  bool touches(const Triple& t) const;
+
+ private:
+  TermId type_, first_, rest_, members_, distinct_members_, all_disjoint_, all_different_;
+};
 
 }  // namespace faultbench::kb

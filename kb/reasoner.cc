@@ -73,7 +73,8 @@ class Reasoner::Engine {
       : store_(store),
         type_(store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"))),
         same_as_(store.intern(Term::iri("http://www.w3.org/2002/07/owl#sameAs"))),
-        owl_rules_(owl_rl_rules(store)) {}
+        owl_rules_(owl_rl_rules(store)),
+        list_vocabulary_(store) {}
 
   void add_rules(std::vector<DatalogRule> rules) {
     for (const DatalogRule& r : rules) validate_rule(r);
@@ -119,7 +120,7 @@ class Reasoner::Engine {
     for (const Triple& t : triples) {
       if (!store_.add(graph, t)) continue;
       ++stats.changed;
-      lists_changed |= is_list_vocabulary(store_, t);
+      lists_changed |= list_vocabulary_.touches(t);
       if (store_.contains(other(graph), t)) continue;  // held already
       if (store_.remove(Graph::kInferred, t)) {
         // It followed already: now it is stated instead, and its consequences are all there.
@@ -142,7 +143,7 @@ class Reasoner::Engine {
     for (const Triple& t : triples) {
       if (!store_.remove(graph, t)) continue;
       ++stats.changed;
-      lists_changed |= is_list_vocabulary(store_, t);
+      lists_changed |= list_vocabulary_.touches(t);
       if (!store_.contains(other(graph), t)) seeds.push_back(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
@@ -150,8 +151,7 @@ class Reasoner::Engine {
 
     // 1. Over-delete: every inferred triple with a derivation, in the state before the removal,
     // that uses a removed or over-deleted triple.
-    internal::TripleIndex removed;
-    for (const Triple& t : seeds) removed.insert(t);
+    const internal::ExtraFacts removed(seeds);
     std::vector<Triple> doomed = overdelete(seeds, removed);
     stats.overdeleted = doomed.size();
     for (const Triple& t : doomed) {
@@ -202,7 +202,7 @@ class Reasoner::Engine {
   }
 
   std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
-                                 const internal::TripleIndex& removed) {
+                                 const internal::ExtraFacts& removed) {
     const internal::FactView before(store_, &removed);
     internal::Joiner joiner(store_, before);
     refresh_activity(before);
@@ -402,6 +402,7 @@ class Reasoner::Engine {
   Store& store_;
   TermId type_, same_as_;
   std::vector<DatalogRule> owl_rules_;
+  ListVocabulary list_vocabulary_;
   std::vector<DatalogRule> extra_rules_;
   std::vector<internal::CompiledRule> rules_;
   bool compiled_valid_ = false;

@@ -4,12 +4,51 @@
 
 namespace faultbench::kb::internal {
 
+namespace {
+
+bool matches(const TriplePattern& pattern, const Triple& t) {
+  return (pattern.s == kAnyTerm || pattern.s == t.s) &&
+         (pattern.p == kAnyTerm || pattern.p == t.p) && (pattern.o == kAnyTerm || pattern.o == t.o);
+}
+
+}  // namespace
+
+ExtraFacts::ExtraFacts(const std::vector<Triple>& facts) {
+  if (facts.size() <= kScanAtMost) {
+    few_ = facts;
+  } else {
+    for (const Triple& t : facts) many_.insert(t);
+  }
+}
+
+void ExtraFacts::for_each(const TriplePattern& pattern,
+                          const std::function<void(const Triple&)>& visit) const {
+  for (const Triple& t : few_) {
+    if (matches(pattern, t)) visit(t);
+  }
+  if (many_.size() != 0) many_.for_each(pattern, visit);
+}
+
+bool ExtraFacts::contains(const Triple& t) const {
+  for (const Triple& f : few_) {
+    if (f == t) return true;
+  }
+  return many_.size() != 0 && many_.contains(t);
+}
+
+bool ExtraFacts::any(const TriplePattern& pattern) const {
+  for (const Triple& t : few_) {
+    if (matches(pattern, t)) return true;
+  }
+  return many_.size() != 0 && many_.any(pattern);
+}
+
 void FactView::for_each(const TriplePattern& pattern,
                         const std::function<void(const Triple&)>& visit) const {
   for (Graph g : kAllGraphs) {
     if (store_.size(g) != 0) store_.for_each_match(g, pattern, visit);
   }
-  if (extra_ != nullptr && extra_->size() != 0) extra_->for_each(pattern, visit);
+  if (extra_ != nullptr) extra_->for_each(pattern, visit);
 }
 
 bool FactView::contains(const Triple& t) const {

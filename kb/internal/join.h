@@ -12,10 +12,26 @@
 
 namespace faultbench::kb::internal {
 
+// Facts a view adds to the store's (the ones just removed): a few are scanned, many indexed
+// (an index's list heads span every term id, too costly to build for one sample).
+class ExtraFacts {
+ public:
+  explicit ExtraFacts(const std::vector<Triple>& facts);
+  void for_each(const TriplePattern& pattern,
+                const std::function<void(const Triple&)>& visit) const;
+  bool contains(const Triple& t) const;
+  bool any(const TriplePattern& pattern) const;
+
+ private:
+  static constexpr std::size_t kScanAtMost = 64;
+  std::vector<Triple> few_;
+  TripleIndex many_;
+};
+
 // The facts a join sees: any graph of `store`, and `extra` when given.
 class FactView {
  public:
-  explicit FactView(const Store& store, const TripleIndex* extra = nullptr)
+  explicit FactView(const Store& store, const ExtraFacts* extra = nullptr)
       : store_(store), extra_(extra) {}
   void for_each(const TriplePattern& pattern,
                 const std::function<void(const Triple&)>& visit) const;
@@ -24,7 +40,7 @@ class FactView {
 
  private:
   const Store& store_;
-  const TripleIndex* extra_;
+  const ExtraFacts* extra_;
 };
 
 // Enumerates the matches of rule bodies, one plan at a time. Built-ins may intern new literals

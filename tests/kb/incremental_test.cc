@@ -337,6 +337,25 @@ TEST_F(IncrementalCase, RemovingWithdrawsWhatNoLongerFollowsAndKeepsWhatStillDoe
   EXPECT_EQ(reasoner_.explain(type("y", "Device")), nullptr);
 }
 
+// More removed facts than the over-deletion scans (it indexes them then).
+TEST_F(IncrementalCase, RemovingALargeBatchEqualsRecomputation) {
+  store_.add(Graph::kAsserted, sco("Motor", "Device"));
+  store_.add(Graph::kAsserted, {v_.ex("next"), v_.rdf("type"), v_.owl("TransitiveProperty")});
+  std::vector<Triple> batch;
+  for (int i = 0; i < 120; ++i) {
+    const TermId x = v_.ex("m", i);
+    store_.add(Graph::kLive, {x, v_.rdf("type"), v_.ex("Motor")});
+    store_.add(Graph::kLive, {x, v_.ex("next"), v_.ex("m", i + 1)});
+    if (i % 3 != 0) batch.push_back({x, v_.ex("next"), v_.ex("m", i + 1)});
+    if (i % 2 == 0) batch.push_back({x, v_.rdf("type"), v_.ex("Motor")});
+  }
+  reasoner_.materialise();
+  const UpdateStats stats = reasoner_.remove(Graph::kLive, batch);
+  EXPECT_EQ(stats.changed, batch.size());
+  EXPECT_GT(stats.withdrawn, 1000u);  // most of the transitive closure goes
+  expect_equals_recomputation(store_, reasoner_, false, "large batch");
+}
+
 TEST_F(IncrementalCase, InconsistenciesComeAndGoWithTheirFacts) {
   store_.add(Graph::kAsserted, {v_.ex("Motor"), v_.owl("disjointWith"), v_.ex("Sensor")});
   store_.add(Graph::kAsserted, sco("Encoder", "Sensor"));
