@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "base/check.h"
+#include "kb/internal/atom_index.h"
 #include "kb/internal/join.h"
 #include "kb/internal/rule_plan.h"
 #include "kb/owl_rl_rules.h"
@@ -13,50 +14,6 @@
 namespace faultbench::kb {
 
 namespace {
-
-// Where a rule atom sits: which rule, which atom.
-struct AtomRef {
-  std::uint32_t rule;
-  std::uint32_t atom;
-};
-
-// Rule atoms indexed by what a fact must have to unify with them: a constant predicate (and for
-// rdf:type a constant class), or nothing (a variable predicate meets every fact).
-class AtomIndex {
- public:
-  void add(const TripleAtom& atom, AtomRef ref, TermId type) {
-    if (atom.p.is_variable) {
-      any_predicate_.push_back(ref);
-    } else if (atom.p.constant == type && !atom.o.is_variable) {
-      by_class_[atom.o.constant].push_back(ref);
-    } else {
-      by_predicate_[atom.p.constant].push_back(ref);
-    }
-  }
-  void clear() {
-    by_predicate_.clear();
-    by_class_.clear();
-    any_predicate_.clear();
-  }
-  // Calls `visit` for every atom `t` may unify with (constants still to be checked by unify).
-  template <typename Visit>
-  void for_each(const Triple& t, TermId type, Visit visit) const {
-    if (const auto it = by_predicate_.find(t.p); it != by_predicate_.end()) {
-      for (const AtomRef& r : it->second) visit(r);
-    }
-    if (t.p == type) {
-      if (const auto it = by_class_.find(t.o); it != by_class_.end()) {
-        for (const AtomRef& r : it->second) visit(r);
-      }
-    }
-    for (const AtomRef& r : any_predicate_) visit(r);
-  }
-
- private:
-  std::unordered_map<TermId, std::vector<AtomRef>> by_predicate_;
-  std::unordered_map<TermId, std::vector<AtomRef>> by_class_;
-  std::vector<AtomRef> any_predicate_;
-};
 
 // A conclusion waiting to be stored once the walk that found it is over.
 struct Conclusion {
@@ -201,6 +158,9 @@ class Reasoner::Engine {
     return stats;
   }
 
+  // DRed's over-deletion: the inferred triples with a derivation, in the state before the removal
+  // (the store plus `removed`), that uses a seed or another over-deleted triple; in the order
+  // found.
   std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
                                  const internal::ExtraFacts& removed) {
     const internal::FactView before(store_, &removed);
@@ -223,7 +183,7 @@ class Reasoner::Engine {
     };
     for (std::size_t i = 0; i < work.size(); ++i) {
       const Triple t = work[i];
-      body_index_.for_each(t, type_, [&](const AtomRef& ref) {
+      body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
         if (!active_[ref.rule] || rules_[ref.rule].rule.head.empty()) return;
         rule = ref.rule;
         joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
@@ -249,7 +209,7 @@ class Reasoner::Engine {
     for (const Triple& t : candidates) {
       if (!storable(t) || now.contains(t)) continue;
       found = false;
-      head_index_.for_each(t, type_, [&](const AtomRef& ref) {
+      head_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
         if (found || !active_[ref.rule]) return;
         rule = ref.rule;
         joiner.from_head(rules_[ref.rule], ref.atom, t, on_match);
@@ -262,11 +222,12 @@ class Reasoner::Engine {
     }
   }
 
+  // A clash is one match of a headless rule: it stays exactly while all its facts hold.
   void drop_clashes_that_no_longer_hold() {
     for (auto it = clashes_.begin(); it != clashes_.end();) {
-      bool holds = true;
-      for (const Triple& f : it->facts)
-        holds = holds && (store_.contains(Graph::kInferred, f) || holds_explicitly(f));
+      const bool holds = std::all_of(it->facts.begin(), it->facts.end(), [this](const Triple& f) {
+        return store_.contains(Graph::kInferred, f) || holds_explicitly(f);
+      });
       if (holds) {
         ++it;
       } else {
@@ -291,10 +252,10 @@ class Reasoner::Engine {
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
       const DatalogRule& rule = rules_[r].rule;
       for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
-        body_index_.add(rule.body[a], AtomRef{r, a}, type_);
+        body_index_.add(rule.body[a], internal::AtomRef{r, a}, type_);
       }
       for (std::uint32_t a = 0; a < rule.head.size(); ++a) {
-        head_index_.add(rule.head[a], AtomRef{r, a}, type_);
+        head_index_.add(rule.head[a], internal::AtomRef{r, a}, type_);
       }
     }
     active_.assign(rules_.size(), 1);
@@ -386,7 +347,7 @@ class Reasoner::Engine {
       next.clear();
       for (const Triple& t : delta) {
         pending.clear();
-        body_index_.for_each(t, type_, [&](const AtomRef& ref) {
+        body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
           if (!active_[ref.rule]) return;
           ctx.rule = ref.rule;
           joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
@@ -406,8 +367,8 @@ class Reasoner::Engine {
   std::vector<DatalogRule> extra_rules_;
   std::vector<internal::CompiledRule> rules_;
   bool compiled_valid_ = false;
-  AtomIndex body_index_;
-  AtomIndex head_index_;
+  internal::AtomIndex body_index_;
+  internal::AtomIndex head_index_;
   bool materialised_ = false;
   std::vector<char> active_;
   std::vector<TermId> unbound_;
