@@ -1,4 +1,4 @@
-# The knowledge tier: RDF store, RDF file reading and writing, and (to come) the reasoner and
+# The knowledge tier: RDF store, RDF file reading and writing, the reasoner, and (to come)
 # SPARQL. It knows nothing of robots or the simulator.
 add_library(faultbench_kb
   dictionary.cc
