@@ -48,6 +48,7 @@ class Reasoner::Engine {
     explanations_.clear();
     clashes_.clear();
     listed_valid_ = false;
+    recompute_activity();
     std::vector<Triple> delta = store_.triples(Graph::kAsserted);
     for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
     MaterialiseStats stats;
@@ -88,6 +89,7 @@ class Reasoner::Engine {
       delta.push_back(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
+    for (const Triple& t : delta) note_fact(t);
     stats.inferred = saturate(std::move(delta)).first;
     return stats;
   }
@@ -165,7 +167,6 @@ class Reasoner::Engine {
                                  const internal::ExtraFacts& removed) {
     const internal::FactView before(store_, &removed);
     internal::Joiner joiner(store_, before);
-    refresh_activity(before);
     internal::TripleSet doomed;
     std::vector<Triple> order;
     std::vector<Triple> work = seeds;
@@ -196,7 +197,6 @@ class Reasoner::Engine {
   void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
     const internal::FactView now(store_);
     internal::Joiner joiner(store_, now);
-    refresh_activity(now);
     std::uint32_t rule = 0;
     bool found = false;
     std::vector<Triple> why;
@@ -215,6 +215,7 @@ class Reasoner::Engine {
         joiner.from_head(rules_[ref.rule], ref.atom, t, on_match);
         if (found) {
           store_.add(Graph::kInferred, t);
+          note_fact(t);
           explanations_.insert_or_assign(t, Explanation{rules_[rule].rule.name, why});
           delta->push_back(t);
         }
@@ -262,26 +263,46 @@ class Reasoner::Engine {
     compiled_valid_ = true;
   }
 
-  // A rule can only fire when each body atom, read as a pattern of its constants, has a match.
-  // Checked once a round: a fact that activates a rule mid-round is itself fired next round,
-  // when the rule is active, and joins with everything stored by then.
-  void refresh_activity(const internal::FactView& view) {
+  // A rule can only fire once each body atom, read as a pattern of its constants, has a match.
+  // The flags are computed at materialisation and then only ever switched on, as facts are
+  // stored (note_fact): a stale "active" costs a useless join, never a missed one, and a rule
+  // is active by the time the last premise of any of its matches is fired.
+  void recompute_activity() {
+    const internal::FactView view(store_);
+    atom_matched_.resize(rules_.size());
+    unmatched_.assign(rules_.size(), 0);
+    unmatched_index_.clear();
     for (std::size_t r = 0; r < rules_.size(); ++r) {
-      bool active = true;
-      for (const TripleAtom& atom : rules_[r].rule.body) {
-        const Triple pattern = internal::instantiate(atom, no_bindings(rules_[r].rule));
-        if (!view.any(pattern)) {
-          active = false;
-          break;
-        }
+      const DatalogRule& rule = rules_[r].rule;
+      if (unbound_.size() < rule.variable_names.size()) unbound_.resize(rule.variable_names.size());
+      atom_matched_[r].assign(rule.body.size(), 0);
+      for (std::size_t a = 0; a < rule.body.size(); ++a) {
+        atom_matched_[r][a] = view.any(internal::instantiate(rule.body[a], unbound_));
+        if (atom_matched_[r][a]) continue;
+        ++unmatched_[r];
+        unmatched_index_.add(
+            rule.body[a],
+            internal::AtomRef{static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(a)}, type_);
       }
-      active_[r] = active;
+      active_[r] = unmatched_[r] == 0;
     }
   }
 
-  const std::vector<TermId>& no_bindings(const DatalogRule& rule) {
-    if (unbound_.size() < rule.variable_names.size()) unbound_.resize(rule.variable_names.size());
-    return unbound_;
+  // Switches on the atoms (and rules) that `t`, just stored, gives a first match. Only atoms
+  // unmatched at materialisation are looked at: usually a few schema patterns.
+  void note_fact(const Triple& t) {
+    unmatched_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+      char& matched = atom_matched_[ref.rule][ref.atom];
+      if (matched || !constants_match(rules_[ref.rule].rule.body[ref.atom], t)) return;
+      matched = 1;
+      if (--unmatched_[ref.rule] == 0) active_[ref.rule] = 1;
+    });
+  }
+
+  static bool constants_match(const TripleAtom& atom, const Triple& t) {
+    return (atom.s.is_variable || atom.s.constant == t.s) &&
+           (atom.p.is_variable || atom.p.constant == t.p) &&
+           (atom.o.is_variable || atom.o.constant == t.o);
   }
 
   // Whether a conclusion may be stored: RDF has no literal subjects or predicates, and
@@ -325,6 +346,7 @@ class Reasoner::Engine {
   // inferred graph may have gained it since.
   bool store_conclusion(Conclusion&& c, std::vector<Triple>* next) {
     if (!store_.add(Graph::kInferred, c.triple)) return false;
+    note_fact(c.triple);
     explanations_.insert_or_assign(c.triple,
                                    Explanation{rules_[c.rule].rule.name, std::move(c.premises)});
     next->push_back(c.triple);
@@ -343,7 +365,6 @@ class Reasoner::Engine {
     std::vector<Triple> next;
     while (!delta.empty()) {
       ++rounds;
-      refresh_activity(view);
       next.clear();
       for (const Triple& t : delta) {
         pending.clear();
@@ -370,7 +391,10 @@ class Reasoner::Engine {
   internal::AtomIndex body_index_;
   internal::AtomIndex head_index_;
   bool materialised_ = false;
-  std::vector<char> active_;
+  std::vector<char> active_;                     // [rule]
+  std::vector<std::vector<char>> atom_matched_;  // [rule][body atom]: some fact matches it
+  std::vector<std::uint32_t> unmatched_;         // [rule]: body atoms with no match yet
+  internal::AtomIndex unmatched_index_;          // the atoms unmatched at materialisation
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;
