@@ -173,8 +173,17 @@ TEST_F(OwlRlRules, PropertyCharacteristicsClash) {
                 (std::set<Triple>{t("ex:battery", "ex:powers", "ex:battery"),
                                   t("ex:powers", "rdf:type", "owl:IrreflexiveProperty")}));
     }
-    if (clash.rule == "prp-asyp" || clash.rule == "prp-pdw") {
-      EXPECT_EQ(clash.facts.size(), 3u);
+    const std::set<Triple> facts(clash.facts.begin(), clash.facts.end());
+    if (clash.rule == "prp-asyp") {
+      EXPECT_EQ(facts, (std::set<Triple>{t("ex:drives", "rdf:type", "owl:AsymmetricProperty"),
+                                         t("ex:d1", "ex:drives", "ex:m1"),
+                                         t("ex:m1", "ex:drives", "ex:d1")}));
+    }
+    if (clash.rule == "prp-pdw") {
+      EXPECT_EQ(facts, (std::set<Triple>{t("ex:is_connected_to", "owl:propertyDisjointWith",
+                                           "ex:is_isolated_from"),
+                                         t("ex:a", "ex:is_connected_to", "ex:b"),
+                                         t("ex:a", "ex:is_isolated_from", "ex:b")}));
     }
   }
 }
@@ -203,9 +212,16 @@ TEST_F(OwlRlRules, NothingAndDifferentIndividualsClash) {
     if (clash.rule == "cls-nothing2") {
       EXPECT_EQ(clash.facts, (std::vector<Triple>{t("ex:z", "rdf:type", "owl:Nothing")}));
     }
+    const std::set<Triple> facts(clash.facts.begin(), clash.facts.end());
+    if (clash.rule == "eq-diff2") {
+      // The axiom's type and members triples, and the sameAs between two members.
+      EXPECT_EQ(facts.size(), 3u);
+      EXPECT_EQ(facts.count(t("ex:p", "owl:sameAs", "ex:q")), 1u);
+    }
     if (clash.rule == "eq-diff3") {
-      const std::set<Triple> facts(clash.facts.begin(), clash.facts.end());
+      EXPECT_EQ(facts.size(), 3u);
       EXPECT_EQ(facts.count(t("ex:r", "owl:sameAs", "ex:s")), 1u);  // by eq-sym
+      EXPECT_EQ(rule_of(t("ex:r", "owl:sameAs", "ex:s")), "eq-sym");
     }
   }
 }
