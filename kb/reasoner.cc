@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "base/check.h"
+#include "kb/internal/atom_index.h"
 #include "kb/internal/join.h"
 #include "kb/internal/rule_plan.h"
 #include "kb/owl_rl_rules.h"
@@ -13,50 +14,6 @@
 namespace faultbench::kb {
 
 namespace {
-
-// Where a rule atom sits: which rule, which atom.
-struct AtomRef {
-  std::uint32_t rule;
-  std::uint32_t atom;
-};
-
-// Rule atoms indexed by what a fact must have to unify with them: a constant predicate (and for
-// rdf:type a constant class), or nothing (a variable predicate meets every fact).
-class AtomIndex {
- public:
-  void add(const TripleAtom& atom, AtomRef ref, TermId type) {
-    if (atom.p.is_variable) {
-      any_predicate_.push_back(ref);
-    } else if (atom.p.constant == type && !atom.o.is_variable) {
-      by_class_[atom.o.constant].push_back(ref);
-    } else {
-      by_predicate_[atom.p.constant].push_back(ref);
-    }
-  }
-  void clear() {
-    by_predicate_.clear();
-    by_class_.clear();
-    any_predicate_.clear();
-  }
-  // Calls `visit` for every atom `t` may unify with (constants still to be checked by unify).
-  template <typename Visit>
-  void for_each(const Triple& t, TermId type, Visit visit) const {
-    if (const auto it = by_predicate_.find(t.p); it != by_predicate_.end()) {
-      for (const AtomRef& r : it->second) visit(r);
-    }
-    if (t.p == type) {
-      if (const auto it = by_class_.find(t.o); it != by_class_.end()) {
-        for (const AtomRef& r : it->second) visit(r);
-      }
-    }
-    for (const AtomRef& r : any_predicate_) visit(r);
-  }
-
- private:
-  std::unordered_map<TermId, std::vector<AtomRef>> by_predicate_;
-  std::unordered_map<TermId, std::vector<AtomRef>> by_class_;
-  std::vector<AtomRef> any_predicate_;
-};
 
 // A conclusion waiting to be stored once the walk that found it is over.
 struct Conclusion {
@@ -73,7 +30,8 @@ class Reasoner::Engine {
       : store_(store),
         type_(store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"))),
         same_as_(store.intern(Term::iri("http://www.w3.org/2002/07/owl#sameAs"))),
-        owl_rules_(owl_rl_rules(store)) {}
+        owl_rules_(owl_rl_rules(store)),
+        list_vocabulary_(store) {}
 
   void add_rules(std::vector<DatalogRule> rules) {
     for (const DatalogRule& r : rules) validate_rule(r);
@@ -90,6 +48,7 @@ class Reasoner::Engine {
     explanations_.clear();
     clashes_.clear();
     listed_valid_ = false;
+    recompute_activity();
     std::vector<Triple> delta = store_.triples(Graph::kAsserted);
     for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
     MaterialiseStats stats;
@@ -119,7 +78,7 @@ class Reasoner::Engine {
     for (const Triple& t : triples) {
       if (!store_.add(graph, t)) continue;
       ++stats.changed;
-      lists_changed |= is_list_vocabulary(store_, t);
+      lists_changed |= list_vocabulary_.touches(t);
       if (store_.contains(other(graph), t)) continue;  // held already
       if (store_.remove(Graph::kInferred, t)) {
         // It followed already: now it is stated instead, and its consequences are all there.
@@ -130,6 +89,7 @@ class Reasoner::Engine {
       delta.push_back(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
+    for (const Triple& t : delta) note_fact(t);
     stats.inferred = saturate(std::move(delta)).first;
     return stats;
   }
@@ -142,7 +102,7 @@ class Reasoner::Engine {
     for (const Triple& t : triples) {
       if (!store_.remove(graph, t)) continue;
       ++stats.changed;
-      lists_changed |= is_list_vocabulary(store_, t);
+      lists_changed |= list_vocabulary_.touches(t);
       if (!store_.contains(other(graph), t)) seeds.push_back(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
@@ -150,8 +110,7 @@ class Reasoner::Engine {
 
     // 1. Over-delete: every inferred triple with a derivation, in the state before the removal,
     // that uses a removed or over-deleted triple.
-    internal::TripleIndex removed;
-    for (const Triple& t : seeds) removed.insert(t);
+    const internal::ExtraFacts removed(seeds);
     std::vector<Triple> doomed = overdelete(seeds, removed);
     stats.overdeleted = doomed.size();
     for (const Triple& t : doomed) {
@@ -201,11 +160,13 @@ class Reasoner::Engine {
     return stats;
   }
 
+  // DRed's over-deletion: the inferred triples with a derivation, in the state before the removal
+  // (the store plus `removed`), that uses a seed or another over-deleted triple; in the order
+  // found.
   std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
-                                 const internal::TripleIndex& removed) {
+                                 const internal::ExtraFacts& removed) {
     const internal::FactView before(store_, &removed);
     internal::Joiner joiner(store_, before);
-    refresh_activity(before);
     internal::TripleSet doomed;
     std::vector<Triple> order;
     std::vector<Triple> work = seeds;
@@ -223,7 +184,7 @@ class Reasoner::Engine {
     };
     for (std::size_t i = 0; i < work.size(); ++i) {
       const Triple t = work[i];
-      body_index_.for_each(t, type_, [&](const AtomRef& ref) {
+      body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
         if (!active_[ref.rule] || rules_[ref.rule].rule.head.empty()) return;
         rule = ref.rule;
         joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
@@ -236,7 +197,6 @@ class Reasoner::Engine {
   void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
     const internal::FactView now(store_);
     internal::Joiner joiner(store_, now);
-    refresh_activity(now);
     std::uint32_t rule = 0;
     bool found = false;
     std::vector<Triple> why;
@@ -249,12 +209,13 @@ class Reasoner::Engine {
     for (const Triple& t : candidates) {
       if (!storable(t) || now.contains(t)) continue;
       found = false;
-      head_index_.for_each(t, type_, [&](const AtomRef& ref) {
+      head_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
         if (found || !active_[ref.rule]) return;
         rule = ref.rule;
         joiner.from_head(rules_[ref.rule], ref.atom, t, on_match);
         if (found) {
           store_.add(Graph::kInferred, t);
+          note_fact(t);
           explanations_.insert_or_assign(t, Explanation{rules_[rule].rule.name, why});
           delta->push_back(t);
         }
@@ -262,11 +223,12 @@ class Reasoner::Engine {
     }
   }
 
+  // A clash is one match of a headless rule: it stays exactly while all its facts hold.
   void drop_clashes_that_no_longer_hold() {
     for (auto it = clashes_.begin(); it != clashes_.end();) {
-      bool holds = true;
-      for (const Triple& f : it->facts)
-        holds = holds && (store_.contains(Graph::kInferred, f) || holds_explicitly(f));
+      const bool holds = std::all_of(it->facts.begin(), it->facts.end(), [this](const Triple& f) {
+        return store_.contains(Graph::kInferred, f) || holds_explicitly(f);
+      });
       if (holds) {
         ++it;
       } else {
@@ -291,36 +253,56 @@ class Reasoner::Engine {
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
       const DatalogRule& rule = rules_[r].rule;
       for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
-        body_index_.add(rule.body[a], AtomRef{r, a}, type_);
+        body_index_.add(rule.body[a], internal::AtomRef{r, a}, type_);
       }
       for (std::uint32_t a = 0; a < rule.head.size(); ++a) {
-        head_index_.add(rule.head[a], AtomRef{r, a}, type_);
+        head_index_.add(rule.head[a], internal::AtomRef{r, a}, type_);
       }
     }
     active_.assign(rules_.size(), 1);
     compiled_valid_ = true;
   }
 
-  // A rule can only fire when each body atom, read as a pattern of its constants, has a match.
-  // Checked once a round: a fact that activates a rule mid-round is itself fired next round,
-  // when the rule is active, and joins with everything stored by then.
-  void refresh_activity(const internal::FactView& view) {
+  // A rule can only fire once each body atom, read as a pattern of its constants, has a match.
+  // The flags are computed at materialisation and then only ever switched on, as facts are
+  // stored (note_fact): a stale "active" costs a useless join, never a missed one, and a rule
+  // is active by the time the last premise of any of its matches is fired.
+  void recompute_activity() {
+    const internal::FactView view(store_);
+    atom_matched_.resize(rules_.size());
+    unmatched_.assign(rules_.size(), 0);
+    unmatched_index_.clear();
     for (std::size_t r = 0; r < rules_.size(); ++r) {
-      bool active = true;
-      for (const TripleAtom& atom : rules_[r].rule.body) {
-        const Triple pattern = internal::instantiate(atom, no_bindings(rules_[r].rule));
-        if (!view.any(pattern)) {
-          active = false;
-          break;
-        }
+      const DatalogRule& rule = rules_[r].rule;
+      if (unbound_.size() < rule.variable_names.size()) unbound_.resize(rule.variable_names.size());
+      atom_matched_[r].assign(rule.body.size(), 0);
+      for (std::size_t a = 0; a < rule.body.size(); ++a) {
+        atom_matched_[r][a] = view.any(internal::instantiate(rule.body[a], unbound_));
+        if (atom_matched_[r][a]) continue;
+        ++unmatched_[r];
+        unmatched_index_.add(
+            rule.body[a],
+            internal::AtomRef{static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(a)}, type_);
       }
-      active_[r] = active;
+      active_[r] = unmatched_[r] == 0;
     }
   }
 
-  const std::vector<TermId>& no_bindings(const DatalogRule& rule) {
-    if (unbound_.size() < rule.variable_names.size()) unbound_.resize(rule.variable_names.size());
-    return unbound_;
+  // Switches on the atoms (and rules) that `t`, just stored, gives a first match. Only atoms
+  // unmatched at materialisation are looked at: usually a few schema patterns.
+  void note_fact(const Triple& t) {
+    unmatched_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+      char& matched = atom_matched_[ref.rule][ref.atom];
+      if (matched || !constants_match(rules_[ref.rule].rule.body[ref.atom], t)) return;
+      matched = 1;
+      if (--unmatched_[ref.rule] == 0) active_[ref.rule] = 1;
+    });
+  }
+
+  static bool constants_match(const TripleAtom& atom, const Triple& t) {
+    return (atom.s.is_variable || atom.s.constant == t.s) &&
+           (atom.p.is_variable || atom.p.constant == t.p) &&
+           (atom.o.is_variable || atom.o.constant == t.o);
   }
 
   // Whether a conclusion may be stored: RDF has no literal subjects or predicates, and
@@ -364,6 +346,7 @@ class Reasoner::Engine {
   // inferred graph may have gained it since.
   bool store_conclusion(Conclusion&& c, std::vector<Triple>* next) {
     if (!store_.add(Graph::kInferred, c.triple)) return false;
+    note_fact(c.triple);
     explanations_.insert_or_assign(c.triple,
                                    Explanation{rules_[c.rule].rule.name, std::move(c.premises)});
     next->push_back(c.triple);
@@ -382,11 +365,10 @@ class Reasoner::Engine {
     std::vector<Triple> next;
     while (!delta.empty()) {
       ++rounds;
-      refresh_activity(view);
       next.clear();
       for (const Triple& t : delta) {
         pending.clear();
-        body_index_.for_each(t, type_, [&](const AtomRef& ref) {
+        body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
           if (!active_[ref.rule]) return;
           ctx.rule = ref.rule;
           joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
@@ -402,13 +384,17 @@ class Reasoner::Engine {
   Store& store_;
   TermId type_, same_as_;
   std::vector<DatalogRule> owl_rules_;
+  ListVocabulary list_vocabulary_;
   std::vector<DatalogRule> extra_rules_;
   std::vector<internal::CompiledRule> rules_;
   bool compiled_valid_ = false;
-  AtomIndex body_index_;
-  AtomIndex head_index_;
+  internal::AtomIndex body_index_;
+  internal::AtomIndex head_index_;
   bool materialised_ = false;
-  std::vector<char> active_;
+  std::vector<char> active_;                     // [rule]
+  std::vector<std::vector<char>> atom_matched_;  // [rule][body atom]: some fact matches it
+  std::vector<std::uint32_t> unmatched_;         // [rule]: body atoms with no match yet
+  internal::AtomIndex unmatched_index_;          // the atoms unmatched at materialisation
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;
