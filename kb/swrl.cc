@@ -169,6 +169,8 @@ class RuleReader {
     // Untyped atoms: their predicates still tell most kinds apart.
     if (optional_object(atom, class_predicate_)) return AtomKind::kClass;
     if (optional_object(atom, builtin_)) return AtomKind::kBuiltin;
+    // Individual and data-valued property atoms compile alike.
+    if (optional_object(atom, property_predicate_)) return AtomKind::kIndividualProperty;
     fail(where + ": " + to_ntriples(term_of(atom)) + " is not a SWRL atom this reader knows");
   }
 

@@ -201,11 +201,12 @@ TEST(Swrl, ReadsRdfXmlAsTheOwlApiSavesIt) {
 }
 
 TEST(Swrl, FollowsListsWithoutAtomListTypes) {
-  // Raptor's Turtle writer abbreviates the lists as collections and drops their types.
+  // Raptor's Turtle writer abbreviates the lists as collections and drops their types; the
+  // first atom is untyped too: its predicates tell its kind.
   Store store = load(R"ttl(
 :x a swrl:Variable . :y a swrl:Variable .
 :r a swrl:Imp ;
-  swrl:body ( [ a swrl:IndividualPropertyAtom ; swrl:propertyPredicate :linkedTo ;
+  swrl:body ( [ swrl:propertyPredicate :linkedTo ;
                 swrl:argument1 :x ; swrl:argument2 :y ]
               [ a swrl:DifferentIndividualsAtom ; swrl:argument1 :x ; swrl:argument2 :wheel ] ) ;
   swrl:head ( [ a swrl:SameIndividualAtom ; swrl:argument1 :y ; swrl:argument2 :hub ] ) .
