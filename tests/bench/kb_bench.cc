@@ -178,6 +178,17 @@ class TelemetryStore {
   Reasoner reasoner_;
 };
 
+// Full materialisation of `range(0)` telemetry samples under the robot schema (about 500
+// bytes of Turtle a sample, so 8,000 samples are the 4 MB ontology).
+void BM_MaterialiseTelemetry(benchmark::State& state) {
+  TelemetryStore telemetry(static_cast<int>(state.range(0)));
+  std::size_t inferred = 0;
+  for (auto _ : state) inferred = telemetry.reasoner().materialise().inferred;
+  state.counters["live_triples"] = static_cast<double>(telemetry.store().size(Graph::kLive));
+  state.counters["inferred"] = static_cast<double>(inferred);
+}
+BENCHMARK(BM_MaterialiseTelemetry)->Arg(8000)->Unit(benchmark::kMillisecond);
+
 constexpr int kWindowSamples = 2200;  // 26 k live triples, 50 k with what follows
 
 // One telemetry sample entering a sliding window of samples, added incrementally to the live
