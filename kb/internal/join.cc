@@ -45,6 +45,14 @@ bool ExtraFacts::any(const TriplePattern& pattern) const {
 
 void FactView::for_each(const TriplePattern& pattern,
                         const std::function<void(const Triple&)>& visit) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    // One visit however many graphs hold it; the small asserted graph (schema) is probed first.
+    for (Graph g : kAllGraphs) {
+      if (store_.contains(g, pattern)) return visit(pattern);
+    }
+    if (extra_ != nullptr && extra_->contains(pattern)) visit(pattern);
+    return;
+  }
   for (Graph g : kAllGraphs) {
     if (store_.size(g) != 0) store_.for_each_match(g, pattern, visit);
   }
