@@ -10,6 +10,7 @@
 
 #include "app/command.h"
 #include "app/kb_command.h"
+#include "app/kb_query_command.h"
 #include "app/ml_command.h"
 #include "app/run_command.h"
 #include "base/error.h"
@@ -20,9 +21,9 @@ int run(int argc, char** argv) {
   CLI::App app{"faultbench: simulation-in-the-loop fault-injection test bench for mobile robots"};
   app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
   app.require_subcommand(1);
-  const std::vector<faultbench::app::Command> commands = {faultbench::app::add_run_command(app),
-                                                          faultbench::app::add_ml_command(app),
-                                                          faultbench::app::add_kb_command(app)};
+  const std::vector<faultbench::app::Command> commands = {
+      faultbench::app::add_run_command(app), faultbench::app::add_ml_command(app),
+      faultbench::app::add_kb_command(app, {faultbench::app::add_kb_query_command})};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

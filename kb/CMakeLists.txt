@@ -1,18 +1,26 @@
-# The knowledge tier: RDF store, RDF file reading and writing, the reasoner and
-# SPARQL. It knows nothing of robots or the simulator.
+# The knowledge tier: RDF store, RDF file reading and writing, the reasoner, SWRL rules, SPARQL.
+# It knows nothing of robots or the simulator.
 add_library(faultbench_kb
   dictionary.cc
+  internal/builtins.cc
+  internal/join.cc
   internal/raptor_io.cc
   internal/rasqal_query.cc
+  internal/rule_plan.cc
+  internal/rule_text.cc
   internal/serd_io.cc
   internal/sparql_eval.cc
   internal/triple_index.cc
+  owl_rl_rules.cc
   rdf_io.cc
   reasoner.cc
   rule.cc
   sparql.cc
   store.cc
+  swrl.cc
+  swrl_write.cc
   term.cc
+  tree_rules.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)
 target_include_directories(faultbench_kb PUBLIC ${FAULTBENCH_ROOT})

@@ -1,267 +1,423 @@
 #include "kb/reasoner.h"
 
-#include <unordered_set>
+#include <algorithm>
+#include <set>
+#include <unordered_map>
 #include <utility>
+
+#include "base/check.h"
+#include "kb/internal/atom_index.h"
+#include "kb/internal/join.h"
+#include "kb/internal/rule_plan.h"
+#include "kb/owl_rl_rules.h"
 
 namespace faultbench::kb {
 
 namespace {
 
-constexpr const char* kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
-constexpr const char* kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
-constexpr const char* kOwl = "http://www.w3.org/2002/07/owl#";
-
-TermId vocabulary(Store& store, const char* ns, const char* local) {
-  return store.intern(Term::iri(std::string(ns).append(local)));
-}
+// A conclusion waiting to be stored once the walk that found it is over.
+struct Conclusion {
+  Triple triple;
+  std::uint32_t rule;
+  std::vector<Triple> premises;
+};
 
 }  // namespace
 
-std::string_view rule_name(Rule rule) {
-  switch (rule) {
-    case Rule::kCaxSco:
-      return "cax-sco";
-    case Rule::kScmSco:
-      return "scm-sco";
-    case Rule::kPrpDom:
-      return "prp-dom";
-    case Rule::kPrpRng:
-      return "prp-rng";
-    case Rule::kPrpSpo1:
-      return "prp-spo1";
-    case Rule::kPrpInv1:
-      return "prp-inv1";
-    case Rule::kPrpInv2:
-      return "prp-inv2";
-    case Rule::kPrpSymp:
-      return "prp-symp";
-    case Rule::kPrpTrp:
-      return "prp-trp";
-    case Rule::kCaxEqc1:
-      return "cax-eqc1";
-    case Rule::kCaxEqc2:
-      return "cax-eqc2";
-    case Rule::kScmSpo:
-      return "scm-spo";
-    case Rule::kScmDom1:
-      return "scm-dom1";
-    case Rule::kScmDom2:
-      return "scm-dom2";
-    case Rule::kScmRng1:
-      return "scm-rng1";
-    case Rule::kScmRng2:
-      return "scm-rng2";
+class Reasoner::Engine {
+ public:
+  explicit Engine(Store& store)
+      : store_(store),
+        type_(store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"))),
+        same_as_(store.intern(Term::iri("http://www.w3.org/2002/07/owl#sameAs"))),
+        owl_rules_(owl_rl_rules(store)),
+        list_vocabulary_(store) {}
+
+  void add_rules(std::vector<DatalogRule> rules) {
+    for (const DatalogRule& r : rules) validate_rule(r);
+    for (DatalogRule& r : rules) extra_rules_.push_back(std::move(r));
+    compiled_valid_ = false;
+    materialised_ = false;
   }
-  return "?";
-}
 
-Reasoner::Reasoner(Store& store)
-    : store_(store),
-      type_(vocabulary(store, kRdf, "type")),
-      sub_class_of_(vocabulary(store, kRdfs, "subClassOf")),
-      sub_property_of_(vocabulary(store, kRdfs, "subPropertyOf")),
-      domain_(vocabulary(store, kRdfs, "domain")),
-      range_(vocabulary(store, kRdfs, "range")),
-      inverse_of_(vocabulary(store, kOwl, "inverseOf")),
-      equivalent_class_(vocabulary(store, kOwl, "equivalentClass")),
-      symmetric_(vocabulary(store, kOwl, "SymmetricProperty")),
-      transitive_(vocabulary(store, kOwl, "TransitiveProperty")) {}
-
-bool Reasoner::holds(const Triple& t) const {
-  // Conclusions are mostly re-derivations of inferred facts: look there first.
-  return store_.contains(Graph::kInferred, t) || store_.contains(Graph::kAsserted, t) ||
-         store_.contains(Graph::kLive, t);
-}
-
-std::unordered_set<TermId> Reasoner::typed(TermId property_class) const {
-  std::unordered_set<TermId> found;
-  for_each_fact(TriplePattern{kAnyTerm, type_, property_class},
-                [&found](const Triple& m) { found.insert(m.s); });
-  return found;
-}
-
-template <typename Visit>
-void Reasoner::for_each_fact(const TriplePattern& pattern, Visit visit) const {
-  for (Graph g : kAllGraphs) store_.for_each_match(g, pattern, visit);
-}
-
-void Reasoner::fire(const Triple& t, std::vector<std::pair<Triple, Explanation>>* out) const {
-  const auto conclude = [out](Rule rule, Triple conclusion, std::vector<Triple> premises) {
-    out->emplace_back(conclusion, Explanation{rule, std::move(premises)});
-  };
-  const auto objects = [this](TermId s, TermId p) {
-    std::vector<TermId> found;
-    for_each_fact(TriplePattern{s, p, kAnyTerm},
-                  [&found](const Triple& m) { found.push_back(m.o); });
-    return found;
-  };
-  const auto subjects = [this](TermId p, TermId o) {
-    std::vector<TermId> found;
-    for_each_fact(TriplePattern{kAnyTerm, p, o},
-                  [&found](const Triple& m) { found.push_back(m.s); });
-    return found;
-  };
-  const auto uses_of = [this](TermId p) {
-    std::vector<Triple> found;
-    for_each_fact(TriplePattern{kAnyTerm, p, kAnyTerm},
-                  [&found](const Triple& m) { found.push_back(m); });
-    return found;
-  };
-
-  // Schema triples as the first premise: join with the facts that use the class or property.
-  if (t.p == sub_class_of_) {
-    for (TermId x : subjects(type_, t.s)) {
-      conclude(Rule::kCaxSco, {x, type_, t.o}, {t, {x, type_, t.s}});
+  MaterialiseStats materialise() {
+    materialised_ = true;
+    compiled_valid_ = false;  // the list rules follow the store's lists
+    compile();
+    store_.clear(Graph::kInferred);
+    explanations_.clear();
+    clashes_.clear();
+    listed_valid_ = false;
+    recompute_activity();
+    std::vector<Triple> delta = store_.triples(Graph::kAsserted);
+    for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
+    MaterialiseStats stats;
+    // Rules whose body is all constants have no variable to seed: match them once.
+    const internal::FactView view(store_);
+    internal::Joiner joiner(store_, view);
+    std::vector<Conclusion> pending;
+    MatchContext ctx{&view, &pending};
+    const internal::Joiner::OnMatch on_match = collector(ctx);
+    for (std::uint32_t r = 0; r < rules_.size(); ++r) {
+      if (has_variables(rules_[r].rule)) continue;
+      ctx.rule = r;
+      joiner.all(rules_[r], on_match);
     }
-    for (TermId c3 : objects(t.o, sub_class_of_)) {
-      conclude(Rule::kScmSco, {t.s, sub_class_of_, c3}, {t, {t.o, sub_class_of_, c3}});
+    for (Conclusion& c : pending) stats.inferred += store_conclusion(std::move(c), &delta);
+    const auto [inferred, rounds] = saturate(std::move(delta));
+    stats.inferred += inferred;
+    stats.rounds = rounds;
+    return stats;
+  }
+
+  UpdateStats add(Graph graph, const std::vector<Triple>& triples) {
+    FB_CHECK(graph != Graph::kInferred);
+    UpdateStats stats;
+    bool lists_changed = false;
+    std::vector<Triple> delta;
+    for (const Triple& t : triples) {
+      if (!store_.add(graph, t)) continue;
+      ++stats.changed;
+      lists_changed |= list_vocabulary_.touches(t);
+      if (store_.contains(other(graph), t)) continue;  // held already
+      if (store_.remove(Graph::kInferred, t)) {
+        // It followed already: now it is stated instead, and its consequences are all there.
+        explanations_.erase(t);
+        ++stats.withdrawn;
+        continue;
+      }
+      delta.push_back(t);
     }
-    for (TermId c1 : subjects(sub_class_of_, t.s)) {
-      conclude(Rule::kScmSco, {c1, sub_class_of_, t.o}, {{c1, sub_class_of_, t.s}, t});
+    if (!materialised_ || lists_changed) return recompute(stats);
+    for (const Triple& t : delta) note_fact(t);
+    stats.inferred = saturate(std::move(delta)).first;
+    return stats;
+  }
+
+  UpdateStats remove(Graph graph, const std::vector<Triple>& triples) {
+    FB_CHECK(graph != Graph::kInferred);
+    UpdateStats stats;
+    bool lists_changed = false;
+    std::vector<Triple> seeds;
+    for (const Triple& t : triples) {
+      if (!store_.remove(graph, t)) continue;
+      ++stats.changed;
+      lists_changed |= list_vocabulary_.touches(t);
+      if (!store_.contains(other(graph), t)) seeds.push_back(t);
+    }
+    if (!materialised_ || lists_changed) return recompute(stats);
+    if (seeds.empty()) return stats;
+
+    // 1. Over-delete: every inferred triple with a derivation, in the state before the removal,
+    // that uses a removed or over-deleted triple.
+    const internal::ExtraFacts removed(seeds);
+    std::vector<Triple> doomed = overdelete(seeds, removed);
+    stats.overdeleted = doomed.size();
+    for (const Triple& t : doomed) {
+      store_.remove(Graph::kInferred, t);
+      explanations_.erase(t);
+    }
+    // 2. Re-derive, in one step from what remains, each over-deleted triple (and each removed
+    // one, which may still follow) that has another derivation.
+    std::vector<Triple> delta;
+    for (const Triple& t : seeds) doomed.push_back(t);
+    rederive(doomed, &delta);
+    stats.rederived = delta.size();
+    // 3. Propagate the re-derived triples: what they derive, over-deleted or not, follows again.
+    const std::size_t propagated = saturate(delta).first;
+    stats.inferred = delta.size() + propagated;
+    for (std::size_t i = 0; i < stats.overdeleted; ++i) {
+      if (!store_.contains(Graph::kInferred, doomed[i])) ++stats.withdrawn;
+    }
+    drop_clashes_that_no_longer_hold();
+    return stats;
+  }
+
+  const Explanation* explain(const Triple& t) const {
+    const auto it = explanations_.find(t);
+    return it == explanations_.end() ? nullptr : &it->second;
+  }
+
+  const std::vector<Inconsistency>& inconsistencies() const {
+    if (!listed_valid_) {
+      listed_.assign(clashes_.begin(), clashes_.end());
+      listed_valid_ = true;
+    }
+    return listed_;
+  }
+
+ private:
+  static Graph other(Graph g) { return g == Graph::kAsserted ? Graph::kLive : Graph::kAsserted; }
+
+  bool holds_explicitly(const Triple& t) const {
+    return store_.contains(Graph::kAsserted, t) || store_.contains(Graph::kLive, t);
+  }
+
+  UpdateStats recompute(UpdateStats stats) {
+    stats.withdrawn = store_.size(Graph::kInferred);
+    stats.inferred = materialise().inferred;
+    stats.recomputed = true;
+    return stats;
+  }
+
+  // DRed's over-deletion: the inferred triples with a derivation, in the state before the removal
+  // (the store plus `removed`), that uses a seed or another over-deleted triple; in the order
+  // found.
+  std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
+                                 const internal::ExtraFacts& removed) {
+    const internal::FactView before(store_, &removed);
+    internal::Joiner joiner(store_, before);
+    internal::TripleSet doomed;
+    std::vector<Triple> order;
+    std::vector<Triple> work = seeds;
+    std::uint32_t rule = 0;
+    const internal::Joiner::OnMatch on_match = [&](const std::vector<Triple>&,
+                                                   const std::vector<TermId>& bindings) {
+      for (const TripleAtom& atom : rules_[rule].rule.head) {
+        const Triple h = internal::instantiate(atom, bindings);
+        if (store_.contains(Graph::kInferred, h) && doomed.insert(h).second) {
+          order.push_back(h);
+          work.push_back(h);
+        }
+      }
+      return true;
+    };
+    for (std::size_t i = 0; i < work.size(); ++i) {
+      const Triple t = work[i];
+      body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+        if (!active_[ref.rule] || rules_[ref.rule].rule.head.empty()) return;
+        rule = ref.rule;
+        joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
+      });
+    }
+    return order;
+  }
+
+  // Stores each candidate that has a derivation from the facts stored now; they join `delta`.
+  void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
+    const internal::FactView now(store_);
+    internal::Joiner joiner(store_, now);
+    std::uint32_t rule = 0;
+    bool found = false;
+    std::vector<Triple> why;
+    const internal::Joiner::OnMatch on_match = [&](const std::vector<Triple>& premises,
+                                                   const std::vector<TermId>&) {
+      found = true;
+      why = premises;
+      return false;
+    };
+    for (const Triple& t : candidates) {
+      if (!storable(t) || now.contains(t)) continue;
+      found = false;
+      head_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+        if (found || !active_[ref.rule]) return;
+        rule = ref.rule;
+        joiner.from_head(rules_[ref.rule], ref.atom, t, on_match);
+        if (found) {
+          store_.add(Graph::kInferred, t);
+          note_fact(t);
+          explanations_.insert_or_assign(t, Explanation{rules_[rule].rule.name, why});
+          delta->push_back(t);
+        }
+      });
     }
   }
-  if (t.p == domain_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpDom, {u.s, type_, t.o}, {t, u});
-  }
-  if (t.p == range_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpRng, {u.o, type_, t.o}, {t, u});
-  }
-  if (t.p == sub_property_of_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpSpo1, {u.s, t.o, u.o}, {t, u});
-  }
-  if (t.p == inverse_of_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpInv1, {u.o, t.o, u.s}, {t, u});
-    for (const Triple& u : uses_of(t.o)) conclude(Rule::kPrpInv2, {u.o, t.s, u.s}, {t, u});
-  }
-  if (t.p == type_ && t.o == symmetric_) {
-    for (const Triple& u : uses_of(t.s)) conclude(Rule::kPrpSymp, {u.o, t.s, u.s}, {t, u});
-  }
-  if (t.p == type_ && t.o == transitive_) {
-    for (const Triple& u : uses_of(t.s)) {
-      for (TermId z : objects(u.o, t.s)) {
-        conclude(Rule::kPrpTrp, {u.s, t.s, z}, {t, u, {u.o, t.s, z}});
+
+  // A clash is one match of a headless rule: it stays exactly while all its facts hold.
+  void drop_clashes_that_no_longer_hold() {
+    for (auto it = clashes_.begin(); it != clashes_.end();) {
+      const bool holds = std::all_of(it->facts.begin(), it->facts.end(), [this](const Triple& f) {
+        return store_.contains(Graph::kInferred, f) || holds_explicitly(f);
+      });
+      if (holds) {
+        ++it;
+      } else {
+        it = clashes_.erase(it);
+        listed_valid_ = false;
       }
     }
   }
 
-  if (t.p == equivalent_class_) {
-    for (TermId x : subjects(type_, t.s)) {
-      conclude(Rule::kCaxEqc1, {x, type_, t.o}, {t, {x, type_, t.s}});
+  static bool has_variables(const DatalogRule& rule) { return !rule.variable_names.empty(); }
+
+  void compile() {
+    if (compiled_valid_) return;
+    rules_.clear();
+    body_index_.clear();
+    head_index_.clear();
+    for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r));
+    for (DatalogRule& r : owl_rl_list_rules(store_)) {
+      rules_.push_back(internal::compile_rule(std::move(r)));
     }
-    for (TermId x : subjects(type_, t.o)) {
-      conclude(Rule::kCaxEqc2, {x, type_, t.s}, {t, {x, type_, t.o}});
+    for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r));
+    for (std::uint32_t r = 0; r < rules_.size(); ++r) {
+      const DatalogRule& rule = rules_[r].rule;
+      for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
+        body_index_.add(rule.body[a], internal::AtomRef{r, a}, type_);
+      }
+      for (std::uint32_t a = 0; a < rule.head.size(); ++a) {
+        head_index_.add(rule.head[a], internal::AtomRef{r, a}, type_);
+      }
     }
+    active_.assign(rules_.size(), 1);
+    compiled_valid_ = true;
   }
-  // The schema rules: subClassOf and subPropertyOf chains carry domains and ranges along.
-  if (t.p == sub_property_of_) {
-    for (TermId p3 : objects(t.o, sub_property_of_)) {
-      conclude(Rule::kScmSpo, {t.s, sub_property_of_, p3}, {t, {t.o, sub_property_of_, p3}});
-    }
-    for (TermId p1 : subjects(sub_property_of_, t.s)) {
-      conclude(Rule::kScmSpo, {p1, sub_property_of_, t.o}, {{p1, sub_property_of_, t.s}, t});
-    }
-    for (TermId c : objects(t.o, domain_)) {
-      conclude(Rule::kScmDom2, {t.s, domain_, c}, {{t.o, domain_, c}, t});
-    }
-    for (TermId c : objects(t.o, range_)) {
-      conclude(Rule::kScmRng2, {t.s, range_, c}, {{t.o, range_, c}, t});
-    }
-  }
-  if (t.p == domain_ || t.p == range_) {
-    const bool dom = t.p == domain_;
-    for (TermId c2 : objects(t.o, sub_class_of_)) {
-      conclude(dom ? Rule::kScmDom1 : Rule::kScmRng1, {t.s, t.p, c2},
-               {t, {t.o, sub_class_of_, c2}});
-    }
-    for (TermId p1 : subjects(sub_property_of_, t.s)) {
-      conclude(dom ? Rule::kScmDom2 : Rule::kScmRng2, {p1, t.p, t.o},
-               {t, {p1, sub_property_of_, t.s}});
-    }
-  }
-  if (t.p == sub_class_of_) {
-    for (TermId p : subjects(domain_, t.s)) {
-      conclude(Rule::kScmDom1, {p, domain_, t.o}, {{p, domain_, t.s}, t});
-    }
-    for (TermId p : subjects(range_, t.s)) {
-      conclude(Rule::kScmRng1, {p, range_, t.o}, {{p, range_, t.s}, t});
+
+  // A rule can only fire once each body atom, read as a pattern of its constants, has a match.
+  // The flags are computed at materialisation and then only ever switched on, as facts are
+  // stored (note_fact): a stale "active" costs a useless join, never a missed one, and a rule
+  // is active by the time the last premise of any of its matches is fired.
+  void recompute_activity() {
+    const internal::FactView view(store_);
+    atom_matched_.resize(rules_.size());
+    unmatched_.assign(rules_.size(), 0);
+    unmatched_index_.clear();
+    for (std::size_t r = 0; r < rules_.size(); ++r) {
+      const DatalogRule& rule = rules_[r].rule;
+      if (unbound_.size() < rule.variable_names.size()) unbound_.resize(rule.variable_names.size());
+      atom_matched_[r].assign(rule.body.size(), 0);
+      for (std::size_t a = 0; a < rule.body.size(); ++a) {
+        atom_matched_[r][a] = view.any(internal::instantiate(rule.body[a], unbound_));
+        if (atom_matched_[r][a]) continue;
+        ++unmatched_[r];
+        unmatched_index_.add(
+            rule.body[a],
+            internal::AtomRef{static_cast<std::uint32_t>(r), static_cast<std::uint32_t>(a)}, type_);
+      }
+      active_[r] = unmatched_[r] == 0;
     }
   }
 
-  // `t` as the data premise: join with the schema triples about its class or property.
-  if (t.p == type_) {
-    for (TermId c2 : objects(t.o, sub_class_of_)) {
-      conclude(Rule::kCaxSco, {t.s, type_, c2}, {{t.o, sub_class_of_, c2}, t});
-    }
-    for (TermId c2 : objects(t.o, equivalent_class_)) {
-      conclude(Rule::kCaxEqc1, {t.s, type_, c2}, {{t.o, equivalent_class_, c2}, t});
-    }
-    for (TermId c1 : subjects(equivalent_class_, t.o)) {
-      conclude(Rule::kCaxEqc2, {t.s, type_, c1}, {{c1, equivalent_class_, t.o}, t});
-    }
+  // Switches on the atoms (and rules) that `t`, just stored, gives a first match. Only atoms
+  // unmatched at materialisation are looked at: usually a few schema patterns.
+  void note_fact(const Triple& t) {
+    unmatched_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+      char& matched = atom_matched_[ref.rule][ref.atom];
+      if (matched || !constants_match(rules_[ref.rule].rule.body[ref.atom], t)) return;
+      matched = 1;
+      if (--unmatched_[ref.rule] == 0) active_[ref.rule] = 1;
+    });
   }
-  for (TermId c : objects(t.p, domain_)) {
-    conclude(Rule::kPrpDom, {t.s, type_, c}, {{t.p, domain_, c}, t});
-  }
-  for (TermId c : objects(t.p, range_)) {
-    conclude(Rule::kPrpRng, {t.o, type_, c}, {{t.p, range_, c}, t});
-  }
-  for (TermId p2 : objects(t.p, sub_property_of_)) {
-    conclude(Rule::kPrpSpo1, {t.s, p2, t.o}, {{t.p, sub_property_of_, p2}, t});
-  }
-  for (TermId p2 : objects(t.p, inverse_of_)) {
-    conclude(Rule::kPrpInv1, {t.o, p2, t.s}, {{t.p, inverse_of_, p2}, t});
-  }
-  for (TermId p1 : subjects(inverse_of_, t.p)) {
-    conclude(Rule::kPrpInv2, {t.o, p1, t.s}, {{p1, inverse_of_, t.p}, t});
-  }
-  if (symmetric_properties_.count(t.p) != 0) {
-    conclude(Rule::kPrpSymp, {t.o, t.p, t.s}, {{t.p, type_, symmetric_}, t});
-  }
-  if (transitive_properties_.count(t.p) != 0) {
-    const Triple transitive{t.p, type_, transitive_};
-    for (TermId z : objects(t.o, t.p)) {
-      conclude(Rule::kPrpTrp, {t.s, t.p, z}, {transitive, t, {t.o, t.p, z}});
-    }
-    for (TermId w : subjects(t.p, t.s)) {
-      conclude(Rule::kPrpTrp, {w, t.p, t.o}, {transitive, {w, t.p, t.s}, t});
-    }
-  }
-}
 
-MaterialiseStats Reasoner::materialise() {
-  store_.clear(Graph::kInferred);
-  explanations_.clear();
-  MaterialiseStats stats;
-  std::vector<Triple> delta = store_.triples(Graph::kAsserted);
-  for (const Triple& t : store_.triples(Graph::kLive)) delta.push_back(t);
-  std::vector<std::pair<Triple, Explanation>> conclusions;
-  while (!delta.empty()) {
-    ++stats.rounds;
-    // A property typed symmetric or transitive during this round is joined with its uses when
-    // that type triple itself fires, next round; so a snapshot per round loses nothing.
-    symmetric_properties_ = typed(symmetric_);
-    transitive_properties_ = typed(transitive_);
+  static bool constants_match(const TripleAtom& atom, const Triple& t) {
+    return (atom.s.is_variable || atom.s.constant == t.s) &&
+           (atom.p.is_variable || atom.p.constant == t.p) &&
+           (atom.o.is_variable || atom.o.constant == t.o);
+  }
+
+  // Whether a conclusion may be stored: RDF has no literal subjects or predicates, and
+  // (x owl:sameAs x) is left implicit (eq-ref).
+  bool storable(const Triple& t) const {
+    if (is_literal_id(t.s) || is_literal_id(t.p)) return false;
+    return !(t.p == same_as_ && t.s == t.o);
+  }
+
+  // What a match handler needs: it queues new conclusions of rule `rule` into `pending` and
+  // records the clashes of headless rules. One per walk, so the handler is made once.
+  struct MatchContext {
+    const internal::FactView* view;
+    std::vector<Conclusion>* pending;
+    std::uint32_t rule = 0;
+  };
+
+  internal::Joiner::OnMatch collector(MatchContext& ctx) {
+    return [this, &ctx](const std::vector<Triple>& premises, const std::vector<TermId>& bindings) {
+      const DatalogRule& rule = rules_[ctx.rule].rule;
+      if (rule.head.empty()) {
+        std::vector<Triple> facts = premises;
+        std::sort(facts.begin(), facts.end());
+        facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+        if (clashes_.insert(Inconsistency{rule.name, std::move(facts)}).second) {
+          listed_valid_ = false;
+        }
+        return true;
+      }
+      for (const TripleAtom& atom : rule.head) {
+        const Triple h = internal::instantiate(atom, bindings);
+        if (!storable(h) || ctx.view->contains(h)) continue;
+        ctx.pending->push_back(Conclusion{h, ctx.rule, premises});
+      }
+      return true;
+    };
+  }
+
+  // Stores `c` when no graph holds it yet; the stored triple joins `next`. The asserted and live
+  // graphs were checked when `c` was queued and do not change while the rules run; only the
+  // inferred graph may have gained it since.
+  bool store_conclusion(Conclusion&& c, std::vector<Triple>* next) {
+    if (!store_.add(Graph::kInferred, c.triple)) return false;
+    note_fact(c.triple);
+    explanations_.insert_or_assign(c.triple,
+                                   Explanation{rules_[c.rule].rule.name, std::move(c.premises)});
+    next->push_back(c.triple);
+    return true;
+  }
+
+  // Fires every fact of `delta` in each body atom it unifies with, the other atoms matched
+  // against every fact stored; then the facts that added, until nothing new follows.
+  std::pair<std::size_t, std::size_t> saturate(std::vector<Triple> delta) {
+    const internal::FactView view(store_);
+    internal::Joiner joiner(store_, view);
+    std::size_t inferred = 0, rounds = 0;
+    std::vector<Conclusion> pending;
+    MatchContext ctx{&view, &pending};
+    const internal::Joiner::OnMatch on_match = collector(ctx);
     std::vector<Triple> next;
-    for (const Triple& t : delta) {
-      conclusions.clear();
-      fire(t, &conclusions);
-      for (auto& [conclusion, explanation] : conclusions) {
-        if (is_literal_id(conclusion.s) || is_literal_id(conclusion.p)) continue;
-        if (holds(conclusion)) continue;
-        store_.add(Graph::kInferred, conclusion);
-        explanations_.emplace(conclusion, std::move(explanation));
-        next.push_back(conclusion);
+    while (!delta.empty()) {
+      ++rounds;
+      next.clear();
+      for (const Triple& t : delta) {
+        pending.clear();
+        body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+          if (!active_[ref.rule]) return;
+          ctx.rule = ref.rule;
+          joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
+        });
+        for (Conclusion& c : pending) store_conclusion(std::move(c), &next);
       }
+      inferred += next.size();
+      delta.swap(next);
     }
-    stats.inferred += next.size();
-    delta = std::move(next);
+    return {inferred, rounds};
   }
-  return stats;
-}
 
+  Store& store_;
+  TermId type_, same_as_;
+  std::vector<DatalogRule> owl_rules_;
+  ListVocabulary list_vocabulary_;
+  std::vector<DatalogRule> extra_rules_;
+  std::vector<internal::CompiledRule> rules_;
+  bool compiled_valid_ = false;
+  internal::AtomIndex body_index_;
+  internal::AtomIndex head_index_;
+  bool materialised_ = false;
+  std::vector<char> active_;                     // [rule]
+  std::vector<std::vector<char>> atom_matched_;  // [rule][body atom]: some fact matches it
+  std::vector<std::uint32_t> unmatched_;         // [rule]: body atoms with no match yet
+  internal::AtomIndex unmatched_index_;          // the atoms unmatched at materialisation
+  std::vector<TermId> unbound_;
+  std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
+  std::set<Inconsistency> clashes_;
+  mutable std::vector<Inconsistency> listed_;
+  mutable bool listed_valid_ = true;
+};
+
+Reasoner::Reasoner(Store& store) : engine_(std::make_unique<Engine>(store)) {}
+Reasoner::~Reasoner() = default;
+
+void Reasoner::add_rules(std::vector<DatalogRule> rules) { engine_->add_rules(std::move(rules)); }
+MaterialiseStats Reasoner::materialise() { return engine_->materialise(); }
 const Explanation* Reasoner::explain(const Triple& triple) const {
-  const auto it = explanations_.find(triple);
-  return it == explanations_.end() ? nullptr : &it->second;
+  return engine_->explain(triple);
+}
+UpdateStats Reasoner::add(Graph graph, const std::vector<Triple>& triples) {
+  return engine_->add(graph, triples);
+}
+UpdateStats Reasoner::remove(Graph graph, const std::vector<Triple>& triples) {
+  return engine_->remove(graph, triples);
+}
+const std::vector<Inconsistency>& Reasoner::inconsistencies() const {
+  return engine_->inconsistencies();
 }
 
 }  // namespace faultbench::kb

@@ -75,7 +75,7 @@ class JackalOntology : public ::testing::Test {
   // The name of the rule that inferred (s p o), or "" when the triple was not inferred.
   std::string inferred_by(TermId s, TermId p, TermId o) const {
     const Explanation* why = reasoner_.explain(Triple{s, p, o});
-    return why ? std::string(rule_name(why->rule)) : std::string();
+    return why ? why->rule : std::string();
   }
   const std::string& text(TermId t) const { return store_.dictionary().term(t).value; }
   // The members of an rdf:List.
