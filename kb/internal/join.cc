@@ -89,20 +89,31 @@ bool Joiner::run_builtins(const CompiledRule& rule, const std::vector<std::uint3
 bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
                   const OnMatch& on_match) {
   if (k == plan.steps.size()) return on_match(premises_, bindings_);
-  const PlanStep& s = plan.steps[k];
-  const TripleAtom& atom = rule.rule.body[s.atom];
-  bool go = true;
+  // What the visitor needs, behind one pointer: std::function then stores it without allocating.
+  struct Frame {
+    Joiner* self;
+    const CompiledRule* rule;
+    const Plan* plan;
+    std::size_t k;
+    const OnMatch* on_match;
+    const PlanStep* step;
+    bool go;
+  } frame{this, &rule, &plan, k, &on_match, &plan.steps[k], true};
+  const TripleAtom& atom = rule.rule.body[frame.step->atom];
   // Walks nest (read-only); built-ins only ever add to the dictionary, never to a graph.
-  view_.for_each(instantiate(atom, bindings_), [&](const Triple& m) {
-    if (!go) return;
-    const std::size_t mark = trail_.size();
-    if (unify(atom, m, bindings_, trail_)) {
-      premises_[s.atom] = m;
-      if (run_builtins(rule, s.builtins)) go = step(rule, plan, k + 1, on_match);
+  view_.for_each(instantiate(atom, bindings_), [f = &frame](const Triple& m) {
+    if (!f->go) return;
+    Joiner& j = *f->self;
+    const std::size_t mark = j.trail_.size();
+    if (unify(f->rule->rule.body[f->step->atom], m, j.bindings_, j.trail_)) {
+      j.premises_[f->step->atom] = m;
+      if (j.run_builtins(*f->rule, f->step->builtins)) {
+        f->go = j.step(*f->rule, *f->plan, f->k + 1, *f->on_match);
+      }
     }
-    undo(mark);
+    j.undo(mark);
   });
-  return go;
+  return frame.go;
 }
 
 bool Joiner::start(const CompiledRule& rule, const Plan& plan, const OnMatch& on_match) {
@@ -115,6 +126,12 @@ bool Joiner::start(const CompiledRule& rule, const Plan& plan, const OnMatch& on
 
 void Joiner::from_body(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& seed,
                        const OnMatch& on_match) {
+  const TripleAtom& atom = rule.rule.body[seed_atom];
+  if ((!atom.s.is_variable && atom.s.constant != seed.s) ||
+      (!atom.p.is_variable && atom.p.constant != seed.p) ||
+      (!atom.o.is_variable && atom.o.constant != seed.o)) {
+    return;  // most atoms an index lookup offers fail on a constant: no bindings to reset
+  }
   bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
   premises_.assign(rule.rule.body.size(), Triple{});
   trail_.clear();
