@@ -178,8 +178,8 @@ class TelemetryStore {
   Reasoner reasoner_;
 };
 
-// Full materialisation of `range(0)` telemetry samples under the robot schema (about 500
-// bytes of Turtle a sample, so 8,000 samples are the 4 MB ontology).
+// Full materialisation of `range(0)` telemetry samples under the robot schema (about 470
+// bytes of Turtle a sample: 8,000 samples are 3.8 MB, about the 4 MB ontology).
 void BM_MaterialiseTelemetry(benchmark::State& state) {
   TelemetryStore telemetry(static_cast<int>(state.range(0)));
   std::size_t inferred = 0;
