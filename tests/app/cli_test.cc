@@ -354,3 +354,27 @@ TEST(CliKb, BadInputIsOneLineAndExitCodeTwo) {
   EXPECT_EQ(faultbench("kb reason /nonexistent.ttl").exit_code, 2);
   EXPECT_EQ(faultbench("kb").exit_code, 2);
 }
+
+TEST(CliKb, ScalePrintsOneRowPerSizeAndJsonWithTheIssuesKeys) {
+  const Result table = faultbench("kb scale --sizes 0.2,0.4 --timed-samples 3");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_THAT(table.output, HasSubstr("materialise_s"));
+  EXPECT_THAT(table.output, HasSubstr("     0.200"));
+  EXPECT_THAT(table.output, HasSubstr("     0.400"));
+  const Result json = faultbench("kb scale --sizes 0.2 --timed-samples 3 --json 2>/dev/null");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  for (const char* key : {"\"ontology_mb\"", "\"raw_mb\"", "\"triples\"", "\"materialise_seconds\"",
+                          "\"incremental_sample_seconds\""}) {
+    EXPECT_THAT(json.output, HasSubstr(key));
+  }
+}
+
+TEST(CliKb, ScaleRefusesBadSizesAndAMissingOntologyWithExitTwo) {
+  EXPECT_EQ(faultbench("kb scale --sizes 0.2,x").exit_code, 2);
+  const Result negative = faultbench("kb scale --sizes=0.2,-1");
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_THAT(negative.output, HasSubstr("sizes must be positive"));
+  const Result missing = faultbench("kb scale --sizes 0.2 --ontology /nonexistent/j.ttl");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.output, HasSubstr("/nonexistent/j.ttl"));
+}

@@ -23,3 +23,10 @@ add_executable(faultbench_bench_kb kb_bench.cc kb_rasqal_engine_bench.cc)
 target_link_libraries(faultbench_bench_kb
   PRIVATE faultbench::kb PkgConfig::RASQAL benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_kb PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+
+# `faultbench kb scale` as a benchmark: the Jackal ontology populated to 0.343 MB and 4 MB of
+# Turtle, materialised; one more telemetry row reasoned on incrementally.
+add_executable(faultbench_bench_kb_scale kb_scale_bench.cc)
+target_link_libraries(faultbench_bench_kb_scale
+  PRIVATE faultbench::diagnosis benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_kb_scale PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")

@@ -462,5 +462,45 @@ TEST_F(JackalOntology, DeclaresTheComponentKindsDisjoint) {
   EXPECT_TRUE(holds(j("LidarLossFault"), owl("disjointWith"), j("ImuLossFault")));
 }
 
+// The project's reasoner agrees with Konclude (the kb.JackalOntologyKonclude* tests): the
+// ontology and a stream of readings are consistent; a wheel typed as a motor, or one message
+// with two temperatures, is not — and the clash names its facts.
+TEST_F(JackalOntology, IsConsistentForTheProjectsReasonerAndStaysSoWithReadings) {
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+  const Term temperature = Term::iri(kJackal + "has_feedback_l_m_temperature");
+  std::vector<Triple> readings;
+  for (int i = 0; i < 50; ++i) {
+    const TermId obs = store_.intern(
+        Term::iri(std::string(kJackal).append("obs_stream_").append(std::to_string(i))));
+    readings.push_back({obs, store_.intern(temperature),
+                        store_.intern(Term::literal(std::to_string(30 + i % 7), kXsdDouble))});
+  }
+  reasoner_.add(Graph::kLive, readings);
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+}
+
+TEST_F(JackalOntology, AWheelTypedAsAMotorIsAClashNamingItsFacts) {
+  const Triple motor{j("front_left_wheel"), rdf("type"), j("Motor")};
+  reasoner_.add(Graph::kAsserted, {motor});
+  ASSERT_FALSE(reasoner_.inconsistencies().empty());
+  bool named = false;
+  for (const Inconsistency& clash : reasoner_.inconsistencies()) {
+    named |= std::find(clash.facts.begin(), clash.facts.end(), motor) != clash.facts.end();
+  }
+  EXPECT_TRUE(named);
+  reasoner_.remove(Graph::kAsserted, {motor});
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+}
+
+TEST_F(JackalOntology, TwoTemperaturesInOneMessageClash) {
+  const TermId obs = j("obs_double");
+  const TermId temperature = j("has_feedback_l_m_temperature");
+  reasoner_.add(Graph::kLive,
+                {{obs, temperature, store_.intern(Term::literal("31.5", kXsdDouble))},
+                 {obs, temperature, store_.intern(Term::literal("32.5", kXsdDouble))}});
+  ASSERT_EQ(reasoner_.inconsistencies().size(), 1u);
+  EXPECT_EQ(reasoner_.inconsistencies().front().rule, "dt-diff");
+}
+
 }  // namespace
 }  // namespace faultbench::kb
