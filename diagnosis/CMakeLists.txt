@@ -1,6 +1,8 @@
-# The diagnoser: the learning tier's models turned into the knowledge tier's rules, and the
-# experiments that couple the two. It knows nothing of the simulator.
+# The diagnoser: telemetry -> features -> the learning tier -> the knowledge tier -> diagnosis
+# events, scored against the ground truth; and the experiments that couple the two tiers. It
+# reads telemetry as robots/ messages and knows nothing of the simulator.
 add_library(faultbench_diagnosis
+  diagnosis_event.cc
   glass_experiment.cc
   glass_ontology.cc
   kb_scale.cc
@@ -8,4 +10,4 @@ add_library(faultbench_diagnosis
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})
-target_link_libraries(faultbench_diagnosis PUBLIC faultbench::ml faultbench::kb)
+target_link_libraries(faultbench_diagnosis PUBLIC faultbench::robots faultbench::ml faultbench::kb)
