@@ -5,6 +5,7 @@ add_library(faultbench_robots
   robot_params.cc
   telemetry_bus.cc
   telemetry_csv.cc
+  telemetry_csv_reader.cc
 )
 add_library(faultbench::robots ALIAS faultbench_robots)
 target_include_directories(faultbench_robots PUBLIC ${FAULTBENCH_ROOT})

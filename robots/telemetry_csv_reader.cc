@@ -1,0 +1,353 @@
+#include "robots/telemetry_csv_reader.h"
+
+#include <algorithm>
+#include <charconv>
+#include <concepts>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <unordered_map>
+
+#include "base/error.h"
+#include "robots/message_fields.h"
+#include "robots/telemetry_csv.h"
+#include "robots/topics.h"
+
+namespace faultbench::robots {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string at_line(const std::string& file, std::size_t line) {
+  return std::string(file).append(":").append(std::to_string(line));
+}
+
+// How many columns prefix0 suffix, prefix1 suffix, ... the header has.
+std::size_t count_indexed(const std::unordered_map<std::string, std::size_t>& columns,
+                          const std::string& prefix, const std::string& suffix) {
+  std::size_t n = 0;
+  while (columns.count(prefix + std::to_string(n) + suffix)) ++n;
+  return n;
+}
+
+// Sizes the message arrays of a message as the header's columns say.
+struct ArraySizer {
+  const std::unordered_map<std::string, std::size_t>& columns;
+
+  void operator()(GoalStatusArray& m) const {
+    m.status_list.resize(count_indexed(columns, "field.status_list", ".status"));
+  }
+  void operator()(DiagnosticArray& m) const {
+    m.status.resize(count_indexed(columns, "field.status", ".level"));
+    for (std::size_t i = 0; i < m.status.size(); ++i) {
+      const std::string prefix = std::string("field.status").append(std::to_string(i));
+      m.status[i].values.resize(count_indexed(columns, prefix + ".values", ".key"));
+    }
+  }
+  void operator()(PointCloud2& m) const {
+    m.fields.resize(count_indexed(columns, "field.fields", ".name"));
+  }
+  template <class M>
+  void operator()(M&) const {}
+};
+
+// Finds the column of every scalar field, in visitor order; sizes vectors of scalars by the
+// header's columns.
+struct PlanVisitor {
+  const std::unordered_map<std::string, std::size_t>& columns;
+  const std::string& file;
+  std::vector<std::size_t>& plan;
+  std::vector<std::string> prefix{"field."};
+
+  void column(const std::string& name) {
+    const std::string full = prefix.back() + name;
+    const auto it = columns.find(full);
+    if (it == columns.end()) {
+      throw base::InputError(at_line(file, 1).append(": missing column ").append(full));
+    }
+    plan.push_back(it->second);
+  }
+  template <class T>
+  void operator()(const char* name, T&) {
+    column(name);
+  }
+  template <class T, std::size_t N>
+  void operator()(const char* name, std::array<T, N>&) {
+    for (std::size_t i = 0; i < N; ++i) column(name + std::to_string(i));
+  }
+  template <class T>
+  void operator()(const char* name, std::vector<T>& values) {
+    values.resize(count_indexed(columns, prefix.back() + name, ""));
+    for (std::size_t i = 0; i < values.size(); ++i) column(name + std::to_string(i));
+  }
+  void enter(const char* name) { prefix.push_back(prefix.back() + name + "."); }
+  void enter(const char* name, std::size_t index) {
+    prefix.push_back(prefix.back() + name + std::to_string(index) + ".");
+  }
+  void leave() { prefix.pop_back(); }
+};
+
+template <class T>
+bool parse_number(const std::string& text, T& out) {
+  if constexpr (std::floating_point<T>) {
+    // std::from_chars takes no leading '+', and reads inf, -inf and nan as written.
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    if (begin != end && *begin == '+') ++begin;
+    const auto r = std::from_chars(begin, end, out);
+    return r.ec == std::errc() && r.ptr == end && begin != end;
+  } else {
+    long long wide = 0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), wide);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || text.empty()) return false;
+    if (wide < static_cast<long long>(std::numeric_limits<T>::min()) ||
+        wide > static_cast<long long>(std::numeric_limits<T>::max())) {
+      return false;
+    }
+    out = static_cast<T>(wide);
+    return true;
+  }
+}
+
+// Fills the scalar fields from the row's cells, following the plan.
+struct ApplyVisitor {
+  const std::vector<std::string>& cells;
+  const std::vector<std::size_t>& plan;
+  const std::vector<std::string>& names;
+  const std::string& where;
+  std::size_t next = 0;
+
+  [[noreturn]] void bad(std::size_t column, const char* what) const {
+    throw base::InputError(std::string(where)
+                               .append(": column ")
+                               .append(names[column])
+                               .append(": '")
+                               .append(cells[column])
+                               .append("' is not ")
+                               .append(what));
+  }
+  void scalar(bool& v, std::size_t c) const {
+    const std::string& s = cells[c];
+    if (s == "True" || s == "true" || s == "1") {
+      v = true;
+    } else if (s == "False" || s == "false" || s == "0") {
+      v = false;
+    } else {
+      bad(c, "a boolean");
+    }
+  }
+  void scalar(std::string& v, std::size_t c) const { v = cells[c]; }
+  template <class T>
+  void scalar(T& v, std::size_t c) const {
+    if (!parse_number(cells[c], v)) bad(c, "a number");
+  }
+  template <class T>
+  void operator()(const char*, T& v) {
+    scalar(v, plan[next++]);
+  }
+  template <class T, std::size_t N>
+  void operator()(const char*, std::array<T, N>& values) {
+    for (T& v : values) scalar(v, plan[next++]);
+  }
+  template <class T>
+  void operator()(const char*, std::vector<T>& values) {
+    for (auto&& v : values) {
+      T value{};
+      scalar(value, plan[next++]);
+      v = value;
+    }
+  }
+  void enter(const char*) {}
+  void enter(const char*, std::size_t) {}
+  void leave() {}
+};
+
+// Reads one CSV record: a line, joined with the next while a quote is open.
+bool read_record(std::istream& in, std::string& record, std::size_t& line) {
+  if (!std::getline(in, record)) return false;
+  ++line;
+  auto open_quotes = [](const std::string& s) {
+    return std::count(s.begin(), s.end(), '"') % 2 != 0;
+  };
+  std::string more;
+  while (open_quotes(record) && std::getline(in, more)) {
+    ++line;
+    record.append("\n").append(more);
+  }
+  if (!record.empty() && record.back() == '\r') record.pop_back();
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  if (quoted) throw base::InputError(where + ": unterminated quote");
+  return cells;
+}
+
+const std::vector<KnownTopic>& known_topics() {
+  static const std::vector<KnownTopic> kTopics = {
+      {topics::kCmdDrive, Drive{}},
+      {topics::kCmdVel, Twist{}},
+      {topics::kVelocityControllerCmdVel, Twist{}},
+      {topics::kWheelOdom, Odometry{}},
+      {topics::kOdometryFiltered, Odometry{}},
+      {topics::kFeedback, Feedback{}},
+      {topics::kStatus, Status{}},
+      {topics::kImu, Imu{}},
+      {topics::kScan, LaserScan{}},
+      {topics::kPoints, PointCloud2{}},
+      {topics::kAmclPose, PoseWithCovarianceStamped{}},
+      {topics::kMoveBaseStatus, GoalStatusArray{}},
+      {topics::kMoveBaseCurrentGoal, PoseStamped{}},
+      {topics::kMoveBaseFeedback, MoveBaseActionFeedback{}},
+      {topics::kMoveBaseResult, MoveBaseActionResult{}},
+      {topics::kDiagnostics, DiagnosticArray{}},
+      {topics::kGroundTruth, Odometry{}},
+  };
+  return kTopics;
+}
+
+std::optional<AnyMessage> topic_prototype(const std::string& topic) {
+  for (const KnownTopic& t : known_topics()) {
+    if (t.topic == topic) return t.prototype;
+  }
+  return std::nullopt;
+}
+
+TopicCsvParser::TopicCsvParser(const AnyMessage& prototype, const std::vector<std::string>& columns,
+                               const std::string& file)
+    : prototype_(prototype), columns_(columns), file_(file) {
+  if (columns.empty() || columns.front() != "%time") {
+    throw base::InputError(at_line(file, 1).append(": the first column must be %time"));
+  }
+  std::unordered_map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < columns.size(); ++i) index.emplace(columns[i], i);
+  std::visit(ArraySizer{index}, prototype_);
+  PlanVisitor v{index, file, plan_};
+  std::visit([&](auto& m) { visit_fields(v, m); }, prototype_);
+}
+
+TopicMessage TopicCsvParser::parse(const std::string& topic, const std::string& row,
+                                   std::size_t line) const {
+  const std::string where = at_line(file_, line);
+  const std::vector<std::string> cells = split_csv_line(row, where);
+  if (cells.size() != columns_.size()) {
+    throw base::InputError(std::string(where)
+                               .append(": ")
+                               .append(std::to_string(cells.size()))
+                               .append(" cells, the header has ")
+                               .append(std::to_string(columns_.size())));
+  }
+  TopicMessage out{topic, 0, prototype_};
+  if (!parse_number(cells[0], out.time_ns)) {
+    throw base::InputError(
+        std::string(where).append(": %time '").append(cells[0]).append("' is not an integer"));
+  }
+  ApplyVisitor v{cells, plan_, columns_, where};
+  std::visit([&](auto& m) { visit_fields(v, m); }, out.message);
+  return out;
+}
+
+struct TelemetryCsvReader::TopicFile {
+  std::string topic;
+  std::string path;
+  std::ifstream in;
+  std::optional<TopicCsvParser> parser;
+  std::size_t line = 1;  // the header's
+  std::optional<TopicMessage> head;
+
+  void advance() {
+    head.reset();
+    std::string record;
+    while (read_record(in, record, line)) {
+      if (record.empty()) continue;
+      head = parser->parse(topic, record, line);
+      return;
+    }
+    if (in.bad()) throw base::InputError(path + ": read failed");
+  }
+};
+
+TelemetryCsvReader::TelemetryCsvReader(const std::string& directory, std::set<std::string> topics) {
+  std::error_code ec;
+  if (!fs::is_directory(directory, ec)) {
+    throw base::InputError(directory + ": not a telemetry directory");
+  }
+  std::set<std::string> matched;
+  for (const KnownTopic& known : known_topics()) {
+    const std::string name = topic_csv_filename(known.topic);
+    const fs::path path = fs::path(directory) / name;
+    if (!fs::exists(path)) continue;
+    matched.insert(name);
+    if (!topics.empty() && !topics.count(known.topic)) continue;
+    auto file = std::make_unique<TopicFile>();
+    file->topic = known.topic;
+    file->path = path.string();
+    file->in.open(path, std::ios::binary);
+    if (!file->in) throw base::InputError(file->path + ": cannot open");
+    std::string header;
+    std::size_t line = 0;
+    if (!read_record(file->in, header, line)) {
+      notes_.push_back(name + ": empty, skipped");
+      continue;
+    }
+    file->parser.emplace(known.prototype, split_csv_line(header, at_line(file->path, 1)),
+                         file->path);
+    file->advance();
+    files_.push_back(std::move(file));
+  }
+  std::vector<std::string> others;
+  for (const auto& entry : fs::directory_iterator(directory, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".csv" && !matched.count(name)) others.push_back(name);
+  }
+  std::sort(others.begin(), others.end());
+  for (const std::string& name : others) notes_.push_back(name + ": unknown topic, skipped");
+}
+
+TelemetryCsvReader::~TelemetryCsvReader() = default;
+
+std::optional<TopicMessage> TelemetryCsvReader::next() {
+  TopicFile* best = nullptr;
+  for (const auto& file : files_) {
+    if (file->head && (best == nullptr || file->head->time_ns < best->head->time_ns)) {
+      best = file.get();
+    }
+  }
+  if (best == nullptr) return std::nullopt;
+  std::optional<TopicMessage> out = std::move(best->head);
+  best->advance();
+  return out;
+}
+
+std::vector<std::string> TelemetryCsvReader::topics() const {
+  std::vector<std::string> out;
+  for (const auto& file : files_) out.push_back(file->topic);
+  return out;
+}
+
+}  // namespace faultbench::robots
