@@ -3,6 +3,7 @@
 # reads telemetry as robots/ messages and knows nothing of the simulator.
 add_library(faultbench_diagnosis
   diagnosis_event.cc
+  features.cc
   glass_experiment.cc
   glass_ontology.cc
   kb_scale.cc
