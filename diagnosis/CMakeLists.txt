@@ -2,13 +2,16 @@
 # events, scored against the ground truth; and the experiments that couple the two tiers. It
 # reads telemetry as robots/ messages and knows nothing of the simulator.
 add_library(faultbench_diagnosis
+  dataset.cc
   diagnosis_event.cc
   features.cc
   glass_experiment.cc
+  telemetry_run.cc
   glass_ontology.cc
   kb_scale.cc
   tree_to_rules.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})
-target_link_libraries(faultbench_diagnosis PUBLIC faultbench::robots faultbench::ml faultbench::kb)
+target_link_libraries(faultbench_diagnosis PUBLIC faultbench::robots faultbench::ml faultbench::kb
+  PRIVATE nlohmann_json::nlohmann_json)

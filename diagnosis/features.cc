@@ -315,6 +315,20 @@ std::vector<FeatureDefinition> feature_definitions(FeatureSetKind kind) {
   return out;
 }
 
+std::set<std::string> feature_topics(FeatureSetKind kind) {
+  std::set<std::string> out;
+  for (const FeatureSpec& s : specs_of(kind)) {
+    if (s.op == Op::kAge || s.op == Op::kRate) {
+      out.insert(s.a);
+      continue;
+    }
+    for (const ChannelSpec& c : channel_specs()) {
+      if (c.name == std::string(s.a) || (s.b && c.name == std::string(s.b))) out.insert(c.topic);
+    }
+  }
+  return out;
+}
+
 std::string feature_fingerprint(FeatureSetKind kind, const FeatureParams& params) {
   std::uint64_t hash = 14695981039346656037ull;
   auto mix = [&](const std::string& text) {
@@ -391,9 +405,13 @@ struct FeatureExtractor::State {
     if (tick_ns <= 0) throw base::InputError("feature parameter tick_hz is too high");
     rate_window_ns = std::llround(params.rate_window_s * kNsPerS);
     mean_window_ns = std::llround(params.residual_window_s * kNsPerS);
+    // Every channel has a slot (features refer to them by index); only the set's topics feed.
+    const std::set<std::string> used = feature_topics(kind);
     for (const ChannelSpec& c : channel_specs()) {
       channels.push_back({c.read, kNaN, {}});
-      topics[topic_of(c.topic)].channels.push_back(static_cast<int>(channels.size() - 1));
+      if (used.count(c.topic)) {
+        topics[topic_of(c.topic)].channels.push_back(static_cast<int>(channels.size() - 1));
+      }
     }
     for (const FeatureSpec& s : specs_of(kind)) {
       Feature f{s.op, -1, -1};

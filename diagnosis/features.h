@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct FeatureRow {
 
 // The ordered definitions of a feature set.
 std::vector<FeatureDefinition> feature_definitions(FeatureSetKind kind);
+
+// The topics a feature set reads (a recorded run needs only these files).
+std::set<std::string> feature_topics(FeatureSetKind kind);
 
 // A stable identity of a set and its parameters: "<name>-<16 hex digits>", a 64-bit FNV-1a hash
 // of the names, units and parameters. A model trained on one fingerprint must refuse another.

@@ -17,3 +17,5 @@ if(FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
 endif()
 faultbench_add_test(diagnosis_features_test SOURCES features_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)

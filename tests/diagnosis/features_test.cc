@@ -78,6 +78,10 @@ TEST(FeatureDefinitions, ThePaperSetIsTheThreeTopicsAndTheExtendedSetBeginsWithI
             (std::vector<std::string>{"cmd_drive_left", "cmd_drive_right", "move_base_status",
                                       "odom_x", "odom_y", "odom_yaw", "odom_vx", "odom_wz",
                                       "cmd_drive_age_s", "move_base_status_age_s", "odom_age_s"}));
+  EXPECT_EQ(feature_topics(FeatureSetKind::kPaper),
+            (std::set<std::string>{topics::kCmdDrive, topics::kMoveBaseStatus,
+                                   topics::kOdometryFiltered}));
+  EXPECT_FALSE(feature_topics(FeatureSetKind::kExtended).count(topics::kGroundTruth));
   ASSERT_GT(extended.size(), paper.size() + 20);
   std::set<std::string> unique;
   for (std::size_t i = 0; i < extended.size(); ++i) {

@@ -1,0 +1,101 @@
+#include "diagnosis/telemetry_run.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "base/error.h"
+#include "diagnosis/diagnosis_event.h"
+#include "robots/telemetry_csv_reader.h"
+
+namespace faultbench::diagnosis {
+
+namespace {
+
+constexpr double kNsPerS = 1e9;
+
+std::int64_t ns_of_seconds(double s) { return std::llround(s * kNsPerS); }
+
+// The value at key of a JSON object, or an InputError naming the file and the key path.
+const nlohmann::json& required(const nlohmann::json& j, const std::string& key,
+                               const std::string& file, const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) {
+    throw base::InputError(file + ": missing key " + path + key);
+  }
+  return j.at(key);
+}
+
+template <class T>
+T typed(const nlohmann::json& j, const std::string& file, const std::string& key_path) {
+  try {
+    return j.get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw base::InputError(file + ": key " + key_path + " has the wrong type");
+  }
+}
+
+}  // namespace
+
+bool GroundTruthFault::active(std::int64_t t_ns) const {
+  if (!onset_ns || t_ns < *onset_ns) return false;
+  if (end_ns && t_ns >= *end_ns) return false;
+  if (on_ns && off_ns && *on_ns + *off_ns > 0)
+    return (t_ns - *onset_ns) % (*on_ns + *off_ns) < *on_ns;
+  return true;
+}
+
+std::string label_at(const RunGroundTruth& truth, std::int64_t t_ns) {
+  for (const GroundTruthFault& f : truth.faults) {
+    if (f.active(t_ns)) return f.label;
+  }
+  return kNormal;
+}
+
+RunGroundTruth read_ground_truth(const std::string& run_directory) {
+  const std::string file = run_directory + "/run.json";
+  std::ifstream in(file);
+  if (!in) throw base::InputError(file + ": cannot open");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw base::InputError(file + ": not JSON: " + e.what());
+  }
+  RunGroundTruth out;
+  const auto& scenario = required(j, "scenario", file, "");
+  out.scenario =
+      typed<std::string>(required(scenario, "name", file, "scenario."), file, "scenario.name");
+  out.seed = typed<std::uint64_t>(required(j, "seed", file, ""), file, "seed");
+  out.duration_ns =
+      ns_of_seconds(typed<double>(required(j, "duration_s", file, ""), file, "duration_s"));
+  const auto& faults = required(j, "faults", file, "");
+  if (!faults.is_array()) throw base::InputError(file + ": key faults is not a list");
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const std::string at = std::string("faults[").append(std::to_string(i)).append("].");
+    const auto& f = faults[i];
+    GroundTruthFault g;
+    g.type = typed<std::string>(required(f, "type", file, at), file, at + "type");
+    g.label = typed<std::string>(required(f, "label", file, at), file, at + "label");
+    const auto& onset = required(f, "onset_ns", file, at);
+    if (!onset.is_null()) g.onset_ns = typed<std::int64_t>(onset, file, at + "onset_ns");
+    if (f.contains("end_s")) {
+      g.end_ns = ns_of_seconds(typed<double>(f.at("end_s"), file, at + "end_s"));
+    }
+    if (f.contains("intermittent")) {
+      const auto& p = f.at("intermittent");
+      const std::string ip = at + "intermittent.";
+      g.on_ns = ns_of_seconds(typed<double>(required(p, "on_s", file, ip), file, ip + "on_s"));
+      g.off_ns = ns_of_seconds(typed<double>(required(p, "off_s", file, ip), file, ip + "off_s"));
+    }
+    out.faults.push_back(g);
+  }
+  return out;
+}
+
+void replay_recorded_run(const std::string& run_directory, const std::set<std::string>& topics,
+                         const std::function<void(const robots::TopicMessage&)>& handler) {
+  robots::TelemetryCsvReader reader(run_directory, topics);
+  while (auto msg = reader.next()) handler(*msg);
+}
+
+}  // namespace faultbench::diagnosis

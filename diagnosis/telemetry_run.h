@@ -1,0 +1,49 @@
+#pragma once
+// A run as the diagnosis tier sees it: its ground-truth fault schedule (from the runner live, or
+// from a recorded run's run.json) and its messages replayed from the recorded CSVs.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "robots/messages.h"
+
+namespace faultbench::diagnosis {
+
+// One injected fault as the ground truth gives it.
+struct GroundTruthFault {
+  std::string type;                           // lidar_loss, ... (docs/scenarios.md)
+  std::string label;                          // AbNormalFlatyre, ...
+  std::optional<std::int64_t> onset_ns;       // absent: the run ended first
+  std::optional<std::int64_t> end_ns;         // absent: lasts to the end of the run
+  std::optional<std::int64_t> on_ns, off_ns;  // intermittent: on for on_ns, off for off_ns
+
+  // Whether the fault acts at t (ns): from onset, before its end, in an `on` phase; the same
+  // rule the simulator applies (sim::ScheduledFault::active).
+  bool active(std::int64_t t_ns) const;
+};
+
+struct RunGroundTruth {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::int64_t duration_ns = 0;  // the mission's simulated duration
+  std::vector<GroundTruthFault> faults;
+};
+
+// The label of a data row at t: the label of the first fault of the schedule active at t, else
+// diagnosis::kNormal. Off phases of an intermittent fault are Normal: the fault is not acting.
+std::string label_at(const RunGroundTruth& truth, std::int64_t t_ns);
+
+// Reads run.json of a recorded run directory. Throws base::InputError naming the file and the
+// key when it is missing or of the wrong type.
+RunGroundTruth read_ground_truth(const std::string& run_directory);
+
+// Replays the recorded messages of `topics` (every known topic when empty) in the reader's time
+// order (robots/telemetry_csv_reader.h). Throws base::InputError on malformed files.
+void replay_recorded_run(const std::string& run_directory, const std::set<std::string>& topics,
+                         const std::function<void(const robots::TopicMessage&)>& handler);
+
+}  // namespace faultbench::diagnosis
