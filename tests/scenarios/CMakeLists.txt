@@ -4,3 +4,6 @@ faultbench_add_test(scenarios_test
 faultbench_add_test(scenario_regression_test
   SOURCES scenario_regression_test.cc recorded_run.cc
   LIBS faultbench::scenarios)
+# Short runs of two scenarios made into data sets (about 1 s).
+faultbench_add_test(scenarios_training_datasets_test SOURCES training_datasets_test.cc
+  LIBS faultbench::scenarios)

@@ -1,0 +1,164 @@
+// Short runs of two shipped scenarios turned into the reference experiment's data sets: labels
+// switch at the recorded onset tick, each label block splits 80/20, the ARFF files load back,
+// and the live and recorded-CSV paths give identical rows.
+
+#include "scenarios/training_datasets.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "diagnosis/diagnosis_event.h"
+#include "ml/arff.h"
+#include "scenarios/scenario_loader.h"
+
+namespace faultbench::scenarios {
+
+namespace {
+
+namespace fs = std::filesystem;
+using diagnosis::FeatureSetKind;
+using diagnosis::LabelledRun;
+
+constexpr double kOnset = 4.03;     // s: between two ticks
+constexpr double kDuration = 12.0;  // s
+
+ScenarioSpec shipped(const std::string& name, const DatasetRunOptions& options) {
+  return with_options(
+      load_scenario(std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios/" + name + ".yaml"), options);
+}
+
+void expect_same_rows(const LabelledRun& a, const LabelledRun& b) {
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.fingerprint, b.fingerprint);
+  for (std::size_t r = 0; r < a.rows.size(); ++r) {
+    ASSERT_EQ(a.rows[r].time_ns, b.rows[r].time_ns) << r;
+    for (std::size_t c = 0; c < a.rows[r].values.size(); ++c) {
+      const double x = a.rows[r].values[c], y = b.rows[r].values[c];
+      ASSERT_TRUE((std::isnan(x) && std::isnan(y)) || x == y)
+          << "row " << r << " feature " << c << ": live " << x << ", recorded " << y;
+    }
+  }
+}
+
+struct TwoScenarios : ::testing::Test {
+  static void SetUpTestSuite() {
+    root = ::testing::TempDir() + "/training_datasets";
+    fs::remove_all(root);
+    DatasetRunOptions options;
+    options.seed = 5;
+    options.duration = kDuration;
+    options.onset_time = kOnset;
+    for (const std::string name : {"flatyre_jackal", "baseline_jackal"}) {
+      live[name] = labelled_live_run(shipped(name, options), options, root + "/" + name);
+    }
+  }
+  static inline std::string root;
+  static inline std::map<std::string, std::vector<LabelledRun>> live;  // [paper, extended]
+};
+
+}  // namespace
+
+TEST_F(TwoScenarios, LabelsSwitchAtTheFirstTickAtOrAfterTheRecordedOnset) {
+  const diagnosis::RunGroundTruth truth = diagnosis::read_ground_truth(root + "/flatyre_jackal");
+  ASSERT_EQ(truth.faults.size(), 1u);
+  ASSERT_TRUE(truth.faults[0].onset_ns);
+  const std::int64_t onset = *truth.faults[0].onset_ns;
+  EXPECT_EQ(onset, std::llround(kOnset * 1e9));
+  for (const LabelledRun& run : live.at("flatyre_jackal")) {
+    // The first messages come after the first physics step: ticks 0.1, 0.2, ... 12 s.
+    ASSERT_EQ(run.rows.size(), 120u);
+    EXPECT_EQ(run.rows.front().time_ns, 100'000'000);
+    std::size_t switched = 0;
+    for (std::size_t r = 0; r < run.rows.size(); ++r) {
+      const bool faulty = run.rows[r].time_ns >= onset;
+      EXPECT_EQ(run.labels[r], faulty ? "AbNormalFlatyre" : diagnosis::kNormal) << r;
+      if (!faulty) switched = r + 1;
+    }
+    EXPECT_EQ(run.rows[switched].time_ns, 4'100'000'000);
+  }
+  for (const LabelledRun& run : live.at("baseline_jackal")) {
+    for (const std::string& label : run.labels) EXPECT_EQ(label, diagnosis::kNormal);
+  }
+}
+
+TEST_F(TwoScenarios, TheRecordedCsvsGiveTheRowsOfTheLiveRun) {
+  for (const auto& [name, runs] : live) {
+    expect_same_rows(runs[0],
+                     diagnosis::labelled_recorded_run(root + "/" + name, FeatureSetKind::kPaper));
+    expect_same_rows(
+        runs[1], diagnosis::labelled_recorded_run(root + "/" + name, FeatureSetKind::kExtended));
+  }
+}
+
+TEST_F(TwoScenarios, TheFeaturesSeeTheRunsTelemetry) {
+  const LabelledRun& extended = live.at("flatyre_jackal")[1];
+  const auto defs = diagnosis::feature_definitions(FeatureSetKind::kExtended);
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < defs.size(); ++i) {
+      if (defs[i].name == name) return i;
+    }
+    return defs.size();
+  };
+  const auto& last = extended.rows.back().values;
+  EXPECT_NEAR(last[column("imu_rate_hz")], 50.0, 1.0);
+  EXPECT_NEAR(last[column("scan_rate_hz")], 10.0, 1.0);
+  EXPECT_LT(last[column("cmd_drive_age_s")], 0.05);
+  EXPECT_GT(last[column("scan_valid_fraction")], 0.5);
+  EXPECT_FALSE(std::isnan(last[column("move_base_status")]));
+}
+
+TEST_F(TwoScenarios, GroupedDataSetsSplitEightyTwentyAndLoadBackFromArff) {
+  std::map<FeatureSetKind, std::vector<LabelledRun>> runs;
+  for (const auto& [name, by_kind] : live) {
+    runs[FeatureSetKind::kPaper].push_back(by_kind[0]);
+    runs[FeatureSetKind::kExtended].push_back(by_kind[1]);
+  }
+  const auto paths = write_reference_datasets(runs, root + "/datasets");
+  ASSERT_EQ(paths.size(), 8u);
+  for (const auto& [kind, set_runs] : runs) {
+    std::size_t train = 0, test = 0;
+    for (const LabelledRun& run : set_runs) {
+      const auto split = diagnosis::split_run(run);
+      train += split.train.size();
+      test += split.test.size();
+    }
+    // Baseline: 120 Normal rows -> 96 / 24. Flatyre: 40 Normal -> 32 / 8, 80 faulty -> 64 / 16.
+    EXPECT_EQ(train, 96u + 32u + 64u);
+    EXPECT_EQ(test, 24u + 8u + 16u);
+    const std::string stem = root + "/datasets/" + diagnosis::feature_set_name(kind);
+    const ml::Dataset train_set = ml::read_arff(stem + "-train.arff");
+    const ml::Dataset test_set = ml::read_arff(stem + "-test.arff");
+    EXPECT_EQ(train_set.num_rows(), train);
+    EXPECT_EQ(test_set.num_rows(), test);
+    EXPECT_EQ(train_set.num_attributes(), diagnosis::feature_definitions(kind).size() + 1);
+    EXPECT_EQ(train_set.class_attribute().values, diagnosis::dataset_class_labels());
+    const auto flatyre = *train_set.class_attribute().index_of("AbNormalFlatyre");
+    std::size_t faulty = 0;
+    for (std::size_t r = 0; r < train_set.num_rows(); ++r) {
+      faulty += static_cast<std::size_t>(train_set.class_of(r)) == flatyre ? 1 : 0;
+    }
+    EXPECT_EQ(faulty, 64u);
+  }
+}
+
+// Weka itself reads the files, when it is installed (Debian's `weka` package).
+TEST_F(TwoScenarios, WekaReadsTheArffFiles) {
+  const std::string jar = "/usr/share/java/weka.jar";
+  if (!fs::exists(jar) || std::system("java -version > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "Weka or Java is not installed";
+  }
+  std::map<FeatureSetKind, std::vector<LabelledRun>> runs;
+  runs[FeatureSetKind::kExtended] = {live.at("flatyre_jackal")[1], live.at("baseline_jackal")[1]};
+  const auto paths = write_reference_datasets(runs, root + "/weka");
+  for (const std::string& arff : {paths[0], paths[1]}) {
+    const std::string command =
+        "java -cp " + jar + " weka.core.Instances " + arff + " > " + arff + ".summary 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  }
+}
+
+}  // namespace faultbench::scenarios
