@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "diagnosis/diagnosis_event.h"
 #include "ml/arff.h"
@@ -154,10 +155,21 @@ TEST_F(TwoScenarios, WekaReadsTheArffFiles) {
   std::map<FeatureSetKind, std::vector<LabelledRun>> runs;
   runs[FeatureSetKind::kExtended] = {live.at("flatyre_jackal")[1], live.at("baseline_jackal")[1]};
   const auto paths = write_reference_datasets(runs, root + "/weka");
+  // Weka exits 0 even on a file it cannot parse: its summary must give the row count.
   for (const std::string& arff : {paths[0], paths[1]}) {
+    const std::string summary = arff + ".summary";
     const std::string command =
-        "java -cp " + jar + " weka.core.Instances " + arff + " > " + arff + ".summary 2>&1";
-    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+        "java -cp " + jar + " weka.core.Instances " + arff + " > " + summary + " 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(summary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t rows = ml::read_arff(arff).num_rows();
+    EXPECT_NE(text.find("Num Instances:  " + std::to_string(rows) + "\n"), std::string::npos)
+        << text;
+    const std::size_t columns =
+        diagnosis::feature_definitions(FeatureSetKind::kExtended).size() + 1;
+    EXPECT_NE(text.find("Num Attributes: " + std::to_string(columns) + "\n"), std::string::npos)
+        << text;
   }
 }
 
