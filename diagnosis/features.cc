@@ -219,7 +219,6 @@ const std::vector<FeatureSpec>& extended_only_specs() {
       {"amcl_age_s", "s", "time since the last accepted scan match (amcl_pose)", Op::kAge,
        topics::kAmclPose},
       {"amcl_cov_x", "m^2", "amcl_pose covariance of x", Op::kHeld, "amcl.cov_x"},
-      {"odom_cov_x", "m^2", "odometry/filtered pose covariance of x", Op::kHeld, "odom.cov_x"},
       {"odom_cov_yaw", "rad^2", "odometry/filtered pose covariance of yaw", Op::kHeld,
        "odom.cov_yaw"},
       {"current_left", "A", "mean left motor current (feedback) over the window", Op::kMean,
