@@ -210,6 +210,21 @@ TEST(TelemetryCsvReader, SkipsUnknownTopicsWithANoteAndReadsOnlyTheTopicsAsked) 
   EXPECT_EQ(read_all(some).size(), 1u);
 }
 
+TEST(TelemetryCsvReader, IgnoresColumnsTheMessageDoesNotHaveInAnyOrder) {
+  const std::string dir = fresh_dir("extra_columns");
+  write_file(dir + "/cmd_drive.csv",
+             "%time,field.drivers1,field.extra,field.mode,field.drivers0\n"
+             "7,2.5,99,1,-1.5\n");
+  TelemetryCsvReader reader(dir);
+  const auto m = reader.next();
+  ASSERT_TRUE(m);
+  const Drive& d = std::get<Drive>(m->message);
+  EXPECT_EQ(m->time_ns, 7);
+  EXPECT_EQ(d.mode, 1);
+  EXPECT_EQ(d.drivers[0], -1.5f);
+  EXPECT_EQ(d.drivers[1], 2.5f);
+}
+
 TEST(TelemetryCsvReader, ANonDirectoryIsAnInputError) {
   EXPECT_NE(input_error([] { TelemetryCsvReader reader("/nonexistent/run"); }).find("/nonexistent"),
             std::string::npos);
