@@ -146,6 +146,51 @@ TEST_F(TwoScenarios, GroupedDataSetsSplitEightyTwentyAndLoadBackFromArff) {
   }
 }
 
+// An intermittent fault with a duration: the ground truth the runner gives live is the one its
+// run.json records, and only the fault's on phases are labelled with it.
+TEST(IntermittentFault, LabelsOnlyItsOnPhasesLiveAndRecorded) {
+  DatasetRunOptions options;
+  options.duration = 8.0;
+  options.onset_time = 2.0;
+  options.kinds = {FeatureSetKind::kExtended};
+  ScenarioSpec spec = shipped("lidarIntercept_jackal", options);
+  ASSERT_EQ(spec.world.faults.size(), 1u);
+  spec.world.faults[0].intermittent_on = 1.0;
+  spec.world.faults[0].intermittent_off = 0.5;
+  spec.world.faults[0].duration = 4.0;
+  const std::string dir = ::testing::TempDir() + "/training_datasets_intermittent";
+  fs::remove_all(dir);
+  const LabelledRun live = labelled_live_run(spec, options, dir).at(0);
+  const diagnosis::RunGroundTruth truth = diagnosis::read_ground_truth(dir);
+  ASSERT_EQ(truth.faults.size(), 1u);
+  EXPECT_EQ(truth.faults[0].onset_ns, 2'000'000'000);
+  EXPECT_EQ(truth.faults[0].end_ns, 6'000'000'000);
+  EXPECT_EQ(truth.faults[0].on_ns, 1'000'000'000);
+  EXPECT_EQ(truth.faults[0].off_ns, 500'000'000);
+  EXPECT_EQ(truth.faults[0].label, "AbNormalLidarIntercept");
+  // On [2, 3) and [3.5, 4.5) and [5, 6): Normal elsewhere, after the end included.
+  for (std::size_t r = 0; r < live.rows.size(); ++r) {
+    const double t = static_cast<double>(live.rows[r].time_ns) / 1e9;
+    const bool on = (t >= 2.0 - 1e-9 && t < 3.0 - 1e-9) || (t >= 3.5 - 1e-9 && t < 4.5 - 1e-9) ||
+                    (t >= 5.0 - 1e-9 && t < 6.0 - 1e-9);
+    EXPECT_EQ(live.labels[r], on ? "AbNormalLidarIntercept" : diagnosis::kNormal) << t;
+  }
+  // The scan stops in an on phase and resumes in an off phase.
+  const auto defs = diagnosis::feature_definitions(FeatureSetKind::kExtended);
+  std::size_t scan_age = 0;
+  while (defs[scan_age].name != "scan_age_s") ++scan_age;
+  auto age_at = [&](std::int64_t t_ms) {
+    for (const auto& row : live.rows) {
+      if (row.time_ns == t_ms * 1'000'000) return row.values[scan_age];
+    }
+    return std::nan("");
+  };
+  EXPECT_GE(age_at(2900), 0.8);
+  EXPECT_LE(age_at(3400), 0.1);
+  EXPECT_GE(age_at(4400), 0.8);
+  expect_same_rows(live, diagnosis::labelled_recorded_run(dir, FeatureSetKind::kExtended));
+}
+
 // Weka itself reads the files, when it is installed (Debian's `weka` package).
 TEST_F(TwoScenarios, WekaReadsTheArffFiles) {
   const std::string jar = "/usr/share/java/weka.jar";
