@@ -30,3 +30,9 @@ add_executable(faultbench_bench_kb_scale kb_scale_bench.cc)
 target_link_libraries(faultbench_bench_kb_scale
   PRIVATE faultbench::diagnosis benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_kb_scale PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+
+# Diagnosis-tier input: features per tick for each feature set, and reading a recorded run back.
+add_executable(faultbench_bench_features features_bench.cc)
+target_link_libraries(faultbench_bench_features
+  PRIVATE faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_features PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
