@@ -1,6 +1,7 @@
 #include "diagnosis/dataset.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -48,7 +49,8 @@ RunGroundTruth fault_at(std::int64_t onset_ns, const std::string& label = "AbNor
 }
 
 std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/dataset_" + name;
+  const std::string dir =
+      ::testing::TempDir() + "/dataset_" + std::to_string(::getpid()) + "_" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

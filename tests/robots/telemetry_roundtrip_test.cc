@@ -2,6 +2,7 @@
 // the one the observer saw live.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -15,7 +16,8 @@ namespace faultbench::robots {
 
 TEST(TelemetryRoundTrip, ARecordedRunReadsBackAsTheLiveMessages) {
   namespace fs = std::filesystem;
-  const std::string dir = ::testing::TempDir() + "/telemetry_roundtrip";
+  const std::string dir =
+      ::testing::TempDir() + "/telemetry_roundtrip_" + std::to_string(::getpid());
   fs::remove_all(dir);
   scenarios::ScenarioSpec spec = scenarios::load_scenario(std::string(FAULTBENCH_SOURCE_DIR) +
                                                           "/scenarios/flatyre_jackal.yaml");

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "diagnosis/diagnosis_event.h"
 #include "ml/arff.h"
 #include "scenarios/scenario_loader.h"
@@ -45,20 +47,37 @@ void expect_same_rows(const LabelledRun& a, const LabelledRun& b) {
   }
 }
 
-struct TwoScenarios : ::testing::Test {
-  static void SetUpTestSuite() {
-    root = ::testing::TempDir() + "/training_datasets";
-    fs::remove_all(root);
+// The two runs, made once per process on first use (in the test body, so that an exception
+// fails the test; ctest runs each test in its own process, hence the process id in the path).
+struct TwoRuns {
+  std::string root;
+  std::map<std::string, std::vector<LabelledRun>> live;  // [paper, extended] per scenario
+};
+
+const TwoRuns& two_runs() {
+  static const TwoRuns runs = [] {
+    TwoRuns r;
+    r.root = ::testing::TempDir() + "/training_datasets_" + std::to_string(::getpid());
+    fs::remove_all(r.root);
     DatasetRunOptions options;
     options.seed = 5;
     options.duration = kDuration;
     options.onset_time = kOnset;
     for (const std::string name : {"flatyre_jackal", "baseline_jackal"}) {
-      live[name] = labelled_live_run(shipped(name, options), options, root + "/" + name);
+      r.live[name] = labelled_live_run(shipped(name, options), options, r.root + "/" + name);
     }
+    return r;
+  }();
+  return runs;
+}
+
+struct TwoScenarios : ::testing::Test {
+  void SetUp() override {
+    root = two_runs().root;
+    live = two_runs().live;
   }
-  static inline std::string root;
-  static inline std::map<std::string, std::vector<LabelledRun>> live;  // [paper, extended]
+  std::string root;
+  std::map<std::string, std::vector<LabelledRun>> live;
 };
 
 }  // namespace
@@ -158,7 +177,8 @@ TEST(IntermittentFault, LabelsOnlyItsOnPhasesLiveAndRecorded) {
   spec.world.faults[0].intermittent_on = 1.0;
   spec.world.faults[0].intermittent_off = 0.5;
   spec.world.faults[0].duration = 4.0;
-  const std::string dir = ::testing::TempDir() + "/training_datasets_intermittent";
+  const std::string dir =
+      ::testing::TempDir() + "/training_datasets_intermittent_" + std::to_string(::getpid());
   fs::remove_all(dir);
   const LabelledRun live = labelled_live_run(spec, options, dir).at(0);
   const diagnosis::RunGroundTruth truth = diagnosis::read_ground_truth(dir);
