@@ -165,6 +165,48 @@ TEST_F(TwoScenarios, GroupedDataSetsSplitEightyTwentyAndLoadBackFromArff) {
   }
 }
 
+// The seven reference scenarios, 6 s each with the fault at 3 s: each faulty run's rows carry its
+// own case's label from the onset on, the baselines none.
+TEST(ReferenceDatasets, TheSevenScenariosGiveTheirOwnLabels) {
+  DatasetRunOptions options;
+  options.seed = 3;
+  options.duration = 6.0;
+  options.onset_time = 3.0;
+  options.record_root = ::testing::TempDir() + "/reference_" + std::to_string(::getpid());
+  fs::remove_all(options.record_root);
+  const auto runs =
+      build_reference_datasets(std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios", options);
+  ASSERT_EQ(runs.size(), 2u);
+  const std::map<std::string, std::string> expected = {
+      {"baseline_jackal", diagnosis::kNormal},
+      {"weightedbaseline_jackal", diagnosis::kNormal},
+      {"lidarIntercept_jackal", "AbNormalLidarIntercept"},
+      {"imuIntercept_jackal", "AbNormalImuIntercept"},
+      {"odomDrift_jackal", "AbNormalOdomDrift"},
+      {"flatyre_jackal", "AbNormalFlatyre"},
+      {"unseenObstacle_jackal", "AbNormalUnseenObstacle"}};
+  for (const auto& [kind, set_runs] : runs) {
+    ASSERT_EQ(set_runs.size(), reference_scenarios().size());
+    for (std::size_t i = 0; i < set_runs.size(); ++i) {
+      const LabelledRun& run = set_runs[i];
+      EXPECT_EQ(run.scenario, reference_scenarios()[i]);
+      EXPECT_EQ(run.seed, 3u);
+      EXPECT_EQ(run.kind, kind);
+      ASSERT_EQ(run.rows.size(), 60u) << run.scenario;
+      for (std::size_t r = 0; r < run.rows.size(); ++r) {
+        const bool after = run.rows[r].time_ns >= 3'000'000'000;
+        EXPECT_EQ(run.labels[r], after ? expected.at(run.scenario) : diagnosis::kNormal)
+            << run.scenario << " row " << r;
+      }
+      EXPECT_TRUE(fs::exists(options.record_root + "/" + run.scenario + "-seed3/run.json"));
+    }
+  }
+  const auto paths = write_reference_datasets(runs, options.record_root + "/datasets");
+  ASSERT_EQ(paths.size(), 8u);
+  for (const std::string& path : paths) EXPECT_TRUE(fs::exists(path)) << path;
+  EXPECT_EQ(ml::read_arff(paths[0]).num_rows() + ml::read_arff(paths[1]).num_rows(), 7u * 60u);
+}
+
 // An intermittent fault with a duration: the ground truth the runner gives live is the one its
 // run.json records, and only the fault's on phases are labelled with it.
 TEST(IntermittentFault, LabelsOnlyItsOnPhasesLiveAndRecorded) {
