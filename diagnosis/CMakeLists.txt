@@ -3,6 +3,7 @@
 # reads telemetry as robots/ messages and knows nothing of the simulator.
 add_library(faultbench_diagnosis
   dataset.cc
+  diagnoser.cc
   diagnosis_event.cc
   features.cc
   glass_experiment.cc
