@@ -7,9 +7,9 @@ add_library(faultbench_diagnosis
   diagnosis_event.cc
   features.cc
   glass_experiment.cc
-  telemetry_run.cc
   glass_ontology.cc
   kb_scale.cc
+  telemetry_run.cc
   tree_to_rules.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
