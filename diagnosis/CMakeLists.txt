@@ -6,6 +6,7 @@ add_library(faultbench_diagnosis
   glass_experiment.cc
   glass_ontology.cc
   kb_scale.cc
+  ros_baseline.cc
   tree_to_rules.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)

@@ -4,6 +4,8 @@ faultbench_add_test(diagnosis_glass_ontology_test SOURCES glass_ontology_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_kb_scale_test SOURCES kb_scale_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_ros_baseline_test SOURCES ros_baseline_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_glass_experiment_test SOURCES glass_experiment_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 
