@@ -7,6 +7,7 @@ add_library(faultbench_diagnosis
   glass_ontology.cc
   kb_scale.cc
   ros_baseline.cc
+  scoring.cc
   tree_to_rules.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)

@@ -6,6 +6,8 @@ faultbench_add_test(diagnosis_kb_scale_test SOURCES kb_scale_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_ros_baseline_test SOURCES ros_baseline_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_scoring_test SOURCES scoring_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_glass_experiment_test SOURCES glass_experiment_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 

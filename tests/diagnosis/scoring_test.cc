@@ -1,0 +1,246 @@
+#include "diagnosis/scoring.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace faultbench::diagnosis {
+namespace {
+
+// One event per tick every period_s from start_s to end_s inclusive: class_at(time) and
+// component_at(time) say what the diagnoser says then.
+template <typename ClassAt>
+std::vector<DiagnosisEvent> stream(double start_s, double end_s, double period_s, ClassAt class_at,
+                                   std::string component = "front_right_wheel") {
+  std::vector<DiagnosisEvent> events;
+  const int n = static_cast<int>((end_s - start_s) / period_s + 0.5);
+  for (int i = 0; i <= n; ++i) {
+    DiagnosisEvent e;
+    e.time = start_s + i * period_s;
+    e.diagnoser = "two_tier";
+    e.fault_class = class_at(e.time);
+    if (e.fault_class != kNormal) e.component = component;
+    events.push_back(std::move(e));
+  }
+  return events;
+}
+
+GroundTruth flat_tyre(double onset_s = 36.2) {
+  return case_ground_truth("flatyre_jackal", onset_s, std::nullopt, 0.0, 60.0);
+}
+
+TEST(CaseGroundTruth, FollowsTheOntologysFaultModes) {
+  EXPECT_EQ(case_ground_truth("lidarIntercept_jackal", 1, {}, 0, 2).components,
+            std::vector<std::string>{"lidar"});
+  EXPECT_EQ(case_ground_truth("odomDrift_jackal", 1, {}, 0, 2, "right").components,
+            std::vector<std::string>{"right_encoder"});
+  EXPECT_EQ(case_ground_truth("unseenObstacle_jackal", 1, {}, 0, 2).components,
+            std::vector<std::string>{"node_move_base"});
+  EXPECT_EQ(case_ground_truth("flatyre_jackal", 1, {}, 0, 2).fault_class, "AbNormalFlatyre");
+  EXPECT_FALSE(case_ground_truth("weightedbaseline_jackal", 1, {}, 0, 2).faulty());
+  EXPECT_EQ(kCaseNames.size(), 7u);
+  EXPECT_EQ(kDiagnosedClasses.size(), 7u);
+}
+
+TEST(ScoreRun, NoEventsIsAMissWithoutFalseAlarms) {
+  const RunScore fault = score_run(flat_tyre(), "two_tier", {}, {});
+  EXPECT_TRUE(fault.faulty);
+  EXPECT_FALSE(fault.detected);
+  EXPECT_TRUE(fault.missed);
+  EXPECT_FALSE(fault.isolated);
+  EXPECT_EQ(fault.diagnosed_class, kNormal);
+  EXPECT_EQ(fault.false_alarms, 0);
+  EXPECT_DOUBLE_EQ(fault.nominal_s, 36.2);
+
+  const RunScore clean =
+      score_run(case_ground_truth("baseline_jackal", 0, {}, 0, 150), "two_tier", {}, {});
+  EXPECT_FALSE(clean.missed);
+  EXPECT_EQ(clean.false_alarms, 0);
+  EXPECT_DOUBLE_EQ(clean.nominal_s, 150.0);
+}
+
+TEST(ScoreRun, LatencyRunsFromOnsetToTheFirstTickOfThePersistentHold) {
+  // Ticks every 0.5 s; the tyre is diagnosed from 37.0 s on; onset 36.2 s.
+  const auto events =
+      stream(0, 60, 0.5, [](double t) { return t >= 37.0 ? "AbNormalFlatyre" : kNormal; });
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
+  EXPECT_TRUE(s.detected);
+  EXPECT_FALSE(s.missed);
+  EXPECT_NEAR(s.latency_s, 0.8, 1e-12);
+  EXPECT_NEAR(s.confirmed_latency_s, 1.8, 1e-12);  // the third tick, 38.0 s
+  EXPECT_TRUE(s.isolated);
+  EXPECT_EQ(s.diagnosed_class, "AbNormalFlatyre");
+  EXPECT_EQ(s.false_alarms, 0);
+
+  // Held for two ticks only, then Normal: not persistent under the default three ticks.
+  const auto brief = stream(
+      0, 60, 0.5, [](double t) { return t >= 37.0 && t < 38.0 ? "AbNormalFlatyre" : kNormal; });
+  EXPECT_FALSE(score_run(flat_tyre(), "two_tier", brief, {}).detected);
+  EXPECT_TRUE(score_run(flat_tyre(), "two_tier", brief, {}, {2, 0.0}).detected);
+}
+
+TEST(ScoreRun, TheHoldTimeRuleIsInSeconds) {
+  const auto events = stream(
+      0, 60, 0.5, [](double t) { return t >= 37.0 && t <= 37.5 ? "AbNormalFlatyre" : kNormal; });
+  EXPECT_FALSE(score_run(flat_tyre(), "two_tier", events, {}, {1, 1.0}).detected);  // spans 0.5 s
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {}, {1, 0.5});
+  EXPECT_TRUE(s.detected);
+  EXPECT_NEAR(s.confirmed_latency_s, 1.3, 1e-12);
+}
+
+TEST(ScoreRun, ADiagnosisMadeBeforeOnsetIsAFalseAlarmAndCountsFromOnset) {
+  // Diagnosed from 30 s, before the 36.2 s onset, and on to the end.
+  const auto events =
+      stream(0, 60, 0.5, [](double t) { return t >= 30.0 ? "AbNormalFlatyre" : kNormal; });
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
+  EXPECT_EQ(s.false_alarms, 1);  // 30.0 .. 36.0 s, one episode
+  EXPECT_EQ(s.spurious_ticks, 13);
+  EXPECT_TRUE(s.detected);
+  EXPECT_NEAR(s.latency_s, 0.3, 1e-12);  // the first tick at or after the onset, 36.5 s
+  EXPECT_NEAR(s.confirmed_latency_s, 1.3, 1e-12);
+}
+
+TEST(ScoreRun, FlappingDiagnosesNeverPersist) {
+  int n = 0;
+  const auto on_off = stream(0, 60, 0.5, [&n](double t) {
+    return t >= 37.0 && (n++ % 2 == 0) ? "AbNormalFlatyre" : kNormal;
+  });
+  RunScore s = score_run(flat_tyre(), "two_tier", on_off, {});
+  EXPECT_TRUE(s.missed);
+  EXPECT_EQ(s.diagnosed_class, kNormal);
+
+  int m = 0;
+  const auto two_classes = stream(0, 60, 0.5, [&m](double t) {
+    if (t < 37.0) return kNormal;
+    return m++ % 2 == 0 ? "AbNormalFlatyre" : "AbNormalOdomDrift";
+  });
+  s = score_run(flat_tyre(), "two_tier", two_classes, {});
+  EXPECT_TRUE(s.missed);
+  EXPECT_EQ(s.diagnosed_class, kNormal);
+}
+
+TEST(ScoreRun, TheRightClassOnTheWrongComponentIsDetectedButNotIsolated) {
+  const auto events = stream(
+      0, 60, 0.5, [](double t) { return t >= 37.0 ? "AbNormalFlatyre" : kNormal; },
+      "rear_left_wheel");
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
+  EXPECT_TRUE(s.detected);
+  EXPECT_FALSE(s.isolated);
+  EXPECT_EQ(s.diagnosed_component, "rear_left_wheel");
+}
+
+TEST(ScoreRun, AWrongClassFirstIsTheDiagnosedClassEvenIfTheRightOneFollows) {
+  const auto events = stream(0, 60, 0.5, [](double t) {
+    if (t < 37.0) return kNormal;
+    return t < 40.0 ? "AbNormalOdomDrift" : "AbNormalFlatyre";
+  });
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
+  EXPECT_EQ(s.diagnosed_class, "AbNormalOdomDrift");
+  EXPECT_TRUE(s.detected);
+  EXPECT_NEAR(s.latency_s, 3.8, 1e-12);
+}
+
+TEST(ScoreRun, ADetectionAfterTheFaultEndedDoesNotCount) {
+  GroundTruth truth = flat_tyre();
+  truth.end_s = 40.0;
+  const auto events =
+      stream(0, 60, 0.5, [](double t) { return t >= 45.0 ? "AbNormalFlatyre" : kNormal; });
+  EXPECT_TRUE(score_run(truth, "two_tier", events, {}).missed);
+}
+
+TEST(ScoreRun, ABaselineRunWithOneFalseAlarm) {
+  // Half an hour fault-free at 1 Hz: one 11-tick alarm and one single-tick flicker.
+  const GroundTruth truth = case_ground_truth("baseline_jackal", 0, {}, 0, 1800);
+  const auto events = stream(0, 1800, 1.0, [](double t) {
+    return (t >= 100 && t <= 110) || t == 200 ? "AbNormalImuIntercept" : kNormal;
+  });
+  const RunScore s = score_run(truth, "ros_baseline", events, {});
+  EXPECT_EQ(s.false_alarms, 1);
+  EXPECT_EQ(s.spurious_ticks, 12);
+  EXPECT_EQ(s.diagnosed_class, "AbNormalImuIntercept");
+  EXPECT_FALSE(s.missed);
+  const Aggregate a = aggregate({&s});
+  ASSERT_TRUE(a.false_alarms_per_hour);
+  EXPECT_DOUBLE_EQ(*a.false_alarms_per_hour, 2.0);
+  EXPECT_FALSE(a.isolation_accuracy);  // nothing to isolate
+  EXPECT_FALSE(a.latency_median_s);
+}
+
+TEST(ScoreRun, TickTimesMeanAndNearestRankP99) {
+  std::vector<double> ticks;
+  for (int i = 1; i <= 100; ++i) ticks.push_back(i * 1e-3);
+  const RunScore s = score_run(flat_tyre(), "two_tier", {}, ticks);
+  EXPECT_NEAR(s.tick_seconds_mean, 50.5e-3, 1e-12);
+  EXPECT_DOUBLE_EQ(s.tick_seconds_p99, 99e-3);
+  EXPECT_DOUBLE_EQ(percentile({5.0, 1.0, 3.0}, 50.0), 3.0);
+  EXPECT_DOUBLE_EQ(percentile({5.0, 1.0, 3.0}, 99.0), 5.0);
+}
+
+TEST(Median, OfAnEvenCountIsTheMeanOfTheMiddleTwo) {
+  EXPECT_DOUBLE_EQ(median({10.0, 1.0, 4.0, 2.0}), 3.0);
+  EXPECT_DOUBLE_EQ(median({10.0, 1.0, 4.0}), 4.0);
+  EXPECT_DOUBLE_EQ(median({}), 0.0);
+}
+
+TEST(ScoreCampaign, AggregatesPerDiagnoserAndCaseWithTheConfusionMatrix) {
+  std::vector<RunScore> runs;
+  // two_tier: four tyre runs detected at 1, 2, 4, 10 s (one on the wrong component), one missed.
+  for (double latency : {1.0, 2.0, 4.0, 10.0}) {
+    const auto events = stream(0, 60, 0.5, [latency](double t) {
+      return t >= 36.0 + latency ? "AbNormalFlatyre" : kNormal;
+    });
+    runs.push_back(score_run(flat_tyre(36.0), "two_tier", events, {0.001}));
+  }
+  runs[3] =
+      score_run(flat_tyre(36.0), "two_tier",
+                stream(
+                    0, 60, 0.5, [](double t) { return t >= 46.0 ? "AbNormalFlatyre" : kNormal; },
+                    "left_motor"),
+                {0.001});
+  runs.push_back(score_run(
+      flat_tyre(36.0), "two_tier",
+      stream(0, 60, 0.5, [](double t) { return t >= 40.0 ? "AbNormalUnseenObstacle" : kNormal; }),
+      {0.003}));
+  // A fault-free hour with two false alarms, and a ros_baseline run.
+  const GroundTruth clean = case_ground_truth("baseline_jackal", 0, {}, 0, 3600);
+  runs.push_back(score_run(clean, "two_tier",
+                           stream(0, 3600, 1.0,
+                                  [](double t) {
+                                    return (t >= 10 && t < 20) || (t >= 30 && t < 40)
+                                               ? "AbNormalBattery"
+                                               : kNormal;
+                                  }),
+                           {0.002}));
+  runs.push_back(
+      score_run(clean, "ros_baseline", stream(0, 3600, 1.0, [](double) { return kNormal; }), {}));
+
+  const CampaignScore c = score_campaign(runs);
+  ASSERT_EQ(c.diagnosers.size(), 2u);
+  const DiagnoserScore& two = c.diagnosers.at("two_tier");
+  EXPECT_EQ(two.all.runs, 6);
+  EXPECT_EQ(two.all.detected, 4);
+  EXPECT_EQ(two.all.missed, 1);
+  EXPECT_DOUBLE_EQ(*two.all.latency_median_s, 3.0);
+  EXPECT_DOUBLE_EQ(*two.all.latency_max_s, 10.0);
+  EXPECT_DOUBLE_EQ(*two.all.isolation_accuracy, 3.0 / 5.0);
+  // Two alarms over 1 h + 5 x 36 s of nominal driving.
+  EXPECT_NEAR(*two.all.false_alarms_per_hour, 2.0 / (1.0 + 5 * 36.0 / 3600.0), 1e-12);
+  EXPECT_DOUBLE_EQ(*two.all.tick_seconds_p99, 0.003);
+  const Aggregate& tyre = two.cases.at("flatyre_jackal");
+  EXPECT_EQ(tyre.runs, 5);
+  EXPECT_EQ(tyre.false_alarms, 0);
+  EXPECT_DOUBLE_EQ(*tyre.false_alarms_per_hour, 0.0);
+  EXPECT_EQ(two.cases.at("baseline_jackal").false_alarms, 2);
+
+  EXPECT_EQ(two.confusion.cases.size(), 7u);
+  EXPECT_EQ(two.confusion.at("flatyre_jackal", "AbNormalFlatyre"), 4);
+  EXPECT_EQ(two.confusion.at("flatyre_jackal", "AbNormalUnseenObstacle"), 1);
+  EXPECT_EQ(two.confusion.at("baseline_jackal", kOtherClass), 1);  // AbNormalBattery
+  EXPECT_EQ(two.confusion.at("baseline_jackal", kNormal), 0);
+  EXPECT_EQ(c.diagnosers.at("ros_baseline").confusion.at("baseline_jackal", kNormal), 1);
+  EXPECT_FALSE(c.diagnosers.at("ros_baseline").all.tick_seconds_p99);
+}
+
+}  // namespace
+}  // namespace faultbench::diagnosis
