@@ -13,6 +13,8 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
 pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
 pkg_check_modules(RASQAL REQUIRED IMPORTED_TARGET rasqal)
+# A campaign's results database (diagnosis/results_database.cc).
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

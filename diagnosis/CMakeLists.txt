@@ -6,10 +6,14 @@ add_library(faultbench_diagnosis
   glass_experiment.cc
   glass_ontology.cc
   kb_scale.cc
+  results.cc
+  results_database.cc
   ros_baseline.cc
   scoring.cc
   tree_to_rules.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})
-target_link_libraries(faultbench_diagnosis PUBLIC faultbench::robots faultbench::ml faultbench::kb)
+target_link_libraries(faultbench_diagnosis
+  PUBLIC faultbench::robots faultbench::ml faultbench::kb
+  PRIVATE PkgConfig::SQLITE3 nlohmann_json::nlohmann_json)

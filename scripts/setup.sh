@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libbullet-dev liburdfdom-dev libeigen3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev
   libsvm-dev

@@ -1,0 +1,30 @@
+#pragma once
+// A campaign's results: results.json (for each diagnoser and each case: runs, detected, missed,
+// latency_median_s, latency_max_s, isolation_accuracy, false_alarms_per_hour, tick_seconds_p99;
+// and the campaign's wall_time_s), the same tables as Markdown, and the SQLite database of
+// every run (diagnosis/results_database.h). Schema and rules: docs/diagnosis.md#results.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "diagnosis/scoring.h"
+
+namespace faultbench::diagnosis {
+
+// The diagnosers every results file lists, in this order, whether or not they ran.
+extern const std::vector<std::string> kDiagnoserNames;  // two_tier, ml_only, kb_only, ros_baseline
+
+// results.json's text: absent figures (no detection, nothing to isolate) are null.
+std::string results_json(const CampaignScore& score, double wall_time_s);
+
+// The tables as Markdown: per fault and diagnoser, the four diagnosers side by side, and each
+// diagnoser's confusion matrix.
+std::string results_markdown(const CampaignScore& score, double wall_time_s);
+
+// Writes DIR/results.json and DIR/results.md (creating DIR); base::InputError naming the file
+// when it cannot be written.
+void write_results(const std::filesystem::path& dir, const CampaignScore& score,
+                   double wall_time_s);
+
+}  // namespace faultbench::diagnosis

@@ -1,0 +1,62 @@
+#pragma once
+// A campaign's SQLite database: tables runs, detections, scores and timings. Each run is written
+// in ONE transaction, from begin_run to end_run, so a campaign killed mid-run keeps every
+// finished run and nothing of the unfinished one; completed_runs() tells `--resume` which
+// (case, seed, onset) runs to skip. Schema: docs/diagnosis.md#the-results-database.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "diagnosis/diagnosis_event.h"
+#include "diagnosis/scoring.h"
+
+namespace faultbench::diagnosis {
+
+// What names a run in a campaign.
+struct RunKey {
+  std::string case_name;  // the scenario
+  std::int64_t seed = 0;
+  std::string onset;  // the campaign's onset setting as written there ("lap 2", "36.5", ...)
+  bool operator==(const RunKey&) const = default;
+};
+
+class ResultsDatabase {
+ public:
+  // Opens file, creating it and its tables if missing. base::InputError naming the file when
+  // it is not an SQLite database, or is one of some other schema.
+  explicit ResultsDatabase(const std::filesystem::path& file);
+  // An unfinished run is rolled back, as if the campaign had been killed.
+  ~ResultsDatabase();
+  ResultsDatabase(const ResultsDatabase&) = delete;
+  ResultsDatabase& operator=(const ResultsDatabase&) = delete;
+
+  // Opens the run's transaction and records its ground truth; a completed run of the same key
+  // is replaced when this run commits.
+  void begin_run(const RunKey& key, const GroundTruth& truth);
+  // Records one event (its diagnoser is event.diagnoser) of the open run.
+  void record_detection(const DiagnosisEvent& event);
+  // Records one diagnoser's score of the open run, with its per-tick times.
+  void record_score(const RunScore& score);
+  // Commits the open run.
+  void end_run();
+
+  // The committed runs, in the order they were begun.
+  std::vector<RunKey> completed_runs() const;
+  bool is_complete(const RunKey& key) const;
+  // Every committed score (with its tick times), to aggregate a resumed campaign whole.
+  std::vector<RunScore> load_scores() const;
+  // Every committed event of one run, in time order.
+  std::vector<DiagnosisEvent> load_detections(const RunKey& key) const;
+
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  struct Impl;
+  std::filesystem::path file_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace faultbench::diagnosis

@@ -1,0 +1,266 @@
+#include "diagnosis/results.h"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "base/error.h"
+#include "diagnosis/results_database.h"
+
+namespace faultbench::diagnosis {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("faultbench_results_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+RunScore hand_score(std::string case_name, std::string diagnoser, bool faulty, bool detected,
+                    double latency_s, bool isolated, std::string diagnosed, int false_alarms,
+                    double nominal_s, std::vector<double> ticks) {
+  RunScore s;
+  s.case_name = std::move(case_name);
+  s.diagnoser = std::move(diagnoser);
+  s.faulty = faulty;
+  s.detected = detected;
+  s.missed = faulty && !detected;
+  s.latency_s = latency_s;
+  s.confirmed_latency_s = latency_s + 1.0;
+  s.isolated = isolated;
+  s.diagnosed_class = std::move(diagnosed);
+  s.false_alarms = false_alarms;
+  s.nominal_s = nominal_s;
+  s.tick_seconds = std::move(ticks);
+  return s;
+}
+
+DiagnosisEvent event(double time, std::string fault_class, std::string component) {
+  DiagnosisEvent e;
+  e.time = time;
+  e.diagnoser = "two_tier";
+  e.fault_class = std::move(fault_class);
+  e.component = std::move(component);
+  e.action = Action::kReturnToEmergencyWaypoint;
+  e.confidence = 0.75;
+  e.cause_chain = {"deflated_front_right_tyre", "odometry_drift"};
+  e.rules = {"rule_7"};
+  e.facts = {"feedback current 3.1 A"};
+  return e;
+}
+
+// Writes one complete run of key with two events and one score.
+void write_run(ResultsDatabase& db, const RunKey& key, double latency_s) {
+  db.begin_run(key, case_ground_truth(key.case_name, 36.0, std::nullopt, 0.0, 150.0));
+  db.record_detection(event(36.5, kNormal, ""));
+  db.record_detection(event(37.0, "AbNormalFlatyre", "front_right_wheel"));
+  db.record_score(hand_score(key.case_name, "two_tier", true, true, latency_s, true,
+                             "AbNormalFlatyre", 0, 36.0, {0.001, 0.002, 0.003}));
+  db.end_run();
+}
+
+const RunKey kA{"flatyre_jackal", 1, "lap 2"};
+const RunKey kB{"flatyre_jackal", 2, "lap 2"};
+const RunKey kC{"flatyre_jackal", 3, "lap 2"};
+
+TEST(ResultsDatabase, AWriterDestroyedMidRunLeavesExactlyTheFinishedRuns) {
+  const fs::path file = fresh_dir("destroyed") / "results.sqlite";
+  {
+    ResultsDatabase db(file);
+    write_run(db, kA, 1.0);
+    write_run(db, kB, 2.0);
+    db.begin_run(kC, case_ground_truth("flatyre_jackal", 36.0, std::nullopt, 0.0, 150.0));
+    db.record_detection(event(40.0, "AbNormalFlatyre", "front_right_wheel"));
+    db.record_score(hand_score("flatyre_jackal", "two_tier", true, true, 4.0, true,
+                               "AbNormalFlatyre", 0, 36.0, {0.5}));
+  }  // no end_run
+  ResultsDatabase db(file);
+  EXPECT_EQ(db.completed_runs(), (std::vector<RunKey>{kA, kB}));
+  EXPECT_TRUE(db.is_complete(kA));
+  EXPECT_FALSE(db.is_complete(kC));
+  EXPECT_TRUE(db.load_detections(kC).empty());
+  const std::vector<RunScore> scores = db.load_scores();
+  ASSERT_EQ(scores.size(), 2u);
+  EXPECT_DOUBLE_EQ(scores[0].latency_s, 1.0);
+  EXPECT_DOUBLE_EQ(scores[1].latency_s, 2.0);
+  EXPECT_EQ(scores[1].tick_seconds, (std::vector<double>{0.001, 0.002, 0.003}));
+  EXPECT_TRUE(scores[1].faulty && scores[1].detected && scores[1].isolated);
+
+  const std::vector<DiagnosisEvent> events = db.load_detections(kA);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].fault_class, "AbNormalFlatyre");
+  EXPECT_EQ(events[1].component, "front_right_wheel");
+  EXPECT_EQ(events[1].action, Action::kReturnToEmergencyWaypoint);
+  EXPECT_DOUBLE_EQ(events[1].confidence, 0.75);
+  EXPECT_EQ(events[1].cause_chain,
+            (std::vector<std::string>{"deflated_front_right_tyre", "odometry_drift"}));
+  EXPECT_EQ(events[1].facts, std::vector<std::string>{"feedback current 3.1 A"});
+}
+
+TEST(ResultsDatabase, AProcessKilledMidRunLeavesExactlyTheFinishedRuns) {
+  const fs::path file = fresh_dir("killed") / "results.sqlite";
+  {
+    ResultsDatabase db(file);
+    write_run(db, kA, 1.0);
+    write_run(db, kB, 2.0);
+  }
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // The campaign dies in the middle of run C: no commit, no destructor.
+    auto* db = new ResultsDatabase(file);
+    db->begin_run(kC, case_ground_truth("flatyre_jackal", 36.0, std::nullopt, 0.0, 150.0));
+    for (int i = 0; i < 20000; ++i) db->record_detection(event(36.0 + i, "AbNormalFlatyre", "x"));
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  // Enough rows that SQLite spilled uncommitted pages to its write-ahead log.
+  EXPECT_GT(fs::file_size(fs::path(file.string() + "-wal")), 1u << 20);
+  ResultsDatabase db(file);
+  EXPECT_EQ(db.completed_runs(), (std::vector<RunKey>{kA, kB}));
+  EXPECT_EQ(db.load_scores().size(), 2u);
+  // --resume finishes the rest.
+  write_run(db, kC, 3.0);
+  EXPECT_EQ(db.completed_runs(), (std::vector<RunKey>{kA, kB, kC}));
+}
+
+TEST(ResultsDatabase, ARerunReplacesTheRunOfTheSameKey) {
+  const fs::path file = fresh_dir("rerun") / "results.sqlite";
+  ResultsDatabase db(file);
+  write_run(db, kA, 1.0);
+  write_run(db, kA, 5.0);
+  EXPECT_EQ(db.completed_runs(), std::vector<RunKey>{kA});
+  ASSERT_EQ(db.load_scores().size(), 1u);
+  EXPECT_DOUBLE_EQ(db.load_scores()[0].latency_s, 5.0);
+  EXPECT_EQ(db.load_detections(kA).size(), 2u);
+}
+
+TEST(ResultsDatabase, AFileThatIsNotSqliteIsRefusedByName) {
+  const fs::path file = fresh_dir("bad") / "notes.sqlite";
+  std::ofstream(file)
+      << "this is a text file, not an SQLite database, long enough to have a header\n";
+  try {
+    ResultsDatabase db(file);
+    FAIL() << "opened a text file";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a database"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ResultsDatabase, AnotherSqliteDatabaseIsRefusedByName) {
+  const fs::path dir = fresh_dir("other");
+  const fs::path file = dir / "other.sqlite";
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "CREATE TABLE runs (x INTEGER)", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(other);
+  try {
+    ResultsDatabase db(file);
+    FAIL() << "opened another schema";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not faultbench results"), std::string::npos) << e.what();
+  }
+}
+
+// Two tyre runs and a baseline hour for two_tier, one tyre run for ros_baseline.
+CampaignScore hand_campaign() {
+  std::vector<RunScore> runs = {
+      hand_score("flatyre_jackal", "two_tier", true, true, 0.8, true, "AbNormalFlatyre", 0, 36.0,
+                 {0.001, 0.002}),
+      hand_score("flatyre_jackal", "two_tier", true, false, 0.0, false, kNormal, 0, 36.0, {0.001}),
+      hand_score("baseline_jackal", "two_tier", false, false, 0.0, false, "AbNormalPower", 1,
+                 3600.0 - 72.0, {0.004}),
+      hand_score("flatyre_jackal", "ros_baseline", true, true, 6.0, false, "AbNormalFlatyre", 0,
+                 36.0, {}),
+  };
+  return score_campaign(runs);
+}
+
+TEST(Results, JsonHasTheIssuesKeysForEachDiagnoserAndCase) {
+  const nlohmann::json j = nlohmann::json::parse(results_json(hand_campaign(), 93.5));
+  EXPECT_DOUBLE_EQ(j.at("wall_time_s").get<double>(), 93.5);
+  EXPECT_EQ(j.at("persistence").at("min_ticks").get<int>(), 3);
+  const auto& diagnosers = j.at("diagnosers");
+  ASSERT_EQ(diagnosers.size(), 4u);
+  const std::vector<std::string> keys = {"runs",
+                                         "detected",
+                                         "missed",
+                                         "latency_median_s",
+                                         "latency_max_s",
+                                         "isolation_accuracy",
+                                         "false_alarms_per_hour",
+                                         "tick_seconds_p99"};
+  for (const char* name : {"two_tier", "ml_only", "kb_only", "ros_baseline"}) {
+    const auto& d = diagnosers.at(name);
+    for (const std::string& key : keys) EXPECT_TRUE(d.contains(key)) << name << " " << key;
+    ASSERT_EQ(d.at("cases").size(), 7u) << name;
+    for (const std::string& case_name : kCaseNames) {
+      for (const std::string& key : keys) EXPECT_TRUE(d.at("cases").at(case_name).contains(key));
+    }
+  }
+  const auto& tyre = diagnosers.at("two_tier").at("cases").at("flatyre_jackal");
+  EXPECT_EQ(tyre.at("runs"), 2);
+  EXPECT_EQ(tyre.at("detected"), 1);
+  EXPECT_EQ(tyre.at("missed"), 1);
+  EXPECT_DOUBLE_EQ(tyre.at("latency_median_s").get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(tyre.at("latency_max_s").get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(tyre.at("isolation_accuracy").get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(tyre.at("false_alarms_per_hour").get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(tyre.at("tick_seconds_p99").get<double>(), 0.002);
+  const auto& two = diagnosers.at("two_tier");
+  EXPECT_EQ(two.at("runs"), 3);
+  EXPECT_DOUBLE_EQ(two.at("false_alarms_per_hour").get<double>(), 1.0);  // 1 alarm in 3528 + 72 s
+  const auto& clean = two.at("cases").at("baseline_jackal");
+  EXPECT_TRUE(clean.at("latency_median_s").is_null());
+  EXPECT_TRUE(clean.at("isolation_accuracy").is_null());
+  EXPECT_EQ(diagnosers.at("ml_only").at("runs"), 0);
+  EXPECT_TRUE(diagnosers.at("ml_only").at("tick_seconds_p99").is_null());
+  EXPECT_EQ(two.at("confusion").at("cases").at("baseline_jackal").at(6), 1);  // Other
+  EXPECT_EQ(two.at("confusion").at("cases").at("flatyre_jackal").at(0), 1);   // Normal
+}
+
+TEST(Results, MarkdownHasThePerFaultSideBySideAndConfusionTables) {
+  const std::string md = results_markdown(hand_campaign(), 93.5);
+  EXPECT_NE(md.find("Wall time 93.5 s"), std::string::npos);
+  EXPECT_NE(md.find("| flatyre_jackal | 2 | 1 | 1 | 0.80 | 0.80 | 50.0 % | 0.00 | 2.000 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| baseline_jackal | 1 | 0 | 0 | – | – | – | 1.02 | 4.000 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| case | two_tier | ml_only | kb_only | ros_baseline |"), std::string::npos);
+  EXPECT_NE(md.find("| flatyre_jackal | 1 / 2, 0.80, 50.0 % | 0 / 0, –, – | 0 / 0, –, – | "
+                    "1 / 1, 6.00, 0.0 % |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Confusion: two_tier"), std::string::npos);
+  EXPECT_NE(md.find("| flatyre_jackal | 1 | 1 | 0 | 0 | 0 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("## Confusion: ml_only"), std::string::npos);  // it did not run
+}
+
+TEST(Results, WritesBothFilesAndRefusesAnUnwritableDirectory) {
+  const fs::path dir = fresh_dir("write");
+  write_results(dir / "out", hand_campaign(), 1.0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "results.json"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "results.md"));
+  std::ofstream(dir / "file") << "x";
+  EXPECT_THROW(write_results(dir / "file", hand_campaign(), 1.0), base::InputError);
+}
+
+}  // namespace
+}  // namespace faultbench::diagnosis
