@@ -21,3 +21,7 @@ if(FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_glass_files.sh $<TARGET_FILE:faultbench>
       ${FAULTBENCH_ROOT}/ml/data/glass.arff ${CMAKE_CURRENT_BINARY_DIR}/owlapi_check)
 endif()
+
+# The baseline on the shipped scenarios' telemetry: seven 150 s missions, about 1 s each.
+faultbench_add_test(diagnosis_ros_baseline_mission_test SOURCES ros_baseline_mission_test.cc
+  LIBS faultbench::diagnosis faultbench::scenarios PREFIX diagnosis.)
