@@ -87,10 +87,14 @@ class Statement {
     if (rc != SQLITE_DONE) throw base::InputError(error_of(file_, db_, "writing or reading"));
     return false;
   }
+  // Runs a statement that returns no rows, and readies it for the next use even if it failed.
   void run_and_reset() {
-    step();
+    const int rc = sqlite3_step(statement_);
+    const std::string message =
+        rc == SQLITE_DONE || rc == SQLITE_ROW ? "" : error_of(file_, db_, "writing");
     sqlite3_reset(statement_);
     sqlite3_clear_bindings(statement_);
+    if (!message.empty()) throw base::InputError(message);
   }
   std::string text(int column) const {
     const auto* text = sqlite3_column_text(statement_, column);
@@ -130,6 +134,8 @@ Action action_from_name(std::string_view name) {
 struct ResultsDatabase::Impl {
   sqlite3* db = nullptr;
   std::optional<std::int64_t> open_run;  // the id of the run in the open transaction
+  // The two inserts a run repeats thousands of times, prepared once.
+  std::unique_ptr<Statement> insert_detection, insert_timing;
 
   void exec(const std::filesystem::path& file, const char* sql, std::string_view doing) const {
     char* message = nullptr;
@@ -188,6 +194,8 @@ ResultsDatabase::ResultsDatabase(const std::filesystem::path& file)
 
 ResultsDatabase::~ResultsDatabase() {
   if (impl_->open_run) sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+  impl_->insert_detection.reset();
+  impl_->insert_timing.reset();
   sqlite3_close(impl_->db);
 }
 
@@ -232,10 +240,14 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth) {
 
 void ResultsDatabase::record_detection(const DiagnosisEvent& event) {
   FB_CHECK(impl_->open_run);
-  Statement insert(impl_->db, file_,
-                   "INSERT INTO detections (run_id, diagnoser, time_s, fault_class, component, "
-                   "action, confidence, intermittent, cause_chain, rules, facts) "
-                   "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!impl_->insert_detection) {
+    impl_->insert_detection = std::make_unique<Statement>(
+        impl_->db, file_,
+        "INSERT INTO detections (run_id, diagnoser, time_s, fault_class, component, action, "
+        "confidence, intermittent, cause_chain, rules, facts) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  }
+  Statement& insert = *impl_->insert_detection;
   insert.bind(1, *impl_->open_run)
       .bind(2, event.diagnoser)
       .bind(3, event.time)
@@ -275,9 +287,12 @@ void ResultsDatabase::record_score(const RunScore& score) {
       .bind(13, score.tick_seconds_mean)
       .bind(14, score.tick_seconds_p99)
       .run_and_reset();
-  Statement timing(impl_->db, file_,
-                   "INSERT OR REPLACE INTO timings (run_id, diagnoser, tick, seconds) "
-                   "VALUES (?, ?, ?, ?)");
+  if (!impl_->insert_timing) {
+    impl_->insert_timing = std::make_unique<Statement>(
+        impl_->db, file_,
+        "INSERT OR REPLACE INTO timings (run_id, diagnoser, tick, seconds) VALUES (?, ?, ?, ?)");
+  }
+  Statement& timing = *impl_->insert_timing;
   for (std::size_t i = 0; i < score.tick_seconds.size(); ++i) {
     timing.bind(1, *impl_->open_run)
         .bind(2, score.diagnoser)

@@ -122,6 +122,12 @@ std::vector<DiagnosisEvent> RosBaseline::advance_to(std::int64_t time_ns) {
   return events;
 }
 
+std::vector<robots::TopicMessage> RosBaseline::take_published() {
+  std::vector<robots::TopicMessage> messages;
+  messages.swap(published_);
+  return messages;
+}
+
 DiagnosisEvent RosBaseline::evaluate(std::int64_t tick_ns) {
   std::vector<Finding> findings;
   const double stale_ns = config_.stale_timeout_s * kNsPerS;

@@ -73,8 +73,10 @@ class RosBaseline {
 
   // The DiagnosticArray of the last tick (empty before the first).
   const robots::DiagnosticArray& last_diagnostics() const { return last_diagnostics_; }
-  // Every DiagnosticArray published so far, as on the `diagnostics` topic.
-  const std::vector<robots::TopicMessage>& published() const { return published_; }
+  // The DiagnosticArrays published since the last call, as messages on `diagnostics`, for the
+  // caller to put on the bus; the monitor keeps none, so its memory stays flat however long
+  // the run.
+  std::vector<robots::TopicMessage> take_published();
 
   static constexpr const char* kDiagnoserName = "ros_baseline";
 

@@ -81,14 +81,20 @@ MonitorRun run(const std::vector<Source>& sources, std::int64_t end_ns = 30 * kS
                RosBaselineConfig config = {}) {
   RosBaseline monitor(std::move(config));
   MonitorRun result;
+  const auto take = [&] {
+    for (const TopicMessage& m : monitor.take_published()) {
+      EXPECT_EQ(m.topic, "diagnostics");
+      EXPECT_EQ(m.time_ns, std::get<robots::DiagnosticArray>(m.message).header.stamp_ns);
+      result.arrays.push_back(std::get<robots::DiagnosticArray>(m.message));
+    }
+  };
   for (const TopicMessage& m : merge(sources)) {
     for (DiagnosisEvent& e : monitor.on_message(m)) result.events.push_back(std::move(e));
+    take();
   }
   for (DiagnosisEvent& e : monitor.advance_to(end_ns)) result.events.push_back(std::move(e));
-  for (const TopicMessage& m : monitor.published()) {
-    EXPECT_EQ(m.topic, "diagnostics");
-    result.arrays.push_back(std::get<robots::DiagnosticArray>(m.message));
-  }
+  take();
+  EXPECT_TRUE(monitor.take_published().empty());
   return result;
 }
 
