@@ -126,6 +126,7 @@ struct CampaignScore {
   PersistenceRule rule;
 };
 
+// Aggregates scored runs; rule is the one they were scored with, recorded with the results.
 CampaignScore score_campaign(const std::vector<RunScore>& runs, const PersistenceRule& rule = {});
 
 }  // namespace faultbench::diagnosis

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -246,6 +247,33 @@ TEST(RosBaseline, ATopicThatNeverArrivesIsAnErrorThenStale) {
             DiagnosticStatus::kError);
   EXPECT_EQ(status_named(at(r, 6), "jackal_node: scan topic status").level,
             DiagnosticStatus::kStale);
+}
+
+TEST(RosBaseline, NanReadingsAndOutOfOrderStampsAreSymptomsNotCrashes) {
+  std::vector<Source> sources = nominal_sources();
+  source(sources, "status").make = [] {
+    robots::Status status = healthy_status();
+    status.measured_battery = std::numeric_limits<float>::quiet_NaN();
+    return robots::AnyMessage{status};
+  };
+  std::vector<TopicMessage> messages = merge(sources);
+  // A scan stamped 3 s late arrives at 20.5 s: it counts at the clock, which never goes back.
+  messages.insert(std::find_if(messages.begin(), messages.end(),
+                               [](const TopicMessage& m) { return m.time_ns > 20'500'000'000; }),
+                  TopicMessage{"scan", 17'500'000'000, robots::LaserScan{}});
+  RosBaseline monitor;
+  std::vector<DiagnosisEvent> events;
+  for (const TopicMessage& m : messages) {
+    for (DiagnosisEvent& e : monitor.on_message(m)) events.push_back(std::move(e));
+  }
+  for (DiagnosisEvent& e : monitor.advance_to(30 * kS)) events.push_back(std::move(e));
+  ASSERT_EQ(events.size(), 30u);
+  for (std::size_t i = 1; i < events.size(); ++i) EXPECT_GT(events[i].time, events[i - 1].time);
+  EXPECT_EQ(events[10].fault_class, "AbNormalPower");
+  EXPECT_EQ(status_named(monitor.last_diagnostics(), "jackal_node: Battery").level,
+            DiagnosticStatus::kError);
+  EXPECT_EQ(status_named(monitor.last_diagnostics(), "jackal_node: scan topic status").level,
+            DiagnosticStatus::kOk);
 }
 
 }  // namespace
