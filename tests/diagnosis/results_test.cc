@@ -19,12 +19,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("faultbench_results_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh directory of its own per process (builds may run the tests side by side), removed
+// when the test ends.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& name)
+      : path(fs::temp_directory_path() /
+             ("faultbench_results_test_" + std::to_string(getpid()) + "_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  fs::path path;
+};
 
 RunScore hand_score(std::string case_name, std::string diagnoser, bool faulty, bool detected,
                     double latency_s, bool isolated, std::string diagnosed, int false_alarms,
@@ -74,7 +83,8 @@ const RunKey kB{"flatyre_jackal", 2, "lap 2"};
 const RunKey kC{"flatyre_jackal", 3, "lap 2"};
 
 TEST(ResultsDatabase, AWriterDestroyedMidRunLeavesExactlyTheFinishedRuns) {
-  const fs::path file = fresh_dir("destroyed") / "results.sqlite";
+  const ScratchDir scratch("destroyed");
+  const fs::path file = scratch.path / "results.sqlite";
   {
     ResultsDatabase db(file);
     write_run(db, kA, 1.0);
@@ -108,7 +118,8 @@ TEST(ResultsDatabase, AWriterDestroyedMidRunLeavesExactlyTheFinishedRuns) {
 }
 
 TEST(ResultsDatabase, AProcessKilledMidRunLeavesExactlyTheFinishedRuns) {
-  const fs::path file = fresh_dir("killed") / "results.sqlite";
+  const ScratchDir scratch("killed");
+  const fs::path file = scratch.path / "results.sqlite";
   {
     ResultsDatabase db(file);
     write_run(db, kA, 1.0);
@@ -137,7 +148,8 @@ TEST(ResultsDatabase, AProcessKilledMidRunLeavesExactlyTheFinishedRuns) {
 }
 
 TEST(ResultsDatabase, ARerunReplacesTheRunOfTheSameKey) {
-  const fs::path file = fresh_dir("rerun") / "results.sqlite";
+  const ScratchDir scratch("rerun");
+  const fs::path file = scratch.path / "results.sqlite";
   ResultsDatabase db(file);
   write_run(db, kA, 1.0);
   write_run(db, kA, 5.0);
@@ -148,7 +160,8 @@ TEST(ResultsDatabase, ARerunReplacesTheRunOfTheSameKey) {
 }
 
 TEST(ResultsDatabase, AFileThatIsNotSqliteIsRefusedByName) {
-  const fs::path file = fresh_dir("bad") / "notes.sqlite";
+  const ScratchDir scratch("bad");
+  const fs::path file = scratch.path / "notes.sqlite";
   std::ofstream(file)
       << "this is a text file, not an SQLite database, long enough to have a header\n";
   try {
@@ -161,7 +174,8 @@ TEST(ResultsDatabase, AFileThatIsNotSqliteIsRefusedByName) {
 }
 
 TEST(ResultsDatabase, AnotherSqliteDatabaseIsRefusedByName) {
-  const fs::path dir = fresh_dir("other");
+  const ScratchDir scratch("other");
+  const fs::path& dir = scratch.path;
   const fs::path file = dir / "other.sqlite";
   sqlite3* other = nullptr;
   ASSERT_EQ(sqlite3_open(file.c_str(), &other), SQLITE_OK);
@@ -254,7 +268,8 @@ TEST(Results, MarkdownHasThePerFaultSideBySideAndConfusionTables) {
 }
 
 TEST(Results, WritesBothFilesAndRefusesAnUnwritableDirectory) {
-  const fs::path dir = fresh_dir("write");
+  const ScratchDir scratch("write");
+  const fs::path& dir = scratch.path;
   write_results(dir / "out", hand_campaign(), 1.0);
   EXPECT_TRUE(fs::exists(dir / "out" / "results.json"));
   EXPECT_TRUE(fs::exists(dir / "out" / "results.md"));
