@@ -4,6 +4,12 @@ faultbench_add_test(diagnosis_glass_ontology_test SOURCES glass_ontology_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_kb_scale_test SOURCES kb_scale_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_ros_baseline_test SOURCES ros_baseline_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_scoring_test SOURCES scoring_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_results_test SOURCES results_test.cc
+  LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PkgConfig::SQLITE3 PREFIX diagnosis.)
 faultbench_add_test(diagnosis_glass_experiment_test SOURCES glass_experiment_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 
@@ -19,3 +25,7 @@ faultbench_add_test(diagnosis_features_test SOURCES features_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+
+# The baseline on the shipped scenarios' telemetry: seven 150 s missions, about 1 s each.
+faultbench_add_test(diagnosis_ros_baseline_mission_test SOURCES ros_baseline_mission_test.cc
+  LIBS faultbench::diagnosis faultbench::scenarios PREFIX diagnosis.)
