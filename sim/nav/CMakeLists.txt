@@ -5,6 +5,7 @@ add_library(faultbench_nav
   global_planner.cc
   path_follower.cc
   goal_manager.cc
+  mission_command.cc
   diff_drive.cc
   ekf.cc
   scan_matcher.cc

@@ -47,6 +47,7 @@ void GoalManager::update(double stamp, const Pose2& X_MB) {
   FB_CHECK(std::isfinite(stamp) && stamp >= 0.0);
   FB_CHECK(goal_sequence_ == 0 || stamp >= last_stamp_);
   last_stamp_ = stamp;
+  if (cancelled_) return;
   if (goal_sequence_ == 0) {
     send_goal(stamp, X_MB);
     return;
@@ -56,7 +57,10 @@ void GoalManager::update(double stamp, const Pose2& X_MB) {
   const double distance = std::hypot(goal.x - X_MB.x, goal.y - X_MB.y);
   switch (status_) {
     case GoalStatus::kActive:
-      if (distance <= config_.goal_tolerance) {
+      if (distance <= config_.goal_tolerance && off_route_) {
+        // The off-route goal is the last: the robot stays there.
+        finish_goal(stamp, GoalStatus::kSucceeded);
+      } else if (distance <= config_.goal_tolerance) {
         finish_goal(stamp, GoalStatus::kSucceeded);
         if (goal_index_ == 0) ++laps_;
         // Continuous driving: the next goal goes out in the same step.
@@ -78,7 +82,33 @@ void GoalManager::update(double stamp, const Pose2& X_MB) {
   }
 }
 
+void GoalManager::cancel(double stamp) {
+  FB_CHECK(std::isfinite(stamp) && stamp >= last_stamp_);
+  last_stamp_ = stamp;
+  if (status_ == GoalStatus::kActive) finish_goal(stamp, GoalStatus::kPreempted);
+  cancelled_ = true;
+}
+
+void GoalManager::send_route_goal(double stamp, const Pose2& X_MB) {
+  cancel(stamp);
+  off_route_ = false;
+  send_goal(stamp, X_MB);
+}
+
+void GoalManager::resend(double stamp, const Pose2& X_MB) {
+  cancel(stamp);
+  send_goal(stamp, X_MB);
+}
+
+void GoalManager::send_off_route_goal(double stamp, const Pose2& X_MB, const Pose2& X_MG) {
+  cancel(stamp);
+  off_route_ = true;
+  off_route_goal_ = X_MG;
+  send_goal(stamp, X_MB);
+}
+
 void GoalManager::send_goal(double stamp, const Pose2& X_MB) {
+  cancelled_ = false;
   ++goal_sequence_;
   goal_stamp_ = stamp;
   // Like actionlib's GoalIDGenerator: node name, goal count, stamp; nanoseconds zero-padded so
@@ -98,7 +128,7 @@ void GoalManager::send_goal(double stamp, const Pose2& X_MB) {
 
 void GoalManager::finish_goal(double stamp, GoalStatus status) {
   status_ = status;
-  events_.push_back({stamp, goal_index_, status, goal_id_});
+  events_.push_back({stamp, off_route_ ? kOffRoute : goal_index_, status, goal_id_});
 }
 
 }  // namespace faultbench::sim::nav

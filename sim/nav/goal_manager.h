@@ -1,7 +1,9 @@
 #pragma once
 // The mission and move_base's actionlib goal state machine for the continuous waypoint route:
 // goals WP2, WP3, ..., WPn, WP1 (a lap), then round again, aborting a goal that makes no
-// progress and re-sending it after a delay, as a mission node on top of move_base does.
+// progress and re-sending it after a delay, as a mission node on top of move_base does. A
+// supervisor may cancel the goal (PREEMPTED), re-send it, or send one goal off the route (the
+// emergency waypoint), after which the route resumes only when asked.
 
 #include <cstdint>
 #include <string>
@@ -40,7 +42,7 @@ struct GoalManagerConfig {
 // A goal reaching a terminal status (an arrival or an abort).
 struct GoalEvent {
   double stamp = 0.0;      // s, simulated time
-  int waypoint_index = 0;  // 0-based: 0 is WP1
+  int waypoint_index = 0;  // 0-based: 0 is WP1; kOffRoute for a goal off the route
   GoalStatus status = GoalStatus::kPending;
   std::string goal_id;  // the actionlib goal id of the goal that ended
 };
@@ -49,6 +51,9 @@ struct GoalEvent {
 // (re-plan, publish move_base/current_goal) and result_sequence() (publish move_base/result).
 class GoalManager {
  public:
+  // GoalEvent::waypoint_index of a goal off the route.
+  static constexpr int kOffRoute = -1;
+
   // waypoints: WP1..WPn (n >= 2), map frame; the robot starts at WP1, so the first goal is WP2.
   GoalManager(std::vector<Pose2> waypoints, const GoalManagerConfig& config);
 
@@ -56,10 +61,27 @@ class GoalManager {
   // map). A non-finite pose counts as no progress. The first call sends the first goal.
   void update(double stamp, const Pose2& X_MB);
 
-  // 0-based index of the current goal's waypoint.
+  // Cancels the current goal: an ACTIVE goal ends PREEMPTED; an aborted one is not retried.
+  // Nothing happens until send_route_goal, resend or send_off_route_goal.
+  void cancel(double stamp);
+  // (Re-)sends the route's current waypoint with a fresh id, cancelling the current goal first.
+  void send_route_goal(double stamp, const Pose2& X_MB);
+  // Re-sends the current goal (route or off-route) with a fresh id, cancelling it first.
+  void resend(double stamp, const Pose2& X_MB);
+  // Cancels the current goal and sends X_MG (map frame); when it succeeds no goal follows.
+  void send_off_route_goal(double stamp, const Pose2& X_MB, const Pose2& X_MG);
+
+  // 0-based index of the route waypoint the route goes to next (the current goal's when on
+  // the route).
   int goal_index() const { return goal_index_; }
+  // True while the current goal is the off-route one.
+  bool off_route() const { return off_route_; }
+  // True after cancel() until a goal is sent again.
+  bool cancelled() const { return cancelled_; }
   // X_MG: the current goal in the map frame.
-  const Pose2& goal_pose() const { return waypoints_[static_cast<std::size_t>(goal_index_)]; }
+  const Pose2& goal_pose() const {
+    return off_route_ ? off_route_goal_ : waypoints_[static_cast<std::size_t>(goal_index_)];
+  }
   // s, when the current goal was sent.
   double goal_stamp() const { return goal_stamp_; }
   // The current goal's actionlib id, "/move_base-<n>-<sec>.<nsec>"; empty before the first.
@@ -84,6 +106,9 @@ class GoalManager {
   std::vector<Pose2> waypoints_;
   GoalManagerConfig config_;
   int goal_index_ = 1;
+  bool off_route_ = false;
+  bool cancelled_ = false;
+  Pose2 off_route_goal_;
   double goal_stamp_ = 0.0;
   std::string goal_id_;
   GoalStatus status_ = GoalStatus::kPending;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "base/check.h"
 #include "base/sim_time.h"
 #include "robots/topics.h"
 
@@ -146,6 +147,8 @@ void NavigationStack::tick(std::int64_t now_ns, std::vector<robots::TopicMessage
   if (now_ns >= next_drive_ns_) {
     const auto cmd = velocity_controller_.command(seconds(now_ns));
     cmd_drive_.drivers = {static_cast<float>(cmd.left), static_cast<float>(cmd.right)};
+    // A hold commands the MCU to zero wheel speed at once (it brakes), not along the ramp.
+    if (holding_) cmd_drive_.drivers = {0.0F, 0.0F};
     emit(out, robots::topics::kCmdDrive, now_ns, cmd_drive_);
     next_drive_ns_ += period_ns(config_.drive_rate);
   }
@@ -184,13 +187,67 @@ robots::GoalStatus NavigationStack::goal_status_message() const {
   return s;
 }
 
+void NavigationStack::command(MissionCommand command) {
+  FB_CHECK(command.kind != MissionCommandKind::kSlowDown ||
+           (command.speed_scale > 0.0 && command.speed_scale <= 1.0));
+  pending_commands_.push_back(std::move(command));
+}
+
+MissionEffect NavigationStack::carry_out(const MissionCommand& command, double t,
+                                         const Pose2& X_MB_now) {
+  switch (command.kind) {
+    case MissionCommandKind::kStop:
+      if (holding_) return MissionEffect::kNoChange;
+      holding_ = true;
+      goals_.cancel(t);
+      follower_.halt();
+      return MissionEffect::kHeld;
+    case MissionCommandKind::kResume: {
+      const bool normal =
+          !holding_ && !goals_.off_route() && !goals_.cancelled() && follower_.speed_scale() == 1.0;
+      follower_.set_speed_scale(1.0);
+      if (normal) return MissionEffect::kNoChange;
+      holding_ = false;
+      goals_.send_route_goal(t, X_MB_now);
+      return MissionEffect::kResumedRoute;
+    }
+    case MissionCommandKind::kSlowDown:
+      if (follower_.speed_scale() == command.speed_scale) return MissionEffect::kNoChange;
+      follower_.set_speed_scale(command.speed_scale);
+      return MissionEffect::kSpeedScaled;
+    case MissionCommandKind::kReplan:
+      if (holding_) return MissionEffect::kIgnoredHeld;
+      if (goals_.off_route() && goals_.status() == GoalStatus::kSucceeded) {
+        return MissionEffect::kIgnoredNoGoal;
+      }
+      goals_.resend(t, X_MB_now);
+      return MissionEffect::kGoalResent;
+    case MissionCommandKind::kGoTo: {
+      const Pose2& current = goals_.goal_pose();
+      const bool same_goal = goals_.off_route() && !goals_.cancelled() &&
+                             current.x == command.goal.x && current.y == command.goal.y;
+      if (same_goal && !holding_) return MissionEffect::kNoChange;
+      holding_ = false;
+      goals_.send_off_route_goal(t, X_MB_now, command.goal);
+      return MissionEffect::kGoalSent;
+    }
+  }
+  return MissionEffect::kNoChange;
+}
+
 void NavigationStack::run_controller(std::int64_t now_ns, std::vector<robots::TopicMessage>& out) {
   const double t = seconds(now_ns);
   const Pose2 X_MB_now = X_MB();
+  while (!pending_commands_.empty()) {
+    const MissionEffect effect = carry_out(pending_commands_.front(), t, X_MB_now);
+    mission_events_.push_back({t, std::move(pending_commands_.front()), effect});
+    pending_commands_.pop_front();
+  }
   goals_.update(t, X_MB_now);
-  if (goals_.result_sequence() != seen_result_sequence_) {
-    seen_result_sequence_ = goals_.result_sequence();
-    const GoalEvent& e = goals_.events().back();
+  // Every result since the last tick: a command may end a goal (PREEMPTED) in the same tick
+  // as the goal manager ends another.
+  for (; seen_result_sequence_ < goals_.result_sequence(); ++seen_result_sequence_) {
+    const GoalEvent& e = goals_.events()[seen_result_sequence_];
     robots::MoveBaseActionResult result;
     result.header = {result_seq_++, now_ns, ""};
     result.status.goal_id.id = e.goal_id;
@@ -217,7 +274,8 @@ void NavigationStack::run_controller(std::int64_t now_ns, std::vector<robots::To
   }
   const double dt = 1.0 / config_.controller_rate;
   // Between an abort and its retry the path is empty, so the follower brakes to rest.
-  const VelocityCommand cmd = follower_.compute(X_MB_now, dt);
+  // A hold sends zero: move_base's cmd_vel after a cancel.
+  const VelocityCommand cmd = holding_ ? VelocityCommand{} : follower_.compute(X_MB_now, dt);
   robots::Twist twist;
   twist.linear.x = cmd.linear_x;
   twist.angular.z = cmd.angular_z;

@@ -2,7 +2,8 @@
 // The robot's onboard software, wired as on a Jackal: the velocity controller (wheel odometry
 // and cmd_vel -> cmd_drive), the EKF (odometry/filtered), the localiser (amcl_pose, map->odom),
 // move_base (global planner, local controller, actionlib status) and the mission that sends the
-// square's waypoints in turn. It only sees messages, never the simulator.
+// square's waypoints in turn, taking mission commands from a supervisor. It only sees messages
+// and commands, never the simulator.
 
 #include <cstdint>
 #include <deque>
@@ -11,6 +12,7 @@
 
 #include "robots/messages.h"
 #include "sim/nav/known_map.h"
+#include "sim/nav/mission_command.h"
 #include "sim/nav/navigation_config.h"
 
 namespace faultbench::sim::nav {
@@ -28,6 +30,14 @@ class NavigationStack {
   // Runs whatever is due at now_ns and appends what it publishes to out.
   void tick(std::int64_t now_ns, std::vector<robots::TopicMessage>& out);
 
+  // Queues a mission command; it is carried out at the next controller tick (within
+  // 1 / controller_rate of simulated time), in the order given, and logged in mission_events().
+  void command(MissionCommand command);
+  // Every command carried out, with what it did.
+  const std::vector<MissionEvent>& mission_events() const { return mission_events_; }
+  // True while a stop holds zero cmd_drive.
+  bool holding() const { return holding_; }
+
   // The latest wheel command (what the velocity controller sends to the MCU).
   const robots::Drive& cmd_drive() const { return cmd_drive_; }
   // The robot's estimate of its pose in the map: X_MO (localiser) * X_OB (EKF).
@@ -42,6 +52,7 @@ class NavigationStack {
   void on_scan(std::int64_t t_ns, const robots::LaserScan& m,
                std::vector<robots::TopicMessage>& out);
   void run_controller(std::int64_t now_ns, std::vector<robots::TopicMessage>& out);
+  MissionEffect carry_out(const MissionCommand& command, double t, const Pose2& X_MB_now);
   void publish_status(std::int64_t now_ns, std::vector<robots::TopicMessage>& out);
   void publish_diagnostics(std::int64_t now_ns, std::vector<robots::TopicMessage>& out);
   void publish_filtered(std::int64_t now_ns, std::vector<robots::TopicMessage>& out);
@@ -57,6 +68,9 @@ class NavigationStack {
   Pose2 X_BL_;
   std::uint64_t seed_;
   robots::Drive cmd_drive_;
+  std::deque<MissionCommand> pending_commands_;
+  std::vector<MissionEvent> mission_events_;
+  bool holding_ = false;
 
   std::int64_t next_ekf_ns_ = 0, next_controller_ns_ = 0, next_drive_ns_ = 0, next_status_ns_ = 0,
                next_diagnostics_ns_ = 0;

@@ -44,6 +44,16 @@ void PathFollower::set_path(std::vector<Pose2> path_map) {
   rotating_ = false;
 }
 
+void PathFollower::set_speed_scale(double scale) {
+  FB_CHECK(scale > 0.0 && scale <= 1.0);
+  speed_scale_ = scale;
+}
+
+void PathFollower::halt() {
+  set_path({});
+  last_ = {};
+}
+
 double PathFollower::distance_to_goal(const Pose2& X_MB) const {
   if (path_.empty()) return std::numeric_limits<double>::infinity();
   return std::hypot(path_.back().x - X_MB.x, path_.back().y - X_MB.y);
@@ -91,6 +101,9 @@ Pose2 PathFollower::point_at(double s) const {
 
 VelocityCommand PathFollower::compute(const Pose2& X_MB, double dt) {
   FB_CHECK(dt > 0.0);
+  // x * 1.0 == x exactly, so an unscaled follower drives exactly as without the scale.
+  const double max_linear = config_.max_linear * speed_scale_;
+  const double max_angular = config_.max_angular * speed_scale_;
   VelocityCommand target;  // zero: brake to rest
   const bool pose_finite =
       std::isfinite(X_MB.x) && std::isfinite(X_MB.y) && std::isfinite(X_MB.yaw);
@@ -108,8 +121,8 @@ VelocityCommand PathFollower::compute(const Pose2& X_MB, double dt) {
 
     if (rotating_) {
       // Turn as fast as still allows braking to zero heading error.
-      const double w = std::min(config_.max_angular,
-                                stopping_speed(std::abs(heading_error), config_.angular_accel, dt));
+      const double w =
+          std::min(max_angular, stopping_speed(std::abs(heading_error), config_.angular_accel, dt));
       target.angular_z = std::copysign(w, heading_error);
     } else {
       // Pure pursuit: the arc through the lookahead point has curvature 2 y / L^2 (base frame).
@@ -118,18 +131,18 @@ VelocityCommand PathFollower::compute(const Pose2& X_MB, double dt) {
       // Slow down only as much as needed to be able to stop at the goal; the caller may hand
       // over the next path before then.
       const double remaining = std::max(arc_.back() - progress_, distance_to_goal(X_MB));
-      double v = std::min(config_.max_linear, stopping_speed(remaining, config_.linear_accel, dt));
+      double v = std::min(max_linear, stopping_speed(remaining, config_.linear_accel, dt));
       // Keep the arc's curvature rather than saturating the turn rate.
-      if (std::abs(curvature) * v > config_.max_angular) {
-        v = config_.max_angular / std::abs(curvature);
+      if (std::abs(curvature) * v > max_angular) {
+        v = max_angular / std::abs(curvature);
       }
       target = {v, v * curvature};
     }
   }
 
   const VelocityCommand command{
-      limited(target.linear_x, last_.linear_x, config_.linear_accel * dt, config_.max_linear),
-      limited(target.angular_z, last_.angular_z, config_.angular_accel * dt, config_.max_angular)};
+      limited(target.linear_x, last_.linear_x, config_.linear_accel * dt, max_linear),
+      limited(target.angular_z, last_.angular_z, config_.angular_accel * dt, max_angular)};
   last_ = command;
   return command;
 }

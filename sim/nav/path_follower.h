@@ -45,6 +45,14 @@ class PathFollower {
   // m, from the base origin to the path's last vertex; +inf without a path.
   double distance_to_goal(const Pose2& X_MB) const;
 
+  // Scales max_linear and max_angular by scale (0, 1] from the next compute(), as a slowed
+  // mission drives; the acceleration limits stay. 1 restores the configured limits.
+  void set_speed_scale(double scale);
+  double speed_scale() const { return speed_scale_; }
+  // Forgets the path and the previous command, so the next compute() starts from rest (the
+  // robot was stopped by a hold, not by braking through this follower).
+  void halt();
+
   // The previous command (zero before the first).
   const VelocityCommand& last_command() const { return last_; }
   // True while turning in place.
@@ -61,6 +69,7 @@ class PathFollower {
   std::vector<double> arc_;  // m, arc length at each vertex
   double progress_ = 0.0;    // m, arc length reached so far; never moves back
   bool rotating_ = false;
+  double speed_scale_ = 1.0;
   VelocityCommand last_;
 };
 

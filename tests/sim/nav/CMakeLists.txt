@@ -3,6 +3,7 @@ faultbench_add_test(nav_test
   global_planner_test.cc
   path_follower_test.cc
   goal_manager_test.cc
+  goal_manager_commands_test.cc
   diff_drive_test.cc
   ekf_test.cc
   scan_matcher_test.cc

@@ -180,3 +180,63 @@ TEST(PathFollower, WithoutAPathItBrakesToRest) {
 
 }  // namespace
 }  // namespace faultbench::sim::nav
+
+namespace faultbench::sim::nav {
+namespace {
+
+TEST(PathFollowerSpeedScale, HalfScaleHalvesTheTopSpeedAndTurnRate) {
+  FollowerConfig config;
+  const std::vector<Pose2> path = {{0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}};
+  PathFollower follower(config);
+  follower.set_path(path);
+  follower.set_speed_scale(0.5);
+  Pose2 X_MB{0.0, 0.0, 0.0};
+  double top_speed = 0.0;
+  for (int step = 0; step < 800; ++step) {  // 16 s: 3 m at 0.25 m/s takes 12 s
+    const VelocityCommand c = follower.compute(X_MB, kDt);
+    EXPECT_LE(std::abs(c.angular_z), 0.5 * config.max_angular);
+    top_speed = std::max(top_speed, c.linear_x);
+    X_MB = drive(X_MB, c, kDt);
+  }
+  EXPECT_EQ(top_speed, 0.5 * config.max_linear);
+  // Slower, but it still gets there.
+  EXPECT_TRUE(follower.goal_reached(X_MB));
+}
+
+TEST(PathFollowerSpeedScale, ScaleOneDrivesExactlyAsTheUnscaledFollower) {
+  const FollowerConfig config;
+  const std::vector<Pose2> path = {
+      {0.0, 0.0, 0.0}, {1.6, 0.0, std::numbers::pi / 2}, {1.6, 1.6, std::numbers::pi / 2}};
+  PathFollower plain(config), restored(config);
+  plain.set_path(path);
+  restored.set_path(path);
+  restored.set_speed_scale(0.3);
+  restored.set_speed_scale(1.0);
+  Pose2 a{0.0, 0.0, 0.0}, b = a;
+  for (int step = 0; step < 500; ++step) {
+    const VelocityCommand ca = plain.compute(a, kDt), cb = restored.compute(b, kDt);
+    ASSERT_EQ(ca.linear_x, cb.linear_x) << step;
+    ASSERT_EQ(ca.angular_z, cb.angular_z) << step;
+    a = drive(a, ca, kDt);
+    b = drive(b, cb, kDt);
+  }
+}
+
+TEST(PathFollowerHalt, ForgetsThePathAndStartsAgainFromRest) {
+  const FollowerConfig config;
+  PathFollower follower(config);
+  follower.set_path({{0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}});
+  Pose2 X_MB{0.0, 0.0, 0.0};
+  for (int step = 0; step < 100; ++step) X_MB = drive(X_MB, follower.compute(X_MB, kDt), kDt);
+  ASSERT_EQ(follower.last_command().linear_x, config.max_linear);
+  follower.halt();
+  EXPECT_EQ(follower.last_command().linear_x, 0.0);
+  EXPECT_TRUE(std::isinf(follower.distance_to_goal(X_MB)));
+  // Without a path it stays at rest; with one it accelerates from zero.
+  EXPECT_EQ(follower.compute(X_MB, kDt).linear_x, 0.0);
+  follower.set_path({X_MB, {3.0, 0.0, 0.0}});
+  EXPECT_DOUBLE_EQ(follower.compute(X_MB, kDt).linear_x, config.linear_accel * kDt);
+}
+
+}  // namespace
+}  // namespace faultbench::sim::nav
