@@ -69,6 +69,16 @@ void read_mission(const ConfigNode& n, MissionSpec& m) {
     }
     if (m.waypoints.size() < 2) list->fail("a route needs at least two waypoints");
   }
+  n.read("slow_down_scale", m.slow_down_scale, 0.01, 1.0);
+  if (auto e = n.optional_child("emergency_waypoint")) {
+    e->require("name", m.emergency_waypoint.name);
+    e->require("x", m.emergency_waypoint.x, -100.0, 100.0);
+    e->require("y", m.emergency_waypoint.y, -100.0, 100.0);
+    e->finish();
+    if (m.emergency_waypoint.name.empty()) e->fail_at("name", "the name must not be empty");
+  } else {
+    m.emergency_waypoint = {"emergency", m.waypoints[0].x, m.waypoints[0].y};
+  }
   n.finish();
 }
 
@@ -303,6 +313,13 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
         std::abs(w.y) >= spec.world.arena.size_y / 2) {
       root.fail_at("mission", "waypoint " + w.name + " lies outside the arena");
     }
+  }
+  const Waypoint& e = spec.mission.emergency_waypoint;
+  if (std::abs(e.x) >= spec.world.arena.size_x / 2 ||
+      std::abs(e.y) >= spec.world.arena.size_y / 2) {
+    root.child("mission")
+        .child("emergency_waypoint")
+        .fail("emergency waypoint " + e.name + " lies outside the arena");
   }
   spec.world.start = {spec.mission.waypoints[0].x, spec.mission.waypoints[0].y,
                       std::atan2(spec.mission.waypoints[1].y - spec.mission.waypoints[0].y,

@@ -24,6 +24,11 @@ struct MissionSpec {
       {"WP1", -0.8, -0.8}, {"WP2", 0.8, -0.8}, {"WP3", 0.8, 0.8}, {"WP4", -0.8, 0.8}};
   int nominal_laps = 2;     // laps before a fault with the default onset
   double duration = 300.0;  // s of simulated time
+  // Where a return-to-emergency-waypoint action sends the robot (map frame). The loader's
+  // default is the route's start, the first waypoint, named "emergency".
+  Waypoint emergency_waypoint{"emergency", -0.8, -0.8};
+  // A slow-down action scales the path follower's speed limits by this fraction.
+  double slow_down_scale = 0.5;
 };
 
 // What a run writes besides its summary.

@@ -130,3 +130,52 @@ TEST(ScenarioLoader, IntermittentSensorFaultAndTimedOnsetAreRead) {
 }
 
 }  // namespace faultbench::scenarios
+
+namespace faultbench::scenarios {
+
+TEST(ScenarioLoaderEmergencyWaypoint, DefaultsToTheRouteStartNamedEmergency) {
+  const ScenarioSpec spec = load_scenario_text(
+      "name: x\nmission:\n  waypoints:\n    - {name: A, x: 0.5, y: -1.0}\n"
+      "    - {name: B, x: 1.0, y: 1.0}\n",
+      "ok.yaml", kScenarioDir);
+  EXPECT_EQ(spec.mission.emergency_waypoint.name, "emergency");
+  EXPECT_EQ(spec.mission.emergency_waypoint.x, 0.5);
+  EXPECT_EQ(spec.mission.emergency_waypoint.y, -1.0);
+  EXPECT_EQ(spec.mission.slow_down_scale, 0.5);
+  const ScenarioSpec shipped = load_scenario(kScenarioDir + "/baseline_jackal.yaml");
+  EXPECT_EQ(shipped.mission.emergency_waypoint.x, shipped.mission.waypoints[0].x);
+  EXPECT_EQ(shipped.mission.emergency_waypoint.y, shipped.mission.waypoints[0].y);
+}
+
+TEST(ScenarioLoaderEmergencyWaypoint, IsReadWithTheSlowDownScale) {
+  const ScenarioSpec spec = load_scenario_text(
+      "name: x\nmission:\n  emergency_waypoint: {name: dock, x: 1.2, y: -0.4}\n"
+      "  slow_down_scale: 0.3\n",
+      "ok.yaml", kScenarioDir);
+  EXPECT_EQ(spec.mission.emergency_waypoint.name, "dock");
+  EXPECT_EQ(spec.mission.emergency_waypoint.x, 1.2);
+  EXPECT_EQ(spec.mission.emergency_waypoint.y, -0.4);
+  EXPECT_EQ(spec.mission.slow_down_scale, 0.3);
+}
+
+TEST(ScenarioLoaderEmergencyWaypoint, BadInputNamesFileLineAndKey) {
+  EXPECT_THAT(error_of("name: x\nmission:\n  emergency_waypoint: {name: E, x: 0, y: 0, z: 1}\n"),
+              HasSubstr("bad.yaml:3:45: mission.emergency_waypoint.z: unknown key 'z'"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  emergency_waypoint: {name: E, x: 0}\n"),
+              HasSubstr("bad.yaml:3:23: mission.emergency_waypoint: missing required key 'y'"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  emergency_waypoint: {name: E, x: far, y: 0}\n"),
+              HasSubstr("bad.yaml:3:36: mission.emergency_waypoint.x: expected a number"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  emergency_waypoint: {name: '', x: 0, y: 0}\n"),
+              HasSubstr("mission.emergency_waypoint.name: the name must not be empty"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  emergency_waypoint: {name: E, x: 2.5, y: 0}\n"),
+              HasSubstr("bad.yaml:3:23: mission.emergency_waypoint: emergency waypoint E lies "
+                        "outside the arena"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  emergency_waypoint: [0, 0]\n"),
+              HasSubstr("mission.emergency_waypoint"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  slow_down_scale: 0\n"),
+              HasSubstr("bad.yaml:3:20: mission.slow_down_scale: value 0 is out of range"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  slow_down_scale: 1.5\n"),
+              HasSubstr("mission.slow_down_scale: value 1.5 is out of range"));
+}
+
+}  // namespace faultbench::scenarios
