@@ -6,13 +6,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
+#include "base/check.h"
 #include "base/error.h"
 #include "base/sim_time.h"
 #include "robots/telemetry_bus.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
 #include "scenarios/known_map.h"
+#include "scenarios/mission_actions.h"
 #include "scenarios/output_directory.h"
 #include "sim/nav/navigation_stack.h"
 #include "sim/world.h"
@@ -43,8 +46,106 @@ struct ErrorStats {
   double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
 };
 
+// Follows the ground truth over the span of the latest action carried out.
+class ActionTracker {
+ public:
+  ActionTracker(const sim::nav::NavigationStack& navigation, std::vector<ActionRecord>& records,
+                std::vector<sim::nav::Pose2>& targets)
+      : navigation_(navigation), records_(records), targets_(targets) {}
+
+  // After each physics step: opens the span of each action the stack carried out, then adds
+  // the step's motion to the open span.
+  void update(const sim::TruthState& truth) {
+    const Eigen::Vector3d p = truth.X_WB.translation();
+    while (applied_ < navigation_.mission_events().size()) {
+      close(p);
+      const sim::nav::MissionEvent& e = navigation_.mission_events()[applied_];
+      ActionRecord& r = records_.at(applied_);
+      r.applied = e.stamp;
+      r.effect = sim::nav::mission_effect_name(e.effect);
+      open_ = applied_++;
+      still_since_.reset();
+    }
+    if (open_) {
+      if (has_last_)
+        records_[*open_].distance_after += std::hypot(p.x() - last_.x(), p.y() - last_.y());
+      const double speed = std::hypot(truth.v_WB.x(), truth.v_WB.y());
+      if (speed >= kRestSpeed) {
+        still_since_.reset();
+      } else if (!still_since_) {
+        still_since_ = seconds(truth.time_ns);
+      }
+    }
+    last_ = p;
+    has_last_ = true;
+  }
+
+  // Closes the open span at the run's end.
+  void finish() { close(last_); }
+
+ private:
+  void close(const Eigen::Vector3d& p) {
+    if (!open_) return;
+    ActionRecord& r = records_[*open_];
+    r.stopped_at = still_since_;
+    if (r.command == sim::nav::mission_command_name(sim::nav::MissionCommandKind::kGoTo)) {
+      const sim::nav::Pose2& target = targets_[*open_];
+      r.distance_to_target = std::hypot(p.x() - target.x, p.y() - target.y);
+    }
+    open_.reset();
+  }
+
+  const sim::nav::NavigationStack& navigation_;
+  std::vector<ActionRecord>& records_;
+  std::vector<sim::nav::Pose2>& targets_;
+  std::size_t applied_ = 0;
+  std::optional<std::size_t> open_;
+  std::optional<double> still_since_;
+  Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
+  bool has_last_ = false;
+};
+
+// For each go-to action, the first SUCCEEDED off-route goal within its span.
+void find_arrivals(const std::vector<sim::nav::GoalEvent>& events,
+                   std::vector<ActionRecord>& actions) {
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    ActionRecord& a = actions[i];
+    if (!a.applied || a.command != "go_to") continue;
+    const double end = i + 1 < actions.size() && actions[i + 1].applied
+                           ? *actions[i + 1].applied
+                           : std::numeric_limits<double>::infinity();
+    for (const sim::nav::GoalEvent& e : events) {
+      if (e.waypoint_index == sim::nav::GoalManager::kOffRoute &&
+          e.status == sim::nav::GoalStatus::kSucceeded && e.stamp >= *a.applied && e.stamp < end) {
+        a.reached_at = e.stamp;
+        break;
+      }
+    }
+  }
+}
+
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json actions_json(const std::vector<ActionRecord>& actions) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ActionRecord& a : actions) {
+    out.push_back({{"action", a.action},
+                   {"command", a.command},
+                   {"issued_s", a.issued},
+                   {"applied_s", optional_number(a.applied)},
+                   {"effect", a.effect},
+                   {"distance_after_m", a.distance_after},
+                   {"stopped_at_s", optional_number(a.stopped_at)},
+                   {"reached_at_s", optional_number(a.reached_at)},
+                   {"distance_to_target_m", optional_number(a.distance_to_target)}});
+  }
+  return out;
+}
+
 nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
-                        const std::vector<sim::ScheduledFault>& faults) {
+                        const std::vector<sim::ScheduledFault>& faults, bool supervised) {
   nlohmann::json j;
   j["faultbench_version"] = FAULTBENCH_VERSION;
   j["scenario"] = {{"name", spec.name},        {"description", spec.description},
@@ -85,6 +186,8 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
       {"localisation_error_mean_before_fault_m", summary.localisation_error_mean_before_fault},
       {"localisation_error_mean_after_fault_m", summary.localisation_error_mean_after_fault}};
   j["topics"] = summary.message_counts;
+  // Only a supervised run has the key, so an open-loop run.json stays as it always was.
+  if (supervised) j["actions"] = actions_json(summary.actions);
   return j;
 }
 
@@ -112,8 +215,17 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::map<std::string, std::uint64_t> counts;
   bus.subscribe_all([&](const robots::TopicMessage& m) { ++counts[m.topic]; });
   if (options.observer) bus.subscribe_all(options.observer);
+  Supervisor* const supervisor = options.supervisor;
+  if (supervisor) {
+    // The supervisor judges from telemetry alone: the simulator's truth stays the scorer's.
+    bus.subscribe_all([supervisor](const robots::TopicMessage& m) {
+      if (m.topic != robots::topics::kGroundTruth) supervisor->on_message(m);
+    });
+  }
 
   RunSummary summary;
+  std::vector<sim::nav::Pose2> action_targets;  // per action: the go-to pose, if any
+  ActionTracker tracker(navigation, summary.actions, action_targets);
   summary.scenario = spec.name;
   summary.seed = spec.world.seed;
   ErrorStats all, before, after;
@@ -142,6 +254,23 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     }
     navigation.tick(record.time_ns, derived);
     for (const robots::TopicMessage& m : derived) bus.publish(m);
+    if (supervisor) {
+      for (const robots::TopicMessage& m : supervisor->take_outputs()) {
+        FB_CHECK(m.topic != robots::topics::kGroundTruth && m.time_ns <= record.time_ns);
+        bus.publish(m);
+      }
+      if (const std::optional<diagnosis::Action> action = supervisor->take_action()) {
+        const sim::nav::MissionCommand command = mission_command(*action, spec.mission);
+        ActionRecord r;
+        r.action = diagnosis::action_name(*action);
+        r.command = sim::nav::mission_command_name(command.kind);
+        r.issued = seconds(record.time_ns);
+        summary.actions.push_back(r);
+        action_targets.push_back(command.goal);
+        navigation.command(command);
+      }
+      tracker.update(world.truth());
+    }
     inputs.cmd_drive = navigation.cmd_drive();
     trigger_lap_faults();
     if (options.truth_observer) options.truth_observer(world.truth());
@@ -163,6 +292,8 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     }
   }
 
+  tracker.finish();
+  find_arrivals(navigation.goals().events(), summary.actions);
   summary.simulated_seconds = seconds(world.time_ns());
   summary.laps = navigation.goals().laps_completed();
   int lap = 1;
@@ -171,6 +302,8 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
       ++summary.goals_aborted;
       continue;
     }
+    // The emergency goal is off the route: neither an arrival nor a lap.
+    if (e.waypoint_index == sim::nav::GoalManager::kOffRoute) continue;
     if (e.status != sim::nav::GoalStatus::kSucceeded) continue;
     summary.arrivals.push_back({spec.mission.waypoints[e.waypoint_index].name, lap, e.stamp});
     if (e.waypoint_index == 0) ++lap;
@@ -192,7 +325,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (output) {
     if (recorder) recorder->close();
     std::ofstream json(output->staging_path() + "/run.json");
-    json << run_json(spec, summary, world.faults()).dump(2) << '\n';
+    json << run_json(spec, summary, world.faults(), supervisor != nullptr).dump(2) << '\n';
     json.close();
     if (!json) throw base::InputError(output->staging_path() + "/run.json: write failed");
     output->commit();

@@ -1,7 +1,9 @@
 #pragma once
 // Runs one scenario headless: a fresh simulated world, the robot's navigation software, the
-// telemetry bus and recorder, the fault triggers, and a summary of what happened.
-//   world.step -> sensor messages -> bus (recorder, navigation) -> navigation.tick -> cmd_drive
+// telemetry bus and recorder, the fault triggers, an optional supervisor in the loop, and a
+// summary of what happened.
+//   world.step -> sensor messages -> bus (recorder, navigation, supervisor) -> navigation.tick
+//   -> supervisor outputs (bus) and action (navigation, at its next controller tick) -> cmd_drive
 
 #include <cstdint>
 #include <functional>
@@ -12,6 +14,7 @@
 
 #include "robots/messages.h"
 #include "scenarios/scenario_spec.h"
+#include "scenarios/supervisor.h"
 #include "sim/world.h"
 
 namespace faultbench::scenarios {
@@ -31,6 +34,26 @@ struct FaultRecord {
   std::optional<double> end;    // s, absent when it lasts to the end
 };
 
+// A supervisor's action and what it did to the mission, measured on the ground truth. Its span
+// runs from when it was carried out to when the next action was (or the run's end).
+struct ActionRecord {
+  std::string action;                // diagnosis::action_name: stop, slow_down, ...
+  std::string command;               // sim::nav::mission_command_name: stop, slow_down, ...
+  double issued = 0.0;               // s, the physics step after which the supervisor gave it
+  std::optional<double> applied;     // s, the controller tick that carried it out; absent if the
+                                     // run ended first
+  std::string effect;                // sim::nav::mission_effect_name; empty when never applied
+  double distance_after = 0.0;       // m, ground-truth path length over its span
+  std::optional<double> stopped_at;  // s, from when the robot stayed at rest (ground-truth
+                                     // planar speed < kRestSpeed) to the end of its span
+  std::optional<double> reached_at;  // s, go-to only: move_base SUCCEEDED at the target
+  std::optional<double> distance_to_target;  // m, go-to only: ground truth to the target at
+                                             // the end of its span
+};
+
+// m/s: ground-truth planar speed below which the robot counts as at rest.
+inline constexpr double kRestSpeed = 0.02;
+
 struct RunSummary {
   std::string scenario;
   std::string output_dir;
@@ -47,6 +70,7 @@ struct RunSummary {
   double localisation_error_mean_after_fault = 0.0;
   std::vector<FaultRecord> faults;
   std::map<std::string, std::uint64_t> message_counts;  // per topic
+  std::vector<ActionRecord> actions;                    // the supervisor's, in order
 
   double real_time_factor() const {
     return wall_seconds > 0 ? simulated_seconds / wall_seconds : 0.0;
@@ -65,6 +89,9 @@ struct RunOptions {
   std::function<void(const robots::TopicMessage&)> observer;
   // The simulator's truth after every physics step: for the scorer and tests only.
   std::function<void(const sim::TruthState&)> truth_observer;
+  // In the loop when set (not owned; it must outlive the run): sees the telemetry, publishes,
+  // and acts on the mission. Without one the run is exactly the open-loop run.
+  Supervisor* supervisor = nullptr;
 };
 
 // Runs the scenario to its duration. Throws base::InputError for unusable outputs.

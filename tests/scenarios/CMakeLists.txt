@@ -4,3 +4,6 @@ faultbench_add_test(scenarios_test
 faultbench_add_test(scenario_regression_test
   SOURCES scenario_regression_test.cc recorded_run.cc
   LIBS faultbench::scenarios)
+faultbench_add_test(closed_loop_test
+  SOURCES closed_loop_test.cc scripted_supervisor.cc
+  LIBS faultbench::scenarios)

@@ -1,0 +1,7 @@
+#include "scenarios/supervisor.h"
+
+namespace faultbench::scenarios {
+
+Supervisor::~Supervisor() = default;
+
+}  // namespace faultbench::scenarios

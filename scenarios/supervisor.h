@@ -1,0 +1,36 @@
+#pragma once
+// The hook that closes the loop: a supervisor (the online diagnoser, or a test script) watches
+// the run's telemetry as it is published, may publish messages of its own, and recommends
+// actions that the runner hands to the robot's mission. docs/diagnosis.md gives the timing.
+
+#include <optional>
+#include <vector>
+
+#include "diagnosis/diagnosis_event.h"
+#include "robots/messages.h"
+
+namespace faultbench::scenarios {
+
+// The topic a supervisor publishes its diagnostic_msgs/DiagnosticArray on. The robot's own
+// `diagnostics` (jackal_node's topic checks) has another shape, and the recorder keeps one
+// shape per topic, so the diagnoser's array has a topic of its own (diagnoser-diagnostics.csv).
+inline constexpr const char* kSupervisorDiagnosticsTopic = "diagnoser/diagnostics";
+
+// Implemented by whoever supervises a run. The runner calls it from its one thread, in
+// simulated time; every call is deterministic if the implementation is.
+class Supervisor {
+ public:
+  virtual ~Supervisor();
+
+  // Every message as published on the bus, in order (the recorder's stream, the supervisor's
+  // own outputs included), except the simulator's ground truth, which it never sees.
+  virtual void on_message(const robots::TopicMessage& msg) = 0;
+  // Called after each physics step: messages to publish now, stamped by the supervisor no later
+  // than the last message it saw. They are recorded like every topic; never ground_truth.
+  virtual std::vector<robots::TopicMessage> take_outputs() = 0;
+  // Called after take_outputs: the action to carry out, if any (at most one per physics step).
+  // The navigation stack carries it out at its next controller tick.
+  virtual std::optional<diagnosis::Action> take_action() = 0;
+};
+
+}  // namespace faultbench::scenarios

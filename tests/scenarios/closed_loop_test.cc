@@ -1,0 +1,343 @@
+// The loop closed: a scripted supervisor's actions reach the simulated robot, and their effect
+// on the mission is measured on the ground truth and in the robot's own telemetry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "robots/topics.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario_loader.h"
+#include "scripted_supervisor.h"
+
+namespace faultbench::scenarios {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace topics = robots::topics;
+using diagnosis::Action;
+
+const std::string kScenarioDir = std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios";
+constexpr double kControllerPeriod = 1.0 / 20.0;  // s, the default controller_rate
+
+// The baseline mission with an emergency waypoint of its own, near the arena's centre.
+ScenarioSpec closed_loop_spec(double duration, const std::string& extra_mission_keys = "") {
+  const std::string yaml = "name: closed_loop\nmission:\n  duration: " + std::to_string(duration) +
+                           "\n  emergency_waypoint: {name: E1, x: 0.0, y: -0.3}\n" +
+                           extra_mission_keys;
+  return load_scenario_text(yaml, "closed_loop.yaml", kScenarioDir);
+}
+
+template <class M>
+struct Stamped {
+  double t = 0.0;  // s
+  M msg;
+};
+
+struct TruthSample {
+  double t = 0.0, x = 0.0, y = 0.0, speed = 0.0;  // s, m, m, m/s (planar, world frame)
+};
+
+struct ClosedLoopRun {
+  RunSummary summary;
+  std::vector<TruthSample> truth;  // 50 Hz
+  std::vector<Stamped<robots::Drive>> cmd_drive;
+  std::vector<Stamped<robots::GoalStatusArray>> status;
+  std::vector<Stamped<robots::MoveBaseActionResult>> results;
+  std::vector<Stamped<robots::PoseStamped>> current_goals;
+  std::map<std::string, std::uint64_t> supervisor_saw;
+};
+
+ClosedLoopRun run_closed(const ScenarioSpec& spec, std::vector<std::pair<double, Action>> script,
+                         bool supervised = true, const std::string& output_dir = "") {
+  ClosedLoopRun run;
+  ScriptedSupervisor supervisor(std::move(script));
+  RunOptions options;
+  options.output_dir = output_dir;
+  if (supervised) options.supervisor = &supervisor;
+  options.observer = [&run](const robots::TopicMessage& m) {
+    const double t = static_cast<double>(m.time_ns) * 1e-9;
+    if (m.topic == topics::kCmdDrive) {
+      run.cmd_drive.push_back({t, std::get<robots::Drive>(m.message)});
+    } else if (m.topic == topics::kMoveBaseStatus) {
+      run.status.push_back({t, std::get<robots::GoalStatusArray>(m.message)});
+    } else if (m.topic == topics::kMoveBaseResult) {
+      run.results.push_back({t, std::get<robots::MoveBaseActionResult>(m.message)});
+    } else if (m.topic == topics::kMoveBaseCurrentGoal) {
+      run.current_goals.push_back({t, std::get<robots::PoseStamped>(m.message)});
+    }
+  };
+  std::int64_t next_truth_ns = 0;
+  options.truth_observer = [&run, &next_truth_ns](const sim::TruthState& s) {
+    if (s.time_ns < next_truth_ns) return;
+    next_truth_ns += 20'000'000;
+    const Eigen::Vector3d p = s.X_WB.translation();
+    run.truth.push_back(
+        {static_cast<double>(s.time_ns) * 1e-9, p.x(), p.y(), std::hypot(s.v_WB.x(), s.v_WB.y())});
+  };
+  run.summary = run_scenario(spec, options);
+  run.supervisor_saw = supervisor.seen();
+  return run;
+}
+
+// Mean ground-truth speed over [t0, t1) s.
+double mean_speed(const ClosedLoopRun& run, double t0, double t1) {
+  double sum = 0.0;
+  int n = 0;
+  for (const TruthSample& s : run.truth) {
+    if (s.t >= t0 && s.t < t1) {
+      sum += s.speed;
+      ++n;
+    }
+  }
+  return n ? sum / n : 0.0;
+}
+
+int count_results(const ClosedLoopRun& run, sim::nav::GoalStatus status) {
+  return static_cast<int>(std::count_if(run.results.begin(), run.results.end(), [&](const auto& r) {
+    return r.msg.status.status == static_cast<std::uint8_t>(status);
+  }));
+}
+
+std::map<std::string, std::string> files_of(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    out[entry.path().filename().string()] = bytes.str();
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(ClosedLoop, ReturnToEmergencyWaypointDrivesThereAndStops) {
+  const ClosedLoopRun run =
+      run_closed(closed_loop_spec(40.0), {{10.0, Action::kReturnToEmergencyWaypoint}});
+  ASSERT_EQ(run.summary.actions.size(), 1u);
+  const ActionRecord& a = run.summary.actions[0];
+  EXPECT_EQ(a.action, "return_to_emergency_waypoint");
+  EXPECT_EQ(a.command, "go_to");
+  EXPECT_EQ(a.effect, "goal_sent");
+  ASSERT_TRUE(a.applied);
+  // Carried out at the next controller tick.
+  EXPECT_GT(*a.applied, a.issued);
+  EXPECT_LE(*a.applied - a.issued, kControllerPeriod + 1e-9);
+  // About 1.2 m from the top edge: well within 10 s, and at rest 2 s after arriving.
+  ASSERT_TRUE(a.reached_at);
+  EXPECT_LT(*a.reached_at - *a.applied, 10.0);
+  ASSERT_TRUE(a.stopped_at);
+  EXPECT_LT(*a.stopped_at - *a.reached_at, 2.0);
+  ASSERT_TRUE(a.distance_to_target);
+  EXPECT_LT(*a.distance_to_target, 0.25);
+
+  // Ground truth: at the waypoint, and it stays put to the end.
+  const TruthSample& last = run.truth.back();
+  EXPECT_LT(std::hypot(last.x - 0.0, last.y + 0.3), 0.25);
+  for (const TruthSample& s : run.truth) {
+    if (s.t > *a.reached_at + 2.0) {
+      ASSERT_LT(s.speed, kRestSpeed) << s.t;
+    }
+  }
+
+  // move_base: the route's goal PREEMPTED, a new goal at the waypoint, which SUCCEEDED.
+  ASSERT_EQ(count_results(run, sim::nav::GoalStatus::kPreempted), 1);
+  const auto preempted = std::find_if(run.results.begin(), run.results.end(), [](const auto& r) {
+    return r.msg.status.status == static_cast<std::uint8_t>(sim::nav::GoalStatus::kPreempted);
+  });
+  EXPECT_DOUBLE_EQ(preempted->t, *a.applied);
+  const auto goal = std::find_if(run.current_goals.begin(), run.current_goals.end(),
+                                 [&](const auto& g) { return g.t >= *a.applied; });
+  ASSERT_NE(goal, run.current_goals.end());
+  EXPECT_DOUBLE_EQ(goal->t, *a.applied);
+  EXPECT_EQ(goal->msg.pose.position.x, 0.0);
+  EXPECT_EQ(goal->msg.pose.position.y, -0.3);
+  const auto& final_status = run.status.back().msg.status_list.at(0);
+  EXPECT_EQ(final_status.text, "SUCCEEDED");
+  EXPECT_NE(final_status.goal_id.id, preempted->msg.status.goal_id.id);
+  EXPECT_EQ(run.results.back().msg.status.goal_id.id, final_status.goal_id.id);
+  // The emergency goal is no route arrival.
+  for (const WaypointArrival& w : run.summary.arrivals) EXPECT_LT(w.time, *a.applied);
+}
+
+TEST(ClosedLoop, StopHoldsZeroDriveAndTheRobotComesToRestAndStays) {
+  const ClosedLoopRun run = run_closed(closed_loop_spec(30.0), {{10.0, Action::kStop}});
+  ASSERT_EQ(run.summary.actions.size(), 1u);
+  const ActionRecord& a = run.summary.actions[0];
+  EXPECT_EQ(a.effect, "held");
+  ASSERT_TRUE(a.applied);
+  EXPECT_LE(*a.applied - a.issued, kControllerPeriod + 1e-9);
+  int zero_drives = 0;
+  for (const auto& d : run.cmd_drive) {
+    if (d.t < *a.applied) continue;
+    ASSERT_EQ(d.msg.drivers[0], 0.0F) << d.t;
+    ASSERT_EQ(d.msg.drivers[1], 0.0F) << d.t;
+    ++zero_drives;
+  }
+  EXPECT_GE(zero_drives, 50 * 19);  // 50 Hz over the 20 s left
+  // At rest within 1 s of the command, and at rest to the end.
+  ASSERT_TRUE(a.stopped_at);
+  EXPECT_LT(*a.stopped_at - *a.applied, 1.0);
+  for (const TruthSample& s : run.truth) {
+    if (s.t > *a.applied + 1.0) {
+      ASSERT_LT(s.speed, kRestSpeed) << s.t;
+    }
+  }
+  EXPECT_LT(a.distance_after, 0.3);  // braking from at most 0.5 m/s
+  // move_base shows the goal preempted, not aborted, until the end.
+  EXPECT_EQ(run.status.back().msg.status_list.at(0).text, "PREEMPTED");
+  EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kPreempted), 1);
+  EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kAborted), 0);
+  EXPECT_EQ(run.summary.goals_aborted, 0);
+}
+
+TEST(ClosedLoop, ContinueAfterStopResumesTheRoute) {
+  const ClosedLoopRun run =
+      run_closed(closed_loop_spec(40.0), {{10.0, Action::kStop}, {15.0, Action::kContinue}});
+  ASSERT_EQ(run.summary.actions.size(), 2u);
+  const ActionRecord& stop = run.summary.actions[0];
+  const ActionRecord& resume = run.summary.actions[1];
+  EXPECT_EQ(stop.effect, "held");
+  EXPECT_EQ(resume.effect, "resumed_route");
+  ASSERT_TRUE(resume.applied);
+  // Stopped during the hold, moving again after it.
+  EXPECT_LT(mean_speed(run, *stop.applied + 1.0, *resume.applied), kRestSpeed);
+  EXPECT_GT(mean_speed(run, *resume.applied + 2.0, 40.0), 0.2);
+  EXPECT_GT(resume.distance_after, 3.0);
+  EXPECT_FALSE(resume.stopped_at);
+  // The route goes on where it left off: arrivals after the resume, none aborted.
+  int arrivals_after = 0;
+  for (const WaypointArrival& w : run.summary.arrivals) arrivals_after += w.time > *resume.applied;
+  EXPECT_GE(arrivals_after, 3);
+  EXPECT_EQ(run.summary.goals_aborted, 0);
+  EXPECT_EQ(run.status.back().msg.status_list.at(0).text, "ACTIVE");
+  // Stop and continue each leave their mark on move_base: one goal preempted, one re-sent.
+  EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kPreempted), 1);
+  const auto resent = std::find_if(run.current_goals.begin(), run.current_goals.end(),
+                                   [&](const auto& g) { return g.t >= *resume.applied; });
+  ASSERT_NE(resent, run.current_goals.end());
+  EXPECT_DOUBLE_EQ(resent->t, *resume.applied);
+}
+
+TEST(ClosedLoop, SlowDownScalesTheMeanSpeedByTheConfiguredFactor) {
+  const ClosedLoopRun nominal = run_closed(closed_loop_spec(45.0), {}, false);
+  for (double scale : {0.5, 0.7}) {
+    const ScenarioSpec spec =
+        closed_loop_spec(45.0, "  slow_down_scale: " + std::to_string(scale) + "\n");
+    const ClosedLoopRun slowed = run_closed(spec, {{1.0, Action::kSlowDown}});
+    ASSERT_EQ(slowed.summary.actions.size(), 1u);
+    EXPECT_EQ(slowed.summary.actions[0].effect, "speed_scaled");
+    const double ratio = mean_speed(slowed, 5.0, 45.0) / mean_speed(nominal, 5.0, 45.0);
+    EXPECT_NEAR(ratio, scale, 0.1) << "scale " << scale;
+    // Slower, but still on the route and never aborting.
+    EXPECT_EQ(slowed.summary.goals_aborted, 0);
+    EXPECT_GE(slowed.summary.arrivals.size(), 4u);
+  }
+}
+
+TEST(ClosedLoop, ChangePlanReplansTheCurrentGoalWithoutAborting) {
+  const ClosedLoopRun nominal = run_closed(closed_loop_spec(40.0), {}, false);
+  const ClosedLoopRun run = run_closed(closed_loop_spec(40.0), {{10.0, Action::kChangePlan}});
+  ASSERT_EQ(run.summary.actions.size(), 1u);
+  const ActionRecord& a = run.summary.actions[0];
+  EXPECT_EQ(a.effect, "goal_resent");
+  ASSERT_TRUE(a.applied);
+  // The same goal is sent again at once (move_base/current_goal), planned afresh.
+  const auto before = std::find_if(run.current_goals.rbegin(), run.current_goals.rend(),
+                                   [&](const auto& g) { return g.t < *a.applied; });
+  const auto after = std::find_if(run.current_goals.begin(), run.current_goals.end(),
+                                  [&](const auto& g) { return g.t >= *a.applied; });
+  ASSERT_NE(before, run.current_goals.rend());
+  ASSERT_NE(after, run.current_goals.end());
+  EXPECT_DOUBLE_EQ(after->t, *a.applied);
+  EXPECT_EQ(after->msg.pose.position.x, before->msg.pose.position.x);
+  EXPECT_EQ(after->msg.pose.position.y, before->msg.pose.position.y);
+  EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kPreempted), 1);
+  EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kAborted), 0);
+  // The mission goes on as before: the same waypoints reached, lap for lap.
+  EXPECT_EQ(run.summary.laps, nominal.summary.laps);
+  ASSERT_EQ(run.summary.arrivals.size(), nominal.summary.arrivals.size());
+  for (std::size_t i = 0; i < run.summary.arrivals.size(); ++i) {
+    EXPECT_EQ(run.summary.arrivals[i].waypoint, nominal.summary.arrivals[i].waypoint);
+    EXPECT_NEAR(run.summary.arrivals[i].time, nominal.summary.arrivals[i].time, 1.0);
+  }
+}
+
+TEST(ClosedLoop, RepeatedActionsChangeNothingMore) {
+  const ClosedLoopRun run = run_closed(closed_loop_spec(20.0), {{2.0, Action::kContinue},
+                                                                {5.0, Action::kStop},
+                                                                {6.0, Action::kStop},
+                                                                {7.0, Action::kChangePlan}});
+  ASSERT_EQ(run.summary.actions.size(), 4u);
+  EXPECT_EQ(run.summary.actions[0].effect, "no_change");
+  EXPECT_EQ(run.summary.actions[1].effect, "held");
+  EXPECT_EQ(run.summary.actions[2].effect, "no_change");
+  EXPECT_EQ(run.summary.actions[3].effect, "ignored_held");
+  EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kPreempted), 1);
+}
+
+TEST(ClosedLoop, SupervisorDiagnosticsAndActionsAreRecorded) {
+  const std::string dir = ::testing::TempDir() + "/closed_loop_recorded";
+  fs::remove_all(dir);
+  ScenarioSpec spec = closed_loop_spec(12.0);
+  ScriptedSupervisor supervisor({{5.0, Action::kStop}});
+  RunOptions options;
+  options.output_dir = dir;
+  options.supervisor = &supervisor;
+  const RunSummary summary = run_scenario(spec, options);
+  const auto files = files_of(dir);
+  ASSERT_TRUE(files.count("diagnoser-diagnostics.csv"));
+  ASSERT_TRUE(files.count("diagnostics.csv"));  // the robot's own, untouched
+  std::istringstream csv(files.at("diagnoser-diagnostics.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("field.status0.values0.value"), std::string::npos) << header;
+  std::vector<std::string> rows;
+  while (std::getline(csv, row)) rows.push_back(row);
+  ASSERT_EQ(rows.size(), supervisor.published());
+  EXPECT_GE(rows.size(), 11u);  // 1 Hz over 12 s
+  EXPECT_NE(rows.back().find("stop"), std::string::npos) << rows.back();
+  EXPECT_EQ(summary.message_counts.at(kSupervisorDiagnosticsTopic), supervisor.published());
+  const std::string& json = files.at("run.json");
+  EXPECT_NE(json.find("\"actions\""), std::string::npos);
+  EXPECT_NE(json.find("\"effect\": \"held\""), std::string::npos);
+  EXPECT_NE(json.find("\"stopped_at_s\""), std::string::npos);
+}
+
+TEST(ClosedLoop, SupervisorSeesTheTelemetryButNeverTheGroundTruth) {
+  const ClosedLoopRun run = run_closed(closed_loop_spec(10.0), {});
+  EXPECT_EQ(run.supervisor_saw.count(topics::kGroundTruth), 0u);
+  ASSERT_GT(run.summary.message_counts.at(topics::kGroundTruth), 0u);
+  for (const auto& [topic, count] : run.summary.message_counts) {
+    if (topic == topics::kGroundTruth) continue;
+    EXPECT_EQ(run.supervisor_saw.count(topic) ? run.supervisor_saw.at(topic) : 0u, count) << topic;
+  }
+}
+
+TEST(ClosedLoop, ASupervisorThatNeverActsLeavesTheRobotsTelemetryByteIdentical) {
+  const std::string root = ::testing::TempDir() + "/closed_loop_silent";
+  fs::remove_all(root);
+  ScenarioSpec spec = closed_loop_spec(20.0);
+  ScriptedSupervisor silent({});
+  RunOptions open_loop, supervised;
+  open_loop.output_dir = root + "/open";
+  supervised.output_dir = root + "/supervised";
+  supervised.supervisor = &silent;
+  run_scenario(spec, open_loop);
+  run_scenario(spec, supervised);
+  const auto a = files_of(root + "/open"), b = files_of(root + "/supervised");
+  ASSERT_GE(a.size(), 16u);
+  for (const auto& [name, bytes] : a) {
+    if (name == "run.json") continue;  // gains the (empty) actions list
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_TRUE(bytes == b.at(name)) << name << " changed under a silent supervisor";
+  }
+  EXPECT_EQ(b.size(), a.size() + 1);  // plus diagnoser-diagnostics.csv
+}
+
+}  // namespace faultbench::scenarios
