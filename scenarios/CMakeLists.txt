@@ -1,11 +1,13 @@
-# Scenario files, their strict loader, the runner that wires sim -> navigation -> outputs, and
-# the reference campaign's labelled data sets (runs observed by diagnosis/ feature extractors).
+# Scenario files, their strict loader, the runner that wires sim -> navigation -> outputs with a
+# supervisor (the diagnoser) in the loop, and the reference campaign's labelled data sets.
 add_library(faultbench_scenarios
   scenario_loader.cc
   navigation_loader.cc
   known_map.cc
   output_directory.cc
   runner.cc
+  mission_actions.cc
+  supervisor.cc
   training_datasets.cc
 )
 add_library(faultbench::scenarios ALIAS faultbench_scenarios)

@@ -7,3 +7,6 @@ faultbench_add_test(scenario_regression_test
 # Short runs of two scenarios made into data sets (about 1 s).
 faultbench_add_test(scenarios_training_datasets_test SOURCES training_datasets_test.cc
   LIBS faultbench::scenarios)
+faultbench_add_test(closed_loop_test
+  SOURCES closed_loop_test.cc scripted_supervisor.cc
+  LIBS faultbench::scenarios)
