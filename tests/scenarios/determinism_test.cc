@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,10 +37,15 @@ std::map<std::string, std::string> run_into(const std::string& dir, std::uint64_
   return files_of(dir);
 }
 
+// A scratch directory of this process: builds testing side by side never share one.
+std::string scratch(const std::string& name) {
+  return ::testing::TempDir() + "/" + name + "_" + std::to_string(::getpid());
+}
+
 }  // namespace
 
 TEST(Determinism, SameScenarioAndSeedGiveByteIdenticalTelemetry) {
-  const std::string root = ::testing::TempDir() + "/determinism";
+  const std::string root = scratch("determinism");
   fs::remove_all(root);
   const auto a = run_into(root + "/a", 7);
   const auto b = run_into(root + "/b", 7);
@@ -48,15 +55,17 @@ TEST(Determinism, SameScenarioAndSeedGiveByteIdenticalTelemetry) {
     ASSERT_TRUE(b.count(name)) << name;
     EXPECT_TRUE(bytes == b.at(name)) << name << " differs between two runs";
   }
+  fs::remove_all(root);
 }
 
 TEST(Determinism, AnotherSeedGivesOtherSensorNoise) {
-  const std::string root = ::testing::TempDir() + "/determinism_seed";
+  const std::string root = scratch("determinism_seed");
   fs::remove_all(root);
   const auto a = run_into(root + "/a", 7);
   const auto b = run_into(root + "/b", 8);
   EXPECT_NE(a.at("imu-data.csv"), b.at("imu-data.csv"));
   EXPECT_NE(a.at("scan.csv"), b.at("scan.csv"));
+  fs::remove_all(root);
 }
 
 }  // namespace faultbench::scenarios
