@@ -31,7 +31,9 @@ class Reasoner::Engine {
         type_(store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"))),
         same_as_(store.intern(Term::iri("http://www.w3.org/2002/07/owl#sameAs"))),
         owl_rules_(owl_rl_rules(store)),
-        list_vocabulary_(store) {}
+        list_vocabulary_(store),
+        view_(store),
+        prefix_joiner_(store, view_) {}
 
   void add_rules(std::vector<DatalogRule> rules) {
     for (const DatalogRule& r : rules) validate_rule(r);
@@ -103,7 +105,9 @@ class Reasoner::Engine {
       if (!store_.remove(graph, t)) continue;
       ++stats.changed;
       lists_changed |= list_vocabulary_.touches(t);
-      if (!store_.contains(other(graph), t)) seeds.push_back(t);
+      if (store_.contains(other(graph), t)) continue;
+      seeds.push_back(t);
+      prefix_fact_changed(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
     if (seeds.empty()) return stats;
@@ -116,6 +120,7 @@ class Reasoner::Engine {
     for (const Triple& t : doomed) {
       store_.remove(Graph::kInferred, t);
       explanations_.erase(t);
+      prefix_fact_changed(t);
     }
     // 2. Re-derive, in one step from what remains, each over-deleted triple (and each removed
     // one, which may still follow) that has another derivation.
@@ -245,21 +250,26 @@ class Reasoner::Engine {
     rules_.clear();
     body_index_.clear();
     head_index_.clear();
-    for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r));
+    prefix_index_.clear();
+    for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r, type_));
     for (DatalogRule& r : owl_rl_list_rules(store_)) {
-      rules_.push_back(internal::compile_rule(std::move(r)));
+      rules_.push_back(internal::compile_rule(std::move(r), type_));
     }
-    for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r));
+    for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r, type_));
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
       const DatalogRule& rule = rules_[r].rule;
       for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
         body_index_.add(rule.body[a], internal::AtomRef{r, a}, type_);
+        for (const internal::PlanStep& step : rules_[r].from_signature[a].prefix.steps) {
+          prefix_index_.add(rule.body[step.atom], internal::AtomRef{r, step.atom}, type_);
+        }
       }
       for (std::uint32_t a = 0; a < rule.head.size(); ++a) {
         head_index_.add(rule.head[a], internal::AtomRef{r, a}, type_);
       }
     }
     active_.assign(rules_.size(), 1);
+    forget_signatures();
     compiled_valid_ = true;
   }
 
@@ -286,6 +296,7 @@ class Reasoner::Engine {
       }
       active_[r] = unmatched_[r] == 0;
     }
+    forget_signatures();
   }
 
   // Switches on the atoms (and rules) that `t`, just stored, gives a first match. Only atoms
@@ -295,8 +306,68 @@ class Reasoner::Engine {
       char& matched = atom_matched_[ref.rule][ref.atom];
       if (matched || !constants_match(rules_[ref.rule].rule.body[ref.atom], t)) return;
       matched = 1;
-      if (--unmatched_[ref.rule] == 0) active_[ref.rule] = 1;
+      if (--unmatched_[ref.rule] == 0) {
+        active_[ref.rule] = 1;
+        forget_signatures();  // the rule now belongs among the candidates
+      }
     });
+    prefix_fact_changed(t);
+  }
+
+  // The rule atoms a fact of one signature meets, with their prefix matches: cached per
+  // signature, since every reading of one property meets the same few rules and the same
+  // schema facts. An atom whose prefix has no match is left out (the rule cannot fire).
+  struct Candidate {
+    std::uint32_t rule, atom;
+    std::uint32_t first, count;  // prefix matches: `count` of them from tuples_[first]
+  };
+
+  const std::vector<Candidate>& candidates(const Triple& t) {
+    const Triple signature = internal::signature_of(t, type_);
+    const auto [it, fresh] =
+        candidates_.try_emplace((std::uint64_t{signature.p} << 32) | signature.o);
+    if (!fresh) return it->second;
+    std::vector<Candidate>& out = it->second;
+    body_index_.for_each(signature, type_, [&](const internal::AtomRef& ref) {
+      if (!active_[ref.rule]) return;
+      const internal::CompiledRule& rule = rules_[ref.rule];
+      const TripleAtom& atom = rule.rule.body[ref.atom];
+      if (!atom.p.is_variable && atom.p.constant != signature.p) return;
+      if (signature.o != kAnyTerm && !atom.o.is_variable && atom.o.constant != signature.o) return;
+      const internal::Plan& prefix = rule.from_signature[ref.atom].prefix;
+      if (prefix.steps.empty()) {
+        out.push_back(Candidate{ref.rule, ref.atom, 0, 0});
+        return;
+      }
+      const std::size_t first = tuples_.size();
+      prefix_joiner_.prefix(rule, ref.atom, signature,
+                            [&](const std::vector<Triple>& premises, const std::vector<TermId>&) {
+                              for (const internal::PlanStep& s : prefix.steps) {
+                                tuples_.push_back(premises[s.atom]);
+                              }
+                              return true;
+                            });
+      const std::size_t count = (tuples_.size() - first) / prefix.steps.size();
+      if (count == 0) return;
+      out.push_back(Candidate{ref.rule, ref.atom, static_cast<std::uint32_t>(first),
+                              static_cast<std::uint32_t>(count)});
+    });
+    return out;
+  }
+
+  void forget_signatures() {
+    candidates_.clear();
+    tuples_.clear();
+  }
+
+  // `t` was just stored or withdrawn: when some prefix atom can match it, the cached prefix
+  // matches may be stale.
+  void prefix_fact_changed(const Triple& t) {
+    bool stale = false;
+    prefix_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+      stale = stale || constants_match(rules_[ref.rule].rule.body[ref.atom], t);
+    });
+    if (stale) forget_signatures();
   }
 
   static bool constants_match(const TripleAtom& atom, const Triple& t) {
@@ -368,11 +439,16 @@ class Reasoner::Engine {
       next.clear();
       for (const Triple& t : delta) {
         pending.clear();
-        body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
-          if (!active_[ref.rule]) return;
-          ctx.rule = ref.rule;
-          joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
-        });
+        for (const Candidate& c : candidates(t)) {
+          ctx.rule = c.rule;
+          const internal::CompiledRule& rule = rules_[c.rule];
+          if (c.count == 0) {
+            joiner.from_body(rule, c.atom, t, on_match);
+          } else {
+            joiner.from_body_with_prefix(rule, c.atom, t, tuples_.data() + c.first, c.count,
+                                         on_match);
+          }
+        }
         for (Conclusion& c : pending) store_conclusion(std::move(c), &next);
       }
       inferred += next.size();
@@ -395,6 +471,11 @@ class Reasoner::Engine {
   std::vector<std::vector<char>> atom_matched_;  // [rule][body atom]: some fact matches it
   std::vector<std::uint32_t> unmatched_;         // [rule]: body atoms with no match yet
   internal::AtomIndex unmatched_index_;          // the atoms unmatched at materialisation
+  internal::AtomIndex prefix_index_;             // every atom some signature plan's prefix has
+  internal::FactView view_;                      // every graph, for the prefix matches
+  internal::Joiner prefix_joiner_;
+  std::unordered_map<std::uint64_t, std::vector<Candidate>> candidates_;  // by signature
+  std::vector<Triple> tuples_;  // the candidates' prefix matches
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;

@@ -140,6 +140,48 @@ void Joiner::from_body(const CompiledRule& rule, std::uint32_t seed_atom, const 
   start(rule, rule.from_body[seed_atom], on_match);
 }
 
+void Joiner::prefix(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& signature,
+                    const OnMatch& on_match) {
+  const SignaturePlan& plan = rule.from_signature[seed_atom];
+  const TripleAtom& atom = rule.rule.body[seed_atom];
+  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
+  premises_.assign(rule.rule.body.size(), Triple{});
+  trail_.clear();
+  if (atom.p.is_variable) bindings_[atom.p.variable] = signature.p;
+  if (plan.class_in_signature) bindings_[atom.o.variable] = signature.o;
+  step(rule, plan.prefix, 0, on_match);
+}
+
+void Joiner::from_body_with_prefix(const CompiledRule& rule, std::uint32_t seed_atom,
+                                   const Triple& seed, const Triple* tuples, std::size_t count,
+                                   const OnMatch& on_match) {
+  const TripleAtom& atom = rule.rule.body[seed_atom];
+  if ((!atom.s.is_variable && atom.s.constant != seed.s) ||
+      (!atom.p.is_variable && atom.p.constant != seed.p) ||
+      (!atom.o.is_variable && atom.o.constant != seed.o)) {
+    return;
+  }
+  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
+  premises_.assign(rule.rule.body.size(), Triple{});
+  trail_.clear();
+  if (!unify(atom, seed, bindings_, trail_)) return;
+  premises_[seed_atom] = seed;
+  const SignaturePlan& plan = rule.from_signature[seed_atom];
+  const std::size_t width = plan.prefix.steps.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t mark = trail_.size();
+    bool matched = true;
+    for (std::size_t k = 0; k < width && matched; ++k) {
+      const std::uint32_t a = plan.prefix.steps[k].atom;
+      matched = unify(rule.rule.body[a], tuples[i * width + k], bindings_, trail_);
+      premises_[a] = tuples[i * width + k];
+    }
+    const bool go = !matched || start(rule, plan.rest, on_match);
+    undo(mark);
+    if (!go) return;
+  }
+}
+
 void Joiner::from_head(const CompiledRule& rule, std::uint32_t head_atom, const Triple& fact,
                        const OnMatch& on_match) {
   bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);

@@ -59,6 +59,15 @@ class Joiner {
   // Every match of `rule`'s body that concludes `fact` through head atom `head_atom`.
   void from_head(const CompiledRule& rule, std::uint32_t head_atom, const Triple& fact,
                  const OnMatch& on_match);
+  // Every match of the prefix of `rule.from_signature[seed_atom]`, its signature variables
+  // bound from `signature` (signature_of a fact); the premises hold the prefix atoms only.
+  void prefix(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& signature,
+              const OnMatch& on_match);
+  // Every match of `rule` with atom `seed_atom` of its body equal to `seed`, the prefix atoms of
+  // its signature plan taken from `tuples`: `count` prefix matches, one after the other, each
+  // one triple per prefix step.
+  void from_body_with_prefix(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& seed,
+                             const Triple* tuples, std::size_t count, const OnMatch& on_match);
   // Every match of `rule`'s body.
   void all(const CompiledRule& rule, const OnMatch& on_match);
 

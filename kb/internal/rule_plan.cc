@@ -23,11 +23,14 @@ int selectivity(const TripleAtom& atom, const std::vector<bool>& bound) {
   return 4 * (s + o) + 2 * p + (s && o ? 4 : 0);
 }
 
+bool binds_result(Builtin op) {
+  return op == Builtin::kAdd || op == Builtin::kSubtract || op == Builtin::kMultiply ||
+         op == Builtin::kDivide || op == Builtin::kAbs;
+}
+
 // Whether every input of the built-in is bound (a binding built-in's first argument need not be).
 bool ready(const BuiltinAtom& b, const std::vector<bool>& bound) {
-  const bool binds = b.op == Builtin::kAdd || b.op == Builtin::kSubtract ||
-                     b.op == Builtin::kMultiply || b.op == Builtin::kDivide ||
-                     b.op == Builtin::kAbs;
+  const bool binds = binds_result(b.op);
   for (std::size_t i = binds ? 1 : 0; i < b.args.size(); ++i) {
     if (!is_bound(b.args[i], bound)) return false;
   }
@@ -66,9 +69,61 @@ Plan plan(const DatalogRule& rule, std::vector<bool> bound, std::vector<bool> do
   return result;
 }
 
+// Whether `atom` may join the prefix: a constant predicate (and class, for rdf:type), no variable
+// that only the seed fact or a built-in binds, and a link to what is bound (or no variable).
+bool prefix_atom(const TripleAtom& atom, TermId type, const std::vector<bool>& bound,
+                 const std::vector<bool>& seed_only, const std::vector<bool>& built) {
+  if (atom.p.is_variable || (atom.p.constant == type && atom.o.is_variable)) return false;
+  bool linked = true;
+  for (const RuleTerm* t : {&atom.s, &atom.o}) {
+    if (!t->is_variable) continue;
+    if (seed_only[t->variable] || built[t->variable]) return false;
+    linked = false;
+  }
+  for (const RuleTerm* t : {&atom.s, &atom.o}) {
+    if (t->is_variable && bound[t->variable]) linked = true;
+  }
+  return linked;
+}
+
+SignaturePlan signature_plan(const DatalogRule& rule, std::size_t seed, TermId type) {
+  SignaturePlan result;
+  const std::size_t n = rule.variable_names.size();
+  const TripleAtom& atom = rule.body[seed];
+  std::vector<bool> bound(n, false), seed_only(n, false), built(n, false);
+  bind_variables(atom, seed_only);
+  if (atom.p.is_variable) bound[atom.p.variable] = true;
+  result.class_in_signature = !atom.p.is_variable && atom.p.constant == type && atom.o.is_variable;
+  if (result.class_in_signature) bound[atom.o.variable] = true;
+  for (std::size_t v = 0; v < n; ++v) seed_only[v] = seed_only[v] && !bound[v];
+  for (const BuiltinAtom& b : rule.builtins) {
+    if (binds_result(b.op) && b.args.front().is_variable) built[b.args.front().variable] = true;
+  }
+  std::vector<bool> done(rule.body.size(), false);
+  done[seed] = true;
+  for (;;) {
+    int best = -1, best_score = -1;
+    for (std::size_t i = 0; i < rule.body.size(); ++i) {
+      if (done[i] || !prefix_atom(rule.body[i], type, bound, seed_only, built)) continue;
+      const int score = selectivity(rule.body[i], bound);
+      if (score > best_score) best = static_cast<int>(i), best_score = score;
+    }
+    if (best < 0) break;
+    done[best] = true;
+    bind_variables(rule.body[best], bound);
+    PlanStep step;
+    step.atom = static_cast<std::uint32_t>(best);
+    result.prefix.steps.push_back(std::move(step));
+  }
+  if (result.prefix.steps.empty()) return result;
+  bind_variables(atom, bound);
+  result.rest = plan(rule, bound, done);
+  return result;
+}
+
 }  // namespace
 
-CompiledRule compile_rule(DatalogRule rule) {
+CompiledRule compile_rule(DatalogRule rule, TermId type) {
   CompiledRule compiled;
   const std::size_t n = rule.variable_names.size();
   const std::vector<bool> none(rule.body.size(), false);
@@ -77,6 +132,7 @@ CompiledRule compile_rule(DatalogRule rule) {
     bind_variables(rule.body[i], bound);
     done[i] = true;
     compiled.from_body.push_back(plan(rule, bound, done));
+    compiled.from_signature.push_back(signature_plan(rule, i, type));
   }
   for (const TripleAtom& head : rule.head) {
     std::vector<bool> bound(n, false);

@@ -34,15 +34,36 @@ struct Plan {
   std::vector<PlanStep> steps;
 };
 
+// Entering a rule through one body atom when part of the match depends on the fact's signature
+// alone: its predicate, and for an atom (?x rdf:type ?c) its class. The prefix atoms (schema
+// atoms such as prp-dom's (?p rdfs:domain ?c) or cax-sco's (?c1 rdfs:subClassOf ?c2)) read
+// only the signature's variables and each other's, so their matches can be found once per
+// signature and reused for every fact that has it; `rest` matches the other atoms per fact.
+// A prefix atom has a constant predicate (and, for rdf:type, a constant class), so the facts
+// that can change its matches are found through an atom index; it reads no variable a binding
+// built-in binds.
+struct SignaturePlan {
+  Plan prefix;                      // steps with no built-ins; none: no such plan
+  bool class_in_signature = false;  // the seed is (?x rdf:type ?c): ?c comes with the signature
+  Plan rest;                        // after the seed and the prefix are bound
+};
+
 struct CompiledRule {
   DatalogRule rule;
   std::vector<Plan> from_body;  // [i]: body atom i is the seed (the new or removed fact)
-  std::vector<Plan> from_head;  // [k]: head atom k is bound to the fact to re-derive
-  Plan from_nothing;            // no seed: every atom (a rule whose body is all constants)
+  std::vector<SignaturePlan> from_signature;  // [i]: the same, with the prefix cached
+  std::vector<Plan> from_head;                // [k]: head atom k is bound to the fact to re-derive
+  Plan from_nothing;  // no seed: every atom (a rule whose body is all constants)
 };
 
-// Plans the rule, which validate_rule accepts.
-CompiledRule compile_rule(DatalogRule rule);
+// Plans the rule, which validate_rule accepts; `type` is rdf:type's id.
+CompiledRule compile_rule(DatalogRule rule, TermId type);
+
+// The signature of fact `t`: its predicate, and its class when the predicate is `type`
+// (kAnyTerm elsewhere). Facts with one signature share the prefix matches of a SignaturePlan.
+inline Triple signature_of(const Triple& t, TermId type) {
+  return Triple{kAnyTerm, t.p, t.p == type ? t.o : kAnyTerm};
+}
 
 // Binds the variables of `atom` to the positions of `t`; false when a constant or an already
 // bound variable disagrees. Variables it binds are appended to `trail`.

@@ -369,5 +369,56 @@ TEST_F(IncrementalCase, InconsistenciesComeAndGoWithTheirFacts) {
   EXPECT_TRUE(reasoner_.inconsistencies().empty());
 }
 
+// The reasoner caches, per predicate (and per class for rdf:type), the schema facts that rules
+// with a variable predicate join a fact with. A schema fact arriving or leaving after facts of
+// that predicate were fired must reach the facts fired later.
+TEST_F(IncrementalCase, ASchemaFactAddedAfterTheDataReachesLaterData) {
+  const TermId p = v_.ex("p"), q = v_.ex("q"), domain = v_.rdfs("domain");
+  store_.add(Graph::kAsserted, {q, domain, v_.ex("Other")});  // prp-dom is active from the start
+  store_.add(Graph::kLive, {v_.ex("x"), p, v_.ex("y")});
+  reasoner_.materialise();
+  reasoner_.add(Graph::kAsserted, {{p, domain, v_.ex("Device")}});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("x", "Device")));
+  reasoner_.add(Graph::kLive, {{v_.ex("z"), p, v_.ex("w")}});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("z", "Device")));
+  // The same through a class: z's new type meets the subclass axiom stated after x's.
+  reasoner_.add(Graph::kLive, {type("x", "Motor")});
+  reasoner_.add(Graph::kAsserted, {sco("Motor", "Actuator")});
+  reasoner_.add(Graph::kLive, {type("z", "Motor")});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("z", "Actuator")));
+  expect_equals_recomputation(store_, reasoner_, false, "schema after data");
+}
+
+TEST_F(IncrementalCase, ASchemaFactRemovedAfterTheDataNoLongerReachesLaterData) {
+  const TermId p = v_.ex("p"), domain = v_.rdfs("domain");
+  store_.add(Graph::kAsserted, {p, domain, v_.ex("Device")});
+  store_.add(Graph::kAsserted, {v_.ex("q"), domain, v_.ex("Other")});
+  store_.add(Graph::kAsserted, sco("Motor", "Actuator"));
+  store_.add(Graph::kLive, {v_.ex("x"), p, v_.ex("y")});
+  store_.add(Graph::kLive, type("x", "Motor"));
+  reasoner_.materialise();
+  ASSERT_TRUE(store_.contains(Graph::kInferred, type("x", "Device")));
+  reasoner_.remove(Graph::kAsserted, {{p, domain, v_.ex("Device")}, sco("Motor", "Actuator")});
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("x", "Device")));
+  reasoner_.add(Graph::kLive, {{v_.ex("z"), p, v_.ex("w")}, type("z", "Motor")});
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("z", "Device")));
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("z", "Actuator")));
+  expect_equals_recomputation(store_, reasoner_, false, "schema removed");
+}
+
+// A rule that had no match for one of its atoms joins the facts fired after that atom's first
+// match, though their predicate's rules were cached without it.
+TEST_F(IncrementalCase, ARuleSwitchedOnByAFactReachesLaterFactsOfCachedPredicates) {
+  reasoner_.add_rules({internal::parse_rule(
+      store_, "hot-motor", "?x ex:temperature ?v . ?x rdf:type ex:Motor -> ?x rdf:type ex:Hot")});
+  const TermId temperature = v_.ex("temperature"), hot = v_.ex("t1");
+  store_.add(Graph::kLive, {v_.ex("m1"), temperature, hot});
+  reasoner_.materialise();  // no Motor yet: the rule cannot fire
+  reasoner_.add(Graph::kLive, {type("m2", "Motor")});
+  reasoner_.add(Graph::kLive, {{v_.ex("m2"), temperature, hot}});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("m2", "Hot")));
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("m1", "Hot")));
+}
+
 }  // namespace
 }  // namespace faultbench::kb

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "base/random.h"
+#include "kb/internal/rule_text.h"
 
 namespace faultbench::kb {
 namespace {
@@ -288,6 +289,36 @@ TEST(Reasoner, CarriesDomainsAlongSchemaChainsAndEquivalentClasses) {
   EXPECT_EQ(reasoner.explain({m, v.type, motor})->rule, "cax-eqc2");
   EXPECT_EQ(reasoner.explain({has_motor, v.spo, connected})->rule, "scm-spo");
   expect_sound_explanations(s, reasoner, v);
+}
+
+// Rules with a variable predicate join each fact with schema facts cached per predicate; a
+// schema fact inferred during materialisation, after facts of its predicate were fired, must
+// reach those of its predicate fired later: here a rule concludes (p rdfs:domain C) in round 1,
+// after x's fact was fired, and (z p w) only follows rounds later, from a long class chain
+// (cls-hv1).
+TEST(Reasoner, ASchemaFactInferredAfterTheDataReachesLaterData) {
+  Store s;
+  const TermId x = ex(s, "x"), p = ex(s, "p"), y = ex(s, "y");  // x's fact fires first
+  const Vocab v(s);
+  const TermId c = ex(s, "C"), z = ex(s, "z"), w = ex(s, "w"), r = ex(s, "R");
+  s.add(Graph::kAsserted, {x, p, y});
+  s.add(Graph::kAsserted, {ex(s, "m"), ex(s, "marks"), p});
+  s.add(Graph::kAsserted, {ex(s, "q"), v.domain, ex(s, "Other")});  // prp-dom active throughout
+  s.add(Graph::kAsserted, {r, s.intern(Term::iri(kOwl + "hasValue")), w});
+  s.add(Graph::kAsserted, {r, s.intern(Term::iri(kOwl + "onProperty")), p});
+  for (int k = 0; k < 8; ++k) {
+    s.add(Graph::kAsserted, {ex(s, std::string("D").append(std::to_string(k))), v.sco,
+                             k == 7 ? r : ex(s, std::string("D").append(std::to_string(k + 1)))});
+  }
+  s.add(Graph::kAsserted, {z, v.type, ex(s, "D0")});
+  Reasoner reasoner(s);
+  reasoner.add_rules({internal::parse_rule(s, "mark", "?a ex:marks ?p -> ?p rdfs:domain ex:C")});
+  const MaterialiseStats stats = reasoner.materialise();
+  EXPECT_GT(stats.rounds, 3u);
+  EXPECT_TRUE(s.contains(Graph::kInferred, {p, v.domain, c}));
+  EXPECT_TRUE(s.contains(Graph::kInferred, {x, v.type, c}));
+  EXPECT_TRUE(s.contains(Graph::kInferred, {z, p, w}));
+  EXPECT_TRUE(s.contains(Graph::kInferred, {z, v.type, c}));
 }
 
 TEST(Reasoner, RematerialisingDropsWhatNoLongerFollows) {
