@@ -56,7 +56,7 @@ class Reasoner::Engine {
     MaterialiseStats stats;
     // Rules whose body is all constants have no variable to seed: match them once.
     const internal::FactView view(store_);
-    internal::Joiner joiner(store_, view);
+    internal::Joiner joiner(store_, view, &literal_memo_);
     std::vector<Conclusion> pending;
     MatchContext ctx{&view, &pending};
     const internal::Joiner::OnMatch on_match = collector(ctx);
@@ -171,7 +171,7 @@ class Reasoner::Engine {
   std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
                                  const internal::ExtraFacts& removed) {
     const internal::FactView before(store_, &removed);
-    internal::Joiner joiner(store_, before);
+    internal::Joiner joiner(store_, before, &literal_memo_);
     internal::TripleSet doomed;
     std::vector<Triple> order;
     std::vector<Triple> work = seeds;
@@ -201,7 +201,7 @@ class Reasoner::Engine {
   // Stores each candidate that has a derivation from the facts stored now; they join `delta`.
   void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
     const internal::FactView now(store_);
-    internal::Joiner joiner(store_, now);
+    internal::Joiner joiner(store_, now, &literal_memo_);
     std::uint32_t rule = 0;
     bool found = false;
     std::vector<Triple> why;
@@ -428,7 +428,7 @@ class Reasoner::Engine {
   // against every fact stored; then the facts that added, until nothing new follows.
   std::pair<std::size_t, std::size_t> saturate(std::vector<Triple> delta) {
     const internal::FactView view(store_);
-    internal::Joiner joiner(store_, view);
+    internal::Joiner joiner(store_, view, &literal_memo_);
     std::size_t inferred = 0, rounds = 0;
     std::vector<Conclusion> pending;
     MatchContext ctx{&view, &pending};
@@ -475,7 +475,8 @@ class Reasoner::Engine {
   internal::FactView view_;                      // every graph, for the prefix matches
   internal::Joiner prefix_joiner_;
   std::unordered_map<std::uint64_t, std::vector<Candidate>> candidates_;  // by signature
-  std::vector<Triple> tuples_;  // the candidates' prefix matches
+  std::vector<Triple> tuples_;          // the candidates' prefix matches
+  internal::LiteralMemo literal_memo_;  // literal ids never change meaning
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;

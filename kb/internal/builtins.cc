@@ -176,8 +176,17 @@ bool ill_typed(const Term& term) {
 
 }  // namespace
 
+bool LiteralMemo::ill_typed(const Dictionary& dictionary, TermId literal) {
+  const std::size_t index = literal & ~kLiteralIdBit;
+  if (index >= ill_typed_.size()) ill_typed_.resize(index + index / 2 + 64, 0);
+  if (ill_typed_[index] == 0) {
+    ill_typed_[index] = internal::ill_typed(dictionary.term(literal)) ? 2 : 1;
+  }
+  return ill_typed_[index] == 2;
+}
+
 bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
-                      std::vector<std::uint32_t>& trail) {
+                      std::vector<std::uint32_t>& trail, LiteralMemo* memo) {
   const Dictionary& dictionary = store.dictionary();
   switch (builtin.op) {
     case Builtin::kAdd:
@@ -188,7 +197,8 @@ bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<Term
       return arithmetic(store, builtin, bindings, trail);
     case Builtin::kIllTypedLiteral: {
       const TermId id = value_of(builtin.args[0], bindings);
-      return id != kAnyTerm && is_literal_id(id) && ill_typed(dictionary.term(id));
+      if (id == kAnyTerm || !is_literal_id(id)) return false;
+      return memo != nullptr ? memo->ill_typed(dictionary, id) : ill_typed(dictionary.term(id));
     }
     default:
       break;

@@ -81,7 +81,7 @@ void Joiner::undo(std::size_t mark) {
 
 bool Joiner::run_builtins(const CompiledRule& rule, const std::vector<std::uint32_t>& which) {
   for (std::uint32_t b : which) {
-    if (!evaluate_builtin(store_, rule.rule.builtins[b], bindings_, trail_)) return false;
+    if (!evaluate_builtin(store_, rule.rule.builtins[b], bindings_, trail_, memo_)) return false;
   }
   return true;
 }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "kb/internal/builtins.h"
 #include "kb/internal/rule_plan.h"
 #include "kb/internal/triple_index.h"
 #include "kb/store.h"
@@ -51,7 +52,8 @@ class Joiner {
   using OnMatch =
       std::function<bool(const std::vector<Triple>& premises, const std::vector<TermId>& bindings)>;
 
-  Joiner(Store& store, const FactView& view) : store_(store), view_(view) {}
+  Joiner(Store& store, const FactView& view, LiteralMemo* memo = nullptr)
+      : store_(store), view_(view), memo_(memo) {}
 
   // Every match of `rule` with atom `seed_atom` of its body equal to `seed`.
   void from_body(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& seed,
@@ -79,6 +81,7 @@ class Joiner {
 
   Store& store_;
   const FactView& view_;
+  LiteralMemo* memo_;
   std::vector<TermId> bindings_;
   std::vector<Triple> premises_;
   std::vector<std::uint32_t> trail_;

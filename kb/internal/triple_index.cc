@@ -88,6 +88,8 @@ bool TripleIndex::insert(const Triple& t) {
   if (slots_[slot] == kNoRow) ++used_slots_;
   slots_[slot] = id;
   ++size_;
+  if (t.p >= predicate_counts_.size()) predicate_counts_.resize(std::size_t{t.p} + 16, 0);
+  ++predicate_counts_[t.p];
   return true;
 }
 
@@ -99,14 +101,24 @@ bool TripleIndex::erase(const Triple& t) {
   row(id).s = kAnyTerm;
   slots_[slot] = kTombstone;
   --size_;
+  --predicate_counts_[t.p];
   if (row_count_ >= 1024 && size_ * 2 < row_count_) compact();
   return true;
 }
 
 bool TripleIndex::contains(const Triple& t) const {
   if (slots_.empty()) return false;
-  const RowId id = slots_[find_slot(t)];
-  return id != kNoRow && id != kTombstone;
+  // A subject with few triples answers from its list: its rows were just read by the join
+  // asking (the same subject's other atoms), where a hash probe is a cache miss or two.
+  RowId id = first_row(0, t.s);
+  for (int k = 0; id != kNoRow && k < kShortList; ++k) {
+    const Row& r = row(id);
+    if (r.s == t.s && r.p == t.p && r.o == t.o) return true;
+    id = r.next[0];
+  }
+  if (id == kNoRow) return false;
+  const RowId slot = slots_[find_slot(t)];
+  return slot != kNoRow && slot != kTombstone;
 }
 
 void TripleIndex::compact() {
@@ -139,6 +151,12 @@ int TripleIndex::shorter_list(int pos_a, TermId a, int pos_b, TermId b) const {
   return ra == kNoRow ? pos_a : pos_b;
 }
 
+bool TripleIndex::list_at_most(int pos, TermId term, std::size_t n) const {
+  RowId id = first_row(pos, term);
+  for (std::size_t k = 0; k < n && id != kNoRow; ++k) id = row(id).next[pos];
+  return id == kNoRow;
+}
+
 namespace {
 
 bool row_matches(const TriplePattern& pattern, TermId s, TermId p, TermId o) {
@@ -150,13 +168,14 @@ bool row_matches(const TriplePattern& pattern, TermId s, TermId p, TermId o) {
 
 int TripleIndex::walk_position(const TriplePattern& pattern) const {
   // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
-  // walk every (x, type, Motor) row. Lengths are not stored (4 bytes a term); racing the two
-  // lists costs at most twice the shorter one.
+  // walk every (x, type, Motor) row. Subject and object list lengths are not stored (4 bytes a
+  // term): racing two of them costs at most twice the shorter. A predicate's length is known, so
+  // a subject's or object's list is walked up to it, and only the rows that list is made of.
   const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
   const bool o_bound = pattern.o != kAnyTerm;
   if (s_bound && o_bound) return shorter_list(0, pattern.s, 2, pattern.o);
-  if (s_bound && p_bound) return shorter_list(0, pattern.s, 1, pattern.p);
-  if (p_bound && o_bound) return shorter_list(2, pattern.o, 1, pattern.p);
+  if (s_bound && p_bound) return list_at_most(0, pattern.s, predicate_count(pattern.p)) ? 0 : 1;
+  if (p_bound && o_bound) return list_at_most(2, pattern.o, predicate_count(pattern.p)) ? 2 : 1;
   return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
 }
 
@@ -203,11 +222,13 @@ void TripleIndex::clear() {
   used_slots_ = 0;
   for (auto& heads : heads_) heads.clear();
   literal_heads_.clear();
+  predicate_counts_.clear();
 }
 
 std::size_t TripleIndex::memory_bytes() const {
   std::size_t bytes = pages_.size() * kPageSize * sizeof(Row) + slots_.capacity() * sizeof(RowId);
   for (const auto& heads : heads_) bytes += heads.capacity() * sizeof(RowId);
+  bytes += predicate_counts_.capacity() * sizeof(std::uint32_t);
   return bytes + literal_heads_.capacity() * sizeof(RowId);
 }
 

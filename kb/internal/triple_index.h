@@ -40,6 +40,7 @@ class TripleIndex {
   static constexpr RowId kNoRow = 0xffffffffu;
   static constexpr std::size_t kPageBits = 12;  // rows are allocated 4096 at a time
   static constexpr std::size_t kPageSize = std::size_t{1} << kPageBits;
+  static constexpr int kShortList = 16;  // contains() walks a subject's list up to this long
 
   // A removed row keeps its links (other rows point through it) and has s == kAnyTerm.
   struct Row {
@@ -65,6 +66,12 @@ class TripleIndex {
   int walk_position(const TriplePattern& pattern) const;
   // Which of two lists is shorter (pos_a on a tie or when both are empty).
   int shorter_list(int pos_a, TermId a, int pos_b, TermId b) const;
+  // Whether the list of `term` in position `pos` has at most `n` rows (walking at most n + 1).
+  bool list_at_most(int pos, TermId term, std::size_t n) const;
+  // The live triples with predicate `p`.
+  std::size_t predicate_count(TermId p) const {
+    return p < predicate_counts_.size() ? predicate_counts_[p] : 0;
+  }
   std::vector<RowId>& heads_for(int pos, TermId term) {
     return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
   }
@@ -76,6 +83,10 @@ class TripleIndex {
   std::size_t used_slots_ = 0;        // live plus tombstone slots
   std::vector<RowId> heads_[3];       // heads_[position][term id]: first row of that term's list
   std::vector<RowId> literal_heads_;  // objects that are literals, by id without kLiteralIdBit
+  // Live rows per predicate id: a pattern with a bound predicate and subject (or object) walks
+  // the subject's list when it is no longer, without racing the predicate's long list (whose
+  // rows, one per subject, are each a cache miss). Predicates are few, so this costs little.
+  std::vector<std::uint32_t> predicate_counts_;
 };
 
 }  // namespace faultbench::kb::internal

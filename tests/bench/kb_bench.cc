@@ -4,13 +4,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
-#include "kb/sparql.h"
 #include "kb/rule.h"
+#include "kb/sparql.h"
 #include "kb/store.h"
 
 namespace faultbench::kb {
@@ -133,6 +135,92 @@ void BM_MaterialiseJackalOntology(benchmark::State& state) {
   state.counters["inferred"] = static_cast<double>(inferred);
 }
 BENCHMARK(BM_MaterialiseJackalOntology)->Unit(benchmark::kMillisecond);
+// The Jackal ontology populated with telemetry as `faultbench kb scale` does it: each message an
+// observation individual typed with its topic's subclass of jackal:Observation, linked to its
+// topic (jackal:is_observation_of), stamped (jackal:has_stamp_ns) and carrying one to four
+// readings, functional sub-properties of jackal:has_live_value with their own domains.
+struct ObservationKind {
+  const char* cls;
+  const char* topic;
+  std::vector<const char*> readings;
+};
+
+const std::vector<ObservationKind>& observation_kinds() {
+  static const std::vector<ObservationKind> kinds = {
+      {"FeedbackObservation",
+       "topic_feedback",
+       {"has_feedback_l_current", "has_feedback_r_current", "has_feedback_l_m_temperature",
+        "has_feedback_r_m_temperature"}},
+      {"CmdDriveObservation", "topic_cmd_drive", {"has_cmd_drive_left", "has_cmd_drive_right"}},
+      {"StatusObservation",
+       "topic_status",
+       {"has_status_measured_battery", "has_status_drive_current", "has_status_total_current"}},
+      {"WheelOdometryObservation",
+       "topic_jackal_velocity_controller_odom",
+       {"has_odom_linear_x", "has_odom_angular_z"}},
+      {"FilteredOdometryObservation",
+       "topic_odometry_filtered",
+       {"has_filtered_linear_x", "has_filtered_angular_z", "has_filtered_yaw_variance"}},
+      {"ImuObservation",
+       "topic_imu_data",
+       {"has_imu_angular_velocity_z", "has_imu_linear_acceleration_x"}},
+      {"ScanObservation", "topic_scan", {"has_scan_min_range"}},
+      {"MoveBaseStatusObservation", "topic_move_base_status", {"has_move_base_status"}},
+  };
+  return kinds;
+}
+
+// `observations` messages, round-robin over the topics, 20 ms apart, as Turtle.
+std::string jackal_observations_turtle(int observations) {
+  std::string text =
+      "@prefix jackal: <http://faultbench.org/ontology/jackal#> .\n"
+      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n";
+  const std::vector<ObservationKind>& kinds = observation_kinds();
+  for (int i = 0; i < observations; ++i) {
+    const ObservationKind& kind = kinds[static_cast<std::size_t>(i) % kinds.size()];
+    const std::string stamp = std::to_string(std::int64_t{20000000} * i);
+    text.append("jackal:obs_").append(kind.topic + 6).append("_").append(stamp);
+    text.append(" a jackal:").append(kind.cls);
+    text.append(" ;\n  jackal:is_observation_of jackal:").append(kind.topic);
+    text.append(" ;\n  jackal:has_stamp_ns \"").append(stamp).append("\"^^xsd:integer");
+    for (std::size_t k = 0; k < kind.readings.size(); ++k) {
+      const std::string reading = kind.readings[k];
+      text.append(" ;\n  jackal:").append(reading).append(" \"");
+      if (reading == "has_move_base_status") {
+        text.append(std::to_string(1 + i % 3)).append("\"^^xsd:integer");
+      } else {
+        const double value = 20.0 + 10.0 * static_cast<double>(k) + (i % 1000) * 0.013;
+        text.append(std::to_string(value)).append("\"^^xsd:double");
+      }
+    }
+    text.append(" .\n");
+  }
+  return text;
+}
+
+// Full materialisation of the Jackal ontology with `range(0)` observations in its live graph
+// (about 310 bytes of Turtle an observation: 12,700 of them and the ontology's own 90 kB are the
+// issue's 4 MB, 40,000 are 12.4 MB).
+void BM_MaterialiseJackalTelemetry(benchmark::State& state) {
+  Store store;
+  const std::string ontology =
+      std::string(FAULTBENCH_SOURCE_DIR).append("/kb/ontologies/jackal.ttl");
+  read_rdf_file(store, Graph::kAsserted, ontology);
+  const std::string observations = jackal_observations_turtle(static_cast<int>(state.range(0)));
+  read_rdf_string(store, Graph::kLive, observations, RdfSyntax::kTurtle, "observations.ttl",
+                  "http://faultbench.org/ontology/jackal#");
+  Reasoner reasoner(store);
+  std::size_t inferred = 0;
+  for (auto _ : state) inferred = reasoner.materialise().inferred;
+  state.counters["turtle_mb"] =
+      static_cast<double>(observations.size() + std::filesystem::file_size(ontology)) / 1e6;
+  state.counters["asserted"] = static_cast<double>(store.size(Graph::kAsserted));
+  state.counters["live"] = static_cast<double>(store.size(Graph::kLive));
+  state.counters["inferred"] = static_cast<double>(inferred);
+  state.counters["clashes"] = static_cast<double>(reasoner.inconsistencies().size());
+}
+BENCHMARK(BM_MaterialiseJackalTelemetry)->Arg(12700)->Arg(40000)->Unit(benchmark::kMillisecond);
+
 // A two-pattern join with a FILTER over range(0) triples of telemetry (range(0) / 10
 // observations of a type and nine readings): half the observations pass the filter. The same
 // query and data as the Rasqal-alone reference in docs/kb.md (roqet on its own store).
