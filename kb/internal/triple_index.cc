@@ -88,8 +88,11 @@ bool TripleIndex::insert(const Triple& t) {
   if (slots_[slot] == kNoRow) ++used_slots_;
   slots_[slot] = id;
   ++size_;
-  if (t.p >= predicate_counts_.size()) predicate_counts_.resize(std::size_t{t.p} + 16, 0);
-  ++predicate_counts_[t.p];
+  for (int pos = 0; pos < 2; ++pos) {
+    const TermId term = position(t, pos);
+    if (term >= counts_[pos].size()) counts_[pos].resize(std::size_t{term} + term / 4 + 16, 0);
+    ++counts_[pos][term];
+  }
   return true;
 }
 
@@ -101,7 +104,8 @@ bool TripleIndex::erase(const Triple& t) {
   row(id).s = kAnyTerm;
   slots_[slot] = kTombstone;
   --size_;
-  --predicate_counts_[t.p];
+  --counts_[0][t.s];
+  --counts_[1][t.p];
   if (row_count_ >= 1024 && size_ * 2 < row_count_) compact();
   return true;
 }
@@ -110,13 +114,14 @@ bool TripleIndex::contains(const Triple& t) const {
   if (slots_.empty()) return false;
   // A subject with few triples answers from its list: its rows were just read by the join
   // asking (the same subject's other atoms), where a hash probe is a cache miss or two.
-  RowId id = first_row(0, t.s);
-  for (int k = 0; id != kNoRow && k < kShortList; ++k) {
-    const Row& r = row(id);
-    if (r.s == t.s && r.p == t.p && r.o == t.o) return true;
-    id = r.next[0];
+  if (count(0, t.s) <= kShortList) {
+    for (RowId id = first_row(0, t.s); id != kNoRow;) {
+      const Row& r = row(id);
+      if (r.s == t.s && r.p == t.p && r.o == t.o) return true;
+      id = r.next[0];
+    }
+    return false;
   }
-  if (id == kNoRow) return false;
   const RowId slot = slots_[find_slot(t)];
   return slot != kNoRow && slot != kTombstone;
 }
@@ -141,16 +146,6 @@ TripleIndex::RowId TripleIndex::first_row(int pos, TermId term) const {
   return index < heads.size() ? heads[index] : kNoRow;
 }
 
-int TripleIndex::shorter_list(int pos_a, TermId a, int pos_b, TermId b) const {
-  RowId ra = first_row(pos_a, a);
-  RowId rb = first_row(pos_b, b);
-  while (ra != kNoRow && rb != kNoRow) {
-    ra = row(ra).next[pos_a];
-    rb = row(rb).next[pos_b];
-  }
-  return ra == kNoRow ? pos_a : pos_b;
-}
-
 bool TripleIndex::list_at_most(int pos, TermId term, std::size_t n) const {
   RowId id = first_row(pos, term);
   for (std::size_t k = 0; k < n && id != kNoRow; ++k) id = row(id).next[pos];
@@ -168,14 +163,13 @@ bool row_matches(const TriplePattern& pattern, TermId s, TermId p, TermId o) {
 
 int TripleIndex::walk_position(const TriplePattern& pattern) const {
   // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
-  // walk every (x, type, Motor) row. Subject and object list lengths are not stored (4 bytes a
-  // term): racing two of them costs at most twice the shorter. A predicate's length is known, so
-  // a subject's or object's list is walked up to it, and only the rows that list is made of.
+  // walk every (x, type, Motor) row. Subject and predicate counts are kept; an object's list is
+  // measured by walking it up to the other's count.
   const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
   const bool o_bound = pattern.o != kAnyTerm;
-  if (s_bound && o_bound) return shorter_list(0, pattern.s, 2, pattern.o);
-  if (s_bound && p_bound) return list_at_most(0, pattern.s, predicate_count(pattern.p)) ? 0 : 1;
-  if (p_bound && o_bound) return list_at_most(2, pattern.o, predicate_count(pattern.p)) ? 2 : 1;
+  if (s_bound && o_bound) return list_at_most(2, pattern.o, count(0, pattern.s)) ? 2 : 0;
+  if (s_bound && p_bound) return count(0, pattern.s) <= count(1, pattern.p) ? 0 : 1;
+  if (p_bound && o_bound) return list_at_most(2, pattern.o, count(1, pattern.p)) ? 2 : 1;
   return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
 }
 
@@ -222,13 +216,13 @@ void TripleIndex::clear() {
   used_slots_ = 0;
   for (auto& heads : heads_) heads.clear();
   literal_heads_.clear();
-  predicate_counts_.clear();
+  for (auto& counts : counts_) counts.clear();
 }
 
 std::size_t TripleIndex::memory_bytes() const {
   std::size_t bytes = pages_.size() * kPageSize * sizeof(Row) + slots_.capacity() * sizeof(RowId);
   for (const auto& heads : heads_) bytes += heads.capacity() * sizeof(RowId);
-  bytes += predicate_counts_.capacity() * sizeof(std::uint32_t);
+  for (const auto& counts : counts_) bytes += counts.capacity() * sizeof(std::uint32_t);
   return bytes + literal_heads_.capacity() * sizeof(RowId);
 }
 

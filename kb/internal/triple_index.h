@@ -40,7 +40,7 @@ class TripleIndex {
   static constexpr RowId kNoRow = 0xffffffffu;
   static constexpr std::size_t kPageBits = 12;  // rows are allocated 4096 at a time
   static constexpr std::size_t kPageSize = std::size_t{1} << kPageBits;
-  static constexpr int kShortList = 16;  // contains() walks a subject's list up to this long
+  static constexpr std::size_t kShortList = 16;  // contains() walks a list up to this long
 
   // A removed row keeps its links (other rows point through it) and has s == kAnyTerm.
   struct Row {
@@ -64,13 +64,11 @@ class TripleIndex {
   RowId first_row(int pos, TermId term) const;
   // The position whose list answers `pattern` (-1: no position bound, scan the rows).
   int walk_position(const TriplePattern& pattern) const;
-  // Which of two lists is shorter (pos_a on a tie or when both are empty).
-  int shorter_list(int pos_a, TermId a, int pos_b, TermId b) const;
   // Whether the list of `term` in position `pos` has at most `n` rows (walking at most n + 1).
   bool list_at_most(int pos, TermId term, std::size_t n) const;
-  // The live triples with predicate `p`.
-  std::size_t predicate_count(TermId p) const {
-    return p < predicate_counts_.size() ? predicate_counts_[p] : 0;
+  // The live triples with `term` in position `pos` (0 subject, 1 predicate).
+  std::size_t count(int pos, TermId term) const {
+    return term < counts_[pos].size() ? counts_[pos][term] : 0;
   }
   std::vector<RowId>& heads_for(int pos, TermId term) {
     return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
@@ -83,10 +81,10 @@ class TripleIndex {
   std::size_t used_slots_ = 0;        // live plus tombstone slots
   std::vector<RowId> heads_[3];       // heads_[position][term id]: first row of that term's list
   std::vector<RowId> literal_heads_;  // objects that are literals, by id without kLiteralIdBit
-  // Live rows per predicate id: a pattern with a bound predicate and subject (or object) walks
-  // the subject's list when it is no longer, without racing the predicate's long list (whose
-  // rows, one per subject, are each a cache miss). Predicates are few, so this costs little.
-  std::vector<std::uint32_t> predicate_counts_;
+  // Live rows per subject id and per predicate id (not per object: literal objects are about
+  // one a triple). A pattern with a bound subject and predicate walks the shorter list without
+  // racing them, and a membership test walks a short subject list instead of probing the hash.
+  std::vector<std::uint32_t> counts_[2];
 };
 
 }  // namespace faultbench::kb::internal
