@@ -47,6 +47,11 @@ class Store {
   // `visit` must not change that graph.
   void for_each_match(Graph graph, const TriplePattern& pattern,
                       const std::function<void(const Triple&)>& visit) const;
+  // The same with any callable, inlined into the caller (the reasoner's joins).
+  template <typename Visit>
+  void visit_matches(Graph graph, const TriplePattern& pattern, Visit&& visit) const {
+    index(graph).visit_matches(pattern, visit);
+  }
   // True when some triple of `graph` matches `pattern` (found without listing them all).
   bool any_match(Graph graph, const TriplePattern& pattern) const {
     return index(graph).any(pattern);

@@ -4,29 +4,12 @@
 
 namespace faultbench::kb::internal {
 
-namespace {
-
-bool matches(const TriplePattern& pattern, const Triple& t) {
-  return (pattern.s == kAnyTerm || pattern.s == t.s) &&
-         (pattern.p == kAnyTerm || pattern.p == t.p) && (pattern.o == kAnyTerm || pattern.o == t.o);
-}
-
-}  // namespace
-
 ExtraFacts::ExtraFacts(const std::vector<Triple>& facts) {
   if (facts.size() <= kScanAtMost) {
     few_ = facts;
   } else {
     for (const Triple& t : facts) many_.insert(t);
   }
-}
-
-void ExtraFacts::for_each(const TriplePattern& pattern,
-                          const std::function<void(const Triple&)>& visit) const {
-  for (const Triple& t : few_) {
-    if (matches(pattern, t)) visit(t);
-  }
-  if (many_.size() != 0) many_.for_each(pattern, visit);
 }
 
 bool ExtraFacts::contains(const Triple& t) const {
@@ -41,22 +24,6 @@ bool ExtraFacts::any(const TriplePattern& pattern) const {
     if (matches(pattern, t)) return true;
   }
   return many_.size() != 0 && many_.any(pattern);
-}
-
-void FactView::for_each(const TriplePattern& pattern,
-                        const std::function<void(const Triple&)>& visit) const {
-  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
-    // One visit however many graphs hold it; the small asserted graph (schema) is probed first.
-    for (Graph g : kAllGraphs) {
-      if (store_.contains(g, pattern)) return visit(pattern);
-    }
-    if (extra_ != nullptr && extra_->contains(pattern)) visit(pattern);
-    return;
-  }
-  for (Graph g : kAllGraphs) {
-    if (store_.size(g) != 0) store_.for_each_match(g, pattern, visit);
-  }
-  if (extra_ != nullptr) extra_->for_each(pattern, visit);
 }
 
 bool FactView::contains(const Triple& t) const {
@@ -89,7 +56,7 @@ bool Joiner::run_builtins(const CompiledRule& rule, const std::vector<std::uint3
 bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
                   const OnMatch& on_match) {
   if (k == plan.steps.size()) return on_match(premises_, bindings_);
-  // What the visitor needs, behind one pointer: std::function then stores it without allocating.
+  // What the visitor needs, behind one pointer.
   struct Frame {
     Joiner* self;
     const CompiledRule* rule;

@@ -18,12 +18,22 @@ namespace faultbench::kb::internal {
 class ExtraFacts {
  public:
   explicit ExtraFacts(const std::vector<Triple>& facts);
-  void for_each(const TriplePattern& pattern,
-                const std::function<void(const Triple&)>& visit) const;
+  template <typename Visit>
+  void for_each(const TriplePattern& pattern, Visit&& visit) const {
+    for (const Triple& t : few_) {
+      if (matches(pattern, t)) visit(t);
+    }
+    if (many_.size() != 0) many_.visit_matches(pattern, visit);
+  }
   bool contains(const Triple& t) const;
   bool any(const TriplePattern& pattern) const;
 
  private:
+  static bool matches(const TriplePattern& pattern, const Triple& t) {
+    return (pattern.s == kAnyTerm || pattern.s == t.s) &&
+           (pattern.p == kAnyTerm || pattern.p == t.p) &&
+           (pattern.o == kAnyTerm || pattern.o == t.o);
+  }
   static constexpr std::size_t kScanAtMost = 64;
   std::vector<Triple> few_;
   TripleIndex many_;
@@ -34,8 +44,21 @@ class FactView {
  public:
   explicit FactView(const Store& store, const ExtraFacts* extra = nullptr)
       : store_(store), extra_(extra) {}
-  void for_each(const TriplePattern& pattern,
-                const std::function<void(const Triple&)>& visit) const;
+  template <typename Visit>
+  void for_each(const TriplePattern& pattern, Visit&& visit) const {
+    if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+      // One visit however many graphs hold it; the small asserted graph (schema) first.
+      for (Graph g : kAllGraphs) {
+        if (store_.contains(g, pattern)) return visit(pattern);
+      }
+      if (extra_ != nullptr && extra_->contains(pattern)) visit(pattern);
+      return;
+    }
+    for (Graph g : kAllGraphs) {
+      if (store_.size(g) != 0) store_.visit_matches(g, pattern, visit);
+    }
+    if (extra_ != nullptr) extra_->for_each(pattern, visit);
+  }
   bool contains(const Triple& t) const;
   bool any(const TriplePattern& pattern) const;
 

@@ -144,29 +144,4 @@ CompiledRule compile_rule(DatalogRule rule, TermId type) {
   return compiled;
 }
 
-bool unify(const TripleAtom& atom, const Triple& t, std::vector<TermId>& bindings,
-           std::vector<std::uint32_t>& trail) {
-  const RuleTerm* terms[3] = {&atom.s, &atom.p, &atom.o};
-  const TermId values[3] = {t.s, t.p, t.o};
-  for (int i = 0; i < 3; ++i) {
-    const RuleTerm& term = *terms[i];
-    if (!term.is_variable) {
-      if (term.constant != values[i]) return false;
-    } else if (bindings[term.variable] == kAnyTerm) {
-      bindings[term.variable] = values[i];
-      trail.push_back(term.variable);
-    } else if (bindings[term.variable] != values[i]) {
-      return false;
-    }
-  }
-  return true;
-}
-
-Triple instantiate(const TripleAtom& atom, const std::vector<TermId>& bindings) {
-  const auto value = [&bindings](const RuleTerm& t) {
-    return t.is_variable ? bindings[t.variable] : t.constant;
-  };
-  return Triple{value(atom.s), value(atom.p), value(atom.o)};
-}
-
 }  // namespace faultbench::kb::internal

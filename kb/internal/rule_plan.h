@@ -67,10 +67,30 @@ inline Triple signature_of(const Triple& t, TermId type) {
 
 // Binds the variables of `atom` to the positions of `t`; false when a constant or an already
 // bound variable disagrees. Variables it binds are appended to `trail`.
-bool unify(const TripleAtom& atom, const Triple& t, std::vector<TermId>& bindings,
-           std::vector<std::uint32_t>& trail);
+inline bool unify(const TripleAtom& atom, const Triple& t, std::vector<TermId>& bindings,
+                  std::vector<std::uint32_t>& trail) {
+  const RuleTerm* terms[3] = {&atom.s, &atom.p, &atom.o};
+  const TermId values[3] = {t.s, t.p, t.o};
+  for (int i = 0; i < 3; ++i) {
+    const RuleTerm& term = *terms[i];
+    if (!term.is_variable) {
+      if (term.constant != values[i]) return false;
+    } else if (bindings[term.variable] == kAnyTerm) {
+      bindings[term.variable] = values[i];
+      trail.push_back(term.variable);
+    } else if (bindings[term.variable] != values[i]) {
+      return false;
+    }
+  }
+  return true;
+}
 
 // The atom with bound variables replaced by their terms and unbound ones by kAnyTerm.
-Triple instantiate(const TripleAtom& atom, const std::vector<TermId>& bindings);
+inline Triple instantiate(const TripleAtom& atom, const std::vector<TermId>& bindings) {
+  const auto value = [&bindings](const RuleTerm& t) {
+    return t.is_variable ? bindings[t.variable] : t.constant;
+  };
+  return Triple{value(atom.s), value(atom.p), value(atom.o)};
+}
 
 }  // namespace faultbench::kb::internal

@@ -20,8 +20,6 @@ std::size_t hash_of(const Triple& t) {
   return static_cast<std::size_t>(h);
 }
 
-TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
-
 }  // namespace
 
 std::size_t TripleIndex::find_slot(const Triple& t) const {
@@ -152,15 +150,6 @@ bool TripleIndex::list_at_most(int pos, TermId term, std::size_t n) const {
   return id == kNoRow;
 }
 
-namespace {
-
-bool row_matches(const TriplePattern& pattern, TermId s, TermId p, TermId o) {
-  return s != kAnyTerm && (pattern.p == kAnyTerm || p == pattern.p) &&
-         (pattern.o == kAnyTerm || o == pattern.o) && (pattern.s == kAnyTerm || s == pattern.s);
-}
-
-}  // namespace
-
 int TripleIndex::walk_position(const TriplePattern& pattern) const {
   // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
   // walk every (x, type, Motor) row. Subject and predicate counts are kept; an object's list is
@@ -175,23 +164,7 @@ int TripleIndex::walk_position(const TriplePattern& pattern) const {
 
 void TripleIndex::for_each(const TriplePattern& pattern,
                            const std::function<void(const Triple&)>& visit) const {
-  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
-    if (contains(pattern)) visit(pattern);
-    return;
-  }
-  const int pos = walk_position(pattern);
-  if (pos < 0) {
-    for (RowId id = 0; id < row_count_; ++id) {
-      const Row& r = row(id);
-      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
-    }
-    return;
-  }
-  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
-    const Row& r = row(id);
-    if (row_matches(pattern, r.s, r.p, r.o)) visit(Triple{r.s, r.p, r.o});
-    id = r.next[pos];
-  }
+  visit_matches(pattern, visit);
 }
 
 bool TripleIndex::any(const TriplePattern& pattern) const {
@@ -202,7 +175,7 @@ bool TripleIndex::any(const TriplePattern& pattern) const {
   if (pos < 0) return size_ != 0;
   for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
     const Row& r = row(id);
-    if (row_matches(pattern, r.s, r.p, r.o)) return true;
+    if (row_matches(pattern, r)) return true;
     id = r.next[pos];
   }
   return false;

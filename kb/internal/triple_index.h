@@ -26,6 +26,9 @@ class TripleIndex {
   // (the shorter one when two are bound). `visit` must not change this index.
   void for_each(const TriplePattern& pattern,
                 const std::function<void(const Triple&)>& visit) const;
+  // The same with any callable, inlined into the caller (the reasoner's joins).
+  template <typename Visit>
+  void visit_matches(const TriplePattern& pattern, Visit&& visit) const;
   // True when some triple matches `pattern`; stops at the first.
   bool any(const TriplePattern& pattern) const;
   // How many triples are present.
@@ -48,6 +51,12 @@ class TripleIndex {
     RowId next[3];  // the next row with the same s, p, o respectively
   };
 
+  static TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
+  static bool row_matches(const TriplePattern& pattern, const Row& r) {
+    return r.s != kAnyTerm && (pattern.p == kAnyTerm || r.p == pattern.p) &&
+           (pattern.o == kAnyTerm || r.o == pattern.o) &&
+           (pattern.s == kAnyTerm || r.s == pattern.s);
+  }
   Row& row(RowId id) { return pages_[id >> kPageBits][id & (kPageSize - 1)]; }
   const Row& row(RowId id) const { return pages_[id >> kPageBits][id & (kPageSize - 1)]; }
   // The hash slot holding `t`, or the empty slot where it would go.
@@ -86,5 +95,26 @@ class TripleIndex {
   // racing them, and a membership test walks a short subject list instead of probing the hash.
   std::vector<std::uint32_t> counts_[2];
 };
+
+template <typename Visit>
+void TripleIndex::visit_matches(const TriplePattern& pattern, Visit&& visit) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    if (contains(pattern)) visit(pattern);
+    return;
+  }
+  const int pos = walk_position(pattern);
+  if (pos < 0) {
+    for (RowId id = 0; id < row_count_; ++id) {
+      const Row& r = row(id);
+      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
+    }
+    return;
+  }
+  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+    const Row& r = row(id);
+    if (row_matches(pattern, r)) visit(Triple{r.s, r.p, r.o});
+    id = r.next[pos];
+  }
+}
 
 }  // namespace faultbench::kb::internal
