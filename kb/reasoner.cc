@@ -433,6 +433,7 @@ class Reasoner::Engine {
     std::vector<Conclusion> pending;
     MatchContext ctx{&view, &pending};
     const internal::Joiner::OnMatch on_match = collector(ctx);
+    joiner.remember_walks();
     std::vector<Triple> next;
     while (!delta.empty()) {
       ++rounds;
@@ -449,6 +450,8 @@ class Reasoner::Engine {
                                          on_match);
           }
         }
+        if (pending.empty()) continue;
+        joiner.forget_walks();
         for (Conclusion& c : pending) store_conclusion(std::move(c), &next);
       }
       inferred += next.size();

@@ -67,8 +67,8 @@ bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
     bool go;
   } frame{this, &rule, &plan, k, &on_match, &plan.steps[k], true};
   const TripleAtom& atom = rule.rule.body[frame.step->atom];
-  // Walks nest (read-only); built-ins only ever add to the dictionary, never to a graph.
-  view_.for_each(instantiate(atom, bindings_), [f = &frame](const Triple& m) {
+  const Triple pattern = instantiate(atom, bindings_);
+  const auto visit = [f = &frame](const Triple& m) {
     if (!f->go) return;
     Joiner& j = *f->self;
     const std::size_t mark = j.trail_.size();
@@ -79,8 +79,33 @@ bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
       }
     }
     j.undo(mark);
-  });
+  };
+  const bool bound = pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm;
+  if (!remember_walks_ || bound) {
+    // Walks nest (read-only); built-ins only ever add to the dictionary, never to a graph.
+    view_.for_each(pattern, visit);
+    return frame.go;
+  }
+  // The same pattern at the same depth, with no fact stored since, has the same matches: one
+  // fact's rules walk (obs p ?y) once for prp-fp and dt-diff, from both their value atoms.
+  if (walks_.size() <= k) walks_.resize(k + 1);
+  if (!walks_[k].valid || walks_[k].pattern != pattern) {
+    walks_[k].matches.clear();
+    view_.for_each(pattern, [this, k](const Triple& m) { walks_[k].matches.push_back(m); });
+    walks_[k].pattern = pattern;
+    walks_[k].valid = true;
+  }
+  // Indexed, since deeper steps may grow walks_.
+  for (std::size_t i = 0; i < walks_[k].matches.size() && frame.go; ++i) {
+    visit(walks_[k].matches[i]);
+  }
   return frame.go;
+}
+
+void Joiner::remember_walks() { remember_walks_ = true; }
+
+void Joiner::forget_walks() {
+  for (Walk& w : walks_) w.valid = false;
 }
 
 bool Joiner::start(const CompiledRule& rule, const Plan& plan, const OnMatch& on_match) {

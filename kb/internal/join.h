@@ -96,6 +96,11 @@ class Joiner {
   // Every match of `rule`'s body.
   void all(const CompiledRule& rule, const OnMatch& on_match);
 
+  // From now on, keeps the matches of each step's last pattern for the next walk at that step;
+  // the caller must call forget_walks() whenever a graph the view reads changes.
+  void remember_walks();
+  void forget_walks();
+
  private:
   bool start(const CompiledRule& rule, const Plan& plan, const OnMatch& on_match);
   bool run_builtins(const CompiledRule& rule, const std::vector<std::uint32_t>& which);
@@ -108,6 +113,13 @@ class Joiner {
   std::vector<TermId> bindings_;
   std::vector<Triple> premises_;
   std::vector<std::uint32_t> trail_;
+  struct Walk {
+    bool valid = false;
+    Triple pattern;
+    std::vector<Triple> matches;
+  };
+  bool remember_walks_ = false;
+  std::vector<Walk> walks_;  // [plan step]
 };
 
 }  // namespace faultbench::kb::internal
