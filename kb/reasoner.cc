@@ -49,6 +49,7 @@ class Reasoner::Engine {
     store_.clear(Graph::kInferred);
     explanations_.clear();
     clashes_.clear();
+    clashes_by_fact_.clear();
     listed_valid_ = false;
     recompute_activity();
     std::vector<Triple> delta = store_.triples(Graph::kAsserted);
@@ -134,7 +135,7 @@ class Reasoner::Engine {
     for (std::size_t i = 0; i < stats.overdeleted; ++i) {
       if (!store_.contains(Graph::kInferred, doomed[i])) ++stats.withdrawn;
     }
-    drop_clashes_that_no_longer_hold();
+    drop_clashes_that_no_longer_hold(doomed);
     return stats;
   }
 
@@ -228,16 +229,26 @@ class Reasoner::Engine {
     }
   }
 
-  // A clash is one match of a headless rule: it stays exactly while all its facts hold.
-  void drop_clashes_that_no_longer_hold() {
-    for (auto it = clashes_.begin(); it != clashes_.end();) {
-      const bool holds = std::all_of(it->facts.begin(), it->facts.end(), [this](const Triple& f) {
-        return store_.contains(Graph::kInferred, f) || holds_explicitly(f);
-      });
-      if (holds) {
-        ++it;
-      } else {
-        it = clashes_.erase(it);
+  // A clash is one match of a headless rule: it stays exactly while all its facts hold. Only
+  // the clashes of `gone` (facts that were removed or over-deleted) are looked at, through the
+  // index of clashes by fact.
+  void drop_clashes_that_no_longer_hold(const std::vector<Triple>& gone) {
+    for (const Triple& t : gone) {
+      if (store_.contains(Graph::kInferred, t) || holds_explicitly(t)) continue;
+      const auto it = clashes_by_fact_.find(t);
+      if (it == clashes_by_fact_.end()) continue;
+      const std::vector<const Inconsistency*> withdrawn = std::move(it->second);
+      clashes_by_fact_.erase(it);
+      for (const Inconsistency* clash : withdrawn) {
+        for (const Triple& f : clash->facts) {
+          if (f == t) continue;
+          const auto other = clashes_by_fact_.find(f);
+          if (other == clashes_by_fact_.end()) continue;
+          std::vector<const Inconsistency*>& list = other->second;
+          list.erase(std::remove(list.begin(), list.end(), clash), list.end());
+          if (list.empty()) clashes_by_fact_.erase(other);
+        }
+        clashes_.erase(clashes_.find(*clash));
         listed_valid_ = false;
       }
     }
@@ -398,7 +409,9 @@ class Reasoner::Engine {
         std::vector<Triple> facts = premises;
         std::sort(facts.begin(), facts.end());
         facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
-        if (clashes_.insert(Inconsistency{rule.name, std::move(facts)}).second) {
+        const auto [it, fresh] = clashes_.insert(Inconsistency{rule.name, std::move(facts)});
+        if (fresh) {
+          for (const Triple& f : it->facts) clashes_by_fact_[f].push_back(&*it);
           listed_valid_ = false;
         }
         return true;
@@ -483,6 +496,9 @@ class Reasoner::Engine {
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;
+  // The clashes each fact takes part in (set elements stay where they are).
+  std::unordered_map<Triple, std::vector<const Inconsistency*>, internal::TripleHash>
+      clashes_by_fact_;
   mutable std::vector<Inconsistency> listed_;
   mutable bool listed_valid_ = true;
 };
