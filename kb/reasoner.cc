@@ -331,7 +331,19 @@ class Reasoner::Engine {
   struct Candidate {
     std::uint32_t rule, atom;
     std::uint32_t first, count;  // prefix matches: `count` of them from tuples_[first]
+    bool needs_resource_object;  // a literal object makes every conclusion unstorable
   };
+
+  // Whether the one head atom of `rule` puts the object of its body atom `atom` in subject or
+  // predicate position (prp-rng: ?y rdf:type ?c from ?x ?p ?y), so that a fact with a literal
+  // object concludes nothing RDF can hold.
+  static bool needs_resource_object(const DatalogRule& rule, std::uint32_t atom) {
+    const RuleTerm& o = rule.body[atom].o;
+    if (rule.head.size() != 1 || !o.is_variable) return false;
+    const TripleAtom& h = rule.head.front();
+    return (h.s.is_variable && h.s.variable == o.variable) ||
+           (h.p.is_variable && h.p.variable == o.variable);
+  }
 
   const std::vector<Candidate>& candidates(const Triple& t) {
     const Triple signature = internal::signature_of(t, type_);
@@ -347,7 +359,8 @@ class Reasoner::Engine {
       if (signature.o != kAnyTerm && !atom.o.is_variable && atom.o.constant != signature.o) return;
       const internal::Plan& prefix = rule.from_signature[ref.atom].prefix;
       if (prefix.steps.empty()) {
-        out.push_back(Candidate{ref.rule, ref.atom, 0, 0});
+        out.push_back(
+            Candidate{ref.rule, ref.atom, 0, 0, needs_resource_object(rule.rule, ref.atom)});
         return;
       }
       const std::size_t first = tuples_.size();
@@ -361,7 +374,8 @@ class Reasoner::Engine {
       const std::size_t count = (tuples_.size() - first) / prefix.steps.size();
       if (count == 0) return;
       out.push_back(Candidate{ref.rule, ref.atom, static_cast<std::uint32_t>(first),
-                              static_cast<std::uint32_t>(count)});
+                              static_cast<std::uint32_t>(count),
+                              needs_resource_object(rule.rule, ref.atom)});
     });
     return out;
   }
@@ -454,6 +468,7 @@ class Reasoner::Engine {
       for (const Triple& t : delta) {
         pending.clear();
         for (const Candidate& c : candidates(t)) {
+          if (c.needs_resource_object && is_literal_id(t.o)) continue;
           ctx.rule = c.rule;
           const internal::CompiledRule& rule = rules_[c.rule];
           if (c.count == 0) {
