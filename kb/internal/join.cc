@@ -39,6 +39,15 @@ bool FactView::any(const TriplePattern& pattern) const {
   return extra_ != nullptr && extra_->any(pattern);
 }
 
+void Joiner::begin(const CompiledRule& rule) {
+  // Every walk undoes what it bound, so the bindings are all unbound here; the premises are
+  // all overwritten before a match is reported.
+  if (bindings_.size() < rule.rule.variable_names.size()) {
+    bindings_.resize(rule.rule.variable_names.size(), kAnyTerm);
+  }
+  premises_.resize(rule.rule.body.size());
+}
+
 void Joiner::undo(std::size_t mark) {
   while (trail_.size() > mark) {
     bindings_[trail_.back()] = kAnyTerm;
@@ -124,24 +133,29 @@ void Joiner::from_body(const CompiledRule& rule, std::uint32_t seed_atom, const 
       (!atom.o.is_variable && atom.o.constant != seed.o)) {
     return;  // most atoms an index lookup offers fail on a constant: no bindings to reset
   }
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
-  if (!unify(rule.rule.body[seed_atom], seed, bindings_, trail_)) return;
-  premises_[seed_atom] = seed;
-  start(rule, rule.from_body[seed_atom], on_match);
+  begin(rule);
+  if (unify(rule.rule.body[seed_atom], seed, bindings_, trail_)) {
+    premises_[seed_atom] = seed;
+    start(rule, rule.from_body[seed_atom], on_match);
+  }
+  undo(0);
 }
 
 void Joiner::prefix(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& signature,
                     const OnMatch& on_match) {
   const SignaturePlan& plan = rule.from_signature[seed_atom];
   const TripleAtom& atom = rule.rule.body[seed_atom];
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
-  if (atom.p.is_variable) bindings_[atom.p.variable] = signature.p;
-  if (plan.class_in_signature) bindings_[atom.o.variable] = signature.o;
+  begin(rule);
+  if (atom.p.is_variable) {
+    bindings_[atom.p.variable] = signature.p;
+    trail_.push_back(atom.p.variable);
+  }
+  if (plan.class_in_signature && bindings_[atom.o.variable] == kAnyTerm) {
+    bindings_[atom.o.variable] = signature.o;
+    trail_.push_back(atom.o.variable);
+  }
   step(rule, plan.prefix, 0, on_match);
+  undo(0);
 }
 
 void Joiner::from_body_with_prefix(const CompiledRule& rule, std::uint32_t seed_atom,
@@ -153,10 +167,8 @@ void Joiner::from_body_with_prefix(const CompiledRule& rule, std::uint32_t seed_
       (!atom.o.is_variable && atom.o.constant != seed.o)) {
     return;
   }
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
-  if (!unify(atom, seed, bindings_, trail_)) return;
+  begin(rule);
+  if (!unify(atom, seed, bindings_, trail_)) return undo(0);
   premises_[seed_atom] = seed;
   const SignaturePlan& plan = rule.from_signature[seed_atom];
   const std::size_t width = plan.prefix.steps.size();
@@ -170,24 +182,24 @@ void Joiner::from_body_with_prefix(const CompiledRule& rule, std::uint32_t seed_
     }
     const bool go = !matched || start(rule, plan.rest, on_match);
     undo(mark);
-    if (!go) return;
+    if (!go) break;
   }
+  undo(0);
 }
 
 void Joiner::from_head(const CompiledRule& rule, std::uint32_t head_atom, const Triple& fact,
                        const OnMatch& on_match) {
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
-  if (!unify(rule.rule.head[head_atom], fact, bindings_, trail_)) return;
-  start(rule, rule.from_head[head_atom], on_match);
+  begin(rule);
+  if (unify(rule.rule.head[head_atom], fact, bindings_, trail_)) {
+    start(rule, rule.from_head[head_atom], on_match);
+  }
+  undo(0);
 }
 
 void Joiner::all(const CompiledRule& rule, const OnMatch& on_match) {
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
+  begin(rule);
   start(rule, rule.from_nothing, on_match);
+  undo(0);
 }
 
 }  // namespace faultbench::kb::internal

@@ -106,6 +106,7 @@ class Joiner {
   bool run_builtins(const CompiledRule& rule, const std::vector<std::uint32_t>& which);
   bool step(const CompiledRule& rule, const Plan& plan, std::size_t k, const OnMatch& on_match);
   void undo(std::size_t mark);
+  void begin(const CompiledRule& rule);
 
   Store& store_;
   const FactView& view_;
