@@ -31,7 +31,9 @@ class Reasoner::Engine {
         type_(store.intern(Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"))),
         same_as_(store.intern(Term::iri("http://www.w3.org/2002/07/owl#sameAs"))),
         owl_rules_(owl_rl_rules(store)),
-        list_vocabulary_(store) {}
+        list_vocabulary_(store),
+        view_(store),
+        prefix_joiner_(store, view_) {}
 
   void add_rules(std::vector<DatalogRule> rules) {
     for (const DatalogRule& r : rules) validate_rule(r);
@@ -47,6 +49,7 @@ class Reasoner::Engine {
     store_.clear(Graph::kInferred);
     explanations_.clear();
     clashes_.clear();
+    clashes_by_fact_.clear();
     listed_valid_ = false;
     recompute_activity();
     std::vector<Triple> delta = store_.triples(Graph::kAsserted);
@@ -54,7 +57,7 @@ class Reasoner::Engine {
     MaterialiseStats stats;
     // Rules whose body is all constants have no variable to seed: match them once.
     const internal::FactView view(store_);
-    internal::Joiner joiner(store_, view);
+    internal::Joiner joiner(store_, view, &literal_memo_);
     std::vector<Conclusion> pending;
     MatchContext ctx{&view, &pending};
     const internal::Joiner::OnMatch on_match = collector(ctx);
@@ -103,7 +106,9 @@ class Reasoner::Engine {
       if (!store_.remove(graph, t)) continue;
       ++stats.changed;
       lists_changed |= list_vocabulary_.touches(t);
-      if (!store_.contains(other(graph), t)) seeds.push_back(t);
+      if (store_.contains(other(graph), t)) continue;
+      seeds.push_back(t);
+      prefix_fact_changed(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
     if (seeds.empty()) return stats;
@@ -116,6 +121,7 @@ class Reasoner::Engine {
     for (const Triple& t : doomed) {
       store_.remove(Graph::kInferred, t);
       explanations_.erase(t);
+      prefix_fact_changed(t);
     }
     // 2. Re-derive, in one step from what remains, each over-deleted triple (and each removed
     // one, which may still follow) that has another derivation.
@@ -129,7 +135,7 @@ class Reasoner::Engine {
     for (std::size_t i = 0; i < stats.overdeleted; ++i) {
       if (!store_.contains(Graph::kInferred, doomed[i])) ++stats.withdrawn;
     }
-    drop_clashes_that_no_longer_hold();
+    drop_clashes_that_no_longer_hold(doomed);
     return stats;
   }
 
@@ -166,7 +172,7 @@ class Reasoner::Engine {
   std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
                                  const internal::ExtraFacts& removed) {
     const internal::FactView before(store_, &removed);
-    internal::Joiner joiner(store_, before);
+    internal::Joiner joiner(store_, before, &literal_memo_);
     internal::TripleSet doomed;
     std::vector<Triple> order;
     std::vector<Triple> work = seeds;
@@ -196,7 +202,7 @@ class Reasoner::Engine {
   // Stores each candidate that has a derivation from the facts stored now; they join `delta`.
   void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
     const internal::FactView now(store_);
-    internal::Joiner joiner(store_, now);
+    internal::Joiner joiner(store_, now, &literal_memo_);
     std::uint32_t rule = 0;
     bool found = false;
     std::vector<Triple> why;
@@ -223,16 +229,26 @@ class Reasoner::Engine {
     }
   }
 
-  // A clash is one match of a headless rule: it stays exactly while all its facts hold.
-  void drop_clashes_that_no_longer_hold() {
-    for (auto it = clashes_.begin(); it != clashes_.end();) {
-      const bool holds = std::all_of(it->facts.begin(), it->facts.end(), [this](const Triple& f) {
-        return store_.contains(Graph::kInferred, f) || holds_explicitly(f);
-      });
-      if (holds) {
-        ++it;
-      } else {
-        it = clashes_.erase(it);
+  // A clash is one match of a headless rule: it stays exactly while all its facts hold. Only
+  // the clashes of `gone` (facts that were removed or over-deleted) are looked at, through the
+  // index of clashes by fact.
+  void drop_clashes_that_no_longer_hold(const std::vector<Triple>& gone) {
+    for (const Triple& t : gone) {
+      if (store_.contains(Graph::kInferred, t) || holds_explicitly(t)) continue;
+      const auto it = clashes_by_fact_.find(t);
+      if (it == clashes_by_fact_.end()) continue;
+      const std::vector<const Inconsistency*> withdrawn = std::move(it->second);
+      clashes_by_fact_.erase(it);
+      for (const Inconsistency* clash : withdrawn) {
+        for (const Triple& f : clash->facts) {
+          if (f == t) continue;
+          const auto other = clashes_by_fact_.find(f);
+          if (other == clashes_by_fact_.end()) continue;
+          std::vector<const Inconsistency*>& list = other->second;
+          list.erase(std::remove(list.begin(), list.end(), clash), list.end());
+          if (list.empty()) clashes_by_fact_.erase(other);
+        }
+        clashes_.erase(clashes_.find(*clash));
         listed_valid_ = false;
       }
     }
@@ -245,21 +261,26 @@ class Reasoner::Engine {
     rules_.clear();
     body_index_.clear();
     head_index_.clear();
-    for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r));
+    prefix_index_.clear();
+    for (const DatalogRule& r : owl_rules_) rules_.push_back(internal::compile_rule(r, type_));
     for (DatalogRule& r : owl_rl_list_rules(store_)) {
-      rules_.push_back(internal::compile_rule(std::move(r)));
+      rules_.push_back(internal::compile_rule(std::move(r), type_));
     }
-    for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r));
+    for (const DatalogRule& r : extra_rules_) rules_.push_back(internal::compile_rule(r, type_));
     for (std::uint32_t r = 0; r < rules_.size(); ++r) {
       const DatalogRule& rule = rules_[r].rule;
       for (std::uint32_t a = 0; a < rule.body.size(); ++a) {
         body_index_.add(rule.body[a], internal::AtomRef{r, a}, type_);
+        for (const internal::PlanStep& step : rules_[r].from_signature[a].prefix.steps) {
+          prefix_index_.add(rule.body[step.atom], internal::AtomRef{r, step.atom}, type_);
+        }
       }
       for (std::uint32_t a = 0; a < rule.head.size(); ++a) {
         head_index_.add(rule.head[a], internal::AtomRef{r, a}, type_);
       }
     }
     active_.assign(rules_.size(), 1);
+    forget_signatures();
     compiled_valid_ = true;
   }
 
@@ -286,6 +307,7 @@ class Reasoner::Engine {
       }
       active_[r] = unmatched_[r] == 0;
     }
+    forget_signatures();
   }
 
   // Switches on the atoms (and rules) that `t`, just stored, gives a first match. Only atoms
@@ -295,8 +317,82 @@ class Reasoner::Engine {
       char& matched = atom_matched_[ref.rule][ref.atom];
       if (matched || !constants_match(rules_[ref.rule].rule.body[ref.atom], t)) return;
       matched = 1;
-      if (--unmatched_[ref.rule] == 0) active_[ref.rule] = 1;
+      if (--unmatched_[ref.rule] == 0) {
+        active_[ref.rule] = 1;
+        forget_signatures();  // the rule now belongs among the candidates
+      }
     });
+    prefix_fact_changed(t);
+  }
+
+  // The rule atoms a fact of one signature meets, with their prefix matches: cached per
+  // signature, since every reading of one property meets the same few rules and the same
+  // schema facts. An atom whose prefix has no match is left out (the rule cannot fire).
+  struct Candidate {
+    std::uint32_t rule, atom;
+    std::uint32_t first, count;  // prefix matches: `count` of them from tuples_[first]
+    bool needs_resource_object;  // a literal object makes every conclusion unstorable
+  };
+
+  // Whether the one head atom of `rule` puts the object of its body atom `atom` in subject or
+  // predicate position (prp-rng: ?y rdf:type ?c from ?x ?p ?y), so that a fact with a literal
+  // object concludes nothing RDF can hold.
+  static bool needs_resource_object(const DatalogRule& rule, std::uint32_t atom) {
+    const RuleTerm& o = rule.body[atom].o;
+    if (rule.head.size() != 1 || !o.is_variable) return false;
+    const TripleAtom& h = rule.head.front();
+    return (h.s.is_variable && h.s.variable == o.variable) ||
+           (h.p.is_variable && h.p.variable == o.variable);
+  }
+
+  const std::vector<Candidate>& candidates(const Triple& t) {
+    const Triple signature = internal::signature_of(t, type_);
+    const auto [it, fresh] =
+        candidates_.try_emplace((std::uint64_t{signature.p} << 32) | signature.o);
+    if (!fresh) return it->second;
+    std::vector<Candidate>& out = it->second;
+    body_index_.for_each(signature, type_, [&](const internal::AtomRef& ref) {
+      if (!active_[ref.rule]) return;
+      const internal::CompiledRule& rule = rules_[ref.rule];
+      const TripleAtom& atom = rule.rule.body[ref.atom];
+      if (!atom.p.is_variable && atom.p.constant != signature.p) return;
+      if (signature.o != kAnyTerm && !atom.o.is_variable && atom.o.constant != signature.o) return;
+      const internal::Plan& prefix = rule.from_signature[ref.atom].prefix;
+      if (prefix.steps.empty()) {
+        out.push_back(
+            Candidate{ref.rule, ref.atom, 0, 0, needs_resource_object(rule.rule, ref.atom)});
+        return;
+      }
+      const std::size_t first = tuples_.size();
+      prefix_joiner_.prefix(rule, ref.atom, signature,
+                            [&](const std::vector<Triple>& premises, const std::vector<TermId>&) {
+                              for (const internal::PlanStep& s : prefix.steps) {
+                                tuples_.push_back(premises[s.atom]);
+                              }
+                              return true;
+                            });
+      const std::size_t count = (tuples_.size() - first) / prefix.steps.size();
+      if (count == 0) return;
+      out.push_back(Candidate{ref.rule, ref.atom, static_cast<std::uint32_t>(first),
+                              static_cast<std::uint32_t>(count),
+                              needs_resource_object(rule.rule, ref.atom)});
+    });
+    return out;
+  }
+
+  void forget_signatures() {
+    candidates_.clear();
+    tuples_.clear();
+  }
+
+  // `t` was just stored or withdrawn: when some prefix atom can match it, the cached prefix
+  // matches may be stale.
+  void prefix_fact_changed(const Triple& t) {
+    bool stale = false;
+    prefix_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
+      stale = stale || constants_match(rules_[ref.rule].rule.body[ref.atom], t);
+    });
+    if (stale) forget_signatures();
   }
 
   static bool constants_match(const TripleAtom& atom, const Triple& t) {
@@ -327,7 +423,9 @@ class Reasoner::Engine {
         std::vector<Triple> facts = premises;
         std::sort(facts.begin(), facts.end());
         facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
-        if (clashes_.insert(Inconsistency{rule.name, std::move(facts)}).second) {
+        const auto [it, fresh] = clashes_.insert(Inconsistency{rule.name, std::move(facts)});
+        if (fresh) {
+          for (const Triple& f : it->facts) clashes_by_fact_[f].push_back(&*it);
           listed_valid_ = false;
         }
         return true;
@@ -357,22 +455,31 @@ class Reasoner::Engine {
   // against every fact stored; then the facts that added, until nothing new follows.
   std::pair<std::size_t, std::size_t> saturate(std::vector<Triple> delta) {
     const internal::FactView view(store_);
-    internal::Joiner joiner(store_, view);
+    internal::Joiner joiner(store_, view, &literal_memo_);
     std::size_t inferred = 0, rounds = 0;
     std::vector<Conclusion> pending;
     MatchContext ctx{&view, &pending};
     const internal::Joiner::OnMatch on_match = collector(ctx);
+    joiner.remember_walks();
     std::vector<Triple> next;
     while (!delta.empty()) {
       ++rounds;
       next.clear();
       for (const Triple& t : delta) {
         pending.clear();
-        body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
-          if (!active_[ref.rule]) return;
-          ctx.rule = ref.rule;
-          joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
-        });
+        for (const Candidate& c : candidates(t)) {
+          if (c.needs_resource_object && is_literal_id(t.o)) continue;
+          ctx.rule = c.rule;
+          const internal::CompiledRule& rule = rules_[c.rule];
+          if (c.count == 0) {
+            joiner.from_body(rule, c.atom, t, on_match);
+          } else {
+            joiner.from_body_with_prefix(rule, c.atom, t, tuples_.data() + c.first, c.count,
+                                         on_match);
+          }
+        }
+        if (pending.empty()) continue;
+        joiner.forget_walks();
         for (Conclusion& c : pending) store_conclusion(std::move(c), &next);
       }
       inferred += next.size();
@@ -395,9 +502,18 @@ class Reasoner::Engine {
   std::vector<std::vector<char>> atom_matched_;  // [rule][body atom]: some fact matches it
   std::vector<std::uint32_t> unmatched_;         // [rule]: body atoms with no match yet
   internal::AtomIndex unmatched_index_;          // the atoms unmatched at materialisation
+  internal::AtomIndex prefix_index_;             // every atom some signature plan's prefix has
+  internal::FactView view_;                      // every graph, for the prefix matches
+  internal::Joiner prefix_joiner_;
+  std::unordered_map<std::uint64_t, std::vector<Candidate>> candidates_;  // by signature
+  std::vector<Triple> tuples_;          // the candidates' prefix matches
+  internal::LiteralMemo literal_memo_;  // literal ids never change meaning
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;
+  // The clashes each fact takes part in (set elements stay where they are).
+  std::unordered_map<Triple, std::vector<const Inconsistency*>, internal::TripleHash>
+      clashes_by_fact_;
   mutable std::vector<Inconsistency> listed_;
   mutable bool listed_valid_ = true;
 };

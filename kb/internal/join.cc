@@ -4,29 +4,12 @@
 
 namespace faultbench::kb::internal {
 
-namespace {
-
-bool matches(const TriplePattern& pattern, const Triple& t) {
-  return (pattern.s == kAnyTerm || pattern.s == t.s) &&
-         (pattern.p == kAnyTerm || pattern.p == t.p) && (pattern.o == kAnyTerm || pattern.o == t.o);
-}
-
-}  // namespace
-
 ExtraFacts::ExtraFacts(const std::vector<Triple>& facts) {
   if (facts.size() <= kScanAtMost) {
     few_ = facts;
   } else {
     for (const Triple& t : facts) many_.insert(t);
   }
-}
-
-void ExtraFacts::for_each(const TriplePattern& pattern,
-                          const std::function<void(const Triple&)>& visit) const {
-  for (const Triple& t : few_) {
-    if (matches(pattern, t)) visit(t);
-  }
-  if (many_.size() != 0) many_.for_each(pattern, visit);
 }
 
 bool ExtraFacts::contains(const Triple& t) const {
@@ -43,22 +26,6 @@ bool ExtraFacts::any(const TriplePattern& pattern) const {
   return many_.size() != 0 && many_.any(pattern);
 }
 
-void FactView::for_each(const TriplePattern& pattern,
-                        const std::function<void(const Triple&)>& visit) const {
-  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
-    // One visit however many graphs hold it; the small asserted graph (schema) is probed first.
-    for (Graph g : kAllGraphs) {
-      if (store_.contains(g, pattern)) return visit(pattern);
-    }
-    if (extra_ != nullptr && extra_->contains(pattern)) visit(pattern);
-    return;
-  }
-  for (Graph g : kAllGraphs) {
-    if (store_.size(g) != 0) store_.for_each_match(g, pattern, visit);
-  }
-  if (extra_ != nullptr) extra_->for_each(pattern, visit);
-}
-
 bool FactView::contains(const Triple& t) const {
   // Conclusions are mostly re-derivations of inferred facts: look there first.
   return store_.contains(Graph::kInferred, t) || store_.contains(Graph::kAsserted, t) ||
@@ -72,6 +39,15 @@ bool FactView::any(const TriplePattern& pattern) const {
   return extra_ != nullptr && extra_->any(pattern);
 }
 
+void Joiner::begin(const CompiledRule& rule) {
+  // Every walk undoes what it bound, so the bindings are all unbound here; the premises are
+  // all overwritten before a match is reported.
+  if (bindings_.size() < rule.rule.variable_names.size()) {
+    bindings_.resize(rule.rule.variable_names.size(), kAnyTerm);
+  }
+  premises_.resize(rule.rule.body.size());
+}
+
 void Joiner::undo(std::size_t mark) {
   while (trail_.size() > mark) {
     bindings_[trail_.back()] = kAnyTerm;
@@ -81,7 +57,7 @@ void Joiner::undo(std::size_t mark) {
 
 bool Joiner::run_builtins(const CompiledRule& rule, const std::vector<std::uint32_t>& which) {
   for (std::uint32_t b : which) {
-    if (!evaluate_builtin(store_, rule.rule.builtins[b], bindings_, trail_)) return false;
+    if (!evaluate_builtin(store_, rule.rule.builtins[b], bindings_, trail_, memo_)) return false;
   }
   return true;
 }
@@ -89,7 +65,7 @@ bool Joiner::run_builtins(const CompiledRule& rule, const std::vector<std::uint3
 bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
                   const OnMatch& on_match) {
   if (k == plan.steps.size()) return on_match(premises_, bindings_);
-  // What the visitor needs, behind one pointer: std::function then stores it without allocating.
+  // What the visitor needs, behind one pointer.
   struct Frame {
     Joiner* self;
     const CompiledRule* rule;
@@ -100,8 +76,8 @@ bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
     bool go;
   } frame{this, &rule, &plan, k, &on_match, &plan.steps[k], true};
   const TripleAtom& atom = rule.rule.body[frame.step->atom];
-  // Walks nest (read-only); built-ins only ever add to the dictionary, never to a graph.
-  view_.for_each(instantiate(atom, bindings_), [f = &frame](const Triple& m) {
+  const Triple pattern = instantiate(atom, bindings_);
+  const auto visit = [f = &frame](const Triple& m) {
     if (!f->go) return;
     Joiner& j = *f->self;
     const std::size_t mark = j.trail_.size();
@@ -112,8 +88,33 @@ bool Joiner::step(const CompiledRule& rule, const Plan& plan, std::size_t k,
       }
     }
     j.undo(mark);
-  });
+  };
+  const bool bound = pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm;
+  if (!remember_walks_ || bound) {
+    // Walks nest (read-only); built-ins only ever add to the dictionary, never to a graph.
+    view_.for_each(pattern, visit);
+    return frame.go;
+  }
+  // The same pattern at the same depth, with no fact stored since, has the same matches: one
+  // fact's rules walk (obs p ?y) once for prp-fp and dt-diff, from both their value atoms.
+  if (walks_.size() <= k) walks_.resize(k + 1);
+  if (!walks_[k].valid || walks_[k].pattern != pattern) {
+    walks_[k].matches.clear();
+    view_.for_each(pattern, [this, k](const Triple& m) { walks_[k].matches.push_back(m); });
+    walks_[k].pattern = pattern;
+    walks_[k].valid = true;
+  }
+  // Indexed, since deeper steps may grow walks_.
+  for (std::size_t i = 0; i < walks_[k].matches.size() && frame.go; ++i) {
+    visit(walks_[k].matches[i]);
+  }
   return frame.go;
+}
+
+void Joiner::remember_walks() { remember_walks_ = true; }
+
+void Joiner::forget_walks() {
+  for (Walk& w : walks_) w.valid = false;
 }
 
 bool Joiner::start(const CompiledRule& rule, const Plan& plan, const OnMatch& on_match) {
@@ -132,28 +133,73 @@ void Joiner::from_body(const CompiledRule& rule, std::uint32_t seed_atom, const 
       (!atom.o.is_variable && atom.o.constant != seed.o)) {
     return;  // most atoms an index lookup offers fail on a constant: no bindings to reset
   }
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
-  if (!unify(rule.rule.body[seed_atom], seed, bindings_, trail_)) return;
+  begin(rule);
+  if (unify(rule.rule.body[seed_atom], seed, bindings_, trail_)) {
+    premises_[seed_atom] = seed;
+    start(rule, rule.from_body[seed_atom], on_match);
+  }
+  undo(0);
+}
+
+void Joiner::prefix(const CompiledRule& rule, std::uint32_t seed_atom, const Triple& signature,
+                    const OnMatch& on_match) {
+  const SignaturePlan& plan = rule.from_signature[seed_atom];
+  const TripleAtom& atom = rule.rule.body[seed_atom];
+  begin(rule);
+  if (atom.p.is_variable) {
+    bindings_[atom.p.variable] = signature.p;
+    trail_.push_back(atom.p.variable);
+  }
+  if (plan.class_in_signature && bindings_[atom.o.variable] == kAnyTerm) {
+    bindings_[atom.o.variable] = signature.o;
+    trail_.push_back(atom.o.variable);
+  }
+  step(rule, plan.prefix, 0, on_match);
+  undo(0);
+}
+
+void Joiner::from_body_with_prefix(const CompiledRule& rule, std::uint32_t seed_atom,
+                                   const Triple& seed, const Triple* tuples, std::size_t count,
+                                   const OnMatch& on_match) {
+  const TripleAtom& atom = rule.rule.body[seed_atom];
+  if ((!atom.s.is_variable && atom.s.constant != seed.s) ||
+      (!atom.p.is_variable && atom.p.constant != seed.p) ||
+      (!atom.o.is_variable && atom.o.constant != seed.o)) {
+    return;
+  }
+  begin(rule);
+  if (!unify(atom, seed, bindings_, trail_)) return undo(0);
   premises_[seed_atom] = seed;
-  start(rule, rule.from_body[seed_atom], on_match);
+  const SignaturePlan& plan = rule.from_signature[seed_atom];
+  const std::size_t width = plan.prefix.steps.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t mark = trail_.size();
+    bool matched = true;
+    for (std::size_t k = 0; k < width && matched; ++k) {
+      const std::uint32_t a = plan.prefix.steps[k].atom;
+      matched = unify(rule.rule.body[a], tuples[i * width + k], bindings_, trail_);
+      premises_[a] = tuples[i * width + k];
+    }
+    const bool go = !matched || start(rule, plan.rest, on_match);
+    undo(mark);
+    if (!go) break;
+  }
+  undo(0);
 }
 
 void Joiner::from_head(const CompiledRule& rule, std::uint32_t head_atom, const Triple& fact,
                        const OnMatch& on_match) {
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
-  if (!unify(rule.rule.head[head_atom], fact, bindings_, trail_)) return;
-  start(rule, rule.from_head[head_atom], on_match);
+  begin(rule);
+  if (unify(rule.rule.head[head_atom], fact, bindings_, trail_)) {
+    start(rule, rule.from_head[head_atom], on_match);
+  }
+  undo(0);
 }
 
 void Joiner::all(const CompiledRule& rule, const OnMatch& on_match) {
-  bindings_.assign(rule.rule.variable_names.size(), kAnyTerm);
-  premises_.assign(rule.rule.body.size(), Triple{});
-  trail_.clear();
+  begin(rule);
   start(rule, rule.from_nothing, on_match);
+  undo(0);
 }
 
 }  // namespace faultbench::kb::internal

@@ -20,8 +20,6 @@ std::size_t hash_of(const Triple& t) {
   return static_cast<std::size_t>(h);
 }
 
-TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
-
 }  // namespace
 
 std::size_t TripleIndex::find_slot(const Triple& t) const {
@@ -88,6 +86,11 @@ bool TripleIndex::insert(const Triple& t) {
   if (slots_[slot] == kNoRow) ++used_slots_;
   slots_[slot] = id;
   ++size_;
+  for (int pos = 0; pos < 2; ++pos) {
+    const TermId term = position(t, pos);
+    if (term >= counts_[pos].size()) counts_[pos].resize(std::size_t{term} + term / 4 + 16, 0);
+    ++counts_[pos][term];
+  }
   return true;
 }
 
@@ -99,14 +102,26 @@ bool TripleIndex::erase(const Triple& t) {
   row(id).s = kAnyTerm;
   slots_[slot] = kTombstone;
   --size_;
+  --counts_[0][t.s];
+  --counts_[1][t.p];
   if (row_count_ >= 1024 && size_ * 2 < row_count_) compact();
   return true;
 }
 
 bool TripleIndex::contains(const Triple& t) const {
   if (slots_.empty()) return false;
-  const RowId id = slots_[find_slot(t)];
-  return id != kNoRow && id != kTombstone;
+  // A subject with few triples answers from its list: its rows were just read by the join
+  // asking (the same subject's other atoms), where a hash probe is a cache miss or two.
+  if (count(0, t.s) <= kShortList) {
+    for (RowId id = first_row(0, t.s); id != kNoRow;) {
+      const Row& r = row(id);
+      if (r.s == t.s && r.p == t.p && r.o == t.o) return true;
+      id = r.next[0];
+    }
+    return false;
+  }
+  const RowId slot = slots_[find_slot(t)];
+  return slot != kNoRow && slot != kTombstone;
 }
 
 void TripleIndex::compact() {
@@ -129,56 +144,27 @@ TripleIndex::RowId TripleIndex::first_row(int pos, TermId term) const {
   return index < heads.size() ? heads[index] : kNoRow;
 }
 
-int TripleIndex::shorter_list(int pos_a, TermId a, int pos_b, TermId b) const {
-  RowId ra = first_row(pos_a, a);
-  RowId rb = first_row(pos_b, b);
-  while (ra != kNoRow && rb != kNoRow) {
-    ra = row(ra).next[pos_a];
-    rb = row(rb).next[pos_b];
-  }
-  return ra == kNoRow ? pos_a : pos_b;
+bool TripleIndex::list_at_most(int pos, TermId term, std::size_t n) const {
+  RowId id = first_row(pos, term);
+  for (std::size_t k = 0; k < n && id != kNoRow; ++k) id = row(id).next[pos];
+  return id == kNoRow;
 }
-
-namespace {
-
-bool row_matches(const TriplePattern& pattern, TermId s, TermId p, TermId o) {
-  return s != kAnyTerm && (pattern.p == kAnyTerm || p == pattern.p) &&
-         (pattern.o == kAnyTerm || o == pattern.o) && (pattern.s == kAnyTerm || s == pattern.s);
-}
-
-}  // namespace
 
 int TripleIndex::walk_position(const TriplePattern& pattern) const {
   // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
-  // walk every (x, type, Motor) row. Lengths are not stored (4 bytes a term); racing the two
-  // lists costs at most twice the shorter one.
+  // walk every (x, type, Motor) row. Subject and predicate counts are kept; an object's list is
+  // measured by walking it up to the other's count.
   const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
   const bool o_bound = pattern.o != kAnyTerm;
-  if (s_bound && o_bound) return shorter_list(0, pattern.s, 2, pattern.o);
-  if (s_bound && p_bound) return shorter_list(0, pattern.s, 1, pattern.p);
-  if (p_bound && o_bound) return shorter_list(2, pattern.o, 1, pattern.p);
+  if (s_bound && o_bound) return list_at_most(2, pattern.o, count(0, pattern.s)) ? 2 : 0;
+  if (s_bound && p_bound) return count(0, pattern.s) <= count(1, pattern.p) ? 0 : 1;
+  if (p_bound && o_bound) return list_at_most(2, pattern.o, count(1, pattern.p)) ? 2 : 1;
   return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
 }
 
 void TripleIndex::for_each(const TriplePattern& pattern,
                            const std::function<void(const Triple&)>& visit) const {
-  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
-    if (contains(pattern)) visit(pattern);
-    return;
-  }
-  const int pos = walk_position(pattern);
-  if (pos < 0) {
-    for (RowId id = 0; id < row_count_; ++id) {
-      const Row& r = row(id);
-      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
-    }
-    return;
-  }
-  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
-    const Row& r = row(id);
-    if (row_matches(pattern, r.s, r.p, r.o)) visit(Triple{r.s, r.p, r.o});
-    id = r.next[pos];
-  }
+  visit_matches(pattern, visit);
 }
 
 bool TripleIndex::any(const TriplePattern& pattern) const {
@@ -189,7 +175,7 @@ bool TripleIndex::any(const TriplePattern& pattern) const {
   if (pos < 0) return size_ != 0;
   for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
     const Row& r = row(id);
-    if (row_matches(pattern, r.s, r.p, r.o)) return true;
+    if (row_matches(pattern, r)) return true;
     id = r.next[pos];
   }
   return false;
@@ -203,11 +189,13 @@ void TripleIndex::clear() {
   used_slots_ = 0;
   for (auto& heads : heads_) heads.clear();
   literal_heads_.clear();
+  for (auto& counts : counts_) counts.clear();
 }
 
 std::size_t TripleIndex::memory_bytes() const {
   std::size_t bytes = pages_.size() * kPageSize * sizeof(Row) + slots_.capacity() * sizeof(RowId);
   for (const auto& heads : heads_) bytes += heads.capacity() * sizeof(RowId);
+  for (const auto& counts : counts_) bytes += counts.capacity() * sizeof(std::uint32_t);
   return bytes + literal_heads_.capacity() * sizeof(RowId);
 }
 

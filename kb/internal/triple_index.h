@@ -26,6 +26,9 @@ class TripleIndex {
   // (the shorter one when two are bound). `visit` must not change this index.
   void for_each(const TriplePattern& pattern,
                 const std::function<void(const Triple&)>& visit) const;
+  // The same with any callable, inlined into the caller (the reasoner's joins).
+  template <typename Visit>
+  void visit_matches(const TriplePattern& pattern, Visit&& visit) const;
   // True when some triple matches `pattern`; stops at the first.
   bool any(const TriplePattern& pattern) const;
   // How many triples are present.
@@ -40,6 +43,7 @@ class TripleIndex {
   static constexpr RowId kNoRow = 0xffffffffu;
   static constexpr std::size_t kPageBits = 12;  // rows are allocated 4096 at a time
   static constexpr std::size_t kPageSize = std::size_t{1} << kPageBits;
+  static constexpr std::size_t kShortList = 16;  // contains() walks a list up to this long
 
   // A removed row keeps its links (other rows point through it) and has s == kAnyTerm.
   struct Row {
@@ -47,6 +51,12 @@ class TripleIndex {
     RowId next[3];  // the next row with the same s, p, o respectively
   };
 
+  static TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
+  static bool row_matches(const TriplePattern& pattern, const Row& r) {
+    return r.s != kAnyTerm && (pattern.p == kAnyTerm || r.p == pattern.p) &&
+           (pattern.o == kAnyTerm || r.o == pattern.o) &&
+           (pattern.s == kAnyTerm || r.s == pattern.s);
+  }
   Row& row(RowId id) { return pages_[id >> kPageBits][id & (kPageSize - 1)]; }
   const Row& row(RowId id) const { return pages_[id >> kPageBits][id & (kPageSize - 1)]; }
   // The hash slot holding `t`, or the empty slot where it would go.
@@ -63,8 +73,12 @@ class TripleIndex {
   RowId first_row(int pos, TermId term) const;
   // The position whose list answers `pattern` (-1: no position bound, scan the rows).
   int walk_position(const TriplePattern& pattern) const;
-  // Which of two lists is shorter (pos_a on a tie or when both are empty).
-  int shorter_list(int pos_a, TermId a, int pos_b, TermId b) const;
+  // Whether the list of `term` in position `pos` has at most `n` rows (walking at most n + 1).
+  bool list_at_most(int pos, TermId term, std::size_t n) const;
+  // The live triples with `term` in position `pos` (0 subject, 1 predicate).
+  std::size_t count(int pos, TermId term) const {
+    return term < counts_[pos].size() ? counts_[pos][term] : 0;
+  }
   std::vector<RowId>& heads_for(int pos, TermId term) {
     return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
   }
@@ -76,6 +90,31 @@ class TripleIndex {
   std::size_t used_slots_ = 0;        // live plus tombstone slots
   std::vector<RowId> heads_[3];       // heads_[position][term id]: first row of that term's list
   std::vector<RowId> literal_heads_;  // objects that are literals, by id without kLiteralIdBit
+  // Live rows per subject id and per predicate id (not per object: literal objects are about
+  // one a triple). A pattern with a bound subject and predicate walks the shorter list without
+  // racing them, and a membership test walks a short subject list instead of probing the hash.
+  std::vector<std::uint32_t> counts_[2];
 };
+
+template <typename Visit>
+void TripleIndex::visit_matches(const TriplePattern& pattern, Visit&& visit) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    if (contains(pattern)) visit(pattern);
+    return;
+  }
+  const int pos = walk_position(pattern);
+  if (pos < 0) {
+    for (RowId id = 0; id < row_count_; ++id) {
+      const Row& r = row(id);
+      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
+    }
+    return;
+  }
+  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+    const Row& r = row(id);
+    if (row_matches(pattern, r)) visit(Triple{r.s, r.p, r.o});
+    id = r.next[pos];
+  }
+}
 
 }  // namespace faultbench::kb::internal
