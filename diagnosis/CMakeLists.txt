@@ -5,6 +5,7 @@ add_library(faultbench_diagnosis
   dataset.cc
   diagnoser.cc
   diagnosis_event.cc
+  fault_rules.cc
   features.cc
   glass_experiment.cc
   glass_ontology.cc

@@ -19,3 +19,5 @@ faultbench_add_test(diagnosis_features_test SOURCES features_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)

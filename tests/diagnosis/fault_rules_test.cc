@@ -1,0 +1,212 @@
+// The Jackal's rules from a learnt tree (diagnosis/fault_rules.h), the vocabulary of live
+// feature values (kb/ontologies/jackal_features.ttl) and the expert rules
+// (kb/ontologies/expert_rules.ttl): what each file holds, that the rules load with no unknown
+// built-in, and that the reasoner applies them to a tick.
+
+#include "diagnosis/fault_rules.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "diagnosis/dataset.h"
+#include "diagnosis/diagnosis_event.h"
+#include "kb/rdf_io.h"
+#include "kb/reasoner.h"
+#include "kb/swrl.h"
+
+namespace faultbench::diagnosis {
+namespace {
+
+std::string source(const std::string& relative) {
+  return std::string(FAULTBENCH_SOURCE_DIR).append("/").append(relative);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t feature_index(FeatureSetKind kind, const std::string& name) {
+  const auto defs = feature_definitions(kind);
+  for (std::size_t i = 0; i < defs.size(); ++i) {
+    if (defs[i].name == name) return i;
+  }
+  ADD_FAILURE() << name;
+  return 0;
+}
+
+// Hand-made extended rows: the IMU goes stale under its fault, the scan under the lidar's.
+std::unique_ptr<ml::J48> small_tree() {
+  const FeatureSetKind kind = FeatureSetKind::kExtended;
+  ml::Dataset data = empty_feature_dataset(kind, feature_fingerprint(kind, {}));
+  const std::size_t imu = feature_index(kind, "imu_age_s"),
+                    scan = feature_index(kind, "scan_age_s");
+  const auto& labels = dataset_class_labels();
+  const auto label = [&](const std::string& l) {
+    return static_cast<double>(std::find(labels.begin(), labels.end(), l) - labels.begin());
+  };
+  for (int i = 0; i < 30; ++i) {
+    std::vector<double> row(data.attributes.size(), 0.01 * (i % 7));
+    row[imu] = 0.01 + 0.001 * i;
+    row[scan] = 0.05 + 0.001 * i;
+    std::string l = kNormal;
+    if (i % 3 == 1) {
+      row[imu] = 1.0 + 0.1 * i;
+      l = "AbNormalImuIntercept";
+    } else if (i % 3 == 2) {
+      row[scan] = 1.5 + 0.1 * i;
+      l = "AbNormalLidarIntercept";
+    }
+    row[data.class_index] = label(l);
+    data.rows.push_back(row);
+    data.weights.push_back(1.0);
+  }
+  auto tree = std::make_unique<ml::J48>();
+  tree->train(data);
+  return tree;
+}
+
+TEST(FaultRules, OneRulePerLeafOverTickFeaturesConcludingTheRowClass) {
+  const auto tree_ptr = small_tree();
+  const ml::J48& tree = *tree_ptr;
+  ASSERT_EQ(tree.num_leaves(), 3u);
+  kb::Store store;
+  const auto rules = fault_rules(store, tree, FeatureSetKind::kExtended);
+  ASSERT_EQ(rules.size(), 3u);
+  std::set<std::string> heads;
+  for (const kb::SwrlRule& r : rules) {
+    EXPECT_EQ(r.label.rfind("tree_rule_", 0), 0u) << r.label;
+    ASSERT_EQ(r.rule.head.size(), 1u);
+    heads.insert(kb::local_name(store.dictionary().term(r.rule.head[0].o.constant).value));
+  }
+  EXPECT_EQ(heads,
+            (std::set<std::string>{"Normal", "AbNormalImuIntercept", "AbNormalLidarIntercept"}));
+  const auto lines = tree_rules_protege(tree, FeatureSetKind::kExtended);
+  ASSERT_EQ(lines.size(), 3u);
+  for (const std::string& line : lines) {
+    EXPECT_NE(line.find("has_feature_"), std::string::npos) << line;
+    EXPECT_NE(line.find("swrlb:"), std::string::npos) << line;
+  }
+  EXPECT_NE(lines[0].find("-> "), std::string::npos);
+}
+
+TEST(FaultRules, TheTurtleReadsBackAndClassifiesATick) {
+  const auto tree_ptr = small_tree();
+  const ml::J48& tree = *tree_ptr;
+  const std::string turtle = tree_rules_turtle(tree, FeatureSetKind::kExtended);
+  kb::Store store;
+  kb::read_rdf_file(store, kb::Graph::kAsserted, source("kb/ontologies/jackal.ttl"));
+  kb::read_rdf_string(store, kb::Graph::kAsserted, turtle, kb::RdfSyntax::kTurtle, "tree_rules.ttl",
+                      "file:///tree_rules.ttl");
+  const auto rules = kb::read_swrl_rules(store, kb::Graph::kAsserted);
+  ASSERT_EQ(rules.size(), 3u);
+  kb::Reasoner reasoner(store);
+  reasoner.add_rules(kb::enabled_rules(rules));
+  reasoner.materialise();
+  const kb::Term tick = kb::Term::iri(std::string(kJackalNs).append("tick_0"));
+  const kb::Term type = kb::Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const auto value = [&](const char* feature, double v) {
+    return kb::Triple{store.intern(tick),
+                      store.intern(kb::Term::iri(feature_property_iri(feature))),
+                      store.intern(kb::number_literal(v, kb::kXsdDouble))};
+  };
+  reasoner.add(kb::Graph::kLive, {value("imu_age_s", 3.0), value("scan_age_s", 0.05)});
+  const kb::Triple imu_class{store.intern(tick), store.intern(type),
+                             store.intern(kb::Term::iri(row_class_iri("AbNormalImuIntercept")))};
+  EXPECT_TRUE(store.contains(kb::Graph::kInferred, imu_class));
+  ASSERT_NE(reasoner.explain(imu_class), nullptr);
+  EXPECT_EQ(reasoner.explain(imu_class)->rule.rfind("tree_rule_", 0), 0u);
+  // The class's restriction links the tick to the fault mode it stands for.
+  EXPECT_TRUE(store.contains(kb::Graph::kInferred, tick,
+                             kb::Term::iri(std::string(kJackalNs).append("tree_suggests_fault")),
+                             kb::Term::iri(std::string(kJackalNs).append("imu_loss"))));
+  EXPECT_TRUE(reasoner.inconsistencies().empty());
+}
+
+TEST(FaultRules, ATreeOfAnotherFeatureSetIsRefused) {
+  const auto tree_ptr = small_tree();
+  const ml::J48& tree = *tree_ptr;  // tests imu_age_s, not a paper feature
+  kb::Store store;
+  EXPECT_THROW(fault_rules(store, tree, FeatureSetKind::kPaper), base::InputError);
+}
+
+// The vocabulary file is the generator's output (FAULTBENCH_REGENERATE=1 rewrites it).
+TEST(FeatureVocabulary, TheOntologyFileIsGeneratedFromTheFeatureDefinitions) {
+  const std::string path = source("kb/ontologies/jackal_features.ttl");
+  if (std::getenv("FAULTBENCH_REGENERATE") != nullptr) {
+    std::ofstream(path) << feature_vocabulary_turtle();
+  }
+  EXPECT_EQ(read_text(path), feature_vocabulary_turtle());
+  kb::Store store;
+  kb::read_rdf_file(store, kb::Graph::kAsserted, path);
+  const kb::TermId functional =
+      store.intern(kb::Term::iri("http://www.w3.org/2002/07/owl#FunctionalProperty"));
+  const kb::TermId type =
+      store.intern(kb::Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type"));
+  for (FeatureSetKind kind : {FeatureSetKind::kPaper, FeatureSetKind::kExtended}) {
+    for (const FeatureDefinition& d : feature_definitions(kind)) {
+      EXPECT_TRUE(store.contains(
+          kb::Graph::kAsserted,
+          {store.intern(kb::Term::iri(feature_property_iri(d.name))), type, functional}))
+          << d.name;
+    }
+  }
+}
+
+TEST(ExpertRules, LoadWithNoUnknownBuiltInEachLabelledAndCommented) {
+  kb::Store store;
+  for (const char* f : {"kb/ontologies/jackal.ttl", "kb/ontologies/jackal_features.ttl",
+                        "kb/ontologies/expert_rules.ttl"}) {
+    kb::read_rdf_file(store, kb::Graph::kAsserted, source(f));
+  }
+  const auto rules = kb::read_swrl_rules(store, kb::Graph::kAsserted);  // throws on unknown
+  ASSERT_GE(rules.size(), 20u);
+  std::set<std::string> labels;
+  for (const kb::SwrlRule& r : rules) {
+    EXPECT_FALSE(r.label.empty());
+    EXPECT_FALSE(r.comment.empty()) << r.label;
+    EXPECT_TRUE(r.enabled) << r.label;
+    labels.insert(r.label);
+  }
+  EXPECT_EQ(labels.size(), rules.size()) << "labels are unique";
+  for (const char* needed :
+       {"return_on_persistent_flat_tyre", "intermittent_after_normal_tree_tick",
+        "lidar_stale_while_others_agree", "continue_through_imu_interruption", "imu_drift",
+        "faulty_component", "ml_agrees_with_tree"}) {
+    EXPECT_TRUE(labels.count(needed)) << needed;
+  }
+  kb::Reasoner reasoner(store);
+  reasoner.add_rules(kb::enabled_rules(rules));
+  reasoner.materialise();
+  EXPECT_TRUE(reasoner.inconsistencies().empty());
+}
+
+// Every expert rule prints in Protégé's syntax, the form docs/diagnosis.md lists them in.
+TEST(ExpertRules, PrintInProtegeSyntax) {
+  kb::Store store;
+  for (const char* f : {"kb/ontologies/jackal.ttl", "kb/ontologies/expert_rules.ttl"}) {
+    kb::read_rdf_file(store, kb::Graph::kAsserted, source(f));
+  }
+  std::map<std::string, std::string> text;
+  for (const kb::SwrlRule& r : kb::read_swrl_rules(store, kb::Graph::kAsserted)) {
+    text[r.label] = kb::to_protege_syntax(r.rule, store.dictionary());
+  }
+  EXPECT_EQ(text.at("return_on_persistent_flat_tyre"),
+            "persistent_fault(?t, ?f) ^ DeflatedTyreFault(?f) -> recommends(?t, "
+            "action_return_to_emergency_waypoint)");
+}
+
+}  // namespace
+}  // namespace faultbench::diagnosis
