@@ -12,6 +12,7 @@ add_library(faultbench_diagnosis
   kb_scale.cc
   telemetry_run.cc
   tree_to_rules.cc
+  two_tier_diagnoser.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})

@@ -21,3 +21,5 @@ faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_two_tier_diagnoser_test SOURCES two_tier_diagnoser_test.cc
+  LIBS faultbench::scenarios PREFIX diagnosis.)

@@ -1,0 +1,443 @@
+// The online two-tier diagnoser (diagnosis/two_tier_diagnoser.h) on short runs of the shipped
+// scenarios, with a J48 trained in the test on other seeds: the right class after the onset
+// and Normal before (by majority, not exact ticks), the component, the action and an
+// explanation naming real rules; ml_only and kb_only alike; a recorded run replayed from its
+// CSVs gives the live run's events; broken telemetry is a symptom, not a crash; an
+// intermittent fault is reported intermittent; memory stays flat over a long stream.
+
+#include "diagnosis/two_tier_diagnoser.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "base/error.h"
+#include "diagnosis/dataset.h"
+#include "diagnosis/fault_rules.h"
+#include "diagnosis/telemetry_run.h"
+#include "kb/owl_rl_rules.h"
+#include "kb/rdf_io.h"
+#include "kb/swrl.h"
+#include "ml/j48.h"
+#include "robots/topics.h"
+#include "scenarios/scenario_loader.h"
+#include "scenarios/training_datasets.h"
+
+namespace faultbench::diagnosis {
+namespace {
+
+namespace fs = std::filesystem;
+namespace topics = robots::topics;
+
+constexpr double kOnset = 6.0;      // s
+constexpr double kDuration = 16.0;  // s
+constexpr FeatureSetKind kKind = FeatureSetKind::kExtended;
+
+std::string source(const std::string& relative) {
+  return std::string(FAULTBENCH_SOURCE_DIR).append("/").append(relative);
+}
+
+scenarios::ScenarioSpec shipped(const std::string& name,
+                                const scenarios::DatasetRunOptions& options) {
+  return scenarios::with_options(scenarios::load_scenario(source("scenarios/" + name + ".yaml")),
+                                 options);
+}
+
+scenarios::DatasetRunOptions run_options(std::uint64_t seed) {
+  scenarios::DatasetRunOptions options;
+  options.seed = seed;
+  options.duration = kDuration;
+  options.onset_time = kOnset;
+  options.kinds = {kKind};
+  return options;
+}
+
+// The model: J48 on the training rows of the seven scenarios over two seeds, its rules written
+// as tree_rules.ttl next to the shipped ontology files. Made once per process, in a test body.
+struct Model {
+  std::string dir;
+  ModelBundle bundle;
+  std::set<std::string> rule_names;  // every rule the KB knows: SWRL labels and OWL 2 RL names
+};
+
+const Model& model() {
+  static const Model m = [] {
+    Model out;
+    out.dir = ::testing::TempDir() + "/two_tier_" + std::to_string(::getpid());
+    fs::remove_all(out.dir);
+    fs::create_directories(out.dir);
+    std::vector<LabelledRun> runs;
+    for (std::uint64_t seed : {1u, 2u}) {
+      auto sets = scenarios::build_reference_datasets(source("scenarios"), run_options(seed));
+      for (LabelledRun& r : sets.at(kKind)) runs.push_back(std::move(r));
+    }
+    auto tree = std::make_unique<ml::J48>();
+    tree->train(group_runs(runs).train);
+    const std::string tree_file = out.dir + "/tree_rules.ttl";
+    std::ofstream(tree_file) << tree_rules_turtle(*tree, kKind);
+    out.bundle.feature_set = kKind;
+    out.bundle.fingerprint = feature_fingerprint(kKind, out.bundle.feature_params);
+    out.bundle.class_names = dataset_class_labels();
+    out.bundle.chosen_algorithm = "j48";
+    out.bundle.classifiers["j48"] = std::move(tree);
+    out.bundle.ontology_files = {source("kb/ontologies/jackal.ttl"),
+                                 source("kb/ontologies/jackal_features.ttl"),
+                                 source("kb/ontologies/expert_rules.ttl"), tree_file};
+    kb::Store store;
+    for (const std::string& f : out.bundle.ontology_files) {
+      kb::read_rdf_file(store, kb::Graph::kAsserted, f);
+    }
+    for (const kb::SwrlRule& r : kb::read_swrl_rules(store, kb::Graph::kAsserted)) {
+      out.rule_names.insert(r.label);
+    }
+    for (const kb::DatalogRule& r : kb::owl_rl_rules(store)) out.rule_names.insert(r.name);
+    return out;
+  }();
+  return m;
+}
+
+// One live run diagnosed by the three modes at once; the telemetry recorded when dir is set.
+struct LiveRun {
+  std::map<DiagnoserMode, std::vector<DiagnosisEvent>> events;
+  std::map<DiagnoserMode, std::vector<robots::TopicMessage>> published;
+  std::map<DiagnoserMode, std::vector<double>> seconds;
+};
+
+LiveRun diagnose_live(const scenarios::ScenarioSpec& spec, const std::string& dir = "") {
+  std::map<DiagnoserMode, std::unique_ptr<TwoTierDiagnoser>> diagnosers;
+  for (DiagnoserMode m :
+       {DiagnoserMode::kTwoTier, DiagnoserMode::kMlOnly, DiagnoserMode::kKbOnly}) {
+    diagnosers[m] = std::make_unique<TwoTierDiagnoser>(model().bundle, m);
+  }
+  LiveRun out;
+  scenarios::RunOptions options;
+  options.output_dir = dir;
+  options.observer = [&](const robots::TopicMessage& msg) {
+    for (auto& [m, d] : diagnosers) {
+      for (DiagnosisEvent& e : d->on_message(msg)) out.events[m].push_back(std::move(e));
+    }
+  };
+  const scenarios::RunSummary summary = scenarios::run_scenario(spec, options);
+  (void)summary;
+  for (auto& [m, d] : diagnosers) {
+    for (DiagnosisEvent& e : d->advance_to(std::llround(spec.mission.duration * 1e9))) {
+      out.events[m].push_back(std::move(e));
+    }
+    out.published[m] = d->take_published();
+    out.seconds[m] = d->tick_seconds();
+  }
+  return out;
+}
+
+// Shares of events before the onset that are Normal and of events from `settle` s after it
+// that are `fault_class`.
+struct Shares {
+  double normal_before = 0.0, fault_after = 0.0;
+};
+Shares shares(const std::vector<DiagnosisEvent>& events, const std::string& fault_class,
+              double settle) {
+  std::size_t before = 0, normal = 0, after = 0, right = 0;
+  for (const DiagnosisEvent& e : events) {
+    if (e.time < kOnset - 1e-9) {
+      ++before;
+      normal += e.fault_class == kNormal;
+    } else if (e.time >= kOnset + settle) {
+      ++after;
+      right += e.fault_class == fault_class;
+    }
+  }
+  return {before ? double(normal) / double(before) : 0.0,
+          after ? double(right) / double(after) : 0.0};
+}
+
+void expect_explained(const DiagnosisEvent& e) {
+  EXPECT_FALSE(e.rules.empty()) << e.time;
+  EXPECT_FALSE(e.facts.empty()) << e.time;
+  for (const std::string& r : e.rules) {
+    EXPECT_TRUE(model().rule_names.count(r)) << r << " is not a rule of the KB";
+  }
+}
+
+const LiveRun& flatyre_run() {
+  static const LiveRun run = [] {
+    const std::string dir = model().dir + "/flatyre_live";
+    return diagnose_live(shipped("flatyre_jackal", run_options(7)), dir);
+  }();
+  return run;
+}
+
+TEST(TwoTierDiagnoser, AFlatTyreIsDiagnosedOnItsWheelAfterTheOnsetAndNormalBefore) {
+  const LiveRun& run = flatyre_run();
+  const auto& events = run.events.at(DiagnoserMode::kTwoTier);
+  ASSERT_GE(events.size(), std::size_t(kDuration * 10));
+  for (std::size_t i = 1; i < events.size(); ++i) {
+    ASSERT_NEAR(events[i].time - events[i - 1].time, 0.1, 1e-9) << "one event per tick";
+  }
+  const Shares s = shares(events, "AbNormalFlatyre", 3.0);
+  EXPECT_GE(s.normal_before, 0.9);
+  EXPECT_GT(s.fault_after, 0.5);
+  bool returned = false;
+  std::size_t explained = 0;
+  for (const DiagnosisEvent& e : events) {
+    EXPECT_EQ(e.diagnoser, "two_tier");
+    if (e.fault_class != "AbNormalFlatyre") continue;
+    EXPECT_EQ(e.component, "front_right_wheel");
+    ASSERT_GE(e.cause_chain.size(), 3u);
+    EXPECT_EQ(e.cause_chain[0], "deflated_front_right_tyre");
+    EXPECT_EQ(e.cause_chain[1], "front_right_wheel_Degraded");
+    EXPECT_EQ(e.cause_chain[2], "right_encoder_Degraded");
+    EXPECT_GT(e.confidence, 0.0);
+    returned |= e.action == Action::kReturnToEmergencyWaypoint;
+    expect_explained(e);
+    ++explained;
+  }
+  EXPECT_GT(explained, 0u);
+  EXPECT_TRUE(returned) << "a persistent flat tyre sends the robot to the emergency waypoint";
+}
+
+TEST(TwoTierDiagnoser, PublishesOneDiagnosticArrayPerTickAndRecordsItsTime) {
+  const LiveRun& run = flatyre_run();
+  const auto& events = run.events.at(DiagnoserMode::kTwoTier);
+  const auto& published = run.published.at(DiagnoserMode::kTwoTier);
+  ASSERT_EQ(published.size(), events.size());
+  ASSERT_EQ(run.seconds.at(DiagnoserMode::kTwoTier).size(), events.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(published[i].topic, topics::kDiagnostics);
+    const auto& array = std::get<robots::DiagnosticArray>(published[i].message);
+    ASSERT_EQ(array.status.size(), 1u);
+    const robots::DiagnosticStatus& s = array.status[0];
+    EXPECT_EQ(s.hardware_id, events[i].component);
+    EXPECT_EQ(s.level == robots::DiagnosticStatus::kOk, events[i].fault_class == kNormal);
+    std::map<std::string, std::string> values;
+    for (const auto& kv : s.values) values[kv.key] = kv.value;
+    EXPECT_EQ(values["class"], events[i].fault_class);
+    EXPECT_EQ(values["action"], std::string(action_name(events[i].action)));
+    EXPECT_TRUE(values.count("rules") && values.count("confidence"));
+  }
+  for (double t : run.seconds.at(DiagnoserMode::kTwoTier)) EXPECT_GT(t, 0.0);
+}
+
+TEST(TwoTierDiagnoser, MlOnlyAndKbOnlyDiagnoseTheFlatTyreToo) {
+  const LiveRun& run = flatyre_run();
+  for (DiagnoserMode m : {DiagnoserMode::kMlOnly, DiagnoserMode::kKbOnly}) {
+    const auto& events = run.events.at(m);
+    ASSERT_EQ(events.size(), run.events.at(DiagnoserMode::kTwoTier).size());
+    const Shares s = shares(events, "AbNormalFlatyre", 3.0);
+    EXPECT_GE(s.normal_before, 0.9) << diagnoser_mode_name(m);
+    // The tree alone wavers between the tyre and odometry drift (both skew the odometry), and
+    // kb_only confirms it only over three ticks: a weaker majority than two_tier's.
+    EXPECT_GE(s.fault_after, m == DiagnoserMode::kKbOnly ? 0.4 : 0.5) << diagnoser_mode_name(m);
+    for (const DiagnosisEvent& e : events) {
+      EXPECT_EQ(e.diagnoser, diagnoser_mode_name(m));
+      if (e.fault_class == "AbNormalFlatyre") {
+        EXPECT_EQ(e.component, "front_right_wheel");
+      }
+    }
+  }
+}
+
+TEST(TwoTierDiagnoser, AnImuLossIsDiagnosedOnTheImu) {
+  const LiveRun run = diagnose_live(shipped("imuIntercept_jackal", run_options(8)));
+  for (DiagnoserMode m : {DiagnoserMode::kTwoTier, DiagnoserMode::kKbOnly}) {
+    const auto& events = run.events.at(m);
+    const Shares s = shares(events, "AbNormalImuIntercept", 1.0);
+    EXPECT_GE(s.normal_before, 0.9) << diagnoser_mode_name(m);
+    EXPECT_GE(s.fault_after, 0.8) << diagnoser_mode_name(m);
+    bool symptom = false;
+    for (const DiagnosisEvent& e : events) {
+      if (e.fault_class != "AbNormalImuIntercept") continue;
+      EXPECT_EQ(e.component, "imu");
+      expect_explained(e);
+      for (const std::string& r : e.rules) symptom |= r == "imu_data_lost";
+    }
+    EXPECT_TRUE(symptom) << "the KB sees the IMU silent";
+  }
+}
+
+TEST(TwoTierDiagnoser, ARecordedRunReplayedFromItsCsvsGivesTheLiveEvents) {
+  const LiveRun& live = flatyre_run();
+  for (DiagnoserMode m : {DiagnoserMode::kTwoTier, DiagnoserMode::kKbOnly}) {
+    TwoTierDiagnoser d(model().bundle, m);
+    std::vector<DiagnosisEvent> replayed;
+    replay_recorded_run(model().dir + "/flatyre_live", feature_topics(kKind),
+                        [&](const robots::TopicMessage& msg) {
+                          for (DiagnosisEvent& e : d.on_message(msg)) replayed.push_back(e);
+                        });
+    for (DiagnosisEvent& e : d.advance_to(std::llround(kDuration * 1e9))) replayed.push_back(e);
+    const auto& events = live.events.at(m);
+    ASSERT_EQ(replayed.size(), events.size());
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      EXPECT_EQ(replayed[i].time, events[i].time);
+      EXPECT_EQ(replayed[i].fault_class, events[i].fault_class) << events[i].time;
+      EXPECT_EQ(replayed[i].component, events[i].component) << events[i].time;
+      EXPECT_EQ(replayed[i].action, events[i].action) << events[i].time;
+      EXPECT_EQ(replayed[i].confidence, events[i].confidence) << events[i].time;
+      EXPECT_EQ(replayed[i].intermittent, events[i].intermittent) << events[i].time;
+      EXPECT_EQ(replayed[i].rules, events[i].rules) << events[i].time;
+      EXPECT_EQ(replayed[i].facts, events[i].facts) << events[i].time;
+    }
+  }
+}
+
+TEST(TwoTierDiagnoser, AnIntermittentLidarLossIsReportedIntermittentAndTheMissionContinues) {
+  scenarios::ScenarioSpec spec = shipped("lidarIntercept_jackal", run_options(9));
+  ASSERT_EQ(spec.world.faults.size(), 1u);
+  spec.world.faults[0].intermittent_on = 1.0;
+  spec.world.faults[0].intermittent_off = 0.6;
+  const LiveRun run = diagnose_live(spec);
+  for (DiagnoserMode m : {DiagnoserMode::kTwoTier, DiagnoserMode::kKbOnly}) {
+    std::size_t intermittent = 0, lidar = 0;
+    for (const DiagnosisEvent& e : run.events.at(m)) {
+      if (e.fault_class != "AbNormalLidarIntercept") continue;
+      ++lidar;
+      EXPECT_EQ(e.component, "lidar");
+      if (!e.intermittent) continue;
+      ++intermittent;
+      EXPECT_EQ(e.action, Action::kContinue) << e.time;
+      EXPECT_GE(e.time, kOnset + 1.0);  // it takes an on, an off and an on phase
+    }
+    EXPECT_GT(lidar, 10u) << diagnoser_mode_name(m);
+    EXPECT_GT(intermittent, 0u) << diagnoser_mode_name(m);
+  }
+  // The same fault left on is not intermittent.
+  const LiveRun steady = diagnose_live(shipped("lidarIntercept_jackal", run_options(9)));
+  std::size_t lidar = 0;
+  for (const DiagnosisEvent& e : steady.events.at(DiagnoserMode::kTwoTier)) {
+    if (e.fault_class != "AbNormalLidarIntercept") continue;
+    ++lidar;
+    EXPECT_FALSE(e.intermittent) << e.time;
+  }
+  EXPECT_GT(lidar, 10u);
+}
+
+// Synthetic telemetry: drive commands, both odometries and the IMU at 20 Hz, the scan at 10 Hz.
+std::vector<robots::TopicMessage> synthetic(std::int64_t from_ms, std::int64_t to_ms) {
+  std::vector<robots::TopicMessage> out;
+  for (std::int64_t t = from_ms; t < to_ms; t += 50) {
+    const double w = 0.1 * std::sin(static_cast<double>(t) * 1e-3);
+    const std::int64_t ns = t * 1'000'000;
+    robots::Drive d;
+    d.drivers = {5.0f, 5.0f + static_cast<float>(w)};
+    out.push_back({topics::kCmdDrive, ns, d});
+    robots::Odometry o;
+    o.header.stamp_ns = ns;
+    o.twist.twist.linear.x = 0.5 + w;
+    o.twist.twist.angular.z = w;
+    out.push_back({topics::kOdometryFiltered, ns, o});
+    out.push_back({topics::kWheelOdom, ns, o});
+    robots::Imu imu;
+    imu.header.stamp_ns = ns;
+    imu.angular_velocity.z = w;
+    out.push_back({topics::kImu, ns, imu});
+    if (t % 100 == 0) {
+      robots::LaserScan scan;
+      scan.header.stamp_ns = ns;
+      scan.range_min = 0.1f;
+      scan.range_max = 30.0f;
+      scan.ranges = {2.0f, 3.0f, static_cast<float>(4.0 + w)};
+      out.push_back({topics::kScan, ns, scan});
+    }
+  }
+  return out;
+}
+
+TEST(TwoTierDiagnoser, NanValuesAGapAndLateStampsAreSymptomsNotCrashes) {
+  std::vector<robots::TopicMessage> stream = synthetic(0, 3000);
+  // NaN readings.
+  for (std::size_t i = 0; i < stream.size(); i += 7) {
+    if (auto* o = std::get_if<robots::Odometry>(&stream[i].message)) {
+      o->twist.twist.linear.x = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (auto* imu = std::get_if<robots::Imu>(&stream[i].message)) {
+      imu->angular_velocity.z = std::numeric_limits<double>::infinity();
+    }
+  }
+  // A late stamp: a message 400 ms older than the ones before it.
+  robots::TopicMessage late = stream[20];
+  stream.insert(stream.begin() + 60, late);
+  // A 5 s gap, then the telemetry resumes.
+  for (robots::TopicMessage& m : synthetic(8000, 10000)) stream.push_back(std::move(m));
+  for (DiagnoserMode m :
+       {DiagnoserMode::kTwoTier, DiagnoserMode::kMlOnly, DiagnoserMode::kKbOnly}) {
+    TwoTierDiagnoser d(model().bundle, m);
+    std::vector<DiagnosisEvent> events;
+    for (const robots::TopicMessage& msg : stream) {
+      for (DiagnosisEvent& e : d.on_message(msg)) events.push_back(std::move(e));
+    }
+    for (DiagnosisEvent& e : d.advance_to(10'000'000'000)) events.push_back(std::move(e));
+    ASSERT_EQ(events.size(), 101u) << diagnoser_mode_name(m);  // every tick 0 .. 10 s, once
+    for (std::size_t i = 1; i < events.size(); ++i) EXPECT_GT(events[i].time, events[i - 1].time);
+    if (m == DiagnoserMode::kMlOnly) continue;
+    // In the gap the KB sees it: the telemetry_gap symptom, and the robot stops.
+    const auto published = d.take_published();
+    std::size_t gap = 0;
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const DiagnosisEvent& e = events[i];
+      bool named = false;
+      for (const std::string& r : e.rules) named |= r == "telemetry_gap";
+      const auto& status = std::get<robots::DiagnosticArray>(published[i].message).status[0];
+      if (e.time > 4.2 && e.time < 7.9) {
+        EXPECT_TRUE(named) << e.time;
+        EXPECT_EQ(e.action, Action::kStop) << e.time;
+        EXPECT_EQ(status.level, robots::DiagnosticStatus::kStale) << e.time;
+        ++gap;
+      } else if (e.time < 2.9) {
+        EXPECT_FALSE(named) << e.time;
+      }
+    }
+    EXPECT_GT(gap, 30u);
+  }
+}
+
+TEST(TwoTierDiagnoser, MemoryStaysFlatOverALongStream) {
+  TwoTierOptions options;
+  options.rebuild_after_terms = 2000;
+  TwoTierDiagnoser d(model().bundle, DiagnoserMode::kTwoTier, options);
+  std::size_t live_at_10s = 0, max_live = 0, min_terms = SIZE_MAX, max_terms = 0;
+  std::size_t rebuilds = 0, last_terms = 0;
+  for (std::int64_t chunk = 0; chunk < 30; ++chunk) {  // 150 s of telemetry, 1500 ticks
+    for (const robots::TopicMessage& msg : synthetic(chunk * 5000, (chunk + 1) * 5000)) {
+      d.on_message(msg);
+      const std::size_t terms = d.dictionary_terms();
+      rebuilds += terms < last_terms;
+      last_terms = terms;
+      min_terms = std::min(min_terms, terms);
+      max_terms = std::max(max_terms, terms);
+    }
+    if (chunk == 1) live_at_10s = d.live_triples();
+    if (chunk >= 1) max_live = std::max(max_live, d.live_triples());
+    d.take_published();
+  }
+  EXPECT_GT(live_at_10s, 0u);
+  EXPECT_LE(max_live, live_at_10s + 50) << "the window bounds the live graph";
+  EXPECT_GE(rebuilds, 2u) << "the KB is rebuilt as its dictionary grows";
+  EXPECT_LT(max_terms, min_terms + 2000 + 200) << "so the dictionary stays bounded";
+  EXPECT_EQ(d.tick_seconds().size(), 1500u);
+}
+
+TEST(TwoTierDiagnoser, RefusesABundleOfAnotherFeatureSet) {
+  ModelBundle bundle;
+  bundle.feature_set = FeatureSetKind::kPaper;
+  bundle.fingerprint = model().bundle.fingerprint;  // the extended set's
+  bundle.ontology_files = model().bundle.ontology_files;
+  EXPECT_THROW(TwoTierDiagnoser(bundle, DiagnoserMode::kKbOnly), base::InputError);
+  bundle.fingerprint = feature_fingerprint(FeatureSetKind::kPaper, bundle.feature_params);
+  EXPECT_THROW(TwoTierDiagnoser(bundle, DiagnoserMode::kTwoTier), base::InputError)
+      << "no classifier";
+  EXPECT_NO_THROW(TwoTierDiagnoser(bundle, DiagnoserMode::kKbOnly));
+  EXPECT_THROW(parse_diagnoser_mode("ros"), base::InputError);
+  EXPECT_EQ(parse_diagnoser_mode("kb_only"), DiagnoserMode::kKbOnly);
+}
+
+}  // namespace
+}  // namespace faultbench::diagnosis
