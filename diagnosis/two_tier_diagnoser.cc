@@ -40,8 +40,8 @@ struct TickRecord {
   std::vector<double> values;
   std::optional<MlResult> ml;
   kb::TermId id = 0;
-  std::vector<kb::Triple> own;       // its features, type, stamp, ML facts
-  std::vector<kb::Triple> incoming;  // later ticks' follows / is_after links to it
+  std::vector<kb::Triple> own;         // its features, type, stamp, ML facts
+  std::optional<kb::Triple> incoming;  // the next tick's follows link to it
 };
 
 Action parse_action(const std::string& name) {
@@ -116,11 +116,10 @@ struct TwoTierDiagnoser::State {
   std::uint64_t seq = 0;
   std::map<kb::TermId, std::int64_t> tick_time;  // slot -> its tick's time, for fact text
   struct Ids {
-    kb::TermId type, tick, stamp, follows, is_after, ml_class, ml_confidence, tree_suggests,
-        ml_suggests, symptom_suggests, confirms, intermittent, component, recommends, action_name,
-        data_label, leads_to, may_degrade, may_fail;
+    kb::TermId type, tick, stamp, follows, ml_class, ml_confidence, tree_suggests, ml_suggests,
+        symptom_suggests, confirms, intermittent, component, recommends, action_name, data_label,
+        leads_to, may_degrade, may_fail;
     std::vector<kb::TermId> features;
-    std::vector<kb::TermId> slots;
     std::vector<std::pair<kb::TermId, std::string>> symptoms;  // class, local name
   } ids{};
 
@@ -132,6 +131,10 @@ struct TwoTierDiagnoser::State {
                   [this](const FeatureRow& row) { pending.push_back(row); }) {}
 
   kb::TermId iri(const std::string& v) { return store->intern(kb::Term::iri(v)); }
+
+  // A fresh individual per tick rather than a ring of reused ones: the store's per-subject lists
+  // keep removed rows until it compacts, so a reused subject's list would grow tick by tick.
+  kb::TermId tick_iri(std::uint64_t n) { return iri(j("tick_").append(std::to_string(n))); }
 
   void build_kb() {
     store = std::make_unique<kb::Store>();
@@ -164,7 +167,6 @@ struct TwoTierDiagnoser::State {
     ids.tick = iri(j("Tick"));
     ids.stamp = iri(j("has_stamp_ns"));
     ids.follows = iri(j("follows"));
-    ids.is_after = iri(j("is_after"));
     ids.ml_class = iri(j("has_ml_class"));
     ids.ml_confidence = iri(j("has_ml_confidence"));
     ids.tree_suggests = iri(j("tree_suggests_fault"));
@@ -183,10 +185,6 @@ struct TwoTierDiagnoser::State {
     for (const FeatureDefinition& d : extractor.definitions()) {
       const kb::TermId p = iri(feature_property_iri(d.name));
       ids.features.push_back(options.all_features || read_by_rules.count(p) ? p : kb::kAnyTerm);
-    }
-    ids.slots.clear();
-    for (std::size_t i = 0; i < options.window_ticks; ++i) {
-      ids.slots.push_back(iri(j("tick_").append(std::to_string(i))));
     }
     ids.symptoms.clear();
     for (const char* s :
@@ -248,19 +246,10 @@ struct TwoTierDiagnoser::State {
   void add_tick(TickRecord& rec) {
     make_triples(rec);
     std::vector<kb::Triple> batch = rec.own;
-    rec.incoming.clear();
-    // follows to the tick before, is_after to every tick of the window: asserted, not derived by
-    // a transitive property, so a tick leaving the window withdraws only its own links.
-    for (std::size_t i = 0; i < window.size(); ++i) {
-      TickRecord& older = window[i];
-      const kb::Triple after{rec.id, ids.is_after, older.id};
-      older.incoming.push_back(after);
-      batch.push_back(after);
-      if (i + 1 == window.size()) {
-        const kb::Triple link{rec.id, ids.follows, older.id};
-        older.incoming.push_back(link);
-        batch.push_back(link);
-      }
+    rec.incoming.reset();
+    if (!window.empty()) {
+      window.back().incoming = kb::Triple{rec.id, ids.follows, window.back().id};
+      batch.push_back(*window.back().incoming);
     }
     reasoner->add(kb::Graph::kLive, batch);
     tick_time[rec.id] = rec.time_ns;
@@ -273,7 +262,7 @@ struct TwoTierDiagnoser::State {
     build_kb();
     std::uint64_t s = seq - kept.size();
     for (TickRecord& rec : kept) {
-      rec.id = ids.slots[s++ % ids.slots.size()];
+      rec.id = tick_iri(s++);
       add_tick(rec);
       window.push_back(std::move(rec));
     }
@@ -483,7 +472,7 @@ struct TwoTierDiagnoser::State {
       if (store->dictionary().size() > base_terms + options.rebuild_after_terms) rebuild();
       if (window.size() >= options.window_ticks) {
         std::vector<kb::Triple> gone = window.front().own;
-        gone.insert(gone.end(), window.front().incoming.begin(), window.front().incoming.end());
+        if (window.front().incoming) gone.push_back(*window.front().incoming);
         reasoner->remove(kb::Graph::kLive, gone);
         tick_time.erase(window.front().id);
         window.pop_front();
@@ -492,7 +481,7 @@ struct TwoTierDiagnoser::State {
       rec.time_ns = row.time_ns;
       rec.values = row.values;
       rec.ml = ml;
-      rec.id = ids.slots[seq % ids.slots.size()];
+      rec.id = tick_iri(seq);
       add_tick(rec);
       window.push_back(std::move(rec));
       event = conclude(window.back());
@@ -566,6 +555,10 @@ const std::vector<double>& TwoTierDiagnoser::tick_seconds() const { return state
 
 std::size_t TwoTierDiagnoser::live_triples() const {
   return state_->store ? state_->store->size(kb::Graph::kLive) : 0;
+}
+
+std::size_t TwoTierDiagnoser::inferred_triples() const {
+  return state_->store ? state_->store->size(kb::Graph::kInferred) : 0;
 }
 
 std::size_t TwoTierDiagnoser::dictionary_terms() const {

@@ -58,6 +58,8 @@ class TwoTierDiagnoser : public Diagnoser {
 
   // Triples in the live graph now (bounded by the window).
   std::size_t live_triples() const;
+  // Triples in the inferred graph now (the ontology's closure plus the window's conclusions).
+  std::size_t inferred_triples() const;
   // Terms in the knowledge base's dictionary now (bounded: the KB is rebuilt when it grows).
   std::size_t dictionary_terms() const;
 

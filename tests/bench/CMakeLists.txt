@@ -36,3 +36,10 @@ add_executable(faultbench_bench_features features_bench.cc)
 target_link_libraries(faultbench_bench_features
   PRIVATE faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_features PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+
+# The online diagnoser's time per tick in each mode (two_tier, kb_only, ml_only): mean, median
+# and p99 of its own per-tick wall times over a 60 s flatyre run.
+add_executable(faultbench_bench_diagnoser diagnoser_bench.cc)
+target_link_libraries(faultbench_bench_diagnoser
+  PRIVATE faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_diagnoser PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")

@@ -182,7 +182,7 @@ TEST(ExpertRules, LoadWithNoUnknownBuiltInEachLabelledAndCommented) {
   }
   EXPECT_EQ(labels.size(), rules.size()) << "labels are unique";
   for (const char* needed :
-       {"return_on_persistent_flat_tyre", "intermittent_after_normal_tree_tick",
+       {"return_on_persistent_flat_tyre", "intermittent_fault", "quiet_since_fault_carries_on",
         "lidar_stale_while_others_agree", "continue_through_imu_interruption", "imu_drift",
         "faulty_component", "ml_agrees_with_tree"}) {
     EXPECT_TRUE(labels.count(needed)) << needed;

@@ -1,0 +1,120 @@
+// The online diagnoser's time per tick, for docs/performance.md and docs/diagnosis.md (issue
+// target: p99 under 1 ms). A J48 is trained on 16 s runs of the seven scenarios (seeds 1, 2,
+// fault at 6 s); a 60 s flatyre run of another seed (fault at 20 s) is kept in memory and fed
+// to a fresh diagnoser per iteration. Counters: the mean, median and p99 of the wall time the
+// diagnoser itself records per tick (features, ML, KB update, conclusions, publishing).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "diagnosis/dataset.h"
+#include "diagnosis/fault_rules.h"
+#include "diagnosis/two_tier_diagnoser.h"
+#include "ml/j48.h"
+#include "scenarios/scenario_loader.h"
+#include "scenarios/training_datasets.h"
+
+namespace faultbench {
+namespace {
+
+constexpr auto kKind = diagnosis::FeatureSetKind::kExtended;
+
+std::string source(const std::string& relative) {
+  return std::string(FAULTBENCH_SOURCE_DIR).append("/").append(relative);
+}
+
+struct Fixture {
+  diagnosis::ModelBundle bundle;
+  std::vector<robots::TopicMessage> messages;
+  std::int64_t end_ns = 0;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture out;
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "faultbench_diagnoser_bench").string();
+    std::filesystem::create_directories(dir);
+    std::vector<diagnosis::LabelledRun> runs;
+    for (std::uint64_t seed : {1u, 2u}) {
+      scenarios::DatasetRunOptions options;
+      options.seed = seed;
+      options.duration = 16.0;
+      options.onset_time = 6.0;
+      options.kinds = {kKind};
+      auto sets = scenarios::build_reference_datasets(source("scenarios"), options);
+      for (auto& r : sets.at(kKind)) runs.push_back(std::move(r));
+    }
+    auto tree = std::make_unique<ml::J48>();
+    tree->train(diagnosis::group_runs(runs).train);
+    const std::string tree_file = dir + "/tree_rules.ttl";
+    std::ofstream(tree_file) << diagnosis::tree_rules_turtle(*tree, kKind);
+    out.bundle.feature_set = kKind;
+    out.bundle.fingerprint = diagnosis::feature_fingerprint(kKind, out.bundle.feature_params);
+    out.bundle.class_names = diagnosis::dataset_class_labels();
+    out.bundle.classifiers["j48"] = std::move(tree);
+    out.bundle.ontology_files = {source("kb/ontologies/jackal.ttl"),
+                                 source("kb/ontologies/jackal_features.ttl"),
+                                 source("kb/ontologies/expert_rules.ttl"), tree_file};
+    scenarios::DatasetRunOptions options;
+    options.seed = 7;
+    options.duration = 60.0;
+    options.onset_time = 20.0;
+    const auto spec = scenarios::with_options(
+        scenarios::load_scenario(source("scenarios/flatyre_jackal.yaml")), options);
+    scenarios::RunOptions run;
+    run.observer = [&](const robots::TopicMessage& m) { out.messages.push_back(m); };
+    scenarios::run_scenario(spec, run);
+    out.end_ns = 60'000'000'000;
+    return out;
+  }();
+  return f;
+}
+
+void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode) {
+  const Fixture& f = fixture();
+  std::vector<double> all;
+  double inferred = 0.0, live = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    diagnosis::TwoTierDiagnoser d(f.bundle, mode);
+    state.ResumeTiming();
+    for (const robots::TopicMessage& m : f.messages) benchmark::DoNotOptimize(d.on_message(m));
+    benchmark::DoNotOptimize(d.advance_to(f.end_ns));
+    d.take_published();
+    all.insert(all.end(), d.tick_seconds().begin(), d.tick_seconds().end());
+    inferred = double(d.inferred_triples());
+    live = double(d.live_triples());
+  }
+  std::sort(all.begin(), all.end());
+  const auto at = [&](double q) {
+    return all[std::min(all.size() - 1, std::size_t(q * all.size()))];
+  };
+  state.counters["ticks"] = double(all.size());
+  state.counters["live_triples"] = live;
+  state.counters["inferred_triples"] = inferred;
+  state.counters["tick_mean_ms"] = std::accumulate(all.begin(), all.end(), 0.0) / all.size() * 1e3;
+  state.counters["tick_p50_ms"] = at(0.5) * 1e3;
+  state.counters["tick_p99_ms"] = at(0.99) * 1e3;
+  state.counters["tick_max_ms"] = all.back() * 1e3;
+}
+
+BENCHMARK_CAPTURE(diagnoser_tick, two_tier, diagnosis::DiagnoserMode::kTwoTier)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(diagnoser_tick, kb_only, diagnosis::DiagnoserMode::kKbOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(diagnoser_tick, ml_only, diagnosis::DiagnoserMode::kMlOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+
+}  // namespace
+}  // namespace faultbench
