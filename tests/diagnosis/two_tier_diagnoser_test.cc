@@ -441,3 +441,51 @@ TEST(TwoTierDiagnoser, RefusesABundleOfAnotherFeatureSet) {
 
 }  // namespace
 }  // namespace faultbench::diagnosis
+
+namespace faultbench::diagnosis {
+namespace {
+
+// The diagnoser evaluates the tree's rules edge by edge; each tick still gets the class of the
+// leaf whose path its features satisfy: the tree's own prediction for the row.
+TEST(TwoTierDiagnoser, TheTreeEvaluatedEdgeByEdgeClassifiesEachTickAsTheTree) {
+  flatyre_run();  // records the run
+  const std::string run_dir = model().dir + "/flatyre_live";
+  ModelBundle bundle;
+  bundle.feature_set = kKind;
+  bundle.fingerprint = model().bundle.fingerprint;
+  bundle.ontology_files = model().bundle.ontology_files;
+  bundle.ontology_files.erase(bundle.ontology_files.begin() + 2);  // no expert rules
+  const auto& tree = dynamic_cast<const ml::J48&>(*model().bundle.classifiers.at("j48"));
+  std::map<std::string, std::string> class_of_rule;
+  for (const std::string& line : tree_rules_protege(tree, kKind)) {
+    const std::string label = line.substr(0, line.find(':'));
+    const std::size_t arrow = line.rfind("-> ") + 3;
+    class_of_rule[label] = line.substr(arrow, line.find('(', arrow) - arrow);
+  }
+  TwoTierDiagnoser d(bundle, DiagnoserMode::kKbOnly);
+  std::vector<DiagnosisEvent> events;
+  replay_recorded_run(run_dir, feature_topics(kKind), [&](const robots::TopicMessage& msg) {
+    for (DiagnosisEvent& e : d.on_message(msg)) events.push_back(std::move(e));
+  });
+  const LabelledRun rows = labelled_recorded_run(run_dir, kKind);
+  std::size_t compared = 0;
+  for (const DiagnosisEvent& e : events) {
+    const auto row = std::find_if(rows.rows.begin(), rows.rows.end(), [&](const FeatureRow& r) {
+      return std::llround(e.time * 1e9) == r.time_ns;
+    });
+    ASSERT_NE(row, rows.rows.end()) << e.time;
+    if (std::any_of(row->values.begin(), row->values.end(),
+                    [](double v) { return !std::isfinite(v); })) {
+      continue;  // a missing value: J48 spreads the row over branches, a rule tests nothing
+    }
+    ASSERT_EQ(e.rules.size(), 1u) << e.time;
+    std::vector<double> x = row->values;
+    x.push_back(std::nan(""));
+    EXPECT_EQ(class_of_rule.at(e.rules[0]), dataset_class_labels()[tree.predict(x)]) << e.time;
+    ++compared;
+  }
+  EXPECT_GT(compared, events.size() / 2);
+}
+
+}  // namespace
+}  // namespace faultbench::diagnosis
