@@ -2,9 +2,12 @@
 // target: p99 under 1 ms). A J48 is trained on 16 s runs of the seven scenarios (seeds 1, 2,
 // fault at 6 s); a 60 s flatyre run of another seed (fault at 20 s) is kept in memory and fed
 // to a fresh diagnoser per iteration. Counters: the mean, median and p99 of the wall time the
-// diagnoser itself records per tick (features, ML, KB update, conclusions, publishing).
+// diagnoser itself records per tick (features, ML, KB update, conclusions, publishing), and the
+// median and p99 of the thread CPU time of the calls that close a tick.
 
 #include <benchmark/benchmark.h>
+
+#include <time.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -78,15 +81,28 @@ const Fixture& fixture() {
   return f;
 }
 
+// CPU seconds of this thread: unlike the wall time, not inflated when the scheduler runs
+// another process in the middle of a tick (the 2-core machine is shared).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
+
 void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode) {
   const Fixture& f = fixture();
-  std::vector<double> all;
+  std::vector<double> all, cpu;
   double inferred = 0.0, live = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     diagnosis::TwoTierDiagnoser d(f.bundle, mode);
     state.ResumeTiming();
-    for (const robots::TopicMessage& m : f.messages) benchmark::DoNotOptimize(d.on_message(m));
+    for (const robots::TopicMessage& m : f.messages) {
+      const double before = thread_cpu_seconds();
+      const auto events = d.on_message(m);
+      // The call that closes a tick does that tick's work (and takes its one message in).
+      if (!events.empty()) cpu.push_back((thread_cpu_seconds() - before) / double(events.size()));
+    }
     benchmark::DoNotOptimize(d.advance_to(f.end_ns));
     d.take_published();
     all.insert(all.end(), d.tick_seconds().begin(), d.tick_seconds().end());
@@ -97,6 +113,9 @@ void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode) {
   const auto at = [&](double q) {
     return all[std::min(all.size() - 1, std::size_t(q * all.size()))];
   };
+  std::sort(cpu.begin(), cpu.end());
+  state.counters["tick_cpu_p50_ms"] = cpu[cpu.size() / 2] * 1e3;
+  state.counters["tick_cpu_p99_ms"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)] * 1e3;
   state.counters["ticks"] = double(all.size());
   state.counters["live_triples"] = live;
   state.counters["inferred_triples"] = inferred;
