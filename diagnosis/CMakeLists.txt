@@ -5,6 +5,7 @@ add_library(faultbench_diagnosis
   dataset.cc
   diagnoser.cc
   diagnosis_event.cc
+  fault_rules.cc
   features.cc
   glass_experiment.cc
   glass_ontology.cc
@@ -15,6 +16,7 @@ add_library(faultbench_diagnosis
   scoring.cc
   telemetry_run.cc
   tree_to_rules.cc
+  two_tier_diagnoser.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})

@@ -29,3 +29,7 @@ faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
 # The baseline on the shipped scenarios' telemetry: seven 150 s missions, about 1 s each.
 faultbench_add_test(diagnosis_ros_baseline_mission_test SOURCES ros_baseline_mission_test.cc
   LIBS faultbench::diagnosis faultbench::scenarios PREFIX diagnosis.)
+faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_two_tier_diagnoser_test SOURCES two_tier_diagnoser_test.cc
+  LIBS faultbench::scenarios PREFIX diagnosis.)
