@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -34,9 +35,15 @@ Result faultbench(const std::string& args) {
   return r;
 }
 
+// A path of this process's own: ctest runs the tests of this file side by side, each in its
+// process, and a shared file would be rewritten under another test's feet.
+std::string scratch_path(const std::string& name) {
+  return ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name;
+}
+
 // A small robot ontology: two motors by type, a third by the domain of ex:drives.
 std::string robot_file() {
-  const std::string path = ::testing::TempDir() + "/kb_query_robot.ttl";
+  const std::string path = scratch_path("kb_query_robot.ttl");
   std::ofstream(path) << R"(
 @prefix ex: <http://example.org/robot#> .
 @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
@@ -101,7 +108,7 @@ TEST(CliKbQuery, BadQueryOrFileExitsWithTwo) {
   EXPECT_THAT(query.output, HasSubstr("SPARQL query, line 1"));
   const Result missing = faultbench("kb query /nonexistent.ttl 'ASK { ?s ?p ?o }'");
   EXPECT_EQ(missing.exit_code, 2);
-  const std::string broken = ::testing::TempDir() + "/kb_query_broken.ttl";
+  const std::string broken = scratch_path("kb_query_broken.ttl");
   std::ofstream(broken) << "@prefix ex: <http://e/> .\nex:a ex:b .\n";
   const Result malformed = faultbench("kb query " + broken + " 'ASK { ?s ?p ?o }'");
   EXPECT_EQ(malformed.exit_code, 2);
