@@ -9,6 +9,7 @@ add_library(faultbench_diagnosis
   glass_experiment.cc
   glass_ontology.cc
   kb_scale.cc
+  model_directory.cc
   results.cc
   results_database.cc
   ros_baseline.cc

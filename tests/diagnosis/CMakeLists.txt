@@ -29,3 +29,5 @@ faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
 # The baseline on the shipped scenarios' telemetry: seven 150 s missions, about 1 s each.
 faultbench_add_test(diagnosis_ros_baseline_mission_test SOURCES ros_baseline_mission_test.cc
   LIBS faultbench::diagnosis faultbench::scenarios PREFIX diagnosis.)
+faultbench_add_test(diagnosis_model_directory_test SOURCES model_directory_test.cc
+  LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PREFIX diagnosis.)
