@@ -9,6 +9,8 @@ add_library(faultbench_scenarios
   mission_actions.cc
   supervisor.cc
   training_datasets.cc
+  campaign.cc
+  campaign_training.cc
 )
 add_library(faultbench::scenarios ALIAS faultbench_scenarios)
 target_include_directories(faultbench_scenarios PUBLIC ${FAULTBENCH_ROOT})

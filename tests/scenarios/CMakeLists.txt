@@ -1,5 +1,5 @@
 faultbench_add_test(scenarios_test
-  SOURCES scenario_loader_test.cc output_directory_test.cc determinism_test.cc
+  SOURCES scenario_loader_test.cc output_directory_test.cc determinism_test.cc campaign_test.cc
   LIBS faultbench::scenarios)
 faultbench_add_test(scenario_regression_test
   SOURCES scenario_regression_test.cc recorded_run.cc

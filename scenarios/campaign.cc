@@ -1,0 +1,198 @@
+#include "scenarios/campaign.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "base/error.h"
+#include "ml/classifier.h"
+#include "robots/config_node.h"
+#include "scenarios/scenario_loader.h"
+#include "scenarios/training_datasets.h"
+
+namespace faultbench::scenarios {
+
+namespace {
+
+using robots::ConfigNode;
+
+std::vector<std::uint64_t> read_seeds(const ConfigNode& n) {
+  std::vector<double> values;
+  n.require("seeds", values);
+  if (values.empty()) n.fail_at("seeds", "at least one seed is needed");
+  std::vector<std::uint64_t> seeds;
+  for (double v : values) {
+    if (!(v >= 0) || v != std::floor(v) || v > 9.0e15)
+      n.fail_at("seeds", "a seed is a non-negative integer");
+    const auto seed = static_cast<std::uint64_t>(v);
+    if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
+      n.fail_at("seeds", "seed " + std::to_string(seed) + " is listed twice");
+    seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+RunSet read_run_set(const ConfigNode& n) {
+  RunSet set;
+  set.seeds = read_seeds(n);
+  if (auto list = n.optional_child("onsets")) {
+    if (!list->is_sequence()) list->fail("a list of onsets ({time: S} or {lap: N})");
+    set.onsets.clear();
+    for (const ConfigNode& item : list->items()) {
+      CampaignOnset onset;
+      if (item.has("time")) {
+        double t = 0;
+        item.read("time", t, 0.0, 86400.0);
+        onset.time = t;
+      }
+      if (item.has("lap")) {
+        int lap = 0;
+        item.read("lap", lap, 0, 10000);
+        onset.lap = lap;
+      }
+      if (onset.time.has_value() == onset.lap.has_value())
+        item.fail("an onset is exactly one of {time: S} or {lap: N}");
+      item.finish();
+      set.onsets.push_back(onset);
+    }
+    if (set.onsets.empty()) list->fail("at least one onset is needed");
+  }
+  n.finish();
+  return set;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw base::InputError(path + ": cannot open campaign file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::string CampaignOnset::key() const {
+  if (lap) return "lap" + std::to_string(*lap);
+  if (time) {
+    std::ostringstream s;
+    s << 't' << *time;
+    return s.str();
+  }
+  return "default";
+}
+
+CampaignSpec load_campaign(const std::string& path) {
+  return load_campaign_text(read_file(path), path,
+                            std::filesystem::path(path).parent_path().string());
+}
+
+CampaignSpec load_campaign_text(const std::string& text, const std::string& source_name,
+                                const std::string& base_dir) {
+  const ConfigNode root = ConfigNode::load_string(text, source_name);
+  CampaignSpec c;
+  c.source_path = source_name;
+  root.require("name", c.name);
+  std::string dir = ".";
+  root.read("scenario_dir", dir);
+  c.scenario_dir =
+      std::filesystem::absolute(std::filesystem::path(base_dir.empty() ? "." : base_dir) / dir)
+          .lexically_normal()
+          .string();
+  c.scenarios = reference_scenarios();
+  root.read("scenarios", c.scenarios);
+  if (c.scenarios.empty()) root.fail_at("scenarios", "at least one scenario is needed");
+  for (const std::string& s : c.scenarios) {
+    if (!std::filesystem::exists(c.scenario_dir + "/" + s + ".yaml"))
+      root.fail_at("scenarios", "no scenario file " + c.scenario_dir + "/" + s + ".yaml");
+  }
+  if (root.has("duration")) {
+    double d = 0;
+    root.read("duration", d, 1.0, 86400.0);
+    c.duration = d;
+  }
+  c.training = read_run_set(root.child("training"));
+  c.evaluation = read_run_set(root.child("evaluation"));
+  for (std::uint64_t s : c.evaluation.seeds) {
+    if (std::find(c.training.seeds.begin(), c.training.seeds.end(), s) != c.training.seeds.end())
+      root.child("evaluation")
+          .fail_at("seeds", "seed " + std::to_string(s) +
+                                " is also a training seed: evaluation needs held-out seeds");
+  }
+  if (auto f = root.optional_child("features")) {
+    std::vector<std::string> sets;
+    f->read("sets", sets);
+    if (f->has("sets")) {
+      if (sets.empty()) f->fail_at("sets", "at least one feature set is needed");
+      c.feature_sets.clear();
+      for (const std::string& s : sets) {
+        try {
+          c.feature_sets.push_back(diagnosis::parse_feature_set(s));
+        } catch (const base::InputError& e) {
+          f->fail_at("sets", e.what());
+        }
+      }
+    }
+    f->read("tick_hz", c.feature_params.tick_hz, 0.1, 1000.0);
+    f->read("rate_window_s", c.feature_params.rate_window_s, 0.01, 3600.0);
+    f->read("residual_window_s", c.feature_params.residual_window_s, 0.01, 3600.0);
+    f->finish();
+  }
+  c.algorithms = ml::algorithm_names();
+  root.read("algorithms", c.algorithms);
+  const std::vector<std::string> known = ml::algorithm_names();
+  for (const std::string& a : c.algorithms) {
+    if (std::find(known.begin(), known.end(), a) == known.end())
+      root.fail_at("algorithms", "unknown algorithm '" + a + "' (j48, nb, svm, logistic, mlp)");
+  }
+  if (c.algorithms.empty()) root.fail_at("algorithms", "at least one algorithm is needed");
+  if (auto o = root.optional_child("online")) {
+    std::string set = diagnosis::feature_set_name(c.online_feature_set);
+    o->read("feature_set", set);
+    try {
+      c.online_feature_set = diagnosis::parse_feature_set(set);
+    } catch (const base::InputError& e) {
+      o->fail_at("feature_set", e.what());
+    }
+    o->read("algorithm", c.online_algorithm);
+    o->finish();
+    if (std::find(c.feature_sets.begin(), c.feature_sets.end(), c.online_feature_set) ==
+        c.feature_sets.end())
+      o->fail_at("feature_set", "the online feature set '" + set + "' is not one of features.sets");
+    if (std::find(c.algorithms.begin(), c.algorithms.end(), c.online_algorithm) ==
+        c.algorithms.end())
+      o->fail_at("algorithm",
+                 "the online algorithm '" + c.online_algorithm + "' is not one of algorithms");
+  }
+  if (auto p = root.optional_child("persistence")) {
+    p->read("min_ticks", c.persistence.min_ticks, 1, 1000000);
+    p->read("min_hold_s", c.persistence.min_hold_s, 0.0, 86400.0);
+    p->finish();
+  }
+  root.read("jobs", c.jobs, 1, 256);
+  root.finish();
+  return c;
+}
+
+std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSet& set) {
+  std::vector<CampaignRun> runs;
+  for (const std::string& scenario : campaign.scenarios)
+    for (std::uint64_t seed : set.seeds)
+      for (const CampaignOnset& onset : set.onsets) runs.push_back({scenario, seed, onset});
+  return runs;
+}
+
+ScenarioSpec campaign_run_spec(const CampaignSpec& campaign, const CampaignRun& run) {
+  ScenarioSpec spec = load_scenario(campaign.scenario_dir + "/" + run.scenario + ".yaml");
+  spec.world.seed = run.seed;
+  if (campaign.duration) spec.mission.duration = *campaign.duration;
+  if (run.onset.time || run.onset.lap) {
+    for (sim::FaultSpec& f : spec.world.faults)
+      f.onset = sim::FaultOnset{run.onset.time, run.onset.lap};
+  }
+  return spec;
+}
+
+}  // namespace faultbench::scenarios

@@ -1,0 +1,70 @@
+#pragma once
+// A training and evaluation campaign (schema: docs/scenarios.md#campaign-files): which scenarios
+// run over which seeds and fault onsets, how long a mission lasts, which feature sets and
+// algorithms are learnt, which model runs online, how detections are scored, and how many runs
+// go in parallel. Loaded strictly: every error names the file, line and key.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnosis/features.h"
+#include "diagnosis/scoring.h"
+#include "scenarios/scenario_spec.h"
+
+namespace faultbench::scenarios {
+
+// When a run's fault begins: at a time, or after a number of completed laps; neither keeps the
+// scenario file's own onset.
+struct CampaignOnset {
+  std::optional<double> time;  // s
+  std::optional<int> lap;
+
+  // "t36.1", "lap2" or "default": the onset's part of a run's key in the results database.
+  std::string key() const;
+};
+
+// One set of runs: every scenario over every seed and every onset.
+struct RunSet {
+  std::vector<std::uint64_t> seeds;
+  std::vector<CampaignOnset> onsets{CampaignOnset{}};
+};
+
+struct CampaignSpec {
+  std::string name;
+  std::string source_path;
+  std::string scenario_dir;            // absolute; the scenarios' YAML files are here
+  std::vector<std::string> scenarios;  // names, scenario_dir/<name>.yaml
+  std::optional<double> duration;      // s; replaces each mission's duration
+  RunSet training;
+  RunSet evaluation;  // seeds disjoint from training's
+  std::vector<diagnosis::FeatureSetKind> feature_sets{diagnosis::FeatureSetKind::kPaper,
+                                                      diagnosis::FeatureSetKind::kExtended};
+  diagnosis::FeatureParams feature_params;
+  std::vector<std::string> algorithms;  // ml::algorithm_names() order by default
+  diagnosis::FeatureSetKind online_feature_set = diagnosis::FeatureSetKind::kExtended;
+  std::string online_algorithm = "j48";
+  diagnosis::PersistenceRule persistence;
+  int jobs = 2;
+};
+
+// One run of a campaign: a scenario file with the seed, duration and onset applied.
+struct CampaignRun {
+  std::string scenario;  // name
+  std::uint64_t seed = 0;
+  CampaignOnset onset;
+};
+
+// Reads a campaign file; scenario_dir is taken from the file's directory.
+CampaignSpec load_campaign(const std::string& path);
+CampaignSpec load_campaign_text(const std::string& text, const std::string& source_name,
+                                const std::string& base_dir);
+
+// Every run of a run set, scenario-major, then seed, then onset.
+std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSet& set);
+
+// The run's scenario loaded from the campaign's directory with seed, duration and onset applied.
+ScenarioSpec campaign_run_spec(const CampaignSpec& campaign, const CampaignRun& run);
+
+}  // namespace faultbench::scenarios

@@ -1,0 +1,30 @@
+# The reference campaign (Experiment Two, automated): the seven scenarios, trained on three seeds
+# with the fault at two onsets, evaluated on two held-out seeds with the scenario files' own onset
+# (after lap 2, about 36 s). Sized so `faultbench campaign scenarios/paper.yaml` trains and
+# evaluates in under 2 minutes on a 2-core machine (docs/performance.md).
+name: paper
+scenarios: [baseline_jackal, weightedbaseline_jackal, lidarIntercept_jackal, imuIntercept_jackal,
+            odomDrift_jackal, flatyre_jackal, unseenObstacle_jackal]
+duration: 90                 # s of simulated time per mission
+training:
+  seeds: [1, 2, 3]
+  onsets:                    # the fault at these times, so the learner never sees one onset only
+    - {lap: 1}
+    - {time: 45}
+evaluation:
+  seeds: [101, 102]          # never used for training
+  onsets:
+    - {lap: 2}
+features:
+  sets: [paper, extended]    # both are trained and compared (Table 2)
+  tick_hz: 10
+  rate_window_s: 2
+  residual_window_s: 1
+algorithms: [j48, nb, svm, logistic, mlp]
+online:
+  feature_set: extended      # the model the two-tier diagnoser runs
+  algorithm: j48
+persistence:
+  min_ticks: 3               # a diagnosis counts once it holds for 3 ticks (0.2 s at 10 Hz)
+  min_hold_s: 0
+jobs: 2

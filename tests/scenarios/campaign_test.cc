@@ -1,0 +1,86 @@
+// The campaign file's strict loader: the reference campaign loads, defaults hold, and every
+// mistake names the file, line and key.
+
+#include "scenarios/campaign.h"
+
+#include <gtest/gtest.h>
+
+#include "base/error.h"
+
+namespace faultbench::scenarios {
+namespace {
+
+const std::string kDir = FAULTBENCH_SOURCE_DIR "/scenarios";
+
+std::string refusal(const std::string& text) {
+  try {
+    load_campaign_text(text, "c.yaml", kDir);
+  } catch (const base::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Campaign, TheReferenceCampaignLoads) {
+  const CampaignSpec c = load_campaign(kDir + "/paper.yaml");
+  EXPECT_EQ(c.name, "paper");
+  EXPECT_EQ(c.scenarios.size(), 7u);
+  EXPECT_FALSE(c.training.seeds.empty());
+  EXPECT_FALSE(c.evaluation.seeds.empty());
+  EXPECT_EQ(c.online_algorithm, "j48");
+  const auto runs = campaign_runs(c, c.evaluation);
+  EXPECT_EQ(runs.size(),
+            c.scenarios.size() * c.evaluation.seeds.size() * c.evaluation.onsets.size());
+}
+
+TEST(Campaign, DefaultsAndRunsInOrder) {
+  const CampaignSpec c = load_campaign_text(
+      "name: x\nscenarios: [flatyre_jackal, baseline_jackal]\nduration: 20\n"
+      "training: {seeds: [1, 2], onsets: [{time: 5}, {lap: 1}]}\nevaluation: {seeds: [9]}\n",
+      "c.yaml", kDir);
+  EXPECT_EQ(c.jobs, 2);
+  EXPECT_EQ(c.feature_sets.size(), 2u);
+  EXPECT_EQ(c.algorithms.size(), 5u);
+  EXPECT_EQ(c.persistence.min_ticks, 3);
+  const auto runs = campaign_runs(c, c.training);
+  ASSERT_EQ(runs.size(), 8u);
+  EXPECT_EQ(runs[0].scenario, "flatyre_jackal");
+  EXPECT_EQ(runs[0].onset.key(), "t5");
+  EXPECT_EQ(runs[1].onset.key(), "lap1");
+  EXPECT_EQ(runs[2].seed, 2u);
+  EXPECT_EQ(campaign_runs(c, c.evaluation)[0].onset.key(), "default");
+  const ScenarioSpec spec = campaign_run_spec(c, runs[1]);
+  EXPECT_EQ(spec.world.seed, 1u);
+  EXPECT_EQ(spec.mission.duration, 20.0);
+  ASSERT_EQ(spec.world.faults.size(), 1u);
+  EXPECT_EQ(spec.world.faults[0].onset.lap, 1);
+  EXPECT_FALSE(spec.world.faults[0].onset.time.has_value());
+}
+
+TEST(Campaign, MistakesNameTheFileLineAndKey) {
+  const std::string base = "name: x\ntraining: {seeds: [1]}\nevaluation: {seeds: [2]}\n";
+  EXPECT_NE(refusal(base + "jobz: 2\n").find("c.yaml:4"), std::string::npos);
+  EXPECT_NE(refusal(base + "jobz: 2\n").find("jobz"), std::string::npos);
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1]}\nevaluation: {seeds: [1]}\n").find("held-out"),
+            std::string::npos);
+  EXPECT_NE(refusal(base + "algorithms: [j48, c45]\n").find("unknown algorithm 'c45'"),
+            std::string::npos);
+  EXPECT_NE(refusal(base + "scenarios: [nosuch]\n").find("no scenario file"), std::string::npos);
+  EXPECT_NE(
+      refusal(base + "online: {algorithm: mlp}\nalgorithms: [j48]\n").find("online.algorithm"),
+      std::string::npos);
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1], onsets: [{time: 3, lap: 1}]}\n"
+                    "evaluation: {seeds: [2]}\n")
+                .find("exactly one"),
+            std::string::npos);
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1.5]}\nevaluation: {seeds: [2]}\n")
+                .find("training.seeds"),
+            std::string::npos);
+  EXPECT_NE(refusal("name: x\nevaluation: {seeds: [2]}\n").find("training"), std::string::npos);
+  EXPECT_NE(refusal(base + "features: {sets: [paper, wide]}\n").find("features.sets"),
+            std::string::npos);
+  EXPECT_NE(refusal(base + "jobs: 0\n").find("jobs"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace faultbench::scenarios
