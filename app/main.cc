@@ -14,6 +14,7 @@
 #include "app/kb_scale_command.h"
 #include "app/ml_command.h"
 #include "app/run_command.h"
+#include "app/train_command.h"
 #include "base/error.h"
 
 namespace {
@@ -23,7 +24,8 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
   app.require_subcommand(1);
   const std::vector<faultbench::app::Command> commands = {
-      faultbench::app::add_run_command(app), faultbench::app::add_ml_command(app),
+      faultbench::app::add_run_command(app), faultbench::app::add_train_command(app),
+      faultbench::app::add_ml_command(app),
       faultbench::app::add_kb_command(
           app, {faultbench::app::add_kb_query_command, faultbench::app::add_kb_scale_command})};
   try {

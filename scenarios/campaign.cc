@@ -60,6 +60,14 @@ RunSet read_run_set(const ConfigNode& n) {
     }
     if (set.onsets.empty()) list->fail("at least one onset is needed");
   }
+  if (auto strides = n.optional_child("row_stride")) {
+    if (!strides->is_map()) strides->fail("a map of algorithm: stride");
+    for (const std::string& algorithm : strides->keys()) {
+      int stride = 1;
+      strides->read(algorithm, stride, 1, 1000000);
+      set.row_stride[algorithm] = stride;
+    }
+  }
   n.finish();
   return set;
 }
@@ -115,6 +123,8 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
   }
   c.training = read_run_set(root.child("training"));
   c.evaluation = read_run_set(root.child("evaluation"));
+  if (!c.evaluation.row_stride.empty())
+    root.child("evaluation").fail_at("row_stride", "only training rows are learnt from");
   for (std::uint64_t s : c.evaluation.seeds) {
     if (std::find(c.training.seeds.begin(), c.training.seeds.end(), s) != c.training.seeds.end())
       root.child("evaluation")
@@ -148,6 +158,10 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
       root.fail_at("algorithms", "unknown algorithm '" + a + "' (j48, nb, svm, logistic, mlp)");
   }
   if (c.algorithms.empty()) root.fail_at("algorithms", "at least one algorithm is needed");
+  for (const auto& [algorithm, stride] : c.training.row_stride) {
+    if (std::find(c.algorithms.begin(), c.algorithms.end(), algorithm) == c.algorithms.end())
+      root.child("training").child("row_stride").fail_at(algorithm, "not one of algorithms");
+  }
   if (auto o = root.optional_child("online")) {
     std::string set = diagnosis::feature_set_name(c.online_feature_set);
     o->read("feature_set", set);

@@ -5,6 +5,7 @@
 // go in parallel. Loaded strictly: every error names the file, line and key.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct CampaignOnset {
 struct RunSet {
   std::vector<std::uint64_t> seeds;
   std::vector<CampaignOnset> onsets{CampaignOnset{}};
+  // Training only: an algorithm learns from every n-th training row (absent: 1). Rows 100 ms
+  // apart are near-copies, and SVM, logistic regression and the MLP cost a second per thousand
+  // rows or more.
+  std::map<std::string, int> row_stride;
 };
 
 struct CampaignSpec {

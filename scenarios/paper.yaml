@@ -1,16 +1,20 @@
-# The reference campaign (Experiment Two, automated): the seven scenarios, trained on three seeds
+# The reference campaign (Experiment Two, automated): the seven scenarios, trained on two seeds
 # with the fault at two onsets, evaluated on two held-out seeds with the scenario files' own onset
 # (after lap 2, about 36 s). Sized so `faultbench campaign scenarios/paper.yaml` trains and
 # evaluates in under 2 minutes on a 2-core machine (docs/performance.md).
 name: paper
 scenarios: [baseline_jackal, weightedbaseline_jackal, lidarIntercept_jackal, imuIntercept_jackal,
             odomDrift_jackal, flatyre_jackal, unseenObstacle_jackal]
-duration: 90                 # s of simulated time per mission
+duration: 60                 # s of simulated time per mission
 training:
-  seeds: [1, 2, 3]
+  seeds: [1, 2]
   onsets:                    # the fault at these times, so the learner never sees one onset only
     - {lap: 1}
-    - {time: 45}
+    - {time: 30}
+  row_stride:                # these learn from every 5th training row (0.5 s apart)
+    svm: 5
+    logistic: 5
+    mlp: 5
 evaluation:
   seeds: [101, 102]          # never used for training
   onsets:

@@ -28,6 +28,8 @@ TEST(Campaign, TheReferenceCampaignLoads) {
   EXPECT_FALSE(c.training.seeds.empty());
   EXPECT_FALSE(c.evaluation.seeds.empty());
   EXPECT_EQ(c.online_algorithm, "j48");
+  EXPECT_EQ(c.training.row_stride.at("svm"), 5);
+  EXPECT_EQ(c.training.row_stride.count("j48"), 0u);
   const auto runs = campaign_runs(c, c.evaluation);
   EXPECT_EQ(runs.size(),
             c.scenarios.size() * c.evaluation.seeds.size() * c.evaluation.onsets.size());
@@ -80,6 +82,10 @@ TEST(Campaign, MistakesNameTheFileLineAndKey) {
   EXPECT_NE(refusal(base + "features: {sets: [paper, wide]}\n").find("features.sets"),
             std::string::npos);
   EXPECT_NE(refusal(base + "jobs: 0\n").find("jobs"), std::string::npos);
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1], row_stride: {c45: 2}}\n"
+                    "evaluation: {seeds: [2]}\n")
+                .find("training.row_stride.c45"),
+            std::string::npos);
 }
 
 }  // namespace
