@@ -31,3 +31,5 @@ faultbench_add_test(diagnosis_ros_baseline_mission_test SOURCES ros_baseline_mis
   LIBS faultbench::diagnosis faultbench::scenarios PREFIX diagnosis.)
 faultbench_add_test(diagnosis_model_directory_test SOURCES model_directory_test.cc
   LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PREFIX diagnosis.)
+faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
