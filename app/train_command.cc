@@ -10,7 +10,9 @@
 #include <system_error>
 
 #include "base/error.h"
+#include "diagnosis/fault_rules.h"
 #include "diagnosis/model_directory.h"
+#include "ml/j48.h"
 #include "scenarios/campaign_training.h"
 
 namespace faultbench::app {
@@ -65,12 +67,26 @@ void train_model_directory(const scenarios::CampaignSpec& campaign, const std::s
             << " s wall; " << outcome.table2.size() << " models trained in "
             << outcome.train_seconds << " s wall\n";
   std::cout << scenarios::table2_text(outcome.table2);
-  outcome.bundle.ontology_files = {FAULTBENCH_ONTOLOGY_DIR "/jackal.ttl"};
+  // The tree rules from the online feature set's J48, after the ontology and the expert rules.
+  const auto* tree = dynamic_cast<const ml::J48*>(outcome.bundle.classifiers.at("j48").get());
+  const fs::path tree_rules = scratch.path / "ontology" / "tree_rules.ttl";
+  {
+    std::ofstream out(tree_rules);
+    out << diagnosis::tree_rules_turtle(*tree, outcome.bundle.feature_set);
+    out.close();
+    if (!out) throw base::InputError(tree_rules.string() + ": cannot write the file");
+  }
+  outcome.bundle.ontology_files = {
+      FAULTBENCH_ONTOLOGY_DIR "/jackal.ttl", FAULTBENCH_ONTOLOGY_DIR "/jackal_features.ttl",
+      FAULTBENCH_ONTOLOGY_DIR "/expert_rules.ttl", tree_rules.string()};
   diagnosis::save_model_bundle(outcome.bundle, model_dir);
   fs::rename(scratch.path / "datasets", fs::path(model_dir) / "datasets", ec);
   if (ec)
     throw base::InputError(model_dir +
                            "/datasets: cannot move the data sets into place: " + ec.message());
+  std::cout << "tree rules    "
+            << diagnosis::tree_rules_protege(*tree, outcome.bundle.feature_set).size()
+            << " SWRL rules from the J48 tree (ontology/tree_rules.ttl)\n";
   std::cout << "model         " << model_dir << " (" << outcome.bundle.chosen_algorithm << " on "
             << diagnosis::feature_set_name(outcome.bundle.feature_set) << " features, "
             << outcome.bundle.fingerprint << ")\n";

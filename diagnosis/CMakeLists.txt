@@ -4,6 +4,7 @@
 add_library(faultbench_diagnosis
   dataset.cc
   diagnoser.cc
+  diagnosers.cc
   diagnosis_event.cc
   fault_rules.cc
   features.cc
@@ -14,6 +15,7 @@ add_library(faultbench_diagnosis
   results.cc
   results_database.cc
   ros_baseline.cc
+  ros_baseline_diagnoser.cc
   scoring.cc
   telemetry_run.cc
   tree_to_rules.cc

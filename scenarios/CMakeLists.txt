@@ -11,6 +11,7 @@ add_library(faultbench_scenarios
   training_datasets.cc
   campaign.cc
   campaign_training.cc
+  campaign_evaluation.cc
 )
 add_library(faultbench::scenarios ALIAS faultbench_scenarios)
 target_include_directories(faultbench_scenarios PUBLIC ${FAULTBENCH_ROOT})

@@ -157,7 +157,8 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
     if (std::find(known.begin(), known.end(), a) == known.end())
       root.fail_at("algorithms", "unknown algorithm '" + a + "' (j48, nb, svm, logistic, mlp)");
   }
-  if (c.algorithms.empty()) root.fail_at("algorithms", "at least one algorithm is needed");
+  if (std::find(c.algorithms.begin(), c.algorithms.end(), "j48") == c.algorithms.end())
+    root.fail_at("algorithms", "j48 is needed: its tree becomes the knowledge tier's rules");
   for (const auto& [algorithm, stride] : c.training.row_stride) {
     if (std::find(c.algorithms.begin(), c.algorithms.end(), algorithm) == c.algorithms.end())
       root.child("training").child("row_stride").fail_at(algorithm, "not one of algorithms");

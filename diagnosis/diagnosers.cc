@@ -1,0 +1,13 @@
+#include "diagnosis/diagnosers.h"
+
+#include "diagnosis/ros_baseline_diagnoser.h"
+
+namespace faultbench::diagnosis {
+
+std::vector<std::unique_ptr<Diagnoser>> make_diagnosers(const ModelBundle& /*bundle*/) {
+  std::vector<std::unique_ptr<Diagnoser>> out;
+  out.push_back(std::make_unique<RosBaselineDiagnoser>());
+  return out;
+}
+
+}  // namespace faultbench::diagnosis

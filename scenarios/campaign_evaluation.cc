@@ -1,0 +1,90 @@
+#include "scenarios/campaign_evaluation.h"
+
+#include <cmath>
+#include <utility>
+
+namespace faultbench::scenarios {
+
+DiagnoserPanel::DiagnoserPanel(std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers,
+                               bool in_the_loop)
+    : diagnosers_(std::move(diagnosers)), events_(diagnosers_.size()), in_the_loop_(in_the_loop) {}
+
+DiagnoserPanel::~DiagnoserPanel() = default;
+
+void DiagnoserPanel::take(std::size_t i, std::vector<diagnosis::DiagnosisEvent> events) {
+  for (diagnosis::DiagnosisEvent& e : events) {
+    if (i == 0) {
+      const diagnosis::DiagnosisEvent* before = events_[0].empty() ? nullptr : &events_[0].back();
+      if (on_change_ && (!before || before->fault_class != e.fault_class ||
+                         before->component != e.component || before->action != e.action))
+        on_change_(e);
+      if (e.action != last_action_) {
+        last_action_ = e.action;
+        pending_action_ = e.action;
+      }
+    }
+    events_[i].push_back(std::move(e));
+  }
+}
+
+void DiagnoserPanel::on_message(const robots::TopicMessage& msg) {
+  if (msg.topic == kSupervisorDiagnosticsTopic) return;  // its own output
+  for (std::size_t i = 0; i < diagnosers_.size(); ++i) take(i, diagnosers_[i]->on_message(msg));
+}
+
+std::vector<robots::TopicMessage> DiagnoserPanel::take_outputs() {
+  std::vector<robots::TopicMessage> out;
+  for (std::size_t i = 0; i < diagnosers_.size(); ++i) {
+    std::vector<robots::TopicMessage> published = diagnosers_[i]->take_published();
+    if (i != 0) continue;  // the observers' arrays are dropped: one array per topic and tick
+    for (robots::TopicMessage& m : published) {
+      m.topic = kSupervisorDiagnosticsTopic;
+      out.push_back(std::move(m));
+    }
+  }
+  return out;
+}
+
+std::optional<diagnosis::Action> DiagnoserPanel::take_action() {
+  if (!in_the_loop_) return std::nullopt;
+  return std::exchange(pending_action_, std::nullopt);
+}
+
+void DiagnoserPanel::finish(std::int64_t end_ns) {
+  for (std::size_t i = 0; i < diagnosers_.size(); ++i) {
+    take(i, diagnosers_[i]->advance_to(end_ns));
+    diagnosers_[i]->take_published();
+  }
+}
+
+diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSummary& summary) {
+  const bool faulty = !summary.faults.empty() && summary.faults[0].onset;
+  std::string side = "left";
+  for (const sim::FaultSpec& f : spec.world.faults) {
+    if (f.type == sim::FaultType::kOdometryDrift && f.odometry_drift.side == sim::WheelSide::kRight)
+      side = "right";
+  }
+  return diagnosis::case_ground_truth(spec.name, faulty ? *summary.faults[0].onset : 0.0,
+                                      faulty ? summary.faults[0].end : std::nullopt, 0.0,
+                                      spec.mission.duration, side);
+}
+
+EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, DiagnoserPanel& panel,
+                          const diagnosis::PersistenceRule& rule, const std::string& output_dir) {
+  RunOptions options;
+  options.output_dir = output_dir;
+  options.supervisor = &panel;
+  EvaluatedRun out;
+  out.run = run;
+  out.summary = run_scenario(spec, options);
+  panel.finish(static_cast<std::int64_t>(std::llround(spec.mission.duration * 1e9)));
+  out.truth = run_ground_truth(spec, out.summary);
+  for (std::size_t i = 0; i < panel.size(); ++i) {
+    out.events.push_back(panel.events(i));
+    out.scores.push_back(diagnosis::score_run(out.truth, panel.diagnoser(i).name(), panel.events(i),
+                                              panel.diagnoser(i).tick_seconds(), rule));
+  }
+  return out;
+}
+
+}  // namespace faultbench::scenarios

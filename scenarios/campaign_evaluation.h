@@ -1,0 +1,75 @@
+#pragma once
+// The evaluation half of a campaign: one simulation per held-out run with every diagnoser
+// observing it — the first in the loop as the run's supervisor (its actions reach the robot),
+// the others watching the same messages — and each diagnoser scored against the run's ground
+// truth.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "diagnosis/diagnoser.h"
+#include "diagnosis/scoring.h"
+#include "scenarios/campaign.h"
+#include "scenarios/runner.h"
+#include "scenarios/supervisor.h"
+
+namespace faultbench::scenarios {
+
+// Feeds every message to each diagnoser and keeps their events. The first diagnoser's
+// DiagnosticArrays are published on kSupervisorDiagnosticsTopic, and its action goes to the
+// robot whenever it changes from the last one given (the mission starts on `continue`).
+class DiagnoserPanel : public Supervisor {
+ public:
+  explicit DiagnoserPanel(std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers,
+                          bool in_the_loop = true);
+  ~DiagnoserPanel() override;
+
+  void on_message(const robots::TopicMessage& msg) override;
+  std::vector<robots::TopicMessage> take_outputs() override;
+  std::optional<diagnosis::Action> take_action() override;
+
+  // Closes every diagnoser's ticks up to end_ns (the end of the run).
+  void finish(std::int64_t end_ns);
+
+  std::size_t size() const { return diagnosers_.size(); }
+  diagnosis::Diagnoser& diagnoser(std::size_t i) { return *diagnosers_[i]; }
+  const std::vector<diagnosis::DiagnosisEvent>& events(std::size_t i) const { return events_[i]; }
+  // Called with each event of the first diagnoser whose class, component or action differs from
+  // the one before (for printing diagnoses as they change).
+  void on_change(std::function<void(const diagnosis::DiagnosisEvent&)> callback) {
+    on_change_ = std::move(callback);
+  }
+
+ private:
+  void take(std::size_t i, std::vector<diagnosis::DiagnosisEvent> events);
+
+  std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers_;
+  std::vector<std::vector<diagnosis::DiagnosisEvent>> events_;
+  bool in_the_loop_;
+  diagnosis::Action last_action_ = diagnosis::Action::kContinue;
+  std::optional<diagnosis::Action> pending_action_;
+  std::function<void(const diagnosis::DiagnosisEvent&)> on_change_;
+};
+
+// The scorer's ground truth of a finished run: case, fault class and components from the
+// scenario, onset and end from the summary, the run from 0 to the mission's duration.
+diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSummary& summary);
+
+struct EvaluatedRun {
+  CampaignRun run;
+  diagnosis::GroundTruth truth;
+  RunSummary summary;
+  std::vector<std::vector<diagnosis::DiagnosisEvent>> events;  // per diagnoser, panel order
+  std::vector<diagnosis::RunScore> scores;                     // per diagnoser, panel order
+};
+
+// Runs spec once with the panel in the loop (or watching only, when it is not) and scores each
+// diagnoser with rule. output_dir as RunOptions::output_dir.
+EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, DiagnoserPanel& panel,
+                          const diagnosis::PersistenceRule& rule,
+                          const std::string& output_dir = "");
+
+}  // namespace faultbench::scenarios
