@@ -8,6 +8,7 @@
 #include <iostream>
 #include <vector>
 
+#include "app/campaign_command.h"
 #include "app/command.h"
 #include "app/kb_command.h"
 #include "app/kb_query_command.h"
@@ -25,7 +26,7 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<faultbench::app::Command> commands = {
       faultbench::app::add_run_command(app), faultbench::app::add_train_command(app),
-      faultbench::app::add_ml_command(app),
+      faultbench::app::add_campaign_command(app), faultbench::app::add_ml_command(app),
       faultbench::app::add_kb_command(
           app, {faultbench::app::add_kb_query_command, faultbench::app::add_kb_scale_command})};
   try {

@@ -1,0 +1,142 @@
+#include "app/campaign_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "app/train_command.h"
+#include "base/error.h"
+#include "diagnosis/diagnosers.h"
+#include "diagnosis/model_directory.h"
+#include "diagnosis/results.h"
+#include "diagnosis/results_database.h"
+#include "scenarios/campaign_evaluation.h"
+#include "scenarios/campaign_training.h"
+
+namespace faultbench::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CampaignArguments {
+  std::string campaign;
+  std::string out;
+  bool resume = false;
+  bool no_train = false;
+  std::string model;
+  int jobs = 0;
+  bool quiet = false;
+};
+
+// The resident set of this process (kB), from /proc: the check that memory stays flat per run.
+long resident_kb() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// The events a run keeps in the database: each diagnoser's changes of class, component or
+// action (its first tick included), not every tick.
+std::vector<const diagnosis::DiagnosisEvent*> changes(
+    const std::vector<diagnosis::DiagnosisEvent>& events) {
+  std::vector<const diagnosis::DiagnosisEvent*> out;
+  const diagnosis::DiagnosisEvent* before = nullptr;
+  for (const diagnosis::DiagnosisEvent& e : events) {
+    if (!before || before->fault_class != e.fault_class || before->component != e.component ||
+        before->action != e.action)
+      out.push_back(&e);
+    before = &e;
+  }
+  return out;
+}
+
+int run_campaign(const CampaignArguments& args) {
+  const auto start = std::chrono::steady_clock::now();
+  const scenarios::CampaignSpec campaign = scenarios::load_campaign(args.campaign);
+  if (args.no_train && args.model.empty())
+    throw base::InputError("--no-train needs --model MODELDIR");
+  fs::create_directories(args.out);
+  std::string model_dir = args.model;
+  if (!args.no_train) {
+    model_dir = (fs::path(args.out) / "model").string();
+    const bool reuse = args.resume && fs::exists(fs::path(model_dir) / "manifest.json");
+    if (!reuse) train_model_directory(campaign, model_dir, args.jobs, args.quiet);
+  }
+  const diagnosis::ModelBundle bundle = diagnosis::load_model_bundle(model_dir);
+  diagnosis::make_diagnosers(bundle);  // a model the diagnosers cannot use fails before any run
+
+  diagnosis::ResultsDatabase db(fs::path(args.out) / "results.sqlite");
+  std::vector<scenarios::CampaignRun> runs;
+  for (const scenarios::CampaignRun& r : scenarios::campaign_runs(campaign, campaign.evaluation)) {
+    const diagnosis::RunKey key{r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key()};
+    if (args.resume && db.is_complete(key)) continue;
+    runs.push_back(r);
+  }
+  const std::size_t total = scenarios::campaign_runs(campaign, campaign.evaluation).size();
+  if (!args.quiet)
+    std::fprintf(stderr, "[evaluate] %zu runs to do (%zu done before)\n", runs.size(),
+                 total - runs.size());
+  std::mutex db_mutex;
+  scenarios::run_in_parallel(
+      runs.size(), args.jobs > 0 ? args.jobs : campaign.jobs,
+      [&](std::size_t i) {
+        const scenarios::CampaignRun& r = runs[i];
+        scenarios::DiagnoserPanel panel(diagnosis::make_diagnosers(bundle));
+        const scenarios::EvaluatedRun done = scenarios::evaluate_run(
+            scenarios::campaign_run_spec(campaign, r), r, panel, campaign.persistence);
+        std::lock_guard<std::mutex> lock(db_mutex);
+        db.begin_run({r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key()}, done.truth);
+        for (const auto& events : done.events)
+          for (const diagnosis::DiagnosisEvent* e : changes(events)) db.record_detection(*e);
+        for (const diagnosis::RunScore& s : done.scores) db.record_score(s);
+        db.end_run();
+      },
+      [&](std::size_t done, std::size_t count) {
+        if (!args.quiet)
+          std::fprintf(stderr, "[evaluate] runs %zu / %zu (VmRSS %ld kB)\n", done, count,
+                       resident_kb());
+      });
+  const diagnosis::CampaignScore score =
+      diagnosis::score_campaign(db.load_scores(), campaign.persistence);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  diagnosis::write_results(args.out, score, wall);
+  std::cout << diagnosis::results_markdown(score, wall);
+  std::cout << "\ncampaign      " << campaign.name << ": " << total << " evaluation runs, " << wall
+            << " s wall; results in " << args.out << "/results.{json,md,sqlite}\n";
+  return 0;
+}
+
+}  // namespace
+
+Command add_campaign_command(CLI::App& app) {
+  auto args = std::make_shared<CampaignArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "campaign",
+      "Train on a campaign's training runs, then evaluate two_tier, ml_only, kb_only and the ROS "
+      "baseline on its held-out runs and print the scoring tables");
+  cmd->add_option("campaign", args->campaign, "Campaign YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", args->out, "Campaign directory (model/, results.*)")->required();
+  cmd->add_flag("--resume", args->resume,
+                "Keep the runs already in DIR/results.sqlite (and DIR/model) and do the rest");
+  cmd->add_flag("--no-train", args->no_train, "Evaluate the model given by --model");
+  cmd->add_option("--model", args->model, "Model directory for --no-train");
+  cmd->add_option("-j,--jobs", args->jobs, "Parallel runs (default: the campaign's jobs)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
+  return {cmd, [args]() { return run_campaign(*args); }};
+}
+
+}  // namespace faultbench::app
