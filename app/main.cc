@@ -10,6 +10,7 @@
 
 #include "app/campaign_command.h"
 #include "app/command.h"
+#include "app/diagnose_command.h"
 #include "app/kb_command.h"
 #include "app/kb_query_command.h"
 #include "app/kb_scale_command.h"
@@ -25,8 +26,11 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
   app.require_subcommand(1);
   const std::vector<faultbench::app::Command> commands = {
-      faultbench::app::add_run_command(app), faultbench::app::add_train_command(app),
-      faultbench::app::add_campaign_command(app), faultbench::app::add_ml_command(app),
+      faultbench::app::add_run_command(app),
+      faultbench::app::add_train_command(app),
+      faultbench::app::add_campaign_command(app),
+      faultbench::app::add_diagnose_command(app),
+      faultbench::app::add_ml_command(app),
       faultbench::app::add_kb_command(
           app, {faultbench::app::add_kb_query_command, faultbench::app::add_kb_scale_command})};
   try {

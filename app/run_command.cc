@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "app/diagnose_command.h"
+#include "diagnosis/diagnosers.h"
+#include "diagnosis/model_directory.h"
+#include "scenarios/campaign_evaluation.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 
@@ -24,6 +28,7 @@ struct RunArguments {
   std::optional<double> duration;
   bool no_telemetry = false;
   bool quiet = false;
+  std::string model;
 };
 
 std::string fixed(double v, int decimals) {
@@ -93,6 +98,24 @@ void print_table(const std::vector<scenarios::RunSummary>& runs) {
   }
 }
 
+// Each diagnoser's score on the run just made, against its ground truth.
+void print_scores(const scenarios::ScenarioSpec& spec, const scenarios::RunSummary& summary,
+                  scenarios::DiagnoserPanel& panel) {
+  panel.finish(static_cast<std::int64_t>(spec.mission.duration * 1e9));
+  const diagnosis::GroundTruth truth = scenarios::run_ground_truth(spec, summary);
+  for (std::size_t i = 0; i < panel.size(); ++i) {
+    const diagnosis::RunScore s = diagnosis::score_run(
+        truth, panel.diagnoser(i).name(), panel.events(i), panel.diagnoser(i).tick_seconds());
+    std::cout << "diagnoser     " << panel.diagnoser(i).name() << ": "
+              << (truth.faulty() ? (s.detected ? "detected, latency " + fixed(s.latency_s, 2) + " s"
+                                               : std::string("missed"))
+                                 : std::string("fault-free run"))
+              << (s.isolated ? ", isolated" : "") << ", diagnosed " << s.diagnosed_class
+              << ", false alarms " << s.false_alarms << ", tick p99 "
+              << fixed(s.tick_seconds_p99 * 1e3, 3) << " ms\n";
+  }
+}
+
 int run(const RunArguments& args) {
   // Load everything first: a bad file fails before any run starts.
   std::vector<scenarios::ScenarioSpec> specs;
@@ -102,9 +125,23 @@ int run(const RunArguments& args) {
     if (args.duration) specs.back().mission.duration = *args.duration;
     if (args.no_telemetry) specs.back().outputs.telemetry = false;
   }
+  std::optional<diagnosis::ModelBundle> bundle;
+  if (!args.model.empty()) {
+    bundle = diagnosis::load_model_bundle(args.model);
+    diagnosis::make_diagnosers(*bundle);  // a model they cannot use fails before any run
+  }
   std::vector<scenarios::RunSummary> runs;
   for (const scenarios::ScenarioSpec& spec : specs) {
     scenarios::RunOptions options;
+    std::unique_ptr<scenarios::DiagnoserPanel> panel;
+    if (bundle) {
+      panel = std::make_unique<scenarios::DiagnoserPanel>(diagnosis::make_diagnosers(*bundle));
+      panel->on_change([&args](const diagnosis::DiagnosisEvent& e) {
+        if (!args.quiet && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+        std::cout << diagnosis_line(e) << '\n';
+      });
+      options.supervisor = panel.get();
+    }
     if (!args.out.empty()) {
       options.output_dir = specs.size() == 1 ? args.out : args.out + "/" + spec.name;
     }
@@ -113,6 +150,7 @@ int run(const RunArguments& args) {
     if (!args.quiet && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
     if (specs.size() > 1) std::cout << '\n';
     print_summary(runs.back());
+    if (panel) print_scores(spec, runs.back(), *panel);
   }
   if (runs.size() > 1) print_table(runs);
   return 0;
@@ -134,6 +172,9 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
+  cmd->add_option("--model", args->model,
+                  "Model directory (faultbench train): its diagnosers run live in the loop, "
+                  "their diagnoses on diagnoser/diagnostics and printed as they change");
   return {cmd, [args]() { return run(*args); }};
 }
 
