@@ -19,6 +19,7 @@ add_library(faultbench_diagnosis
   scoring.cc
   telemetry_run.cc
   tree_to_rules.cc
+  two_tier_diagnoser.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})
