@@ -67,6 +67,7 @@ TEST(Campaign, MistakesNameTheFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(refusal(base + "algorithms: [j48, c45]\n").find("unknown algorithm 'c45'"),
             std::string::npos);
+  EXPECT_NE(refusal(base + "algorithms: [nb]\n").find("j48 is needed"), std::string::npos);
   EXPECT_NE(refusal(base + "scenarios: [nosuch]\n").find("no scenario file"), std::string::npos);
   EXPECT_NE(
       refusal(base + "online: {algorithm: mlp}\nalgorithms: [j48]\n").find("online.algorithm"),
