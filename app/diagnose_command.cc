@@ -42,16 +42,10 @@ bool differs(const diagnosis::DiagnosisEvent& a, const diagnosis::DiagnosisEvent
 int diagnose(const DiagnoseArguments& args) {
   const diagnosis::ModelBundle bundle = diagnosis::load_model_bundle(args.model);
   scenarios::DiagnoserPanel panel(diagnosis::make_diagnosers(bundle), false);
-  std::int64_t last_ns = 0;
-  diagnosis::replay_recorded_run(args.run_dir, {}, [&](const robots::TopicMessage& m) {
-    if (m.topic == "ground_truth") return;  // the scorer's, never a diagnoser's
-    last_ns = std::max(last_ns, m.time_ns);
-    panel.on_message(m);
-  });
+  scenarios::diagnose_recorded_run(args.run_dir, panel);
   std::optional<diagnosis::RunGroundTruth> truth;
   if (std::filesystem::exists(std::filesystem::path(args.run_dir) / "run.json"))
     truth = diagnosis::read_ground_truth(args.run_dir);
-  panel.finish(truth ? truth->duration_ns : last_ns);
 
   std::optional<diagnosis::GroundTruth> scored;
   if (truth) {

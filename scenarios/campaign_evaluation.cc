@@ -1,6 +1,10 @@
 #include "scenarios/campaign_evaluation.h"
 
+#include "diagnosis/telemetry_run.h"
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <utility>
 
 namespace faultbench::scenarios {
@@ -85,6 +89,17 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
                                               panel.diagnoser(i).tick_seconds(), rule));
   }
   return out;
+}
+
+void diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel) {
+  std::int64_t last_ns = 0;
+  diagnosis::replay_recorded_run(run_dir, {}, [&](const robots::TopicMessage& m) {
+    if (m.topic == "ground_truth") return;  // the scorer's, never a diagnoser's
+    last_ns = std::max(last_ns, m.time_ns);
+    panel.on_message(m);
+  });
+  const bool has_truth = std::filesystem::exists(std::filesystem::path(run_dir) / "run.json");
+  panel.finish(has_truth ? diagnosis::read_ground_truth(run_dir).duration_ns : last_ns);
 }
 
 }  // namespace faultbench::scenarios

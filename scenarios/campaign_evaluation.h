@@ -72,4 +72,9 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
                           const diagnosis::PersistenceRule& rule,
                           const std::string& output_dir = "");
 
+// Replays a recorded run directory through the panel (every recorded topic but the ground truth,
+// in the reader's order) and closes the ticks at run.json's duration, or at the last message when
+// there is no run.json. The same calls as a live run: a recording gives the live run's events.
+void diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel);
+
 }  // namespace faultbench::scenarios

@@ -10,3 +10,7 @@ faultbench_add_test(scenarios_training_datasets_test SOURCES training_datasets_t
 faultbench_add_test(closed_loop_test
   SOURCES closed_loop_test.cc scripted_supervisor.cc
   LIBS faultbench::scenarios)
+# The online diagnoser on held-out seeds: a small model trained once, then the five faults, the
+# two fault-free missions and a recorded run diagnosed offline.
+faultbench_add_test(scenario_diagnosis_regression_test SOURCES diagnosis_regression_test.cc
+  LIBS faultbench::scenarios)

@@ -1,0 +1,126 @@
+// The model commands as a user meets them: a tiny model trained by `faultbench train`, then a
+// model directory from another feature set and a corrupt model file refused by `diagnose` and
+// `run --model` with one line naming the file, exit code 2.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result faultbench(const std::string& args) {
+  const std::string cmd = std::string(FAULTBENCH_BINARY) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class ModelCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new fs::path(fs::temp_directory_path() /
+                         ("faultbench_model_cli_" + std::to_string(::getpid())));
+    fs::remove_all(*root_);
+    fs::create_directories(*root_);
+    const fs::path campaign = *root_ / "tiny.yaml";
+    std::ofstream(campaign) << "name: tiny\nscenario_dir: " FAULTBENCH_SOURCE_DIR "/scenarios\n"
+                            << "scenarios: [baseline_jackal, lidarIntercept_jackal]\n"
+                            << "duration: 12\ntraining: {seeds: [1], onsets: [{time: 6}]}\n"
+                            << "evaluation: {seeds: [2]}\nalgorithms: [j48]\n";
+    const Result train =
+        faultbench("train " + campaign.string() + " --out " + (*root_ / "model").string() + " -q");
+    ASSERT_EQ(train.exit_code, 0) << train.output;
+    const Result run = faultbench("run " FAULTBENCH_SOURCE_DIR
+                                  "/scenarios/baseline_jackal.yaml "
+                                  "--duration 3 -q --out " +
+                                  (*root_ / "recorded").string());
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
+  // A copy of the trained model to break.
+  fs::path copy_model(const std::string& name) {
+    const fs::path dir = *root_ / name;
+    fs::remove_all(dir);
+    fs::copy(*root_ / "model", dir, fs::copy_options::recursive);
+    return dir;
+  }
+  void expect_refused(const fs::path& model, const std::string& file) {
+    for (const std::string& command :
+         {"diagnose " + (*root_ / "recorded").string() + " --model " + model.string(),
+          "run " FAULTBENCH_SOURCE_DIR "/scenarios/baseline_jackal.yaml --duration 2 -q --model " +
+              model.string()}) {
+      const Result r = faultbench(command);
+      EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+      EXPECT_THAT(r.output, HasSubstr(file)) << command;
+      EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    }
+  }
+  static fs::path* root_;
+};
+
+fs::path* ModelCli::root_ = nullptr;
+
+TEST_F(ModelCli, TrainWritesTheModelDirectoryAndDiagnoseUsesIt) {
+  EXPECT_TRUE(fs::exists(*root_ / "model" / "manifest.json"));
+  EXPECT_TRUE(fs::exists(*root_ / "model" / "models" / "j48.model"));
+  EXPECT_TRUE(fs::exists(*root_ / "model" / "ontology" / "tree_rules.ttl"));
+  EXPECT_TRUE(fs::exists(*root_ / "model" / "datasets" / "extended-train.arff"));
+  EXPECT_TRUE(fs::exists(*root_ / "model" / "datasets" / "paper-test.csv"));
+  const Result r = faultbench("diagnose " + (*root_ / "recorded").string() + " --model " +
+                              (*root_ / "model").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json out = nlohmann::json::parse(r.output);
+  ASSERT_EQ(out.at("diagnosers").size(), 4u);
+  EXPECT_EQ(out["diagnosers"][0]["name"], "two_tier");
+  EXPECT_EQ(out["diagnosers"][3]["name"], "ros_baseline");
+  EXPECT_EQ(out["diagnosers"][0]["score"]["diagnosed_class"], "Normal");
+}
+
+TEST_F(ModelCli, AModelOfAnotherFeatureSetIsRefused) {
+  const fs::path model = copy_model("other-set");
+  nlohmann::json manifest = nlohmann::json::parse(slurp(model / "manifest.json"));
+  manifest["feature_set"]["name"] = "paper";  // the extended set's fingerprint stays
+  std::ofstream(model / "manifest.json") << manifest.dump(2);
+  expect_refused(model, "manifest.json: feature fingerprint");
+}
+
+TEST_F(ModelCli, ACorruptModelFileIsRefused) {
+  const fs::path model = copy_model("corrupt");
+  std::string text = slurp(model / "models" / "j48.model");
+  text.resize(text.size() / 2);
+  std::ofstream(model / "models" / "j48.model") << text;
+  expect_refused(model, "j48.model");
+}
+
+}  // namespace

@@ -1,0 +1,162 @@
+// The online diagnoser against the targets, on seeds the training never saw: a small
+// model trained once (seeds 11 and 12, fault after lap 1 or at 30 s), then each of the five
+// faults detected and isolated by two_tier within its latency bound, the two fault-free
+// scenarios without a false alarm over their full 300 s mission, and a recorded run diagnosed
+// offline giving exactly the live run's events.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "diagnosis/diagnosers.h"
+#include "diagnosis/fault_rules.h"
+#include "diagnosis/two_tier_diagnoser.h"
+#include "ml/j48.h"
+#include "scenarios/campaign.h"
+#include "scenarios/campaign_evaluation.h"
+#include "scenarios/campaign_training.h"
+#include "scenarios/scenario_loader.h"
+
+namespace faultbench::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenarios = FAULTBENCH_SOURCE_DIR "/scenarios";
+constexpr std::uint64_t kHeldOutSeed = 201;  // neither a training seed here nor in paper.yaml
+
+class DiagnosisRegression : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("faultbench_diagnosis_regression_" + std::to_string(::getpid())));
+    fs::remove_all(*dir_);
+    fs::create_directories(*dir_ / "ontology");
+    campaign_ = new CampaignSpec(
+        load_campaign_text("name: regression\nduration: 60\n"
+                           "training: {seeds: [11, 12], onsets: [{lap: 1}, {time: 30}]}\n"
+                           "evaluation: {seeds: [201]}\nalgorithms: [j48]\n",
+                           "regression.yaml", kScenarios));
+    TrainingOutcome outcome = train_campaign(*campaign_, (*dir_ / "datasets").string());
+    bundle_ = new diagnosis::ModelBundle(std::move(outcome.bundle));
+    const auto& tree = dynamic_cast<const ml::J48&>(*bundle_->classifiers.at("j48"));
+    const fs::path rules = *dir_ / "ontology" / "tree_rules.ttl";
+    std::ofstream(rules) << diagnosis::tree_rules_turtle(tree, bundle_->feature_set);
+    const std::string kb = FAULTBENCH_SOURCE_DIR "/kb/ontologies/";
+    bundle_->ontology_files = {kb + "jackal.ttl", kb + "jackal_features.ttl",
+                               kb + "expert_rules.ttl", rules.string()};
+  }
+  static void TearDownTestSuite() {
+    delete bundle_;
+    delete campaign_;
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+
+  // One held-out run of a scenario, two_tier in the loop; with all_four, ml_only, kb_only and
+  // the ROS baseline watching too (each two-tier instance costs about as much as the simulator).
+  static EvaluatedRun held_out(const std::string& scenario, std::optional<double> duration,
+                               bool all_four = false, const std::string& output_dir = "") {
+    ScenarioSpec spec = load_scenario(kScenarios + "/" + scenario + ".yaml");
+    spec.world.seed = kHeldOutSeed;
+    if (duration) spec.mission.duration = *duration;
+    std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
+    if (all_four) {
+      diagnosers = diagnosis::make_diagnosers(*bundle_);
+    } else {
+      diagnosers.push_back(std::make_unique<diagnosis::TwoTierDiagnoser>(
+          *bundle_, diagnosis::DiagnoserMode::kTwoTier));
+    }
+    DiagnoserPanel panel(std::move(diagnosers));
+    EvaluatedRun run =
+        evaluate_run(spec, {scenario, kHeldOutSeed, {}}, panel, campaign_->persistence, output_dir);
+    for (const diagnosis::RunScore& s : run.scores) {
+      std::cout << scenario << " " << s.diagnoser << ": detected " << s.detected << " latency "
+                << s.latency_s << " s, isolated " << s.isolated << ", diagnosed "
+                << s.diagnosed_class << " on " << s.diagnosed_component << ", false alarms "
+                << s.false_alarms << ", tick p99 " << s.tick_seconds_p99 * 1e3 << " ms\n";
+    }
+    return run;
+  }
+
+  static fs::path* dir_;
+  static CampaignSpec* campaign_;
+  static diagnosis::ModelBundle* bundle_;
+};
+
+fs::path* DiagnosisRegression::dir_ = nullptr;
+CampaignSpec* DiagnosisRegression::campaign_ = nullptr;
+diagnosis::ModelBundle* DiagnosisRegression::bundle_ = nullptr;
+
+struct FaultCase {
+  const char* scenario;
+  double latency_bound_s;  // the target
+};
+
+class FaultDetection : public DiagnosisRegression,
+                       public ::testing::WithParamInterface<FaultCase> {};
+
+TEST_P(FaultDetection, TwoTierDetectsAndIsolatesWithinTheBound) {
+  const FaultCase c = GetParam();
+  const EvaluatedRun run = held_out(c.scenario, 60.0);
+  ASSERT_TRUE(run.truth.faulty());
+  const diagnosis::RunScore& two_tier = run.scores[0];
+  ASSERT_EQ(two_tier.diagnoser, "two_tier");
+  EXPECT_TRUE(two_tier.detected) << c.scenario;
+  EXPECT_TRUE(two_tier.isolated) << c.scenario << ": named " << two_tier.diagnosed_component;
+  EXPECT_EQ(two_tier.diagnosed_class, run.truth.fault_class);
+  EXPECT_LE(two_tier.latency_s, c.latency_bound_s) << c.scenario;
+  EXPECT_EQ(two_tier.false_alarms, 0) << c.scenario;
+}
+
+INSTANTIATE_TEST_SUITE_P(HeldOutSeed, FaultDetection,
+                         ::testing::Values(FaultCase{"lidarIntercept_jackal", 1.0},
+                                           FaultCase{"imuIntercept_jackal", 1.0},
+                                           FaultCase{"odomDrift_jackal", 3.0},
+                                           FaultCase{"flatyre_jackal", 3.0},
+                                           FaultCase{"unseenObstacle_jackal", 3.0}),
+                         [](const auto& info) { return std::string(info.param.scenario); });
+
+TEST_F(DiagnosisRegression, TheTwoBaselinesGiveNoFalseAlarmOverAFullMission) {
+  for (const char* scenario : {"baseline_jackal", "weightedbaseline_jackal"}) {
+    const EvaluatedRun run = held_out(scenario, std::nullopt);  // the file's 300 s
+    EXPECT_FALSE(run.truth.faulty());
+    EXPECT_GE(run.truth.run_end_s, 300.0);
+    EXPECT_EQ(run.scores[0].false_alarms, 0) << scenario << " two_tier";
+    EXPECT_EQ(run.scores[0].diagnosed_class, diagnosis::kNormal) << scenario;
+  }
+}
+
+TEST_F(DiagnosisRegression, ARecordedRunDiagnosedOfflineGivesTheLiveEvents) {
+  const std::string recorded = (*dir_ / "flatyre-recorded").string();
+  const EvaluatedRun live = held_out("flatyre_jackal", 45.0, true, recorded);
+  DiagnoserPanel offline(diagnosis::make_diagnosers(*bundle_), false);
+  diagnose_recorded_run(recorded, offline);
+  ASSERT_EQ(offline.size(), live.events.size());
+  for (std::size_t d = 0; d < offline.size(); ++d) {
+    const auto& a = live.events[d];
+    const auto& b = offline.events(d);
+    ASSERT_EQ(a.size(), b.size()) << offline.diagnoser(d).name();
+    ASSERT_GT(a.size(), 40u);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      SCOPED_TRACE(std::string(offline.diagnoser(d).name()) + " tick " + std::to_string(i));
+      EXPECT_EQ(a[i].time, b[i].time);
+      EXPECT_EQ(a[i].fault_class, b[i].fault_class);
+      EXPECT_EQ(a[i].component, b[i].component);
+      EXPECT_EQ(a[i].action, b[i].action);
+      EXPECT_EQ(a[i].confidence, b[i].confidence);
+      EXPECT_EQ(a[i].intermittent, b[i].intermittent);
+      EXPECT_EQ(a[i].cause_chain, b[i].cause_chain);
+      EXPECT_EQ(a[i].rules, b[i].rules);
+      EXPECT_EQ(a[i].facts, b[i].facts);
+    }
+  }
+  // The live diagnosis reached the recording: two_tier's arrays are on diagnoser/diagnostics.
+  EXPECT_TRUE(fs::exists(fs::path(recorded) / "diagnoser-diagnostics.csv"));
+}
+
+}  // namespace
+}  // namespace faultbench::scenarios
