@@ -5,7 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "base/error.h"
+#include "scenarios/campaign_training.h"
 
 namespace faultbench::scenarios {
 namespace {
@@ -87,6 +94,38 @@ TEST(Campaign, MistakesNameTheFileLineAndKey) {
                     "evaluation: {seeds: [2]}\n")
                 .find("training.row_stride.c45"),
             std::string::npos);
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs in parallel threads share nothing mutable: one thread or two, the same data set bytes
+// and the same models.
+TEST(Campaign, ParallelTrainingGivesTheBytesOfOneThread) {
+  const CampaignSpec c = load_campaign_text(
+      "name: x\nscenarios: [flatyre_jackal, lidarIntercept_jackal, baseline_jackal]\n"
+      "duration: 8\ntraining: {seeds: [1, 2], onsets: [{time: 4}]}\nevaluation: {seeds: [9]}\n"
+      "algorithms: [j48, nb]\n",
+      "c.yaml", kDir);
+  const std::filesystem::path root = std::filesystem::temp_directory_path() /
+                                     ("faultbench_campaign_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  const TrainingOutcome one = train_campaign(c, (root / "one").string(), 1);
+  const TrainingOutcome two = train_campaign(c, (root / "two").string(), 2);
+  ASSERT_EQ(one.dataset_files.size(), 8u);
+  for (const std::string& file : one.dataset_files) {
+    const auto name = std::filesystem::path(file).filename();
+    EXPECT_FALSE(slurp(file).empty()) << name;
+    EXPECT_EQ(slurp(file), slurp(root / "two" / name)) << name;
+  }
+  one.bundle.classifiers.at("j48")->save((root / "one.model").string());
+  two.bundle.classifiers.at("j48")->save((root / "two.model").string());
+  EXPECT_EQ(slurp(root / "one.model"), slurp(root / "two.model"));
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace
