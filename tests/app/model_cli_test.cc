@@ -107,6 +107,25 @@ TEST_F(ModelCli, TrainWritesTheModelDirectoryAndDiagnoseUsesIt) {
   EXPECT_EQ(out["diagnosers"][0]["score"]["diagnosed_class"], "Normal");
 }
 
+TEST_F(ModelCli, ACampaignEvaluatesEveryDiagnoserAndResumesWhereItStopped) {
+  const std::string args = (*root_ / "tiny.yaml").string() + " --no-train --model " +
+                           (*root_ / "model").string() + " --out " + (*root_ / "campaign").string();
+  const Result first = faultbench("campaign " + args);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_THAT(first.output, HasSubstr("2 runs to do (0 done before)"));
+  const nlohmann::json results = nlohmann::json::parse(slurp(*root_ / "campaign" / "results.json"));
+  for (const char* d : {"two_tier", "ml_only", "kb_only", "ros_baseline"}) {
+    EXPECT_EQ(results["diagnosers"][d]["runs"], 2) << d;
+    EXPECT_EQ(results["diagnosers"][d]["cases"]["lidarIntercept_jackal"]["runs"], 1) << d;
+  }
+  EXPECT_TRUE(fs::exists(*root_ / "campaign" / "results.md"));
+  const Result again = faultbench("campaign " + args + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("0 runs to do (2 done before)"));
+  const nlohmann::json resumed = nlohmann::json::parse(slurp(*root_ / "campaign" / "results.json"));
+  EXPECT_EQ(resumed["diagnosers"]["two_tier"]["runs"], 2);
+}
+
 TEST_F(ModelCli, AModelOfAnotherFeatureSetIsRefused) {
   const fs::path model = copy_model("other-set");
   nlohmann::json manifest = nlohmann::json::parse(slurp(model / "manifest.json"));
