@@ -13,4 +13,4 @@ faultbench_add_test(closed_loop_test
 # The online diagnoser on held-out seeds: a small model trained once, then the five faults, the
 # two fault-free missions and a recorded run diagnosed offline.
 faultbench_add_test(scenario_diagnosis_regression_test SOURCES diagnosis_regression_test.cc
-  LIBS faultbench::scenarios)
+  LIBS faultbench::scenarios PREFIX scenario.)
