@@ -96,6 +96,10 @@ struct FaultCase {
   double latency_bound_s;  // the target
 };
 
+void PrintTo(const FaultCase& c, std::ostream* os) {
+  *os << c.scenario << " <= " << c.latency_bound_s << " s";
+}
+
 class FaultDetection : public DiagnosisRegression,
                        public ::testing::WithParamInterface<FaultCase> {};
 
