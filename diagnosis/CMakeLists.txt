@@ -4,15 +4,18 @@
 add_library(faultbench_diagnosis
   dataset.cc
   diagnoser.cc
+  diagnosers.cc
   diagnosis_event.cc
   fault_rules.cc
   features.cc
   glass_experiment.cc
   glass_ontology.cc
   kb_scale.cc
+  model_directory.cc
   results.cc
   results_database.cc
   ros_baseline.cc
+  ros_baseline_diagnoser.cc
   scoring.cc
   telemetry_run.cc
   tree_to_rules.cc
