@@ -1,9 +1,8 @@
-faultbench_add_test(cli_test SOURCES cli_test.cc LIBS)
-target_compile_definitions(cli_test PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
-add_dependencies(cli_test faultbench)
-faultbench_add_test(kb_query_cli_test SOURCES kb_query_cli_test.cc LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(kb_query_cli_test PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
-add_dependencies(kb_query_cli_test faultbench)
-faultbench_add_test(model_cli_test SOURCES model_cli_test.cc LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(model_cli_test PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
-add_dependencies(model_cli_test faultbench)
+# The command line as a user meets it: each test runs the built faultbench binary
+# (tests/app/run_faultbench.h).
+foreach(cli_test cli_test kb_query_cli_test model_cli_test)
+  faultbench_add_test(${cli_test} SOURCES ${cli_test}.cc LIBS nlohmann_json::nlohmann_json)
+  target_include_directories(${cli_test} PRIVATE ${FAULTBENCH_ROOT})
+  target_compile_definitions(${cli_test} PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
+  add_dependencies(${cli_test} faultbench)
+endforeach()

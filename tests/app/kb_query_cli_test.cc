@@ -3,37 +3,22 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
+
+#include "tests/app/run_faultbench.h"
 
 namespace {
 
 using ::testing::HasSubstr;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-// Runs the faultbench binary; `args` is given to the shell as it is.
-Result faultbench(const std::string& args) {
-  const std::string cmd = std::string(FAULTBENCH_BINARY) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = cli_tests::CliResult;
+Result faultbench(const std::string& args) { return cli_tests::run_faultbench(args); }
 
 // A path of this process's own: ctest runs the tests of this file side by side, each in its
 // process, and a shared file would be rewritten under another test's feet.

@@ -14,25 +14,12 @@
 #include "kb/rule.h"
 #include "kb/sparql.h"
 #include "kb/store.h"
+#include "tests/bench/kb_bench_data.h"
 
 namespace faultbench::kb {
 namespace {
 
-// `observations` observations of ten xsd:double readings each, as Turtle.
-std::string telemetry_turtle(int observations) {
-  std::string text =
-      "@prefix ex: <http://example.org/jackal#> .\n"
-      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n";
-  for (int i = 0; i < observations; ++i) {
-    text.append("ex:obs").append(std::to_string(i)).append(" a ex:Observation");
-    for (int k = 0; k < 9; ++k) {
-      text.append(" ;\n  ex:p").append(std::to_string(k)).append(" \"");
-      text.append(std::to_string(i * 0.001 + k)).append("\"^^xsd:double");
-    }
-    text.append(" .\n");
-  }
-  return text;
-}
+using bench::telemetry_turtle;
 
 void BM_ReadTurtle(benchmark::State& state) {
   const std::string text = telemetry_turtle(static_cast<int>(state.range(0)));

@@ -15,6 +15,7 @@
 
 #include "kb/rdf_io.h"
 #include "kb/store.h"
+#include "tests/bench/kb_bench_data.h"
 
 namespace faultbench::kb {
 namespace {
@@ -202,22 +203,6 @@ std::size_t rasqal_engine_rows(const Store& store, const std::string& query) {
   return rows;
 }
 
-// `observations` observations of a type and nine xsd:double readings, as Turtle.
-std::string telemetry(int observations) {
-  std::string text =
-      "@prefix ex: <http://example.org/jackal#> .\n"
-      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n";
-  for (int i = 0; i < observations; ++i) {
-    text.append("ex:obs").append(std::to_string(i)).append(" a ex:Observation");
-    for (int k = 0; k < 9; ++k) {
-      text.append(" ;\n  ex:p").append(std::to_string(k)).append(" \"");
-      text.append(std::to_string(i * 0.001 + k)).append("\"^^xsd:double");
-    }
-    text.append(" .\n");
-  }
-  return text;
-}
-
 const char* kJoinFilter =
     "PREFIX ex: <http://example.org/jackal#>\n"
     "SELECT ?obs ?a ?b WHERE { ?obs ex:p0 ?a . ?obs ex:p1 ?b . FILTER(?a < 10.0) }";
@@ -225,7 +210,8 @@ const char* kJoinFilter =
 // BM_SparqlJoinFilter's query and data, evaluated by Rasqal's engine on the store's indexes.
 void BM_RasqalEngineOnStoreJoinFilter(benchmark::State& state) {
   Store store;
-  read_rdf_string(store, Graph::kAsserted, telemetry(static_cast<int>(state.range(0) / 10)),
+  read_rdf_string(store, Graph::kAsserted,
+                  bench::telemetry_turtle(static_cast<int>(state.range(0) / 10)),
                   RdfSyntax::kTurtle, "bench.ttl", "http://example.org/");
   std::size_t rows = 0;
   for (auto _ : state) rows = rasqal_engine_rows(store, kJoinFilter);
