@@ -1,9 +1,12 @@
 // The online diagnoser's time per tick, for docs/performance.md and docs/diagnosis.md (issue
-// target: p99 under 1 ms). A J48 is trained on 16 s runs of the seven scenarios (seeds 1, 2,
-// fault at 6 s); a 60 s flatyre run of another seed (fault at 20 s) is kept in memory and fed
-// to a fresh diagnoser per iteration. Counters: the mean, median and p99 of the wall time the
-// diagnoser itself records per tick (features, ML, KB update, conclusions, publishing), and the
-// median and p99 of the thread CPU time of the calls that close a tick.
+// target: p99 under 1 ms). A J48 is trained on the seven scenarios, seeds 1 and 2: the small
+// model on 16 s runs (fault at 6 s, a tree of about 50 leaves), the campaign's model as
+// scenarios/paper.yaml trains it, on 60 s runs with the fault at two onsets (15 s and 30 s, a
+// tree of about 140 leaves, the size that made the reference campaign's ticks slow when each
+// leaf was a rule over its whole path). A 60 s flatyre run of another seed (fault at 20 s) is
+// kept in memory and fed to a fresh diagnoser per iteration. Counters: the mean, median and p99 of
+// the wall time the diagnoser itself records per tick (features, ML, KB update, conclusions,
+// publishing), and the median and p99 of the thread CPU time of the calls that close a tick.
 
 #include <benchmark/benchmark.h>
 
@@ -33,30 +36,40 @@ std::string source(const std::string& relative) {
   return std::string(FAULTBENCH_SOURCE_DIR).append("/").append(relative);
 }
 
+enum class ModelSize { kSmall, kCampaign };
+
 struct Fixture {
   diagnosis::ModelBundle bundle;
+  std::size_t tree_leaves = 0;
   std::vector<robots::TopicMessage> messages;
   std::int64_t end_ns = 0;
 };
 
-const Fixture& fixture() {
-  static const Fixture f = [] {
-    Fixture out;
-    const std::string dir =
-        (std::filesystem::temp_directory_path() / "faultbench_diagnoser_bench").string();
-    std::filesystem::create_directories(dir);
-    std::vector<diagnosis::LabelledRun> runs;
-    for (std::uint64_t seed : {1u, 2u}) {
+Fixture make_fixture(ModelSize size) {
+  Fixture out;
+  const bool campaign = size == ModelSize::kCampaign;
+  const std::string dir =
+      (std::filesystem::temp_directory_path() /
+       (campaign ? "faultbench_diagnoser_bench_campaign" : "faultbench_diagnoser_bench"))
+          .string();
+  std::filesystem::create_directories(dir);
+  std::vector<diagnosis::LabelledRun> runs;
+  const std::vector<double> onsets = campaign ? std::vector<double>{15.0, 30.0} : std::vector{6.0};
+  for (std::uint64_t seed : {1u, 2u}) {
+    for (double onset : onsets) {
       scenarios::DatasetRunOptions options;
       options.seed = seed;
-      options.duration = 16.0;
-      options.onset_time = 6.0;
+      options.duration = campaign ? 60.0 : 16.0;
+      options.onset_time = onset;
       options.kinds = {kKind};
       auto sets = scenarios::build_reference_datasets(source("scenarios"), options);
       for (auto& r : sets.at(kKind)) runs.push_back(std::move(r));
     }
+  }
+  {
     auto tree = std::make_unique<ml::J48>();
     tree->train(diagnosis::group_runs(runs).train);
+    out.tree_leaves = tree->num_leaves();
     const std::string tree_file = dir + "/tree_rules.ttl";
     std::ofstream(tree_file) << diagnosis::tree_rules_turtle(*tree, kKind);
     out.bundle.feature_set = kKind;
@@ -76,9 +89,15 @@ const Fixture& fixture() {
     run.observer = [&](const robots::TopicMessage& m) { out.messages.push_back(m); };
     scenarios::run_scenario(spec, run);
     out.end_ns = 60'000'000'000;
-    return out;
-  }();
-  return f;
+  }
+  return out;
+}
+
+const Fixture& fixture(ModelSize size) {
+  static const Fixture small = make_fixture(ModelSize::kSmall);
+  if (size == ModelSize::kSmall) return small;
+  static const Fixture campaign = make_fixture(ModelSize::kCampaign);
+  return campaign;
 }
 
 // CPU seconds of this thread: unlike the wall time, not inflated when the scheduler runs
@@ -89,8 +108,8 @@ double thread_cpu_seconds() {
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode) {
-  const Fixture& f = fixture();
+void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode, ModelSize size) {
+  const Fixture& f = fixture(size);
   std::vector<double> all, cpu;
   double inferred = 0.0, live = 0.0;
   for (auto _ : state) {
@@ -117,6 +136,7 @@ void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode) {
   state.counters["tick_cpu_p50_ms"] = cpu[cpu.size() / 2] * 1e3;
   state.counters["tick_cpu_p99_ms"] = cpu[std::min(cpu.size() - 1, cpu.size() * 99 / 100)] * 1e3;
   state.counters["ticks"] = double(all.size());
+  state.counters["tree_leaves"] = double(f.tree_leaves);
   state.counters["live_triples"] = live;
   state.counters["inferred_triples"] = inferred;
   state.counters["tick_mean_ms"] = std::accumulate(all.begin(), all.end(), 0.0) / all.size() * 1e3;
@@ -125,13 +145,21 @@ void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode) {
   state.counters["tick_max_ms"] = all.back() * 1e3;
 }
 
-BENCHMARK_CAPTURE(diagnoser_tick, two_tier, diagnosis::DiagnoserMode::kTwoTier)
+BENCHMARK_CAPTURE(diagnoser_tick, two_tier, diagnosis::DiagnoserMode::kTwoTier, ModelSize::kSmall)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
-BENCHMARK_CAPTURE(diagnoser_tick, kb_only, diagnosis::DiagnoserMode::kKbOnly)
+BENCHMARK_CAPTURE(diagnoser_tick, kb_only, diagnosis::DiagnoserMode::kKbOnly, ModelSize::kSmall)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
-BENCHMARK_CAPTURE(diagnoser_tick, ml_only, diagnosis::DiagnoserMode::kMlOnly)
+BENCHMARK_CAPTURE(diagnoser_tick, ml_only, diagnosis::DiagnoserMode::kMlOnly, ModelSize::kSmall)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(diagnoser_tick, two_tier_campaign_model, diagnosis::DiagnoserMode::kTwoTier,
+                  ModelSize::kCampaign)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(diagnoser_tick, kb_only_campaign_model, diagnosis::DiagnoserMode::kKbOnly,
+                  ModelSize::kCampaign)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
 
