@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "base/error.h"
@@ -94,12 +93,21 @@ TEST(FeatureDefinitions, ThePaperSetIsTheThreeTopicsAndTheExtendedSetBeginsWithI
   }
 }
 
+// "<set>-" and 16 lower-case hex digits. (Not std::regex: GCC 12 warns falsely inside it under
+// the sanitizer build's -O2, and warnings are errors.)
+bool is_fingerprint_of(const std::string& fingerprint, const std::string& set) {
+  const std::string prefix = set + "-";
+  if (fingerprint.size() != prefix.size() + 16 || fingerprint.rfind(prefix, 0) != 0) return false;
+  return fingerprint.find_first_not_of("0123456789abcdef", prefix.size()) == std::string::npos;
+}
+
 TEST(FeatureDefinitions, TheFingerprintNamesTheSetAndChangesWithItsParameters) {
   const FeatureParams defaults;
   const std::string paper = feature_fingerprint(FeatureSetKind::kPaper, defaults);
   const std::string extended = feature_fingerprint(FeatureSetKind::kExtended, defaults);
-  EXPECT_TRUE(std::regex_match(paper, std::regex("paper-[0-9a-f]{16}"))) << paper;
-  EXPECT_TRUE(std::regex_match(extended, std::regex("extended-[0-9a-f]{16}"))) << extended;
+  EXPECT_TRUE(is_fingerprint_of(paper, "paper")) << paper;
+  EXPECT_TRUE(is_fingerprint_of(extended, "extended")) << extended;
+  EXPECT_FALSE(is_fingerprint_of("paper-0123456789abcdeg", "paper"));
   EXPECT_EQ(paper, feature_fingerprint(FeatureSetKind::kPaper, defaults));
   FeatureParams faster = defaults;
   faster.tick_hz = 20.0;
