@@ -4,14 +4,10 @@
 #include <vector>
 
 #include "sim/nav/goal_manager.h"
+#include "tests/sim/nav/square_route.h"
 
 namespace faultbench::sim::nav {
 namespace {
-
-const std::vector<Pose2> kSquare = {{0.0, 0.0, 0.0},
-                                    {1.6, 0.0, std::numbers::pi / 2},
-                                    {1.6, 1.6, std::numbers::pi},
-                                    {0.0, 1.6, -std::numbers::pi / 2}};
 
 TEST(GoalManagerCommands, CancelPreemptsTheActiveGoalAndNothingIsRetried) {
   GoalManager manager(kSquare, GoalManagerConfig{});

@@ -1,4 +1,5 @@
 #include "sim/nav/goal_manager.h"
+#include "tests/sim/nav/square_route.h"
 
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -11,12 +12,6 @@
 
 namespace faultbench::sim::nav {
 namespace {
-
-// The 1.6 m square route, WP1..WP4, map frame.
-const std::vector<Pose2> kSquare = {{0.0, 0.0, 0.0},
-                                    {1.6, 0.0, std::numbers::pi / 2},
-                                    {1.6, 1.6, std::numbers::pi},
-                                    {0.0, 1.6, -std::numbers::pi / 2}};
 
 TEST(GoalManager, FirstUpdateSendsTheSecondWaypoint) {
   GoalManager manager(kSquare, GoalManagerConfig{});
