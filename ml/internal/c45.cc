@@ -253,11 +253,14 @@ SplitModel select_model(const Context& c, const std::vector<WeightedRow>& rows) 
   SplitModel model = std::move(cands[static_cast<std::size_t>(best)].model);
   add_with_unknown(c, &model.distribution, rows, static_cast<std::size_t>(best));
   if (model.numeric) {
-    // C4.5 puts the threshold on the largest training value not above the midpoint.
+    // C4.5 puts the threshold on the largest training value not above the midpoint. Weka
+    // compares with its 1e-6 tolerance there (Utils.gr); an exact comparison keeps two values
+    // closer than that from leaving the threshold below this node's left rows, which would send
+    // every row down one branch and recurse for ever.
     double point = -std::numeric_limits<double>::max();
     for (const auto& row : c.data.rows) {
       const double v = row[static_cast<std::size_t>(best)];
-      if (!is_missing(v) && gr(v, point) && sm_or_eq(v, model.split_point)) point = v;
+      if (!is_missing(v) && v > point && sm_or_eq(v, model.split_point)) point = v;
     }
     model.split_point = point;
   }

@@ -207,6 +207,21 @@ TEST(J48, TooFewInstancesGiveALeaf) {
   EXPECT_DOUBLE_EQ(d[0], 2.0 / 3.0);
 }
 
+// Two values 9e-16 apart (features averaged in another order): Weka's tolerant comparison would
+// put the threshold on the smaller one, below this node's left rows, and split nothing for ever.
+TEST(J48, ValuesCloserThanWekasToleranceStillSplit) {
+  J48 j48;
+  j48.train(
+      parse("@relation r\n@attribute y numeric\n@attribute x numeric\n@attribute c {A,B,C}\n@data\n"
+            "0,-0.030260419845581588,C\n0,-0.030260419845581588,C\n0,-0.030260419845581588,C\n"
+            "1,-0.030260419845580699,A\n1,-0.030260419845580699,A\n"
+            "1,-0.030190038681030096,B\n1,-0.030190038681030096,B\n1,-0.030190038681030096,B\n"));
+  EXPECT_EQ(j48.num_leaves(), 3u);
+  EXPECT_EQ(j48.predict({1, -0.030260419845580699, kMissing}), 0u);
+  EXPECT_EQ(j48.predict({1, -0.030190038681030096, kMissing}), 1u);
+  EXPECT_EQ(j48.predict({0, -0.030260419845581588, kMissing}), 2u);
+}
+
 TEST(J48, SavedModelPredictsIdentically) {
   const Dataset g = glass();
   J48 j48;
