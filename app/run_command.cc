@@ -79,6 +79,9 @@ void print_summary(const scenarios::RunSummary& s) {
   for (const auto& f : s.faults) {
     std::cout << "fault         " << f.type << " (" << f.label << ") onset "
               << (f.onset ? fixed(*f.onset, 3) + " s" : std::string("not reached"));
+    if (f.injected && (!f.onset || *f.onset != *f.injected)) {
+      std::cout << " (injected " << fixed(*f.injected, 3) << " s)";
+    }
     if (f.end) std::cout << ", ends " << fixed(*f.end, 3) << " s";
     std::cout << '\n';
   }

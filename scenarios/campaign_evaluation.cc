@@ -68,9 +68,16 @@ diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSumma
     if (f.type == sim::FaultType::kOdometryDrift && f.odometry_drift.side == sim::WheelSide::kRight)
       side = "right";
   }
-  return diagnosis::case_ground_truth(spec.name, faulty ? *summary.faults[0].onset : 0.0,
-                                      faulty ? summary.faults[0].end : std::nullopt, 0.0,
-                                      spec.mission.duration, side);
+  diagnosis::GroundTruth truth = diagnosis::case_ground_truth(
+      spec.name, faulty ? *summary.faults[0].onset : 0.0,
+      faulty ? summary.faults[0].end : std::nullopt, 0.0, spec.mission.duration, side);
+  // A fault that never acted (the run ended before the robot reached the obstacle) leaves a
+  // nominal run: nothing to detect, and every diagnosis in it a false alarm.
+  if (!faulty) {
+    truth.fault_class.clear();
+    truth.components.clear();
+  }
+  return truth;
 }
 
 EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, DiagnoserPanel& panel,

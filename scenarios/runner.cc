@@ -161,12 +161,13 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
                             {"label", std::string("AbNormal") + sim::fault_label(f.type)}};
     if (f.onset.lap) entry["onset_rule"] = "after lap " + std::to_string(*f.onset.lap);
     if (f.onset.time) entry["onset_rule"] = "at time";
-    if (faults[i].onset_ns()) {
-      entry["onset_ns"] = *faults[i].onset_ns();
-      entry["onset_s"] = seconds(*faults[i].onset_ns());
+    if (faults[i].effect_onset_ns()) {
+      entry["onset_ns"] = *faults[i].effect_onset_ns();
+      entry["onset_s"] = seconds(*faults[i].effect_onset_ns());
     } else {
       entry["onset_ns"] = nullptr;
     }
+    if (faults[i].onset_ns()) entry["injected_s"] = seconds(*faults[i].onset_ns());
     if (faults[i].end_ns()) entry["end_s"] = seconds(*faults[i].end_ns());
     if (f.intermittent_on)
       entry["intermittent"] = {{"on_s", *f.intermittent_on}, {"off_s", *f.intermittent_off}};
@@ -316,7 +317,8 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     FaultRecord r;
     r.type = sim::fault_type_name(f.spec().type);
     r.label = std::string("AbNormal") + sim::fault_label(f.spec().type);
-    if (f.onset_ns()) r.onset = seconds(*f.onset_ns());
+    if (f.effect_onset_ns()) r.onset = seconds(*f.effect_onset_ns());
+    if (f.onset_ns()) r.injected = seconds(*f.onset_ns());
     if (f.end_ns()) r.end = seconds(*f.end_ns());
     summary.faults.push_back(r);
   }

@@ -28,10 +28,13 @@ struct WaypointArrival {
 
 // A fault as it happened: the ground truth of the run.
 struct FaultRecord {
-  std::string type;             // lidar_loss, ...
-  std::string label;            // AbNormal<label> in the data sets: Flatyre, ...
-  std::optional<double> onset;  // s, absent if the run ended first
-  std::optional<double> end;    // s, absent when it lasts to the end
+  std::string type;   // lidar_loss, ...
+  std::string label;  // AbNormal<label> in the data sets: Flatyre, ...
+  // s, when the fault first acted on the robot (sim::ScheduledFault::effect_onset_ns): what a
+  // diagnosis is labelled and scored against. Absent if the run ended first.
+  std::optional<double> onset;
+  std::optional<double> injected;  // s, when the bench injected it; an obstacle acts later
+  std::optional<double> end;       // s, absent when it lasts to the end
 };
 
 // A supervisor's action and what it did to the mission, measured on the ground truth. Its span

@@ -52,6 +52,11 @@ ScheduledFault::ScheduledFault(FaultSpec spec) : spec_(std::move(spec)) {
   if (spec_.onset.time) onset_ns_ = std::llround(*spec_.onset.time * kNsPerS);
 }
 
+std::optional<std::int64_t> ScheduledFault::effect_onset_ns() const {
+  if (spec_.type == FaultType::kUnseenObstacle) return effect_onset_ns_;
+  return onset_ns_;
+}
+
 bool ScheduledFault::active(std::int64_t t_ns) const {
   if (!onset_ns_ || t_ns < *onset_ns_) return false;
   if (const auto end = end_ns(); end && t_ns >= *end) return false;

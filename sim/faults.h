@@ -86,6 +86,11 @@ class ScheduledFault {
   // The onset once known (ns of simulated time).
   std::optional<std::int64_t> onset_ns() const { return onset_ns_; }
   void set_onset(std::int64_t onset_ns) { onset_ns_ = onset_ns; }
+  // When the fault first acts on the robot (ns), the ground truth a diagnosis is scored and
+  // labelled against: the onset for every fault but the unseen obstacle, which acts from its
+  // first contact with the robot (the simulator sets it); absent until then.
+  std::optional<std::int64_t> effect_onset_ns() const;
+  void set_effect_onset(std::int64_t t_ns) { effect_onset_ns_ = t_ns; }
   // Whether the fault acts at time t (ns): after onset, within the duration, in an `on` phase.
   bool active(std::int64_t t_ns) const;
   // Seconds since onset at t (0 before onset).
@@ -96,6 +101,7 @@ class ScheduledFault {
  private:
   FaultSpec spec_;
   std::optional<std::int64_t> onset_ns_;
+  std::optional<std::int64_t> effect_onset_ns_;
 };
 
 }  // namespace faultbench::sim

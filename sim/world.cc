@@ -47,7 +47,7 @@ World::World(WorldSpec spec)
   X_BL_ = spec_.robot.X_RootL(spec_.params.lidar.frame);
   X_BI_ = spec_.robot.X_RootL(spec_.params.imu.frame);
   for (const FaultSpec& f : spec_.faults) faults_.emplace_back(f);
-  obstacle_dropped_.assign(faults_.size(), false);
+  obstacle_box_.assign(faults_.size(), std::nullopt);
   fault_wheel_.assign(faults_.size(), 0);
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     if (faults_[i].spec().type != FaultType::kDeflatedTyre) continue;
@@ -88,6 +88,7 @@ StepRecord World::step(const Inputs& inputs) {
                     velocity_mode ? inputs.cmd_drive.drivers[1] : 0.0, max_torque);
   scene_->step();
   time_ns_ += dt_ns_;
+  record_obstacle_contacts();
   update_truth_and_models(static_cast<double>(dt_ns_) / kNsPerS);
   StepRecord record;
   record.time_ns = time_ns_;
@@ -107,7 +108,7 @@ void World::apply_physical_faults() {
       scene_->set_wheel_radius_scale(wheel, 1.0 - p.radius_loss * progress);
       const double base = spec_.params.drive.rolling_resistance;
       scene_->set_rolling_resistance(wheel, base + (p.rolling_resistance - base) * progress);
-    } else if (f.spec().type == FaultType::kUnseenObstacle && active && !obstacle_dropped_[i]) {
+    } else if (f.spec().type == FaultType::kUnseenObstacle && active && !obstacle_box_[i]) {
       const UnseenObstacleParams& p = f.spec().unseen_obstacle;
       double x = p.x.value_or(0.0), y = p.y.value_or(0.0), yaw = p.yaw;
       if ((!p.x || !p.y) && spec_.waypoints.size() >= 2) {
@@ -125,8 +126,17 @@ void World::apply_physical_faults() {
       box.size = Eigen::Vector3d(p.size_x, p.size_y, p.size_z);
       box.mass = p.mass;
       box.friction = p.friction;
+      obstacle_box_[i] = scene_->dropped_box_count();
       scene_->drop_box(box);
-      obstacle_dropped_[i] = true;
+    }
+  }
+}
+
+void World::record_obstacle_contacts() {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    if (obstacle_box_[i] && !faults_[i].effect_onset_ns() &&
+        scene_->dropped_box_touches_robot(*obstacle_box_[i])) {
+      faults_[i].set_effect_onset(time_ns_);
     }
   }
 }

@@ -71,6 +71,8 @@ class World {
 
  private:
   void apply_physical_faults();
+  // Sets the effect onset of a dropped obstacle at its first contact with the robot.
+  void record_obstacle_contacts();
   void update_truth_and_models(double dt);
   void emit_sensors(StepRecord& record);
   void emit_feedback(StepRecord& record);
@@ -94,7 +96,7 @@ class World {
   std::unique_ptr<PowerModel> power_;
   std::array<DriveModel, 2> drives_;
   std::vector<ScheduledFault> faults_;
-  std::vector<bool> obstacle_dropped_;
+  std::vector<std::optional<std::size_t>> obstacle_box_;  // per fault: its dropped box
   std::vector<std::size_t> fault_wheel_;  // per fault: the wheel a deflated tyre acts on
   base::Rng lidar_fault_rng_;
   TruthState truth_;

@@ -4,6 +4,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -348,9 +349,12 @@ void BulletScene::drop_box(const DroppedBox& box) {
   btRigidBody* body = impl_->add_body(box.mass, I.diagonal(), impl_->own(std::move(shape)),
                                       box.X_WO, box.friction, kGroupEnvironment);
   impl_->dropped.push_back(body);
+  dropped_touching_.push_back(false);
 }
 
 std::size_t BulletScene::dropped_box_count() const { return impl_->dropped.size(); }
+
+bool BulletScene::dropped_box_touches_robot(std::size_t i) const { return dropped_touching_.at(i); }
 
 Eigen::Isometry3d BulletScene::dropped_box_pose(std::size_t i) const {
   return to_eigen(impl_->dropped.at(i)->getWorldTransform());
@@ -381,6 +385,20 @@ void BulletScene::read_state() {
                w.cross(base_.X_WB.translation() - X_WC.translation());
 
   for (auto& state : wheels_) state.normal_force = 0.0;
+  std::fill(dropped_touching_.begin(), dropped_touching_.end(), false);
+  auto is_robot = [&s](const btCollisionObject* o) {
+    return o == s.chassis || std::any_of(s.wheels.begin(), s.wheels.end(),
+                                         [o](const auto& w) { return o == w->body; });
+  };
+  // A dropped box touches the robot when a contact between them carried an impulse.
+  auto mark_dropped_contact = [&](const btPersistentManifold& manifold) {
+    const btCollisionObject* a = manifold.getBody0();
+    const btCollisionObject* b = manifold.getBody1();
+    for (std::size_t i = 0; i < s.dropped.size(); ++i) {
+      const btCollisionObject* box = s.dropped[i];
+      if ((a == box && is_robot(b)) || (b == box && is_robot(a))) dropped_touching_[i] = true;
+    }
+  };
   const int manifolds = s.dispatcher.getNumManifolds();
   for (int m = 0; m < manifolds; ++m) {
     const btPersistentManifold* manifold = s.dispatcher.getManifoldByIndexInternal(m);
@@ -394,6 +412,7 @@ void BulletScene::read_state() {
         wheels_[i].normal_force += impulse / dt_;
       }
     }
+    if (impulse > 0.0 && !s.dropped.empty()) mark_dropped_contact(*manifold);
   }
 
   for (std::size_t i = 0; i < s.wheels.size(); ++i) {

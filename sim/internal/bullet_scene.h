@@ -54,6 +54,8 @@ class BulletScene {
   // Pose of a dropped box (world frame), by index of drop order.
   Eigen::Isometry3d dropped_box_pose(std::size_t i) const;
   std::size_t dropped_box_count() const;
+  // Whether dropped box i pressed on the robot (chassis or a wheel) during the last step.
+  bool dropped_box_touches_robot(std::size_t i) const;
   // The distance (m) along the ray from `from` to `to` (world frame) to the first surface that
   // is not part of the robot, or +inf when nothing is hit.
   double cast_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
@@ -69,6 +71,7 @@ class BulletScene {
   double dt_ = 0.002;
   BaseState base_;
   std::vector<WheelTruth> wheels_;
+  std::vector<bool> dropped_touching_;  // per dropped box, from the last step's contacts
 };
 
 }  // namespace faultbench::sim::internal

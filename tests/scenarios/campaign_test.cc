@@ -12,7 +12,9 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "scenarios/campaign_evaluation.h"
 #include "scenarios/campaign_training.h"
+#include "scenarios/scenario_loader.h"
 
 namespace faultbench::scenarios {
 namespace {
@@ -40,6 +42,23 @@ TEST(Campaign, TheReferenceCampaignLoads) {
   const auto runs = campaign_runs(c, c.evaluation);
   EXPECT_EQ(runs.size(),
             c.scenarios.size() * c.evaluation.seeds.size() * c.evaluation.onsets.size());
+}
+
+// A fault that acted is scored from when it acted; one that never did (the obstacle the robot
+// never reached) leaves a nominal run, where any diagnosis is a false alarm.
+TEST(CampaignEvaluation, AFaultThatNeverActedLeavesANominalRun) {
+  const ScenarioSpec spec = load_scenario(kDir + "/unseenObstacle_jackal.yaml");
+  RunSummary summary;
+  summary.faults.push_back({"unseen_obstacle", "AbNormalUnseenObstacle", 38.6, 36.1, {}});
+  const diagnosis::GroundTruth acted = run_ground_truth(spec, summary);
+  EXPECT_EQ(acted.fault_class, "AbNormalUnseenObstacle");
+  EXPECT_DOUBLE_EQ(acted.onset_s, 38.6);
+  EXPECT_DOUBLE_EQ(acted.nominal_s(), 38.6);
+  summary.faults[0].onset.reset();
+  const diagnosis::GroundTruth never = run_ground_truth(spec, summary);
+  EXPECT_FALSE(never.faulty());
+  EXPECT_TRUE(never.components.empty());
+  EXPECT_DOUBLE_EQ(never.nominal_s(), spec.mission.duration);
 }
 
 TEST(Campaign, DefaultsAndRunsInOrder) {

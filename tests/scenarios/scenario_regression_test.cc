@@ -149,7 +149,22 @@ TEST(UnseenObstacleScenario, RobotStallsAtTheObstacleWithWheelsTurningAndGoalsAb
   ASSERT_FALSE(run.truth.empty());
   const auto& last = run.truth.back().msg;
   ASSERT_EQ(last.X_WO.size(), 1u);
-  // Stuck against the bag (mid-way between WP4 and WP1) for the rest of the run.
+  // The fault acts from the robot's first contact with the bag, a few seconds after it landed
+  // on the leg ahead: there the robot touches it (half the chassis plus half the bag apart).
+  ASSERT_EQ(run.summary.faults.size(), 1u);
+  ASSERT_TRUE(run.summary.faults[0].injected.has_value());
+  const double injected = *run.summary.faults[0].injected;
+  EXPECT_GT(onset, injected + 0.5);
+  EXPECT_LT(onset, injected + 5.0);
+  const auto at_contact = std::find_if(run.truth.begin(), run.truth.end(),
+                                       [onset](const auto& s) { return s.t >= onset; });
+  ASSERT_NE(at_contact, run.truth.end());
+  ASSERT_EQ(at_contact->msg.X_WO.size(), 1u);
+  const Eigen::Vector3d robot = at_contact->msg.X_WB.translation();
+  const Eigen::Vector3d bag = at_contact->msg.X_WO[0].translation();
+  EXPECT_LT(std::hypot(robot.x() - bag.x(), robot.y() - bag.y()), 0.45);
+  EXPECT_GT(std::hypot(robot.x() - bag.x(), robot.y() - bag.y()), 0.2);
+  // Stuck against the bag (mid-way between WP1 and WP2) for the rest of the run.
   const Eigen::Vector3d p = last.X_WB.translation(), o = last.X_WO[0].translation();
   EXPECT_LT(std::hypot(p.x() - o.x(), p.y() - o.y()), 0.6);
   EXPECT_LT(last.v_WB.head<2>().norm(), 0.05);

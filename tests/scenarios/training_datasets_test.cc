@@ -166,7 +166,8 @@ TEST_F(TwoScenarios, GroupedDataSetsSplitEightyTwentyAndLoadBackFromArff) {
 }
 
 // The seven reference scenarios, 6 s each with the fault at 3 s: each faulty run's rows carry its
-// own case's label from the onset on, the baselines none.
+// own case's label from the onset on, the baselines none. The obstacle lands behind the robot
+// here, so it never acts and its rows stay Normal: labels follow what the fault did.
 TEST(ReferenceDatasets, TheSevenScenariosGiveTheirOwnLabels) {
   DatasetRunOptions options;
   options.seed = 3;
@@ -193,8 +194,9 @@ TEST(ReferenceDatasets, TheSevenScenariosGiveTheirOwnLabels) {
       EXPECT_EQ(run.seed, 3u);
       EXPECT_EQ(run.kind, kind);
       ASSERT_EQ(run.rows.size(), 60u) << run.scenario;
+      const bool acts = run.scenario != "unseenObstacle_jackal";
       for (std::size_t r = 0; r < run.rows.size(); ++r) {
-        const bool after = run.rows[r].time_ns >= 3'000'000'000;
+        const bool after = acts && run.rows[r].time_ns >= 3'000'000'000;
         EXPECT_EQ(run.labels[r], after ? expected.at(run.scenario) : diagnosis::kNormal)
             << run.scenario << " row " << r;
       }
