@@ -265,10 +265,15 @@ const std::vector<FeatureSpec>& extended_only_specs() {
 }
 
 std::vector<FeatureSpec> specs_of(FeatureSetKind kind) {
-  std::vector<FeatureSpec> out = paper_specs();
-  if (kind == FeatureSetKind::kExtended) {
-    out.insert(out.end(), extended_only_specs().begin(), extended_only_specs().end());
+  if (kind == FeatureSetKind::kPaper) return paper_specs();
+  // The extended set leaves out the pose: it says where the robot is on the route, not how it
+  // is, and a tree that splits on it learns the training runs' places instead of their faults.
+  std::vector<FeatureSpec> out;
+  for (const FeatureSpec& s : paper_specs()) {
+    const std::string name = s.name;
+    if (name != "odom_x" && name != "odom_y" && name != "odom_yaw") out.push_back(s);
   }
+  out.insert(out.end(), extended_only_specs().begin(), extended_only_specs().end());
   return out;
 }
 

@@ -68,7 +68,7 @@ struct Harness {
 
 }  // namespace
 
-TEST(FeatureDefinitions, ThePaperSetIsTheThreeTopicsAndTheExtendedSetBeginsWithIt) {
+TEST(FeatureDefinitions, ThePaperSetIsTheThreeTopicsAndTheExtendedSetBeginsWithItsNonPoseFeatures) {
   const auto paper = feature_definitions(FeatureSetKind::kPaper);
   const auto extended = feature_definitions(FeatureSetKind::kExtended);
   std::vector<std::string> names;
@@ -83,9 +83,17 @@ TEST(FeatureDefinitions, ThePaperSetIsTheThreeTopicsAndTheExtendedSetBeginsWithI
   EXPECT_FALSE(feature_topics(FeatureSetKind::kExtended).count(topics::kGroundTruth));
   ASSERT_GT(extended.size(), paper.size() + 20);
   std::set<std::string> unique;
+  // The extended set begins with the paper's features but its pose, which says where the robot
+  // is rather than how it is.
+  std::vector<std::string> paper_but_pose;
+  for (const auto& d : paper) {
+    if (d.name != "odom_x" && d.name != "odom_y" && d.name != "odom_yaw") {
+      paper_but_pose.push_back(d.name);
+    }
+  }
   for (std::size_t i = 0; i < extended.size(); ++i) {
-    if (i < paper.size()) {
-      EXPECT_EQ(extended[i].name, paper[i].name);
+    if (i < paper_but_pose.size()) {
+      EXPECT_EQ(extended[i].name, paper_but_pose[i]);
     }
     EXPECT_FALSE(extended[i].unit.empty()) << extended[i].name;
     EXPECT_FALSE(extended[i].meaning.empty()) << extended[i].name;

@@ -62,7 +62,7 @@ scenarios::DatasetRunOptions run_options(std::uint64_t seed) {
   return options;
 }
 
-// The model: J48 on the training rows of the seven scenarios over two seeds, its rules written
+// The model: J48 on the training rows of the seven scenarios over four seeds, its rules written
 // as tree_rules.ttl next to the shipped ontology files. Made once per process, in a test body.
 struct Model {
   std::string dir;
@@ -77,7 +77,7 @@ const Model& model() {
     fs::remove_all(out.dir);
     fs::create_directories(out.dir);
     std::vector<LabelledRun> runs;
-    for (std::uint64_t seed : {1u, 2u}) {
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
       auto sets = scenarios::build_reference_datasets(source("scenarios"), run_options(seed));
       for (LabelledRun& r : sets.at(kKind)) runs.push_back(std::move(r));
     }
