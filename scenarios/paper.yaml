@@ -1,4 +1,4 @@
-# The reference campaign (Experiment Two, automated): the seven scenarios, trained on two seeds
+# The reference campaign (Experiment Two, automated): the seven scenarios, trained on four seeds
 # with the fault at two onsets, evaluated on two held-out seeds with the scenario files' own onset
 # (after lap 2, about 36 s). Sized so `faultbench campaign scenarios/paper.yaml` trains and
 # evaluates in under 2 minutes on a 2-core machine (docs/performance.md).
@@ -7,7 +7,7 @@ scenarios: [baseline_jackal, weightedbaseline_jackal, lidarIntercept_jackal, imu
             odomDrift_jackal, flatyre_jackal, unseenObstacle_jackal]
 duration: 60                 # s of simulated time per mission
 training:
-  seeds: [1, 2]
+  seeds: [1, 2, 3, 4]
   onsets:                    # the fault at these times, so the learner never sees one onset only
     - {lap: 1}
     - {time: 30}

@@ -116,24 +116,19 @@ TEST_P(FaultDetection, TwoTierDetectsAndIsolatesWithinTheBound) {
 
 // The bounds are the issue's targets with no slack (they are targets for the median; a single run
 // meeting them is the regression asserted here). Measured on seed 201: lidar and IMU 0.05 s,
-// deflated tyre 0.45 s, unseen obstacle 0.85 s.
+// odometry drift 1.15 s, deflated tyre 1.85 s, unseen obstacle 0.12 s from its first contact.
 INSTANTIATE_TEST_SUITE_P(HeldOutSeed, FaultDetection,
                          ::testing::Values(FaultCase{"lidarIntercept_jackal", 1.0},
                                            FaultCase{"imuIntercept_jackal", 1.0},
+                                           FaultCase{"odomDrift_jackal", 3.0},
                                            FaultCase{"flatyre_jackal", 3.0},
                                            FaultCase{"unseenObstacle_jackal", 3.0}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
-// Not met yet (docs/performance.md#the-reference-campaign-issue-5): on seed 201 the model of this
-// fixture misses odometry drift (two_tier diagnoses a deflated tyre). Run with
-// --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotMetYet, FaultDetection,
-                         ::testing::Values(FaultCase{"odomDrift_jackal", 3.0}),
-                         [](const auto& info) { return std::string(info.param.scenario); });
-
 // Not met yet (docs/performance.md#the-reference-campaign-issue-5): over the 300 s
-// baseline_jackal mission two_tier raised 9 false alarms (108 per hour; the issue's target is at
-// most 1 per hour), Normal rows taken for a deflated tyre by the ML tier.
+// baseline_jackal mission two_tier raised 29 false alarms and 25 over weightedbaseline_jackal
+// (348 and 300 per hour; the issue's target is at most 1 per hour), Normal rows taken for a
+// deflated tyre by the ML tier.
 TEST_F(DiagnosisRegression, DISABLED_TheTwoBaselinesGiveNoFalseAlarmOverAFullMission) {
   for (const char* scenario : {"baseline_jackal", "weightedbaseline_jackal"}) {
     const EvaluatedRun run = held_out(scenario, std::nullopt);  // the file's 300 s
