@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "diagnosis/fault_rules.h"
 #include "diagnosis/model_directory.h"
+#include "diagnosis/nominal_envelope.h"
 #include "ml/j48.h"
 #include "scenarios/campaign_training.h"
 
@@ -67,18 +68,12 @@ void train_model_directory(const scenarios::CampaignSpec& campaign, const std::s
             << " s wall; " << outcome.table2.size() << " models trained in "
             << outcome.train_seconds << " s wall\n";
   std::cout << scenarios::table2_text(outcome.table2);
-  // The tree rules from the online feature set's J48, after the ontology and the expert rules.
+  // The rules learnt from the online feature set's training rows: the J48 tree's and the
+  // nominal envelopes', after the shipped ontology and expert rules.
   const auto* tree = dynamic_cast<const ml::J48*>(outcome.bundle.classifiers.at("j48").get());
-  const fs::path tree_rules = scratch.path / "ontology" / "tree_rules.ttl";
-  {
-    std::ofstream out(tree_rules);
-    out << diagnosis::tree_rules_turtle(*tree, outcome.bundle.feature_set);
-    out.close();
-    if (!out) throw base::InputError(tree_rules.string() + ": cannot write the file");
-  }
-  outcome.bundle.ontology_files = {
-      FAULTBENCH_ONTOLOGY_DIR "/jackal.ttl", FAULTBENCH_ONTOLOGY_DIR "/jackal_features.ttl",
-      FAULTBENCH_ONTOLOGY_DIR "/expert_rules.ttl", tree_rules.string()};
+  outcome.bundle.ontology_files = diagnosis::write_learned_ontology(
+      *tree, outcome.datasets.at(outcome.bundle.feature_set).train, outcome.bundle.feature_set,
+      FAULTBENCH_ONTOLOGY_DIR, (scratch.path / "ontology").string());
   diagnosis::save_model_bundle(outcome.bundle, model_dir);
   fs::rename(scratch.path / "datasets", fs::path(model_dir) / "datasets", ec);
   if (ec)
@@ -86,7 +81,8 @@ void train_model_directory(const scenarios::CampaignSpec& campaign, const std::s
                            "/datasets: cannot move the data sets into place: " + ec.message());
   std::cout << "tree rules    "
             << diagnosis::tree_rules_protege(*tree, outcome.bundle.feature_set).size()
-            << " SWRL rules from the J48 tree (ontology/tree_rules.ttl)\n";
+            << " SWRL rules from the J48 tree (ontology/tree_rules.ttl), symptom rules from the "
+               "nominal envelopes (ontology/envelope_rules.ttl)\n";
   std::cout << "model         " << model_dir << " (" << outcome.bundle.chosen_algorithm << " on "
             << diagnosis::feature_set_name(outcome.bundle.feature_set) << " features, "
             << outcome.bundle.fingerprint << ")\n";

@@ -12,6 +12,7 @@ add_library(faultbench_diagnosis
   glass_ontology.cc
   kb_scale.cc
   model_directory.cc
+  nominal_envelope.cc
   results.cc
   results_database.cc
   ros_baseline.cc

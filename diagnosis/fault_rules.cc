@@ -11,9 +11,7 @@
 
 namespace faultbench::diagnosis {
 
-namespace {
-
-std::vector<kb::Prefix> rule_prefixes() {
+std::vector<kb::Prefix> fault_rule_prefixes() {
   return {{"jackal", kJackalNs},
           {"var", kTreeRuleVariableNs},
           {"swrl", kb::kSwrl},
@@ -23,6 +21,8 @@ std::vector<kb::Prefix> rule_prefixes() {
           {"rdfs", "http://www.w3.org/2000/01/rdf-schema#"},
           {"xsd", "http://www.w3.org/2001/XMLSchema#"}};
 }
+
+namespace {
 
 // The tree's paths, refused when they leave the feature set's vocabulary or the row labels.
 std::vector<kb::DecisionPath> checked_paths(const ml::J48& tree, FeatureSetKind kind) {
@@ -80,7 +80,8 @@ std::string tree_rules_turtle(const ml::J48& tree, FeatureSetKind kind) {
   out << "# SWRL rules generated from the J48 tree of the " << feature_set_name(kind)
       << " feature set (" << rules.size()
       << " leaves): each tests a tick's features and concludes its row class.\n";
-  out << kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle, rule_prefixes());
+  out << kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle,
+                              fault_rule_prefixes());
   return out.str();
 }
 

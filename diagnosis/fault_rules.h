@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "diagnosis/features.h"
+#include "kb/rdf_io.h"
 #include "kb/store.h"
 #include "kb/swrl.h"
 #include "kb/tree_rules.h"
@@ -38,6 +39,10 @@ std::vector<kb::SwrlRule> fault_rules(kb::Store& store, const ml::J48& tree, Fea
 // The rules as Turtle (tree_rules.ttl of a model directory): the swrl:Imp nodes, written by
 // kb/swrl.h as Protégé writes them, after the prefixes jackal, swrl, swrlb, swrla, rdfs, xsd.
 std::string tree_rules_turtle(const ml::J48& tree, FeatureSetKind kind);
+
+// The prefixes the generated rule files are written with: jackal, var, swrl, swrlb, swrla, rdf,
+// rdfs, xsd.
+std::vector<kb::Prefix> fault_rule_prefixes();
 
 // The rules in Protégé's syntax, one line each: `tree_rule_1: has_feature_imu_age_s(?x, ?a) ^
 // swrlb:greaterThan(?a, 0.35) -> AbNormalImuIntercept(?x)`.

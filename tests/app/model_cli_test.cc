@@ -81,6 +81,7 @@ TEST_F(ModelCli, TrainWritesTheModelDirectoryAndDiagnoseUsesIt) {
   EXPECT_TRUE(fs::exists(*root_ / "model" / "manifest.json"));
   EXPECT_TRUE(fs::exists(*root_ / "model" / "models" / "j48.model"));
   EXPECT_TRUE(fs::exists(*root_ / "model" / "ontology" / "tree_rules.ttl"));
+  EXPECT_TRUE(fs::exists(*root_ / "model" / "ontology" / "envelope_rules.ttl"));
   EXPECT_TRUE(fs::exists(*root_ / "model" / "datasets" / "extended-train.arff"));
   EXPECT_TRUE(fs::exists(*root_ / "model" / "datasets" / "paper-test.csv"));
   const Result r = faultbench("diagnose " + (*root_ / "recorded").string() + " --model " +

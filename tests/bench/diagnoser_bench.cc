@@ -22,6 +22,7 @@
 
 #include "diagnosis/dataset.h"
 #include "diagnosis/fault_rules.h"
+#include "diagnosis/nominal_envelope.h"
 #include "diagnosis/two_tier_diagnoser.h"
 #include "ml/j48.h"
 #include "scenarios/scenario_loader.h"
@@ -68,17 +69,15 @@ Fixture make_fixture(ModelSize size) {
   }
   {
     auto tree = std::make_unique<ml::J48>();
-    tree->train(diagnosis::group_runs(runs).train);
+    const ml::Dataset train = diagnosis::group_runs(runs).train;
+    tree->train(train);
     out.tree_leaves = tree->num_leaves();
-    const std::string tree_file = dir + "/tree_rules.ttl";
-    std::ofstream(tree_file) << diagnosis::tree_rules_turtle(*tree, kKind);
+    out.bundle.ontology_files =
+        diagnosis::write_learned_ontology(*tree, train, kKind, source("kb/ontologies"), dir);
     out.bundle.feature_set = kKind;
     out.bundle.fingerprint = diagnosis::feature_fingerprint(kKind, out.bundle.feature_params);
     out.bundle.class_names = diagnosis::dataset_class_labels();
     out.bundle.classifiers["j48"] = std::move(tree);
-    out.bundle.ontology_files = {source("kb/ontologies/jackal.ttl"),
-                                 source("kb/ontologies/jackal_features.ttl"),
-                                 source("kb/ontologies/expert_rules.ttl"), tree_file};
     scenarios::DatasetRunOptions options;
     options.seed = 7;
     options.duration = 60.0;

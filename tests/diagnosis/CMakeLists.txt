@@ -21,6 +21,8 @@ if(FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_glass_files.sh $<TARGET_FILE:faultbench>
       ${FAULTBENCH_ROOT}/ml/data/glass.arff ${CMAKE_CURRENT_BINARY_DIR}/owlapi_check)
 endif()
+faultbench_add_test(diagnosis_nominal_envelope_test SOURCES nominal_envelope_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_features_test SOURCES features_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc

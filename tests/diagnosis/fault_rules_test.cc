@@ -184,7 +184,7 @@ TEST(ExpertRules, LoadWithNoUnknownBuiltInEachLabelledAndCommented) {
   for (const char* needed :
        {"return_on_persistent_flat_tyre", "intermittent_fault", "quiet_since_fault_carries_on",
         "lidar_stale_while_others_agree", "continue_through_imu_interruption", "imu_drift",
-        "faulty_component", "ml_agrees_with_tree"}) {
+        "faulty_component", "ml_backed_by_symptom"}) {
     EXPECT_TRUE(labels.count(needed)) << needed;
   }
   kb::Reasoner reasoner(store);

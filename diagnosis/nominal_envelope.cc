@@ -1,0 +1,148 @@
+#include "diagnosis/nominal_envelope.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <tuple>
+
+#include "base/error.h"
+#include "diagnosis/diagnosis_event.h"
+#include "diagnosis/fault_rules.h"
+#include "kb/rdf_io.h"
+#include "kb/tree_rules.h"
+
+namespace faultbench::diagnosis {
+
+namespace {
+
+std::string jackal(const char* local) { return std::string(kJackalNs).append(local); }
+
+}  // namespace
+
+std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train) {
+  const auto normal = train.class_attribute().index_of(kNormal);
+  if (!normal) throw base::InputError("nominal envelopes: the class has no Normal value");
+  std::vector<NominalEnvelope> out;
+  bool any_normal = false;
+  for (std::size_t a = 0; a < train.num_attributes(); ++a) {
+    if (a == train.class_index || !train.attributes[a].is_numeric()) continue;
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    for (std::size_t r = 0; r < train.num_rows(); ++r) {
+      if (train.class_of(r) != static_cast<int>(*normal)) continue;
+      any_normal = true;
+      const double v = train.rows[r][a];
+      if (!std::isfinite(v)) continue;
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+    if (low <= high) out.push_back({train.attributes[a].name, low, high});
+  }
+  if (!any_normal) throw base::InputError("nominal envelopes: no training row is Normal");
+  return out;
+}
+
+std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph) {
+  const kb::TermId shows = store.intern(kb::Term::iri(jackal("shows_in_feature")));
+  std::vector<FeatureSymptom> out;
+  for (const kb::Triple& t : store.match(graph, {kb::kAnyTerm, shows, kb::kAnyTerm})) {
+    const kb::Term& mode = store.dictionary().term(t.s);
+    const kb::Term& feature = store.dictionary().term(t.o);
+    if (mode.is_literal() || !feature.is_literal()) continue;
+    out.push_back({mode.value, feature.value});
+  }
+  std::sort(out.begin(), out.end(), [](const FeatureSymptom& a, const FeatureSymptom& b) {
+    return std::tie(a.feature, a.fault_mode) < std::tie(b.feature, b.fault_mode);
+  });
+  return out;
+}
+
+std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
+                                         const std::vector<NominalEnvelope>& envelopes,
+                                         const std::vector<FeatureSymptom>& symptoms) {
+  const kb::TermId suggests = store.intern(kb::Term::iri(jackal("symptom_suggests_fault")));
+  std::vector<kb::SwrlRule> rules;
+  for (const FeatureSymptom& s : symptoms) {
+    const auto e = std::find_if(envelopes.begin(), envelopes.end(),
+                                [&s](const NominalEnvelope& n) { return n.feature == s.feature; });
+    if (e == envelopes.end()) continue;
+    const kb::TermId property = store.intern(kb::Term::iri(feature_property_iri(s.feature)));
+    const kb::TermId mode = store.intern(kb::Term::iri(s.fault_mode));
+    for (const bool above : {true, false}) {
+      kb::SwrlRule out;
+      out.label = std::string("envelope_")
+                      .append(kb::iri_safe_name(s.feature))
+                      .append(above ? "_above_" : "_below_")
+                      .append(kb::local_name(s.fault_mode));
+      out.comment = std::string(s.feature)
+                        .append(above ? " above " : " below ")
+                        .append(kb::number_literal(above ? e->high : e->low, kb::kXsdDouble).value)
+                        .append(", which no Normal training row reached: a symptom of ")
+                        .append(kb::local_name(s.fault_mode));
+      kb::DatalogRule& rule = out.rule;
+      rule.name = out.label;
+      rule.variable_names = {"t", "v"};
+      rule.body.push_back(
+          {kb::RuleTerm::var(0), kb::RuleTerm::term(property), kb::RuleTerm::var(1)});
+      const kb::TermId limit =
+          store.intern(kb::number_literal(above ? e->high : e->low, kb::kXsdDouble));
+      rule.builtins.push_back({above ? kb::Builtin::kGreaterThan : kb::Builtin::kLessThan,
+                               {kb::RuleTerm::var(1), kb::RuleTerm::term(limit)}});
+      rule.head.push_back(
+          {kb::RuleTerm::var(0), kb::RuleTerm::term(suggests), kb::RuleTerm::term(mode)});
+      kb::validate_rule(rule);
+      rules.push_back(std::move(out));
+    }
+  }
+  return rules;
+}
+
+std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
+                                  const std::string& jackal_ontology) {
+  kb::Store ontology;
+  kb::read_rdf_file(ontology, kb::Graph::kAsserted, jackal_ontology);
+  const std::vector<FeatureSymptom> symptoms = feature_symptoms(ontology, kb::Graph::kAsserted);
+  kb::Store store;
+  const std::vector<kb::SwrlRule> rules = envelope_rules(store, envelopes, symptoms);
+  if (rules.empty()) {
+    throw base::InputError(jackal_ontology +
+                           ": no jackal:shows_in_feature names a feature of the envelopes");
+  }
+  kb::write_swrl_rules(store, kb::Graph::kAsserted, rules, kTreeRuleVariableNs);
+  std::ostringstream out;
+  out << "# SWRL rules generated from the nominal envelopes of the training data (" << rules.size()
+      << " rules): a tick's feature outside the range it took on every Normal training row is a\n"
+      << "# symptom of the fault modes jackal:shows_in_feature names for it ("
+      << std::filesystem::path(jackal_ontology).filename().string() << ").\n";
+  out << kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle,
+                              fault_rule_prefixes());
+  return out.str();
+}
+
+namespace {
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) throw base::InputError(path + ": cannot write the file");
+}
+
+}  // namespace
+
+std::vector<std::string> write_learned_ontology(const ml::J48& tree, const ml::Dataset& train,
+                                                FeatureSetKind kind, const std::string& shipped_dir,
+                                                const std::string& out_dir) {
+  const std::string jackal_ontology = shipped_dir + "/jackal.ttl";
+  const std::string tree_rules = out_dir + "/tree_rules.ttl";
+  const std::string envelope_file = out_dir + "/envelope_rules.ttl";
+  write_file(tree_rules, tree_rules_turtle(tree, kind));
+  write_file(envelope_file, envelope_rules_turtle(nominal_envelopes(train), jackal_ontology));
+  return {jackal_ontology, shipped_dir + "/jackal_features.ttl", shipped_dir + "/expert_rules.ttl",
+          tree_rules, envelope_file};
+}
+
+}  // namespace faultbench::diagnosis

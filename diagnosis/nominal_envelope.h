@@ -1,0 +1,60 @@
+#pragma once
+// Nominal envelopes: the range each feature took over the Normal rows of the training data, and
+// the SWRL rules that make a tick outside that range an expert symptom of the fault modes the
+// Jackal ontology says show in the feature (jackal:shows_in_feature). The knowledge tier then
+// confirms a fault only when a learned suggestion (the ML tier's class, or the tree's) meets a
+// symptom of it: a feature doing what no fault-free training run did (docs/diagnosis.md).
+
+#include <string>
+#include <vector>
+
+#include "diagnosis/features.h"
+#include "kb/store.h"
+#include "kb/swrl.h"
+#include "ml/dataset.h"
+#include "ml/j48.h"
+
+namespace faultbench::diagnosis {
+
+struct NominalEnvelope {
+  std::string feature;  // a feature name (diagnosis/features.h)
+  double low = 0.0;     // the smallest value on a Normal training row
+  double high = 0.0;    // the largest
+};
+
+// The envelope of every numeric attribute of `train` that has a finite value on some row of
+// class diagnosis::kNormal, in attribute order. Missing and infinite values are skipped. Throws
+// base::InputError when the class has no Normal value or no row is Normal.
+std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train);
+
+// A fault mode of the ontology and a feature it shows in.
+struct FeatureSymptom {
+  std::string fault_mode;  // the fault mode's IRI
+  std::string feature;     // the feature name
+};
+
+// Every (fault mode, jackal:shows_in_feature value) of `graph` in `store`, sorted.
+std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph);
+
+// Two rules per symptom whose feature has an envelope, one per side: a tick's value above the
+// envelope's high (below its low) suggests the fault mode (jackal:symptom_suggests_fault).
+// Labels read `envelope_<feature>_above_<fault>` and `..._below_...`.
+std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
+                                         const std::vector<NominalEnvelope>& envelopes,
+                                         const std::vector<FeatureSymptom>& symptoms);
+
+// The rules as Turtle (envelope_rules.ttl of a model directory), the symptoms read from the
+// ontology file `jackal_ontology` (kb/ontologies/jackal.ttl). Throws base::InputError when it
+// cannot be read or names no symptom of any enveloped feature.
+std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
+                                  const std::string& jackal_ontology);
+
+// The ontology files of an online model, in load order: jackal.ttl, jackal_features.ttl and
+// expert_rules.ttl from `shipped_dir` (kb/ontologies), then the rules learnt from the training
+// rows `train`, written into `out_dir`: tree_rules.ttl (the J48 tree) and envelope_rules.ttl
+// (their nominal envelopes). Throws base::InputError when a file cannot be read or written.
+std::vector<std::string> write_learned_ontology(const ml::J48& tree, const ml::Dataset& train,
+                                                FeatureSetKind kind, const std::string& shipped_dir,
+                                                const std::string& out_dir);
+
+}  // namespace faultbench::diagnosis

@@ -1,0 +1,132 @@
+// Nominal envelopes and their symptom rules: the range is the Normal rows' alone, a tick outside
+// it on either side suggests exactly the fault modes the ontology names for the feature, and the
+// shipped ontology names only features the extended set has.
+#include "diagnosis/nominal_envelope.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "base/error.h"
+#include "diagnosis/fault_rules.h"
+#include "diagnosis/features.h"
+#include "kb/rdf_io.h"
+#include "kb/reasoner.h"
+#include "ml/arff.h"
+
+namespace faultbench::diagnosis {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kJackal = FAULTBENCH_SOURCE_DIR "/kb/ontologies/jackal.ttl";
+
+ml::Dataset rows(const std::string& data) {
+  std::istringstream in(
+      "@relation r\n@attribute odom_vx numeric\n@attribute imu_age_s numeric\n"
+      "@attribute class {Normal,AbNormalOdomDrift}\n@data\n" +
+      data);
+  return ml::parse_arff(in, "rows.arff");
+}
+
+TEST(NominalEnvelope, IsTheRangeOfTheNormalRowsAlone) {
+  const auto envelopes =
+      nominal_envelopes(rows("0.1,?,Normal\n0.5,0.02,Normal\n-0.2,0.04,Normal\n"
+                             "0.9,7.0,AbNormalOdomDrift\n"));
+  ASSERT_EQ(envelopes.size(), 2u);
+  EXPECT_EQ(envelopes[0].feature, "odom_vx");
+  EXPECT_DOUBLE_EQ(envelopes[0].low, -0.2);
+  EXPECT_DOUBLE_EQ(envelopes[0].high, 0.5);  // not the drifting row's 0.9
+  EXPECT_EQ(envelopes[1].feature, "imu_age_s");
+  EXPECT_DOUBLE_EQ(envelopes[1].low, 0.02);  // the missing value is skipped
+  EXPECT_DOUBLE_EQ(envelopes[1].high, 0.04);
+  EXPECT_THROW(nominal_envelopes(rows("0.9,7.0,AbNormalOdomDrift\n")), base::InputError);
+}
+
+TEST(NominalEnvelope, TheShippedOntologyNamesOnlyExtendedFeaturesForEveryFault) {
+  kb::Store store;
+  kb::read_rdf_file(store, kb::Graph::kAsserted, kJackal);
+  std::set<std::string> features;
+  for (const FeatureDefinition& d : feature_definitions(FeatureSetKind::kExtended)) {
+    features.insert(d.name);
+  }
+  std::set<std::string> modes;
+  for (const FeatureSymptom& s : feature_symptoms(store, kb::Graph::kAsserted)) {
+    EXPECT_TRUE(features.count(s.feature)) << s.feature << " is not an extended feature";
+    modes.insert(kb::local_name(s.fault_mode));
+  }
+  EXPECT_EQ(modes, (std::set<std::string>{"deflated_front_right_tyre", "imu_loss", "lidar_loss",
+                                          "odometry_drift", "unseen_low_obstacle"}));
+}
+
+// The rules of a one-feature envelope over the shipped ontology, reasoned on three ticks.
+TEST(NominalEnvelope, ATickOutsideEitherSideSuggestsTheFaultsOfTheFeature) {
+  const auto envelopes = nominal_envelopes(rows("0.0,0.02,Normal\n0.5,0.04,Normal\n"));
+  const std::string turtle = envelope_rules_turtle(envelopes, kJackal);
+  kb::Store store;
+  kb::read_rdf_file(store, kb::Graph::kAsserted, kJackal);
+  kb::read_rdf_string(store, kb::Graph::kAsserted, turtle, kb::RdfSyntax::kTurtle,
+                      "envelope_rules.ttl", "file:///envelope_rules.ttl");
+  const auto rules = kb::read_swrl_rules(store, kb::Graph::kAsserted);
+  std::set<std::string> labels;
+  for (const kb::SwrlRule& r : rules) labels.insert(r.label);
+  EXPECT_TRUE(labels.count("envelope_odom_vx_above_odometry_drift"));
+  EXPECT_TRUE(labels.count("envelope_odom_vx_below_odometry_drift"));
+  EXPECT_TRUE(labels.count("envelope_imu_age_s_above_imu_loss"));
+  for (const kb::SwrlRule& r : rules) EXPECT_EQ(r.label.rfind("envelope_", 0), 0u) << r.label;
+
+  const std::string j = kJackalNs;
+  const kb::Term vx = kb::Term::iri(feature_property_iri("odom_vx"));
+  auto tick = [&](const std::string& name, double value) {
+    store.add(kb::Graph::kLive, kb::Term::iri(j + name), vx,
+              kb::number_literal(value, kb::kXsdDouble));
+  };
+  tick("fast", 0.6);
+  tick("cruising", 0.3);
+  tick("reversing", -0.1);
+  kb::Reasoner reasoner(store);
+  reasoner.add_rules(kb::enabled_rules(rules));
+  reasoner.materialise();
+  const kb::Term suggests = kb::Term::iri(j + "symptom_suggests_fault");
+  const kb::Term drift = kb::Term::iri(j + "odometry_drift");
+  EXPECT_TRUE(store.contains(kb::Graph::kInferred, kb::Term::iri(j + "fast"), suggests, drift));
+  EXPECT_TRUE(
+      store.contains(kb::Graph::kInferred, kb::Term::iri(j + "reversing"), suggests, drift));
+  EXPECT_FALSE(
+      store.contains(kb::Graph::kInferred, kb::Term::iri(j + "cruising"), suggests, drift));
+  const kb::Term tyre = kb::Term::iri(j + "deflated_front_right_tyre");
+  EXPECT_FALSE(store.contains(kb::Graph::kInferred, kb::Term::iri(j + "fast"), suggests, tyre))
+      << "odom_vx is no symptom of the tyre";
+}
+
+TEST(NominalEnvelope, TheLearnedOntologyIsWrittenBesideTheShippedFiles) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("learned_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const ml::Dataset train = rows(
+      "0.0,0.02,Normal\n0.1,0.03,Normal\n0.5,0.04,Normal\n"
+      "0.9,1.0,AbNormalOdomDrift\n1.0,1.5,AbNormalOdomDrift\n"
+      "0.95,1.2,AbNormalOdomDrift\n");
+  ml::J48 tree;
+  tree.train(train);
+  const auto files = write_learned_ontology(tree, train, FeatureSetKind::kExtended,
+                                            FAULTBENCH_SOURCE_DIR "/kb/ontologies", dir.string());
+  ASSERT_EQ(files.size(), 5u);
+  EXPECT_EQ(fs::path(files[3]).filename(), "tree_rules.ttl");
+  EXPECT_EQ(fs::path(files[4]).filename(), "envelope_rules.ttl");
+  for (const std::string& f : files) EXPECT_TRUE(fs::exists(f)) << f;
+  EXPECT_THROW(
+      write_learned_ontology(tree, train, FeatureSetKind::kExtended,
+                             FAULTBENCH_SOURCE_DIR "/kb/ontologies", (dir / "missing").string()),
+      base::InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace faultbench::diagnosis
