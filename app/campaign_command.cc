@@ -1,5 +1,6 @@
 #include "app/campaign_command.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -100,6 +101,9 @@ int run_campaign(const CampaignArguments& args) {
           for (const diagnosis::DiagnosisEvent* e : changes(events)) db.record_detection(*e);
         for (const diagnosis::RunScore& s : done.scores) db.record_score(s);
         db.end_run();
+        // Hand the finished run's freed heap back to the system: with two runs at once glibc's
+        // per-thread arenas otherwise keep their high-water marks, and VmRSS creeps up.
+        malloc_trim(0);
       },
       [&](std::size_t done, std::size_t count) {
         if (!args.quiet)

@@ -43,6 +43,9 @@ struct TickRecord {
   kb::TermId id = 0;
   std::vector<kb::Triple> own;         // its features, type, stamp, ML facts
   std::optional<kb::Triple> incoming;  // the next tick's follows link to it
+  // Fault modes (IRIs) a symptom backed at an earlier tick of the window: the knowledge tier's
+  // own conclusions, carried forward by the diagnoser as facts of this tick.
+  std::vector<std::string> recently_backed;
 };
 
 constexpr const char* kTreeNodePrefix = "tree_node_";
@@ -178,11 +181,12 @@ struct TwoTierDiagnoser::State {
   std::map<std::string, double> leaf_accuracy;  // tree rule label -> share of its leaf correct
   std::deque<TickRecord> window;
   std::uint64_t seq = 0;
-  std::map<kb::TermId, std::int64_t> tick_time;  // slot -> its tick's time, for fact text
+  std::map<kb::TermId, std::int64_t> tick_time;        // slot -> its tick's time, for fact text
+  std::map<std::string, std::int64_t> last_backed_ns;  // fault mode IRI -> last backed tick
   struct Ids {
     kb::TermId type, tick, stamp, follows, ml_class, ml_confidence, tree_suggests, ml_suggests,
-        symptom_suggests, confirms, intermittent, component, recommends, action_name, data_label,
-        leads_to, may_degrade, may_fail;
+        symptom_suggests, confirms, backed, recently_backed, intermittent, component, recommends,
+        action_name, data_label, leads_to, may_degrade, may_fail;
     std::vector<kb::TermId> features;
     std::vector<std::pair<kb::TermId, std::string>> symptoms;  // class, local name
   } ids{};
@@ -237,6 +241,8 @@ struct TwoTierDiagnoser::State {
     ids.ml_suggests = iri(j("ml_suggests_fault"));
     ids.symptom_suggests = iri(j("symptom_suggests_fault"));
     ids.confirms = iri(j("confirms_fault"));
+    ids.backed = iri(j("backed_by_symptom"));
+    ids.recently_backed = iri(j("recently_backed_by_symptom"));
     ids.intermittent = iri(j("intermittent_fault"));
     ids.component = iri(j("diagnoses_component"));
     ids.recommends = iri(j("recommends"));
@@ -298,6 +304,9 @@ struct TwoTierDiagnoser::State {
       if (ids.features[i] == kb::kAnyTerm || !std::isfinite(rec.values[i])) continue;
       rec.own.push_back({rec.id, ids.features[i],
                          store->intern(kb::number_literal(rec.values[i], kb::kXsdDouble))});
+    }
+    for (const std::string& mode_iri : rec.recently_backed) {
+      rec.own.push_back({rec.id, ids.recently_backed, iri(mode_iri)});
     }
     if (rec.ml) {
       rec.own.push_back(
@@ -550,9 +559,19 @@ struct TwoTierDiagnoser::State {
       rec.values = row.values;
       rec.ml = ml;
       rec.id = tick_iri(seq);
+      const std::int64_t window_ns =
+          static_cast<std::int64_t>(options.window_ticks) * extractor.tick_ns();
+      for (const auto& [mode_iri, at_ns] : last_backed_ns) {
+        if (at_ns < rec.time_ns && rec.time_ns - at_ns < window_ns) {
+          rec.recently_backed.push_back(mode_iri);
+        }
+      }
       add_tick(rec);
       window.push_back(std::move(rec));
       event = conclude(window.back());
+      for (kb::TermId f : objects(kb::Graph::kInferred, window.back().id, ids.backed)) {
+        last_backed_ns[store->dictionary().term(f).value] = window.back().time_ns;
+      }
       stale = holds(window.back().id, ids.type, ids.symptoms.front().first);
     }
     ++seq;
