@@ -64,6 +64,7 @@ std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
                                          const std::vector<NominalEnvelope>& envelopes,
                                          const std::vector<FeatureSymptom>& symptoms) {
   const kb::TermId suggests = store.intern(kb::Term::iri(jackal("symptom_suggests_fault")));
+  const kb::TermId follows = store.intern(kb::Term::iri(jackal("follows")));
   std::vector<kb::SwrlRule> rules;
   for (const FeatureSymptom& s : symptoms) {
     const auto e = std::find_if(envelopes.begin(), envelopes.end(),
@@ -80,17 +81,26 @@ std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
       out.comment = std::string(s.feature)
                         .append(above ? " above " : " below ")
                         .append(kb::number_literal(above ? e->high : e->low, kb::kXsdDouble).value)
-                        .append(", which no Normal training row reached: a symptom of ")
+                        .append(
+                            " at this tick and the one before, which no Normal training row "
+                            "reached: a symptom of ")
                         .append(kb::local_name(s.fault_mode));
       kb::DatalogRule& rule = out.rule;
       rule.name = out.label;
-      rule.variable_names = {"t", "v"};
-      rule.body.push_back(
-          {kb::RuleTerm::var(0), kb::RuleTerm::term(property), kb::RuleTerm::var(1)});
+      // Outside at this tick and the one before: one window mean past the edge is the noise of
+      // finite training data as often as a fault.
+      rule.variable_names = {"t", "v", "p", "w"};
       const kb::TermId limit =
           store.intern(kb::number_literal(above ? e->high : e->low, kb::kXsdDouble));
-      rule.builtins.push_back({above ? kb::Builtin::kGreaterThan : kb::Builtin::kLessThan,
-                               {kb::RuleTerm::var(1), kb::RuleTerm::term(limit)}});
+      const kb::Builtin outside = above ? kb::Builtin::kGreaterThan : kb::Builtin::kLessThan;
+      rule.body.push_back(
+          {kb::RuleTerm::var(0), kb::RuleTerm::term(property), kb::RuleTerm::var(1)});
+      rule.builtins.push_back({outside, {kb::RuleTerm::var(1), kb::RuleTerm::term(limit)}});
+      rule.body.push_back(
+          {kb::RuleTerm::var(0), kb::RuleTerm::term(follows), kb::RuleTerm::var(2)});
+      rule.body.push_back(
+          {kb::RuleTerm::var(2), kb::RuleTerm::term(property), kb::RuleTerm::var(3)});
+      rule.builtins.push_back({outside, {kb::RuleTerm::var(3), kb::RuleTerm::term(limit)}});
       rule.head.push_back(
           {kb::RuleTerm::var(0), kb::RuleTerm::term(suggests), kb::RuleTerm::term(mode)});
       kb::validate_rule(rule);

@@ -37,7 +37,8 @@ struct FeatureSymptom {
 std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph);
 
 // Two rules per symptom whose feature has an envelope, one per side: a tick's value above the
-// envelope's high (below its low) suggests the fault mode (jackal:symptom_suggests_fault).
+// envelope's high (below its low), at the tick and at the one it follows, suggests the fault
+// mode (jackal:symptom_suggests_fault).
 // Labels read `envelope_<feature>_above_<fault>` and `..._below_...`.
 std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
                                          const std::vector<NominalEnvelope>& envelopes,

@@ -46,6 +46,9 @@ struct TickRecord {
   // Fault modes (IRIs) a symptom backed at an earlier tick of the window: the knowledge tier's
   // own conclusions, carried forward by the diagnoser as facts of this tick.
   std::vector<std::string> recently_backed;
+  // Per carried class (State::carried_runs order): how many ticks in a row just before this one
+  // were of it.
+  std::vector<std::int64_t> runs_before;
 };
 
 constexpr const char* kTreeNodePrefix = "tree_node_";
@@ -183,6 +186,14 @@ struct TwoTierDiagnoser::State {
   std::uint64_t seq = 0;
   std::map<kb::TermId, std::int64_t> tick_time;        // slot -> its tick's time, for fact text
   std::map<std::string, std::int64_t> last_backed_ns;  // fault mode IRI -> last backed tick
+  // Classes whose run length over the ticks before is asserted on each new tick (the ontology's
+  // jackal:run_length_property), so a rule can ask "for N ticks" without joining N ticks.
+  struct CarriedRun {
+    std::string class_iri;  // the key across rebuilds, whose term ids change
+    kb::TermId class_id = 0, property_id = 0;
+    std::int64_t run = 0;  // ticks in a row of the class, up to the newest
+  };
+  std::vector<CarriedRun> carried_runs;
   struct Ids {
     kb::TermId type, tick, stamp, follows, ml_class, ml_confidence, tree_suggests, ml_suggests,
         symptom_suggests, confirms, backed, recently_backed, intermittent, component, recommends,
@@ -231,6 +242,20 @@ struct TwoTierDiagnoser::State {
     reasoner = std::make_unique<kb::Reasoner>(*store);
     reasoner->add_rules(chained_tree_rules(kb::enabled_rules(rules), *store));
     reasoner->materialise();
+    // Found again after each rebuild; the run lengths live on, by class IRI.
+    const kb::TermId run_length = iri(j("run_length_property"));
+    std::vector<CarriedRun> carried;
+    for (const kb::Triple& t :
+         store->match(kb::Graph::kAsserted, {kb::kAnyTerm, run_length, kb::kAnyTerm})) {
+      CarriedRun c{store->dictionary().term(t.s).value, t.s, t.o, 0};
+      for (const CarriedRun& old : carried_runs) {
+        if (old.class_iri == c.class_iri) c.run = old.run;
+      }
+      carried.push_back(std::move(c));
+    }
+    std::sort(carried.begin(), carried.end(),
+              [](const CarriedRun& a, const CarriedRun& b) { return a.class_iri < b.class_iri; });
+    carried_runs = std::move(carried);
     ids.type = iri(kRdfType);
     ids.tick = iri(j("Tick"));
     ids.stamp = iri(j("has_stamp_ns"));
@@ -307,6 +332,11 @@ struct TwoTierDiagnoser::State {
     }
     for (const std::string& mode_iri : rec.recently_backed) {
       rec.own.push_back({rec.id, ids.recently_backed, iri(mode_iri)});
+    }
+    for (std::size_t i = 0; i < rec.runs_before.size() && i < carried_runs.size(); ++i) {
+      rec.own.push_back(
+          {rec.id, carried_runs[i].property_id,
+           store->intern(kb::Term::literal(std::to_string(rec.runs_before[i]), kb::kXsdInteger))});
     }
     if (rec.ml) {
       rec.own.push_back(
@@ -566,11 +596,15 @@ struct TwoTierDiagnoser::State {
           rec.recently_backed.push_back(mode_iri);
         }
       }
+      for (const CarriedRun& c : carried_runs) rec.runs_before.push_back(c.run);
       add_tick(rec);
       window.push_back(std::move(rec));
       event = conclude(window.back());
       for (kb::TermId f : objects(kb::Graph::kInferred, window.back().id, ids.backed)) {
         last_backed_ns[store->dictionary().term(f).value] = window.back().time_ns;
+      }
+      for (CarriedRun& c : carried_runs) {
+        c.run = holds(window.back().id, ids.type, c.class_id) ? c.run + 1 : 0;
       }
       stale = holds(window.back().id, ids.type, ids.symptoms.front().first);
     }

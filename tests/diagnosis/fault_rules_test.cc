@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -191,6 +192,55 @@ TEST(ExpertRules, LoadWithNoUnknownBuiltInEachLabelledAndCommented) {
   reasoner.add_rules(kb::enabled_rules(rules));
   reasoner.materialise();
   EXPECT_TRUE(reasoner.inconsistencies().empty());
+}
+
+// Yaw rates that disagree for a turn's length (1 s) are no drift; for 1.5 s they are, and the
+// plan changes. Twenty ticks linked by follows, the rates disagreeing on the last `n`; each tick
+// carries, as the diagnoser asserts it, how many ticks in a row before it disagreed.
+std::set<int> imu_drift_ticks(int n) {
+  kb::Store store;
+  for (const char* f : {"kb/ontologies/jackal.ttl", "kb/ontologies/jackal_features.ttl",
+                        "kb/ontologies/expert_rules.ttl"}) {
+    kb::read_rdf_file(store, kb::Graph::kAsserted, source(f));
+  }
+  const auto rules = kb::read_swrl_rules(store, kb::Graph::kAsserted);
+  const std::string j = kJackalNs;
+  auto tick = [&](int i) { return kb::Term::iri(j + "test_tick_" + std::to_string(i)); };
+  const kb::Term follows = kb::Term::iri(j + "follows");
+  const kb::Term residual = kb::Term::iri(feature_property_iri("residual_imu_wheel_wz"));
+  const kb::Term imu_age = kb::Term::iri(feature_property_iri("imu_age_s"));
+  const kb::Term run_before = kb::Term::iri(j + "imu_rates_disagree_ticks_before");
+  constexpr int kTicks = 20;
+  for (int i = 0; i < kTicks; ++i) {
+    if (i > 0) store.add(kb::Graph::kLive, tick(i), follows, tick(i - 1));
+    const int first = kTicks - n;
+    const double r = i >= first ? 0.3 : 0.01;
+    store.add(kb::Graph::kLive, tick(i), residual, kb::number_literal(r, kb::kXsdDouble));
+    store.add(kb::Graph::kLive, tick(i), imu_age, kb::number_literal(0.01, kb::kXsdDouble));
+    store.add(kb::Graph::kLive, tick(i), run_before,
+              kb::Term::literal(std::to_string(std::max(0, i - first)), kb::kXsdInteger));
+  }
+  kb::Reasoner reasoner(store);
+  reasoner.add_rules(kb::enabled_rules(rules));
+  reasoner.materialise();
+  const kb::Term type = kb::Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const kb::Term drift = kb::Term::iri(j + "ImuDrift");
+  const kb::Term recommends = kb::Term::iri(j + "recommends");
+  const kb::Term change_plan = kb::Term::iri(j + "action_change_plan");
+  std::set<int> out;
+  for (int i = 0; i < kTicks; ++i) {
+    const bool drifting = store.contains(kb::Graph::kInferred, tick(i), type, drift);
+    EXPECT_EQ(drifting, store.contains(kb::Graph::kInferred, tick(i), recommends, change_plan))
+        << i;
+    if (drifting) out.insert(i);
+  }
+  return out;
+}
+
+TEST(ExpertRules, ImuDriftIsADisagreementLongerThanATurn) {
+  EXPECT_TRUE(imu_drift_ticks(10).empty()) << "a 1 s turn";
+  EXPECT_EQ(imu_drift_ticks(15), (std::set<int>{19}));
+  EXPECT_EQ(imu_drift_ticks(17), (std::set<int>{17, 18, 19}));
 }
 
 // Every expert rule prints in Protégé's syntax, the form docs/diagnosis.md lists them in.

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "base/error.h"
 #include "diagnosis/fault_rules.h"
@@ -65,8 +66,8 @@ TEST(NominalEnvelope, TheShippedOntologyNamesOnlyExtendedFeaturesForEveryFault) 
                                           "odometry_drift", "unseen_low_obstacle"}));
 }
 
-// The rules of a one-feature envelope over the shipped ontology, reasoned on three ticks.
-TEST(NominalEnvelope, ATickOutsideEitherSideSuggestsTheFaultsOfTheFeature) {
+// The rules of a two-feature envelope over the shipped ontology, reasoned on runs of ticks.
+TEST(NominalEnvelope, TwoTicksOutsideEitherSideSuggestTheFaultsOfTheFeature) {
   const auto envelopes = nominal_envelopes(rows("0.0,0.02,Normal\n0.5,0.04,Normal\n"));
   const std::string turtle = envelope_rules_turtle(envelopes, kJackal);
   kb::Store store;
@@ -83,25 +84,34 @@ TEST(NominalEnvelope, ATickOutsideEitherSideSuggestsTheFaultsOfTheFeature) {
 
   const std::string j = kJackalNs;
   const kb::Term vx = kb::Term::iri(feature_property_iri("odom_vx"));
-  auto tick = [&](const std::string& name, double value) {
-    store.add(kb::Graph::kLive, kb::Term::iri(j + name), vx,
-              kb::number_literal(value, kb::kXsdDouble));
+  const kb::Term follows = kb::Term::iri(j + "follows");
+  // A run of ticks, each following the one before it.
+  auto ticks = [&](const std::string& name, const std::vector<double>& values) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const kb::Term t = kb::Term::iri(j + name + std::to_string(i));
+      store.add(kb::Graph::kLive, t, vx, kb::number_literal(values[i], kb::kXsdDouble));
+      if (i > 0) {
+        store.add(kb::Graph::kLive, t, follows, kb::Term::iri(j + name + std::to_string(i - 1)));
+      }
+    }
   };
-  tick("fast", 0.6);
-  tick("cruising", 0.3);
-  tick("reversing", -0.1);
+  ticks("fast", {0.3, 0.6, 0.7});      // outside from fast1 on
+  ticks("reversing", {-0.1, -0.2});    // below from reversing0 on
+  ticks("cruising", {0.3, 0.4, 0.6});  // one tick outside: noise, not a symptom
   kb::Reasoner reasoner(store);
   reasoner.add_rules(kb::enabled_rules(rules));
   reasoner.materialise();
   const kb::Term suggests = kb::Term::iri(j + "symptom_suggests_fault");
   const kb::Term drift = kb::Term::iri(j + "odometry_drift");
-  EXPECT_TRUE(store.contains(kb::Graph::kInferred, kb::Term::iri(j + "fast"), suggests, drift));
-  EXPECT_TRUE(
-      store.contains(kb::Graph::kInferred, kb::Term::iri(j + "reversing"), suggests, drift));
-  EXPECT_FALSE(
-      store.contains(kb::Graph::kInferred, kb::Term::iri(j + "cruising"), suggests, drift));
-  const kb::Term tyre = kb::Term::iri(j + "deflated_front_right_tyre");
-  EXPECT_FALSE(store.contains(kb::Graph::kInferred, kb::Term::iri(j + "fast"), suggests, tyre))
+  auto suggested = [&](const std::string& tick, const kb::Term& mode) {
+    return store.contains(kb::Graph::kInferred, kb::Term::iri(j + tick), suggests, mode);
+  };
+  EXPECT_TRUE(suggested("fast2", drift));
+  EXPECT_FALSE(suggested("fast1", drift)) << "the tick before was inside";
+  EXPECT_TRUE(suggested("reversing1", drift));
+  EXPECT_FALSE(suggested("reversing0", drift)) << "no tick before it";
+  for (const char* t : {"cruising0", "cruising1", "cruising2"}) EXPECT_FALSE(suggested(t, drift));
+  EXPECT_FALSE(suggested("fast2", kb::Term::iri(j + "deflated_front_right_tyre")))
       << "odom_vx is no symptom of the tyre";
 }
 

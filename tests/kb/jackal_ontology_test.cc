@@ -137,7 +137,8 @@ TEST_F(JackalOntology, DeclaresEveryEntityItUsesAsOneKind) {
   }
   // Each use matches its declaration.
   for (const Triple& t : store_.triples(Graph::kAsserted)) {
-    if (in_namespace(t.p)) {
+    // An annotation (jackal:run_length_property) may annotate any entity with any IRI.
+    if (in_namespace(t.p) && !declared[t.p].count(owl("AnnotationProperty"))) {
       EXPECT_TRUE(declared[t.p].count(owl("ObjectProperty")) ||
                   declared[t.p].count(owl("DatatypeProperty")))
           << text(t.p) << " is used as a property";

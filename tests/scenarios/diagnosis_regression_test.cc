@@ -114,8 +114,8 @@ TEST_P(FaultDetection, TwoTierDetectsAndIsolatesWithinTheBound) {
 }
 
 // The bounds are the issue's targets with no slack (they are targets for the median; a single run
-// meeting them is the regression asserted here). Measured on seed 201: lidar and IMU 0.10 s,
-// odometry drift 2.50 s, unseen obstacle 0.29 s from its first contact.
+// meeting them is the regression asserted here). Measured on seed 201: lidar and IMU 0.20 s,
+// odometry drift 2.60 s, unseen obstacle 0.39 s from its first contact.
 INSTANTIATE_TEST_SUITE_P(HeldOutSeed, FaultDetection,
                          ::testing::Values(FaultCase{"lidarIntercept_jackal", 1.0},
                                            FaultCase{"imuIntercept_jackal", 1.0},
@@ -124,17 +124,15 @@ INSTANTIATE_TEST_SUITE_P(HeldOutSeed, FaultDetection,
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 // Not met yet (docs/performance.md#the-reference-campaign-issue-5): the knowledge tier confirms
-// the deflating tyre once a feature leaves its nominal envelope, 10.4 s after the onset on seed
-// 201 (5.4 s median on the reference campaign). Run with --gtest_also_run_disabled_tests.
+// the deflating tyre once a feature leaves its nominal envelope, 6.2 s after the onset on seed
+// 201 (5.35 s median on the reference campaign). Run with --gtest_also_run_disabled_tests.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotMetYet, FaultDetection,
                          ::testing::Values(FaultCase{"flatyre_jackal", 3.0}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
-// Not met yet (docs/performance.md#the-reference-campaign-issue-5): over the 300 s
-// baseline_jackal mission two_tier raised no false alarm, and one over weightedbaseline_jackal
-// (12 per hour; the issue's target is at most 1 per hour): an unseen obstacle, the motor
-// currents of the heavier robot past the envelope of 60 s training runs late in the mission.
-TEST_F(DiagnosisRegression, DISABLED_TheTwoBaselinesGiveNoFalseAlarmOverAFullMission) {
+// The issue's bound (no false alarm over a full mission) on the held-out seed: none on either
+// 300 s mission, where the ML tier alone raises dozens.
+TEST_F(DiagnosisRegression, TheTwoBaselinesGiveNoFalseAlarmOverAFullMission) {
   for (const char* scenario : {"baseline_jackal", "weightedbaseline_jackal"}) {
     const EvaluatedRun run = held_out(scenario, std::nullopt);  // the file's 300 s
     EXPECT_FALSE(run.truth.faulty());
