@@ -7,7 +7,10 @@
 //   kb_only   the knowledge base alone: tree rules and expert rules over the features.
 // At each tick of the FeatureExtractor the tick is added to the live graph incrementally (with
 // jackal:follows to the tick before), the tick leaving the sliding window is removed, and the
-// conclusions are read back by direct store lookups. docs/diagnosis.md describes the rules,
+// conclusions are read back by direct store lookups. Two conclusions are carried forward as facts
+// of the next ticks, so no rule joins across the window: the faults a symptom backed within it
+// (recently_backed_by_symptom) and the run lengths of the classes the ontology names
+// (jackal:run_length_property). docs/diagnosis.md describes the rules,
 // the conflict resolution and the measured tick times.
 
 #include <cstddef>
