@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "directory_files.h"
 #include "robots/topics.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
@@ -101,17 +102,6 @@ int count_results(const ClosedLoopRun& run, sim::nav::GoalStatus status) {
   return static_cast<int>(std::count_if(run.results.begin(), run.results.end(), [&](const auto& r) {
     return r.msg.status.status == static_cast<std::uint8_t>(status);
   }));
-}
-
-std::map<std::string, std::string> files_of(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    out[entry.path().filename().string()] = bytes.str();
-  }
-  return out;
 }
 
 }  // namespace

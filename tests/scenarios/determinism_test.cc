@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "directory_files.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 
@@ -14,17 +15,6 @@ namespace faultbench::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::map<std::string, std::string> files_of(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    out[entry.path().filename().string()] = bytes.str();
-  }
-  return out;
-}
 
 std::map<std::string, std::string> run_into(const std::string& dir, std::uint64_t seed) {
   ScenarioSpec spec =
