@@ -1,12 +1,11 @@
 #include "diagnosis/model_directory.h"
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <system_error>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 #include "base/sha256.h"
 #include "ml/classifier.h"
 
@@ -16,21 +15,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw base::InputError(path.string() + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_bytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out << bytes;
-  out.close();
-  if (!out) throw base::InputError(path.string() + ": cannot write the file");
-}
 
 // A model directory may replace only an absent or empty directory, or an earlier model.
 void check_replaceable(const fs::path& dir) {
@@ -81,9 +65,10 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir_name) {
 
   json files = json::array();
   auto add_file = [&](const std::string& relative, const std::string& role) {
-    files.push_back({{"path", relative},
-                     {"role", role},
-                     {"sha256", base::sha256_hex(read_bytes(staging.path / relative))}});
+    files.push_back(
+        {{"path", relative},
+         {"role", role},
+         {"sha256", base::sha256_hex(base::read_file_bytes((staging.path / relative).string()))}});
   };
   json models = json::object();
   for (const auto& [algorithm, classifier] : bundle.classifiers) {
@@ -97,7 +82,7 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir_name) {
   json ontology = json::array();
   for (const std::string& source : bundle.ontology_files) {
     const std::string relative = "ontology/" + fs::path(source).filename().string();
-    write_bytes(staging.path / relative, read_bytes(source));
+    base::write_file_bytes((staging.path / relative).string(), base::read_file_bytes(source));
     add_file(relative, "ontology");
     ontology.push_back(relative);
   }
@@ -116,7 +101,7 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir_name) {
       {"models", models},
       {"ontology", ontology},
       {"files", files}};
-  write_bytes(staging.path / "manifest.json", manifest.dump(2) + "\n");
+  base::write_file_bytes((staging.path / "manifest.json").string(), manifest.dump(2) + "\n");
 
   check_replaceable(dir);
   fs::remove_all(dir, ec);
@@ -136,7 +121,7 @@ ModelBundle load_model_bundle(const std::string& dir_name) {
     throw base::InputError(where + ": missing (not a model directory)");
   json manifest;
   try {
-    manifest = json::parse(read_bytes(manifest_path));
+    manifest = json::parse(base::read_file_bytes(manifest_path.string()));
   } catch (const json::exception& e) {
     throw base::InputError(where + ": not valid JSON: " + e.what());
   }
@@ -166,7 +151,7 @@ ModelBundle load_model_bundle(const std::string& dir_name) {
       const fs::path path = dir / relative;
       if (!fs::is_regular_file(path, ec))
         throw base::InputError(path.string() + ": missing (listed in " + where + ")");
-      if (base::sha256_hex(read_bytes(path)) != expected)
+      if (base::sha256_hex(base::read_file_bytes(path.string())) != expected)
         throw base::InputError(path.string() + ": SHA-256 differs from " + where +
                                " (the file was altered)");
     }

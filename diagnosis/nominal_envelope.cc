@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <tuple>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 #include "diagnosis/diagnosis_event.h"
 #include "diagnosis/fault_rules.h"
 #include "kb/rdf_io.h"
@@ -132,25 +132,15 @@ std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
   return out.str();
 }
 
-namespace {
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.close();
-  if (!out) throw base::InputError(path + ": cannot write the file");
-}
-
-}  // namespace
-
 std::vector<std::string> write_learned_ontology(const ml::J48& tree, const ml::Dataset& train,
                                                 FeatureSetKind kind, const std::string& shipped_dir,
                                                 const std::string& out_dir) {
   const std::string jackal_ontology = shipped_dir + "/jackal.ttl";
   const std::string tree_rules = out_dir + "/tree_rules.ttl";
   const std::string envelope_file = out_dir + "/envelope_rules.ttl";
-  write_file(tree_rules, tree_rules_turtle(tree, kind));
-  write_file(envelope_file, envelope_rules_turtle(nominal_envelopes(train), jackal_ontology));
+  base::write_file_bytes(tree_rules, tree_rules_turtle(tree, kind));
+  base::write_file_bytes(envelope_file,
+                         envelope_rules_turtle(nominal_envelopes(train), jackal_ontology));
   return {jackal_ontology, shipped_dir + "/jackal_features.ttl", shipped_dir + "/expert_rules.ttl",
           tree_rules, envelope_file};
 }
