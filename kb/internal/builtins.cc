@@ -8,16 +8,6 @@
 
 namespace faultbench::kb::internal {
 
-namespace {
-
-// XPath's numeric type promotion order: integer < decimal < float < double.
-enum class NumericType : unsigned char { kInteger, kDecimal, kFloat, kDouble };
-
-struct Number {
-  double value = 0;
-  NumericType type = NumericType::kInteger;
-};
-
 std::optional<Number> number_of(const Term& term) {
   const std::optional<double> value = numeric_value(term);
   if (!value) return std::nullopt;
@@ -27,6 +17,8 @@ std::optional<Number> number_of(const Term& term) {
   return Number{*value, NumericType::kDouble};
 }
 
+namespace {
+
 bool is_string(const Term& term) {
   return term.is_literal() && (term.datatype == kXsdString || term.datatype == kRdfLangString);
 }
@@ -35,10 +27,16 @@ TermId value_of(const RuleTerm& arg, const std::vector<TermId>& bindings) {
   return arg.is_variable ? bindings[arg.variable] : arg.constant;
 }
 
+// The number of the literal `id`, from `memo` when given.
+std::optional<Number> literal_number(const Dictionary& dictionary, TermId id, LiteralMemo* memo) {
+  if (!is_literal_id(id)) return std::nullopt;
+  return memo != nullptr ? memo->number(dictionary, id) : number_of(dictionary.term(id));
+}
+
 // -1, 0, 1 for a < b, a == b, a > b; nullopt when the two cannot be ordered (Pellet: the
-// comparison then fails).
-std::optional<int> order(const Term& a, const Term& b) {
-  const auto na = number_of(a), nb = number_of(b);
+// comparison then fails). `na` and `nb` are the numbers of `a` and `b`.
+std::optional<int> order(const Term& a, const Term& b, const std::optional<Number>& na,
+                         const std::optional<Number>& nb) {
   if (na && nb) {
     if (std::isnan(na->value) || std::isnan(nb->value)) return std::nullopt;
     return na->value < nb->value ? -1 : na->value > nb->value ? 1 : 0;
@@ -176,6 +174,21 @@ bool ill_typed(const Term& term) {
 
 }  // namespace
 
+std::optional<Number> LiteralMemo::number(const Dictionary& dictionary, TermId literal) {
+  const std::size_t index = literal & ~kLiteralIdBit;
+  if (index >= is_number_.size()) {
+    is_number_.resize(index + index / 2 + 64, 0);
+    numbers_.resize(is_number_.size());
+  }
+  if (is_number_[index] == 0) {
+    const std::optional<Number> n = number_of(dictionary.term(literal));
+    is_number_[index] = n ? 2 : 1;
+    if (n) numbers_[index] = *n;
+  }
+  if (is_number_[index] == 1) return std::nullopt;
+  return numbers_[index];
+}
+
 bool LiteralMemo::ill_typed(const Dictionary& dictionary, TermId literal) {
   const std::size_t index = literal & ~kLiteralIdBit;
   if (index >= ill_typed_.size()) ill_typed_.resize(index + index / 2 + 64, 0);
@@ -211,7 +224,7 @@ bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<Term
   switch (builtin.op) {
     case Builtin::kEqual:
     case Builtin::kNotEqual: {
-      const auto na = number_of(ta), nb = number_of(tb);
+      const auto na = literal_number(dictionary, a, memo), nb = literal_number(dictionary, b, memo);
       const bool equal = na && nb ? na->value == nb->value : a == b;
       return builtin.op == Builtin::kEqual ? equal : !equal;
     }
@@ -219,7 +232,8 @@ bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<Term
     case Builtin::kLessThanOrEqual:
     case Builtin::kGreaterThan:
     case Builtin::kGreaterThanOrEqual: {
-      const std::optional<int> c = order(ta, tb);
+      const std::optional<int> c =
+          order(ta, tb, literal_number(dictionary, a, memo), literal_number(dictionary, b, memo));
       if (!c) return false;
       if (builtin.op == Builtin::kLessThan) return *c < 0;
       if (builtin.op == Builtin::kLessThanOrEqual) return *c <= 0;

@@ -3,6 +3,7 @@
 // on a rule's variable bindings once the body has bound their inputs.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kb/rule.h"
@@ -15,20 +16,37 @@ namespace faultbench::kb::internal {
 // new literal interned into `store`, and appends that variable to `trail`. False when the
 // built-in does not hold; never throws for well-formed rules (validate_rule).
 //
-// `memo`, when given, keeps the answers of the tests of one literal (ill-typed-literal), which
-// never change: a literal is met by every fact holding it.
+// `memo`, when given, keeps what is found out about one literal (its number, whether it is
+// ill-typed), which never changes: a literal is met by every fact and rule holding it.
 class LiteralMemo;
 bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
                       std::vector<std::uint32_t>& trail, LiteralMemo* memo = nullptr);
 
-// Whether literals are ill-typed (a lexical form outside its datatype's value space), by id,
-// each found once.
+// XPath's numeric type promotion order: integer < decimal < float < double.
+enum class NumericType : unsigned char { kInteger, kDecimal, kFloat, kDouble };
+
+// A numeric literal's value and type.
+struct Number {
+  double value = 0;
+  NumericType type = NumericType::kInteger;
+};
+
+// The number `term` stands for; nullopt for a non-numeric or ill-typed literal and for any other
+// term.
+std::optional<Number> number_of(const Term& term);
+
+// What the built-ins need of literals, by id, each found once: their number (a comparison
+// against a rule's threshold reads the lexical form of both sides every time otherwise) and
+// whether they are ill-typed (a lexical form outside the datatype's value space).
 class LiteralMemo {
  public:
   bool ill_typed(const Dictionary& dictionary, TermId literal);
+  std::optional<Number> number(const Dictionary& dictionary, TermId literal);
 
  private:
   std::vector<std::uint8_t> ill_typed_;  // [id without kLiteralIdBit]: 0 unknown, 1 no, 2 yes
+  std::vector<std::uint8_t> is_number_;  // the same for "is a number"
+  std::vector<Number> numbers_;          // [id without kLiteralIdBit], where is_number_ is 2
 };
 
 }  // namespace faultbench::kb::internal
