@@ -20,7 +20,6 @@ namespace faultbench::diagnosis {
 namespace {
 
 constexpr const char* kJackal = "http://faultbench.org/ontology/jackal#";
-constexpr const char* kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
 constexpr double kBytesPerMb = 1e6;
 constexpr double kSampleRateHz = 10.0;  // odometry/filtered's rate, which the rows follow
 
@@ -73,7 +72,7 @@ struct RowVocabulary {
     const auto iri = [&store](const char* local) {
       return store.intern(kb::Term::iri(std::string(kJackal).append(local)));
     };
-    type = store.intern(kb::Term::iri(kRdfType));
+    type = store.intern(kb::Term::iri(kb::kRdfType));
     observation_of = iri("is_observation_of");
     stamp_ns = iri("has_stamp_ns");
     for (const MessageShape& shape : row_shape()) {

@@ -60,54 +60,84 @@ std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph) 
   return out;
 }
 
+std::string envelope_iri(const std::string& feature) {
+  return jackal("envelope_").append(kb::iri_safe_name(feature));
+}
+
+std::vector<std::string> enveloped_symptom_features(const std::vector<NominalEnvelope>& envelopes,
+                                                    const std::vector<FeatureSymptom>& symptoms) {
+  std::vector<std::string> out;
+  for (const FeatureSymptom& s : symptoms) {
+    const bool enveloped =
+        std::any_of(envelopes.begin(), envelopes.end(),
+                    [&s](const NominalEnvelope& n) { return n.feature == s.feature; });
+    if (enveloped && (out.empty() || out.back() != s.feature)) out.push_back(s.feature);
+  }
+  return out;  // sorted and unique: `symptoms` is sorted by feature
+}
+
 std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
                                          const std::vector<NominalEnvelope>& envelopes,
                                          const std::vector<FeatureSymptom>& symptoms) {
-  const kb::TermId suggests = store.intern(kb::Term::iri(jackal("symptom_suggests_fault")));
-  const kb::TermId follows = store.intern(kb::Term::iri(jackal("follows")));
+  const kb::TermId outside_of = store.intern(kb::Term::iri(jackal("outside_envelope")));
   std::vector<kb::SwrlRule> rules;
-  for (const FeatureSymptom& s : symptoms) {
-    const auto e = std::find_if(envelopes.begin(), envelopes.end(),
-                                [&s](const NominalEnvelope& n) { return n.feature == s.feature; });
-    if (e == envelopes.end()) continue;
-    const kb::TermId property = store.intern(kb::Term::iri(feature_property_iri(s.feature)));
-    const kb::TermId mode = store.intern(kb::Term::iri(s.fault_mode));
+  for (const std::string& feature : enveloped_symptom_features(envelopes, symptoms)) {
+    const NominalEnvelope& e =
+        *std::find_if(envelopes.begin(), envelopes.end(),
+                      [&feature](const NominalEnvelope& n) { return n.feature == feature; });
+    const kb::TermId property = store.intern(kb::Term::iri(feature_property_iri(feature)));
+    const kb::TermId envelope = store.intern(kb::Term::iri(envelope_iri(feature)));
     for (const bool above : {true, false}) {
       kb::SwrlRule out;
       out.label = std::string("envelope_")
-                      .append(kb::iri_safe_name(s.feature))
-                      .append(above ? "_above_" : "_below_")
-                      .append(kb::local_name(s.fault_mode));
-      out.comment = std::string(s.feature)
+                      .append(kb::iri_safe_name(feature))
+                      .append(above ? "_above" : "_below");
+      out.comment = std::string(feature)
                         .append(above ? " above " : " below ")
-                        .append(kb::number_literal(above ? e->high : e->low, kb::kXsdDouble).value)
-                        .append(
-                            " at this tick and the one before, which no Normal training row "
-                            "reached: a symptom of ")
-                        .append(kb::local_name(s.fault_mode));
+                        .append(kb::number_literal(above ? e.high : e.low, kb::kXsdDouble).value)
+                        .append(", where no Normal training row went");
       kb::DatalogRule& rule = out.rule;
       rule.name = out.label;
-      // Outside at this tick and the one before: one window mean past the edge is the noise of
-      // finite training data as often as a fault.
-      rule.variable_names = {"t", "v", "p", "w"};
+      rule.variable_names = {"t", "v"};
       const kb::TermId limit =
-          store.intern(kb::number_literal(above ? e->high : e->low, kb::kXsdDouble));
-      const kb::Builtin outside = above ? kb::Builtin::kGreaterThan : kb::Builtin::kLessThan;
+          store.intern(kb::number_literal(above ? e.high : e.low, kb::kXsdDouble));
       rule.body.push_back(
           {kb::RuleTerm::var(0), kb::RuleTerm::term(property), kb::RuleTerm::var(1)});
-      rule.builtins.push_back({outside, {kb::RuleTerm::var(1), kb::RuleTerm::term(limit)}});
-      rule.body.push_back(
-          {kb::RuleTerm::var(0), kb::RuleTerm::term(follows), kb::RuleTerm::var(2)});
-      rule.body.push_back(
-          {kb::RuleTerm::var(2), kb::RuleTerm::term(property), kb::RuleTerm::var(3)});
-      rule.builtins.push_back({outside, {kb::RuleTerm::var(3), kb::RuleTerm::term(limit)}});
+      rule.builtins.push_back({above ? kb::Builtin::kGreaterThan : kb::Builtin::kLessThan,
+                               {kb::RuleTerm::var(1), kb::RuleTerm::term(limit)}});
       rule.head.push_back(
-          {kb::RuleTerm::var(0), kb::RuleTerm::term(suggests), kb::RuleTerm::term(mode)});
+          {kb::RuleTerm::var(0), kb::RuleTerm::term(outside_of), kb::RuleTerm::term(envelope)});
       kb::validate_rule(rule);
       rules.push_back(std::move(out));
     }
   }
   return rules;
+}
+
+void add_envelope_individuals(kb::Store& store, kb::Graph graph,
+                              const std::vector<NominalEnvelope>& envelopes,
+                              const std::vector<FeatureSymptom>& symptoms) {
+  const kb::Term type = kb::Term::iri(kb::kRdfType);
+  const kb::Term individual = kb::Term::iri(kb::kOwlNamedIndividual);
+  const kb::Term envelope_class = kb::Term::iri(jackal("NominalEnvelope"));
+  const kb::Term of_feature = kb::Term::iri(jackal("of_feature"));
+  const kb::Term low = kb::Term::iri(jackal("has_low"));
+  const kb::Term high = kb::Term::iri(jackal("has_high"));
+  const kb::Term suggests = kb::Term::iri(jackal("envelope_suggests_fault"));
+  for (const std::string& feature : enveloped_symptom_features(envelopes, symptoms)) {
+    const NominalEnvelope& e =
+        *std::find_if(envelopes.begin(), envelopes.end(),
+                      [&feature](const NominalEnvelope& n) { return n.feature == feature; });
+    const kb::Term subject = kb::Term::iri(envelope_iri(feature));
+    store.add(graph, subject, type, individual);
+    store.add(graph, subject, type, envelope_class);
+    store.add(graph, subject, of_feature, kb::Term::literal(feature, kb::kXsdString));
+    store.add(graph, subject, low, kb::number_literal(e.low, kb::kXsdDouble));
+    store.add(graph, subject, high, kb::number_literal(e.high, kb::kXsdDouble));
+    for (const FeatureSymptom& s : symptoms) {
+      if (s.feature == feature) store.add(graph, subject, suggests, kb::Term::iri(s.fault_mode));
+    }
+  }
 }
 
 std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
@@ -121,12 +151,17 @@ std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
     throw base::InputError(jackal_ontology +
                            ": no jackal:shows_in_feature names a feature of the envelopes");
   }
+  add_envelope_individuals(store, kb::Graph::kAsserted, envelopes, symptoms);
   kb::write_swrl_rules(store, kb::Graph::kAsserted, rules, kTreeRuleVariableNs);
   std::ostringstream out;
-  out << "# SWRL rules generated from the nominal envelopes of the training data (" << rules.size()
-      << " rules): a tick's feature outside the range it took on every Normal training row is a\n"
-      << "# symptom of the fault modes jackal:shows_in_feature names for it ("
-      << std::filesystem::path(jackal_ontology).filename().string() << ").\n";
+  out << "# The nominal envelopes of the training data (" << rules.size() / 2 << " features of "
+      << std::filesystem::path(jackal_ontology).filename().string()
+      << "'s jackal:shows_in_feature):\n"
+      << "# the range each feature kept on every Normal training row, and the SWRL rules that "
+         "find a\n"
+      << "# tick outside it (jackal:outside_envelope). The expert rule envelope_symptom "
+         "(expert_rules.ttl)\n"
+      << "# makes two such ticks running a symptom of the fault modes the envelope suggests.\n";
   out << kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle,
                               fault_rule_prefixes());
   return out.str();

@@ -36,17 +36,28 @@ struct FeatureSymptom {
 // Every (fault mode, jackal:shows_in_feature value) of `graph` in `store`, sorted.
 std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph);
 
-// Two rules per symptom whose feature has an envelope, one per side: a tick's value above the
-// envelope's high (below its low), at the tick and at the one it follows, suggests the fault
-// mode (jackal:symptom_suggests_fault).
-// Labels read `envelope_<feature>_above_<fault>` and `..._below_...`.
+// The individual standing for the envelope of `feature` in the ontology: jackal:envelope_<feature>.
+std::string envelope_iri(const std::string& feature);
+
+// Two rules per feature that has an envelope and is the symptom of some fault mode, one per side:
+// a tick's value above the envelope's high (below its low) puts the tick outside the envelope
+// (jackal:outside_envelope(?t, envelope_<feature>)). Labels read `envelope_<feature>_above` and
+// `..._below`. The expert rule envelope_symptom (kb/ontologies/expert_rules.ttl) makes two ticks
+// running outside an envelope a symptom of the fault modes it suggests.
 std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
                                          const std::vector<NominalEnvelope>& envelopes,
                                          const std::vector<FeatureSymptom>& symptoms);
 
-// The rules as Turtle (envelope_rules.ttl of a model directory), the symptoms read from the
-// ontology file `jackal_ontology` (kb/ontologies/jackal.ttl). Throws base::InputError when it
-// cannot be read or names no symptom of any enveloped feature.
+// The envelopes of those features as individuals of jackal:NominalEnvelope in `graph`: their
+// feature (jackal:of_feature), range (jackal:has_low, jackal:has_high) and the fault modes whose
+// symptom they are (jackal:envelope_suggests_fault).
+void add_envelope_individuals(kb::Store& store, kb::Graph graph,
+                              const std::vector<NominalEnvelope>& envelopes,
+                              const std::vector<FeatureSymptom>& symptoms);
+
+// The individuals and rules as Turtle (envelope_rules.ttl of a model directory), the symptoms
+// read from the ontology file `jackal_ontology` (kb/ontologies/jackal.ttl). Throws
+// base::InputError when it cannot be read or names no symptom of any enveloped feature.
 std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
                                   const std::string& jackal_ontology);
 

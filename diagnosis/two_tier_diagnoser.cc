@@ -25,8 +25,6 @@ namespace faultbench::diagnosis {
 
 namespace {
 
-constexpr const char* kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
-
 std::string j(const char* local) { return std::string(kJackalNs).append(local); }
 
 struct MlResult {
@@ -62,7 +60,7 @@ constexpr const char* kTreeNodePrefix = "tree_node_";
 // the leaf's rule; other rules pass through unchanged.
 std::vector<kb::DatalogRule> chained_tree_rules(std::vector<kb::DatalogRule> rules,
                                                 kb::Store& store) {
-  const kb::TermId type = store.intern(kb::Term::iri(kRdfType));
+  const kb::TermId type = store.intern(kb::Term::iri(kb::kRdfType));
   const kb::TermId root = store.intern(kb::Term::iri(std::string(kJackalNs).append("Tick")));
   std::map<std::tuple<kb::TermId, kb::TermId, int, kb::TermId>, kb::TermId> edges;
   std::vector<kb::DatalogRule> out;
@@ -256,7 +254,7 @@ struct TwoTierDiagnoser::State {
     std::sort(carried.begin(), carried.end(),
               [](const CarriedRun& a, const CarriedRun& b) { return a.class_iri < b.class_iri; });
     carried_runs = std::move(carried);
-    ids.type = iri(kRdfType);
+    ids.type = iri(kb::kRdfType);
     ids.tick = iri(j("Tick"));
     ids.stamp = iri(j("has_stamp_ns"));
     ids.follows = iri(j("follows"));

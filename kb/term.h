@@ -19,6 +19,10 @@ inline constexpr const char* kXsdDateTime = "http://www.w3.org/2001/XMLSchema#da
 inline constexpr const char* kRdfLangString =
     "http://www.w3.org/1999/02/22-rdf-syntax-ns#langString";
 
+// The vocabulary IRIs that code writing ontology facts needs.
+inline constexpr const char* kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
+inline constexpr const char* kOwlNamedIndividual = "http://www.w3.org/2002/07/owl#NamedIndividual";
+
 // What a term is.
 enum class TermKind : unsigned char { kIri, kBlank, kLiteral };
 

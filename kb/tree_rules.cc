@@ -16,8 +16,6 @@ namespace faultbench::kb {
 
 namespace {
 
-const std::string kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
-
 // The shortest decimal that reads back as `value` (std::to_chars without a precision).
 std::string shortest(double value) {
   char buffer[64];

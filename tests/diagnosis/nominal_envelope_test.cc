@@ -27,6 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kJackal = FAULTBENCH_SOURCE_DIR "/kb/ontologies/jackal.ttl";
+const std::string kExpertRules = FAULTBENCH_SOURCE_DIR "/kb/ontologies/expert_rules.ttl";
 
 ml::Dataset rows(const std::string& data) {
   std::istringstream in(
@@ -66,23 +67,32 @@ TEST(NominalEnvelope, TheShippedOntologyNamesOnlyExtendedFeaturesForEveryFault) 
                                           "odometry_drift", "unseen_low_obstacle"}));
 }
 
-// The rules of a two-feature envelope over the shipped ontology, reasoned on runs of ticks.
+// The envelopes of two features and their rules, over the shipped ontology and expert rules,
+// reasoned on runs of ticks.
 TEST(NominalEnvelope, TwoTicksOutsideEitherSideSuggestTheFaultsOfTheFeature) {
   const auto envelopes = nominal_envelopes(rows("0.0,0.02,Normal\n0.5,0.04,Normal\n"));
   const std::string turtle = envelope_rules_turtle(envelopes, kJackal);
   kb::Store store;
   kb::read_rdf_file(store, kb::Graph::kAsserted, kJackal);
+  kb::read_rdf_file(store, kb::Graph::kAsserted, kExpertRules);
   kb::read_rdf_string(store, kb::Graph::kAsserted, turtle, kb::RdfSyntax::kTurtle,
                       "envelope_rules.ttl", "file:///envelope_rules.ttl");
   const auto rules = kb::read_swrl_rules(store, kb::Graph::kAsserted);
   std::set<std::string> labels;
   for (const kb::SwrlRule& r : rules) labels.insert(r.label);
-  EXPECT_TRUE(labels.count("envelope_odom_vx_above_odometry_drift"));
-  EXPECT_TRUE(labels.count("envelope_odom_vx_below_odometry_drift"));
-  EXPECT_TRUE(labels.count("envelope_imu_age_s_above_imu_loss"));
-  for (const kb::SwrlRule& r : rules) EXPECT_EQ(r.label.rfind("envelope_", 0), 0u) << r.label;
+  for (const char* label : {"envelope_odom_vx_above", "envelope_odom_vx_below",
+                            "envelope_imu_age_s_above", "envelope_imu_age_s_below"}) {
+    EXPECT_TRUE(labels.count(label)) << label;
+  }
 
   const std::string j = kJackalNs;
+  const kb::Term vx_envelope = kb::Term::iri(envelope_iri("odom_vx"));
+  EXPECT_TRUE(store.contains(kb::Graph::kAsserted, vx_envelope, kb::Term::iri(j + "has_high"),
+                             kb::number_literal(0.5, kb::kXsdDouble)));
+  EXPECT_TRUE(store.contains(kb::Graph::kAsserted, vx_envelope,
+                             kb::Term::iri(j + "envelope_suggests_fault"),
+                             kb::Term::iri(j + "odometry_drift")));
+
   const kb::Term vx = kb::Term::iri(feature_property_iri("odom_vx"));
   const kb::Term follows = kb::Term::iri(j + "follows");
   // A run of ticks, each following the one before it.
@@ -98,6 +108,7 @@ TEST(NominalEnvelope, TwoTicksOutsideEitherSideSuggestTheFaultsOfTheFeature) {
   ticks("fast", {0.3, 0.6, 0.7});      // outside from fast1 on
   ticks("reversing", {-0.1, -0.2});    // below from reversing0 on
   ticks("cruising", {0.3, 0.4, 0.6});  // one tick outside: noise, not a symptom
+  ticks("swinging", {0.6, -0.1});      // outside on one side, then on the other
   kb::Reasoner reasoner(store);
   reasoner.add_rules(kb::enabled_rules(rules));
   reasoner.materialise();
@@ -106,11 +117,19 @@ TEST(NominalEnvelope, TwoTicksOutsideEitherSideSuggestTheFaultsOfTheFeature) {
   auto suggested = [&](const std::string& tick, const kb::Term& mode) {
     return store.contains(kb::Graph::kInferred, kb::Term::iri(j + tick), suggests, mode);
   };
+  auto outside = [&](const std::string& tick) {
+    return store.contains(kb::Graph::kInferred, kb::Term::iri(j + tick),
+                          kb::Term::iri(j + "outside_envelope"), vx_envelope);
+  };
+  EXPECT_TRUE(outside("fast1"));
+  EXPECT_FALSE(outside("fast0"));
+  EXPECT_TRUE(outside("reversing0"));
   EXPECT_TRUE(suggested("fast2", drift));
   EXPECT_FALSE(suggested("fast1", drift)) << "the tick before was inside";
   EXPECT_TRUE(suggested("reversing1", drift));
   EXPECT_FALSE(suggested("reversing0", drift)) << "no tick before it";
   for (const char* t : {"cruising0", "cruising1", "cruising2"}) EXPECT_FALSE(suggested(t, drift));
+  EXPECT_TRUE(suggested("swinging1", drift)) << "outside at both ticks, on either side";
   EXPECT_FALSE(suggested("fast2", kb::Term::iri(j + "deflated_front_right_tyre")))
       << "odom_vx is no symptom of the tyre";
 }
