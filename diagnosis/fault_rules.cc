@@ -19,7 +19,16 @@ std::vector<kb::Prefix> fault_rule_prefixes() {
           {"swrla", kb::kSwrla},
           {"rdf", "http://www.w3.org/1999/02/22-rdf-syntax-ns#"},
           {"rdfs", "http://www.w3.org/2000/01/rdf-schema#"},
+          {"owl", "http://www.w3.org/2002/07/owl#"},
           {"xsd", "http://www.w3.org/2001/XMLSchema#"}};
+}
+
+void add_rule_ontology_header(kb::Store& store, const std::string& ontology_iri) {
+  const kb::Term ontology = kb::Term::iri(ontology_iri);
+  store.add(kb::Graph::kAsserted, ontology, kb::Term::iri(kb::kRdfType),
+            kb::Term::iri("http://www.w3.org/2002/07/owl#Ontology"));
+  store.add(kb::Graph::kAsserted, ontology, kb::Term::iri("http://www.w3.org/2002/07/owl#imports"),
+            kb::Term::iri("http://faultbench.org/ontology/jackal/features"));
 }
 
 namespace {
@@ -74,6 +83,7 @@ std::vector<kb::SwrlRule> fault_rules(kb::Store& store, const ml::J48& tree, Fea
 
 std::string tree_rules_turtle(const ml::J48& tree, FeatureSetKind kind) {
   kb::Store store;
+  add_rule_ontology_header(store, "http://faultbench.org/ontology/jackal/tree");
   const std::vector<kb::SwrlRule> rules = fault_rules(store, tree, kind);
   kb::write_swrl_rules(store, kb::Graph::kAsserted, rules, kTreeRuleVariableNs);
   std::ostringstream out;

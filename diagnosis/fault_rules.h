@@ -41,8 +41,14 @@ std::vector<kb::SwrlRule> fault_rules(kb::Store& store, const ml::J48& tree, Fea
 std::string tree_rules_turtle(const ml::J48& tree, FeatureSetKind kind);
 
 // The prefixes the generated rule files are written with: jackal, var, swrl, swrlb, swrla, rdf,
-// rdfs, xsd.
+// rdfs, owl, xsd.
 std::vector<kb::Prefix> fault_rule_prefixes();
+
+// Makes the generated rule file of `store` the ontology `ontology_iri` (for example
+// http://faultbench.org/ontology/jackal/tree) importing the feature vocabulary
+// (jackal_features.ttl, which imports jackal.ttl), so that Protégé opens it with the vocabulary
+// its rules and individuals use.
+void add_rule_ontology_header(kb::Store& store, const std::string& ontology_iri);
 
 // The rules in Protégé's syntax, one line each: `tree_rule_1: has_feature_imu_age_s(?x, ?a) ^
 // swrlb:greaterThan(?a, 0.35) -> AbNormalImuIntercept(?x)`.

@@ -146,6 +146,7 @@ std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
   kb::read_rdf_file(ontology, kb::Graph::kAsserted, jackal_ontology);
   const std::vector<FeatureSymptom> symptoms = feature_symptoms(ontology, kb::Graph::kAsserted);
   kb::Store store;
+  add_rule_ontology_header(store, "http://faultbench.org/ontology/jackal/envelopes");
   const std::vector<kb::SwrlRule> rules = envelope_rules(store, envelopes, symptoms);
   if (rules.empty()) {
     throw base::InputError(jackal_ontology +

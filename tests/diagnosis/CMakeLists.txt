@@ -14,12 +14,16 @@ faultbench_add_test(diagnosis_glass_experiment_test SOURCES glass_experiment_tes
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 
 # The OWL API (Debian's libowlapi-java) is what Protégé loads files with: when it and a JDK are
-# installed, check that Experiment One's files load with all 30 rules intact.
+# installed, check that Experiment One's files, and a trained Jackal model's, load with every
+# rule intact.
 find_program(FAULTBENCH_JAVAC javac)
 if(FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
   add_test(NAME diagnosis.GlassFilesLoadInTheOwlApi
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_glass_files.sh $<TARGET_FILE:faultbench>
       ${FAULTBENCH_ROOT}/ml/data/glass.arff ${CMAKE_CURRENT_BINARY_DIR}/owlapi_check)
+  add_test(NAME diagnosis.JackalModelFilesLoadInTheOwlApi
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_jackal_model.sh $<TARGET_FILE:faultbench>
+      ${FAULTBENCH_ROOT}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/owlapi_jackal_check)
 endif()
 faultbench_add_test(diagnosis_nominal_envelope_test SOURCES nominal_envelope_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
