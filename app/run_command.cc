@@ -175,9 +175,10 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
-  cmd->add_option("--model", args->model,
-                  "Model directory (faultbench train): its diagnosers run live in the loop, "
-                  "their diagnoses on diagnoser/diagnostics and printed as they change");
+  cmd->add_option(
+      "--model", args->model,
+      "Model directory (faultbench train): its diagnosers run live in the loop, "
+      "their diagnoses on diagnostics (beside the robot's own) and printed as they change");
   return {cmd, [args]() { return run(*args); }};
 }
 

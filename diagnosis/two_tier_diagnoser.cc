@@ -538,7 +538,7 @@ struct TwoTierDiagnoser::State {
                    : e.fault_class == kNormal ? robots::DiagnosticStatus::kOk
                    : e.intermittent           ? robots::DiagnosticStatus::kWarn
                                               : robots::DiagnosticStatus::kError;
-    status.name = std::string("faultbench/").append(e.diagnoser);
+    status.name = std::string(kDiagnoserStatusPrefix).append(e.diagnoser);
     status.message = e.fault_class + " -> " + std::string(action_name(e.action));
     status.hardware_id = e.component;
     auto join = [](const std::vector<std::string>& v) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <concepts>
 #include <cstring>
+#include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "base/check.h"
@@ -113,7 +115,69 @@ struct HeaderVisitor {
   void leave() { prefix.pop_back(); }
 };
 
+// Every scalar field of a message as (column, cell), for padded rows: the column named as
+// HeaderVisitor names it, the cell as RowVisitor writes it, but an empty string as `""`.
+struct NamedCellVisitor {
+  std::unordered_map<std::string, std::string>& cells;
+  std::vector<std::string> prefix{"field."};
+
+  void add(const std::string& name, const std::string& text) {
+    cells.emplace(prefix.back() + name, text);
+  }
+  template <class T>
+  void add_scalar(const std::string& name, const T& v) {
+    std::string text;
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (v.empty()) {
+        text = "\"\"";
+      } else {
+        append_text(text, v);
+      }
+    } else {
+      RowVisitor row{text};
+      row.scalar(v);
+    }
+    add(name, text);
+  }
+  template <class T>
+  void operator()(const char* name, const T& v) {
+    add_scalar(name, v);
+  }
+  template <class T, std::size_t N>
+  void operator()(const char* name, const std::array<T, N>& values) {
+    for (std::size_t i = 0; i < N; ++i) add_scalar(name + std::to_string(i), values[i]);
+  }
+  template <class T>
+  void operator()(const char* name, const std::vector<T>& values) {
+    for (std::size_t i = 0; i < values.size(); ++i) add_scalar(name + std::to_string(i), values[i]);
+  }
+  void enter(const char* name) { prefix.push_back(prefix.back() + name + "."); }
+  void enter(const char* name, std::size_t index) {
+    prefix.push_back(prefix.back() + name + std::to_string(index) + ".");
+  }
+  void leave() { prefix.pop_back(); }
+};
+
+// Grows `into` to hold, at every index, the longest array any of the messages has there: the
+// shape whose header covers them all.
+void widen(DiagnosticArray& into, const DiagnosticArray& m) {
+  if (into.status.size() < m.status.size()) into.status.resize(m.status.size());
+  for (std::size_t i = 0; i < m.status.size(); ++i) {
+    if (into.status[i].values.size() < m.status[i].values.size()) {
+      into.status[i].values.resize(m.status[i].values.size());
+    }
+  }
+}
+void widen(GoalStatusArray& into, const GoalStatusArray& m) {
+  if (into.status_list.size() < m.status_list.size()) into.status_list.resize(m.status_list.size());
+}
+
 }  // namespace
+
+bool has_variable_shape(const AnyMessage& msg) {
+  return std::holds_alternative<DiagnosticArray>(msg) ||
+         std::holds_alternative<GoalStatusArray>(msg);
+}
 
 std::string topic_csv_filename(std::string_view topic) {
   std::string name(topic);
@@ -152,6 +216,12 @@ TopicCsvWriter::~TopicCsvWriter() {
 }
 
 void TopicCsvWriter::write(std::int64_t time_ns, const AnyMessage& msg) {
+  if (has_variable_shape(msg)) {
+    FB_CHECK(held_.empty() || held_.front().message.index() == msg.index());
+    held_.push_back({"", time_ns, msg});
+    ++rows_;
+    return;
+  }
   if (rows_ == 0) {
     HeaderVisitor v{buffer_};
     buffer_ += "%time";
@@ -176,8 +246,47 @@ void TopicCsvWriter::flush() {
   buffer_.clear();
 }
 
+void TopicCsvWriter::write_held() {
+  if (held_.empty()) return;
+  AnyMessage shape = held_.front().message;
+  std::visit(
+      [&](auto& wide) {
+        using M = std::decay_t<decltype(wide)>;
+        if constexpr (std::is_same_v<M, DiagnosticArray> || std::is_same_v<M, GoalStatusArray>) {
+          for (const TopicMessage& m : held_) widen(wide, std::get<M>(m.message));
+        }
+      },
+      shape);
+  const std::string header = csv_header(shape);
+  buffer_ += header;
+  buffer_ += '\n';
+  // The header's column names after %time, in order (field names hold no comma).
+  std::vector<std::string> columns;
+  for (std::size_t at = header.find(','); at != std::string::npos;) {
+    const std::size_t next = header.find(',', at + 1);
+    columns.push_back(header.substr(at + 1, next == std::string::npos ? next : next - at - 1));
+    at = next;
+  }
+  std::unordered_map<std::string, std::string> cells;
+  for (const TopicMessage& m : held_) {
+    cells.clear();
+    NamedCellVisitor v{cells};
+    std::visit([&](const auto& message) { visit_fields(v, message); }, m.message);
+    append_number(buffer_, m.time_ns);
+    for (const std::string& column : columns) {
+      buffer_ += ',';
+      const auto it = cells.find(column);
+      if (it != cells.end()) buffer_ += it->second;
+    }
+    buffer_ += '\n';
+    if (buffer_.size() >= kFlushBytes) flush();
+  }
+  held_.clear();
+}
+
 void TopicCsvWriter::close() {
   if (file_ == nullptr) return;
+  write_held();
   flush();
   const int rc = std::fclose(file_);
   file_ = nullptr;

@@ -1,6 +1,12 @@
 #pragma once
 // Telemetry as rosbag-export CSV: one file per topic, laid out as `rostopic echo -p` writes it
 // (first column %time in ns, then field.<path> columns; arrays flattened as name0, name1...).
+//
+// Messages whose arrays of messages change length on one topic (DiagnosticArray: the robot's and
+// the diagnoser's arrays share `diagnostics`; GoalStatusArray: move_base's goals come and go)
+// are written as padded rows: the header has the columns of the longest array seen at each
+// index, a message's absent elements are empty cells, and its present empty strings are written
+// `""` so that the reader tells the two apart (docs/telemetry.md).
 
 #include <cstdint>
 #include <cstdio>
@@ -8,6 +14,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "robots/messages.h"
 
@@ -21,7 +28,12 @@ std::string csv_header(const AnyMessage& msg);
 // One CSV row for a message received at time_ns (without the trailing newline).
 std::string csv_row(std::int64_t time_ns, const AnyMessage& msg);
 
-// Streams one topic to its CSV file; the header comes from the first message.
+// True for the message types written as padded rows.
+bool has_variable_shape(const AnyMessage& msg);
+
+// Streams one topic to its CSV file; the header comes from the first message. A topic of a
+// variable-shape type is held in memory and written, padded, at close (its messages are small:
+// a few hundred bytes, at most 10 Hz).
 class TopicCsvWriter {
  public:
   // Opens (truncates) path; throws base::InputError when it cannot.
@@ -37,12 +49,14 @@ class TopicCsvWriter {
 
  private:
   void flush();
+  void write_held();
 
   std::string path_;
   std::FILE* file_ = nullptr;
   std::string buffer_;
   std::size_t columns_ = 0;
   std::uint64_t rows_ = 0;
+  std::vector<TopicMessage> held_;  // variable-shape messages, written at close
 };
 
 // Records every message it is given into a directory, one CSV per topic, streamed to disk.

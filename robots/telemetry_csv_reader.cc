@@ -53,6 +53,57 @@ struct ArraySizer {
   void operator()(M&) const {}
 };
 
+// Sizes the message arrays of a padded row (robots/telemetry_csv.h) as its cells say: an element
+// is present when its first cell holds something, a quoted empty string included. A present
+// element after an absent one is refused.
+struct RowShapeSizer {
+  const std::unordered_map<std::string, std::size_t>& columns;
+  const std::vector<std::string>& cells;
+  const std::vector<bool>& quoted;
+  const std::string& where;
+
+  bool filled(const std::string& column) const {
+    const auto it = columns.find(column);
+    return it != columns.end() && (!cells[it->second].empty() || quoted[it->second]);
+  }
+  // How many elements prefix0, prefix1 ... are present, judged by `first` (and `second`, for
+  // an element whose first cell may be empty).
+  std::size_t present(const std::string& prefix, const std::string& first,
+                      const std::string& second = "") const {
+    auto is_present = [&](std::size_t i) {
+      const std::string element = prefix + std::to_string(i);
+      return filled(element + first) || (!second.empty() && filled(element + second));
+    };
+    const std::size_t capacity = count_indexed(columns, prefix, first);
+    std::size_t n = 0;
+    while (n < capacity && is_present(n)) ++n;
+    for (std::size_t i = n + 1; i < capacity; ++i) {
+      if (is_present(i)) {
+        throw base::InputError(std::string(where)
+                                   .append(": ")
+                                   .append(prefix)
+                                   .append(std::to_string(i))
+                                   .append(" is present after an absent ")
+                                   .append(prefix)
+                                   .append(std::to_string(n)));
+      }
+    }
+    return n;
+  }
+  void operator()(GoalStatusArray& m) const {
+    m.status_list.resize(present("field.status_list", ".status"));
+  }
+  void operator()(DiagnosticArray& m) const {
+    m.status.resize(present("field.status", ".level"));
+    for (std::size_t i = 0; i < m.status.size(); ++i) {
+      const std::string prefix = std::string("field.status").append(std::to_string(i));
+      m.status[i].values.resize(present(prefix + ".values", ".key", ".value"));
+    }
+  }
+  template <class M>
+  void operator()(M&) const {}
+};
+
 // Finds the column of every scalar field, in visitor order; sizes vectors of scalars by the
 // header's columns.
 struct PlanVisitor {
@@ -182,8 +233,10 @@ bool read_record(std::istream& in, std::string& record, std::size_t& line) {
 
 }  // namespace
 
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& where) {
+std::vector<std::string> split_csv_line(const std::string& line, const std::string& where,
+                                        std::vector<bool>* was_quoted) {
   std::vector<std::string> cells(1);
+  if (was_quoted != nullptr) was_quoted->assign(1, false);
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
@@ -198,8 +251,10 @@ std::vector<std::string> split_csv_line(const std::string& line, const std::stri
       }
     } else if (c == '"') {
       quoted = true;
+      if (was_quoted != nullptr) was_quoted->back() = true;
     } else if (c == ',') {
       cells.emplace_back();
+      if (was_quoted != nullptr) was_quoted->push_back(false);
     } else {
       cells.back() += c;
     }
@@ -244,17 +299,33 @@ TopicCsvParser::TopicCsvParser(const AnyMessage& prototype, const std::vector<st
   if (columns.empty() || columns.front() != "%time") {
     throw base::InputError(at_line(file, 1).append(": the first column must be %time"));
   }
-  std::unordered_map<std::string, std::size_t> index;
-  for (std::size_t i = 0; i < columns.size(); ++i) index.emplace(columns[i], i);
-  std::visit(ArraySizer{index}, prototype_);
-  PlanVisitor v{index, file, plan_};
+  for (std::size_t i = 0; i < columns.size(); ++i) index_.emplace(columns[i], i);
+  std::visit(ArraySizer{index_}, prototype_);
+  PlanVisitor v{index_, file, plan_};
   std::visit([&](auto& m) { visit_fields(v, m); }, prototype_);
+}
+
+const TopicCsvParser::Shape& TopicCsvParser::row_shape(const std::vector<std::string>& cells,
+                                                       const std::vector<bool>& quoted,
+                                                       const std::string& where) const {
+  Shape shape{prototype_, {}};
+  std::visit(RowShapeSizer{index_, cells, quoted, where}, shape.prototype);
+  // The shape's key: the array sizes in visitor order, as the header of that shape.
+  const std::string key = csv_header(shape.prototype);
+  auto it = shapes_.find(key);
+  if (it == shapes_.end()) {
+    PlanVisitor v{index_, file_, shape.plan};
+    std::visit([&](auto& m) { visit_fields(v, m); }, shape.prototype);
+    it = shapes_.emplace(key, std::move(shape)).first;
+  }
+  return it->second;
 }
 
 TopicMessage TopicCsvParser::parse(const std::string& topic, const std::string& row,
                                    std::size_t line) const {
   const std::string where = at_line(file_, line);
-  const std::vector<std::string> cells = split_csv_line(row, where);
+  std::vector<bool> quoted;
+  const std::vector<std::string> cells = split_csv_line(row, where, &quoted);
   if (cells.size() != columns_.size()) {
     throw base::InputError(std::string(where)
                                .append(": ")
@@ -262,12 +333,13 @@ TopicMessage TopicCsvParser::parse(const std::string& topic, const std::string& 
                                .append(" cells, the header has ")
                                .append(std::to_string(columns_.size())));
   }
-  TopicMessage out{topic, 0, prototype_};
+  const Shape* shape = has_variable_shape(prototype_) ? &row_shape(cells, quoted, where) : nullptr;
+  TopicMessage out{topic, 0, shape != nullptr ? shape->prototype : prototype_};
   if (!parse_number(cells[0], out.time_ns)) {
     throw base::InputError(
         std::string(where).append(": %time '").append(cells[0]).append("' is not an integer"));
   }
-  ApplyVisitor v{cells, plan_, columns_, where};
+  ApplyVisitor v{cells, shape != nullptr ? shape->plan : plan_, columns_, where};
   std::visit([&](auto& m) { visit_fields(v, m); }, out.message);
   return out;
 }

@@ -9,10 +9,12 @@
 // still delivered in file order, so a consumer sees time go back: out-of-order stamps are data.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "robots/messages.h"
@@ -30,7 +32,8 @@ const std::vector<KnownTopic>& known_topics();
 std::optional<AnyMessage> topic_prototype(const std::string& topic);
 
 // Parses one CSV row of a topic's file; `columns` is the file's header. Throws base::InputError
-// naming `where` (file:line) for a missing column, a short row or a malformed value.
+// naming `where` (file:line) for a missing column, a short row or a malformed value. A padded
+// row (robots/telemetry_csv.h) gives a message with the arrays its cells fill.
 class TopicCsvParser {
  public:
   TopicCsvParser(const AnyMessage& prototype, const std::vector<std::string>& columns,
@@ -39,9 +42,19 @@ class TopicCsvParser {
   TopicMessage parse(const std::string& topic, const std::string& row, std::size_t line) const;
 
  private:
+  struct Shape {
+    AnyMessage prototype;
+    std::vector<std::size_t> plan;
+  };
+  // The prototype and plan of a padded row, by the arrays its cells fill (kept per shape).
+  const Shape& row_shape(const std::vector<std::string>& cells, const std::vector<bool>& quoted,
+                         const std::string& where) const;
+
   AnyMessage prototype_;              // sized as the header says (arrays, message arrays)
   std::vector<std::size_t> plan_;     // the column of each scalar field, in visitor order
   std::vector<std::string> columns_;  // the header's names
+  std::unordered_map<std::string, std::size_t> index_;  // column name -> position
+  mutable std::map<std::string, Shape> shapes_;
   std::string file_;
 };
 
@@ -71,7 +84,9 @@ class TelemetryCsvReader {
 };
 
 // Splits one CSV line into cells (RFC 4180 quotes). Throws base::InputError naming `where` for
-// an unterminated quote.
-std::vector<std::string> split_csv_line(const std::string& line, const std::string& where);
+// an unterminated quote. `was_quoted`, when given, says per cell whether it had quotes (`""` is
+// an empty string, an empty cell nothing).
+std::vector<std::string> split_csv_line(const std::string& line, const std::string& where,
+                                        std::vector<bool>* was_quoted = nullptr);
 
 }  // namespace faultbench::robots

@@ -1,11 +1,12 @@
 #include "scenarios/campaign_evaluation.h"
 
-#include "diagnosis/telemetry_run.h"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <utility>
+
+#include "base/check.h"
+#include "diagnosis/telemetry_run.h"
 
 namespace faultbench::scenarios {
 
@@ -32,7 +33,7 @@ void DiagnoserPanel::take(std::size_t i, std::vector<diagnosis::DiagnosisEvent> 
 }
 
 void DiagnoserPanel::on_message(const robots::TopicMessage& msg) {
-  if (msg.topic == kSupervisorDiagnosticsTopic) return;  // its own output
+  if (diagnosis::is_diagnoser_array(msg)) return;  // its own output, live or recorded
   for (std::size_t i = 0; i < diagnosers_.size(); ++i) take(i, diagnosers_[i]->on_message(msg));
 }
 
@@ -42,7 +43,7 @@ std::vector<robots::TopicMessage> DiagnoserPanel::take_outputs() {
     std::vector<robots::TopicMessage> published = diagnosers_[i]->take_published();
     if (i != 0) continue;  // the observers' arrays are dropped: one array per topic and tick
     for (robots::TopicMessage& m : published) {
-      m.topic = kSupervisorDiagnosticsTopic;
+      FB_CHECK(diagnosis::is_diagnoser_array(m));
       out.push_back(std::move(m));
     }
   }

@@ -19,8 +19,9 @@
 namespace faultbench::scenarios {
 
 // Feeds every message to each diagnoser and keeps their events. The first diagnoser's
-// DiagnosticArrays are published on kSupervisorDiagnosticsTopic, and its action goes to the
-// robot whenever it changes from the last one given (the mission starts on `continue`).
+// DiagnosticArrays are published on `diagnostics` (beside the robot's own), and its action goes
+// to the robot whenever it changes from the last one given (the mission starts on `continue`).
+// Diagnoser arrays it meets on the topic, its own live or a recorded run's, go to no diagnoser.
 class DiagnoserPanel : public Supervisor {
  public:
   explicit DiagnoserPanel(std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers,

@@ -11,11 +11,6 @@
 
 namespace faultbench::scenarios {
 
-// The topic a supervisor publishes its diagnostic_msgs/DiagnosticArray on. The robot's own
-// `diagnostics` (jackal_node's topic checks) has another shape, and the recorder keeps one
-// shape per topic, so the diagnoser's array has a topic of its own (diagnoser-diagnostics.csv).
-inline constexpr const char* kSupervisorDiagnosticsTopic = "diagnoser/diagnostics";
-
 // Implemented by whoever supervises a run. The runner calls it from its one thread, in
 // simulated time; every call is deterministic if the implementation is.
 class Supervisor {
@@ -26,7 +21,9 @@ class Supervisor {
   // own outputs included), except the simulator's ground truth, which it never sees.
   virtual void on_message(const robots::TopicMessage& msg) = 0;
   // Called after each physics step: messages to publish now, stamped by the supervisor no later
-  // than the last message it saw. They are recorded like every topic; never ground_truth.
+  // than the last message it saw. They are recorded like every topic; never ground_truth. A
+  // diagnosis goes on `diagnostics` as a DiagnosticArray beside the robot's own, its statuses
+  // named with diagnosis::kDiagnoserStatusPrefix so that it is told from them.
   virtual std::vector<robots::TopicMessage> take_outputs() = 0;
   // Called after take_outputs: the action to carry out, if any (at most one per physics step).
   // The navigation stack carries it out at its next controller tick.

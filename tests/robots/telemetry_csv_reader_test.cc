@@ -93,6 +93,66 @@ TEST(TelemetryCsvReader, ReadsBackWhatTheRecorderWroteFieldByField) {
   EXPECT_TRUE(reader.notes().empty());
 }
 
+// The robot's and the diagnoser's arrays share `diagnostics` with other shapes, and move_base's
+// goals come and go: each message reads back with its own arrays, empty strings kept.
+TEST(TelemetryCsvReader, ReadsBackArraysWhoseLengthChangesOnOneTopic) {
+  const std::string dir = fresh_dir("variable_shape");
+  TelemetryRecorder recorder(dir);
+  std::vector<TopicMessage> sent;
+  DiagnosticArray robot;
+  robot.status.resize(3);
+  robot.status[0].name = "jackal_node: scan";
+  robot.status[0].values = {{"rate_hz", "10"}, {"", ""}};  // a present pair of empty strings
+  robot.status[2].level = DiagnosticStatus::kWarn;
+  robot.status[2].values = {{"a", "1"}, {"b", ""}, {"c", "3"}};
+  DiagnosticArray diagnoser;
+  diagnoser.status.resize(1);
+  diagnoser.status[0].name = "faultbench/two_tier";
+  diagnoser.status[0].message = "AbNormalFlatyre -> slow_down";
+  diagnoser.status[0].values = {{"class", "AbNormalFlatyre"}};
+  DiagnosticArray none;
+  sent.push_back({topics::kDiagnostics, 100, robot});
+  sent.push_back({topics::kDiagnostics, 100, diagnoser});
+  sent.push_back({topics::kDiagnostics, 200, none});
+  sent.push_back({topics::kDiagnostics, 300, robot});
+  GoalStatusArray idle;
+  GoalStatusArray two;
+  two.status_list.resize(2);
+  two.status_list[1].status = GoalStatus::kActive;
+  sent.push_back({topics::kMoveBaseStatus, 400, two});
+  sent.push_back({topics::kMoveBaseStatus, 500, idle});
+  for (const auto& m : sent) recorder.record(m);
+  recorder.close();
+
+  TelemetryCsvReader reader(dir);
+  const auto got = read_all(reader);
+  ASSERT_EQ(got.size(), sent.size());
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    EXPECT_EQ(got[i].topic, sent[i].topic) << i;
+    EXPECT_EQ(got[i].time_ns, sent[i].time_ns) << i;
+    EXPECT_EQ(flatten(got[i].message), flatten(sent[i].message)) << i;
+  }
+  EXPECT_EQ(std::get<DiagnosticArray>(got[0].message).status[0].values.size(), 2u);
+  EXPECT_EQ(std::get<DiagnosticArray>(got[1].message).status.size(), 1u);
+  EXPECT_TRUE(std::get<DiagnosticArray>(got[2].message).status.empty());
+}
+
+TEST(TelemetryCsvReader, RefusesAPaddedElementAfterAnAbsentOne) {
+  const std::string dir = fresh_dir("padding_gap");
+  write_file(dir + "/move_base-status.csv",
+             "%time,field.header.seq,field.header.stamp,field.header.frame_id,"
+             "field.status_list0.goal_id.stamp,field.status_list0.goal_id.id,"
+             "field.status_list0.status,field.status_list0.text,"
+             "field.status_list1.goal_id.stamp,field.status_list1.goal_id.id,"
+             "field.status_list1.status,field.status_list1.text\n"
+             "10,0,10,\"\",,,,,0,g1,1,\"\"\n");
+  const std::string error = input_error([&] { TelemetryCsvReader reader(dir); });
+  EXPECT_NE(error.find("move_base-status.csv:2: field.status_list1 is present after an absent "
+                       "field.status_list0"),
+            std::string::npos)
+      << error;
+}
+
 TEST(TelemetryCsvReader, MergesTopicsInTimeOrderAndTiesInTopicOrder) {
   const std::string dir = fresh_dir("merge");
   TelemetryRecorder recorder(dir);

@@ -8,11 +8,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "diagnosis/diagnoser.h"
 #include "directory_files.h"
+#include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 #include "scripted_supervisor.h"
+#include "tests/robots/message_flatten.h"
 
 namespace faultbench::scenarios {
 
@@ -52,6 +55,17 @@ struct ClosedLoopRun {
   std::vector<Stamped<robots::PoseStamped>> current_goals;
   std::map<std::string, std::uint64_t> supervisor_saw;
 };
+
+// The arrays a run recorded on `diagnostics`: the robot's own, then the diagnoser's.
+std::pair<std::vector<robots::TopicMessage>, std::vector<robots::TopicMessage>> diagnostics_of(
+    const std::string& dir) {
+  std::pair<std::vector<robots::TopicMessage>, std::vector<robots::TopicMessage>> out;
+  robots::TelemetryCsvReader reader(dir, {topics::kDiagnostics});
+  while (auto m = reader.next()) {
+    (diagnosis::is_diagnoser_array(*m) ? out.second : out.first).push_back(std::move(*m));
+  }
+  return out;
+}
 
 ClosedLoopRun run_closed(const ScenarioSpec& spec, std::vector<std::pair<double, Action>> script,
                          bool supervised = true, const std::string& output_dir = "") {
@@ -281,18 +295,16 @@ TEST(ClosedLoop, SupervisorDiagnosticsAndActionsAreRecorded) {
   options.supervisor = &supervisor;
   const RunSummary summary = run_scenario(spec, options);
   const auto files = files_of(dir);
-  ASSERT_TRUE(files.count("diagnoser-diagnostics.csv"));
-  ASSERT_TRUE(files.count("diagnostics.csv"));  // the robot's own, untouched
-  std::istringstream csv(files.at("diagnoser-diagnostics.csv"));
-  std::string header, row;
-  std::getline(csv, header);
-  EXPECT_NE(header.find("field.status0.values0.value"), std::string::npos) << header;
-  std::vector<std::string> rows;
-  while (std::getline(csv, row)) rows.push_back(row);
-  ASSERT_EQ(rows.size(), supervisor.published());
-  EXPECT_GE(rows.size(), 11u);  // 1 Hz over 12 s
-  EXPECT_NE(rows.back().find("stop"), std::string::npos) << rows.back();
-  EXPECT_EQ(summary.message_counts.at(kSupervisorDiagnosticsTopic), supervisor.published());
+  ASSERT_TRUE(files.count("diagnostics.csv"));
+  // The supervisor's arrays and the robot's own share the topic and its file.
+  const auto [robot, diagnoser] = diagnostics_of(dir);
+  ASSERT_EQ(diagnoser.size(), supervisor.published());
+  EXPECT_GE(diagnoser.size(), 11u);  // 1 Hz over 12 s
+  EXPECT_FALSE(robot.empty());
+  const auto& last = std::get<robots::DiagnosticArray>(diagnoser.back().message);
+  ASSERT_EQ(last.status.size(), 1u);
+  EXPECT_EQ(last.status[0].message, "stop");
+  EXPECT_EQ(summary.message_counts.at(topics::kDiagnostics), robot.size() + diagnoser.size());
   const std::string& json = files.at("run.json");
   EXPECT_NE(json.find("\"actions\""), std::string::npos);
   EXPECT_NE(json.find("\"effect\": \"held\""), std::string::npos);
@@ -323,11 +335,23 @@ TEST(ClosedLoop, ASupervisorThatNeverActsLeavesTheRobotsTelemetryByteIdentical) 
   const auto a = files_of(root + "/open"), b = files_of(root + "/supervised");
   ASSERT_GE(a.size(), 16u);
   for (const auto& [name, bytes] : a) {
-    if (name == "run.json") continue;  // gains the (empty) actions list
+    if (name == "run.json") continue;         // gains the (empty) actions list
+    if (name == "diagnostics.csv") continue;  // gains the supervisor's arrays, compared below
     ASSERT_TRUE(b.count(name)) << name;
     EXPECT_TRUE(bytes == b.at(name)) << name << " changed under a silent supervisor";
   }
-  EXPECT_EQ(b.size(), a.size() + 1);  // plus diagnoser-diagnostics.csv
+  EXPECT_EQ(b.size(), a.size());
+  const auto open_arrays = diagnostics_of(root + "/open");
+  const auto supervised_arrays = diagnostics_of(root + "/supervised");
+  EXPECT_TRUE(open_arrays.second.empty());
+  EXPECT_FALSE(supervised_arrays.second.empty());
+  ASSERT_EQ(open_arrays.first.size(), supervised_arrays.first.size());
+  for (std::size_t i = 0; i < open_arrays.first.size(); ++i) {
+    EXPECT_EQ(open_arrays.first[i].time_ns, supervised_arrays.first[i].time_ns) << i;
+    EXPECT_EQ(robots::flatten(open_arrays.first[i].message),
+              robots::flatten(supervised_arrays.first[i].message))
+        << i;
+  }
 }
 
 }  // namespace faultbench::scenarios

@@ -7,15 +7,19 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/fault_rules.h"
 #include "diagnosis/nominal_envelope.h"
 #include "diagnosis/two_tier_diagnoser.h"
 #include "ml/j48.h"
+#include "robots/telemetry_csv_reader.h"
+#include "robots/topics.h"
 #include "scenarios/campaign.h"
 #include "scenarios/campaign_evaluation.h"
 #include "scenarios/campaign_training.h"
@@ -166,8 +170,27 @@ TEST_F(DiagnosisRegression, ARecordedRunDiagnosedOfflineGivesTheLiveEvents) {
       EXPECT_EQ(a[i].facts, b[i].facts);
     }
   }
-  // The live diagnosis reached the recording: two_tier's arrays are on diagnoser/diagnostics.
-  EXPECT_TRUE(fs::exists(fs::path(recorded) / "diagnoser-diagnostics.csv"));
+  // The live diagnosis reached the recording: two_tier's arrays are on `diagnostics`, beside the
+  // robot's own, each with the class of the live event of its tick.
+  std::map<std::int64_t, const diagnosis::DiagnosisEvent*> live_by_time;
+  for (const auto& e : live.events[0]) live_by_time[std::llround(e.time * 1e9)] = &e;
+  robots::TelemetryCsvReader reader(recorded, {robots::topics::kDiagnostics});
+  std::size_t robot = 0, diagnoser = 0;
+  while (auto m = reader.next()) {
+    if (!diagnosis::is_diagnoser_array(*m)) {
+      ++robot;
+      continue;
+    }
+    ++diagnoser;
+    const auto& status = std::get<robots::DiagnosticArray>(m->message).status.at(0);
+    EXPECT_EQ(status.name, "faultbench/two_tier");
+    ASSERT_TRUE(live_by_time.count(m->time_ns)) << m->time_ns;
+    ASSERT_FALSE(status.values.empty());
+    EXPECT_EQ(status.values[0].key, "class");
+    EXPECT_EQ(status.values[0].value, live_by_time.at(m->time_ns)->fault_class);
+  }
+  EXPECT_GT(robot, 0u);
+  EXPECT_GT(diagnoser, 40u);
 }
 
 }  // namespace

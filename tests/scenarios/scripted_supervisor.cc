@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "diagnosis/diagnoser.h"
+#include "robots/topics.h"
 
 namespace faultbench::scenarios {
 
@@ -17,12 +21,12 @@ std::vector<robots::TopicMessage> ScriptedSupervisor::take_outputs() {
   robots::DiagnosticArray m;
   m.header = {static_cast<std::uint32_t>(published_++), now_ns_, ""};
   robots::DiagnosticStatus s;
-  s.name = "faultbench_diagnoser: scripted";
+  s.name = std::string(diagnosis::kDiagnoserStatusPrefix).append("scripted");
   s.hardware_id = "jackal";
   s.message = last_action_;
   s.values.push_back({"action", last_action_});
   m.status.push_back(s);
-  out.push_back({kSupervisorDiagnosticsTopic, now_ns_, m});
+  out.push_back({robots::topics::kDiagnostics, now_ns_, m});
   return out;
 }
 
