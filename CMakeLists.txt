@@ -30,6 +30,7 @@ add_compile_definitions(FAULTBENCH_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(base)
 add_subdirectory(robots)
+add_subdirectory(renders)
 add_subdirectory(sim/nav)
 add_subdirectory(sim)
 add_subdirectory(scenarios)

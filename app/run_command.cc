@@ -13,6 +13,7 @@
 #include "app/diagnose_command.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
+#include "renders/run_plots.h"
 #include "scenarios/campaign_evaluation.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
@@ -28,8 +29,21 @@ struct RunArguments {
   std::optional<double> duration;
   bool no_telemetry = false;
   bool quiet = false;
+  bool no_render = false;
   std::string model;
 };
+
+// The run's plots into DIR/plots, whole or not at all: drawn into plots.partial, then renamed.
+void write_plots(const std::string& run_dir, bool quiet) {
+  namespace fs = std::filesystem;
+  const fs::path partial = fs::path(run_dir) / "plots.partial", plots = fs::path(run_dir) / "plots";
+  fs::remove_all(partial);
+  const std::vector<std::string> files = renders::write_run_plots(run_dir, partial.string());
+  fs::remove_all(plots);
+  fs::rename(partial, plots);
+  if (!quiet)
+    std::cout << "plots         " << files.size() << " files in " << plots.string() << '\n';
+}
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -154,6 +168,9 @@ int run(const RunArguments& args) {
     if (specs.size() > 1) std::cout << '\n';
     print_summary(runs.back());
     if (panel) print_scores(spec, runs.back(), *panel);
+    if (!options.output_dir.empty() && spec.outputs.telemetry && !args.no_render) {
+      write_plots(options.output_dir, args.quiet);
+    }
   }
   if (runs.size() > 1) print_table(runs);
   return 0;
@@ -175,6 +192,9 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
+  cmd->add_flag("--no-render", args->no_render,
+                "Write no plots (by default they go to OUT/plots: wheels, currents, ekf, scan, "
+                "goal_status, trajectory, each .png and .svg)");
   cmd->add_option(
       "--model", args->model,
       "Model directory (faultbench train): its diagnosers run live in the loop, "

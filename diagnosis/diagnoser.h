@@ -30,13 +30,4 @@ class Diagnoser {
   virtual const std::vector<double>& tick_seconds() const = 0;
 };
 
-// The prefix of the DiagnosticStatus names a diagnoser publishes ("faultbench/two_tier"). Its
-// arrays go on `diagnostics` beside the robot's own ("jackal_node: ..."), and whoever reads the
-// topic tells them apart by it.
-inline constexpr std::string_view kDiagnoserStatusPrefix = "faultbench/";
-
-// True for a DiagnosticArray on `diagnostics` with at least one status, all of them named with
-// kDiagnoserStatusPrefix: a diagnoser's output, not the robot's telemetry.
-bool is_diagnoser_array(const robots::TopicMessage& msg);
-
 }  // namespace faultbench::diagnosis

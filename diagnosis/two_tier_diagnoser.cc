@@ -19,6 +19,7 @@
 #include "kb/reasoner.h"
 #include "kb/swrl.h"
 #include "kb/tree_rules.h"
+#include "robots/diagnoser_arrays.h"
 #include "robots/topics.h"
 
 namespace faultbench::diagnosis {
@@ -538,7 +539,7 @@ struct TwoTierDiagnoser::State {
                    : e.fault_class == kNormal ? robots::DiagnosticStatus::kOk
                    : e.intermittent           ? robots::DiagnosticStatus::kWarn
                                               : robots::DiagnosticStatus::kError;
-    status.name = std::string(kDiagnoserStatusPrefix).append(e.diagnoser);
+    status.name = std::string(robots::kDiagnoserStatusPrefix).append(e.diagnoser);
     status.message = e.fault_class + " -> " + std::string(action_name(e.action));
     status.hardware_id = e.component;
     auto join = [](const std::vector<std::string>& v) {

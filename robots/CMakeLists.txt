@@ -1,6 +1,7 @@
 # What a robot is and says: URDF model, parameters, messages, topics, telemetry CSV.
 add_library(faultbench_robots
   config_node.cc
+  diagnoser_arrays.cc
   robot_model.cc
   robot_params.cc
   telemetry_bus.cc

@@ -7,6 +7,7 @@
 
 #include "base/check.h"
 #include "diagnosis/telemetry_run.h"
+#include "robots/diagnoser_arrays.h"
 
 namespace faultbench::scenarios {
 
@@ -33,7 +34,7 @@ void DiagnoserPanel::take(std::size_t i, std::vector<diagnosis::DiagnosisEvent> 
 }
 
 void DiagnoserPanel::on_message(const robots::TopicMessage& msg) {
-  if (diagnosis::is_diagnoser_array(msg)) return;  // its own output, live or recorded
+  if (robots::is_diagnoser_array(msg)) return;  // its own output, live or recorded
   for (std::size_t i = 0; i < diagnosers_.size(); ++i) take(i, diagnosers_[i]->on_message(msg));
 }
 
@@ -43,7 +44,7 @@ std::vector<robots::TopicMessage> DiagnoserPanel::take_outputs() {
     std::vector<robots::TopicMessage> published = diagnosers_[i]->take_published();
     if (i != 0) continue;  // the observers' arrays are dropped: one array per topic and tick
     for (robots::TopicMessage& m : published) {
-      FB_CHECK(diagnosis::is_diagnoser_array(m));
+      FB_CHECK(robots::is_diagnoser_array(m));
       out.push_back(std::move(m));
     }
   }

@@ -23,7 +23,7 @@ class Supervisor {
   // Called after each physics step: messages to publish now, stamped by the supervisor no later
   // than the last message it saw. They are recorded like every topic; never ground_truth. A
   // diagnosis goes on `diagnostics` as a DiagnosticArray beside the robot's own, its statuses
-  // named with diagnosis::kDiagnoserStatusPrefix so that it is told from them.
+  // named with robots::kDiagnoserStatusPrefix so that it is told from them.
   virtual std::vector<robots::TopicMessage> take_outputs() = 0;
   // Called after take_outputs: the action to carry out, if any (at most one per physics step).
   // The navigation stack carries it out at its next controller tick.

@@ -9,7 +9,7 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libosmesa6-dev
+  libosmesa6-dev libpng-dev libplplot-dev plplot-driver-cairo
   libsvm-dev
   libserd-dev libraptor2-dev librasqal3-dev
   konclude libowlapi-java default-jdk-headless

@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(base)
 add_subdirectory(robots)
+add_subdirectory(renders)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(ml)

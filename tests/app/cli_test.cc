@@ -97,6 +97,24 @@ TEST(Cli, RunWritesRosbagStyleCsvPerTopicAndRunJson) {
   std::getline(odom, header);
   EXPECT_EQ(header.rfind("%time,field.header.seq,field.header.stamp,field.header.frame_id,", 0),
             0u);
+  // The plots come by default, whole: no plots.partial is left.
+  for (const char* plot : {"wheels", "currents", "ekf", "scan", "goal_status", "trajectory"}) {
+    for (const char* ext : {".png", ".svg"}) {
+      EXPECT_TRUE(fs::exists(fs::path(out) / "plots" / (std::string(plot) + ext))) << plot << ext;
+    }
+  }
+  EXPECT_FALSE(fs::exists(fs::path(out) / "plots.partial"));
+}
+
+TEST(Cli, RunWithNoRenderWritesNoPlots) {
+  const std::string out = ::testing::TempDir() + "/cli_run_no_render";
+  fs::remove_all(out);
+  const Result r =
+      faultbench("run " + std::string(FAULTBENCH_SOURCE_DIR) +
+                 "/scenarios/baseline_jackal.yaml --duration 1 -q --no-render --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "run.json"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "plots"));
 }
 
 const std::string kGlass = std::string(FAULTBENCH_SOURCE_DIR) + "/ml/data/glass.arff";

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "diagnosis/diagnoser.h"
 #include "directory_files.h"
+#include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 #include "scenarios/runner.h"
@@ -62,7 +62,7 @@ std::pair<std::vector<robots::TopicMessage>, std::vector<robots::TopicMessage>> 
   std::pair<std::vector<robots::TopicMessage>, std::vector<robots::TopicMessage>> out;
   robots::TelemetryCsvReader reader(dir, {topics::kDiagnostics});
   while (auto m = reader.next()) {
-    (diagnosis::is_diagnoser_array(*m) ? out.second : out.first).push_back(std::move(*m));
+    (robots::is_diagnoser_array(*m) ? out.second : out.first).push_back(std::move(*m));
   }
   return out;
 }

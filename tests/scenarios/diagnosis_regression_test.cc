@@ -18,6 +18,7 @@
 #include "diagnosis/nominal_envelope.h"
 #include "diagnosis/two_tier_diagnoser.h"
 #include "ml/j48.h"
+#include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 #include "scenarios/campaign.h"
@@ -177,7 +178,7 @@ TEST_F(DiagnosisRegression, ARecordedRunDiagnosedOfflineGivesTheLiveEvents) {
   robots::TelemetryCsvReader reader(recorded, {robots::topics::kDiagnostics});
   std::size_t robot = 0, diagnoser = 0;
   while (auto m = reader.next()) {
-    if (!diagnosis::is_diagnoser_array(*m)) {
+    if (!robots::is_diagnoser_array(*m)) {
       ++robot;
       continue;
     }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "diagnosis/diagnoser.h"
+#include "robots/diagnoser_arrays.h"
 #include "robots/topics.h"
 
 namespace faultbench::scenarios {
@@ -21,7 +21,7 @@ std::vector<robots::TopicMessage> ScriptedSupervisor::take_outputs() {
   robots::DiagnosticArray m;
   m.header = {static_cast<std::uint32_t>(published_++), now_ns_, ""};
   robots::DiagnosticStatus s;
-  s.name = std::string(diagnosis::kDiagnoserStatusPrefix).append("scripted");
+  s.name = std::string(robots::kDiagnoserStatusPrefix).append("scripted");
   s.hardware_id = "jackal";
   s.message = last_action_;
   s.values.push_back({"action", last_action_});

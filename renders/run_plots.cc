@@ -1,0 +1,167 @@
+#include "renders/run_plots.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "base/error.h"
+#include "renders/plot.h"
+#include "robots/diagnoser_arrays.h"
+#include "robots/telemetry_csv_reader.h"
+#include "robots/topics.h"
+
+namespace faultbench::renders {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace topics = robots::topics;
+
+constexpr Colour kBlue{31, 119, 180}, kOrange{255, 127, 14}, kGreen{44, 160, 44}, kRed{214, 39, 40},
+    kPurple{148, 103, 189}, kGrey{110, 110, 110};
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
+
+// What the plots need of a run, gathered in one pass over its files.
+struct RunData {
+  Series cmd_left{"cmd_drive left", {}, {}, kBlue, true},
+      cmd_right{"cmd_drive right", {}, {}, kOrange, true};
+  Series fb_left{"measured left", {}, {}, kBlue}, fb_right{"measured right", {}, {}, kOrange};
+  Series cur_left{"current left", {}, {}, kBlue}, cur_right{"current right", {}, {}, kOrange};
+  Series pos_var{"position variance (m^2)", {}, {}, kBlue},
+      yaw_var{"yaw variance (rad^2)", {}, {}, kOrange};
+  Series scan_valid{"valid beams", {}, {}, kBlue};
+  Series goal{"current goal", {}, {}, kBlue};
+  Series truth{"ground truth", {}, {}, kGrey}, amcl{"estimate (amcl_pose)", {}, {}, kBlue};
+  std::vector<Marker> markers;  // fault onsets, then diagnosis changes
+};
+
+void add(Series& s, double x, double y) {
+  s.x.push_back(x);
+  s.y.push_back(y);
+}
+
+void read_telemetry(const std::string& run_dir, RunData& d) {
+  robots::TelemetryCsvReader reader(run_dir);
+  std::string last_class = "Normal";
+  while (auto m = reader.next()) {
+    const double t = seconds(m->time_ns);
+    if (const auto* drive = std::get_if<robots::Drive>(&m->message);
+        drive && m->topic == topics::kCmdDrive) {
+      add(d.cmd_left, t, drive->drivers[0]);
+      add(d.cmd_right, t, drive->drivers[1]);
+    } else if (const auto* fb = std::get_if<robots::Feedback>(&m->message)) {
+      add(d.fb_left, t, fb->drivers[0].measured_velocity);
+      add(d.fb_right, t, fb->drivers[1].measured_velocity);
+      add(d.cur_left, t, fb->drivers[0].current);
+      add(d.cur_right, t, fb->drivers[1].current);
+    } else if (const auto* odom = std::get_if<robots::Odometry>(&m->message)) {
+      const auto& p = odom->pose.pose.position;
+      if (m->topic == topics::kOdometryFiltered) {
+        add(d.pos_var, t, odom->pose.covariance[0] + odom->pose.covariance[7]);
+        add(d.yaw_var, t, odom->pose.covariance[35]);
+      } else if (m->topic == topics::kGroundTruth) {
+        add(d.truth, p.x, p.y);
+      }
+    } else if (const auto* pose = std::get_if<robots::PoseWithCovarianceStamped>(&m->message)) {
+      add(d.amcl, pose->pose.pose.position.x, pose->pose.pose.position.y);
+    } else if (const auto* scan = std::get_if<robots::LaserScan>(&m->message)) {
+      std::size_t valid = 0;
+      for (float r : scan->ranges) valid += std::isfinite(r) && r >= scan->range_min ? 1 : 0;
+      add(d.scan_valid, t,
+          scan->ranges.empty() ? 0.0 : double(valid) / double(scan->ranges.size()));
+    } else if (const auto* status = std::get_if<robots::GoalStatusArray>(&m->message)) {
+      if (!status->status_list.empty()) add(d.goal, t, status->status_list.back().status);
+    } else if (robots::is_diagnoser_array(*m)) {
+      // A marker where the published class changes: the diagnosis a user would have seen.
+      const auto& s = std::get<robots::DiagnosticArray>(m->message).status.front();
+      std::string cls = last_class;
+      for (const robots::KeyValue& kv : s.values) {
+        if (kv.key == "class") cls = kv.value;
+      }
+      if (cls != last_class) {
+        d.markers.push_back({t, cls == "Normal" ? "diagnosis: Normal" : "diagnosis: " + cls,
+                             cls == "Normal" ? kGreen : kPurple});
+        last_class = cls;
+      }
+    }
+  }
+}
+
+void read_onsets(const std::string& run_dir, RunData& d) {
+  const std::string path = (fs::path(run_dir) / "run.json").string();
+  std::ifstream in(path);
+  if (!in) throw base::InputError(path + ": cannot open");
+  nlohmann::json run;
+  try {
+    in >> run;
+  } catch (const nlohmann::json::exception& e) {
+    throw base::InputError(path + ": not JSON: " + e.what());
+  }
+  std::vector<Marker> onsets;
+  for (const auto& f : run.value("faults", nlohmann::json::array())) {
+    if (!f.contains("onset_s") || !f["onset_s"].is_number()) continue;  // never acted
+    onsets.push_back(
+        {f["onset_s"].get<double>(), "onset: " + f.value("type", std::string("fault")), kRed});
+  }
+  d.markers.insert(d.markers.begin(), onsets.begin(), onsets.end());
+}
+
+bool has_points(const std::vector<Series>& series) {
+  for (const Series& s : series) {
+    if (!s.x.empty()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> write_run_plots(const std::string& run_dir, const std::string& out_dir,
+                                         const RunPlotOptions& options) {
+  RunData d;
+  read_onsets(run_dir, d);
+  read_telemetry(run_dir, d);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw base::InputError(out_dir + ": cannot create: " + ec.message());
+  const std::string time = "time (s)";
+  std::vector<std::pair<std::string, PlotSpec>> plots = {
+      {"wheels",
+       {"Wheel commands and measured velocity",
+        time,
+        "wheel velocity (rad/s)",
+        {d.cmd_left, d.cmd_right, d.fb_left, d.fb_right},
+        d.markers}},
+      {"currents", {"Motor currents", time, "current (A)", {d.cur_left, d.cur_right}, d.markers}},
+      {"ekf",
+       {"EKF covariance (odometry/filtered)",
+        time,
+        "variance (m^2, rad^2)",
+        {d.pos_var, d.yaw_var},
+        d.markers}},
+      {"scan", {"Scan validity", time, "valid beams (fraction)", {d.scan_valid}, d.markers}},
+      {"goal_status",
+       {"move_base goal status (1 active, 3 succeeded, 4 aborted)",
+        time,
+        "status (actionlib code)",
+        {d.goal},
+        d.markers}},
+      {"trajectory",
+       {"Trajectory in the map frame", "x (m)", "y (m)", {d.truth, d.amcl}, {}, true}},
+  };
+  std::vector<std::string> written;
+  for (auto& [name, spec] : plots) {
+    std::erase_if(spec.series, [](const Series& s) { return s.x.empty(); });
+    if (!has_points(spec.series)) continue;
+    for (const char* ext : {".png", ".svg"}) {
+      const std::string path = (fs::path(out_dir) / (name + ext)).string();
+      write_plot(spec, path, options.width, options.height);
+      written.push_back(path);
+    }
+  }
+  return written;
+}
+
+}  // namespace faultbench::renders

@@ -1,0 +1,94 @@
+// Plots as files a user opens: a PNG of the size asked for, ink on white with each series in its
+// colour, an SVG of that size, the same bytes twice, and clear errors for what cannot be drawn.
+#include "renders/plot.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "base/error.h"
+#include "tests/renders/png_file.h"
+
+namespace faultbench::renders {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp(const std::string& name) {
+  return (fs::path(::testing::TempDir()) / ("plot_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+PlotSpec sine_and_marker() {
+  PlotSpec spec{"A sine", "time (s)", "value (1)", {}, {}};
+  Series sine{"sine", {}, {}, {200, 30, 30}};
+  for (int i = 0; i <= 200; ++i) {
+    sine.x.push_back(i * 0.05);
+    sine.y.push_back(std::sin(i * 0.05));
+  }
+  spec.series.push_back(sine);
+  spec.markers.push_back({5.0, "onset", {30, 30, 200}});
+  return spec;
+}
+
+TEST(Plot, APngHasTheSizeAskedForInkOnWhiteAndEachColourDrawn) {
+  const std::string path = temp("sine.png");
+  write_plot(sine_and_marker(), path, 640, 480);
+  const PngImage png = read_png(path);
+  ASSERT_TRUE(png.ok) << path;
+  EXPECT_EQ(png.width, 640);
+  EXPECT_EQ(png.height, 480);
+  const std::size_t pixels = 640u * 480u;
+  EXPECT_GT(png.count(255, 255, 255), pixels / 2) << "the background is white";
+  EXPECT_GT(png.count(0, 0, 0, 60), 500u) << "axes and labels in black";
+  EXPECT_GT(png.count(200, 30, 30, 40), 200u) << "the series in its colour";
+  EXPECT_GT(png.count(30, 30, 200, 40), 30u) << "the marker (a dashed line) in its colour";
+  EXPECT_EQ(png.rgb.at(0), 255u) << "the top-left corner is background";
+}
+
+TEST(Plot, AnSvgHasTheSizeAskedFor) {
+  const std::string path = temp("sine.svg");
+  write_plot(sine_and_marker(), path, 800, 450);
+  const std::string svg = bytes_of(path);
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("width=\"800pt\" height=\"450pt\""), std::string::npos) << svg.substr(0, 300);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find("<path"), std::string::npos) << "something is drawn";
+}
+
+// Cairo numbers surfaces across the process: the second SVG must not differ for it.
+TEST(Plot, TheSameSpecGivesTheSameBytes) {
+  for (const char* ext : {".png", ".svg"}) {
+    const std::string a = temp(std::string("a") + ext), b = temp(std::string("b") + ext);
+    write_plot(sine_and_marker(), a, 320, 240);
+    write_plot(sine_and_marker(), b, 320, 240);
+    EXPECT_TRUE(bytes_of(a) == bytes_of(b)) << ext;
+  }
+}
+
+TEST(Plot, RefusesAnotherFormatAndASpecWithNoPoint) {
+  EXPECT_THROW(write_plot(sine_and_marker(), temp("sine.jpg"), 320, 240), base::InputError);
+  PlotSpec empty{"Nothing", "x", "y", {}, {}};
+  empty.series.push_back({"all NaN", {1.0}, {std::nan("")}, {}});
+  try {
+    write_plot(empty, temp("empty.png"), 320, 240);
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'Nothing' has no point"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace faultbench::renders

@@ -1,0 +1,117 @@
+// The plots of a recorded run: every plot whose topics were recorded, as PNG and SVG of the
+// size asked for, with the fault onset from run.json and each change of the published diagnosis
+// marked in their colours.
+#include "renders/run_plots.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+#include "robots/diagnoser_arrays.h"
+#include "robots/telemetry_csv.h"
+#include "robots/topics.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario_loader.h"
+#include "scenarios/training_datasets.h"
+#include "tests/renders/png_file.h"
+
+namespace faultbench::renders {
+namespace {
+
+namespace fs = std::filesystem;
+namespace topics = robots::topics;
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("run_plots_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::vector<std::string> names_of(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const std::string& p : paths) out.push_back(fs::path(p).filename().string());
+  return out;
+}
+
+// A hand-made run: wheel commands only, a fault at 2 s, a diagnosis at 3 s and its end at 4 s.
+std::string small_run() {
+  const std::string dir = fresh_dir("small");
+  robots::TelemetryRecorder recorder(dir);
+  for (int i = 0; i <= 60; ++i) {
+    robots::Drive d;
+    d.drivers = {float(i) * 0.1f, float(60 - i) * 0.1f};
+    recorder.record({topics::kCmdDrive, i * 100'000'000LL, d});
+  }
+  for (const auto& [t, cls] : std::vector<std::pair<int, std::string>>{
+           {2, "Normal"}, {3, "AbNormalFlatyre"}, {4, "Normal"}}) {
+    robots::DiagnosticArray a;
+    robots::DiagnosticStatus s;
+    s.name = std::string(robots::kDiagnoserStatusPrefix).append("two_tier");
+    s.values = {{"class", cls}};
+    a.status.push_back(s);
+    recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
+  }
+  recorder.close();
+  std::ofstream(fs::path(dir) / "run.json")
+      << R"({"faults": [{"type": "deflated_tyre", "onset_s": 2.0}, {"type": "imu_loss", "onset_s": null}]})";
+  return dir;
+}
+
+TEST(RunPlots, OnlyThePlotsOfRecordedTopicsWithTheOnsetAndTheDiagnosisMarked) {
+  const std::string run = small_run();
+  const auto files = write_run_plots(run, run + "/plots", {640, 360});
+  EXPECT_EQ(names_of(files), (std::vector<std::string>{"wheels.png", "wheels.svg"}));
+  const PngImage png = read_png(run + "/plots/wheels.png");
+  ASSERT_TRUE(png.ok);
+  EXPECT_EQ(png.width, 640);
+  EXPECT_EQ(png.height, 360);
+  EXPECT_GT(png.count(214, 39, 40, 40), 50u) << "the onset marker (red)";
+  EXPECT_GT(png.count(148, 103, 189, 40), 50u) << "the diagnosis marker (purple)";
+  EXPECT_GT(png.count(44, 160, 44, 40), 50u) << "the diagnosis back to Normal (green)";
+}
+
+TEST(RunPlots, ASimulatedRunGivesEveryPlot) {
+  const std::string dir = fresh_dir("simulated");
+  scenarios::DatasetRunOptions o;
+  o.seed = 3;
+  o.duration = 12.0;
+  o.onset_time = 4.0;
+  const auto spec = scenarios::with_options(
+      scenarios::load_scenario(FAULTBENCH_SOURCE_DIR "/scenarios/lidarIntercept_jackal.yaml"), o);
+  scenarios::RunOptions run;
+  run.output_dir = dir + "/run";
+  scenarios::run_scenario(spec, run);
+  const auto files = write_run_plots(dir + "/run", dir + "/plots");
+  EXPECT_EQ(names_of(files), (std::vector<std::string>{
+                                 "wheels.png", "wheels.svg", "currents.png", "currents.svg",
+                                 "ekf.png", "ekf.svg", "scan.png", "scan.svg", "goal_status.png",
+                                 "goal_status.svg", "trajectory.png", "trajectory.svg"}));
+  for (const std::string& f : files) {
+    if (fs::path(f).extension() != ".png") continue;
+    const PngImage png = read_png(f);
+    ASSERT_TRUE(png.ok) << f;
+    EXPECT_EQ(png.width, 1280) << f;
+    EXPECT_EQ(png.height, 720) << f;
+    EXPECT_LT(png.count(255, 255, 255), 1280u * 720u) << f << " is blank";
+  }
+  // The lidar's loss shows in the scan plot: the onset marker is drawn there.
+  EXPECT_GT(read_png(dir + "/plots/scan.png").count(214, 39, 40, 40), 50u);
+}
+
+TEST(RunPlots, ADirectoryWithoutRunJsonIsRefusedByName) {
+  const std::string dir = fresh_dir("no_run_json");
+  try {
+    write_run_plots(dir, dir + "/plots");
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.json: cannot open"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace faultbench::renders
