@@ -18,5 +18,6 @@ if [ "$sanitize" -eq 1 ]; then
     -DFAULTBENCH_WERROR=ON >/dev/null
   cmake --build build-asan -j "$(nproc)"
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$PWD/tests/sanitizer/lsan.supp" \
     ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
 fi
