@@ -109,13 +109,6 @@ void read_onsets(const std::string& run_dir, RunData& d) {
   d.markers.insert(d.markers.begin(), onsets.begin(), onsets.end());
 }
 
-bool has_points(const std::vector<Series>& series) {
-  for (const Series& s : series) {
-    if (!s.x.empty()) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 std::vector<std::string> write_run_plots(const std::string& run_dir, const std::string& out_dir,
@@ -154,7 +147,7 @@ std::vector<std::string> write_run_plots(const std::string& run_dir, const std::
   std::vector<std::string> written;
   for (auto& [name, spec] : plots) {
     std::erase_if(spec.series, [](const Series& s) { return s.x.empty(); });
-    if (!has_points(spec.series)) continue;
+    if (spec.series.empty()) continue;  // none of its topics was recorded
     for (const char* ext : {".png", ".svg"}) {
       const std::string path = (fs::path(out_dir) / (name + ext)).string();
       write_plot(spec, path, options.width, options.height);

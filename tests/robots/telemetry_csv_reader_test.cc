@@ -47,6 +47,25 @@ std::string input_error(F f) {
   return "";
 }
 
+// Records `messages` into `dir` and returns `dir`.
+std::string record_all(const std::string& dir, const std::vector<TopicMessage>& messages) {
+  TelemetryRecorder recorder(dir);
+  for (const auto& m : messages) recorder.record(m);
+  recorder.close();
+  return dir;
+}
+
+// The messages read back are those recorded, field by field, in order.
+void expect_same_messages(const std::vector<TopicMessage>& got,
+                          const std::vector<TopicMessage>& sent) {
+  ASSERT_EQ(got.size(), sent.size());
+  for (std::size_t i = 0; i < sent.size(); ++i) {
+    EXPECT_EQ(got[i].topic, sent[i].topic) << i;
+    EXPECT_EQ(got[i].time_ns, sent[i].time_ns) << i;
+    EXPECT_EQ(flatten(got[i].message), flatten(sent[i].message)) << i << " " << sent[i].topic;
+  }
+}
+
 std::vector<TopicMessage> read_all(TelemetryCsvReader& reader) {
   std::vector<TopicMessage> out;
   while (auto m = reader.next()) out.push_back(std::move(*m));
@@ -57,7 +76,6 @@ std::vector<TopicMessage> read_all(TelemetryCsvReader& reader) {
 
 TEST(TelemetryCsvReader, ReadsBackWhatTheRecorderWroteFieldByField) {
   const std::string dir = fresh_dir("roundtrip");
-  TelemetryRecorder recorder(dir);
   std::vector<TopicMessage> sent;
   LaserScan scan;
   scan.header.frame_id = "lidar, \"front\"";  // quoted on disk
@@ -79,17 +97,8 @@ TEST(TelemetryCsvReader, ReadsBackWhatTheRecorderWroteFieldByField) {
   fb.drivers[1].driver_fault = true;
   fb.drivers[0].current = -0.0f;
   sent.push_back({topics::kFeedback, 400, fb});
-  for (const auto& m : sent) recorder.record(m);
-  recorder.close();
-
-  TelemetryCsvReader reader(dir);
-  const auto got = read_all(reader);
-  ASSERT_EQ(got.size(), sent.size());
-  for (std::size_t i = 0; i < sent.size(); ++i) {
-    EXPECT_EQ(got[i].topic, sent[i].topic);
-    EXPECT_EQ(got[i].time_ns, sent[i].time_ns);
-    EXPECT_EQ(flatten(got[i].message), flatten(sent[i].message)) << sent[i].topic;
-  }
+  TelemetryCsvReader reader(record_all(dir, sent));
+  expect_same_messages(read_all(reader), sent);
   EXPECT_TRUE(reader.notes().empty());
 }
 
@@ -97,7 +106,6 @@ TEST(TelemetryCsvReader, ReadsBackWhatTheRecorderWroteFieldByField) {
 // goals come and go: each message reads back with its own arrays, empty strings kept.
 TEST(TelemetryCsvReader, ReadsBackArraysWhoseLengthChangesOnOneTopic) {
   const std::string dir = fresh_dir("variable_shape");
-  TelemetryRecorder recorder(dir);
   std::vector<TopicMessage> sent;
   DiagnosticArray robot;
   robot.status.resize(3);
@@ -121,17 +129,9 @@ TEST(TelemetryCsvReader, ReadsBackArraysWhoseLengthChangesOnOneTopic) {
   two.status_list[1].status = GoalStatus::kActive;
   sent.push_back({topics::kMoveBaseStatus, 400, two});
   sent.push_back({topics::kMoveBaseStatus, 500, idle});
-  for (const auto& m : sent) recorder.record(m);
-  recorder.close();
-
-  TelemetryCsvReader reader(dir);
+  TelemetryCsvReader reader(record_all(dir, sent));
   const auto got = read_all(reader);
-  ASSERT_EQ(got.size(), sent.size());
-  for (std::size_t i = 0; i < sent.size(); ++i) {
-    EXPECT_EQ(got[i].topic, sent[i].topic) << i;
-    EXPECT_EQ(got[i].time_ns, sent[i].time_ns) << i;
-    EXPECT_EQ(flatten(got[i].message), flatten(sent[i].message)) << i;
-  }
+  expect_same_messages(got, sent);
   EXPECT_EQ(std::get<DiagnosticArray>(got[0].message).status[0].values.size(), 2u);
   EXPECT_EQ(std::get<DiagnosticArray>(got[1].message).status.size(), 1u);
   EXPECT_TRUE(std::get<DiagnosticArray>(got[2].message).status.empty());
