@@ -7,11 +7,10 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 #include "base/sha256.h"
 #include "ml/arff.h"
 
@@ -19,18 +18,6 @@ namespace faultbench::diagnosis {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& bytes) {
-  std::ofstream out(p, std::ios::binary);
-  out << bytes;
-}
 
 class ModelDirectory : public ::testing::Test {
  protected:
@@ -40,8 +27,10 @@ class ModelDirectory : public ::testing::Test {
              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
-    spit(root_ / "jackal.ttl", "@prefix j: <http://example.org/j#> .\nj:a j:b j:c .\n");
-    spit(root_ / "tree_rules.ttl", "@prefix j: <http://example.org/j#> .\nj:r j:s j:t .\n");
+    base::write_file_bytes(root_ / "jackal.ttl",
+                           "@prefix j: <http://example.org/j#> .\nj:a j:b j:c .\n");
+    base::write_file_bytes(root_ / "tree_rules.ttl",
+                           "@prefix j: <http://example.org/j#> .\nj:r j:s j:t .\n");
     const ml::Dataset glass = ml::read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/glass.arff");
     for (const char* algorithm : {"j48", "nb"}) {
       auto c = ml::make_classifier(algorithm);
@@ -68,8 +57,12 @@ class ModelDirectory : public ::testing::Test {
     return "";
   }
 
-  nlohmann::json manifest() { return nlohmann::json::parse(slurp(dir_ / "manifest.json")); }
-  void set_manifest(const nlohmann::json& m) { spit(dir_ / "manifest.json", m.dump(2)); }
+  nlohmann::json manifest() {
+    return nlohmann::json::parse(base::read_file_bytes(dir_ / "manifest.json"));
+  }
+  void set_manifest(const nlohmann::json& m) {
+    base::write_file_bytes(dir_ / "manifest.json", m.dump(2));
+  }
 
   fs::path root_, dir_;
   ModelBundle bundle_;
@@ -91,7 +84,8 @@ TEST_F(ModelDirectory, LoadsBackWhatWasSaved) {
   ASSERT_EQ(loaded.ontology_files.size(), 2u);
   EXPECT_EQ(fs::path(loaded.ontology_files[0]).filename(), "jackal.ttl");
   EXPECT_EQ(fs::path(loaded.ontology_files[1]).filename(), "tree_rules.ttl");
-  EXPECT_EQ(slurp(loaded.ontology_files[1]), slurp(root_ / "tree_rules.ttl"));
+  EXPECT_EQ(base::read_file_bytes(loaded.ontology_files[1]),
+            base::read_file_bytes(root_ / "tree_rules.ttl"));
   EXPECT_FALSE(fs::exists(dir_.string() + ".partial"));
   EXPECT_EQ(manifest().at("feature_set").at("features").size(), 11u);
 }
@@ -112,7 +106,7 @@ TEST_F(ModelDirectory, AFailedSaveLeavesTheEarlierModelAndNoPartialDirectory) {
 TEST_F(ModelDirectory, RefusesToReplaceADirectoryThatIsNotAModel) {
   const fs::path other = root_ / "other";
   fs::create_directories(other);
-  spit(other / "notes.txt", "mine");
+  base::write_file_bytes(other / "notes.txt", "mine");
   try {
     save_model_bundle(bundle_, other.string());
     FAIL() << "replaced a foreign directory";
@@ -128,7 +122,7 @@ TEST_F(ModelDirectory, RefusesAMissingManifest) {
 }
 
 TEST_F(ModelDirectory, RefusesACorruptManifest) {
-  spit(dir_ / "manifest.json", "{\"format\": 1, ");
+  base::write_file_bytes(dir_ / "manifest.json", "{\"format\": 1, ");
   EXPECT_NE(refusal().find("manifest.json: not valid JSON"), std::string::npos) << refusal();
   set_manifest({{"format", 1}});
   EXPECT_NE(refusal().find("manifest.json: corrupt manifest"), std::string::npos) << refusal();
@@ -142,9 +136,9 @@ TEST_F(ModelDirectory, RefusesAnotherFormatVersion) {
 }
 
 TEST_F(ModelDirectory, RefusesAnAlteredFile) {
-  std::string model = slurp(dir_ / "models" / "nb.model");
+  std::string model = base::read_file_bytes(dir_ / "models" / "nb.model");
   model[model.size() / 2] ^= 1;
-  spit(dir_ / "models" / "nb.model", model);
+  base::write_file_bytes(dir_ / "models" / "nb.model", model);
   EXPECT_NE(refusal().find("nb.model: SHA-256 differs"), std::string::npos) << refusal();
 }
 
@@ -155,7 +149,7 @@ TEST_F(ModelDirectory, RefusesAMissingFile) {
 
 TEST_F(ModelDirectory, RefusesAModelThatDoesNotLoad) {
   // A corrupt model whose manifest hash was updated to match: the loader itself refuses it.
-  spit(dir_ / "models" / "j48.model", "not a model\n");
+  base::write_file_bytes(dir_ / "models" / "j48.model", "not a model\n");
   nlohmann::json m = manifest();
   for (auto& f : m["files"])
     if (f["path"] == "models/j48.model") f["sha256"] = base::sha256_hex("not a model\n");
