@@ -13,6 +13,7 @@
 #include "app/diagnose_command.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
+#include "renders/run_frames.h"
 #include "renders/run_plots.h"
 #include "scenarios/campaign_evaluation.h"
 #include "scenarios/runner.h"
@@ -33,16 +34,34 @@ struct RunArguments {
   std::string model;
 };
 
-// The run's plots into DIR/plots, whole or not at all: drawn into plots.partial, then renamed.
-void write_plots(const std::string& run_dir, bool quiet) {
+// Fills DIR/NAME whole or not at all: `write` draws into NAME.partial, renamed when it is done.
+template <class Write>
+std::size_t write_whole(const std::string& run_dir, const std::string& name, Write write) {
   namespace fs = std::filesystem;
-  const fs::path partial = fs::path(run_dir) / "plots.partial", plots = fs::path(run_dir) / "plots";
+  const fs::path partial = fs::path(run_dir) / (name + ".partial"), done = fs::path(run_dir) / name;
   fs::remove_all(partial);
-  const std::vector<std::string> files = renders::write_run_plots(run_dir, partial.string());
-  fs::remove_all(plots);
-  fs::rename(partial, plots);
-  if (!quiet)
-    std::cout << "plots         " << files.size() << " files in " << plots.string() << '\n';
+  const std::size_t files = write(partial.string());
+  fs::remove_all(done);
+  fs::rename(partial, done);
+  return files;
+}
+
+// The run's plots into DIR/plots and its renders into DIR/frames.
+void write_renders(const std::string& run_dir, const robots::RobotModel& robot, bool quiet) {
+  const std::size_t plots = write_whole(run_dir, "plots", [&](const std::string& dir) {
+    return renders::write_run_plots(run_dir, dir).size();
+  });
+  std::size_t frames = 0;
+  write_whole(run_dir, "frames", [&](const std::string& dir) {
+    for (const renders::RenderedMoment& m : renders::write_run_frames(run_dir, dir, &robot)) {
+      frames += m.files.size();
+    }
+    return frames;
+  });
+  if (!quiet) {
+    std::cout << "plots         " << plots << " files in " << run_dir << "/plots\n";
+    std::cout << "frames        " << frames << " files in " << run_dir << "/frames\n";
+  }
 }
 
 std::string fixed(double v, int decimals) {
@@ -169,7 +188,7 @@ int run(const RunArguments& args) {
     print_summary(runs.back());
     if (panel) print_scores(spec, runs.back(), *panel);
     if (!options.output_dir.empty() && spec.outputs.telemetry && !args.no_render) {
-      write_plots(options.output_dir, args.quiet);
+      write_renders(options.output_dir, spec.world.robot, args.quiet);
     }
   }
   if (runs.size() > 1) print_table(runs);
@@ -193,8 +212,9 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
   cmd->add_flag("--no-render", args->no_render,
-                "Write no plots (by default they go to OUT/plots: wheels, currents, ekf, scan, "
-                "goal_status, trajectory, each .png and .svg)");
+                "Write no plots or renders (by default the plots go to OUT/plots: wheels, "
+                "currents, ekf, scan, goal_status, trajectory, each .png and .svg; the renders to "
+                "OUT/frames: onset, first_diagnosis and end, each _top.png and _chase.png)");
   cmd->add_option(
       "--model", args->model,
       "Model directory (faultbench train): its diagnosers run live in the loop, "

@@ -16,8 +16,10 @@ pkg_check_modules(RASQAL REQUIRED IMPORTED_TARGET rasqal)
 # A campaign's results database (diagnosis/results_database.cc).
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 # Plots (renders/plot.cc): PLplot, whose PNG and SVG devices come from plplot-driver-cairo;
-# libpng reads PNG files back in the tests.
+# Renders (renders/offscreen_renderer.cc): OpenGL on OSMesa, Mesa's software rasteriser.
+# libpng writes the renders and reads PNG files back in the tests.
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

@@ -1,10 +1,16 @@
-# Read-only consumers of recorded runs: plots (PLplot), later renders and reports.
+# Read-only consumers of recorded runs: plots (PLplot), off-screen renders (OSMesa) and reports.
 add_library(faultbench_renders
+  camera.cc
+  image.cc
+  offscreen_renderer.cc
   plot.cc
+  run_frames.cc
   run_plots.cc
+  run_record.cc
+  run_scene.cc
 )
 add_library(faultbench::renders ALIAS faultbench_renders)
 target_include_directories(faultbench_renders PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_renders
-  PUBLIC faultbench::robots
-  PRIVATE PkgConfig::PLPLOT nlohmann_json::nlohmann_json)
+  PUBLIC faultbench::robots Eigen3::Eigen
+  PRIVATE PkgConfig::PLPLOT PkgConfig::OSMESA PkgConfig::LIBPNG nlohmann_json::nlohmann_json)

@@ -2,13 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "base/error.h"
 #include "renders/plot.h"
-#include "robots/diagnoser_arrays.h"
+#include "renders/run_record.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 
@@ -74,13 +72,9 @@ void read_telemetry(const std::string& run_dir, RunData& d) {
           scan->ranges.empty() ? 0.0 : double(valid) / double(scan->ranges.size()));
     } else if (const auto* status = std::get_if<robots::GoalStatusArray>(&m->message)) {
       if (!status->status_list.empty()) add(d.goal, t, status->status_list.back().status);
-    } else if (robots::is_diagnoser_array(*m)) {
+    } else if (auto published = published_class(*m)) {
       // A marker where the published class changes: the diagnosis a user would have seen.
-      const auto& s = std::get<robots::DiagnosticArray>(m->message).status.front();
-      std::string cls = last_class;
-      for (const robots::KeyValue& kv : s.values) {
-        if (kv.key == "class") cls = kv.value;
-      }
+      const std::string& cls = *published;
       if (cls != last_class) {
         d.markers.push_back({t, cls == "Normal" ? "diagnosis: Normal" : "diagnosis: " + cls,
                              cls == "Normal" ? kGreen : kPurple});
@@ -91,20 +85,9 @@ void read_telemetry(const std::string& run_dir, RunData& d) {
 }
 
 void read_onsets(const std::string& run_dir, RunData& d) {
-  const std::string path = (fs::path(run_dir) / "run.json").string();
-  std::ifstream in(path);
-  if (!in) throw base::InputError(path + ": cannot open");
-  nlohmann::json run;
-  try {
-    in >> run;
-  } catch (const nlohmann::json::exception& e) {
-    throw base::InputError(path + ": not JSON: " + e.what());
-  }
   std::vector<Marker> onsets;
-  for (const auto& f : run.value("faults", nlohmann::json::array())) {
-    if (!f.contains("onset_s") || !f["onset_s"].is_number()) continue;  // never acted
-    onsets.push_back(
-        {f["onset_s"].get<double>(), "onset: " + f.value("type", std::string("fault")), kRed});
+  for (const RecordedFault& f : read_run_json(run_dir).faults) {
+    if (f.onset_s) onsets.push_back({*f.onset_s, "onset: " + f.type, kRed});  // else never acted
   }
   d.markers.insert(d.markers.begin(), onsets.begin(), onsets.end());
 }

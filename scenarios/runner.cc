@@ -144,6 +144,45 @@ nlohmann::json actions_json(const std::vector<ActionRecord>& actions) {
   return out;
 }
 
+nlohmann::json box_json(double x, double y, double z, double yaw, double size_x, double size_y,
+                        double size_z) {
+  return {{"x", x},           {"y", y},           {"z", z},          {"yaw", yaw},
+          {"size_x", size_x}, {"size_y", size_y}, {"size_z", size_z}};
+}
+
+// What the world is made of, for the renders: a recorded run draws without its scenario file.
+nlohmann::json world_json(const ScenarioSpec& spec) {
+  const sim::ArenaSpec& a = spec.world.arena;
+  nlohmann::json boxes = nlohmann::json::array();
+  for (const sim::ArenaBox& b : a.obstacles) {
+    nlohmann::json box = box_json(b.x, b.y, b.size_z / 2, b.yaw, b.size_x, b.size_y, b.size_z);
+    box["name"] = b.name;
+    boxes.push_back(box);
+  }
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const Waypoint& w : spec.mission.waypoints) {
+    waypoints.push_back({{"name", w.name}, {"x", w.x}, {"y", w.y}});
+  }
+  nlohmann::json payloads = nlohmann::json::array();
+  for (const sim::Payload& p : spec.world.payloads) {
+    nlohmann::json box = box_json(p.x, p.y, p.z, 0.0, p.size_x, p.size_y, p.size_z);
+    box["name"] = p.name;
+    box["link"] = p.link;
+    box["mass"] = p.mass;
+    payloads.push_back(box);
+  }
+  return {{"arena",
+           {{"size_x", a.size_x},
+            {"size_y", a.size_y},
+            {"wall_height", a.wall_height},
+            {"wall_thickness", a.wall_thickness},
+            {"boxes", boxes}}},
+          {"start",
+           {{"x", spec.world.start.x}, {"y", spec.world.start.y}, {"yaw", spec.world.start.yaw}}},
+          {"waypoints", waypoints},
+          {"payloads", payloads}};
+}
+
 nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
                         const std::vector<sim::ScheduledFault>& faults, bool supervised) {
   nlohmann::json j;
@@ -168,6 +207,11 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
       entry["onset_ns"] = nullptr;
     }
     if (faults[i].onset_ns()) entry["injected_s"] = seconds(*faults[i].onset_ns());
+    if (f.type == sim::FaultType::kUnseenObstacle && faults[i].onset_ns()) {
+      const sim::UnseenObstacleParams& p = f.unseen_obstacle;
+      const sim::ObstaclePlacement at = sim::unseen_obstacle_placement(p, spec.world.waypoints);
+      entry["obstacle"] = box_json(at.x, at.y, p.size_z / 2, at.yaw, p.size_x, p.size_y, p.size_z);
+    }
     if (faults[i].end_ns()) entry["end_s"] = seconds(*faults[i].end_ns());
     if (f.intermittent_on)
       entry["intermittent"] = {{"on_s", *f.intermittent_on}, {"off_s", *f.intermittent_off}};
@@ -187,6 +231,7 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
       {"localisation_error_mean_before_fault_m", summary.localisation_error_mean_before_fault},
       {"localisation_error_mean_after_fault_m", summary.localisation_error_mean_after_fault}};
   j["topics"] = summary.message_counts;
+  j["world"] = world_json(spec);
   // Only a supervised run has the key, so an open-loop run.json stays as it always was.
   if (supervised) j["actions"] = actions_json(summary.actions);
   return j;

@@ -1,12 +1,26 @@
 #include "sim/faults.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "base/sim_time.h"
 
 namespace faultbench::sim {
 
 using base::kNsPerS;
+
+ObstaclePlacement unseen_obstacle_placement(
+    const UnseenObstacleParams& params, const std::vector<std::pair<double, double>>& waypoints) {
+  ObstaclePlacement out{params.x.value_or(0.0), params.y.value_or(0.0), params.yaw};
+  if ((!params.x || !params.y) && waypoints.size() >= 2) {
+    const auto& a = waypoints.back();
+    const auto& b = waypoints.front();
+    out.x = params.x.value_or((a.first + b.first) / 2);
+    out.y = params.y.value_or((a.second + b.second) / 2);
+    out.yaw = std::atan2(b.second - a.second, b.first - a.first) + std::numbers::pi / 2;
+  }
+  return out;
+}
 
 const char* fault_type_name(FaultType type) {
   switch (type) {

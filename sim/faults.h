@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace faultbench::sim {
@@ -58,6 +59,15 @@ struct UnseenObstacleParams {
   double mass = 25.0;                                  // kg
   double friction = 0.9;
 };
+
+// Where an unseen obstacle is dropped (world frame): its x, y and yaw, or by default across the
+// middle of the last leg, WPn -> WP1, of `waypoints`.
+struct ObstaclePlacement {
+  double x = 0.0, y = 0.0;  // m
+  double yaw = 0.0;         // rad
+};
+ObstaclePlacement unseen_obstacle_placement(
+    const UnseenObstacleParams& params, const std::vector<std::pair<double, double>>& waypoints);
 
 // How a fault's onset is given: at a time, or when the robot completes a lap.
 struct FaultOnset {

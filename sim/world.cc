@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <optional>
 
 #include "base/check.h"
@@ -110,19 +109,11 @@ void World::apply_physical_faults() {
       scene_->set_rolling_resistance(wheel, base + (p.rolling_resistance - base) * progress);
     } else if (f.spec().type == FaultType::kUnseenObstacle && active && !obstacle_box_[i]) {
       const UnseenObstacleParams& p = f.spec().unseen_obstacle;
-      double x = p.x.value_or(0.0), y = p.y.value_or(0.0), yaw = p.yaw;
-      if ((!p.x || !p.y) && spec_.waypoints.size() >= 2) {
-        // Default: across the middle of the last leg, WPn -> WP1.
-        const auto& a = spec_.waypoints.back();
-        const auto& b = spec_.waypoints.front();
-        x = p.x.value_or((a.first + b.first) / 2);
-        y = p.y.value_or((a.second + b.second) / 2);
-        yaw = std::atan2(b.second - a.second, b.first - a.first) + std::numbers::pi / 2;
-      }
+      const ObstaclePlacement at = unseen_obstacle_placement(p, spec_.waypoints);
       internal::DroppedBox box;
       box.name = "unseen_obstacle";
-      box.X_WO.translation() = Eigen::Vector3d(x, y, p.size_z / 2 + 0.001);
-      box.X_WO.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      box.X_WO.translation() = Eigen::Vector3d(at.x, at.y, p.size_z / 2 + 0.001);
+      box.X_WO.linear() = Eigen::AngleAxisd(at.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       box.size = Eigen::Vector3d(p.size_x, p.size_y, p.size_z);
       box.mass = p.mass;
       box.friction = p.friction;

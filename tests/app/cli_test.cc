@@ -104,6 +104,10 @@ TEST(Cli, RunWritesRosbagStyleCsvPerTopicAndRunJson) {
     }
   }
   EXPECT_FALSE(fs::exists(fs::path(out) / "plots.partial"));
+  // And the renders: the fault never acts in 3 s, so the end is the one moment.
+  EXPECT_TRUE(fs::exists(fs::path(out) / "frames" / "end_top.png"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "frames" / "end_chase.png"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "frames.partial"));
 }
 
 TEST(Cli, RunWithNoRenderWritesNoPlots) {
@@ -115,6 +119,7 @@ TEST(Cli, RunWithNoRenderWritesNoPlots) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(fs::path(out) / "run.json"));
   EXPECT_FALSE(fs::exists(fs::path(out) / "plots"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "frames"));
 }
 
 const std::string kGlass = std::string(FAULTBENCH_SOURCE_DIR) + "/ml/data/glass.arff";

@@ -43,3 +43,10 @@ add_executable(faultbench_bench_diagnoser diagnoser_bench.cc)
 target_link_libraries(faultbench_bench_diagnoser
   PRIVATE faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_diagnoser PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+
+# Off-screen renders (renders): one frame of a recorded run at 1280x720 on OSMesa, top-down
+# and chase, and the PNG it is written as.
+add_executable(faultbench_bench_renders render_bench.cc)
+target_link_libraries(faultbench_bench_renders
+  PRIVATE faultbench::renders faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_renders PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")

@@ -58,7 +58,9 @@ std::string small_run() {
   }
   recorder.close();
   std::ofstream(fs::path(dir) / "run.json")
-      << R"({"faults": [{"type": "deflated_tyre", "onset_s": 2.0}, {"type": "imu_loss", "onset_s": null}]})";
+      << R"({"scenario": {"name": "made_up", "urdf": "robots/jackal.urdf"}, "seed": 1,)"
+         R"( "duration_s": 6.0, "faults": [{"type": "deflated_tyre", "onset_s": 2.0},)"
+         R"( {"type": "imu_loss", "onset_s": null}]})";
   return dir;
 }
 

@@ -1,0 +1,89 @@
+#include "renders/run_frames.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "base/error.h"
+#include "renders/camera.h"
+#include "renders/offscreen_renderer.h"
+#include "renders/run_record.h"
+#include "renders/run_scene.h"
+
+namespace faultbench::renders {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string caption(const std::string& what, double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " at %.2f s", t);
+  return what + buf;
+}
+
+std::vector<RenderedMoment> moments_of(const RunRecord& run) {
+  std::vector<RenderedMoment> out;
+  int onsets = 0;
+  for (const RecordedFault& f : run.faults) {
+    if (!f.onset_s) continue;  // never acted
+    ++onsets;
+    const std::string name = onsets == 1 ? "onset" : "onset_" + std::to_string(onsets);
+    out.push_back({name, caption("onset of " + f.type, *f.onset_s), *f.onset_s, {}});
+  }
+  for (const DiagnosisChange& d : run.diagnoses) {
+    if (d.fault_class == "Normal") continue;
+    out.push_back(
+        {"first_diagnosis", caption("first diagnosis, " + d.fault_class, d.time_s), d.time_s, {}});
+    break;
+  }
+  const double end = run.truth.empty() ? run.duration_s : run.truth.back().time_s;
+  out.push_back({"end", caption("end of the run", end), end, {}});
+  std::stable_sort(out.begin(), out.end(), [](const RenderedMoment& a, const RenderedMoment& b) {
+    return a.time_s < b.time_s;
+  });
+  return out;
+}
+
+}  // namespace
+
+std::vector<RenderedMoment> write_run_frames(const std::string& run_dir, const std::string& out_dir,
+                                             const robots::RobotModel* robot,
+                                             const RunFrameOptions& options) {
+  const RunRecord run = read_run_record(run_dir);
+  std::optional<robots::RobotModel> loaded;
+  if (robot == nullptr) {
+    try {
+      loaded = robots::RobotModel::from_urdf_file(run.urdf_path);
+    } catch (const base::InputError& e) {
+      throw base::InputError((fs::path(run_dir) / "run.json").string() +
+                             ": key scenario.urdf: " + e.what());
+    }
+    robot = &*loaded;
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw base::InputError(out_dir + ": cannot create: " + ec.message());
+
+  OffscreenRenderer renderer(options.width, options.height);
+  const PlanBounds b = plan_bounds(run);
+  const Camera top =
+      top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, options.width, options.height);
+  std::vector<RenderedMoment> moments = moments_of(run);
+  for (RenderedMoment& m : moments) {
+    const Scene scene = run_scene_at(run, *robot, m.time_s);
+    const std::string top_file = (fs::path(out_dir) / (m.name + "_top.png")).string();
+    write_png(renderer.render(scene, top), top_file);
+    m.files.push_back(top_file);
+    if (const TimedPose* pose = pose_at(run.truth, m.time_s)) {
+      const std::string chase_file = (fs::path(out_dir) / (m.name + "_chase.png")).string();
+      write_png(renderer.render(scene, chase_camera(pose->X_WB, options.width, options.height)),
+                chase_file);
+      m.files.push_back(chase_file);
+    }
+  }
+  return moments;
+}
+
+}  // namespace faultbench::renders

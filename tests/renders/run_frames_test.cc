@@ -1,0 +1,210 @@
+// The renders of a recorded run: the robot is drawn where the ground truth puts it, the walls
+// and the floor where the arena has them, the background outside; each moment (onset, first
+// diagnosis, end) is written from above and from the chase camera; a URDF that cannot be read
+// is named by its key in run.json.
+#include "renders/run_frames.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+#include "renders/camera.h"
+#include "renders/offscreen_renderer.h"
+#include "renders/run_record.h"
+#include "renders/run_scene.h"
+#include "robots/diagnoser_arrays.h"
+#include "robots/telemetry_csv.h"
+#include "robots/topics.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario_loader.h"
+#include "scenarios/training_datasets.h"
+#include "tests/renders/png_file.h"
+
+namespace faultbench::renders {
+namespace {
+
+namespace fs = std::filesystem;
+namespace topics = robots::topics;
+
+constexpr const char* kUrdf = FAULTBENCH_SOURCE_DIR "/robots/jackal.urdf";
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("run_frames_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+// The robot's ground truth in the hand-made run: along y = -0.8 at 0.25 m/s from x = -0.5.
+Eigen::Vector2d truth_xy(double t) { return {-0.5 + 0.25 * t, -0.8}; }
+
+void write_run_json(const std::string& dir, const std::string& urdf) {
+  std::ofstream(fs::path(dir) / "run.json") << R"({"scenario": {"name": "made_up", "urdf": ")"
+                                            << urdf << R"("}, "seed": 1, "duration_s": 6.0,
+    "faults": [{"type": "unseen_obstacle", "onset_s": 2.0, "injected_s": 1.0,
+                "obstacle": {"x": 0.8, "y": -0.8, "z": 0.05, "yaw": 1.5708,
+                             "size_x": 0.4, "size_y": 0.3, "size_z": 0.1}}],
+    "world": {"arena": {"size_x": 4.4, "size_y": 4.0, "wall_height": 0.6,
+                        "wall_thickness": 0.1,
+                        "boxes": [{"name": "crate", "x": 1.7, "y": 1.5, "z": 0.25, "yaw": 0,
+                                   "size_x": 0.4, "size_y": 0.4, "size_z": 0.5}]},
+              "waypoints": [{"name": "WP1", "x": -0.8, "y": -0.8}, {"name": "WP2", "x": 0.8,
+                             "y": -0.8}],
+              "payloads": []}})";
+}
+
+// Ground truth at 10 Hz for 6 s, a diagnosis at 3 s and its end at 4 s.
+std::string hand_made_run(const std::string& urdf = kUrdf) {
+  const std::string dir = fresh_dir("hand_made");
+  robots::TelemetryRecorder recorder(dir);
+  for (int i = 0; i <= 60; ++i) {
+    robots::Odometry o;
+    o.header.frame_id = "map";
+    o.child_frame_id = "base_link";
+    const Eigen::Vector2d p = truth_xy(i * 0.1);
+    o.pose.pose.position = {p.x(), p.y(), 0.06};
+    o.pose.pose.orientation = {0, 0, 0, 1};
+    recorder.record({topics::kGroundTruth, i * 100'000'000LL, o});
+  }
+  for (const auto& [t, cls] :
+       std::vector<std::pair<int, std::string>>{{3, "AbNormalUnseenObstacle"}, {4, "Normal"}}) {
+    robots::DiagnosticArray a;
+    robots::DiagnosticStatus s;
+    s.name = std::string(robots::kDiagnoserStatusPrefix).append("two_tier");
+    s.values = {{"class", cls}};
+    a.status.push_back(s);
+    recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
+  }
+  recorder.close();
+  write_run_json(dir, urdf);
+  return dir;
+}
+
+bool near(const Colour& a, const Colour& b, int tolerance) {
+  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
+         std::abs(a.b - b.b) <= tolerance;
+}
+
+Colour pixel(const Image& image, const Camera& camera, const Eigen::Vector3d& p) {
+  const Eigen::Vector2d px = pixel_of(camera, p);
+  return image.at(static_cast<int>(px.x()), static_cast<int>(px.y()));
+}
+
+constexpr int kLitTolerance = 16;  // a top facing the light keeps its colour within this
+
+TEST(RunFrames, TheTopDownViewPutsTheRobotWhereTheGroundTruthIs) {
+  const RunRecord run = read_run_record(hand_made_run());
+  ASSERT_EQ(run.truth.size(), 61u);
+  const robots::RobotModel robot = robots::RobotModel::from_urdf_file(kUrdf);
+  const PlanBounds b = plan_bounds(run);
+  const Camera camera = top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, 1280, 720);
+  OffscreenRenderer renderer(1280, 720);
+  for (const double t : {0.5, 4.5}) {
+    SCOPED_TRACE(t);
+    const Image image = renderer.render(run_scene_at(run, robot, t), camera);
+    // The chassis's top, 0.12 m ahead of its centre (clear of the lidar on it).
+    const Eigen::Vector2d here = truth_xy(t);
+    EXPECT_TRUE(near(pixel(image, camera, {here.x() + 0.12, here.y(), 0.25}), palette::kChassis,
+                     kLitTolerance));
+    // Where the robot was not: the floor, then the background outside the walls.
+    EXPECT_TRUE(
+        near(pixel(image, camera, {here.x(), here.y() + 0.6, 0}), palette::kFloor, kLitTolerance));
+    EXPECT_TRUE(near(image.at(2, 2), palette::kBackground, 0));
+    // The walls' tops: north and east.
+    EXPECT_TRUE(near(pixel(image, camera, {0, 2.05, 0.6}), palette::kWall, kLitTolerance));
+    EXPECT_TRUE(near(pixel(image, camera, {2.25, 0, 0.6}), palette::kWall, kLitTolerance));
+    EXPECT_TRUE(near(pixel(image, camera, {1.7, 1.5, 0.5}), palette::kCrate, kLitTolerance));
+  }
+  // The unseen obstacle is drawn once dropped (1 s), and not before.
+  const Eigen::Vector3d obstacle_top{0.8, -0.8 + 0.1, 0.1};
+  const Image before = renderer.render(run_scene_at(run, robot, 0.5), camera);
+  const Image after = renderer.render(run_scene_at(run, robot, 1.5), camera);
+  EXPECT_FALSE(near(pixel(before, camera, obstacle_top), palette::kObstacle, kLitTolerance));
+  EXPECT_TRUE(near(pixel(after, camera, obstacle_top), palette::kObstacle, kLitTolerance));
+}
+
+TEST(RunFrames, EachMomentIsWrittenFromAboveAndFromBehind) {
+  const std::string dir = hand_made_run();
+  const auto moments = write_run_frames(dir, dir + "/frames");
+  ASSERT_EQ(moments.size(), 3u);
+  EXPECT_EQ(moments[0].name, "onset");
+  EXPECT_EQ(moments[0].caption, "onset of unseen_obstacle at 2.00 s");
+  EXPECT_EQ(moments[1].name, "first_diagnosis");
+  EXPECT_EQ(moments[1].caption, "first diagnosis, AbNormalUnseenObstacle at 3.00 s");
+  EXPECT_EQ(moments[2].name, "end");
+  EXPECT_DOUBLE_EQ(moments[2].time_s, 6.0);
+  for (const RenderedMoment& m : moments) {
+    ASSERT_EQ(m.files.size(), 2u);
+    EXPECT_EQ(fs::path(m.files[0]).filename(), m.name + "_top.png");
+    EXPECT_EQ(fs::path(m.files[1]).filename(), m.name + "_chase.png");
+    for (const std::string& f : m.files) {
+      const PngImage png = read_png(f);
+      ASSERT_TRUE(png.ok) << f;
+      EXPECT_EQ(png.width, 1280) << f;
+      EXPECT_EQ(png.height, 720) << f;
+      EXPECT_GT(png.count(palette::kChassis.r, palette::kChassis.g, palette::kChassis.b, 40), 500u)
+          << f << ": the robot";
+    }
+  }
+}
+
+TEST(RunFrames, ASimulatedRunIsDrawnFromItsOwnRecord) {
+  const std::string dir = fresh_dir("simulated");
+  scenarios::DatasetRunOptions o;
+  o.seed = 3;
+  o.duration = 8.0;
+  o.onset_time = 4.0;
+  const auto spec = scenarios::with_options(
+      scenarios::load_scenario(FAULTBENCH_SOURCE_DIR "/scenarios/weightedbaseline_jackal.yaml"), o);
+  scenarios::RunOptions options;
+  options.output_dir = dir + "/run";
+  scenarios::run_scenario(spec, options);
+  const RunRecord run = read_run_record(dir + "/run");
+  EXPECT_EQ(run.waypoints.size(), 4u);
+  EXPECT_EQ(run.payloads.size(), 1u) << "the weighted baseline's 5 kg";
+  ASSERT_FALSE(run.scans.empty());
+  // No robot given: the URDF that run.json names.
+  const auto moments = write_run_frames(dir + "/run", dir + "/frames");
+  ASSERT_EQ(moments.size(), 1u) << "a fault-free run has its end only";
+  const PngImage top = read_png(moments[0].files[0]);
+  ASSERT_TRUE(top.ok);
+  EXPECT_GT(top.count(palette::kPayload.r, palette::kPayload.g, palette::kPayload.b, 30), 50u)
+      << "the payload on the chassis";
+  EXPECT_GT(top.count(palette::kLidarRay.r, palette::kLidarRay.g, palette::kLidarRay.b, 0), 500u)
+      << "the lidar's rays and hits";
+}
+
+TEST(RunFrames, AnUnreadableUrdfIsNamedByItsKey) {
+  const std::string dir = hand_made_run("/nonexistent/robot.urdf");
+  try {
+    write_run_frames(dir, dir + "/frames");
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.json: key scenario.urdf"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunFrames, AMissingKeyOfRunJsonIsNamed) {
+  const std::string dir = fresh_dir("bad_key");
+  std::ofstream(fs::path(dir) / "run.json")
+      << R"({"scenario": {"name": "x", "urdf": "a.urdf"}, "seed": 1, "duration_s": 1,
+            "faults": [], "world": {"arena": {"size_x": 4, "size_y": 4, "wall_height": 1,
+            "wall_thickness": 0.1, "boxes": [{"x": 1}]}, "waypoints": [], "payloads": []}})";
+  try {
+    read_run_json(dir);
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key world.arena.boxes[0].y: missing"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace faultbench::renders
