@@ -146,7 +146,10 @@ OffscreenRenderer::OffscreenRenderer(int width, int height)
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-  if (context_ && context_->gl) OSMesaDestroyContext(context_->gl);
+  if (!context_ || !context_->gl) return;
+  // Released first, or OSMesa keeps the framebuffer it made for our buffer.
+  if (OSMesaGetCurrentContext() == context_->gl) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(context_->gl);
 }
 
 int OffscreenRenderer::width() const { return context_->width; }
