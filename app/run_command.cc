@@ -13,9 +13,8 @@
 #include "app/diagnose_command.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
-#include "renders/run_frames.h"
-#include "renders/run_plots.h"
 #include "scenarios/campaign_evaluation.h"
+#include "scenarios/run_renders.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 
@@ -33,36 +32,6 @@ struct RunArguments {
   bool no_render = false;
   std::string model;
 };
-
-// Fills DIR/NAME whole or not at all: `write` draws into NAME.partial, renamed when it is done.
-template <class Write>
-std::size_t write_whole(const std::string& run_dir, const std::string& name, Write write) {
-  namespace fs = std::filesystem;
-  const fs::path partial = fs::path(run_dir) / (name + ".partial"), done = fs::path(run_dir) / name;
-  fs::remove_all(partial);
-  const std::size_t files = write(partial.string());
-  fs::remove_all(done);
-  fs::rename(partial, done);
-  return files;
-}
-
-// The run's plots into DIR/plots and its renders into DIR/frames.
-void write_renders(const std::string& run_dir, const robots::RobotModel& robot, bool quiet) {
-  const std::size_t plots = write_whole(run_dir, "plots", [&](const std::string& dir) {
-    return renders::write_run_plots(run_dir, dir).size();
-  });
-  std::size_t frames = 0;
-  write_whole(run_dir, "frames", [&](const std::string& dir) {
-    for (const renders::RenderedMoment& m : renders::write_run_frames(run_dir, dir, &robot)) {
-      frames += m.files.size();
-    }
-    return frames;
-  });
-  if (!quiet) {
-    std::cout << "plots         " << plots << " files in " << run_dir << "/plots\n";
-    std::cout << "frames        " << frames << " files in " << run_dir << "/frames\n";
-  }
-}
 
 std::string fixed(double v, int decimals) {
   char buf[64];
@@ -134,14 +103,18 @@ void print_table(const std::vector<scenarios::RunSummary>& runs) {
   }
 }
 
-// Each diagnoser's score on the run just made, against its ground truth.
-void print_scores(const scenarios::ScenarioSpec& spec, const scenarios::RunSummary& summary,
-                  scenarios::DiagnoserPanel& panel) {
+// Each diagnoser's events and score on the run just made, against its ground truth, printed.
+scenarios::RunDiagnoses score_and_print(const scenarios::ScenarioSpec& spec,
+                                        const scenarios::RunSummary& summary,
+                                        scenarios::DiagnoserPanel& panel) {
   panel.finish(static_cast<std::int64_t>(spec.mission.duration * 1e9));
   const diagnosis::GroundTruth truth = scenarios::run_ground_truth(spec, summary);
+  scenarios::RunDiagnoses out;
   for (std::size_t i = 0; i < panel.size(); ++i) {
     const diagnosis::RunScore s = diagnosis::score_run(
         truth, panel.diagnoser(i).name(), panel.events(i), panel.diagnoser(i).tick_seconds());
+    out.events.push_back(panel.events(i));
+    out.scores.push_back(s);
     std::cout << "diagnoser     " << panel.diagnoser(i).name() << ": "
               << (truth.faulty() ? (s.detected ? "detected, latency " + fixed(s.latency_s, 2) + " s"
                                                : std::string("missed"))
@@ -150,6 +123,7 @@ void print_scores(const scenarios::ScenarioSpec& spec, const scenarios::RunSumma
               << ", false alarms " << s.false_alarms << ", tick p99 "
               << fixed(s.tick_seconds_p99 * 1e3, 3) << " ms\n";
   }
+  return out;
 }
 
 int run(const RunArguments& args) {
@@ -186,9 +160,16 @@ int run(const RunArguments& args) {
     if (!args.quiet && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
     if (specs.size() > 1) std::cout << '\n';
     print_summary(runs.back());
-    if (panel) print_scores(spec, runs.back(), *panel);
+    scenarios::RunDiagnoses diagnoses;
+    if (panel) diagnoses = score_and_print(spec, runs.back(), *panel);
     if (!options.output_dir.empty() && spec.outputs.telemetry && !args.no_render) {
-      write_renders(options.output_dir, spec.world.robot, args.quiet);
+      const scenarios::RunRenderFiles files =
+          scenarios::write_run_renders(options.output_dir, spec.world.robot, diagnoses);
+      if (!args.quiet) {
+        std::cout << "renders       " << files.plots << " plot files in " << options.output_dir
+                  << "/plots, " << files.frames << " frames in " << options.output_dir
+                  << "/frames, report.md and report.html\n";
+      }
     }
   }
   if (runs.size() > 1) print_table(runs);
@@ -212,9 +193,10 @@ Command add_run_command(CLI::App& app) {
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
   cmd->add_flag("--no-render", args->no_render,
-                "Write no plots or renders (by default the plots go to OUT/plots: wheels, "
-                "currents, ekf, scan, goal_status, trajectory, each .png and .svg; the renders to "
-                "OUT/frames: onset, first_diagnosis and end, each _top.png and _chase.png)");
+                "Write no plots, renders or report (by default the plots go to OUT/plots: "
+                "wheels, currents, ekf, scan, goal_status, trajectory, each .png and .svg; the "
+                "renders to OUT/frames: onset, first_diagnosis and end, each _top.png and "
+                "_chase.png; the report to OUT/report.md and OUT/report.html)");
   cmd->add_option(
       "--model", args->model,
       "Model directory (faultbench train): its diagnosers run live in the loop, "

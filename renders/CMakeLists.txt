@@ -4,9 +4,11 @@ add_library(faultbench_renders
   image.cc
   offscreen_renderer.cc
   plot.cc
+  report_document.cc
   run_frames.cc
   run_plots.cc
   run_record.cc
+  run_report.cc
   run_scene.cc
 )
 add_library(faultbench::renders ALIAS faultbench_renders)

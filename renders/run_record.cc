@@ -42,6 +42,10 @@ class JsonReader {
     if (!parent.contains(key) || !parent[key].is_number()) return std::nullopt;
     return parent[key].get<double>();
   }
+  std::string optional_text(const json& parent, const std::string& key) const {
+    if (!parent.contains(key) || !parent[key].is_string()) return {};
+    return parent[key].get<std::string>();
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw base::InputError(path_ + ": key " + key + ": " + what);
   }
@@ -124,6 +128,8 @@ RunRecord read_run_json(const std::string& run_dir) {
   RunRecord out;
   const json& scenario = r.child(run, "scenario", "");
   out.scenario = r.text(scenario, "name", "scenario.");
+  out.description = r.optional_text(scenario, "description");
+  out.scenario_file = r.optional_text(scenario, "file");
   out.urdf_path = r.text(scenario, "urdf", "scenario.");
   out.seed = static_cast<std::uint64_t>(r.number(run, "seed", ""));
   out.duration_s = r.number(run, "duration_s", "");
@@ -132,11 +138,22 @@ RunRecord read_run_json(const std::string& run_dir) {
     const std::string where = index_key("faults", i);
     RecordedFault f;
     f.type = r.text(faults[i], "type", where);
+    f.label = r.optional_text(faults[i], "label");
     f.onset_s = r.optional_number(faults[i], "onset_s");
     f.injected_s = r.optional_number(faults[i], "injected_s");
+    f.end_s = r.optional_number(faults[i], "end_s");
     if (faults[i].contains("obstacle"))
       f.obstacle = r.box(faults[i]["obstacle"], where + "obstacle.");
     out.faults.push_back(f);
+  }
+  if (run.contains("summary")) {
+    const json& m = run["summary"];
+    out.summary.laps = static_cast<int>(r.optional_number(m, "laps").value_or(0));
+    out.summary.goals_aborted = static_cast<int>(r.optional_number(m, "goals_aborted").value_or(0));
+    out.summary.localisation_error_mean_m =
+        r.optional_number(m, "localisation_error_mean_m").value_or(0);
+    out.summary.localisation_error_max_m =
+        r.optional_number(m, "localisation_error_max_m").value_or(0);
   }
   // Runs recorded before the world was written to run.json draw without the arena.
   if (run.contains("world")) read_world(r, run["world"], out);

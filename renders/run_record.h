@@ -35,8 +35,10 @@ struct RouteWaypoint {
 
 struct RecordedFault {
   std::string type;                   // run.json's faults[i].type: "deflated_tyre", ...
+  std::string label;                  // the class its rows get: "AbNormalFlatyre", ...
   std::optional<double> onset_s;      // when it first acted; absent if the run ended first
   std::optional<double> injected_s;   // when it was injected
+  std::optional<double> end_s;        // when it ended, if it had a duration
   std::optional<PlacedBox> obstacle;  // the unseen obstacle where it was dropped
 };
 
@@ -59,8 +61,17 @@ struct DiagnosisChange {
   std::string fault_class;  // "Normal", "AbNormalFlatyre", ...
 };
 
+// run.json's summary of the mission.
+struct MissionSummary {
+  int laps = 0;
+  int goals_aborted = 0;
+  double localisation_error_mean_m = 0, localisation_error_max_m = 0;
+};
+
 struct RunRecord {
   std::string scenario;
+  std::string description;
+  std::string scenario_file;
   std::uint64_t seed = 0;
   double duration_s = 0;
   std::string urdf_path;  // as run.json gives it (relative to where the run was started)
@@ -68,6 +79,7 @@ struct RunRecord {
   std::vector<RouteWaypoint> waypoints;
   std::vector<PlacedBox> payloads;
   std::vector<RecordedFault> faults;
+  MissionSummary summary;
   std::vector<TimedPose> truth;     // ground_truth, when recorded
   std::vector<TimedPose> estimate;  // amcl_pose: the robot's own belief, map frame
   std::vector<TimedScan> scans;

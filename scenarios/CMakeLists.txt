@@ -12,9 +12,11 @@ add_library(faultbench_scenarios
   campaign.cc
   campaign_training.cc
   campaign_evaluation.cc
+  run_renders.cc
 )
 add_library(faultbench::scenarios ALIAS faultbench_scenarios)
 target_include_directories(faultbench_scenarios PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_scenarios
   PUBLIC faultbench::sim faultbench::nav faultbench::robots faultbench::diagnosis
+  faultbench::renders
   PRIVATE nlohmann_json::nlohmann_json)

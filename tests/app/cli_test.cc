@@ -108,9 +108,12 @@ TEST(Cli, RunWritesRosbagStyleCsvPerTopicAndRunJson) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "frames" / "end_top.png"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "frames" / "end_chase.png"));
   EXPECT_FALSE(fs::exists(fs::path(out) / "frames.partial"));
+  // And the report, in both formats.
+  EXPECT_TRUE(fs::exists(fs::path(out) / "report.md"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "report.html"));
 }
 
-TEST(Cli, RunWithNoRenderWritesNoPlots) {
+TEST(Cli, RunWithNoRenderWritesNoPlotsRendersOrReport) {
   const std::string out = ::testing::TempDir() + "/cli_run_no_render";
   fs::remove_all(out);
   const Result r =
@@ -120,6 +123,7 @@ TEST(Cli, RunWithNoRenderWritesNoPlots) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "run.json"));
   EXPECT_FALSE(fs::exists(fs::path(out) / "plots"));
   EXPECT_FALSE(fs::exists(fs::path(out) / "frames"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "report.md"));
 }
 
 const std::string kGlass = std::string(FAULTBENCH_SOURCE_DIR) + "/ml/data/glass.arff";

@@ -1,0 +1,38 @@
+#pragma once
+// What a finished run leaves for people to look at, beside its telemetry: the plots
+// (DIR/plots), the off-screen renders (DIR/frames) and the report (DIR/report.md and
+// report.html) with the diagnoses and scores of the diagnosers that ran, if any.
+
+#include <string>
+#include <vector>
+
+#include "diagnosis/diagnosis_event.h"
+#include "diagnosis/scoring.h"
+#include "renders/report_document.h"
+#include "robots/robot_model.h"
+
+namespace faultbench::scenarios {
+
+// The diagnosers of a run: per diagnoser, its per-tick events and its score, in one order.
+struct RunDiagnoses {
+  std::vector<std::vector<diagnosis::DiagnosisEvent>> events;
+  std::vector<diagnosis::RunScore> scores;
+};
+
+struct RunRenderFiles {
+  std::size_t plots = 0;   // files in DIR/plots
+  std::size_t frames = 0;  // files in DIR/frames
+  std::vector<std::string> reports;
+};
+
+// Writes the renders of the run recorded in run_dir. plots/ and frames/ are each drawn into a
+// NAME.partial directory renamed when whole, the reports written last; an earlier run's are
+// replaced. Throws base::InputError naming the file at fault.
+RunRenderFiles write_run_renders(const std::string& run_dir, const robots::RobotModel& robot,
+                                 const RunDiagnoses& diagnoses = {});
+
+// The scores of the diagnosers of one run as a table: diagnoser, result, latency, isolation,
+// class, false alarms, tick p99.
+renders::ReportTable run_score_table(const std::vector<diagnosis::RunScore>& scores);
+
+}  // namespace faultbench::scenarios
