@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -15,11 +16,14 @@
 #include "app/train_command.h"
 #include "base/error.h"
 #include "diagnosis/diagnosers.h"
+#include "diagnosis/kb_scale.h"
 #include "diagnosis/model_directory.h"
 #include "diagnosis/results.h"
 #include "diagnosis/results_database.h"
 #include "scenarios/campaign_evaluation.h"
+#include "scenarios/campaign_renders.h"
 #include "scenarios/campaign_training.h"
+#include "scenarios/run_renders.h"
 
 namespace faultbench::app {
 
@@ -35,6 +39,7 @@ struct CampaignArguments {
   std::string model;
   int jobs = 0;
   bool quiet = false;
+  bool no_render = false;
 };
 
 // The resident set of this process (kB), from /proc: the check that memory stays flat per run.
@@ -46,19 +51,28 @@ long resident_kb() {
   return -1;
 }
 
-// The events a run keeps in the database: each diagnoser's changes of class, component or
-// action (its first tick included), not every tick.
-std::vector<const diagnosis::DiagnosisEvent*> changes(
-    const std::vector<diagnosis::DiagnosisEvent>& events) {
-  std::vector<const diagnosis::DiagnosisEvent*> out;
-  const diagnosis::DiagnosisEvent* before = nullptr;
-  for (const diagnosis::DiagnosisEvent& e : events) {
-    if (!before || before->fault_class != e.fault_class || before->component != e.component ||
-        before->action != e.action)
-      out.push_back(&e);
-    before = &e;
+// DIR/plots and DIR/report.{md,html}: the scores, the reasoning time against the ontology's
+// size (the model's own ontology, measured now), and links to the runs rendered whole.
+void write_campaign_report(const CampaignArguments& args, const scenarios::CampaignSpec& campaign,
+                           const std::string& model_dir, const diagnosis::CampaignScore& score,
+                           diagnosis::ResultsDatabase& db, double wall) {
+  scenarios::CampaignRenderInputs in;
+  in.campaign_name = campaign.name;
+  in.campaign_file = campaign.source_path;
+  in.wall_time_s = wall;
+  in.score = score;
+  in.run_scores = db.load_scores();
+  diagnosis::KbScaleOptions scale;
+  scale.sizes_mb = scenarios::kCampaignKbScaleSizesMb;
+  scale.ontology_path = (fs::path(model_dir) / "ontology" / "jackal.ttl").string();
+  in.kb_scale = diagnosis::run_kb_scale(scale);
+  for (const std::string& name : campaign.scenarios) {
+    const fs::path run = fs::path("runs") / name;
+    if (fs::exists(fs::path(args.out) / run / "report.html"))
+      in.rendered_runs.push_back(run.string());
   }
-  return out;
+  const auto files = scenarios::write_campaign_renders(args.out, in);
+  if (!args.quiet) std::fprintf(stderr, "[report] %s\n", files.front().c_str());
 }
 
 int run_campaign(const CampaignArguments& args) {
@@ -87,18 +101,38 @@ int run_campaign(const CampaignArguments& args) {
   if (!args.quiet)
     std::fprintf(stderr, "[evaluate] %zu runs to do (%zu done before)\n", runs.size(),
                  total - runs.size());
-  std::mutex db_mutex;
+  // The first evaluation run of each case is recorded whole into DIR/runs/<case> and rendered
+  // with its report; the others keep only their scores.
+  std::map<std::string, scenarios::CampaignRun> first_of_case;
+  for (const scenarios::CampaignRun& r : scenarios::campaign_runs(campaign, campaign.evaluation)) {
+    first_of_case.try_emplace(r.scenario, r);
+  }
+  auto rendered = [&](const scenarios::CampaignRun& r) {
+    const scenarios::CampaignRun& first = first_of_case.at(r.scenario);
+    return !args.no_render && first.seed == r.seed && first.onset.key() == r.onset.key();
+  };
+  if (!args.no_render) fs::create_directories(fs::path(args.out) / "runs");
+  std::mutex db_mutex, render_mutex;
   scenarios::run_in_parallel(
       runs.size(), args.jobs > 0 ? args.jobs : campaign.jobs,
       [&](std::size_t i) {
         const scenarios::CampaignRun& r = runs[i];
         scenarios::DiagnoserPanel panel(diagnosis::make_diagnosers(bundle));
-        const scenarios::EvaluatedRun done = scenarios::evaluate_run(
-            scenarios::campaign_run_spec(campaign, r), r, panel, campaign.persistence);
+        const scenarios::ScenarioSpec spec = scenarios::campaign_run_spec(campaign, r);
+        const std::string run_dir =
+            rendered(r) ? (fs::path(args.out) / "runs" / r.scenario).string() : std::string();
+        const scenarios::EvaluatedRun done =
+            scenarios::evaluate_run(spec, r, panel, campaign.persistence, run_dir);
+        if (!run_dir.empty()) {
+          // One at a time: the renders share PLplot's and OSMesa's process-wide state.
+          std::lock_guard<std::mutex> lock(render_mutex);
+          scenarios::write_run_renders(run_dir, spec.world.robot, {done.events, done.scores});
+        }
         std::lock_guard<std::mutex> lock(db_mutex);
         db.begin_run({r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key()}, done.truth);
         for (const auto& events : done.events)
-          for (const diagnosis::DiagnosisEvent* e : changes(events)) db.record_detection(*e);
+          for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events))
+            db.record_detection(*e);
         for (const diagnosis::RunScore& s : done.scores) db.record_score(s);
         db.end_run();
         // Hand the finished run's freed heap back to the system: with two runs at once glibc's
@@ -115,6 +149,7 @@ int run_campaign(const CampaignArguments& args) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   diagnosis::write_results(args.out, score, wall);
+  if (!args.no_render) write_campaign_report(args, campaign, model_dir, score, db, wall);
   std::cout << diagnosis::results_markdown(score, wall);
   std::cout << "\ncampaign      " << campaign.name << ": " << total << " evaluation runs, " << wall
             << " s wall; results in " << args.out << "/results.{json,md,sqlite}\n";
@@ -140,6 +175,10 @@ Command add_campaign_command(CLI::App& app) {
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs (default: the campaign's jobs)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
+  cmd->add_flag("--no-render", args->no_render,
+                "Write no plots, renders or reports (by default DIR/plots, DIR/report.md and "
+                "report.html, and the first evaluation run of each case whole in DIR/runs/<case> "
+                "with its own plots, renders and report)");
   return {cmd, [args]() { return run_campaign(*args); }};
 }
 

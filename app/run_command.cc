@@ -30,6 +30,7 @@ struct RunArguments {
   bool no_telemetry = false;
   bool quiet = false;
   bool no_render = false;
+  bool video = false;
   std::string model;
 };
 
@@ -163,8 +164,8 @@ int run(const RunArguments& args) {
     scenarios::RunDiagnoses diagnoses;
     if (panel) diagnoses = score_and_print(spec, runs.back(), *panel);
     if (!options.output_dir.empty() && spec.outputs.telemetry && !args.no_render) {
-      const scenarios::RunRenderFiles files =
-          scenarios::write_run_renders(options.output_dir, spec.world.robot, diagnoses);
+      const scenarios::RunRenderFiles files = scenarios::write_run_renders(
+          options.output_dir, spec.world.robot, diagnoses, {args.video});
       if (!args.quiet) {
         std::cout << "renders       " << files.plots << " plot files in " << options.output_dir
                   << "/plots, " << files.frames << " frames in " << options.output_dir
@@ -192,11 +193,16 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
-  cmd->add_flag("--no-render", args->no_render,
-                "Write no plots, renders or report (by default the plots go to OUT/plots: "
-                "wheels, currents, ekf, scan, goal_status, trajectory, each .png and .svg; the "
-                "renders to OUT/frames: onset, first_diagnosis and end, each _top.png and "
-                "_chase.png; the report to OUT/report.md and OUT/report.html)");
+  CLI::Option* no_render =
+      cmd->add_flag("--no-render", args->no_render,
+                    "Write no plots, renders or report (by default the plots go to OUT/plots: "
+                    "wheels, currents, ekf, scan, goal_status, trajectory, each .png and .svg; the "
+                    "renders to OUT/frames: onset, first_diagnosis and end, each _top.png and "
+                    "_chase.png; the report to OUT/report.md and OUT/report.html)");
+  cmd->add_flag("--video", args->video,
+                "Also render the run from above every 0.25 s into OUT/video: run.mp4 when "
+                "ffmpeg is on the PATH, else the PNG frames")
+      ->excludes(no_render);
   cmd->add_option(
       "--model", args->model,
       "Model directory (faultbench train): its diagnosers run live in the loop, "

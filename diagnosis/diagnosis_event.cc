@@ -18,4 +18,17 @@ std::string_view action_name(Action action) {
   return "?";
 }
 
+std::vector<const DiagnosisEvent*> diagnosis_changes(const std::vector<DiagnosisEvent>& events) {
+  std::vector<const DiagnosisEvent*> out;
+  const DiagnosisEvent* before = nullptr;
+  for (const DiagnosisEvent& e : events) {
+    if (before == nullptr || before->fault_class != e.fault_class ||
+        before->component != e.component || before->action != e.action) {
+      out.push_back(&e);
+    }
+    before = &e;
+  }
+  return out;
+}
+
 }  // namespace faultbench::diagnosis

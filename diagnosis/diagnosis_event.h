@@ -41,4 +41,8 @@ struct DiagnosisEvent {
   std::vector<std::string> facts;        // the facts they matched, as text
 };
 
+// The events where a diagnoser's class, component or action changes, its first one included:
+// what a person reads of a run, and what the results database keeps.
+std::vector<const DiagnosisEvent*> diagnosis_changes(const std::vector<DiagnosisEvent>& events);
+
 }  // namespace faultbench::diagnosis

@@ -26,6 +26,14 @@ double GroundTruth::nominal_s() const {
   return std::max(0.0, end - run_start_s);
 }
 
+std::optional<double> latency_target_s(std::string_view case_name) {
+  const GroundTruth truth = case_ground_truth(case_name, 0.0, std::nullopt, 0.0, 1.0);
+  if (!truth.faulty()) return std::nullopt;
+  const bool lost_sensor =
+      truth.fault_class == "AbNormalLidarIntercept" || truth.fault_class == "AbNormalImuIntercept";
+  return lost_sensor ? 1.0 : 3.0;
+}
+
 GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
                               std::optional<double> end_s, double run_start_s, double run_end_s,
                               std::string_view drift_side) {

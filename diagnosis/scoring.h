@@ -88,6 +88,10 @@ double percentile(std::vector<double> values, double p);
 // The median (the mean of the two middle values of an even count); 0 when empty.
 double median(std::vector<double> values);
 
+// The target for a case's median detection latency (docs/performance.md): 1 s for lidar and
+// IMU loss, 3 s for the other faults; none for a fault-free or unknown case.
+std::optional<double> latency_target_s(std::string_view case_name);
+
 // A group of runs summarised (one diagnoser, all or one case). Latencies and isolation are
 // absent (nullopt) when no run qualifies for them.
 struct Aggregate {

@@ -1,6 +1,7 @@
 # Read-only consumers of recorded runs: plots (PLplot), off-screen renders (OSMesa) and reports.
 add_library(faultbench_renders
   camera.cc
+  campaign_plots.cc
   image.cc
   offscreen_renderer.cc
   plot.cc
@@ -10,6 +11,7 @@ add_library(faultbench_renders
   run_record.cc
   run_report.cc
   run_scene.cc
+  run_video.cc
 )
 add_library(faultbench::renders ALIAS faultbench_renders)
 target_include_directories(faultbench_renders PUBLIC ${FAULTBENCH_ROOT})

@@ -16,7 +16,8 @@ struct Image {
   Colour at(int column, int row) const;  // FB_CHECKs that the pixel is inside
 };
 
-// Writes `image` as an 8-bit RGB PNG. Throws base::InputError naming the file when it cannot.
-void write_png(const Image& image, const std::string& path);
+// Writes `image` as an 8-bit RGB PNG; `fast` trades size for speed (frames of a sequence).
+// Throws base::InputError naming the file when it cannot.
+void write_png(const Image& image, const std::string& path, bool fast = false);
 
 }  // namespace faultbench::renders

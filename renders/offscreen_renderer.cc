@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "base/check.h"
@@ -104,19 +105,27 @@ void draw_lines(const Lines& lines) {
   glEnd();
 }
 
-// One light from above and a little to the side, so that tops show their own colour almost
-// unchanged and sides are shaded: ambient 0.35 plus diffuse 0.65.
+// A key light from above and a little to the side, so that tops keep their colour within a
+// few levels, and a weak fill light from the other side, so that no face is ambient alone:
+// ambient 0.33, key 0.55, fill 0.3.
 void set_up_lighting() {
-  const GLfloat direction[4] = {0.3f, 0.2f, 1.0f, 0.0f};  // world frame, towards the light
-  const GLfloat ambient[4] = {0.35f, 0.35f, 0.35f, 1.0f};
-  const GLfloat diffuse[4] = {0.65f, 0.65f, 0.65f, 1.0f};
+  const GLfloat key[4] = {0.3f, 0.2f, 1.0f, 0.0f};  // world frame, towards the light
+  const GLfloat fill[4] = {-0.4f, -0.6f, 0.3f, 0.0f};
+  const GLfloat ambient[4] = {0.33f, 0.33f, 0.33f, 1.0f};
+  const GLfloat key_diffuse[4] = {0.55f, 0.55f, 0.55f, 1.0f};
+  const GLfloat fill_diffuse[4] = {0.3f, 0.3f, 0.3f, 1.0f};
   const GLfloat none[4] = {0, 0, 0, 1};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
-  glLightfv(GL_LIGHT0, GL_POSITION, direction);  // after the view: fixed in the world
-  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-  glLightfv(GL_LIGHT0, GL_SPECULAR, none);
-  glEnable(GL_LIGHT0);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+  // Set after the view: fixed in the world.
+  for (const auto& [light, direction, diffuse] :
+       {std::tuple{GL_LIGHT0, key, key_diffuse}, std::tuple{GL_LIGHT1, fill, fill_diffuse}}) {
+    glLightfv(light, GL_POSITION, direction);
+    glLightfv(light, GL_AMBIENT, none);
+    glLightfv(light, GL_DIFFUSE, diffuse);
+    glLightfv(light, GL_SPECULAR, none);
+    glEnable(light);
+  }
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glEnable(GL_COLOR_MATERIAL);
   glEnable(GL_NORMALIZE);  // the solids are scaled unit shapes

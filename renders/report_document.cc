@@ -110,6 +110,12 @@ void ReportDocument::image(const std::string& path, const std::string& caption,
   blocks_.push_back({Block::Kind::kImage, {path, caption, link}, {}});
 }
 
+void ReportDocument::links(const std::vector<std::pair<std::string, std::string>>& items) {
+  Block b{Block::Kind::kLinks, {}, {}};
+  for (const auto& [path, text] : items) b.text.insert(b.text.end(), {path, text});
+  blocks_.push_back(std::move(b));
+}
+
 std::string ReportDocument::markdown() const {
   std::string out = "# " + title_ + "\n";
   for (const Block& b : blocks_) {
@@ -141,6 +147,11 @@ std::string ReportDocument::markdown() const {
         out += "\n\n*" + b.text[1] + "*\n";
         break;
       }
+      case Block::Kind::kLinks:
+        for (std::size_t i = 0; i + 1 < b.text.size(); i += 2) {
+          out += "- [" + b.text[i + 1] + "](" + link_path(b.text[i]) + ")\n";
+        }
+        break;
     }
   }
   return out;
@@ -185,6 +196,14 @@ std::string ReportDocument::html() const {
                "<figcaption>" + html_escape(b.text[1]) + "</figcaption></figure>\n";
         break;
       }
+      case Block::Kind::kLinks:
+        out += "<ul>\n";
+        for (std::size_t i = 0; i + 1 < b.text.size(); i += 2) {
+          out += "<li><a href=\"" + html_escape(link_path(b.text[i])) + "\">" +
+                 html_escape(b.text[i + 1]) + "</a></li>\n";
+        }
+        out += "</ul>\n";
+        break;
     }
   }
   return out + "</body>\n</html>\n";
@@ -193,9 +212,12 @@ std::string ReportDocument::html() const {
 std::vector<std::string> ReportDocument::linked_paths() const {
   std::vector<std::string> out;
   for (const Block& b : blocks_) {
-    if (b.kind != Block::Kind::kImage) continue;
-    out.push_back(b.text[0]);
-    if (!b.text[2].empty()) out.push_back(b.text[2]);
+    if (b.kind == Block::Kind::kImage) {
+      out.push_back(b.text[0]);
+      if (!b.text[2].empty()) out.push_back(b.text[2]);
+    } else if (b.kind == Block::Kind::kLinks) {
+      for (std::size_t i = 0; i < b.text.size(); i += 2) out.push_back(b.text[i]);
+    }
   }
   return out;
 }

@@ -4,6 +4,7 @@
 // are built on it.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace faultbench::renders {
@@ -24,6 +25,8 @@ class ReportDocument {
   // An image by its path relative to the report's directory, with a caption; `link`, if given,
   // is what a click opens (an SVG of the same plot).
   void image(const std::string& path, const std::string& caption, const std::string& link = {});
+  // A list of links to files relative to the report's directory: (path, text) each.
+  void links(const std::vector<std::pair<std::string, std::string>>& items);
 
   std::string markdown() const;
   std::string html() const;
@@ -32,7 +35,7 @@ class ReportDocument {
 
  private:
   struct Block {
-    enum class Kind { kHeading, kParagraph, kBullets, kTable, kImage };
+    enum class Kind { kHeading, kParagraph, kBullets, kTable, kImage, kLinks };
     Kind kind;
     std::vector<std::string>
         text;  // heading/paragraph: one; bullets: each; image: path, caption, link

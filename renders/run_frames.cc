@@ -53,15 +53,7 @@ std::vector<RenderedMoment> write_run_frames(const std::string& run_dir, const s
                                              const RunFrameOptions& options) {
   const RunRecord run = read_run_record(run_dir);
   std::optional<robots::RobotModel> loaded;
-  if (robot == nullptr) {
-    try {
-      loaded = robots::RobotModel::from_urdf_file(run.urdf_path);
-    } catch (const base::InputError& e) {
-      throw base::InputError((fs::path(run_dir) / "run.json").string() +
-                             ": key scenario.urdf: " + e.what());
-    }
-    robot = &*loaded;
-  }
+  if (robot == nullptr) robot = &loaded.emplace(read_run_robot(run, run_dir));
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw base::InputError(out_dir + ": cannot create: " + ec.message());

@@ -144,6 +144,12 @@ RunRecord read_run_json(const std::string& run_dir) {
     f.end_s = r.optional_number(faults[i], "end_s");
     if (faults[i].contains("obstacle"))
       f.obstacle = r.box(faults[i]["obstacle"], where + "obstacle.");
+    if (faults[i].contains("tyre")) {
+      const json& t = faults[i]["tyre"];
+      f.tyre = RecordedTyre{r.text(t, "joint", where + "tyre."),
+                            r.number(t, "radius_loss", where + "tyre."),
+                            r.number(t, "deflation_time_s", where + "tyre.")};
+    }
     out.faults.push_back(f);
   }
   if (run.contains("summary")) {
@@ -158,6 +164,15 @@ RunRecord read_run_json(const std::string& run_dir) {
   // Runs recorded before the world was written to run.json draw without the arena.
   if (run.contains("world")) read_world(r, run["world"], out);
   return out;
+}
+
+robots::RobotModel read_run_robot(const RunRecord& run, const std::string& run_dir) {
+  try {
+    return robots::RobotModel::from_urdf_file(run.urdf_path);
+  } catch (const base::InputError& e) {
+    throw base::InputError((fs::path(run_dir) / "run.json").string() +
+                           ": key scenario.urdf: " + e.what());
+  }
 }
 
 std::optional<std::string> published_class(const robots::TopicMessage& m) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "robots/messages.h"
+#include "robots/robot_model.h"
 
 namespace faultbench::renders {
 
@@ -33,6 +34,13 @@ struct RouteWaypoint {
   double x = 0, y = 0;  // m, world frame
 };
 
+// A deflating tyre as run.json gives it: its rolling radius falls linearly from the onset.
+struct RecordedTyre {
+  std::string joint;            // the wheel's joint in the URDF
+  double radius_loss = 0;       // fraction of the radius lost when flat
+  double deflation_time_s = 0;  // s from onset to flat
+};
+
 struct RecordedFault {
   std::string type;                   // run.json's faults[i].type: "deflated_tyre", ...
   std::string label;                  // the class its rows get: "AbNormalFlatyre", ...
@@ -40,6 +48,7 @@ struct RecordedFault {
   std::optional<double> injected_s;   // when it was injected
   std::optional<double> end_s;        // when it ended, if it had a duration
   std::optional<PlacedBox> obstacle;  // the unseen obstacle where it was dropped
+  std::optional<RecordedTyre> tyre;   // the deflated tyre
 };
 
 struct TimedPose {
@@ -90,6 +99,10 @@ struct RunRecord {
 RunRecord read_run_json(const std::string& run_dir);
 // run.json and the telemetry. Throws base::InputError naming the file at fault.
 RunRecord read_run_record(const std::string& run_dir);
+
+// The robot of a run, read from the URDF that run.json names (scenario.urdf); throws
+// base::InputError naming that key when it cannot be read.
+robots::RobotModel read_run_robot(const RunRecord& run, const std::string& run_dir);
 
 // The class a diagnoser's array on `diagnostics` publishes, if `m` is one.
 std::optional<std::string> published_class(const robots::TopicMessage& m);

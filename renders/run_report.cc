@@ -127,6 +127,14 @@ std::vector<std::string> write_run_report(const std::string& run_dir,
   ReportDocument doc("Run report: " + run.scenario + " (seed " + std::to_string(run.seed) + ")");
   add_scenario(run, doc);
   add_renders(inputs.moments, doc);
+  if (!inputs.video.empty()) {
+    doc.heading("Video");
+    const bool mp4 = fs::path(inputs.video).extension() == ".mp4";
+    doc.links({{inputs.video,
+                mp4 ? "the run from above, " + std::to_string(inputs.video_frames) + " frames"
+                    : "the run from above as " + std::to_string(inputs.video_frames) +
+                          " PNG frames (ffmpeg was not found to encode them)"}});
+  }
   add_plots(inputs.plots, doc);
   add_diagnoses(inputs.diagnoses, doc);
   for (const TitledTable& t : inputs.tables) {

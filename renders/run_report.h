@@ -35,6 +35,10 @@ struct RunReportInputs {
   std::vector<std::string> plots;  // PNG and SVG files; each PNG links to its SVG when listed
   std::vector<ReportDiagnosis> diagnoses;
   std::vector<TitledTable> tables;  // the scores, as the caller words them
+  // The run's video (video/run.mp4) or, without ffmpeg, its frame sequence's directory; empty
+  // when none was made.
+  std::string video;
+  std::size_t video_frames = 0;
 };
 
 // Writes report.md and report.html into run_dir; returns their paths. Throws base::InputError

@@ -1,6 +1,8 @@
 #include "renders/run_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace faultbench::renders {
 
@@ -62,11 +64,43 @@ Colour link_colour(const robots::RobotModel& robot, const std::string& link) {
   return palette::kSensor;
 }
 
+// How a fault changes a link's look at time t: its colour, and a tyre's radius.
+struct FaultyLink {
+  std::string link;
+  double radius_scale = 1.0;
+};
+
+std::vector<FaultyLink> faulty_links(const RunRecord& run, const robots::RobotModel& robot,
+                                     double t) {
+  std::vector<FaultyLink> out;
+  for (const RecordedFault& f : run.faults) {
+    if (!f.onset_s || t < *f.onset_s || (f.end_s && t > *f.end_s)) continue;
+    if (f.tyre) {
+      for (const robots::Joint& j : robot.joints()) {
+        if (j.name != f.tyre->joint) continue;
+        const double progress = f.tyre->deflation_time_s > 0
+                                    ? std::min(1.0, (t - *f.onset_s) / f.tyre->deflation_time_s)
+                                    : 1.0;
+        out.push_back({j.child_link, 1.0 - f.tyre->radius_loss * progress});
+      }
+    } else if (f.type == "lidar_loss" && !run.scans.empty()) {
+      out.push_back({run.scans.front().frame_id, 1.0});
+    }
+  }
+  return out;
+}
+
 void add_robot(const robots::RobotModel& robot, const std::vector<PlacedBox>& payloads,
-               const Eigen::Isometry3d& X_WB, Scene& scene) {
+               const std::vector<FaultyLink>& faulty, const Eigen::Isometry3d& X_WB, Scene& scene) {
   for (const robots::Link& link : robot.links()) {
     const Eigen::Isometry3d X_WL = X_WB * robot.X_RootL(link.name);
-    const Colour colour = link_colour(robot, link.name);
+    Colour colour = link_colour(robot, link.name);
+    double radius_scale = 1.0;
+    for (const FaultyLink& f : faulty) {
+      if (f.link != link.name) continue;
+      colour = palette::kFaultyPart;
+      radius_scale = f.radius_scale;
+    }
     // The visual geometry, or the collision geometry of a link that has none.
     for (const robots::PlacedGeometry& g : link.visuals.empty() ? link.collisions : link.visuals) {
       const Eigen::Isometry3d X_WS = X_WL * g.X_LS;
@@ -75,7 +109,7 @@ void add_robot(const robots::RobotModel& robot, const std::vector<PlacedBox>& pa
           scene.solids.push_back(box(X_WS, g.geometry.box_size, colour));
           break;
         case robots::Geometry::Kind::kCylinder: {
-          const double d = 2 * g.geometry.radius;
+          const double d = 2 * g.geometry.radius * radius_scale;
           scene.solids.push_back({Solid::Kind::kCylinder, X_WS, {d, d, g.geometry.length}, colour});
           break;
         }
@@ -153,7 +187,7 @@ Scene run_scene_at(const RunRecord& run, const robots::RobotModel& robot, double
   add_path(run.truth, t, 0.006, palette::kTruthPath, 5.0f, scene);
   add_path(run.estimate, t, 0.009, palette::kEstimatePath, 2.0f, scene);
   if (const TimedPose* pose = pose_at(run.truth, t)) {
-    add_robot(robot, run.payloads, pose->X_WB, scene);
+    add_robot(robot, run.payloads, faulty_links(run, robot, t), pose->X_WB, scene);
     add_scan_rays(run, robot, t, scene);
   }
   return scene;

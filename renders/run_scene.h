@@ -26,10 +26,14 @@ inline constexpr Colour kRoute{150, 150, 150};
 inline constexpr Colour kTruthPath{20, 110, 50};
 inline constexpr Colour kEstimatePath{40, 110, 230};
 inline constexpr Colour kLidarRay{0, 190, 210};
+inline constexpr Colour kFaultyPart{220, 0, 120};  // a lost lidar, a deflated tyre
 }  // namespace palette
 
-// The scene at time t (s). The robot is left out when the run recorded no ground truth; the
-// lidar rays when it recorded no scan or the robot has no link named by the scan's frame_id.
+// The scene at time t (s). From a fault's onset to its end, the part it strikes is drawn in
+// kFaultyPart: the lidar (the scans' frame) when lost, the tyre when deflating, its radius
+// shrinking as run.json's tyre entry says. The robot is left out when the run recorded no ground
+// truth; the lidar rays when it recorded no scan or the robot has no link named by the scan's
+// frame_id.
 Scene run_scene_at(const RunRecord& run, const robots::RobotModel& robot, double t);
 
 // The rectangle a top-down view of the run shows: the arena and its walls, with a margin (m).

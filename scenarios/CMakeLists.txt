@@ -12,6 +12,7 @@ add_library(faultbench_scenarios
   campaign.cc
   campaign_training.cc
   campaign_evaluation.cc
+  campaign_renders.cc
   run_renders.cc
 )
 add_library(faultbench::scenarios ALIAS faultbench_scenarios)

@@ -50,4 +50,14 @@ void OutputDirectory::commit() {
   committed_ = true;
 }
 
+void write_whole_directory(const std::string& parent, const std::string& name,
+                           const std::function<void(const std::string& staging)>& write) {
+  const fs::path partial = fs::path(parent) / (name + ".partial"), done = fs::path(parent) / name;
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  write(partial.string());
+  fs::remove_all(done);
+  fs::rename(partial, done);
+}
+
 }  // namespace faultbench::scenarios

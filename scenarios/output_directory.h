@@ -2,6 +2,7 @@
 // A run's output directory, written whole or not at all: files go to DIR.partial, which
 // replaces DIR on commit() and is removed if the run fails before that.
 
+#include <functional>
 #include <string>
 
 namespace faultbench::scenarios {
@@ -24,5 +25,10 @@ class OutputDirectory {
   std::string staging_;
   bool committed_ = false;
 };
+
+// Fills PARENT/NAME whole or not at all: `write` fills PARENT/NAME.partial (made empty first),
+// which then replaces PARENT/NAME. An exception from `write` leaves NAME as it was.
+void write_whole_directory(const std::string& parent, const std::string& name,
+                           const std::function<void(const std::string& staging)>& write);
 
 }  // namespace faultbench::scenarios

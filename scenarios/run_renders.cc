@@ -6,6 +6,8 @@
 #include "renders/run_frames.h"
 #include "renders/run_plots.h"
 #include "renders/run_report.h"
+#include "renders/run_video.h"
+#include "scenarios/output_directory.h"
 
 namespace faultbench::scenarios {
 
@@ -17,16 +19,6 @@ std::string decimals(double v, int places) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", places, v);
   return buf;
-}
-
-// Fills DIR/NAME whole or not at all: `write` draws into NAME.partial, renamed when done.
-template <class Write>
-void write_whole(const std::string& run_dir, const std::string& name, Write write) {
-  const fs::path partial = fs::path(run_dir) / (name + ".partial"), done = fs::path(run_dir) / name;
-  fs::remove_all(partial);
-  write(partial.string());
-  fs::remove_all(done);
-  fs::rename(partial, done);
 }
 
 // A path under run_dir/NAME.partial as it will be once renamed, relative to run_dir.
@@ -47,17 +39,11 @@ renders::ReportDiagnosis report_diagnosis(const diagnosis::DiagnosisEvent& e) {
           e.facts};
 }
 
-// Each diagnoser's events where its class, component or action changes, the first included.
 std::vector<renders::ReportDiagnosis> changes(const RunDiagnoses& d) {
   std::vector<renders::ReportDiagnosis> out;
   for (const auto& events : d.events) {
-    const diagnosis::DiagnosisEvent* last = nullptr;
-    for (const diagnosis::DiagnosisEvent& e : events) {
-      if (last == nullptr || e.fault_class != last->fault_class || e.component != last->component ||
-          e.action != last->action) {
-        out.push_back(report_diagnosis(e));
-      }
-      last = &e;
+    for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events)) {
+      out.push_back(report_diagnosis(*e));
     }
   }
   return out;
@@ -79,20 +65,28 @@ renders::ReportTable run_score_table(const std::vector<diagnosis::RunScore>& sco
 }
 
 RunRenderFiles write_run_renders(const std::string& run_dir, const robots::RobotModel& robot,
-                                 const RunDiagnoses& diagnoses) {
+                                 const RunDiagnoses& diagnoses, const RunRenderOptions& options) {
   RunRenderFiles out;
   renders::RunReportInputs report;
-  write_whole(run_dir, "plots", [&](const std::string& dir) {
+  write_whole_directory(run_dir, "plots", [&](const std::string& dir) {
     for (const std::string& f : renders::write_run_plots(run_dir, dir)) {
       report.plots.push_back(final_relative("plots", f));
     }
   });
-  write_whole(run_dir, "frames", [&](const std::string& dir) {
+  write_whole_directory(run_dir, "frames", [&](const std::string& dir) {
     report.moments = renders::write_run_frames(run_dir, dir, &robot);
     for (renders::RenderedMoment& m : report.moments) {
       for (std::string& f : m.files) f = final_relative("frames", f);
     }
   });
+  if (options.video) {
+    write_whole_directory(run_dir, "video", [&](const std::string& dir) {
+      const renders::RunVideo v = renders::write_run_video(run_dir, dir, &robot);
+      report.video = v.video.empty() ? "video/sequence" : "video/run.mp4";
+      report.video_frames = v.frames;
+    });
+    out.video = (fs::path(run_dir) / report.video).string();
+  }
   out.plots = report.plots.size();
   for (const renders::RenderedMoment& m : report.moments) out.frames += m.files.size();
   report.diagnoses = changes(diagnoses);

@@ -19,9 +19,14 @@ struct RunDiagnoses {
   std::vector<diagnosis::RunScore> scores;
 };
 
+struct RunRenderOptions {
+  bool video = false;  // also DIR/video: run.mp4 (ffmpeg) or the frame sequence
+};
+
 struct RunRenderFiles {
   std::size_t plots = 0;   // files in DIR/plots
   std::size_t frames = 0;  // files in DIR/frames
+  std::string video;       // DIR/video/run.mp4 or DIR/video/sequence, if made
   std::vector<std::string> reports;
 };
 
@@ -29,7 +34,8 @@ struct RunRenderFiles {
 // NAME.partial directory renamed when whole, the reports written last; an earlier run's are
 // replaced. Throws base::InputError naming the file at fault.
 RunRenderFiles write_run_renders(const std::string& run_dir, const robots::RobotModel& robot,
-                                 const RunDiagnoses& diagnoses = {});
+                                 const RunDiagnoses& diagnoses = {},
+                                 const RunRenderOptions& options = {});
 
 // The scores of the diagnosers of one run as a table: diagnoser, result, latency, isolation,
 // class, false alarms, tick p99.

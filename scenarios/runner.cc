@@ -207,6 +207,11 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
       entry["onset_ns"] = nullptr;
     }
     if (faults[i].onset_ns()) entry["injected_s"] = seconds(*faults[i].onset_ns());
+    if (f.type == sim::FaultType::kDeflatedTyre) {
+      entry["tyre"] = {{"joint", f.deflated_tyre.joint},
+                       {"radius_loss", f.deflated_tyre.radius_loss},
+                       {"deflation_time_s", f.deflated_tyre.deflation_time}};
+    }
     if (f.type == sim::FaultType::kUnseenObstacle && faults[i].onset_ns()) {
       const sim::UnseenObstacleParams& p = f.unseen_obstacle;
       const sim::ObstaclePlacement at = sim::unseen_obstacle_placement(p, spec.world.waypoints);

@@ -113,6 +113,14 @@ TEST(Cli, RunWritesRosbagStyleCsvPerTopicAndRunJson) {
   EXPECT_TRUE(fs::exists(fs::path(out) / "report.html"));
 }
 
+TEST(Cli, RunRefusesVideoWithNoRender) {
+  const Result r =
+      faultbench("run " + std::string(FAULTBENCH_SOURCE_DIR) +
+                 "/scenarios/baseline_jackal.yaml --duration 1 -q --no-render --video");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--no-render excludes --video"));
+}
+
 TEST(Cli, RunWithNoRenderWritesNoPlotsRendersOrReport) {
   const std::string out = ::testing::TempDir() + "/cli_run_no_render";
   fs::remove_all(out);

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "tests/app/run_faultbench.h"
+#include "tests/renders/report_links.h"
 
 namespace {
 
@@ -40,7 +41,7 @@ class ModelCli : public ::testing::Test {
     std::ofstream(campaign) << "name: tiny\nscenario_dir: " FAULTBENCH_SOURCE_DIR "/scenarios\n"
                             << "scenarios: [baseline_jackal, lidarIntercept_jackal]\n"
                             << "duration: 12\ntraining: {seeds: [1], onsets: [{time: 6}]}\n"
-                            << "evaluation: {seeds: [2]}\nalgorithms: [j48]\n";
+                            << "evaluation: {seeds: [2], onsets: [{time: 6}]}\nalgorithms: [j48]\n";
     const Result train =
         faultbench("train " + campaign.string() + " --out " + (*root_ / "model").string() + " -q");
     ASSERT_EQ(train.exit_code, 0) << train.output;
@@ -106,11 +107,38 @@ TEST_F(ModelCli, ACampaignEvaluatesEveryDiagnoserAndResumesWhereItStopped) {
     EXPECT_EQ(results["diagnosers"][d]["cases"]["lidarIntercept_jackal"]["runs"], 1) << d;
   }
   EXPECT_TRUE(fs::exists(*root_ / "campaign" / "results.md"));
+  // The report, its plots, and the first run of each case rendered whole with its own report.
+  const fs::path out = *root_ / "campaign";
+  for (const char* f :
+       {"report.md", "report.html", "plots/confusion_two_tier.png", "plots/latency.svg",
+        "plots/tick_time.png", "plots/kb_scale.png", "runs/baseline_jackal/report.html",
+        "runs/lidarIntercept_jackal/run.json", "runs/lidarIntercept_jackal/frames/onset_top.png"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const std::string report = slurp(out / "report.md");
+  const auto links = faultbench::renders::report_links(report, slurp(out / "report.html"));
+  EXPECT_GT(links.size(), 20u);
+  for (const std::string& l : links) EXPECT_TRUE(fs::exists(out / l)) << l;
+  EXPECT_THAT(report, HasSubstr("[runs/lidarIntercept_jackal: report]"
+                                "(runs/lidarIntercept_jackal/report.html)"));
+  EXPECT_THAT(report, HasSubstr("| lidarIntercept_jackal | two_tier | 1 |"));
   const Result again = faultbench("campaign " + args + " --resume");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("0 runs to do (2 done before)"));
   const nlohmann::json resumed = nlohmann::json::parse(slurp(*root_ / "campaign" / "results.json"));
   EXPECT_EQ(resumed["diagnosers"]["two_tier"]["runs"], 2);
+}
+
+TEST_F(ModelCli, ACampaignWithNoRenderWritesResultsOnly) {
+  const fs::path out = *root_ / "campaign_no_render";
+  const Result r = faultbench("campaign " + (*root_ / "tiny.yaml").string() +
+                              " --no-train --no-render -q --model " + (*root_ / "model").string() +
+                              " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "results.json"));
+  for (const char* absent : {"report.md", "report.html", "plots", "runs"}) {
+    EXPECT_FALSE(fs::exists(out / absent)) << absent;
+  }
 }
 
 TEST_F(ModelCli, AModelOfAnotherFeatureSetIsRefused) {

@@ -1,7 +1,7 @@
 #pragma once
-// A hand-made recorded run for the renders' tests: run.json with an arena, two waypoints and an
-// unseen obstacle dropped at 1 s that acts at 2 s; ground truth at 10 Hz along y = -0.8; a
-// diagnosis of the obstacle at 3 s and its end at 4 s.
+// A hand-made recorded run for the renders' tests: run.json with an arena, two waypoints and a
+// fault (by default an unseen obstacle dropped at 1 s that acts at 2 s); ground truth at 10 Hz
+// along y = -0.8; a diagnosis of the obstacle at 3 s and its end at 4 s.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -35,13 +35,18 @@ inline std::string fresh_dir(const std::string& name) {
 // The robot's ground truth in the hand-made run: along y = -0.8 at 0.25 m/s from x = -0.5.
 inline Eigen::Vector2d truth_xy(double t) { return {-0.5 + 0.25 * t, -0.8}; }
 
-inline void write_run_json(const std::string& dir, const std::string& urdf) {
+// The run's fault: an unseen obstacle dropped at 1 s that acts at 2 s.
+inline constexpr const char* kObstacleFault =
+    R"({"type": "unseen_obstacle", "label": "AbNormalUnseenObstacle",
+        "onset_s": 2.0, "injected_s": 1.0,
+        "obstacle": {"x": 0.8, "y": -0.8, "z": 0.05, "yaw": 1.5708,
+                     "size_x": 0.4, "size_y": 0.3, "size_z": 0.1}})";
+
+inline void write_run_json(const std::string& dir, const std::string& urdf,
+                           const std::string& fault) {
   std::ofstream(fs::path(dir) / "run.json") << R"({"scenario": {"name": "made_up", "urdf": ")"
                                             << urdf << R"("}, "seed": 1, "duration_s": 6.0,
-    "faults": [{"type": "unseen_obstacle", "label": "AbNormalUnseenObstacle",
-                "onset_s": 2.0, "injected_s": 1.0,
-                "obstacle": {"x": 0.8, "y": -0.8, "z": 0.05, "yaw": 1.5708,
-                             "size_x": 0.4, "size_y": 0.3, "size_z": 0.1}}],
+    "faults": [)" << fault << R"(],
     "world": {"arena": {"size_x": 4.4, "size_y": 4.0, "wall_height": 0.6,
                         "wall_thickness": 0.1,
                         "boxes": [{"name": "crate", "x": 1.7, "y": 1.5, "z": 0.25, "yaw": 0,
@@ -52,7 +57,8 @@ inline void write_run_json(const std::string& dir, const std::string& urdf) {
 }
 
 // Ground truth at 10 Hz for 6 s, a diagnosis at 3 s and its end at 4 s.
-inline std::string hand_made_run(const std::string& urdf = kUrdf) {
+inline std::string hand_made_run(const std::string& urdf = kUrdf,
+                                 const std::string& fault = kObstacleFault) {
   const std::string dir = fresh_dir("hand_made");
   robots::TelemetryRecorder recorder(dir);
   for (int i = 0; i <= 60; ++i) {
@@ -74,7 +80,7 @@ inline std::string hand_made_run(const std::string& urdf = kUrdf) {
     recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
   }
   recorder.close();
-  write_run_json(dir, urdf);
+  write_run_json(dir, urdf, fault);
   return dir;
 }
 

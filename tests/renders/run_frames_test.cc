@@ -74,6 +74,36 @@ TEST(RunFrames, TheTopDownViewPutsTheRobotWhereTheGroundTruthIs) {
   EXPECT_TRUE(near(pixel(after, camera, obstacle_top), palette::kObstacle, kLitTolerance));
 }
 
+TEST(RunFrames, ADeflatingTyreIsDrawnAsTheFaultyPartAndShrinks) {
+  const RunRecord run = read_run_record(
+      hand_made_run(kUrdf, R"({"type": "deflated_tyre", "label": "AbNormalFlatyre", "onset_s": 2.0,
+                 "tyre": {"joint": "front_right_wheel", "radius_loss": 0.5,
+                          "deflation_time_s": 2.0}})"));
+  ASSERT_TRUE(run.faults.at(0).tyre);
+  const robots::RobotModel robot = robots::RobotModel::from_urdf_file(kUrdf);
+  const PlanBounds b = plan_bounds(run);
+  const Camera camera = top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, 1280, 720);
+  OffscreenRenderer renderer(1280, 720);
+  auto faulty_pixels = [&](double t) {
+    const Image image = renderer.render(run_scene_at(run, robot, t), camera);
+    std::size_t n = 0;
+    for (int row = 0; row < image.height; ++row) {
+      for (int column = 0; column < image.width; ++column) {
+        // The faulty part's hue at any shade on the curved tyre: red and blue well above green.
+        const Colour c = image.at(column, row);
+        n += (c.r - c.g > 60 && c.b - c.g > 30) ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_EQ(faulty_pixels(1.5), 0u) << "before the onset the tyre is a wheel like the others";
+  const std::size_t deflating = faulty_pixels(2.5), flat = faulty_pixels(5.0);
+  EXPECT_GT(deflating, 100u);
+  // From above a wheel is its diameter long: half the radius, half the pixels, roughly.
+  EXPECT_LT(flat, deflating * 3 / 4);
+  EXPECT_GT(flat, deflating / 4);
+}
+
 TEST(RunFrames, EachMomentIsWrittenFromAboveAndFromBehind) {
   const std::string dir = hand_made_run();
   const auto moments = write_run_frames(dir, dir + "/frames");

@@ -14,6 +14,7 @@
 #include "renders/run_frames.h"
 #include "renders/run_plots.h"
 #include "tests/renders/hand_made_run.h"
+#include "tests/renders/report_links.h"
 
 namespace faultbench::renders {
 namespace {
@@ -26,19 +27,6 @@ std::string read(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// Every target that follows `opening` up to `closing`: "](" and ")" for Markdown links and
-// images, `src="` or `href="` and `"` for HTML.
-std::vector<std::string> links_in(const std::string& text, const std::string& opening,
-                                  char closing) {
-  std::vector<std::string> out;
-  for (std::size_t at = text.find(opening); at != std::string::npos;
-       at = text.find(opening, at + 1)) {
-    const std::size_t begin = at + opening.size(), end = text.find(closing, begin);
-    if (end != std::string::npos) out.push_back(text.substr(begin, end - begin));
-  }
-  return out;
 }
 
 std::string relative(const std::string& dir, const std::string& path) {
