@@ -42,7 +42,11 @@ void add(Series& s, double x, double y) {
 }
 
 void read_telemetry(const std::string& run_dir, RunData& d) {
-  robots::TelemetryCsvReader reader(run_dir);
+  // Only the topics the plots draw: the run's other files are not read at all.
+  robots::TelemetryCsvReader reader(
+      run_dir,
+      {topics::kCmdDrive, topics::kFeedback, topics::kOdometryFiltered, topics::kGroundTruth,
+       topics::kAmclPose, topics::kScan, topics::kMoveBaseStatus, topics::kDiagnostics});
   std::string last_class = "Normal";
   while (auto m = reader.next()) {
     const double t = seconds(m->time_ns);

@@ -187,7 +187,9 @@ std::optional<std::string> published_class(const robots::TopicMessage& m) {
 
 RunRecord read_run_record(const std::string& run_dir) {
   RunRecord out = read_run_json(run_dir);
-  robots::TelemetryCsvReader reader(run_dir);
+  // Only the topics a render draws: the run's other files are not read at all.
+  robots::TelemetryCsvReader reader(
+      run_dir, {topics::kGroundTruth, topics::kAmclPose, topics::kScan, topics::kDiagnostics});
   std::string last_class = "Normal";
   while (auto m = reader.next()) {
     const double t = static_cast<double>(m->time_ns) * 1e-9;
