@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/diagnose_command.h"
+#include "base/number_text.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
 #include "scenarios/campaign_evaluation.h"
@@ -34,12 +35,6 @@ struct RunArguments {
   std::string model;
 };
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 scenarios::ProgressCallback progress_printer(const std::string& name, bool quiet) {
   if (quiet) return {};
   const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -58,8 +53,8 @@ scenarios::ProgressCallback progress_printer(const std::string& name, bool quiet
 
 void print_summary(const scenarios::RunSummary& s) {
   std::cout << "scenario      " << s.scenario << " (seed " << s.seed << ")\n";
-  std::cout << "simulated     " << fixed(s.simulated_seconds, 1) << " s in "
-            << fixed(s.wall_seconds, 2) << " s wall (" << fixed(s.real_time_factor(), 0)
+  std::cout << "simulated     " << base::fixed(s.simulated_seconds, 1) << " s in "
+            << base::fixed(s.wall_seconds, 2) << " s wall (" << base::fixed(s.real_time_factor(), 0)
             << "x real time)\n";
   std::cout << "laps          " << s.laps << " completed, " << s.goals_aborted
             << " goals aborted\n";
@@ -69,23 +64,23 @@ void print_summary(const scenarios::RunSummary& s) {
       lap = a.lap;
       std::cout << (lap == 1 ? "waypoints     " : "\n              ") << "lap " << lap << ":";
     }
-    std::cout << ' ' << a.waypoint << ' ' << fixed(a.time, 2) << " s";
+    std::cout << ' ' << a.waypoint << ' ' << base::fixed(a.time, 2) << " s";
   }
   if (lap != 0) std::cout << '\n';
-  std::cout << "localisation  error mean " << fixed(s.localisation_error_mean, 3) << " m, max "
-            << fixed(s.localisation_error_max, 3) << " m";
+  std::cout << "localisation  error mean " << base::fixed(s.localisation_error_mean, 3)
+            << " m, max " << base::fixed(s.localisation_error_max, 3) << " m";
   if (!s.faults.empty()) {
-    std::cout << " (before fault " << fixed(s.localisation_error_mean_before_fault, 3)
-              << " m, after " << fixed(s.localisation_error_mean_after_fault, 3) << " m)";
+    std::cout << " (before fault " << base::fixed(s.localisation_error_mean_before_fault, 3)
+              << " m, after " << base::fixed(s.localisation_error_mean_after_fault, 3) << " m)";
   }
   std::cout << '\n';
   for (const auto& f : s.faults) {
     std::cout << "fault         " << f.type << " (" << f.label << ") onset "
-              << (f.onset ? fixed(*f.onset, 3) + " s" : std::string("not reached"));
+              << (f.onset ? base::fixed(*f.onset, 3) + " s" : std::string("not reached"));
     if (f.injected && (!f.onset || *f.onset != *f.injected)) {
-      std::cout << " (injected " << fixed(*f.injected, 3) << " s)";
+      std::cout << " (injected " << base::fixed(*f.injected, 3) << " s)";
     }
-    if (f.end) std::cout << ", ends " << fixed(*f.end, 3) << " s";
+    if (f.end) std::cout << ", ends " << base::fixed(*f.end, 3) << " s";
     std::cout << '\n';
   }
   if (s.faults.empty()) std::cout << "fault         none (base case)\n";
@@ -97,7 +92,7 @@ void print_table(const std::vector<scenarios::RunSummary>& runs) {
               "loc_mean_m", "loc_max_m", "after_m", "rtf");
   for (const auto& s : runs) {
     std::string onset = "-";
-    if (!s.faults.empty() && s.faults[0].onset) onset = fixed(*s.faults[0].onset, 2);
+    if (!s.faults.empty() && s.faults[0].onset) onset = base::fixed(*s.faults[0].onset, 2);
     std::printf("%-26s %5d %8d %8s %10.3f %10.3f %10.3f %6.0fx\n", s.scenario.c_str(), s.laps,
                 s.goals_aborted, onset.c_str(), s.localisation_error_mean, s.localisation_error_max,
                 s.localisation_error_mean_after_fault, s.real_time_factor());
@@ -117,12 +112,13 @@ scenarios::RunDiagnoses score_and_print(const scenarios::ScenarioSpec& spec,
     out.events.push_back(panel.events(i));
     out.scores.push_back(s);
     std::cout << "diagnoser     " << panel.diagnoser(i).name() << ": "
-              << (truth.faulty() ? (s.detected ? "detected, latency " + fixed(s.latency_s, 2) + " s"
-                                               : std::string("missed"))
-                                 : std::string("fault-free run"))
+              << (truth.faulty()
+                      ? (s.detected ? "detected, latency " + base::fixed(s.latency_s, 2) + " s"
+                                    : std::string("missed"))
+                      : std::string("fault-free run"))
               << (s.isolated ? ", isolated" : "") << ", diagnosed " << s.diagnosed_class
               << ", false alarms " << s.false_alarms << ", tick p99 "
-              << fixed(s.tick_seconds_p99 * 1e3, 3) << " ms\n";
+              << base::fixed(s.tick_seconds_p99 * 1e3, 3) << " ms\n";
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "base/number_text.h"
 #include "renders/run_record.h"
 
 namespace faultbench::renders {
@@ -11,14 +12,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string decimals(double v, int places) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", places, v);
-  return buf;
-}
-
 std::string seconds_or(const std::optional<double>& t, const std::string& otherwise) {
-  return t ? decimals(*t, 3) : otherwise;
+  return t ? base::fixed(*t, 3) : otherwise;
 }
 
 std::string joined(const std::vector<std::string>& items, const std::string& separator) {
@@ -31,11 +26,11 @@ void add_scenario(const RunRecord& run, ReportDocument& doc) {
   if (!run.description.empty()) doc.paragraph(run.description);
   doc.bullets({"scenario file: " + (run.scenario_file.empty() ? "-" : run.scenario_file),
                "seed: " + std::to_string(run.seed),
-               "duration: " + decimals(run.duration_s, 1) + " s",
+               "duration: " + base::fixed(run.duration_s, 1) + " s",
                "laps completed: " + std::to_string(run.summary.laps) +
                    ", goals aborted: " + std::to_string(run.summary.goals_aborted),
-               "localisation error: mean " + decimals(run.summary.localisation_error_mean_m, 3) +
-                   " m, max " + decimals(run.summary.localisation_error_max_m, 3) + " m"});
+               "localisation error: mean " + base::fixed(run.summary.localisation_error_mean_m, 3) +
+                   " m, max " + base::fixed(run.summary.localisation_error_max_m, 3) + " m"});
   doc.heading("Fault schedule");
   if (run.faults.empty()) {
     doc.paragraph("None: a fault-free run.");
@@ -101,17 +96,17 @@ void add_diagnoses(const std::vector<ReportDiagnosis>& diagnoses, ReportDocument
   ReportTable t{
       {"time (s)", "diagnoser", "class", "component", "action", "confidence", "cause chain"}, {}};
   for (const ReportDiagnosis& d : diagnoses) {
-    t.rows.push_back({decimals(d.time_s, 2), d.diagnoser,
+    t.rows.push_back({base::fixed(d.time_s, 2), d.diagnoser,
                       d.fault_class + (d.intermittent ? " (intermittent)" : ""),
-                      d.component.empty() ? "-" : d.component, d.action, decimals(d.confidence, 3),
-                      joined(d.cause_chain, " -> ")});
+                      d.component.empty() ? "-" : d.component, d.action,
+                      base::fixed(d.confidence, 3), joined(d.cause_chain, " -> ")});
   }
   doc.paragraph("Each change of class, component or action, per diagnoser.");
   doc.table(t);
   for (const ReportDiagnosis& d : diagnoses) {
     if (d.fault_class == "Normal") continue;
-    doc.heading("Why " + d.diagnoser + " said " + d.fault_class + " at " + decimals(d.time_s, 2) +
-                " s");
+    doc.heading("Why " + d.diagnoser + " said " + d.fault_class + " at " +
+                base::fixed(d.time_s, 2) + " s");
     std::vector<std::string> why;
     why.push_back("rules: " + (d.rules.empty() ? "-" : joined(d.rules, ", ")));
     for (const std::string& f : d.facts) why.push_back("fact: " + f);

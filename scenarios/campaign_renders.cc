@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "base/number_text.h"
 #include "diagnosis/results.h"
 #include "renders/campaign_plots.h"
 #include "renders/report_document.h"
@@ -14,14 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string decimals(double v, int places) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", places, v);
-  return buf;
-}
-
-std::string optional_decimals(const std::optional<double>& v, int places, double scale = 1.0) {
-  return v ? decimals(*v * scale, places) : "-";
+std::string optional_fixed(const std::optional<double>& v, int places, double scale = 1.0) {
+  return v ? base::fixed(*v * scale, places) : "-";
 }
 
 std::vector<std::string> fault_cases() {
@@ -69,11 +64,11 @@ std::vector<std::string> aggregate_cells(const diagnosis::Aggregate& a) {
   return {std::to_string(a.runs),
           std::to_string(a.detected),
           std::to_string(a.missed),
-          optional_decimals(a.latency_median_s, 2),
-          optional_decimals(a.latency_max_s, 2),
-          a.isolation_accuracy ? decimals(*a.isolation_accuracy * 100, 1) + " %" : "-",
-          optional_decimals(a.false_alarms_per_hour, 1),
-          optional_decimals(a.tick_seconds_p99, 3, 1e3)};
+          optional_fixed(a.latency_median_s, 2),
+          optional_fixed(a.latency_max_s, 2),
+          a.isolation_accuracy ? base::fixed(*a.isolation_accuracy * 100, 1) + " %" : "-",
+          optional_fixed(a.false_alarms_per_hour, 1),
+          optional_fixed(a.tick_seconds_p99, 3, 1e3)};
 }
 
 const std::vector<std::string> kAggregateHeader = {
@@ -150,7 +145,7 @@ std::vector<std::string> write_campaign_renders(const std::string& dir,
     runs = std::max<std::size_t>(runs, s.all.runs);
   doc.bullets({"campaign file: " + inputs.campaign_file,
                "evaluation runs: " + std::to_string(runs) + ", each scored for every diagnoser",
-               "wall time, training and evaluation: " + decimals(inputs.wall_time_s, 1) + " s",
+               "wall time, training and evaluation: " + base::fixed(inputs.wall_time_s, 1) + " s",
                "the same figures as results.json and results.md; every run in results.sqlite"});
   add_tables(inputs.score, doc);
   if (!inputs.kb_scale.empty()) {
@@ -164,9 +159,9 @@ std::vector<std::string> write_campaign_renders(const std::string& dir,
         {"ontology (MB)", "triples", "inferred", "materialise (s)", "one sample, incremental (s)"},
         {}};
     for (const diagnosis::KbScaleRow& r : inputs.kb_scale) {
-      t.rows.push_back({decimals(r.ontology_mb, 3), std::to_string(r.triples),
-                        std::to_string(r.inferred), decimals(r.materialise_seconds, 4),
-                        decimals(r.incremental_sample_seconds, 6)});
+      t.rows.push_back({base::fixed(r.ontology_mb, 3), std::to_string(r.triples),
+                        std::to_string(r.inferred), base::fixed(r.materialise_seconds, 4),
+                        base::fixed(r.incremental_sample_seconds, 6)});
     }
     doc.table(t);
   }

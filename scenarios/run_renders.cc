@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "base/number_text.h"
 #include "renders/run_frames.h"
 #include "renders/run_plots.h"
 #include "renders/run_report.h"
@@ -14,12 +15,6 @@ namespace faultbench::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string decimals(double v, int places) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", places, v);
-  return buf;
-}
 
 // A path under run_dir/NAME.partial as it will be once renamed, relative to run_dir.
 std::string final_relative(const std::string& name, const std::string& path) {
@@ -57,9 +52,9 @@ renders::ReportTable run_score_table(const std::vector<diagnosis::RunScore>& sco
                          {}};
   for (const diagnosis::RunScore& s : scores) {
     const std::string result = !s.faulty ? "fault-free run" : (s.detected ? "detected" : "missed");
-    t.rows.push_back({s.diagnoser, result, s.detected ? decimals(s.latency_s, 2) : "-",
+    t.rows.push_back({s.diagnoser, result, s.detected ? base::fixed(s.latency_s, 2) : "-",
                       s.faulty ? (s.isolated ? "yes" : "no") : "-", s.diagnosed_class,
-                      std::to_string(s.false_alarms), decimals(s.tick_seconds_p99 * 1e3, 3)});
+                      std::to_string(s.false_alarms), base::fixed(s.tick_seconds_p99 * 1e3, 3)});
   }
   return t;
 }
