@@ -1,6 +1,6 @@
 #pragma once
-// A hand-made recorded run for the renders' tests: run.json with an arena, two waypoints and a
-// fault (by default an unseen obstacle dropped at 1 s that acts at 2 s); ground truth at 10 Hz
+// Recorded runs for the renders' tests. A hand-made one: run.json with an arena, two waypoints and
+// a fault (by default an unseen obstacle dropped at 1 s that acts at 2 s); ground truth at 10 Hz
 // along y = -0.8; a diagnosis of the obstacle at 3 s and its end at 4 s.
 
 #include <gtest/gtest.h>
@@ -16,6 +16,9 @@
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario_loader.h"
+#include "scenarios/training_datasets.h"
 
 namespace faultbench::renders::test_runs {
 
@@ -56,6 +59,32 @@ inline void write_run_json(const std::string& dir, const std::string& urdf,
               "payloads": []}})";
 }
 
+// two_tier's DiagnosticArray on `diagnostics` publishing each class at its time (s).
+inline void record_published_classes(robots::TelemetryRecorder& recorder,
+                                     const std::vector<std::pair<int, std::string>>& classes) {
+  for (const auto& [t, cls] : classes) {
+    robots::DiagnosticArray a;
+    robots::DiagnosticStatus s;
+    s.name = std::string(robots::kDiagnoserStatusPrefix).append("two_tier");
+    s.values = {{"class", cls}};
+    a.status.push_back(s);
+    recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
+  }
+}
+
+// A shipped scenario simulated into dir: seed, duration and fault onset as given (s).
+inline void simulate_run(const std::string& scenario_file, const std::string& dir,
+                         std::uint64_t seed, double duration, double onset) {
+  scenarios::DatasetRunOptions o;
+  o.seed = seed;
+  o.duration = duration;
+  o.onset_time = onset;
+  const auto spec = scenarios::with_options(scenarios::load_scenario(scenario_file), o);
+  scenarios::RunOptions options;
+  options.output_dir = dir;
+  scenarios::run_scenario(spec, options);
+}
+
 // Ground truth at 10 Hz for 6 s, a diagnosis at 3 s and its end at 4 s.
 inline std::string hand_made_run(const std::string& urdf = kUrdf,
                                  const std::string& fault = kObstacleFault) {
@@ -70,15 +99,7 @@ inline std::string hand_made_run(const std::string& urdf = kUrdf,
     o.pose.pose.orientation = {0, 0, 0, 1};
     recorder.record({topics::kGroundTruth, i * 100'000'000LL, o});
   }
-  for (const auto& [t, cls] :
-       std::vector<std::pair<int, std::string>>{{3, "AbNormalUnseenObstacle"}, {4, "Normal"}}) {
-    robots::DiagnosticArray a;
-    robots::DiagnosticStatus s;
-    s.name = std::string(robots::kDiagnoserStatusPrefix).append("two_tier");
-    s.values = {{"class", cls}};
-    a.status.push_back(s);
-    recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
-  }
+  record_published_classes(recorder, {{3, "AbNormalUnseenObstacle"}, {4, "Normal"}});
   recorder.close();
   write_run_json(dir, urdf, fault);
   return dir;

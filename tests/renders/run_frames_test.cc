@@ -16,12 +16,6 @@
 #include "renders/offscreen_renderer.h"
 #include "renders/run_record.h"
 #include "renders/run_scene.h"
-#include "robots/diagnoser_arrays.h"
-#include "robots/telemetry_csv.h"
-#include "robots/topics.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario_loader.h"
-#include "scenarios/training_datasets.h"
 #include "tests/renders/hand_made_run.h"
 #include "tests/renders/png_file.h"
 
@@ -131,15 +125,8 @@ TEST(RunFrames, EachMomentIsWrittenFromAboveAndFromBehind) {
 
 TEST(RunFrames, ASimulatedRunIsDrawnFromItsOwnRecord) {
   const std::string dir = fresh_dir("simulated");
-  scenarios::DatasetRunOptions o;
-  o.seed = 3;
-  o.duration = 8.0;
-  o.onset_time = 4.0;
-  const auto spec = scenarios::with_options(
-      scenarios::load_scenario(FAULTBENCH_SOURCE_DIR "/scenarios/weightedbaseline_jackal.yaml"), o);
-  scenarios::RunOptions options;
-  options.output_dir = dir + "/run";
-  scenarios::run_scenario(spec, options);
+  test_runs::simulate_run(FAULTBENCH_SOURCE_DIR "/scenarios/weightedbaseline_jackal.yaml",
+                          dir + "/run", 3, 8.0, 4.0);
   const RunRecord run = read_run_record(dir + "/run");
   EXPECT_EQ(run.waypoints.size(), 4u);
   EXPECT_EQ(run.payloads.size(), 1u) << "the weighted baseline's 5 kg";

@@ -10,12 +10,9 @@
 #include <fstream>
 
 #include "base/error.h"
-#include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario_loader.h"
-#include "scenarios/training_datasets.h"
+#include "tests/renders/hand_made_run.h"
 #include "tests/renders/png_file.h"
 
 namespace faultbench::renders {
@@ -24,13 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace topics = robots::topics;
 
-std::string fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("run_plots_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+using test_runs::fresh_dir;
 
 std::vector<std::string> names_of(const std::vector<std::string>& paths) {
   std::vector<std::string> out;
@@ -47,15 +38,8 @@ std::string small_run() {
     d.drivers = {float(i) * 0.1f, float(60 - i) * 0.1f};
     recorder.record({topics::kCmdDrive, i * 100'000'000LL, d});
   }
-  for (const auto& [t, cls] : std::vector<std::pair<int, std::string>>{
-           {2, "Normal"}, {3, "AbNormalFlatyre"}, {4, "Normal"}}) {
-    robots::DiagnosticArray a;
-    robots::DiagnosticStatus s;
-    s.name = std::string(robots::kDiagnoserStatusPrefix).append("two_tier");
-    s.values = {{"class", cls}};
-    a.status.push_back(s);
-    recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
-  }
+  test_runs::record_published_classes(recorder,
+                                      {{2, "Normal"}, {3, "AbNormalFlatyre"}, {4, "Normal"}});
   recorder.close();
   std::ofstream(fs::path(dir) / "run.json")
       << R"({"scenario": {"name": "made_up", "urdf": "robots/jackal.urdf"}, "seed": 1,)"
@@ -79,15 +63,8 @@ TEST(RunPlots, OnlyThePlotsOfRecordedTopicsWithTheOnsetAndTheDiagnosisMarked) {
 
 TEST(RunPlots, ASimulatedRunGivesEveryPlot) {
   const std::string dir = fresh_dir("simulated");
-  scenarios::DatasetRunOptions o;
-  o.seed = 3;
-  o.duration = 12.0;
-  o.onset_time = 4.0;
-  const auto spec = scenarios::with_options(
-      scenarios::load_scenario(FAULTBENCH_SOURCE_DIR "/scenarios/lidarIntercept_jackal.yaml"), o);
-  scenarios::RunOptions run;
-  run.output_dir = dir + "/run";
-  scenarios::run_scenario(spec, run);
+  test_runs::simulate_run(FAULTBENCH_SOURCE_DIR "/scenarios/lidarIntercept_jackal.yaml",
+                          dir + "/run", 3, 12.0, 4.0);
   const auto files = write_run_plots(dir + "/run", dir + "/plots");
   EXPECT_EQ(names_of(files), (std::vector<std::string>{
                                  "wheels.png", "wheels.svg", "currents.png", "currents.svg",
