@@ -73,7 +73,7 @@ void train_model_directory(const scenarios::CampaignSpec& campaign, const std::s
   const auto* tree = dynamic_cast<const ml::J48*>(outcome.bundle.classifiers.at("j48").get());
   outcome.bundle.ontology_files = diagnosis::write_learned_ontology(
       *tree, outcome.datasets.at(outcome.bundle.feature_set).train, outcome.bundle.feature_set,
-      FAULTBENCH_ONTOLOGY_DIR, (scratch.path / "ontology").string());
+      FAULTBENCH_ONTOLOGY_DIR, (scratch.path / "ontology").string(), campaign.envelope_margin);
   diagnosis::save_model_bundle(outcome.bundle, model_dir);
   fs::rename(scratch.path / "datasets", fs::path(model_dir) / "datasets", ec);
   if (ec)

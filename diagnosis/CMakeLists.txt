@@ -15,6 +15,7 @@ add_library(faultbench_diagnosis
   nominal_envelope.cc
   results.cc
   results_database.cc
+  route_reference.cc
   ros_baseline.cc
   ros_baseline_diagnoser.cc
   scoring.cc

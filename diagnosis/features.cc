@@ -1,5 +1,6 @@
 #include "diagnosis/features.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -29,6 +30,11 @@ double field(const AnyMessage& m, F f) {
 
 double yaw_of(const robots::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+// The pitch of a ZYX (yaw, pitch, roll) rotation, as tf's getRPY gives it: positive nose down.
+double pitch_of(const robots::Quaternion& q) {
+  return std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
 }
 
 // The status code of the latest goal (largest goal stamp, the last on ties); NaN when none.
@@ -120,6 +126,10 @@ const std::vector<ChannelSpec>& channel_specs() {
        [](const AnyMessage& m) {
          return field<Imu>(m, [](auto& i) { return i.angular_velocity.z; });
        }},
+      {"imu.pitch", topics::kImu,
+       [](const AnyMessage& m) {
+         return field<Imu>(m, [](auto& i) { return pitch_of(i.orientation); });
+       }},
       {"imu.ax", topics::kImu,
        [](const AnyMessage& m) {
          return field<Imu>(m, [](auto& i) { return i.linear_acceleration.x; });
@@ -156,6 +166,19 @@ const std::vector<ChannelSpec>& channel_specs() {
        [](const AnyMessage& m) {
          return field<Status>(m, [](auto& s) { return s.drive_current; });
        }},
+      {"amcl.x", topics::kAmclPose,
+       [](const AnyMessage& m) {
+         return field<PoseWithCovarianceStamped>(m, [](auto& p) { return p.pose.pose.position.x; });
+       }},
+      {"amcl.y", topics::kAmclPose,
+       [](const AnyMessage& m) {
+         return field<PoseWithCovarianceStamped>(m, [](auto& p) { return p.pose.pose.position.y; });
+       }},
+      {"amcl.yaw", topics::kAmclPose,
+       [](const AnyMessage& m) {
+         return field<PoseWithCovarianceStamped>(
+             m, [](auto& p) { return yaw_of(p.pose.pose.orientation); });
+       }},
       {"amcl.cov_x", topics::kAmclPose,
        [](const AnyMessage& m) {
          return field<PoseWithCovarianceStamped>(m, [](auto& p) { return p.pose.covariance[0]; });
@@ -165,8 +188,10 @@ const std::vector<ChannelSpec>& channel_specs() {
 }
 
 // How a feature is computed at the tick: a held channel value, a topic's message age or rate,
-// a channel's sliding-window mean or standard deviation, or the difference of two means.
-enum class Op { kHeld, kAge, kRate, kMean, kStd, kMeanDiff };
+// a channel's sliding-window mean or standard deviation, the difference of two means, or a
+// channel's mean minus its mean at the same place on earlier laps (route_reference.h), the place
+// being the latest amcl_pose.
+enum class Op { kHeld, kAge, kRate, kMean, kStd, kMeanDiff, kRouteResidual };
 
 struct FeatureSpec {
   const char* name;
@@ -260,6 +285,10 @@ const std::vector<FeatureSpec>& extended_only_specs() {
        Op::kMeanDiff, "imu.wz", "wheel_odom.wz"},
       {"residual_cmd_vel_wheel_vx", "m/s", "mean wheel odometry vx minus mean cmd_vel linear x",
        Op::kMeanDiff, "wheel_odom.vx", "cmd_vel.vx"},
+      {"imu_pitch_route_residual", "rad",
+       "mean imu/data pitch minus its mean at the same place on earlier laps", Op::kRouteResidual,
+       "imu.pitch"},
+
   };
   return kSpecs;
 }
@@ -287,6 +316,7 @@ void require_params(const FeatureParams& p) {
   positive(p.tick_hz, "tick_hz");
   positive(p.rate_window_s, "rate_window_s");
   positive(p.residual_window_s, "residual_window_s");
+  positive(p.route_pose_max_age_s, "route_pose_max_age_s");
 }
 
 // The first multiple of period at or after t.
@@ -326,6 +356,7 @@ std::set<std::string> feature_topics(FeatureSetKind kind) {
       out.insert(s.a);
       continue;
     }
+    if (s.op == Op::kRouteResidual) out.insert(topics::kAmclPose);
     for (const ChannelSpec& c : channel_specs()) {
       if (c.name == std::string(s.a) || (s.b && c.name == std::string(s.b))) out.insert(c.topic);
     }
@@ -351,7 +382,10 @@ std::string feature_fingerprint(FeatureSetKind kind, const FeatureParams& params
     mix(s.b ? s.b : "");
   }
   char buf[64];
-  for (double p : {params.tick_hz, params.rate_window_s, params.residual_window_s}) {
+  const RouteReferenceParams& r = params.route;
+  for (double p : {params.tick_hz, params.rate_window_s, params.residual_window_s, r.cell_m,
+                   static_cast<double>(r.heading_sectors), r.delay_s,
+                   static_cast<double>(r.records_per_cell), params.route_pose_max_age_s}) {
     std::snprintf(buf, sizeof buf, "%.17g", p);
     mix(buf);
   }
@@ -364,6 +398,7 @@ struct FeatureExtractor::State {
   struct Feature {
     Op op;
     int a = -1, b = -1;
+    int route = -1;  // index into routes (kRouteResidual)
   };
   struct Channel {
     double (*read)(const AnyMessage&);
@@ -384,7 +419,9 @@ struct FeatureExtractor::State {
   std::vector<Channel> channels;
   std::vector<Topic> topics;
   std::unordered_map<std::string, int> topic_index;
-  std::int64_t tick_ns = 0, rate_window_ns = 0, mean_window_ns = 0;
+  std::vector<RouteReference> routes;
+  int pose_x = -1, pose_y = -1, pose_yaw = -1, pose_topic = -1;  // the route's place: amcl_pose
+  std::int64_t tick_ns = 0, rate_window_ns = 0, mean_window_ns = 0, pose_max_age_ns = 0;
   std::optional<std::int64_t> next_tick_ns;
   FeatureRow row;
 
@@ -409,6 +446,7 @@ struct FeatureExtractor::State {
     if (tick_ns <= 0) throw base::InputError("feature parameter tick_hz is too high");
     rate_window_ns = std::llround(params.rate_window_s * kNsPerS);
     mean_window_ns = std::llround(params.residual_window_s * kNsPerS);
+    pose_max_age_ns = std::llround(params.route_pose_max_age_s * kNsPerS);
     // Every channel has a slot (features refer to them by index); only the set's topics feed.
     const std::set<std::string> used = feature_topics(kind);
     for (const ChannelSpec& c : channel_specs()) {
@@ -418,12 +456,20 @@ struct FeatureExtractor::State {
       }
     }
     for (const FeatureSpec& s : specs_of(kind)) {
-      Feature f{s.op, -1, -1};
+      Feature f{s.op, -1, -1, -1};
       if (s.op == Op::kAge || s.op == Op::kRate) {
         f.a = topic_of(s.a);
       } else {
         f.a = channel_of(s.a);
         if (s.b) f.b = channel_of(s.b);
+      }
+      if (s.op == Op::kRouteResidual) {
+        f.route = static_cast<int>(routes.size());
+        routes.emplace_back(params.route);
+        pose_x = channel_of("amcl.x");
+        pose_y = channel_of("amcl.y");
+        pose_yaw = channel_of("amcl.yaw");
+        pose_topic = topic_of(topics::kAmclPose);
       }
       features.push_back(f);
     }
@@ -465,6 +511,36 @@ struct FeatureExtractor::State {
     return mean;
   }
 
+  // The latest amcl_pose if it is at most the pose age limit old at now; else NaN.
+  void route_pose(std::int64_t now, double& x, double& y, double& yaw) const {
+    x = y = yaw = kNaN;
+    const Topic& t = topics[static_cast<std::size_t>(pose_topic)];
+    if (!t.last_ns || now - *t.last_ns > pose_max_age_ns) return;
+    x = channels[static_cast<std::size_t>(pose_x)].held;
+    y = channels[static_cast<std::size_t>(pose_y)].held;
+    yaw = channels[static_cast<std::size_t>(pose_yaw)].held;
+  }
+
+  double route_residual(const Feature& f, std::int64_t now) const {
+    double x = kNaN, y = kNaN, yaw = kNaN;
+    route_pose(now, x, y, yaw);
+    return mean_of(f.a, now) - routes[static_cast<std::size_t>(f.route)].mean_at(x, y, yaw);
+  }
+
+  // After a tick: its means join their places' references once old enough. Records due before
+  // the next tick are committed now, so row_at between ticks sees what the next tick will.
+  void learn_route(std::int64_t now) {
+    if (routes.empty()) return;
+    double x = kNaN, y = kNaN, yaw = kNaN;
+    route_pose(now, x, y, yaw);
+    for (const Feature& f : features) {
+      if (f.op != Op::kRouteResidual) continue;
+      RouteReference& route = routes[static_cast<std::size_t>(f.route)];
+      route.record(now, x, y, yaw, mean_of(f.a, now));
+      route.commit(now + tick_ns);
+    }
+  }
+
   double value(const Feature& f, std::int64_t now) const {
     switch (f.op) {
       case Op::kHeld:
@@ -489,6 +565,8 @@ struct FeatureExtractor::State {
       }
       case Op::kMeanDiff:
         return mean_of(f.a, now) - mean_of(f.b, now);
+      case Op::kRouteResidual:
+        return route_residual(f, now);
     }
     return kNaN;
   }
@@ -501,6 +579,7 @@ struct FeatureExtractor::State {
 
   void emit(std::int64_t now) {
     fill(row, now);
+    learn_route(now);
     if (on_row) on_row(row);
   }
 };

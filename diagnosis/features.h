@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "diagnosis/route_reference.h"
 #include "robots/messages.h"
 
 namespace faultbench::diagnosis {
@@ -30,9 +31,11 @@ const char* feature_set_name(FeatureSetKind kind);
 FeatureSetKind parse_feature_set(const std::string& name);
 
 struct FeatureParams {
-  double tick_hz = 10.0;           // rows per second of message time
-  double rate_window_s = 2.0;      // s, sliding window of the message rates
-  double residual_window_s = 1.0;  // s, sliding window of the means and residuals
+  double tick_hz = 10.0;              // rows per second of message time
+  double rate_window_s = 2.0;         // s, sliding window of the message rates
+  double residual_window_s = 1.0;     // s, sliding window of the means and residuals
+  RouteReferenceParams route{};       // the route residuals' places and learning
+  double route_pose_max_age_s = 1.0;  // s; an older amcl_pose places the robot nowhere
 };
 
 // One column of a row.

@@ -43,7 +43,12 @@ struct Staging {
 json params_json(const FeatureParams& p) {
   return {{"tick_hz", p.tick_hz},
           {"rate_window_s", p.rate_window_s},
-          {"residual_window_s", p.residual_window_s}};
+          {"residual_window_s", p.residual_window_s},
+          {"route_cell_m", p.route.cell_m},
+          {"route_heading_sectors", p.route.heading_sectors},
+          {"route_delay_s", p.route.delay_s},
+          {"route_records_per_cell", p.route.records_per_cell},
+          {"route_pose_max_age_s", p.route_pose_max_age_s}};
 }
 
 }  // namespace
@@ -140,6 +145,11 @@ ModelBundle load_model_bundle(const std::string& dir_name) {
     bundle.feature_params.tick_hz = p.at("tick_hz").get<double>();
     bundle.feature_params.rate_window_s = p.at("rate_window_s").get<double>();
     bundle.feature_params.residual_window_s = p.at("residual_window_s").get<double>();
+    bundle.feature_params.route.cell_m = p.at("route_cell_m").get<double>();
+    bundle.feature_params.route.heading_sectors = p.at("route_heading_sectors").get<int>();
+    bundle.feature_params.route.delay_s = p.at("route_delay_s").get<double>();
+    bundle.feature_params.route.records_per_cell = p.at("route_records_per_cell").get<int>();
+    bundle.feature_params.route_pose_max_age_s = p.at("route_pose_max_age_s").get<double>();
     fingerprint = set.at("fingerprint").get<std::string>();
     bundle.class_names = manifest.at("class_names").get<std::vector<std::string>>();
     bundle.chosen_algorithm = manifest.at("chosen_algorithm").get<std::string>();

@@ -22,7 +22,9 @@ std::string jackal(const char* local) { return std::string(kJackalNs).append(loc
 
 }  // namespace
 
-std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train) {
+std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train, double margin) {
+  if (!(margin >= 0.0) || !std::isfinite(margin))
+    throw base::InputError("nominal envelopes: the margin must be a number >= 0");
   const auto normal = train.class_attribute().index_of(kNormal);
   if (!normal) throw base::InputError("nominal envelopes: the class has no Normal value");
   std::vector<NominalEnvelope> out;
@@ -39,7 +41,8 @@ std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train) {
       low = std::min(low, v);
       high = std::max(high, v);
     }
-    if (low <= high) out.push_back({train.attributes[a].name, low, high});
+    const double widen = margin * (high - low);
+    if (low <= high) out.push_back({train.attributes[a].name, low - widen, high + widen});
   }
   if (!any_normal) throw base::InputError("nominal envelopes: no training row is Normal");
   return out;
@@ -170,13 +173,15 @@ std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
 
 std::vector<std::string> write_learned_ontology(const ml::J48& tree, const ml::Dataset& train,
                                                 FeatureSetKind kind, const std::string& shipped_dir,
-                                                const std::string& out_dir) {
+                                                const std::string& out_dir,
+                                                double envelope_margin) {
   const std::string jackal_ontology = shipped_dir + "/jackal.ttl";
   const std::string tree_rules = out_dir + "/tree_rules.ttl";
   const std::string envelope_file = out_dir + "/envelope_rules.ttl";
   base::write_file_bytes(tree_rules, tree_rules_turtle(tree, kind));
-  base::write_file_bytes(envelope_file,
-                         envelope_rules_turtle(nominal_envelopes(train), jackal_ontology));
+  base::write_file_bytes(
+      envelope_file,
+      envelope_rules_turtle(nominal_envelopes(train, envelope_margin), jackal_ontology));
   return {jackal_ontology, shipped_dir + "/jackal_features.ttl", shipped_dir + "/expert_rules.ttl",
           tree_rules, envelope_file};
 }

@@ -23,9 +23,11 @@ struct NominalEnvelope {
 };
 
 // The envelope of every numeric attribute of `train` that has a finite value on some row of
-// class diagnosis::kNormal, in attribute order. Missing and infinite values are skipped. Throws
-// base::InputError when the class has no Normal value or no row is Normal.
-std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train);
+// class diagnosis::kNormal, in attribute order, widened on each side by `margin` times its width
+// (high - low): the largest of a finite sample is exceeded, sooner or later, by the same
+// fault-free process. Missing and infinite values are skipped. Throws base::InputError when the
+// class has no Normal value, no row is Normal, or the margin is negative or not finite.
+std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train, double margin = 0.0);
 
 // A fault mode of the ontology and a feature it shows in.
 struct FeatureSymptom {
@@ -64,9 +66,11 @@ std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
 // The ontology files of an online model, in load order: jackal.ttl, jackal_features.ttl and
 // expert_rules.ttl from `shipped_dir` (kb/ontologies), then the rules learnt from the training
 // rows `train`, written into `out_dir`: tree_rules.ttl (the J48 tree) and envelope_rules.ttl
-// (their nominal envelopes). Throws base::InputError when a file cannot be read or written.
+// (their nominal envelopes, widened by `envelope_margin`). Throws base::InputError when a file
+// cannot be read or written.
 std::vector<std::string> write_learned_ontology(const ml::J48& tree, const ml::Dataset& train,
                                                 FeatureSetKind kind, const std::string& shipped_dir,
-                                                const std::string& out_dir);
+                                                const std::string& out_dir,
+                                                double envelope_margin = 0.0);
 
 }  // namespace faultbench::diagnosis

@@ -60,6 +60,7 @@ RunSet read_run_set(const ConfigNode& n) {
     }
     if (set.onsets.empty()) list->fail("at least one onset is needed");
   }
+  n.read("seed_per_run", set.seed_per_run);
   if (auto strides = n.optional_child("row_stride")) {
     if (!strides->is_map()) strides->fail("a map of algorithm: stride");
     for (const std::string& algorithm : strides->keys()) {
@@ -148,6 +149,11 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
     f->read("tick_hz", c.feature_params.tick_hz, 0.1, 1000.0);
     f->read("rate_window_s", c.feature_params.rate_window_s, 0.01, 3600.0);
     f->read("residual_window_s", c.feature_params.residual_window_s, 0.01, 3600.0);
+    f->read("route_cell_m", c.feature_params.route.cell_m, 0.01, 10.0);
+    f->read("route_heading_sectors", c.feature_params.route.heading_sectors, 1, 360);
+    f->read("route_delay_s", c.feature_params.route.delay_s, 0.1, 3600.0);
+    f->read("route_records_per_cell", c.feature_params.route.records_per_cell, 1, 1000000);
+    f->read("route_pose_max_age_s", c.feature_params.route_pose_max_age_s, 0.01, 3600.0);
     f->finish();
   }
   c.algorithms = ml::algorithm_names();
@@ -172,6 +178,7 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
       o->fail_at("feature_set", e.what());
     }
     o->read("algorithm", c.online_algorithm);
+    o->read("envelope_margin", c.envelope_margin, 0.0, 100.0);
     o->finish();
     if (std::find(c.feature_sets.begin(), c.feature_sets.end(), c.online_feature_set) ==
         c.feature_sets.end())
@@ -188,20 +195,42 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
   }
   root.read("jobs", c.jobs, 1, 256);
   root.finish();
+  // A derived training seed must not meet an evaluation run's world either.
+  for (const CampaignRun& e : campaign_runs(c, c.evaluation))
+    for (const CampaignRun& t : campaign_runs(c, c.training))
+      if (t.world_seed == e.world_seed && t.scenario == e.scenario)
+        root.child("training")
+            .fail_at("seed_per_run", "run " + t.scenario + " seed " + std::to_string(t.seed) +
+                                         " derives the world seed of an evaluation run");
   return c;
+}
+
+std::uint64_t run_world_seed(std::uint64_t seed, const std::string& scenario,
+                             std::size_t onset_index) {
+  auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  std::uint64_t name_hash = 14695981039346656037ull;  // FNV-1a
+  for (unsigned char c : scenario) name_hash = (name_hash ^ c) * 1099511628211ull;
+  return mix(mix(mix(seed) ^ name_hash) + onset_index);
 }
 
 std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSet& set) {
   std::vector<CampaignRun> runs;
   for (const std::string& scenario : campaign.scenarios)
     for (std::uint64_t seed : set.seeds)
-      for (const CampaignOnset& onset : set.onsets) runs.push_back({scenario, seed, onset});
+      for (std::size_t k = 0; k < set.onsets.size(); ++k) {
+        const std::uint64_t world = set.seed_per_run ? run_world_seed(seed, scenario, k) : seed;
+        runs.push_back({scenario, seed, set.onsets[k], world});
+      }
   return runs;
 }
 
 ScenarioSpec campaign_run_spec(const CampaignSpec& campaign, const CampaignRun& run) {
   ScenarioSpec spec = load_scenario(campaign.scenario_dir + "/" + run.scenario + ".yaml");
-  spec.world.seed = run.seed;
+  spec.world.seed = run.world_seed;
   if (campaign.duration) spec.mission.duration = *campaign.duration;
   if (run.onset.time || run.onset.lap) {
     for (sim::FaultSpec& f : spec.world.faults)

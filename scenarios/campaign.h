@@ -34,6 +34,11 @@ struct RunSet {
   // apart are near-copies, and SVM, logistic regression and the MLP cost a second per thousand
   // rows or more.
   std::map<std::string, int> row_stride;
+  // Each run drives its own world seed, derived from the seed, the scenario and the onset
+  // (run_world_seed), instead of every scenario driving the seed itself. Without it, the runs of
+  // one seed share their fault-free part tick for tick, and the nominal envelopes learn from as
+  // many fault-free missions as there are seeds.
+  bool seed_per_run = false;
 };
 
 struct CampaignSpec {
@@ -50,16 +55,23 @@ struct CampaignSpec {
   std::vector<std::string> algorithms;  // ml::algorithm_names() order by default
   diagnosis::FeatureSetKind online_feature_set = diagnosis::FeatureSetKind::kExtended;
   std::string online_algorithm = "j48";
+  double envelope_margin = 0.0;  // each nominal envelope widened by this times its width
   diagnosis::PersistenceRule persistence;
   int jobs = 2;
 };
 
 // One run of a campaign: a scenario file with the seed, duration and onset applied.
 struct CampaignRun {
-  std::string scenario;  // name
-  std::uint64_t seed = 0;
+  std::string scenario;    // name
+  std::uint64_t seed = 0;  // the campaign's seed
   CampaignOnset onset;
+  std::uint64_t world_seed = 0;  // the simulation's: seed, or run_world_seed with seed_per_run
 };
+
+// The world seed of a run under seed_per_run: a 64-bit mix (SplitMix64's finaliser) of the seed,
+// the scenario's name and the onset's index in its run set.
+std::uint64_t run_world_seed(std::uint64_t seed, const std::string& scenario,
+                             std::size_t onset_index);
 
 // Reads a campaign file; scenario_dir is taken from the file's directory.
 CampaignSpec load_campaign(const std::string& path);

@@ -8,6 +8,7 @@ scenarios: [baseline_jackal, weightedbaseline_jackal, lidarIntercept_jackal, imu
 duration: 60                 # s of simulated time per mission
 training:
   seeds: [1, 2, 3, 4]
+  seed_per_run: true
   onsets:                    # the fault at these times, so the learner never sees one onset only
     - {lap: 1}
     - {time: 30}

@@ -41,3 +41,5 @@ faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_two_tier_diagnoser_test SOURCES two_tier_diagnoser_test.cc
   LIBS faultbench::scenarios PREFIX diagnosis.)
+faultbench_add_test(diagnosis_route_reference_test SOURCES route_reference_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)

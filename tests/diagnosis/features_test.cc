@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "base/error.h"
@@ -309,6 +310,53 @@ TEST(FeatureExtractor, TheOrderOfMessagesWithEqualStampsDoesNotChangeARow) {
       EXPECT_TRUE((std::isnan(x) && std::isnan(y)) || x == y) << i << " " << j;
     }
   }
+}
+
+}  // namespace faultbench::diagnosis
+
+namespace faultbench::diagnosis {
+namespace {
+
+robots::TopicMessage imu_pitched(std::int64_t t_ms, double pitch) {
+  robots::Imu m;
+  m.orientation = {0.0, std::sin(pitch / 2), 0.0, std::cos(pitch / 2)};  // about y
+  return {topics::kImu, t_ms * kMs, m};
+}
+
+robots::TopicMessage amcl_at(std::int64_t t_ms, double x, double y) {
+  robots::PoseWithCovarianceStamped m;
+  m.pose.pose.position.x = x;
+  m.pose.pose.position.y = y;
+  m.pose.pose.orientation.w = 1.0;
+  return {topics::kAmclPose, t_ms * kMs, m};
+}
+
+}  // namespace
+
+// A robot held at one place of its route: the pitch there is learnt from the first ticks, and a
+// later tilt shows as the difference, until the place is no longer known.
+TEST(FeatureExtractor, TheRouteResidualIsThePitchAgainstEarlierPassesOfTheSamePlace) {
+  Harness h(FeatureSetKind::kExtended);  // delay 5 s, 6 records a cell, pose valid 1 s
+  const double level = 0.004, tilted = 0.014;
+  std::optional<FeatureRow> predicted;
+  for (int t = 0; t <= 14000; t += 20) {
+    if (t == 5000) predicted = h.extractor.row_at(5000 * kMs);
+    h.extractor.on_message(imu_pitched(t, t < 10000 ? level : tilted));
+    if (t % 100 == 0 && t <= 12000) h.extractor.on_message(amcl_at(t, 1.0, 2.0));
+  }
+  h.extractor.advance_to(14000 * kMs);
+  auto at = [&](int t_ms) {
+    return h.at(static_cast<std::size_t>(t_ms / 100), "imu_pitch_route_residual");
+  };
+  ASSERT_EQ(h.rows[49].time_ns, 4900 * kMs);
+  EXPECT_TRUE(std::isnan(at(4900)));  // nothing old enough yet
+  EXPECT_NEAR(at(5000), 0.0, 1e-12);
+  EXPECT_NEAR(at(9500), 0.0, 1e-12);
+  EXPECT_NEAR(at(11500), tilted - level, 1e-9);  // the cell kept its first six ticks
+  EXPECT_TRUE(std::isnan(at(13500)));            // amcl_pose 1.5 s old: no place
+  ASSERT_TRUE(predicted.has_value());
+  const std::size_t column = h.column("imu_pitch_route_residual");
+  EXPECT_EQ(predicted->values[column], h.rows[50].values[column]);  // row_at sees the next tick
 }
 
 }  // namespace faultbench::diagnosis

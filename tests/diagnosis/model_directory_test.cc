@@ -124,7 +124,7 @@ TEST_F(ModelDirectory, RefusesAMissingManifest) {
 TEST_F(ModelDirectory, RefusesACorruptManifest) {
   base::write_file_bytes(dir_ / "manifest.json", "{\"format\": 1, ");
   EXPECT_NE(refusal().find("manifest.json: not valid JSON"), std::string::npos) << refusal();
-  set_manifest({{"format", 1}});
+  set_manifest({{"format", kModelFormatVersion}});
   EXPECT_NE(refusal().find("manifest.json: corrupt manifest"), std::string::npos) << refusal();
 }
 

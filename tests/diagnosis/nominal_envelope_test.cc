@@ -51,6 +51,17 @@ TEST(NominalEnvelope, IsTheRangeOfTheNormalRowsAlone) {
   EXPECT_THROW(nominal_envelopes(rows("0.9,7.0,AbNormalOdomDrift\n")), base::InputError);
 }
 
+TEST(NominalEnvelope, AMarginWidensEachSideByItsShareOfTheWidth) {
+  const auto envelopes = nominal_envelopes(rows("0.1,0.02,Normal\n0.5,0.04,Normal\n"), 0.25);
+  ASSERT_EQ(envelopes.size(), 2u);
+  EXPECT_DOUBLE_EQ(envelopes[0].low, 0.1 - 0.1);  // width 0.4
+  EXPECT_DOUBLE_EQ(envelopes[0].high, 0.5 + 0.1);
+  EXPECT_DOUBLE_EQ(envelopes[1].low, 0.02 - 0.005);
+  EXPECT_DOUBLE_EQ(envelopes[1].high, 0.04 + 0.005);
+  EXPECT_THROW(nominal_envelopes(rows("0.1,0.02,Normal\n"), -0.1), base::InputError);
+  EXPECT_THROW(nominal_envelopes(rows("0.1,0.02,Normal\n"), std::nan("")), base::InputError);
+}
+
 TEST(NominalEnvelope, TheShippedOntologyNamesOnlyExtendedFeaturesForEveryFault) {
   kb::Store store;
   kb::read_rdf_file(store, kb::Graph::kAsserted, kJackal);

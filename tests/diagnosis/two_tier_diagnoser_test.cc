@@ -485,10 +485,20 @@ TEST(TwoTierDiagnoser, TheTreeEvaluatedEdgeByEdgeClassifiesEachTickAsTheTree) {
   bundle.ontology_files.erase(bundle.ontology_files.begin() + 2);  // no expert rules
   const auto& tree = dynamic_cast<const ml::J48&>(*model().bundle.classifiers.at("j48"));
   std::map<std::string, std::string> class_of_rule;
-  for (const std::string& line : tree_rules_protege(tree, kKind)) {
+  std::vector<std::string> lines = tree_rules_protege(tree, kKind);
+  for (const std::string& line : lines) {
     const std::string label = line.substr(0, line.find(':'));
     const std::size_t arrow = line.rfind("-> ") + 3;
     class_of_rule[label] = line.substr(arrow, line.find('(', arrow) - arrow);
+  }
+  // The columns some rule tests: a value missing elsewhere changes no path.
+  const std::vector<FeatureDefinition> definitions = feature_definitions(kKind);
+  std::vector<std::size_t> tested;
+  for (std::size_t i = 0; i < definitions.size(); ++i) {
+    const std::string atom = "has_feature_" + definitions[i].name + "(";
+    if (std::any_of(lines.begin(), lines.end(),
+                    [&](const std::string& l) { return l.find(atom) != std::string::npos; }))
+      tested.push_back(i);
   }
   TwoTierDiagnoser d(bundle, DiagnoserMode::kKbOnly);
   std::vector<DiagnosisEvent> events;
@@ -502,8 +512,8 @@ TEST(TwoTierDiagnoser, TheTreeEvaluatedEdgeByEdgeClassifiesEachTickAsTheTree) {
       return std::llround(e.time * 1e9) == r.time_ns;
     });
     ASSERT_NE(row, rows.rows.end()) << e.time;
-    if (std::any_of(row->values.begin(), row->values.end(),
-                    [](double v) { return !std::isfinite(v); })) {
+    if (std::any_of(tested.begin(), tested.end(),
+                    [&](std::size_t i) { return !std::isfinite(row->values[i]); })) {
       continue;  // a missing value: J48 spreads the row over branches, a rule tests nothing
     }
     ASSERT_EQ(e.rules.size(), 1u) << e.time;

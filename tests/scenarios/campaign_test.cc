@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "base/error.h"
@@ -83,6 +84,37 @@ TEST(Campaign, DefaultsAndRunsInOrder) {
   ASSERT_EQ(spec.world.faults.size(), 1u);
   EXPECT_EQ(spec.world.faults[0].onset.lap, 1);
   EXPECT_FALSE(spec.world.faults[0].onset.time.has_value());
+}
+
+// With seed_per_run, no two training runs share their fault-free driving: each scenario and onset
+// of a seed simulates its own world seed, the same one every time.
+TEST(Campaign, ASeedPerRunGivesEachTrainingRunItsOwnWorld) {
+  const std::string text =
+      "name: x\nscenarios: [flatyre_jackal, baseline_jackal]\nduration: 20\n"
+      "training: {seeds: [1, 2], seed_per_run: true, onsets: [{time: 5}, {lap: 1}]}\n"
+      "evaluation: {seeds: [9]}\nonline: {envelope_margin: 0.05}\n";
+  const CampaignSpec c = load_campaign_text(text, "c.yaml", kDir);
+  EXPECT_DOUBLE_EQ(c.envelope_margin, 0.05);
+  const auto runs = campaign_runs(c, c.training);
+  ASSERT_EQ(runs.size(), 8u);
+  std::set<std::uint64_t> worlds;
+  for (const CampaignRun& r : runs) {
+    worlds.insert(r.world_seed);
+    EXPECT_EQ(campaign_run_spec(c, r).world.seed, r.world_seed);
+  }
+  EXPECT_EQ(worlds.size(), runs.size());
+  EXPECT_EQ(runs[2].seed, 2u);  // the campaign's seed is kept for the records
+  EXPECT_EQ(runs[0].world_seed, run_world_seed(1, "flatyre_jackal", 0));
+  EXPECT_EQ(campaign_runs(load_campaign_text(text, "c.yaml", kDir), c.training)[5].world_seed,
+            runs[5].world_seed);
+  EXPECT_EQ(campaign_runs(c, c.evaluation)[0].world_seed, 9u);  // evaluation drives its seeds
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1], seed_per_run: 2}\nevaluation: {seeds: [2]}\n")
+                .find("seed_per_run"),
+            std::string::npos);
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1]}\nevaluation: {seeds: [2]}\n"
+                    "online: {envelope_margin: -1}\n")
+                .find("online.envelope_margin"),
+            std::string::npos);
 }
 
 TEST(Campaign, MistakesNameTheFileLineAndKey) {

@@ -1,6 +1,7 @@
-// The online diagnoser against the issue's targets, on seeds the training never saw: a small
-// model trained once (seeds 11 and 12, fault after lap 1 or at 30 s), then each of the five
-// faults detected and isolated by two_tier within its latency bound, the two fault-free
+// The online diagnoser against the issue's targets, on a seed the training never saw: the model
+// of regression_campaign.yaml (the reference campaign's training on seeds 11 to 14), trained once
+// by the ctest fixture scenario.DiagnosisRegressionModel with `faultbench train`; then each of
+// the five faults detected and isolated by two_tier within its latency bound, the two fault-free
 // scenarios without a false alarm over their full 300 s mission, and a recorded run diagnosed
 // offline giving exactly the live run's events.
 
@@ -14,16 +15,13 @@
 #include <map>
 
 #include "diagnosis/diagnosers.h"
-#include "diagnosis/fault_rules.h"
-#include "diagnosis/nominal_envelope.h"
+#include "diagnosis/model_directory.h"
 #include "diagnosis/two_tier_diagnoser.h"
-#include "ml/j48.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 #include "scenarios/campaign.h"
 #include "scenarios/campaign_evaluation.h"
-#include "scenarios/campaign_training.h"
 #include "scenarios/scenario_loader.h"
 
 namespace faultbench::scenarios {
@@ -37,26 +35,27 @@ constexpr std::uint64_t kHeldOutSeed = 201;  // neither a training seed here nor
 class DiagnosisRegression : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+    const fs::path model = FAULTBENCH_REGRESSION_MODEL_DIR;
+    if (!fs::exists(model / "manifest.json")) return;  // SetUp says so
+    campaign_ = new CampaignSpec(
+        load_campaign(FAULTBENCH_SOURCE_DIR "/tests/scenarios/regression_campaign.yaml"));
+    bundle_ = new diagnosis::ModelBundle(diagnosis::load_model_bundle(model.string()));
     dir_ = new fs::path(fs::temp_directory_path() /
                         ("faultbench_diagnosis_regression_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
-    fs::create_directories(*dir_ / "ontology");
-    campaign_ = new CampaignSpec(
-        load_campaign_text("name: regression\nduration: 60\n"
-                           "training: {seeds: [11, 12], onsets: [{lap: 1}, {time: 30}]}\n"
-                           "evaluation: {seeds: [201]}\nalgorithms: [j48]\n",
-                           "regression.yaml", kScenarios));
-    TrainingOutcome outcome = train_campaign(*campaign_, (*dir_ / "datasets").string());
-    bundle_ = new diagnosis::ModelBundle(std::move(outcome.bundle));
-    const auto& tree = dynamic_cast<const ml::J48&>(*bundle_->classifiers.at("j48"));
-    bundle_->ontology_files = diagnosis::write_learned_ontology(
-        tree, outcome.datasets.at(bundle_->feature_set).train, bundle_->feature_set,
-        FAULTBENCH_SOURCE_DIR "/kb/ontologies", (*dir_ / "ontology").string());
+    fs::create_directories(*dir_);
+  }
+  void SetUp() override {
+    ASSERT_NE(bundle_, nullptr) << FAULTBENCH_REGRESSION_MODEL_DIR
+                                << " is missing: ctest trains it (the fixture "
+                                << "scenario.DiagnosisRegressionModel), or run faultbench train "
+                                << "tests/scenarios/regression_campaign.yaml --out "
+                                << FAULTBENCH_REGRESSION_MODEL_DIR;
   }
   static void TearDownTestSuite() {
     delete bundle_;
     delete campaign_;
-    fs::remove_all(*dir_);
+    if (dir_) fs::remove_all(*dir_);
     delete dir_;
   }
 
@@ -75,8 +74,8 @@ class DiagnosisRegression : public ::testing::Test {
           *bundle_, diagnosis::DiagnoserMode::kTwoTier));
     }
     DiagnoserPanel panel(std::move(diagnosers));
-    EvaluatedRun run =
-        evaluate_run(spec, {scenario, kHeldOutSeed, {}}, panel, campaign_->persistence, output_dir);
+    EvaluatedRun run = evaluate_run(spec, {scenario, kHeldOutSeed, {}, kHeldOutSeed}, panel,
+                                    campaign_->persistence, output_dir);
     for (const diagnosis::RunScore& s : run.scores) {
       std::cout << scenario << " " << s.diagnoser << ": detected " << s.detected << " latency "
                 << s.latency_s << " s, isolated " << s.isolated << ", diagnosed "
@@ -120,19 +119,14 @@ TEST_P(FaultDetection, TwoTierDetectsAndIsolatesWithinTheBound) {
 
 // The bounds are the issue's targets with no slack (they are targets for the median; a single run
 // meeting them is the regression asserted here). Measured on seed 201: lidar and IMU 0.20 s,
-// odometry drift 2.60 s, unseen obstacle 0.39 s from its first contact.
+// odometry drift 2.70 s, the deflating tyre 2.90 s (its pitch against earlier laps), the unseen
+// obstacle 0.29 s from its first contact.
 INSTANTIATE_TEST_SUITE_P(HeldOutSeed, FaultDetection,
                          ::testing::Values(FaultCase{"lidarIntercept_jackal", 1.0},
                                            FaultCase{"imuIntercept_jackal", 1.0},
                                            FaultCase{"odomDrift_jackal", 3.0},
+                                           FaultCase{"flatyre_jackal", 3.0},
                                            FaultCase{"unseenObstacle_jackal", 3.0}),
-                         [](const auto& info) { return std::string(info.param.scenario); });
-
-// Not met yet (docs/performance.md#the-reference-campaign-issue-5): the knowledge tier confirms
-// the deflating tyre once a feature leaves its nominal envelope, 6.2 s after the onset on seed
-// 201 (5.35 s median on the reference campaign). Run with --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotMetYet, FaultDetection,
-                         ::testing::Values(FaultCase{"flatyre_jackal", 3.0}),
                          [](const auto& info) { return std::string(info.param.scenario); });
 
 // The issue's bound (no false alarm over a full mission) on the held-out seed: none on either

@@ -38,6 +38,7 @@ RecordedRun run_recorded(const std::string& name, double duration) {
       run.status.push_back({t, std::get<robots::GoalStatusArray>(m.message)});
     } else if (m.topic == topics::kImu) {
       run.imu_times.push_back(t);
+      run.imu.push_back({t, std::get<robots::Imu>(m.message)});
     } else if (m.topic == topics::kScan) {
       run.scan_times.push_back(t);
     }

@@ -24,6 +24,7 @@ struct RecordedRun {
   std::vector<Stamped<robots::Drive>> cmd_drive;
   std::vector<Stamped<robots::Odometry>> wheel_odom, filtered, ground_truth;
   std::vector<Stamped<robots::GoalStatusArray>> status;
+  std::vector<Stamped<robots::Imu>> imu;
   std::vector<double> imu_times, scan_times;
   std::vector<Stamped<sim::TruthState>> truth;  // 10 Hz
   // The first fault's onset (s); the test fails if it never came.

@@ -98,6 +98,13 @@ TEST(FlatyreScenario, RightWheelShrinksPullsAndDrawsMoreCurrentAfterOnset) {
   // resistance and the scrub between its two wheels of different radius.
   EXPECT_GT(mean_forward_current(run, 1, flat, kDuration),
             mean_forward_current(run, 1, 0, onset) + 0.5);
+  // The front-right corner sinks with its tyre: the chassis, and the IMU on it, pitch nose down.
+  const auto pitch = [](const robots::Imu& m) {
+    const auto& q = m.orientation;
+    return std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
+  };
+  EXPECT_GT(mean_over(run.imu, flat, kDuration, pitch),
+            mean_over(run.imu, 0, onset, pitch) + 0.008);
   EXPECT_GE(run.summary.laps, 6);
 }
 
