@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 
 #include "base/error.h"
 #include "renders/camera.h"
@@ -52,8 +51,13 @@ std::vector<RenderedMoment> write_run_frames(const std::string& run_dir, const s
                                              const robots::RobotModel* robot,
                                              const RunFrameOptions& options) {
   const RunRecord run = read_run_record(run_dir);
-  std::optional<robots::RobotModel> loaded;
-  if (robot == nullptr) robot = &loaded.emplace(read_run_robot(run, run_dir));
+  if (robot != nullptr) return write_run_frames(run, *robot, out_dir, options);
+  return write_run_frames(run, read_run_robot(run, run_dir), out_dir, options);
+}
+
+std::vector<RenderedMoment> write_run_frames(const RunRecord& run, const robots::RobotModel& robot,
+                                             const std::string& out_dir,
+                                             const RunFrameOptions& options) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw base::InputError(out_dir + ": cannot create: " + ec.message());
@@ -64,7 +68,7 @@ std::vector<RenderedMoment> write_run_frames(const std::string& run_dir, const s
       top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, options.width, options.height);
   std::vector<RenderedMoment> moments = moments_of(run);
   for (RenderedMoment& m : moments) {
-    const Scene scene = run_scene_at(run, *robot, m.time_s);
+    const Scene scene = run_scene_at(run, robot, m.time_s);
     const std::string top_file = (fs::path(out_dir) / (m.name + "_top.png")).string();
     write_png(renderer.render(scene, top), top_file);
     m.files.push_back(top_file);

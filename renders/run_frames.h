@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "renders/run_record.h"
 #include "robots/robot_model.h"
 
 namespace faultbench::renders {
@@ -28,6 +29,10 @@ struct RenderedMoment {
 // named onset_2, and so on. Throws base::InputError naming the file at fault.
 std::vector<RenderedMoment> write_run_frames(const std::string& run_dir, const std::string& out_dir,
                                              const robots::RobotModel* robot = nullptr,
+                                             const RunFrameOptions& options = {});
+// The same from a run already read (read_run_record), so several renders share one reading.
+std::vector<RenderedMoment> write_run_frames(const RunRecord& run, const robots::RobotModel& robot,
+                                             const std::string& out_dir,
                                              const RunFrameOptions& options = {});
 
 }  // namespace faultbench::renders

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <vector>
 
 #include "base/error.h"
@@ -59,8 +58,15 @@ RunVideo write_run_video(const std::string& run_dir, const std::string& out_dir,
     throw base::InputError("video: the step and the frame rate must be positive");
   }
   const RunRecord run = read_run_record(run_dir);
-  std::optional<robots::RobotModel> loaded;
-  if (robot == nullptr) robot = &loaded.emplace(read_run_robot(run, run_dir));
+  if (robot != nullptr) return write_run_video(run, *robot, out_dir, options);
+  return write_run_video(run, read_run_robot(run, run_dir), out_dir, options);
+}
+
+RunVideo write_run_video(const RunRecord& run, const robots::RobotModel& robot,
+                         const std::string& out_dir, const RunVideoOptions& options) {
+  if (!(options.step_s > 0) || options.frames_per_second <= 0) {
+    throw base::InputError("video: the step and the frame rate must be positive");
+  }
   const fs::path sequence = fs::path(out_dir) / "sequence";
   std::error_code ec;
   fs::create_directories(sequence, ec);
@@ -77,7 +83,7 @@ RunVideo write_run_video(const std::string& run_dir, const std::string& out_dir,
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05zu.png", i);
     const double t = static_cast<double>(i) * options.step_s;
-    write_png(renderer.render(run_scene_at(run, *robot, t), top), (sequence / name).string(),
+    write_png(renderer.render(run_scene_at(run, robot, t), top), (sequence / name).string(),
               /*fast=*/true);
   }
   out.frames = count;

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "renders/run_record.h"
 #include "robots/robot_model.h"
 
 namespace faultbench::renders {
@@ -27,6 +28,9 @@ struct RunVideo {
 RunVideo write_run_video(const std::string& run_dir, const std::string& out_dir,
                          const robots::RobotModel* robot = nullptr,
                          const RunVideoOptions& options = {});
+// The same from a run already read (read_run_record).
+RunVideo write_run_video(const RunRecord& run, const robots::RobotModel& robot,
+                         const std::string& out_dir, const RunVideoOptions& options = {});
 
 // The path of `program` on the PATH, or empty when it is not there.
 std::string find_on_path(const std::string& program);

@@ -68,15 +68,17 @@ RunRenderFiles write_run_renders(const std::string& run_dir, const robots::Robot
       report.plots.push_back(final_relative("plots", f));
     }
   });
+  // One reading of the record for the frames and the video.
+  const renders::RunRecord record = renders::read_run_record(run_dir);
   write_whole_directory(run_dir, "frames", [&](const std::string& dir) {
-    report.moments = renders::write_run_frames(run_dir, dir, &robot);
+    report.moments = renders::write_run_frames(record, robot, dir);
     for (renders::RenderedMoment& m : report.moments) {
       for (std::string& f : m.files) f = final_relative("frames", f);
     }
   });
   if (options.video) {
     write_whole_directory(run_dir, "video", [&](const std::string& dir) {
-      const renders::RunVideo v = renders::write_run_video(run_dir, dir, &robot);
+      const renders::RunVideo v = renders::write_run_video(record, robot, dir);
       report.video = v.video.empty() ? "video/sequence" : "video/run.mp4";
       report.video_frames = v.frames;
     });
