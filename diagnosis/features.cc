@@ -288,7 +288,6 @@ const std::vector<FeatureSpec>& extended_only_specs() {
       {"imu_pitch_route_residual", "rad",
        "mean imu/data pitch minus its mean at the same place on earlier laps", Op::kRouteResidual,
        "imu.pitch"},
-
   };
   return kSpecs;
 }
