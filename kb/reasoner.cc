@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include "base/check.h"
@@ -102,13 +103,16 @@ class Reasoner::Engine {
     UpdateStats stats;
     bool lists_changed = false;
     std::vector<Triple> seeds;
+    // Whether a seed may match a signature plan's prefix: then the cached prefix matches (of the
+    // store without the seeds) are not those of the state before the removal.
+    bool seeds_in_prefixes = false;
     for (const Triple& t : triples) {
       if (!store_.remove(graph, t)) continue;
       ++stats.changed;
       lists_changed |= list_vocabulary_.touches(t);
       if (store_.contains(other(graph), t)) continue;
       seeds.push_back(t);
-      prefix_fact_changed(t);
+      seeds_in_prefixes |= prefix_fact_changed(t);
     }
     if (!materialised_ || lists_changed) return recompute(stats);
     if (seeds.empty()) return stats;
@@ -116,7 +120,7 @@ class Reasoner::Engine {
     // 1. Over-delete: every inferred triple with a derivation, in the state before the removal,
     // that uses a removed or over-deleted triple.
     const internal::ExtraFacts removed(seeds);
-    std::vector<Triple> doomed = overdelete(seeds, removed);
+    std::vector<Triple> doomed = overdelete(seeds, removed, !seeds_in_prefixes, vanishing(seeds));
     stats.overdeleted = doomed.size();
     for (const Triple& t : doomed) {
       store_.remove(Graph::kInferred, t);
@@ -166,16 +170,84 @@ class Reasoner::Engine {
     return stats;
   }
 
+  // The IRIs and blank nodes of `seeds` (removed) that no stated fact and no rule names any more:
+  // a tick that left the window. An inferred fact naming one has lost every derivation: each
+  // position of a head is a constant, a literal a built-in made, or a variable a body atom
+  // binds, so some premise would name it too (by induction, none is left).
+  std::vector<TermId> vanishing(const std::vector<Triple>& seeds) const {
+    std::vector<TermId> out, looked_at;
+    const auto stated = [&](const TriplePattern& pattern) {
+      return store_.any_match(Graph::kAsserted, pattern) || store_.any_match(Graph::kLive, pattern);
+    };
+    for (const Triple& t : seeds) {
+      for (const TermId term : {t.s, t.o}) {
+        if (is_literal_id(term) ||
+            std::find(looked_at.begin(), looked_at.end(), term) != looked_at.end()) {
+          continue;
+        }
+        looked_at.push_back(term);
+        if (rule_constants_.count(term) != 0 || stated({term, kAnyTerm, kAnyTerm}) ||
+            stated({kAnyTerm, kAnyTerm, term}) || stated({kAnyTerm, term, kAnyTerm})) {
+          continue;
+        }
+        out.push_back(term);
+      }
+    }
+    return out;
+  }
+
+  // Whether every head atom of `rule` names a vanishing term that `seed`, entering through body
+  // atom `atom`, binds: its conclusions are over-deleted already (see vanishing).
+  static bool concludes_only_about(const std::vector<TermId>& vanishing,
+                                   const internal::CompiledRule& rule, std::uint32_t atom,
+                                   const Triple& seed) {
+    if (vanishing.empty() || rule.rule.head.empty()) return false;
+    const TripleAtom& a = rule.rule.body[atom];
+    const auto gone = [&](const RuleTerm& term, TermId value) {
+      return term.is_variable &&
+             std::find(vanishing.begin(), vanishing.end(), value) != vanishing.end();
+    };
+    std::uint32_t bound[3];
+    std::size_t n = 0;
+    if (gone(a.s, seed.s)) bound[n++] = a.s.variable;
+    if (gone(a.o, seed.o)) bound[n++] = a.o.variable;
+    if (n == 0) return false;
+    const auto names = [&](const RuleTerm& term) {
+      return term.is_variable && std::find(bound, bound + n, term.variable) != bound + n;
+    };
+    for (const TripleAtom& h : rule.rule.head) {
+      if (!names(h.s) && !names(h.p) && !names(h.o)) return false;
+    }
+    return true;
+  }
+
   // DRed's over-deletion: the inferred triples with a derivation, in the state before the removal
   // (the store plus `removed`), that uses a seed or another over-deleted triple; in the order
-  // found.
+  // found. The inferred triples naming a `vanishing` term are taken first, without a join, and
+  // no rule is entered whose conclusions could only be such. With `cached_prefixes`, each triple
+  // meets only its signature's candidates, with their cached prefix matches (as saturate does):
+  // valid while no seed can match a prefix atom, since the over-deleted triples are all still
+  // stored.
   std::vector<Triple> overdelete(const std::vector<Triple>& seeds,
-                                 const internal::ExtraFacts& removed) {
+                                 const internal::ExtraFacts& removed, bool cached_prefixes,
+                                 const std::vector<TermId>& vanishing) {
     const internal::FactView before(store_, &removed);
     internal::Joiner joiner(store_, before, &literal_memo_);
     internal::TripleSet doomed;
     std::vector<Triple> order;
     std::vector<Triple> work = seeds;
+    for (const TermId term : vanishing) {
+      for (const TriplePattern& pattern :
+           {TriplePattern{term, kAnyTerm, kAnyTerm}, TriplePattern{kAnyTerm, kAnyTerm, term},
+            TriplePattern{kAnyTerm, term, kAnyTerm}}) {
+        store_.for_each_match(Graph::kInferred, pattern, [&](const Triple& t) {
+          if (doomed.insert(t).second) {
+            order.push_back(t);
+            work.push_back(t);
+          }
+        });
+      }
+    }
     std::uint32_t rule = 0;
     const internal::Joiner::OnMatch on_match = [&](const std::vector<Triple>&,
                                                    const std::vector<TermId>& bindings) {
@@ -190,8 +262,27 @@ class Reasoner::Engine {
     };
     for (std::size_t i = 0; i < work.size(); ++i) {
       const Triple t = work[i];
+      if (cached_prefixes) {
+        // Indexed: a new signature's prefix walk appends to tuples_.
+        const std::vector<Candidate>& list = candidates(t);
+        for (std::size_t c = 0; c < list.size(); ++c) {
+          const Candidate cand = list[c];
+          if (cand.needs_resource_object && is_literal_id(t.o)) continue;
+          if (concludes_only_about(vanishing, rules_[cand.rule], cand.atom, t)) continue;
+          if (rules_[cand.rule].rule.head.empty()) continue;
+          rule = cand.rule;
+          if (cand.count == 0) {
+            joiner.from_body(rules_[rule], cand.atom, t, on_match);
+          } else {
+            joiner.from_body_with_prefix(rules_[rule], cand.atom, t, tuples_.data() + cand.first,
+                                         cand.count, on_match);
+          }
+        }
+        continue;
+      }
       body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
         if (!active_[ref.rule] || rules_[ref.rule].rule.head.empty()) return;
+        if (concludes_only_about(vanishing, rules_[ref.rule], ref.atom, t)) return;
         rule = ref.rule;
         joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
       });
@@ -212,14 +303,37 @@ class Reasoner::Engine {
       why = premises;
       return false;
     };
+    // A term no fact names any more (a tick that left the window, with all it derived) cannot
+    // come through a head position that a body atom binds: some premise would name it. The
+    // answers are kept (candidates share their subjects) until a triple is stored.
+    std::vector<std::pair<TermId, bool>> asked;
+    const auto named = [&](TermId term) {
+      if (is_literal_id(term)) return true;  // literal objects: not worth the walk
+      for (const auto& [t, answer] : asked) {
+        if (t == term) return answer;
+      }
+      const bool answer = now.any({term, kAnyTerm, kAnyTerm}) ||
+                          now.any({kAnyTerm, kAnyTerm, term}) ||
+                          now.any({kAnyTerm, term, kAnyTerm});
+      asked.emplace_back(term, answer);
+      return answer;
+    };
     for (const Triple& t : candidates) {
       if (!storable(t) || now.contains(t)) continue;
       found = false;
+      const bool subject_named = named(t.s);
+      const bool object_named = named(t.o);
       head_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
         if (found || !active_[ref.rule]) return;
+        const internal::HeadOrigin& origin = rules_[ref.rule].head_origin[ref.atom];
+        if ((!subject_named && origin.subject_in_body) ||
+            (!object_named && origin.object_in_body)) {
+          return;
+        }
         rule = ref.rule;
         joiner.from_head(rules_[ref.rule], ref.atom, t, on_match);
         if (found) {
+          asked.clear();
           store_.add(Graph::kInferred, t);
           note_fact(t);
           explanations_.insert_or_assign(t, Explanation{rules_[rule].rule.name, why});
@@ -280,6 +394,22 @@ class Reasoner::Engine {
       }
     }
     active_.assign(rules_.size(), 1);
+    rule_constants_.clear();
+    for (const internal::CompiledRule& compiled : rules_) {
+      const DatalogRule& rule = compiled.rule;
+      for (const auto* atoms : {&rule.body, &rule.head}) {
+        for (const TripleAtom& a : *atoms) {
+          for (const RuleTerm* term : {&a.s, &a.p, &a.o}) {
+            if (!term->is_variable) rule_constants_.insert(term->constant);
+          }
+        }
+      }
+      for (const BuiltinAtom& b : rule.builtins) {
+        for (const RuleTerm& term : b.args) {
+          if (!term.is_variable) rule_constants_.insert(term.constant);
+        }
+      }
+    }
     forget_signatures();
     compiled_valid_ = true;
   }
@@ -386,13 +516,14 @@ class Reasoner::Engine {
   }
 
   // `t` was just stored or withdrawn: when some prefix atom can match it, the cached prefix
-  // matches may be stale.
-  void prefix_fact_changed(const Triple& t) {
+  // matches may be stale (and are forgotten). Returns whether they were.
+  bool prefix_fact_changed(const Triple& t) {
     bool stale = false;
     prefix_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
       stale = stale || constants_match(rules_[ref.rule].rule.body[ref.atom], t);
     });
     if (stale) forget_signatures();
+    return stale;
   }
 
   static bool constants_match(const TripleAtom& atom, const Triple& t) {
@@ -498,6 +629,7 @@ class Reasoner::Engine {
   internal::AtomIndex body_index_;
   internal::AtomIndex head_index_;
   bool materialised_ = false;
+  std::unordered_set<TermId> rule_constants_;    // every constant of a rule
   std::vector<char> active_;                     // [rule]
   std::vector<std::vector<char>> atom_matched_;  // [rule][body atom]: some fact matches it
   std::vector<std::uint32_t> unmatched_;         // [rule]: body atoms with no match yet

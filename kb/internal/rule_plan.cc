@@ -134,10 +134,14 @@ CompiledRule compile_rule(DatalogRule rule, TermId type) {
     compiled.from_body.push_back(plan(rule, bound, done));
     compiled.from_signature.push_back(signature_plan(rule, i, type));
   }
+  std::vector<bool> in_body(n, false);
+  for (const TripleAtom& atom : rule.body) bind_variables(atom, in_body);
   for (const TripleAtom& head : rule.head) {
     std::vector<bool> bound(n, false);
     bind_variables(head, bound);
     compiled.from_head.push_back(plan(rule, bound, none));
+    compiled.head_origin.push_back({head.s.is_variable && in_body[head.s.variable],
+                                    head.o.is_variable && in_body[head.o.variable]});
   }
   compiled.from_nothing = plan(rule, std::vector<bool>(n, false), none);
   compiled.rule = std::move(rule);

@@ -48,11 +48,19 @@ struct SignaturePlan {
   Plan rest;                        // after the seed and the prefix are bound
 };
 
+// Where a head atom's subject and object come from: a variable that some body atom binds puts
+// there a term that every match's premises name.
+struct HeadOrigin {
+  bool subject_in_body = false;
+  bool object_in_body = false;
+};
+
 struct CompiledRule {
   DatalogRule rule;
   std::vector<Plan> from_body;  // [i]: body atom i is the seed (the new or removed fact)
   std::vector<SignaturePlan> from_signature;  // [i]: the same, with the prefix cached
   std::vector<Plan> from_head;                // [k]: head atom k is bound to the fact to re-derive
+  std::vector<HeadOrigin> head_origin;        // [k]
   Plan from_nothing;  // no seed: every atom (a rule whose body is all constants)
 };
 

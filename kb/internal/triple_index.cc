@@ -110,9 +110,13 @@ bool TripleIndex::erase(const Triple& t) {
 
 bool TripleIndex::contains(const Triple& t) const {
   if (slots_.empty()) return false;
+  // A subject with no live row (a tick that left the window, whose removed rows are still
+  // linked), or an object no row has (a tree node class in the live graph): no probe.
+  const std::size_t rows = count(0, t.s);
+  if (rows == 0 || first_row(2, t.o) == kNoRow) return false;
   // A subject with few triples answers from its list: its rows were just read by the join
   // asking (the same subject's other atoms), where a hash probe is a cache miss or two.
-  if (count(0, t.s) <= kShortList) {
+  if (rows <= kShortList) {
     for (RowId id = first_row(0, t.s); id != kNoRow;) {
       const Row& r = row(id);
       if (r.s == t.s && r.p == t.p && r.o == t.o) return true;
@@ -170,6 +174,10 @@ void TripleIndex::for_each(const TriplePattern& pattern,
 bool TripleIndex::any(const TriplePattern& pattern) const {
   if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
     return contains(pattern);
+  }
+  // A bound subject or predicate alone: its count answers without walking removed rows.
+  if (pattern.o == kAnyTerm && (pattern.s == kAnyTerm) != (pattern.p == kAnyTerm)) {
+    return pattern.s != kAnyTerm ? count(0, pattern.s) != 0 : count(1, pattern.p) != 0;
   }
   const int pos = walk_position(pattern);
   if (pos < 0) return size_ != 0;

@@ -356,6 +356,34 @@ TEST_F(IncrementalCase, RemovingALargeBatchEqualsRecomputation) {
   expect_equals_recomputation(store_, reasoner_, false, "large batch");
 }
 
+// A tick leaving the window: every fact naming x1 goes. What was concluded about x1 goes (found
+// without a join), and so does what x1 gave an individual that stays (found through one).
+TEST_F(IncrementalCase, AnIndividualLeavingTakesItsConclusionsAndWhatItGaveOthers) {
+  store_.add(Graph::kAsserted, sco("Motor", "Device"));
+  store_.add(Graph::kAsserted, {v_.ex("next"), v_.rdf("type"), v_.owl("TransitiveProperty")});
+  store_.add(Graph::kAsserted, {v_.ex("drives"), v_.rdfs("range"), v_.ex("Wheel")});
+  const Triple x1_next{v_.ex("x1"), v_.ex("next"), v_.ex("x2")};
+  const Triple x1_drives{v_.ex("x1"), v_.ex("drives"), v_.ex("w")};
+  for (const Triple& t : {type("x1", "Motor"), x1_next, x1_drives, type("x2", "Motor"),
+                          Triple{v_.ex("x2"), v_.ex("next"), v_.ex("x3")},
+                          Triple{v_.ex("w"), v_.ex("part_of"), v_.ex("robot")}}) {
+    store_.add(Graph::kLive, t);
+  }
+  reasoner_.materialise();
+  const Triple x1_next_x3{v_.ex("x1"), v_.ex("next"), v_.ex("x3")};
+  ASSERT_TRUE(store_.contains(Graph::kInferred, type("x1", "Device")));
+  ASSERT_TRUE(store_.contains(Graph::kInferred, x1_next_x3));
+  ASSERT_TRUE(store_.contains(Graph::kInferred, type("w", "Wheel")));
+  const UpdateStats stats =
+      reasoner_.remove(Graph::kLive, {type("x1", "Motor"), x1_next, x1_drives});
+  EXPECT_EQ(stats.withdrawn, 3u);
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("x1", "Device")));
+  EXPECT_FALSE(store_.contains(Graph::kInferred, x1_next_x3));
+  EXPECT_FALSE(store_.contains(Graph::kInferred, type("w", "Wheel")));
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("x2", "Device")));
+  expect_equals_recomputation(store_, reasoner_, false, "x1 left");
+}
+
 TEST_F(IncrementalCase, InconsistenciesComeAndGoWithTheirFacts) {
   store_.add(Graph::kAsserted, {v_.ex("Motor"), v_.owl("disjointWith"), v_.ex("Sensor")});
   store_.add(Graph::kAsserted, sco("Encoder", "Sensor"));
