@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "diagnosis/model_directory.h"
 #include "diagnosis/results.h"
 #include "diagnosis/results_database.h"
+#include "robots/robot_model.h"
 #include "scenarios/campaign_evaluation.h"
 #include "scenarios/campaign_renders.h"
 #include "scenarios/campaign_training.h"
@@ -112,7 +114,27 @@ int run_campaign(const CampaignArguments& args) {
     return !args.no_render && first.seed == r.seed && first.onset.key() == r.onset.key();
   };
   if (!args.no_render) fs::create_directories(fs::path(args.out) / "runs");
-  std::mutex db_mutex, render_mutex;
+  // One transaction per run: a killed campaign keeps every run stored.
+  const auto store = [&db](const scenarios::CampaignRun& r, const scenarios::EvaluatedRun& done) {
+    db.begin_run({r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key()}, done.truth);
+    for (const auto& events : done.events)
+      for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events))
+        db.record_detection(*e);
+    for (const diagnosis::RunScore& s : done.scores) db.record_score(s);
+    db.end_run();
+  };
+  // The runs recorded whole are rendered once every run is evaluated: a render beside an
+  // evaluation (OSMesa rasterises on a thread per core) would take a core from the other run's
+  // diagnosers mid-tick, and their tick times would be the renderer's. Such a run is stored
+  // after its renders, so that a resumed campaign evaluates and renders it again.
+  struct Recorded {
+    std::size_t index;
+    std::string dir;
+    robots::RobotModel robot;
+    scenarios::EvaluatedRun done;
+  };
+  std::vector<Recorded> recorded;
+  std::mutex db_mutex;
   scenarios::run_in_parallel(
       runs.size(), args.jobs > 0 ? args.jobs : campaign.jobs,
       [&](std::size_t i) {
@@ -121,20 +143,16 @@ int run_campaign(const CampaignArguments& args) {
         const scenarios::ScenarioSpec spec = scenarios::campaign_run_spec(campaign, r);
         const std::string run_dir =
             rendered(r) ? (fs::path(args.out) / "runs" / r.scenario).string() : std::string();
-        const scenarios::EvaluatedRun done =
+        scenarios::EvaluatedRun done =
             scenarios::evaluate_run(spec, r, panel, campaign.persistence, run_dir);
-        if (!run_dir.empty()) {
-          // One at a time: the renders share PLplot's and OSMesa's process-wide state.
-          std::lock_guard<std::mutex> lock(render_mutex);
-          scenarios::write_run_renders(run_dir, spec.world.robot, {done.events, done.scores});
+        {
+          std::lock_guard<std::mutex> lock(db_mutex);
+          if (run_dir.empty()) {
+            store(r, done);
+          } else {
+            recorded.push_back({i, run_dir, spec.world.robot, std::move(done)});
+          }
         }
-        std::lock_guard<std::mutex> lock(db_mutex);
-        db.begin_run({r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key()}, done.truth);
-        for (const auto& events : done.events)
-          for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events))
-            db.record_detection(*e);
-        for (const diagnosis::RunScore& s : done.scores) db.record_score(s);
-        db.end_run();
         // Hand the finished run's freed heap back to the system: with two runs at once glibc's
         // per-thread arenas otherwise keep their high-water marks, and VmRSS creeps up.
         malloc_trim(0);
@@ -144,6 +162,17 @@ int run_campaign(const CampaignArguments& args) {
           std::fprintf(stderr, "[evaluate] runs %zu / %zu (VmRSS %ld kB)\n", done, count,
                        resident_kb());
       });
+  // One at a time, in run order: the renders share PLplot's and OSMesa's process-wide state.
+  std::sort(recorded.begin(), recorded.end(),
+            [](const Recorded& a, const Recorded& b) { return a.index < b.index; });
+  for (std::size_t k = 0; k < recorded.size(); ++k) {
+    const Recorded& rec = recorded[k];
+    scenarios::write_run_renders(rec.dir, rec.robot, {rec.done.events, rec.done.scores});
+    store(runs[rec.index], rec.done);
+    if (!args.quiet)
+      std::fprintf(stderr, "[render] runs %zu / %zu: %s\n", k + 1, recorded.size(),
+                   rec.dir.c_str());
+  }
   const diagnosis::CampaignScore score =
       diagnosis::score_campaign(db.load_scores(), campaign.persistence);
   const double wall =

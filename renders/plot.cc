@@ -138,13 +138,16 @@ std::mutex& plplot_mutex() {
   return m;
 }
 
-// A new PLplot stream writing `path`; the caller holds plplot_mutex.
-void open_stream(PlotFormat format, const std::string& path, int width, int height) {
+// A new PLplot stream writing `path`, with `colours` entries in colour map 0 (PLplot's 16 at
+// least); the caller holds plplot_mutex.
+void open_stream(PlotFormat format, const std::string& path, int width, int height,
+                 PLINT colours = 16) {
   PLINT stream = 0;
   plmkstrm(&stream);
   plsdev(format == PlotFormat::kPng ? "pngcairo" : "svgcairo");
   plsfnam(path.c_str());
   plspage(90, 90, width, height, 0, 0);
+  plscmap0n(std::max<PLINT>(colours, 16));
   // PLplot's default is white on black; reports want ink on paper.
   plscol0(kBackground, 255, 255, 255);
   plscol0(kInk, 0, 0, 0);
@@ -189,7 +192,9 @@ void write_plot(const PlotSpec& given, const std::string& path, int width, int h
   const Range py = y.padded();
 
   std::lock_guard<std::mutex> lock(plplot_mutex());
-  open_stream(format, path, width, height);
+  // One colour per series and per marker: a run's timeline plot has more than 14.
+  open_stream(format, path, width, height,
+              kFirstFree + static_cast<PLINT>(spec.series.size() + spec.markers.size()));
   PLINT next = kFirstFree;
   for (const Series& s : spec.series) plscol0(next++, s.colour.r, s.colour.g, s.colour.b);
   const PLINT first_marker = next;

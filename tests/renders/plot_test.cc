@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -55,6 +56,30 @@ TEST(Plot, APngHasTheSizeAskedForInkOnWhiteAndEachColourDrawn) {
   EXPECT_GT(png.count(200, 30, 30, 40), 200u) << "the series in its colour";
   EXPECT_GT(png.count(30, 30, 200, 40), 30u) << "the marker (a dashed line) in its colour";
   EXPECT_EQ(png.rgb.at(0), 255u) << "the top-left corner is background";
+}
+
+// PLplot's colour map holds 16 colours unless asked for more: a run's timeline plots more
+// series and markers than that, and each must still be drawn in its own colour.
+TEST(Plot, TwentySeriesAreEachDrawnInTheirColour) {
+  PlotSpec spec{"Twenty sines", "time (s)", "value (1)", {}, {}};
+  const Colour red{200, 30, 30}, green{30, 160, 30}, blue{30, 30, 200}, grey{128, 128, 128};
+  for (int k = 0; k < 20; ++k) {
+    char label[8];
+    std::snprintf(label, sizeof label, "s%d", k);
+    Series s{label, {}, {}, k == 0 ? red : k == 14 ? green : k == 19 ? blue : grey};
+    for (int i = 0; i <= 200; ++i) {
+      s.x.push_back(i * 0.05);
+      s.y.push_back(std::sin(i * 0.05) + 3 * k);
+    }
+    spec.series.push_back(s);
+  }
+  const std::string path = temp("twenty.png");
+  write_plot(spec, path, 800, 600);
+  const PngImage png = read_png(path);
+  ASSERT_TRUE(png.ok) << path;
+  EXPECT_GT(png.count(red.r, red.g, red.b, 40), 100u) << "the first series";
+  EXPECT_GT(png.count(green.r, green.g, green.b, 40), 100u) << "the fifteenth (map entry 16)";
+  EXPECT_GT(png.count(blue.r, blue.g, blue.b, 40), 100u) << "the twentieth";
 }
 
 TEST(Plot, AnSvgHasTheSizeAskedFor) {
