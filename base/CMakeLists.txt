@@ -3,3 +3,5 @@
 add_library(faultbench_base file_bytes.cc random.cc sha256.cc)
 add_library(faultbench::base ALIAS faultbench_base)
 target_include_directories(faultbench_base PUBLIC ${FAULTBENCH_ROOT})
+# SHA-256 from OpenSSL's libcrypto (EVP), behind base/sha256.h.
+target_link_libraries(faultbench_base PRIVATE PkgConfig::LIBCRYPTO)

@@ -1,6 +1,6 @@
 #pragma once
-// SHA-256 (FIPS 180-4), for recording which exact scenario file produced a result; the digest
-// matches `sha256sum FILE`.
+// SHA-256 (FIPS 180-4, computed by OpenSSL's libcrypto), for recording which exact file produced
+// a result, and for the golden digests; the digest matches `sha256sum FILE`.
 
 #include <string>
 #include <string_view>
