@@ -48,15 +48,7 @@ int diagnose(const DiagnoseArguments& args) {
     truth = diagnosis::read_ground_truth(args.run_dir);
 
   std::optional<diagnosis::GroundTruth> scored;
-  if (truth) {
-    const diagnosis::GroundTruthFault* fault =
-        truth->faults.empty() || !truth->faults[0].onset_ns ? nullptr : &truth->faults[0];
-    scored = diagnosis::case_ground_truth(
-        truth->scenario, fault ? static_cast<double>(*fault->onset_ns) * 1e-9 : 0.0,
-        fault && fault->end_ns ? std::optional<double>(static_cast<double>(*fault->end_ns) * 1e-9)
-                               : std::nullopt,
-        0.0, static_cast<double>(truth->duration_ns) * 1e-9);
-  }
+  if (truth) scored = diagnosis::case_ground_truth(*truth);
   nlohmann::json out = {
       {"run", args.run_dir}, {"model", args.model}, {"diagnosers", nlohmann::json::array()}};
   for (std::size_t i = 0; i < panel.size(); ++i) {

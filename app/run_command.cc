@@ -12,6 +12,7 @@
 
 #include "app/diagnose_command.h"
 #include "base/number_text.h"
+#include "base/sim_time.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
 #include "scenarios/campaign_evaluation.h"
@@ -103,7 +104,7 @@ void print_table(const std::vector<scenarios::RunSummary>& runs) {
 scenarios::RunDiagnoses score_and_print(const scenarios::ScenarioSpec& spec,
                                         const scenarios::RunSummary& summary,
                                         scenarios::DiagnoserPanel& panel) {
-  panel.finish(static_cast<std::int64_t>(spec.mission.duration * 1e9));
+  panel.finish(base::nanoseconds(spec.mission.duration));
   const diagnosis::GroundTruth truth = scenarios::run_ground_truth(spec, summary);
   scenarios::RunDiagnoses out;
   for (std::size_t i = 0; i < panel.size(); ++i) {

@@ -6,7 +6,8 @@
 
 namespace faultbench::base {
 
-inline constexpr double kNsPerS = 1e9;
+inline constexpr std::int64_t kNsPerSecond = 1'000'000'000;
+inline constexpr double kNsPerS = static_cast<double>(kNsPerSecond);
 
 // ns -> s.
 inline double seconds(std::int64_t ns) { return static_cast<double>(ns) / kNsPerS; }

@@ -158,8 +158,8 @@ std::vector<std::string> write_train_test(const TrainTestData& data, const std::
   std::filesystem::create_directories(directory, ec);
   if (ec) throw base::InputError(directory + ": cannot create: " + ec.message());
   const std::string base = directory + "/" + stem;
-  const std::vector<std::string> paths = {base + "-train.arff", base + "-test.arff",
-                                          base + "-train.csv", base + "-test.csv"};
+  std::vector<std::string> paths = {base + "-train.arff", base + "-test.arff", base + "-train.csv",
+                                    base + "-test.csv"};
   ml::write_arff(data.train, paths[0]);
   ml::write_arff(data.test, paths[1]);
   write_dataset_csv(data.train, paths[2]);

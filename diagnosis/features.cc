@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "robots/topics.h"
 
 namespace faultbench::diagnosis {
@@ -19,7 +20,6 @@ namespace topics = robots::topics;
 using robots::AnyMessage;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kNsPerS = 1e9;
 
 // A number read from a message of type M, NaN when the topic carries another type.
 template <class M, class F>
@@ -441,11 +441,11 @@ struct FeatureExtractor::State {
   State(FeatureSetKind k, FeatureParams p, RowCallback cb)
       : kind(k), params(p), on_row(std::move(cb)), definitions(feature_definitions(k)) {
     require_params(params);
-    tick_ns = std::llround(kNsPerS / params.tick_hz);
+    tick_ns = base::period_ns(params.tick_hz);
     if (tick_ns <= 0) throw base::InputError("feature parameter tick_hz is too high");
-    rate_window_ns = std::llround(params.rate_window_s * kNsPerS);
-    mean_window_ns = std::llround(params.residual_window_s * kNsPerS);
-    pose_max_age_ns = std::llround(params.route_pose_max_age_s * kNsPerS);
+    rate_window_ns = base::nanoseconds(params.rate_window_s);
+    mean_window_ns = base::nanoseconds(params.residual_window_s);
+    pose_max_age_ns = base::nanoseconds(params.route_pose_max_age_s);
     // Every channel has a slot (features refer to them by index); only the set's topics feed.
     const std::set<std::string> used = feature_topics(kind);
     for (const ChannelSpec& c : channel_specs()) {
@@ -546,7 +546,7 @@ struct FeatureExtractor::State {
         return channels[static_cast<std::size_t>(f.a)].held;
       case Op::kAge: {
         const Topic& t = topics[static_cast<std::size_t>(f.a)];
-        return t.last_ns ? static_cast<double>(now - *t.last_ns) / kNsPerS : kNaN;
+        return t.last_ns ? base::seconds(now - *t.last_ns) : kNaN;
       }
       case Op::kRate: {
         int n = 0;

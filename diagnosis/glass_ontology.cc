@@ -21,7 +21,7 @@ struct GlassType {
   bool window;
 };
 const std::map<std::string, GlassType>& glass_types() {
-  static const std::map<std::string, GlassType> types = {
+  static const std::map<std::string, GlassType> kTypes = {
       {"build wind float", {"building windows float processed", true}},
       {"build wind non-float", {"building windows non-float processed", true}},
       {"vehic wind float", {"vehicle windows float processed", true}},
@@ -30,17 +30,17 @@ const std::map<std::string, GlassType>& glass_types() {
       {"tableware", {"tableware", false}},
       {"headlamps", {"headlamps", false}},
   };
-  return types;
+  return kTypes;
 }
 
 // The long names of the attributes (UCI's description of the data set).
 const std::map<std::string, const char*>& attribute_labels() {
-  static const std::map<std::string, const char*> labels = {
+  static const std::map<std::string, const char*> kLabels = {
       {"RI", "refractive index"}, {"Na", "sodium"},  {"Mg", "magnesium"},
       {"Al", "aluminum"},         {"Si", "silicon"}, {"K", "potassium"},
       {"Ca", "calcium"},          {"Ba", "barium"},  {"Fe", "iron"},
   };
-  return labels;
+  return kLabels;
 }
 
 class Writer {

@@ -11,6 +11,7 @@
 
 #include "base/error.h"
 #include "base/random.h"
+#include "base/sim_time.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/store.h"
@@ -34,7 +35,7 @@ struct MessageShape {
 // A row holds the three topics the reference experiment kept (cmd_drive, odometry/filtered,
 // move_base/status) and the motor feedback: 4 observations, 10 readings.
 const std::vector<MessageShape>& row_shape() {
-  static const std::vector<MessageShape> shape = {
+  static const std::vector<MessageShape> kShapes = {
       {"CmdDriveObservation", "topic_cmd_drive", {"has_cmd_drive_left", "has_cmd_drive_right"}},
       {"FeedbackObservation",
        "topic_feedback",
@@ -45,7 +46,7 @@ const std::vector<MessageShape>& row_shape() {
        {"has_filtered_linear_x", "has_filtered_angular_z", "has_filtered_yaw_variance"}},
       {"MoveBaseStatusObservation", "topic_move_base_status", {"has_move_base_status"}, true},
   };
-  return shape;
+  return kShapes;
 }
 
 std::string shortest(double value) {
@@ -116,7 +117,7 @@ std::size_t row_triples(kb::Store& store, const RowVocabulary& vocabulary,
                         std::vector<kb::Triple>* out) {
   const auto values = telemetry.row();
   const std::string stamp = std::to_string(
-      static_cast<long long>(std::llround(static_cast<double>(index) * 1e9 / kSampleRateHz)));
+      static_cast<long long>(base::nanoseconds(static_cast<double>(index) / kSampleRateHz)));
   const kb::TermId stamp_id = store.intern(kb::Term::literal(stamp, kb::kXsdInteger));
   std::size_t csv_bytes = stamp.size() + 1;  // each field and its comma or newline
   std::size_t column = 0;
@@ -147,15 +148,15 @@ std::size_t row_triples(kb::Store& store, const RowVocabulary& vocabulary,
 // The ontology's size as Turtle: the asserted graph (the Jackal ontology) and the live samples.
 // Written with the prefixes the ontology file declares, as a user saving it would.
 std::size_t turtle_bytes(const kb::Store& store) {
-  static const std::vector<kb::Prefix> prefixes = {
+  static const std::vector<kb::Prefix> kPrefixes = {
       {"jackal", kJackal},
       {"rdf", "http://www.w3.org/1999/02/22-rdf-syntax-ns#"},
       {"rdfs", "http://www.w3.org/2000/01/rdf-schema#"},
       {"owl", "http://www.w3.org/2002/07/owl#"},
       {"xsd", "http://www.w3.org/2001/XMLSchema#"}};
-  return kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle, prefixes)
+  return kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle, kPrefixes)
              .size() +
-         kb::write_rdf_string(store, kb::Graph::kLive, kb::RdfSyntax::kTurtle, prefixes).size();
+         kb::write_rdf_string(store, kb::Graph::kLive, kb::RdfSyntax::kTurtle, kPrefixes).size();
 }
 
 KbScaleRow run_size(const KbScaleOptions& options, double target_mb) {

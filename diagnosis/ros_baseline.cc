@@ -8,13 +8,12 @@
 #include <utility>
 
 #include "base/check.h"
+#include "base/sim_time.h"
 
 namespace faultbench::diagnosis {
 namespace {
 
 using robots::DiagnosticStatus;
-
-constexpr double kNsPerS = 1e9;
 
 std::string number(double value) {
   char text[32];
@@ -78,7 +77,7 @@ struct Finding {
 
 RosBaseline::RosBaseline(RosBaselineConfig config)
     : config_(std::move(config)),
-      period_ns_(std::llround(config_.tick_period_s * kNsPerS)),
+      period_ns_(base::nanoseconds(config_.tick_period_s)),
       topic_states_(config_.topics.size()) {
   FB_CHECK(period_ns_ > 0);
   for (const TopicRateCheck& check : config_.topics) FB_CHECK(check.window_ticks >= 1);
@@ -130,7 +129,7 @@ std::vector<robots::TopicMessage> RosBaseline::take_published() {
 
 DiagnosisEvent RosBaseline::evaluate(std::int64_t tick_ns) {
   std::vector<Finding> findings;
-  const double stale_ns = config_.stale_timeout_s * kNsPerS;
+  const double stale_ns = config_.stale_timeout_s * base::kNsPerS;
 
   // Topic rates (diagnostic_updater FrequencyStatus) and staleness (aggregator timeout).
   for (std::size_t i = 0; i < config_.topics.size(); ++i) {
@@ -138,7 +137,7 @@ DiagnosisEvent RosBaseline::evaluate(std::int64_t tick_ns) {
     TopicState& state = topic_states_[i];
     const auto [base_ns, base_count] = state.history.front();
     const std::int64_t events = state.count - base_count;
-    const double window_s = static_cast<double>(tick_ns - base_ns) / kNsPerS;
+    const double window_s = base::seconds(tick_ns - base_ns);
     const double hz = static_cast<double>(events) / window_s;
     const std::int64_t since_ns = tick_ns - (state.last_ns >= 0 ? state.last_ns : *start_ns_);
     state.history.emplace_back(tick_ns, state.count);
@@ -164,14 +163,13 @@ DiagnosisEvent RosBaseline::evaluate(std::int64_t tick_ns) {
       status.level = DiagnosticStatus::kOk;
       status.message = "Desired frequency met";
     }
-    status.values = {
-        {"Events in window", std::to_string(events)},
-        {"Events since startup", std::to_string(state.count)},
-        {"Duration of window (s)", number(window_s)},
-        {"Actual frequency (Hz)", number(hz)},
-        {"Minimum acceptable frequency (Hz)", number(check.min_hz)},
-        {"Maximum acceptable frequency (Hz)", number(check.max_hz)},
-        {"Seconds since last message", number(static_cast<double>(since_ns) / kNsPerS)}};
+    status.values = {{"Events in window", std::to_string(events)},
+                     {"Events since startup", std::to_string(state.count)},
+                     {"Duration of window (s)", number(window_s)},
+                     {"Actual frequency (Hz)", number(hz)},
+                     {"Minimum acceptable frequency (Hz)", number(check.min_hz)},
+                     {"Maximum acceptable frequency (Hz)", number(check.max_hz)},
+                     {"Seconds since last message", number(base::seconds(since_ns))}};
     finding.fault_class = check.fault_class;
     finding.component = check.component;
     findings.push_back(std::move(finding));
@@ -255,7 +253,7 @@ DiagnosisEvent RosBaseline::evaluate(std::int64_t tick_ns) {
   published_.push_back(robots::TopicMessage{"diagnostics", tick_ns, last_diagnostics_});
 
   DiagnosisEvent event;
-  event.time = static_cast<double>(tick_ns) / kNsPerS;
+  event.time = base::seconds(tick_ns);
   event.diagnoser = kDiagnoserName;
   if (!worst) {
     event.confidence = 1.0;

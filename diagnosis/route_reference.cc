@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 
 namespace faultbench::diagnosis {
 
@@ -25,7 +26,7 @@ RouteReference::RouteReference(RouteReferenceParams params) : params_(params) {
   require_positive(params_.heading_sectors, "route_heading_sectors");
   require_positive(params_.delay_s, "route_delay_s");
   require_positive(params_.records_per_cell, "route_records_per_cell");
-  delay_ns_ = std::llround(params_.delay_s * 1e9);
+  delay_ns_ = base::nanoseconds(params_.delay_s);
 }
 
 RouteReference::CellKey RouteReference::cell_of(double x, double y, double yaw) const {

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "base/check.h"
+#include "base/sim_time.h"
 
 namespace faultbench::diagnosis {
 
@@ -61,6 +62,15 @@ GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
     truth.components = {"node_move_base"};
   }
   return truth;
+}
+
+GroundTruth case_ground_truth(const RunGroundTruth& recorded) {
+  const GroundTruthFault* fault = nullptr;
+  if (!recorded.faults.empty() && recorded.faults[0].onset_ns) fault = &recorded.faults[0];
+  std::optional<double> end_s;
+  if (fault && fault->end_ns) end_s = base::seconds(*fault->end_ns);
+  return case_ground_truth(recorded.scenario, fault ? base::seconds(*fault->onset_ns) : 0.0, end_s,
+                           0.0, base::seconds(recorded.duration_ns));
 }
 
 namespace {

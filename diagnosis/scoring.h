@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "diagnosis/diagnosis_event.h"
+#include "diagnosis/telemetry_run.h"
 
 namespace faultbench::diagnosis {
 
@@ -57,6 +58,9 @@ inline constexpr const char* kOtherClass = "Other";
 GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
                               std::optional<double> end_s, double run_start_s, double run_end_s,
                               std::string_view drift_side = "left");
+// The ground truth of a recorded run (its run.json): the case of its scenario, its first fault's
+// onset and end, the run from 0 s to its duration.
+GroundTruth case_ground_truth(const RunGroundTruth& recorded);
 
 // The score of one diagnoser on one run.
 struct RunScore {

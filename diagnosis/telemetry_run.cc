@@ -5,16 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "diagnosis/diagnosis_event.h"
 #include "robots/telemetry_csv_reader.h"
 
 namespace faultbench::diagnosis {
 
 namespace {
-
-constexpr double kNsPerS = 1e9;
-
-std::int64_t ns_of_seconds(double s) { return std::llround(s * kNsPerS); }
 
 // The value at key of a JSON object, or an InputError naming the file and the key path.
 const nlohmann::json& required(const nlohmann::json& j, const std::string& key,
@@ -67,7 +64,7 @@ RunGroundTruth read_ground_truth(const std::string& run_directory) {
       typed<std::string>(required(scenario, "name", file, "scenario."), file, "scenario.name");
   out.seed = typed<std::uint64_t>(required(j, "seed", file, ""), file, "seed");
   out.duration_ns =
-      ns_of_seconds(typed<double>(required(j, "duration_s", file, ""), file, "duration_s"));
+      base::nanoseconds(typed<double>(required(j, "duration_s", file, ""), file, "duration_s"));
   const auto& faults = required(j, "faults", file, "");
   if (!faults.is_array()) throw base::InputError(file + ": key faults is not a list");
   for (std::size_t i = 0; i < faults.size(); ++i) {
@@ -79,13 +76,14 @@ RunGroundTruth read_ground_truth(const std::string& run_directory) {
     const auto& onset = required(f, "onset_ns", file, at);
     if (!onset.is_null()) g.onset_ns = typed<std::int64_t>(onset, file, at + "onset_ns");
     if (f.contains("end_s")) {
-      g.end_ns = ns_of_seconds(typed<double>(f.at("end_s"), file, at + "end_s"));
+      g.end_ns = base::nanoseconds(typed<double>(f.at("end_s"), file, at + "end_s"));
     }
     if (f.contains("intermittent")) {
       const auto& p = f.at("intermittent");
       const std::string ip = at + "intermittent.";
-      g.on_ns = ns_of_seconds(typed<double>(required(p, "on_s", file, ip), file, ip + "on_s"));
-      g.off_ns = ns_of_seconds(typed<double>(required(p, "off_s", file, ip), file, ip + "off_s"));
+      g.on_ns = base::nanoseconds(typed<double>(required(p, "on_s", file, ip), file, ip + "on_s"));
+      g.off_ns =
+          base::nanoseconds(typed<double>(required(p, "off_s", file, ip), file, ip + "off_s"));
     }
     out.faults.push_back(g);
   }

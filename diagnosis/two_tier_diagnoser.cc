@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "diagnosis/dataset.h"
 #include "diagnosis/fault_rules.h"
 #include "kb/rdf_io.h"
@@ -374,7 +375,7 @@ struct TwoTierDiagnoser::State {
     const auto it = tick_time.find(id);
     if (it != tick_time.end()) {
       char buf[48];
-      std::snprintf(buf, sizeof buf, "tick@%.1fs", static_cast<double>(it->second) * 1e-9);
+      std::snprintf(buf, sizeof buf, "tick@%.1fs", base::seconds(it->second));
       return buf;
     }
     const kb::Term& t = store->dictionary().term(id);
@@ -450,7 +451,7 @@ struct TwoTierDiagnoser::State {
 
   DiagnosisEvent conclude(const TickRecord& rec) {
     DiagnosisEvent event;
-    event.time = static_cast<double>(rec.time_ns) * 1e-9;
+    event.time = base::seconds(rec.time_ns);
     event.diagnoser = diagnoser_mode_name(mode);
     const kb::TermId tick = rec.id;
     std::vector<kb::Triple> roots;
@@ -520,7 +521,7 @@ struct TwoTierDiagnoser::State {
 
   DiagnosisEvent ml_only_event(const FeatureRow& row, const MlResult& ml) const {
     DiagnosisEvent event;
-    event.time = static_cast<double>(row.time_ns) * 1e-9;
+    event.time = base::seconds(row.time_ns);
     event.diagnoser = diagnoser_mode_name(mode);
     event.fault_class = ml.fault_class;
     event.component = component_of_class(ml.fault_class);

@@ -25,7 +25,7 @@ using internal::kSwrlNs;
 
 // The built-ins SWRL can name, by local name in the swrlb namespace.
 const std::map<std::string, Builtin>& swrl_builtins() {
-  static const std::map<std::string, Builtin> by_name = [] {
+  static const std::map<std::string, Builtin> kByName = [] {
     std::map<std::string, Builtin> m;
     for (Builtin op :
          {Builtin::kEqual, Builtin::kNotEqual, Builtin::kLessThan, Builtin::kLessThanOrEqual,
@@ -36,7 +36,7 @@ const std::map<std::string, Builtin>& swrl_builtins() {
     }
     return m;
   }();
-  return by_name;
+  return kByName;
 }
 
 enum class AtomKind {
@@ -85,6 +85,7 @@ class RuleReader {
     for (const Triple& t : store_.match(graph_, {kAnyTerm, type_, imp_})) imps.push_back(t.s);
     std::sort(imps.begin(), imps.end());
     std::vector<SwrlRule> rules;
+    rules.reserve(imps.size());
     for (TermId imp : imps) rules.push_back(read_rule(imp));
     return rules;
   }

@@ -221,7 +221,7 @@ std::string printed(const RuleTerm& t, const DatalogRule& rule, const Dictionary
       break;
   }
   if (is_numeric_datatype(term.datatype) || term.datatype == kXsdBoolean) return term.value;
-  const std::string quoted = "\"" + term.value + "\"";
+  std::string quoted = "\"" + term.value + "\"";
   if (term.datatype == kXsdString) return quoted;
   if (!term.language.empty()) return quoted + "@" + term.language;
   const std::string xsd = "http://www.w3.org/2001/XMLSchema#";

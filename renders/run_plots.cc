@@ -5,6 +5,7 @@
 #include <map>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "renders/plot.h"
 #include "renders/run_record.h"
 #include "robots/telemetry_csv_reader.h"
@@ -19,8 +20,6 @@ namespace topics = robots::topics;
 
 constexpr Colour kBlue{31, 119, 180}, kOrange{255, 127, 14}, kGreen{44, 160, 44}, kRed{214, 39, 40},
     kPurple{148, 103, 189}, kGrey{110, 110, 110};
-
-double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 // What the plots need of a run, gathered in one pass over its files.
 struct RunData {
@@ -49,7 +48,7 @@ void read_telemetry(const std::string& run_dir, RunData& d) {
        topics::kAmclPose, topics::kScan, topics::kMoveBaseStatus, topics::kDiagnostics});
   std::string last_class = "Normal";
   while (auto m = reader.next()) {
-    const double t = seconds(m->time_ns);
+    const double t = base::seconds(m->time_ns);
     if (const auto* drive = std::get_if<robots::Drive>(&m->message);
         drive && m->topic == topics::kCmdDrive) {
       add(d.cmd_left, t, drive->drivers[0]);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
@@ -192,7 +193,7 @@ RunRecord read_run_record(const std::string& run_dir) {
       run_dir, {topics::kGroundTruth, topics::kAmclPose, topics::kScan, topics::kDiagnostics});
   std::string last_class = "Normal";
   while (auto m = reader.next()) {
-    const double t = static_cast<double>(m->time_ns) * 1e-9;
+    const double t = base::seconds(m->time_ns);
     if (const auto* odom = std::get_if<robots::Odometry>(&m->message);
         odom && m->topic == topics::kGroundTruth) {
       out.truth.push_back({t, pose_of(odom->pose.pose)});

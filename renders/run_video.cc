@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 // Runs argv[0] (found on the PATH) and waits; its exit status, or -1 when it could not start.
 int run_program(const std::vector<std::string>& args) {
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = 0;

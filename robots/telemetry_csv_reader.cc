@@ -364,7 +364,8 @@ struct TelemetryCsvReader::TopicFile {
   }
 };
 
-TelemetryCsvReader::TelemetryCsvReader(const std::string& directory, std::set<std::string> topics) {
+TelemetryCsvReader::TelemetryCsvReader(const std::string& directory,
+                                       const std::set<std::string>& topics) {
   std::error_code ec;
   if (!fs::is_directory(directory, ec)) {
     throw base::InputError(directory + ": not a telemetry directory");

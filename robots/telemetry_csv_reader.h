@@ -64,7 +64,8 @@ class TelemetryCsvReader {
   // Opens every *.csv of `directory` whose name is a known topic's (an empty `topics` reads all
   // known topics, otherwise only those). Other CSV files are skipped and listed in notes().
   // Throws base::InputError when the directory cannot be read or a header is unusable.
-  explicit TelemetryCsvReader(const std::string& directory, std::set<std::string> topics = {});
+  explicit TelemetryCsvReader(const std::string& directory,
+                              const std::set<std::string>& topics = {});
   ~TelemetryCsvReader();
   TelemetryCsvReader(const TelemetryCsvReader&) = delete;
   TelemetryCsvReader& operator=(const TelemetryCsvReader&) = delete;

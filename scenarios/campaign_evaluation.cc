@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "base/check.h"
+#include "base/sim_time.h"
 #include "diagnosis/telemetry_run.h"
 #include "robots/diagnoser_arrays.h"
 
@@ -90,7 +91,7 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
   EvaluatedRun out;
   out.run = run;
   out.summary = run_scenario(spec, options);
-  panel.finish(static_cast<std::int64_t>(std::llround(spec.mission.duration * 1e9)));
+  panel.finish(base::nanoseconds(spec.mission.duration));
   out.truth = run_ground_truth(spec, out.summary);
   for (std::size_t i = 0; i < panel.size(); ++i) {
     out.events.push_back(panel.events(i));

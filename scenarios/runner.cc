@@ -24,7 +24,6 @@ namespace faultbench::scenarios {
 
 namespace {
 
-using base::kNsPerS;
 using base::seconds;
 
 constexpr std::int64_t kLocalisationSamplePeriodNs = 20'000'000;  // 50 Hz
@@ -280,8 +279,8 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary.scenario = spec.name;
   summary.seed = spec.world.seed;
   ErrorStats all, before, after;
-  const std::int64_t end_ns = std::llround(spec.mission.duration * kNsPerS);
-  const std::int64_t progress_period_ns = std::llround(1.0 * kNsPerS);
+  const std::int64_t end_ns = base::nanoseconds(spec.mission.duration);
+  const std::int64_t progress_period_ns = base::nanoseconds(1.0);
   std::int64_t next_progress_ns = progress_period_ns;
   std::int64_t next_error_ns = 0;
   std::vector<robots::TopicMessage> derived;

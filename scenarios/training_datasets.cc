@@ -3,15 +3,12 @@
 #include <cmath>
 #include <memory>
 
+#include "base/sim_time.h"
 #include "scenarios/scenario_loader.h"
 
 namespace faultbench::scenarios {
 
-namespace {
-
-std::int64_t ns_of_seconds(double s) { return std::llround(s * 1e9); }
-
-}  // namespace
+namespace {}  // namespace
 
 const std::vector<std::string>& reference_scenarios() {
   static const std::vector<std::string> kNames = {
@@ -33,19 +30,19 @@ diagnosis::RunGroundTruth ground_truth_of(const ScenarioSpec& spec, const RunSum
   diagnosis::RunGroundTruth truth;
   truth.scenario = spec.name;
   truth.seed = spec.world.seed;
-  truth.duration_ns = ns_of_seconds(spec.mission.duration);
+  truth.duration_ns = base::nanoseconds(spec.mission.duration);
   for (std::size_t i = 0; i < summary.faults.size(); ++i) {
     const FaultRecord& r = summary.faults[i];
     diagnosis::GroundTruthFault f;
     f.type = r.type;
     f.label = r.label;
-    if (r.onset) f.onset_ns = ns_of_seconds(*r.onset);
-    if (r.end) f.end_ns = ns_of_seconds(*r.end);
+    if (r.onset) f.onset_ns = base::nanoseconds(*r.onset);
+    if (r.end) f.end_ns = base::nanoseconds(*r.end);
     if (i < spec.world.faults.size()) {
       const sim::FaultSpec& s = spec.world.faults[i];
       if (s.intermittent_on && s.intermittent_off) {
-        f.on_ns = ns_of_seconds(*s.intermittent_on);
-        f.off_ns = ns_of_seconds(*s.intermittent_off);
+        f.on_ns = base::nanoseconds(*s.intermittent_on);
+        f.off_ns = base::nanoseconds(*s.intermittent_off);
       }
     }
     truth.faults.push_back(f);
@@ -68,6 +65,7 @@ std::vector<diagnosis::LabelledRun> labelled_live_run(const ScenarioSpec& spec,
   const RunSummary summary = run_scenario(spec, run);
   const diagnosis::RunGroundTruth truth = ground_truth_of(spec, summary);
   std::vector<diagnosis::LabelledRun> out;
+  out.reserve(builders.size());
   for (auto& b : builders) out.push_back(b->finish(truth));
   return out;
 }

@@ -7,8 +7,6 @@
 
 namespace faultbench::sim {
 
-using base::kNsPerS;
-
 ObstaclePlacement unseen_obstacle_placement(
     const UnseenObstacleParams& params, const std::vector<std::pair<double, double>>& waypoints) {
   ObstaclePlacement out{params.x.value_or(0.0), params.y.value_or(0.0), params.yaw};
@@ -63,7 +61,7 @@ std::optional<FaultType> parse_fault_type(const std::string& name) {
 }
 
 ScheduledFault::ScheduledFault(FaultSpec spec) : spec_(std::move(spec)) {
-  if (spec_.onset.time) onset_ns_ = std::llround(*spec_.onset.time * kNsPerS);
+  if (spec_.onset.time) onset_ns_ = base::nanoseconds(*spec_.onset.time);
 }
 
 std::optional<std::int64_t> ScheduledFault::effect_onset_ns() const {
@@ -75,8 +73,8 @@ bool ScheduledFault::active(std::int64_t t_ns) const {
   if (!onset_ns_ || t_ns < *onset_ns_) return false;
   if (const auto end = end_ns(); end && t_ns >= *end) return false;
   if (spec_.intermittent_on && spec_.intermittent_off) {
-    const std::int64_t on = std::llround(*spec_.intermittent_on * kNsPerS);
-    const std::int64_t period = on + std::llround(*spec_.intermittent_off * kNsPerS);
+    const std::int64_t on = base::nanoseconds(*spec_.intermittent_on);
+    const std::int64_t period = on + base::nanoseconds(*spec_.intermittent_off);
     return (t_ns - *onset_ns_) % period < on;
   }
   return true;
@@ -84,12 +82,12 @@ bool ScheduledFault::active(std::int64_t t_ns) const {
 
 double ScheduledFault::seconds_since_onset(std::int64_t t_ns) const {
   if (!onset_ns_ || t_ns < *onset_ns_) return 0.0;
-  return static_cast<double>(t_ns - *onset_ns_) / kNsPerS;
+  return base::seconds(t_ns - *onset_ns_);
 }
 
 std::optional<std::int64_t> ScheduledFault::end_ns() const {
   if (!onset_ns_ || !spec_.duration) return std::nullopt;
-  return *onset_ns_ + std::llround(*spec_.duration * kNsPerS);
+  return *onset_ns_ + base::nanoseconds(*spec_.duration);
 }
 
 }  // namespace faultbench::sim

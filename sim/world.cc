@@ -19,7 +19,6 @@ namespace faultbench::sim {
 
 namespace {
 
-using base::kNsPerS;
 using base::period_ns;
 
 constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
@@ -88,7 +87,7 @@ StepRecord World::step(const Inputs& inputs) {
   scene_->step();
   time_ns_ += dt_ns_;
   record_obstacle_contacts();
-  update_truth_and_models(static_cast<double>(dt_ns_) / kNsPerS);
+  update_truth_and_models(base::seconds(dt_ns_));
   StepRecord record;
   record.time_ns = time_ns_;
   emit_sensors(record);
@@ -268,7 +267,7 @@ void World::emit_imu(StepRecord& record) {
   const Eigen::Isometry3d X_WI = truth_.X_WB * X_BI_;
   const Eigen::Vector3d v_W =
       truth_.v_WB + truth_.w_WB.cross(truth_.X_WB.linear() * X_BI_.translation());
-  const double dt = static_cast<double>(time_ns_ - last_imu_ns_) / kNsPerS;
+  const double dt = base::seconds(time_ns_ - last_imu_ns_);
   // The mean acceleration over the sample period, as an IMU's anti-alias filter gives it.
   const Eigen::Vector3d a_W = (v_W - last_imu_velocity_W_) / dt;
   last_imu_velocity_W_ = v_W;

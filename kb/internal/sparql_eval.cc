@@ -144,6 +144,7 @@ class Evaluator {
   static std::vector<const PatternNode*> pointers(
       const std::vector<std::unique_ptr<PatternNode>>& nodes) {
     std::vector<const PatternNode*> out;
+    out.reserve(nodes.size());
     for (const auto& n : nodes) out.push_back(n.get());
     return out;
   }

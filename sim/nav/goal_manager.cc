@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "base/check.h"
+#include "base/sim_time.h"
 
 namespace faultbench::sim::nav {
 
@@ -113,10 +114,10 @@ void GoalManager::send_goal(double stamp, const Pose2& X_MB) {
   goal_stamp_ = stamp;
   // Like actionlib's GoalIDGenerator: node name, goal count, stamp; nanoseconds zero-padded so
   // that ids sort and never collide across stamps.
-  const long long ns = std::llround(stamp * 1e9);
+  const long long ns = base::nanoseconds(stamp), ns_per_s = base::kNsPerSecond;
   char id[64];
-  std::snprintf(id, sizeof id, "/move_base-%" PRIu64 "-%lld.%09lld", goal_sequence_,
-                ns / 1000000000LL, ns % 1000000000LL);
+  std::snprintf(id, sizeof id, "/move_base-%" PRIu64 "-%lld.%09lld", goal_sequence_, ns / ns_per_s,
+                ns % ns_per_s);
   goal_id_ = id;
   status_ = GoalStatus::kActive;
   const Pose2& goal = goal_pose();

@@ -11,7 +11,6 @@ namespace faultbench::sim::nav {
 
 namespace {
 
-using base::kNsPerS;
 using base::period_ns;
 using base::seconds;
 
@@ -180,7 +179,7 @@ void NavigationStack::publish_filtered(std::int64_t now_ns,
 
 robots::GoalStatus NavigationStack::goal_status_message() const {
   robots::GoalStatus s;
-  s.goal_id.stamp_ns = std::llround(goals_.goal_stamp() * kNsPerS);
+  s.goal_id.stamp_ns = base::nanoseconds(goals_.goal_stamp());
   s.goal_id.id = goals_.goal_id();
   s.status = static_cast<std::uint8_t>(goals_.status());
   s.text = goal_status_name(goals_.status());
