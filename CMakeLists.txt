@@ -11,6 +11,9 @@ endif()
 
 option(FAULTBENCH_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FAULTBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FAULTBENCH_BENCHMARKS "Build the Google Benchmarks of tests/bench" ON)
+option(FAULTBENCH_EXTERNAL_TESTS
+       "Build tools/ and register the tests whose subject is an outside tool (OWL API, Konclude)" ON)
 
 # Determinism: no fused multiply-add contraction, never fast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
@@ -18,7 +21,9 @@ if(FAULTBENCH_WERROR)
   add_compile_options(-Werror)
 endif()
 if(FAULTBENCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # -O1 with line tables only: a third of -O2 -g's compile time, and the reports still name
+  # each frame's file and line (docs/performance.md, the test run).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -38,7 +43,9 @@ add_subdirectory(ml)
 add_subdirectory(kb)
 add_subdirectory(diagnosis)
 add_subdirectory(app)
-add_subdirectory(tools)
+if(FAULTBENCH_EXTERNAL_TESTS)
+  add_subdirectory(tools)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

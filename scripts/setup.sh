@@ -4,10 +4,10 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential clang cmake ninja-build pkg-config clang-format clang-tidy
   libbullet-dev liburdfdom-dev libeigen3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libpng-dev libplplot-dev plplot-driver-cairo
   libsvm-dev

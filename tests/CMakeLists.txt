@@ -1,19 +1,31 @@
 include(GoogleTest)
 
-# faultbench_add_test(NAME SOURCES... LIBS ... [PREFIX p]): one GoogleTest executable registered
-# with ctest; PREFIX is put before each test's name (`ctest -R ml` selects the ML tier's).
+# Every test carries one label (tests/README.md): `unit` (one piece, inline inputs), `mission`
+# (simulates missions or reads recorded ones) or `external` (its subject is an outside tool:
+# the OWL API, Konclude). The Release pass runs all three, the sanitizer pass `unit` and
+# `mission`.
+#
+# faultbench_add_test(NAME SOURCES... LIBS ... [PREFIX p] [LABEL unit|mission]
+#                     [PROPERTIES ...]): one GoogleTest executable registered with ctest; PREFIX
+# is put before each test's name (`ctest -R ml` selects the ML tier's); LABEL is `unit` unless
+# given.
 function(faultbench_add_test name)
-  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX;LABEL" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
-  if(ARG_PROPERTIES)
-    gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60
-                         PROPERTIES ${ARG_PROPERTIES})
-  else()
-    gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60)
-  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${ARG_LABEL} ${ARG_PROPERTIES})
 endfunction()
+
+# The recorded missions that the mission tests share (tests/scenarios/CMakeLists.txt).
+set(FAULTBENCH_MISSIONS baseline_jackal weightedbaseline_jackal flatyre_jackal imuIntercept_jackal
+    lidarIntercept_jackal odomDrift_jackal unseenObstacle_jackal)
+set(FAULTBENCH_MISSION_SECONDS 150)
+set(FAULTBENCH_MISSIONS_DIR ${CMAKE_BINARY_DIR}/tests/missions)
 
 add_subdirectory(base)
 add_subdirectory(robots)
@@ -24,4 +36,7 @@ add_subdirectory(ml)
 add_subdirectory(kb)
 add_subdirectory(diagnosis)
 add_subdirectory(app)
-add_subdirectory(bench)
+add_subdirectory(golden)
+if(FAULTBENCH_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,7 +1,14 @@
 # The command line as a user meets it: each test runs the built faultbench binary
 # (tests/app/run_faultbench.h).
+# cli_test and model_cli_test run missions and campaigns through the binary; kb_query_cli_test
+# queries small ontologies.
 foreach(cli_test cli_test kb_query_cli_test model_cli_test)
-  faultbench_add_test(${cli_test} SOURCES ${cli_test}.cc LIBS nlohmann_json::nlohmann_json)
+  set(label mission)
+  if(cli_test STREQUAL kb_query_cli_test)
+    set(label unit)
+  endif()
+  faultbench_add_test(${cli_test} SOURCES ${cli_test}.cc LIBS nlohmann_json::nlohmann_json
+    LABEL ${label})
   target_include_directories(${cli_test} PRIVATE ${FAULTBENCH_ROOT})
   target_compile_definitions(${cli_test} PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
   add_dependencies(${cli_test} faultbench)

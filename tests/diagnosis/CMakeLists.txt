@@ -15,15 +15,17 @@ faultbench_add_test(diagnosis_glass_experiment_test SOURCES glass_experiment_tes
 
 # The OWL API (Debian's libowlapi-java) is what Protégé loads files with: when it and a JDK are
 # installed, check that Experiment One's files, and a trained Jackal model's, load with every
-# rule intact.
+# rule intact (`external` tests).
 find_program(FAULTBENCH_JAVAC javac)
-if(FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
+if(FAULTBENCH_EXTERNAL_TESTS AND FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
   add_test(NAME diagnosis.GlassFilesLoadInTheOwlApi
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_glass_files.sh $<TARGET_FILE:faultbench>
       ${FAULTBENCH_ROOT}/ml/data/glass.arff ${CMAKE_CURRENT_BINARY_DIR}/owlapi_check)
   add_test(NAME diagnosis.JackalModelFilesLoadInTheOwlApi
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_jackal_model.sh $<TARGET_FILE:faultbench>
       ${FAULTBENCH_ROOT}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/owlapi_jackal_check)
+  set_tests_properties(diagnosis.GlassFilesLoadInTheOwlApi diagnosis.JackalModelFilesLoadInTheOwlApi
+                       PROPERTIES LABELS external)
 endif()
 faultbench_add_test(diagnosis_nominal_envelope_test SOURCES nominal_envelope_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
@@ -32,14 +34,28 @@ faultbench_add_test(diagnosis_features_test SOURCES features_test.cc
 faultbench_add_test(diagnosis_dataset_test SOURCES dataset_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 
-# The baseline on the shipped scenarios' telemetry: seven 150 s missions, about 1 s each.
+# The baseline on the shipped scenarios' telemetry: the seven 150 s missions the fixture
+# scenario.RecordMission.<name> recorded (tests/scenarios/CMakeLists.txt).
 faultbench_add_test(diagnosis_ros_baseline_mission_test SOURCES ros_baseline_mission_test.cc
-  LIBS faultbench::diagnosis faultbench::scenarios PREFIX diagnosis.)
+  LIBS faultbench::diagnosis PREFIX diagnosis. LABEL mission
+  PROPERTIES FIXTURES_REQUIRED recorded_missions)
+target_compile_definitions(diagnosis_ros_baseline_mission_test PRIVATE
+  FAULTBENCH_MISSIONS_DIR="${FAULTBENCH_MISSIONS_DIR}")
 faultbench_add_test(diagnosis_model_directory_test SOURCES model_directory_test.cc
   LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PREFIX diagnosis.)
 faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+# The two-tier diagnoser's model, trained once per ctest run by `faultbench train` (a fixture).
+set(two_tier_model ${CMAKE_CURRENT_BINARY_DIR}/two_tier_model)
+add_test(NAME diagnosis.TwoTierTestModel
+         COMMAND faultbench train ${CMAKE_CURRENT_SOURCE_DIR}/two_tier_campaign.yaml
+                 --out ${two_tier_model} --quiet)
+set_tests_properties(diagnosis.TwoTierTestModel PROPERTIES
+  FIXTURES_SETUP two_tier_model LABELS mission TIMEOUT 900)
 faultbench_add_test(diagnosis_two_tier_diagnoser_test SOURCES two_tier_diagnoser_test.cc
-  LIBS faultbench::scenarios PREFIX diagnosis.)
+  LIBS faultbench::scenarios PREFIX diagnosis. LABEL mission
+  PROPERTIES FIXTURES_REQUIRED two_tier_model)
+target_compile_definitions(diagnosis_two_tier_diagnoser_test PRIVATE
+  FAULTBENCH_TWO_TIER_MODEL_DIR="${two_tier_model}")
 faultbench_add_test(diagnosis_route_reference_test SOURCES route_reference_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)

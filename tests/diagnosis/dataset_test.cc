@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "diagnosis/diagnosis_event.h"
 #include "ml/arff.h"
 #include "ml/csv.h"
@@ -19,7 +20,7 @@ namespace faultbench::diagnosis {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::int64_t kS = 1'000'000'000;
+constexpr std::int64_t kS = base::kNsPerSecond;
 
 // A run of n rows, one every 100 ms, whose labels follow the ground truth.
 LabelledRun run_of(const RunGroundTruth& truth, std::size_t n) {

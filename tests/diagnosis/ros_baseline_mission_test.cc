@@ -1,5 +1,6 @@
-// The stock-ROS baseline on the simulator's own telemetry: the shipped scenarios over 150 s
-// (the fault comes after lap 2, at about 36 s), each scored against its ground truth.
+// The stock-ROS baseline on the simulator's own telemetry: the shipped scenarios' missions as the
+// fixture scenario.RecordMission.<name> recorded them (150 s; the fault comes after lap 2, at
+// about 36 s), replayed and each scored against its ground truth.
 
 #include <gtest/gtest.h>
 
@@ -8,33 +9,32 @@
 
 #include "diagnosis/ros_baseline.h"
 #include "diagnosis/scoring.h"
-#include "scenarios/runner.h"
-#include "scenarios/scenario_loader.h"
+#include "diagnosis/telemetry_run.h"
+#include "robots/telemetry_csv_reader.h"
+#include "robots/topics.h"
 
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr double kDuration = 150.0;  // s: as the scenario regression tests
-
 RunScore run_baseline(const std::string& name) {
-  scenarios::ScenarioSpec spec =
-      scenarios::load_scenario(std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  spec.mission.duration = kDuration;
+  const std::string dir = std::string(FAULTBENCH_MISSIONS_DIR) + "/" + name;
+  // Every topic but the diagnostics and the simulator's truth: not the baseline's input.
+  std::set<std::string> inputs;
+  for (const robots::KnownTopic& k : robots::known_topics()) {
+    if (k.topic != robots::topics::kDiagnostics && k.topic != robots::topics::kGroundTruth) {
+      inputs.insert(k.topic);
+    }
+  }
   RosBaseline monitor;
   std::vector<DiagnosisEvent> events;
-  scenarios::RunOptions options;
-  options.observer = [&](const robots::TopicMessage& m) {
-    if (m.topic == "diagnostics" || m.topic == "ground_truth") return;  // not the baseline's input
+  replay_recorded_run(dir, inputs, [&](const robots::TopicMessage& m) {
     for (DiagnosisEvent& e : monitor.on_message(m)) events.push_back(std::move(e));
-  };
-  const scenarios::RunSummary summary = scenarios::run_scenario(spec, options);
-  for (DiagnosisEvent& e : monitor.advance_to(static_cast<std::int64_t>(kDuration * 1e9))) {
+  });
+  const RunGroundTruth recorded = read_ground_truth(dir);
+  for (DiagnosisEvent& e : monitor.advance_to(recorded.duration_ns)) {
     events.push_back(std::move(e));
   }
-  const bool faulty = !summary.faults.empty() && summary.faults[0].onset;
-  const GroundTruth truth =
-      case_ground_truth(name, faulty ? *summary.faults[0].onset : 0.0,
-                        faulty ? summary.faults[0].end : std::nullopt, 0.0, kDuration);
+  const GroundTruth truth = case_ground_truth(recorded);
   RunScore score = score_run(truth, RosBaseline::kDiagnoserName, events, {});
   std::cout << name << ": ticks " << events.size() << ", detected " << score.detected
             << ", latency " << score.latency_s << " s (confirmed " << score.confirmed_latency_s

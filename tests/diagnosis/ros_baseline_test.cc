@@ -1,4 +1,5 @@
 #include "diagnosis/ros_baseline.h"
+#include "base/sim_time.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace {
 using robots::DiagnosticStatus;
 using robots::TopicMessage;
 
-constexpr std::int64_t kS = 1'000'000'000;
+constexpr std::int64_t kS = base::kNsPerSecond;
 
 // One topic published every period_ns from start_ns up to and including end_ns.
 struct Source {
@@ -173,7 +174,7 @@ TEST(RosBaseline, RateChecksHonourTheTolerance) {
        {std::pair{40.0, DiagnosticStatus::kWarn}, std::pair{45.0, DiagnosticStatus::kOk},
         std::pair{55.0, DiagnosticStatus::kOk}, std::pair{62.5, DiagnosticStatus::kWarn}}) {
     std::vector<Source> sources = nominal_sources();
-    source(sources, "imu/data").period_ns = static_cast<std::int64_t>(1e9 / hz);
+    source(sources, "imu/data").period_ns = base::period_ns(hz);
     const MonitorRun r = run(sources);
     const DiagnosticStatus& s = status_named(at(r, 20), "jackal_node: imu/data topic status");
     EXPECT_EQ(s.level, level) << hz << " Hz: " << s.message;

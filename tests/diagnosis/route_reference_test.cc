@@ -6,11 +6,12 @@
 #include <numbers>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr std::int64_t kS = 1'000'000'000;
+constexpr std::int64_t kS = base::kNsPerSecond;
 
 TEST(RouteReference, ARecordJoinsItsCellOnlyOnceOlderThanTheDelay) {
   RouteReference route(

@@ -1,5 +1,6 @@
 // The online two-tier diagnoser (diagnosis/two_tier_diagnoser.h) on short runs of the shipped
-// scenarios, with a J48 trained in the test on other seeds: the right class after the onset
+// scenarios, with a J48 trained on other seeds (two_tier_campaign.yaml, by the ctest fixture
+// diagnosis.TwoTierTestModel): the right class after the onset
 // and Normal before (by majority, not exact ticks), the component, the action and an
 // explanation naming real rules; ml_only and kb_only alike; a recorded run replayed from its
 // CSVs gives the live run's events; broken telemetry is a symptom, not a crash; an
@@ -10,8 +11,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -22,8 +25,10 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/sim_time.h"
 #include "diagnosis/dataset.h"
 #include "diagnosis/fault_rules.h"
+#include "diagnosis/model_directory.h"
 #include "diagnosis/nominal_envelope.h"
 #include "diagnosis/telemetry_run.h"
 #include "kb/owl_rl_rules.h"
@@ -64,8 +69,8 @@ scenarios::DatasetRunOptions run_options(std::uint64_t seed) {
 }
 
 // The model: J48 on the training rows of the seven scenarios over four seeds, its rules and the
-// rows' nominal envelopes written as tree_rules.ttl and envelope_rules.ttl. Made once per process,
-// in a test body.
+// rows' nominal envelopes (tree_rules.ttl, envelope_rules.ttl), as the fixture
+// diagnosis.TwoTierTestModel trained it; dir is this process's scratch directory.
 struct Model {
   std::string dir;
   ModelBundle bundle;
@@ -78,21 +83,14 @@ const Model& model() {
     out.dir = ::testing::TempDir() + "/two_tier_" + std::to_string(::getpid());
     fs::remove_all(out.dir);
     fs::create_directories(out.dir);
-    std::vector<LabelledRun> runs;
-    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
-      auto sets = scenarios::build_reference_datasets(source("scenarios"), run_options(seed));
-      for (LabelledRun& r : sets.at(kKind)) runs.push_back(std::move(r));
+    if (!fs::exists(fs::path(FAULTBENCH_TWO_TIER_MODEL_DIR) / "manifest.json")) {
+      ADD_FAILURE() << FAULTBENCH_TWO_TIER_MODEL_DIR << " is missing: ctest trains it (the "
+                    << "fixture diagnosis.TwoTierTestModel), or run faultbench train "
+                    << "tests/diagnosis/two_tier_campaign.yaml --out "
+                    << FAULTBENCH_TWO_TIER_MODEL_DIR;
+      std::abort();
     }
-    auto tree = std::make_unique<ml::J48>();
-    const ml::Dataset train = group_runs(runs).train;
-    tree->train(train);
-    out.bundle.ontology_files =
-        write_learned_ontology(*tree, train, kKind, source("kb/ontologies"), out.dir);
-    out.bundle.feature_set = kKind;
-    out.bundle.fingerprint = feature_fingerprint(kKind, out.bundle.feature_params);
-    out.bundle.class_names = dataset_class_labels();
-    out.bundle.chosen_algorithm = "j48";
-    out.bundle.classifiers["j48"] = std::move(tree);
+    out.bundle = load_model_bundle(FAULTBENCH_TWO_TIER_MODEL_DIR);
     kb::Store store;
     for (const std::string& f : out.bundle.ontology_files) {
       kb::read_rdf_file(store, kb::Graph::kAsserted, f);
@@ -130,7 +128,7 @@ LiveRun diagnose_live(const scenarios::ScenarioSpec& spec, const std::string& di
   const scenarios::RunSummary summary = scenarios::run_scenario(spec, options);
   (void)summary;
   for (auto& [m, d] : diagnosers) {
-    for (DiagnosisEvent& e : d->advance_to(std::llround(spec.mission.duration * 1e9))) {
+    for (DiagnosisEvent& e : d->advance_to(base::nanoseconds(spec.mission.duration))) {
       out.events[m].push_back(std::move(e));
     }
     out.published[m] = d->take_published();
@@ -299,7 +297,7 @@ TEST(TwoTierDiagnoser, ARecordedRunReplayedFromItsCsvsGivesTheLiveEvents) {
                         [&](const robots::TopicMessage& msg) {
                           for (DiagnosisEvent& e : d.on_message(msg)) replayed.push_back(e);
                         });
-    for (DiagnosisEvent& e : d.advance_to(std::llround(kFlatyreDuration * 1e9))) {
+    for (DiagnosisEvent& e : d.advance_to(base::nanoseconds(kFlatyreDuration))) {
       replayed.push_back(e);
     }
     const auto& events = live.events.at(m);
@@ -482,7 +480,11 @@ TEST(TwoTierDiagnoser, TheTreeEvaluatedEdgeByEdgeClassifiesEachTickAsTheTree) {
   bundle.feature_set = kKind;
   bundle.fingerprint = model().bundle.fingerprint;
   bundle.ontology_files = model().bundle.ontology_files;
-  bundle.ontology_files.erase(bundle.ontology_files.begin() + 2);  // no expert rules
+  const auto expert = std::find_if(
+      bundle.ontology_files.begin(), bundle.ontology_files.end(),
+      [](const std::string& f) { return fs::path(f).filename() == "expert_rules.ttl"; });
+  ASSERT_NE(expert, bundle.ontology_files.end());
+  bundle.ontology_files.erase(expert);  // no expert rules
   const auto& tree = dynamic_cast<const ml::J48&>(*model().bundle.classifiers.at("j48"));
   std::map<std::string, std::string> class_of_rule;
   std::vector<std::string> lines = tree_rules_protege(tree, kKind);
@@ -509,7 +511,7 @@ TEST(TwoTierDiagnoser, TheTreeEvaluatedEdgeByEdgeClassifiesEachTickAsTheTree) {
   std::size_t compared = 0;
   for (const DiagnosisEvent& e : events) {
     const auto row = std::find_if(rows.rows.begin(), rows.rows.end(), [&](const FeatureRow& r) {
-      return std::llround(e.time * 1e9) == r.time_ns;
+      return base::nanoseconds(e.time) == r.time_ns;
     });
     ASSERT_NE(row, rows.rows.end()) << e.time;
     if (std::any_of(tested.begin(), tested.end(),

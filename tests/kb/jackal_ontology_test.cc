@@ -1,6 +1,6 @@
 // The Jackal ontology (kb/ontologies/jackal.ttl): it loads, declares everything it uses, names
 // the bench's topics exactly, and the project's reasoner draws from it what its models promise.
-// Its consistency is checked by Konclude (jackal_konclude_test.sh).
+// Its consistency is checked by Konclude (konclude/jackal_konclude_test.sh).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

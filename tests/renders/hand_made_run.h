@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/sim_time.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
@@ -68,7 +69,7 @@ inline void record_published_classes(robots::TelemetryRecorder& recorder,
     s.name = std::string(robots::kDiagnoserStatusPrefix).append("two_tier");
     s.values = {{"class", cls}};
     a.status.push_back(s);
-    recorder.record({topics::kDiagnostics, t * 1'000'000'000LL, a});
+    recorder.record({topics::kDiagnostics, base::nanoseconds(t), a});
   }
 }
 

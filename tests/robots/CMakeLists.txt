@@ -4,4 +4,4 @@ faultbench_add_test(robots_test
   LIBS faultbench::robots)
 # A simulated run recorded and read back: needs the runner.
 faultbench_add_test(robots_telemetry_roundtrip_test SOURCES telemetry_roundtrip_test.cc
-  LIBS faultbench::scenarios)
+  LIBS faultbench::scenarios LABEL mission)

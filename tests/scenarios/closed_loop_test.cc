@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/sim_time.h"
 #include "directory_files.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
@@ -75,7 +76,7 @@ ClosedLoopRun run_closed(const ScenarioSpec& spec, std::vector<std::pair<double,
   options.output_dir = output_dir;
   if (supervised) options.supervisor = &supervisor;
   options.observer = [&run](const robots::TopicMessage& m) {
-    const double t = static_cast<double>(m.time_ns) * 1e-9;
+    const double t = base::seconds(m.time_ns);
     if (m.topic == topics::kCmdDrive) {
       run.cmd_drive.push_back({t, std::get<robots::Drive>(m.message)});
     } else if (m.topic == topics::kMoveBaseStatus) {
@@ -92,7 +93,7 @@ ClosedLoopRun run_closed(const ScenarioSpec& spec, std::vector<std::pair<double,
     next_truth_ns += 20'000'000;
     const Eigen::Vector3d p = s.X_WB.translation();
     run.truth.push_back(
-        {static_cast<double>(s.time_ns) * 1e-9, p.x(), p.y(), std::hypot(s.v_WB.x(), s.v_WB.y())});
+        {base::seconds(s.time_ns), p.x(), p.y(), std::hypot(s.v_WB.x(), s.v_WB.y())});
   };
   run.summary = run_scenario(spec, options);
   run.supervisor_saw = supervisor.seen();

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 
+#include "base/sim_time.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
 #include "diagnosis/two_tier_diagnoser.h"
@@ -168,7 +169,7 @@ TEST_F(DiagnosisRegression, ARecordedRunDiagnosedOfflineGivesTheLiveEvents) {
   // The live diagnosis reached the recording: two_tier's arrays are on `diagnostics`, beside the
   // robot's own, each with the class of the live event of its tick.
   std::map<std::int64_t, const diagnosis::DiagnosisEvent*> live_by_time;
-  for (const auto& e : live.events[0]) live_by_time[std::llround(e.time * 1e9)] = &e;
+  for (const auto& e : live.events[0]) live_by_time[base::nanoseconds(e.time)] = &e;
   robots::TelemetryCsvReader reader(recorded, {robots::topics::kDiagnostics});
   std::size_t robot = 0, diagnoser = 0;
   while (auto m = reader.next()) {

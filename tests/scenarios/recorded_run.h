@@ -1,6 +1,7 @@
 #pragma once
-// Runs a shipped scenario in memory and keeps the telemetry and truth the regression tests
-// examine.
+// A shipped scenario's mission as the fixture scenario.RecordMission.<name> recorded it
+// (record_mission_main.cc): the telemetry, summary and truth the regression tests examine, read
+// back from its CSVs, run.json and truth.csv.
 
 #include <cstdint>
 #include <string>
@@ -9,6 +10,7 @@
 #include "robots/messages.h"
 #include "scenarios/runner.h"
 #include "sim/world.h"
+#include "tests/scenarios/truth_csv.h"
 
 namespace faultbench::scenarios {
 
@@ -26,13 +28,15 @@ struct RecordedRun {
   std::vector<Stamped<robots::GoalStatusArray>> status;
   std::vector<Stamped<robots::Imu>> imu;
   std::vector<double> imu_times, scan_times;
-  std::vector<Stamped<sim::TruthState>> truth;  // 10 Hz
+  std::vector<Stamped<sim::TruthState>> truth;  // 10 Hz, the fields of truth_csv.h
   // The first fault's onset (s); the test fails if it never came.
   double onset() const;
 };
 
-// Runs scenarios/<name>.yaml for `duration` simulated seconds, writing nothing to disk.
-RecordedRun run_recorded(const std::string& name, double duration);
+// The recorded mission of scenarios/<name>.yaml: FAULTBENCH_MISSION_SECONDS long, in
+// FAULTBENCH_MISSIONS_DIR/<name>. The summary holds what run.json keeps: laps, aborted goals,
+// arrivals, localisation errors and the fault schedule.
+RecordedRun read_recorded(const std::string& name);
 
 // Mean of f over the entries of v whose time lies in [t0, t1).
 template <class T, class F>

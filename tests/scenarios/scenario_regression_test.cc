@@ -1,6 +1,7 @@
 // One regression test per shipped scenario: the base cases complete their laps with bounded
 // localisation error, and each fault shows its physical signature after its onset and not
-// before. Runs are shortened to 150 s (the fault comes after two laps, at about 36 s).
+// before. Each reads its mission as the fixture scenario.RecordMission.<name> recorded it, once
+// per ctest run: 150 s (the fault comes after two laps, at about 36 s).
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@ namespace faultbench::scenarios {
 
 namespace {
 
-constexpr double kDuration = 150.0;  // s
+constexpr double kDuration = FAULTBENCH_MISSION_SECONDS;  // s, as recorded
 
 double abs_current(const robots::Feedback& f, int side) {
   return std::abs(f.drivers[side].current);
@@ -48,7 +49,7 @@ void expect_every_waypoint_reached(const RecordedRun& run) {
 }  // namespace
 
 TEST(BaselineScenario, CompletesItsLapsWithBoundedLocalisationError) {
-  const RecordedRun run = run_recorded("baseline_jackal", kDuration);
+  const RecordedRun run = read_recorded("baseline_jackal");
   // About 19 s a lap at move_base's 0.5 m/s.
   EXPECT_GE(run.summary.laps, 6);
   EXPECT_EQ(run.summary.goals_aborted, 0);
@@ -59,8 +60,8 @@ TEST(BaselineScenario, CompletesItsLapsWithBoundedLocalisationError) {
 }
 
 TEST(WeightedBaselineScenario, CompletesItsLapsAndDrawsMoreCurrent) {
-  const RecordedRun weighted = run_recorded("weightedbaseline_jackal", kDuration);
-  const RecordedRun baseline = run_recorded("baseline_jackal", kDuration);
+  const RecordedRun weighted = read_recorded("weightedbaseline_jackal");
+  const RecordedRun baseline = read_recorded("baseline_jackal");
   EXPECT_GE(weighted.summary.laps, 6);
   EXPECT_EQ(weighted.summary.goals_aborted, 0);
   expect_every_waypoint_reached(weighted);
@@ -76,7 +77,7 @@ TEST(WeightedBaselineScenario, CompletesItsLapsAndDrawsMoreCurrent) {
 }
 
 TEST(FlatyreScenario, RightWheelShrinksPullsAndDrawsMoreCurrentAfterOnset) {
-  const RecordedRun run = run_recorded("flatyre_jackal", kDuration);
+  const RecordedRun run = read_recorded("flatyre_jackal");
   const double onset = run.onset();
   const double flat = onset + 10.0;  // deflation_time
   for (const auto& s : run.truth) {
@@ -109,7 +110,7 @@ TEST(FlatyreScenario, RightWheelShrinksPullsAndDrawsMoreCurrentAfterOnset) {
 }
 
 TEST(ImuInterceptScenario, ImuFallsSilentAndTheEkfYawCovarianceGrows) {
-  const RecordedRun run = run_recorded("imuIntercept_jackal", kDuration);
+  const RecordedRun run = read_recorded("imuIntercept_jackal");
   const double onset = run.onset();
   const auto before = std::count_if(run.imu_times.begin(), run.imu_times.end(),
                                     [&](double t) { return t < onset; });
@@ -123,7 +124,7 @@ TEST(ImuInterceptScenario, ImuFallsSilentAndTheEkfYawCovarianceGrows) {
 }
 
 TEST(LidarInterceptScenario, ScansStopAndLocalisationErrorGrows) {
-  const RecordedRun run = run_recorded("lidarIntercept_jackal", kDuration);
+  const RecordedRun run = read_recorded("lidarIntercept_jackal");
   const double onset = run.onset();
   ASSERT_FALSE(run.scan_times.empty());
   EXPECT_LT(run.scan_times.back(), onset);
@@ -133,7 +134,7 @@ TEST(LidarInterceptScenario, ScansStopAndLocalisationErrorGrows) {
 }
 
 TEST(OdomDriftScenario, WheelOdometryDivergesFromGroundTruthAfterOnset) {
-  const RecordedRun run = run_recorded("odomDrift_jackal", kDuration);
+  const RecordedRun run = read_recorded("odomDrift_jackal");
   const double onset = run.onset();
   // The ratio of wheel-odometry speed to true speed, over the straight-line driving.
   const auto speed_ratio = [&](double t0, double t1) {
@@ -151,7 +152,7 @@ TEST(OdomDriftScenario, WheelOdometryDivergesFromGroundTruthAfterOnset) {
 }
 
 TEST(UnseenObstacleScenario, RobotStallsAtTheObstacleWithWheelsTurningAndGoalsAbort) {
-  const RecordedRun run = run_recorded("unseenObstacle_jackal", kDuration);
+  const RecordedRun run = read_recorded("unseenObstacle_jackal");
   const double onset = run.onset();
   ASSERT_FALSE(run.truth.empty());
   const auto& last = run.truth.back().msg;

@@ -1,4 +1,5 @@
 #include "scripted_supervisor.h"
+#include "base/sim_time.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,7 @@ void ScriptedSupervisor::on_message(const robots::TopicMessage& msg) {
 std::vector<robots::TopicMessage> ScriptedSupervisor::take_outputs() {
   std::vector<robots::TopicMessage> out;
   if (now_ns_ < next_publish_ns_) return out;
-  next_publish_ns_ += 1'000'000'000;
+  next_publish_ns_ += base::kNsPerSecond;
   robots::DiagnosticArray m;
   m.header = {static_cast<std::uint32_t>(published_++), now_ns_, ""};
   robots::DiagnosticStatus s;
@@ -33,7 +34,7 @@ std::vector<robots::TopicMessage> ScriptedSupervisor::take_outputs() {
 std::optional<diagnosis::Action> ScriptedSupervisor::take_action() {
   if (next_ >= script_.size()) return std::nullopt;
   const auto& [time, action] = script_[next_];
-  if (now_ns_ < std::llround(time * 1e9)) return std::nullopt;
+  if (now_ns_ < base::nanoseconds(time)) return std::nullopt;
   ++next_;
   last_action_ = diagnosis::action_name(action);
   return action;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/sim_time.h"
 #include "scenarios/supervisor.h"
 
 namespace faultbench::scenarios {
@@ -32,7 +33,7 @@ class ScriptedSupervisor : public Supervisor {
   std::vector<std::pair<double, diagnosis::Action>> script_;
   std::size_t next_ = 0;
   std::int64_t now_ns_ = 0;
-  std::int64_t next_publish_ns_ = 1'000'000'000;
+  std::int64_t next_publish_ns_ = base::kNsPerSecond;
   std::uint64_t published_ = 0;
   std::string last_action_ = "none";
   std::map<std::string, std::uint64_t> seen_;

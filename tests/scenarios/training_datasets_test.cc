@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "base/sim_time.h"
 #include "diagnosis/diagnosis_event.h"
 #include "ml/arff.h"
 #include "scenarios/scenario_loader.h"
@@ -87,7 +88,7 @@ TEST_F(TwoScenarios, LabelsSwitchAtTheFirstTickAtOrAfterTheRecordedOnset) {
   ASSERT_EQ(truth.faults.size(), 1u);
   ASSERT_TRUE(truth.faults[0].onset_ns);
   const std::int64_t onset = *truth.faults[0].onset_ns;
-  EXPECT_EQ(onset, std::llround(kOnset * 1e9));
+  EXPECT_EQ(onset, base::nanoseconds(kOnset));
   for (const LabelledRun& run : live.at("flatyre_jackal")) {
     // The first messages come after the first physics step: ticks 0.1, 0.2, ... 12 s.
     ASSERT_EQ(run.rows.size(), 120u);
@@ -229,12 +230,12 @@ TEST(IntermittentFault, LabelsOnlyItsOnPhasesLiveAndRecorded) {
   ASSERT_EQ(truth.faults.size(), 1u);
   EXPECT_EQ(truth.faults[0].onset_ns, 2'000'000'000);
   EXPECT_EQ(truth.faults[0].end_ns, 6'000'000'000);
-  EXPECT_EQ(truth.faults[0].on_ns, 1'000'000'000);
+  EXPECT_EQ(truth.faults[0].on_ns, base::kNsPerSecond);
   EXPECT_EQ(truth.faults[0].off_ns, 500'000'000);
   EXPECT_EQ(truth.faults[0].label, "AbNormalLidarIntercept");
   // On [2, 3) and [3.5, 4.5) and [5, 6): Normal elsewhere, after the end included.
   for (std::size_t r = 0; r < live.rows.size(); ++r) {
-    const double t = static_cast<double>(live.rows[r].time_ns) / 1e9;
+    const double t = base::seconds(live.rows[r].time_ns);
     const bool on = (t >= 2.0 - 1e-9 && t < 3.0 - 1e-9) || (t >= 3.5 - 1e-9 && t < 4.5 - 1e-9) ||
                     (t >= 5.0 - 1e-9 && t < 6.0 - 1e-9);
     EXPECT_EQ(live.labels[r], on ? "AbNormalLidarIntercept" : diagnosis::kNormal) << t;

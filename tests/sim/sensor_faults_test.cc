@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "base/sim_time.h"
 #include "robots/topics.h"
 #include "sim/world.h"
 
@@ -34,9 +35,9 @@ std::vector<std::pair<double, M>> collect(World& world, const char* topic, doubl
   std::vector<std::pair<double, M>> out;
   Inputs in;
   in.cmd_drive.drivers = {2.0f, 3.0f};  // a gentle curve, so the IMU sees motion
-  while (world.time_ns() < std::llround(seconds * 1e9)) {
+  while (world.time_ns() < base::nanoseconds(seconds)) {
     for (const auto& m : world.step(in).messages) {
-      if (m.topic == topic) out.emplace_back(m.time_ns * 1e-9, std::get<M>(m.message));
+      if (m.topic == topic) out.emplace_back(base::seconds(m.time_ns), std::get<M>(m.message));
     }
   }
   return out;
@@ -58,7 +59,7 @@ TEST(ImuLoss, FrozenModeRepeatsTheLastGoodValuesWithNewStamps) {
     }
     EXPECT_EQ(m.angular_velocity.z, last_good->angular_velocity.z);
     EXPECT_EQ(m.orientation.z, last_good->orientation.z);
-    EXPECT_EQ(m.header.stamp_ns, std::llround(t * 1e9));
+    EXPECT_EQ(m.header.stamp_ns, base::nanoseconds(t));
   }
 }
 
@@ -109,7 +110,7 @@ TEST(Faults, CombinedFaultsEachActOnTheirOwnTopic) {
   Inputs in;
   while (world.time_ns() < 2'000'000'000) {
     for (const auto& m : world.step(in).messages) {
-      const double t = m.time_ns * 1e-9;
+      const double t = base::seconds(m.time_ns);
       if (t > 0.5) ++after_imu_onset[m.topic];
       if (m.topic == robots::topics::kScan) {
         (t >= 1.0 && t < 1.5 ? scans_in_loss : scans_after_loss) += t >= 1.0;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "base/sim_time.h"
 #include "robots/topics.h"
 
 namespace faultbench::sim {
@@ -25,7 +26,7 @@ double yaw_of(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), 
 TruthState drive(World& world, double left, double right, double seconds) {
   Inputs in;
   in.cmd_drive.drivers = {static_cast<float>(left), static_cast<float>(right)};
-  const std::int64_t end = world.time_ns() + std::llround(seconds * 1e9);
+  const std::int64_t end = world.time_ns() + base::nanoseconds(seconds);
   while (world.time_ns() < end) world.step(in);
   return world.truth();
 }
@@ -33,7 +34,7 @@ TruthState drive(World& world, double left, double right, double seconds) {
 double mean_side_current(World& world, int side, double left, double right, double seconds) {
   Inputs in;
   in.cmd_drive.drivers = {static_cast<float>(left), static_cast<float>(right)};
-  const std::int64_t end = world.time_ns() + std::llround(seconds * 1e9);
+  const std::int64_t end = world.time_ns() + base::nanoseconds(seconds);
   double sum = 0.0;
   int n = 0;
   while (world.time_ns() < end) {
@@ -183,7 +184,7 @@ TEST(World, ConfiguredCloudRingsPublishAPointCloudWithEveryScan) {
   World world(spec);
   int scans = 0, clouds = 0;
   Inputs in;
-  while (world.time_ns() < 1'000'000'000) {
+  while (world.time_ns() < base::kNsPerSecond) {
     for (const auto& m : world.step(in).messages) {
       scans += m.topic == robots::topics::kScan;
       if (m.topic == robots::topics::kPoints) {
