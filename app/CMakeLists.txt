@@ -4,7 +4,8 @@ add_executable(faultbench
   train_command.cc campaign_command.cc diagnose_command.cc)
 target_include_directories(faultbench PRIVATE ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench
-  PRIVATE faultbench::scenarios faultbench::ml faultbench::kb faultbench::diagnosis faultbench::renders
+  PRIVATE faultbench::scenarios faultbench::ml faultbench::kb faultbench::diagnosis
+          faultbench::experiments faultbench::renders
           CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Where `faultbench kb scale` finds the Jackal ontology by default.
 target_compile_definitions(faultbench PRIVATE

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "base/error.h"
-#include "diagnosis/glass_experiment.h"
-#include "diagnosis/glass_ontology.h"
+#include "experiments/glass_experiment.h"
+#include "experiments/glass_ontology.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/swrl.h"
@@ -177,11 +177,11 @@ int check(const KbArguments& args) {
   return clashes.empty() ? 0 : kInconsistent;
 }
 
-void write_glass(const kb::Store& store, const diagnosis::GlassRun& run, const std::string& dir) {
+void write_glass(const kb::Store& store, const experiments::GlassRun& run, const std::string& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw base::InputError(dir + ": cannot create the directory: " + error.message());
-  const auto prefixes = diagnosis::glass_prefixes();
+  const auto prefixes = experiments::glass_prefixes();
   kb::write_rdf_file(store, kb::Graph::kAsserted, dir + "/glass.ttl", kb::RdfSyntax::kTurtle,
                      prefixes);
   kb::write_rdf_file(store, kb::Graph::kAsserted, dir + "/glass.owl", kb::RdfSyntax::kRdfXml,
@@ -197,9 +197,9 @@ void write_glass(const kb::Store& store, const diagnosis::GlassRun& run, const s
 int glass(const KbArguments& args) {
   const ml::Dataset data = ml::read_arff(args.data);
   kb::Store store;
-  const diagnosis::GlassRun run = diagnosis::classify_glass(data, store);
+  const experiments::GlassRun run = experiments::classify_glass(data, store);
   if (!args.out.empty()) write_glass(store, run, args.out);
-  const diagnosis::GlassSeconds& s = run.seconds;
+  const experiments::GlassSeconds& s = run.seconds;
   if (args.json) {
     const nlohmann::json out = {{"instances", run.instances},
                                 {"agreement", run.agreement},

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "diagnosis/kb_scale.h"
+#include "experiments/kb_scale.h"
 
 namespace faultbench::app {
 
 namespace {
 
 struct ScaleArguments {
-  diagnosis::KbScaleOptions options;
+  experiments::KbScaleOptions options;
   bool json = false;
 };
 
@@ -24,14 +24,14 @@ void print_header() {
               "triples", "materialise_s", "incremental_s", "B/triple");
 }
 
-void print_row(const diagnosis::KbScaleRow& row) {
+void print_row(const experiments::KbScaleRow& row) {
   std::printf("%10.3f %10.3f %8.3f %9.1fx %10zu %14.4f %16.6f %10.1f\n", row.target_mb,
               row.ontology_mb, row.raw_mb, row.ontology_mb / row.raw_mb, row.triples,
               row.materialise_seconds, row.incremental_sample_seconds, row.index_bytes_per_triple);
   std::fflush(stdout);
 }
 
-nlohmann::json to_json(const diagnosis::KbScaleRow& row) {
+nlohmann::json to_json(const experiments::KbScaleRow& row) {
   return {{"target_mb", row.target_mb},
           {"ontology_mb", row.ontology_mb},
           {"raw_mb", row.raw_mb},
@@ -47,7 +47,7 @@ int run_scale(const ScaleArguments& args) {
   if (!args.json) print_header();
   // Progress goes to stderr under --json, so stdout stays one JSON document.
   const auto rows =
-      diagnosis::run_kb_scale(args.options, [&args](const diagnosis::KbScaleRow& row) {
+      experiments::run_kb_scale(args.options, [&args](const experiments::KbScaleRow& row) {
         if (args.json) {
           std::fprintf(stderr, "kb scale: %.3f MB done (%.4f s to materialise)\n", row.ontology_mb,
                        row.materialise_seconds);

@@ -3,22 +3,13 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <system_error>
 
-#include "base/error.h"
-#include "diagnosis/fault_rules.h"
-#include "diagnosis/model_directory.h"
-#include "diagnosis/nominal_envelope.h"
-#include "ml/j48.h"
-#include "scenarios/campaign_training.h"
+#include "scenarios/campaign.h"
+#include "scenarios/model_training.h"
 
 namespace faultbench::app {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -29,8 +20,9 @@ struct TrainArguments {
   bool quiet = false;
 };
 
-scenarios::RunsProgress runs_printer(const std::string& what, bool quiet) {
-  if (quiet) return {};
+}  // namespace
+
+scenarios::RunsProgress runs_printer(const std::string& what) {
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   return [what, tty](std::size_t done, std::size_t total) {
     if (tty) {
@@ -41,51 +33,6 @@ scenarios::RunsProgress runs_printer(const std::string& what, bool quiet) {
     }
     std::fflush(stderr);
   };
-}
-
-// Removes a staging directory unless it was moved into place.
-struct ScratchDirectory {
-  fs::path path;
-  ~ScratchDirectory() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-}  // namespace
-
-void train_model_directory(const scenarios::CampaignSpec& campaign, const std::string& model_dir,
-                           int jobs, bool quiet) {
-  const ScratchDirectory scratch{fs::path(model_dir + ".training")};
-  std::error_code ec;
-  fs::remove_all(scratch.path, ec);
-  fs::create_directories(scratch.path / "ontology", ec);
-  if (ec)
-    throw base::InputError(scratch.path.string() + ": cannot create directory: " + ec.message());
-  scenarios::TrainingOutcome outcome = scenarios::train_campaign(
-      campaign, (scratch.path / "datasets").string(), jobs, runs_printer("train", quiet));
-  std::cout << "training      " << outcome.runs << " runs simulated in " << outcome.simulate_seconds
-            << " s wall; " << outcome.table2.size() << " models trained in "
-            << outcome.train_seconds << " s wall\n";
-  std::cout << scenarios::table2_text(outcome.table2);
-  // The rules learnt from the online feature set's training rows: the J48 tree's and the
-  // nominal envelopes', after the shipped ontology and expert rules.
-  const auto* tree = dynamic_cast<const ml::J48*>(outcome.bundle.classifiers.at("j48").get());
-  outcome.bundle.ontology_files = diagnosis::write_learned_ontology(
-      *tree, outcome.datasets.at(outcome.bundle.feature_set).train, outcome.bundle.feature_set,
-      FAULTBENCH_ONTOLOGY_DIR, (scratch.path / "ontology").string(), campaign.envelope_margin);
-  diagnosis::save_model_bundle(outcome.bundle, model_dir);
-  fs::rename(scratch.path / "datasets", fs::path(model_dir) / "datasets", ec);
-  if (ec)
-    throw base::InputError(model_dir +
-                           "/datasets: cannot move the data sets into place: " + ec.message());
-  std::cout << "tree rules    "
-            << diagnosis::tree_rules_protege(*tree, outcome.bundle.feature_set).size()
-            << " SWRL rules from the J48 tree (ontology/tree_rules.ttl), symptom rules from the "
-               "nominal envelopes (ontology/envelope_rules.ttl)\n";
-  std::cout << "model         " << model_dir << " (" << outcome.bundle.chosen_algorithm << " on "
-            << diagnosis::feature_set_name(outcome.bundle.feature_set) << " features, "
-            << outcome.bundle.fingerprint << ")\n";
 }
 
 Command add_train_command(CLI::App& app) {
@@ -102,8 +49,10 @@ Command add_train_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
   return {cmd, [args]() {
-            train_model_directory(scenarios::load_campaign(args->campaign), args->out, args->jobs,
-                                  args->quiet);
+            const scenarios::TrainedModel trained = scenarios::train_model_directory(
+                scenarios::load_campaign(args->campaign), args->out, FAULTBENCH_ONTOLOGY_DIR,
+                args->jobs, args->quiet ? scenarios::RunsProgress{} : runs_printer("train"));
+            std::cout << scenarios::trained_model_text(trained);
             return 0;
           }};
 }

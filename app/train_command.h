@@ -5,15 +5,14 @@
 #include <string>
 
 #include "app/command.h"
-#include "scenarios/campaign.h"
+#include "scenarios/campaign_training.h"
 
 namespace faultbench::app {
 
 Command add_train_command(CLI::App& app);
 
-// Trains the campaign into model_dir (datasets/ included) and prints Table 2 to stdout and the
-// progress to stderr. jobs > 0 overrides the campaign's. Shared with `faultbench campaign`.
-void train_model_directory(const scenarios::CampaignSpec& campaign, const std::string& model_dir,
-                           int jobs, bool quiet);
+// Progress lines "[what] runs N / M" on stderr, rewritten in place on a terminal. Shared with
+// `faultbench campaign`.
+scenarios::RunsProgress runs_printer(const std::string& what);
 
 }  // namespace faultbench::app

@@ -1,6 +1,6 @@
 # The diagnoser: telemetry -> features -> the learning tier -> the knowledge tier -> diagnosis
-# events, scored against the ground truth; and the experiments that couple the two tiers. It
-# reads telemetry as robots/ messages and knows nothing of the simulator.
+# events, scored against the ground truth, and the results of campaigns. It reads telemetry as
+# robots/ messages and knows nothing of the simulator.
 add_library(faultbench_diagnosis
   dataset.cc
   diagnoser.cc
@@ -8,20 +8,17 @@ add_library(faultbench_diagnosis
   diagnosis_event.cc
   fault_rules.cc
   features.cc
-  glass_experiment.cc
-  glass_ontology.cc
-  kb_scale.cc
   model_directory.cc
   nominal_envelope.cc
   results.cc
   results_database.cc
   route_reference.cc
-  ros_baseline.cc
-  ros_baseline_diagnoser.cc
+  internal/ros_baseline.cc
+  internal/ros_baseline_diagnoser.cc
   scoring.cc
   telemetry_run.cc
   tree_to_rules.cc
-  two_tier_diagnoser.cc
+  internal/two_tier_diagnoser.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)
 target_include_directories(faultbench_diagnosis PUBLIC ${FAULTBENCH_ROOT})

@@ -1,9 +1,13 @@
 #include "diagnosis/diagnosers.h"
 
-#include "diagnosis/ros_baseline_diagnoser.h"
-#include "diagnosis/two_tier_diagnoser.h"
+#include "diagnosis/internal/ros_baseline_diagnoser.h"
+#include "diagnosis/internal/two_tier_diagnoser.h"
 
 namespace faultbench::diagnosis {
+
+using internal::DiagnoserMode;
+using internal::RosBaselineDiagnoser;
+using internal::TwoTierDiagnoser;
 
 std::vector<std::unique_ptr<Diagnoser>> make_diagnosers(const ModelBundle& bundle) {
   std::vector<std::unique_ptr<Diagnoser>> out;

@@ -10,8 +10,8 @@ add_library(faultbench_kb
   internal/rule_text.cc
   internal/serd_io.cc
   internal/sparql_eval.cc
-  internal/triple_index.cc
-  owl_rl_rules.cc
+  triple_index.cc
+  internal/owl_rl_rules.cc
   rdf_io.cc
   reasoner.cc
   rule.cc

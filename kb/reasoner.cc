@@ -9,10 +9,14 @@
 #include "base/check.h"
 #include "kb/internal/atom_index.h"
 #include "kb/internal/join.h"
+#include "kb/internal/owl_rl_rules.h"
 #include "kb/internal/rule_plan.h"
-#include "kb/owl_rl_rules.h"
 
 namespace faultbench::kb {
+
+using internal::ListVocabulary;
+using internal::owl_rl_list_rules;
+using internal::owl_rl_rules;
 
 namespace {
 

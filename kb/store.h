@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "kb/dictionary.h"
-#include "kb/internal/triple_index.h"
 #include "kb/term.h"
 #include "kb/triple.h"
+#include "kb/triple_index.h"
 
 namespace faultbench::kb {
 
@@ -69,11 +69,11 @@ class Store {
   std::size_t index_bytes(Graph graph) const { return index(graph).memory_bytes(); }
 
  private:
-  internal::TripleIndex& index(Graph g) { return graphs_[static_cast<std::size_t>(g)]; }
-  const internal::TripleIndex& index(Graph g) const { return graphs_[static_cast<std::size_t>(g)]; }
+  TripleIndex& index(Graph g) { return graphs_[static_cast<std::size_t>(g)]; }
+  const TripleIndex& index(Graph g) const { return graphs_[static_cast<std::size_t>(g)]; }
 
   Dictionary dictionary_;
-  std::array<internal::TripleIndex, 3> graphs_;
+  std::array<TripleIndex, 3> graphs_;
 };
 
 }  // namespace faultbench::kb

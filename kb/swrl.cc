@@ -15,13 +15,14 @@
 
 namespace faultbench::kb {
 
-namespace {
-
 using internal::kOwlNs;
 using internal::kRdfNs;
 using internal::kRdfsNs;
 using internal::kSwrlbNs;
 using internal::kSwrlNs;
+
+namespace {
+
 
 // The built-ins SWRL can name, by local name in the swrlb namespace.
 const std::map<std::string, Builtin>& swrl_builtins() {

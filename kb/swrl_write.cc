@@ -13,6 +13,12 @@
 
 namespace faultbench::kb {
 
+using internal::BodyItem;
+using internal::kOwlNs;
+using internal::kRdfNs;
+using internal::kRdfsNs;
+using internal::kSwrlNs;
+
 namespace internal {
 
 std::vector<BodyItem> body_order(const DatalogRule& rule) {
@@ -60,11 +66,6 @@ std::vector<BodyItem> body_order(const DatalogRule& rule) {
 
 namespace {
 
-using internal::BodyItem;
-using internal::kOwlNs;
-using internal::kRdfNs;
-using internal::kRdfsNs;
-using internal::kSwrlNs;
 
 // Writes the rules of one call of write_swrl_rules.
 class RuleWriter {

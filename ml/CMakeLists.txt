@@ -9,12 +9,12 @@ add_library(faultbench_ml
   internal/c45.cc
   internal/model_io.cc
   internal/date_format.cc
-  internal/input_encoding.cc
+  input_encoding.cc
   internal/text.cc
   j48.cc
-  logistic.cc
+  internal/logistic.cc
   mlp.cc
-  naive_bayes.cc
+  internal/naive_bayes.cc
   svm.cc
 )
 add_library(faultbench::ml ALIAS faultbench_ml)

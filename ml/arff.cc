@@ -11,11 +11,12 @@
 
 namespace faultbench::ml {
 
-namespace {
-
 using internal::lower;
 using internal::Token;
 using internal::trim;
+
+namespace {
+
 
 [[noreturn]] void fail(const std::string& source, int line, const std::string& what) {
   throw base::InputError(source + ":" + std::to_string(line) + ": " + what);

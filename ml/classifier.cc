@@ -6,14 +6,17 @@
 #include "base/check.h"
 #include "base/error.h"
 #include "ml/arff.h"
+#include "ml/internal/logistic.h"
 #include "ml/internal/model_io.h"
+#include "ml/internal/naive_bayes.h"
 #include "ml/j48.h"
-#include "ml/logistic.h"
 #include "ml/mlp.h"
-#include "ml/naive_bayes.h"
 #include "ml/svm.h"
 
 namespace faultbench::ml {
+
+using internal::Logistic;
+using internal::NaiveBayes;
 
 namespace {
 constexpr const char* kMagic = "faultbench-ml-model";

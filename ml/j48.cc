@@ -11,9 +11,10 @@
 
 namespace faultbench::ml {
 
+using internal::C45Node;
+
 namespace {
 
-using internal::C45Node;
 
 // A weight as Java prints Math.rint(x * 100) / 100: "9.0", "1.33".
 std::string java_rounded(double x) {

@@ -8,6 +8,7 @@
 #include "base/check.h"
 #include "base/error.h"
 #include "base/random.h"
+#include "ml/internal/model_io.h"
 
 namespace faultbench::ml {
 
@@ -98,7 +99,7 @@ void Mlp::do_train(const Dataset& data) {
         "mlp: epochs >= 0, batch size >= 1, learning rate > 0 and momentum "
         ">= 0 are required");
   }
-  encoder_.fit(data, internal::Scaling::kSymmetric);
+  encoder_.fit(data, Scaling::kSymmetric);
   std::vector<int> y;
   std::vector<double> row_weights;
   const Eigen::MatrixXd x_all = encoder_.encode_all(data, &y, &row_weights);

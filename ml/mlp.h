@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "ml/classifier.h"
-#include "ml/internal/input_encoding.h"
+#include "ml/input_encoding.h"
 
 namespace faultbench::ml {
 
@@ -46,7 +46,7 @@ class Mlp : public Classifier {
                     std::vector<Eigen::VectorXd>* b) const;
 
   MlpOptions options_;
-  internal::InputEncoder encoder_;
+  InputEncoder encoder_;
   std::vector<Eigen::MatrixXd> weights_;  // [layer]: inputs x outputs
   std::vector<Eigen::RowVectorXd> biases_;
 };

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "base/check.h"
+#include "ml/internal/model_io.h"
 
 namespace faultbench::ml {
 
@@ -62,7 +63,7 @@ Svm::Svm(SvmOptions options) : options_(options) {}
 Svm::~Svm() = default;
 
 void Svm::do_train(const Dataset& data) {
-  encoder_.fit(data, internal::Scaling::kUnit);
+  encoder_.fit(data, Scaling::kUnit);
   std::vector<int> y;
   std::vector<double> weights;
   const Eigen::MatrixXd x = encoder_.encode_all(data, &y, &weights);

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "ml/classifier.h"
-#include "ml/internal/input_encoding.h"
+#include "ml/input_encoding.h"
 
 namespace faultbench::ml {
 
@@ -42,7 +42,7 @@ class Svm : public Classifier {
 
  private:
   SvmOptions options_;
-  internal::InputEncoder encoder_;
+  InputEncoder encoder_;
   std::unique_ptr<internal::SvmModelHandle> model_;
   std::size_t single_class_ = 0;  // the class when training saw only one
 };

@@ -1,16 +1,16 @@
 # Read-only consumers of recorded runs: plots (PLplot), off-screen renders (OSMesa) and reports.
 add_library(faultbench_renders
-  camera.cc
+  internal/camera.cc
   campaign_plots.cc
-  image.cc
-  offscreen_renderer.cc
-  plot.cc
+  internal/image.cc
+  internal/offscreen_renderer.cc
+  internal/plot.cc
   report_document.cc
   run_frames.cc
   run_plots.cc
   run_record.cc
   run_report.cc
-  run_scene.cc
+  internal/run_scene.cc
   run_video.cc
 )
 add_library(faultbench::renders ALIAS faultbench_renders)

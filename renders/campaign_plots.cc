@@ -6,9 +6,16 @@
 #include <limits>
 
 #include "base/error.h"
-#include "renders/plot.h"
+#include "renders/internal/plot.h"
 
 namespace faultbench::renders {
+
+using internal::Colour;
+using internal::MatrixPlotSpec;
+using internal::PlotSpec;
+using internal::Series;
+using internal::write_matrix_plot;
+using internal::write_plot;
 
 namespace {
 

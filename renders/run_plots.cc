@@ -6,12 +6,18 @@
 
 #include "base/error.h"
 #include "base/sim_time.h"
-#include "renders/plot.h"
+#include "renders/internal/plot.h"
 #include "renders/run_record.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 
 namespace faultbench::renders {
+
+using internal::Colour;
+using internal::Marker;
+using internal::PlotSpec;
+using internal::Series;
+using internal::write_plot;
 
 namespace {
 

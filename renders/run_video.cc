@@ -11,14 +11,22 @@
 #include <vector>
 
 #include "base/error.h"
-#include "renders/camera.h"
-#include "renders/offscreen_renderer.h"
+#include "renders/internal/camera.h"
+#include "renders/internal/offscreen_renderer.h"
+#include "renders/internal/run_scene.h"
 #include "renders/run_record.h"
-#include "renders/run_scene.h"
 
 extern char** environ;
 
 namespace faultbench::renders {
+
+using internal::Camera;
+using internal::OffscreenRenderer;
+using internal::plan_bounds;
+using internal::PlanBounds;
+using internal::run_scene_at;
+using internal::top_down_camera;
+using internal::write_png;
 
 namespace {
 

@@ -12,9 +12,11 @@
 
 #include "base/check.h"
 #include "base/error.h"
-#include "robots/message_fields.h"
+#include "robots/internal/message_fields.h"
 
 namespace faultbench::robots {
+
+using internal::visit_fields;
 
 namespace {
 

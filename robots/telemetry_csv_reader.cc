@@ -10,11 +10,13 @@
 #include <unordered_map>
 
 #include "base/error.h"
-#include "robots/message_fields.h"
+#include "robots/internal/message_fields.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
 
 namespace faultbench::robots {
+
+using internal::visit_fields;
 
 namespace {
 

@@ -10,10 +10,12 @@
 #include "base/error.h"
 #include "ml/classifier.h"
 #include "robots/config_node.h"
+#include "scenarios/internal/training_datasets.h"
 #include "scenarios/scenario_loader.h"
-#include "scenarios/training_datasets.h"
 
 namespace faultbench::scenarios {
+
+using internal::reference_scenarios;
 
 namespace {
 

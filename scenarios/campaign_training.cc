@@ -12,9 +12,12 @@
 #include <thread>
 
 #include "ml/classifier.h"
-#include "scenarios/training_datasets.h"
+#include "scenarios/internal/training_datasets.h"
 
 namespace faultbench::scenarios {
+
+using internal::DatasetRunOptions;
+using internal::labelled_live_run;
 
 namespace {
 

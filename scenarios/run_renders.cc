@@ -8,9 +8,11 @@
 #include "renders/run_plots.h"
 #include "renders/run_report.h"
 #include "renders/run_video.h"
-#include "scenarios/output_directory.h"
+#include "scenarios/internal/output_directory.h"
 
 namespace faultbench::scenarios {
+
+using internal::write_whole_directory;
 
 namespace {
 

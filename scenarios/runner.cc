@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -14,13 +15,17 @@
 #include "robots/telemetry_bus.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
-#include "scenarios/known_map.h"
-#include "scenarios/mission_actions.h"
-#include "scenarios/output_directory.h"
+#include "scenarios/internal/known_map.h"
+#include "scenarios/internal/mission_actions.h"
+#include "scenarios/internal/output_directory.h"
 #include "sim/nav/navigation_stack.h"
 #include "sim/world.h"
 
 namespace faultbench::scenarios {
+
+using internal::known_map;
+using internal::mission_command;
+using internal::OutputDirectory;
 
 namespace {
 
@@ -65,9 +70,9 @@ class ActionTracker {
       open_ = applied_++;
       still_since_.reset();
     }
-    if (open_) {
+    if (open_ != kNoSpan) {
       if (has_last_)
-        records_[*open_].distance_after += std::hypot(p.x() - last_.x(), p.y() - last_.y());
+        records_[open_].distance_after += std::hypot(p.x() - last_.x(), p.y() - last_.y());
       const double speed = std::hypot(truth.v_WB.x(), truth.v_WB.y());
       if (speed >= kRestSpeed) {
         still_since_.reset();
@@ -84,21 +89,23 @@ class ActionTracker {
 
  private:
   void close(const Eigen::Vector3d& p) {
-    if (!open_) return;
-    ActionRecord& r = records_[*open_];
+    if (open_ == kNoSpan) return;
+    ActionRecord& r = records_[open_];
     r.stopped_at = still_since_;
     if (r.command == sim::nav::mission_command_name(sim::nav::MissionCommandKind::kGoTo)) {
-      const sim::nav::Pose2& target = targets_[*open_];
+      const sim::nav::Pose2& target = targets_[open_];
       r.distance_to_target = std::hypot(p.x() - target.x, p.y() - target.y);
     }
-    open_.reset();
+    open_ = kNoSpan;
   }
 
   const sim::nav::NavigationStack& navigation_;
   std::vector<ActionRecord>& records_;
   std::vector<sim::nav::Pose2>& targets_;
   std::size_t applied_ = 0;
-  std::optional<std::size_t> open_;
+  // The action whose span is open (GCC 12 misreads an optional here as uninitialised).
+  static constexpr std::size_t kNoSpan = SIZE_MAX;
+  std::size_t open_ = kNoSpan;
   std::optional<double> still_since_;
   Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
   bool has_last_ = false;
@@ -241,6 +248,64 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
   return j;
 }
 
+// Localisation error samples (m): the whole run, and before and after the first fault acts.
+struct LocalisationErrors {
+  ErrorStats all, before, after;
+
+  void add(const sim::nav::Pose2& estimate, const sim::World& world, std::int64_t now_ns) {
+    const Eigen::Vector3d truth = world.truth().X_WB.translation();
+    const double e = std::hypot(estimate.x - truth.x(), estimate.y - truth.y());
+    all.add(e);
+    bool any_fault = false;
+    for (const auto& f : world.faults()) any_fault |= f.onset_ns() && now_ns >= *f.onset_ns();
+    (any_fault ? after : before).add(e);
+  }
+};
+
+// The laps, arrivals and aborted goals of the goal manager's events.
+void summarise_goals(const sim::nav::GoalManager& goals, const MissionSpec& mission,
+                     RunSummary& summary) {
+  summary.laps = goals.laps_completed();
+  int lap = 1;
+  for (const sim::nav::GoalEvent& e : goals.events()) {
+    if (e.status == sim::nav::GoalStatus::kAborted) {
+      ++summary.goals_aborted;
+      continue;
+    }
+    // The emergency goal is off the route: neither an arrival nor a lap.
+    if (e.waypoint_index == sim::nav::GoalManager::kOffRoute) continue;
+    if (e.status != sim::nav::GoalStatus::kSucceeded) continue;
+    summary.arrivals.push_back({mission.waypoints[e.waypoint_index].name, lap, e.stamp});
+    if (e.waypoint_index == 0) ++lap;
+  }
+}
+
+// The ground truth of each scheduled fault.
+std::vector<FaultRecord> fault_records(const std::vector<sim::ScheduledFault>& faults) {
+  std::vector<FaultRecord> out;
+  for (const sim::ScheduledFault& f : faults) {
+    FaultRecord r;
+    r.type = sim::fault_type_name(f.spec().type);
+    r.label = std::string("AbNormal") + sim::fault_label(f.spec().type);
+    if (f.effect_onset_ns()) r.onset = seconds(*f.effect_onset_ns());
+    if (f.onset_ns()) r.injected = seconds(*f.onset_ns());
+    if (f.end_ns()) r.end = seconds(*f.end_ns());
+    out.push_back(r);
+  }
+  return out;
+}
+
+// Closes the telemetry, writes run.json and moves the staged directory into place.
+void commit_outputs(OutputDirectory& output, std::optional<robots::TelemetryRecorder>& recorder,
+                    const nlohmann::json& run) {
+  if (recorder) recorder->close();
+  std::ofstream json(output.staging_path() + "/run.json");
+  json << run.dump(2) << '\n';
+  json.close();
+  if (!json) throw base::InputError(output.staging_path() + "/run.json: write failed");
+  output.commit();
+}
+
 }  // namespace
 
 RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
@@ -248,6 +313,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   std::optional<OutputDirectory> output;
   if (!options.output_dir.empty()) output.emplace(options.output_dir);
 
+  // The world and the robot's software.
   sim::World world(spec.world);
   const sim::nav::KnownMap map = known_map(spec.world.arena);
   std::vector<sim::nav::Pose2> waypoints;
@@ -256,6 +322,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   sim::nav::NavigationStack navigation(spec.navigation, map, waypoints, X_MB0, planar(world.X_BL()),
                                        base::Rng(spec.world.seed).child("planner").next_u64());
 
+  // The bus and what listens to it: the recorder, the counts, the observer, the supervisor.
   robots::TelemetryBus bus;
   std::optional<robots::TelemetryRecorder> recorder;
   if (output && spec.outputs.telemetry) {
@@ -278,7 +345,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   ActionTracker tracker(navigation, summary.actions, action_targets);
   summary.scenario = spec.name;
   summary.seed = spec.world.seed;
-  ErrorStats all, before, after;
+  LocalisationErrors errors;
   const std::int64_t end_ns = base::nanoseconds(spec.mission.duration);
   const std::int64_t progress_period_ns = base::nanoseconds(1.0);
   std::int64_t next_progress_ns = progress_period_ns;
@@ -295,6 +362,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   };
   trigger_lap_faults();
 
+  // The loop: one physics step, its messages, the navigation's tick, the supervisor.
   while (world.time_ns() < end_ns) {
     sim::StepRecord record = world.step(inputs);
     derived.clear();
@@ -305,6 +373,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     navigation.tick(record.time_ns, derived);
     for (const robots::TopicMessage& m : derived) bus.publish(m);
     if (supervisor) {
+      // Its outputs go on the bus; its action to the navigation, at the next controller tick.
       for (const robots::TopicMessage& m : supervisor->take_outputs()) {
         FB_CHECK(m.topic != robots::topics::kGroundTruth && m.time_ns <= record.time_ns);
         bus.publish(m);
@@ -324,16 +393,8 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     inputs.cmd_drive = navigation.cmd_drive();
     trigger_lap_faults();
     if (options.truth_observer) options.truth_observer(world.truth());
-
     if (record.time_ns >= next_error_ns) {
-      const sim::nav::Pose2 estimate = navigation.X_MB();
-      const Eigen::Vector3d truth = world.truth().X_WB.translation();
-      const double e = std::hypot(estimate.x - truth.x(), estimate.y - truth.y());
-      all.add(e);
-      bool any_fault = false;
-      for (const auto& f : world.faults())
-        any_fault |= f.onset_ns() && record.time_ns >= *f.onset_ns();
-      (any_fault ? after : before).add(e);
+      errors.add(navigation.X_MB(), world, record.time_ns);
       next_error_ns += kLocalisationSamplePeriodNs;
     }
     if (options.progress && record.time_ns >= next_progress_ns) {
@@ -342,44 +403,22 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     }
   }
 
+  // The summary.
   tracker.finish();
   find_arrivals(navigation.goals().events(), summary.actions);
   summary.simulated_seconds = seconds(world.time_ns());
-  summary.laps = navigation.goals().laps_completed();
-  int lap = 1;
-  for (const sim::nav::GoalEvent& e : navigation.goals().events()) {
-    if (e.status == sim::nav::GoalStatus::kAborted) {
-      ++summary.goals_aborted;
-      continue;
-    }
-    // The emergency goal is off the route: neither an arrival nor a lap.
-    if (e.waypoint_index == sim::nav::GoalManager::kOffRoute) continue;
-    if (e.status != sim::nav::GoalStatus::kSucceeded) continue;
-    summary.arrivals.push_back({spec.mission.waypoints[e.waypoint_index].name, lap, e.stamp});
-    if (e.waypoint_index == 0) ++lap;
-  }
-  summary.localisation_error_mean = all.mean();
-  summary.localisation_error_max = all.max;
-  summary.localisation_error_mean_before_fault = before.mean();
-  summary.localisation_error_mean_after_fault = after.mean();
-  for (const sim::ScheduledFault& f : world.faults()) {
-    FaultRecord r;
-    r.type = sim::fault_type_name(f.spec().type);
-    r.label = std::string("AbNormal") + sim::fault_label(f.spec().type);
-    if (f.effect_onset_ns()) r.onset = seconds(*f.effect_onset_ns());
-    if (f.onset_ns()) r.injected = seconds(*f.onset_ns());
-    if (f.end_ns()) r.end = seconds(*f.end_ns());
-    summary.faults.push_back(r);
-  }
+  summarise_goals(navigation.goals(), spec.mission, summary);
+  summary.localisation_error_mean = errors.all.mean();
+  summary.localisation_error_max = errors.all.max;
+  summary.localisation_error_mean_before_fault = errors.before.mean();
+  summary.localisation_error_mean_after_fault = errors.after.mean();
+  summary.faults = fault_records(world.faults());
   summary.message_counts = counts;
 
+  // The outputs.
   if (output) {
-    if (recorder) recorder->close();
-    std::ofstream json(output->staging_path() + "/run.json");
-    json << run_json(spec, summary, world.faults(), supervisor != nullptr).dump(2) << '\n';
-    json.close();
-    if (!json) throw base::InputError(output->staging_path() + "/run.json: write failed");
-    output->commit();
+    commit_outputs(*output, recorder,
+                   run_json(spec, summary, world.faults(), supervisor != nullptr));
     summary.output_dir = options.output_dir;
   }
   summary.wall_seconds =

@@ -10,9 +10,11 @@
 #include "base/error.h"
 #include "base/sha256.h"
 #include "robots/config_node.h"
-#include "scenarios/navigation_loader.h"
+#include "scenarios/internal/navigation_loader.h"
 
 namespace faultbench::scenarios {
+
+using internal::read_navigation;
 
 namespace {
 

@@ -8,14 +8,21 @@
 #include "base/error.h"
 #include "base/sim_time.h"
 #include "robots/topics.h"
-#include "sim/encoder_model.h"
-#include "sim/imu_model.h"
 #include "sim/internal/bullet_scene.h"
+#include "sim/internal/encoder_model.h"
+#include "sim/internal/imu_model.h"
+#include "sim/internal/lidar_model.h"
+#include "sim/internal/power_model.h"
 #include "sim/internal/scene_ray_caster.h"
-#include "sim/lidar_model.h"
-#include "sim/power_model.h"
 
 namespace faultbench::sim {
+
+using internal::EncoderModel;
+using internal::ImuModel;
+using internal::ImuTruth;
+using internal::LidarModel;
+using internal::PowerModel;
+using internal::SidePair;
 
 namespace {
 

@@ -20,11 +20,11 @@ namespace faultbench::sim {
 
 namespace internal {
 class BulletScene;
-}
 class EncoderModel;
 class ImuModel;
 class LidarModel;
 class PowerModel;
+}  // namespace internal
 
 // What the robot's software commands for a step: jackal_msgs/Drive (MODE_VELOCITY, rad/s).
 struct Inputs {
@@ -90,10 +90,10 @@ class World {
   std::int64_t time_ns_ = 0;
   std::int64_t dt_ns_ = 0;
   std::unique_ptr<internal::BulletScene> scene_;
-  std::unique_ptr<EncoderModel> encoders_;
-  std::unique_ptr<ImuModel> imu_;
-  std::unique_ptr<LidarModel> lidar_;
-  std::unique_ptr<PowerModel> power_;
+  std::unique_ptr<internal::EncoderModel> encoders_;
+  std::unique_ptr<internal::ImuModel> imu_;
+  std::unique_ptr<internal::LidarModel> lidar_;
+  std::unique_ptr<internal::PowerModel> power_;
   std::array<DriveModel, 2> drives_;
   std::vector<ScheduledFault> faults_;
   std::vector<std::optional<std::size_t>> obstacle_box_;  // per fault: its dropped box

@@ -8,8 +8,8 @@
 
 #include "kb/internal/builtins.h"
 #include "kb/internal/rule_plan.h"
-#include "kb/internal/triple_index.h"
 #include "kb/store.h"
+#include "kb/triple_index.h"
 
 namespace faultbench::kb::internal {
 

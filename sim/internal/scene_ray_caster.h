@@ -3,7 +3,7 @@
 // world. World's sensors and the benchmarks use this one class, so both measure the same path.
 
 #include "sim/internal/bullet_scene.h"
-#include "sim/lidar_model.h"
+#include "sim/internal/lidar_model.h"
 
 namespace faultbench::sim::internal {
 

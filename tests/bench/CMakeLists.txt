@@ -28,7 +28,7 @@ target_compile_definitions(faultbench_bench_kb PRIVATE FAULTBENCH_SOURCE_DIR="${
 # Turtle, materialised; one more telemetry row reasoned on incrementally.
 add_executable(faultbench_bench_kb_scale kb_scale_bench.cc)
 target_link_libraries(faultbench_bench_kb_scale
-  PRIVATE faultbench::diagnosis benchmark::benchmark benchmark::benchmark_main)
+  PRIVATE faultbench::experiments benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_kb_scale PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
 
 # Diagnosis-tier input: features per tick for each feature set, and reading a recorded run back.

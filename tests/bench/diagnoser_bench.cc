@@ -22,11 +22,11 @@
 
 #include "diagnosis/dataset.h"
 #include "diagnosis/fault_rules.h"
+#include "diagnosis/internal/two_tier_diagnoser.h"
 #include "diagnosis/nominal_envelope.h"
-#include "diagnosis/two_tier_diagnoser.h"
 #include "ml/j48.h"
+#include "scenarios/internal/training_datasets.h"
 #include "scenarios/scenario_loader.h"
-#include "scenarios/training_datasets.h"
 
 namespace faultbench {
 namespace {
@@ -58,12 +58,12 @@ Fixture make_fixture(ModelSize size) {
   const std::vector<double> onsets = campaign ? std::vector<double>{15.0, 30.0} : std::vector{6.0};
   for (std::uint64_t seed : {1u, 2u}) {
     for (double onset : onsets) {
-      scenarios::DatasetRunOptions options;
+      scenarios::internal::DatasetRunOptions options;
       options.seed = seed;
       options.duration = campaign ? 60.0 : 16.0;
       options.onset_time = onset;
       options.kinds = {kKind};
-      auto sets = scenarios::build_reference_datasets(source("scenarios"), options);
+      auto sets = scenarios::internal::build_reference_datasets(source("scenarios"), options);
       for (auto& r : sets.at(kKind)) runs.push_back(std::move(r));
     }
   }
@@ -78,11 +78,11 @@ Fixture make_fixture(ModelSize size) {
     out.bundle.fingerprint = diagnosis::feature_fingerprint(kKind, out.bundle.feature_params);
     out.bundle.class_names = diagnosis::dataset_class_labels();
     out.bundle.classifiers["j48"] = std::move(tree);
-    scenarios::DatasetRunOptions options;
+    scenarios::internal::DatasetRunOptions options;
     options.seed = 7;
     options.duration = 60.0;
     options.onset_time = 20.0;
-    const auto spec = scenarios::with_options(
+    const auto spec = scenarios::internal::with_options(
         scenarios::load_scenario(source("scenarios/flatyre_jackal.yaml")), options);
     scenarios::RunOptions run;
     run.observer = [&](const robots::TopicMessage& m) { out.messages.push_back(m); };
@@ -107,13 +107,14 @@ double thread_cpu_seconds() {
   return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
 }
 
-void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode, ModelSize size) {
+void diagnoser_tick(benchmark::State& state, diagnosis::internal::DiagnoserMode mode,
+                    ModelSize size) {
   const Fixture& f = fixture(size);
   std::vector<double> all, cpu;
   double inferred = 0.0, live = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
-    diagnosis::TwoTierDiagnoser d(f.bundle, mode);
+    diagnosis::internal::TwoTierDiagnoser d(f.bundle, mode);
     state.ResumeTiming();
     for (const robots::TopicMessage& m : f.messages) {
       const double before = thread_cpu_seconds();
@@ -144,21 +145,24 @@ void diagnoser_tick(benchmark::State& state, diagnosis::DiagnoserMode mode, Mode
   state.counters["tick_max_ms"] = all.back() * 1e3;
 }
 
-BENCHMARK_CAPTURE(diagnoser_tick, two_tier, diagnosis::DiagnoserMode::kTwoTier, ModelSize::kSmall)
+BENCHMARK_CAPTURE(diagnoser_tick, two_tier, diagnosis::internal::DiagnoserMode::kTwoTier,
+                  ModelSize::kSmall)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
-BENCHMARK_CAPTURE(diagnoser_tick, kb_only, diagnosis::DiagnoserMode::kKbOnly, ModelSize::kSmall)
+BENCHMARK_CAPTURE(diagnoser_tick, kb_only, diagnosis::internal::DiagnoserMode::kKbOnly,
+                  ModelSize::kSmall)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
-BENCHMARK_CAPTURE(diagnoser_tick, ml_only, diagnosis::DiagnoserMode::kMlOnly, ModelSize::kSmall)
+BENCHMARK_CAPTURE(diagnoser_tick, ml_only, diagnosis::internal::DiagnoserMode::kMlOnly,
+                  ModelSize::kSmall)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
-BENCHMARK_CAPTURE(diagnoser_tick, two_tier_campaign_model, diagnosis::DiagnoserMode::kTwoTier,
-                  ModelSize::kCampaign)
+BENCHMARK_CAPTURE(diagnoser_tick, two_tier_campaign_model,
+                  diagnosis::internal::DiagnoserMode::kTwoTier, ModelSize::kCampaign)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
-BENCHMARK_CAPTURE(diagnoser_tick, kb_only_campaign_model, diagnosis::DiagnoserMode::kKbOnly,
-                  ModelSize::kCampaign)
+BENCHMARK_CAPTURE(diagnoser_tick, kb_only_campaign_model,
+                  diagnosis::internal::DiagnoserMode::kKbOnly, ModelSize::kCampaign)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(5);
 

@@ -6,18 +6,18 @@
 
 #include <string>
 
-#include "diagnosis/kb_scale.h"
+#include "experiments/kb_scale.h"
 
 namespace {
 
 void BM_KbScaleMaterialise(benchmark::State& state) {
-  faultbench::diagnosis::KbScaleOptions options;
+  faultbench::experiments::KbScaleOptions options;
   options.sizes_mb = {static_cast<double>(state.range(0)) / 1000.0};
   options.ontology_path = std::string(FAULTBENCH_SOURCE_DIR) + "/kb/ontologies/jackal.ttl";
   options.timed_samples = 25;
-  faultbench::diagnosis::KbScaleRow row;
+  faultbench::experiments::KbScaleRow row;
   for (auto _ : state) {
-    row = faultbench::diagnosis::run_kb_scale(options).front();
+    row = faultbench::experiments::run_kb_scale(options).front();
     state.SetIterationTime(row.materialise_seconds);
   }
   state.counters["ontology_mb"] = row.ontology_mb;

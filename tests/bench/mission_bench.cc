@@ -18,8 +18,8 @@
 #include "scenarios/scenario_loader.h"
 #include "sim/drive_model.h"
 #include "sim/internal/bullet_scene.h"
+#include "sim/internal/lidar_model.h"
 #include "sim/internal/scene_ray_caster.h"
-#include "sim/lidar_model.h"
 
 namespace faultbench {
 namespace {
@@ -108,7 +108,7 @@ void BM_LidarScan(benchmark::State& state) {
   const sim::WorldSpec& spec = baseline().world;
   const sim::internal::BulletScene scene(spec);
   const sim::internal::SceneRayCaster caster(scene);
-  sim::LidarModel lidar(spec.params.lidar, base::Rng(spec.seed).child("lidar"));
+  sim::internal::LidarModel lidar(spec.params.lidar, base::Rng(spec.seed).child("lidar"));
   const Eigen::Isometry3d X_WL = scene.base().X_WB * spec.robot.X_RootL(spec.params.lidar.frame);
   for (auto _ : state) {
     robots::LaserScan scan = lidar.scan(X_WL, caster);

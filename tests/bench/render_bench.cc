@@ -6,10 +6,10 @@
 
 #include <filesystem>
 
-#include "renders/camera.h"
-#include "renders/offscreen_renderer.h"
+#include "renders/internal/camera.h"
+#include "renders/internal/offscreen_renderer.h"
+#include "renders/internal/run_scene.h"
 #include "renders/run_record.h"
-#include "renders/run_scene.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 
@@ -23,7 +23,7 @@ constexpr int kWidth = 1280, kHeight = 720;
 struct Fixture {
   renders::RunRecord run;
   robots::RobotModel robot;
-  renders::Scene scene;
+  renders::internal::Scene scene;
 };
 
 const Fixture& fixture() {
@@ -37,7 +37,7 @@ const Fixture& fixture() {
     options.output_dir = dir.string();
     scenarios::run_scenario(spec, options);
     Fixture out{renders::read_run_record(dir.string()), spec.world.robot, {}};
-    out.scene = renders::run_scene_at(out.run, out.robot, out.run.truth.back().time_s);
+    out.scene = renders::internal::run_scene_at(out.run, out.robot, out.run.truth.back().time_s);
     fs::remove_all(dir);
     return out;
   }();
@@ -46,18 +46,19 @@ const Fixture& fixture() {
 
 void BM_RenderTopDown(benchmark::State& state) {
   const Fixture& f = fixture();
-  renders::OffscreenRenderer renderer(kWidth, kHeight);
-  const renders::PlanBounds b = renders::plan_bounds(f.run);
-  const renders::Camera camera =
-      renders::top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, kWidth, kHeight);
+  renders::internal::OffscreenRenderer renderer(kWidth, kHeight);
+  const renders::internal::PlanBounds b = renders::internal::plan_bounds(f.run);
+  const renders::internal::Camera camera =
+      renders::internal::top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, kWidth, kHeight);
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(f.scene, camera));
 }
 BENCHMARK(BM_RenderTopDown)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderChase(benchmark::State& state) {
   const Fixture& f = fixture();
-  renders::OffscreenRenderer renderer(kWidth, kHeight);
-  const renders::Camera camera = renders::chase_camera(f.run.truth.back().X_WB, kWidth, kHeight);
+  renders::internal::OffscreenRenderer renderer(kWidth, kHeight);
+  const renders::internal::Camera camera =
+      renders::internal::chase_camera(f.run.truth.back().X_WB, kWidth, kHeight);
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(f.scene, camera));
 }
 BENCHMARK(BM_RenderChase)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -66,19 +67,21 @@ BENCHMARK(BM_RenderChase)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_SceneOfRun(benchmark::State& state) {
   const Fixture& f = fixture();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(renders::run_scene_at(f.run, f.robot, f.run.truth.back().time_s));
+    benchmark::DoNotOptimize(
+        renders::internal::run_scene_at(f.run, f.robot, f.run.truth.back().time_s));
   }
 }
 BENCHMARK(BM_SceneOfRun)->Unit(benchmark::kMillisecond);
 
 void BM_WritePng(benchmark::State& state) {
   const Fixture& f = fixture();
-  renders::OffscreenRenderer renderer(kWidth, kHeight);
-  const renders::PlanBounds b = renders::plan_bounds(f.run);
-  const renders::Image image = renderer.render(
-      f.scene, renders::top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, kWidth, kHeight));
+  renders::internal::OffscreenRenderer renderer(kWidth, kHeight);
+  const renders::internal::PlanBounds b = renders::internal::plan_bounds(f.run);
+  const renders::internal::Image image = renderer.render(
+      f.scene,
+      renders::internal::top_down_camera(b.x_min, b.x_max, b.y_min, b.y_max, kWidth, kHeight));
   const std::string path = (fs::temp_directory_path() / "render_bench.png").string();
-  for (auto _ : state) renders::write_png(image, path);
+  for (auto _ : state) renders::internal::write_png(image, path);
   fs::remove(path);
 }
 BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond);

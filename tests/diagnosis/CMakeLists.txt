@@ -1,32 +1,12 @@
 faultbench_add_test(diagnosis_tree_to_rules_test SOURCES tree_to_rules_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
-faultbench_add_test(diagnosis_glass_ontology_test SOURCES glass_ontology_test.cc
-  LIBS faultbench::diagnosis PREFIX diagnosis.)
-faultbench_add_test(diagnosis_kb_scale_test SOURCES kb_scale_test.cc
-  LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_ros_baseline_test SOURCES ros_baseline_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_scoring_test SOURCES scoring_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_results_test SOURCES results_test.cc
   LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PkgConfig::SQLITE3 PREFIX diagnosis.)
-faultbench_add_test(diagnosis_glass_experiment_test SOURCES glass_experiment_test.cc
-  LIBS faultbench::diagnosis PREFIX diagnosis.)
 
-# The OWL API (Debian's libowlapi-java) is what Protégé loads files with: when it and a JDK are
-# installed, check that Experiment One's files, and a trained Jackal model's, load with every
-# rule intact (`external` tests).
-find_program(FAULTBENCH_JAVAC javac)
-if(FAULTBENCH_EXTERNAL_TESTS AND FAULTBENCH_JAVAC AND EXISTS /usr/share/java/owlapi-distribution.jar)
-  add_test(NAME diagnosis.GlassFilesLoadInTheOwlApi
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_glass_files.sh $<TARGET_FILE:faultbench>
-      ${FAULTBENCH_ROOT}/ml/data/glass.arff ${CMAKE_CURRENT_BINARY_DIR}/owlapi_check)
-  add_test(NAME diagnosis.JackalModelFilesLoadInTheOwlApi
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/owlapi/check_jackal_model.sh $<TARGET_FILE:faultbench>
-      ${FAULTBENCH_ROOT}/scenarios ${CMAKE_CURRENT_BINARY_DIR}/owlapi_jackal_check)
-  set_tests_properties(diagnosis.GlassFilesLoadInTheOwlApi diagnosis.JackalModelFilesLoadInTheOwlApi
-                       PROPERTIES LABELS external)
-endif()
 faultbench_add_test(diagnosis_nominal_envelope_test SOURCES nominal_envelope_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_features_test SOURCES features_test.cc

@@ -7,13 +7,16 @@
 #include <iostream>
 #include <string>
 
-#include "diagnosis/ros_baseline.h"
+#include "diagnosis/internal/ros_baseline.h"
 #include "diagnosis/scoring.h"
 #include "diagnosis/telemetry_run.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 
 namespace faultbench::diagnosis {
+
+using internal::RosBaseline;
+
 namespace {
 
 RunScore run_baseline(const std::string& name) {

@@ -1,4 +1,4 @@
-#include "diagnosis/ros_baseline.h"
+#include "diagnosis/internal/ros_baseline.h"
 #include "base/sim_time.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,10 @@
 #include <vector>
 
 namespace faultbench::diagnosis {
+
+using internal::RosBaseline;
+using internal::RosBaselineConfig;
+
 namespace {
 
 using robots::DiagnosticStatus;

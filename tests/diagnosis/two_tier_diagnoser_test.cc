@@ -1,12 +1,12 @@
-// The online two-tier diagnoser (diagnosis/two_tier_diagnoser.h) on short runs of the shipped
-// scenarios, with a J48 trained on other seeds (two_tier_campaign.yaml, by the ctest fixture
-// diagnosis.TwoTierTestModel): the right class after the onset
-// and Normal before (by majority, not exact ticks), the component, the action and an
-// explanation naming real rules; ml_only and kb_only alike; a recorded run replayed from its
-// CSVs gives the live run's events; broken telemetry is a symptom, not a crash; an
-// intermittent fault is reported intermittent; memory stays flat over a long stream.
+// The online two-tier diagnoser (diagnosis/internal/two_tier_diagnoser.h) on short runs of the
+// shipped scenarios, with a J48 trained on other seeds (two_tier_campaign.yaml, by the ctest
+// fixture diagnosis.TwoTierTestModel): the right class after the onset and Normal before (by
+// majority, not exact ticks), the component, the action and an explanation naming real rules;
+// ml_only and kb_only alike; a recorded run replayed from its CSVs gives the live run's events;
+// broken telemetry is a symptom, not a crash; an intermittent fault is reported intermittent;
+// memory stays flat over a long stream.
 
-#include "diagnosis/two_tier_diagnoser.h"
+#include "diagnosis/internal/two_tier_diagnoser.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -31,15 +31,22 @@
 #include "diagnosis/model_directory.h"
 #include "diagnosis/nominal_envelope.h"
 #include "diagnosis/telemetry_run.h"
-#include "kb/owl_rl_rules.h"
+#include "kb/internal/owl_rl_rules.h"
 #include "kb/rdf_io.h"
 #include "kb/swrl.h"
 #include "ml/j48.h"
 #include "robots/topics.h"
+#include "scenarios/internal/training_datasets.h"
 #include "scenarios/scenario_loader.h"
-#include "scenarios/training_datasets.h"
 
 namespace faultbench::diagnosis {
+
+using internal::diagnoser_mode_name;
+using internal::DiagnoserMode;
+using internal::parse_diagnoser_mode;
+using internal::TwoTierDiagnoser;
+using internal::TwoTierOptions;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -54,13 +61,13 @@ std::string source(const std::string& relative) {
 }
 
 scenarios::ScenarioSpec shipped(const std::string& name,
-                                const scenarios::DatasetRunOptions& options) {
-  return scenarios::with_options(scenarios::load_scenario(source("scenarios/" + name + ".yaml")),
-                                 options);
+                                const scenarios::internal::DatasetRunOptions& options) {
+  return scenarios::internal::with_options(
+      scenarios::load_scenario(source("scenarios/" + name + ".yaml")), options);
 }
 
-scenarios::DatasetRunOptions run_options(std::uint64_t seed) {
-  scenarios::DatasetRunOptions options;
+scenarios::internal::DatasetRunOptions run_options(std::uint64_t seed) {
+  scenarios::internal::DatasetRunOptions options;
   options.seed = seed;
   options.duration = kDuration;
   options.onset_time = kOnset;
@@ -98,7 +105,8 @@ const Model& model() {
     for (const kb::SwrlRule& r : kb::read_swrl_rules(store, kb::Graph::kAsserted)) {
       out.rule_names.insert(r.label);
     }
-    for (const kb::DatalogRule& r : kb::owl_rl_rules(store)) out.rule_names.insert(r.name);
+    for (const kb::DatalogRule& r : kb::internal::owl_rl_rules(store))
+      out.rule_names.insert(r.name);
     return out;
   }();
   return m;
@@ -189,7 +197,7 @@ constexpr double kFlatyreBound = 10.0;              // s after the onset, first 
 const LiveRun& flatyre_run() {
   static const LiveRun run = [] {
     const std::string dir = model().dir + "/flatyre_live";
-    scenarios::DatasetRunOptions options = run_options(7);
+    scenarios::internal::DatasetRunOptions options = run_options(7);
     options.duration = kFlatyreDuration;
     return diagnose_live(shipped("flatyre_jackal", options), dir);
   }();

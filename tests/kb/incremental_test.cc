@@ -10,12 +10,16 @@
 
 #include "base/random.h"
 #include "kb/internal/builtins.h"
+#include "kb/internal/owl_rl_rules.h"
 #include "kb/internal/rule_plan.h"
 #include "kb/internal/rule_text.h"
-#include "kb/owl_rl_rules.h"
 #include "kb/reasoner.h"
 
 namespace faultbench::kb {
+
+using internal::owl_rl_list_rules;
+using internal::owl_rl_rules;
+
 namespace {
 
 const std::string kEx = "http://example.org/robot#";

@@ -1,6 +1,6 @@
 // Each family of OWL 2 RL rules beyond the first sixteen, and each kind of inconsistency, on
 // small hand-worked ontologies written as Turtle.
-#include "kb/owl_rl_rules.h"
+#include "kb/internal/owl_rl_rules.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,9 @@
 #include "kb/reasoner.h"
 
 namespace faultbench::kb {
+
+using internal::owl_rl_list_rules;
+
 namespace {
 
 const std::string kPrefixes =

@@ -1,4 +1,4 @@
-#include "ml/naive_bayes.h"
+#include "ml/internal/naive_bayes.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,11 @@
 #include "ml/evaluation.h"
 
 namespace faultbench::ml {
+
+using internal::NaiveBayes;
+using internal::normal_probability;
+using internal::NormalEstimator;
+
 namespace {
 
 Dataset parse(const std::string& text) {

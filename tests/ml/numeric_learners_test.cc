@@ -7,11 +7,15 @@
 
 #include "base/error.h"
 #include "ml/arff.h"
-#include "ml/logistic.h"
+#include "ml/internal/logistic.h"
 #include "ml/mlp.h"
 #include "ml/svm.h"
 
 namespace faultbench::ml {
+
+using internal::Logistic;
+using internal::LogisticOptions;
+
 namespace {
 
 Dataset parse(const std::string& text) {

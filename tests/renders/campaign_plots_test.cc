@@ -10,10 +10,14 @@
 #include <filesystem>
 
 #include "base/error.h"
-#include "renders/plot.h"
+#include "renders/internal/plot.h"
 #include "tests/renders/png_file.h"
 
 namespace faultbench::renders {
+
+using internal::MatrixPlotSpec;
+using internal::write_matrix_plot;
+
 namespace {
 
 namespace fs = std::filesystem;

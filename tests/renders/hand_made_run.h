@@ -17,9 +17,9 @@
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
+#include "scenarios/internal/training_datasets.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
-#include "scenarios/training_datasets.h"
 
 namespace faultbench::renders::test_runs {
 
@@ -76,11 +76,11 @@ inline void record_published_classes(robots::TelemetryRecorder& recorder,
 // A shipped scenario simulated into dir: seed, duration and fault onset as given (s).
 inline void simulate_run(const std::string& scenario_file, const std::string& dir,
                          std::uint64_t seed, double duration, double onset) {
-  scenarios::DatasetRunOptions o;
+  scenarios::internal::DatasetRunOptions o;
   o.seed = seed;
   o.duration = duration;
   o.onset_time = onset;
-  const auto spec = scenarios::with_options(scenarios::load_scenario(scenario_file), o);
+  const auto spec = scenarios::internal::with_options(scenarios::load_scenario(scenario_file), o);
   scenarios::RunOptions options;
   options.output_dir = dir;
   scenarios::run_scenario(spec, options);

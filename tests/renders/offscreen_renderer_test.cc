@@ -1,7 +1,7 @@
 // The off-screen renderer on a known scene: each thing is drawn where its camera projects it,
 // in its own colour, over the background; lines keep their exact colour; the same scene gives
 // the same bytes; a size OSMesa cannot take is refused.
-#include "renders/offscreen_renderer.h"
+#include "renders/internal/offscreen_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +10,18 @@
 #include "base/error.h"
 
 namespace faultbench::renders {
+
+using internal::Camera;
+using internal::chase_camera;
+using internal::Colour;
+using internal::Image;
+using internal::Lines;
+using internal::OffscreenRenderer;
+using internal::pixel_of;
+using internal::Scene;
+using internal::Solid;
+using internal::top_down_camera;
+
 namespace {
 
 constexpr Colour kBackground{10, 20, 30}, kFloor{200, 200, 200}, kRed{220, 30, 30},

@@ -1,6 +1,6 @@
 // Plots as files a user opens: a PNG of the size asked for, ink on white with each series in its
 // colour, an SVG of that size, the same bytes twice, and clear errors for what cannot be drawn.
-#include "renders/plot.h"
+#include "renders/internal/plot.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,6 +15,12 @@
 #include "tests/renders/png_file.h"
 
 namespace faultbench::renders {
+
+using internal::Colour;
+using internal::PlotSpec;
+using internal::Series;
+using internal::write_plot;
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -12,14 +12,27 @@
 #include <fstream>
 
 #include "base/error.h"
-#include "renders/camera.h"
-#include "renders/offscreen_renderer.h"
+#include "renders/internal/camera.h"
+#include "renders/internal/offscreen_renderer.h"
+#include "renders/internal/run_scene.h"
 #include "renders/run_record.h"
-#include "renders/run_scene.h"
 #include "tests/renders/hand_made_run.h"
 #include "tests/renders/png_file.h"
 
 namespace faultbench::renders {
+
+namespace palette = internal::palette;
+
+using internal::Camera;
+using internal::Colour;
+using internal::Image;
+using internal::OffscreenRenderer;
+using internal::pixel_of;
+using internal::plan_bounds;
+using internal::PlanBounds;
+using internal::run_scene_at;
+using internal::top_down_camera;
+
 namespace {
 
 namespace fs = std::filesystem;

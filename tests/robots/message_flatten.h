@@ -7,9 +7,11 @@
 #include <variant>
 #include <vector>
 
-#include "robots/message_fields.h"
+#include "robots/internal/message_fields.h"
 
 namespace faultbench::robots {
+
+using internal::visit_fields;
 
 struct FlatField {
   std::string name;

@@ -16,8 +16,8 @@
 
 #include "base/sim_time.h"
 #include "diagnosis/diagnosers.h"
+#include "diagnosis/internal/two_tier_diagnoser.h"
 #include "diagnosis/model_directory.h"
-#include "diagnosis/two_tier_diagnoser.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
@@ -71,8 +71,8 @@ class DiagnosisRegression : public ::testing::Test {
     if (all_four) {
       diagnosers = diagnosis::make_diagnosers(*bundle_);
     } else {
-      diagnosers.push_back(std::make_unique<diagnosis::TwoTierDiagnoser>(
-          *bundle_, diagnosis::DiagnoserMode::kTwoTier));
+      diagnosers.push_back(std::make_unique<diagnosis::internal::TwoTierDiagnoser>(
+          *bundle_, diagnosis::internal::DiagnoserMode::kTwoTier));
     }
     DiagnoserPanel panel(std::move(diagnosers));
     EvaluatedRun run = evaluate_run(spec, {scenario, kHeldOutSeed, {}, kHeldOutSeed}, panel,

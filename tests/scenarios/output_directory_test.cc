@@ -1,4 +1,4 @@
-#include "scenarios/output_directory.h"
+#include "scenarios/internal/output_directory.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +9,8 @@
 #include "base/error.h"
 
 namespace faultbench::scenarios {
+
+using internal::OutputDirectory;
 
 namespace fs = std::filesystem;
 

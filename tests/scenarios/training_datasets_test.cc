@@ -2,7 +2,7 @@
 // switch at the recorded onset tick, each label block splits 80/20, the ARFF files load back,
 // and the live and recorded-CSV paths give identical rows.
 
-#include "scenarios/training_datasets.h"
+#include "scenarios/internal/training_datasets.h"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +19,13 @@
 #include "scenarios/scenario_loader.h"
 
 namespace faultbench::scenarios {
+
+using internal::build_reference_datasets;
+using internal::DatasetRunOptions;
+using internal::labelled_live_run;
+using internal::reference_scenarios;
+using internal::with_options;
+using internal::write_reference_datasets;
 
 namespace {
 

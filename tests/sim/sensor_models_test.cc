@@ -5,11 +5,17 @@
 #include <numbers>
 
 #include "sim/drive_model.h"
-#include "sim/encoder_model.h"
-#include "sim/imu_model.h"
-#include "sim/lidar_model.h"
+#include "sim/internal/encoder_model.h"
+#include "sim/internal/imu_model.h"
+#include "sim/internal/lidar_model.h"
 
 namespace faultbench::sim {
+
+using internal::EncoderModel;
+using internal::ImuModel;
+using internal::ImuTruth;
+using internal::LidarModel;
+using internal::RayCaster;
 
 TEST(EncoderModel, QuantisesTravelToTicks) {
   robots::EncoderParams p;

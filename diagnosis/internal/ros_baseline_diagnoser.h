@@ -1,0 +1,34 @@
+#pragma once
+// The stock-ROS baseline monitor as a Diagnoser (name ros_baseline), so the campaign scores it
+// exactly as the two-tier diagnoser: the same messages in, one event per closed tick out, and
+// the wall time of each tick.
+
+#include <chrono>
+
+#include "diagnosis/diagnoser.h"
+#include "diagnosis/internal/ros_baseline.h"
+
+namespace faultbench::diagnosis::internal {
+
+class RosBaselineDiagnoser : public Diagnoser {
+ public:
+  explicit RosBaselineDiagnoser(RosBaselineConfig config = {});
+
+  std::string_view name() const override;
+  std::vector<DiagnosisEvent> on_message(const robots::TopicMessage& msg) override;
+  std::vector<DiagnosisEvent> advance_to(std::int64_t time_ns) override;
+  std::vector<robots::TopicMessage> take_published() override;
+  const std::vector<double>& tick_seconds() const override;
+
+ private:
+  // A tick's time is every call's time since the previous tick closed (the messages it took
+  // in, and its evaluation), shared evenly among the ticks one call closes.
+  std::vector<DiagnosisEvent> account(std::vector<DiagnosisEvent> events,
+                                      std::chrono::steady_clock::time_point start);
+
+  RosBaseline monitor_;
+  double pending_seconds_ = 0.0;
+  std::vector<double> tick_seconds_;
+};
+
+}  // namespace faultbench::diagnosis::internal

@@ -1,0 +1,201 @@
+#include "kb/internal/owl_rl_rules.h"
+
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "kb/internal/rule_text.h"
+
+namespace faultbench::kb::internal {
+
+namespace {
+
+struct RuleText {
+  const char* name;
+  const char* text;
+};
+
+// Body atoms in the order of the W3C tables, so an explanation lists the premises that way.
+constexpr RuleText kRules[] = {
+    // Table 9: the schema.
+    {"scm-sco", "?c1 rdfs:subClassOf ?c2 . ?c2 rdfs:subClassOf ?c3 -> ?c1 rdfs:subClassOf ?c3"},
+    {"scm-spo",
+     "?p1 rdfs:subPropertyOf ?p2 . ?p2 rdfs:subPropertyOf ?p3 -> ?p1 rdfs:subPropertyOf ?p3"},
+    {"scm-dom1", "?p rdfs:domain ?c1 . ?c1 rdfs:subClassOf ?c2 -> ?p rdfs:domain ?c2"},
+    {"scm-dom2", "?p2 rdfs:domain ?c . ?p1 rdfs:subPropertyOf ?p2 -> ?p1 rdfs:domain ?c"},
+    {"scm-rng1", "?p rdfs:range ?c1 . ?c1 rdfs:subClassOf ?c2 -> ?p rdfs:range ?c2"},
+    {"scm-rng2", "?p2 rdfs:range ?c . ?p1 rdfs:subPropertyOf ?p2 -> ?p1 rdfs:range ?c"},
+    // Table 7: classes.
+    {"cax-sco", "?c1 rdfs:subClassOf ?c2 . ?x rdf:type ?c1 -> ?x rdf:type ?c2"},
+    {"cax-eqc1", "?c1 owl:equivalentClass ?c2 . ?x rdf:type ?c1 -> ?x rdf:type ?c2"},
+    {"cax-eqc2", "?c1 owl:equivalentClass ?c2 . ?x rdf:type ?c2 -> ?x rdf:type ?c1"},
+    // Table 5: properties.
+    {"prp-dom", "?p rdfs:domain ?c . ?x ?p ?y -> ?x rdf:type ?c"},
+    {"prp-rng", "?p rdfs:range ?c . ?x ?p ?y -> ?y rdf:type ?c"},
+    {"prp-spo1", "?p1 rdfs:subPropertyOf ?p2 . ?x ?p1 ?y -> ?x ?p2 ?y"},
+    {"prp-inv1", "?p1 owl:inverseOf ?p2 . ?x ?p1 ?y -> ?y ?p2 ?x"},
+    {"prp-inv2", "?p1 owl:inverseOf ?p2 . ?x ?p2 ?y -> ?y ?p1 ?x"},
+    {"prp-symp", "?p rdf:type owl:SymmetricProperty . ?x ?p ?y -> ?y ?p ?x"},
+    {"prp-trp", "?p rdf:type owl:TransitiveProperty . ?x ?p ?y . ?y ?p ?z -> ?x ?p ?z"},
+    {"prp-fp", "?p rdf:type owl:FunctionalProperty . ?x ?p ?y1 . ?x ?p ?y2 -> ?y1 owl:sameAs ?y2"},
+    {"prp-ifp",
+     "?p rdf:type owl:InverseFunctionalProperty . ?x1 ?p ?y . ?x2 ?p ?y -> ?x1 owl:sameAs ?x2"},
+    // Table 4: equality (eq-ref is left implicit: every term is the same as itself).
+    {"eq-sym", "?x owl:sameAs ?y -> ?y owl:sameAs ?x"},
+    {"eq-trans", "?x owl:sameAs ?y . ?y owl:sameAs ?z -> ?x owl:sameAs ?z"},
+    {"eq-rep-s", "?s owl:sameAs ?s2 . ?s ?p ?o -> ?s2 ?p ?o"},
+    {"eq-rep-p", "?p owl:sameAs ?p2 . ?s ?p ?o -> ?s ?p2 ?o"},
+    {"eq-rep-o", "?o owl:sameAs ?o2 . ?s ?p ?o -> ?s ?p ?o2"},
+    // Table 6: class expressions.
+    {"cls-hv1", "?x owl:hasValue ?y . ?x owl:onProperty ?p . ?u rdf:type ?x -> ?u ?p ?y"},
+    {"cls-hv2", "?x owl:hasValue ?y . ?x owl:onProperty ?p . ?u ?p ?y -> ?u rdf:type ?x"},
+    {"cls-svf1",
+     "?x owl:someValuesFrom ?y . ?x owl:onProperty ?p . ?u ?p ?v . ?v rdf:type ?y -> "
+     "?u rdf:type ?x"},
+    {"cls-svf2",
+     "?x owl:someValuesFrom owl:Thing . ?x owl:onProperty ?p . ?u ?p ?v -> ?u rdf:type ?x"},
+    {"cls-avf",
+     "?x owl:allValuesFrom ?y . ?x owl:onProperty ?p . ?u rdf:type ?x . ?u ?p ?v -> "
+     "?v rdf:type ?y"},
+    // The rules that conclude false (tables 4-8): each match is an inconsistency.
+    {"eq-diff1", "?x owl:sameAs ?y . ?x owl:differentFrom ?y ->"},
+    {"eq-diff1", "?x owl:differentFrom ?x ->"},  // with the implicit (x owl:sameAs x)
+    {"prp-irp", "?p rdf:type owl:IrreflexiveProperty . ?x ?p ?x ->"},
+    {"prp-asyp", "?p rdf:type owl:AsymmetricProperty . ?x ?p ?y . ?y ?p ?x ->"},
+    {"prp-pdw", "?p1 owl:propertyDisjointWith ?p2 . ?x ?p1 ?y . ?x ?p2 ?y ->"},
+    {"cls-nothing2", "?x rdf:type owl:Nothing ->"},
+    {"cax-dw", "?c1 owl:disjointWith ?c2 . ?x rdf:type ?c1 . ?x rdf:type ?c2 ->"},
+    // dt-diff, for the literals prp-fp would make the same (never stored: literal subjects).
+    {"dt-diff",
+     "?p rdf:type owl:FunctionalProperty . ?x ?p ?y1 . ?x ?p ?y2 . "
+     "different-literal-values ?y1 ?y2 ->"},
+    // dt-not-type, for every literal a fact holds.
+    {"dt-not-type", "?x ?p ?lt . ill-typed-literal ?lt ->"},
+};
+
+constexpr const char* kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
+constexpr const char* kOwl = "http://www.w3.org/2002/07/owl#";
+
+TermId vocabulary(Store& store, const char* ns, const char* local) {
+  return store.intern(Term::iri(std::string(ns).append(local)));
+}
+
+// The members of the RDF list starting at `head` (asserted or live), or nullopt when it is not a
+// well-formed list (a missing rdf:first or rdf:rest, a branch, a cycle).
+std::optional<std::vector<TermId>> list_members(const Store& store, TermId head, TermId first,
+                                                TermId rest, TermId nil) {
+  std::vector<TermId> members;
+  std::set<TermId> seen;
+  const auto only = [&store](TermId s, TermId p) -> std::optional<TermId> {
+    std::set<TermId> found;
+    for (Graph g : {Graph::kAsserted, Graph::kLive}) {
+      store.for_each_match(g, TriplePattern{s, p, kAnyTerm},
+                           [&found](const Triple& t) { found.insert(t.o); });
+    }
+    if (found.size() != 1) return std::nullopt;
+    return *found.begin();
+  };
+  for (TermId node = head; node != nil;) {
+    if (!seen.insert(node).second) return std::nullopt;
+    const auto member = only(node, first);
+    const auto next = only(node, rest);
+    if (!member || !next) return std::nullopt;
+    members.push_back(*member);
+    node = *next;
+  }
+  return members;
+}
+
+// The subjects x of (x rdf:type `cls`) and (x `property` list), asserted or live, with the list.
+std::vector<std::pair<TermId, TermId>> axioms(const Store& store, TermId type, TermId cls,
+                                              TermId property) {
+  std::set<std::pair<TermId, TermId>> found;
+  for (Graph g : {Graph::kAsserted, Graph::kLive}) {
+    store.for_each_match(g, TriplePattern{kAnyTerm, type, cls}, [&](const Triple& t) {
+      for (Graph h : {Graph::kAsserted, Graph::kLive}) {
+        store.for_each_match(h, TriplePattern{t.s, property, kAnyTerm}, [&](const Triple& u) {
+          found.insert({t.s, u.o});
+        });
+      }
+    });
+  }
+  return {found.begin(), found.end()};
+}
+
+TripleAtom constant_atom(TermId s, TermId p, TermId o) {
+  return {RuleTerm::term(s), RuleTerm::term(p), RuleTerm::term(o)};
+}
+
+}  // namespace
+
+std::vector<DatalogRule> owl_rl_rules(Store& store) {
+  std::vector<DatalogRule> rules;
+  for (const RuleText& r : kRules) rules.push_back(internal::parse_rule(store, r.name, r.text));
+  return rules;
+}
+
+std::vector<DatalogRule> owl_rl_list_rules(Store& store) {
+  const TermId type = vocabulary(store, kRdf, "type"), first = vocabulary(store, kRdf, "first");
+  const TermId rest = vocabulary(store, kRdf, "rest"), nil = vocabulary(store, kRdf, "nil");
+  const TermId members = vocabulary(store, kOwl, "members");
+  const TermId distinct = vocabulary(store, kOwl, "distinctMembers");
+  const TermId all_disjoint = vocabulary(store, kOwl, "AllDisjointClasses");
+  const TermId all_different = vocabulary(store, kOwl, "AllDifferent");
+  const TermId same_as = vocabulary(store, kOwl, "sameAs");
+  std::vector<DatalogRule> rules;
+  // cax-adc: x AllDisjointClasses with members (c1 ... cn), z a ci and a cj (i != j) -> false.
+  for (const auto& [x, list] : axioms(store, type, all_disjoint, members)) {
+    const auto classes = list_members(store, list, first, rest, nil);
+    if (!classes) continue;
+    for (std::size_t i = 0; i < classes->size(); ++i) {
+      for (std::size_t j = i + 1; j < classes->size(); ++j) {
+        DatalogRule rule;
+        rule.name = "cax-adc";
+        rule.variable_names = {"z"};
+        rule.body = {constant_atom(x, type, all_disjoint),
+                     constant_atom(x, members, list),
+                     {RuleTerm::var(0), RuleTerm::term(type), RuleTerm::term((*classes)[i])},
+                     {RuleTerm::var(0), RuleTerm::term(type), RuleTerm::term((*classes)[j])}};
+        rules.push_back(std::move(rule));
+      }
+    }
+  }
+  // eq-diff2 / eq-diff3: x AllDifferent with members / distinctMembers (y1 ... yn), yi sameAs
+  // yj (i != j; implicit when yi and yj are one term) -> false.
+  for (const auto& [property, name] :
+       {std::pair{members, "eq-diff2"}, std::pair{distinct, "eq-diff3"}}) {
+    for (const auto& [x, list] : axioms(store, type, all_different, property)) {
+      const auto individuals = list_members(store, list, first, rest, nil);
+      if (!individuals) continue;
+      for (std::size_t i = 0; i < individuals->size(); ++i) {
+        for (std::size_t j = i + 1; j < individuals->size(); ++j) {
+          DatalogRule rule;
+          rule.name = name;
+          rule.body = {constant_atom(x, type, all_different), constant_atom(x, property, list)};
+          const TermId yi = (*individuals)[i], yj = (*individuals)[j];
+          if (yi != yj) rule.body.push_back(constant_atom(yi, same_as, yj));
+          rules.push_back(std::move(rule));
+        }
+      }
+    }
+  }
+  for (const DatalogRule& r : rules) validate_rule(r);
+  return rules;
+}
+
+ListVocabulary::ListVocabulary(Store& store)
+    : type_(vocabulary(store, kRdf, "type")),
+      first_(vocabulary(store, kRdf, "first")),
+      rest_(vocabulary(store, kRdf, "rest")),
+      members_(vocabulary(store, kOwl, "members")),
+      distinct_members_(vocabulary(store, kOwl, "distinctMembers")),
+      all_disjoint_(vocabulary(store, kOwl, "AllDisjointClasses")),
+      all_different_(vocabulary(store, kOwl, "AllDifferent")) {}
+
+bool ListVocabulary::touches(const Triple& t) const {
+  if (t.p == first_ || t.p == rest_ || t.p == members_ || t.p == distinct_members_) return true;
+  return t.p == type_ && (t.o == all_disjoint_ || t.o == all_different_);
+}
+
+}  // namespace faultbench::kb::internal

@@ -1,0 +1,33 @@
+#pragma once
+// The OWL 2 RL rules (W3C OWL 2 Profiles, section 4.3) as datalog rules over one store's ids, so
+// the reasoner evaluates them with the same engine as the SWRL rules of an ontology.
+
+#include <vector>
+
+#include "kb/rule.h"
+#include "kb/store.h"
+
+namespace faultbench::kb::internal {
+
+// The rules with a fixed body, named as in the W3C tables ("cax-sco", "prp-trp", ...); interns
+// their vocabulary into `store`.
+std::vector<DatalogRule> owl_rl_rules(Store& store);
+
+// The rules over RDF lists, instantiated from the lists the asserted and live graphs hold now:
+// cax-adc for each owl:AllDisjointClasses (one rule per pair of members), eq-diff2 and eq-diff3
+// for each owl:AllDifferent (owl:members, owl:distinctMembers). A malformed list gives no rule.
+std::vector<DatalogRule> owl_rl_list_rules(Store& store);
+
+// The terms whose triples owl_rl_list_rules reads, interned once.
+class ListVocabulary {
+ public:
+  explicit ListVocabulary(Store& store);
+  // Whether a change to `t` can change what owl_rl_list_rules builds (a list triple, owl:members,
+  // owl:distinctMembers, or the type AllDisjointClasses / AllDifferent).
+  bool touches(const Triple& t) const;
+
+ private:
+  TermId type_, first_, rest_, members_, distinct_members_, all_disjoint_, all_different_;
+};
+
+}  // namespace faultbench::kb::internal

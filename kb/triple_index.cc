@@ -1,0 +1,210 @@
+#include "kb/triple_index.h"
+
+#include "base/check.h"
+
+namespace faultbench::kb {
+
+namespace {
+
+constexpr std::uint32_t kTombstone = 0xfffffffeu;
+
+std::size_t hash_of(const Triple& t) {
+  // 64-bit mix of the three ids (a SplitMix64 finaliser), so linear probing stays short.
+  std::uint64_t h = (std::uint64_t{t.s} << 32) ^ (std::uint64_t{t.p} << 16) ^ t.o;
+  h ^= std::uint64_t{t.p} * 0x9e3779b97f4a7c15ull;
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  h ^= h >> 31;
+  return static_cast<std::size_t>(h);
+}
+
+}  // namespace
+
+std::size_t TripleIndex::find_slot(const Triple& t) const {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t i = hash_of(t) & mask;
+  std::size_t first_tombstone = slots_.size();
+  for (;;) {
+    const RowId id = slots_[i];
+    if (id == kNoRow) return first_tombstone < slots_.size() ? first_tombstone : i;
+    if (id == kTombstone) {
+      if (first_tombstone == slots_.size()) first_tombstone = i;
+    } else {
+      const Row& r = row(id);
+      if (r.s == t.s && r.p == t.p && r.o == t.o) return i;
+    }
+    i = (i + 1) & mask;
+  }
+}
+
+void TripleIndex::grow_hash() {
+  std::size_t capacity = slots_.empty() ? 16 : slots_.size();
+  // Grow only when live rows fill half; otherwise rehashing just clears tombstones.
+  while (size_ * 2 >= capacity) capacity *= 2;
+  slots_.assign(capacity, kNoRow);
+  used_slots_ = 0;
+  const std::size_t mask = capacity - 1;
+  for (RowId id = 0; id < row_count_; ++id) {
+    const Row& r = row(id);
+    if (r.s == kAnyTerm) continue;
+    std::size_t i = hash_of(Triple{r.s, r.p, r.o}) & mask;
+    while (slots_[i] != kNoRow) i = (i + 1) & mask;
+    slots_[i] = id;
+    ++used_slots_;
+  }
+}
+
+void TripleIndex::link(RowId id) {
+  Row& r = row(id);
+  const Triple t{r.s, r.p, r.o};
+  for (int pos = 0; pos < 3; ++pos) {
+    const TermId bound = position(t, pos);
+    std::vector<RowId>& heads = heads_for(pos, bound);
+    const TermId term = bound & ~kLiteralIdBit;
+    if (term >= heads.size()) heads.resize(std::size_t{term} + term / 4 + 16, kNoRow);
+    r.next[pos] = heads[term];
+    heads[term] = id;
+  }
+}
+
+bool TripleIndex::insert(const Triple& t) {
+  FB_CHECK(t.s != kAnyTerm && t.p != kAnyTerm && t.o != kAnyTerm);
+  FB_CHECK(!is_literal_id(t.s) && !is_literal_id(t.p));
+  // Linear probing over 4-byte slots stays within a cache line or two up to 80 % load.
+  if ((used_slots_ + 1) * 5 > slots_.size() * 4) grow_hash();
+  const std::size_t slot = find_slot(t);
+  if (slots_[slot] != kNoRow && slots_[slot] != kTombstone) return false;
+  FB_CHECK(row_count_ < kTombstone);
+  if ((row_count_ >> kPageBits) == pages_.size()) {
+    pages_.push_back(std::make_unique<Row[]>(kPageSize));
+  }
+  const RowId id = row_count_++;
+  row(id) = Row{t.s, t.p, t.o, {kNoRow, kNoRow, kNoRow}};
+  link(id);
+  if (slots_[slot] == kNoRow) ++used_slots_;
+  slots_[slot] = id;
+  ++size_;
+  for (int pos = 0; pos < 2; ++pos) {
+    const TermId term = position(t, pos);
+    if (term >= counts_[pos].size()) counts_[pos].resize(std::size_t{term} + term / 4 + 16, 0);
+    ++counts_[pos][term];
+  }
+  return true;
+}
+
+bool TripleIndex::erase(const Triple& t) {
+  if (slots_.empty()) return false;
+  const std::size_t slot = find_slot(t);
+  const RowId id = slots_[slot];
+  if (id == kNoRow || id == kTombstone) return false;
+  row(id).s = kAnyTerm;
+  slots_[slot] = kTombstone;
+  --size_;
+  --counts_[0][t.s];
+  --counts_[1][t.p];
+  if (row_count_ >= 1024 && size_ * 2 < row_count_) compact();
+  return true;
+}
+
+bool TripleIndex::contains(const Triple& t) const {
+  if (slots_.empty()) return false;
+  // A subject with no live row (a tick that left the window, whose removed rows are still
+  // linked), or an object no row has (a tree node class in the live graph): no probe.
+  const std::size_t rows = count(0, t.s);
+  if (rows == 0 || first_row(2, t.o) == kNoRow) return false;
+  // A subject with few triples answers from its list: its rows were just read by the join
+  // asking (the same subject's other atoms), where a hash probe is a cache miss or two.
+  if (rows <= kShortList) {
+    for (RowId id = first_row(0, t.s); id != kNoRow;) {
+      const Row& r = row(id);
+      if (r.s == t.s && r.p == t.p && r.o == t.o) return true;
+      id = r.next[0];
+    }
+    return false;
+  }
+  const RowId slot = slots_[find_slot(t)];
+  return slot != kNoRow && slot != kTombstone;
+}
+
+void TripleIndex::compact() {
+  RowId kept = 0;
+  for (RowId id = 0; id < row_count_; ++id) {
+    const Row& r = row(id);
+    if (r.s != kAnyTerm) row(kept++) = r;
+  }
+  row_count_ = kept;
+  pages_.resize((std::size_t{kept} + kPageSize - 1) >> kPageBits);
+  for (auto& heads : heads_) heads.assign(heads.size(), kNoRow);
+  literal_heads_.assign(literal_heads_.size(), kNoRow);
+  for (RowId id = 0; id < row_count_; ++id) link(id);
+  grow_hash();
+}
+
+TripleIndex::RowId TripleIndex::first_row(int pos, TermId term) const {
+  const std::vector<RowId>& heads = heads_for(pos, term);
+  const TermId index = term & ~kLiteralIdBit;
+  return index < heads.size() ? heads[index] : kNoRow;
+}
+
+bool TripleIndex::list_at_most(int pos, TermId term, std::size_t n) const {
+  RowId id = first_row(pos, term);
+  for (std::size_t k = 0; k < n && id != kNoRow; ++k) id = row(id).next[pos];
+  return id == kNoRow;
+}
+
+int TripleIndex::walk_position(const TriplePattern& pattern) const {
+  // With two positions bound, walk the shorter of their lists: (?, subClassOf, Motor) must not
+  // walk every (x, type, Motor) row. Subject and predicate counts are kept; an object's list is
+  // measured by walking it up to the other's count.
+  const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
+  const bool o_bound = pattern.o != kAnyTerm;
+  if (s_bound && o_bound) return list_at_most(2, pattern.o, count(0, pattern.s)) ? 2 : 0;
+  if (s_bound && p_bound) return count(0, pattern.s) <= count(1, pattern.p) ? 0 : 1;
+  if (p_bound && o_bound) return list_at_most(2, pattern.o, count(1, pattern.p)) ? 2 : 1;
+  return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
+}
+
+void TripleIndex::for_each(const TriplePattern& pattern,
+                           const std::function<void(const Triple&)>& visit) const {
+  visit_matches(pattern, visit);
+}
+
+bool TripleIndex::any(const TriplePattern& pattern) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    return contains(pattern);
+  }
+  // A bound subject or predicate alone: its count answers without walking removed rows.
+  if (pattern.o == kAnyTerm && (pattern.s == kAnyTerm) != (pattern.p == kAnyTerm)) {
+    return pattern.s != kAnyTerm ? count(0, pattern.s) != 0 : count(1, pattern.p) != 0;
+  }
+  const int pos = walk_position(pattern);
+  if (pos < 0) return size_ != 0;
+  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+    const Row& r = row(id);
+    if (row_matches(pattern, r)) return true;
+    id = r.next[pos];
+  }
+  return false;
+}
+
+void TripleIndex::clear() {
+  pages_.clear();
+  row_count_ = 0;
+  size_ = 0;
+  slots_.clear();
+  used_slots_ = 0;
+  for (auto& heads : heads_) heads.clear();
+  literal_heads_.clear();
+  for (auto& counts : counts_) counts.clear();
+}
+
+std::size_t TripleIndex::memory_bytes() const {
+  std::size_t bytes = pages_.size() * kPageSize * sizeof(Row) + slots_.capacity() * sizeof(RowId);
+  for (const auto& heads : heads_) bytes += heads.capacity() * sizeof(RowId);
+  for (const auto& counts : counts_) bytes += counts.capacity() * sizeof(std::uint32_t);
+  return bytes + literal_heads_.capacity() * sizeof(RowId);
+}
+
+}  // namespace faultbench::kb

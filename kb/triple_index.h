@@ -1,0 +1,120 @@
+#pragma once
+// One graph's triples in the layout of RDFox's triple table: rows of (s, p, o) with three
+// "next" links that thread every row into one list per subject, per predicate and per object,
+// and an open-addressing hash of the rows for membership. About 24 bytes a row plus the hash
+// and the per-term list heads, with O(1) insertion and removal.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "kb/triple.h"
+
+namespace faultbench::kb {
+
+class TripleIndex {
+ public:
+  // Adds `t`; false when it was already present.
+  bool insert(const Triple& t);
+  // Removes `t`; false when it was absent.
+  bool erase(const Triple& t);
+  // True when `t` is present.
+  bool contains(const Triple& t) const;
+  // Calls `visit` for every triple matching `pattern`, through the list of a bound position
+  // (the shorter one when two are bound). `visit` must not change this index.
+  void for_each(const TriplePattern& pattern,
+                const std::function<void(const Triple&)>& visit) const;
+  // The same with any callable, inlined into the caller (the reasoner's joins).
+  template <typename Visit>
+  void visit_matches(const TriplePattern& pattern, Visit&& visit) const;
+  // True when some triple matches `pattern`; stops at the first.
+  bool any(const TriplePattern& pattern) const;
+  // How many triples are present.
+  std::size_t size() const { return size_; }
+  // Removes every triple.
+  void clear();
+  // Bytes held by rows, hash slots and list heads (capacity, not just use).
+  std::size_t memory_bytes() const;
+
+ private:
+  using RowId = std::uint32_t;
+  static constexpr RowId kNoRow = 0xffffffffu;
+  static constexpr std::size_t kPageBits = 12;  // rows are allocated 4096 at a time
+  static constexpr std::size_t kPageSize = std::size_t{1} << kPageBits;
+  static constexpr std::size_t kShortList = 16;  // contains() walks a list up to this long
+
+  // A removed row keeps its links (other rows point through it) and has s == kAnyTerm.
+  struct Row {
+    TermId s, p, o;
+    RowId next[3];  // the next row with the same s, p, o respectively
+  };
+
+  static TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
+  static bool row_matches(const TriplePattern& pattern, const Row& r) {
+    return r.s != kAnyTerm && (pattern.p == kAnyTerm || r.p == pattern.p) &&
+           (pattern.o == kAnyTerm || r.o == pattern.o) &&
+           (pattern.s == kAnyTerm || r.s == pattern.s);
+  }
+  Row& row(RowId id) { return pages_[id >> kPageBits][id & (kPageSize - 1)]; }
+  const Row& row(RowId id) const { return pages_[id >> kPageBits][id & (kPageSize - 1)]; }
+  // The hash slot holding `t`, or the empty slot where it would go.
+  std::size_t find_slot(const Triple& t) const;
+  void grow_hash();
+  // Rebuilds rows, lists and hash from the live rows once removed rows outnumber them.
+  void compact();
+  void link(RowId id);
+  // The list heads of `term` in position `pos` (0 s, 1 p, 2 o): literal objects have their own.
+  const std::vector<RowId>& heads_for(int pos, TermId term) const {
+    return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
+  }
+  // The first row of the list of `term` in position `pos`, or kNoRow.
+  RowId first_row(int pos, TermId term) const;
+  // The position whose list answers `pattern` (-1: no position bound, scan the rows).
+  int walk_position(const TriplePattern& pattern) const;
+  // Whether the list of `term` in position `pos` has at most `n` rows (walking at most n + 1).
+  bool list_at_most(int pos, TermId term, std::size_t n) const;
+  // The live triples with `term` in position `pos` (0 subject, 1 predicate).
+  std::size_t count(int pos, TermId term) const {
+    return term < counts_[pos].size() ? counts_[pos][term] : 0;
+  }
+  std::vector<RowId>& heads_for(int pos, TermId term) {
+    return pos == 2 && is_literal_id(term) ? literal_heads_ : heads_[pos];
+  }
+
+  std::vector<std::unique_ptr<Row[]>> pages_;
+  RowId row_count_ = 0;               // rows ever allocated since the last compaction
+  std::size_t size_ = 0;              // live rows
+  std::vector<RowId> slots_;          // kNoRow empty, kTombstone removed, else a live row
+  std::size_t used_slots_ = 0;        // live plus tombstone slots
+  std::vector<RowId> heads_[3];       // heads_[position][term id]: first row of that term's list
+  std::vector<RowId> literal_heads_;  // objects that are literals, by id without kLiteralIdBit
+  // Live rows per subject id and per predicate id (not per object: literal objects are about
+  // one a triple). A pattern with a bound subject and predicate walks the shorter list without
+  // racing them, and a membership test walks a short subject list instead of probing the hash.
+  std::vector<std::uint32_t> counts_[2];
+};
+
+template <typename Visit>
+void TripleIndex::visit_matches(const TriplePattern& pattern, Visit&& visit) const {
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && pattern.o != kAnyTerm) {
+    if (contains(pattern)) visit(pattern);
+    return;
+  }
+  const int pos = walk_position(pattern);
+  if (pos < 0) {
+    for (RowId id = 0; id < row_count_; ++id) {
+      const Row& r = row(id);
+      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
+    }
+    return;
+  }
+  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+    const Row& r = row(id);
+    if (row_matches(pattern, r)) visit(Triple{r.s, r.p, r.o});
+    id = r.next[pos];
+  }
+}
+
+}  // namespace faultbench::kb

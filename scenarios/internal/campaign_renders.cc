@@ -1,0 +1,191 @@
+#include "scenarios/internal/campaign_renders.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "base/number_text.h"
+#include "diagnosis/results.h"
+#include "renders/campaign_plots.h"
+#include "renders/report_document.h"
+#include "scenarios/internal/output_directory.h"
+
+namespace faultbench::scenarios::internal {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string optional_fixed(const std::optional<double>& v, int places, double scale = 1.0) {
+  return v ? base::fixed(*v * scale, places) : "-";
+}
+
+std::vector<std::string> fault_cases() {
+  std::vector<std::string> out;
+  for (const std::string& c : diagnosis::kCaseNames) {
+    if (diagnosis::latency_target_s(c)) out.push_back(c);
+  }
+  return out;
+}
+
+renders::CampaignPlotData plot_data(const CampaignRenderInputs& in) {
+  renders::CampaignPlotData d;
+  d.fault_cases = fault_cases();
+  for (const std::string& c : d.fault_cases)
+    d.latency_targets_s.push_back(*diagnosis::latency_target_s(c));
+  for (const std::string& name : diagnosis::kDiagnoserNames) {
+    const auto it = in.score.diagnosers.find(name);
+    if (it == in.score.diagnosers.end()) continue;  // it did not run
+    const diagnosis::ConfusionMatrix& m = it->second.confusion;
+    d.confusions.push_back({name, m.cases, m.classes, m.counts});
+    renders::CampaignPlotData::Latencies latencies{name, {}};
+    for (const std::string& c : d.fault_cases) {
+      std::vector<double> detected;
+      for (const diagnosis::RunScore& s : in.run_scores) {
+        if (s.diagnoser == name && s.case_name == c && s.detected) detected.push_back(s.latency_s);
+      }
+      latencies.per_fault.push_back(std::move(detected));
+    }
+    d.latencies.push_back(std::move(latencies));
+    renders::CampaignPlotData::TickTimes ticks{name, {}};
+    for (const diagnosis::RunScore& s : in.run_scores) {
+      if (s.diagnoser == name) {
+        ticks.seconds.insert(ticks.seconds.end(), s.tick_seconds.begin(), s.tick_seconds.end());
+      }
+    }
+    d.tick_times.push_back(std::move(ticks));
+  }
+  for (const experiments::KbScaleRow& r : in.kb_scale) {
+    d.kb_scale.push_back({r.ontology_mb, r.materialise_seconds, r.incremental_sample_seconds});
+  }
+  return d;
+}
+
+std::vector<std::string> aggregate_cells(const diagnosis::Aggregate& a) {
+  return {std::to_string(a.runs),
+          std::to_string(a.detected),
+          std::to_string(a.missed),
+          optional_fixed(a.latency_median_s, 2),
+          optional_fixed(a.latency_max_s, 2),
+          a.isolation_accuracy ? base::fixed(*a.isolation_accuracy * 100, 1) + " %" : "-",
+          optional_fixed(a.false_alarms_per_hour, 1),
+          optional_fixed(a.tick_seconds_p99, 3, 1e3)};
+}
+
+const std::vector<std::string> kAggregateHeader = {
+    "runs",      "detected",           "missed",       "latency median (s)", "latency max (s)",
+    "isolation", "false alarms per h", "tick p99 (ms)"};
+
+void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& doc) {
+  renders::ReportTable overall{{"diagnoser"}, {}};
+  overall.header.insert(overall.header.end(), kAggregateHeader.begin(), kAggregateHeader.end());
+  renders::ReportTable per_case{{"case", "diagnoser"}, {}};
+  per_case.header.insert(per_case.header.end(), kAggregateHeader.begin(), kAggregateHeader.end());
+  for (const std::string& name : diagnosis::kDiagnoserNames) {
+    const auto it = score.diagnosers.find(name);
+    if (it == score.diagnosers.end()) continue;
+    std::vector<std::string> row{name};
+    for (std::string& c : aggregate_cells(it->second.all)) row.push_back(std::move(c));
+    overall.rows.push_back(std::move(row));
+  }
+  for (const std::string& c : diagnosis::kCaseNames) {
+    for (const std::string& name : diagnosis::kDiagnoserNames) {
+      const auto it = score.diagnosers.find(name);
+      if (it == score.diagnosers.end()) continue;
+      const auto found = it->second.cases.find(c);
+      if (found == it->second.cases.end()) continue;
+      std::vector<std::string> row{c, name};
+      for (std::string& cell : aggregate_cells(found->second)) row.push_back(std::move(cell));
+      per_case.rows.push_back(std::move(row));
+    }
+  }
+  doc.heading("Each diagnoser over all runs");
+  doc.table(overall);
+  doc.heading("Each case and diagnoser");
+  doc.paragraph(
+      "Latency: onset to the first tick of the first persistent correct diagnosis. "
+      "Isolation: right class and component, over the faulty runs. False alarms: "
+      "persistent diagnoses of a fault in nominal driving, per hour of it. Targets: "
+      "median latency <= 1 s for lidar and IMU loss, <= 3 s for the other faults; "
+      "isolation >= 95 %; <= 1 false alarm per hour; tick p99 < 1 ms.");
+  doc.table(per_case);
+}
+
+std::string plot_caption(const std::string& name) {
+  if (name.rfind("confusion_", 0) == 0) {
+    return name.substr(10) + ": confusion matrix, runs of each case by the class diagnosed";
+  }
+  if (name == "latency") return "latency: onset to diagnosis of each detected run, per fault";
+  if (name == "tick_time") return "tick_time: the distribution of each diagnoser's time per tick";
+  if (name == "kb_scale") return "kb_scale: reasoning time against ontology size, and Pellet's";
+  return name;
+}
+
+// The render a run's report leads with: its first diagnosis, else its onset, else its end.
+std::string lead_frame(const fs::path& dir, const std::string& run) {
+  for (const char* name : {"first_diagnosis_top.png", "onset_top.png", "end_top.png"}) {
+    const fs::path p = fs::path(run) / "frames" / name;
+    if (fs::exists(dir / p)) return p.string();
+  }
+  return {};
+}
+
+}  // namespace
+
+std::vector<std::string> write_campaign_renders(const std::string& dir,
+                                                const CampaignRenderInputs& inputs) {
+  std::vector<std::string> plots;
+  write_whole_directory(dir, "plots", [&](const std::string& staging) {
+    for (const std::string& f : renders::write_campaign_plots(plot_data(inputs), staging)) {
+      plots.push_back((fs::path("plots") / fs::path(f).filename()).string());
+    }
+  });
+  renders::ReportDocument doc("Campaign report: " + inputs.campaign_name);
+  std::size_t runs = 0;
+  for (const auto& [name, s] : inputs.score.diagnosers)
+    runs = std::max<std::size_t>(runs, s.all.runs);
+  doc.bullets({"campaign file: " + inputs.campaign_file,
+               "evaluation runs: " + std::to_string(runs) + ", each scored for every diagnoser",
+               "wall time, training and evaluation: " + base::fixed(inputs.wall_time_s, 1) + " s",
+               "the same figures as results.json and results.md; every run in results.sqlite"});
+  add_tables(inputs.score, doc);
+  if (!inputs.kb_scale.empty()) {
+    doc.heading("Reasoning time against ontology size");
+    doc.paragraph(
+        "The model's Jackal ontology populated with telemetry samples to each Turtle "
+        "size, materialised in full, then one more sample added and reasoned on "
+        "incrementally (faultbench kb scale); the reference experiment's Pellet took "
+        "2 s at 0.343 MB and 30 s at 4 MB.");
+    renders::ReportTable t{
+        {"ontology (MB)", "triples", "inferred", "materialise (s)", "one sample, incremental (s)"},
+        {}};
+    for (const experiments::KbScaleRow& r : inputs.kb_scale) {
+      t.rows.push_back({base::fixed(r.ontology_mb, 3), std::to_string(r.triples),
+                        std::to_string(r.inferred), base::fixed(r.materialise_seconds, 4),
+                        base::fixed(r.incremental_sample_seconds, 6)});
+    }
+    doc.table(t);
+  }
+  doc.heading("Plots");
+  for (const std::string& p : plots) {
+    if (fs::path(p).extension() != ".png") continue;
+    doc.image(p, plot_caption(fs::path(p).stem().string()),
+              fs::path(p).replace_extension(".svg").string());
+  }
+  if (!inputs.rendered_runs.empty()) {
+    doc.heading("Runs rendered");
+    doc.paragraph("The first evaluation run of each case, recorded whole, with its own report.");
+    std::vector<std::pair<std::string, std::string>> links;
+    for (const std::string& run : inputs.rendered_runs) {
+      links.emplace_back((fs::path(run) / "report.html").string(), run + ": report");
+    }
+    doc.links(links);
+    for (const std::string& run : inputs.rendered_runs) {
+      const std::string frame = lead_frame(dir, run);
+      if (!frame.empty())
+        doc.image(frame, run + ", from above", (fs::path(run) / "report.html").string());
+    }
+  }
+  return renders::write_report(doc, dir);
+}
+
+}  // namespace faultbench::scenarios::internal

@@ -1,0 +1,63 @@
+#include "scenarios/internal/output_directory.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include "base/error.h"
+
+namespace faultbench::scenarios::internal {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void check_replaceable(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec))
+    throw base::InputError(dir.string() + ": exists and is not a directory");
+  if (fs::is_empty(dir, ec) || fs::exists(dir / "run.json", ec)) return;
+  throw base::InputError(dir.string() +
+                         ": exists and is not an earlier faultbench run (no run.json); "
+                         "refusing to replace it");
+}
+
+}  // namespace
+
+OutputDirectory::OutputDirectory(std::string final_path)
+    : final_(std::move(final_path)), staging_(final_ + ".partial") {
+  check_replaceable(final_);
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  fs::create_directories(staging_, ec);
+  if (ec) throw base::InputError(staging_ + ": cannot create directory: " + ec.message());
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+void OutputDirectory::commit() {
+  check_replaceable(final_);
+  std::error_code ec;
+  fs::remove_all(final_, ec);
+  fs::rename(staging_, final_, ec);
+  if (ec)
+    throw base::InputError(final_ + ": cannot move the finished run into place: " + ec.message());
+  committed_ = true;
+}
+
+void write_whole_directory(const std::string& parent, const std::string& name,
+                           const std::function<void(const std::string& staging)>& write) {
+  const fs::path partial = fs::path(parent) / (name + ".partial"), done = fs::path(parent) / name;
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  write(partial.string());
+  fs::remove_all(done);
+  fs::rename(partial, done);
+}
+
+}  // namespace faultbench::scenarios::internal
