@@ -23,7 +23,6 @@ using internal::kSwrlNs;
 
 namespace {
 
-
 // The built-ins SWRL can name, by local name in the swrlb namespace.
 const std::map<std::string, Builtin>& swrl_builtins() {
   static const std::map<std::string, Builtin> kByName = [] {

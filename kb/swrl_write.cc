@@ -66,7 +66,6 @@ std::vector<BodyItem> body_order(const DatalogRule& rule) {
 
 namespace {
 
-
 // Writes the rules of one call of write_swrl_rules.
 class RuleWriter {
  public:

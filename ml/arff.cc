@@ -17,7 +17,6 @@ using internal::trim;
 
 namespace {
 
-
 [[noreturn]] void fail(const std::string& source, int line, const std::string& what) {
   throw base::InputError(source + ":" + std::to_string(line) + ": " + what);
 }

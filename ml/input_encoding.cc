@@ -127,7 +127,8 @@ void InputEncoder::write(std::ostream& out) const {
   out << internal::model_line("fill", fill_) << '\n';
   out << internal::model_line("columns", {static_cast<double>(columns_.size())}) << '\n';
   for (const Column& c : columns_) {
-    out << internal::model_line("column", {static_cast<double>(c.attribute), c.value, c.offset, c.scale})
+    out << internal::model_line("column",
+                                {static_cast<double>(c.attribute), c.value, c.offset, c.scale})
         << '\n';
   }
 }

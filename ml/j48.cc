@@ -15,7 +15,6 @@ using internal::C45Node;
 
 namespace {
 
-
 // A weight as Java prints Math.rint(x * 100) / 100: "9.0", "1.33".
 std::string java_rounded(double x) {
   const double r = std::nearbyint(x * 100.0) / 100.0;

@@ -204,7 +204,118 @@ struct BulletScene::Impl {
     // and of each other), so the broadphase pairs them with everything but the robot.
     return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot, ~kGroupRobot);
   }
+
+  void add_arena(const ArenaSpec& arena);
+  void add_chassis(const WorldSpec& spec, const Eigen::Isometry3d& X_WBase);
+  // Returns the wheel's truth as it starts.
+  WheelTruth add_wheel(const robots::RobotModel& model, const robots::DriveParams& drive,
+                       const std::string& joint_name, bool left, int side_wheel_count,
+                       const Eigen::Isometry3d& X_WBase);
 };
+
+namespace {
+
+// A pose in the world at (x, y, z), turned by yaw about z.
+Eigen::Isometry3d at(double x, double y, double z, double yaw) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+// Arena: the floor's top at z = 0, walls with inner faces at +-size/2, known obstacles. The
+// floor is there twice, as one surface. The robot alone rolls on a plane, which Bullet collides
+// with a convex shape by one support point (a wheel's cylinder on a box costs a GJK query per
+// step, over a third of the step's time). Everything else, rays and dropped boxes, meets a box,
+// whose box-box manifolds hold a box resting on the floor as they always have.
+void BulletScene::Impl::add_arena(const ArenaSpec& a) {
+  const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
+  add_body(0.0, Eigen::Vector3d::Zero(),
+           own(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0)),
+           Eigen::Isometry3d::Identity(), a.floor_friction, kGroupFloorPlane, kGroupRobot);
+  add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
+                 a.floor_friction, ~kGroupRobot);
+  const double hz = a.wall_height / 2, t = a.wall_thickness;
+  add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
+  add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
+                 0.5);
+  add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
+                 0.5);
+  add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
+                 0.5);
+  for (const ArenaBox& b : a.obstacles) {
+    add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw), Eigen::Vector3d(b.size_x, b.size_y, b.size_z),
+                   0.5);
+  }
+}
+
+// The chassis: the root link, with the payloads it carries (no other link may carry one).
+void BulletScene::Impl::add_chassis(const WorldSpec& spec, const Eigen::Isometry3d& X_WBase) {
+  const robots::RobotModel& model = spec.robot;
+  std::vector<Payload> chassis_payloads;
+  for (const Payload& p : spec.payloads) {
+    if (p.link != model.root_link()) {
+      throw base::InputError("payload '" + p.name + "': only the root link '" + model.root_link() +
+                             "' can carry a payload");
+    }
+    chassis_payloads.push_back(p);
+  }
+  chassis = add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &X_LC, nullptr);
+}
+
+// One wheel: its body on a hinge to the chassis, about its joint's axis.
+WheelTruth BulletScene::Impl::add_wheel(const robots::RobotModel& model,
+                                        const robots::DriveParams& drive,
+                                        const std::string& joint_name, bool left,
+                                        int side_wheel_count, const Eigen::Isometry3d& X_WBase) {
+  const robots::Joint& joint = model.joint(joint_name);
+  if (joint.parent_link != model.root_link()) {
+    throw base::InputError(model.source() + ": wheel joint '" + joint_name +
+                           "' must hang from the root link");
+  }
+  if (joint.type != robots::Joint::Type::kContinuous &&
+      joint.type != robots::Joint::Type::kRevolute) {
+    throw base::InputError(model.source() + ": wheel joint '" + joint_name +
+                           "' must be continuous");
+  }
+  auto w = std::make_unique<Wheel>();
+  Eigen::Isometry3d X_LB;
+  w->body = add_link(model.link(joint.child_link), X_WBase * joint.X_PJ, {}, drive.wheel_friction,
+                     &X_LB, &w->cylinder);
+  if (w->cylinder == nullptr) {
+    throw base::InputError(model.source() + ": wheel link '" + joint.child_link +
+                           "' needs a cylinder collision");
+  }
+  w->compound = static_cast<btCompoundShape*>(w->body->getCollisionShape());
+  // A pneumatic tyre is compliant: without it a rigid four-wheeled chassis stands on two
+  // diagonal wheels as soon as one radius changes.
+  w->body->setContactStiffnessAndDamping(drive.tyre_stiffness, drive.tyre_damping);
+  w->urdf_radius = w->cylinder->getHalfExtentsWithMargin().x();
+  w->rolling_resistance = drive.rolling_resistance;
+  w->side_wheel_count = side_wheel_count;
+  const Eigen::Vector3d axis_base = joint.X_PJ.linear() * joint.axis;
+  w->axis_C = X_LC.linear().transpose() * axis_base;
+  const Eigen::Vector3d pivot_C = X_LC.inverse() * joint.X_PJ.translation();
+  const Eigen::Vector3d pivot_in_wheel = X_LB.inverse().translation();
+  const Eigen::Vector3d axis_in_wheel = X_LB.linear().transpose() * joint.axis;
+  auto hinge =
+      std::make_unique<btHingeConstraint>(*chassis, *w->body, to_bt(pivot_C), to_bt(pivot_in_wheel),
+                                          to_bt(w->axis_C), to_bt(axis_in_wheel), false);
+  hinge->setJointFeedback(&w->feedback);
+  hinge->enableFeedback(true);
+  w->hinge = hinge.get();
+  world.addConstraint(hinge.get(), true);
+  constraints.push_back(std::move(hinge));
+  w->body->setUserIndex(static_cast<int>(wheels.size()));
+  WheelTruth state;
+  state.joint = joint_name;
+  state.left = left;
+  state.radius = w->urdf_radius;
+  wheels.push_back(std::move(w));
+  return state;
+}
 
 BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
@@ -214,106 +325,20 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   s.world.getDispatchInfo().m_deterministicOverlappingPairs = true;
   // Static objects never move: only active bodies need their AABBs recomputed each step.
   s.world.setForceUpdateAllAabbs(false);
-
-  // Arena: the floor's top at z = 0, walls with inner faces at +-size/2, known obstacles. The
-  // floor is there twice, as one surface. The robot alone rolls on a plane, which Bullet
-  // collides with a convex shape by one support point (a wheel's cylinder on a box costs a GJK
-  // query per step, over a third of the step's time). Everything else, rays and dropped boxes,
-  // meets a box, whose box-box manifolds hold a box resting on the floor as they always have.
-  const ArenaSpec& a = spec.arena;
-  const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
-  auto at = [](double x, double y, double z, double yaw) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = Eigen::Vector3d(x, y, z);
-    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    return X;
-  };
-  s.add_body(0.0, Eigen::Vector3d::Zero(),
-             s.own(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0)),
-             Eigen::Isometry3d::Identity(), a.floor_friction, kGroupFloorPlane, kGroupRobot);
-  s.add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
-                   a.floor_friction, ~kGroupRobot);
-  const double hz = a.wall_height / 2, t = a.wall_thickness;
-  s.add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
-                   0.5);
-  s.add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
-                   0.5);
-  s.add_static_box(at((a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
-                   0.5);
-  s.add_static_box(at(-(a.size_x + t) / 2, 0, hz, 0), Eigen::Vector3d(t, a.size_y, a.wall_height),
-                   0.5);
-  for (const ArenaBox& b : a.obstacles) {
-    s.add_static_box(at(b.x, b.y, b.size_z / 2, b.yaw),
-                     Eigen::Vector3d(b.size_x, b.size_y, b.size_z), 0.5);
-  }
-
-  // Robot: the chassis (root link) and one body per wheel joint; fixed links carry no body.
-  const robots::RobotModel& model = spec.robot;
-  const robots::DriveParams& drive = spec.params.drive;
+  s.add_arena(spec.arena);
+  // The robot: the chassis and one body per wheel joint, left side first; fixed links carry
+  // no body.
   const Eigen::Isometry3d X_WBase =
       at(spec.start.x, spec.start.y, spec.params.base_height + 0.001, spec.start.yaw);
-  std::vector<Payload> chassis_payloads;
-  for (const Payload& p : spec.payloads) {
-    if (p.link != model.root_link()) {
-      throw base::InputError("payload '" + p.name + "': only the root link '" + model.root_link() +
-                             "' can carry a payload");
+  s.add_chassis(spec, X_WBase);
+  const robots::DriveParams& drive = spec.params.drive;
+  for (const auto& [joints, left] :
+       {std::pair{&drive.left_joints, true}, std::pair{&drive.right_joints, false}}) {
+    for (const std::string& joint : *joints) {
+      wheels_.push_back(
+          s.add_wheel(spec.robot, drive, joint, left, static_cast<int>(joints->size()), X_WBase));
     }
-    chassis_payloads.push_back(p);
   }
-  s.chassis =
-      s.add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &s.X_LC, nullptr);
-
-  auto add_side = [&](const std::vector<std::string>& joints, bool left) {
-    for (const std::string& joint_name : joints) {
-      const robots::Joint& joint = model.joint(joint_name);
-      if (joint.parent_link != model.root_link()) {
-        throw base::InputError(model.source() + ": wheel joint '" + joint_name +
-                               "' must hang from the root link");
-      }
-      if (joint.type != robots::Joint::Type::kContinuous &&
-          joint.type != robots::Joint::Type::kRevolute) {
-        throw base::InputError(model.source() + ": wheel joint '" + joint_name +
-                               "' must be continuous");
-      }
-      auto w = std::make_unique<Impl::Wheel>();
-      Eigen::Isometry3d X_LB;
-      w->body = s.add_link(model.link(joint.child_link), X_WBase * joint.X_PJ, {},
-                           drive.wheel_friction, &X_LB, &w->cylinder);
-      if (w->cylinder == nullptr) {
-        throw base::InputError(model.source() + ": wheel link '" + joint.child_link +
-                               "' needs a cylinder collision");
-      }
-      w->compound = static_cast<btCompoundShape*>(w->body->getCollisionShape());
-      // A pneumatic tyre is compliant: without it a rigid four-wheeled chassis stands on two
-      // diagonal wheels as soon as one radius changes.
-      w->body->setContactStiffnessAndDamping(drive.tyre_stiffness, drive.tyre_damping);
-      w->urdf_radius = w->cylinder->getHalfExtentsWithMargin().x();
-      w->rolling_resistance = drive.rolling_resistance;
-      w->side_wheel_count = static_cast<int>(joints.size());
-      const Eigen::Vector3d axis_base = joint.X_PJ.linear() * joint.axis;
-      w->axis_C = s.X_LC.linear().transpose() * axis_base;
-      const Eigen::Vector3d pivot_C = s.X_LC.inverse() * joint.X_PJ.translation();
-      const Eigen::Vector3d pivot_in_wheel = X_LB.inverse().translation();
-      const Eigen::Vector3d axis_in_wheel = X_LB.linear().transpose() * joint.axis;
-      auto hinge = std::make_unique<btHingeConstraint>(*s.chassis, *w->body, to_bt(pivot_C),
-                                                       to_bt(pivot_in_wheel), to_bt(w->axis_C),
-                                                       to_bt(axis_in_wheel), false);
-      hinge->setJointFeedback(&w->feedback);
-      hinge->enableFeedback(true);
-      w->hinge = hinge.get();
-      s.world.addConstraint(hinge.get(), true);
-      s.constraints.push_back(std::move(hinge));
-      w->body->setUserIndex(static_cast<int>(s.wheels.size()));
-      s.wheels.push_back(std::move(w));
-      WheelTruth state;
-      state.joint = joint_name;
-      state.left = left;
-      state.radius = s.wheels.back()->urdf_radius;
-      wheels_.push_back(state);
-    }
-  };
-  add_side(drive.left_joints, true);
-  add_side(drive.right_joints, false);
   read_state();
 }
 
