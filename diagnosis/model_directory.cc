@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "base/file_bytes.h"
+#include "base/replaceable_directory.h"
 #include "base/sha256.h"
 #include "ml/classifier.h"
 
@@ -15,18 +16,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// A model directory may replace only an absent or empty directory, or an earlier model.
-void check_replaceable(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec))
-    throw base::InputError(dir.string() + ": exists and is not a directory");
-  if (fs::is_empty(dir, ec) || fs::exists(dir / "manifest.json", ec)) return;
-  throw base::InputError(dir.string() +
-                         ": exists and is not a model directory (no manifest.json); refusing "
-                         "to replace it");
-}
 
 // Removes the staging directory unless the save reached its rename.
 struct Staging {
@@ -59,7 +48,7 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir_name) {
                                .append(bundle.chosen_algorithm)
                                .append("' has no classifier"));
   const fs::path dir(dir_name);
-  check_replaceable(dir);
+  base::check_replaceable_directory(dir, "manifest.json", "a model directory");
   Staging staging{fs::path(dir_name + ".partial")};
   std::error_code ec;
   fs::remove_all(staging.path, ec);
@@ -108,7 +97,7 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir_name) {
       {"files", files}};
   base::write_file_bytes((staging.path / "manifest.json").string(), manifest.dump(2) + "\n");
 
-  check_replaceable(dir);
+  base::check_replaceable_directory(dir, "manifest.json", "a model directory");
   fs::remove_all(dir, ec);
   fs::rename(staging.path, dir, ec);
   if (ec)

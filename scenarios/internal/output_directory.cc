@@ -4,29 +4,15 @@
 #include <system_error>
 
 #include "base/error.h"
+#include "base/replaceable_directory.h"
 
 namespace faultbench::scenarios::internal {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-void check_replaceable(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec))
-    throw base::InputError(dir.string() + ": exists and is not a directory");
-  if (fs::is_empty(dir, ec) || fs::exists(dir / "run.json", ec)) return;
-  throw base::InputError(dir.string() +
-                         ": exists and is not an earlier faultbench run (no run.json); "
-                         "refusing to replace it");
-}
-
-}  // namespace
-
 OutputDirectory::OutputDirectory(std::string final_path)
     : final_(std::move(final_path)), staging_(final_ + ".partial") {
-  check_replaceable(final_);
+  base::check_replaceable_directory(final_, "run.json", "an earlier faultbench run");
   std::error_code ec;
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
@@ -41,7 +27,7 @@ OutputDirectory::~OutputDirectory() {
 }
 
 void OutputDirectory::commit() {
-  check_replaceable(final_);
+  base::check_replaceable_directory(final_, "run.json", "an earlier faultbench run");
   std::error_code ec;
   fs::remove_all(final_, ec);
   fs::rename(staging_, final_, ec);
