@@ -18,6 +18,8 @@ add_library(faultbench_diagnosis
   scoring.cc
   telemetry_run.cc
   tree_to_rules.cc
+  internal/tick_conclusions.cc
+  internal/tick_graph.cc
   internal/two_tier_diagnoser.cc
 )
 add_library(faultbench::diagnosis ALIAS faultbench_diagnosis)

@@ -1,0 +1,311 @@
+#include "diagnosis/internal/tick_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <tuple>
+
+#include "base/sim_time.h"
+#include "diagnosis/dataset.h"
+#include "diagnosis/fault_rules.h"
+#include "kb/rdf_io.h"
+#include "kb/swrl.h"
+#include "kb/tree_rules.h"
+
+namespace faultbench::diagnosis::internal {
+
+namespace {
+
+std::string j(const char* local) { return std::string(kJackalNs).append(local); }
+
+// The tree's rules, one per leaf, test the whole path from the root: evaluated semi-naively,
+// each new feature of a tick re-runs every rule that tests it, and a tick costs the rules'
+// atoms times their depth (several ms for a 54-leaf tree). Evaluated as the tree itself, one
+// rule per edge (`tree_node_<parent>(?x) ^ has_feature_a(?x, ?v) ^ test(?v) ->
+// tree_node_<child>(?x)`, the root being jackal:Tick) and each leaf's own rule from its last
+// node to its class, a tick derives only its path. Same conclusions, each class explained by
+// the leaf's rule; other rules pass through unchanged.
+std::vector<kb::DatalogRule> chained_tree_rules(std::vector<kb::DatalogRule> rules,
+                                                kb::Store& store) {
+  const kb::TermId type = store.intern(kb::Term::iri(kb::kRdfType));
+  const kb::TermId root = store.intern(kb::Term::iri(j("Tick")));
+  std::map<std::tuple<kb::TermId, kb::TermId, int, kb::TermId>, kb::TermId> edges;
+  std::vector<kb::DatalogRule> out;
+  const auto x = kb::RuleTerm::var(0), v = kb::RuleTerm::var(1);
+  for (kb::DatalogRule& rule : rules) {
+    const bool tree = rule.name.rfind("tree_rule_", 0) == 0 && rule.head.size() == 1 &&
+                      rule.head[0].s.is_variable && !rule.builtins.empty();
+    bool chainable = tree;
+    for (const kb::TripleAtom& a : rule.body) {
+      chainable &= a.s == rule.head[0].s && !a.p.is_variable && a.o.is_variable;
+    }
+    for (const kb::BuiltinAtom& b : rule.builtins) {
+      chainable &= b.args.size() == 2 && b.args[0].is_variable && !b.args[1].is_variable;
+    }
+    if (!chainable) {
+      out.push_back(std::move(rule));
+      continue;
+    }
+    kb::TermId node = root;
+    for (const kb::BuiltinAtom& b : rule.builtins) {
+      kb::TermId property = kb::kAnyTerm;
+      for (const kb::TripleAtom& a : rule.body) {
+        if (a.o.variable == b.args[0].variable) property = a.p.constant;
+      }
+      const auto key = std::make_tuple(node, property, static_cast<int>(b.op), b.args[1].constant);
+      auto it = edges.find(key);
+      if (it == edges.end()) {
+        const std::string name = std::string(kTreeNodePrefix).append(std::to_string(edges.size()));
+        const kb::TermId child = store.intern(kb::Term::iri(std::string(kJackalNs).append(name)));
+        kb::DatalogRule edge;
+        edge.name = name;
+        edge.body = {{x, kb::RuleTerm::term(type), kb::RuleTerm::term(node)},
+                     {x, kb::RuleTerm::term(property), v}};
+        edge.builtins = {{b.op, {v, b.args[1]}}};
+        edge.head = {{x, kb::RuleTerm::term(type), kb::RuleTerm::term(child)}};
+        edge.variable_names = {"x", "v"};
+        out.push_back(std::move(edge));
+        it = edges.emplace(key, child).first;
+      }
+      node = it->second;
+    }
+    kb::DatalogRule leaf;
+    leaf.name = rule.name;
+    leaf.body = {{x, kb::RuleTerm::term(type), kb::RuleTerm::term(node)}};
+    leaf.head = {{x, rule.head[0].p, rule.head[0].o}};
+    leaf.variable_names = {"x"};
+    out.push_back(std::move(leaf));
+  }
+  return out;
+}
+
+}  // namespace
+
+TickGraph::TickGraph(const ModelBundle& bundle, std::vector<std::string> feature_names,
+                     std::int64_t tick_ns, TwoTierOptions options)
+    : bundle_(bundle),
+      feature_names_(std::move(feature_names)),
+      tick_ns_(tick_ns),
+      options_(options) {
+  build();
+}
+
+kb::TermId TickGraph::iri(const std::string& v) { return store_->intern(kb::Term::iri(v)); }
+
+// A fresh individual per tick rather than a ring of reused ones: the store's per-subject lists
+// keep removed rows until it compacts, so a reused subject's list would grow tick by tick.
+kb::TermId TickGraph::tick_iri(std::uint64_t n) {
+  return iri(j("tick_").append(std::to_string(n)));
+}
+
+void TickGraph::build() {
+  store_ = std::make_unique<kb::Store>();
+  for (const std::string& file : bundle_.ontology_files) {
+    kb::read_rdf_file(*store_, kb::Graph::kAsserted, file);
+  }
+  const std::vector<kb::SwrlRule> rules = kb::read_swrl_rules(*store_, kb::Graph::kAsserted);
+  leaf_accuracy_.clear();
+  for (const kb::SwrlRule& r : rules) {
+    // Tree rules carry Weka's leaf counts as comment: "(weight)" or "(weight/errors)".
+    double weight = 0.0, errors = 0.0;
+    if (r.label.rfind("tree_rule_", 0) == 0 &&
+        std::sscanf(r.comment.c_str(), "(%lf/%lf)", &weight, &errors) >= 1 && weight > 0.0) {
+      leaf_accuracy_[r.label] = std::clamp(1.0 - errors / weight, 0.0, 1.0);
+    }
+  }
+  // The features some rule reads: only they go into the live graph (options.all_features puts
+  // every one in), since each triple costs the OWL 2 RL rules a join when it comes and when it
+  // goes.
+  std::set<kb::TermId> read_by_rules;
+  for (const kb::SwrlRule& r : rules) {
+    for (const kb::TripleAtom& atom : r.rule.body) {
+      if (!atom.p.is_variable) read_by_rules.insert(atom.p.constant);
+    }
+  }
+  reasoner_ = std::make_unique<kb::Reasoner>(*store_);
+  reasoner_->add_rules(chained_tree_rules(kb::enabled_rules(rules), *store_));
+  reasoner_->materialise();
+  // Found again after each rebuild; the run lengths live on, by class IRI.
+  const kb::TermId run_length = iri(j("run_length_property"));
+  std::vector<CarriedRun> carried;
+  for (const kb::Triple& t :
+       store_->match(kb::Graph::kAsserted, {kb::kAnyTerm, run_length, kb::kAnyTerm})) {
+    CarriedRun c{store_->dictionary().term(t.s).value, t.s, t.o, 0};
+    for (const CarriedRun& old : carried_runs_) {
+      if (old.class_iri == c.class_iri) c.run = old.run;
+    }
+    carried.push_back(std::move(c));
+  }
+  std::sort(carried.begin(), carried.end(),
+            [](const CarriedRun& a, const CarriedRun& b) { return a.class_iri < b.class_iri; });
+  carried_runs_ = std::move(carried);
+  find_ids(read_by_rules);
+  base_terms_ = store_->dictionary().size();
+}
+
+void TickGraph::find_ids(const std::set<kb::TermId>& read_by_rules) {
+  ids_.type = iri(kb::kRdfType);
+  ids_.tick = iri(j("Tick"));
+  ids_.stamp = iri(j("has_stamp_ns"));
+  ids_.follows = iri(j("follows"));
+  ids_.ml_class = iri(j("has_ml_class"));
+  ids_.ml_confidence = iri(j("has_ml_confidence"));
+  ids_.tree_suggests = iri(j("tree_suggests_fault"));
+  ids_.ml_suggests = iri(j("ml_suggests_fault"));
+  ids_.symptom_suggests = iri(j("symptom_suggests_fault"));
+  ids_.confirms = iri(j("confirms_fault"));
+  ids_.backed = iri(j("backed_by_symptom"));
+  ids_.recently_backed = iri(j("recently_backed_by_symptom"));
+  ids_.intermittent = iri(j("intermittent_fault"));
+  ids_.component = iri(j("diagnoses_component"));
+  ids_.recommends = iri(j("recommends"));
+  ids_.action_name = iri(j("has_action_name"));
+  ids_.data_label = iri(j("has_data_label"));
+  ids_.leads_to = iri(j("leads_to_state"));
+  ids_.may_degrade = iri(j("may_cause_degradation_of"));
+  ids_.may_fail = iri(j("may_cause_failure_of"));
+  ids_.features.clear();
+  for (const std::string& name : feature_names_) {
+    const kb::TermId p = iri(feature_property_iri(name));
+    ids_.features.push_back(options_.all_features || read_by_rules.count(p) ? p : kb::kAnyTerm);
+  }
+  ids_.symptoms.clear();
+  for (const char* s :
+       {"TelemetryGap", "LidarFaulty", "ImuDataInterrupted", "ImuDataLost", "ImuDrift"}) {
+    ids_.symptoms.emplace_back(iri(j(s)), s);
+  }
+  ids_.row_classes.clear();
+  for (const std::string& label : dataset_class_labels()) {
+    ids_.row_classes.push_back(iri(row_class_iri(label)));
+  }
+}
+
+std::optional<double> TickGraph::leaf_accuracy(const std::string& rule) const {
+  const auto it = leaf_accuracy_.find(rule);
+  if (it == leaf_accuracy_.end()) return std::nullopt;
+  return it->second;
+}
+
+// The tick's own triples (its link to the tick before is made by assert_tick).
+void TickGraph::make_triples(TickRecord& rec) {
+  rec.own.clear();
+  rec.own.push_back({rec.id, ids_.type, ids_.tick});
+  rec.own.push_back(
+      {rec.id, ids_.stamp,
+       store_->intern(kb::Term::literal(std::to_string(rec.time_ns), kb::kXsdInteger))});
+  for (std::size_t i = 0; i < rec.values.size() && i < ids_.features.size(); ++i) {
+    // Missing: no value, so no rule tests it.
+    if (ids_.features[i] == kb::kAnyTerm || !std::isfinite(rec.values[i])) continue;
+    rec.own.push_back({rec.id, ids_.features[i],
+                       store_->intern(kb::number_literal(rec.values[i], kb::kXsdDouble))});
+  }
+  for (const std::string& mode_iri : rec.recently_backed) {
+    rec.own.push_back({rec.id, ids_.recently_backed, iri(mode_iri)});
+  }
+  for (std::size_t i = 0; i < rec.runs_before.size() && i < carried_runs_.size(); ++i) {
+    rec.own.push_back(
+        {rec.id, carried_runs_[i].property_id,
+         store_->intern(kb::Term::literal(std::to_string(rec.runs_before[i]), kb::kXsdInteger))});
+  }
+  if (rec.ml) {
+    rec.own.push_back(
+        {rec.id, ids_.ml_class, store_->intern(kb::Term::literal(rec.ml->fault_class))});
+    rec.own.push_back({rec.id, ids_.ml_confidence,
+                       store_->intern(kb::number_literal(rec.ml->confidence, kb::kXsdDouble))});
+  }
+}
+
+void TickGraph::assert_tick(TickRecord& rec) {
+  make_triples(rec);
+  std::vector<kb::Triple> batch = rec.own;
+  rec.incoming.reset();
+  if (!window_.empty()) {
+    window_.back().incoming = kb::Triple{rec.id, ids_.follows, window_.back().id};
+    batch.push_back(*window_.back().incoming);
+  }
+  reasoner_->add(kb::Graph::kLive, batch);
+  tick_time_[rec.id] = rec.time_ns;
+}
+
+void TickGraph::rebuild() {
+  std::deque<TickRecord> kept = std::move(window_);
+  window_.clear();
+  tick_time_.clear();
+  build();
+  std::uint64_t s = seq_ - kept.size();
+  for (TickRecord& rec : kept) {
+    rec.id = tick_iri(s++);
+    assert_tick(rec);
+    window_.push_back(std::move(rec));
+  }
+}
+
+const TickRecord& TickGraph::add(std::int64_t time_ns, std::vector<double> values,
+                                 std::optional<MlResult> ml) {
+  if (store_->dictionary().size() > base_terms_ + options_.rebuild_after_terms) rebuild();
+  if (window_.size() >= options_.window_ticks) {
+    std::vector<kb::Triple> gone = window_.front().own;
+    if (window_.front().incoming) gone.push_back(*window_.front().incoming);
+    reasoner_->remove(kb::Graph::kLive, gone);
+    tick_time_.erase(window_.front().id);
+    window_.pop_front();
+  }
+  TickRecord rec;
+  rec.time_ns = time_ns;
+  rec.values = std::move(values);
+  rec.ml = std::move(ml);
+  rec.id = tick_iri(seq_++);
+  const std::int64_t window_ns = static_cast<std::int64_t>(options_.window_ticks) * tick_ns_;
+  for (const auto& [mode_iri, at_ns] : last_backed_ns_) {
+    if (at_ns < rec.time_ns && rec.time_ns - at_ns < window_ns) {
+      rec.recently_backed.push_back(mode_iri);
+    }
+  }
+  for (const CarriedRun& c : carried_runs_) rec.runs_before.push_back(c.run);
+  assert_tick(rec);
+  window_.push_back(std::move(rec));
+  carry_forward(window_.back());
+  return window_.back();
+}
+
+// What the next ticks are told of this one: the faults a symptom backed and the class runs.
+void TickGraph::carry_forward(const TickRecord& rec) {
+  for (kb::TermId f : objects(kb::Graph::kInferred, rec.id, ids_.backed)) {
+    last_backed_ns_[store_->dictionary().term(f).value] = rec.time_ns;
+  }
+  for (CarriedRun& c : carried_runs_) {
+    c.run = holds(rec.id, ids_.type, c.class_id) ? c.run + 1 : 0;
+  }
+}
+
+std::string TickGraph::text(kb::TermId id) const {
+  const auto it = tick_time_.find(id);
+  if (it != tick_time_.end()) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "tick@%.1fs", base::seconds(it->second));
+    return buf;
+  }
+  const kb::Term& t = store_->dictionary().term(id);
+  return t.is_literal() ? t.value : kb::local_name(t.value);
+}
+
+std::string TickGraph::fact_text(const kb::Triple& t) const {
+  if (t.p == ids_.type) return text(t.o) + "(" + text(t.s) + ")";
+  return text(t.p) + "(" + text(t.s) + ", " + text(t.o) + ")";
+}
+
+std::vector<kb::TermId> TickGraph::objects(kb::Graph g, kb::TermId s, kb::TermId p) const {
+  std::vector<kb::TermId> out;
+  store_->for_each_match(g, {s, p, kb::kAnyTerm}, [&](const kb::Triple& t) { out.push_back(t.o); });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool TickGraph::holds(kb::TermId s, kb::TermId p, kb::TermId o) const {
+  for (kb::Graph g : kb::kAllGraphs) {
+    if (store_->contains(g, {s, p, o})) return true;
+  }
+  return false;
+}
+
+}  // namespace faultbench::diagnosis::internal
