@@ -64,13 +64,19 @@ int diagnose(const DiagnoseArguments& args) {
                         {"changes", changes}};
     if (scored) {
       const diagnosis::RunScore s = diagnosis::score_run(*scored, panel.diagnoser(i).name(), events,
-                                                         panel.diagnoser(i).tick_seconds());
-      d["score"] = {{"detected", s.detected},
-                    {"latency_s", s.detected ? nlohmann::json(s.latency_s) : nlohmann::json()},
-                    {"isolated", s.isolated},
-                    {"diagnosed_class", s.diagnosed_class},
-                    {"false_alarms", s.false_alarms},
-                    {"tick_seconds_p99", s.tick_seconds_p99}};
+                                                         panel.diagnoser(i).tick_times());
+      d["score"] = {
+          {"detected", s.detected},
+          {"latency_s", s.detected ? nlohmann::json(s.latency_s) : nlohmann::json()},
+          {"isolated", s.isolated},
+          {"diagnosed_class", s.diagnosed_class},
+          {"false_alarms", s.false_alarms},
+          {"correct_time_fraction",
+           s.correct_time_fraction ? nlohmann::json(*s.correct_time_fraction) : nlohmann::json()},
+          {"class_changes", s.class_changes},
+          {"wrong_class_episodes", s.wrong_class_episodes},
+          {"tick_cpu_p99_s", s.tick_cpu ? nlohmann::json(s.tick_cpu->p99) : nlohmann::json()},
+          {"tick_wall_p99_s", s.tick_wall ? nlohmann::json(s.tick_wall->p99) : nlohmann::json()}};
       if (!args.json) {
         std::printf("score  %-12s case %s: %s%s, isolated %s, diagnosed %s, false alarms %d\n",
                     std::string(panel.diagnoser(i).name()).c_str(), scored->case_name.c_str(),

@@ -108,8 +108,10 @@ scenarios::RunDiagnoses score_and_print(const scenarios::ScenarioSpec& spec,
   const diagnosis::GroundTruth truth = scenarios::run_ground_truth(spec, summary);
   scenarios::RunDiagnoses out;
   for (std::size_t i = 0; i < panel.size(); ++i) {
-    const diagnosis::RunScore s = diagnosis::score_run(
-        truth, panel.diagnoser(i).name(), panel.events(i), panel.diagnoser(i).tick_seconds());
+    diagnosis::RunScore s = diagnosis::score_run(truth, panel.diagnoser(i).name(), panel.events(i),
+                                                 panel.diagnoser(i).tick_times());
+    if (i == 0 && panel.in_the_loop())
+      s.loop = scenarios::closed_loop(truth, summary, panel.events(0));
     out.events.push_back(panel.events(i));
     out.scores.push_back(s);
     std::cout << "diagnoser     " << panel.diagnoser(i).name() << ": "
@@ -118,8 +120,24 @@ scenarios::RunDiagnoses score_and_print(const scenarios::ScenarioSpec& spec,
                                     : std::string("missed"))
                       : std::string("fault-free run"))
               << (s.isolated ? ", isolated" : "") << ", diagnosed " << s.diagnosed_class
-              << ", false alarms " << s.false_alarms << ", tick p99 "
-              << base::fixed(s.tick_seconds_p99 * 1e3, 3) << " ms\n";
+              << ", false alarms " << s.false_alarms;
+    if (s.correct_time_fraction) {
+      std::cout << ", correct " << base::fixed(*s.correct_time_fraction * 100.0, 1) << " % of "
+                << base::fixed(s.scored_s, 1) << " s";
+    }
+    if (s.class_changes_per_minute) {
+      std::cout << ", " << base::fixed(*s.class_changes_per_minute, 1) << " changes/min";
+    }
+    if (s.tick_cpu)
+      std::cout << ", tick CPU p99 " << base::fixed(s.tick_cpu->p99 * 1e3, 3) << " ms";
+    std::cout << '\n';
+    if (s.loop.in_the_loop) {
+      int achieved = 0;
+      for (const diagnosis::ActionOutcome& a : s.loop.actions) achieved += a.achieved ? 1 : 0;
+      std::cout << "closed loop   " << s.loop.actions.size() << " actions sent (" << achieved
+                << " achieved their goal), " << s.loop.actions_after_onset
+                << " after the onset; mission ended " << s.loop.end_state << '\n';
+    }
   }
   return out;
 }

@@ -3,6 +3,7 @@
 # robots/ messages and knows nothing of the simulator.
 add_library(faultbench_diagnosis
   dataset.cc
+  intervals.cc
   diagnoser.cc
   diagnosers.cc
   diagnosis_event.cc

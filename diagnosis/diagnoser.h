@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/stopwatch.h"
 #include "diagnosis/diagnosis_event.h"
 #include "robots/messages.h"
 
@@ -26,8 +27,8 @@ class Diagnoser {
   virtual std::vector<DiagnosisEvent> advance_to(std::int64_t time_ns) = 0;
   // Messages to publish since the last call (its DiagnosticArray per tick), for the bus.
   virtual std::vector<robots::TopicMessage> take_published() = 0;
-  // Wall seconds spent on each closed tick so far, for the scorer's mean and p99.
-  virtual const std::vector<double>& tick_seconds() const = 0;
+  // The thread CPU and wall time spent on each closed tick so far, for the scorer.
+  virtual const std::vector<base::CpuWallSeconds>& tick_times() const = 0;
 };
 
 }  // namespace faultbench::diagnosis

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "diagnosis/intervals.h"
 
 namespace faultbench::diagnosis {
 
@@ -20,15 +21,50 @@ json optional_number(const std::optional<double>& value) {
   return value ? json(*value) : json(nullptr);
 }
 
+json interval_json(const std::optional<Interval>& i) {
+  return i ? json::array({i->lower, i->upper}) : json(nullptr);
+}
+
+json tick_json(const std::optional<TickTimeStats>& t) {
+  return t ? json{{"p50", t->p50}, {"p99", t->p99}, {"max", t->max}} : json(nullptr);
+}
+
 json aggregate_json(const Aggregate& a) {
-  return json{{"runs", a.runs},
-              {"detected", a.detected},
-              {"missed", a.missed},
-              {"latency_median_s", optional_number(a.latency_median_s)},
-              {"latency_max_s", optional_number(a.latency_max_s)},
-              {"isolation_accuracy", optional_number(a.isolation_accuracy)},
-              {"false_alarms_per_hour", optional_number(a.false_alarms_per_hour)},
-              {"tick_seconds_p99", optional_number(a.tick_seconds_p99)}};
+  return json{
+      {"runs", a.runs},
+      {"faulty_runs", a.faulty_runs},
+      {"detected", a.detected},
+      {"missed", a.missed},
+      {"detection_rate", optional_number(a.detection_rate)},
+      {"detection_rate_ci95", interval_json(a.detection_interval)},
+      {"latency_median_s", optional_number(a.latency_median_s)},
+      {"latency_median_s_ci95", interval_json(a.latency_median_interval)},
+      {"latency_max_s", optional_number(a.latency_max_s)},
+      {"isolated", a.isolated},
+      {"isolation_accuracy", optional_number(a.isolation_accuracy)},
+      {"isolation_accuracy_ci95", interval_json(a.isolation_interval)},
+      {"component_right", a.component_right},
+      {"correct_time_mean", optional_number(a.correct_time_mean)},
+      {"correct_time_mean_ci95", interval_json(a.correct_time_interval)},
+      {"class_change_runs", a.class_change_runs},
+      {"class_changes_per_minute_median", optional_number(a.class_changes_per_minute_median)},
+      {"class_changes_per_minute_median_ci95", interval_json(a.class_changes_per_minute_interval)},
+      {"wrong_class_episodes", a.wrong_class_episodes},
+      {"wrong_class_s", a.wrong_class_s},
+      {"normal_lapses", a.normal_lapses},
+      {"normal_lapse_s", a.normal_lapse_s},
+      {"false_alarms", a.false_alarms},
+      {"nominal_hours", a.nominal_hours},
+      {"false_alarms_per_hour", optional_number(a.false_alarms_per_hour)},
+      {"false_alarms_per_hour_ci95", interval_json(a.false_alarm_interval)},
+      {"loop_runs", a.loop_runs},
+      {"actions_after_onset", a.actions_after_onset},
+      {"returns_ordered", a.returns_ordered},
+      {"returns_reached", a.returns_reached},
+      {"return_reached_share", optional_number(a.return_reached_share)},
+      {"return_reached_share_ci95", interval_json(a.return_reached_interval)},
+      {"tick_cpu_s", tick_json(a.tick_cpu)},
+      {"tick_wall_s", tick_json(a.tick_wall)}};
 }
 
 // The diagnosers to list: the four standard ones, then any other that ran.
@@ -70,21 +106,26 @@ std::string fixed(const std::optional<double>& value, const char* format = "%.2f
   return text;
 }
 
-std::string percent(const std::optional<double>& value) {
-  if (!value) return "–";
-  return fixed(*value * 100.0, "%.1f").append(" %");
+std::string milliseconds(const std::optional<TickTimeStats>& t) {
+  if (!t) return "–";
+  return fixed(t->p99 * 1e3, "%.3f");
 }
 
-std::string milliseconds(const std::optional<double>& value) {
-  if (!value) return "–";
-  return fixed(*value * 1e3, "%.3f");
+std::string count_of(int k, int n) {
+  return n > 0 ? std::to_string(k) + " / " + std::to_string(n) : std::string("–");
 }
 
 void aggregate_row(std::ostringstream& out, const std::string& label, const Aggregate& a) {
-  out << "| " << label << " | " << a.runs << " | " << a.detected << " | " << a.missed << " | "
-      << fixed(a.latency_median_s) << " | " << fixed(a.latency_max_s) << " | "
-      << percent(a.isolation_accuracy) << " | " << fixed(a.false_alarms_per_hour) << " | "
-      << milliseconds(a.tick_seconds_p99) << " |\n";
+  out << "| " << label << " | " << a.runs << " | " << count_of(a.detected, a.faulty_runs) << " | "
+      << with_interval(a.latency_median_s, a.latency_median_interval, 2) << " | "
+      << fixed(a.latency_max_s) << " | "
+      << with_interval(a.isolation_accuracy, a.isolation_interval, 1, 100.0, " %") << " | "
+      << with_interval(a.correct_time_mean, a.correct_time_interval, 1, 100.0, " %") << " | "
+      << with_interval(a.class_changes_per_minute_median, a.class_changes_per_minute_interval, 2)
+      << " | " << a.wrong_class_episodes << " (" << fixed(a.wrong_class_s, "%.1f") << " s) | "
+      << with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 2) << " | "
+      << count_of(a.returns_reached, a.returns_ordered) << " | " << milliseconds(a.tick_cpu)
+      << " | " << milliseconds(a.tick_wall) << " |\n";
 }
 
 }  // namespace
@@ -123,21 +164,28 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s) {
       << "Wall time " << fixed(wall_time_s, "%.1f") << " s. A diagnosis counts once the same class "
       << "is held on " << score.rule.min_ticks << " consecutive ticks spanning at least "
       << fixed(score.rule.min_hold_s) << " s; latency runs from the onset to the first of "
-      << "those ticks.\n";
+      << "those ticks. Isolation: the first such fault class after the onset is the injected one. "
+      << "Correct time: the share of the time from that first diagnosis to the end in which the "
+      << "diagnosed class is the injected one. Emergency waypoint: reached / runs in which the "
+      << "diagnoser in the loop ordered the return. Tick times are thread CPU and wall p99. "
+      << "Brackets: 95 % intervals (Wilson for shares, Garwood for rates, a seeded bootstrap for "
+      << "medians and means). Definitions: docs/diagnosis.md#scoring.\n";
 
   for (const std::string& name : diagnosers) {
     const DiagnoserScore& d = diagnoser_or_empty(score, name);
     out << "\n## " << name << "\n\n"
-        << "| case | runs | detected | missed | latency median (s) | latency max (s) | "
-           "isolation accuracy | false alarms / h | tick p99 (ms) |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        << "| case | runs | detected | latency median (s) | latency max (s) | isolation | "
+           "correct time | class changes / min | wrong-class episodes | false alarms / h | "
+           "emergency waypoint reached | tick CPU p99 (ms) | tick wall p99 (ms) |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const std::string& case_name : cases)
       aggregate_row(out, case_name, case_or_empty(d, case_name));
     aggregate_row(out, "**all**", d.all);
   }
 
   out << "\n## The diagnosers side by side\n\n"
-      << "Each cell: detected / runs, median latency (s), isolation accuracy.\n\n| case |";
+      << "Each cell: detected / faulty runs, median latency (s), isolation, correct time.\n\n"
+      << "| case |";
   for (const std::string& name : diagnosers) out << " " << name << " |";
   out << "\n|---|";
   for (std::size_t i = 0; i < diagnosers.size(); ++i) out << "---|";
@@ -146,28 +194,29 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s) {
     out << "| " << case_name << " |";
     for (const std::string& name : diagnosers) {
       const Aggregate& a = case_or_empty(diagnoser_or_empty(score, name), case_name);
-      out << " " << a.detected << " / " << a.runs << ", " << fixed(a.latency_median_s) << ", "
-          << percent(a.isolation_accuracy) << " |";
+      out << " " << count_of(a.detected, a.faulty_runs) << ", " << fixed(a.latency_median_s) << ", "
+          << with_interval(a.isolation_accuracy, std::nullopt, 1, 100.0, " %") << ", "
+          << with_interval(a.correct_time_mean, std::nullopt, 1, 100.0, " %") << " |";
     }
     out << "\n";
   }
-  for (const auto& [label, field] :
-       {std::pair{"false alarms / h", &Aggregate::false_alarms_per_hour},
-        std::pair{"tick p99 (ms)", &Aggregate::tick_seconds_p99}}) {
-    out << "| **" << label << "** |";
-    for (const std::string& name : diagnosers) {
-      const std::optional<double>& value = diagnoser_or_empty(score, name).all.*field;
-      out << " " << (field == &Aggregate::tick_seconds_p99 ? milliseconds(value) : fixed(value))
-          << " |";
-    }
-    out << "\n";
+  out << "| **false alarms / h** |";
+  for (const std::string& name : diagnosers) {
+    const Aggregate& a = diagnoser_or_empty(score, name).all;
+    out << " " << with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 2) << " |";
   }
+  out << "\n| **tick CPU p99 (ms)** |";
+  for (const std::string& name : diagnosers) {
+    out << " " << milliseconds(diagnoser_or_empty(score, name).all.tick_cpu) << " |";
+  }
+  out << "\n";
 
   for (const std::string& name : diagnosers) {
     const ConfusionMatrix& m = diagnoser_or_empty(score, name).confusion;
     if (m.cases.empty()) continue;
     out << "\n## Confusion: " << name << "\n\nRows: the case run; columns: the class diagnosed "
-        << "(the first persistent non-Normal class after the onset).\n\n| case |";
+        << "(the first persistent non-Normal class after the onset), so a row's diagonal count "
+        << "is its isolated runs.\n\n| case |";
     for (const std::string& c : m.classes) out << " " << c << " |";
     out << "\n|---|";
     for (std::size_t i = 0; i < m.classes.size(); ++i) out << "---:|";

@@ -1,7 +1,7 @@
 #pragma once
-// A campaign's results: results.json (for each diagnoser and each case: runs, detected, missed,
-// latency_median_s, latency_max_s, isolation_accuracy, false_alarms_per_hour, tick_seconds_p99;
-// and the campaign's wall_time_s), the same tables as Markdown, and the SQLite database of
+// A campaign's results: results.json (for each diagnoser and each case every figure of
+// diagnosis::Aggregate, each with its 95 % interval as `<name>_ci95`: [lower, upper]; and the
+// campaign's wall_time_s), the same tables as Markdown, and the SQLite database of
 // every run (diagnosis/results_database.h). Schema and rules: docs/diagnosis.md#results.
 
 #include <filesystem>

@@ -13,7 +13,7 @@
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr const char* kSchemaVersion = "faultbench-results-1";
+constexpr const char* kSchemaVersion = "faultbench-results-2";
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -32,13 +32,26 @@ CREATE INDEX IF NOT EXISTS detections_by_run ON detections (run_id, diagnoser, t
 CREATE TABLE IF NOT EXISTS scores (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL,
   detected INTEGER NOT NULL, missed INTEGER NOT NULL, latency_s REAL, confirmed_latency_s REAL,
-  isolated INTEGER NOT NULL, diagnosed_class TEXT NOT NULL, diagnosed_component TEXT NOT NULL,
+  isolated INTEGER NOT NULL, component_right INTEGER NOT NULL, diagnosed_class TEXT NOT NULL,
+  diagnosed_component TEXT NOT NULL, declared_s REAL, correct_time_fraction REAL,
+  scored_s REAL NOT NULL, class_changes INTEGER NOT NULL, class_changes_per_minute REAL,
+  wrong_class_episodes INTEGER NOT NULL, wrong_class_s REAL NOT NULL,
+  normal_lapses INTEGER NOT NULL, normal_lapse_s REAL NOT NULL,
   false_alarms INTEGER NOT NULL, spurious_ticks INTEGER NOT NULL, nominal_s REAL NOT NULL,
-  tick_seconds_mean REAL NOT NULL, tick_seconds_p99 REAL NOT NULL,
+  in_the_loop INTEGER NOT NULL, end_state TEXT NOT NULL, actions_after_onset INTEGER NOT NULL,
+  return_ordered INTEGER NOT NULL, return_reached INTEGER NOT NULL,
+  tick_cpu_p99_s REAL, tick_wall_p99_s REAL,
   PRIMARY KEY (run_id, diagnoser));
+CREATE TABLE IF NOT EXISTS actions (
+  run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, n INTEGER NOT NULL,
+  time_s REAL NOT NULL, action TEXT NOT NULL, episode INTEGER NOT NULL,
+  achieved INTEGER NOT NULL, achieved_at_s REAL, PRIMARY KEY (run_id, diagnoser, n));
 CREATE TABLE IF NOT EXISTS timings (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, tick INTEGER NOT NULL,
-  seconds REAL NOT NULL, PRIMARY KEY (run_id, diagnoser, tick));
+  cpu_s REAL NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (run_id, diagnoser, tick));
+CREATE TABLE IF NOT EXISTS aggregates (
+  diagnoser TEXT NOT NULL, case_name TEXT NOT NULL, figure TEXT NOT NULL, runs INTEGER NOT NULL,
+  value REAL, ci95_lower REAL, ci95_upper REAL, PRIMARY KEY (diagnoser, case_name, figure));
 )sql";
 
 std::string error_of(const std::filesystem::path& file, sqlite3* db, std::string_view doing) {
@@ -213,7 +226,8 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth) {
     if (old) {
       for (const char* sql :
            {"DELETE FROM detections WHERE run_id = ?", "DELETE FROM scores WHERE run_id = ?",
-            "DELETE FROM timings WHERE run_id = ?", "DELETE FROM runs WHERE id = ?"}) {
+            "DELETE FROM actions WHERE run_id = ?", "DELETE FROM timings WHERE run_id = ?",
+            "DELETE FROM runs WHERE id = ?"}) {
         Statement erase(impl_->db, file_, sql);
         erase.bind(1, *old).run_and_reset();
       }
@@ -267,11 +281,19 @@ void ResultsDatabase::record_score(const RunScore& score) {
   const auto optional_if = [](bool present, double value) {
     return present ? std::optional<double>(value) : std::nullopt;
   };
-  Statement insert(impl_->db, file_,
-                   "INSERT OR REPLACE INTO scores (run_id, diagnoser, detected, missed, latency_s, "
-                   "confirmed_latency_s, isolated, diagnosed_class, diagnosed_component, "
-                   "false_alarms, spurious_ticks, nominal_s, tick_seconds_mean, tick_seconds_p99) "
-                   "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  const auto p99 = [](const std::optional<TickTimeStats>& t) {
+    return t ? std::optional<double>(t->p99) : std::nullopt;
+  };
+  Statement insert(
+      impl_->db, file_,
+      "INSERT OR REPLACE INTO scores (run_id, diagnoser, detected, missed, latency_s, "
+      "confirmed_latency_s, isolated, component_right, diagnosed_class, diagnosed_component, "
+      "declared_s, correct_time_fraction, scored_s, class_changes, class_changes_per_minute, "
+      "wrong_class_episodes, wrong_class_s, normal_lapses, normal_lapse_s, false_alarms, "
+      "spurious_ticks, nominal_s, in_the_loop, end_state, actions_after_onset, return_ordered, "
+      "return_reached, tick_cpu_p99_s, tick_wall_p99_s) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?)");
   insert.bind(1, *impl_->open_run)
       .bind(2, score.diagnoser)
       .bind(3, std::int64_t{score.detected})
@@ -279,27 +301,110 @@ void ResultsDatabase::record_score(const RunScore& score) {
       .bind(5, optional_if(score.detected, score.latency_s))
       .bind(6, optional_if(score.detected, score.confirmed_latency_s))
       .bind(7, std::int64_t{score.isolated})
-      .bind(8, score.diagnosed_class)
-      .bind(9, score.diagnosed_component)
-      .bind(10, std::int64_t{score.false_alarms})
-      .bind(11, std::int64_t{score.spurious_ticks})
-      .bind(12, score.nominal_s)
-      .bind(13, score.tick_seconds_mean)
-      .bind(14, score.tick_seconds_p99)
+      .bind(8, std::int64_t{score.component_right})
+      .bind(9, score.diagnosed_class)
+      .bind(10, score.diagnosed_component)
+      .bind(11, score.declared_s)
+      .bind(12, score.correct_time_fraction)
+      .bind(13, score.scored_s)
+      .bind(14, std::int64_t{score.class_changes})
+      .bind(15, score.class_changes_per_minute)
+      .bind(16, std::int64_t{score.wrong_class_episodes})
+      .bind(17, score.wrong_class_s)
+      .bind(18, std::int64_t{score.normal_lapses})
+      .bind(19, score.normal_lapse_s)
+      .bind(20, std::int64_t{score.false_alarms})
+      .bind(21, std::int64_t{score.spurious_ticks})
+      .bind(22, score.nominal_s)
+      .bind(23, std::int64_t{score.loop.in_the_loop})
+      .bind(24, score.loop.end_state)
+      .bind(25, std::int64_t{score.loop.actions_after_onset})
+      .bind(26, std::int64_t{score.loop.return_ordered})
+      .bind(27, std::int64_t{score.loop.return_reached})
+      .bind(28, p99(score.tick_cpu))
+      .bind(29, p99(score.tick_wall))
       .run_and_reset();
+  Statement action(impl_->db, file_,
+                   "INSERT OR REPLACE INTO actions (run_id, diagnoser, n, time_s, action, episode, "
+                   "achieved, achieved_at_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  for (std::size_t n = 0; n < score.loop.actions.size(); ++n) {
+    const ActionOutcome& a = score.loop.actions[n];
+    action.bind(1, *impl_->open_run)
+        .bind(2, score.diagnoser)
+        .bind(3, static_cast<std::int64_t>(n))
+        .bind(4, a.time)
+        .bind(5, a.action)
+        .bind(6, std::int64_t{a.episode})
+        .bind(7, std::int64_t{a.achieved})
+        .bind(8, a.achieved_at)
+        .run_and_reset();
+  }
   if (!impl_->insert_timing) {
     impl_->insert_timing = std::make_unique<Statement>(
         impl_->db, file_,
-        "INSERT OR REPLACE INTO timings (run_id, diagnoser, tick, seconds) VALUES (?, ?, ?, ?)");
+        "INSERT OR REPLACE INTO timings (run_id, diagnoser, tick, cpu_s, wall_s) "
+        "VALUES (?, ?, ?, ?, ?)");
   }
   Statement& timing = *impl_->insert_timing;
-  for (std::size_t i = 0; i < score.tick_seconds.size(); ++i) {
+  for (std::size_t i = 0; i < score.tick_times.size(); ++i) {
     timing.bind(1, *impl_->open_run)
         .bind(2, score.diagnoser)
         .bind(3, static_cast<std::int64_t>(i))
-        .bind(4, score.tick_seconds[i])
+        .bind(4, score.tick_times[i].cpu)
+        .bind(5, score.tick_times[i].wall)
         .run_and_reset();
   }
+}
+
+void ResultsDatabase::record_aggregates(const CampaignScore& score) {
+  FB_CHECK(!impl_->open_run);
+  impl_->exec(file_, "BEGIN IMMEDIATE; DELETE FROM aggregates;", "replacing the aggregates");
+  try {
+    Statement insert(impl_->db, file_,
+                     "INSERT INTO aggregates (diagnoser, case_name, figure, runs, value, "
+                     "ci95_lower, ci95_upper) VALUES (?, ?, ?, ?, ?, ?, ?)");
+    const auto row = [&](const std::string& diagnoser, const std::string& case_name,
+                         const char* figure, int runs, const std::optional<double>& value,
+                         const std::optional<Interval>& interval) {
+      insert.bind(1, diagnoser)
+          .bind(2, case_name)
+          .bind(3, std::string_view(figure))
+          .bind(4, std::int64_t{runs})
+          .bind(5, value)
+          .bind(6, interval ? std::optional<double>(interval->lower) : std::nullopt)
+          .bind(7, interval ? std::optional<double>(interval->upper) : std::nullopt)
+          .run_and_reset();
+    };
+    const auto rows = [&](const std::string& diagnoser, const std::string& case_name,
+                          const Aggregate& a) {
+      row(diagnoser, case_name, "detection_rate", a.faulty_runs, a.detection_rate,
+          a.detection_interval);
+      row(diagnoser, case_name, "latency_median_s", a.detected, a.latency_median_s,
+          a.latency_median_interval);
+      row(diagnoser, case_name, "isolation_accuracy", a.faulty_runs, a.isolation_accuracy,
+          a.isolation_interval);
+      row(diagnoser, case_name, "correct_time_mean", a.faulty_runs, a.correct_time_mean,
+          a.correct_time_interval);
+      row(diagnoser, case_name, "class_changes_per_minute_median", a.class_change_runs,
+          a.class_changes_per_minute_median, a.class_changes_per_minute_interval);
+      row(diagnoser, case_name, "false_alarms_per_hour", a.runs, a.false_alarms_per_hour,
+          a.false_alarm_interval);
+      row(diagnoser, case_name, "return_reached_share", a.returns_ordered, a.return_reached_share,
+          a.return_reached_interval);
+      row(diagnoser, case_name, "tick_cpu_p99_s", a.runs,
+          a.tick_cpu ? std::optional<double>(a.tick_cpu->p99) : std::nullopt, std::nullopt);
+      row(diagnoser, case_name, "tick_wall_p99_s", a.runs,
+          a.tick_wall ? std::optional<double>(a.tick_wall->p99) : std::nullopt, std::nullopt);
+    };
+    for (const auto& [name, d] : score.diagnosers) {
+      rows(name, "", d.all);
+      for (const auto& [case_name, a] : d.cases) rows(name, case_name, a);
+    }
+  } catch (...) {
+    sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  impl_->exec(file_, "COMMIT", "committing the aggregates");
 }
 
 void ResultsDatabase::end_run() {
@@ -327,12 +432,21 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
   Statement select(
       impl_->db, file_,
       "SELECT s.run_id, r.case_name, r.fault_class, s.diagnoser, s.detected, s.missed, "
-      "s.latency_s, s.confirmed_latency_s, s.isolated, s.diagnosed_class, "
-      "s.diagnosed_component, s.false_alarms, s.spurious_ticks, s.nominal_s, "
-      "s.tick_seconds_mean, s.tick_seconds_p99 "
+      "s.latency_s, s.confirmed_latency_s, s.isolated, s.component_right, s.diagnosed_class, "
+      "s.diagnosed_component, s.declared_s, s.correct_time_fraction, s.scored_s, "
+      "s.class_changes, s.class_changes_per_minute, s.wrong_class_episodes, s.wrong_class_s, "
+      "s.normal_lapses, s.normal_lapse_s, s.false_alarms, s.spurious_ticks, s.nominal_s, "
+      "s.in_the_loop, s.end_state, s.actions_after_onset, s.return_ordered, s.return_reached "
       "FROM scores s JOIN runs r ON r.id = s.run_id ORDER BY s.run_id, s.diagnoser");
   Statement ticks(impl_->db, file_,
-                  "SELECT seconds FROM timings WHERE run_id = ? AND diagnoser = ? ORDER BY tick");
+                  "SELECT cpu_s, wall_s FROM timings WHERE run_id = ? AND diagnoser = ? "
+                  "ORDER BY tick");
+  Statement actions(impl_->db, file_,
+                    "SELECT time_s, action, episode, achieved, achieved_at_s FROM actions "
+                    "WHERE run_id = ? AND diagnoser = ? ORDER BY n");
+  const auto optional_real = [](const Statement& st, int column) {
+    return st.is_null(column) ? std::nullopt : std::optional<double>(st.real(column));
+  };
   while (select.step()) {
     RunScore s;
     s.case_name = select.text(1);
@@ -343,16 +457,43 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
     s.latency_s = select.is_null(6) ? 0.0 : select.real(6);
     s.confirmed_latency_s = select.is_null(7) ? 0.0 : select.real(7);
     s.isolated = select.integer(8) != 0;
-    s.diagnosed_class = select.text(9);
-    s.diagnosed_component = select.text(10);
-    s.false_alarms = static_cast<int>(select.integer(11));
-    s.spurious_ticks = static_cast<int>(select.integer(12));
-    s.nominal_s = select.real(13);
-    s.tick_seconds_mean = select.real(14);
-    s.tick_seconds_p99 = select.real(15);
+    s.component_right = select.integer(9) != 0;
+    s.diagnosed_class = select.text(10);
+    s.diagnosed_component = select.text(11);
+    s.declared_s = optional_real(select, 12);
+    s.correct_time_fraction = optional_real(select, 13);
+    s.scored_s = select.real(14);
+    s.class_changes = static_cast<int>(select.integer(15));
+    s.class_changes_per_minute = optional_real(select, 16);
+    s.wrong_class_episodes = static_cast<int>(select.integer(17));
+    s.wrong_class_s = select.real(18);
+    s.normal_lapses = static_cast<int>(select.integer(19));
+    s.normal_lapse_s = select.real(20);
+    s.false_alarms = static_cast<int>(select.integer(21));
+    s.spurious_ticks = static_cast<int>(select.integer(22));
+    s.nominal_s = select.real(23);
+    s.loop.in_the_loop = select.integer(24) != 0;
+    s.loop.end_state = select.text(25);
+    s.loop.actions_after_onset = static_cast<int>(select.integer(26));
+    s.loop.return_ordered = select.integer(27) != 0;
+    s.loop.return_reached = select.integer(28) != 0;
     ticks.bind(1, select.integer(0)).bind(2, s.diagnoser);
-    while (ticks.step()) s.tick_seconds.push_back(ticks.real(0));
+    std::vector<double> cpu, wall;
+    while (ticks.step()) {
+      s.tick_times.push_back({ticks.real(0), ticks.real(1)});
+      cpu.push_back(ticks.real(0));
+      wall.push_back(ticks.real(1));
+    }
     ticks.run_and_reset();
+    s.tick_cpu = tick_time_stats(std::move(cpu));
+    s.tick_wall = tick_time_stats(std::move(wall));
+    actions.bind(1, select.integer(0)).bind(2, s.diagnoser);
+    while (actions.step()) {
+      s.loop.actions.push_back({actions.real(0), actions.text(1),
+                                static_cast<int>(actions.integer(2)), actions.integer(3) != 0,
+                                optional_real(actions, 4)});
+    }
+    actions.run_and_reset();
     scores.push_back(std::move(s));
   }
   return scores;

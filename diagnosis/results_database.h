@@ -1,7 +1,8 @@
 #pragma once
-// A campaign's SQLite database: tables runs, detections, scores and timings. Each run is written
-// in ONE transaction, from begin_run to end_run, so a campaign killed mid-run keeps every
-// finished run and nothing of the unfinished one; completed_runs() tells `--resume` which
+// A campaign's SQLite database: tables runs, detections, scores, actions, timings and
+// aggregates (every campaign figure with its 95 % interval, rewritten at the campaign's end). Each
+// run is written in ONE transaction, from begin_run to end_run, so a campaign killed mid-run keeps
+// every finished run and nothing of the unfinished one; completed_runs() tells `--resume` which
 // (case, seed, onset) runs to skip. Schema: docs/diagnosis.md#the-results-database.
 
 #include <cstdint>
@@ -42,6 +43,8 @@ class ResultsDatabase {
   void record_score(const RunScore& score);
   // Commits the open run.
   void end_run();
+  // Replaces the aggregates table with the campaign's figures, in one transaction.
+  void record_aggregates(const CampaignScore& score);
 
   // The committed runs, in the order they were begun.
   std::vector<RunKey> completed_runs() const;

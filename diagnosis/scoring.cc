@@ -6,6 +6,7 @@
 
 #include "base/check.h"
 #include "base/sim_time.h"
+#include "diagnosis/diagnosis_event.h"
 
 namespace faultbench::diagnosis {
 
@@ -83,6 +84,19 @@ struct Tick {
     return std::any_of(events.begin(), events.end(),
                        [](const DiagnosisEvent* e) { return e->fault_class != kNormal; });
   }
+  // The tick's class: its events' non-Normal classes, sorted and joined by "+", or Normal.
+  std::string label() const {
+    std::vector<std::string> classes;
+    for (const DiagnosisEvent* e : events) {
+      if (e->fault_class != kNormal) classes.push_back(e->fault_class);
+    }
+    if (classes.empty()) return kNormal;
+    std::sort(classes.begin(), classes.end());
+    classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
+    std::string out;
+    for (const std::string& c : classes) out.append(out.empty() ? "" : "+").append(c);
+    return out;
+  }
 };
 
 // A class carried on ticks [first, last] without a break, within one range of ticks.
@@ -152,21 +166,66 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2.0;
 }
 
+std::optional<TickTimeStats> tick_time_stats(std::vector<double> seconds) {
+  if (seconds.empty()) return std::nullopt;
+  std::sort(seconds.begin(), seconds.end());
+  return TickTimeStats{percentile(seconds, 50.0), percentile(seconds, 99.0), seconds.back()};
+}
+
+namespace {
+
+// The window after the first declaration (after the onset when none) to the fault's end: the
+// share of its time each tick class held, its changes, its wrong-class episodes and lapses.
+void score_window(const GroundTruth& truth, const std::vector<Tick>& ticks, std::size_t onset_tick,
+                  RunScore& score) {
+  const double start = score.declared_s.value_or(truth.onset_s);
+  const double end = std::max(start, truth.end_s.value_or(truth.run_end_s));
+  score.scored_s = end - start;
+  if (!(score.scored_s > 0.0)) return;
+  double correct_s = 0.0;
+  std::string previous;
+  bool in_wrong = false, in_lapse = false;
+  for (std::size_t i = onset_tick; i < ticks.size() && ticks[i].time < end; ++i) {
+    const double next = i + 1 < ticks.size() ? std::min(ticks[i + 1].time, end) : end;
+    const double span = next - std::max(ticks[i].time, start);
+    if (span <= 0.0) continue;  // before the window opens
+    const std::string label = ticks[i].label();
+    if (label == truth.fault_class) correct_s += span;
+    if (!previous.empty() && label != previous) ++score.class_changes;
+    previous = label;
+    const bool wrong = label != kNormal && label != truth.fault_class;
+    const bool lapse = label == kNormal && score.declared_s;
+    if (wrong && !in_wrong) ++score.wrong_class_episodes;
+    if (lapse && !in_lapse) ++score.normal_lapses;
+    if (wrong) score.wrong_class_s += span;
+    if (lapse) score.normal_lapse_s += span;
+    in_wrong = wrong;
+    in_lapse = lapse;
+  }
+  score.correct_time_fraction = std::clamp(correct_s / score.scored_s, 0.0, 1.0);
+  if (score.declared_s)
+    score.class_changes_per_minute = score.class_changes / (score.scored_s / 60.0);
+}
+
+}  // namespace
+
 RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
                    const std::vector<DiagnosisEvent>& events,
-                   const std::vector<double>& tick_seconds, const PersistenceRule& rule) {
+                   const std::vector<TickTime>& tick_times, const PersistenceRule& rule) {
   FB_CHECK(rule.min_ticks >= 1);
   RunScore score;
   score.case_name = truth.case_name;
   score.diagnoser = diagnoser;
   score.faulty = truth.faulty();
   score.nominal_s = truth.nominal_s();
-  score.tick_seconds = tick_seconds;
-  if (!tick_seconds.empty()) {
-    score.tick_seconds_mean = std::accumulate(tick_seconds.begin(), tick_seconds.end(), 0.0) /
-                              static_cast<double>(tick_seconds.size());
-    score.tick_seconds_p99 = percentile(tick_seconds, 99.0);
+  score.tick_times = tick_times;
+  std::vector<double> cpu, wall;
+  for (const TickTime& t : tick_times) {
+    cpu.push_back(t.cpu);
+    wall.push_back(t.wall);
   }
+  score.tick_cpu = tick_time_stats(std::move(cpu));
+  score.tick_wall = tick_time_stats(std::move(wall));
 
   const std::vector<Tick> ticks = group_ticks(events);
   // Ticks before the onset are nominal; a fault-free run is nominal throughout.
@@ -195,37 +254,71 @@ RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
     i = j;
   }
 
-  // After the onset (or over the whole fault-free run): detection and the diagnosed class.
+  // After the onset (or over the whole fault-free run): the first declaration and detection.
   const std::size_t from = truth.faulty() ? onset_tick : 0;
   const std::vector<Hold> after = holds(ticks, from, ticks.size(), rule);
+  const auto before_end = [&](const Hold& h) {
+    return !truth.faulty() || !truth.end_s || ticks[h.first].time <= *truth.end_s;
+  };
   for (const Hold& h : after) {
-    if (h.fault_class == kNormal || !h.persistent_at) continue;
+    if (h.fault_class == kNormal || !h.persistent_at || !before_end(h)) continue;
     score.diagnosed_class = h.fault_class;
     score.diagnosed_component = h.component;
+    score.declared_s = ticks[h.first].time;
     break;
   }
   if (!truth.faulty()) return score;
+  score.isolated = score.declared_s && score.diagnosed_class == truth.fault_class;
+  score.component_right =
+      score.isolated && std::find(truth.components.begin(), truth.components.end(),
+                                  score.diagnosed_component) != truth.components.end();
   for (const Hold& h : after) {
     if (h.fault_class != truth.fault_class || !h.persistent_at) continue;
-    if (truth.end_s && ticks[h.first].time > *truth.end_s) break;
+    if (!before_end(h)) break;
     score.detected = true;
     score.latency_s = ticks[h.first].time - truth.onset_s;
     score.confirmed_latency_s = ticks[*h.persistent_at].time - truth.onset_s;
-    score.isolated = std::find(truth.components.begin(), truth.components.end(), h.component) !=
-                     truth.components.end();
     break;
   }
   score.missed = !score.detected;
+  score_window(truth, ticks, onset_tick, score);
   return score;
+}
+
+ClosedLoop score_closed_loop(const GroundTruth& truth, const std::vector<DiagnosisEvent>& events,
+                             std::vector<ActionOutcome> actions, std::string end_state) {
+  ClosedLoop loop;
+  loop.in_the_loop = true;
+  loop.end_state = std::move(end_state);
+  const std::vector<Tick> ticks = group_ticks(events);
+  // Each tick's episode number (0 for Normal).
+  std::vector<int> episode(ticks.size(), 0);
+  int count = 0;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const std::string label = ticks[i].label();
+    if (label == kNormal) continue;
+    if (i == 0 || ticks[i - 1].label() != label) ++count;
+    episode[i] = count;
+  }
+  for (ActionOutcome& a : actions) {
+    const auto at = std::upper_bound(ticks.begin(), ticks.end(), a.time,
+                                     [](double s, const Tick& t) { return s < t.time; });
+    a.episode = at == ticks.begin() ? 0 : episode[static_cast<std::size_t>(at - ticks.begin()) - 1];
+    if (!truth.faulty() || a.time < truth.onset_s) continue;
+    ++loop.actions_after_onset;
+    if (a.action == action_name(Action::kReturnToEmergencyWaypoint)) {
+      loop.return_ordered = true;
+      loop.return_reached |= a.achieved;
+    }
+  }
+  loop.actions = std::move(actions);
+  return loop;
 }
 
 Aggregate aggregate(const std::vector<const RunScore*>& runs) {
   Aggregate a;
-  std::vector<double> latencies;
-  std::vector<double> ticks;
-  int isolated = 0;
+  std::vector<double> latencies, correct, changes, cpu, wall;
   double nominal_s = 0.0;
-  double tick_total = 0.0;
   for (const RunScore* run : runs) {
     ++a.runs;
     if (run->faulty) ++a.faulty_runs;
@@ -234,23 +327,62 @@ Aggregate aggregate(const std::vector<const RunScore*>& runs) {
       latencies.push_back(run->latency_s);
     }
     if (run->missed) ++a.missed;
-    if (run->isolated) ++isolated;
+    if (run->isolated) ++a.isolated;
+    if (run->component_right) ++a.component_right;
+    if (run->faulty && run->correct_time_fraction) correct.push_back(*run->correct_time_fraction);
+    if (run->class_changes_per_minute) changes.push_back(*run->class_changes_per_minute);
+    a.wrong_class_episodes += run->wrong_class_episodes;
+    a.wrong_class_s += run->wrong_class_s;
+    a.normal_lapses += run->normal_lapses;
+    a.normal_lapse_s += run->normal_lapse_s;
     a.false_alarms += run->false_alarms;
     nominal_s += run->nominal_s;
-    ticks.insert(ticks.end(), run->tick_seconds.begin(), run->tick_seconds.end());
+    if (run->loop.in_the_loop) {
+      ++a.loop_runs;
+      a.actions_after_onset += run->loop.actions_after_onset;
+      if (run->loop.return_ordered) ++a.returns_ordered;
+      if (run->loop.return_reached) ++a.returns_reached;
+    }
+    for (const TickTime& t : run->tick_times) {
+      cpu.push_back(t.cpu);
+      wall.push_back(t.wall);
+    }
   }
+  const auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  };
+  const auto median_of = [](const std::vector<double>& v) { return median(v); };
   if (!latencies.empty()) {
     a.latency_median_s = median(latencies);
     a.latency_max_s = *std::max_element(latencies.begin(), latencies.end());
+    a.latency_median_interval = bootstrap_interval(latencies, median_of);
   }
-  if (a.faulty_runs > 0) a.isolation_accuracy = static_cast<double>(isolated) / a.faulty_runs;
+  if (a.faulty_runs > 0) {
+    a.detection_rate = static_cast<double>(a.detected) / a.faulty_runs;
+    a.detection_interval = wilson_interval(a.detected, a.faulty_runs);
+    a.isolation_accuracy = static_cast<double>(a.isolated) / a.faulty_runs;
+    a.isolation_interval = wilson_interval(a.isolated, a.faulty_runs);
+  }
+  if (!correct.empty()) {
+    a.correct_time_mean = mean(correct);
+    a.correct_time_interval = bootstrap_interval(correct, mean);
+  }
+  a.class_change_runs = static_cast<int>(changes.size());
+  if (!changes.empty()) {
+    a.class_changes_per_minute_median = median(changes);
+    a.class_changes_per_minute_interval = bootstrap_interval(changes, median_of);
+  }
   a.nominal_hours = nominal_s / 3600.0;
-  if (nominal_s > 0.0) a.false_alarms_per_hour = a.false_alarms / a.nominal_hours;
-  if (!ticks.empty()) {
-    for (double t : ticks) tick_total += t;
-    a.tick_seconds_mean = tick_total / static_cast<double>(ticks.size());
-    a.tick_seconds_p99 = percentile(std::move(ticks), 99.0);
+  if (nominal_s > 0.0) {
+    a.false_alarms_per_hour = a.false_alarms / a.nominal_hours;
+    a.false_alarm_interval = poisson_rate_interval(a.false_alarms, a.nominal_hours);
   }
+  if (a.returns_ordered > 0) {
+    a.return_reached_share = static_cast<double>(a.returns_reached) / a.returns_ordered;
+    a.return_reached_interval = wilson_interval(a.returns_reached, a.returns_ordered);
+  }
+  a.tick_cpu = tick_time_stats(std::move(cpu));
+  a.tick_wall = tick_time_stats(std::move(wall));
   return a;
 }
 

@@ -1,15 +1,22 @@
 #pragma once
-// Scoring a diagnoser against the ground truth of its runs: detection latency, isolation,
-// false alarms, missed faults, the confusion of cases with diagnosed classes, and the time the
-// diagnoser spends per tick. The rules (docs/diagnosis.md#scoring):
-// - A diagnoser emits its events tick by tick; a tick is the set of events of one time.
+// Scoring a diagnoser against the ground truth of its runs. The rules, with every figure's
+// definition (docs/diagnosis.md#scoring):
+// - A diagnoser emits its events tick by tick; a tick is the set of events of one time. A
+//   tick's class is its events' non-Normal classes (Normal when none).
 // - A class *holds* over consecutive ticks that each carry it; a hold *persists* once it spans
 //   at least PersistenceRule::min_ticks ticks and min_hold_s seconds.
+// - The *first declaration* is the first persistent non-Normal hold that starts at or after the
+//   onset (and not after the fault's end). The run is *isolated* when its class is the injected
+//   one: a run first diagnosed wrongly is not isolated, whatever comes later.
 // - A fault is detected when a hold of its class that starts at or after the onset (and not
 //   after the fault's end) persists; the latency is onset to the hold's first tick. Holds are
 //   cut at the onset, so a diagnosis made before it counts from the first tick after it.
+// - After the first declaration (after the onset when there is none) to the fault's end: the
+//   share of time whose tick class is the injected one, the class changes per minute, and the
+//   wrong-class episodes (maximal runs of ticks naming another fault) and lapses (of Normal).
 // - A false alarm is an episode (maximal run of ticks with some non-Normal class) before the
 //   onset, or anywhere in a fault-free run, in which some class persists: one per episode.
+// - The closed loop: each action the in-the-loop diagnoser sent and whether it did its job.
 
 #include <cstddef>
 #include <map>
@@ -18,7 +25,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/stopwatch.h"
 #include "diagnosis/diagnosis_event.h"
+#include "diagnosis/intervals.h"
 #include "diagnosis/telemetry_run.h"
 
 namespace faultbench::diagnosis {
@@ -62,6 +71,42 @@ GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
 // onset and end, the run from 0 s to its duration.
 GroundTruth case_ground_truth(const RunGroundTruth& recorded);
 
+// What a diagnoser's ticks cost: thread CPU time (the headline) and wall time, per tick.
+using TickTime = base::CpuWallSeconds;
+
+// Percentiles of tick times (s), nearest rank.
+struct TickTimeStats {
+  double p50 = 0.0, p99 = 0.0, max = 0.0;
+};
+// none when there are no ticks.
+std::optional<TickTimeStats> tick_time_stats(std::vector<double> seconds);
+
+// What one action sent to the robot did. Achieved: return_to_emergency_waypoint reached the
+// waypoint (move_base SUCCEEDED there); stop held the robot at rest to the end of its span;
+// change_plan re-planned the goal and the robot then reached a waypoint; slow_down and continue
+// were carried out. The span runs to the next action carried out, or to the run's end.
+struct ActionOutcome {
+  double time = 0.0;   // s, when the diagnoser gave it
+  std::string action;  // diagnosis::action_name
+  // The diagnosis episode it was sent in: episodes are maximal runs of ticks of one non-Normal
+  // class, numbered from 1 in time order; 0 when sent on a Normal tick.
+  int episode = 0;
+  bool achieved = false;
+  std::optional<double> achieved_at;  // s
+};
+
+// The closed loop of one run, for the diagnoser whose actions reached the robot.
+struct ClosedLoop {
+  bool in_the_loop = false;
+  std::vector<ActionOutcome> actions;  // every action sent, in order
+  // The mission at the run's end: at_emergency_waypoint, stopped (held by a stop), route
+  // (following its waypoints) or off_route (driving to a go-to target not reached).
+  std::string end_state;
+  int actions_after_onset = 0;
+  bool return_ordered = false;  // a return_to_emergency_waypoint was sent after the onset
+  bool return_reached = false;  // ... and one of them reached the waypoint
+};
+
 // The score of one diagnoser on one run.
 struct RunScore {
   std::string case_name;
@@ -71,21 +116,38 @@ struct RunScore {
   bool missed = false;               // faulty and not detected
   double latency_s = 0.0;            // onset to the first tick of the persistent hold (if detected)
   double confirmed_latency_s = 0.0;  // onset to the tick the hold became persistent
-  bool isolated = false;             // detected, and the hold's first event names a right component
-  std::string diagnosed_class = kNormal;  // the first persistent non-Normal class after onset
+  bool isolated = false;             // the first declaration's class is the injected one
+  bool component_right = false;      // isolated, and its first event names a right component
+  std::string diagnosed_class = kNormal;  // the first declaration's class (Normal: none)
   std::string diagnosed_component;
+  std::optional<double> declared_s;  // s, the first declaration's first tick
+  // Faulty runs, from the first declaration (the onset when none) to the fault's end:
+  std::optional<double> correct_time_fraction;  // share of the time the tick class is right
+  double scored_s = 0.0;                        // s of that window
+  int class_changes = 0;                        // changes of the tick class in the window
+  // class_changes per minute of the window, when there was a first declaration.
+  std::optional<double> class_changes_per_minute;
+  int wrong_class_episodes = 0;      // maximal runs of ticks naming a fault not injected
+  double wrong_class_s = 0.0;        // s, their total length
+  int normal_lapses = 0;             // maximal runs of Normal ticks after the first declaration
+  double normal_lapse_s = 0.0;       // s, their total length
   int false_alarms = 0;              // persistent episodes before onset / in a fault-free run
   int spurious_ticks = 0;            // ticks with a non-Normal class before onset / fault-free
   double nominal_s = 0.0;            // s of nominal driving the false alarms are counted over
-  std::vector<double> tick_seconds;  // s the diagnoser spent on each tick
-  double tick_seconds_mean = 0.0;
-  double tick_seconds_p99 = 0.0;
+  ClosedLoop loop;                   // filled by the campaign for the diagnoser in the loop
+  std::vector<TickTime> tick_times;  // what the diagnoser spent on each tick
+  std::optional<TickTimeStats> tick_cpu, tick_wall;
 };
 
 // Scores one run. events: the diagnoser's per-tick output in time order (ties: the same tick).
 RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
                    const std::vector<DiagnosisEvent>& events,
-                   const std::vector<double>& tick_seconds, const PersistenceRule& rule = {});
+                   const std::vector<TickTime>& tick_times, const PersistenceRule& rule = {});
+
+// The closed loop of a run whose actions (episode left 0) came from `events`' diagnoser:
+// numbers each action's episode and sums what the actions did after the onset.
+ClosedLoop score_closed_loop(const GroundTruth& truth, const std::vector<DiagnosisEvent>& events,
+                             std::vector<ActionOutcome> actions, std::string end_state);
 
 // The nearest-rank percentile (0 < p <= 100) of values; 0 when empty.
 double percentile(std::vector<double> values, double p);
@@ -96,19 +158,44 @@ double median(std::vector<double> values);
 // IMU loss, 3 s for the other faults; none for a fault-free or unknown case.
 std::optional<double> latency_target_s(std::string_view case_name);
 
-// A group of runs summarised (one diagnoser, all or one case). Latencies and isolation are
-// absent (nullopt) when no run qualifies for them.
+// A group of runs summarised (one diagnoser, all or one case), each figure with its 95 %
+// interval (diagnosis/intervals.h). A figure is absent (nullopt) when no run qualifies for it;
+// the counts say how many runs stand behind each.
 struct Aggregate {
   int runs = 0;
   int faulty_runs = 0;
   int detected = 0;
   int missed = 0;
+  int isolated = 0;
+  int component_right = 0;
+  std::optional<double> detection_rate;  // detected / faulty runs
+  std::optional<Interval> detection_interval;
   std::optional<double> latency_median_s, latency_max_s;  // over detected runs
+  std::optional<Interval> latency_median_interval;        // bootstrap
   std::optional<double> isolation_accuracy;               // isolated / faulty runs
+  std::optional<Interval> isolation_interval;
+  // Mean over faulty runs of the correct-time fraction; bootstrap interval.
+  std::optional<double> correct_time_mean;
+  std::optional<Interval> correct_time_interval;
+  int class_change_runs = 0;  // runs with a first declaration
+  std::optional<double> class_changes_per_minute_median;
+  std::optional<Interval> class_changes_per_minute_interval;  // bootstrap
+  int wrong_class_episodes = 0;
+  double wrong_class_s = 0.0;
+  int normal_lapses = 0;
+  double normal_lapse_s = 0.0;
   int false_alarms = 0;
   double nominal_hours = 0.0;
-  std::optional<double> false_alarms_per_hour;                // false_alarms / nominal_hours
-  std::optional<double> tick_seconds_mean, tick_seconds_p99;  // over every tick of the runs
+  std::optional<double> false_alarms_per_hour;   // false_alarms / nominal_hours
+  std::optional<Interval> false_alarm_interval;  // Garwood, per hour
+  // The closed loop, over the runs whose diagnoser was in the loop.
+  int loop_runs = 0;
+  int actions_after_onset = 0;
+  int returns_ordered = 0;  // runs that sent return_to_emergency_waypoint after the onset
+  int returns_reached = 0;  // ... and reached the waypoint
+  std::optional<double> return_reached_share;
+  std::optional<Interval> return_reached_interval;
+  std::optional<TickTimeStats> tick_cpu, tick_wall;  // over every tick of the runs
 };
 
 Aggregate aggregate(const std::vector<const RunScore*>& runs);

@@ -16,6 +16,7 @@ using internal::PlotSpec;
 using internal::Series;
 using internal::write_matrix_plot;
 using internal::write_plot;
+using Latencies = CampaignPlotData::Latencies;
 
 namespace {
 
@@ -82,7 +83,18 @@ PlotSpec latency_plot(const CampaignPlotData& d) {
         s.y.push_back(t);
       }
     }
+    // The median as a short bar, its interval as a vertical line through it.
+    Series m{d.latencies[k].diagnoser + " median, 95 % CI", {}, {}, diagnoser_colour(k)};
+    const Latencies& l = d.latencies[k];
+    for (std::size_t c = 0; c < l.median.size(); ++c) {
+      if (!std::isfinite(l.median[c])) continue;
+      const double x = static_cast<double>(c) + offset;
+      m.x.insert(m.x.end(), {x - 0.06, x + 0.06, kNaN, x, x, kNaN});
+      m.y.insert(m.y.end(),
+                 {l.median[c], l.median[c], kNaN, l.median_lower[c], l.median_upper[c], kNaN});
+    }
     spec.series.push_back(std::move(s));
+    if (!m.x.empty()) spec.series.push_back(std::move(m));
   }
   if (!d.latency_targets_s.empty()) {
     Series target{"target (median)", {}, {}, {90, 90, 90}, true, false};
@@ -97,8 +109,8 @@ PlotSpec latency_plot(const CampaignPlotData& d) {
 
 // Each diagnoser's share of ticks at or under each time: the empirical distribution function.
 PlotSpec tick_time_plot(const CampaignPlotData& d) {
-  PlotSpec spec{"Diagnoser time per tick",
-                "time per tick (ms)",
+  PlotSpec spec{"Diagnoser CPU time per tick",
+                "thread CPU time per tick (ms)",
                 "fraction of ticks (1)",
                 {},
                 {{1.0, "1 ms", {90, 90, 90}}}};

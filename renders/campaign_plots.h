@@ -1,6 +1,7 @@
 #pragma once
 // The plots of a campaign: each diagnoser's confusion matrix over the cases, the detection
-// latency of every detected run per fault, the distribution of the diagnosers' time per tick,
+// latency of every detected run per fault with each median and its 95 % interval, the
+// distribution of the diagnosers' time per tick,
 // and the knowledge tier's reasoning time against the ontology's size beside the reference
 // experiment's two Pellet points. The caller copies its scores into plain data: the renders
 // know no diagnoser.
@@ -19,10 +20,12 @@ struct CampaignPlotData {
   struct Latencies {
     std::string diagnoser;
     std::vector<std::vector<double>> per_fault;  // s, the detected runs of each fault case
+    // s, per fault case: the median latency and its 95 % interval; NaN where none.
+    std::vector<double> median, median_lower, median_upper;
   };
   struct TickTimes {
     std::string diagnoser;
-    std::vector<double> seconds;  // every tick of every run
+    std::vector<double> seconds;  // thread CPU s of every tick of every run
   };
   struct ScalePoint {
     double ontology_mb = 0;    // the populated ontology as Turtle, 10^6 bytes

@@ -9,6 +9,7 @@
 #include "base/sim_time.h"
 #include "diagnosis/telemetry_run.h"
 #include "robots/diagnoser_arrays.h"
+#include "sim/nav/mission_command.h"
 
 namespace faultbench::scenarios {
 
@@ -83,6 +84,55 @@ diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSumma
   return truth;
 }
 
+diagnosis::ClosedLoop closed_loop(const diagnosis::GroundTruth& truth, const RunSummary& summary,
+                                  const std::vector<diagnosis::DiagnosisEvent>& events) {
+  using sim::nav::MissionCommandKind;
+  const auto is = [](const ActionRecord& a, MissionCommandKind kind) {
+    return a.command == sim::nav::mission_command_name(kind);
+  };
+  std::vector<diagnosis::ActionOutcome> outcomes;
+  for (std::size_t i = 0; i < summary.actions.size(); ++i) {
+    const ActionRecord& a = summary.actions[i];
+    diagnosis::ActionOutcome o;
+    o.time = a.issued;
+    o.action = a.action;
+    if (a.applied) {
+      const double span_end = i + 1 < summary.actions.size() && summary.actions[i + 1].applied
+                                  ? *summary.actions[i + 1].applied
+                                  : summary.simulated_seconds;
+      if (is(a, MissionCommandKind::kGoTo)) {
+        o.achieved_at = a.reached_at;
+      } else if (is(a, MissionCommandKind::kStop)) {
+        o.achieved_at = a.stopped_at;
+      } else if (is(a, MissionCommandKind::kReplan)) {
+        if (a.effect == sim::nav::mission_effect_name(sim::nav::MissionEffect::kGoalResent)) {
+          for (const WaypointArrival& w : summary.arrivals) {
+            if (w.time >= *a.applied && w.time < span_end) {
+              o.achieved_at = w.time;
+              break;
+            }
+          }
+        }
+      } else {
+        o.achieved_at = a.applied;  // slow_down, resume: done once carried out
+      }
+      o.achieved = o.achieved_at.has_value();
+    }
+    outcomes.push_back(std::move(o));
+  }
+  std::string end_state = "route";
+  for (auto it = summary.actions.rbegin(); it != summary.actions.rend(); ++it) {
+    if (!it->applied) continue;
+    if (is(*it, MissionCommandKind::kGoTo)) {
+      end_state = it->reached_at ? "at_emergency_waypoint" : "off_route";
+    } else if (is(*it, MissionCommandKind::kStop)) {
+      end_state = "stopped";
+    }
+    break;
+  }
+  return diagnosis::score_closed_loop(truth, events, std::move(outcomes), std::move(end_state));
+}
+
 EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, DiagnoserPanel& panel,
                           const diagnosis::PersistenceRule& rule, const std::string& output_dir) {
   RunOptions options;
@@ -96,7 +146,10 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
   for (std::size_t i = 0; i < panel.size(); ++i) {
     out.events.push_back(panel.events(i));
     out.scores.push_back(diagnosis::score_run(out.truth, panel.diagnoser(i).name(), panel.events(i),
-                                              panel.diagnoser(i).tick_seconds(), rule));
+                                              panel.diagnoser(i).tick_times(), rule));
+  }
+  if (panel.size() > 0 && panel.in_the_loop()) {
+    out.scores[0].loop = closed_loop(out.truth, out.summary, panel.events(0));
   }
   return out;
 }

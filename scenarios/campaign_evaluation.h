@@ -36,6 +36,8 @@ class DiagnoserPanel : public Supervisor {
   void finish(std::int64_t end_ns);
 
   std::size_t size() const { return diagnosers_.size(); }
+  // Whether the first diagnoser's actions reach the robot.
+  bool in_the_loop() const { return in_the_loop_; }
   diagnosis::Diagnoser& diagnoser(std::size_t i) { return *diagnosers_[i]; }
   const std::vector<diagnosis::DiagnosisEvent>& events(std::size_t i) const { return events_[i]; }
   // Called with each event of the first diagnoser whose class, component or action differs from
@@ -58,6 +60,11 @@ class DiagnoserPanel : public Supervisor {
 // The scorer's ground truth of a finished run: case, fault class and components from the
 // scenario, onset and end from the summary, the run from 0 to the mission's duration.
 diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSummary& summary);
+
+// What the in-the-loop diagnoser's actions (summary.actions, from `events`) did, judged on the
+// ground truth as diagnosis::ActionOutcome defines, and where the mission ended.
+diagnosis::ClosedLoop closed_loop(const diagnosis::GroundTruth& truth, const RunSummary& summary,
+                                  const std::vector<diagnosis::DiagnosisEvent>& events);
 
 struct EvaluatedRun {
   CampaignRun run;

@@ -130,7 +130,13 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
 
   // The runs still to do; the first of each case is recorded whole into DIR/runs/<case> and
   // rendered with its report, the others keep only their scores.
-  diagnosis::ResultsDatabase db(fs::path(options.out) / "results.sqlite");
+  // A campaign that is not resumed starts its database afresh: runs of an earlier campaign in
+  // the same directory must not be scored with this one's.
+  const fs::path db_file = fs::path(options.out) / "results.sqlite";
+  if (!options.resume) {
+    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_file.string() + suffix);
+  }
+  diagnosis::ResultsDatabase db(db_file);
   const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
   result.evaluation_runs = all.size();
   std::map<std::string, const CampaignRun*> first_of_case;
@@ -164,6 +170,7 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   }
 
   result.score = diagnosis::score_campaign(db.load_scores(), campaign.persistence);
+  db.record_aggregates(result.score);
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   diagnosis::write_results(options.out, result.score, result.wall_seconds);

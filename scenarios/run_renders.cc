@@ -49,14 +49,19 @@ std::vector<renders::ReportDiagnosis> changes(const RunDiagnoses& d) {
 }  // namespace
 
 renders::ReportTable run_score_table(const std::vector<diagnosis::RunScore>& scores) {
-  renders::ReportTable t{{"diagnoser", "result", "latency (s)", "isolated", "diagnosed",
-                          "false alarms", "tick p99 (ms)"},
-                         {}};
+  renders::ReportTable t{
+      {"diagnoser", "result", "latency (s)", "isolated", "diagnosed", "correct time",
+       "class changes / min", "wrong-class episodes", "false alarms", "tick CPU p99 (ms)"},
+      {}};
   for (const diagnosis::RunScore& s : scores) {
     const std::string result = !s.faulty ? "fault-free run" : (s.detected ? "detected" : "missed");
-    t.rows.push_back({s.diagnoser, result, s.detected ? base::fixed(s.latency_s, 2) : "-",
-                      s.faulty ? (s.isolated ? "yes" : "no") : "-", s.diagnosed_class,
-                      std::to_string(s.false_alarms), base::fixed(s.tick_seconds_p99 * 1e3, 3)});
+    t.rows.push_back(
+        {s.diagnoser, result, s.detected ? base::fixed(s.latency_s, 2) : "-",
+         s.faulty ? (s.isolated ? "yes" : "no") : "-", s.diagnosed_class,
+         s.correct_time_fraction ? base::fixed(*s.correct_time_fraction * 100.0, 1) + " %" : "-",
+         s.class_changes_per_minute ? base::fixed(*s.class_changes_per_minute, 2) : "-",
+         s.faulty ? std::to_string(s.wrong_class_episodes) : "-", std::to_string(s.false_alarms),
+         s.tick_cpu ? base::fixed(s.tick_cpu->p99 * 1e3, 3) : "-"});
   }
   return t;
 }

@@ -12,29 +12,34 @@ std::string_view RosBaselineDiagnoser::name() const { return RosBaseline::kDiagn
 std::vector<DiagnosisEvent> RosBaselineDiagnoser::on_message(const robots::TopicMessage& msg) {
   // The robot's own jackal_node array is the monitor's output in ROS, not its input.
   if (msg.topic == "diagnostics") return {};
-  const auto start = std::chrono::steady_clock::now();
-  return account(monitor_.on_message(msg), start);
+  const base::Stopwatch stopwatch;
+  return account(monitor_.on_message(msg), stopwatch);
 }
 
 std::vector<DiagnosisEvent> RosBaselineDiagnoser::advance_to(std::int64_t time_ns) {
-  const auto start = std::chrono::steady_clock::now();
-  return account(monitor_.advance_to(time_ns), start);
+  const base::Stopwatch stopwatch;
+  return account(monitor_.advance_to(time_ns), stopwatch);
 }
 
 std::vector<robots::TopicMessage> RosBaselineDiagnoser::take_published() {
   return monitor_.take_published();
 }
 
-const std::vector<double>& RosBaselineDiagnoser::tick_seconds() const { return tick_seconds_; }
+const std::vector<base::CpuWallSeconds>& RosBaselineDiagnoser::tick_times() const {
+  return tick_times_;
+}
 
-std::vector<DiagnosisEvent> RosBaselineDiagnoser::account(
-    std::vector<DiagnosisEvent> events, std::chrono::steady_clock::time_point start) {
-  pending_seconds_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+std::vector<DiagnosisEvent> RosBaselineDiagnoser::account(std::vector<DiagnosisEvent> events,
+                                                          const base::Stopwatch& stopwatch) {
+  const base::CpuWallSeconds spent = stopwatch.elapsed();
+  pending_.cpu += spent.cpu;
+  pending_.wall += spent.wall;
   if (!events.empty()) {
-    const double each = pending_seconds_ / static_cast<double>(events.size());
-    for (std::size_t i = 0; i < events.size(); ++i) tick_seconds_.push_back(each);
-    pending_seconds_ = 0.0;
+    const auto n = static_cast<double>(events.size());
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      tick_times_.push_back({pending_.cpu / n, pending_.wall / n});
+    }
+    pending_ = {};
   }
   return events;
 }

@@ -1,9 +1,11 @@
 #pragma once
 // The stock-ROS baseline monitor as a Diagnoser (name ros_baseline), so the campaign scores it
 // exactly as the two-tier diagnoser: the same messages in, one event per closed tick out, and
-// the wall time of each tick.
+// the thread CPU and wall time of each tick.
 
-#include <chrono>
+#include <vector>
+
+#include "base/stopwatch.h"
 
 #include "diagnosis/diagnoser.h"
 #include "diagnosis/internal/ros_baseline.h"
@@ -18,17 +20,17 @@ class RosBaselineDiagnoser : public Diagnoser {
   std::vector<DiagnosisEvent> on_message(const robots::TopicMessage& msg) override;
   std::vector<DiagnosisEvent> advance_to(std::int64_t time_ns) override;
   std::vector<robots::TopicMessage> take_published() override;
-  const std::vector<double>& tick_seconds() const override;
+  const std::vector<base::CpuWallSeconds>& tick_times() const override;
 
  private:
   // A tick's time is every call's time since the previous tick closed (the messages it took
   // in, and its evaluation), shared evenly among the ticks one call closes.
   std::vector<DiagnosisEvent> account(std::vector<DiagnosisEvent> events,
-                                      std::chrono::steady_clock::time_point start);
+                                      const base::Stopwatch& stopwatch);
 
   RosBaseline monitor_;
-  double pending_seconds_ = 0.0;
-  std::vector<double> tick_seconds_;
+  base::CpuWallSeconds pending_;
+  std::vector<base::CpuWallSeconds> tick_times_;
 };
 
 }  // namespace faultbench::diagnosis::internal

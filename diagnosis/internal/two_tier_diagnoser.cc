@@ -1,7 +1,6 @@
 #include "diagnosis/internal/two_tier_diagnoser.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -75,7 +74,7 @@ struct TwoTierDiagnoser::State {
   std::vector<FeatureRow> pending;
   std::vector<DiagnosisEvent> events_out;
   std::vector<robots::TopicMessage> published;
-  std::vector<double> seconds;
+  std::vector<base::CpuWallSeconds> tick_times;
 
   State(const ModelBundle& b, DiagnoserMode m, TwoTierOptions o)
       : bundle(b),
@@ -152,7 +151,7 @@ struct TwoTierDiagnoser::State {
   }
 
   void process(const FeatureRow& row) {
-    const auto start = std::chrono::steady_clock::now();
+    const base::Stopwatch stopwatch;
     std::optional<MlResult> ml;
     if (classifier != nullptr && mode != DiagnoserMode::kKbOnly) ml = run_ml(row);
     DiagnosisEvent event;
@@ -167,8 +166,7 @@ struct TwoTierDiagnoser::State {
     }
     publish(event, row.time_ns, stale);
     events_out.push_back(std::move(event));
-    seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    tick_times.push_back(stopwatch.elapsed());
   }
 
   std::vector<DiagnosisEvent> drain() {
@@ -236,7 +234,9 @@ std::vector<robots::TopicMessage> TwoTierDiagnoser::take_published() {
   return std::exchange(state_->published, {});
 }
 
-const std::vector<double>& TwoTierDiagnoser::tick_seconds() const { return state_->seconds; }
+const std::vector<base::CpuWallSeconds>& TwoTierDiagnoser::tick_times() const {
+  return state_->tick_times;
+}
 
 std::size_t TwoTierDiagnoser::live_triples() const {
   return state_->graph ? state_->graph->store().size(kb::Graph::kLive) : 0;

@@ -57,7 +57,7 @@ class TwoTierDiagnoser : public Diagnoser {
   std::vector<DiagnosisEvent> on_message(const robots::TopicMessage& msg) override;
   std::vector<DiagnosisEvent> advance_to(std::int64_t time_ns) override;
   std::vector<robots::TopicMessage> take_published() override;
-  const std::vector<double>& tick_seconds() const override;
+  const std::vector<base::CpuWallSeconds>& tick_times() const override;
 
   // Triples in the live graph now (bounded by the window).
   std::size_t live_triples() const;

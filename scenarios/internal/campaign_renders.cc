@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "base/number_text.h"
+#include "diagnosis/intervals.h"
 #include "diagnosis/results.h"
 #include "renders/campaign_plots.h"
 #include "renders/report_document.h"
@@ -37,20 +39,26 @@ renders::CampaignPlotData plot_data(const CampaignRenderInputs& in) {
     if (it == in.score.diagnosers.end()) continue;  // it did not run
     const diagnosis::ConfusionMatrix& m = it->second.confusion;
     d.confusions.push_back({name, m.cases, m.classes, m.counts});
-    renders::CampaignPlotData::Latencies latencies{name, {}};
+    renders::CampaignPlotData::Latencies latencies{name, {}, {}, {}, {}};
     for (const std::string& c : d.fault_cases) {
       std::vector<double> detected;
       for (const diagnosis::RunScore& s : in.run_scores) {
         if (s.diagnoser == name && s.case_name == c && s.detected) detected.push_back(s.latency_s);
       }
       latencies.per_fault.push_back(std::move(detected));
+      const auto found = it->second.cases.find(c);
+      const diagnosis::Aggregate* a = found == it->second.cases.end() ? nullptr : &found->second;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const bool has = a && a->latency_median_s && a->latency_median_interval;
+      latencies.median.push_back(has ? *a->latency_median_s : nan);
+      latencies.median_lower.push_back(has ? a->latency_median_interval->lower : nan);
+      latencies.median_upper.push_back(has ? a->latency_median_interval->upper : nan);
     }
     d.latencies.push_back(std::move(latencies));
     renders::CampaignPlotData::TickTimes ticks{name, {}};
     for (const diagnosis::RunScore& s : in.run_scores) {
-      if (s.diagnoser == name) {
-        ticks.seconds.insert(ticks.seconds.end(), s.tick_seconds.begin(), s.tick_seconds.end());
-      }
+      if (s.diagnoser != name) continue;
+      for (const diagnosis::TickTime& t : s.tick_times) ticks.seconds.push_back(t.cpu);
     }
     d.tick_times.push_back(std::move(ticks));
   }
@@ -61,19 +69,38 @@ renders::CampaignPlotData plot_data(const CampaignRenderInputs& in) {
 }
 
 std::vector<std::string> aggregate_cells(const diagnosis::Aggregate& a) {
+  using diagnosis::with_interval;
+  const auto ms = [](const std::optional<diagnosis::TickTimeStats>& t) {
+    return t ? base::fixed(t->p99 * 1e3, 3) : std::string("–");
+  };
   return {std::to_string(a.runs),
-          std::to_string(a.detected),
-          std::to_string(a.missed),
-          optional_fixed(a.latency_median_s, 2),
+          std::to_string(a.detected) + " / " + std::to_string(a.faulty_runs),
+          with_interval(a.latency_median_s, a.latency_median_interval, 2),
           optional_fixed(a.latency_max_s, 2),
-          a.isolation_accuracy ? base::fixed(*a.isolation_accuracy * 100, 1) + " %" : "-",
-          optional_fixed(a.false_alarms_per_hour, 1),
-          optional_fixed(a.tick_seconds_p99, 3, 1e3)};
+          with_interval(a.isolation_accuracy, a.isolation_interval, 1, 100.0, " %"),
+          with_interval(a.correct_time_mean, a.correct_time_interval, 1, 100.0, " %"),
+          with_interval(a.class_changes_per_minute_median, a.class_changes_per_minute_interval, 2),
+          std::to_string(a.wrong_class_episodes) + " (" + base::fixed(a.wrong_class_s, 1) + " s)",
+          with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 1),
+          a.returns_ordered
+              ? std::to_string(a.returns_reached) + " / " + std::to_string(a.returns_ordered)
+              : std::string("–"),
+          ms(a.tick_cpu),
+          ms(a.tick_wall)};
 }
 
-const std::vector<std::string> kAggregateHeader = {
-    "runs",      "detected",           "missed",       "latency median (s)", "latency max (s)",
-    "isolation", "false alarms per h", "tick p99 (ms)"};
+const std::vector<std::string> kAggregateHeader = {"runs",
+                                                   "detected",
+                                                   "latency median (s) [95 % CI]",
+                                                   "latency max (s)",
+                                                   "isolation [95 % CI]",
+                                                   "correct time [95 % CI]",
+                                                   "class changes / min, median",
+                                                   "wrong-class episodes",
+                                                   "false alarms / h [95 % CI]",
+                                                   "emergency waypoint reached",
+                                                   "tick CPU p99 (ms)",
+                                                   "tick wall p99 (ms)"};
 
 void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& doc) {
   renders::ReportTable overall{{"diagnoser"}, {}};
@@ -103,10 +130,15 @@ void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& 
   doc.heading("Each case and diagnoser");
   doc.paragraph(
       "Latency: onset to the first tick of the first persistent correct diagnosis. "
-      "Isolation: right class and component, over the faulty runs. False alarms: "
-      "persistent diagnoses of a fault in nominal driving, per hour of it. Targets: "
-      "median latency <= 1 s for lidar and IMU loss, <= 3 s for the other faults; "
-      "isolation >= 95 %; <= 1 false alarm per hour; tick p99 < 1 ms.");
+      "Isolation: the first persistent fault class after the onset is the injected one, over "
+      "the faulty runs. Correct time: the share of the time from that first diagnosis to the "
+      "end in which the diagnosed class is the injected one. Wrong-class episodes: runs of "
+      "ticks naming a fault not injected. False alarms: persistent diagnoses of a fault in "
+      "nominal driving, per hour of it. Emergency waypoint: runs in which the diagnoser in the "
+      "loop ordered the return and the robot reached it. Tick times: thread CPU (the cost) and "
+      "wall (what a real-time caller waits, load included). Intervals: Wilson for shares, "
+      "Garwood for rates, a seeded bootstrap for medians and means; definitions in "
+      "docs/diagnosis.md#scoring.");
   doc.table(per_case);
 }
 
@@ -114,8 +146,13 @@ std::string plot_caption(const std::string& name) {
   if (name.rfind("confusion_", 0) == 0) {
     return name.substr(10) + ": confusion matrix, runs of each case by the class diagnosed";
   }
-  if (name == "latency") return "latency: onset to diagnosis of each detected run, per fault";
-  if (name == "tick_time") return "tick_time: the distribution of each diagnoser's time per tick";
+  if (name == "latency") {
+    return "latency: onset to diagnosis of each detected run, per fault, with each median and "
+           "its 95 % bootstrap interval";
+  }
+  if (name == "tick_time") {
+    return "tick_time: the distribution of each diagnoser's thread CPU time per tick";
+  }
   if (name == "kb_scale") return "kb_scale: reasoning time against ontology size, and Pellet's";
   return name;
 }

@@ -124,7 +124,7 @@ void diagnoser_tick(benchmark::State& state, diagnosis::internal::DiagnoserMode 
     }
     benchmark::DoNotOptimize(d.advance_to(f.end_ns));
     d.take_published();
-    all.insert(all.end(), d.tick_seconds().begin(), d.tick_seconds().end());
+    for (const base::CpuWallSeconds& t : d.tick_times()) all.push_back(t.wall);
     inferred = double(d.inferred_triples());
     live = double(d.live_triples());
   }

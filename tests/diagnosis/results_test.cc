@@ -50,7 +50,22 @@ RunScore hand_score(std::string case_name, std::string diagnoser, bool faulty, b
   s.diagnosed_class = std::move(diagnosed);
   s.false_alarms = false_alarms;
   s.nominal_s = nominal_s;
-  s.tick_seconds = std::move(ticks);
+  for (double t : ticks) s.tick_times.push_back({t, 2.0 * t});  // wall: twice the CPU time
+  if (faulty) s.correct_time_fraction = 0.0;
+  if (faulty && detected) {
+    s.declared_s = 36.0 + latency_s;
+    s.correct_time_fraction = 0.9;
+    s.scored_s = 100.0;
+    s.class_changes = 3;
+    s.class_changes_per_minute = 1.8;
+    s.wrong_class_episodes = 1;
+    s.wrong_class_s = 2.5;
+    s.loop.in_the_loop = true;
+    s.loop.end_state = "at_emergency_waypoint";
+    s.loop.actions = {{36.0 + latency_s, "return_to_emergency_waypoint", 1, true, 50.0}};
+    s.loop.actions_after_onset = 1;
+    s.loop.return_ordered = s.loop.return_reached = true;
+  }
   return s;
 }
 
@@ -103,8 +118,22 @@ TEST(ResultsDatabase, AWriterDestroyedMidRunLeavesExactlyTheFinishedRuns) {
   ASSERT_EQ(scores.size(), 2u);
   EXPECT_DOUBLE_EQ(scores[0].latency_s, 1.0);
   EXPECT_DOUBLE_EQ(scores[1].latency_s, 2.0);
-  EXPECT_EQ(scores[1].tick_seconds, (std::vector<double>{0.001, 0.002, 0.003}));
+  ASSERT_EQ(scores[1].tick_times.size(), 3u);
+  EXPECT_DOUBLE_EQ(scores[1].tick_times[2].cpu, 0.003);
+  EXPECT_DOUBLE_EQ(scores[1].tick_times[2].wall, 0.006);
+  ASSERT_TRUE(scores[1].tick_cpu);
+  EXPECT_DOUBLE_EQ(scores[1].tick_cpu->max, 0.003);
   EXPECT_TRUE(scores[1].faulty && scores[1].detected && scores[1].isolated);
+  // Every figure the aggregates need comes back, so a resumed campaign scores as a whole one.
+  EXPECT_EQ(scores[1].correct_time_fraction, std::optional<double>(0.9));
+  EXPECT_EQ(scores[1].class_changes_per_minute, std::optional<double>(1.8));
+  EXPECT_EQ(scores[1].wrong_class_episodes, 1);
+  EXPECT_DOUBLE_EQ(scores[1].wrong_class_s, 2.5);
+  EXPECT_TRUE(scores[1].loop.in_the_loop && scores[1].loop.return_reached);
+  EXPECT_EQ(scores[1].loop.end_state, "at_emergency_waypoint");
+  ASSERT_EQ(scores[1].loop.actions.size(), 1u);
+  EXPECT_EQ(scores[1].loop.actions[0].action, "return_to_emergency_waypoint");
+  EXPECT_EQ(scores[1].loop.actions[0].achieved_at, std::optional<double>(50.0));
 
   const std::vector<DiagnosisEvent> events = db.load_detections(kA);
   ASSERT_EQ(events.size(), 2u);
@@ -214,11 +243,24 @@ TEST(Results, JsonHasTheIssuesKeysForEachDiagnoserAndCase) {
   const std::vector<std::string> keys = {"runs",
                                          "detected",
                                          "missed",
+                                         "detection_rate",
+                                         "detection_rate_ci95",
                                          "latency_median_s",
+                                         "latency_median_s_ci95",
                                          "latency_max_s",
                                          "isolation_accuracy",
+                                         "isolation_accuracy_ci95",
+                                         "correct_time_mean",
+                                         "correct_time_mean_ci95",
+                                         "class_changes_per_minute_median",
+                                         "class_changes_per_minute_median_ci95",
+                                         "wrong_class_episodes",
                                          "false_alarms_per_hour",
-                                         "tick_seconds_p99"};
+                                         "false_alarms_per_hour_ci95",
+                                         "return_reached_share",
+                                         "return_reached_share_ci95",
+                                         "tick_cpu_s",
+                                         "tick_wall_s"};
   for (const char* name : {"two_tier", "ml_only", "kb_only", "ros_baseline"}) {
     const auto& d = diagnosers.at(name);
     for (const std::string& key : keys) EXPECT_TRUE(d.contains(key)) << name << " " << key;
@@ -235,7 +277,15 @@ TEST(Results, JsonHasTheIssuesKeysForEachDiagnoserAndCase) {
   EXPECT_DOUBLE_EQ(tyre.at("latency_max_s").get<double>(), 0.8);
   EXPECT_DOUBLE_EQ(tyre.at("isolation_accuracy").get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(tyre.at("false_alarms_per_hour").get<double>(), 0.0);
-  EXPECT_DOUBLE_EQ(tyre.at("tick_seconds_p99").get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(tyre.at("tick_cpu_s").at("p99").get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(tyre.at("tick_wall_s").at("p99").get<double>(), 0.004);
+  // Wilson's interval for 1 of 2.
+  EXPECT_NEAR(tyre.at("isolation_accuracy_ci95").at(0).get<double>(), 0.0945, 1e-4);
+  EXPECT_NEAR(tyre.at("isolation_accuracy_ci95").at(1).get<double>(), 0.9055, 1e-4);
+  // The correct-time mean is over both faulty runs: 0.9 and 0 for the run never diagnosed.
+  EXPECT_DOUBLE_EQ(tyre.at("correct_time_mean").get<double>(), 0.45);
+  EXPECT_EQ(tyre.at("returns_ordered"), 1);
+  EXPECT_EQ(tyre.at("returns_reached"), 1);
   const auto& two = diagnosers.at("two_tier");
   EXPECT_EQ(two.at("runs"), 3);
   EXPECT_DOUBLE_EQ(two.at("false_alarms_per_hour").get<double>(), 1.0);  // 1 alarm in 3528 + 72 s
@@ -243,7 +293,10 @@ TEST(Results, JsonHasTheIssuesKeysForEachDiagnoserAndCase) {
   EXPECT_TRUE(clean.at("latency_median_s").is_null());
   EXPECT_TRUE(clean.at("isolation_accuracy").is_null());
   EXPECT_EQ(diagnosers.at("ml_only").at("runs"), 0);
-  EXPECT_TRUE(diagnosers.at("ml_only").at("tick_seconds_p99").is_null());
+  EXPECT_TRUE(diagnosers.at("ml_only").at("tick_cpu_s").is_null());
+  // Garwood's interval for 1 alarm in an hour.
+  EXPECT_NEAR(two.at("false_alarms_per_hour_ci95").at(0).get<double>(), 0.0253, 1e-4);
+  EXPECT_NEAR(two.at("false_alarms_per_hour_ci95").at(1).get<double>(), 5.5716, 1e-4);
   EXPECT_EQ(two.at("confusion").at("cases").at("baseline_jackal").at(6), 1);  // Other
   EXPECT_EQ(two.at("confusion").at("cases").at("flatyre_jackal").at(0), 1);   // Normal
 }
@@ -251,15 +304,18 @@ TEST(Results, JsonHasTheIssuesKeysForEachDiagnoserAndCase) {
 TEST(Results, MarkdownHasThePerFaultSideBySideAndConfusionTables) {
   const std::string md = results_markdown(hand_campaign(), 93.5);
   EXPECT_NE(md.find("Wall time 93.5 s"), std::string::npos);
-  EXPECT_NE(md.find("| flatyre_jackal | 2 | 1 | 1 | 0.80 | 0.80 | 50.0 % | 0.00 | 2.000 |"),
+  EXPECT_NE(md.find("| flatyre_jackal | 2 | 1 / 2 | 0.80 [0.80, 0.80] | 0.80 | "
+                    "50.0 % [9.5 %, 90.5 %] | 45.0 % [0.0 %, 90.0 %] | 1.80 [1.80, 1.80] | "
+                    "1 (2.5 s) | 0.00 [0.00, 184.44] | 1 / 1 | 2.000 | 4.000 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| baseline_jackal | 1 | 0 | 0 | – | – | – | 1.02 | 4.000 |"),
+  EXPECT_NE(md.find("| baseline_jackal | 1 | – | – | – | – | – | – | 0 (0.0 s) | "
+                    "1.02 [0.03, 5.69] | – | 4.000 | 8.000 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| case | two_tier | ml_only | kb_only | ros_baseline |"), std::string::npos);
-  EXPECT_NE(md.find("| flatyre_jackal | 1 / 2, 0.80, 50.0 % | 0 / 0, –, – | 0 / 0, –, – | "
-                    "1 / 1, 6.00, 0.0 % |"),
+  EXPECT_NE(md.find("| flatyre_jackal | 1 / 2, 0.80, 50.0 %, 45.0 % | –, –, –, – | "
+                    "–, –, –, – | 1 / 1, 6.00, 0.0 %, 90.0 % |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("## Confusion: two_tier"), std::string::npos);

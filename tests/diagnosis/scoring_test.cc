@@ -120,13 +120,14 @@ TEST(ScoreRun, FlappingDiagnosesNeverPersist) {
   EXPECT_EQ(s.diagnosed_class, kNormal);
 }
 
-TEST(ScoreRun, TheRightClassOnTheWrongComponentIsDetectedButNotIsolated) {
+TEST(ScoreRun, TheRightClassOnTheWrongComponentIsIsolatedButItsComponentIsNot) {
   const auto events = stream(
       0, 60, 0.5, [](double t) { return t >= 37.0 ? "AbNormalFlatyre" : kNormal; },
       "rear_left_wheel");
   const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
   EXPECT_TRUE(s.detected);
-  EXPECT_FALSE(s.isolated);
+  EXPECT_TRUE(s.isolated);
+  EXPECT_FALSE(s.component_right);
   EXPECT_EQ(s.diagnosed_component, "rear_left_wheel");
 }
 
@@ -139,6 +140,73 @@ TEST(ScoreRun, AWrongClassFirstIsTheDiagnosedClassEvenIfTheRightOneFollows) {
   EXPECT_EQ(s.diagnosed_class, "AbNormalOdomDrift");
   EXPECT_TRUE(s.detected);
   EXPECT_NEAR(s.latency_s, 3.8, 1e-12);
+  // Detected later, but first diagnosed wrongly: not isolated, whatever comes later.
+  EXPECT_FALSE(s.isolated);
+  // From the first declaration, 37 s, to the end, 60 s: 3 s wrong, 20 s right.
+  ASSERT_TRUE(s.declared_s);
+  EXPECT_DOUBLE_EQ(*s.declared_s, 37.0);
+  EXPECT_DOUBLE_EQ(s.scored_s, 23.0);
+  ASSERT_TRUE(s.correct_time_fraction);
+  EXPECT_NEAR(*s.correct_time_fraction, 20.0 / 23.0, 1e-12);
+  EXPECT_EQ(s.class_changes, 1);
+  EXPECT_NEAR(*s.class_changes_per_minute, 60.0 / 23.0, 1e-12);
+  EXPECT_EQ(s.wrong_class_episodes, 1);
+  EXPECT_NEAR(s.wrong_class_s, 3.0, 1e-12);
+  EXPECT_EQ(s.normal_lapses, 0);
+}
+
+TEST(ScoreRun, ADiagnosisThatFlapsAfterItsDetectionIsCountedAgainstIt) {
+  // Right from 37 s; from 45 s to 50 s every other tick Normal or an obstacle; right again after.
+  int n = 0;
+  const auto events = stream(0, 60, 0.5, [&n](double t) -> const char* {
+    if (t < 37.0) return kNormal;
+    if (t < 45.0 || t >= 50.0) return "AbNormalFlatyre";
+    const int k = n++;
+    return k % 2 == 0 ? (k % 4 == 0 ? kNormal : "AbNormalUnseenObstacle") : "AbNormalFlatyre";
+  });
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
+  EXPECT_TRUE(s.isolated);
+  EXPECT_TRUE(s.detected);
+  // 45.0 N, 45.5 F, 46.0 O, 46.5 F, 47.0 N, ... 49.5 F: 10 ticks, 5 of them not right.
+  EXPECT_EQ(s.class_changes, 10);
+  EXPECT_EQ(s.normal_lapses, 3);         // 45.0, 47.0, 49.0
+  EXPECT_EQ(s.wrong_class_episodes, 2);  // 46.0, 48.0
+  EXPECT_NEAR(s.normal_lapse_s, 1.5, 1e-12);
+  EXPECT_NEAR(s.wrong_class_s, 1.0, 1e-12);
+  EXPECT_NEAR(*s.correct_time_fraction, (23.0 - 2.5) / 23.0, 1e-12);
+}
+
+TEST(ScoreRun, AMissedFaultIsNeverRightAndHasNoChangeRate) {
+  const auto events = stream(0, 60, 0.5, [](double) { return kNormal; });
+  const RunScore s = score_run(flat_tyre(), "two_tier", events, {});
+  EXPECT_FALSE(s.declared_s);
+  EXPECT_NEAR(s.scored_s, 60.0 - 36.2, 1e-12);  // from the onset
+  EXPECT_DOUBLE_EQ(*s.correct_time_fraction, 0.0);
+  EXPECT_FALSE(s.class_changes_per_minute);
+}
+
+TEST(ScoreClosedLoop, NumbersEpisodesAndCountsTheReturnReached) {
+  const auto events = stream(0, 60, 0.5, [](double t) {
+    if (t < 37.0) return kNormal;
+    if (t < 40.0) return "AbNormalFlatyre";
+    return t < 41.0 ? kNormal : "AbNormalFlatyre";
+  });
+  std::vector<ActionOutcome> actions = {
+      {20.0, "continue", 0, true, 20.1},
+      {37.2, "return_to_emergency_waypoint", 0, false, std::nullopt},
+      {40.3, "continue", 0, true, 40.4},
+      {41.1, "return_to_emergency_waypoint", 0, true, 52.0}};
+  const ClosedLoop loop =
+      score_closed_loop(flat_tyre(), events, std::move(actions), "at_emergency_waypoint");
+  ASSERT_EQ(loop.actions.size(), 4u);
+  EXPECT_EQ(loop.actions[0].episode, 0);
+  EXPECT_EQ(loop.actions[1].episode, 1);
+  EXPECT_EQ(loop.actions[2].episode, 0);
+  EXPECT_EQ(loop.actions[3].episode, 2);
+  EXPECT_EQ(loop.actions_after_onset, 3);
+  EXPECT_TRUE(loop.return_ordered);
+  EXPECT_TRUE(loop.return_reached);
+  EXPECT_TRUE(loop.in_the_loop);
 }
 
 TEST(ScoreRun, ADetectionAfterTheFaultEndedDoesNotCount) {
@@ -167,12 +235,15 @@ TEST(ScoreRun, ABaselineRunWithOneFalseAlarm) {
   EXPECT_FALSE(a.latency_median_s);
 }
 
-TEST(ScoreRun, TickTimesMeanAndNearestRankP99) {
-  std::vector<double> ticks;
-  for (int i = 1; i <= 100; ++i) ticks.push_back(i * 1e-3);
+TEST(ScoreRun, TickTimesAreCpuAndWallNearestRankPercentiles) {
+  std::vector<TickTime> ticks;
+  for (int i = 1; i <= 100; ++i) ticks.push_back({i * 1e-3, i * 2e-3});
   const RunScore s = score_run(flat_tyre(), "two_tier", {}, ticks);
-  EXPECT_NEAR(s.tick_seconds_mean, 50.5e-3, 1e-12);
-  EXPECT_DOUBLE_EQ(s.tick_seconds_p99, 99e-3);
+  ASSERT_TRUE(s.tick_cpu && s.tick_wall);
+  EXPECT_DOUBLE_EQ(s.tick_cpu->p50, 50e-3);
+  EXPECT_DOUBLE_EQ(s.tick_cpu->p99, 99e-3);
+  EXPECT_DOUBLE_EQ(s.tick_cpu->max, 100e-3);
+  EXPECT_DOUBLE_EQ(s.tick_wall->p99, 198e-3);
   EXPECT_DOUBLE_EQ(percentile({5.0, 1.0, 3.0}, 50.0), 3.0);
   EXPECT_DOUBLE_EQ(percentile({5.0, 1.0, 3.0}, 99.0), 5.0);
 }
@@ -190,18 +261,18 @@ TEST(ScoreCampaign, AggregatesPerDiagnoserAndCaseWithTheConfusionMatrix) {
     const auto events = stream(0, 60, 0.5, [latency](double t) {
       return t >= 36.0 + latency ? "AbNormalFlatyre" : kNormal;
     });
-    runs.push_back(score_run(flat_tyre(36.0), "two_tier", events, {0.001}));
+    runs.push_back(score_run(flat_tyre(36.0), "two_tier", events, {{0.001, 0.001}}));
   }
   runs[3] =
       score_run(flat_tyre(36.0), "two_tier",
                 stream(
                     0, 60, 0.5, [](double t) { return t >= 46.0 ? "AbNormalFlatyre" : kNormal; },
                     "left_motor"),
-                {0.001});
+                {{0.001, 0.001}});
   runs.push_back(score_run(
       flat_tyre(36.0), "two_tier",
       stream(0, 60, 0.5, [](double t) { return t >= 40.0 ? "AbNormalUnseenObstacle" : kNormal; }),
-      {0.003}));
+      {{0.003, 0.004}}));
   // A fault-free hour with two false alarms, and a ros_baseline run.
   const GroundTruth clean = case_ground_truth("baseline_jackal", 0, {}, 0, 3600);
   runs.push_back(score_run(clean, "two_tier",
@@ -211,7 +282,7 @@ TEST(ScoreCampaign, AggregatesPerDiagnoserAndCaseWithTheConfusionMatrix) {
                                                ? "AbNormalBattery"
                                                : kNormal;
                                   }),
-                           {0.002}));
+                           {{0.002, 0.002}}));
   runs.push_back(
       score_run(clean, "ros_baseline", stream(0, 3600, 1.0, [](double) { return kNormal; }), {}));
 
@@ -223,10 +294,16 @@ TEST(ScoreCampaign, AggregatesPerDiagnoserAndCaseWithTheConfusionMatrix) {
   EXPECT_EQ(two.all.missed, 1);
   EXPECT_DOUBLE_EQ(*two.all.latency_median_s, 3.0);
   EXPECT_DOUBLE_EQ(*two.all.latency_max_s, 10.0);
-  EXPECT_DOUBLE_EQ(*two.all.isolation_accuracy, 3.0 / 5.0);
+  // The wrong component still names the right class; the obstacle run is not isolated.
+  EXPECT_DOUBLE_EQ(*two.all.isolation_accuracy, 4.0 / 5.0);
+  EXPECT_EQ(two.all.component_right, 3);
+  ASSERT_TRUE(two.all.isolation_interval);
+  EXPECT_LT(two.all.isolation_interval->lower, 0.8);
+  EXPECT_GT(two.all.isolation_interval->upper, 0.8);
   // Two alarms over 1 h + 5 x 36 s of nominal driving.
   EXPECT_NEAR(*two.all.false_alarms_per_hour, 2.0 / (1.0 + 5 * 36.0 / 3600.0), 1e-12);
-  EXPECT_DOUBLE_EQ(*two.all.tick_seconds_p99, 0.003);
+  EXPECT_DOUBLE_EQ(two.all.tick_cpu->p99, 0.003);
+  EXPECT_DOUBLE_EQ(two.all.tick_wall->p99, 0.004);
   const Aggregate& tyre = two.cases.at("flatyre_jackal");
   EXPECT_EQ(tyre.runs, 5);
   EXPECT_EQ(tyre.false_alarms, 0);
@@ -239,7 +316,7 @@ TEST(ScoreCampaign, AggregatesPerDiagnoserAndCaseWithTheConfusionMatrix) {
   EXPECT_EQ(two.confusion.at("baseline_jackal", kOtherClass), 1);  // AbNormalBattery
   EXPECT_EQ(two.confusion.at("baseline_jackal", kNormal), 0);
   EXPECT_EQ(c.diagnosers.at("ros_baseline").confusion.at("baseline_jackal", kNormal), 1);
-  EXPECT_FALSE(c.diagnosers.at("ros_baseline").all.tick_seconds_p99);
+  EXPECT_FALSE(c.diagnosers.at("ros_baseline").all.tick_cpu);
 }
 
 }  // namespace

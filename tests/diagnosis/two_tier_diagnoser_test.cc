@@ -140,7 +140,8 @@ LiveRun diagnose_live(const scenarios::ScenarioSpec& spec, const std::string& di
       out.events[m].push_back(std::move(e));
     }
     out.published[m] = d->take_published();
-    out.seconds[m] = d->tick_seconds();
+    out.seconds[m].clear();
+    for (const base::CpuWallSeconds& t : d->tick_times()) out.seconds[m].push_back(t.wall);
   }
   return out;
 }
@@ -456,7 +457,7 @@ TEST(TwoTierDiagnoser, MemoryStaysFlatOverALongStream) {
   EXPECT_LE(max_live, live_at_10s + 50) << "the window bounds the live graph";
   EXPECT_GE(rebuilds, 2u) << "the KB is rebuilt as its dictionary grows";
   EXPECT_LT(max_terms, min_terms + 2000 + 200) << "so the dictionary stays bounded";
-  EXPECT_EQ(d.tick_seconds().size(), 1500u);
+  EXPECT_EQ(d.tick_times().size(), 1500u);
 }
 
 TEST(TwoTierDiagnoser, RefusesABundleOfAnotherFeatureSet) {

@@ -26,10 +26,11 @@ std::string location_free_run_json(const std::string& text, const fs::path& sour
 std::string timing_free_results_json(const std::string& text) {
   nlohmann::json j = nlohmann::json::parse(text);
   j.erase("wall_time_s");
-  // Every aggregate holds a tick_seconds_p99: the diagnosers', each case's.
+  // Every aggregate holds tick times: the diagnosers', each case's.
   const auto strip = [](nlohmann::json& node, const auto& self) -> void {
     if (!node.is_object()) return;
-    node.erase("tick_seconds_p99");
+    node.erase("tick_cpu_s");
+    node.erase("tick_wall_s");
     for (auto& [unused, child] : node.items()) self(child, self);
   };
   strip(j, strip);

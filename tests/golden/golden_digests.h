@@ -7,7 +7,7 @@
 // What is digested is what must not change unnoticed: the bytes of each topic CSV as written;
 // run.json with its three paths (scenario file, robot, URDF) relative to the checkout, so a
 // clone elsewhere gives the same digest; results.json without its wall-clock figures
-// (wall_time_s, tick_seconds_p99), which no seed fixes.
+// (wall_time_s, tick_cpu_s, tick_wall_s), which no seed fixes.
 
 #include <filesystem>
 #include <map>
@@ -26,7 +26,7 @@ Digests run_directory_digests(const std::filesystem::path& run_dir, const std::s
 // run.json's text with scenario.file, scenario.robot and scenario.urdf relative to source_root.
 std::string location_free_run_json(const std::string& text,
                                    const std::filesystem::path& source_root);
-// results.json's text without wall_time_s and any tick_seconds_p99.
+// results.json's text without wall_time_s and any tick_cpu_s or tick_wall_s.
 std::string timing_free_results_json(const std::string& text);
 
 // Reads and writes a digests file. read throws base::InputError naming the file and line of a

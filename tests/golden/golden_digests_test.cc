@@ -65,14 +65,17 @@ TEST_F(GoldenDigests, ACheckoutElsewhereGivesTheSameRunJsonDigest) {
 
 TEST_F(GoldenDigests, WallClockFiguresAreLeftOutOfResults) {
   const std::string a = R"({"wall_time_s": 3.5, "diagnosers": {"two_tier": {"detected": 5,
-    "tick_seconds_p99": 0.0007, "cases": {"flatyre_jackal": {"tick_seconds_p99": 0.0006}}}}})";
+    "tick_cpu_s": {"p99": 0.0007}, "tick_wall_s": {"p99": 0.0009},
+    "cases": {"flatyre_jackal": {"tick_cpu_s": {"p99": 0.0006}, "tick_wall_s": null}}}}})";
   const std::string b = R"({"wall_time_s": 9.1, "diagnosers": {"two_tier": {"detected": 5,
-    "tick_seconds_p99": 0.02, "cases": {"flatyre_jackal": {"tick_seconds_p99": 0.01}}}}})";
+    "tick_cpu_s": {"p99": 0.02}, "tick_wall_s": {"p99": 0.03},
+    "cases": {"flatyre_jackal": {"tick_cpu_s": {"p99": 0.01}, "tick_wall_s": {"p99": 0.5}}}}}})";
   const std::string c = R"({"wall_time_s": 3.5, "diagnosers": {"two_tier": {"detected": 4,
-    "tick_seconds_p99": 0.0007, "cases": {"flatyre_jackal": {"tick_seconds_p99": 0.0006}}}}})";
+    "tick_cpu_s": {"p99": 0.0007}, "tick_wall_s": {"p99": 0.0009},
+    "cases": {"flatyre_jackal": {"tick_cpu_s": {"p99": 0.0006}, "tick_wall_s": null}}}}})";
   EXPECT_EQ(timing_free_results_json(a), timing_free_results_json(b));
   EXPECT_NE(timing_free_results_json(a), timing_free_results_json(c));
-  EXPECT_EQ(timing_free_results_json(a).find("tick_seconds"), std::string::npos);
+  EXPECT_EQ(timing_free_results_json(a).find("tick_"), std::string::npos);
 }
 
 TEST_F(GoldenDigests, TheFileReadsBackWhatWasWrittenAndRefusesAMalformedLine) {

@@ -5,7 +5,9 @@
 #include "renders/campaign_plots.h"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <limits>
 
 #include <filesystem>
 
@@ -36,7 +38,8 @@ CampaignPlotData two_diagnosers() {
       {"ml_only", {"baseline", "flatyre"}, {"Normal", "AbNormalFlatyre"}, {{1, 1}, {0, 2}}}};
   d.fault_cases = {"flatyre_jackal"};
   d.latency_targets_s = {3.0};
-  d.latencies = {{"two_tier", {{2.5, 5.0}}}, {"ml_only", {{1.0}}}};
+  d.latencies = {{"two_tier", {{2.5, 5.0}}, {3.75}, {2.5}, {5.0}},
+                 {"ml_only", {{1.0}}, {1.0}, {1.0}, {1.0}}};
   d.tick_times = {{"two_tier", {0.0005, 0.0007, 0.0009}}, {"ml_only", {0.00001, 0.00002}}};
   d.kb_scale = {{0.343, 0.005, 0.00002}, {4.0, 0.05, 0.00003}};
   return d;
@@ -81,7 +84,8 @@ TEST(CampaignPlots, NothingToDrawGivesNoFile) {
   const std::string dir = fresh_dir("none");
   CampaignPlotData d;
   d.fault_cases = {"flatyre_jackal"};
-  d.latencies = {{"two_tier", {{}}}};  // no detected run
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  d.latencies = {{"two_tier", {{}}, {nan}, {nan}, {nan}}};  // no detected run
   d.tick_times = {{"two_tier", {}}};
   EXPECT_TRUE(write_campaign_plots(d, dir).empty());
 }

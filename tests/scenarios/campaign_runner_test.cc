@@ -83,7 +83,30 @@ TEST_F(CampaignRunner, TrainsEvaluatesAndResumesWithoutRedoingARun) {
     EXPECT_EQ(x.false_alarms, y.false_alarms) << d;
     EXPECT_EQ(x.latency_median_s, y.latency_median_s) << d;
     EXPECT_EQ(x.isolation_accuracy, y.isolation_accuracy) << d;
+    EXPECT_EQ(x.isolation_interval, y.isolation_interval) << d;
+    EXPECT_EQ(x.latency_median_interval, y.latency_median_interval) << d;
+    EXPECT_EQ(x.correct_time_mean, y.correct_time_mean) << d;
+    EXPECT_EQ(x.class_changes_per_minute_median, y.class_changes_per_minute_median) << d;
+    EXPECT_EQ(x.wrong_class_episodes, y.wrong_class_episodes) << d;
+    EXPECT_EQ(x.loop_runs, y.loop_runs) << d;
+    EXPECT_EQ(x.actions_after_onset, y.actions_after_onset) << d;
   }
+  // Only two_tier's actions reach the robot; the others watch.
+  EXPECT_EQ(a.score.diagnosers.at("two_tier").all.loop_runs, 6);
+  EXPECT_EQ(a.score.diagnosers.at("ml_only").all.loop_runs, 0);
+  // Four faulty runs, each with a correct-time share and an interval on the isolation.
+  const diagnosis::Aggregate& two = a.score.diagnosers.at("two_tier").all;
+  EXPECT_EQ(two.faulty_runs, 4);
+  EXPECT_TRUE(two.correct_time_mean.has_value());
+  EXPECT_TRUE(two.isolation_interval.has_value());
+  EXPECT_TRUE(two.tick_cpu.has_value());
+
+  // Run again without resuming, on one seed: the earlier campaign's runs are not scored with it.
+  CampaignSpec fewer = campaign_;
+  fewer.evaluation.seeds = {2};
+  const CampaignResult c = run_campaign(fewer, options("c"));
+  EXPECT_EQ(c.evaluation_runs, 3u);
+  EXPECT_EQ(scored_runs(c, "two_tier"), 3);
 }
 
 TEST_F(CampaignRunner, AGivenModelIsEvaluatedWithoutTrainingAndABrokenOneBeforeAnyRun) {

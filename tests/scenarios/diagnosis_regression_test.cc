@@ -81,7 +81,9 @@ class DiagnosisRegression : public ::testing::Test {
       std::cout << scenario << " " << s.diagnoser << ": detected " << s.detected << " latency "
                 << s.latency_s << " s, isolated " << s.isolated << ", diagnosed "
                 << s.diagnosed_class << " on " << s.diagnosed_component << ", false alarms "
-                << s.false_alarms << ", tick p99 " << s.tick_seconds_p99 * 1e3 << " ms\n";
+                << s.false_alarms << ", correct time " << s.correct_time_fraction.value_or(-1.0)
+                << ", class changes " << s.class_changes << ", tick CPU p99 "
+                << (s.tick_cpu ? s.tick_cpu->p99 * 1e3 : 0.0) << " ms\n";
     }
     return run;
   }
@@ -114,7 +116,8 @@ TEST_P(FaultDetection, TwoTierDetectsAndIsolatesWithinTheBound) {
   const diagnosis::RunScore& two_tier = run.scores[0];
   ASSERT_EQ(two_tier.diagnoser, "two_tier");
   EXPECT_TRUE(two_tier.detected) << c.scenario;
-  EXPECT_TRUE(two_tier.isolated) << c.scenario << ": named " << two_tier.diagnosed_component;
+  EXPECT_TRUE(two_tier.isolated) << c.scenario << ": diagnosed " << two_tier.diagnosed_class;
+  EXPECT_TRUE(two_tier.component_right) << c.scenario << ": named " << two_tier.diagnosed_component;
   EXPECT_LE(two_tier.latency_s, c.latency_bound_s) << c.scenario;
 }
 
