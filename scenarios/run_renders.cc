@@ -66,6 +66,17 @@ renders::ReportTable run_score_table(const std::vector<diagnosis::RunScore>& sco
   return t;
 }
 
+renders::ReportTable run_actions_table(const diagnosis::ClosedLoop& loop) {
+  renders::ReportTable t{{"time (s)", "action", "episode", "achieved", "at (s)"}, {}};
+  for (const diagnosis::ActionOutcome& a : loop.actions) {
+    t.rows.push_back({base::fixed(a.time, 2), a.action, std::to_string(a.episode),
+                      a.achieved ? "yes" : "no",
+                      a.achieved_at ? base::fixed(*a.achieved_at, 2) : "-"});
+  }
+  t.rows.push_back({"end", "mission ended " + loop.end_state, "", "", ""});
+  return t;
+}
+
 RunRenderFiles write_run_renders(const std::string& run_dir, const robots::RobotModel& robot,
                                  const RunDiagnoses& diagnoses, const RunRenderOptions& options) {
   RunRenderFiles out;
@@ -96,6 +107,11 @@ RunRenderFiles write_run_renders(const std::string& run_dir, const robots::Robot
   report.diagnoses = changes(diagnoses);
   if (!diagnoses.scores.empty()) {
     report.tables.push_back({"Scores against the ground truth", run_score_table(diagnoses.scores)});
+    const diagnosis::RunScore& in_loop = diagnoses.scores.front();
+    if (in_loop.loop.in_the_loop) {
+      report.tables.push_back(
+          {"Actions " + in_loop.diagnoser + " sent to the robot", run_actions_table(in_loop.loop)});
+    }
   }
   out.reports = renders::write_run_report(run_dir, report);
   return out;

@@ -41,4 +41,8 @@ RunRenderFiles write_run_renders(const std::string& run_dir, const robots::Robot
 // class, false alarms, tick p99.
 renders::ReportTable run_score_table(const std::vector<diagnosis::RunScore>& scores);
 
+// The actions the diagnoser in the loop sent, one row each: time, action, diagnosis episode,
+// whether it achieved its goal and when (diagnosis::ActionOutcome), then the mission's end state.
+renders::ReportTable run_actions_table(const diagnosis::ClosedLoop& loop);
+
 }  // namespace faultbench::scenarios

@@ -13,6 +13,8 @@
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
+#include "scenarios/campaign_evaluation.h"
+#include "scenarios/run_renders.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 #include "scripted_supervisor.h"
@@ -284,6 +286,46 @@ TEST(ClosedLoop, RepeatedActionsChangeNothingMore) {
   EXPECT_EQ(run.summary.actions[2].effect, "no_change");
   EXPECT_EQ(run.summary.actions[3].effect, "ignored_held");
   EXPECT_EQ(count_results(run, sim::nav::GoalStatus::kPreempted), 1);
+}
+
+// The scorer's closed loop (scenarios::closed_loop) on real runs: what each action achieved.
+TEST(ClosedLoop, TheScorerJudgesWhatEachActionAchieved) {
+  const ClosedLoopRun run =
+      run_closed(closed_loop_spec(40.0), {{12.0, Action::kStop},
+                                          {16.0, Action::kContinue},
+                                          {20.0, Action::kReturnToEmergencyWaypoint}});
+  const diagnosis::GroundTruth truth =
+      diagnosis::case_ground_truth("flatyre_jackal", 14.0, std::nullopt, 0.0, 40.0);
+  const diagnosis::ClosedLoop loop = closed_loop(truth, run.summary, {});
+  ASSERT_EQ(loop.actions.size(), 3u);
+  ASSERT_TRUE(loop.actions[0].achieved) << "held at rest until the continue";
+  EXPECT_LT(*loop.actions[0].achieved_at - 12.0, 1.2);
+  EXPECT_TRUE(loop.actions[1].achieved);
+  ASSERT_TRUE(loop.actions[2].achieved);
+  EXPECT_EQ(loop.actions[2].achieved_at, run.summary.actions[2].reached_at);
+  EXPECT_EQ(loop.end_state, "at_emergency_waypoint");
+  EXPECT_EQ(loop.actions_after_onset, 2);  // the onset is at 14 s
+  EXPECT_TRUE(loop.return_ordered && loop.return_reached);
+  // The run report's table of them: one row per action, then the end state.
+  const renders::ReportTable table = run_actions_table(loop);
+  ASSERT_EQ(table.rows.size(), 4u);
+  EXPECT_EQ(table.rows[2][1], "return_to_emergency_waypoint");
+  EXPECT_EQ(table.rows[2][3], "yes");
+  EXPECT_EQ(table.rows[3][1], "mission ended at_emergency_waypoint");
+  for (const diagnosis::ActionOutcome& a : loop.actions) EXPECT_EQ(a.episode, 0) << "no events";
+
+  // A plan changed and a waypoint reached on it; a return cut short ends off the route.
+  const ClosedLoopRun replanned =
+      run_closed(closed_loop_spec(30.0), {{10.0, Action::kChangePlan},
+                                          {20.0, Action::kReturnToEmergencyWaypoint},
+                                          {20.5, Action::kStop}});
+  const diagnosis::ClosedLoop other = closed_loop(truth, replanned.summary, {});
+  ASSERT_EQ(other.actions.size(), 3u);
+  EXPECT_TRUE(other.actions[0].achieved);
+  EXPECT_FALSE(other.actions[1].achieved);
+  EXPECT_TRUE(other.return_ordered);
+  EXPECT_FALSE(other.return_reached);
+  EXPECT_EQ(other.end_state, "stopped");
 }
 
 TEST(ClosedLoop, SupervisorDiagnosticsAndActionsAreRecorded) {
