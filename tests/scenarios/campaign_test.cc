@@ -36,7 +36,8 @@ TEST(Campaign, TheReferenceCampaignLoads) {
   EXPECT_EQ(c.name, "paper");
   EXPECT_EQ(c.scenarios.size(), 7u);
   EXPECT_FALSE(c.training.seeds.empty());
-  EXPECT_FALSE(c.evaluation.seeds.empty());
+  // Ten held-out seeds per case, so a case's proportions carry intervals narrower than a coin's.
+  EXPECT_GE(c.evaluation.seeds.size(), 10u);
   EXPECT_EQ(c.online_algorithm, "j48");
   EXPECT_EQ(c.training.row_stride.at("svm"), 5);
   EXPECT_EQ(c.training.row_stride.count("j48"), 0u);
