@@ -116,19 +116,43 @@ std::string count_of(int k, int n) {
 }
 
 void aggregate_row(std::ostringstream& out, const std::string& label, const Aggregate& a) {
-  out << "| " << label << " | " << a.runs << " | " << count_of(a.detected, a.faulty_runs) << " | "
-      << with_interval(a.latency_median_s, a.latency_median_interval, 2) << " | "
-      << fixed(a.latency_max_s) << " | "
-      << with_interval(a.isolation_accuracy, a.isolation_interval, 1, 100.0, " %") << " | "
-      << with_interval(a.correct_time_mean, a.correct_time_interval, 1, 100.0, " %") << " | "
-      << with_interval(a.class_changes_per_minute_median, a.class_changes_per_minute_interval, 2)
-      << " | " << a.wrong_class_episodes << " (" << fixed(a.wrong_class_s, "%.1f") << " s) | "
-      << with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 2) << " | "
-      << count_of(a.returns_reached, a.returns_ordered) << " | " << milliseconds(a.tick_cpu)
-      << " | " << milliseconds(a.tick_wall) << " |\n";
+  out << "| " << label << " |";
+  for (const std::string& cell : aggregate_cells(a)) out << " " << cell << " |";
+  out << "\n";
 }
 
 }  // namespace
+
+const std::vector<std::string>& aggregate_columns() {
+  static const std::vector<std::string> kColumns = {"runs",
+                                                    "detected",
+                                                    "latency median (s)",
+                                                    "latency max (s)",
+                                                    "isolation",
+                                                    "correct time",
+                                                    "class changes / min",
+                                                    "wrong-class episodes",
+                                                    "false alarms / h",
+                                                    "emergency waypoint reached",
+                                                    "tick CPU p99 (ms)",
+                                                    "tick wall p99 (ms)"};
+  return kColumns;
+}
+
+std::vector<std::string> aggregate_cells(const Aggregate& a) {
+  return {std::to_string(a.runs),
+          count_of(a.detected, a.faulty_runs),
+          with_interval(a.latency_median_s, a.latency_median_interval, 2),
+          fixed(a.latency_max_s),
+          with_interval(a.isolation_accuracy, a.isolation_interval, 1, 100.0, " %"),
+          with_interval(a.correct_time_mean, a.correct_time_interval, 1, 100.0, " %"),
+          with_interval(a.class_changes_per_minute_median, a.class_changes_per_minute_interval, 2),
+          std::to_string(a.wrong_class_episodes) + " (" + fixed(a.wrong_class_s, "%.1f") + " s)",
+          with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 2),
+          count_of(a.returns_reached, a.returns_ordered),
+          milliseconds(a.tick_cpu),
+          milliseconds(a.tick_wall)};
+}
 
 std::string results_json(const CampaignScore& score, double wall_time_s) {
   json diagnosers = json::object();
@@ -173,11 +197,11 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s) {
 
   for (const std::string& name : diagnosers) {
     const DiagnoserScore& d = diagnoser_or_empty(score, name);
-    out << "\n## " << name << "\n\n"
-        << "| case | runs | detected | latency median (s) | latency max (s) | isolation | "
-           "correct time | class changes / min | wrong-class episodes | false alarms / h | "
-           "emergency waypoint reached | tick CPU p99 (ms) | tick wall p99 (ms) |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    out << "\n## " << name << "\n\n| case |";
+    for (const std::string& column : aggregate_columns()) out << " " << column << " |";
+    out << "\n|---|";
+    for (std::size_t c = 0; c < aggregate_columns().size(); ++c) out << "---:|";
+    out << "\n";
     for (const std::string& case_name : cases)
       aggregate_row(out, case_name, case_or_empty(d, case_name));
     aggregate_row(out, "**all**", d.all);

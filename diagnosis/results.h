@@ -15,6 +15,11 @@ namespace faultbench::diagnosis {
 // The diagnosers every results file lists, in this order, whether or not they ran.
 extern const std::vector<std::string> kDiagnoserNames;  // two_tier, ml_only, kb_only, ros_baseline
 
+// The columns of one Aggregate as results.md and the campaign report show it (intervals in
+// brackets, shares in %, tick times in ms), and its cells; "–" where a figure is absent.
+const std::vector<std::string>& aggregate_columns();
+std::vector<std::string> aggregate_cells(const Aggregate& a);
+
 // results.json's text: absent figures (no detection, nothing to isolate) are null.
 std::string results_json(const CampaignScore& score, double wall_time_s);
 

@@ -478,15 +478,10 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
     s.loop.return_ordered = select.integer(27) != 0;
     s.loop.return_reached = select.integer(28) != 0;
     ticks.bind(1, select.integer(0)).bind(2, s.diagnoser);
-    std::vector<double> cpu, wall;
-    while (ticks.step()) {
-      s.tick_times.push_back({ticks.real(0), ticks.real(1)});
-      cpu.push_back(ticks.real(0));
-      wall.push_back(ticks.real(1));
-    }
+    std::vector<TickTime> tick_times;
+    while (ticks.step()) tick_times.push_back({ticks.real(0), ticks.real(1)});
     ticks.run_and_reset();
-    s.tick_cpu = tick_time_stats(std::move(cpu));
-    s.tick_wall = tick_time_stats(std::move(wall));
+    set_tick_times(s, std::move(tick_times));
     actions.bind(1, select.integer(0)).bind(2, s.diagnoser);
     while (actions.step()) {
       s.loop.actions.push_back({actions.real(0), actions.text(1),

@@ -209,6 +209,17 @@ void score_window(const GroundTruth& truth, const std::vector<Tick>& ticks, std:
 
 }  // namespace
 
+void set_tick_times(RunScore& score, std::vector<TickTime> tick_times) {
+  std::vector<double> cpu, wall;
+  for (const TickTime& t : tick_times) {
+    cpu.push_back(t.cpu);
+    wall.push_back(t.wall);
+  }
+  score.tick_cpu = tick_time_stats(std::move(cpu));
+  score.tick_wall = tick_time_stats(std::move(wall));
+  score.tick_times = std::move(tick_times);
+}
+
 RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
                    const std::vector<DiagnosisEvent>& events,
                    const std::vector<TickTime>& tick_times, const PersistenceRule& rule) {
@@ -218,14 +229,7 @@ RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
   score.diagnoser = diagnoser;
   score.faulty = truth.faulty();
   score.nominal_s = truth.nominal_s();
-  score.tick_times = tick_times;
-  std::vector<double> cpu, wall;
-  for (const TickTime& t : tick_times) {
-    cpu.push_back(t.cpu);
-    wall.push_back(t.wall);
-  }
-  score.tick_cpu = tick_time_stats(std::move(cpu));
-  score.tick_wall = tick_time_stats(std::move(wall));
+  set_tick_times(score, tick_times);
 
   const std::vector<Tick> ticks = group_ticks(events);
   // Ticks before the onset are nominal; a fault-free run is nominal throughout.

@@ -139,6 +139,9 @@ struct RunScore {
   std::optional<TickTimeStats> tick_cpu, tick_wall;
 };
 
+// Keeps a run's tick times and sets tick_cpu and tick_wall from them.
+void set_tick_times(RunScore& score, std::vector<TickTime> tick_times);
+
 // Scores one run. events: the diagnoser's per-tick output in time order (ties: the same tick).
 RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
                    const std::vector<DiagnosisEvent>& events,

@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "base/number_text.h"
-#include "diagnosis/intervals.h"
 #include "diagnosis/results.h"
 #include "renders/campaign_plots.h"
 #include "renders/report_document.h"
@@ -16,10 +15,6 @@ namespace faultbench::scenarios::internal {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string optional_fixed(const std::optional<double>& v, int places, double scale = 1.0) {
-  return v ? base::fixed(*v * scale, places) : "-";
-}
 
 std::vector<std::string> fault_cases() {
   std::vector<std::string> out;
@@ -68,50 +63,18 @@ renders::CampaignPlotData plot_data(const CampaignRenderInputs& in) {
   return d;
 }
 
-std::vector<std::string> aggregate_cells(const diagnosis::Aggregate& a) {
-  using diagnosis::with_interval;
-  const auto ms = [](const std::optional<diagnosis::TickTimeStats>& t) {
-    return t ? base::fixed(t->p99 * 1e3, 3) : std::string("–");
-  };
-  return {std::to_string(a.runs),
-          std::to_string(a.detected) + " / " + std::to_string(a.faulty_runs),
-          with_interval(a.latency_median_s, a.latency_median_interval, 2),
-          optional_fixed(a.latency_max_s, 2),
-          with_interval(a.isolation_accuracy, a.isolation_interval, 1, 100.0, " %"),
-          with_interval(a.correct_time_mean, a.correct_time_interval, 1, 100.0, " %"),
-          with_interval(a.class_changes_per_minute_median, a.class_changes_per_minute_interval, 2),
-          std::to_string(a.wrong_class_episodes) + " (" + base::fixed(a.wrong_class_s, 1) + " s)",
-          with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 1),
-          a.returns_ordered
-              ? std::to_string(a.returns_reached) + " / " + std::to_string(a.returns_ordered)
-              : std::string("–"),
-          ms(a.tick_cpu),
-          ms(a.tick_wall)};
-}
-
-const std::vector<std::string> kAggregateHeader = {"runs",
-                                                   "detected",
-                                                   "latency median (s) [95 % CI]",
-                                                   "latency max (s)",
-                                                   "isolation [95 % CI]",
-                                                   "correct time [95 % CI]",
-                                                   "class changes / min, median",
-                                                   "wrong-class episodes",
-                                                   "false alarms / h [95 % CI]",
-                                                   "emergency waypoint reached",
-                                                   "tick CPU p99 (ms)",
-                                                   "tick wall p99 (ms)"};
-
 void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& doc) {
   renders::ReportTable overall{{"diagnoser"}, {}};
-  overall.header.insert(overall.header.end(), kAggregateHeader.begin(), kAggregateHeader.end());
+  overall.header.insert(overall.header.end(), diagnosis::aggregate_columns().begin(),
+                        diagnosis::aggregate_columns().end());
   renders::ReportTable per_case{{"case", "diagnoser"}, {}};
-  per_case.header.insert(per_case.header.end(), kAggregateHeader.begin(), kAggregateHeader.end());
+  per_case.header.insert(per_case.header.end(), diagnosis::aggregate_columns().begin(),
+                         diagnosis::aggregate_columns().end());
   for (const std::string& name : diagnosis::kDiagnoserNames) {
     const auto it = score.diagnosers.find(name);
     if (it == score.diagnosers.end()) continue;
     std::vector<std::string> row{name};
-    for (std::string& c : aggregate_cells(it->second.all)) row.push_back(std::move(c));
+    for (std::string& c : diagnosis::aggregate_cells(it->second.all)) row.push_back(std::move(c));
     overall.rows.push_back(std::move(row));
   }
   for (const std::string& c : diagnosis::kCaseNames) {
@@ -121,7 +84,8 @@ void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& 
       const auto found = it->second.cases.find(c);
       if (found == it->second.cases.end()) continue;
       std::vector<std::string> row{c, name};
-      for (std::string& cell : aggregate_cells(found->second)) row.push_back(std::move(cell));
+      for (std::string& cell : diagnosis::aggregate_cells(found->second))
+        row.push_back(std::move(cell));
       per_case.rows.push_back(std::move(row));
     }
   }
