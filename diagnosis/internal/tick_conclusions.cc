@@ -4,9 +4,12 @@
 #include <deque>
 #include <optional>
 #include <set>
+#include <string>
+#include <tuple>
 #include <utility>
 
 #include "base/sim_time.h"
+#include "diagnosis/fault_rules.h"
 
 namespace faultbench::diagnosis::internal {
 
@@ -68,8 +71,8 @@ std::vector<std::string> cause_chain(const TickGraph& graph, kb::TermId fault) {
   return chain;
 }
 
-// Conflict resolution among the confirmed faults of a tick: agreement of the two tiers, then
-// either tier with an expert symptom, then persistence; ties by the ML probability.
+// The strength of a tick's evidence for a fault: the two tiers agree, then either tier with an
+// expert symptom.
 int evidence_rank(const TickGraph& graph, kb::TermId tick, kb::TermId fault) {
   const TickGraphIds& ids = graph.ids();
   const bool by_ml = graph.holds(tick, ids.ml_suggests, fault);
@@ -81,19 +84,24 @@ int evidence_rank(const TickGraph& graph, kb::TermId tick, kb::TermId fault) {
   return 1;
 }
 
-std::optional<kb::TermId> chosen_fault(const TickGraph& graph, const TickRecord& rec,
-                                       const std::vector<std::string>& ml_classes) {
+// Conflict resolution among the open episodes of a tick: the oldest (the first fault confirmed
+// explains what follows it), then the strongest evidence at the tick, then the ML probability.
+// The index (into TickGraphIds::fault_modes) of the fault mode diagnosed, if an episode is open.
+std::optional<std::size_t> chosen_fault(const TickGraph& graph, const TickRecord& rec,
+                                        const std::vector<std::string>& ml_classes) {
   const TickGraphIds& ids = graph.ids();
-  std::optional<kb::TermId> chosen;
-  std::pair<int, double> best{0, -1.0};
-  for (kb::TermId f : graph.objects(kb::Graph::kInferred, rec.id, ids.confirms)) {
+  std::optional<std::size_t> chosen;
+  std::tuple<std::int64_t, int, double> best{-1, 0, -1.0};
+  for (std::size_t i = 0; i < rec.assessments.size(); ++i) {
+    if (!graph.state_after(rec, i).open) continue;
+    const kb::TermId f = ids.fault_modes[i];
     const auto labels = graph.objects(kb::Graph::kAsserted, f, ids.data_label);
-    if (labels.empty()) continue;
-    const std::pair<int, double> key{evidence_rank(graph, rec.id, f),
-                                     ml_probability(rec, ml_classes, graph.text(labels.front()))};
+    const std::tuple<std::int64_t, int, double> key{
+        rec.episodes_before[i].open_ticks, evidence_rank(graph, rec.id, f),
+        ml_probability(rec, ml_classes, graph.text(labels.front()))};
     if (key > best) {
       best = key;
-      chosen = f;
+      chosen = i;
     }
   }
   return chosen;
@@ -110,7 +118,7 @@ DiagnosisEvent conclude(const TickGraph& graph, const TickRecord& rec, Diagnoser
   const kb::TermId tick = rec.id;
   std::vector<kb::Triple> roots;
 
-  const std::optional<kb::TermId> chosen = chosen_fault(graph, rec, ml_classes);
+  const std::optional<std::size_t> chosen = chosen_fault(graph, rec, ml_classes);
   kb::TermId tree_class = kb::kAnyTerm;
   for (kb::TermId c : ids.row_classes) {
     if (graph.holds(tick, ids.type, c)) {
@@ -118,42 +126,60 @@ DiagnosisEvent conclude(const TickGraph& graph, const TickRecord& rec, Diagnoser
       break;
     }
   }
+  // The episodes' states: the open one chosen is the diagnosis; a suspicion is only explained.
+  std::vector<kb::TermId> acting;  // whose recommendations stand
   if (chosen) {
+    const kb::TermId fault = ids.fault_modes[*chosen], a = rec.assessments[*chosen];
+    const EpisodeStateId& state = graph.state_after(rec, *chosen);
     event.fault_class =
-        graph.text(graph.objects(kb::Graph::kAsserted, *chosen, ids.data_label).front());
-    roots.push_back({tick, ids.confirms, *chosen});
-    for (kb::TermId c : graph.objects(kb::Graph::kInferred, tick, ids.component)) {
+        graph.text(graph.objects(kb::Graph::kAsserted, fault, ids.data_label).front());
+    roots.push_back({a, ids.in_state, state.id});
+    for (kb::TermId c : graph.objects(kb::Graph::kInferred, a, ids.component)) {
       event.component = graph.text(c);
-      roots.push_back({tick, ids.component, c});
+      roots.push_back({a, ids.component, c});
       break;
     }
-    event.intermittent = graph.holds(tick, ids.intermittent, *chosen);
-    if (event.intermittent) roots.push_back({tick, ids.intermittent, *chosen});
-    event.cause_chain = cause_chain(graph, *chosen);
-  } else if (tree_class != kb::kAnyTerm) {
-    roots.push_back({tick, ids.type, tree_class});
+    event.intermittent = state.iri == std::string(kJackalNs).append("episode_intermittent");
+    event.cause_chain = cause_chain(graph, fault);
+    acting.push_back(a);
+  } else {
+    if (tree_class != kb::kAnyTerm) roots.push_back({tick, ids.type, tree_class});
+    for (std::size_t i = 0; i < rec.assessments.size(); ++i) {
+      const EpisodeStateId& state = graph.state_after(rec, i);
+      if (state.precedence > 0) roots.push_back({rec.assessments[i], ids.in_state, state.id});
+    }
   }
+  acting.push_back(tick);  // the symptoms' own actions (stop on a telemetry gap, ...)
   for (const auto& symptom : ids.symptoms) {
     if (graph.holds(tick, ids.type, symptom.first))
       roots.push_back({tick, ids.type, symptom.first});
   }
-  // The action: the most severe recommended, but the mildest for an intermittent fault, so the
-  // mission continues through a fault that comes and goes.
+  // The action: the most severe the diagnosed episode and the tick's symptoms recommend, but the
+  // mildest for an intermittent fault, so the mission continues through a fault that comes and
+  // goes. An episode's recommendation follows from its state alone, so it stands, unchanged,
+  // for as long as the episode does.
   std::vector<Action> actions;
-  for (kb::TermId a : graph.objects(kb::Graph::kInferred, tick, ids.recommends)) {
-    const auto names = graph.objects(kb::Graph::kAsserted, a, ids.action_name);
-    if (names.empty()) continue;
-    actions.push_back(parse_action(graph.text(names.front())));
-    roots.push_back({tick, ids.recommends, a});
+  for (kb::TermId subject : acting) {
+    for (kb::TermId a : graph.objects(kb::Graph::kInferred, subject, ids.recommends)) {
+      const auto names = graph.objects(kb::Graph::kAsserted, a, ids.action_name);
+      if (names.empty()) continue;
+      actions.push_back(parse_action(graph.text(names.front())));
+      roots.push_back({subject, ids.recommends, a});
+    }
   }
   if (!actions.empty()) {
     event.action = event.intermittent ? *std::min_element(actions.begin(), actions.end())
                                       : *std::max_element(actions.begin(), actions.end());
   }
-  // Confidence: the ML tier's probability of the class (two_tier); the tree leaf's share of
-  // correct training rows when the tree agrees with the class (kb_only), its complement if not.
+  // Confidence: the ML tier's mean probability of the class over the window (two_tier), so an
+  // episode that holds through the learner's flicker says how much the learner backs it; the
+  // tree leaf's share of correct training rows when the tree agrees with the class (kb_only),
+  // its complement if not.
   if (mode == DiagnoserMode::kTwoTier) {
-    event.confidence = ml_probability(rec, ml_classes, event.fault_class);
+    double sum = 0.0;
+    for (const TickRecord& r : graph.window())
+      sum += ml_probability(r, ml_classes, event.fault_class);
+    event.confidence = sum / static_cast<double>(graph.window().size());
   } else if (tree_class != kb::kAnyTerm) {
     const kb::Explanation* why = graph.reasoner().explain({tick, ids.type, tree_class});
     const double accuracy = why ? graph.leaf_accuracy(why->rule).value_or(0.5) : 0.5;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <tuple>
 
+#include "base/error.h"
 #include "base/sim_time.h"
 #include "diagnosis/dataset.h"
 #include "diagnosis/fault_rules.h"
@@ -98,6 +99,10 @@ kb::TermId TickGraph::tick_iri(std::uint64_t n) {
   return iri(j("tick_").append(std::to_string(n)));
 }
 
+kb::TermId TickGraph::integer(std::int64_t v) {
+  return store_->intern(kb::Term::literal(std::to_string(v), kb::kXsdInteger));
+}
+
 void TickGraph::build() {
   store_ = std::make_unique<kb::Store>();
   for (const std::string& file : bundle_.ontology_files) {
@@ -156,7 +161,6 @@ void TickGraph::find_ids(const std::set<kb::TermId>& read_by_rules) {
   ids_.confirms = iri(j("confirms_fault"));
   ids_.backed = iri(j("backed_by_symptom"));
   ids_.recently_backed = iri(j("recently_backed_by_symptom"));
-  ids_.intermittent = iri(j("intermittent_fault"));
   ids_.component = iri(j("diagnoses_component"));
   ids_.recommends = iri(j("recommends"));
   ids_.action_name = iri(j("has_action_name"));
@@ -178,6 +182,58 @@ void TickGraph::find_ids(const std::set<kb::TermId>& read_by_rules) {
   for (const std::string& label : dataset_class_labels()) {
     ids_.row_classes.push_back(iri(row_class_iri(label)));
   }
+  find_episode_ids();
+}
+
+void TickGraph::find_episode_ids() {
+  ids_.assessment = iri(j("FaultAssessment"));
+  ids_.assesses_tick = iri(j("assesses_tick"));
+  ids_.assesses_fault = iri(j("assesses_fault"));
+  ids_.state_before = iri(j("state_before"));
+  ids_.in_state = iri(j("in_state"));
+  ids_.evidence_ticks = iri(j("evidence_ticks_before"));
+  ids_.quiet_run = iri(j("quiet_run_before"));
+  ids_.symptom_quiet = iri(j("symptom_quiet_run_before"));
+  ids_.open_ticks = iri(j("open_ticks_before"));
+  ids_.observable = iri(j("EvidenceObservable"));
+  ids_.fault_modes.clear();
+  for (const kb::Triple& t :
+       store_->match(kb::Graph::kAsserted, {kb::kAnyTerm, ids_.data_label, kb::kAnyTerm})) {
+    ids_.fault_modes.push_back(t.s);
+  }
+  const auto by_iri = [this](kb::TermId a, kb::TermId b) {
+    return store_->dictionary().term(a).value < store_->dictionary().term(b).value;
+  };
+  std::sort(ids_.fault_modes.begin(), ids_.fault_modes.end(), by_iri);
+  ids_.fault_modes.erase(std::unique(ids_.fault_modes.begin(), ids_.fault_modes.end()),
+                         ids_.fault_modes.end());
+  ids_.states.clear();
+  const kb::TermId open = iri(j("OpenEpisodeState"));
+  for (const kb::Triple& t : store_->match(
+           kb::Graph::kAsserted, {kb::kAnyTerm, iri(j("has_precedence")), kb::kAnyTerm})) {
+    const std::optional<double> p = kb::numeric_value(store_->dictionary().term(t.o));
+    if (!p) continue;
+    ids_.states.push_back({t.s, store_->dictionary().term(t.s).value, static_cast<std::int64_t>(*p),
+                           holds(t.s, ids_.type, open)});
+  }
+  std::sort(
+      ids_.states.begin(), ids_.states.end(),
+      [](const EpisodeStateId& a, const EpisodeStateId& b) { return a.precedence < b.precedence; });
+  if (ids_.states.empty() || ids_.states.front().iri != j("episode_nominal")) {
+    throw base::InputError(
+        "ontology: jackal:episode_nominal must be the episode state of lowest precedence");
+  }
+  // Episodes live on across rebuilds, by fault IRI; a fault mode new to the ontology starts
+  // nominal.
+  std::vector<Episode> episodes;
+  for (kb::TermId f : ids_.fault_modes) {
+    Episode e{store_->dictionary().term(f).value, ids_.states.front().iri};
+    for (const Episode& old : episodes_) {
+      if (old.fault_iri == e.fault_iri) e = old;
+    }
+    episodes.push_back(std::move(e));
+  }
+  episodes_ = std::move(episodes);
 }
 
 std::optional<double> TickGraph::leaf_accuracy(const std::string& rule) const {
@@ -190,9 +246,7 @@ std::optional<double> TickGraph::leaf_accuracy(const std::string& rule) const {
 void TickGraph::make_triples(TickRecord& rec) {
   rec.own.clear();
   rec.own.push_back({rec.id, ids_.type, ids_.tick});
-  rec.own.push_back(
-      {rec.id, ids_.stamp,
-       store_->intern(kb::Term::literal(std::to_string(rec.time_ns), kb::kXsdInteger))});
+  rec.own.push_back({rec.id, ids_.stamp, integer(rec.time_ns)});
   for (std::size_t i = 0; i < rec.values.size() && i < ids_.features.size(); ++i) {
     // Missing: no value, so no rule tests it.
     if (ids_.features[i] == kb::kAnyTerm || !std::isfinite(rec.values[i])) continue;
@@ -203,9 +257,23 @@ void TickGraph::make_triples(TickRecord& rec) {
     rec.own.push_back({rec.id, ids_.recently_backed, iri(mode_iri)});
   }
   for (std::size_t i = 0; i < rec.runs_before.size() && i < carried_runs_.size(); ++i) {
-    rec.own.push_back(
-        {rec.id, carried_runs_[i].property_id,
-         store_->intern(kb::Term::literal(std::to_string(rec.runs_before[i]), kb::kXsdInteger))});
+    rec.own.push_back({rec.id, carried_runs_[i].property_id, integer(rec.runs_before[i])});
+  }
+  // One assessment per fault mode: the episode before this tick, for the rules to move on.
+  const std::string tick_name = store_->dictionary().term(rec.id).value;
+  rec.assessments.clear();
+  for (std::size_t i = 0; i < rec.episodes_before.size() && i < ids_.fault_modes.size(); ++i) {
+    const Episode& e = rec.episodes_before[i];
+    const kb::TermId a = iri(tick_name + "_" + kb::local_name(e.fault_iri));
+    rec.assessments.push_back(a);
+    rec.own.push_back({a, ids_.type, ids_.assessment});
+    rec.own.push_back({a, ids_.assesses_tick, rec.id});
+    rec.own.push_back({a, ids_.assesses_fault, ids_.fault_modes[i]});
+    rec.own.push_back({a, ids_.state_before, iri(e.state_iri)});
+    rec.own.push_back({a, ids_.evidence_ticks, integer(e.evidence_ticks)});
+    rec.own.push_back({a, ids_.quiet_run, integer(e.quiet_run)});
+    rec.own.push_back({a, ids_.symptom_quiet, integer(e.symptom_quiet)});
+    rec.own.push_back({a, ids_.open_ticks, integer(e.open_ticks)});
   }
   if (rec.ml) {
     rec.own.push_back(
@@ -224,13 +292,18 @@ void TickGraph::assert_tick(TickRecord& rec) {
     batch.push_back(*window_.back().incoming);
   }
   reasoner_->add(kb::Graph::kLive, batch);
-  tick_time_[rec.id] = rec.time_ns;
+  char at[48];
+  std::snprintf(at, sizeof at, "@%.1fs", base::seconds(rec.time_ns));
+  live_names_[rec.id] = std::string("tick").append(at);
+  for (std::size_t i = 0; i < rec.assessments.size(); ++i) {
+    live_names_[rec.assessments[i]] = kb::local_name(rec.episodes_before[i].fault_iri).append(at);
+  }
 }
 
 void TickGraph::rebuild() {
   std::deque<TickRecord> kept = std::move(window_);
   window_.clear();
-  tick_time_.clear();
+  live_names_.clear();
   build();
   std::uint64_t s = seq_ - kept.size();
   for (TickRecord& rec : kept) {
@@ -247,7 +320,8 @@ const TickRecord& TickGraph::add(std::int64_t time_ns, std::vector<double> value
     std::vector<kb::Triple> gone = window_.front().own;
     if (window_.front().incoming) gone.push_back(*window_.front().incoming);
     reasoner_->remove(kb::Graph::kLive, gone);
-    tick_time_.erase(window_.front().id);
+    live_names_.erase(window_.front().id);
+    for (kb::TermId a : window_.front().assessments) live_names_.erase(a);
     window_.pop_front();
   }
   TickRecord rec;
@@ -262,6 +336,7 @@ const TickRecord& TickGraph::add(std::int64_t time_ns, std::vector<double> value
     }
   }
   for (const CarriedRun& c : carried_runs_) rec.runs_before.push_back(c.run);
+  rec.episodes_before = episodes_;
   assert_tick(rec);
   window_.push_back(std::move(rec));
   carry_forward(window_.back());
@@ -269,22 +344,45 @@ const TickRecord& TickGraph::add(std::int64_t time_ns, std::vector<double> value
 }
 
 // What the next ticks are told of this one: the faults a symptom backed and the class runs.
-void TickGraph::carry_forward(const TickRecord& rec) {
+void TickGraph::carry_forward(TickRecord& rec) {
   for (kb::TermId f : objects(kb::Graph::kInferred, rec.id, ids_.backed)) {
     last_backed_ns_[store_->dictionary().term(f).value] = rec.time_ns;
   }
   for (CarriedRun& c : carried_runs_) {
     c.run = holds(rec.id, ids_.type, c.class_id) ? c.run + 1 : 0;
   }
+  carry_episodes(rec);
+}
+
+// The state the rules concluded for each fault mode, and the run lengths the next tick states.
+// Absent evidence counts towards clearing only where the fault could have shown.
+void TickGraph::carry_episodes(TickRecord& rec) {
+  rec.states_after.assign(rec.assessments.size(), 0);
+  const auto count = [](std::int64_t n) { return std::min(n + 1, kEpisodeCountCap); };
+  for (std::size_t i = 0; i < rec.assessments.size(); ++i) {
+    const kb::TermId a = rec.assessments[i], f = ids_.fault_modes[i];
+    for (std::size_t s = ids_.states.size(); s-- > 1;) {
+      if (holds(a, ids_.in_state, ids_.states[s].id)) {
+        rec.states_after[i] = s;
+        break;
+      }
+    }
+    const bool observable = holds(a, ids_.type, ids_.observable);
+    const bool evidence = observable && holds(rec.id, ids_.confirms, f);
+    const EpisodeStateId& state = ids_.states[rec.states_after[i]];
+    const bool lapsed = !state.open && state.iri != j("episode_suspected");
+    Episode& e = episodes_[i];
+    e.state_iri = state.iri;
+    e.evidence_ticks = lapsed ? 0 : evidence ? count(e.evidence_ticks) : e.evidence_ticks;
+    e.quiet_run = evidence ? 0 : observable ? count(e.quiet_run) : e.quiet_run;
+    e.symptom_quiet = holds(rec.id, ids_.symptom_suggests, f) ? 0 : count(e.symptom_quiet);
+    e.open_ticks = state.open ? count(e.open_ticks) : 0;
+  }
 }
 
 std::string TickGraph::text(kb::TermId id) const {
-  const auto it = tick_time_.find(id);
-  if (it != tick_time_.end()) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "tick@%.1fs", base::seconds(it->second));
-    return buf;
-  }
+  const auto it = live_names_.find(id);
+  if (it != live_names_.end()) return it->second;
   const kb::Term& t = store_->dictionary().term(id);
   return t.is_literal() ? t.value : kb::local_name(t.value);
 }

@@ -2,10 +2,12 @@
 // The knowledge tier's live graph: the ontology, the rules (the tree's evaluated edge by edge)
 // and a sliding window of ticks, each a jackal:Tick individual with its features, its ML facts
 // and a jackal:follows link to the tick before. Adding a tick removes the one leaving the
-// window, lets the incremental reasoner derive the new conclusions, and carries two of them
+// window, lets the incremental reasoner derive the new conclusions, and carries three of them
 // forward as facts of the next ticks (so no rule joins across the window): the fault modes a
-// symptom backed within the window, and the run lengths of the classes the ontology names
-// (jackal:run_length_property). tick_conclusions.h reads a tick's conclusions back.
+// symptom backed within the window, the run lengths of the classes the ontology names
+// (jackal:run_length_property), and each fault mode's episode (jackal.ttl model 8: one
+// FaultAssessment per fault mode and tick, with the state before it and its run lengths).
+// tick_conclusions.h reads a tick's conclusions back.
 
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +37,19 @@ struct MlResult {
   std::vector<double> distribution;  // per class of the classifier's header
 };
 
+// A fault mode's episode as the expert rules left it after a tick: what the next tick's
+// FaultAssessment states. Counts stop at kEpisodeCountCap, so a long run adds no new literals.
+struct Episode {
+  std::string fault_iri;
+  std::string state_iri;            // an EpisodeState individual
+  std::int64_t evidence_ticks = 0;  // observable ticks with evidence (confirms_fault) since the
+                                    // fault was last nominal or cleared
+  std::int64_t quiet_run = 0;       // observable ticks without evidence since the last evidence
+  std::int64_t symptom_quiet = 0;   // ticks in a row without a symptom (symptom_suggests_fault)
+  std::int64_t open_ticks = 0;      // ticks in a row confirmed or intermittent
+};
+inline constexpr std::int64_t kEpisodeCountCap = 100000;
+
 // One tick of the window, kept as data so the KB can be rebuilt with the window in it.
 struct TickRecord {
   std::int64_t time_ns = 0;
@@ -49,21 +64,41 @@ struct TickRecord {
   // Per carried class (TickGraph's carried-run order): how many ticks in a row just before this
   // one were of it.
   std::vector<std::int64_t> runs_before;
+  // Per fault mode (TickGraphIds::fault_modes order): its episode before this tick, the
+  // FaultAssessment individual stating it, and the state the rules concluded (an index into
+  // TickGraphIds::states).
+  std::vector<Episode> episodes_before;
+  std::vector<kb::TermId> assessments;
+  std::vector<std::size_t> states_after;
+};
+
+// An EpisodeState individual and its jackal:has_precedence.
+struct EpisodeStateId {
+  kb::TermId id = 0;
+  std::string iri;
+  std::int64_t precedence = 0;
+  bool open = false;  // an OpenEpisodeState: diagnosed and acted on
 };
 
 // The terms the diagnoser reads and writes, found again after each rebuild.
 struct TickGraphIds {
   kb::TermId type, tick, stamp, follows, ml_class, ml_confidence, tree_suggests, ml_suggests,
-      symptom_suggests, confirms, backed, recently_backed, intermittent, component, recommends,
-      action_name, data_label, leads_to, may_degrade, may_fail;
-  std::vector<kb::TermId> features;  // per feature; kb::kAnyTerm for one no rule reads
+      symptom_suggests, confirms, backed, recently_backed, component, recommends, action_name,
+      data_label, leads_to, may_degrade, may_fail;
+  // The episodes (model 8).
+  kb::TermId assessment, assesses_tick, assesses_fault, state_before, in_state, evidence_ticks,
+      quiet_run, symptom_quiet, open_ticks, observable;
+  std::vector<kb::TermId> fault_modes;  // the individuals with a data label, by IRI
+  std::vector<EpisodeStateId> states;   // by precedence, nominal first
+  std::vector<kb::TermId> features;     // per feature; kb::kAnyTerm for one no rule reads
   std::vector<std::pair<kb::TermId, std::string>> symptoms;  // class, local name
   std::vector<kb::TermId> row_classes;                       // per dataset_class_labels()
 };
 
 class TickGraph {
  public:
-  // Reads the bundle's ontology files and rules; throws base::InputError when one is malformed.
+  // Reads the bundle's ontology files and rules; throws base::InputError when one is malformed or
+  // the ontology lacks the episode states (jackal.ttl model 8).
   TickGraph(const ModelBundle& bundle, std::vector<std::string> feature_names, std::int64_t tick_ns,
             TwoTierOptions options);
 
@@ -72,13 +107,20 @@ class TickGraph {
                         std::optional<MlResult> ml);
 
   const TickGraphIds& ids() const { return ids_; }
+  // The ticks in the live graph, oldest first.
+  const std::deque<TickRecord>& window() const { return window_; }
   const kb::Store& store() const { return *store_; }
   const kb::Reasoner& reasoner() const { return *reasoner_; }
   // The share of correct training rows at a tree rule's leaf, if the rule is a tree's.
   std::optional<double> leaf_accuracy(const std::string& rule) const;
 
-  // A term for people: "tick@12.3s" for a tick of the window, a literal's value, an IRI's
-  // local name.
+  // The state an assessment of the window is in after its tick (the highest precedence derived).
+  const EpisodeStateId& state_after(const TickRecord& rec, std::size_t fault) const {
+    return ids_.states[rec.states_after[fault]];
+  }
+
+  // A term for people: "tick@12.3s" for a tick of the window, "lidar_loss@12.3s" for its
+  // assessment of a fault mode, a literal's value, an IRI's local name.
   std::string text(kb::TermId id) const;
   // "Class(subject)" or "property(subject, object)".
   std::string fact_text(const kb::Triple& t) const;
@@ -101,9 +143,12 @@ class TickGraph {
   void make_triples(TickRecord& rec);
   void assert_tick(TickRecord& rec);
   void rebuild();
-  void carry_forward(const TickRecord& rec);
+  void carry_forward(TickRecord& rec);
+  void carry_episodes(TickRecord& rec);
   kb::TermId iri(const std::string& v);
   kb::TermId tick_iri(std::uint64_t n);
+  kb::TermId integer(std::int64_t v);
+  void find_episode_ids();
 
   const ModelBundle& bundle_;
   std::vector<std::string> feature_names_;
@@ -116,9 +161,10 @@ class TickGraph {
   std::map<std::string, double> leaf_accuracy_;  // tree rule label -> share of its leaf correct
   std::deque<TickRecord> window_;
   std::uint64_t seq_ = 0;                               // ticks added so far
-  std::map<kb::TermId, std::int64_t> tick_time_;        // slot -> its tick's time, for text
+  std::map<kb::TermId, std::string> live_names_;        // a tick or assessment -> its text
   std::map<std::string, std::int64_t> last_backed_ns_;  // fault mode IRI -> last backed tick
   std::vector<CarriedRun> carried_runs_;
+  std::vector<Episode> episodes_;  // per fault mode, after the newest tick
 };
 
 }  // namespace faultbench::diagnosis::internal

@@ -7,11 +7,13 @@
 //   kb_only   the knowledge base alone: tree rules and expert rules over the features.
 // At each tick of the FeatureExtractor the tick is added to the live graph incrementally (with
 // jackal:follows to the tick before), the tick leaving the sliding window is removed, and the
-// conclusions are read back by direct store lookups. Two conclusions are carried forward as facts
-// of the next ticks, so no rule joins across the window: the faults a symptom backed within it
-// (recently_backed_by_symptom) and the run lengths of the classes the ontology names
-// (jackal:run_length_property). docs/diagnosis.md describes the rules,
-// the conflict resolution and the measured tick times.
+// conclusions are read back by direct store lookups. Three conclusions are carried forward as
+// facts of the next ticks, so no rule joins across the window: the faults a symptom backed within
+// it (recently_backed_by_symptom), the run lengths of the classes the ontology names
+// (jackal:run_length_property), and each fault mode's episode (nominal, suspected, confirmed,
+// intermittent, cleared), of which only an open one is diagnosed and acted on.
+// docs/diagnosis.md describes the rules, the episodes, the conflict resolution and the measured
+// tick times.
 
 #include <cstddef>
 #include <cstdint>

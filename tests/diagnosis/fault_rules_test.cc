@@ -183,7 +183,8 @@ TEST(ExpertRules, LoadWithNoUnknownBuiltInEachLabelledAndCommented) {
   }
   EXPECT_EQ(labels.size(), rules.size()) << "labels are unique";
   for (const char* needed :
-       {"return_on_persistent_flat_tyre", "intermittent_fault", "quiet_since_fault_carries_on",
+       {"return_on_confirmed_flat_tyre", "confirmed_on_evidence", "suspected_holds",
+        "confirmed_holds", "intermittent_on_symptom_return", "cleared_after_quiet",
         "lidar_stale_while_others_agree", "continue_through_imu_interruption", "imu_drift",
         "faulty_component", "ml_backed_by_symptom"}) {
     EXPECT_TRUE(labels.count(needed)) << needed;
@@ -253,9 +254,113 @@ TEST(ExpertRules, PrintInProtegeSyntax) {
   for (const kb::SwrlRule& r : kb::read_swrl_rules(store, kb::Graph::kAsserted)) {
     text[r.label] = kb::to_protege_syntax(r.rule, store.dictionary());
   }
-  EXPECT_EQ(text.at("return_on_persistent_flat_tyre"),
-            "persistent_fault(?t, ?f) ^ DeflatedTyreFault(?f) -> recommends(?t, "
-            "action_return_to_emergency_waypoint)");
+  EXPECT_EQ(text.at("return_on_confirmed_flat_tyre"),
+            "in_state(?a, episode_confirmed) ^ assesses_fault(?a, ?f) ^ DeflatedTyreFault(?f) -> "
+            "recommends(?a, action_return_to_emergency_waypoint)");
+}
+
+// One step of a fault mode's episode (jackal.ttl model 8): a tick's assessment stated as the
+// diagnoser states it, with the tick's evidence and symptom asserted directly; the state the
+// rules conclude (the highest precedence derived) and the action they recommend.
+struct EpisodeStep {
+  const char* fault;   // a fault mode individual
+  const char* before;  // its EpisodeState before the tick
+  bool evidence, symptom, driving;
+  int evidence_ticks, quiet_run, symptom_quiet;
+};
+
+std::pair<std::string, std::string> episode_step(const EpisodeStep& step) {
+  kb::Store store;
+  for (const char* f : {"kb/ontologies/jackal.ttl", "kb/ontologies/jackal_features.ttl",
+                        "kb/ontologies/expert_rules.ttl"}) {
+    kb::read_rdf_file(store, kb::Graph::kAsserted, source(f));
+  }
+  const std::string j = kJackalNs;
+  const auto iri = [&](const std::string& local) { return kb::Term::iri(j + local); };
+  const auto integer = [](int v) { return kb::Term::literal(std::to_string(v), kb::kXsdInteger); };
+  const kb::Term type = kb::Term::iri("http://www.w3.org/1999/02/22-rdf-syntax-ns#type");
+  const kb::Term t = iri("test_tick"), a = iri("test_assessment"), f = iri(step.fault);
+  store.add(kb::Graph::kLive, t, type, iri("Tick"));
+  store.add(kb::Graph::kLive, t, kb::Term::iri(feature_property_iri("cmd_drive_left")),
+            kb::number_literal(step.driving ? 5.0 : 0.0, kb::kXsdDouble));
+  if (step.evidence) store.add(kb::Graph::kLive, t, iri("confirms_fault"), f);
+  if (step.symptom) store.add(kb::Graph::kLive, t, iri("symptom_suggests_fault"), f);
+  store.add(kb::Graph::kLive, a, type, iri("FaultAssessment"));
+  store.add(kb::Graph::kLive, a, iri("assesses_tick"), t);
+  store.add(kb::Graph::kLive, a, iri("assesses_fault"), f);
+  store.add(kb::Graph::kLive, a, iri("state_before"), iri(step.before));
+  store.add(kb::Graph::kLive, a, iri("evidence_ticks_before"), integer(step.evidence_ticks));
+  store.add(kb::Graph::kLive, a, iri("quiet_run_before"), integer(step.quiet_run));
+  store.add(kb::Graph::kLive, a, iri("symptom_quiet_run_before"), integer(step.symptom_quiet));
+  store.add(kb::Graph::kLive, a, iri("open_ticks_before"), integer(0));
+  kb::Reasoner reasoner(store);
+  reasoner.add_rules(kb::enabled_rules(kb::read_swrl_rules(store, kb::Graph::kAsserted)));
+  reasoner.materialise();
+  EXPECT_TRUE(reasoner.inconsistencies().empty());
+  std::string state = "episode_nominal", action;
+  for (const char* s : {"episode_cleared", "episode_suspected", "episode_confirmed",
+                        "episode_intermittent"}) {  // by precedence
+    if (store.contains(kb::Graph::kInferred, a, iri("in_state"), iri(s))) state = s;
+  }
+  for (const char* s : {"action_return_to_emergency_waypoint", "action_slow_down",
+                        "action_change_plan", "action_continue"}) {
+    if (store.contains(kb::Graph::kInferred, a, iri("recommends"), iri(s))) action = s;
+  }
+  return {state, action};
+}
+
+TEST(ExpertRules, AnEpisodeIsSuspectedThenConfirmedAndHoldsUntilItsEvidenceHasGone) {
+  using R = std::pair<std::string, std::string>;
+  const char* tyre = "deflated_front_right_tyre";
+  // Evidence while driving: suspected; the third tick of evidence in the suspicion confirms, and
+  // acts.
+  EXPECT_EQ(episode_step({tyre, "episode_nominal", true, false, true, 0, 0, 0}),
+            R("episode_suspected", ""));
+  EXPECT_EQ(episode_step({tyre, "episode_suspected", true, false, true, 1, 0, 0}),
+            R("episode_suspected", ""));
+  EXPECT_EQ(episode_step({tyre, "episode_suspected", true, false, true, 2, 0, 0}),
+            R("episode_confirmed", "action_return_to_emergency_waypoint"));
+  // A suspicion holds through 4 quiet ticks and lapses on the fifth.
+  EXPECT_EQ(episode_step({tyre, "episode_suspected", false, false, true, 2, 4, 4}),
+            R("episode_suspected", ""));
+  EXPECT_EQ(episode_step({tyre, "episode_suspected", false, false, true, 2, 5, 5}),
+            R("episode_nominal", ""));
+  // A tyre shows only under a drive command: standing still it is neither suspected nor cleared.
+  EXPECT_EQ(episode_step({tyre, "episode_nominal", true, false, false, 0, 0, 0}),
+            R("episode_nominal", ""));
+  // Confirmed, it holds through quiet ticks (the same action standing) until the clearing time.
+  EXPECT_EQ(episode_step({tyre, "episode_confirmed", false, false, true, 0, 99, 50}),
+            R("episode_confirmed", "action_return_to_emergency_waypoint"));
+  EXPECT_EQ(episode_step({tyre, "episode_confirmed", false, false, true, 0, 100, 50}),
+            R("episode_cleared", ""));
+  EXPECT_EQ(episode_step({tyre, "episode_cleared", false, false, true, 0, 101, 51}),
+            R("episode_cleared", ""));
+  EXPECT_EQ(episode_step({tyre, "episode_cleared", true, false, true, 0, 101, 51}),
+            R("episode_suspected", ""));
+  // Its symptom going quiet between corners and coming back is no intermittency: a tyre does not
+  // reinflate.
+  EXPECT_EQ(episode_step({tyre, "episode_confirmed", true, true, true, 5, 0, 10}),
+            R("episode_confirmed", "action_return_to_emergency_waypoint"));
+}
+
+TEST(ExpertRules, ASensorLossWhoseSymptomGoesQuietAndReturnsIsIntermittent) {
+  using R = std::pair<std::string, std::string>;
+  const char* lidar = "lidar_loss";
+  // A sensor's silence shows with the robot at rest.
+  EXPECT_EQ(episode_step({lidar, "episode_nominal", true, true, false, 0, 0, 0}),
+            R("episode_suspected", ""));
+  EXPECT_EQ(episode_step({lidar, "episode_suspected", true, true, false, 2, 0, 0}),
+            R("episode_confirmed", "action_slow_down"));
+  // Its symptom back after a quiet spell of 3 ticks: intermittent, and the mission continues;
+  // back after 2 ticks it is the same episode still.
+  EXPECT_EQ(episode_step({lidar, "episode_confirmed", true, true, true, 0, 3, 3}),
+            R("episode_intermittent", "action_continue"));
+  EXPECT_EQ(episode_step({lidar, "episode_confirmed", true, true, true, 0, 2, 2}),
+            R("episode_confirmed", "action_slow_down"));
+  EXPECT_EQ(episode_step({lidar, "episode_intermittent", false, false, true, 0, 29, 29}),
+            R("episode_intermittent", "action_continue"));
+  EXPECT_EQ(episode_step({lidar, "episode_intermittent", false, false, true, 0, 30, 30}),
+            R("episode_cleared", ""));
 }
 
 }  // namespace

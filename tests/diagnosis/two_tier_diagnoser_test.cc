@@ -227,13 +227,20 @@ TEST(TwoTierDiagnoser, AFlatTyreIsDiagnosedOnItsWheelAfterTheOnsetAndNormalBefor
     EXPECT_EQ(e.cause_chain[0], "deflated_front_right_tyre");
     EXPECT_EQ(e.cause_chain[1], "front_right_wheel_Degraded");
     EXPECT_EQ(e.cause_chain[2], "right_encoder_Degraded");
-    EXPECT_GT(e.confidence, 0.0);
+    // The ML tier backs the confirmation; later it may flicker, the episode holds.
+    if (explained == 0) {
+      EXPECT_GT(e.confidence, 0.0);
+    }
+    EXPECT_GE(e.confidence, 0.0);
+    EXPECT_LE(e.confidence, 1.0);
+    // The episode's action stands for as long as it does: one order, not one per flicker.
+    EXPECT_EQ(e.action, Action::kReturnToEmergencyWaypoint) << e.time;
     returned |= e.action == Action::kReturnToEmergencyWaypoint;
     expect_explained(e);
     ++explained;
   }
   EXPECT_GT(explained, 0u);
-  EXPECT_TRUE(returned) << "a persistent flat tyre sends the robot to the emergency waypoint";
+  EXPECT_TRUE(returned) << "a confirmed flat tyre sends the robot to the emergency waypoint";
 }
 
 TEST(TwoTierDiagnoser, PublishesOneDiagnosticArrayPerTickAndRecordsItsTime) {
@@ -324,11 +331,14 @@ TEST(TwoTierDiagnoser, ARecordedRunReplayedFromItsCsvsGivesTheLiveEvents) {
   }
 }
 
-TEST(TwoTierDiagnoser, AnIntermittentLidarLossIsReportedIntermittentAndTheMissionContinues) {
+// The lidar lost for 1 s, back for 0.5 s, again and again: its symptom goes quiet and returns,
+// so the episode is intermittent and the mission continues. The same loss left on, and a tyre
+// deflating steadily (its symptom showing at corners only), never are.
+TEST(TwoTierDiagnoser, AnIntermittentLidarLossIsReportedIntermittentAndASteadyFaultNever) {
   scenarios::ScenarioSpec spec = shipped("lidarIntercept_jackal", run_options(9));
   ASSERT_EQ(spec.world.faults.size(), 1u);
   spec.world.faults[0].intermittent_on = 1.0;
-  spec.world.faults[0].intermittent_off = 0.6;
+  spec.world.faults[0].intermittent_off = 0.5;
   const LiveRun run = diagnose_live(spec);
   for (DiagnoserMode m : {DiagnoserMode::kTwoTier, DiagnoserMode::kKbOnly}) {
     std::size_t intermittent = 0, lidar = 0;
@@ -353,6 +363,13 @@ TEST(TwoTierDiagnoser, AnIntermittentLidarLossIsReportedIntermittentAndTheMissio
     EXPECT_FALSE(e.intermittent) << e.time;
   }
   EXPECT_GT(lidar, 10u);
+  std::size_t tyre = 0;
+  for (const DiagnosisEvent& e : flatyre_run().events.at(DiagnoserMode::kTwoTier)) {
+    if (e.fault_class != "AbNormalFlatyre") continue;
+    ++tyre;
+    EXPECT_FALSE(e.intermittent) << e.time;
+  }
+  EXPECT_GT(tyre, 10u);
 }
 
 // Synthetic telemetry: drive commands, both odometries and the IMU at 20 Hz, the scan at 10 Hz.

@@ -1,7 +1,8 @@
 // The online diagnoser against the targets, on a seed the training never saw: the model
-// of regression_campaign.yaml (the reference campaign's training on seeds 11 to 14), trained once
-// by the ctest fixture scenario.DiagnosisRegressionModel with `faultbench train`; then each of
-// the five faults detected and isolated by two_tier within its latency bound, the two fault-free
+// of regression_campaign.yaml (the reference campaign's training, J48 only), trained once by the
+// ctest fixture scenario.DiagnosisRegressionModel with `faultbench train`; then each of the five
+// faults on three held-out seeds, detected, isolated and held still by two_tier, its median
+// latency within the bound and its ordered returns reached; the two fault-free
 // scenarios without a false alarm over their full 300 s mission, and a recorded run diagnosed
 // offline giving exactly the live run's events.
 
@@ -12,12 +13,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 
 #include "base/sim_time.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/internal/two_tier_diagnoser.h"
 #include "diagnosis/model_directory.h"
+#include "diagnosis/scoring.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
@@ -32,6 +35,8 @@ namespace fs = std::filesystem;
 
 const std::string kScenarios = FAULTBENCH_SOURCE_DIR "/scenarios";
 constexpr std::uint64_t kHeldOutSeed = 201;  // neither a training seed here nor in paper.yaml
+// The fault cases' latency targets are for the median: asserted on the median of these.
+constexpr std::uint64_t kHeldOutSeeds[] = {201, 202, 203};
 
 class DiagnosisRegression : public ::testing::Test {
  protected:
@@ -63,9 +68,10 @@ class DiagnosisRegression : public ::testing::Test {
   // One held-out run of a scenario, two_tier in the loop; with all_four, ml_only, kb_only and
   // the ROS baseline watching too (each two-tier instance costs about as much as the simulator).
   static EvaluatedRun held_out(const std::string& scenario, std::optional<double> duration,
-                               bool all_four = false, const std::string& output_dir = "") {
+                               bool all_four = false, const std::string& output_dir = "",
+                               std::uint64_t seed = kHeldOutSeed) {
     ScenarioSpec spec = load_scenario(kScenarios + "/" + scenario + ".yaml");
-    spec.world.seed = kHeldOutSeed;
+    spec.world.seed = seed;
     if (duration) spec.mission.duration = *duration;
     std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
     if (all_four) {
@@ -75,15 +81,16 @@ class DiagnosisRegression : public ::testing::Test {
           *bundle_, diagnosis::internal::DiagnoserMode::kTwoTier));
     }
     DiagnoserPanel panel(std::move(diagnosers));
-    EvaluatedRun run = evaluate_run(spec, {scenario, kHeldOutSeed, {}, kHeldOutSeed}, panel,
-                                    campaign_->persistence, output_dir);
+    EvaluatedRun run =
+        evaluate_run(spec, {scenario, seed, {}, seed}, panel, campaign_->persistence, output_dir);
     for (const diagnosis::RunScore& s : run.scores) {
-      std::cout << scenario << " " << s.diagnoser << ": detected " << s.detected << " latency "
-                << s.latency_s << " s, isolated " << s.isolated << ", diagnosed "
+      std::cout << scenario << " seed " << seed << " " << s.diagnoser << ": detected " << s.detected
+                << " latency " << s.latency_s << " s, isolated " << s.isolated << ", diagnosed "
                 << s.diagnosed_class << " on " << s.diagnosed_component << ", false alarms "
                 << s.false_alarms << ", correct time " << s.correct_time_fraction.value_or(-1.0)
-                << ", class changes " << s.class_changes << ", tick CPU p99 "
-                << (s.tick_cpu ? s.tick_cpu->p99 * 1e3 : 0.0) << " ms\n";
+                << ", class changes " << s.class_changes << ", actions after onset "
+                << s.loop.actions_after_onset << ", return reached " << s.loop.return_reached
+                << ", tick CPU p99 " << (s.tick_cpu ? s.tick_cpu->p99 * 1e3 : 0.0) << " ms\n";
     }
     return run;
   }
@@ -109,22 +116,38 @@ void PrintTo(const FaultCase& c, std::ostream* os) {
 class FaultDetection : public DiagnosisRegression,
                        public ::testing::WithParamInterface<FaultCase> {};
 
-TEST_P(FaultDetection, TwoTierDetectsAndIsolatesWithinTheBound) {
+// Each held-out run detected and isolated on the right component; the median latency within the
+// target; and the diagnosis holding still with the robot's orders: right for at least 95 % of the
+// time after the first declaration (the runs' mean), at most 0.5 class changes a minute (their
+// median), and every ordered return to the emergency waypoint reached.
+TEST_P(FaultDetection, TwoTierDetectsIsolatesHoldsStillAndActs) {
   const FaultCase c = GetParam();
-  const EvaluatedRun run = held_out(c.scenario, 60.0);
-  ASSERT_TRUE(run.truth.faulty());
-  const diagnosis::RunScore& two_tier = run.scores[0];
-  ASSERT_EQ(two_tier.diagnoser, "two_tier");
-  EXPECT_TRUE(two_tier.detected) << c.scenario;
-  EXPECT_TRUE(two_tier.isolated) << c.scenario << ": diagnosed " << two_tier.diagnosed_class;
-  EXPECT_TRUE(two_tier.component_right) << c.scenario << ": named " << two_tier.diagnosed_component;
-  EXPECT_LE(two_tier.latency_s, c.latency_bound_s) << c.scenario;
+  std::vector<double> latencies, change_rates;
+  double correct_time = 0.0;
+  for (std::uint64_t seed : kHeldOutSeeds) {
+    SCOPED_TRACE(std::string(c.scenario) + " seed " + std::to_string(seed));
+    const EvaluatedRun run = held_out(c.scenario, 60.0, false, "", seed);
+    ASSERT_TRUE(run.truth.faulty());
+    const diagnosis::RunScore& two_tier = run.scores[0];
+    ASSERT_EQ(two_tier.diagnoser, "two_tier");
+    ASSERT_TRUE(two_tier.detected);
+    EXPECT_TRUE(two_tier.isolated) << "diagnosed " << two_tier.diagnosed_class;
+    EXPECT_TRUE(two_tier.component_right) << "named " << two_tier.diagnosed_component;
+    latencies.push_back(two_tier.latency_s);
+    correct_time += two_tier.correct_time_fraction.value_or(0.0) / std::size(kHeldOutSeeds);
+    change_rates.push_back(two_tier.class_changes_per_minute.value_or(0.0));
+    EXPECT_EQ(two_tier.loop.return_ordered, two_tier.loop.return_reached);
+    EXPECT_GE(two_tier.loop.actions_after_onset, 1);
+  }
+  EXPECT_LE(diagnosis::median(latencies), c.latency_bound_s);
+  EXPECT_GE(correct_time, 0.95);
+  EXPECT_LE(diagnosis::median(change_rates), 0.5);
 }
 
-// The bounds are the targets with no slack (they are targets for the median; a single run
-// meeting them is the regression asserted here). Measured on seed 201: lidar and IMU 0.20 s,
-// odometry drift 2.70 s, the deflating tyre 2.90 s (its pitch against earlier laps), the unseen
-// obstacle 0.29 s from its first contact.
+// The latency bounds are the targets for the median, with no slack. Measured on seeds 201
+// to 203 (medians): lidar and IMU loss 0.40 s, odometry drift 2.70 s, the deflating tyre 2.65 s,
+// the unseen obstacle 0.54 s from its first contact; every run right 100 % of the time after its
+// first declaration, with no class change and one action.
 INSTANTIATE_TEST_SUITE_P(HeldOutSeed, FaultDetection,
                          ::testing::Values(FaultCase{"lidarIntercept_jackal", 1.0},
                                            FaultCase{"imuIntercept_jackal", 1.0},
