@@ -133,6 +133,7 @@ const std::vector<std::string>& aggregate_columns() {
                                                     "class changes / min",
                                                     "wrong-class episodes",
                                                     "false alarms / h",
+                                                    "actions after onset / runs in the loop",
                                                     "emergency waypoint reached",
                                                     "tick CPU p99 (ms)",
                                                     "tick wall p99 (ms)"};
@@ -149,6 +150,7 @@ std::vector<std::string> aggregate_cells(const Aggregate& a) {
           with_interval(a.class_changes_per_minute_median, a.class_changes_per_minute_interval, 2),
           std::to_string(a.wrong_class_episodes) + " (" + fixed(a.wrong_class_s, "%.1f") + " s)",
           with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 2),
+          count_of(a.actions_after_onset, a.loop_runs),
           count_of(a.returns_reached, a.returns_ordered),
           milliseconds(a.tick_cpu),
           milliseconds(a.tick_wall)};
@@ -191,7 +193,9 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s) {
       << "those ticks. Isolation: the first such fault class after the onset is the injected one. "
       << "Correct time: the share of the time from that first diagnosis to the end in which the "
       << "diagnosed class is the injected one. Emergency waypoint: reached / runs in which the "
-      << "diagnoser in the loop ordered the return. Tick times are thread CPU and wall p99. "
+      << "diagnoser in the loop ordered the return; a diagnoser is in the loop on the runs it "
+      << "steered (all of its runs when each steers its own, else the first diagnoser's). Tick "
+      << "times are thread CPU and wall p99. "
       << "Brackets: 95 % intervals (Wilson for shares, Garwood for rates, a seeded bootstrap for "
       << "medians and means). Definitions: docs/diagnosis.md#scoring.\n";
 

@@ -13,16 +13,16 @@
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr const char* kSchemaVersion = "faultbench-results-2";
+constexpr const char* kSchemaVersion = "faultbench-results-3";
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS runs (
   id INTEGER PRIMARY KEY,
-  case_name TEXT NOT NULL, seed INTEGER NOT NULL, onset TEXT NOT NULL,
+  case_name TEXT NOT NULL, seed INTEGER NOT NULL, onset TEXT NOT NULL, steered_by TEXT NOT NULL,
   fault_class TEXT NOT NULL, components TEXT NOT NULL,
   onset_s REAL NOT NULL, end_s REAL, run_start_s REAL NOT NULL, run_end_s REAL NOT NULL,
-  UNIQUE (case_name, seed, onset));
+  UNIQUE (case_name, seed, onset, steered_by));
 CREATE TABLE IF NOT EXISTS detections (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, time_s REAL NOT NULL,
   fault_class TEXT NOT NULL, component TEXT NOT NULL, action TEXT NOT NULL,
@@ -219,8 +219,9 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth) {
     std::optional<std::int64_t> old;
     {
       Statement find(impl_->db, file_,
-                     "SELECT id FROM runs WHERE case_name = ? AND seed = ? AND onset = ?");
-      find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset);
+                     "SELECT id FROM runs WHERE case_name = ? AND seed = ? AND onset = ? AND "
+                     "steered_by = ?");
+      find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
       if (find.step()) old = find.integer(0);
     }
     if (old) {
@@ -232,18 +233,20 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth) {
         erase.bind(1, *old).run_and_reset();
       }
     }
-    Statement insert(impl_->db, file_,
-                     "INSERT INTO runs (case_name, seed, onset, fault_class, components, onset_s, "
-                     "end_s, run_start_s, run_end_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Statement insert(
+        impl_->db, file_,
+        "INSERT INTO runs (case_name, seed, onset, steered_by, fault_class, components, "
+        "onset_s, end_s, run_start_s, run_end_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, key.case_name)
         .bind(2, key.seed)
         .bind(3, key.onset)
-        .bind(4, truth.fault_class)
-        .bind(5, json_list(truth.components))
-        .bind(6, truth.onset_s)
-        .bind(7, truth.end_s)
-        .bind(8, truth.run_start_s)
-        .bind(9, truth.run_end_s)
+        .bind(4, key.steered_by)
+        .bind(5, truth.fault_class)
+        .bind(6, json_list(truth.components))
+        .bind(7, truth.onset_s)
+        .bind(8, truth.end_s)
+        .bind(9, truth.run_start_s)
+        .bind(10, truth.run_end_s)
         .run_and_reset();
     impl_->open_run = sqlite3_last_insert_rowid(impl_->db);
   } catch (...) {
@@ -415,15 +418,18 @@ void ResultsDatabase::end_run() {
 
 std::vector<RunKey> ResultsDatabase::completed_runs() const {
   std::vector<RunKey> keys;
-  Statement select(impl_->db, file_, "SELECT case_name, seed, onset FROM runs ORDER BY id");
-  while (select.step()) keys.push_back(RunKey{select.text(0), select.integer(1), select.text(2)});
+  Statement select(impl_->db, file_,
+                   "SELECT case_name, seed, onset, steered_by FROM runs ORDER BY id");
+  while (select.step())
+    keys.push_back(RunKey{select.text(0), select.integer(1), select.text(2), select.text(3)});
   return keys;
 }
 
 bool ResultsDatabase::is_complete(const RunKey& key) const {
   Statement find(impl_->db, file_,
-                 "SELECT 1 FROM runs WHERE case_name = ? AND seed = ? AND onset = ?");
-  find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset);
+                 "SELECT 1 FROM runs WHERE case_name = ? AND seed = ? AND onset = ? AND "
+                 "steered_by = ?");
+  find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
   return find.step();
 }
 
@@ -496,13 +502,13 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
 
 std::vector<DiagnosisEvent> ResultsDatabase::load_detections(const RunKey& key) const {
   std::vector<DiagnosisEvent> events;
-  Statement select(
-      impl_->db, file_,
-      "SELECT d.diagnoser, d.time_s, d.fault_class, d.component, d.action, "
-      "d.confidence, d.intermittent, d.cause_chain, d.rules, d.facts "
-      "FROM detections d JOIN runs r ON r.id = d.run_id "
-      "WHERE r.case_name = ? AND r.seed = ? AND r.onset = ? ORDER BY d.time_s, d.rowid");
-  select.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset);
+  Statement select(impl_->db, file_,
+                   "SELECT d.diagnoser, d.time_s, d.fault_class, d.component, d.action, "
+                   "d.confidence, d.intermittent, d.cause_chain, d.rules, d.facts "
+                   "FROM detections d JOIN runs r ON r.id = d.run_id "
+                   "WHERE r.case_name = ? AND r.seed = ? AND r.onset = ? AND r.steered_by = ? "
+                   "ORDER BY d.time_s, d.rowid");
+  select.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
   while (select.step()) {
     DiagnosisEvent e;
     e.diagnoser = select.text(0);

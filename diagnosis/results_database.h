@@ -21,6 +21,9 @@ struct RunKey {
   std::string case_name;  // the scenario
   std::int64_t seed = 0;
   std::string onset;  // the campaign's onset setting as written there ("lap 2", "36.5", ...)
+  // The one diagnoser that ran and steered the robot, when each steers runs of its own (a
+  // campaign's evaluation.closed_loop: each); empty when they shared the run, the first steering.
+  std::string steered_by;
   bool operator==(const RunKey&) const = default;
 };
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "diagnosis/results.h"
 #include "ml/classifier.h"
 #include "robots/config_node.h"
 #include "scenarios/internal/training_datasets.h"
@@ -37,8 +38,15 @@ std::vector<std::uint64_t> read_seeds(const ConfigNode& n) {
   return seeds;
 }
 
-RunSet read_run_set(const ConfigNode& n) {
+RunSet read_run_set(const ConfigNode& n, bool evaluation) {
   RunSet set;
+  if (evaluation && n.has("closed_loop")) {
+    std::string loop;
+    n.read("closed_loop", loop);
+    if (loop != "first" && loop != "each")
+      n.fail_at("closed_loop", "'" + loop + "' is not first or each");
+    set.each_diagnoser_steers = loop == "each";
+  }
   set.seeds = read_seeds(n);
   if (auto list = n.optional_child("onsets")) {
     if (!list->is_sequence()) list->fail("a list of onsets ({time: S} or {lap: N})");
@@ -124,8 +132,8 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
     root.read("duration", d, 1.0, 86400.0);
     c.duration = d;
   }
-  c.training = read_run_set(root.child("training"));
-  c.evaluation = read_run_set(root.child("evaluation"));
+  c.training = read_run_set(root.child("training"), false);
+  c.evaluation = read_run_set(root.child("evaluation"), true);
   if (!c.evaluation.row_stride.empty())
     root.child("evaluation").fail_at("row_stride", "only training rows are learnt from");
   for (std::uint64_t s : c.evaluation.seeds) {
@@ -225,7 +233,12 @@ std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSe
     for (std::uint64_t seed : set.seeds)
       for (std::size_t k = 0; k < set.onsets.size(); ++k) {
         const std::uint64_t world = set.seed_per_run ? run_world_seed(seed, scenario, k) : seed;
-        runs.push_back({scenario, seed, set.onsets[k], world});
+        if (!set.each_diagnoser_steers) {
+          runs.push_back({scenario, seed, set.onsets[k], world, ""});
+          continue;
+        }
+        for (const std::string& name : diagnosis::kDiagnoserNames)
+          runs.push_back({scenario, seed, set.onsets[k], world, name});
       }
   return runs;
 }

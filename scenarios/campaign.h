@@ -39,6 +39,11 @@ struct RunSet {
   // one seed share their fault-free part tick for tick, and the nominal envelopes learn from as
   // many fault-free missions as there are seeds.
   bool seed_per_run = false;
+  // Evaluation only (closed_loop: each): every diagnoser steers runs of its own, one run per
+  // diagnoser of each scenario, seed and onset, in the same world, so each closed loop is
+  // measured. Otherwise (closed_loop: first) the four share each run, two_tier in the loop and
+  // the others watching the same telemetry.
+  bool each_diagnoser_steers = false;
 };
 
 struct CampaignSpec {
@@ -66,6 +71,8 @@ struct CampaignRun {
   std::uint64_t seed = 0;  // the campaign's seed
   CampaignOnset onset;
   std::uint64_t world_seed = 0;  // the simulation's: seed, or run_world_seed with seed_per_run
+  // The one diagnoser that runs and steers (each_diagnoser_steers); empty: all, the first steers.
+  std::string steered_by;
 };
 
 // The world seed of a run under seed_per_run: a 64-bit mix (SplitMix64's finaliser) of the seed,
@@ -78,7 +85,8 @@ CampaignSpec load_campaign(const std::string& path);
 CampaignSpec load_campaign_text(const std::string& text, const std::string& source_name,
                                 const std::string& base_dir);
 
-// Every run of a run set, scenario-major, then seed, then onset.
+// Every run of a run set, scenario-major, then seed, then onset, then (each_diagnoser_steers)
+// diagnoser in diagnosis::kDiagnoserNames' order.
 std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSet& set);
 
 // The run's scenario loaded from the campaign's directory with seed, duration and onset applied.

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <utility>
 
-#include "base/check.h"
 #include "base/sim_time.h"
 #include "diagnosis/telemetry_run.h"
 #include "robots/diagnoser_arrays.h"
@@ -46,8 +45,9 @@ std::vector<robots::TopicMessage> DiagnoserPanel::take_outputs() {
     std::vector<robots::TopicMessage> published = diagnosers_[i]->take_published();
     if (i != 0) continue;  // the observers' arrays are dropped: one array per topic and tick
     for (robots::TopicMessage& m : published) {
-      FB_CHECK(robots::is_diagnoser_array(m));
-      out.push_back(std::move(m));
+      // The ROS baseline's own arrays read like the robot's (jackal_node: ...): on the bus they
+      // would be taken for its telemetry, so only faultbench's diagnosis arrays go out.
+      if (robots::is_diagnoser_array(m)) out.push_back(std::move(m));
     }
   }
   return out;

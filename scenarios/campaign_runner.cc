@@ -30,18 +30,37 @@ namespace fs = std::filesystem;
 namespace {
 
 diagnosis::RunKey run_key(const CampaignRun& r) {
-  return {r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key()};
+  return {r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key(), r.steered_by};
 }
 
 // Commits one evaluated run, its diagnosis changes and its scores, in one transaction: a killed
-// campaign keeps every run stored.
+// campaign keeps every run stored. A run one diagnoser steered keeps only that one's: the
+// others may have watched it for its report, and are scored on their own runs.
 void store_run(diagnosis::ResultsDatabase& db, const CampaignRun& r, const EvaluatedRun& done) {
+  const auto kept = [&](const std::string& diagnoser) {
+    return r.steered_by.empty() || diagnoser == r.steered_by;
+  };
   db.begin_run(run_key(r), done.truth);
   for (const auto& events : done.events)
     for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events))
-      db.record_detection(*e);
-  for (const diagnosis::RunScore& s : done.scores) db.record_score(s);
+      if (kept(e->diagnoser)) db.record_detection(*e);
+  for (const diagnosis::RunScore& s : done.scores)
+    if (kept(s.diagnoser)) db.record_score(s);
   db.end_run();
+}
+
+// The diagnosers of a run: all four when they share it, or when it is recorded whole for its
+// report (the one steering first, the others watching); else the one that steers, alone.
+std::vector<std::unique_ptr<diagnosis::Diagnoser>> run_diagnosers(
+    const diagnosis::ModelBundle& bundle, const CampaignRun& r, bool recorded) {
+  std::vector<std::unique_ptr<diagnosis::Diagnoser>> out;
+  if (!r.steered_by.empty()) out.push_back(diagnosis::make_diagnoser(bundle, r.steered_by));
+  if (r.steered_by.empty() || recorded) {
+    for (auto& d : diagnosis::make_diagnosers(bundle)) {
+      if (d->name() != r.steered_by) out.push_back(std::move(d));
+    }
+  }
+  return out;
 }
 
 // A run recorded whole, waiting for its renders.
@@ -65,7 +84,7 @@ std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign,
   run_in_parallel(
       runs.size(), jobs,
       [&](std::size_t i) {
-        DiagnoserPanel panel(diagnosis::make_diagnosers(bundle));
+        DiagnoserPanel panel(run_diagnosers(bundle, runs[i], !run_dirs[i].empty()));
         const ScenarioSpec spec = campaign_run_spec(campaign, runs[i]);
         EvaluatedRun done = evaluate_run(spec, runs[i], panel, campaign.persistence, run_dirs[i]);
         {
@@ -139,6 +158,7 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   diagnosis::ResultsDatabase db(db_file);
   const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
   result.evaluation_runs = all.size();
+  // Recorded whole: the first run of each case (two_tier's, when each diagnoser steers its own).
   std::map<std::string, const CampaignRun*> first_of_case;
   for (const CampaignRun& r : all) first_of_case.try_emplace(r.scenario, &r);
   std::vector<CampaignRun> runs;

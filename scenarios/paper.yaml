@@ -1,8 +1,9 @@
 # The reference campaign (Experiment Two, automated): the seven scenarios, trained on four seeds
 # with the fault at two onsets, evaluated on ten held-out seeds with the scenario files' own onset
-# (after lap 2, about 36 s): 70 evaluation runs, enough for every figure's 95 % interval to say
-# something. Sized so `faultbench campaign scenarios/paper.yaml` trains and evaluates in under
-# 3 minutes on a 2-core machine (docs/performance.md).
+# (after lap 2, about 36 s): 70 evaluation missions, enough for every figure's 95 % interval to
+# say something, each flown once per diagnoser with that one steering the robot (280 runs).
+# Sized so `faultbench campaign scenarios/paper.yaml` trains and evaluates in under 3 minutes on
+# a 2-core machine (113 s measured, docs/performance.md).
 name: paper
 scenarios: [baseline_jackal, weightedbaseline_jackal, lidarIntercept_jackal, imuIntercept_jackal,
             odomDrift_jackal, flatyre_jackal, unseenObstacle_jackal]
@@ -19,6 +20,7 @@ training:
     mlp: 5
 evaluation:
   seeds: [101, 102, 103, 104, 105, 106, 107, 108, 109, 110]  # never used for training
+  closed_loop: each           # every diagnoser steers its own runs (4 x 70)
   onsets:
     - {lap: 2}
 features:

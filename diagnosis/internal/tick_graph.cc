@@ -191,7 +191,7 @@ void TickGraph::find_episode_ids() {
   ids_.assesses_fault = iri(j("assesses_fault"));
   ids_.state_before = iri(j("state_before"));
   ids_.in_state = iri(j("in_state"));
-  ids_.evidence_ticks = iri(j("evidence_ticks_before"));
+  ids_.evidence_run = iri(j("evidence_run_before"));
   ids_.quiet_run = iri(j("quiet_run_before"));
   ids_.symptom_quiet = iri(j("symptom_quiet_run_before"));
   ids_.open_ticks = iri(j("open_ticks_before"));
@@ -270,7 +270,7 @@ void TickGraph::make_triples(TickRecord& rec) {
     rec.own.push_back({a, ids_.assesses_tick, rec.id});
     rec.own.push_back({a, ids_.assesses_fault, ids_.fault_modes[i]});
     rec.own.push_back({a, ids_.state_before, iri(e.state_iri)});
-    rec.own.push_back({a, ids_.evidence_ticks, integer(e.evidence_ticks)});
+    rec.own.push_back({a, ids_.evidence_run, integer(e.evidence_run)});
     rec.own.push_back({a, ids_.quiet_run, integer(e.quiet_run)});
     rec.own.push_back({a, ids_.symptom_quiet, integer(e.symptom_quiet)});
     rec.own.push_back({a, ids_.open_ticks, integer(e.open_ticks)});
@@ -370,10 +370,9 @@ void TickGraph::carry_episodes(TickRecord& rec) {
     const bool observable = holds(a, ids_.type, ids_.observable);
     const bool evidence = observable && holds(rec.id, ids_.confirms, f);
     const EpisodeStateId& state = ids_.states[rec.states_after[i]];
-    const bool lapsed = !state.open && state.iri != j("episode_suspected");
     Episode& e = episodes_[i];
     e.state_iri = state.iri;
-    e.evidence_ticks = lapsed ? 0 : evidence ? count(e.evidence_ticks) : e.evidence_ticks;
+    e.evidence_run = evidence ? count(e.evidence_run) : 0;
     e.quiet_run = evidence ? 0 : observable ? count(e.quiet_run) : e.quiet_run;
     e.symptom_quiet = holds(rec.id, ids_.symptom_suggests, f) ? 0 : count(e.symptom_quiet);
     e.open_ticks = state.open ? count(e.open_ticks) : 0;

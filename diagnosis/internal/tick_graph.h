@@ -41,12 +41,11 @@ struct MlResult {
 // FaultAssessment states. Counts stop at kEpisodeCountCap, so a long run adds no new literals.
 struct Episode {
   std::string fault_iri;
-  std::string state_iri;            // an EpisodeState individual
-  std::int64_t evidence_ticks = 0;  // observable ticks with evidence (confirms_fault) since the
-                                    // fault was last nominal or cleared
-  std::int64_t quiet_run = 0;       // observable ticks without evidence since the last evidence
-  std::int64_t symptom_quiet = 0;   // ticks in a row without a symptom (symptom_suggests_fault)
-  std::int64_t open_ticks = 0;      // ticks in a row confirmed or intermittent
+  std::string state_iri;           // an EpisodeState individual
+  std::int64_t evidence_run = 0;   // observable ticks in a row with evidence (confirms_fault)
+  std::int64_t quiet_run = 0;      // observable ticks without evidence since the last evidence
+  std::int64_t symptom_quiet = 0;  // ticks in a row without a symptom (symptom_suggests_fault)
+  std::int64_t open_ticks = 0;     // ticks in a row confirmed or intermittent
 };
 inline constexpr std::int64_t kEpisodeCountCap = 100000;
 
@@ -86,7 +85,7 @@ struct TickGraphIds {
       symptom_suggests, confirms, backed, recently_backed, component, recommends, action_name,
       data_label, leads_to, may_degrade, may_fail;
   // The episodes (model 8).
-  kb::TermId assessment, assesses_tick, assesses_fault, state_before, in_state, evidence_ticks,
+  kb::TermId assessment, assesses_tick, assesses_fault, state_before, in_state, evidence_run,
       quiet_run, symptom_quiet, open_ticks, observable;
   std::vector<kb::TermId> fault_modes;  // the individuals with a data label, by IRI
   std::vector<EpisodeStateId> states;   // by precedence, nominal first

@@ -183,10 +183,10 @@ TEST(ExpertRules, LoadWithNoUnknownBuiltInEachLabelledAndCommented) {
   }
   EXPECT_EQ(labels.size(), rules.size()) << "labels are unique";
   for (const char* needed :
-       {"return_on_confirmed_flat_tyre", "confirmed_on_evidence", "suspected_holds",
-        "confirmed_holds", "intermittent_on_symptom_return", "cleared_after_quiet",
-        "lidar_stale_while_others_agree", "continue_through_imu_interruption", "imu_drift",
-        "faulty_component", "ml_backed_by_symptom"}) {
+       {"return_on_confirmed_flat_tyre", "confirmed_on_evidence", "confirmed_holds",
+        "intermittent_on_symptom_return", "cleared_after_quiet", "lidar_stale_while_others_agree",
+        "continue_through_imu_interruption", "imu_drift", "faulty_component",
+        "ml_backed_by_symptom"}) {
     EXPECT_TRUE(labels.count(needed)) << needed;
   }
   kb::Reasoner reasoner(store);
@@ -266,7 +266,7 @@ struct EpisodeStep {
   const char* fault;   // a fault mode individual
   const char* before;  // its EpisodeState before the tick
   bool evidence, symptom, driving;
-  int evidence_ticks, quiet_run, symptom_quiet;
+  int evidence_run, quiet_run, symptom_quiet;
 };
 
 std::pair<std::string, std::string> episode_step(const EpisodeStep& step) {
@@ -289,7 +289,7 @@ std::pair<std::string, std::string> episode_step(const EpisodeStep& step) {
   store.add(kb::Graph::kLive, a, iri("assesses_tick"), t);
   store.add(kb::Graph::kLive, a, iri("assesses_fault"), f);
   store.add(kb::Graph::kLive, a, iri("state_before"), iri(step.before));
-  store.add(kb::Graph::kLive, a, iri("evidence_ticks_before"), integer(step.evidence_ticks));
+  store.add(kb::Graph::kLive, a, iri("evidence_run_before"), integer(step.evidence_run));
   store.add(kb::Graph::kLive, a, iri("quiet_run_before"), integer(step.quiet_run));
   store.add(kb::Graph::kLive, a, iri("symptom_quiet_run_before"), integer(step.symptom_quiet));
   store.add(kb::Graph::kLive, a, iri("open_ticks_before"), integer(0));
@@ -312,18 +312,15 @@ std::pair<std::string, std::string> episode_step(const EpisodeStep& step) {
 TEST(ExpertRules, AnEpisodeIsSuspectedThenConfirmedAndHoldsUntilItsEvidenceHasGone) {
   using R = std::pair<std::string, std::string>;
   const char* tyre = "deflated_front_right_tyre";
-  // Evidence while driving: suspected; the third tick of evidence in the suspicion confirms, and
-  // acts.
+  // Evidence while driving: suspected; the third tick of evidence in a row confirms, and acts.
   EXPECT_EQ(episode_step({tyre, "episode_nominal", true, false, true, 0, 0, 0}),
             R("episode_suspected", ""));
   EXPECT_EQ(episode_step({tyre, "episode_suspected", true, false, true, 1, 0, 0}),
             R("episode_suspected", ""));
   EXPECT_EQ(episode_step({tyre, "episode_suspected", true, false, true, 2, 0, 0}),
             R("episode_confirmed", "action_return_to_emergency_waypoint"));
-  // A suspicion holds through 4 quiet ticks and lapses on the fifth.
-  EXPECT_EQ(episode_step({tyre, "episode_suspected", false, false, true, 2, 4, 4}),
-            R("episode_suspected", ""));
-  EXPECT_EQ(episode_step({tyre, "episode_suspected", false, false, true, 2, 5, 5}),
+  // A quiet tick ends the suspicion.
+  EXPECT_EQ(episode_step({tyre, "episode_suspected", false, false, true, 2, 0, 0}),
             R("episode_nominal", ""));
   // A tyre shows only under a drive command: standing still it is neither suspected nor cleared.
   EXPECT_EQ(episode_step({tyre, "episode_nominal", true, false, false, 0, 0, 0}),

@@ -93,9 +93,27 @@ void write_run(ResultsDatabase& db, const RunKey& key, double latency_s) {
   db.end_run();
 }
 
-const RunKey kA{"flatyre_jackal", 1, "lap 2"};
-const RunKey kB{"flatyre_jackal", 2, "lap 2"};
-const RunKey kC{"flatyre_jackal", 3, "lap 2"};
+const RunKey kA{"flatyre_jackal", 1, "lap 2", ""};
+const RunKey kB{"flatyre_jackal", 2, "lap 2", ""};
+const RunKey kC{"flatyre_jackal", 3, "lap 2", ""};
+
+// The same scenario, seed and onset steered by two diagnosers are two runs, each found by its key.
+TEST(ResultsDatabase, RunsSteeredByDifferentDiagnosersAreKeptApart) {
+  const ScratchDir scratch("steered");
+  ResultsDatabase db(scratch.path / "results.sqlite");
+  const RunKey by_ml{"flatyre_jackal", 1, "lap 2", "ml_only"};
+  write_run(db, kA, 1.0);
+  write_run(db, by_ml, 2.0);
+  EXPECT_EQ(db.completed_runs(), (std::vector<RunKey>{kA, by_ml}));
+  EXPECT_TRUE(db.is_complete(by_ml));
+  EXPECT_FALSE(db.is_complete({"flatyre_jackal", 1, "lap 2", "kb_only"}));
+  EXPECT_EQ(db.load_detections(by_ml).size(), 2u);
+  write_run(db, by_ml, 3.0);  // run again: replaced, the other kept
+  const std::vector<RunScore> scores = db.load_scores();
+  ASSERT_EQ(scores.size(), 2u);
+  EXPECT_DOUBLE_EQ(scores[0].latency_s, 1.0);
+  EXPECT_DOUBLE_EQ(scores[1].latency_s, 3.0);
+}
 
 TEST(ResultsDatabase, AWriterDestroyedMidRunLeavesExactlyTheFinishedRuns) {
   const ScratchDir scratch("destroyed");
@@ -306,11 +324,11 @@ TEST(Results, MarkdownHasThePerFaultSideBySideAndConfusionTables) {
   EXPECT_NE(md.find("Wall time 93.5 s"), std::string::npos);
   EXPECT_NE(md.find("| flatyre_jackal | 2 | 1 / 2 | 0.80 [0.80, 0.80] | 0.80 | "
                     "50.0 % [9.5 %, 90.5 %] | 45.0 % [0.0 %, 90.0 %] | 1.80 [1.80, 1.80] | "
-                    "1 (2.5 s) | 0.00 [0.00, 184.44] | 1 / 1 | 2.000 | 4.000 |"),
+                    "1 (2.5 s) | 0.00 [0.00, 184.44] | 1 / 1 | 1 / 1 | 2.000 | 4.000 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| baseline_jackal | 1 | – | – | – | – | – | – | 0 (0.0 s) | "
-                    "1.02 [0.03, 5.69] | – | 4.000 | 8.000 |"),
+                    "1.02 [0.03, 5.69] | – | – | 4.000 | 8.000 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| case | two_tier | ml_only | kb_only | ros_baseline |"), std::string::npos);

@@ -14,6 +14,11 @@ add_test(NAME golden.SmallCampaign
                  --out ${golden_campaign} --no-render --quiet)
 set_tests_properties(golden.SmallCampaign PROPERTIES
   FIXTURES_SETUP golden_campaign LABELS mission TIMEOUT 900)
+faultbench_add_test(golden_campaign_test SOURCES golden_campaign_test.cc
+  LIBS faultbench::diagnosis PREFIX golden. LABEL mission
+  PROPERTIES FIXTURES_REQUIRED golden_campaign)
+target_compile_definitions(golden_campaign_test PRIVATE
+  FAULTBENCH_GOLDEN_CAMPAIGN_DIR="${golden_campaign}")
 
 # The digests are the reference build's bytes (GCC, Release: scripts/build.sh): the design
 # promises identical bytes per binary, and another compiler, or the sanitizer build, orders and

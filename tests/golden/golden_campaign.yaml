@@ -1,5 +1,6 @@
 # The small campaign whose results.json the golden digests pin (tests/golden/digests.sha256):
-# three scenarios, 12 s missions with the fault at 6 s, one training and one held-out seed, J48.
+# three scenarios, 12 s missions with the fault at 6 s, one training and one held-out seed, J48,
+# each diagnoser steering runs of its own.
 # The fixture test golden.SmallCampaign runs it once per ctest pass.
 name: golden
 scenario_dir: ../../scenarios
@@ -11,6 +12,7 @@ training:
     - {time: 6}
 evaluation:
   seeds: [2]
+  closed_loop: each
   onsets:
     - {time: 6}
 features:

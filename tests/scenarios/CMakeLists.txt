@@ -46,3 +46,12 @@ faultbench_add_test(scenario_diagnosis_regression_test SOURCES diagnosis_regress
   PROPERTIES FIXTURES_REQUIRED regression_model)
 target_compile_definitions(scenario_diagnosis_regression_test PRIVATE
   FAULTBENCH_REGRESSION_MODEL_DIR="${regression_model}")
+# The measured targets (latency, stability, false alarms) are the reference build's (GCC,
+# Release: scripts/build.sh), as the golden digests are: another compiler rounds some arithmetic
+# otherwise, so the sanitizer pass simulates other missions and trains another model. There the
+# tests still run every mission and assert detection and isolation.
+if(NOT FAULTBENCH_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+   CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_definitions(scenario_diagnosis_regression_test PRIVATE
+    FAULTBENCH_REFERENCE_BUILD=1)
+endif()

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "diagnosis/results.h"
 #include "scenarios/campaign_evaluation.h"
 #include "scenarios/campaign_training.h"
 #include "scenarios/scenario_loader.h"
@@ -41,9 +42,11 @@ TEST(Campaign, TheReferenceCampaignLoads) {
   EXPECT_EQ(c.online_algorithm, "j48");
   EXPECT_EQ(c.training.row_stride.at("svm"), 5);
   EXPECT_EQ(c.training.row_stride.count("j48"), 0u);
+  // Each diagnoser steers its own runs, so each closed loop is scored.
+  EXPECT_TRUE(c.evaluation.each_diagnoser_steers);
   const auto runs = campaign_runs(c, c.evaluation);
-  EXPECT_EQ(runs.size(),
-            c.scenarios.size() * c.evaluation.seeds.size() * c.evaluation.onsets.size());
+  EXPECT_EQ(runs.size(), c.scenarios.size() * c.evaluation.seeds.size() *
+                             c.evaluation.onsets.size() * diagnosis::kDiagnoserNames.size());
 }
 
 // A fault that acted is scored from when it acted; one that never did (the obstacle the robot
@@ -115,6 +118,32 @@ TEST(Campaign, ASeedPerRunGivesEachTrainingRunItsOwnWorld) {
   EXPECT_NE(refusal("name: x\ntraining: {seeds: [1]}\nevaluation: {seeds: [2]}\n"
                     "online: {envelope_margin: -1}\n")
                 .find("online.envelope_margin"),
+            std::string::npos);
+}
+
+// closed_loop: each gives every diagnoser a run of its own per scenario, seed and onset, in the
+// same world; first (the default) one run for all four.
+TEST(Campaign, EachDiagnoserSteersItsOwnRunsWhenAsked) {
+  const std::string head = "name: x\nscenarios: [flatyre_jackal]\ntraining: {seeds: [1]}\n";
+  const CampaignSpec shared =
+      load_campaign_text(head + "evaluation: {seeds: [9]}\n", "c.yaml", kDir);
+  ASSERT_EQ(campaign_runs(shared, shared.evaluation).size(), 1u);
+  EXPECT_EQ(campaign_runs(shared, shared.evaluation)[0].steered_by, "");
+  const CampaignSpec each =
+      load_campaign_text(head + "evaluation: {seeds: [9], closed_loop: each}\n", "c.yaml", kDir);
+  const auto runs = campaign_runs(each, each.evaluation);
+  ASSERT_EQ(runs.size(), diagnosis::kDiagnoserNames.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(runs[i].steered_by, diagnosis::kDiagnoserNames[i]);
+    EXPECT_EQ(runs[i].world_seed, runs[0].world_seed);
+  }
+  EXPECT_EQ(campaign_runs(each, each.training)[0].steered_by, "");
+  EXPECT_NE(
+      refusal(head + "evaluation: {seeds: [9], closed_loop: all}\n").find("evaluation.closed_loop"),
+      std::string::npos);
+  EXPECT_NE(refusal("name: x\ntraining: {seeds: [1], closed_loop: each}\n"
+                    "evaluation: {seeds: [9]}\n")
+                .find("closed_loop"),
             std::string::npos);
 }
 
