@@ -55,10 +55,9 @@ std::vector<std::unique_ptr<diagnosis::Diagnoser>> run_diagnosers(
     const diagnosis::ModelBundle& bundle, const CampaignRun& r, bool recorded) {
   std::vector<std::unique_ptr<diagnosis::Diagnoser>> out;
   if (!r.steered_by.empty()) out.push_back(diagnosis::make_diagnoser(bundle, r.steered_by));
-  if (r.steered_by.empty() || recorded) {
-    for (auto& d : diagnosis::make_diagnosers(bundle)) {
-      if (d->name() != r.steered_by) out.push_back(std::move(d));
-    }
+  if (!r.steered_by.empty() && !recorded) return out;
+  for (const std::string& name : diagnosis::kDiagnoserNames) {
+    if (name != r.steered_by) out.push_back(diagnosis::make_diagnoser(bundle, name));
   }
   return out;
 }
