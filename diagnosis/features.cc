@@ -37,6 +37,11 @@ double pitch_of(const robots::Quaternion& q) {
   return std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
 }
 
+// The roll of a ZYX (yaw, pitch, roll) rotation, as tf's getRPY gives it: positive left side up.
+double roll_of(const robots::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.x + q.y * q.z), 1.0 - 2.0 * (q.x * q.x + q.y * q.y));
+}
+
 // The status code of the latest goal (largest goal stamp, the last on ties); NaN when none.
 double latest_goal_status(const robots::GoalStatusArray& a) {
   const robots::GoalStatus* latest = nullptr;
@@ -129,6 +134,22 @@ const std::vector<ChannelSpec>& channel_specs() {
       {"imu.pitch", topics::kImu,
        [](const AnyMessage& m) {
          return field<Imu>(m, [](auto& i) { return pitch_of(i.orientation); });
+       }},
+      {"imu.roll", topics::kImu,
+       [](const AnyMessage& m) {
+         return field<Imu>(m, [](auto& i) { return roll_of(i.orientation); });
+       }},
+      {"imu.tilt_fr_bl", topics::kImu,
+       [](const AnyMessage& m) {
+         return field<Imu>(m, [](auto& i) {
+           return (pitch_of(i.orientation) + roll_of(i.orientation)) / std::sqrt(2.0);
+         });
+       }},
+      {"imu.tilt_fl_br", topics::kImu,
+       [](const AnyMessage& m) {
+         return field<Imu>(m, [](auto& i) {
+           return (pitch_of(i.orientation) - roll_of(i.orientation)) / std::sqrt(2.0);
+         });
        }},
       {"imu.ax", topics::kImu,
        [](const AnyMessage& m) {
@@ -288,6 +309,17 @@ const std::vector<FeatureSpec>& extended_only_specs() {
       {"imu_pitch_route_residual", "rad",
        "mean imu/data pitch minus its mean at the same place on earlier laps", Op::kRouteResidual,
        "imu.pitch"},
+      {"imu_roll_route_residual", "rad",
+       "mean imu/data roll minus its mean at the same place on earlier laps", Op::kRouteResidual,
+       "imu.roll"},
+      {"imu_tilt_fr_bl_route_residual", "rad",
+       "tilt towards the front-right corner ((pitch + roll) / sqrt 2) minus its mean at the same "
+       "place on earlier laps",
+       Op::kRouteResidual, "imu.tilt_fr_bl"},
+      {"imu_tilt_fl_br_route_residual", "rad",
+       "tilt towards the front-left corner ((pitch - roll) / sqrt 2) minus its mean at the same "
+       "place on earlier laps",
+       Op::kRouteResidual, "imu.tilt_fl_br"},
   };
   return kSpecs;
 }
@@ -382,9 +414,10 @@ std::string feature_fingerprint(FeatureSetKind kind, const FeatureParams& params
   }
   char buf[64];
   const RouteReferenceParams& r = params.route;
-  for (double p : {params.tick_hz, params.rate_window_s, params.residual_window_s, r.cell_m,
-                   static_cast<double>(r.heading_sectors), r.delay_s,
-                   static_cast<double>(r.records_per_cell), params.route_pose_max_age_s}) {
+  for (double p :
+       {params.tick_hz, params.rate_window_s, params.residual_window_s, r.cell_m,
+        static_cast<double>(r.heading_sectors), r.delay_s, static_cast<double>(r.records_per_cell),
+        static_cast<double>(r.min_passes), r.pass_gap_s, params.route_pose_max_age_s}) {
     std::snprintf(buf, sizeof buf, "%.17g", p);
     mix(buf);
   }

@@ -37,6 +37,8 @@ json params_json(const FeatureParams& p) {
           {"route_heading_sectors", p.route.heading_sectors},
           {"route_delay_s", p.route.delay_s},
           {"route_records_per_cell", p.route.records_per_cell},
+          {"route_min_passes", p.route.min_passes},
+          {"route_pass_gap_s", p.route.pass_gap_s},
           {"route_pose_max_age_s", p.route_pose_max_age_s}};
 }
 
@@ -138,6 +140,8 @@ ModelBundle load_model_bundle(const std::string& dir_name) {
     bundle.feature_params.route.heading_sectors = p.at("route_heading_sectors").get<int>();
     bundle.feature_params.route.delay_s = p.at("route_delay_s").get<double>();
     bundle.feature_params.route.records_per_cell = p.at("route_records_per_cell").get<int>();
+    bundle.feature_params.route.min_passes = p.at("route_min_passes").get<int>();
+    bundle.feature_params.route.pass_gap_s = p.at("route_pass_gap_s").get<double>();
     bundle.feature_params.route_pose_max_age_s = p.at("route_pose_max_age_s").get<double>();
     fingerprint = set.at("fingerprint").get<std::string>();
     bundle.class_names = manifest.at("class_names").get<std::vector<std::string>>();

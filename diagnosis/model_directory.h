@@ -10,7 +10,7 @@
 namespace faultbench::diagnosis {
 
 // manifest.json's "format"; a directory of another version is refused.
-inline constexpr int kModelFormatVersion = 2;
+inline constexpr int kModelFormatVersion = 3;
 
 // Writes bundle into dir: manifest.json, models/ALGO.model for each classifier, and each
 // ontology file copied into ontology/ under its own name. The files are written to

@@ -49,19 +49,35 @@ std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train, double 
 }
 
 std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph) {
-  const kb::TermId shows = store.intern(kb::Term::iri(jackal("shows_in_feature")));
   std::vector<FeatureSymptom> out;
-  for (const kb::Triple& t : store.match(graph, {kb::kAnyTerm, shows, kb::kAnyTerm})) {
-    const kb::Term& mode = store.dictionary().term(t.s);
-    const kb::Term& feature = store.dictionary().term(t.o);
-    if (mode.is_literal() || !feature.is_literal()) continue;
-    out.push_back({mode.value, feature.value});
+  for (const auto& [property, side] : {std::pair{"shows_in_feature", SymptomSide::kEither},
+                                       std::pair{"shows_above_in_feature", SymptomSide::kAbove},
+                                       std::pair{"shows_below_in_feature", SymptomSide::kBelow}}) {
+    const kb::TermId shows = store.intern(kb::Term::iri(jackal(property)));
+    for (const kb::Triple& t : store.match(graph, {kb::kAnyTerm, shows, kb::kAnyTerm})) {
+      const kb::Term& mode = store.dictionary().term(t.s);
+      const kb::Term& feature = store.dictionary().term(t.o);
+      if (mode.is_literal() || !feature.is_literal()) continue;
+      out.push_back({mode.value, feature.value, side});
+    }
   }
   std::sort(out.begin(), out.end(), [](const FeatureSymptom& a, const FeatureSymptom& b) {
-    return std::tie(a.feature, a.fault_mode) < std::tie(b.feature, b.fault_mode);
+    return std::tie(a.feature, a.fault_mode, a.side) < std::tie(b.feature, b.fault_mode, b.side);
   });
   return out;
 }
+
+namespace {
+
+// Whether some fault mode shows in the feature on this side of its envelope (or on either).
+bool shows_on_side(const std::vector<FeatureSymptom>& symptoms, const std::string& feature,
+                   SymptomSide side) {
+  return std::any_of(symptoms.begin(), symptoms.end(), [&](const FeatureSymptom& s) {
+    return s.feature == feature && (s.side == side || s.side == SymptomSide::kEither);
+  });
+}
+
+}  // namespace
 
 std::string envelope_iri(const std::string& feature) {
   return jackal("envelope_").append(kb::iri_safe_name(feature));
@@ -82,7 +98,8 @@ std::vector<std::string> enveloped_symptom_features(const std::vector<NominalEnv
 std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
                                          const std::vector<NominalEnvelope>& envelopes,
                                          const std::vector<FeatureSymptom>& symptoms) {
-  const kb::TermId outside_of = store.intern(kb::Term::iri(jackal("outside_envelope")));
+  const kb::TermId above_of = store.intern(kb::Term::iri(jackal("above_envelope")));
+  const kb::TermId below_of = store.intern(kb::Term::iri(jackal("below_envelope")));
   std::vector<kb::SwrlRule> rules;
   for (const std::string& feature : enveloped_symptom_features(envelopes, symptoms)) {
     const NominalEnvelope& e =
@@ -91,6 +108,9 @@ std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
     const kb::TermId property = store.intern(kb::Term::iri(feature_property_iri(feature)));
     const kb::TermId envelope = store.intern(kb::Term::iri(envelope_iri(feature)));
     for (const bool above : {true, false}) {
+      if (!shows_on_side(symptoms, feature, above ? SymptomSide::kAbove : SymptomSide::kBelow)) {
+        continue;
+      }
       kb::SwrlRule out;
       out.label = std::string("envelope_")
                       .append(kb::iri_safe_name(feature))
@@ -108,8 +128,8 @@ std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
           {kb::RuleTerm::var(0), kb::RuleTerm::term(property), kb::RuleTerm::var(1)});
       rule.builtins.push_back({above ? kb::Builtin::kGreaterThan : kb::Builtin::kLessThan,
                                {kb::RuleTerm::var(1), kb::RuleTerm::term(limit)}});
-      rule.head.push_back(
-          {kb::RuleTerm::var(0), kb::RuleTerm::term(outside_of), kb::RuleTerm::term(envelope)});
+      rule.head.push_back({kb::RuleTerm::var(0), kb::RuleTerm::term(above ? above_of : below_of),
+                           kb::RuleTerm::term(envelope)});
       kb::validate_rule(rule);
       rules.push_back(std::move(out));
     }
@@ -126,7 +146,9 @@ void add_envelope_individuals(kb::Store& store, kb::Graph graph,
   const kb::Term of_feature = kb::Term::iri(jackal("of_feature"));
   const kb::Term low = kb::Term::iri(jackal("has_low"));
   const kb::Term high = kb::Term::iri(jackal("has_high"));
-  const kb::Term suggests = kb::Term::iri(jackal("envelope_suggests_fault"));
+  const kb::Term suggests[] = {kb::Term::iri(jackal("envelope_suggests_fault")),
+                               kb::Term::iri(jackal("envelope_above_suggests_fault")),
+                               kb::Term::iri(jackal("envelope_below_suggests_fault"))};
   for (const std::string& feature : enveloped_symptom_features(envelopes, symptoms)) {
     const NominalEnvelope& e =
         *std::find_if(envelopes.begin(), envelopes.end(),
@@ -138,7 +160,8 @@ void add_envelope_individuals(kb::Store& store, kb::Graph graph,
     store.add(graph, subject, low, kb::number_literal(e.low, kb::kXsdDouble));
     store.add(graph, subject, high, kb::number_literal(e.high, kb::kXsdDouble));
     for (const FeatureSymptom& s : symptoms) {
-      if (s.feature == feature) store.add(graph, subject, suggests, kb::Term::iri(s.fault_mode));
+      if (s.feature != feature) continue;
+      store.add(graph, subject, suggests[static_cast<int>(s.side)], kb::Term::iri(s.fault_mode));
     }
   }
 }
@@ -152,20 +175,24 @@ std::string envelope_rules_turtle(const std::vector<NominalEnvelope>& envelopes,
   add_rule_ontology_header(store, "http://faultbench.org/ontology/jackal/envelopes");
   const std::vector<kb::SwrlRule> rules = envelope_rules(store, envelopes, symptoms);
   if (rules.empty()) {
-    throw base::InputError(jackal_ontology +
-                           ": no jackal:shows_in_feature names a feature of the envelopes");
+    throw base::InputError(
+        jackal_ontology +
+        ": no jackal:shows_in_feature (or its sides) names a feature of the envelopes");
   }
   add_envelope_individuals(store, kb::Graph::kAsserted, envelopes, symptoms);
   kb::write_swrl_rules(store, kb::Graph::kAsserted, rules, kTreeRuleVariableNs);
   std::ostringstream out;
-  out << "# The nominal envelopes of the training data (" << rules.size() / 2 << " features of "
+  out << "# The nominal envelopes of the training data ("
+      << enveloped_symptom_features(envelopes, symptoms).size() << " features of "
       << std::filesystem::path(jackal_ontology).filename().string()
-      << "'s jackal:shows_in_feature):\n"
+      << "'s jackal:shows_in_feature and its sides):\n"
       << "# the range each feature kept on every Normal training row, and the SWRL rules that "
          "find a\n"
-      << "# tick outside it (jackal:outside_envelope). The expert rule envelope_symptom "
-         "(expert_rules.ttl)\n"
-      << "# makes two such ticks running a symptom of the fault modes the envelope suggests.\n";
+      << "# tick above or below it (jackal:above_envelope, jackal:below_envelope). The expert "
+         "rules\n"
+      << "# envelope_symptom, envelope_symptom_above and _below (expert_rules.ttl) make two such "
+         "ticks\n"
+      << "# running a symptom of the fault modes the envelope suggests on that side.\n";
   out << kb::write_rdf_string(store, kb::Graph::kAsserted, kb::RdfSyntax::kTurtle,
                               fault_rule_prefixes());
   return out.str();

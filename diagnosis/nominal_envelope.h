@@ -29,30 +29,38 @@ struct NominalEnvelope {
 // class has no Normal value, no row is Normal, or the margin is negative or not finite.
 std::vector<NominalEnvelope> nominal_envelopes(const ml::Dataset& train, double margin = 0.0);
 
-// A fault mode of the ontology and a feature it shows in.
+// The side of its envelope a fault drives a feature to.
+enum class SymptomSide { kEither, kAbove, kBelow };
+
+// A fault mode of the ontology, a feature it shows in and on which side.
 struct FeatureSymptom {
   std::string fault_mode;  // the fault mode's IRI
   std::string feature;     // the feature name
+  SymptomSide side = SymptomSide::kEither;
 };
 
-// Every (fault mode, jackal:shows_in_feature value) of `graph` in `store`, sorted.
+// Every (fault mode, feature) of `graph` in `store`, sorted: jackal:shows_in_feature (either
+// side), jackal:shows_above_in_feature and jackal:shows_below_in_feature.
 std::vector<FeatureSymptom> feature_symptoms(kb::Store& store, kb::Graph graph);
 
 // The individual standing for the envelope of `feature` in the ontology: jackal:envelope_<feature>.
 std::string envelope_iri(const std::string& feature);
 
-// Two rules per feature that has an envelope and is the symptom of some fault mode, one per side:
-// a tick's value above the envelope's high (below its low) puts the tick outside the envelope
-// (jackal:outside_envelope(?t, envelope_<feature>)). Labels read `envelope_<feature>_above` and
-// `..._below`. The expert rule envelope_symptom (kb/ontologies/expert_rules.ttl) makes two ticks
-// running outside an envelope a symptom of the fault modes it suggests.
+// A rule per side of each feature that has an envelope and is the symptom of some fault mode on
+// that side (or on either): a tick's value above the envelope's high (below its low) puts the
+// tick above (below) the envelope (jackal:above_envelope(?t, envelope_<feature>), a
+// sub-property of jackal:outside_envelope). Labels read `envelope_<feature>_above` and
+// `..._below`. The expert rules envelope_symptom, envelope_symptom_above and _below
+// (kb/ontologies/expert_rules.ttl) make two ticks running outside an envelope a symptom of the
+// fault modes it suggests on that side.
 std::vector<kb::SwrlRule> envelope_rules(kb::Store& store,
                                          const std::vector<NominalEnvelope>& envelopes,
                                          const std::vector<FeatureSymptom>& symptoms);
 
 // The envelopes of those features as individuals of jackal:NominalEnvelope in `graph`: their
 // feature (jackal:of_feature), range (jackal:has_low, jackal:has_high) and the fault modes whose
-// symptom they are (jackal:envelope_suggests_fault).
+// symptom they are (jackal:envelope_suggests_fault on either side,
+// jackal:envelope_above_suggests_fault, jackal:envelope_below_suggests_fault).
 void add_envelope_individuals(kb::Store& store, kb::Graph graph,
                               const std::vector<NominalEnvelope>& envelopes,
                               const std::vector<FeatureSymptom>& symptoms);

@@ -26,7 +26,10 @@ RouteReference::RouteReference(RouteReferenceParams params) : params_(params) {
   require_positive(params_.heading_sectors, "route_heading_sectors");
   require_positive(params_.delay_s, "route_delay_s");
   require_positive(params_.records_per_cell, "route_records_per_cell");
+  require_positive(params_.min_passes, "route_min_passes");
+  require_positive(params_.pass_gap_s, "route_pass_gap_s");
   delay_ns_ = base::nanoseconds(params_.delay_s);
+  pass_gap_ns_ = base::nanoseconds(params_.pass_gap_s);
 }
 
 RouteReference::CellKey RouteReference::cell_of(double x, double y, double yaw) const {
@@ -43,7 +46,8 @@ double RouteReference::mean_at(double x, double y, double yaw) const {
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw))
     return std::numeric_limits<double>::quiet_NaN();
   const auto it = cells_.find(cell_of(x, y, yaw));
-  if (it == cells_.end() || it->second.count == 0) return std::numeric_limits<double>::quiet_NaN();
+  if (it == cells_.end() || it->second.passes < params_.min_passes)
+    return std::numeric_limits<double>::quiet_NaN();
   return it->second.sum / it->second.count;
 }
 
@@ -55,10 +59,13 @@ void RouteReference::record(std::int64_t time_ns, double x, double y, double yaw
 
 void RouteReference::commit(std::int64_t now_ns) {
   while (!pending_.empty() && pending_.front().time_ns <= now_ns - delay_ns_) {
-    Cell& cell = cells_[pending_.front().cell];
+    const Pending& p = pending_.front();
+    Cell& cell = cells_[p.cell];
     if (cell.count < params_.records_per_cell) {
-      cell.sum += pending_.front().value;
+      if (cell.count == 0 || p.time_ns - cell.last_ns >= pass_gap_ns_) ++cell.passes;
+      cell.sum += p.value;
       ++cell.count;
+      cell.last_ns = p.time_ns;
     }
     pending_.pop_front();
   }

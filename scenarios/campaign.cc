@@ -163,6 +163,8 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
     f->read("route_heading_sectors", c.feature_params.route.heading_sectors, 1, 360);
     f->read("route_delay_s", c.feature_params.route.delay_s, 0.1, 3600.0);
     f->read("route_records_per_cell", c.feature_params.route.records_per_cell, 1, 1000000);
+    f->read("route_min_passes", c.feature_params.route.min_passes, 1, 1000000);
+    f->read("route_pass_gap_s", c.feature_params.route.pass_gap_s, 0.01, 3600.0);
     f->read("route_pose_max_age_s", c.feature_params.route_pose_max_age_s, 0.01, 3600.0);
     f->finish();
   }

@@ -26,6 +26,10 @@ set(FAULTBENCH_MISSIONS baseline_jackal weightedbaseline_jackal flatyre_jackal i
     lidarIntercept_jackal odomDrift_jackal unseenObstacle_jackal)
 set(FAULTBENCH_MISSION_SECONDS 150)
 set(FAULTBENCH_MISSIONS_DIR ${CMAKE_BINARY_DIR}/tests/missions)
+# The online model of the reference campaign's training (tests/scenarios/regression_campaign.yaml),
+# trained once per ctest run by the fixture scenario.DiagnosisRegressionModel (FIXTURES_SETUP
+# regression_model) and shared by the diagnoser tests that need route residuals learnt over laps.
+set(FAULTBENCH_REGRESSION_MODEL_DIR ${CMAKE_BINARY_DIR}/tests/scenarios/regression_model)
 
 add_subdirectory(base)
 add_subdirectory(robots)

@@ -289,6 +289,13 @@ WheelTruth BulletScene::Impl::add_wheel(const robots::RobotModel& model,
                            "' needs a cylinder collision");
   }
   w->compound = static_cast<btCompoundShape*>(w->body->getCollisionShape());
+  // A crowned tread: the URDF's cylinder as a disc swept by a sphere of the tyre's half-width
+  // (Bullet's margin), the same outer radius and width. On a flat cylinder the point nearest
+  // the floor jumps from one face to the other whenever the chassis rolls through level, and
+  // a chassis on four such wheels rocks at tens of hertz without end (0.42 m/s^2 of vertical
+  // acceleration, 14x the IMU's noise); on the crown it moves across the tread with the roll.
+  w->cylinder->setMargin(w->cylinder->getHalfExtentsWithMargin().z());
+  w->compound->recalculateLocalAabb();
   // A pneumatic tyre is compliant: without it a rigid four-wheeled chassis stands on two
   // diagonal wheels as soon as one radius changes.
   w->body->setContactStiffnessAndDamping(drive.tyre_stiffness, drive.tyre_damping);

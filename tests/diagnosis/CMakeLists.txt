@@ -27,17 +27,12 @@ faultbench_add_test(diagnosis_model_directory_test SOURCES model_directory_test.
   LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PREFIX diagnosis.)
 faultbench_add_test(diagnosis_fault_rules_test SOURCES fault_rules_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
-# The two-tier diagnoser's model, trained once per ctest run by `faultbench train` (a fixture).
-set(two_tier_model ${CMAKE_CURRENT_BINARY_DIR}/two_tier_model)
-add_test(NAME diagnosis.TwoTierTestModel
-         COMMAND faultbench train ${CMAKE_CURRENT_SOURCE_DIR}/two_tier_campaign.yaml
-                 --out ${two_tier_model} --quiet)
-set_tests_properties(diagnosis.TwoTierTestModel PROPERTIES
-  FIXTURES_SETUP two_tier_model LABELS mission TIMEOUT 900)
+# The two-tier diagnoser's model: the regression campaign's (tests/CMakeLists.txt), whose runs
+# last long enough for the route residuals to learn two laps.
 faultbench_add_test(diagnosis_two_tier_diagnoser_test SOURCES two_tier_diagnoser_test.cc
   LIBS faultbench::scenarios PREFIX diagnosis. LABEL mission
-  PROPERTIES FIXTURES_REQUIRED two_tier_model)
+  PROPERTIES FIXTURES_REQUIRED regression_model)
 target_compile_definitions(diagnosis_two_tier_diagnoser_test PRIVATE
-  FAULTBENCH_TWO_TIER_MODEL_DIR="${two_tier_model}")
+  FAULTBENCH_REGRESSION_MODEL_DIR="${FAULTBENCH_REGRESSION_MODEL_DIR}")
 faultbench_add_test(diagnosis_route_reference_test SOURCES route_reference_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)

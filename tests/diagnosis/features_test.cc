@@ -336,7 +336,11 @@ robots::TopicMessage amcl_at(std::int64_t t_ms, double x, double y) {
 // A robot held at one place of its route: the pitch there is learnt from the first ticks, and a
 // later tilt shows as the difference, until the place is no longer known.
 TEST(FeatureExtractor, TheRouteResidualIsThePitchAgainstEarlierPassesOfTheSamePlace) {
-  Harness h(FeatureSetKind::kExtended);  // delay 5 s, 6 records a cell, pose valid 1 s
+  // Delay 5 s, 6 records a cell, pose valid 1 s; the robot stands still, so one pass is all
+  // the cell gets (the rule of two passes is route_reference_test's).
+  FeatureParams params;
+  params.route.min_passes = 1;
+  Harness h(FeatureSetKind::kExtended, params);
   const double level = 0.004, tilted = 0.014;
   std::optional<FeatureRow> predicted;
   for (int t = 0; t <= 14000; t += 20) {

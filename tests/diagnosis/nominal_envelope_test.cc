@@ -1,6 +1,6 @@
 // Nominal envelopes and their symptom rules: the range is the Normal rows' alone, a tick outside
-// it on either side suggests exactly the fault modes the ontology names for the feature, and the
-// shipped ontology names only features the extended set has.
+// it suggests exactly the fault modes the ontology names for the feature on that side (or on
+// either), and the shipped ontology names only features the extended set has.
 #include "diagnosis/nominal_envelope.h"
 
 #include <gtest/gtest.h>
@@ -79,8 +79,9 @@ TEST(NominalEnvelope, TheShippedOntologyNamesOnlyExtendedFeaturesForEveryFault) 
 }
 
 // The envelopes of two features and their rules, over the shipped ontology and expert rules,
-// reasoned on runs of ticks.
-TEST(NominalEnvelope, TwoTicksOutsideEitherSideSuggestTheFaultsOfTheFeature) {
+// reasoned on runs of ticks: odom_vx is a symptom of odometry drift above its envelope only (the
+// over-counting encoder reads fast), imu_age_s one of the IMU's loss on either side.
+TEST(NominalEnvelope, TwoTicksOutsideOnTheFaultsSideSuggestTheFaultsOfTheFeature) {
   const auto envelopes = nominal_envelopes(rows("0.0,0.02,Normal\n0.5,0.04,Normal\n"));
   const std::string turtle = envelope_rules_turtle(envelopes, kJackal);
   kb::Store store;
@@ -91,56 +92,66 @@ TEST(NominalEnvelope, TwoTicksOutsideEitherSideSuggestTheFaultsOfTheFeature) {
   const auto rules = kb::read_swrl_rules(store, kb::Graph::kAsserted);
   std::set<std::string> labels;
   for (const kb::SwrlRule& r : rules) labels.insert(r.label);
-  for (const char* label : {"envelope_odom_vx_above", "envelope_odom_vx_below",
-                            "envelope_imu_age_s_above", "envelope_imu_age_s_below"}) {
+  for (const char* label :
+       {"envelope_odom_vx_above", "envelope_imu_age_s_above", "envelope_imu_age_s_below"}) {
     EXPECT_TRUE(labels.count(label)) << label;
   }
+  EXPECT_FALSE(labels.count("envelope_odom_vx_below")) << "no fault shows below it";
 
   const std::string j = kJackalNs;
   const kb::Term vx_envelope = kb::Term::iri(envelope_iri("odom_vx"));
+  const kb::Term age_envelope = kb::Term::iri(envelope_iri("imu_age_s"));
   EXPECT_TRUE(store.contains(kb::Graph::kAsserted, vx_envelope, kb::Term::iri(j + "has_high"),
                              kb::number_literal(0.5, kb::kXsdDouble)));
   EXPECT_TRUE(store.contains(kb::Graph::kAsserted, vx_envelope,
-                             kb::Term::iri(j + "envelope_suggests_fault"),
+                             kb::Term::iri(j + "envelope_above_suggests_fault"),
                              kb::Term::iri(j + "odometry_drift")));
+  EXPECT_TRUE(store.contains(kb::Graph::kAsserted, age_envelope,
+                             kb::Term::iri(j + "envelope_suggests_fault"),
+                             kb::Term::iri(j + "imu_loss")));
 
-  const kb::Term vx = kb::Term::iri(feature_property_iri("odom_vx"));
   const kb::Term follows = kb::Term::iri(j + "follows");
-  // A run of ticks, each following the one before it.
-  auto ticks = [&](const std::string& name, const std::vector<double>& values) {
+  // A run of ticks of one feature, each following the one before it.
+  auto ticks = [&](const std::string& feature, const std::string& name,
+                   const std::vector<double>& values) {
+    const kb::Term property = kb::Term::iri(feature_property_iri(feature));
     for (std::size_t i = 0; i < values.size(); ++i) {
       const kb::Term t = kb::Term::iri(j + name + std::to_string(i));
-      store.add(kb::Graph::kLive, t, vx, kb::number_literal(values[i], kb::kXsdDouble));
+      store.add(kb::Graph::kLive, t, property, kb::number_literal(values[i], kb::kXsdDouble));
       if (i > 0) {
         store.add(kb::Graph::kLive, t, follows, kb::Term::iri(j + name + std::to_string(i - 1)));
       }
     }
   };
-  ticks("fast", {0.3, 0.6, 0.7});      // outside from fast1 on
-  ticks("reversing", {-0.1, -0.2});    // below from reversing0 on
-  ticks("cruising", {0.3, 0.4, 0.6});  // one tick outside: noise, not a symptom
-  ticks("swinging", {0.6, -0.1});      // outside on one side, then on the other
+  ticks("odom_vx", "fast", {0.3, 0.6, 0.7});      // above from fast1 on
+  ticks("odom_vx", "reversing", {-0.1, -0.2});    // below: not how drift shows
+  ticks("odom_vx", "cruising", {0.3, 0.4, 0.6});  // one tick outside: noise, not a symptom
+  ticks("imu_age_s", "stale", {0.03, 0.5, 0.9});  // above from stale1 on
+  ticks("imu_age_s", "swinging", {0.5, 0.01});    // above, then below
   kb::Reasoner reasoner(store);
   reasoner.add_rules(kb::enabled_rules(rules));
   reasoner.materialise();
   const kb::Term suggests = kb::Term::iri(j + "symptom_suggests_fault");
   const kb::Term drift = kb::Term::iri(j + "odometry_drift");
+  const kb::Term imu = kb::Term::iri(j + "imu_loss");
   auto suggested = [&](const std::string& tick, const kb::Term& mode) {
     return store.contains(kb::Graph::kInferred, kb::Term::iri(j + tick), suggests, mode);
   };
-  auto outside = [&](const std::string& tick) {
+  auto outside = [&](const std::string& tick, const kb::Term& envelope) {
     return store.contains(kb::Graph::kInferred, kb::Term::iri(j + tick),
-                          kb::Term::iri(j + "outside_envelope"), vx_envelope);
+                          kb::Term::iri(j + "outside_envelope"), envelope);
   };
-  EXPECT_TRUE(outside("fast1"));
-  EXPECT_FALSE(outside("fast0"));
-  EXPECT_TRUE(outside("reversing0"));
+  EXPECT_TRUE(outside("fast1", vx_envelope)) << "above_envelope is a kind of outside_envelope";
+  EXPECT_FALSE(outside("fast0", vx_envelope));
+  EXPECT_FALSE(outside("reversing0", vx_envelope)) << "no rule looks below odom_vx's envelope";
   EXPECT_TRUE(suggested("fast2", drift));
   EXPECT_FALSE(suggested("fast1", drift)) << "the tick before was inside";
-  EXPECT_TRUE(suggested("reversing1", drift));
-  EXPECT_FALSE(suggested("reversing0", drift)) << "no tick before it";
+  EXPECT_FALSE(suggested("reversing1", drift)) << "drift drives odom_vx up, never down";
   for (const char* t : {"cruising0", "cruising1", "cruising2"}) EXPECT_FALSE(suggested(t, drift));
-  EXPECT_TRUE(suggested("swinging1", drift)) << "outside at both ticks, on either side";
+  EXPECT_TRUE(suggested("stale2", imu));
+  EXPECT_FALSE(suggested("stale1", imu));
+  EXPECT_TRUE(outside("swinging1", age_envelope));
+  EXPECT_TRUE(suggested("swinging1", imu)) << "outside at both ticks, on either side";
   EXPECT_FALSE(suggested("fast2", kb::Term::iri(j + "deflated_front_right_tyre")))
       << "odom_vx is no symptom of the tyre";
 }

@@ -14,8 +14,11 @@ namespace {
 constexpr std::int64_t kS = base::kNsPerSecond;
 
 TEST(RouteReference, ARecordJoinsItsCellOnlyOnceOlderThanTheDelay) {
-  RouteReference route(
-      {.cell_m = 0.1, .heading_sectors = 8, .delay_s = 5.0, .records_per_cell = 6});
+  RouteReference route({.cell_m = 0.1,
+                        .heading_sectors = 8,
+                        .delay_s = 5.0,
+                        .records_per_cell = 6,
+                        .min_passes = 1});
   route.record(10 * kS, 0.31, -0.52, 0.0, 2.0);
   route.commit(14 * kS);
   EXPECT_TRUE(std::isnan(route.mean_at(0.31, -0.52, 0.0)));  // 4 s old: still the same pass
@@ -24,8 +27,11 @@ TEST(RouteReference, ARecordJoinsItsCellOnlyOnceOlderThanTheDelay) {
 }
 
 TEST(RouteReference, ACellIsTheGridSquareAndTheHeadingSector) {
-  RouteReference route(
-      {.cell_m = 0.1, .heading_sectors = 4, .delay_s = 1.0, .records_per_cell = 6});
+  RouteReference route({.cell_m = 0.1,
+                        .heading_sectors = 4,
+                        .delay_s = 1.0,
+                        .records_per_cell = 6,
+                        .min_passes = 1});
   route.record(0, 0.50, 0.50, 0.1, 1.0);
   route.record(0, 0.52, 0.48, -0.2, 3.0);  // the same square, the sector centred on yaw 0
   route.commit(kS);
@@ -36,8 +42,11 @@ TEST(RouteReference, ACellIsTheGridSquareAndTheHeadingSector) {
 }
 
 TEST(RouteReference, ACellLearnsFromItsFirstRecordsOnlySoALastingChangeStaysVisible) {
-  RouteReference route(
-      {.cell_m = 0.1, .heading_sectors = 8, .delay_s = 1.0, .records_per_cell = 2});
+  RouteReference route({.cell_m = 0.1,
+                        .heading_sectors = 8,
+                        .delay_s = 1.0,
+                        .records_per_cell = 2,
+                        .min_passes = 1});
   route.record(0, 0.0, 0.0, 0.0, 1.0);
   route.record(0, 0.0, 0.0, 0.0, 3.0);
   route.record(0, 0.0, 0.0, 0.0, 50.0);  // a fault on a later pass
@@ -45,8 +54,27 @@ TEST(RouteReference, ACellLearnsFromItsFirstRecordsOnlySoALastingChangeStaysVisi
   EXPECT_DOUBLE_EQ(route.mean_at(0.0, 0.0, 0.0), 2.0);
 }
 
+// One pass is no reference: its mean carries that pass's own wobble. Records close in time are
+// one pass; one a pass gap after the cell's last starts another.
+TEST(RouteReference, ACellAnswersOnceItHoldsRecordsOfTwoPasses) {
+  RouteReference route({.cell_m = 0.1,
+                        .heading_sectors = 8,
+                        .delay_s = 1.0,
+                        .records_per_cell = 6,
+                        .min_passes = 2,
+                        .pass_gap_s = 5.0});
+  route.record(0, 0.0, 0.0, 0.0, 1.0);
+  route.record(kS / 5, 0.0, 0.0, 0.0, 2.0);  // 0.2 s later: the same pass
+  route.record(3 * kS, 0.0, 0.0, 0.0, 9.0);  // 2.8 s after the last: still the same pass
+  route.commit(10 * kS);
+  EXPECT_TRUE(std::isnan(route.mean_at(0.0, 0.0, 0.0)));
+  route.record(9 * kS, 0.0, 0.0, 0.0, 4.0);  // 6 s after the last: the next lap
+  route.commit(10 * kS);
+  EXPECT_DOUBLE_EQ(route.mean_at(0.0, 0.0, 0.0), 4.0);
+}
+
 TEST(RouteReference, NonFiniteValuesAndPosesAreLeftOut) {
-  RouteReference route({});
+  RouteReference route({.min_passes = 1});
   route.record(0, 0.0, 0.0, 0.0, std::nan(""));
   route.record(0, std::nan(""), 0.0, 0.0, 1.0);
   route.commit(100 * kS);
@@ -63,6 +91,8 @@ TEST(RouteReference, ParametersThatAreNotPositiveAreNamed) {
   }
   EXPECT_THROW(RouteReference({.records_per_cell = 0}), base::InputError);
   EXPECT_THROW(RouteReference({.delay_s = -1.0}), base::InputError);
+  EXPECT_THROW(RouteReference({.min_passes = 0}), base::InputError);
+  EXPECT_THROW(RouteReference({.pass_gap_s = 0.0}), base::InputError);
 }
 
 }  // namespace

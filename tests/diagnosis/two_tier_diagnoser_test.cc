@@ -1,10 +1,10 @@
-// The online two-tier diagnoser (diagnosis/internal/two_tier_diagnoser.h) on short runs of the
-// shipped scenarios, with a J48 trained on other seeds (two_tier_campaign.yaml, by the ctest
-// fixture diagnosis.TwoTierTestModel): the right class after the onset and Normal before (by
-// majority, not exact ticks), the component, the action and an explanation naming real rules;
-// ml_only and kb_only alike; a recorded run replayed from its CSVs gives the live run's events;
-// broken telemetry is a symptom, not a crash; an intermittent fault is reported intermittent;
-// memory stays flat over a long stream.
+// The online two-tier diagnoser (diagnosis/internal/two_tier_diagnoser.h) on runs of the shipped
+// scenarios with the fault after two laps, with a J48 trained on other seeds (the regression
+// campaign's, by the ctest fixture scenario.DiagnosisRegressionModel): the right class after the
+// onset and Normal before (by majority, not exact ticks), the component, the action and an
+// explanation naming real rules; ml_only and kb_only alike; a recorded run replayed from its CSVs
+// gives the live run's events; broken telemetry is a symptom, not a crash; an intermittent fault
+// is reported intermittent; memory stays flat over a long stream.
 
 #include "diagnosis/internal/two_tier_diagnoser.h"
 
@@ -52,8 +52,9 @@ namespace {
 namespace fs = std::filesystem;
 namespace topics = robots::topics;
 
-constexpr double kOnset = 6.0;      // s
-constexpr double kDuration = 16.0;  // s
+// After lap 2 (about 36.3 s): the route residuals then hold two passes of every place ahead.
+constexpr double kOnset = 37.0;              // s
+constexpr double kDuration = kOnset + 10.0;  // s
 constexpr FeatureSetKind kKind = FeatureSetKind::kExtended;
 
 std::string source(const std::string& relative) {
@@ -77,7 +78,7 @@ scenarios::internal::DatasetRunOptions run_options(std::uint64_t seed) {
 
 // The model: J48 on the training rows of the seven scenarios over four seeds, its rules and the
 // rows' nominal envelopes (tree_rules.ttl, envelope_rules.ttl), as the fixture
-// diagnosis.TwoTierTestModel trained it; dir is this process's scratch directory.
+// scenario.DiagnosisRegressionModel trained it; dir is this process's scratch directory.
 struct Model {
   std::string dir;
   ModelBundle bundle;
@@ -90,14 +91,14 @@ const Model& model() {
     out.dir = ::testing::TempDir() + "/two_tier_" + std::to_string(::getpid());
     fs::remove_all(out.dir);
     fs::create_directories(out.dir);
-    if (!fs::exists(fs::path(FAULTBENCH_TWO_TIER_MODEL_DIR) / "manifest.json")) {
-      ADD_FAILURE() << FAULTBENCH_TWO_TIER_MODEL_DIR << " is missing: ctest trains it (the "
-                    << "fixture diagnosis.TwoTierTestModel), or run faultbench train "
-                    << "tests/diagnosis/two_tier_campaign.yaml --out "
-                    << FAULTBENCH_TWO_TIER_MODEL_DIR;
+    if (!fs::exists(fs::path(FAULTBENCH_REGRESSION_MODEL_DIR) / "manifest.json")) {
+      ADD_FAILURE() << FAULTBENCH_REGRESSION_MODEL_DIR << " is missing: ctest trains it (the "
+                    << "fixture scenario.DiagnosisRegressionModel), or run faultbench train "
+                    << "tests/scenarios/regression_campaign.yaml --out "
+                    << FAULTBENCH_REGRESSION_MODEL_DIR;
       std::abort();
     }
-    out.bundle = load_model_bundle(FAULTBENCH_TWO_TIER_MODEL_DIR);
+    out.bundle = load_model_bundle(FAULTBENCH_REGRESSION_MODEL_DIR);
     kb::Store store;
     for (const std::string& f : out.bundle.ontology_files) {
       kb::read_rdf_file(store, kb::Graph::kAsserted, f);

@@ -31,8 +31,11 @@ TEST(KbScale, ReachesTheRequestedTurtleSize) {
   EXPECT_GT(row.inferred, 0u);
   EXPECT_GT(row.materialise_seconds, 0.0);
   EXPECT_GT(row.incremental_sample_seconds, 0.0);
-  // Small stores pay for the heads arrays of every term; the 40-byte bound is for big ones.
-  EXPECT_LE(row.index_bytes_per_triple, 60.0);
+  // Small stores pay for the heads arrays of every term, so the figure grows with the Jackal
+  // ontology's vocabulary (60.07 since its envelope sides and tilt features); the 40-byte bound
+  // is for big ones (kb.Store.IndexesTelemetryInAtMostFortyBytesATriple). A per-triple
+  // regression would add tens of bytes.
+  EXPECT_LE(row.index_bytes_per_triple, 64.0);
 }
 
 TEST(KbScale, GrowsWithTheTarget) {

@@ -35,7 +35,7 @@ faultbench_add_test(closed_loop_test
 # The online diagnoser on a held-out seed: the model of regression_campaign.yaml, trained once per
 # ctest run by `faultbench train` (a fixture), then the five faults, the two fault-free missions
 # and a recorded run diagnosed offline.
-set(regression_model ${CMAKE_CURRENT_BINARY_DIR}/regression_model)
+set(regression_model ${FAULTBENCH_REGRESSION_MODEL_DIR})
 add_test(NAME scenario.DiagnosisRegressionModel
          COMMAND faultbench train ${CMAKE_CURRENT_SOURCE_DIR}/regression_campaign.yaml
                  --out ${regression_model} --quiet)

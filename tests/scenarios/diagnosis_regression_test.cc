@@ -35,13 +35,16 @@ namespace fs = std::filesystem;
 
 const std::string kScenarios = FAULTBENCH_SOURCE_DIR "/scenarios";
 constexpr std::uint64_t kHeldOutSeed = 201;  // neither a training seed here nor in paper.yaml
-// The fault cases' latency targets are for the median: asserted on the median of these.
-constexpr std::uint64_t kHeldOutSeeds[] = {201, 202, 203};
 // The measured figures are asserted on the reference build only (tests/scenarios/CMakeLists.txt).
+// The fault cases' latency targets are for the median over ten held-out seeds per case, as the
+// reference campaign has them: the reference build asserts them on ten seeds of its own; the
+// others fly three, for detection and isolation.
 #ifdef FAULTBENCH_REFERENCE_BUILD
 constexpr bool kReferenceBuild = true;
+constexpr std::uint64_t kHeldOutSeeds[] = {201, 202, 203, 204, 205, 206, 207, 208, 209, 210};
 #else
 constexpr bool kReferenceBuild = false;
+constexpr std::uint64_t kHeldOutSeeds[] = {201, 202, 203};
 #endif
 
 class DiagnosisRegression : public ::testing::Test {
