@@ -37,6 +37,16 @@ double mean_forward_current(const RecordedRun& run, int side, double t0, double 
   return n ? sum / n : 0.0;
 }
 
+// Standard deviation (m/s^2) of the IMU's vertical acceleration over [t0, t1).
+double vertical_vibration(const RecordedRun& run, double t0, double t1) {
+  const auto az = [](const robots::Imu& i) { return i.linear_acceleration.z; };
+  const double mean = mean_over(run.imu, t0, t1, az);
+  return std::sqrt(mean_over(
+      run.imu, t0, t1, [&](const robots::Imu& i) { return (az(i) - mean) * (az(i) - mean); }));
+}
+
+constexpr double kAccelNoise = 0.03;  // m/s^2, robots/jackal.yaml imu.accel_noise
+
 // Expects every waypoint of every completed lap to have been reached, in order.
 void expect_every_waypoint_reached(const RecordedRun& run) {
   const char* order[] = {"WP2", "WP3", "WP4", "WP1"};
@@ -57,6 +67,19 @@ TEST(BaselineScenario, CompletesItsLapsWithBoundedLocalisationError) {
   EXPECT_LT(run.summary.localisation_error_mean, 0.03);
   EXPECT_LT(run.summary.localisation_error_max, 0.10);
   EXPECT_TRUE(run.summary.faults.empty());
+}
+
+// A chassis driving on a flat floor shakes the IMU no more than its own noise: on flat
+// cylinders the contact point jumped across the tread whenever the chassis rolled through level,
+// and the rocking gave 0.42 m/s^2 (0.60 weighted), 14x the noise (docs/robot.md). Measured with
+// the crowned tread: 0.031 and 0.040 m/s^2 (a 20 Hz trace of 0.026 under the payload).
+TEST(BaselineScenario, TheImuShakesNoMoreThanItsOwnNoise) {
+  for (const char* name : {"baseline_jackal", "weightedbaseline_jackal"}) {
+    const RecordedRun run = read_recorded(name);
+    const double shaking = vertical_vibration(run, 5.0, kDuration);  // after the spawn's drop
+    EXPECT_GT(shaking, 0.8 * kAccelNoise) << name;
+    EXPECT_LT(shaking, 1.5 * kAccelNoise) << name;
+  }
 }
 
 TEST(WeightedBaselineScenario, CompletesItsLapsAndDrawsMoreCurrent) {
@@ -107,6 +130,22 @@ TEST(FlatyreScenario, RightWheelShrinksPullsAndDrawsMoreCurrentAfterOnset) {
   EXPECT_GT(mean_over(run.imu, flat, kDuration, pitch),
             mean_over(run.imu, 0, onset, pitch) + 0.008);
   EXPECT_GE(run.summary.laps, 6);
+}
+
+// A soft tyre does not quieten the chassis: on flat cylinders the rocking stopped about 8 s
+// into the deflation, once the chassis rested on three wheels, and a learner took the silence
+// for the fault. Now the IMU shakes by its noise before, during and after.
+TEST(FlatyreScenario, TheDeflationLeavesTheImuNoiseAsItWas) {
+  const RecordedRun run = read_recorded("flatyre_jackal");
+  const double onset = run.onset();
+  const double before = vertical_vibration(run, 5.0, onset);
+  for (const auto& [t0, t1] :
+       {std::pair{onset, onset + 10.0}, std::pair{onset + 10.0, kDuration}}) {
+    const double after = vertical_vibration(run, t0, t1);
+    EXPECT_GT(after, 0.8 * before) << t0 << " to " << t1 << " s";
+    EXPECT_LT(after, 1.25 * before) << t0 << " to " << t1 << " s";
+  }
+  EXPECT_LT(before, 1.5 * kAccelNoise);
 }
 
 TEST(ImuInterceptScenario, ImuFallsSilentAndTheEkfYawCovarianceGrows) {
