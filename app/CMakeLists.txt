@@ -11,3 +11,8 @@ target_link_libraries(faultbench
 target_compile_definitions(faultbench PRIVATE
   FAULTBENCH_ONTOLOGY_DIR="${FAULTBENCH_ROOT}/kb/ontologies")
 
+# Campaigns over MPI ranks, when CMake found MPI.
+if(FAULTBENCH_WITH_MPI)
+  target_link_libraries(faultbench PRIVATE faultbench::cluster)
+  target_compile_definitions(faultbench PRIVATE FAULTBENCH_WITH_MPI)
+endif()

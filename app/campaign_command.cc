@@ -1,6 +1,7 @@
 #include "app/campaign_command.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -9,7 +10,12 @@
 #include "app/train_command.h"
 #include "base/error.h"
 #include "diagnosis/results.h"
+#include "scenarios/campaign_merge.h"
 #include "scenarios/campaign_runner.h"
+
+#ifdef FAULTBENCH_WITH_MPI
+#include "cluster/mpi_campaign.h"
+#endif
 
 namespace faultbench::app {
 
@@ -24,7 +30,35 @@ struct CampaignArguments {
   int jobs = 0;
   bool quiet = false;
   bool no_render = false;
+  std::string shard;
 };
+
+struct MergeArguments {
+  std::vector<std::string> shards;
+  std::string out;
+  bool quiet = false;
+  bool no_render = false;
+};
+
+// Whether mpirun or srun started this process as one rank of several: each launcher names the
+// job's size in the environment (OpenMPI, PMI-1/2, PMIx).
+int launched_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (const char* value = std::getenv(name)) return std::atoi(value);
+  }
+  return std::getenv("PMIX_RANK") ? 2 : 1;
+}
+
+// srun without an MPI plugin (--mpi=none) starts its tasks as independent copies, which would
+// each run the whole campaign into one directory.
+void refuse_copies_of_one_step(int ranks) {
+  const char* tasks = std::getenv("SLURM_STEP_NUM_TASKS");
+  if (ranks == 1 && tasks != nullptr && std::atoi(tasks) > 1)
+    throw base::InputError(
+        "started as one of " + std::string(tasks) +
+        " tasks of a Slurm step without MPI: each would run the whole campaign; use srun "
+        "--mpi=pmix (scripts/slurm/campaign.sbatch), or one task per --shard");
+}
 
 // The resident set of this process (kB), from /proc: the check that memory stays flat per run.
 long resident_kb() {
@@ -51,7 +85,19 @@ scenarios::CampaignProgress progress_lines(bool quiet) {
   return p;
 }
 
+void print_result(const scenarios::CampaignResult& result, const std::string& name,
+                  const std::string& out, bool quiet) {
+  if (!quiet && !result.report_files.empty())
+    std::fprintf(stderr, "[report] %s\n", result.report_files.front().c_str());
+  std::cout << diagnosis::results_markdown(result.score, result.wall_seconds);
+  std::cout << "\ncampaign      " << name << ": " << result.evaluation_runs << " evaluation runs, "
+            << result.wall_seconds << " s wall; results in " << out
+            << "/results.{json,md,sqlite}\n";
+}
+
 int campaign(const CampaignArguments& args) {
+  if (args.campaign.empty() || args.out.empty())
+    throw base::InputError("campaign: give a campaign file and --out DIR (or: campaign merge)");
   const scenarios::CampaignSpec spec = scenarios::load_campaign(args.campaign);
   if (args.no_train && args.model.empty())
     throw base::InputError("--no-train needs --model MODELDIR");
@@ -62,17 +108,48 @@ int campaign(const CampaignArguments& args) {
   options.ontology_dir = FAULTBENCH_ONTOLOGY_DIR;
   options.jobs = args.jobs;
   options.render = !args.no_render;
+  if (!args.shard.empty()) options.shard = scenarios::parse_shard(args.shard);
   options.progress = progress_lines(args.quiet);
   options.progress.trained = [](const scenarios::TrainedModel& trained) {
     std::cout << scenarios::trained_model_text(trained) << std::flush;
   };
-  const scenarios::CampaignResult result = scenarios::run_campaign(spec, options);
-  if (!args.quiet && !result.report_files.empty())
-    std::fprintf(stderr, "[report] %s\n", result.report_files.front().c_str());
-  std::cout << diagnosis::results_markdown(result.score, result.wall_seconds);
-  std::cout << "\ncampaign      " << spec.name << ": " << result.evaluation_runs
-            << " evaluation runs, " << result.wall_seconds << " s wall; results in " << args.out
-            << "/results.{json,md,sqlite}\n";
+  refuse_copies_of_one_step(launched_ranks());
+  if (launched_ranks() > 1) {
+#ifdef FAULTBENCH_WITH_MPI
+    if (options.shard.count > 1)
+      throw base::InputError("--shard splits a campaign between jobs; under mpirun give neither");
+    const cluster::MpiSession session;
+    if (session.rank() != 0) {
+      options.progress = {};
+      std::cout.setstate(std::ios::failbit);  // rank 0 alone prints
+    }
+    try {
+      const std::optional<scenarios::CampaignResult> result =
+          cluster::run_campaign_on_ranks(spec, options, session);
+      if (result) print_result(*result, spec.name, args.out, args.quiet);
+    } catch (const std::exception& e) {
+      std::cerr << "faultbench: error: rank " << session.rank() << ": " << e.what() << '\n';
+      std::cerr.flush();
+      session.abort(2);
+    }
+    return 0;
+#else
+    throw base::InputError(
+        "this faultbench was built without MPI (cmake found none): under mpirun every rank would "
+        "run the whole campaign; install libopenmpi-dev and rebuild, or run it without mpirun");
+#endif
+  }
+  print_result(scenarios::run_campaign(spec, options), spec.name, args.out, args.quiet);
+  return 0;
+}
+
+int merge(const MergeArguments& args) {
+  scenarios::MergeOptions options;
+  options.shard_dirs = args.shards;
+  options.out = args.out;
+  options.render = !args.no_render;
+  const scenarios::CampaignResult result = scenarios::merge_campaign_shards(options);
+  print_result(result, "merged", args.out, args.quiet);
   return 0;
 }
 
@@ -83,23 +160,40 @@ Command add_campaign_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "campaign",
       "Train on a campaign's training runs, then evaluate two_tier, ml_only, kb_only and the ROS "
-      "baseline on its held-out runs and print the scoring tables");
-  cmd->add_option("campaign", args->campaign, "Campaign YAML file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--out", args->out, "Campaign directory (model/, results.*)")->required();
+      "baseline on its held-out runs and print the scoring tables. Under mpirun (or srun) the "
+      "runs are spread over the ranks");
+  // Required unless `campaign merge` is given: checked in campaign().
+  cmd->add_option("campaign", args->campaign, "Campaign YAML file")->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", args->out, "Campaign directory (model/, results.*)");
   cmd->add_flag("--resume", args->resume,
                 "Keep the runs already in DIR/results.sqlite (and DIR/model) and do the rest");
   cmd->add_flag("--no-train", args->no_train, "Evaluate the model given by --model");
   cmd->add_option("--model", args->model, "Model directory for --no-train");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs (default: the campaign's jobs)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", args->shard,
+                  "K/N: evaluate only every N-th run, from the K-th (a task of a job array); "
+                  "`campaign merge` joins the N directories");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
   cmd->add_flag("--no-render", args->no_render,
                 "Write no plots, renders or reports (by default DIR/plots, DIR/report.md and "
                 "report.html, and the first evaluation run of each case whole in DIR/runs/<case> "
                 "with its own plots, renders and report)");
-  return {cmd, [args]() { return campaign(*args); }};
+
+  auto merge_args = std::make_shared<MergeArguments>();
+  CLI::App* merge_cmd = cmd->add_subcommand(
+      "merge",
+      "Join the directories of a campaign's shards (--shard K/N) into one results database and "
+      "report, as the campaign run whole would have written them");
+  merge_cmd->add_option("shards", merge_args->shards, "The shards' campaign directories")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge_cmd->add_option("-o,--out", merge_args->out, "The merged campaign directory")->required();
+  merge_cmd->add_flag("-q,--quiet", merge_args->quiet, "No progress lines");
+  merge_cmd->add_flag("--no-render", merge_args->no_render, "Write no plots or reports");
+  return {cmd, [args, merge_args, merge_cmd]() {
+            return merge_cmd->parsed() ? merge(*merge_args) : campaign(*args);
+          }};
 }
 
 }  // namespace faultbench::app

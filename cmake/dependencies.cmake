@@ -23,6 +23,16 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 # SHA-256 (base/sha256.cc): OpenSSL's libcrypto.
 pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+# Campaigns over MPI ranks (cluster/): Debian's OpenMPI, optional. Without it `faultbench
+# campaign` runs on threads of one process, and refuses to start under mpirun.
+set(FAULTBENCH_WITH_MPI OFF)
+if(FAULTBENCH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(FAULTBENCH_WITH_MPI ON)
+  endif()
+endif()
+message(STATUS "faultbench: campaigns over MPI ranks: ${FAULTBENCH_WITH_MPI}")
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string_view>
@@ -159,7 +160,106 @@ struct ResultsDatabase::Impl {
       throw base::InputError(text);
     }
   }
+
+  // Whether `schema` ("main", or an attached "src") holds faultbench results of this version;
+  // nullopt when it holds no table at all.
+  std::optional<bool> holds_our_schema(const std::filesystem::path& file,
+                                       const std::string& schema) const {
+    Statement count(
+        db, file,
+        ("SELECT count(*) FROM " + schema + ".sqlite_master WHERE type = 'table'").c_str());
+    if (!count.step() || count.integer(0) == 0) return std::nullopt;
+    Statement has_meta(
+        db, file,
+        ("SELECT count(*) FROM " + schema + ".sqlite_master WHERE type = 'table' AND name = 'meta'")
+            .c_str());
+    if (!has_meta.step() || has_meta.integer(0) != 1) return false;
+    Statement version(db, file,
+                      ("SELECT value FROM " + schema + ".meta WHERE key = 'schema'").c_str());
+    return version.step() && version.text(0) == kSchemaVersion;
+  }
+
+  // Deletes the committed run of `key` and everything recorded of it, if there is one.
+  void erase_run(const std::filesystem::path& file, const RunKey& key) const {
+    Statement find(db, file,
+                   "SELECT id FROM runs WHERE case_name = ? AND seed = ? AND onset = ? AND "
+                   "steered_by = ?");
+    find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
+    if (!find.step()) return;
+    const std::int64_t old = find.integer(0);
+    for (const char* sql :
+         {"DELETE FROM detections WHERE run_id = ?", "DELETE FROM scores WHERE run_id = ?",
+          "DELETE FROM actions WHERE run_id = ?", "DELETE FROM timings WHERE run_id = ?",
+          "DELETE FROM runs WHERE id = ?"}) {
+      Statement erase(db, file, sql);
+      erase.bind(1, old).run_and_reset();
+    }
+  }
+
+  // Copies every run of the attached schema "src" into main, in one transaction; `source`
+  // names it in errors.
+  void copy_runs_from_src(const std::filesystem::path& file, const std::string& source) const;
 };
+
+namespace {
+
+// The columns of one of our tables after its first (run_id, or id for runs), comma-separated.
+std::string columns_after_first(sqlite3* db, const std::filesystem::path& file,
+                                const std::string& table) {
+  Statement info(db, file, ("PRAGMA main.table_info(" + table + ")").c_str());
+  std::string columns;
+  for (bool first = true; info.step(); first = false) {
+    if (first) continue;
+    if (!columns.empty()) columns += ", ";
+    columns += info.text(1);
+  }
+  return columns;
+}
+
+}  // namespace
+
+void ResultsDatabase::Impl::copy_runs_from_src(const std::filesystem::path& file,
+                                               const std::string& source) const {
+  std::optional<bool> ours;
+  try {
+    ours = holds_our_schema(file, "src");
+  } catch (const base::InputError&) {  // not SQLite at all: name the source, not this file
+    throw base::InputError(source + ": not faultbench results (" + kSchemaVersion + ")");
+  }
+  if (!ours || !*ours) {
+    throw base::InputError(source + ": not faultbench results (" + kSchemaVersion + ")");
+  }
+  const std::string run_columns = columns_after_first(db, file, "runs");
+  exec(file, "BEGIN IMMEDIATE", "importing runs");
+  try {
+    Statement runs(db, file,
+                   "SELECT id, case_name, seed, onset, steered_by FROM src.runs ORDER BY id");
+    Statement copy_run(db, file,
+                       ("INSERT INTO main.runs (" + run_columns + ") SELECT " + run_columns +
+                        " FROM src.runs WHERE id = ?")
+                           .c_str());
+    std::vector<std::unique_ptr<Statement>> copy_children;
+    for (const char* table : {"detections", "scores", "actions", "timings"}) {
+      const std::string columns = columns_after_first(db, file, table);
+      copy_children.push_back(std::make_unique<Statement>(
+          db, file,
+          ("INSERT INTO main." + std::string(table) + " (run_id, " + columns + ") SELECT ?, " +
+           columns + " FROM src." + table + " WHERE run_id = ? ORDER BY rowid")
+              .c_str()));
+    }
+    while (runs.step()) {
+      const std::int64_t from = runs.integer(0);
+      erase_run(file, RunKey{runs.text(1), runs.integer(2), runs.text(3), runs.text(4)});
+      copy_run.bind(1, from).run_and_reset();
+      const std::int64_t to = sqlite3_last_insert_rowid(db);
+      for (const auto& child : copy_children) child->bind(1, to).bind(2, from).run_and_reset();
+    }
+  } catch (...) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec(file, "COMMIT", "committing the imported runs");
+}
 
 ResultsDatabase::ResultsDatabase(const std::filesystem::path& file)
     : file_(file), impl_(std::make_unique<Impl>()) {
@@ -171,26 +271,12 @@ ResultsDatabase::ResultsDatabase(const std::filesystem::path& file)
   }
   try {
     // The first read finds out whether the file is SQLite at all ("file is not a database").
-    std::int64_t tables = 0;
-    bool ours = false;
-    {
-      Statement count(impl_->db, file_, "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
-      if (count.step()) tables = count.integer(0);
-    }
-    if (tables > 0) {
-      Statement has_meta(
-          impl_->db, file_,
-          "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
-      if (has_meta.step() && has_meta.integer(0) == 1) {
-        Statement version(impl_->db, file_, "SELECT value FROM meta WHERE key = 'schema'");
-        ours = version.step() && version.text(0) == kSchemaVersion;
-      }
-      if (!ours) {
-        throw base::InputError(std::string(file_.string())
-                                   .append(": an SQLite database, but not faultbench results (")
-                                   .append(kSchemaVersion)
-                                   .append(")"));
-      }
+    const std::optional<bool> ours = impl_->holds_our_schema(file_, "main");
+    if (ours && !*ours) {
+      throw base::InputError(std::string(file_.string())
+                                 .append(": an SQLite database, but not faultbench results (")
+                                 .append(kSchemaVersion)
+                                 .append(")"));
     }
     impl_->exec(file_,
                 "PRAGMA foreign_keys = ON; PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;",
@@ -216,23 +302,7 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth) {
   FB_CHECK(!impl_->open_run);
   impl_->exec(file_, "BEGIN IMMEDIATE", "beginning a run");
   try {
-    std::optional<std::int64_t> old;
-    {
-      Statement find(impl_->db, file_,
-                     "SELECT id FROM runs WHERE case_name = ? AND seed = ? AND onset = ? AND "
-                     "steered_by = ?");
-      find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
-      if (find.step()) old = find.integer(0);
-    }
-    if (old) {
-      for (const char* sql :
-           {"DELETE FROM detections WHERE run_id = ?", "DELETE FROM scores WHERE run_id = ?",
-            "DELETE FROM actions WHERE run_id = ?", "DELETE FROM timings WHERE run_id = ?",
-            "DELETE FROM runs WHERE id = ?"}) {
-        Statement erase(impl_->db, file_, sql);
-        erase.bind(1, *old).run_and_reset();
-      }
-    }
+    impl_->erase_run(file_, key);
     Statement insert(
         impl_->db, file_,
         "INSERT INTO runs (case_name, seed, onset, steered_by, fault_class, components, "
@@ -416,6 +486,66 @@ void ResultsDatabase::end_run() {
   impl_->open_run.reset();
 }
 
+void ResultsDatabase::set_meta(const std::string& key, const std::string& value) {
+  FB_CHECK(!impl_->open_run);
+  Statement insert(impl_->db, file_, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
+  insert.bind(1, key).bind(2, value).run_and_reset();
+}
+
+std::optional<std::string> ResultsDatabase::meta(const std::string& key) const {
+  Statement select(impl_->db, file_, "SELECT value FROM meta WHERE key = ?");
+  select.bind(1, key);
+  if (!select.step()) return std::nullopt;
+  return select.text(0);
+}
+
+void ResultsDatabase::import_runs(const std::filesystem::path& other) {
+  FB_CHECK(!impl_->open_run);
+  if (!std::filesystem::is_regular_file(other))
+    throw base::InputError(other.string() + ": no results database here");
+  Statement attach(impl_->db, file_, "ATTACH DATABASE ? AS src");
+  attach.bind(1, std::string_view(other.string())).run_and_reset();
+  try {
+    impl_->copy_runs_from_src(file_, other.string());
+  } catch (...) {
+    impl_->exec(file_, "DETACH DATABASE src", "detaching");
+    throw;
+  }
+  impl_->exec(file_, "DETACH DATABASE src", "detaching");
+}
+
+void ResultsDatabase::import_runs(const std::vector<unsigned char>& bytes,
+                                  const std::string& source_name) {
+  FB_CHECK(!impl_->open_run);
+  impl_->exec(file_, "ATTACH DATABASE ':memory:' AS src", "attaching");
+  try {
+    // SQLite owns the copy from here on and frees it when src is detached.
+    auto* copy = static_cast<unsigned char*>(sqlite3_malloc64(bytes.size()));
+    if (copy == nullptr) throw base::InputError(source_name + ": out of memory");
+    std::copy(bytes.begin(), bytes.end(), copy);
+    const auto size = static_cast<sqlite3_int64>(bytes.size());
+    if (sqlite3_deserialize(impl_->db, "src", copy, size, size,
+                            SQLITE_DESERIALIZE_FREEONCLOSE | SQLITE_DESERIALIZE_RESIZEABLE) !=
+        SQLITE_OK)
+      throw base::InputError(error_of(source_name, impl_->db, "reading results"));
+    impl_->copy_runs_from_src(file_, source_name);
+  } catch (...) {
+    sqlite3_exec(impl_->db, "DETACH DATABASE src", nullptr, nullptr, nullptr);
+    throw;
+  }
+  impl_->exec(file_, "DETACH DATABASE src", "detaching");
+}
+
+std::vector<unsigned char> ResultsDatabase::serialize() const {
+  FB_CHECK(!impl_->open_run);
+  sqlite3_int64 size = 0;
+  unsigned char* data = sqlite3_serialize(impl_->db, "main", &size, 0);
+  if (data == nullptr) throw base::InputError(error_of(file_, impl_->db, "serialising"));
+  std::vector<unsigned char> bytes(data, data + size);
+  sqlite3_free(data);
+  return bytes;
+}
+
 std::vector<RunKey> ResultsDatabase::completed_runs() const {
   std::vector<RunKey> keys;
   Statement select(impl_->db, file_,
@@ -443,7 +573,8 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
       "s.class_changes, s.class_changes_per_minute, s.wrong_class_episodes, s.wrong_class_s, "
       "s.normal_lapses, s.normal_lapse_s, s.false_alarms, s.spurious_ticks, s.nominal_s, "
       "s.in_the_loop, s.end_state, s.actions_after_onset, s.return_ordered, s.return_reached "
-      "FROM scores s JOIN runs r ON r.id = s.run_id ORDER BY s.run_id, s.diagnoser");
+      "FROM scores s JOIN runs r ON r.id = s.run_id "
+      "ORDER BY r.case_name, r.seed, r.onset, r.steered_by, s.diagnoser");
   Statement ticks(impl_->db, file_,
                   "SELECT cpu_s, wall_s FROM timings WHERE run_id = ? AND diagnoser = ? "
                   "ORDER BY tick");

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,9 @@ struct RunKey {
 
 class ResultsDatabase {
  public:
-  // Opens file, creating it and its tables if missing. base::InputError naming the file when
-  // it is not an SQLite database, or is one of some other schema.
+  // Opens file (":memory:" for a database in memory), creating it and its tables if missing.
+  // base::InputError naming the file when it is not an SQLite database, or is one of some other
+  // schema.
   explicit ResultsDatabase(const std::filesystem::path& file);
   // An unfinished run is rolled back, as if the campaign had been killed.
   ~ResultsDatabase();
@@ -49,10 +51,25 @@ class ResultsDatabase {
   // Replaces the aggregates table with the campaign's figures, in one transaction.
   void record_aggregates(const CampaignScore& score);
 
+  // The meta table: what made these results (the campaign file's SHA-256, the model's, the
+  // shard). set_meta replaces a key's value.
+  void set_meta(const std::string& key, const std::string& value);
+  std::optional<std::string> meta(const std::string& key) const;
+
+  // Copies every committed run of another results database (a file, or the bytes of
+  // serialize()) into this one, in one transaction, each replacing a run of the same key here.
+  // The other's meta and aggregates are not copied. base::InputError naming the source when it
+  // is not faultbench results of this schema.
+  void import_runs(const std::filesystem::path& other);
+  void import_runs(const std::vector<unsigned char>& bytes, const std::string& source_name);
+  // The whole database as bytes (an in-memory one, ":memory:", travels this way).
+  std::vector<unsigned char> serialize() const;
+
   // The committed runs, in the order they were begun.
   std::vector<RunKey> completed_runs() const;
   bool is_complete(const RunKey& key) const;
-  // Every committed score (with its tick times), to aggregate a resumed campaign whole.
+  // Every committed score (with its tick times), in key order (case, seed, onset, steered_by,
+  // diagnoser) whatever order the runs were stored in, to aggregate a campaign whole.
   std::vector<RunScore> load_scores() const;
   // Every committed event of one run, in time order.
   std::vector<DiagnosisEvent> load_detections(const RunKey& key) const;

@@ -15,6 +15,8 @@ add_library(faultbench_scenarios
   internal/campaign_renders.cc
   model_training.cc
   campaign_runner.cc
+  internal/campaign_results.cc
+  campaign_merge.cc
   run_renders.cc
 )
 add_library(faultbench::scenarios ALIAS faultbench_scenarios)

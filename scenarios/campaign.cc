@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "base/sha256.h"
 #include "diagnosis/results.h"
 #include "ml/classifier.h"
 #include "robots/config_node.h"
@@ -113,6 +114,7 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
   const ConfigNode root = ConfigNode::load_string(text, source_name);
   CampaignSpec c;
   c.source_path = source_name;
+  c.source_sha256 = base::sha256_hex(text);
   root.require("name", c.name);
   std::string dir = ".";
   root.read("scenario_dir", dir);

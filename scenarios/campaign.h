@@ -49,6 +49,7 @@ struct RunSet {
 struct CampaignSpec {
   std::string name;
   std::string source_path;
+  std::string source_sha256;           // of the file's bytes: what a shard or a resume checks
   std::string scenario_dir;            // absolute; the scenarios' YAML files are here
   std::vector<std::string> scenarios;  // names, scenario_dir/<name>.yaml
   std::optional<double> duration;      // s; replaces each mission's duration

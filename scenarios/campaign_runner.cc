@@ -8,22 +8,20 @@
 #include <map>
 #include <mutex>
 
+#include "base/check.h"
 #include "base/error.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
 #include "diagnosis/results.h"
 #include "diagnosis/results_database.h"
-#include "experiments/kb_scale.h"
 #include "robots/robot_model.h"
 #include "scenarios/campaign_evaluation.h"
-#include "scenarios/internal/campaign_renders.h"
+#include "scenarios/internal/campaign_results.h"
 #include "scenarios/run_renders.h"
 
 namespace faultbench::scenarios {
 
-using internal::CampaignRenderInputs;
-using internal::kCampaignKbScaleSizesMb;
-using internal::write_campaign_renders;
+using internal::CampaignProvenance;
 
 namespace fs = std::filesystem;
 
@@ -70,64 +68,134 @@ struct RecordedRun {
   EvaluatedRun done;
 };
 
-// Evaluates `runs` on `jobs` threads. Runs without a directory are stored as they finish; the
-// recorded ones are returned in run order, to be rendered and stored afterwards.
-std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign,
-                                       const std::vector<CampaignRun>& runs,
-                                       const std::vector<std::string>& run_dirs,
+// The runs still to do (runs[k] is campaign run run_indices[k]), with the directory of each
+// run recorded whole (empty for the others).
+struct EvaluationQueue {
+  std::vector<CampaignRun> runs;
+  std::vector<std::size_t> run_indices;
+  std::vector<std::string> run_dirs;
+};
+
+// Evaluates the queue on `jobs` threads, or over the farm's processes. Runs without a directory
+// are stored as they finish; the recorded ones are returned in run order, to be rendered and
+// stored afterwards.
+std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const EvaluationQueue& queue,
+                                       const std::string& model_dir,
                                        const diagnosis::ModelBundle& bundle, int jobs,
-                                       diagnosis::ResultsDatabase& db,
+                                       RunFarm* farm, diagnosis::ResultsDatabase& db,
                                        const RunsProgress& progress) {
   std::vector<RecordedRun> recorded;
   std::mutex db_mutex;
-  run_in_parallel(
-      runs.size(), jobs,
-      [&](std::size_t i) {
-        DiagnoserPanel panel(run_diagnosers(bundle, runs[i], !run_dirs[i].empty()));
-        const ScenarioSpec spec = campaign_run_spec(campaign, runs[i]);
-        EvaluatedRun done = evaluate_run(spec, runs[i], panel, campaign.persistence, run_dirs[i]);
-        {
-          std::lock_guard<std::mutex> lock(db_mutex);
-          if (run_dirs[i].empty()) {
-            store_run(db, runs[i], done);
-          } else {
-            recorded.push_back({i, run_dirs[i], spec.world.robot, std::move(done)});
-          }
-        }
-        // Hand the finished run's freed heap back to the system: with two runs at once glibc's
-        // per-thread arenas otherwise keep their high-water marks, and VmRSS creeps up.
-        malloc_trim(0);
-      },
-      progress);
+  const auto evaluate_here = [&](std::size_t i) {
+    const CampaignRun& run = queue.runs[i];
+    const std::string& dir = queue.run_dirs[i];
+    DiagnoserPanel panel(run_diagnosers(bundle, run, !dir.empty()));
+    const ScenarioSpec spec = campaign_run_spec(campaign, run);
+    EvaluatedRun done = evaluate_run(spec, run, panel, campaign.persistence, dir);
+    {
+      std::lock_guard<std::mutex> lock(db_mutex);
+      if (dir.empty()) {
+        store_run(db, run, done);
+      } else {
+        recorded.push_back({i, dir, spec.world.robot, std::move(done)});
+      }
+    }
+    // Hand the finished run's freed heap back to the system: with two runs at once glibc's
+    // per-thread arenas otherwise keep their high-water marks, and VmRSS creeps up.
+    malloc_trim(0);
+  };
+  if (farm == nullptr) {
+    run_in_parallel(queue.runs.size(), jobs, evaluate_here, progress);
+  } else {
+    std::vector<FarmedRun> farmed;
+    for (std::size_t i = 0; i < queue.runs.size(); ++i)
+      farmed.push_back({queue.run_indices[i], queue.run_dirs[i].empty()});
+    const auto store = [&](const std::vector<unsigned char>& bytes, std::size_t i) {
+      std::lock_guard<std::mutex> lock(db_mutex);
+      db.import_runs(bytes, "the results of run " + std::to_string(queue.run_indices[i]));
+    };
+    farm->evaluate(model_dir, farmed, evaluate_here, store, progress);
+  }
   std::sort(recorded.begin(), recorded.end(),
             [](const RecordedRun& a, const RecordedRun& b) { return a.index < b.index; });
   return recorded;
 }
 
-// DIR/plots and DIR/report.{md,html}: the scores, the reasoning time against the ontology's
-// size (the model's own ontology, measured now), and links to the runs rendered whole.
-std::vector<std::string> write_campaign_report(const CampaignSpec& campaign, const std::string& out,
-                                               const std::string& model_dir,
-                                               const diagnosis::CampaignScore& score,
-                                               diagnosis::ResultsDatabase& db, double wall) {
-  CampaignRenderInputs in;
-  in.campaign_name = campaign.name;
-  in.campaign_file = campaign.source_path;
-  in.wall_time_s = wall;
-  in.score = score;
-  in.run_scores = db.load_scores();
-  experiments::KbScaleOptions scale;
-  scale.sizes_mb = kCampaignKbScaleSizesMb;
-  scale.ontology_path = (fs::path(model_dir) / "ontology" / "jackal.ttl").string();
-  in.kb_scale = experiments::run_kb_scale(scale);
-  for (const std::string& name : campaign.scenarios) {
-    const fs::path run = fs::path("runs") / name;
-    if (fs::exists(fs::path(out) / run / "report.html")) in.rendered_runs.push_back(run.string());
+// A resumed campaign must be the one that stored the runs: the same campaign file, model and
+// shard, or its scores would mix two campaigns.
+void check_resumable(const diagnosis::ResultsDatabase& db, const CampaignProvenance& now) {
+  const std::optional<CampaignProvenance> stored = internal::read_provenance(db);
+  if (!stored) return;
+  const auto refuse = [&](const std::string& what) {
+    throw base::InputError(db.file().string() + ": --resume: " + what +
+                           "; run without --resume to start afresh");
+  };
+  if (stored->campaign_sha256 != now.campaign_sha256)
+    refuse("its runs were stored by another campaign file (" + stored->campaign_file + ")");
+  if (stored->model_sha256 != now.model_sha256)
+    refuse("its runs were evaluated with another model (" + stored->model_dir + ")");
+  if (!(stored->shard == now.shard))
+    refuse("its runs are shard " + stored->shard.text() + ", not " + now.shard.text());
+}
+
+// The runs of the campaign still to do in this process's shard. The first run of each case is
+// recorded whole into DIR/runs/<case> and rendered with its report (two_tier's, when each
+// diagnoser steers its own), by whichever shard holds it; the others keep only their scores.
+EvaluationQueue runs_to_do(const std::vector<CampaignRun>& all, const CampaignOptions& options,
+                           const diagnosis::ResultsDatabase& db) {
+  std::map<std::string, const CampaignRun*> first_of_case;
+  for (const CampaignRun& r : all) first_of_case.try_emplace(r.scenario, &r);
+  EvaluationQueue queue;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const CampaignRun& r = all[i];
+    if (static_cast<int>(i % static_cast<std::size_t>(options.shard.count)) !=
+        options.shard.index - 1)
+      continue;
+    if (options.resume && db.is_complete(run_key(r))) continue;
+    queue.runs.push_back(r);
+    queue.run_indices.push_back(i);
+    const bool whole = options.render && first_of_case.at(r.scenario) == &r;
+    queue.run_dirs.push_back(whole ? (fs::path(options.out) / "runs" / r.scenario).string() : "");
   }
-  return write_campaign_renders(out, in);
+  return queue;
 }
 
 }  // namespace
+
+std::string CampaignShard::text() const {
+  return std::to_string(index) + "/" + std::to_string(count);
+}
+
+CampaignShard parse_shard(const std::string& text) {
+  const auto fail = [&text]() {
+    return base::InputError("--shard '" + text + "': not K/N with 1 <= K <= N (for example 2/8)");
+  };
+  const std::size_t slash = text.find('/');
+  const auto number = [&](const std::string& digits) {
+    if (digits.empty() || digits.size() > 6 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      throw fail();
+    return std::stoi(digits);
+  };
+  if (slash == std::string::npos) throw fail();
+  const CampaignShard shard{number(text.substr(0, slash)), number(text.substr(slash + 1))};
+  if (shard.index < 1 || shard.index > shard.count) throw fail();
+  return shard;
+}
+
+std::vector<unsigned char> evaluate_campaign_run(const CampaignSpec& campaign,
+                                                 std::size_t run_index,
+                                                 const diagnosis::ModelBundle& bundle) {
+  const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
+  FB_CHECK(run_index < all.size());
+  const CampaignRun& run = all[run_index];
+  DiagnoserPanel panel(run_diagnosers(bundle, run, false));
+  const EvaluatedRun done =
+      evaluate_run(campaign_run_spec(campaign, run), run, panel, campaign.persistence);
+  diagnosis::ResultsDatabase db(":memory:");
+  store_run(db, run, done);
+  return db.serialize();
+}
 
 CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -146,8 +214,6 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   const diagnosis::ModelBundle bundle = diagnosis::load_model_bundle(result.model_dir);
   diagnosis::make_diagnosers(bundle);  // a model the diagnosers cannot use fails before any run
 
-  // The runs still to do; the first of each case is recorded whole into DIR/runs/<case> and
-  // rendered with its report, the others keep only their scores.
   // A campaign that is not resumed starts its database afresh: runs of an earlier campaign in
   // the same directory must not be scored with this one's.
   const fs::path db_file = fs::path(options.out) / "results.sqlite";
@@ -155,22 +221,20 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_file.string() + suffix);
   }
   diagnosis::ResultsDatabase db(db_file);
+  const CampaignProvenance provenance =
+      internal::campaign_provenance(campaign, result.model_dir, options.shard);
+  if (options.resume) check_resumable(db, provenance);
+  internal::record_provenance(db, provenance);
+
   const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
-  result.evaluation_runs = all.size();
-  // Recorded whole: the first run of each case (two_tier's, when each diagnoser steers its own).
-  std::map<std::string, const CampaignRun*> first_of_case;
-  for (const CampaignRun& r : all) first_of_case.try_emplace(r.scenario, &r);
-  std::vector<CampaignRun> runs;
-  std::vector<std::string> run_dirs;
-  for (const CampaignRun& r : all) {
-    if (options.resume && db.is_complete(run_key(r))) continue;
-    runs.push_back(r);
-    const bool whole = options.render && first_of_case.at(r.scenario) == &r;
-    run_dirs.push_back(whole ? (fs::path(options.out) / "runs" / r.scenario).string() : "");
-  }
-  result.evaluated_now = runs.size();
+  const EvaluationQueue queue = runs_to_do(all, options, db);
+  const std::size_t in_shard =
+      (all.size() + static_cast<std::size_t>(options.shard.count - options.shard.index)) /
+      static_cast<std::size_t>(options.shard.count);
+  result.evaluation_runs = in_shard;
+  result.evaluated_now = queue.runs.size();
   if (options.progress.evaluation_start)
-    options.progress.evaluation_start(runs.size(), all.size() - runs.size());
+    options.progress.evaluation_start(queue.runs.size(), in_shard - queue.runs.size());
   if (options.render) fs::create_directories(fs::path(options.out) / "runs");
 
   // The runs recorded whole are rendered once every run is evaluated: a render beside an
@@ -179,24 +243,19 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   // after its renders, so that a resumed campaign evaluates and renders it again. One at a
   // time, in run order: the renders share PLplot's and OSMesa's process-wide state.
   const std::vector<RecordedRun> recorded = evaluate_runs(
-      campaign, runs, run_dirs, bundle, options.jobs > 0 ? options.jobs : campaign.jobs, db,
-      options.progress.evaluation);
+      campaign, queue, result.model_dir, bundle, options.jobs > 0 ? options.jobs : campaign.jobs,
+      options.farm, db, options.progress.evaluation);
   for (std::size_t k = 0; k < recorded.size(); ++k) {
     const RecordedRun& rec = recorded[k];
     write_run_renders(rec.dir, rec.robot, {rec.done.events, rec.done.scores});
-    store_run(db, runs[rec.index], rec.done);
+    store_run(db, queue.runs[rec.index], rec.done);
     if (options.progress.render) options.progress.render(k + 1, recorded.size(), rec.dir);
   }
 
-  result.score = diagnosis::score_campaign(db.load_scores(), campaign.persistence);
-  db.record_aggregates(result.score);
-  result.wall_seconds =
+  const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  diagnosis::write_results(options.out, result.score, result.wall_seconds);
-  if (options.render) {
-    result.report_files = write_campaign_report(campaign, options.out, result.model_dir,
-                                                result.score, db, result.wall_seconds);
-  }
+  internal::finish_campaign(campaign, options.out, result.model_dir, db, options.render, wall,
+                            result);
   return result;
 }
 

@@ -4,6 +4,8 @@
 // commit each run to DIR/results.sqlite in its own transaction, render the first run of each
 // case whole into DIR/runs/<case>, score, and write DIR/results.{json,md}, DIR/plots and
 // DIR/report.{md,html}. A resumed campaign keeps the runs already stored and does the rest.
+// A campaign may be split: into shards that separate processes run and merge_campaign_shards
+// joins (campaign_merge.h), or over processes that a RunFarm (MPI ranks) feeds run by run.
 
 #include <cstddef>
 #include <functional>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "diagnosis/model_bundle.h"
 #include "diagnosis/scoring.h"
 #include "scenarios/campaign.h"
 #include "scenarios/campaign_training.h"
@@ -28,6 +31,40 @@ struct CampaignProgress {
   std::function<void(std::size_t done, std::size_t count, const std::string& run_dir)> render;
 };
 
+// Which share of a campaign's evaluation runs one process does: shard K of N (1-based) takes
+// the runs whose index in campaign_runs order is K - 1 modulo N. 1/1 is the whole campaign.
+struct CampaignShard {
+  int index = 1;
+  int count = 1;
+  std::string text() const;  // "K/N"
+  bool operator==(const CampaignShard&) const = default;
+};
+// Parses "K/N" (1 <= K <= N); base::InputError quoting the text otherwise.
+CampaignShard parse_shard(const std::string& text);
+
+// One evaluation run for a RunFarm: its index in campaign_runs(campaign, campaign.evaluation),
+// and whether it may go to another process. A run recorded whole stays: this process writes its
+// directory and renders.
+struct FarmedRun {
+  std::size_t run_index = 0;
+  bool anywhere = true;
+};
+
+// Spreads evaluation runs over processes (the MPI ranks of cluster/mpi_campaign.h). It gives
+// each run to exactly one of: evaluate_here(i) (runs[i] evaluated and stored by this process, on
+// a thread of the farm's), or another process, whose results come back as a results database's
+// bytes for store(bytes, i). Returns once every run is stored; model_dir is where the other
+// processes find the model.
+class RunFarm {
+ public:
+  virtual ~RunFarm() = default;
+  virtual void evaluate(
+      const std::string& model_dir, const std::vector<FarmedRun>& runs,
+      const std::function<void(std::size_t)>& evaluate_here,
+      const std::function<void(const std::vector<unsigned char>&, std::size_t)>& store,
+      const RunsProgress& progress) = 0;
+};
+
 struct CampaignOptions {
   std::string out;           // the campaign directory
   bool resume = false;       // keep DIR/model and the runs already in DIR/results.sqlite
@@ -35,13 +72,15 @@ struct CampaignOptions {
   std::string ontology_dir;  // the shipped ontology the learnt rules follow (kb/ontologies)
   int jobs = 0;              // parallel runs; > 0 overrides the campaign's
   bool render = true;        // plots, renders and reports
+  CampaignShard shard;       // this process's share of the evaluation runs
+  RunFarm* farm = nullptr;   // spreads the runs over processes; null: `jobs` threads here
   CampaignProgress progress;
 };
 
 struct CampaignResult {
   std::string model_dir;
   std::optional<TrainedModel> trained;  // when this call trained the model
-  std::size_t evaluation_runs = 0;      // in the campaign
+  std::size_t evaluation_runs = 0;      // in the campaign (in the shard, for a shard)
   std::size_t evaluated_now = 0;        // by this call (the rest were stored before)
   diagnosis::CampaignScore score;       // of every stored run
   double wall_seconds = 0.0;
@@ -51,5 +90,12 @@ struct CampaignResult {
 // Runs the campaign. Throws base::InputError for bad input (a model the diagnosers cannot use,
 // an unwritable directory), before any run where it can.
 CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions& options);
+
+// What another process of a RunFarm does with one run: evaluates
+// campaign_runs(campaign, campaign.evaluation)[run_index] with the bundle's diagnosers and
+// returns the run as a results database's bytes (ResultsDatabase::serialize).
+std::vector<unsigned char> evaluate_campaign_run(const CampaignSpec& campaign,
+                                                 std::size_t run_index,
+                                                 const diagnosis::ModelBundle& bundle);
 
 }  // namespace faultbench::scenarios

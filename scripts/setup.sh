@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev libpng-dev libplplot-dev plplot-driver-cairo
   libsvm-dev
   libserd-dev libraptor2-dev librasqal3-dev
+  openmpi-bin libopenmpi-dev
   konclude libowlapi-java default-jdk-headless weka
 )
 

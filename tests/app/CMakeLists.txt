@@ -2,13 +2,19 @@
 # (tests/app/run_faultbench.h).
 # cli_test and model_cli_test run missions and campaigns through the binary; kb_query_cli_test
 # queries small ontologies.
-foreach(cli_test cli_test kb_query_cli_test model_cli_test)
+# campaign_shards_cli_test splits small campaigns into shards and merges them;
+# mpi_campaign_test (with MPI) runs one over 1, 2 and 3 ranks.
+set(cli_tests cli_test kb_query_cli_test model_cli_test campaign_shards_cli_test)
+if(FAULTBENCH_WITH_MPI)
+  list(APPEND cli_tests mpi_campaign_test)
+endif()
+foreach(cli_test ${cli_tests})
   set(label mission)
   if(cli_test STREQUAL kb_query_cli_test)
     set(label unit)
   endif()
-  faultbench_add_test(${cli_test} SOURCES ${cli_test}.cc LIBS nlohmann_json::nlohmann_json
-    LABEL ${label})
+  faultbench_add_test(${cli_test} SOURCES ${cli_test}.cc
+    LIBS nlohmann_json::nlohmann_json PkgConfig::SQLITE3 LABEL ${label})
   target_include_directories(${cli_test} PRIVATE ${FAULTBENCH_ROOT})
   target_compile_definitions(${cli_test} PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
   add_dependencies(${cli_test} faultbench)

@@ -238,6 +238,69 @@ TEST(ResultsDatabase, AnotherSqliteDatabaseIsRefusedByName) {
   }
 }
 
+// Shards and MPI workers hand their runs over as databases: every row of every run arrives,
+// a run of a key already here is replaced, and the scores come back in key order whatever
+// order the runs were stored in.
+TEST(ResultsDatabase, ImportedRunsArriveWholeAndReplaceTheirKey) {
+  const ScratchDir scratch("import");
+  const fs::path shard_file = scratch.path / "shard.sqlite";
+  {
+    ResultsDatabase shard(shard_file);
+    write_run(shard, kC, 3.0);
+    write_run(shard, kA, 1.5);
+  }
+  ResultsDatabase worker(":memory:");
+  write_run(worker, kB, 2.0);
+  worker.set_meta("shard", "2/3");
+
+  ResultsDatabase db(scratch.path / "results.sqlite");
+  write_run(db, kA, 9.0);  // replaced by the shard's run of the same key
+  db.import_runs(shard_file);
+  db.import_runs(worker.serialize(), "rank 1");
+  EXPECT_EQ(db.completed_runs(), (std::vector<RunKey>{kC, kA, kB}));
+  const std::vector<RunScore> scores = db.load_scores();
+  ASSERT_EQ(scores.size(), 3u);
+  EXPECT_DOUBLE_EQ(scores[0].latency_s, 1.5);  // kA: seed 1 first
+  EXPECT_DOUBLE_EQ(scores[1].latency_s, 2.0);
+  EXPECT_DOUBLE_EQ(scores[2].latency_s, 3.0);
+  EXPECT_EQ(scores[0].tick_times.size(), 3u);
+  ASSERT_EQ(scores[1].loop.actions.size(), 1u);
+  EXPECT_EQ(db.load_detections(kB).size(), 2u);
+  EXPECT_EQ(db.load_detections(kA).front().cause_chain, event(0, "", "").cause_chain);
+  EXPECT_FALSE(db.meta("shard").has_value()) << "the source's meta stays with it";
+}
+
+TEST(ResultsDatabase, ImportingSomethingElseIsRefusedByNameAndChangesNothing) {
+  const ScratchDir scratch("import_bad");
+  ResultsDatabase db(scratch.path / "results.sqlite");
+  write_run(db, kA, 1.0);
+  const fs::path text = scratch.path / "notes.sqlite";
+  std::ofstream(text) << "this is a text file, not an SQLite database, long enough\n";
+  EXPECT_THROW(db.import_runs(scratch.path / "missing.sqlite"), base::InputError);
+  EXPECT_THROW(db.import_runs(text), base::InputError);
+  try {
+    db.import_runs(std::vector<unsigned char>{1, 2, 3}, "rank 2");
+    FAIL() << "imported three bytes";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rank 2"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(db.completed_runs(), std::vector<RunKey>{kA});
+  write_run(db, kB, 2.0);  // still usable: nothing left attached or open
+  EXPECT_EQ(db.completed_runs().size(), 2u);
+}
+
+TEST(ResultsDatabase, MetaValuesAreKeptAndReplaced) {
+  const ScratchDir scratch("meta");
+  const fs::path file = scratch.path / "results.sqlite";
+  {
+    ResultsDatabase db(file);
+    EXPECT_FALSE(db.meta("campaign_sha256").has_value());
+    db.set_meta("campaign_sha256", "abc");
+    db.set_meta("campaign_sha256", "def");
+  }
+  EXPECT_EQ(ResultsDatabase(file).meta("campaign_sha256"), "def");
+}
+
 // Two tyre runs and a baseline hour for two_tier, one tyre run for ros_baseline.
 CampaignScore hand_campaign() {
   std::vector<RunScore> runs = {
