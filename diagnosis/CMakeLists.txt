@@ -17,6 +17,8 @@ add_library(faultbench_diagnosis
   internal/ros_baseline.cc
   internal/ros_baseline_diagnoser.cc
   scoring.cc
+  sweep_curves.cc
+  tick_segments.cc
   telemetry_run.cc
   tree_to_rules.cc
   internal/tick_conclusions.cc

@@ -14,16 +14,18 @@
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr const char* kSchemaVersion = "faultbench-results-3";
+constexpr const char* kSchemaVersion = "faultbench-results-4";
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS runs (
   id INTEGER PRIMARY KEY,
   case_name TEXT NOT NULL, seed INTEGER NOT NULL, onset TEXT NOT NULL, steered_by TEXT NOT NULL,
+  variant TEXT NOT NULL,
   fault_class TEXT NOT NULL, components TEXT NOT NULL,
   onset_s REAL NOT NULL, end_s REAL, run_start_s REAL NOT NULL, run_end_s REAL NOT NULL,
-  UNIQUE (case_name, seed, onset, steered_by));
+  params TEXT NOT NULL, severity_param TEXT NOT NULL, severity REAL, coverage TEXT NOT NULL,
+  UNIQUE (case_name, seed, onset, steered_by, variant));
 CREATE TABLE IF NOT EXISTS detections (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, time_s REAL NOT NULL,
   fault_class TEXT NOT NULL, component TEXT NOT NULL, action TEXT NOT NULL,
@@ -47,6 +49,9 @@ CREATE TABLE IF NOT EXISTS actions (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, n INTEGER NOT NULL,
   time_s REAL NOT NULL, action TEXT NOT NULL, episode INTEGER NOT NULL,
   achieved INTEGER NOT NULL, achieved_at_s REAL, PRIMARY KEY (run_id, diagnoser, n));
+CREATE TABLE IF NOT EXISTS tick_segments (
+  run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, segments TEXT NOT NULL,
+  PRIMARY KEY (run_id, diagnoser));
 CREATE TABLE IF NOT EXISTS timings (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, tick INTEGER NOT NULL,
   cpu_s REAL NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (run_id, diagnoser, tick));
@@ -127,6 +132,18 @@ class Statement {
   sqlite3_stmt* statement_ = nullptr;
 };
 
+// What finds a run by its key; bind_key binds the five values in this order.
+constexpr const char* kKeyIs =
+    "case_name = ? AND seed = ? AND onset = ? AND steered_by = ? AND variant = ?";
+
+void bind_key(Statement& st, const RunKey& key, int first) {
+  st.bind(first, key.case_name)
+      .bind(first + 1, key.seed)
+      .bind(first + 2, key.onset)
+      .bind(first + 3, key.steered_by)
+      .bind(first + 4, key.variant);
+}
+
 std::string json_list(const std::vector<std::string>& items) {
   return nlohmann::json(items).dump();
 }
@@ -181,16 +198,14 @@ struct ResultsDatabase::Impl {
 
   // Deletes the committed run of `key` and everything recorded of it, if there is one.
   void erase_run(const std::filesystem::path& file, const RunKey& key) const {
-    Statement find(db, file,
-                   "SELECT id FROM runs WHERE case_name = ? AND seed = ? AND onset = ? AND "
-                   "steered_by = ?");
-    find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
+    Statement find(db, file, (std::string("SELECT id FROM runs WHERE ") + kKeyIs).c_str());
+    bind_key(find, key, 1);
     if (!find.step()) return;
     const std::int64_t old = find.integer(0);
     for (const char* sql :
          {"DELETE FROM detections WHERE run_id = ?", "DELETE FROM scores WHERE run_id = ?",
           "DELETE FROM actions WHERE run_id = ?", "DELETE FROM timings WHERE run_id = ?",
-          "DELETE FROM runs WHERE id = ?"}) {
+          "DELETE FROM tick_segments WHERE run_id = ?", "DELETE FROM runs WHERE id = ?"}) {
       Statement erase(db, file, sql);
       erase.bind(1, old).run_and_reset();
     }
@@ -233,13 +248,14 @@ void ResultsDatabase::Impl::copy_runs_from_src(const std::filesystem::path& file
   exec(file, "BEGIN IMMEDIATE", "importing runs");
   try {
     Statement runs(db, file,
-                   "SELECT id, case_name, seed, onset, steered_by FROM src.runs ORDER BY id");
+                   "SELECT id, case_name, seed, onset, steered_by, variant FROM src.runs "
+                   "ORDER BY id");
     Statement copy_run(db, file,
                        ("INSERT INTO main.runs (" + run_columns + ") SELECT " + run_columns +
                         " FROM src.runs WHERE id = ?")
                            .c_str());
     std::vector<std::unique_ptr<Statement>> copy_children;
-    for (const char* table : {"detections", "scores", "actions", "timings"}) {
+    for (const char* table : {"detections", "scores", "actions", "timings", "tick_segments"}) {
       const std::string columns = columns_after_first(db, file, table);
       copy_children.push_back(std::make_unique<Statement>(
           db, file,
@@ -249,7 +265,8 @@ void ResultsDatabase::Impl::copy_runs_from_src(const std::filesystem::path& file
     }
     while (runs.step()) {
       const std::int64_t from = runs.integer(0);
-      erase_run(file, RunKey{runs.text(1), runs.integer(2), runs.text(3), runs.text(4)});
+      erase_run(file,
+                RunKey{runs.text(1), runs.integer(2), runs.text(3), runs.text(4), runs.text(5)});
       copy_run.bind(1, from).run_and_reset();
       const std::int64_t to = sqlite3_last_insert_rowid(db);
       for (const auto& child : copy_children) child->bind(1, to).bind(2, from).run_and_reset();
@@ -298,31 +315,50 @@ ResultsDatabase::~ResultsDatabase() {
   sqlite3_close(impl_->db);
 }
 
-void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth) {
+void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth,
+                                const RunParameters& parameters) {
   FB_CHECK(!impl_->open_run);
   impl_->exec(file_, "BEGIN IMMEDIATE", "beginning a run");
   try {
     impl_->erase_run(file_, key);
     Statement insert(
         impl_->db, file_,
-        "INSERT INTO runs (case_name, seed, onset, steered_by, fault_class, components, "
-        "onset_s, end_s, run_start_s, run_end_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "INSERT INTO runs (case_name, seed, onset, steered_by, variant, fault_class, components, "
+        "onset_s, end_s, run_start_s, run_end_s, params, severity_param, severity, coverage) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert.bind(1, key.case_name)
         .bind(2, key.seed)
         .bind(3, key.onset)
         .bind(4, key.steered_by)
-        .bind(5, truth.fault_class)
-        .bind(6, json_list(truth.components))
-        .bind(7, truth.onset_s)
-        .bind(8, truth.end_s)
-        .bind(9, truth.run_start_s)
-        .bind(10, truth.run_end_s)
+        .bind(5, key.variant)
+        .bind(6, truth.fault_class)
+        .bind(7, json_list(truth.components))
+        .bind(8, truth.onset_s)
+        .bind(9, truth.end_s)
+        .bind(10, truth.run_start_s)
+        .bind(11, truth.run_end_s)
+        .bind(12, parameters.params_json)
+        .bind(13, parameters.severity_param)
+        .bind(14, parameters.severity)
+        .bind(15, parameters.coverage)
         .run_and_reset();
     impl_->open_run = sqlite3_last_insert_rowid(impl_->db);
   } catch (...) {
     sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }
+}
+
+void ResultsDatabase::record_ticks(const std::string& diagnoser,
+                                   const std::vector<TickSegment>& segments) {
+  FB_CHECK(impl_->open_run);
+  Statement insert(impl_->db, file_,
+                   "INSERT OR REPLACE INTO tick_segments (run_id, diagnoser, segments) "
+                   "VALUES (?, ?, ?)");
+  insert.bind(1, *impl_->open_run)
+      .bind(2, diagnoser)
+      .bind(3, tick_segments_json(segments))
+      .run_and_reset();
 }
 
 void ResultsDatabase::record_detection(const DiagnosisEvent& event) {
@@ -549,17 +585,16 @@ std::vector<unsigned char> ResultsDatabase::serialize() const {
 std::vector<RunKey> ResultsDatabase::completed_runs() const {
   std::vector<RunKey> keys;
   Statement select(impl_->db, file_,
-                   "SELECT case_name, seed, onset, steered_by FROM runs ORDER BY id");
+                   "SELECT case_name, seed, onset, steered_by, variant FROM runs ORDER BY id");
   while (select.step())
-    keys.push_back(RunKey{select.text(0), select.integer(1), select.text(2), select.text(3)});
+    keys.push_back(
+        RunKey{select.text(0), select.integer(1), select.text(2), select.text(3), select.text(4)});
   return keys;
 }
 
 bool ResultsDatabase::is_complete(const RunKey& key) const {
-  Statement find(impl_->db, file_,
-                 "SELECT 1 FROM runs WHERE case_name = ? AND seed = ? AND onset = ? AND "
-                 "steered_by = ?");
-  find.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
+  Statement find(impl_->db, file_, (std::string("SELECT 1 FROM runs WHERE ") + kKeyIs).c_str());
+  bind_key(find, key, 1);
   return find.step();
 }
 
@@ -572,9 +607,10 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
       "s.diagnosed_component, s.declared_s, s.correct_time_fraction, s.scored_s, "
       "s.class_changes, s.class_changes_per_minute, s.wrong_class_episodes, s.wrong_class_s, "
       "s.normal_lapses, s.normal_lapse_s, s.false_alarms, s.spurious_ticks, s.nominal_s, "
-      "s.in_the_loop, s.end_state, s.actions_after_onset, s.return_ordered, s.return_reached "
+      "s.in_the_loop, s.end_state, s.actions_after_onset, s.return_ordered, s.return_reached, "
+      "r.variant, r.severity_param, r.severity, r.coverage "
       "FROM scores s JOIN runs r ON r.id = s.run_id "
-      "ORDER BY r.case_name, r.seed, r.onset, r.steered_by, s.diagnoser");
+      "ORDER BY r.case_name, r.variant, r.seed, r.onset, r.steered_by, s.diagnoser");
   Statement ticks(impl_->db, file_,
                   "SELECT cpu_s, wall_s FROM timings WHERE run_id = ? AND diagnoser = ? "
                   "ORDER BY tick");
@@ -614,6 +650,10 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
     s.loop.actions_after_onset = static_cast<int>(select.integer(26));
     s.loop.return_ordered = select.integer(27) != 0;
     s.loop.return_reached = select.integer(28) != 0;
+    s.variant = select.text(29);
+    s.severity_param = select.text(30);
+    s.severity = optional_real(select, 31);
+    s.coverage = select.text(32);
     ticks.bind(1, select.integer(0)).bind(2, s.diagnoser);
     std::vector<TickTime> tick_times;
     while (ticks.step()) tick_times.push_back({ticks.real(0), ticks.real(1)});
@@ -631,15 +671,45 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
   return scores;
 }
 
+std::vector<RecordedTicks> ResultsDatabase::load_ticks() const {
+  std::vector<RecordedTicks> out;
+  Statement select(impl_->db, file_,
+                   "SELECT r.case_name, r.seed, r.onset, r.steered_by, r.variant, r.fault_class, "
+                   "r.components, r.onset_s, r.end_s, r.run_start_s, r.run_end_s, r.params, "
+                   "r.severity_param, r.severity, r.coverage, t.diagnoser, t.segments "
+                   "FROM tick_segments t JOIN runs r ON r.id = t.run_id "
+                   "ORDER BY r.case_name, r.variant, r.seed, r.onset, r.steered_by, t.diagnoser");
+  while (select.step()) {
+    RecordedTicks t;
+    t.key = {select.text(0), select.integer(1), select.text(2), select.text(3), select.text(4)};
+    t.truth.case_name = t.key.case_name;
+    t.truth.fault_class = select.text(5);
+    t.truth.components = from_json_list(select.text(6));
+    t.truth.onset_s = select.real(7);
+    if (!select.is_null(8)) t.truth.end_s = select.real(8);
+    t.truth.run_start_s = select.real(9);
+    t.truth.run_end_s = select.real(10);
+    t.parameters.params_json = select.text(11);
+    t.parameters.severity_param = select.text(12);
+    if (!select.is_null(13)) t.parameters.severity = select.real(13);
+    t.parameters.coverage = select.text(14);
+    t.diagnoser = select.text(15);
+    t.segments = tick_segments_from_json(select.text(16), file_.string());
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
 std::vector<DiagnosisEvent> ResultsDatabase::load_detections(const RunKey& key) const {
   std::vector<DiagnosisEvent> events;
-  Statement select(impl_->db, file_,
-                   "SELECT d.diagnoser, d.time_s, d.fault_class, d.component, d.action, "
-                   "d.confidence, d.intermittent, d.cause_chain, d.rules, d.facts "
-                   "FROM detections d JOIN runs r ON r.id = d.run_id "
-                   "WHERE r.case_name = ? AND r.seed = ? AND r.onset = ? AND r.steered_by = ? "
-                   "ORDER BY d.time_s, d.rowid");
-  select.bind(1, key.case_name).bind(2, key.seed).bind(3, key.onset).bind(4, key.steered_by);
+  const std::string sql = std::string(
+                              "SELECT d.diagnoser, d.time_s, d.fault_class, d.component, "
+                              "d.action, d.confidence, d.intermittent, d.cause_chain, d.rules, "
+                              "d.facts FROM detections d JOIN runs r ON r.id = d.run_id "
+                              "WHERE r.id = (SELECT id FROM runs WHERE ") +
+                          kKeyIs + ") ORDER BY d.time_s, d.rowid";
+  Statement select(impl_->db, file_, sql.c_str());
+  bind_key(select, key, 1);
   while (select.step()) {
     DiagnosisEvent e;
     e.diagnoser = select.text(0);

@@ -14,6 +14,7 @@
 
 #include "diagnosis/diagnosis_event.h"
 #include "diagnosis/scoring.h"
+#include "diagnosis/tick_segments.h"
 
 namespace faultbench::diagnosis {
 
@@ -25,7 +26,28 @@ struct RunKey {
   // The one diagnoser that ran and steered the robot, when each steers runs of its own (a
   // campaign's evaluation.closed_loop: each); empty when they shared the run, the first steering.
   std::string steered_by;
+  // A sweep's variant of the scenario's fault ("radius_loss=0.02"); empty for the scenario as
+  // its file has it.
+  std::string variant;
   bool operator==(const RunKey&) const = default;
+};
+
+// What a sweep varied in a run (docs/scenarios.md#sweeps); the defaults for a run of the
+// scenario as it is.
+struct RunParameters {
+  std::string params_json = "{}";  // the fault's parameters, every one, as the run used them
+  std::string severity_param;      // the parameter the sweep's curves are drawn against
+  std::optional<double> severity;  // its value
+  std::string coverage;            // trained, inside or outside training's values; or empty
+};
+
+// One diagnoser's ticks of one stored run, to score again under another persistence rule.
+struct RecordedTicks {
+  RunKey key;
+  GroundTruth truth;
+  RunParameters parameters;
+  std::string diagnoser;
+  std::vector<TickSegment> segments;
 };
 
 class ResultsDatabase {
@@ -41,7 +63,9 @@ class ResultsDatabase {
 
   // Opens the run's transaction and records its ground truth; a completed run of the same key
   // is replaced when this run commits.
-  void begin_run(const RunKey& key, const GroundTruth& truth);
+  void begin_run(const RunKey& key, const GroundTruth& truth, const RunParameters& parameters = {});
+  // Records one diagnoser's ticks of the open run (diagnosis/tick_segments.h).
+  void record_ticks(const std::string& diagnoser, const std::vector<TickSegment>& segments);
   // Records one event (its diagnoser is event.diagnoser) of the open run.
   void record_detection(const DiagnosisEvent& event);
   // Records one diagnoser's score of the open run, with its per-tick times.
@@ -71,6 +95,8 @@ class ResultsDatabase {
   // Every committed score (with its tick times), in key order (case, seed, onset, steered_by,
   // diagnoser) whatever order the runs were stored in, to aggregate a campaign whole.
   std::vector<RunScore> load_scores() const;
+  // Every committed run's recorded ticks, per diagnoser, in key order.
+  std::vector<RecordedTicks> load_ticks() const;
   // Every committed event of one run, in time order.
   std::vector<DiagnosisEvent> load_detections(const RunKey& key) const;
 

@@ -70,8 +70,19 @@ GroundTruth case_ground_truth(const RunGroundTruth& recorded) {
   if (!recorded.faults.empty() && recorded.faults[0].onset_ns) fault = &recorded.faults[0];
   std::optional<double> end_s;
   if (fault && fault->end_ns) end_s = base::seconds(*fault->end_ns);
-  return case_ground_truth(recorded.scenario, fault ? base::seconds(*fault->onset_ns) : 0.0, end_s,
-                           0.0, base::seconds(recorded.duration_ns));
+  GroundTruth truth =
+      case_ground_truth(recorded.scenario, fault ? base::seconds(*fault->onset_ns) : 0.0, end_s,
+                        0.0, base::seconds(recorded.duration_ns));
+  // A run.json that records its fault's class and components says what was injected, whatever
+  // the scenario is called.
+  if (fault && !fault->components.empty()) {
+    truth.fault_class = fault->label;
+    truth.components = fault->components;
+  } else if (!fault) {
+    truth.fault_class.clear();
+    truth.components.clear();
+  }
+  return truth;
 }
 
 namespace {

@@ -67,8 +67,9 @@ inline constexpr const char* kOtherClass = "Other";
 GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
                               std::optional<double> end_s, double run_start_s, double run_end_s,
                               std::string_view drift_side = "left");
-// The ground truth of a recorded run (its run.json): the case of its scenario, its first fault's
-// onset and end, the run from 0 s to its duration.
+// The ground truth of a recorded run (its run.json): its first fault's class and components as
+// run.json records them (else its scenario's case's), onset and end, the run from 0 s to its
+// duration; fault-free when the fault never acted.
 GroundTruth case_ground_truth(const RunGroundTruth& recorded);
 
 // What a diagnoser's ticks cost: thread CPU time (the headline) and wall time, per tick.
@@ -137,6 +138,12 @@ struct RunScore {
   ClosedLoop loop;                   // filled by the campaign for the diagnoser in the loop
   std::vector<TickTime> tick_times;  // what the diagnoser spent on each tick
   std::optional<TickTimeStats> tick_cpu, tick_wall;
+  // A sweep's run (as the results database stores it): its variant, severity and whether
+  // training saw that severity (trained, inside, outside); empty for a scenario as it is.
+  std::string variant;
+  std::string severity_param;
+  std::optional<double> severity;
+  std::string coverage;
 };
 
 // Keeps a run's tick times and sets tick_cpu and tick_wall from them.

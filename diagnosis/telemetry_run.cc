@@ -85,6 +85,10 @@ RunGroundTruth read_ground_truth(const std::string& run_directory) {
       g.off_ns =
           base::nanoseconds(typed<double>(required(p, "off_s", file, ip), file, ip + "off_s"));
     }
+    if (f.contains("components")) {
+      for (const auto& c : f.at("components"))
+        g.components.push_back(typed<std::string>(c, file, at + "components"));
+    }
     out.faults.push_back(g);
   }
   return out;

@@ -20,6 +20,9 @@ struct GroundTruthFault {
   std::optional<std::int64_t> onset_ns;       // absent: the run ended first
   std::optional<std::int64_t> end_ns;         // absent: lasts to the end of the run
   std::optional<std::int64_t> on_ns, off_ns;  // intermittent: on for on_ns, off for off_ns
+  // The components a correct isolation may name (the Jackal ontology's local names); empty in
+  // a run.json of a faultbench that did not record them.
+  std::vector<std::string> components;
 
   // Whether the fault acts at t (ns): from onset, before its end, in an `on` phase; the same
   // rule the simulator applies (sim::ScheduledFault::active).

@@ -158,6 +158,59 @@ PlotSpec kb_scale_plot(const CampaignPlotData& d) {
   return spec;
 }
 
+// The curves of one case and parameter: a line per diagnoser with its band dashed (detection:
+// the Wilson interval; latency: the quartiles), and the held-out severities as dots.
+PlotSpec severity_plot(const std::vector<const CampaignPlotData::SeverityCurve*>& curves,
+                       bool latency) {
+  const CampaignPlotData::SeverityCurve& first = *curves.front();
+  PlotSpec spec{
+      (latency ? "Detection latency against " : "Detection probability against ") +
+          first.parameter + ": " + short_case(first.case_name),
+      first.parameter,
+      latency ? "latency (s): median, quartiles dashed" : "detected share: Wilson 95 % dashed",
+      {},
+      {}};
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    const CampaignPlotData::SeverityCurve& c = *curves[k];
+    const Colour colour = diagnoser_colour(k);
+    const auto& mid = latency ? c.latency_median : c.detection;
+    const auto& low = latency ? c.latency_q1 : c.detection_lower;
+    const auto& high = latency ? c.latency_q3 : c.detection_upper;
+    spec.series.push_back({c.diagnoser, c.severity, mid, colour});
+    spec.series.push_back({"", c.severity, low, colour, true});
+    spec.series.push_back({"", c.severity, high, colour, true});
+    Series held{k == 0 ? "held out" : "", {}, {}, colour, false, true};
+    for (std::size_t i = 0; i < c.severity.size(); ++i) {
+      if (!c.held_out[i] || std::isnan(mid[i])) continue;
+      held.x.push_back(c.severity[i]);
+      held.y.push_back(mid[i]);
+    }
+    if (!held.x.empty()) spec.series.push_back(std::move(held));
+  }
+  if (!latency) spec.y_range = std::make_pair(-0.02, 1.02);
+  return spec;
+}
+
+PlotSpec operating_plot(const CampaignPlotData& d) {
+  PlotSpec spec{"Operating curves: min_ticks 1 to 30, scored again from the recorded ticks",
+                "false alarms per hour",
+                "detected share of faulty runs",
+                {},
+                {}};
+  for (std::size_t k = 0; k < d.operating_curves.size(); ++k) {
+    const auto& c = d.operating_curves[k];
+    spec.series.push_back({c.diagnoser, c.false_alarms_per_hour, c.detection, diagnoser_colour(k)});
+    spec.series.push_back(
+        {"", c.false_alarms_per_hour, c.detection, diagnoser_colour(k), false, true});
+  }
+  spec.y_range = std::make_pair(-0.02, 1.02);
+  return spec;
+}
+
+bool any_finite(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
 }  // namespace
 
 std::vector<std::string> write_campaign_plots(const CampaignPlotData& data,
@@ -181,6 +234,31 @@ std::vector<std::string> write_campaign_plots(const CampaignPlotData& data,
   for (const auto& t : data.tick_times) any_tick = any_tick || !t.seconds.empty();
   if (any_tick) w.both("tick_time", tick_time_plot(data), write_plot);
   if (!data.kb_scale.empty()) w.both("kb_scale", kb_scale_plot(data), write_plot);
+  // One detection and one latency plot per case and parameter, every diagnoser on it.
+  std::vector<std::vector<const CampaignPlotData::SeverityCurve*>> groups;
+  for (const auto& c : data.severity_curves) {
+    if (!groups.empty() && groups.back().front()->case_name == c.case_name &&
+        groups.back().front()->parameter == c.parameter) {
+      groups.back().push_back(&c);
+    } else {
+      groups.push_back({&c});
+    }
+  }
+  for (const auto& g : groups) {
+    const std::string name = short_case(g.front()->case_name) + "_" + g.front()->parameter;
+    bool detection = false, latency = false;
+    for (const auto* c : g) {
+      detection = detection || any_finite(c->detection);
+      latency = latency || any_finite(c->latency_median);
+    }
+    if (detection) w.both("detection_" + name, severity_plot(g, false), write_plot);
+    if (latency) w.both("latency_" + name, severity_plot(g, true), write_plot);
+  }
+  bool any_operating = false;
+  for (const auto& c : data.operating_curves)
+    any_operating =
+        any_operating || (any_finite(c.detection) && any_finite(c.false_alarms_per_hour));
+  if (any_operating) w.both("operating_curve", operating_plot(data), write_plot);
   return w.written();
 }
 

@@ -32,7 +32,22 @@ struct CampaignPlotData {
     double materialise_s = 0;  // full materialisation
     double incremental_s = 0;  // one telemetry sample added and reasoned on
   };
+  // A sweep's curve for one case, parameter and diagnoser, one entry per severity.
+  struct SeverityCurve {
+    std::string case_name, parameter, diagnoser;
+    std::vector<double> severity;
+    std::vector<double> detection, detection_lower, detection_upper;  // shares, NaN where none
+    std::vector<double> latency_median, latency_q1, latency_q3;       // s, NaN where none
+    std::vector<bool> held_out;  // training never ran this severity
+  };
+  // One diagnoser's operating curve, one entry per persistence rule.
+  struct OperatingCurve {
+    std::string diagnoser;
+    std::vector<double> false_alarms_per_hour, detection;  // NaN where none
+  };
   std::vector<Confusion> confusions;
+  std::vector<SeverityCurve> severity_curves;
+  std::vector<OperatingCurve> operating_curves;
   std::vector<std::string> fault_cases;   // the latency plot's categories
   std::vector<double> latency_targets_s;  // per fault case, its bound; empty for none
   std::vector<Latencies> latencies;
@@ -50,7 +65,9 @@ struct CampaignPlotOptions {
 };
 
 // Writes into out_dir (created), each as NAME.png and NAME.svg: confusion_<diagnoser>, latency,
-// tick_time and kb_scale; a plot with nothing to draw is left out. Returns the files written.
+// tick_time, kb_scale, and for sweeps detection_<case>_<parameter> and
+// latency_<case>_<parameter> (every diagnoser's curve, held-out severities marked) and
+// operating_curve; a plot with nothing to draw is left out. Returns the files written.
 std::vector<std::string> write_campaign_plots(const CampaignPlotData& data,
                                               const std::string& out_dir,
                                               const CampaignPlotOptions& options = {});

@@ -10,6 +10,9 @@ add_library(faultbench_scenarios
   supervisor.cc
   internal/training_datasets.cc
   campaign.cc
+  fault_truth.cc
+  fault_params.cc
+  internal/sweep_variants.cc
   campaign_training.cc
   campaign_evaluation.cc
   internal/campaign_renders.cc
@@ -24,4 +27,4 @@ target_include_directories(faultbench_scenarios PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_scenarios
   PUBLIC faultbench::sim faultbench::nav faultbench::robots faultbench::diagnosis
   faultbench::experiments faultbench::renders
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "base/random.h"
 #include "base/sha256.h"
 #include "diagnosis/results.h"
 #include "ml/classifier.h"
 #include "robots/config_node.h"
+#include "scenarios/internal/sweep_variants.h"
 #include "scenarios/internal/training_datasets.h"
 #include "scenarios/scenario_loader.h"
 
@@ -39,7 +41,69 @@ std::vector<std::uint64_t> read_seeds(const ConfigNode& n) {
   return seeds;
 }
 
-RunSet read_run_set(const ConfigNode& n, bool evaluation) {
+// One onset item: {time: S}, {lap: N} (with waypoint: W), or {window: [A, B], draws: N,
+// seed: S}, which gives N onsets.
+std::vector<CampaignOnset> read_onset(const ConfigNode& item) {
+  if (item.has("window")) {
+    std::vector<double> window;
+    item.read("window", window);
+    if (window.size() != 2 || !(window[0] >= 0.0) || !(window[1] >= window[0]) ||
+        window[1] > 86400.0)
+      item.fail_at("window", "a window is [A, B] in s, 0 <= A <= B");
+    int draws = 1;
+    std::uint64_t seed = 0;
+    item.require("draws", draws, 1, 100000);
+    item.require("seed", seed);
+    item.finish();
+    base::Rng rng = base::Rng(seed).child("onset_window");
+    std::vector<CampaignOnset> out;
+    for (int k = 0; k < draws; ++k) {
+      CampaignOnset onset;
+      onset.time = std::round(rng.uniform(window[0], window[1]) * 100.0) / 100.0;
+      out.push_back(onset);
+    }
+    return out;
+  }
+  CampaignOnset onset;
+  if (item.has("time")) {
+    double t = 0;
+    item.read("time", t, 0.0, 86400.0);
+    onset.time = t;
+  }
+  if (item.has("lap")) {
+    int lap = 0;
+    item.read("lap", lap, 0, 10000);
+    onset.lap = lap;
+  }
+  if (item.has("waypoint")) {
+    std::string w;
+    item.read("waypoint", w);
+    if (!onset.lap)
+      item.fail_at("waypoint", "a waypoint onset needs its lap: {lap: N, waypoint: W}");
+    onset.waypoint = w;
+  }
+  if (onset.time.has_value() == onset.lap.has_value())
+    item.fail("an onset is exactly one of {time: S}, {lap: N} (with waypoint: W) or {window: ...}");
+  item.finish();
+  return {onset};
+}
+
+std::vector<CampaignOnset> read_onsets(const ConfigNode& list) {
+  if (!list.is_sequence()) list.fail("a list of onsets ({time: S}, {lap: N}, {window: ...})");
+  std::vector<CampaignOnset> onsets;
+  for (const ConfigNode& item : list.items()) {
+    for (const CampaignOnset& o : read_onset(item)) {
+      const bool repeated = std::any_of(onsets.begin(), onsets.end(),
+                                        [&](const CampaignOnset& x) { return x.key() == o.key(); });
+      if (repeated) item.fail("onset " + o.key() + " is listed twice");
+      onsets.push_back(o);
+    }
+  }
+  if (onsets.empty()) list.fail("at least one onset is needed");
+  return onsets;
+}
+
+RunSet read_run_set(const ConfigNode& n, bool evaluation, const std::string& scenario_dir) {
   RunSet set;
   if (evaluation && n.has("closed_loop")) {
     std::string loop;
@@ -49,28 +113,7 @@ RunSet read_run_set(const ConfigNode& n, bool evaluation) {
     set.each_diagnoser_steers = loop == "each";
   }
   set.seeds = read_seeds(n);
-  if (auto list = n.optional_child("onsets")) {
-    if (!list->is_sequence()) list->fail("a list of onsets ({time: S} or {lap: N})");
-    set.onsets.clear();
-    for (const ConfigNode& item : list->items()) {
-      CampaignOnset onset;
-      if (item.has("time")) {
-        double t = 0;
-        item.read("time", t, 0.0, 86400.0);
-        onset.time = t;
-      }
-      if (item.has("lap")) {
-        int lap = 0;
-        item.read("lap", lap, 0, 10000);
-        onset.lap = lap;
-      }
-      if (onset.time.has_value() == onset.lap.has_value())
-        item.fail("an onset is exactly one of {time: S} or {lap: N}");
-      item.finish();
-      set.onsets.push_back(onset);
-    }
-    if (set.onsets.empty()) list->fail("at least one onset is needed");
-  }
+  if (auto list = n.optional_child("onsets")) set.onsets = read_onsets(*list);
   n.read("seed_per_run", set.seed_per_run);
   if (auto strides = n.optional_child("row_stride")) {
     if (!strides->is_map()) strides->fail("a map of algorithm: stride");
@@ -80,8 +123,42 @@ RunSet read_run_set(const ConfigNode& n, bool evaluation) {
       set.row_stride[algorithm] = stride;
     }
   }
+  if (auto sweeps = n.optional_child("sweeps")) {
+    if (!sweeps->is_sequence()) sweeps->fail("a list of sweeps");
+    std::set<std::string> variant_keys;
+    for (const ConfigNode& item : sweeps->items()) {
+      Sweep sweep = internal::read_sweep(item, scenario_dir);
+      for (const RunVariant& v : sweep.variants) {
+        if (!variant_keys.insert(sweep.scenario + " " + v.key()).second)
+          item.fail("variant " + v.key() + " of " + sweep.scenario + " is swept twice");
+      }
+      if (item.has("seeds")) sweep.seeds = read_seeds(item);
+      if (auto list = item.optional_child("onsets")) sweep.onsets = read_onsets(*list);
+      item.finish();
+      set.sweeps.push_back(std::move(sweep));
+    }
+  }
   n.finish();
   return set;
+}
+
+// A waypoint onset must name a waypoint of each scenario it applies to.
+void check_onset_places(const ConfigNode& set_node, const RunSet& set,
+                        const std::vector<std::string>& scenarios, const std::string& dir) {
+  const auto check = [&](const std::string& scenario, const std::vector<CampaignOnset>& onsets) {
+    std::optional<ScenarioSpec> spec;
+    for (const CampaignOnset& o : onsets) {
+      if (!o.waypoint) continue;
+      if (!spec) spec = load_scenario(dir + "/" + scenario + ".yaml");
+      const auto& route = spec->mission.waypoints;
+      if (std::none_of(route.begin(), route.end(),
+                       [&](const Waypoint& w) { return w.name == *o.waypoint; }))
+        set_node.fail_at("onsets",
+                         "waypoint " + *o.waypoint + " is not on the route of " + scenario);
+    }
+  };
+  for (const std::string& s : scenarios) check(s, set.onsets);
+  for (const Sweep& s : set.sweeps) check(s.scenario, s.onsets.value_or(set.onsets));
 }
 
 std::string read_file(const std::string& path) {
@@ -94,7 +171,33 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
+const char* coverage_name(Coverage c) {
+  switch (c) {
+    case Coverage::kNone:
+      return "";
+    case Coverage::kTrained:
+      return "trained";
+    case Coverage::kInside:
+      return "inside";
+    case Coverage::kOutside:
+      return "outside";
+  }
+  return "";
+}
+
+std::string RunVariant::key() const {
+  std::string out;
+  for (const SweepParam& p : params) {
+    if (!out.empty()) out += ',';
+    out += p.name;
+    out += '=';
+    out += p.value;
+  }
+  return out;
+}
+
 std::string CampaignOnset::key() const {
+  if (lap && waypoint) return "lap" + std::to_string(*lap) + "@" + *waypoint;
   if (lap) return "lap" + std::to_string(*lap);
   if (time) {
     std::ostringstream s;
@@ -134,8 +237,11 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
     root.read("duration", d, 1.0, 86400.0);
     c.duration = d;
   }
-  c.training = read_run_set(root.child("training"), false);
-  c.evaluation = read_run_set(root.child("evaluation"), true);
+  c.training = read_run_set(root.child("training"), false, c.scenario_dir);
+  c.evaluation = read_run_set(root.child("evaluation"), true, c.scenario_dir);
+  internal::set_coverage(c.training, c.evaluation, c.scenarios, c.scenario_dir);
+  check_onset_places(root.child("training"), c.training, c.scenarios, c.scenario_dir);
+  check_onset_places(root.child("evaluation"), c.evaluation, c.scenarios, c.scenario_dir);
   if (!c.evaluation.row_stride.empty())
     root.child("evaluation").fail_at("row_stride", "only training rows are learnt from");
   for (std::uint64_t s : c.evaluation.seeds) {
@@ -233,27 +339,38 @@ std::uint64_t run_world_seed(std::uint64_t seed, const std::string& scenario,
 
 std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSet& set) {
   std::vector<CampaignRun> runs;
-  for (const std::string& scenario : campaign.scenarios)
-    for (std::uint64_t seed : set.seeds)
-      for (std::size_t k = 0; k < set.onsets.size(); ++k) {
+  const auto add = [&](const std::string& scenario, const RunVariant& variant,
+                       const std::vector<std::uint64_t>& seeds,
+                       const std::vector<CampaignOnset>& onsets) {
+    for (std::uint64_t seed : seeds)
+      for (std::size_t k = 0; k < onsets.size(); ++k) {
+        // Every variant of a sweep drives the same worlds: its curves compare severities on the
+        // same missions, not on other noise.
         const std::uint64_t world = set.seed_per_run ? run_world_seed(seed, scenario, k) : seed;
         if (!set.each_diagnoser_steers) {
-          runs.push_back({scenario, seed, set.onsets[k], world, ""});
+          runs.push_back({scenario, seed, onsets[k], world, "", variant});
           continue;
         }
         for (const std::string& name : diagnosis::kDiagnoserNames)
-          runs.push_back({scenario, seed, set.onsets[k], world, name});
+          runs.push_back({scenario, seed, onsets[k], world, name, variant});
       }
+  };
+  for (const std::string& scenario : campaign.scenarios) add(scenario, {}, set.seeds, set.onsets);
+  for (const Sweep& sweep : set.sweeps)
+    for (const RunVariant& variant : sweep.variants)
+      add(sweep.scenario, variant, sweep.seeds.value_or(set.seeds),
+          sweep.onsets.value_or(set.onsets));
   return runs;
 }
 
 ScenarioSpec campaign_run_spec(const CampaignSpec& campaign, const CampaignRun& run) {
-  ScenarioSpec spec = load_scenario(campaign.scenario_dir + "/" + run.scenario + ".yaml");
+  ScenarioSpec spec =
+      internal::load_variant(campaign.scenario_dir + "/" + run.scenario + ".yaml", run.variant);
   spec.world.seed = run.world_seed;
   if (campaign.duration) spec.mission.duration = *campaign.duration;
   if (run.onset.time || run.onset.lap) {
     for (sim::FaultSpec& f : spec.world.faults)
-      f.onset = sim::FaultOnset{run.onset.time, run.onset.lap};
+      f.onset = sim::FaultOnset{run.onset.time, run.onset.lap, run.onset.waypoint};
   }
   return spec;
 }

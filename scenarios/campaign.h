@@ -16,14 +16,55 @@
 
 namespace faultbench::scenarios {
 
-// When a run's fault begins: at a time, or after a number of completed laps; neither keeps the
-// scenario file's own onset.
+// When a run's fault begins: at a time, or after a number of completed laps, or at the next
+// arrival at a route waypoint after them (a place on the route); none keeps the scenario file's
+// own onset. A file's {window: [A, B], draws: N, seed: S} becomes N times drawn uniformly in
+// [A, B] (to 0.01 s) from seed S.
 struct CampaignOnset {
   std::optional<double> time;  // s
   std::optional<int> lap;
+  std::optional<std::string> waypoint;  // with lap
 
-  // "t36.1", "lap2" or "default": the onset's part of a run's key in the results database.
+  // "t36.1", "lap2", "lap2@WP3" or "default": the onset's part of a run's key in the results
+  // database.
   std::string key() const;
+};
+
+// One parameter of a sweep's variant: its name under the fault's params and its value as the
+// campaign file writes it (a YAML scalar), which replaces the scenario file's.
+struct SweepParam {
+  std::string name;
+  std::string value;
+  bool operator==(const SweepParam&) const = default;
+};
+
+// Whether training saw a variant's severity: the very value (trained), a value between the
+// smallest and largest it saw (inside), beyond them (outside); none for a run without one.
+enum class Coverage { kNone, kTrained, kInside, kOutside };
+const char* coverage_name(Coverage c);  // "", trained, inside, outside
+
+// A scenario's fault with some parameters replaced: one point of a sweep.
+struct RunVariant {
+  std::size_t fault = 0;           // which of the scenario's faults
+  std::vector<SweepParam> params;  // empty: the scenario file as it is
+  std::string severity_param;      // the parameter the sweep's curves are drawn against
+  std::optional<double> severity;  // its value in this variant
+  Coverage coverage = Coverage::kNone;
+
+  // "radius_loss=0.02,deflation_time=10": the variant's part of a run's key; empty for none.
+  std::string key() const;
+};
+
+// A sweep over one scenario's fault (docs/scenarios.md#sweeps): a grid of parameter values
+// (every combination) or a seeded uniform sample of them, each variant run over the sweep's
+// seeds and onsets (the run set's when not given).
+struct Sweep {
+  std::string scenario;
+  std::size_t fault = 0;
+  std::string severity;              // a numeric parameter of the grid or the sample; empty: none
+  std::vector<RunVariant> variants;  // expanded from the file, in its order
+  std::optional<std::vector<std::uint64_t>> seeds;
+  std::optional<std::vector<CampaignOnset>> onsets;
 };
 
 // One set of runs: every scenario over every seed and every onset.
@@ -44,6 +85,8 @@ struct RunSet {
   // measured. Otherwise (closed_loop: first) the four share each run, two_tier in the loop and
   // the others watching the same telemetry.
   bool each_diagnoser_steers = false;
+  // Variants of the scenarios' faults, run beside the scenarios as they are.
+  std::vector<Sweep> sweeps;
 };
 
 struct CampaignSpec {
@@ -74,6 +117,7 @@ struct CampaignRun {
   std::uint64_t world_seed = 0;  // the simulation's: seed, or run_world_seed with seed_per_run
   // The one diagnoser that runs and steers (each_diagnoser_steers); empty: all, the first steers.
   std::string steered_by;
+  RunVariant variant;  // a sweep's; none for the scenario as it is
 };
 
 // The world seed of a run under seed_per_run: a 64-bit mix (SplitMix64's finaliser) of the seed,
@@ -87,10 +131,12 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
                                 const std::string& base_dir);
 
 // Every run of a run set, scenario-major, then seed, then onset, then (each_diagnoser_steers)
-// diagnoser in diagnosis::kDiagnoserNames' order.
+// diagnoser in diagnosis::kDiagnoserNames' order; then each sweep's, variant-major, then seed,
+// onset and diagnoser.
 std::vector<CampaignRun> campaign_runs(const CampaignSpec& campaign, const RunSet& set);
 
-// The run's scenario loaded from the campaign's directory with seed, duration and onset applied.
+// The run's scenario loaded from the campaign's directory with its variant's parameters, seed,
+// duration and onset applied.
 ScenarioSpec campaign_run_spec(const CampaignSpec& campaign, const CampaignRun& run);
 
 }  // namespace faultbench::scenarios

@@ -8,6 +8,7 @@
 #include "base/sim_time.h"
 #include "diagnosis/telemetry_run.h"
 #include "robots/diagnoser_arrays.h"
+#include "scenarios/fault_truth.h"
 #include "sim/nav/mission_command.h"
 
 namespace faultbench::scenarios {
@@ -67,20 +68,18 @@ void DiagnoserPanel::finish(std::int64_t end_ns) {
 
 diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSummary& summary) {
   const bool faulty = !summary.faults.empty() && summary.faults[0].onset;
-  std::string side = "left";
-  for (const sim::FaultSpec& f : spec.world.faults) {
-    if (f.type == sim::FaultType::kOdometryDrift && f.odometry_drift.side == sim::WheelSide::kRight)
-      side = "right";
-  }
-  diagnosis::GroundTruth truth = diagnosis::case_ground_truth(
-      spec.name, faulty ? *summary.faults[0].onset : 0.0,
-      faulty ? summary.faults[0].end : std::nullopt, 0.0, spec.mission.duration, side);
+  diagnosis::GroundTruth truth;
+  truth.case_name = spec.name;
+  truth.run_start_s = 0.0;
+  truth.run_end_s = spec.mission.duration;
   // A fault that never acted (the run ended before the robot reached the obstacle) leaves a
   // nominal run: nothing to detect, and every diagnosis in it a false alarm.
-  if (!faulty) {
-    truth.fault_class.clear();
-    truth.components.clear();
-  }
+  if (!faulty) return truth;
+  const FaultTruth fault = fault_truth(spec.world.faults[0]);
+  truth.fault_class = fault.fault_class;
+  truth.components = fault.components;
+  truth.onset_s = *summary.faults[0].onset;
+  truth.end_s = summary.faults[0].end;
   return truth;
 }
 

@@ -74,10 +74,7 @@ void check_complete(const Shard& shard, const std::vector<CampaignRun>& all) {
   for (std::size_t i = static_cast<std::size_t>(shard.provenance.shard.index - 1); i < all.size();
        i += n) {
     ++share;
-    const CampaignRun& r = all[i];
-    if (!db.is_complete(
-            {r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key(), r.steered_by}))
-      ++missing;
+    if (!db.is_complete(campaign_run_key(all[i]))) ++missing;
   }
   if (missing > 0) {
     throw base::InputError(shard.dir + ": " + std::to_string(missing) + " of its " +

@@ -16,6 +16,7 @@
 #include "diagnosis/results_database.h"
 #include "robots/robot_model.h"
 #include "scenarios/campaign_evaluation.h"
+#include "scenarios/fault_params.h"
 #include "scenarios/internal/campaign_results.h"
 #include "scenarios/run_renders.h"
 
@@ -27,18 +28,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
-diagnosis::RunKey run_key(const CampaignRun& r) {
-  return {r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key(), r.steered_by};
+// What a sweep varied in the run, as the database keeps it: every parameter of the fault the
+// variant changes (the scenario's first fault for a run as it is).
+diagnosis::RunParameters run_parameters(const CampaignRun& r, const ScenarioSpec& spec) {
+  diagnosis::RunParameters p;
+  if (r.variant.fault < spec.world.faults.size())
+    p.params_json = fault_params_json(spec.world.faults[r.variant.fault]);
+  p.severity_param = r.variant.severity_param;
+  p.severity = r.variant.severity;
+  p.coverage = coverage_name(r.variant.coverage);
+  return p;
 }
 
 // Commits one evaluated run, its diagnosis changes and its scores, in one transaction: a killed
 // campaign keeps every run stored. A run one diagnoser steered keeps only that one's: the
 // others may have watched it for its report, and are scored on their own runs.
-void store_run(diagnosis::ResultsDatabase& db, const CampaignRun& r, const EvaluatedRun& done) {
+void store_run(diagnosis::ResultsDatabase& db, const CampaignRun& r, const ScenarioSpec& spec,
+               const EvaluatedRun& done) {
   const auto kept = [&](const std::string& diagnoser) {
     return r.steered_by.empty() || diagnoser == r.steered_by;
   };
-  db.begin_run(run_key(r), done.truth);
+  db.begin_run(campaign_run_key(r), done.truth, run_parameters(r, spec));
+  for (std::size_t i = 0; i < done.events.size() && i < done.scores.size(); ++i)
+    if (kept(done.scores[i].diagnoser))
+      db.record_ticks(done.scores[i].diagnoser, diagnosis::tick_segments(done.events[i]));
   for (const auto& events : done.events)
     for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events))
       if (kept(e->diagnoser)) db.record_detection(*e);
@@ -64,7 +77,7 @@ std::vector<std::unique_ptr<diagnosis::Diagnoser>> run_diagnosers(
 struct RecordedRun {
   std::size_t index;
   std::string dir;
-  robots::RobotModel robot;
+  ScenarioSpec spec;
   EvaluatedRun done;
 };
 
@@ -95,9 +108,9 @@ std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const Evalu
     {
       std::lock_guard<std::mutex> lock(db_mutex);
       if (dir.empty()) {
-        store_run(db, run, done);
+        store_run(db, run, spec, done);
       } else {
-        recorded.push_back({i, dir, spec.world.robot, std::move(done)});
+        recorded.push_back({i, dir, spec, std::move(done)});
       }
     }
     // Hand the finished run's freed heap back to the system: with two runs at once glibc's
@@ -151,7 +164,7 @@ EvaluationQueue runs_to_do(const std::vector<CampaignRun>& all, const CampaignOp
     if (static_cast<int>(i % static_cast<std::size_t>(options.shard.count)) !=
         options.shard.index - 1)
       continue;
-    if (options.resume && db.is_complete(run_key(r))) continue;
+    if (options.resume && db.is_complete(campaign_run_key(r))) continue;
     queue.runs.push_back(r);
     queue.run_indices.push_back(i);
     const bool whole = options.render && first_of_case.at(r.scenario) == &r;
@@ -161,6 +174,11 @@ EvaluationQueue runs_to_do(const std::vector<CampaignRun>& all, const CampaignOp
 }
 
 }  // namespace
+
+diagnosis::RunKey campaign_run_key(const CampaignRun& r) {
+  return {r.scenario, static_cast<std::int64_t>(r.seed), r.onset.key(), r.steered_by,
+          r.variant.key()};
+}
 
 std::string CampaignShard::text() const {
   return std::to_string(index) + "/" + std::to_string(count);
@@ -190,10 +208,10 @@ std::vector<unsigned char> evaluate_campaign_run(const CampaignSpec& campaign,
   FB_CHECK(run_index < all.size());
   const CampaignRun& run = all[run_index];
   DiagnoserPanel panel(run_diagnosers(bundle, run, false));
-  const EvaluatedRun done =
-      evaluate_run(campaign_run_spec(campaign, run), run, panel, campaign.persistence);
+  const ScenarioSpec spec = campaign_run_spec(campaign, run);
+  const EvaluatedRun done = evaluate_run(spec, run, panel, campaign.persistence);
   diagnosis::ResultsDatabase db(":memory:");
-  store_run(db, run, done);
+  store_run(db, run, spec, done);
   return db.serialize();
 }
 
@@ -247,8 +265,8 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
       options.farm, db, options.progress.evaluation);
   for (std::size_t k = 0; k < recorded.size(); ++k) {
     const RecordedRun& rec = recorded[k];
-    write_run_renders(rec.dir, rec.robot, {rec.done.events, rec.done.scores});
-    store_run(db, queue.runs[rec.index], rec.done);
+    write_run_renders(rec.dir, rec.spec.world.robot, {rec.done.events, rec.done.scores});
+    store_run(db, queue.runs[rec.index], rec.spec, rec.done);
     if (options.progress.render) options.progress.render(k + 1, recorded.size(), rec.dir);
   }
 

@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "diagnosis/model_bundle.h"
+#include "diagnosis/results_database.h"
 #include "diagnosis/scoring.h"
+#include "diagnosis/sweep_curves.h"
 #include "scenarios/campaign.h"
 #include "scenarios/campaign_training.h"
 #include "scenarios/model_training.h"
@@ -79,10 +81,12 @@ struct CampaignOptions {
 
 struct CampaignResult {
   std::string model_dir;
-  std::optional<TrainedModel> trained;  // when this call trained the model
-  std::size_t evaluation_runs = 0;      // in the campaign (in the shard, for a shard)
-  std::size_t evaluated_now = 0;        // by this call (the rest were stored before)
-  diagnosis::CampaignScore score;       // of every stored run
+  std::optional<TrainedModel> trained;               // when this call trained the model
+  std::size_t evaluation_runs = 0;                   // in the campaign (in the shard, for a shard)
+  std::size_t evaluated_now = 0;                     // by this call (the rest were stored before)
+  diagnosis::CampaignScore score;                    // of every stored run
+  std::vector<diagnosis::SeverityPoint> severity;    // the sweeps' curves (sweep.json)
+  std::vector<diagnosis::OperatingPoint> operating;  // the operating curves (sweep.json)
   double wall_seconds = 0.0;
   std::vector<std::string> report_files;  // DIR/report.html first; empty without renders
 };
@@ -90,6 +94,9 @@ struct CampaignResult {
 // Runs the campaign. Throws base::InputError for bad input (a model the diagnosers cannot use,
 // an unwritable directory), before any run where it can.
 CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions& options);
+
+// The run's key in the results database.
+diagnosis::RunKey campaign_run_key(const CampaignRun& run);
 
 // What another process of a RunFarm does with one run: evaluates
 // campaign_runs(campaign, campaign.evaluation)[run_index] with the bundle's diagnosers and

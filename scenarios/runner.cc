@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +16,8 @@
 #include "robots/telemetry_bus.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
+#include "scenarios/fault_params.h"
+#include "scenarios/fault_truth.h"
 #include "scenarios/internal/known_map.h"
 #include "scenarios/internal/mission_actions.h"
 #include "scenarios/internal/output_directory.h"
@@ -202,9 +205,14 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
   nlohmann::json schedule = nlohmann::json::array();
   for (std::size_t i = 0; i < faults.size(); ++i) {
     const sim::FaultSpec& f = faults[i].spec();
+    const FaultTruth truth = fault_truth(f);
     nlohmann::json entry = {{"type", sim::fault_type_name(f.type)},
-                            {"label", std::string("AbNormal") + sim::fault_label(f.type)}};
+                            {"label", truth.fault_class},
+                            {"components", truth.components},
+                            {"params", nlohmann::json::parse(fault_params_json(f))}};
     if (f.onset.lap) entry["onset_rule"] = "after lap " + std::to_string(*f.onset.lap);
+    if (f.onset.waypoint)
+      entry["onset_rule"] = entry["onset_rule"].get<std::string>() + " at " + *f.onset.waypoint;
     if (f.onset.time) entry["onset_rule"] = "at time";
     if (faults[i].effect_onset_ns()) {
       entry["onset_ns"] = *faults[i].effect_onset_ns();
@@ -354,10 +362,21 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   sim::Inputs inputs;
   inputs.cmd_drive = navigation.cmd_drive();
 
+  // A lap onset fires when the lap closes; with a waypoint, at the next arrival there: the
+  // route's next goal is then the waypoint after it.
   auto trigger_lap_faults = [&]() {
     for (std::size_t i = 0; i < world.faults().size(); ++i) {
-      const auto& lap = world.faults()[i].spec().onset.lap;
-      if (lap && navigation.goals().laps_completed() >= *lap) world.trigger_fault(i);
+      const sim::FaultOnset& onset = world.faults()[i].spec().onset;
+      if (!onset.lap || navigation.goals().laps_completed() < *onset.lap) continue;
+      if (onset.waypoint) {
+        const auto& route = spec.mission.waypoints;
+        const auto at = std::find_if(route.begin(), route.end(),
+                                     [&](const Waypoint& w) { return w.name == *onset.waypoint; });
+        FB_CHECK(at != route.end());
+        const auto next = static_cast<int>((at - route.begin() + 1) % route.size());
+        if (navigation.goals().goal_index() != next) continue;
+      }
+      world.trigger_fault(i);
     }
   };
   trigger_lap_faults();

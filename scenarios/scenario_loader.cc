@@ -106,10 +106,21 @@ void read_fault_params(const ConfigNode& n, sim::FaultSpec& f) {
         f.lidar_loss.mode = sim::LidarLossMode::kNoMessages;
       } else if (mode == "invalid_ranges") {
         f.lidar_loss.mode = sim::LidarLossMode::kInvalidRanges;
+      } else if (mode == "blocked_sector") {
+        f.lidar_loss.mode = sim::LidarLossMode::kBlockedSector;
+      } else if (mode == "frozen") {
+        f.lidar_loss.mode = sim::LidarLossMode::kFrozen;
       } else {
-        n.fail_at("mode", "unknown lidar_loss mode '" + mode + "' (no_messages, invalid_ranges)");
+        n.fail_at("mode", "unknown lidar_loss mode '" + mode +
+                              "' (no_messages, invalid_ranges, blocked_sector, frozen)");
       }
       n.read("invalid_fraction", f.lidar_loss.invalid_fraction, 0.0, 1.0);
+      n.read("sector_start", f.lidar_loss.sector_start, -7.0, 7.0);
+      n.read("sector_end", f.lidar_loss.sector_end, -7.0, 7.0);
+      n.read("blocker_range", f.lidar_loss.blocker_range, 0.0, 100.0);
+      if (f.lidar_loss.sector_end < f.lidar_loss.sector_start)
+        n.fail_at("sector_end", "the sector ends before it starts (sector_start " +
+                                    std::to_string(f.lidar_loss.sector_start) + " rad)");
       break;
     }
     case sim::FaultType::kImuLoss: {
@@ -119,9 +130,13 @@ void read_fault_params(const ConfigNode& n, sim::FaultSpec& f) {
         f.imu_loss.mode = sim::ImuLossMode::kNoMessages;
       } else if (mode == "frozen") {
         f.imu_loss.mode = sim::ImuLossMode::kFrozen;
+      } else if (mode == "bias_drift") {
+        f.imu_loss.mode = sim::ImuLossMode::kBiasDrift;
       } else {
-        n.fail_at("mode", "unknown imu_loss mode '" + mode + "' (no_messages, frozen)");
+        n.fail_at("mode", "unknown imu_loss mode '" + mode + "' (no_messages, frozen, bias_drift)");
       }
+      n.read("gyro_bias_rate", f.imu_loss.gyro_bias_rate, -10.0, 10.0);
+      n.read("accel_bias_rate", f.imu_loss.accel_bias_rate, -100.0, 100.0);
       break;
     }
     case sim::FaultType::kOdometryDrift: {
@@ -179,7 +194,8 @@ sim::FaultSpec read_fault(const ConfigNode& n, const MissionSpec& mission) {
   }
   f.type = *parsed;
   if (auto onset = n.optional_child("onset")) {
-    if (onset->has("time") == onset->has("lap")) onset->fail("give exactly one of 'time' or 'lap'");
+    if (onset->has("time") == (onset->has("lap") || onset->has("waypoint")))
+      onset->fail("give exactly one of 'time' or 'lap' (with or without 'waypoint')");
     if (onset->has("time")) {
       double t = 0.0;
       onset->read("time", t, 0.0, 86400.0);
@@ -188,6 +204,14 @@ sim::FaultSpec read_fault(const ConfigNode& n, const MissionSpec& mission) {
       int lap = 0;
       onset->read("lap", lap, 0, 10000);
       f.onset.lap = lap;
+      if (onset->has("waypoint")) {
+        std::string name;
+        onset->read("waypoint", name);
+        const bool on_route = std::any_of(mission.waypoints.begin(), mission.waypoints.end(),
+                                          [&](const Waypoint& w) { return w.name == name; });
+        if (!on_route) onset->fail_at("waypoint", "no route waypoint is called '" + name + "'");
+        f.onset.waypoint = name;
+      }
     }
     onset->finish();
   } else {

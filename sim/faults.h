@@ -21,17 +21,30 @@ const char* fault_label(FaultType type);
 // nullopt for an unknown name.
 std::optional<FaultType> parse_fault_type(const std::string& name);
 
-enum class LidarLossMode { kNoMessages, kInvalidRanges };
-enum class ImuLossMode { kNoMessages, kFrozen };
+// What a lidar fault does to `scan` (and `points`): no messages; a fraction of the beams NaN;
+// a sector of the field of view blocked, its beams reading the blocker at the window; or the
+// last good scan repeated with new stamps (a hung driver).
+enum class LidarLossMode { kNoMessages, kInvalidRanges, kBlockedSector, kFrozen };
+// What an IMU fault does to `imu/data`: no messages; the last good sample repeated; or biases
+// that grow from the onset (a heating or ageing sensor).
+enum class ImuLossMode { kNoMessages, kFrozen, kBiasDrift };
 enum class WheelSide { kLeft, kRight, kBoth };
 
 struct LidarLossParams {
   LidarLossMode mode = LidarLossMode::kNoMessages;
   double invalid_fraction = 1.0;  // 0..1, beams turned NaN in kInvalidRanges mode
+  // kBlockedSector: the beams whose angle (rad, lidar frame, as LaserScan's) lies in
+  // [sector_start, sector_end] read blocker_range (m), below the lidar's range_min.
+  double sector_start = -0.5, sector_end = 0.5;
+  double blocker_range = 0.02;
 };
 
 struct ImuLossParams {
   ImuLossMode mode = ImuLossMode::kNoMessages;
+  // kBiasDrift: t s after onset, the gyro reads gyro_bias_rate * t (rad/s) more about z and the
+  // accelerometer accel_bias_rate * t (m/s^2) more along x.
+  double gyro_bias_rate = 0.002;  // rad/s per s
+  double accel_bias_rate = 0.0;   // m/s^2 per s
 };
 
 // The encoder of `side` reads (1 + scale_rate * t) times its true travel plus bias * t,
@@ -69,10 +82,12 @@ struct ObstaclePlacement {
 ObstaclePlacement unseen_obstacle_placement(
     const UnseenObstacleParams& params, const std::vector<std::pair<double, double>>& waypoints);
 
-// How a fault's onset is given: at a time, or when the robot completes a lap.
+// How a fault's onset is given: at a time, or when the robot completes a lap, or when it next
+// reaches a route waypoint once that many laps are completed (a place on the route).
 struct FaultOnset {
-  std::optional<double> time;  // s of simulated time
-  std::optional<int> lap;      // after this many completed laps
+  std::optional<double> time;           // s of simulated time
+  std::optional<int> lap;               // after this many completed laps
+  std::optional<std::string> waypoint;  // with lap: at the next arrival at this waypoint
 };
 
 struct FaultSpec {

@@ -51,7 +51,11 @@ World::World(WorldSpec spec)
   power_ = std::make_unique<PowerModel>(spec_.params.power);
   X_BL_ = spec_.robot.X_RootL(spec_.params.lidar.frame);
   X_BI_ = spec_.robot.X_RootL(spec_.params.imu.frame);
-  for (const FaultSpec& f : spec_.faults) faults_.emplace_back(f);
+  for (const FaultSpec& f : spec_.faults) {
+    faults_.emplace_back(f);
+    keeps_last_scan_ |=
+        f.type == FaultType::kLidarLoss && f.lidar_loss.mode == LidarLossMode::kFrozen;
+  }
   obstacle_box_.assign(faults_.size(), std::nullopt);
   fault_wheel_.assign(faults_.size(), 0);
   for (std::size_t i = 0; i < faults_.size(); ++i) {
@@ -285,7 +289,13 @@ void World::emit_imu(StepRecord& record) {
   truth.f_I = X_WI.linear().transpose() * (a_W + Eigen::Vector3d(0, 0, spec_.physics.gravity));
   robots::Imu m = imu_->sample(truth, dt);
   const ScheduledFault* fault = nullptr;
-  if (sensor_fault_active(FaultType::kImuLoss, &fault)) {
+  if (sensor_fault_active(FaultType::kImuLoss, &fault) &&
+      fault->spec().imu_loss.mode == ImuLossMode::kBiasDrift) {
+    const ImuLossParams& p = fault->spec().imu_loss;
+    const double t = fault->seconds_since_onset(time_ns_);
+    m.angular_velocity.z += p.gyro_bias_rate * t;
+    m.linear_acceleration.x += p.accel_bias_rate * t;
+  } else if (fault != nullptr) {
     if (fault->spec().imu_loss.mode == ImuLossMode::kNoMessages || !have_good_imu_) return;
     m = last_good_imu_;  // frozen: the last good values, newly stamped
   } else {
@@ -306,10 +316,22 @@ void World::emit_scan(StepRecord& record) {
   if (sensor_fault_active(FaultType::kLidarLoss, &fault)) {
     const LidarLossParams& p = fault->spec().lidar_loss;
     if (p.mode == LidarLossMode::kNoMessages) return;
-    for (float& r : scan.ranges) {
-      if (lidar_fault_rng_.uniform() < p.invalid_fraction) r = std::nanf("");
+    if (p.mode == LidarLossMode::kFrozen) {
+      if (!last_good_scan_) return;
+      scan = last_good_scan_->first;  // the last good scan, newly stamped
+      cloud = last_good_scan_->second;
+    } else if (p.mode == LidarLossMode::kBlockedSector) {
+      for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+        if (angle >= p.sector_start && angle <= p.sector_end)
+          scan.ranges[i] = static_cast<float>(p.blocker_range);
+      }
+    } else {
+      for (float& r : scan.ranges) {
+        if (lidar_fault_rng_.uniform() < p.invalid_fraction) r = std::nanf("");
+      }
     }
-    if (cloud) {
+    if (cloud && p.mode == LidarLossMode::kInvalidRanges) {
       const float nan[4] = {std::nanf(""), std::nanf(""), std::nanf(""), std::nanf("")};
       for (std::size_t at = 0; at < cloud->data.size(); at += cloud->point_step) {
         if (lidar_fault_rng_.uniform() < p.invalid_fraction) {
@@ -317,6 +339,8 @@ void World::emit_scan(StepRecord& record) {
         }
       }
     }
+  } else if (keeps_last_scan_) {
+    last_good_scan_ = std::make_pair(scan, cloud);
   }
   scan.header = header(scan_seq_, spec_.params.lidar.frame.c_str());
   publish(record, robots::topics::kScan, std::move(scan));

@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "base/random.h"
@@ -116,6 +118,9 @@ class World {
                 truth_seq_ = 0;
   std::int64_t last_imu_ns_ = 0;
   Eigen::Vector3d last_imu_velocity_W_ = Eigen::Vector3d::Zero();
+  // The last scan (and cloud) out before a lidar fault: what a frozen lidar repeats.
+  std::optional<std::pair<robots::LaserScan, std::optional<robots::PointCloud2>>> last_good_scan_;
+  bool keeps_last_scan_ = false;  // a frozen-lidar fault is scheduled
   robots::Imu last_good_imu_;
   bool have_good_imu_ = false;
 };

@@ -85,17 +85,22 @@ void draw_series(const Series& s) {
   flush();
 }
 
+// The legend: one entry per series with a label (an unlabelled one, a band, has none).
 void draw_legend(const PlotSpec& spec) {
-  const auto n = static_cast<PLINT>(spec.series.size());
+  std::vector<PLINT> labelled;
+  for (std::size_t i = 0; i < spec.series.size(); ++i)
+    if (!spec.series[i].label.empty()) labelled.push_back(static_cast<PLINT>(i));
+  const auto n = static_cast<PLINT>(labelled.size());
   if (n == 0) return;
   std::vector<PLINT> opt(n, PL_LEGEND_LINE), colours(n), styles(n), symbol_numbers(n, 1);
   std::vector<PLFLT> widths(n, 1.0), symbol_scales(n, kDotScale);
   std::vector<const char*> texts(n), symbols(n, kDot);
-  for (PLINT i = 0; i < n; ++i) {
-    if (spec.series[i].points) opt[i] = PL_LEGEND_SYMBOL;
-    colours[i] = kFirstFree + i;
-    styles[i] = spec.series[i].dashed ? 2 : 1;
-    texts[i] = spec.series[i].label.c_str();
+  for (PLINT k = 0; k < n; ++k) {
+    const Series& s = spec.series[static_cast<std::size_t>(labelled[k])];
+    if (s.points) opt[k] = PL_LEGEND_SYMBOL;
+    colours[k] = kFirstFree + labelled[k];
+    styles[k] = s.dashed ? 2 : 1;
+    texts[k] = s.label.c_str();
   }
   std::vector<PLINT> text_colours(n, kInk);
   PLFLT width = 0, height = 0;
@@ -189,7 +194,7 @@ void write_plot(const PlotSpec& given, const std::string& path, int width, int h
   for (const Marker& m : spec.markers) x.add(m.x);
   const auto categories = static_cast<double>(spec.x_categories.size());
   const Range px = categories > 0 ? Range{-0.5, categories - 0.5} : x.padded();
-  const Range py = y.padded();
+  const Range py = spec.y_range ? Range{spec.y_range->first, spec.y_range->second} : y.padded();
 
   std::lock_guard<std::mutex> lock(plplot_mutex());
   // One colour per series and per marker: a run's timeline plot has more than 14.

@@ -3,7 +3,9 @@
 // by PLplot into a PNG or SVG file of a given size: the one place the bench calls PLplot.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace faultbench::renders::internal {
@@ -39,6 +41,8 @@ struct PlotSpec {
   bool log_x = false, log_y = false;  // logarithmic axes: values <= 0 are left out
   // Named categories along x at 0, 1, 2, ...: their names label the axis instead of numbers.
   std::vector<std::string> x_categories{};
+  // A fixed y axis (a share: 0 to 1); none: the data's range, padded.
+  std::optional<std::pair<double, double>> y_range{};
 };
 
 // A table of counts drawn as coloured cells (a confusion matrix): each cell's shade is its

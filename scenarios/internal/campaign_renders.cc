@@ -1,5 +1,6 @@
 #include "scenarios/internal/campaign_renders.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -60,7 +61,103 @@ renders::CampaignPlotData plot_data(const CampaignRenderInputs& in) {
   for (const experiments::KbScaleRow& r : in.kb_scale) {
     d.kb_scale.push_back({r.ontology_mb, r.materialise_seconds, r.incremental_sample_seconds});
   }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto value = [&](const std::optional<double>& v) { return v.value_or(nan); };
+  for (const diagnosis::SeverityPoint& p : in.severity) {
+    if (d.severity_curves.empty() || d.severity_curves.back().case_name != p.case_name ||
+        d.severity_curves.back().parameter != p.severity_param ||
+        d.severity_curves.back().diagnoser != p.diagnoser) {
+      renders::CampaignPlotData::SeverityCurve curve;
+      curve.case_name = p.case_name;
+      curve.parameter = p.severity_param;
+      curve.diagnoser = p.diagnoser;
+      d.severity_curves.push_back(std::move(curve));
+    }
+    auto& c = d.severity_curves.back();
+    c.severity.push_back(p.severity);
+    c.detection.push_back(value(p.figures.detection_rate));
+    c.detection_lower.push_back(p.figures.detection_interval ? p.figures.detection_interval->lower
+                                                             : nan);
+    c.detection_upper.push_back(p.figures.detection_interval ? p.figures.detection_interval->upper
+                                                             : nan);
+    c.latency_median.push_back(value(p.figures.latency_median_s));
+    c.latency_q1.push_back(value(p.latency_q1_s));
+    c.latency_q3.push_back(value(p.latency_q3_s));
+    c.held_out.push_back(p.coverage != "trained");
+  }
+  for (const diagnosis::OperatingPoint& p : in.operating) {
+    if (d.operating_curves.empty() || d.operating_curves.back().diagnoser != p.diagnoser)
+      d.operating_curves.push_back({p.diagnoser, {}, {}});
+    d.operating_curves.back().false_alarms_per_hour.push_back(
+        value(p.figures.false_alarms_per_hour));
+    d.operating_curves.back().detection.push_back(value(p.figures.detection_rate));
+  }
   return d;
+}
+
+// The cases scored: the shipped ones first, then others (a sweep's or a new scenario's) in
+// name order.
+std::vector<std::string> scored_cases(const diagnosis::CampaignScore& score) {
+  std::vector<std::string> cases = diagnosis::kCaseNames;
+  std::vector<std::string> others;
+  for (const auto& [name, d] : score.diagnosers)
+    for (const auto& [c, a] : d.cases)
+      if (std::find(cases.begin(), cases.end(), c) == cases.end() &&
+          std::find(others.begin(), others.end(), c) == others.end())
+        others.push_back(c);
+  std::sort(others.begin(), others.end());
+  cases.insert(cases.end(), others.begin(), others.end());
+  return cases;
+}
+
+void add_sweep_tables(const CampaignRenderInputs& in, renders::ReportDocument& doc) {
+  if (!in.severity.empty()) {
+    doc.heading("Sweeps: detection and latency against severity");
+    doc.paragraph(
+        "Per case, severity parameter, diagnoser and severity: the runs, those whose fault never "
+        "acted (left out of the shares), detection and isolation over the others with Wilson "
+        "95 % intervals, and the latency's median and quartiles over the detected runs. "
+        "Coverage says whether training ran that severity (trained), one between its smallest "
+        "and largest (inside) or beyond them (outside); sweep.json and sweep.md hold the same.");
+    renders::ReportTable t{{"case", "parameter", "diagnoser", "severity", "coverage", "runs",
+                            "no effect", "detection", "isolation", "latency (s), median [q1, q3]"},
+                           {}};
+    for (const diagnosis::SeverityPoint& p : in.severity) {
+      const std::string latency = p.figures.latency_median_s
+                                      ? base::fixed(*p.figures.latency_median_s, 2) + " [" +
+                                            base::fixed(*p.latency_q1_s, 2) + ", " +
+                                            base::fixed(*p.latency_q3_s, 2) + "]"
+                                      : "–";
+      t.rows.push_back({p.case_name, p.severity_param, p.diagnoser, base::fixed(p.severity, 4),
+                        p.coverage, std::to_string(p.figures.runs), std::to_string(p.no_effect),
+                        std::to_string(p.figures.detected) + " / " +
+                            std::to_string(p.figures.faulty_runs) + ", " +
+                            diagnosis::with_interval(p.figures.detection_rate,
+                                                     p.figures.detection_interval, 0, 100.0, " %"),
+                        diagnosis::with_interval(p.figures.isolation_accuracy,
+                                                 p.figures.isolation_interval, 0, 100.0, " %"),
+                        latency});
+    }
+    doc.table(t);
+  }
+  if (!in.operating.empty()) {
+    doc.heading("Operating curves");
+    doc.paragraph(
+        "Every run's recorded ticks scored again under persistence rules of 1 to 30 ticks, "
+        "without simulating again: detection over the runs whose fault acted (Wilson 95 %) "
+        "against false alarms per hour of nominal driving (Garwood 95 %).");
+    renders::ReportTable t{{"diagnoser", "min_ticks", "detection", "false alarms per hour"}, {}};
+    for (const diagnosis::OperatingPoint& p : in.operating) {
+      const diagnosis::Aggregate& a = p.figures;
+      t.rows.push_back(
+          {p.diagnoser, std::to_string(p.rule.min_ticks),
+           std::to_string(a.detected) + " / " + std::to_string(a.faulty_runs) + ", " +
+               diagnosis::with_interval(a.detection_rate, a.detection_interval, 0, 100.0, " %"),
+           std::to_string(a.false_alarms) + " in " + base::fixed(a.nominal_hours, 2) + " h, " +
+               diagnosis::with_interval(a.false_alarms_per_hour, a.false_alarm_interval, 2)});
+    }
+    doc.table(t);
+  }
 }
 
 void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& doc) {
@@ -77,7 +174,7 @@ void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& 
     for (std::string& c : diagnosis::aggregate_cells(it->second.all)) row.push_back(std::move(c));
     overall.rows.push_back(std::move(row));
   }
-  for (const std::string& c : diagnosis::kCaseNames) {
+  for (const std::string& c : scored_cases(score)) {
     for (const std::string& name : diagnosis::kDiagnoserNames) {
       const auto it = score.diagnosers.find(name);
       if (it == score.diagnosers.end()) continue;
@@ -118,6 +215,17 @@ std::string plot_caption(const std::string& name) {
     return "tick_time: the distribution of each diagnoser's thread CPU time per tick";
   }
   if (name == "kb_scale") return "kb_scale: reasoning time against ontology size, and Pellet's";
+  if (name.rfind("detection_", 0) == 0) {
+    return name.substr(10) +
+           ": detected share against severity per diagnoser, Wilson 95 % "
+           "dashed, severities training never ran as dots";
+  }
+  if (name.rfind("latency_", 0) == 0) {
+    return name.substr(8) + ": latency against severity, median with the quartiles dashed";
+  }
+  if (name == "operating_curve") {
+    return "operating_curve: detection against false alarms per hour as min_ticks varies";
+  }
   return name;
 }
 
@@ -149,6 +257,7 @@ std::vector<std::string> write_campaign_renders(const std::string& dir,
                "wall time, training and evaluation: " + base::fixed(inputs.wall_time_s, 1) + " s",
                "the same figures as results.json and results.md; every run in results.sqlite"});
   add_tables(inputs.score, doc);
+  add_sweep_tables(inputs, doc);
   if (!inputs.kb_scale.empty()) {
     doc.heading("Reasoning time against ontology size");
     doc.paragraph(

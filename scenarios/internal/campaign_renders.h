@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "diagnosis/scoring.h"
+#include "diagnosis/sweep_curves.h"
 #include "experiments/kb_scale.h"
 
 namespace faultbench::scenarios::internal {
@@ -17,9 +18,11 @@ struct CampaignRenderInputs {
   std::string campaign_file;
   double wall_time_s = 0;
   diagnosis::CampaignScore score;
-  std::vector<diagnosis::RunScore> run_scores;    // every diagnoser's score of every run
-  std::vector<experiments::KbScaleRow> kb_scale;  // the knowledge tier's reasoning time by size
-  std::vector<std::string> rendered_runs;         // run directories under DIR, relative to it
+  std::vector<diagnosis::RunScore> run_scores;       // every diagnoser's score of every run
+  std::vector<experiments::KbScaleRow> kb_scale;     // the knowledge tier's reasoning time by size
+  std::vector<std::string> rendered_runs;            // run directories under DIR, relative to it
+  std::vector<diagnosis::SeverityPoint> severity;    // the sweeps' curves
+  std::vector<diagnosis::OperatingPoint> operating;  // each diagnoser's operating curve
 };
 
 // Writes DIR/plots (whole, through DIR/plots.partial) and then the report; returns the report

@@ -6,6 +6,7 @@
 #include "base/file_bytes.h"
 #include "base/sha256.h"
 #include "diagnosis/results.h"
+#include "diagnosis/sweep_curves.h"
 #include "experiments/kb_scale.h"
 #include "scenarios/internal/campaign_renders.h"
 
@@ -58,14 +59,17 @@ namespace {
 // size (the model's own ontology, measured now), and links to the runs rendered whole.
 std::vector<std::string> write_campaign_report(const CampaignSpec& campaign, const std::string& out,
                                                const std::string& model_dir,
-                                               const diagnosis::CampaignScore& score,
-                                               const diagnosis::ResultsDatabase& db, double wall) {
+                                               const CampaignResult& result,
+                                               std::vector<diagnosis::RunScore> scores,
+                                               double wall) {
   CampaignRenderInputs in;
   in.campaign_name = campaign.name;
   in.campaign_file = campaign.source_path;
   in.wall_time_s = wall;
-  in.score = score;
-  in.run_scores = db.load_scores();
+  in.score = result.score;
+  in.run_scores = std::move(scores);
+  in.severity = result.severity;
+  in.operating = result.operating;
   experiments::KbScaleOptions scale;
   scale.sizes_mb = kCampaignKbScaleSizesMb;
   scale.ontology_path = (fs::path(model_dir) / "ontology" / "jackal.ttl").string();
@@ -82,14 +86,19 @@ std::vector<std::string> write_campaign_report(const CampaignSpec& campaign, con
 void finish_campaign(const CampaignSpec& campaign, const std::string& out,
                      const std::string& model_dir, diagnosis::ResultsDatabase& db, bool render,
                      double wall_seconds, CampaignResult& result) {
-  result.score = diagnosis::score_campaign(db.load_scores(), campaign.persistence);
+  std::vector<diagnosis::RunScore> scores = db.load_scores();
+  result.score = diagnosis::score_campaign(scores, campaign.persistence);
   result.wall_seconds = wall_seconds;
   db.record_aggregates(result.score);
   db.set_meta("wall_seconds", std::to_string(wall_seconds));
   diagnosis::write_results(out, result.score, wall_seconds);
+  result.severity = diagnosis::severity_curves(scores);
+  result.operating = diagnosis::operating_curves(
+      db.load_ticks(), diagnosis::operating_rules(campaign.persistence.min_hold_s));
+  diagnosis::write_sweep_results(out, result.severity, result.operating);
   if (render) {
     result.report_files =
-        write_campaign_report(campaign, out, model_dir, result.score, db, wall_seconds);
+        write_campaign_report(campaign, out, model_dir, result, std::move(scores), wall_seconds);
   }
 }
 

@@ -21,7 +21,8 @@ ScenarioSpec with_options(ScenarioSpec spec, const DatasetRunOptions& options) {
   spec.world.seed = options.seed;
   if (options.duration) spec.mission.duration = *options.duration;
   if (options.onset_time) {
-    for (sim::FaultSpec& f : spec.world.faults) f.onset = sim::FaultOnset{*options.onset_time, {}};
+    for (sim::FaultSpec& f : spec.world.faults)
+      f.onset = sim::FaultOnset{*options.onset_time, {}, {}};
   }
   return spec;
 }

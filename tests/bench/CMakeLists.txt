@@ -50,3 +50,9 @@ add_executable(faultbench_bench_renders render_bench.cc)
 target_link_libraries(faultbench_bench_renders
   PRIVATE faultbench::renders faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(faultbench_bench_renders PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+
+# A campaign's results database at scale: a worker's run stored and serialised, and imported by
+# rank 0 (docs/performance.md, campaigns at scale).
+add_executable(faultbench_bench_results results_bench.cc)
+target_link_libraries(faultbench_bench_results
+  PRIVATE faultbench::diagnosis benchmark::benchmark benchmark::benchmark_main)

@@ -34,7 +34,7 @@ const RecordedRun& recorded_run() {
     scenarios::ScenarioSpec spec = scenarios::load_scenario(std::string(FAULTBENCH_SOURCE_DIR) +
                                                             "/scenarios/flatyre_jackal.yaml");
     spec.mission.duration = kRunSeconds;
-    for (auto& f : spec.world.faults) f.onset = sim::FaultOnset{10.0, {}};
+    for (auto& f : spec.world.faults) f.onset = sim::FaultOnset{10.0, {}, {}};
     scenarios::RunOptions options;
     options.output_dir = r.directory;
     options.observer = [&](const robots::TopicMessage& m) { r.messages.push_back(m); };

@@ -6,6 +6,8 @@ faultbench_add_test(diagnosis_scoring_test SOURCES scoring_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_intervals_test SOURCES intervals_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_tick_segments_test SOURCES tick_segments_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_results_test SOURCES results_test.cc
   LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PkgConfig::SQLITE3 PREFIX diagnosis.)
 

@@ -93,20 +93,20 @@ void write_run(ResultsDatabase& db, const RunKey& key, double latency_s) {
   db.end_run();
 }
 
-const RunKey kA{"flatyre_jackal", 1, "lap 2", ""};
-const RunKey kB{"flatyre_jackal", 2, "lap 2", ""};
-const RunKey kC{"flatyre_jackal", 3, "lap 2", ""};
+const RunKey kA{"flatyre_jackal", 1, "lap 2", "", ""};
+const RunKey kB{"flatyre_jackal", 2, "lap 2", "", ""};
+const RunKey kC{"flatyre_jackal", 3, "lap 2", "", ""};
 
 // The same scenario, seed and onset steered by two diagnosers are two runs, each found by its key.
 TEST(ResultsDatabase, RunsSteeredByDifferentDiagnosersAreKeptApart) {
   const ScratchDir scratch("steered");
   ResultsDatabase db(scratch.path / "results.sqlite");
-  const RunKey by_ml{"flatyre_jackal", 1, "lap 2", "ml_only"};
+  const RunKey by_ml{"flatyre_jackal", 1, "lap 2", "ml_only", ""};
   write_run(db, kA, 1.0);
   write_run(db, by_ml, 2.0);
   EXPECT_EQ(db.completed_runs(), (std::vector<RunKey>{kA, by_ml}));
   EXPECT_TRUE(db.is_complete(by_ml));
-  EXPECT_FALSE(db.is_complete({"flatyre_jackal", 1, "lap 2", "kb_only"}));
+  EXPECT_FALSE(db.is_complete({"flatyre_jackal", 1, "lap 2", "kb_only", ""}));
   EXPECT_EQ(db.load_detections(by_ml).size(), 2u);
   write_run(db, by_ml, 3.0);  // run again: replaced, the other kept
   const std::vector<RunScore> scores = db.load_scores();

@@ -80,6 +80,44 @@ TEST(CampaignPlots, EachPlotIsWrittenAsPngAndSvgInItsColours) {
   EXPECT_GT(read_png(dir + "/kb_scale.png").count(214, 39, 40, 30), 50u);
 }
 
+// A sweep's curves: one detection and one latency plot per case and parameter with each
+// diagnoser's line in its colour, and the operating curve.
+TEST(CampaignPlots, ASweepGivesSeverityCurvesAndTheOperatingCurve) {
+  const std::string dir = fresh_dir("sweep");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CampaignPlotData d;
+  for (const char* diagnoser : {"two_tier", "ml_only"}) {
+    CampaignPlotData::SeverityCurve c;
+    c.case_name = "odomDrift_jackal";
+    c.parameter = "scale_rate";
+    c.diagnoser = diagnoser;
+    c.severity = {0.0005, 0.002, 0.008};
+    c.detection = {0.2, 0.9, 1.0};
+    c.detection_lower = {0.05, 0.6, 0.7};
+    c.detection_upper = {0.5, 1.0, 1.0};
+    c.latency_median = {nan, 2.7, 1.2};
+    c.latency_q1 = {nan, 2.5, 1.1};
+    c.latency_q3 = {nan, 3.0, 1.4};
+    c.held_out = {true, false, true};
+    d.severity_curves.push_back(c);
+  }
+  d.operating_curves = {{"two_tier", {0.0, 0.0, 1.5, 4.0}, {0.7, 0.8, 0.9, 0.95}},
+                        {"ml_only", {2.0, 10.0, 40.0, 150.0}, {0.5, 0.7, 0.9, 1.0}}};
+  const auto files = write_campaign_plots(d, dir);
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(fs::path(f).filename().string());
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "detection_odomDrift_scale_rate.png", "detection_odomDrift_scale_rate.svg",
+                       "latency_odomDrift_scale_rate.png", "latency_odomDrift_scale_rate.svg",
+                       "operating_curve.png", "operating_curve.svg"}));
+  for (const char* png : {"detection_odomDrift_scale_rate.png", "operating_curve.png"}) {
+    const PngImage image = read_png(dir + "/" + png);
+    ASSERT_TRUE(image.ok) << png;
+    EXPECT_GT(image.count(31, 119, 180, 30), 50u) << png << ": two_tier's line";
+    EXPECT_GT(image.count(255, 127, 14, 30), 50u) << png << ": ml_only's line";
+  }
+}
+
 TEST(CampaignPlots, NothingToDrawGivesNoFile) {
   const std::string dir = fresh_dir("none");
   CampaignPlotData d;

@@ -2,8 +2,8 @@ faultbench_add_test(scenarios_test
   SOURCES scenario_loader_test.cc output_directory_test.cc
   LIBS faultbench::scenarios)
 faultbench_add_test(scenarios_mission_test
-  SOURCES determinism_test.cc campaign_test.cc campaign_runner_test.cc
-  LIBS faultbench::scenarios LABEL mission)
+  SOURCES determinism_test.cc campaign_test.cc campaign_runner_test.cc campaign_sweep_test.cc
+  LIBS faultbench::scenarios nlohmann_json::nlohmann_json LABEL mission)
 
 # The seven shipped scenarios over 150 s, simulated once per ctest run by the fixture tests
 # scenario.RecordMission.<name> into ${FAULTBENCH_MISSIONS_DIR}/<name> (CSVs, run.json and

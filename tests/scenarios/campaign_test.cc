@@ -7,15 +7,21 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "base/error.h"
 #include "diagnosis/results.h"
+#include "diagnosis/scoring.h"
+#include "diagnosis/telemetry_run.h"
 #include "scenarios/campaign_evaluation.h"
 #include "scenarios/campaign_training.h"
+#include "scenarios/fault_truth.h"
+#include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 
 namespace faultbench::scenarios {
@@ -175,6 +181,216 @@ TEST(Campaign, MistakesNameTheFileLineAndKey) {
                     "evaluation: {seeds: [2]}\n")
                 .find("training.row_stride.c45"),
             std::string::npos);
+}
+
+// A sweep expands into its variants in the file's order, each applied to the scenario's fault;
+// training's severities (its sweeps' and the scenario file's own) mark each evaluation
+// variant trained, inside or outside.
+TEST(CampaignSweep, AGridExpandsIntoVariantsJudgedAgainstTrainingsSeverities) {
+  const CampaignSpec c = load_campaign_text(R"(name: s
+scenarios: [baseline_jackal, odomDrift_jackal]
+training:
+  seeds: [1]
+  sweeps:
+    - {scenario: odomDrift_jackal, severity: scale_rate, grid: {scale_rate: [0.001, 0.004]}}
+evaluation:
+  seeds: [2, 3]
+  sweeps:
+    - scenario: odomDrift_jackal
+      severity: scale_rate
+      grid: {scale_rate: [0.0005, 0.002, 0.003, 0.008], side: [left, right]}
+)",
+                                            "s.yaml", kDir);
+  const std::vector<CampaignRun> runs = campaign_runs(c, c.evaluation);
+  ASSERT_EQ(runs.size(), 2u * 2 + 8u * 2);  // the two scenarios as they are, then 8 variants
+  EXPECT_EQ(runs[4].variant.key(), "scale_rate=0.0005,side=left");
+  EXPECT_EQ(runs[6].variant.key(), "scale_rate=0.0005,side=right");
+  std::map<std::string, Coverage> coverage;
+  for (const CampaignRun& r : runs)
+    if (r.variant.severity) coverage[r.variant.key()] = r.variant.coverage;
+  EXPECT_EQ(coverage.at("scale_rate=0.0005,side=left"), Coverage::kOutside);
+  EXPECT_EQ(coverage.at("scale_rate=0.002,side=left"), Coverage::kTrained);  // the file's own
+  EXPECT_EQ(coverage.at("scale_rate=0.003,side=left"), Coverage::kInside);
+  EXPECT_EQ(coverage.at("scale_rate=0.008,side=left"), Coverage::kOutside);
+  // Training drifted the left encoder only: no right-side severity is one it ran.
+  EXPECT_EQ(coverage.at("scale_rate=0.002,side=right"), Coverage::kOutside);
+  EXPECT_EQ(coverage.at("scale_rate=0.003,side=right"), Coverage::kOutside);
+  // Applied: the run's fault has the variant's parameters, its world the seed's.
+  ASSERT_EQ(runs[10].variant.key(), "scale_rate=0.002,side=right");
+  const ScenarioSpec spec = campaign_run_spec(c, runs[10]);
+  EXPECT_DOUBLE_EQ(spec.world.faults[0].odometry_drift.scale_rate, 0.002);
+  EXPECT_EQ(spec.world.faults[0].odometry_drift.side, sim::WheelSide::kRight);
+  // Every variant drives the worlds of the scenario as it is: the curves compare severities on
+  // the same missions.
+  EXPECT_EQ(runs[10].world_seed, runs[2].world_seed);
+  // A training run of a variant learns from it too.
+  const std::vector<CampaignRun> training = campaign_runs(c, c.training);
+  ASSERT_EQ(training.size(), 4u);
+  EXPECT_DOUBLE_EQ(campaign_run_spec(c, training[3]).world.faults[0].odometry_drift.scale_rate,
+                   0.004);
+}
+
+TEST(CampaignSweep, SamplesWindowsAndPlacesAreSeededAndReproducible) {
+  const std::string text = R"(name: s
+scenarios: [flatyre_jackal]
+training: {seeds: [1]}
+evaluation:
+  seeds: [2]
+  onsets: [{window: [30, 50], draws: 3, seed: 7}, {lap: 2, waypoint: WP3}]
+  sweeps:
+    - scenario: flatyre_jackal
+      severity: radius_loss
+      sample: {count: 4, seed: 11, ranges: {radius_loss: [0.01, 0.1], deflation_time: [1, 30]}}
+    - scenario: lidarIntercept_jackal
+      grid: {mode: [frozen]}
+      onsets: [{time: 40}]
+    - scenario: imuIntercept_jackal
+      severity: intermittent.on
+      grid: {intermittent.on: [0.5, 2], intermittent.off: [2]}
+)";
+  const CampaignSpec a = load_campaign_text(text, "s.yaml", kDir);
+  const CampaignSpec b = load_campaign_text(text, "s.yaml", kDir);
+  const std::vector<CampaignRun> runs = campaign_runs(a, a.evaluation);
+  ASSERT_EQ(runs.size(), 4u + 4u * 4 + 1u + 2u * 4);
+  std::set<std::string> onsets;
+  for (std::size_t k = 0; k < 4; ++k) {
+    onsets.insert(runs[k].onset.key());
+    EXPECT_EQ(runs[k].onset.key(), campaign_runs(b, b.evaluation)[k].onset.key());
+  }
+  EXPECT_EQ(onsets.size(), 4u);
+  EXPECT_TRUE(onsets.count("lap2@WP3"));
+  for (const CampaignRun& r : runs) {
+    if (!r.onset.time) continue;
+    EXPECT_GE(*r.onset.time, 30.0);
+    EXPECT_LE(*r.onset.time, 50.0);
+  }
+  for (std::size_t k = 4; k < 20; ++k) {
+    ASSERT_TRUE(runs[k].variant.severity.has_value());
+    EXPECT_GE(*runs[k].variant.severity, 0.01);
+    EXPECT_LE(*runs[k].variant.severity, 0.1);
+    const ScenarioSpec spec = campaign_run_spec(a, runs[k]);
+    EXPECT_NEAR(spec.world.faults[0].deflated_tyre.radius_loss, *runs[k].variant.severity, 1e-12);
+  }
+  const CampaignRun& frozen = runs[20];
+  EXPECT_EQ(frozen.onset.key(), "t40");
+  EXPECT_FALSE(frozen.variant.severity.has_value());
+  EXPECT_EQ(campaign_run_spec(a, frozen).world.faults[0].lidar_loss.mode,
+            sim::LidarLossMode::kFrozen);
+  const ScenarioSpec intermittent = campaign_run_spec(a, runs.back());
+  EXPECT_EQ(intermittent.world.faults[0].intermittent_on, 2.0);
+  EXPECT_EQ(intermittent.world.faults[0].intermittent_off, 2.0);
+  ASSERT_EQ(runs[3].onset.key(), "lap2@WP3");
+  EXPECT_EQ(campaign_run_spec(a, runs[3]).world.faults[0].onset.waypoint, "WP3");
+}
+
+// A place on the route: the fault begins at the first arrival at WP3 once a lap is done, the
+// step after the arrival, and not at the lap's end.
+TEST(CampaignSweep, AWaypointOnsetFiresAtTheArrivalThere) {
+  ScenarioSpec spec = load_scenario(kDir + "/odomDrift_jackal.yaml");
+  spec.mission.duration = 32.0;
+  spec.world.faults[0].onset = sim::FaultOnset{std::nullopt, 1, "WP3"};
+  const RunSummary summary = run_scenario(spec, {});
+  ASSERT_EQ(summary.faults.size(), 1u);
+  ASSERT_TRUE(summary.faults[0].onset.has_value());
+  const auto arrival =
+      std::find_if(summary.arrivals.begin(), summary.arrivals.end(),
+                   [](const WaypointArrival& a) { return a.waypoint == "WP3" && a.lap == 2; });
+  ASSERT_NE(arrival, summary.arrivals.end());
+  EXPECT_GT(*summary.faults[0].onset, arrival->time);
+  EXPECT_LT(*summary.faults[0].onset, arrival->time + 0.05);
+}
+
+// The shipped sweep loads (every variant of it checked), holds at least 1,000 evaluation runs
+// and sweeps every fault type in modes beyond the five cases.
+TEST(CampaignSweep, TheShippedSweepHasAThousandRunsOverEveryFault) {
+  const CampaignSpec c = load_campaign(kDir + "/sweep.yaml");
+  const std::vector<CampaignRun> runs = campaign_runs(c, c.evaluation);
+  EXPECT_GE(runs.size(), 1000u);
+  std::set<std::string> swept, modes, coverages;
+  for (const CampaignRun& r : runs) {
+    if (r.variant.params.empty()) continue;
+    swept.insert(r.scenario);
+    for (const SweepParam& p : r.variant.params)
+      if (p.name == "mode" || p.name.rfind("intermittent", 0) == 0)
+        modes.insert(r.scenario + " " + p.name + " " + p.value);
+    coverages.insert(coverage_name(r.variant.coverage));
+  }
+  EXPECT_EQ(swept.size(), 5u);
+  EXPECT_TRUE(modes.count("lidarIntercept_jackal mode blocked_sector"));
+  EXPECT_TRUE(modes.count("lidarIntercept_jackal mode frozen"));
+  EXPECT_TRUE(modes.count("imuIntercept_jackal mode bias_drift"));
+  EXPECT_TRUE(modes.count("imuIntercept_jackal intermittent.on 2"));
+  EXPECT_EQ(coverages, (std::set<std::string>{"", "trained", "inside", "outside"}));
+}
+
+// The ground truth comes from the fault, whatever the scenario is called; a recorded run's
+// run.json says the same, and an older one without components falls back to the case's.
+TEST(FaultTruth, EachFaultNamesItsClassAndComponents) {
+  sim::FaultSpec drift;
+  drift.type = sim::FaultType::kOdometryDrift;
+  drift.odometry_drift.side = sim::WheelSide::kBoth;
+  EXPECT_EQ(fault_truth(drift).fault_class, "AbNormalOdomDrift");
+  EXPECT_EQ(fault_truth(drift).components,
+            (std::vector<std::string>{"left_encoder", "right_encoder"}));
+  sim::FaultSpec tyre;
+  tyre.type = sim::FaultType::kDeflatedTyre;
+  tyre.deflated_tyre.joint = "rear_left_wheel";
+  EXPECT_EQ(fault_truth(tyre).components,
+            (std::vector<std::string>{"rear_left_wheel", "rear_left_tyre"}));
+  sim::FaultSpec sector;
+  sector.type = sim::FaultType::kLidarLoss;
+  sector.lidar_loss.mode = sim::LidarLossMode::kBlockedSector;
+  EXPECT_EQ(fault_truth(sector).fault_class, "AbNormalLidarIntercept");
+  EXPECT_EQ(fault_truth(sector).components, std::vector<std::string>{"lidar"});
+
+  diagnosis::RunGroundTruth recorded;
+  recorded.scenario = "my_own_drift";
+  recorded.duration_ns = 60'000'000'000;
+  diagnosis::GroundTruthFault f;
+  f.type = "odometry_drift";
+  f.label = "AbNormalOdomDrift";
+  f.onset_ns = 36'000'000'000;
+  f.components = {"right_encoder"};
+  recorded.faults = {f};
+  const diagnosis::GroundTruth truth = diagnosis::case_ground_truth(recorded);
+  EXPECT_EQ(truth.fault_class, "AbNormalOdomDrift");
+  EXPECT_EQ(truth.components, std::vector<std::string>{"right_encoder"});
+  EXPECT_DOUBLE_EQ(truth.onset_s, 36.0);
+  recorded.faults[0].onset_ns.reset();  // the fault never acted: a fault-free run
+  EXPECT_FALSE(diagnosis::case_ground_truth(recorded).faulty());
+}
+
+TEST(CampaignSweep, MistakesNameTheSweepsKey) {
+  const std::string head = "name: x\ntraining: {seeds: [1]}\nevaluation:\n  seeds: [2]\n";
+  const auto sweep = [&](const std::string& item) {
+    return refusal(head + "  sweeps:\n    - " + item + "\n");
+  };
+  std::string e =
+      sweep("{scenario: flatyre_jackal, severity: radius_loss, grid: {radius_loss: [0.9]}}");
+  EXPECT_NE(e.find("evaluation.sweeps[0].grid"), std::string::npos) << e;
+  EXPECT_NE(e.find("radius_loss"), std::string::npos) << e;
+  e = sweep("{scenario: flatyre_jackal, severity: radius_loss, grid: {radius_los: [0.01]}}");
+  EXPECT_NE(e.find("radius_los"), std::string::npos) << e;
+  e = sweep("{scenario: flatyre_jackal, severity: mass, grid: {radius_loss: [0.01]}}");
+  EXPECT_NE(e.find("'mass' is not a parameter of the grid"), std::string::npos) << e;
+  e = sweep("{scenario: nosuch, grid: {x: [1]}}");
+  EXPECT_NE(e.find("no scenario file"), std::string::npos) << e;
+  e = sweep("{scenario: flatyre_jackal, grid: {radius_loss: [0.01]}, sample: {count: 1}}");
+  EXPECT_NE(e.find("exactly one of grid or sample"), std::string::npos) << e;
+  e = sweep("{scenario: flatyre_jackal, grid: {radius_loss: [0.01, 0.01]}}");
+  EXPECT_NE(e.find("listed twice"), std::string::npos) << e;
+  e = refusal(head +
+              "  sweeps:\n    - {scenario: flatyre_jackal, grid: {radius_loss: [0.01]}}\n"
+              "    - {scenario: flatyre_jackal, grid: {radius_loss: [0.01]}}\n");
+  EXPECT_NE(e.find("swept twice"), std::string::npos) << e;
+  e = refusal(
+      "name: x\nscenarios: [flatyre_jackal]\ntraining: {seeds: [1]}\n"
+      "evaluation: {seeds: [2], onsets: [{lap: 2, waypoint: WP9}]}\n");
+  EXPECT_NE(e.find("WP9 is not on the route of flatyre_jackal"), std::string::npos) << e;
+  e = refusal(
+      "name: x\ntraining: {seeds: [1]}\n"
+      "evaluation: {seeds: [2], onsets: [{window: [50, 30], draws: 2, seed: 1}]}\n");
+  EXPECT_NE(e.find("evaluation.onsets[0].window"), std::string::npos) << e;
 }
 
 std::string slurp(const std::filesystem::path& p) {

@@ -90,7 +90,7 @@ class DiagnosisRegression : public ::testing::Test {
           *bundle_, diagnosis::internal::DiagnoserMode::kTwoTier));
     }
     DiagnoserPanel panel(std::move(diagnosers));
-    EvaluatedRun run = evaluate_run(spec, {scenario, seed, {}, seed, ""}, panel,
+    EvaluatedRun run = evaluate_run(spec, {scenario, seed, {}, seed, "", {}}, panel,
                                     campaign_->persistence, output_dir);
     for (const diagnosis::RunScore& s : run.scores) {
       std::cout << scenario << " seed " << seed << " " << s.diagnoser << ": detected " << s.detected

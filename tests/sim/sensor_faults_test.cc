@@ -86,6 +86,100 @@ TEST(LidarLoss, InvalidRangesModeTurnsTheGivenFractionOfBeamsNan) {
   EXPECT_NEAR(nan_after, beams_after / 2, 400);
 }
 
+// A blocked sector: its beams read the blocker at the window, below range_min, and every other
+// beam reads what a fault-free lidar reads in the same world.
+TEST(LidarLoss, BlockedSectorModeShortensExactlyTheSectorsBeams) {
+  FaultSpec f = fault(FaultType::kLidarLoss, 1.0);
+  f.lidar_loss.mode = LidarLossMode::kBlockedSector;
+  f.lidar_loss.sector_start = -0.5;
+  f.lidar_loss.sector_end = 0.25;
+  World world(world_with({f}));
+  World clean(world_with({}));
+  const auto scans = collect<robots::LaserScan>(world, robots::topics::kScan, 2.0);
+  const auto reference = collect<robots::LaserScan>(clean, robots::topics::kScan, 2.0);
+  ASSERT_EQ(scans.size(), reference.size());
+  int blocked = 0, scans_after = 0;
+  for (std::size_t k = 0; k < scans.size(); ++k) {
+    const auto& [t, m] = scans[k];
+    scans_after += t >= 1.0;
+    const robots::LaserScan& free = reference[k].second;
+    ASSERT_EQ(m.ranges.size(), free.ranges.size());
+    for (std::size_t i = 0; i < m.ranges.size(); ++i) {
+      const double angle = m.angle_min + static_cast<double>(i) * m.angle_increment;
+      const bool in_sector = t >= 1.0 && angle >= -0.5 && angle <= 0.25;
+      if (in_sector) {
+        ++blocked;
+        EXPECT_FLOAT_EQ(m.ranges[i], 0.02f);
+        EXPECT_LT(m.ranges[i], m.range_min);
+      } else if (std::isnan(free.ranges[i])) {
+        EXPECT_TRUE(std::isnan(m.ranges[i]));
+      } else {
+        EXPECT_EQ(m.ranges[i], free.ranges[i]) << "beam " << i << " at " << t << " s";
+      }
+    }
+  }
+  // Each scan after onset has the beams of a 0.75 rad sector: 0.75 / increment, give or take
+  // the one at an edge.
+  ASSERT_GT(scans_after, 5);
+  const double per_scan = 0.75 / scans.front().second.angle_increment;
+  EXPECT_NEAR(static_cast<double>(blocked) / scans_after, per_scan, 1.0);
+}
+
+TEST(LidarLoss, FrozenModeRepeatsTheLastGoodScanWithNewStamps) {
+  FaultSpec f = fault(FaultType::kLidarLoss, 1.0);
+  f.lidar_loss.mode = LidarLossMode::kFrozen;
+  World world(world_with({f}));
+  const auto scans = collect<robots::LaserScan>(world, robots::topics::kScan, 3.0);
+  ASSERT_EQ(scans.size(), 30u);  // still 10 Hz
+  const robots::LaserScan* last_good = nullptr;
+  int frozen = 0;
+  for (const auto& [t, m] : scans) {
+    if (t < 1.0) {
+      if (last_good != nullptr) {
+        EXPECT_NE(m.ranges, last_good->ranges) << "the robot moves";
+      }
+      last_good = &m;
+      continue;
+    }
+    ++frozen;
+    ASSERT_EQ(m.ranges.size(), last_good->ranges.size());
+    for (std::size_t i = 0; i < m.ranges.size(); ++i) {
+      if (std::isnan(last_good->ranges[i])) {
+        EXPECT_TRUE(std::isnan(m.ranges[i]));
+      } else {
+        EXPECT_EQ(m.ranges[i], last_good->ranges[i]);
+      }
+    }
+    EXPECT_EQ(m.header.stamp_ns, base::nanoseconds(t));
+  }
+  EXPECT_EQ(frozen, 21);
+}
+
+// A drifting IMU reads the fault-free IMU plus rate x time since onset on the gyro's z axis and
+// the accelerometer's x axis, and nothing else changes.
+TEST(ImuLoss, BiasDriftModeAddsBiasesThatGrowFromTheOnset) {
+  FaultSpec f = fault(FaultType::kImuLoss, 1.0);
+  f.imu_loss.mode = ImuLossMode::kBiasDrift;
+  f.imu_loss.gyro_bias_rate = 0.01;
+  f.imu_loss.accel_bias_rate = 0.2;
+  World world(world_with({f}));
+  World clean(world_with({}));
+  const auto imu = collect<robots::Imu>(world, robots::topics::kImu, 3.0);
+  const auto reference = collect<robots::Imu>(clean, robots::topics::kImu, 3.0);
+  ASSERT_EQ(imu.size(), reference.size());
+  for (std::size_t k = 0; k < imu.size(); ++k) {
+    const auto& [t, m] = imu[k];
+    const robots::Imu& free = reference[k].second;
+    // The onset is the first step at or after 1 s: the bias counts from it.
+    const double since = std::max(0.0, t - 1.0);
+    EXPECT_NEAR(m.angular_velocity.z - free.angular_velocity.z, 0.01 * since, 1e-9) << t;
+    EXPECT_NEAR(m.linear_acceleration.x - free.linear_acceleration.x, 0.2 * since, 1e-9) << t;
+    EXPECT_EQ(m.angular_velocity.x, free.angular_velocity.x);
+    EXPECT_EQ(m.linear_acceleration.z, free.linear_acceleration.z);
+    EXPECT_EQ(m.orientation.z, free.orientation.z);
+  }
+}
+
 TEST(LidarLoss, IntermittentLossComesAndGoesOnItsPattern) {
   FaultSpec f = fault(FaultType::kLidarLoss, 1.0);
   f.intermittent_on = 0.5;
