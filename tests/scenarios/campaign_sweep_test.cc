@@ -90,7 +90,7 @@ TEST_F(SmallSweep, ScoringTheRecordedTicksAgainGivesTheLiveScoresRunByRun) {
   const std::vector<diagnosis::RecordedTicks> ticks = db.load_ticks();
   ASSERT_EQ(live.size(), ticks.size());
   ASSERT_EQ(live.size(), 20u * 4u);
-  int detected = 0, false_alarms = 0;
+  int detected = 0;
   for (std::size_t i = 0; i < live.size(); ++i) {
     const diagnosis::RunScore& a = live[i];
     ASSERT_EQ(a.diagnoser, ticks[i].diagnoser);
@@ -110,7 +110,6 @@ TEST_F(SmallSweep, ScoringTheRecordedTicksAgainGivesTheLiveScoresRunByRun) {
     EXPECT_EQ(b.spurious_ticks, a.spurious_ticks) << at;
     EXPECT_EQ(b.class_changes, a.class_changes) << at;
     detected += a.detected;
-    false_alarms += a.false_alarms;
   }
   EXPECT_GT(detected, 0) << "a comparison of nothing";
   // The operating curve's point at the campaign's rule is the campaign's figure.
