@@ -6,7 +6,7 @@ name: sweep_small
 scenarios: [baseline_jackal, lidarIntercept_jackal, odomDrift_jackal]
 duration: 45                 # s; the fault comes after lap 2, at about 36 s
 training:
-  seeds: [1, 2]
+  seeds: [1]
   seed_per_run: true
   onsets: [{lap: 1}, {time: 25}]
   sweeps:

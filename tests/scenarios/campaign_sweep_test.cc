@@ -49,7 +49,9 @@ fs::path* SmallSweep::dir_ = nullptr;
 CampaignSpec* SmallSweep::campaign_ = nullptr;
 CampaignResult* SmallSweep::result_ = nullptr;
 
-TEST_F(SmallSweep, EveryVariantIsStoredWithItsSeverityAndCoverage) {
+// One test, not two: under the sanitizers the campaign costs a minute, and each test of a
+// suite runs in a process of its own.
+TEST_F(SmallSweep, EveryVariantIsStoredWithItsSeverityAndCoverageAndItsTicksReplayToItsScores) {
   EXPECT_EQ(result_->evaluation_runs, 20u);  // 3 x 2 as they are, (4 + 2 + 1) variants x 2
   std::map<std::pair<std::string, double>, std::string> coverage;
   std::map<std::string, int> runs_per_diagnoser;
@@ -82,10 +84,8 @@ TEST_F(SmallSweep, EveryVariantIsStoredWithItsSeverityAndCoverage) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j.at("severity").size(), result_->severity.size());
   EXPECT_EQ(j.at("operating").size(), 4u * 8u);  // four diagnosers, eight rules
-}
 
-TEST_F(SmallSweep, ScoringTheRecordedTicksAgainGivesTheLiveScoresRunByRun) {
-  const diagnosis::ResultsDatabase db(*dir_ / "results.sqlite");
+  // Scoring the recorded ticks again gives the live scores, run by run.
   const std::vector<diagnosis::RunScore> live = db.load_scores();
   const std::vector<diagnosis::RecordedTicks> ticks = db.load_ticks();
   ASSERT_EQ(live.size(), ticks.size());
