@@ -149,7 +149,7 @@ int merge(const MergeArguments& args) {
   options.out = args.out;
   options.render = !args.no_render;
   const scenarios::CampaignResult result = scenarios::merge_campaign_shards(options);
-  print_result(result, "merged", args.out, args.quiet);
+  print_result(result, result.campaign_name, args.out, args.quiet);
   return 0;
 }
 

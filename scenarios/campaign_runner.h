@@ -88,6 +88,7 @@ struct CampaignResult {
   std::vector<diagnosis::SeverityPoint> severity;    // the sweeps' curves (sweep.json)
   std::vector<diagnosis::OperatingPoint> operating;  // the operating curves (sweep.json)
   double wall_seconds = 0.0;
+  std::string campaign_name;
   std::vector<std::string> report_files;  // DIR/report.html first; empty without renders
 };
 

@@ -89,6 +89,7 @@ void finish_campaign(const CampaignSpec& campaign, const std::string& out,
   std::vector<diagnosis::RunScore> scores = db.load_scores();
   result.score = diagnosis::score_campaign(scores, campaign.persistence);
   result.wall_seconds = wall_seconds;
+  result.campaign_name = campaign.name;
   db.record_aggregates(result.score);
   db.set_meta("wall_seconds", std::to_string(wall_seconds));
   diagnosis::write_results(out, result.score, wall_seconds);

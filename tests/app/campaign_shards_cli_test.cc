@@ -53,7 +53,8 @@ TEST_F(CampaignShards, ThreeShardsRunOneAfterTheOtherMergeIntoTheWholeCampaign) 
       run_faultbench("campaign merge " + *scratch_ / "s3" + " " + *scratch_ / "s1" + " " +
                      *scratch_ / "s2" + " --out " + *scratch_ / "merged" + " --no-render -q");
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
-  EXPECT_NE(merged.output.find("12 evaluation runs"), std::string::npos) << merged.output;
+  EXPECT_NE(merged.output.find("small_scale: 12 evaluation runs"), std::string::npos)
+      << merged.output;
   const std::string whole = results_content(*scratch_ / "whole/results.sqlite");
   EXPECT_NE(whole.find("flatyre_jackal|5|t6"), std::string::npos) << whole;
   EXPECT_EQ(results_content(*scratch_ / "merged/results.sqlite"), whole);

@@ -36,18 +36,6 @@ std::string mpirun(int ranks) {
   return "mpirun --oversubscribe -n " + std::to_string(ranks) + " " FAULTBENCH_BINARY;
 }
 
-CliResult run_shell(const std::string& command) {
-  CliResult r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 std::int64_t stored_runs(const std::string& file) {
   sqlite3* db = nullptr;
   std::int64_t n = 0;
@@ -112,7 +100,7 @@ TEST_F(MpiCampaign, OneTwoAndThreeRanksGiveTheResultsOfOneProcess) {
   const char* const dirs[] = {"ranks1", "ranks2", "ranks3"};
   for (int ranks : {1, 2, 3}) {
     const std::string out = dirs[ranks - 1];
-    const CliResult r = run_shell(mpirun(ranks) + campaign_args("small.yaml", out));
+    const CliResult r = run_command(mpirun(ranks) + campaign_args("small.yaml", out));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // Rank 0 alone prints the tables.
     const std::string line = "small_scale: 12 evaluation runs";
@@ -160,7 +148,7 @@ TEST_F(MpiCampaign, AJobKilledMidCampaignResumesOnOtherRanksToTheSameResults) {
   EXPECT_LT(at_kill, 18) << "the kill came after the last run";
 
   const CliResult resumed =
-      run_shell(mpirun(3) + campaign_args("long.yaml", "killed") + " --resume");
+      run_command(mpirun(3) + campaign_args("long.yaml", "killed") + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(results_content(db), results_content(*scratch_ / "long_threads/results.sqlite"));
   EXPECT_EQ(timeless_results(scratch_->path / "killed"),
@@ -168,9 +156,9 @@ TEST_F(MpiCampaign, AJobKilledMidCampaignResumesOnOtherRanksToTheSameResults) {
 }
 
 TEST_F(MpiCampaign, AFailureOnOneRankEndsTheWholeJobWithItsMessage) {
-  const CliResult r = run_shell(mpirun(2) + " campaign " + *scratch_ / "small.yaml" + " --out " +
-                                *scratch_ / "broken" + " --no-train --model " +
-                                *scratch_ / "no_such_model --no-render -q");
+  const CliResult r = run_command(mpirun(2) + " campaign " + *scratch_ / "small.yaml" + " --out " +
+                                  *scratch_ / "broken" + " --no-train --model " +
+                                  *scratch_ / "no_such_model --no-render -q");
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no_such_model"), std::string::npos) << r.output;
 }

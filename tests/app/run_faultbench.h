@@ -14,9 +14,9 @@ struct CliResult {
   std::string output;  // stdout and stderr
 };
 
-// `args` is given to the shell as it is; stderr is merged into the output.
-inline CliResult run_faultbench(const std::string& args) {
-  const std::string cmd = std::string(FAULTBENCH_BINARY) + " " + args + " 2>&1";
+// `command` is given to the shell as it is; stderr is merged into the output.
+inline CliResult run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -26,6 +26,11 @@ inline CliResult run_faultbench(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// The built faultbench with `args`, as a user's shell runs it.
+inline CliResult run_faultbench(const std::string& args) {
+  return run_command(std::string(FAULTBENCH_BINARY) + " " + args);
 }
 
 }  // namespace cli_tests
