@@ -10,6 +10,7 @@ add_library(faultbench_diagnosis
   fault_rules.cc
   features.cc
   model_directory.cc
+  parsed_ontology.cc
   nominal_envelope.cc
   results.cc
   results_database.cc

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "diagnosis/features.h"
+#include "diagnosis/parsed_ontology.h"
 #include "ml/classifier.h"
 
 namespace faultbench::diagnosis {
@@ -29,6 +30,8 @@ struct ModelBundle {
   std::string chosen_algorithm = "j48";  // the ML tier's model online (a key of classifiers)
   std::map<std::string, std::unique_ptr<ml::Classifier>> classifiers;  // by algorithm name
   std::vector<std::string> ontology_files;  // absolute paths, in load order
+  // ontology_files parsed once for every diagnoser built from this bundle.
+  std::shared_ptr<ParsedOntology> parsed_ontology = std::make_shared<ParsedOntology>();
 };
 
 }  // namespace faultbench::diagnosis

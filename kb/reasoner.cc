@@ -123,7 +123,8 @@ class Reasoner::Engine {
 
     // 1. Over-delete: every inferred triple with a derivation, in the state before the removal,
     // that uses a removed or over-deleted triple.
-    const internal::ExtraFacts removed(seeds);
+    removed_.assign(seeds);
+    const internal::ExtraFacts& removed = removed_;
     std::vector<Triple> doomed = overdelete(seeds, removed, !seeds_in_prefixes, vanishing(seeds));
     stats.overdeleted = doomed.size();
     for (const Triple& t : doomed) {
@@ -644,6 +645,7 @@ class Reasoner::Engine {
   std::unordered_map<std::uint64_t, std::vector<Candidate>> candidates_;  // by signature
   std::vector<Triple> tuples_;          // the candidates' prefix matches
   internal::LiteralMemo literal_memo_;  // literal ids never change meaning
+  internal::ExtraFacts removed_;        // remove()'s seeds, its memory kept between calls
   std::vector<TermId> unbound_;
   std::unordered_map<Triple, Explanation, internal::TripleHash> explanations_;
   std::set<Inconsistency> clashes_;

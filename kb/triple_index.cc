@@ -1,5 +1,7 @@
 #include "kb/triple_index.h"
 
+#include <algorithm>
+
 #include "base/check.h"
 
 namespace faultbench::kb {
@@ -187,6 +189,49 @@ bool TripleIndex::any(const TriplePattern& pattern) const {
     id = r.next[pos];
   }
   return false;
+}
+
+TripleIndex::TripleIndex(const TripleIndex& other)
+    : row_count_(other.row_count_),
+      size_(other.size_),
+      slots_(other.slots_),
+      used_slots_(other.used_slots_),
+      literal_heads_(other.literal_heads_) {
+  pages_.reserve(other.pages_.size());
+  for (const auto& page : other.pages_) {
+    auto copy = std::make_unique<Row[]>(kPageSize);
+    std::copy(page.get(), page.get() + kPageSize, copy.get());
+    pages_.push_back(std::move(copy));
+  }
+  for (int pos = 0; pos < 3; ++pos) heads_[pos] = other.heads_[pos];
+  for (int pos = 0; pos < 2; ++pos) counts_[pos] = other.counts_[pos];
+}
+
+TripleIndex& TripleIndex::operator=(const TripleIndex& other) {
+  if (this != &other) *this = TripleIndex(other);
+  return *this;
+}
+
+void TripleIndex::reset() {
+  // A removed row no longer names its subject, whose list head would stay set.
+  if (size_ != row_count_) {
+    clear();
+    return;
+  }
+  for (RowId id = 0; id < row_count_; ++id) {
+    const Row& r = row(id);
+    const Triple t{r.s, r.p, r.o};
+    for (int pos = 0; pos < 3; ++pos) {
+      const TermId bound = position(t, pos);
+      heads_for(pos, bound)[bound & ~kLiteralIdBit] = kNoRow;
+    }
+    counts_[0][t.s] = 0;
+    counts_[1][t.p] = 0;
+  }
+  std::fill(slots_.begin(), slots_.end(), kNoRow);
+  row_count_ = 0;
+  size_ = 0;
+  used_slots_ = 0;
 }
 
 void TripleIndex::clear() {

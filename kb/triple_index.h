@@ -16,6 +16,14 @@ namespace faultbench::kb {
 
 class TripleIndex {
  public:
+  TripleIndex() = default;
+  // A deep copy: the same rows, lists and hash, so the copy answers and grows as the original.
+  TripleIndex(const TripleIndex& other);
+  TripleIndex& operator=(const TripleIndex& other);
+  TripleIndex(TripleIndex&&) noexcept = default;
+  TripleIndex& operator=(TripleIndex&&) noexcept = default;
+  ~TripleIndex() = default;
+
   // Adds `t`; false when it was already present.
   bool insert(const Triple& t);
   // Removes `t`; false when it was absent.
@@ -35,6 +43,10 @@ class TripleIndex {
   std::size_t size() const { return size_; }
   // Removes every triple.
   void clear();
+  // Removes every triple in time proportional to the rows rather than to the largest term id,
+  // keeping the memory: for a small scratch index refilled over and over with triples of a
+  // large dictionary. It then behaves as a new index.
+  void reset();
   // Bytes held by rows, hash slots and list heads (capacity, not just use).
   std::size_t memory_bytes() const;
 

@@ -9,7 +9,6 @@
 #include "base/sim_time.h"
 #include "diagnosis/dataset.h"
 #include "diagnosis/fault_rules.h"
-#include "kb/rdf_io.h"
 #include "kb/swrl.h"
 #include "kb/tree_rules.h"
 
@@ -104,11 +103,9 @@ kb::TermId TickGraph::integer(std::int64_t v) {
 }
 
 void TickGraph::build() {
-  store_ = std::make_unique<kb::Store>();
-  for (const std::string& file : bundle_.ontology_files) {
-    kb::read_rdf_file(*store_, kb::Graph::kAsserted, file);
-  }
-  const std::vector<kb::SwrlRule> rules = kb::read_swrl_rules(*store_, kb::Graph::kAsserted);
+  const ParsedOntology::Parsed parsed = bundle_.parsed_ontology->get(bundle_.ontology_files);
+  store_ = std::make_unique<kb::Store>(*parsed.store);
+  const std::vector<kb::SwrlRule>& rules = *parsed.rules;
   leaf_accuracy_.clear();
   for (const kb::SwrlRule& r : rules) {
     // Tree rules carry Weka's leaf counts as comment: "(weight)" or "(weight/errors)".

@@ -4,7 +4,9 @@
 
 namespace faultbench::kb::internal {
 
-ExtraFacts::ExtraFacts(const std::vector<Triple>& facts) {
+void ExtraFacts::assign(const std::vector<Triple>& facts) {
+  few_.clear();
+  many_.reset();
   if (facts.size() <= kScanAtMost) {
     few_ = facts;
   } else {

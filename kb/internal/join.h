@@ -17,7 +17,10 @@ namespace faultbench::kb::internal {
 // (an index's list heads span every term id, too costly to build for one sample).
 class ExtraFacts {
  public:
-  explicit ExtraFacts(const std::vector<Triple>& facts);
+  ExtraFacts() = default;
+  explicit ExtraFacts(const std::vector<Triple>& facts) { assign(facts); }
+  // Holds `facts` instead, reusing the memory (the reasoner refills one per removal).
+  void assign(const std::vector<Triple>& facts);
   template <typename Visit>
   void for_each(const TriplePattern& pattern, Visit&& visit) const {
     for (const Triple& t : few_) {

@@ -38,3 +38,5 @@ target_compile_definitions(diagnosis_two_tier_diagnoser_test PRIVATE
   FAULTBENCH_REGRESSION_MODEL_DIR="${FAULTBENCH_REGRESSION_MODEL_DIR}")
 faultbench_add_test(diagnosis_route_reference_test SOURCES route_reference_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
+faultbench_add_test(diagnosis_parsed_ontology_test SOURCES parsed_ontology_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "base/random.h"
+#include "kb/triple_index.h"
 
 namespace faultbench::kb {
 namespace {
@@ -111,6 +112,73 @@ TEST(Store, EveryPatternMatchesABruteForceReference) {
   }
   EXPECT_EQ(store.triples(Graph::kAsserted),
             std::vector<Triple>(reference.begin(), reference.end()));
+}
+
+// Every pattern's matches, in the order the index gives them.
+std::vector<std::vector<Triple>> all_matches(const Store& store, TermId terms) {
+  std::vector<std::vector<Triple>> out;
+  for (TermId s = 0; s <= terms; ++s) {
+    for (TermId p = 0; p <= terms; ++p) {
+      out.push_back(
+          store.match(Graph::kAsserted, {s == 0 ? kAnyTerm : s, p == 0 ? kAnyTerm : p, kAnyTerm}));
+    }
+  }
+  return out;
+}
+
+TEST(Store, ACopyAnswersAsTheOriginalAndGoesItsOwnWay) {
+  base::Rng rng(11);
+  Store original;
+  for (int i = 1; i <= 10; ++i)
+    original.intern(Term::iri(std::string("urn:t").append(std::to_string(i))));
+  const auto draw = [&rng]() { return static_cast<TermId>(1 + rng.next_u64() % 10); };
+  for (int i = 0; i < 5000; ++i) original.add(Graph::kAsserted, {draw(), draw(), draw()});
+  for (int i = 0; i < 200; ++i) original.remove(Graph::kAsserted, {draw(), draw(), draw()});
+  Store copy = original;
+  // The same matches in the same order: a diagnoser built on a copy reasons as on a parse.
+  EXPECT_EQ(all_matches(copy, 10), all_matches(original, 10));
+  EXPECT_EQ(copy.dictionary().size(), original.dictionary().size());
+  const std::vector<Triple> before = original.triples(Graph::kAsserted);
+  for (int i = 0; i < 500; ++i) {
+    const Triple t{draw(), draw(), draw()};
+    if (!copy.remove(Graph::kAsserted, t)) copy.add(Graph::kAsserted, t);
+  }
+  copy.intern(Term::iri("urn:only_in_the_copy"));
+  EXPECT_EQ(original.triples(Graph::kAsserted), before);
+  EXPECT_FALSE(original.dictionary().find(Term::iri("urn:only_in_the_copy")).has_value());
+}
+
+TEST(TripleIndex, AResetIndexBehavesAsANewOne) {
+  // Ids far apart, as a live graph's newest terms are in a large dictionary.
+  const std::vector<Triple> first{{5, 900000, 7}, {5, 2, 800001}, {700000, 2, 7}};
+  std::vector<Triple> second;
+  for (TermId i = 0; i < 100; ++i) second.push_back({1000 + i, 3, kLiteralIdBit | (50 + i)});
+  TripleIndex reused;
+  for (const Triple& t : first) reused.insert(t);
+  reused.reset();
+  EXPECT_EQ(reused.size(), 0u);
+  for (const Triple& t : first) EXPECT_FALSE(reused.contains(t));
+  TripleIndex fresh;
+  for (const Triple& t : second) {
+    EXPECT_TRUE(reused.insert(t));
+    fresh.insert(t);
+  }
+  const auto listed = [](const TripleIndex& index, const TriplePattern& pattern) {
+    std::vector<Triple> out;
+    index.for_each(pattern, [&out](const Triple& t) { out.push_back(t); });
+    return out;
+  };
+  for (const TriplePattern& pattern :
+       {TriplePattern{}, TriplePattern{kAnyTerm, 3, kAnyTerm}, TriplePattern{5, kAnyTerm, kAnyTerm},
+        TriplePattern{1042, kAnyTerm, kAnyTerm}, TriplePattern{kAnyTerm, 2, 7},
+        TriplePattern{kAnyTerm, kAnyTerm, kLiteralIdBit | 60}}) {
+    EXPECT_EQ(listed(reused, pattern), listed(fresh, pattern));
+  }
+  // Removed rows no longer name their terms: a reset after a removal starts from nothing.
+  EXPECT_TRUE(reused.erase(second[4]));
+  reused.reset();
+  EXPECT_EQ(reused.size(), 0u);
+  EXPECT_TRUE(listed(reused, TriplePattern{kAnyTerm, 3, kAnyTerm}).empty());
 }
 
 TEST(Store, KeepsTheThreeGraphsApart) {
