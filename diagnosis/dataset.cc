@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "base/number_text.h"
+#include "base/sim_time.h"
 #include "diagnosis/diagnosis_event.h"
 #include "ml/arff.h"
 
@@ -23,6 +25,20 @@ void append_cell(std::string& out, double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
+}
+
+// A row has one class: under two faults at once either label would teach a learner one fault's
+// signature mixed with the other's, so such a run does not make data (docs/diagnosis.md).
+void refuse_two_faults_at_once(const RunGroundTruth& truth, std::int64_t t_ns) {
+  std::vector<std::string> active;
+  for (const GroundTruthFault& f : truth.faults)
+    if (f.active(t_ns)) active.push_back(f.label);
+  if (active.size() < 2) return;
+  throw base::InputError(
+      std::string("run ") + truth.scenario + " (seed " + std::to_string(truth.seed) +
+      "): its data row at " + base::fixed(base::seconds(t_ns), 2) + " s lies under two faults " +
+      "at once (" + active[0] + " and " + active[1] + "), and a row takes one class; run such " +
+      "a scenario in evaluation only (docs/diagnosis.md#several-faults-in-one-run)");
 }
 
 }  // namespace
@@ -56,7 +72,10 @@ LabelledRun RunDatasetBuilder::finish(const RunGroundTruth& truth) {
   out.rows = std::move(rows_);
   rows_.clear();
   out.labels.reserve(out.rows.size());
-  for (const FeatureRow& row : out.rows) out.labels.push_back(label_at(truth, row.time_ns));
+  for (const FeatureRow& row : out.rows) {
+    refuse_two_faults_at_once(truth, row.time_ns);
+    out.labels.push_back(label_at(truth, row.time_ns));
+  }
   return out;
 }
 

@@ -1,10 +1,12 @@
 #include "diagnosis/results.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 #include "base/error.h"
 #include "diagnosis/intervals.h"
@@ -67,6 +69,37 @@ json aggregate_json(const Aggregate& a) {
       {"tick_wall_s", tick_json(a.tick_wall)}};
 }
 
+json multi_fault_json(const MultiFaultAggregate& m) {
+  json faults = json::array();
+  for (const FaultAggregate& f : m.faults) {
+    faults.push_back(json{{"index", f.index},
+                          {"fault_class", f.fault_class},
+                          {"runs", f.runs},
+                          {"detected", f.detected},
+                          {"missed", f.missed},
+                          {"detection_rate", optional_number(f.detection_rate)},
+                          {"detection_rate_ci95", interval_json(f.detection_interval)},
+                          {"latency_median_s", optional_number(f.latency_median_s)},
+                          {"latency_median_s_ci95", interval_json(f.latency_median_interval)},
+                          {"latency_max_s", optional_number(f.latency_max_s)},
+                          {"named_first", f.named_first},
+                          {"named_first_share", optional_number(f.named_first_share)},
+                          {"named_first_share_ci95", interval_json(f.named_first_interval)}});
+  }
+  return json{{"runs", m.runs},
+              {"all_detected", m.all_detected},
+              {"all_detected_rate", optional_number(m.all_detected_rate)},
+              {"all_detected_rate_ci95", interval_json(m.all_detected_interval)},
+              {"named_together", m.named_together},
+              {"none_detected", m.none_detected},
+              {"faults", std::move(faults)}};
+}
+
+bool has_multi_fault(const CampaignScore& score) {
+  return std::any_of(score.diagnosers.begin(), score.diagnosers.end(),
+                     [](const auto& d) { return !d.second.multi_fault.empty(); });
+}
+
 // The diagnosers to list: the four standard ones, then any other that ran.
 std::vector<std::string> diagnosers_of(const CampaignScore& score) {
   std::vector<std::string> names = kDiagnoserNames;
@@ -121,6 +154,49 @@ void aggregate_row(std::ostringstream& out, const std::string& label, const Aggr
   out << "\n";
 }
 
+std::string fault_name(const FaultAggregate& f) {
+  return std::string("faults[") + std::to_string(f.index) + "] " + f.fault_class;
+}
+
+// "k / n, 80 % [55 %, 93 %]"
+std::string share_of(int k, int n, const std::optional<double>& share,
+                     const std::optional<Interval>& interval) {
+  return count_of(k, n) + ", " + with_interval(share, interval, 1, 100.0, " %");
+}
+
+// The (case, diagnoser, aggregate) of every case of several faults, cases in name order and
+// diagnosers in the results' order.
+std::vector<std::tuple<std::string, std::string, const MultiFaultAggregate*>> multi_fault_cases(
+    const CampaignScore& score, const std::vector<std::string>& diagnosers) {
+  std::vector<std::string> cases;
+  for (const auto& [unused, d] : score.diagnosers)
+    for (const auto& [c, unused_m] : d.multi_fault)
+      if (std::find(cases.begin(), cases.end(), c) == cases.end()) cases.push_back(c);
+  std::sort(cases.begin(), cases.end());
+  std::vector<std::tuple<std::string, std::string, const MultiFaultAggregate*>> out;
+  for (const std::string& c : cases)
+    for (const std::string& name : diagnosers) {
+      const auto d = score.diagnosers.find(name);
+      if (d == score.diagnosers.end()) continue;
+      const auto m = d->second.multi_fault.find(c);
+      if (m != d->second.multi_fault.end()) out.emplace_back(c, name, &m->second);
+    }
+  return out;
+}
+
+void markdown_table(std::ostringstream& out, const TextTable& t) {
+  out << "|";
+  for (const std::string& h : t.header) out << " " << h << " |";
+  out << "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) out << (i < 2 ? "---|" : "---:|");
+  out << "\n";
+  for (const auto& row : t.rows) {
+    out << "|";
+    for (const std::string& cell : row) out << " " << cell << " |";
+    out << "\n";
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& aggregate_columns() {
@@ -156,6 +232,41 @@ std::vector<std::string> aggregate_cells(const Aggregate& a) {
           milliseconds(a.tick_wall)};
 }
 
+TextTable multi_fault_fault_table(const CampaignScore& score) {
+  TextTable t{{"case", "diagnoser", "fault", "runs", "detected", "latency median (s)",
+               "latency max (s)", "named first"},
+              {}};
+  for (const auto& [case_name, diagnoser, m] : multi_fault_cases(score, diagnosers_of(score))) {
+    for (const FaultAggregate& f : m->faults) {
+      t.rows.push_back(
+          {case_name, diagnoser, fault_name(f), std::to_string(f.runs),
+           share_of(f.detected, f.runs, f.detection_rate, f.detection_interval),
+           with_interval(f.latency_median_s, f.latency_median_interval, 2), fixed(f.latency_max_s),
+           share_of(f.named_first, f.runs, f.named_first_share, f.named_first_interval)});
+    }
+  }
+  return t;
+}
+
+TextTable multi_fault_run_table(const CampaignScore& score) {
+  TextTable t{{"case", "diagnoser", "runs", "every fault detected", "named first", "named together",
+               "none detected"},
+              {}};
+  for (const auto& [case_name, diagnoser, m] : multi_fault_cases(score, diagnosers_of(score))) {
+    std::string first;
+    for (const FaultAggregate& f : m->faults)
+      first.append(first.empty() ? "" : ", ")
+          .append(f.fault_class)
+          .append(" ")
+          .append(std::to_string(f.named_first));
+    t.rows.push_back(
+        {case_name, diagnoser, std::to_string(m->runs),
+         share_of(m->all_detected, m->runs, m->all_detected_rate, m->all_detected_interval), first,
+         std::to_string(m->named_together), std::to_string(m->none_detected)});
+  }
+  return t;
+}
+
 std::string results_json(const CampaignScore& score, double wall_time_s) {
   json diagnosers = json::object();
   for (const std::string& name : diagnosers_of(score)) {
@@ -173,6 +284,13 @@ std::string results_json(const CampaignScore& score, double wall_time_s) {
     entry["confusion"] =
         json{{"classes", d.confusion.classes.empty() ? kDiagnosedClasses : d.confusion.classes},
              {"cases", std::move(rows)}};
+    // Only a campaign with runs of several faults at once has the key: the others' results
+    // read as they always have.
+    if (has_multi_fault(score)) {
+      json at_once = json::object();
+      for (const auto& [case_name, m] : d.multi_fault) at_once[case_name] = multi_fault_json(m);
+      entry["faults_at_once"] = std::move(at_once);
+    }
     diagnosers[name] = std::move(entry);
   }
   const json root{
@@ -254,6 +372,19 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s) {
       for (int count : m.counts[r]) out << " " << count << " |";
       out << "\n";
     }
+  }
+  if (has_multi_fault(score)) {
+    out << "\n## Two faults at once\n\n"
+        << "The runs in which several faults acted, each fault scored on its own: detected when a "
+        << "hold of its class that starts at or after its own onset persists, latency from its "
+        << "own onset; named first: detected at an earlier tick than the run's other faults "
+        << "(faults detected at the same tick are each named first, and the run is counted as "
+        << "named together). A run is detected only when every fault is. Brackets: Wilson 95 % "
+        << "intervals for shares, a seeded bootstrap for medians. Definitions: "
+        << "docs/diagnosis.md#several-faults-in-one-run.\n\n";
+    markdown_table(out, multi_fault_fault_table(score));
+    out << "\n";
+    markdown_table(out, multi_fault_run_table(score));
   }
   return out.str();
 }

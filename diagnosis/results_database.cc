@@ -14,7 +14,7 @@
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr const char* kSchemaVersion = "faultbench-results-4";
+constexpr const char* kSchemaVersion = "faultbench-results-5";
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -26,6 +26,10 @@ CREATE TABLE IF NOT EXISTS runs (
   onset_s REAL NOT NULL, end_s REAL, run_start_s REAL NOT NULL, run_end_s REAL NOT NULL,
   params TEXT NOT NULL, severity_param TEXT NOT NULL, severity REAL, coverage TEXT NOT NULL,
   UNIQUE (case_name, seed, onset, steered_by, variant));
+CREATE TABLE IF NOT EXISTS run_faults (
+  run_id INTEGER NOT NULL REFERENCES runs (id), n INTEGER NOT NULL,
+  fault_class TEXT NOT NULL, components TEXT NOT NULL, onset_s REAL NOT NULL, end_s REAL,
+  PRIMARY KEY (run_id, n));
 CREATE TABLE IF NOT EXISTS detections (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, time_s REAL NOT NULL,
   fault_class TEXT NOT NULL, component TEXT NOT NULL, action TEXT NOT NULL,
@@ -45,6 +49,11 @@ CREATE TABLE IF NOT EXISTS scores (
   return_ordered INTEGER NOT NULL, return_reached INTEGER NOT NULL,
   tick_cpu_p99_s REAL, tick_wall_p99_s REAL,
   PRIMARY KEY (run_id, diagnoser));
+CREATE TABLE IF NOT EXISTS fault_scores (
+  run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, n INTEGER NOT NULL,
+  fault_class TEXT NOT NULL, onset_s REAL NOT NULL, detected INTEGER NOT NULL,
+  missed INTEGER NOT NULL, latency_s REAL, confirmed_latency_s REAL, named_first INTEGER NOT NULL,
+  PRIMARY KEY (run_id, diagnoser, n));
 CREATE TABLE IF NOT EXISTS actions (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, n INTEGER NOT NULL,
   time_s REAL NOT NULL, action TEXT NOT NULL, episode INTEGER NOT NULL,
@@ -203,7 +212,8 @@ struct ResultsDatabase::Impl {
     if (!find.step()) return;
     const std::int64_t old = find.integer(0);
     for (const char* sql :
-         {"DELETE FROM detections WHERE run_id = ?", "DELETE FROM scores WHERE run_id = ?",
+         {"DELETE FROM run_faults WHERE run_id = ?", "DELETE FROM detections WHERE run_id = ?",
+          "DELETE FROM scores WHERE run_id = ?", "DELETE FROM fault_scores WHERE run_id = ?",
           "DELETE FROM actions WHERE run_id = ?", "DELETE FROM timings WHERE run_id = ?",
           "DELETE FROM tick_segments WHERE run_id = ?", "DELETE FROM runs WHERE id = ?"}) {
       Statement erase(db, file, sql);
@@ -255,7 +265,8 @@ void ResultsDatabase::Impl::copy_runs_from_src(const std::filesystem::path& file
                         " FROM src.runs WHERE id = ?")
                            .c_str());
     std::vector<std::unique_ptr<Statement>> copy_children;
-    for (const char* table : {"detections", "scores", "actions", "timings", "tick_segments"}) {
+    for (const char* table : {"run_faults", "detections", "scores", "fault_scores", "actions",
+                              "timings", "tick_segments"}) {
       const std::string columns = columns_after_first(db, file, table);
       copy_children.push_back(std::make_unique<Statement>(
           db, file,
@@ -343,6 +354,19 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth,
         .bind(15, parameters.coverage)
         .run_and_reset();
     impl_->open_run = sqlite3_last_insert_rowid(impl_->db);
+    // Every fault that acted, the first-fault columns above included.
+    Statement fault(impl_->db, file_,
+                    "INSERT INTO run_faults (run_id, n, fault_class, components, onset_s, end_s) "
+                    "VALUES (?, ?, ?, ?, ?, ?)");
+    for (const TruthFault& f : truth.acting_faults()) {
+      fault.bind(1, *impl_->open_run)
+          .bind(2, static_cast<std::int64_t>(f.index))
+          .bind(3, f.fault_class)
+          .bind(4, json_list(f.components))
+          .bind(5, f.onset_s)
+          .bind(6, f.end_s)
+          .run_and_reset();
+    }
   } catch (...) {
     sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
@@ -433,6 +457,24 @@ void ResultsDatabase::record_score(const RunScore& score) {
       .bind(28, p99(score.tick_cpu))
       .bind(29, p99(score.tick_wall))
       .run_and_reset();
+  Statement fault(
+      impl_->db, file_,
+      "INSERT OR REPLACE INTO fault_scores (run_id, diagnoser, n, fault_class, onset_s, "
+      "detected, missed, latency_s, confirmed_latency_s, named_first) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const FaultScore& f : score.faults) {
+    fault.bind(1, *impl_->open_run)
+        .bind(2, score.diagnoser)
+        .bind(3, static_cast<std::int64_t>(f.index))
+        .bind(4, f.fault_class)
+        .bind(5, f.onset_s)
+        .bind(6, std::int64_t{f.detected})
+        .bind(7, std::int64_t{f.missed})
+        .bind(8, optional_if(f.detected, f.latency_s))
+        .bind(9, optional_if(f.detected, f.confirmed_latency_s))
+        .bind(10, std::int64_t{f.named_first})
+        .run_and_reset();
+  }
   Statement action(impl_->db, file_,
                    "INSERT OR REPLACE INTO actions (run_id, diagnoser, n, time_s, action, episode, "
                    "achieved, achieved_at_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
@@ -505,9 +547,26 @@ void ResultsDatabase::record_aggregates(const CampaignScore& score) {
       row(diagnoser, case_name, "tick_wall_p99_s", a.runs,
           a.tick_wall ? std::optional<double>(a.tick_wall->p99) : std::nullopt, std::nullopt);
     };
+    // A case of several faults at once: each fault's figures as faults[N].<figure>, N its place
+    // in the schedule.
+    const auto fault_rows = [&](const std::string& diagnoser, const std::string& case_name,
+                                const MultiFaultAggregate& m) {
+      row(diagnoser, case_name, "all_faults_detected_rate", m.runs, m.all_detected_rate,
+          m.all_detected_interval);
+      for (const FaultAggregate& f : m.faults) {
+        const std::string at = "faults[" + std::to_string(f.index) + "].";
+        row(diagnoser, case_name, (at + "detection_rate").c_str(), f.runs, f.detection_rate,
+            f.detection_interval);
+        row(diagnoser, case_name, (at + "latency_median_s").c_str(), f.detected, f.latency_median_s,
+            f.latency_median_interval);
+        row(diagnoser, case_name, (at + "named_first_share").c_str(), f.runs, f.named_first_share,
+            f.named_first_interval);
+      }
+    };
     for (const auto& [name, d] : score.diagnosers) {
       rows(name, "", d.all);
       for (const auto& [case_name, a] : d.cases) rows(name, case_name, a);
+      for (const auto& [case_name, m] : d.multi_fault) fault_rows(name, case_name, m);
     }
   } catch (...) {
     sqlite3_exec(impl_->db, "ROLLBACK", nullptr, nullptr, nullptr);
@@ -617,6 +676,10 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
   Statement actions(impl_->db, file_,
                     "SELECT time_s, action, episode, achieved, achieved_at_s FROM actions "
                     "WHERE run_id = ? AND diagnoser = ? ORDER BY n");
+  Statement faults(impl_->db, file_,
+                   "SELECT n, fault_class, onset_s, detected, missed, latency_s, "
+                   "confirmed_latency_s, named_first FROM fault_scores "
+                   "WHERE run_id = ? AND diagnoser = ? ORDER BY n");
   const auto optional_real = [](const Statement& st, int column) {
     return st.is_null(column) ? std::nullopt : std::optional<double>(st.real(column));
   };
@@ -666,6 +729,20 @@ std::vector<RunScore> ResultsDatabase::load_scores() const {
                                 optional_real(actions, 4)});
     }
     actions.run_and_reset();
+    faults.bind(1, select.integer(0)).bind(2, s.diagnoser);
+    while (faults.step()) {
+      FaultScore f;
+      f.index = static_cast<std::size_t>(faults.integer(0));
+      f.fault_class = faults.text(1);
+      f.onset_s = faults.real(2);
+      f.detected = faults.integer(3) != 0;
+      f.missed = faults.integer(4) != 0;
+      f.latency_s = faults.is_null(5) ? 0.0 : faults.real(5);
+      f.confirmed_latency_s = faults.is_null(6) ? 0.0 : faults.real(6);
+      f.named_first = faults.integer(7) != 0;
+      s.faults.push_back(std::move(f));
+    }
+    faults.run_and_reset();
     scores.push_back(std::move(s));
   }
   return scores;
@@ -676,9 +753,12 @@ std::vector<RecordedTicks> ResultsDatabase::load_ticks() const {
   Statement select(impl_->db, file_,
                    "SELECT r.case_name, r.seed, r.onset, r.steered_by, r.variant, r.fault_class, "
                    "r.components, r.onset_s, r.end_s, r.run_start_s, r.run_end_s, r.params, "
-                   "r.severity_param, r.severity, r.coverage, t.diagnoser, t.segments "
+                   "r.severity_param, r.severity, r.coverage, t.diagnoser, t.segments, r.id "
                    "FROM tick_segments t JOIN runs r ON r.id = t.run_id "
                    "ORDER BY r.case_name, r.variant, r.seed, r.onset, r.steered_by, t.diagnoser");
+  Statement faults(impl_->db, file_,
+                   "SELECT n, fault_class, components, onset_s, end_s FROM run_faults "
+                   "WHERE run_id = ? ORDER BY n");
   while (select.step()) {
     RecordedTicks t;
     t.key = {select.text(0), select.integer(1), select.text(2), select.text(3), select.text(4)};
@@ -695,6 +775,14 @@ std::vector<RecordedTicks> ResultsDatabase::load_ticks() const {
     t.parameters.coverage = select.text(14);
     t.diagnoser = select.text(15);
     t.segments = tick_segments_from_json(select.text(16), file_.string());
+    faults.bind(1, select.integer(17));
+    while (faults.step()) {
+      TruthFault f{static_cast<std::size_t>(faults.integer(0)), faults.text(1),
+                   from_json_list(faults.text(2)), faults.real(3), std::nullopt};
+      if (!faults.is_null(4)) f.end_s = faults.real(4);
+      t.truth.faults.push_back(std::move(f));
+    }
+    faults.run_and_reset();
     out.push_back(std::move(t));
   }
   return out;

@@ -1,5 +1,6 @@
 #pragma once
-// A campaign's SQLite database: tables runs, detections, scores, actions, timings and
+// A campaign's SQLite database: tables runs (with run_faults, every fault that acted), detections,
+// scores (with fault_scores, each fault scored on its own), actions, timings, tick_segments and
 // aggregates (every campaign figure with its 95 % interval, rewritten at the campaign's end). Each
 // run is written in ONE transaction, from begin_run to end_run, so a campaign killed mid-run keeps
 // every finished run and nothing of the unfinished one; completed_runs() tells `--resume` which
@@ -61,14 +62,14 @@ class ResultsDatabase {
   ResultsDatabase(const ResultsDatabase&) = delete;
   ResultsDatabase& operator=(const ResultsDatabase&) = delete;
 
-  // Opens the run's transaction and records its ground truth; a completed run of the same key
-  // is replaced when this run commits.
+  // Opens the run's transaction and records its ground truth, every fault that acted included;
+  // a completed run of the same key is replaced when this run commits.
   void begin_run(const RunKey& key, const GroundTruth& truth, const RunParameters& parameters = {});
   // Records one diagnoser's ticks of the open run (diagnosis/tick_segments.h).
   void record_ticks(const std::string& diagnoser, const std::vector<TickSegment>& segments);
   // Records one event (its diagnoser is event.diagnoser) of the open run.
   void record_detection(const DiagnosisEvent& event);
-  // Records one diagnoser's score of the open run, with its per-tick times.
+  // Records one diagnoser's score of the open run, with its per-tick times and per-fault scores.
   void record_score(const RunScore& score);
   // Commits the open run.
   void end_run();

@@ -28,6 +28,30 @@ double GroundTruth::nominal_s() const {
   return std::max(0.0, end - run_start_s);
 }
 
+std::vector<TruthFault> GroundTruth::acting_faults() const {
+  if (!faults.empty()) return faults;
+  if (!faulty()) return {};
+  return {TruthFault{0, fault_class, components, onset_s, end_s}};
+}
+
+void GroundTruth::set_faults(std::vector<TruthFault> acted) {
+  faults = std::move(acted);
+  const auto first =
+      std::min_element(faults.begin(), faults.end(), [](const TruthFault& a, const TruthFault& b) {
+        return a.onset_s < b.onset_s || (a.onset_s == b.onset_s && a.index < b.index);
+      });
+  if (first == faults.end()) {
+    fault_class.clear();
+    components.clear();
+    end_s.reset();
+    return;
+  }
+  fault_class = first->fault_class;
+  components = first->components;
+  onset_s = first->onset_s;
+  end_s = first->end_s;
+}
+
 std::optional<double> latency_target_s(std::string_view case_name) {
   const GroundTruth truth = case_ground_truth(case_name, 0.0, std::nullopt, 0.0, 1.0);
   if (!truth.faulty()) return std::nullopt;
@@ -66,22 +90,27 @@ GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
 }
 
 GroundTruth case_ground_truth(const RunGroundTruth& recorded) {
-  const GroundTruthFault* fault = nullptr;
-  if (!recorded.faults.empty() && recorded.faults[0].onset_ns) fault = &recorded.faults[0];
-  std::optional<double> end_s;
-  if (fault && fault->end_ns) end_s = base::seconds(*fault->end_ns);
-  GroundTruth truth =
-      case_ground_truth(recorded.scenario, fault ? base::seconds(*fault->onset_ns) : 0.0, end_s,
-                        0.0, base::seconds(recorded.duration_ns));
-  // A run.json that records its fault's class and components says what was injected, whatever
-  // the scenario is called.
-  if (fault && !fault->components.empty()) {
-    truth.fault_class = fault->label;
-    truth.components = fault->components;
-  } else if (!fault) {
-    truth.fault_class.clear();
-    truth.components.clear();
+  const double run_end_s = base::seconds(recorded.duration_ns);
+  std::vector<TruthFault> acted;
+  for (std::size_t i = 0; i < recorded.faults.size(); ++i) {
+    const GroundTruthFault& fault = recorded.faults[i];
+    if (!fault.onset_ns) continue;  // never acted: the run ended first
+    std::optional<double> end_s;
+    if (fault.end_ns) end_s = base::seconds(*fault.end_ns);
+    TruthFault t{i, fault.label, fault.components, base::seconds(*fault.onset_ns), end_s};
+    // A run.json that records its fault's class and components says what was injected, whatever
+    // the scenario is called; one without them (an older faultbench) falls back to the case's.
+    if (fault.components.empty()) {
+      const GroundTruth of_case =
+          case_ground_truth(recorded.scenario, t.onset_s, end_s, 0.0, run_end_s);
+      if (!of_case.faulty()) continue;
+      t.fault_class = of_case.fault_class;
+      t.components = of_case.components;
+    }
+    acted.push_back(std::move(t));
   }
+  GroundTruth truth = case_ground_truth(recorded.scenario, 0.0, std::nullopt, 0.0, run_end_s);
+  truth.set_faults(std::move(acted));
   return truth;
 }
 
@@ -95,15 +124,21 @@ struct Tick {
     return std::any_of(events.begin(), events.end(),
                        [](const DiagnosisEvent* e) { return e->fault_class != kNormal; });
   }
-  // The tick's class: its events' non-Normal classes, sorted and joined by "+", or Normal.
-  std::string label() const {
-    std::vector<std::string> classes;
+  // Its events' non-Normal classes, sorted, each once.
+  std::vector<std::string> classes() const {
+    std::vector<std::string> out;
     for (const DiagnosisEvent* e : events) {
-      if (e->fault_class != kNormal) classes.push_back(e->fault_class);
+      if (e->fault_class != kNormal) out.push_back(e->fault_class);
     }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  // The tick's class: its events' non-Normal classes, sorted and joined by "+", or Normal.
+  std::string label() const { return joined(classes()); }
+
+  static std::string joined(const std::vector<std::string>& classes) {
     if (classes.empty()) return kNormal;
-    std::sort(classes.begin(), classes.end());
-    classes.erase(std::unique(classes.begin(), classes.end()), classes.end());
     std::string out;
     for (const std::string& c : classes) out.append(out.empty() ? "" : "+").append(c);
     return out;
@@ -185,12 +220,52 @@ std::optional<TickTimeStats> tick_time_stats(std::vector<double> seconds) {
 
 namespace {
 
-// The window after the first declaration (after the onset when none) to the fault's end: the
-// share of its time each tick class held, its changes, its wrong-class episodes and lapses.
-void score_window(const GroundTruth& truth, const std::vector<Tick>& ticks, std::size_t onset_tick,
-                  RunScore& score) {
-  const double start = score.declared_s.value_or(truth.onset_s);
-  const double end = std::max(start, truth.end_s.value_or(truth.run_end_s));
+// The faults of a run as the scorer reads them: every one that acted, the first onset (the
+// run's onset) and the end of the last to end (none while one lasts to the run's end).
+struct ActingFaults {
+  std::vector<TruthFault> faults;
+  double onset_s = 0.0;
+  std::optional<double> end_s;
+
+  explicit ActingFaults(const GroundTruth& truth) : faults(truth.acting_faults()) {
+    if (faults.empty()) return;
+    onset_s = faults.front().onset_s;
+    end_s = faults.front().end_s;
+    for (const TruthFault& f : faults) {
+      onset_s = std::min(onset_s, f.onset_s);
+      if (end_s && f.end_s) end_s = std::max(*end_s, *f.end_s);
+    }
+    for (const TruthFault& f : faults)
+      if (!f.end_s) end_s.reset();
+  }
+  bool faulty() const { return !faults.empty(); }
+  // The classes of the faults active at t, sorted, each once.
+  std::vector<std::string> active_classes(double t) const {
+    std::vector<std::string> out;
+    for (const TruthFault& f : faults)
+      if (f.active_at(t)) out.push_back(f.fault_class);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+};
+
+// The first tick at or after t.
+std::size_t first_tick_from(const std::vector<Tick>& ticks, double t) {
+  return static_cast<std::size_t>(
+      std::lower_bound(ticks.begin(), ticks.end(), t,
+                       [](const Tick& tick, double s) { return tick.time < s; }) -
+      ticks.begin());
+}
+
+// The window after the first declaration (after the onset when none) to the faults' end: the
+// share of its time each tick class was right, its changes, its wrong-class episodes and lapses.
+// A tick is judged against the faults active at its time: right when it names exactly their
+// classes, wrong when it names a class not active then, a lapse when Normal while one is.
+void score_window(const ActingFaults& acting, double run_end_s, const std::vector<Tick>& ticks,
+                  std::size_t onset_tick, RunScore& score) {
+  const double start = score.declared_s.value_or(acting.onset_s);
+  const double end = std::max(start, acting.end_s.value_or(run_end_s));
   score.scored_s = end - start;
   if (!(score.scored_s > 0.0)) return;
   double correct_s = 0.0;
@@ -200,12 +275,16 @@ void score_window(const GroundTruth& truth, const std::vector<Tick>& ticks, std:
     const double next = i + 1 < ticks.size() ? std::min(ticks[i + 1].time, end) : end;
     const double span = next - std::max(ticks[i].time, start);
     if (span <= 0.0) continue;  // before the window opens
-    const std::string label = ticks[i].label();
-    if (label == truth.fault_class) correct_s += span;
+    const std::vector<std::string> named = ticks[i].classes();
+    const std::vector<std::string> active = acting.active_classes(ticks[i].time);
+    const std::string label = Tick::joined(named);
+    if (named == active) correct_s += span;
     if (!previous.empty() && label != previous) ++score.class_changes;
     previous = label;
-    const bool wrong = label != kNormal && label != truth.fault_class;
-    const bool lapse = label == kNormal && score.declared_s;
+    const bool wrong = std::any_of(named.begin(), named.end(), [&](const std::string& c) {
+      return !std::binary_search(active.begin(), active.end(), c);
+    });
+    const bool lapse = named.empty() && !active.empty() && score.declared_s;
     if (wrong && !in_wrong) ++score.wrong_class_episodes;
     if (lapse && !in_lapse) ++score.normal_lapses;
     if (wrong) score.wrong_class_s += span;
@@ -216,6 +295,27 @@ void score_window(const GroundTruth& truth, const std::vector<Tick>& ticks, std:
   score.correct_time_fraction = std::clamp(correct_s / score.scored_s, 0.0, 1.0);
   if (score.declared_s)
     score.class_changes_per_minute = score.class_changes / (score.scored_s / 60.0);
+}
+
+// One fault scored on its own: the first hold of its class that starts at or after its onset
+// (holds cut there) and not after its end, and persists. `first_tick` is that hold's first tick.
+FaultScore score_fault(const TruthFault& fault, const std::vector<Tick>& ticks,
+                       const PersistenceRule& rule, std::optional<std::size_t>& first_tick) {
+  FaultScore out;
+  out.index = fault.index;
+  out.fault_class = fault.fault_class;
+  out.onset_s = fault.onset_s;
+  for (const Hold& h : holds(ticks, first_tick_from(ticks, fault.onset_s), ticks.size(), rule)) {
+    if (h.fault_class != fault.fault_class || !h.persistent_at) continue;
+    if (fault.end_s && ticks[h.first].time > *fault.end_s) break;
+    out.detected = true;
+    out.latency_s = ticks[h.first].time - fault.onset_s;
+    out.confirmed_latency_s = ticks[*h.persistent_at].time - fault.onset_s;
+    first_tick = h.first;
+    break;
+  }
+  out.missed = !out.detected;
+  return out;
 }
 
 }  // namespace
@@ -235,21 +335,18 @@ RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
                    const std::vector<DiagnosisEvent>& events,
                    const std::vector<TickTime>& tick_times, const PersistenceRule& rule) {
   FB_CHECK(rule.min_ticks >= 1);
+  const ActingFaults acting(truth);
   RunScore score;
   score.case_name = truth.case_name;
   score.diagnoser = diagnoser;
-  score.faulty = truth.faulty();
+  score.faulty = acting.faulty();
   score.nominal_s = truth.nominal_s();
   set_tick_times(score, tick_times);
 
   const std::vector<Tick> ticks = group_ticks(events);
-  // Ticks before the onset are nominal; a fault-free run is nominal throughout.
+  // Ticks before the (first) onset are nominal; a fault-free run is nominal throughout.
   const std::size_t onset_tick =
-      truth.faulty() ? static_cast<std::size_t>(
-                           std::lower_bound(ticks.begin(), ticks.end(), truth.onset_s,
-                                            [](const Tick& t, double s) { return t.time < s; }) -
-                           ticks.begin())
-                     : ticks.size();
+      acting.faulty() ? first_tick_from(ticks, acting.onset_s) : ticks.size();
 
   // False alarms: episodes of non-Normal ticks in the nominal part holding a persistent class.
   const std::vector<Hold> nominal_holds = holds(ticks, 0, onset_tick, rule);
@@ -269,34 +366,47 @@ RunScore score_run(const GroundTruth& truth, std::string_view diagnoser,
     i = j;
   }
 
-  // After the onset (or over the whole fault-free run): the first declaration and detection.
-  const std::size_t from = truth.faulty() ? onset_tick : 0;
-  const std::vector<Hold> after = holds(ticks, from, ticks.size(), rule);
-  const auto before_end = [&](const Hold& h) {
-    return !truth.faulty() || !truth.end_s || ticks[h.first].time <= *truth.end_s;
-  };
-  for (const Hold& h : after) {
-    if (h.fault_class == kNormal || !h.persistent_at || !before_end(h)) continue;
+  // After the onset (or over the whole fault-free run): the first declaration, which must not
+  // start after every fault has ended.
+  const std::size_t from = acting.faulty() ? onset_tick : 0;
+  for (const Hold& h : holds(ticks, from, ticks.size(), rule)) {
+    if (h.fault_class == kNormal || !h.persistent_at) continue;
+    if (acting.faulty() && acting.end_s && ticks[h.first].time > *acting.end_s) continue;
     score.diagnosed_class = h.fault_class;
     score.diagnosed_component = h.component;
     score.declared_s = ticks[h.first].time;
     break;
   }
-  if (!truth.faulty()) return score;
-  score.isolated = score.declared_s && score.diagnosed_class == truth.fault_class;
-  score.component_right =
-      score.isolated && std::find(truth.components.begin(), truth.components.end(),
-                                  score.diagnosed_component) != truth.components.end();
-  for (const Hold& h : after) {
-    if (h.fault_class != truth.fault_class || !h.persistent_at) continue;
-    if (!before_end(h)) break;
-    score.detected = true;
-    score.latency_s = ticks[h.first].time - truth.onset_s;
-    score.confirmed_latency_s = ticks[*h.persistent_at].time - truth.onset_s;
-    break;
+  if (!acting.faulty()) return score;
+  // Isolated: the first declaration names a fault active at its first tick; its component is
+  // right when it is one of such a fault's.
+  for (const TruthFault& f : acting.faults) {
+    if (!score.declared_s || f.fault_class != score.diagnosed_class ||
+        !f.active_at(*score.declared_s))
+      continue;
+    score.isolated = true;
+    score.component_right |= std::find(f.components.begin(), f.components.end(),
+                                       score.diagnosed_component) != f.components.end();
   }
+
+  // Each fault on its own; the run is detected when every one is, within the largest latency.
+  std::vector<std::optional<std::size_t>> first_ticks(acting.faults.size());
+  for (std::size_t k = 0; k < acting.faults.size(); ++k)
+    score.faults.push_back(score_fault(acting.faults[k], ticks, rule, first_ticks[k]));
+  std::optional<std::size_t> earliest;
+  score.detected = true;
+  for (std::size_t k = 0; k < score.faults.size(); ++k) {
+    const FaultScore& f = score.faults[k];
+    score.detected = score.detected && f.detected;
+    score.latency_s = std::max(score.latency_s, f.latency_s);
+    score.confirmed_latency_s = std::max(score.confirmed_latency_s, f.confirmed_latency_s);
+    if (first_ticks[k] && (!earliest || *first_ticks[k] < *earliest)) earliest = first_ticks[k];
+  }
+  for (std::size_t k = 0; k < score.faults.size(); ++k)
+    score.faults[k].named_first = first_ticks[k] && first_ticks[k] == earliest;
+  if (!score.detected) score.latency_s = score.confirmed_latency_s = 0.0;
   score.missed = !score.detected;
-  score_window(truth, ticks, onset_tick, score);
+  score_window(acting, truth.run_end_s, ticks, onset_tick, score);
   return score;
 }
 
@@ -401,6 +511,54 @@ Aggregate aggregate(const std::vector<const RunScore*>& runs) {
   return a;
 }
 
+std::optional<MultiFaultAggregate> aggregate_multi_fault(const std::vector<const RunScore*>& runs) {
+  MultiFaultAggregate m;
+  std::map<std::size_t, FaultAggregate> by_index;
+  std::map<std::size_t, std::vector<double>> latencies;
+  for (const RunScore* run : runs) {
+    if (run->faults.size() < 2) continue;
+    ++m.runs;
+    if (run->detected) ++m.all_detected;
+    int first = 0, detected = 0;
+    for (const FaultScore& f : run->faults) {
+      FaultAggregate& a = by_index[f.index];
+      a.index = f.index;
+      if (a.fault_class.empty()) a.fault_class = f.fault_class;
+      ++a.runs;
+      if (f.detected) {
+        ++a.detected;
+        ++detected;
+        latencies[f.index].push_back(f.latency_s);
+      }
+      if (f.missed) ++a.missed;
+      if (f.named_first) {
+        ++a.named_first;
+        ++first;
+      }
+    }
+    if (first > 1) ++m.named_together;
+    if (detected == 0) ++m.none_detected;
+  }
+  if (m.runs == 0) return std::nullopt;
+  m.all_detected_rate = static_cast<double>(m.all_detected) / m.runs;
+  m.all_detected_interval = wilson_interval(m.all_detected, m.runs);
+  const auto median_of = [](const std::vector<double>& v) { return median(v); };
+  for (auto& [index, a] : by_index) {
+    a.detection_rate = static_cast<double>(a.detected) / a.runs;
+    a.detection_interval = wilson_interval(a.detected, a.runs);
+    a.named_first_share = static_cast<double>(a.named_first) / a.runs;
+    a.named_first_interval = wilson_interval(a.named_first, a.runs);
+    const std::vector<double>& l = latencies[index];
+    if (!l.empty()) {
+      a.latency_median_s = median(l);
+      a.latency_max_s = *std::max_element(l.begin(), l.end());
+      a.latency_median_interval = bootstrap_interval(l, median_of);
+    }
+    m.faults.push_back(std::move(a));
+  }
+  return m;
+}
+
 int ConfusionMatrix::at(std::string_view case_name, std::string_view diagnosed_class) const {
   const auto row = std::find(cases.begin(), cases.end(), case_name);
   auto column = std::find(classes.begin(), classes.end(), diagnosed_class);
@@ -440,8 +598,11 @@ CampaignScore score_campaign(const std::vector<RunScore>& runs, const Persistenc
       }
       ++confusion.counts[row][static_cast<std::size_t>(column - confusion.classes.begin())];
     }
-    for (const auto& [case_name, case_runs] : by_case)
+    for (const auto& [case_name, case_runs] : by_case) {
       score.cases[case_name] = aggregate(case_runs);
+      if (std::optional<MultiFaultAggregate> m = aggregate_multi_fault(case_runs))
+        score.multi_fault[case_name] = std::move(*m);
+    }
   }
   return campaign;
 }

@@ -17,6 +17,9 @@
 // - A false alarm is an episode (maximal run of ticks with some non-Normal class) before the
 //   onset, or anywhere in a fault-free run, in which some class persists: one per episode.
 // - The closed loop: each action the in-the-loop diagnoser sent and whether it did its job.
+// - Several faults in one run: each is detected on its own by the rule above, from its own
+//   onset; the run's onset is the first fault's, and a tick naming a fault active at its time
+//   is no wrong class (docs/diagnosis.md#several-faults-in-one-run).
 
 #include <cstddef>
 #include <map>
@@ -40,9 +43,25 @@ struct PersistenceRule {
   double min_hold_s = 0.0;  // s
 };
 
+// One injected fault of a run that acted on the robot.
+struct TruthFault {
+  std::size_t index = 0;    // its place in the scenario's fault schedule (faults[index])
+  std::string fault_class;  // AbNormal<Label>
+  // The components a correct isolation of it may name (the Jackal ontology's local names).
+  std::vector<std::string> components;
+  double onset_s = 0.0;         // s of simulated time
+  std::optional<double> end_s;  // s; none: it lasts to the end of the run
+
+  // Whether it is active at t (s): at or after its onset and not after its end, the bounds
+  // within which a hold of its class counts as its detection.
+  bool active_at(double t) const { return t >= onset_s && (!end_s || t <= *end_s); }
+};
+
 // What was injected in one run, from its fault schedule (run.json).
 struct GroundTruth {
-  std::string case_name;    // the scenario: flatyre_jackal, baseline_jackal, ...
+  std::string case_name;  // the scenario: flatyre_jackal, baseline_jackal, ...
+  // The fields below up to run_start_s are those of the first fault to act (the earliest
+  // onset): the run's own onset, the only fault of a run of one.
   std::string fault_class;  // AbNormal<Label>; empty for a fault-free run
   // The components a correct isolation may name (the Jackal ontology's local names).
   std::vector<std::string> components;
@@ -50,10 +69,18 @@ struct GroundTruth {
   std::optional<double> end_s;  // s; none: the fault lasts to the end of the run
   double run_start_s = 0.0;     // s: when nominal driving starts
   double run_end_s = 0.0;       // s: when the run ends
+  // Every injected fault that acted, in schedule order. Empty in a truth written with the
+  // fields above alone (case_ground_truth of a case name), which then stand for its one fault.
+  std::vector<TruthFault> faults;
 
   bool faulty() const { return !fault_class.empty(); }
   // s of nominal driving: start to onset, or the whole run when fault-free.
   double nominal_s() const;
+  // The faults that acted: `faults`, else the one the fields above name; none when fault-free.
+  std::vector<TruthFault> acting_faults() const;
+  // Sets `faults` to those that acted (in schedule order) and the first-fault fields from the
+  // one of them with the earliest onset (the lower index on a tie); fault-free when empty.
+  void set_faults(std::vector<TruthFault> acted);
 };
 
 // The seven shipped scenarios, fault-free first, and the classes a run may be diagnosed as.
@@ -67,9 +94,9 @@ inline constexpr const char* kOtherClass = "Other";
 GroundTruth case_ground_truth(std::string_view case_name, double onset_s,
                               std::optional<double> end_s, double run_start_s, double run_end_s,
                               std::string_view drift_side = "left");
-// The ground truth of a recorded run (its run.json): its first fault's class and components as
-// run.json records them (else its scenario's case's), onset and end, the run from 0 s to its
-// duration; fault-free when the fault never acted.
+// The ground truth of a recorded run (its run.json): every fault that acted, each with its class
+// and components as run.json records them (else its scenario's case's), onset and end, the run
+// from 0 s to its duration; fault-free when no fault acted.
 GroundTruth case_ground_truth(const RunGroundTruth& recorded);
 
 // What a diagnoser's ticks cost: thread CPU time (the headline) and wall time, per tick.
@@ -108,17 +135,35 @@ struct ClosedLoop {
   bool return_reached = false;  // ... and one of them reached the waypoint
 };
 
+// The score of one diagnoser on one fault of a run, each fault scored on its own from its own
+// onset (docs/diagnosis.md#several-faults-in-one-run).
+struct FaultScore {
+  std::size_t index = 0;  // the fault's place in the schedule (TruthFault::index)
+  std::string fault_class;
+  double onset_s = 0.0;  // s
+  bool detected = false;
+  bool missed = false;               // not detected
+  double latency_s = 0.0;            // its onset to the first tick of its class's persistent hold
+  double confirmed_latency_s = 0.0;  // its onset to the tick that hold became persistent
+  // Detected, and no other fault of the run was detected at an earlier tick (faults detected at
+  // the same tick are all named first).
+  bool named_first = false;
+};
+
 // The score of one diagnoser on one run.
 struct RunScore {
   std::string case_name;
   std::string diagnoser;
   bool faulty = false;
+  // With several faults: every one detected, and the largest of their latencies (each from its
+  // own onset), so that each fault was found within latency_s.
   bool detected = false;
   bool missed = false;               // faulty and not detected
   double latency_s = 0.0;            // onset to the first tick of the persistent hold (if detected)
   double confirmed_latency_s = 0.0;  // onset to the tick the hold became persistent
-  bool isolated = false;             // the first declaration's class is the injected one
-  bool component_right = false;      // isolated, and its first event names a right component
+  // The first declaration's class is the injected one (with several faults: one active then).
+  bool isolated = false;
+  bool component_right = false;           // isolated, and its first event names a right component
   std::string diagnosed_class = kNormal;  // the first declaration's class (Normal: none)
   std::string diagnosed_component;
   std::optional<double> declared_s;  // s, the first declaration's first tick
@@ -144,6 +189,8 @@ struct RunScore {
   std::string severity_param;
   std::optional<double> severity;
   std::string coverage;
+  // Each fault that acted, in schedule order; empty for a fault-free run.
+  std::vector<FaultScore> faults;
 };
 
 // Keeps a run's tick times and sets tick_cpu and tick_wall from them.
@@ -210,6 +257,38 @@ struct Aggregate {
 
 Aggregate aggregate(const std::vector<const RunScore*>& runs);
 
+// One fault of a case's runs in which several faults acted, for one diagnoser, each figure with
+// its 95 % interval and the counts behind it (docs/diagnosis.md#several-faults-in-one-run).
+struct FaultAggregate {
+  std::size_t index = 0;  // its place in the scenario's schedule
+  std::string fault_class;
+  int runs = 0;  // runs of several faults in which this one acted
+  int detected = 0;
+  int missed = 0;
+  int named_first = 0;
+  std::optional<double> detection_rate;  // detected / runs, Wilson
+  std::optional<Interval> detection_interval;
+  std::optional<double> latency_median_s, latency_max_s;  // over its detections
+  std::optional<Interval> latency_median_interval;        // bootstrap
+  std::optional<double> named_first_share;                // named_first / runs, Wilson
+  std::optional<Interval> named_first_interval;
+};
+
+// A case's runs in which several faults acted, for one diagnoser.
+struct MultiFaultAggregate {
+  int runs = 0;
+  int all_detected = 0;  // runs in which every fault was detected
+  std::optional<double> all_detected_rate;
+  std::optional<Interval> all_detected_interval;  // Wilson
+  int named_together = 0;              // runs whose first detections of two faults fell on one tick
+  int none_detected = 0;               // runs in which no fault was detected
+  std::vector<FaultAggregate> faults;  // by schedule index
+};
+
+// The runs of `runs` with at least two faults acting, aggregated per fault (by schedule index);
+// none when there are no such runs.
+std::optional<MultiFaultAggregate> aggregate_multi_fault(const std::vector<const RunScore*>& runs);
+
 // Rows: cases (kCaseNames first, then others in order of appearance); columns:
 // kDiagnosedClasses, a class outside them counting as Other. counts[row][column] = runs.
 struct ConfusionMatrix {
@@ -219,11 +298,13 @@ struct ConfusionMatrix {
   int at(std::string_view case_name, std::string_view diagnosed_class) const;
 };
 
-// Per diagnoser: all its runs, each case, and the confusion matrix.
+// Per diagnoser: all its runs, each case, the confusion matrix, and each case whose runs had
+// several faults at once.
 struct DiagnoserScore {
   Aggregate all;
   std::map<std::string, Aggregate> cases;
   ConfusionMatrix confusion;
+  std::map<std::string, MultiFaultAggregate> multi_fault;
 };
 
 struct CampaignScore {

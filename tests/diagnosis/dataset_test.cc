@@ -152,6 +152,38 @@ TEST(RunDatasetBuilder, RefusesAFaultLabelThatIsNoClass) {
   EXPECT_THROW(builder.finish(fault_at(kS, "AbNormalGremlins")), base::InputError);
 }
 
+// A row takes one class: rows under two faults at once are refused, naming the run and the
+// row's time; two faults one after the other label their rows as before.
+TEST(RunDatasetBuilder, RefusesARunWithRowsUnderTwoFaultsAtOnceNamingIt) {
+  const auto rows_of = [](const RunGroundTruth& truth) {
+    RunDatasetBuilder builder(FeatureSetKind::kPaper);
+    builder.on_message({robots::topics::kCmdDrive, 0, robots::Drive{}});
+    return builder.finish(truth);
+  };
+  RunGroundTruth truth = fault_at(3 * kS, "AbNormalFlatyre");
+  truth.scenario = "drift_during_deflation_jackal";
+  truth.seed = 4;
+  GroundTruthFault drift;
+  drift.label = "AbNormalOdomDrift";
+  drift.onset_ns = 6 * kS;
+  truth.faults.push_back(drift);
+  try {
+    rows_of(truth);
+    FAIL() << "rows under two faults were labelled";
+  } catch (const base::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run drift_during_deflation_jackal (seed 4): its data "
+                                         "row at 6.00 s lies under two faults at once "
+                                         "(AbNormalFlatyre and AbNormalOdomDrift)"),
+              std::string::npos)
+        << e.what();
+  }
+  truth.faults[0].end_ns = 6 * kS;  // the tyre is mended as the drift begins: one at a time
+  const LabelledRun run = rows_of(truth);
+  ASSERT_EQ(run.labels.size(), 101u);  // 0 ... 10 s
+  EXPECT_EQ(run.labels[59], "AbNormalFlatyre");
+  EXPECT_EQ(run.labels[60], "AbNormalOdomDrift");
+}
+
 TEST(RecordedRun, GroundTruthIsReadFromRunJsonAndBadKeysAreNamed) {
   const std::string dir = fresh_dir("run_json");
   std::ofstream(dir + "/run.json") << R"({"scenario": {"name": "x"}, "seed": 3,

@@ -13,6 +13,7 @@
 
 #include "base/error.h"
 #include "diagnosis/results_database.h"
+#include "diagnosis/tick_segments.h"
 
 namespace faultbench::diagnosis {
 namespace {
@@ -289,6 +290,105 @@ TEST(ResultsDatabase, ImportingSomethingElseIsRefusedByNameAndChangesNothing) {
   EXPECT_EQ(db.completed_runs().size(), 2u);
 }
 
+// Two faults at once: the tyre from 20 s, the drift from 36 s to 50 s.
+GroundTruth two_fault_truth() {
+  GroundTruth truth;
+  truth.case_name = "drift_during_deflation_jackal";
+  truth.run_end_s = 60.0;
+  truth.set_faults({{0, "AbNormalFlatyre", {"front_right_wheel", "front_right_tyre"}, 20.0, {}},
+                    {1, "AbNormalOdomDrift", {"left_encoder"}, 36.0, 50.0}});
+  return truth;
+}
+
+// Ticks every 0.5 s to 60 s: the tyre named from 22 s, the drift beside it from 38 s.
+std::vector<DiagnosisEvent> two_fault_events() {
+  std::vector<DiagnosisEvent> events;
+  for (int i = 0; i <= 120; ++i) {
+    const double t = 0.5 * i;
+    events.push_back(event(t, t >= 22.0 ? "AbNormalFlatyre" : kNormal, "front_right_wheel"));
+    if (t >= 38.0) events.push_back(event(t, "AbNormalOdomDrift", "left_encoder"));
+  }
+  return events;
+}
+
+void expect_same_faults(const std::vector<FaultScore>& a, const std::vector<FaultScore>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].index, b[k].index) << k;
+    EXPECT_EQ(a[k].fault_class, b[k].fault_class) << k;
+    EXPECT_DOUBLE_EQ(a[k].onset_s, b[k].onset_s) << k;
+    EXPECT_EQ(a[k].detected, b[k].detected) << k;
+    EXPECT_EQ(a[k].missed, b[k].missed) << k;
+    EXPECT_DOUBLE_EQ(a[k].latency_s, b[k].latency_s) << k;
+    EXPECT_DOUBLE_EQ(a[k].confirmed_latency_s, b[k].confirmed_latency_s) << k;
+    EXPECT_EQ(a[k].named_first, b[k].named_first) << k;
+  }
+}
+
+TEST(ResultsDatabase, EveryFaultOfARunAndItsOwnScoreReadBackAndTravelWithTheRun) {
+  const ScratchDir scratch("two_faults");
+  const RunKey key{"drift_during_deflation_jackal", 7, "default", "", ""};
+  const GroundTruth truth = two_fault_truth();
+  const std::vector<DiagnosisEvent> events = two_fault_events();
+  const RunScore live = score_run(truth, "two_tier", events, {});
+  ASSERT_EQ(live.faults.size(), 2u);
+  ASSERT_TRUE(live.faults[1].detected);  // 2 s, and the tyre's 2 s too
+  const fs::path file = scratch.path / "results.sqlite";
+  {
+    ResultsDatabase db(file);
+    db.begin_run(key, truth);
+    db.record_ticks("two_tier", tick_segments(events));
+    db.record_score(live);
+    db.end_run();
+  }
+  ResultsDatabase db(file);
+  const std::vector<RunScore> scores = db.load_scores();
+  ASSERT_EQ(scores.size(), 1u);
+  expect_same_faults(scores[0].faults, live.faults);
+  const std::vector<RecordedTicks> ticks = db.load_ticks();
+  ASSERT_EQ(ticks.size(), 1u);
+  const std::vector<TruthFault> stored = ticks[0].truth.acting_faults();
+  ASSERT_EQ(stored.size(), 2u);
+  EXPECT_EQ(stored[1].index, 1u);
+  EXPECT_EQ(stored[1].fault_class, "AbNormalOdomDrift");
+  EXPECT_EQ(stored[1].components, std::vector<std::string>{"left_encoder"});
+  EXPECT_DOUBLE_EQ(stored[1].onset_s, 36.0);
+  EXPECT_DOUBLE_EQ(*stored[1].end_s, 50.0);
+  EXPECT_FALSE(stored[0].end_s);
+  // The stored truth and ticks score again to the live per-fault figures.
+  expect_same_faults(
+      score_run(ticks[0].truth, "two_tier", replay_events("two_tier", ticks[0].segments), {})
+          .faults,
+      live.faults);
+
+  // A shard's run arrives with its faults; a rerun of the key leaves one run's rows.
+  ResultsDatabase merged(":memory:");
+  merged.import_runs(file);
+  merged.import_runs(file);
+  const std::vector<RunScore> imported = merged.load_scores();
+  ASSERT_EQ(imported.size(), 1u);
+  expect_same_faults(imported[0].faults, live.faults);
+  ASSERT_EQ(merged.load_ticks().size(), 1u);
+  EXPECT_EQ(merged.load_ticks()[0].truth.faults.size(), 2u);
+
+  // The per-fault aggregates are stored beside the case's.
+  db.record_aggregates(score_campaign(scores));
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(raw,
+                               "SELECT runs, value FROM aggregates WHERE diagnoser = 'two_tier' "
+                               "AND case_name = 'drift_during_deflation_jackal' AND figure = "
+                               "'faults[1].latency_median_s'",
+                               -1, &st, nullptr),
+            SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(st, 0), 1);
+  EXPECT_DOUBLE_EQ(sqlite3_column_double(st, 1), 2.0);
+  sqlite3_finalize(st);
+  sqlite3_close(raw);
+}
+
 TEST(ResultsDatabase, MetaValuesAreKeptAndReplaced) {
   const ScratchDir scratch("meta");
   const fs::path file = scratch.path / "results.sqlite";
@@ -402,6 +502,60 @@ TEST(Results, MarkdownHasThePerFaultSideBySideAndConfusionTables) {
   EXPECT_NE(md.find("## Confusion: two_tier"), std::string::npos);
   EXPECT_NE(md.find("| flatyre_jackal | 1 | 1 | 0 | 0 | 0 | 0 | 0 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Confusion: ml_only"), std::string::npos);  // it did not run
+}
+
+// Three runs of two faults at once for two_tier: both found in one (the drift first), the tyre
+// alone in another, neither in the third.
+CampaignScore two_fault_campaign() {
+  std::vector<RunScore> runs;
+  for (int k = 0; k < 3; ++k) {
+    RunScore s = hand_score("drift_during_deflation_jackal", "two_tier", true, k == 0, 2.0, k < 2,
+                            "AbNormalFlatyre", 0, 20.0, {0.001});
+    FaultScore tyre{0, "AbNormalFlatyre", 20.0, k < 2, k == 2, 3.0 + k, 4.0 + k, k == 1};
+    FaultScore drift{1, "AbNormalOdomDrift", 36.0, k == 0, k != 0, 1.5, 2.5, k == 0};
+    s.faults = {tyre, drift};
+    runs.push_back(std::move(s));
+  }
+  return score_campaign(runs);
+}
+
+TEST(Results, EachFaultOfACaseOfSeveralIsReportedWithItsIntervals) {
+  const nlohmann::json j = nlohmann::json::parse(results_json(two_fault_campaign(), 1.0));
+  const auto& at_once = j.at("diagnosers").at("two_tier").at("faults_at_once");
+  const auto& pair = at_once.at("drift_during_deflation_jackal");
+  EXPECT_EQ(pair.at("runs"), 3);
+  EXPECT_EQ(pair.at("all_detected"), 1);
+  EXPECT_EQ(pair.at("none_detected"), 1);
+  EXPECT_EQ(pair.at("named_together"), 0);
+  ASSERT_EQ(pair.at("faults").size(), 2u);
+  const auto& tyre = pair.at("faults").at(0);
+  EXPECT_EQ(tyre.at("fault_class"), "AbNormalFlatyre");
+  EXPECT_EQ(tyre.at("detected"), 2);
+  EXPECT_DOUBLE_EQ(tyre.at("latency_median_s").get<double>(), 3.5);
+  EXPECT_EQ(tyre.at("named_first"), 1);
+  // Wilson's interval for 2 of 3: [20.8 %, 93.9 %].
+  EXPECT_NEAR(tyre.at("detection_rate_ci95").at(0).get<double>(), 0.2077, 1e-4);
+  EXPECT_NEAR(tyre.at("detection_rate_ci95").at(1).get<double>(), 0.9385, 1e-4);
+  EXPECT_EQ(pair.at("faults").at(1).at("named_first"), 1);
+  EXPECT_TRUE(j.at("diagnosers").at("ml_only").at("faults_at_once").empty());
+  // A campaign without such runs has no such key: its results read as before.
+  EXPECT_FALSE(nlohmann::json::parse(results_json(hand_campaign(), 1.0))
+                   .at("diagnosers")
+                   .at("two_tier")
+                   .contains("faults_at_once"));
+
+  const std::string md = results_markdown(two_fault_campaign(), 1.0);
+  EXPECT_NE(md.find("## Two faults at once"), std::string::npos);
+  EXPECT_NE(md.find("| drift_during_deflation_jackal | two_tier | faults[0] AbNormalFlatyre | 3 | "
+                    "2 / 3, 66.7 % [20.8 %, 93.9 %] |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("| drift_during_deflation_jackal | two_tier | 3 | 1 / 3, 33.3 % [6.1 %, 79.2 %] "
+              "| AbNormalFlatyre 1, AbNormalOdomDrift 1 | 0 | 1 |"),
+      std::string::npos)
+      << md;
+  EXPECT_EQ(results_markdown(hand_campaign(), 1.0).find("Two faults at once"), std::string::npos);
 }
 
 TEST(Results, WritesBothFilesAndRefusesAnUnwritableDirectory) {

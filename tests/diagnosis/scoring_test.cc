@@ -319,5 +319,222 @@ TEST(ScoreCampaign, AggregatesPerDiagnoserAndCaseWithTheConfusionMatrix) {
   EXPECT_FALSE(c.diagnosers.at("ros_baseline").all.tick_cpu);
 }
 
+// Two faults at once (docs/diagnosis.md#several-faults-in-one-run): the front-right tyre from
+// 20 s, the left encoder's drift from 36 s, in a 60 s run.
+GroundTruth drift_during_deflation() {
+  GroundTruth truth;
+  truth.case_name = "drift_during_deflation_jackal";
+  truth.run_end_s = 60.0;
+  truth.set_faults({{0, "AbNormalFlatyre", {"front_right_wheel", "front_right_tyre"}, 20.0, {}},
+                    {1, "AbNormalOdomDrift", {"left_encoder"}, 36.0, {}}});
+  return truth;
+}
+
+// Ticks every period_s from start_s to end_s inclusive, each with one event per class that
+// classes_at(time) names (a Normal event when it names none).
+template <typename ClassesAt>
+std::vector<DiagnosisEvent> multi_stream(double start_s, double end_s, double period_s,
+                                         ClassesAt classes_at) {
+  std::vector<DiagnosisEvent> events;
+  const int n = static_cast<int>((end_s - start_s) / period_s + 0.5);
+  for (int i = 0; i <= n; ++i) {
+    const double t = start_s + i * period_s;
+    std::vector<std::string> classes = classes_at(t);
+    if (classes.empty()) classes.push_back(kNormal);
+    for (const std::string& c : classes) {
+      DiagnosisEvent e;
+      e.time = t;
+      e.diagnoser = "two_tier";
+      e.fault_class = c;
+      if (c == "AbNormalFlatyre") e.component = "front_right_wheel";
+      if (c == "AbNormalOdomDrift") e.component = "left_encoder";
+      events.push_back(std::move(e));
+    }
+  }
+  return events;
+}
+
+TEST(GroundTruth, TheFirstFaultToActGivesTheRunsOnsetWhateverItsPlaceInTheSchedule) {
+  GroundTruth truth;
+  truth.set_faults({{0, "AbNormalOdomDrift", {"left_encoder"}, 36.0, 50.0},
+                    {1, "AbNormalFlatyre", {"front_right_wheel"}, 20.0, {}}});
+  EXPECT_TRUE(truth.faulty());
+  EXPECT_EQ(truth.fault_class, "AbNormalFlatyre");
+  EXPECT_DOUBLE_EQ(truth.onset_s, 20.0);
+  EXPECT_FALSE(truth.end_s);
+  ASSERT_EQ(truth.acting_faults().size(), 2u);
+  EXPECT_EQ(truth.acting_faults()[0].index, 0u);  // schedule order kept
+  truth.set_faults({});
+  EXPECT_FALSE(truth.faulty());
+  EXPECT_TRUE(truth.acting_faults().empty());
+  // A truth of one fault written field by field stands for that fault.
+  const std::vector<TruthFault> one = flat_tyre(36.2).acting_faults();
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].fault_class, "AbNormalFlatyre");
+  EXPECT_DOUBLE_EQ(one[0].onset_s, 36.2);
+}
+
+TEST(CaseGroundTruth, ARecordedRunKeepsEveryFaultThatActed) {
+  RunGroundTruth recorded;
+  recorded.scenario = "drift_during_deflation_jackal";
+  recorded.duration_ns = 60'000'000'000;
+  GroundTruthFault never, tyre, drift;
+  never.label = "AbNormalUnseenObstacle";
+  never.components = {"node_move_base"};  // the run ended before the robot met it
+  tyre.label = "AbNormalFlatyre";
+  tyre.components = {"front_right_wheel", "front_right_tyre"};
+  tyre.onset_ns = 20'000'000'000;
+  drift.label = "AbNormalOdomDrift";
+  drift.components = {"left_encoder"};
+  drift.onset_ns = 36'000'000'000;
+  drift.end_ns = 50'000'000'000;
+  recorded.faults = {never, tyre, drift};
+  const GroundTruth truth = case_ground_truth(recorded);
+  ASSERT_EQ(truth.faults.size(), 2u);
+  EXPECT_EQ(truth.faults[0].index, 1u);
+  EXPECT_EQ(truth.faults[1].index, 2u);
+  EXPECT_EQ(truth.faults[1].components, std::vector<std::string>{"left_encoder"});
+  EXPECT_DOUBLE_EQ(*truth.faults[1].end_s, 50.0);
+  EXPECT_EQ(truth.fault_class, "AbNormalFlatyre");
+  EXPECT_DOUBLE_EQ(truth.onset_s, 20.0);
+  EXPECT_DOUBLE_EQ(truth.nominal_s(), 20.0);
+}
+
+// The tyre is named from 22 s, the drift beside it from 37.5 s; between them the diagnoser names
+// a lidar loss (never injected) for three ticks, and the drift for three ticks before its onset.
+TEST(ScoreRun, EachOfTwoFaultsIsDetectedWithItsOwnLatencyAndOnlyInactiveClassesAreWrong) {
+  const auto events = multi_stream(0, 60, 0.5, [](double t) {
+    std::vector<std::string> c;
+    if (t >= 22.0) c.push_back("AbNormalFlatyre");
+    if (t >= 30.0 && t <= 31.0) c.push_back("AbNormalLidarIntercept");
+    if ((t >= 33.0 && t <= 34.0) || t >= 37.5) c.push_back("AbNormalOdomDrift");
+    return c;
+  });
+  const RunScore s = score_run(drift_during_deflation(), "two_tier", events, {});
+  ASSERT_EQ(s.faults.size(), 2u);
+  const FaultScore& tyre = s.faults[0];
+  const FaultScore& drift = s.faults[1];
+  EXPECT_EQ(tyre.fault_class, "AbNormalFlatyre");
+  EXPECT_TRUE(tyre.detected);
+  EXPECT_NEAR(tyre.latency_s, 2.0, 1e-12);
+  EXPECT_NEAR(tyre.confirmed_latency_s, 3.0, 1e-12);
+  EXPECT_TRUE(tyre.named_first);
+  // The drift's hold of 33-34 s ends before its onset: it counts from its own onset only.
+  EXPECT_EQ(drift.index, 1u);
+  EXPECT_TRUE(drift.detected);
+  EXPECT_FALSE(drift.missed);
+  EXPECT_NEAR(drift.latency_s, 1.5, 1e-12);
+  EXPECT_NEAR(drift.confirmed_latency_s, 2.5, 1e-12);
+  EXPECT_FALSE(drift.named_first);
+  // The run: both found, within the larger latency; first declared the tyre, active then.
+  EXPECT_TRUE(s.detected);
+  EXPECT_FALSE(s.missed);
+  EXPECT_NEAR(s.latency_s, 2.0, 1e-12);
+  EXPECT_NEAR(s.confirmed_latency_s, 3.0, 1e-12);
+  EXPECT_TRUE(s.isolated);
+  EXPECT_TRUE(s.component_right);
+  EXPECT_EQ(s.diagnosed_class, "AbNormalFlatyre");
+  EXPECT_EQ(s.false_alarms, 0);
+  // Wrong: the lidar (never injected) and the drift before its onset, 1.5 s each. The drift
+  // named beside the tyre after its onset is right: 11 s of 22-36 s and 22.5 s of 37.5-60 s.
+  EXPECT_EQ(s.wrong_class_episodes, 2);
+  EXPECT_NEAR(s.wrong_class_s, 3.0, 1e-12);
+  EXPECT_NEAR(s.scored_s, 38.0, 1e-12);
+  EXPECT_NEAR(*s.correct_time_fraction, 33.5 / 38.0, 1e-12);
+  EXPECT_EQ(s.class_changes, 5);
+  EXPECT_EQ(s.normal_lapses, 0);
+
+  // Scored as if only the tyre had been injected, the drift is a wrong class throughout.
+  const RunScore alone = score_run(
+      case_ground_truth("flatyre_jackal", 20.0, std::nullopt, 0.0, 60.0), "two_tier", events, {});
+  EXPECT_EQ(alone.wrong_class_episodes, 3);
+  EXPECT_NEAR(alone.wrong_class_s, 25.5, 1e-12);
+  ASSERT_EQ(alone.faults.size(), 1u);
+  EXPECT_TRUE(alone.faults[0].named_first);
+}
+
+TEST(ScoreRun, AFirstDeclarationOfAFaultBeforeItsOnsetIsNotIsolatedAndOneMissIsARunMissed) {
+  // The drift is named while only the tyre acts (25-27 s), then again from 36.5 s; the tyre never.
+  const auto events = multi_stream(0, 60, 0.5, [](double t) {
+    return (t >= 25.0 && t <= 27.0) || t >= 36.5 ? std::vector<std::string>{"AbNormalOdomDrift"}
+                                                 : std::vector<std::string>{};
+  });
+  const RunScore s = score_run(drift_during_deflation(), "two_tier", events, {});
+  EXPECT_EQ(s.diagnosed_class, "AbNormalOdomDrift");
+  EXPECT_NEAR(*s.declared_s, 25.0, 1e-12);
+  EXPECT_FALSE(s.isolated);
+  EXPECT_FALSE(s.component_right);
+  ASSERT_EQ(s.faults.size(), 2u);
+  EXPECT_TRUE(s.faults[0].missed);
+  EXPECT_FALSE(s.faults[0].named_first);
+  EXPECT_TRUE(s.faults[1].detected);
+  EXPECT_NEAR(s.faults[1].latency_s, 0.5, 1e-12);
+  EXPECT_TRUE(s.faults[1].named_first);
+  EXPECT_FALSE(s.detected);
+  EXPECT_TRUE(s.missed);
+  EXPECT_DOUBLE_EQ(s.latency_s, 0.0);
+  // 25-27.5 s names a fault not active then: one wrong-class episode; the tyre is never named.
+  EXPECT_EQ(s.wrong_class_episodes, 1);
+  EXPECT_NEAR(s.wrong_class_s, 2.5, 1e-12);
+  EXPECT_NEAR(*s.correct_time_fraction, 0.0, 1e-12);
+}
+
+TEST(ScoreCampaign, EachFaultOfACaseOfSeveralIsAggregatedOnItsOwn) {
+  std::vector<RunScore> runs;
+  // Run 1: tyre at 22 s, drift at 37.5 s. Run 2: both named on one tick, 40 s. Run 3: neither.
+  runs.push_back(score_run(drift_during_deflation(), "two_tier",
+                           multi_stream(0, 60, 0.5,
+                                        [](double t) {
+                                          std::vector<std::string> c;
+                                          if (t >= 22.0) c.push_back("AbNormalFlatyre");
+                                          if (t >= 37.5) c.push_back("AbNormalOdomDrift");
+                                          return c;
+                                        }),
+                           {}));
+  runs.push_back(score_run(drift_during_deflation(), "two_tier",
+                           multi_stream(0, 60, 0.5,
+                                        [](double t) {
+                                          return t >= 40.0
+                                                     ? std::vector<std::string>{"AbNormalFlatyre",
+                                                                                "AbNormalOdomDrift"}
+                                                     : std::vector<std::string>{};
+                                        }),
+                           {}));
+  runs.push_back(
+      score_run(drift_during_deflation(), "two_tier",
+                multi_stream(0, 60, 0.5, [](double) { return std::vector<std::string>{}; }), {}));
+  // A run of one fault is no part of it.
+  runs.push_back(score_run(flat_tyre(36.0), "two_tier", {}, {}));
+  const CampaignScore c = score_campaign(runs);
+  const DiagnoserScore& d = c.diagnosers.at("two_tier");
+  ASSERT_EQ(d.multi_fault.size(), 1u);
+  const MultiFaultAggregate& m = d.multi_fault.at("drift_during_deflation_jackal");
+  EXPECT_EQ(m.runs, 3);
+  EXPECT_EQ(m.all_detected, 2);
+  EXPECT_EQ(m.named_together, 1);
+  EXPECT_EQ(m.none_detected, 1);
+  EXPECT_EQ(m.all_detected_interval, wilson_interval(2, 3));
+  ASSERT_EQ(m.faults.size(), 2u);
+  const FaultAggregate& tyre = m.faults[0];
+  const FaultAggregate& drift = m.faults[1];
+  EXPECT_EQ(tyre.fault_class, "AbNormalFlatyre");
+  EXPECT_EQ(tyre.runs, 3);
+  EXPECT_EQ(tyre.detected, 2);
+  EXPECT_EQ(tyre.missed, 1);
+  EXPECT_DOUBLE_EQ(*tyre.detection_rate, 2.0 / 3.0);
+  EXPECT_EQ(tyre.detection_interval, wilson_interval(2, 3));
+  EXPECT_DOUBLE_EQ(*tyre.latency_median_s, (2.0 + 20.0) / 2.0);
+  EXPECT_DOUBLE_EQ(*tyre.latency_max_s, 20.0);
+  EXPECT_TRUE(tyre.latency_median_interval);
+  EXPECT_EQ(tyre.named_first, 2);
+  EXPECT_EQ(drift.detected, 2);
+  EXPECT_DOUBLE_EQ(*drift.latency_median_s, (1.5 + 4.0) / 2.0);
+  EXPECT_EQ(drift.named_first, 1);
+  EXPECT_EQ(drift.named_first_interval, wilson_interval(1, 3));
+  // The case's run-level figures: a run is detected only when both faults are.
+  EXPECT_EQ(d.cases.at("drift_during_deflation_jackal").detected, 2);
+  EXPECT_FALSE(d.multi_fault.count("flatyre_jackal"));
+}
+
 }  // namespace
 }  // namespace faultbench::diagnosis
