@@ -41,9 +41,16 @@ std::vector<std::uint64_t> read_seeds(const ConfigNode& n) {
   return seeds;
 }
 
-// One onset item: {time: S}, {lap: N} (with waypoint: W), or {window: [A, B], draws: N,
-// seed: S}, which gives N onsets.
+// One onset item: {time: S}, {lap: N} (with waypoint: W), {window: [A, B], draws: N, seed: S},
+// which gives N onsets, or {own: true}, the scenario file's own onset for each of its faults.
 std::vector<CampaignOnset> read_onset(const ConfigNode& item) {
+  if (item.has("own")) {
+    bool own = false;
+    item.read("own", own);
+    if (!own) item.fail_at("own", "only {own: true}: leave it out to give another onset");
+    item.finish();
+    return {CampaignOnset{}};
+  }
   if (item.has("window")) {
     std::vector<double> window;
     item.read("window", window);
@@ -83,13 +90,16 @@ std::vector<CampaignOnset> read_onset(const ConfigNode& item) {
     onset.waypoint = w;
   }
   if (onset.time.has_value() == onset.lap.has_value())
-    item.fail("an onset is exactly one of {time: S}, {lap: N} (with waypoint: W) or {window: ...}");
+    item.fail(
+        "an onset is exactly one of {time: S}, {lap: N} (with waypoint: W), {window: ...} or "
+        "{own: true}");
   item.finish();
   return {onset};
 }
 
 std::vector<CampaignOnset> read_onsets(const ConfigNode& list) {
-  if (!list.is_sequence()) list.fail("a list of onsets ({time: S}, {lap: N}, {window: ...})");
+  if (!list.is_sequence())
+    list.fail("a list of onsets ({time: S}, {lap: N}, {window: ...}, {own: true})");
   std::vector<CampaignOnset> onsets;
   for (const ConfigNode& item : list.items()) {
     for (const CampaignOnset& o : read_onset(item)) {
@@ -239,6 +249,19 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
   }
   c.training = read_run_set(root.child("training"), false, c.scenario_dir);
   c.evaluation = read_run_set(root.child("evaluation"), true, c.scenario_dir);
+  // A sweep of a scenario as it is must not run what `scenarios` already runs: the two would
+  // share their key in the results database.
+  for (const auto& [set_name, set] :
+       {std::pair<const char*, const RunSet*>{"training", &c.training},
+        std::pair<const char*, const RunSet*>{"evaluation", &c.evaluation}}) {
+    for (const Sweep& sweep : set->sweeps) {
+      if (sweep.variants.size() != 1 || !sweep.variants[0].params.empty()) continue;
+      if (std::find(c.scenarios.begin(), c.scenarios.end(), sweep.scenario) != c.scenarios.end())
+        root.child(set_name).fail_at(
+            "sweeps", sweep.scenario + " runs as it is among scenarios already; a sweep without " +
+                          "grid or sample is for a scenario that is not");
+    }
+  }
   internal::set_coverage(c.training, c.evaluation, c.scenarios, c.scenario_dir);
   check_onset_places(root.child("training"), c.training, c.scenarios, c.scenario_dir);
   check_onset_places(root.child("evaluation"), c.evaluation, c.scenarios, c.scenario_dir);

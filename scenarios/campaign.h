@@ -16,10 +16,11 @@
 
 namespace faultbench::scenarios {
 
-// When a run's fault begins: at a time, or after a number of completed laps, or at the next
-// arrival at a route waypoint after them (a place on the route); none keeps the scenario file's
-// own onset. A file's {window: [A, B], draws: N, seed: S} becomes N times drawn uniformly in
-// [A, B] (to 0.01 s) from seed S.
+// When a run's faults begin (every fault of the run at once): at a time, or after a number of
+// completed laps, or at the next arrival at a route waypoint after them (a place on the route);
+// none (a file's {own: true}) keeps the scenario file's own onset for each of its faults. A
+// file's {window: [A, B], draws: N, seed: S} becomes N times drawn uniformly in [A, B] (to
+// 0.01 s) from seed S.
 struct CampaignOnset {
   std::optional<double> time;  // s
   std::optional<int> lap;

@@ -67,19 +67,21 @@ void DiagnoserPanel::finish(std::int64_t end_ns) {
 }
 
 diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSummary& summary) {
-  const bool faulty = !summary.faults.empty() && summary.faults[0].onset;
   diagnosis::GroundTruth truth;
   truth.case_name = spec.name;
   truth.run_start_s = 0.0;
   truth.run_end_s = spec.mission.duration;
-  // A fault that never acted (the run ended before the robot reached the obstacle) leaves a
-  // nominal run: nothing to detect, and every diagnosis in it a false alarm.
-  if (!faulty) return truth;
-  const FaultTruth fault = fault_truth(spec.world.faults[0]);
-  truth.fault_class = fault.fault_class;
-  truth.components = fault.components;
-  truth.onset_s = *summary.faults[0].onset;
-  truth.end_s = summary.faults[0].end;
+  // Every fault that acted, each with its own onset and end. A fault that never acted (the run
+  // ended before the robot reached the obstacle) is no part of it: a run in which none acted is
+  // nominal, nothing to detect, and every diagnosis in it a false alarm.
+  std::vector<diagnosis::TruthFault> acted;
+  for (std::size_t i = 0; i < summary.faults.size() && i < spec.world.faults.size(); ++i) {
+    if (!summary.faults[i].onset) continue;
+    FaultTruth fault = fault_truth(spec.world.faults[i]);
+    acted.push_back({i, std::move(fault.fault_class), std::move(fault.components),
+                     *summary.faults[i].onset, summary.faults[i].end});
+  }
+  truth.set_faults(std::move(acted));
   return truth;
 }
 

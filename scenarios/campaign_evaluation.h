@@ -57,8 +57,9 @@ class DiagnoserPanel : public Supervisor {
   std::function<void(const diagnosis::DiagnosisEvent&)> on_change_;
 };
 
-// The scorer's ground truth of a finished run: case, fault class and components from the
-// scenario, onset and end from the summary, the run from 0 to the mission's duration.
+// The scorer's ground truth of a finished run: the case, and every fault that acted, its class
+// and components from the scenario (scenarios/fault_truth.h), its onset and end from the
+// summary; the run from 0 to the mission's duration.
 diagnosis::GroundTruth run_ground_truth(const ScenarioSpec& spec, const RunSummary& summary);
 
 // What the in-the-loop diagnoser's actions (summary.actions, from `events`) did, judged on the

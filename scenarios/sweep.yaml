@@ -1,8 +1,9 @@
 # Where detection breaks: every fault swept over its severity, new fault modes beside the five
 # cases (a blocked lidar sector, a frozen lidar, a frozen IMU, a drifting IMU bias, intermittent
-# sensor losses, sudden and slow deflations, obstacles of several heights, masses and places),
-# onsets at random times and at places on the route, and severities training never ran, inside
-# its range and beyond it. 1,008 evaluation runs of 60 s, each watched by the four diagnosers
+# sensor losses, sudden and slow deflations, obstacles of several heights, masses and places, and
+# two faults at once), onsets at random times and at places on the route, and severities training
+# never ran, inside its range and beyond it. 1,022 evaluation runs of 60 s, each watched by the
+# four diagnosers
 # (two_tier in the loop). `faultbench campaign scenarios/sweep.yaml --out out/sweep` (or under
 # mpirun); the curves are in out/sweep/sweep.{json,md} and the report's plots.
 name: sweep
@@ -67,6 +68,11 @@ evaluation:
     - scenario: unseenObstacle_jackal
       severity: x
       grid: {x: [-0.4, 0.4]}
+    # Two faults at once, in evaluation only (a training row takes one class): the left encoder
+    # drifts from lap 2 on a tyre deflated after lap 1, the scenario as its file has it, each
+    # fault at its own onset.
+    - scenario: drift_during_deflation_jackal
+      onsets: [{own: true}]
 features:
   sets: [paper, extended]
   tick_hz: 10

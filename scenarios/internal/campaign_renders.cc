@@ -160,6 +160,25 @@ void add_sweep_tables(const CampaignRenderInputs& in, renders::ReportDocument& d
   }
 }
 
+// The runs of several faults at once: each fault of each case per diagnoser, and the runs whole.
+void add_multi_fault_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& doc) {
+  const diagnosis::TextTable faults = diagnosis::multi_fault_fault_table(score);
+  if (faults.rows.empty()) return;
+  const diagnosis::TextTable runs = diagnosis::multi_fault_run_table(score);
+  doc.heading("Two faults at once");
+  doc.paragraph(
+      "The runs in which several faults acted, each fault scored on its own: detected when a "
+      "hold of its class that starts at or after its own onset persists, its latency from its "
+      "own onset; named first when detected at an earlier tick than the run's other faults "
+      "(faults detected at one tick are each named first, and the run counts as named "
+      "together). A tick naming a fault active at its time is no wrong class; one naming a "
+      "class not active then is. A run counts as detected only when every fault is. Wilson 95 % "
+      "intervals for shares, a seeded bootstrap for medians; definitions in "
+      "docs/diagnosis.md#several-faults-in-one-run.");
+  doc.table(renders::ReportTable{faults.header, faults.rows});
+  doc.table(renders::ReportTable{runs.header, runs.rows});
+}
+
 void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& doc) {
   renders::ReportTable overall{{"diagnoser"}, {}};
   overall.header.insert(overall.header.end(), diagnosis::aggregate_columns().begin(),
@@ -257,6 +276,7 @@ std::vector<std::string> write_campaign_renders(const std::string& dir,
                "wall time, training and evaluation: " + base::fixed(inputs.wall_time_s, 1) + " s",
                "the same figures as results.json and results.md; every run in results.sqlite"});
   add_tables(inputs.score, doc);
+  add_multi_fault_tables(inputs.score, doc);
   add_sweep_tables(inputs, doc);
   if (!inputs.kb_scale.empty()) {
     doc.heading("Reasoning time against ontology size");

@@ -138,7 +138,18 @@ Sweep read_sweep(const ConfigNode& item, const std::string& scenario_dir) {
   item.read("fault", fault, 0, 1000);
   sweep.fault = static_cast<std::size_t>(fault);
   item.read("severity", sweep.severity);
-  if (item.has("grid") == item.has("sample")) item.fail("give exactly one of grid or sample");
+  if (item.has("grid") && item.has("sample"))
+    item.fail("give exactly one of grid or sample, or neither for the scenario as it is");
+  // Neither: the scenario as its file has it, run in this run set alone (a scenario that is
+  // evaluated and never trained on, or the reverse).
+  if (!item.has("grid") && !item.has("sample")) {
+    if (!sweep.severity.empty())
+      item.fail_at("severity", "a severity is drawn over a grid or a sample; give one");
+    RunVariant as_it_is;
+    as_it_is.fault = sweep.fault;
+    sweep.variants.push_back(as_it_is);
+    return sweep;
+  }
   const std::string source = item.has("grid") ? "grid" : "sample";
   const std::vector<std::vector<SweepParam>> points =
       item.has("grid") ? grid_points(item.child("grid")) : sample_points(item.child("sample"));

@@ -14,7 +14,8 @@ namespace faultbench::scenarios::internal {
 
 // Reads scenario, fault, severity and grid or sample of a sweep item (the caller reads seeds and
 // onsets, and finishes the item), and checks every variant loads: an unknown parameter or a
-// value out of range names the item's key.
+// value out of range names the item's key. An item with neither grid nor sample is the scenario
+// as its file has it: one variant without parameters.
 Sweep read_sweep(const robots::ConfigNode& item, const std::string& scenario_dir);
 
 // The scenario file at path with the variant's parameters in place of its fault's.

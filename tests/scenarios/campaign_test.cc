@@ -10,11 +10,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
 #include "base/error.h"
+#include "base/sim_time.h"
+#include "diagnosis/diagnoser.h"
 #include "diagnosis/results.h"
 #include "diagnosis/scoring.h"
 #include "diagnosis/telemetry_run.h"
@@ -70,6 +74,96 @@ TEST(CampaignEvaluation, AFaultThatNeverActedLeavesANominalRun) {
   EXPECT_FALSE(never.faulty());
   EXPECT_TRUE(never.components.empty());
   EXPECT_DOUBLE_EQ(never.nominal_s(), spec.mission.duration);
+}
+
+// A diagnoser that says what a script says: one event per class the script names at each tick
+// (10 Hz on the message clock), Normal when it names none.
+class ScriptedDiagnoser : public diagnosis::Diagnoser {
+ public:
+  explicit ScriptedDiagnoser(std::function<std::vector<std::string>(double)> classes_at)
+      : classes_at_(std::move(classes_at)) {}
+  std::string_view name() const override { return "two_tier"; }
+  std::vector<diagnosis::DiagnosisEvent> on_message(const robots::TopicMessage& msg) override {
+    return advance_to(msg.time_ns);
+  }
+  std::vector<diagnosis::DiagnosisEvent> advance_to(std::int64_t time_ns) override {
+    std::vector<diagnosis::DiagnosisEvent> out;
+    for (; next_ns_ <= time_ns; next_ns_ += kTickNs) {
+      std::vector<std::string> classes = classes_at_(base::seconds(next_ns_));
+      if (classes.empty()) classes.push_back(diagnosis::kNormal);
+      for (const std::string& c : classes) {
+        diagnosis::DiagnosisEvent e;
+        e.time = base::seconds(next_ns_);
+        e.diagnoser = "two_tier";
+        e.fault_class = c;
+        out.push_back(std::move(e));
+      }
+      tick_times_.push_back({});
+    }
+    return out;
+  }
+  std::vector<robots::TopicMessage> take_published() override { return {}; }
+  const std::vector<base::CpuWallSeconds>& tick_times() const override { return tick_times_; }
+
+ private:
+  static constexpr std::int64_t kTickNs = 100'000'000;
+  std::function<std::vector<std::string>(double)> classes_at_;
+  std::int64_t next_ns_ = 0;
+  std::vector<base::CpuWallSeconds> tick_times_;
+};
+
+// The shipped two-fault scenario, live over 48 s: the tyre deflates after lap 1 and is flat
+// before the drift starts after lap 2. A scripted diagnoser names the tyre from 30 s, a lidar
+// loss (never injected) for 35-35.4 s and the drift beside the tyre from 44 s: each fault is
+// scored from the onset the simulator gave it.
+TEST(CampaignEvaluation, TwoFaultsAtOnceAreEachScoredFromTheirOwnOnsetOnALiveRun) {
+  ScenarioSpec spec = load_scenario(kDir + "/drift_during_deflation_jackal.yaml");
+  spec.mission.duration = 48.0;
+  std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
+  diagnosers.push_back(std::make_unique<ScriptedDiagnoser>([](double t) {
+    std::vector<std::string> c;
+    if (t >= 30.0) c.push_back("AbNormalFlatyre");
+    if (t >= 35.0 && t < 35.45) c.push_back("AbNormalLidarIntercept");
+    if (t >= 44.0) c.push_back("AbNormalOdomDrift");
+    return c;
+  }));
+  DiagnoserPanel panel(std::move(diagnosers), false);
+  const CampaignRun run{spec.name, 1, {}, 1, "", {}};
+  const EvaluatedRun done = evaluate_run(spec, run, panel, {});
+
+  ASSERT_EQ(done.summary.faults.size(), 2u);
+  ASSERT_TRUE(done.summary.faults[0].onset && done.summary.faults[1].onset);
+  const double tyre_onset = *done.summary.faults[0].onset;
+  const double drift_onset = *done.summary.faults[1].onset;
+  EXPECT_LT(tyre_onset + 10.0, drift_onset) << "the drift starts on the flat tyre";
+  ASSERT_LT(tyre_onset, 30.0);
+  ASSERT_LT(drift_onset, 44.0);
+
+  const diagnosis::GroundTruth& truth = done.truth;
+  ASSERT_EQ(truth.faults.size(), 2u);
+  EXPECT_EQ(truth.fault_class, "AbNormalFlatyre");
+  EXPECT_DOUBLE_EQ(truth.onset_s, tyre_onset);
+  EXPECT_EQ(truth.faults[0].components,
+            (std::vector<std::string>{"front_right_wheel", "front_right_tyre"}));
+  EXPECT_EQ(truth.faults[1].fault_class, "AbNormalOdomDrift");
+  EXPECT_EQ(truth.faults[1].components, std::vector<std::string>{"left_encoder"});
+  EXPECT_DOUBLE_EQ(truth.faults[1].onset_s, drift_onset);
+
+  ASSERT_EQ(done.scores.size(), 1u);
+  const diagnosis::RunScore& s = done.scores[0];
+  ASSERT_EQ(s.faults.size(), 2u);
+  EXPECT_TRUE(s.faults[0].detected);
+  EXPECT_NEAR(s.faults[0].latency_s, 30.0 - tyre_onset, 1e-9);
+  EXPECT_TRUE(s.faults[0].named_first);
+  EXPECT_TRUE(s.faults[1].detected);
+  EXPECT_NEAR(s.faults[1].latency_s, 44.0 - drift_onset, 1e-9);
+  EXPECT_FALSE(s.faults[1].named_first);
+  EXPECT_TRUE(s.detected);
+  EXPECT_NEAR(s.latency_s, std::max(30.0 - tyre_onset, 44.0 - drift_onset), 1e-9);
+  EXPECT_TRUE(s.isolated);
+  EXPECT_EQ(s.false_alarms, 0);
+  EXPECT_EQ(s.wrong_class_episodes, 1);  // the lidar; the drift beside the tyre is right
+  EXPECT_NEAR(s.wrong_class_s, 0.5, 1e-9);
 }
 
 TEST(Campaign, DefaultsAndRunsInOrder) {
@@ -391,6 +485,54 @@ TEST(CampaignSweep, MistakesNameTheSweepsKey) {
       "name: x\ntraining: {seeds: [1]}\n"
       "evaluation: {seeds: [2], onsets: [{window: [50, 30], draws: 2, seed: 1}]}\n");
   EXPECT_NE(e.find("evaluation.onsets[0].window"), std::string::npos) << e;
+}
+
+// A sweep without grid or sample runs a scenario as it is in one run set only, and {own: true}
+// keeps each of its faults at the file's own onset; the shipped sweep evaluates the two-fault
+// scenario so and never trains on it.
+TEST(CampaignSweep, AScenarioAsItIsRunsInOneRunSetAtItsOwnOnsets) {
+  const CampaignSpec c = load_campaign_text(R"(name: s
+scenarios: [flatyre_jackal]
+training: {seeds: [1], onsets: [{lap: 2}]}
+evaluation:
+  seeds: [2, 3]
+  onsets: [{lap: 2}]
+  sweeps:
+    - {scenario: drift_during_deflation_jackal, onsets: [{own: true}]}
+)",
+                                            "s.yaml", kDir);
+  EXPECT_EQ(campaign_runs(c, c.training).size(), 1u);
+  const std::vector<CampaignRun> runs = campaign_runs(c, c.evaluation);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[2].scenario, "drift_during_deflation_jackal");
+  EXPECT_EQ(runs[2].variant.key(), "");
+  EXPECT_EQ(runs[2].onset.key(), "default");
+  const ScenarioSpec spec = campaign_run_spec(c, runs[2]);
+  ASSERT_EQ(spec.world.faults.size(), 2u);
+  EXPECT_EQ(spec.world.faults[0].onset.lap, 1);
+  EXPECT_EQ(spec.world.faults[1].onset.lap, 2);
+  EXPECT_EQ(campaign_run_spec(c, runs[0]).world.faults[0].onset.lap, 2);
+
+  const std::string head = "name: x\nscenarios: [flatyre_jackal]\ntraining: {seeds: [1]}\n";
+  std::string e =
+      refusal(head + "evaluation: {seeds: [2], sweeps: [{scenario: flatyre_jackal}]}\n");
+  EXPECT_NE(e.find("flatyre_jackal runs as it is among scenarios already"), std::string::npos) << e;
+  e = refusal(head +
+              "evaluation: {seeds: [2], sweeps: [{scenario: odomDrift_jackal, severity: bias}]}\n");
+  EXPECT_NE(e.find("evaluation.sweeps[0].severity"), std::string::npos) << e;
+  e = refusal(head + "evaluation: {seeds: [2], onsets: [{own: false}]}\n");
+  EXPECT_NE(e.find("evaluation.onsets[0].own"), std::string::npos) << e;
+
+  const CampaignSpec sweep = load_campaign(kDir + "/sweep.yaml");
+  std::size_t at_once = 0;
+  for (const CampaignRun& r : campaign_runs(sweep, sweep.evaluation))
+    if (r.scenario == "drift_during_deflation_jackal") {
+      ++at_once;
+      EXPECT_EQ(r.onset.key(), "default");
+    }
+  EXPECT_EQ(at_once, sweep.evaluation.seeds.size());
+  for (const CampaignRun& r : campaign_runs(sweep, sweep.training))
+    EXPECT_NE(r.scenario, "drift_during_deflation_jackal");
 }
 
 std::string slurp(const std::filesystem::path& p) {

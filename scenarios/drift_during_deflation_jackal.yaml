@@ -1,0 +1,25 @@
+# Two faults at once: the front-right tyre deflates after lap 1 (radius -6 % over 10 s, more
+# rolling resistance), and after lap 2, on the flat tyre, the left wheel encoder starts to
+# over-read by a growing scale error (+0.2 %/s). Each fault is scored on its own
+# (docs/diagnosis.md#several-faults-in-one-run).
+name: drift_during_deflation_jackal
+description: Front-right tyre deflates after lap 1; left encoder drifts from lap 2 on the flat tyre.
+robot: ../robots/jackal.yaml
+seed: 1
+mission:
+  duration: 300              # s of simulated time
+  nominal_laps: 1            # laps before the first fault
+  waypoints:                 # the 1.6 m x 1.6 m square, driven anticlockwise from WP1
+    - {name: WP1, x: -0.8, y: -0.8}
+    - {name: WP2, x: 0.8, y: -0.8}
+    - {name: WP3, x: 0.8, y: 0.8}
+    - {name: WP4, x: -0.8, y: 0.8}
+physics:
+  rate: 500                  # Hz
+faults:
+  - type: deflated_tyre
+    onset: {lap: 1}
+    params: {joint: front_right_wheel, radius_loss: 0.06, deflation_time: 10.0, rolling_resistance: 0.08}
+  - type: odometry_drift
+    onset: {lap: 2}
+    params: {side: left, scale_rate: 0.002, bias: 0.0}
