@@ -23,7 +23,7 @@ endfunction()
 
 # The recorded missions that the mission tests share (tests/scenarios/CMakeLists.txt).
 set(FAULTBENCH_MISSIONS baseline_jackal weightedbaseline_jackal flatyre_jackal imuIntercept_jackal
-    lidarIntercept_jackal odomDrift_jackal unseenObstacle_jackal)
+    lidarIntercept_jackal odomDrift_jackal unseenObstacle_jackal drift_during_deflation_jackal)
 set(FAULTBENCH_MISSION_SECONDS 150)
 set(FAULTBENCH_MISSIONS_DIR ${CMAKE_BINARY_DIR}/tests/missions)
 # The online model of the reference campaign's training (tests/scenarios/regression_campaign.yaml),

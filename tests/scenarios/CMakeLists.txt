@@ -5,7 +5,7 @@ faultbench_add_test(scenarios_mission_test
   SOURCES determinism_test.cc campaign_test.cc campaign_runner_test.cc campaign_sweep_test.cc
   LIBS faultbench::scenarios nlohmann_json::nlohmann_json LABEL mission)
 
-# The seven shipped scenarios over 150 s, simulated once per ctest run by the fixture tests
+# The eight shipped scenarios over 150 s, simulated once per ctest run by the fixture tests
 # scenario.RecordMission.<name> into ${FAULTBENCH_MISSIONS_DIR}/<name> (CSVs, run.json and
 # truth.csv); the scenario regression and ROS-baseline mission tests read them back.
 add_executable(record_mission record_mission_main.cc truth_csv.cc)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "recorded_run.h"
 
@@ -188,6 +189,74 @@ TEST(OdomDriftScenario, WheelOdometryDivergesFromGroundTruthAfterOnset) {
   EXPECT_NEAR(speed_ratio(5, onset), 1.0, 0.03);
   // Left scale error 0.002/s: +0.16 at 80 s after onset, so the mean speed reads ~+8 %.
   EXPECT_GT(speed_ratio(onset + 70, onset + 90), 1.05);
+}
+
+namespace {
+
+// A side's encoder speed against the true speed of its wheels (their mean, as the encoder model
+// sees them), summed over the truth's samples in [t0, t1) at which the side drives forward
+// faster than 3 rad/s, each with the feedback message of its time: 1 for a sound encoder,
+// whatever the tyre's radius.
+double encoder_over_truth(const RecordedRun& run, int side, double t0, double t1) {
+  const std::string prefix = side == 0 ? "_left_" : "_right_";
+  double encoder = 0.0, truth = 0.0;
+  for (const auto& s : run.truth) {
+    if (s.t < t0 || s.t >= t1) continue;
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& w : s.msg.wheels) {
+      if (w.joint.find(prefix) == std::string::npos) continue;
+      sum += w.angular_velocity;
+      ++n;
+    }
+    if (n == 0 || sum / n < 3.0) continue;
+    const auto f = std::lower_bound(run.feedback.begin(), run.feedback.end(), s.t - 0.005,
+                                    [](const auto& x, double t) { return x.t < t; });
+    if (f == run.feedback.end() || f->t > s.t + 0.005) continue;
+    encoder += f->msg.drivers[side].measured_velocity;
+    truth += sum / n;
+  }
+  return encoder / truth;
+}
+
+}  // namespace
+
+// Two faults at once, each with its own signature from its own onset: the front-right tyre
+// goes down after lap 1 exactly as in flatyre_jackal, and after lap 2, on the flat tyre, the left
+// encoder alone starts to over-read, as in odomDrift_jackal; the tyre leaves the encoders true.
+TEST(DriftDuringDeflationScenario, TheTyreGoesDownFirstAndTheLeftEncoderDriftsFromItsOwnOnset) {
+  const RecordedRun run = read_recorded("drift_during_deflation_jackal");
+  ASSERT_EQ(run.summary.faults.size(), 2u);
+  ASSERT_TRUE(run.summary.faults[0].onset && run.summary.faults[1].onset);
+  const double tyre = *run.summary.faults[0].onset;
+  const double flat = tyre + 10.0;  // deflation_time
+  const double drift = *run.summary.faults[1].onset;
+  EXPECT_EQ(run.summary.faults[0].type, "deflated_tyre");
+  EXPECT_EQ(run.summary.faults[1].type, "odometry_drift");
+  EXPECT_GT(drift, flat) << "the drift starts on the flat tyre";
+  for (const auto& s : run.truth) {
+    for (const auto& w : s.msg.wheels) {
+      if (w.joint != "front_right_wheel") continue;
+      if (s.t < tyre) {
+        EXPECT_DOUBLE_EQ(w.radius, 0.098);
+      } else if (s.t > flat + 0.001) {
+        EXPECT_NEAR(w.radius, 0.098 * (1 - 0.06), 1e-12);
+      }
+    }
+  }
+  // Before the drift both encoders read their wheels' true travel, flat tyre or not.
+  for (int side : {0, 1}) {
+    EXPECT_NEAR(encoder_over_truth(run, side, 5.0, tyre), 1.0, 0.005) << side;
+    EXPECT_NEAR(encoder_over_truth(run, side, flat, drift), 1.0, 0.005) << side;
+  }
+  // Left scale error 0.002/s: (1 + 0.002 t) over 70-90 s after the drift's onset, 1.16 (1.1598
+  // measured; before it 1.0001 and 1.0002).
+  EXPECT_NEAR(encoder_over_truth(run, 0, drift + 70.0, drift + 90.0), 1.16, 0.005);
+  EXPECT_NEAR(encoder_over_truth(run, 1, drift + 70.0, drift + 90.0), 1.0, 0.005);
+  // The controller holds the course on the flat tyre: the right side is driven faster.
+  const auto differential = [](const robots::Drive& d) { return d.drivers[1] - d.drivers[0]; };
+  EXPECT_GT(mean_over(run.cmd_drive, flat, drift, differential),
+            mean_over(run.cmd_drive, 0, tyre, differential) + 0.05);
 }
 
 TEST(UnseenObstacleScenario, RobotStallsAtTheObstacleWithWheelsTurningAndGoalsAbort) {
