@@ -211,13 +211,22 @@ struct ResultsDatabase::Impl {
     bind_key(find, key, 1);
     if (!find.step()) return;
     const std::int64_t old = find.integer(0);
+    erase_children(file, old);
+    Statement erase(db, file, "DELETE FROM runs WHERE id = ?");
+    erase.bind(1, old).run_and_reset();
+  }
+
+  // Deletes every row recorded under run id `id` but the run's own. begin_run calls it for a
+  // new id too: SQLite hands out a deleted run's id again, and rows of it deleted by hand
+  // elsewhere than here (a run's row removed, its children left) must not join the new run.
+  void erase_children(const std::filesystem::path& file, std::int64_t id) const {
     for (const char* sql :
          {"DELETE FROM run_faults WHERE run_id = ?", "DELETE FROM detections WHERE run_id = ?",
           "DELETE FROM scores WHERE run_id = ?", "DELETE FROM fault_scores WHERE run_id = ?",
           "DELETE FROM actions WHERE run_id = ?", "DELETE FROM timings WHERE run_id = ?",
-          "DELETE FROM tick_segments WHERE run_id = ?", "DELETE FROM runs WHERE id = ?"}) {
+          "DELETE FROM tick_segments WHERE run_id = ?"}) {
       Statement erase(db, file, sql);
-      erase.bind(1, old).run_and_reset();
+      erase.bind(1, id).run_and_reset();
     }
   }
 
@@ -280,6 +289,7 @@ void ResultsDatabase::Impl::copy_runs_from_src(const std::filesystem::path& file
                 RunKey{runs.text(1), runs.integer(2), runs.text(3), runs.text(4), runs.text(5)});
       copy_run.bind(1, from).run_and_reset();
       const std::int64_t to = sqlite3_last_insert_rowid(db);
+      erase_children(file, to);
       for (const auto& child : copy_children) child->bind(1, to).bind(2, from).run_and_reset();
     }
   } catch (...) {
@@ -354,6 +364,7 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth,
         .bind(15, parameters.coverage)
         .run_and_reset();
     impl_->open_run = sqlite3_last_insert_rowid(impl_->db);
+    impl_->erase_children(file_, *impl_->open_run);
     // Every fault that acted, the first-fault columns above included.
     Statement fault(impl_->db, file_,
                     "INSERT INTO run_faults (run_id, n, fault_class, components, onset_s, end_s) "

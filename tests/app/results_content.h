@@ -56,7 +56,11 @@ inline std::string results_content(const std::string& file) {
   const std::string key = "r.case_name, r.seed, r.onset, r.steered_by";
   std::string out = "runs\n" + query_rows(db, "SELECT " + columns(db, "runs", "r.", {"id"}) +
                                                   " FROM runs r ORDER BY 1, 2, 3, 4");
-  for (const char* table : {"detections", "scores", "actions"}) {
+  out += "run_faults\n" +
+         query_rows(db, "SELECT " + key + ", " + columns(db, "run_faults", "x.", {"run_id"}) +
+                            " FROM run_faults x JOIN runs r ON r.id = x.run_id "
+                            "ORDER BY 1, 2, 3, 4, x.n");
+  for (const char* table : {"detections", "scores", "fault_scores", "actions"}) {
     const std::string t = table;
     out +=
         t + "\n" +

@@ -389,6 +389,35 @@ TEST(ResultsDatabase, EveryFaultOfARunAndItsOwnScoreReadBackAndTravelWithTheRun)
   sqlite3_close(raw);
 }
 
+// A run's row deleted by hand (a shard's last run dropped to mimic a kill) leaves its children;
+// SQLite gives the next run the same id, and the next run must not inherit them.
+TEST(ResultsDatabase, ARunDeletedByHandLeavesNothingToTheNextRunOfItsId) {
+  const ScratchDir scratch("orphans");
+  const fs::path file = scratch.path / "results.sqlite";
+  const RunKey key{"drift_during_deflation_jackal", 7, "default", "", ""};
+  {
+    ResultsDatabase db(file);
+    db.begin_run(key, two_fault_truth());
+    db.record_score(score_run(two_fault_truth(), "two_tier", two_fault_events(), {}));
+    db.end_run();
+  }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(raw, "DELETE FROM scores; DELETE FROM runs;", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  ResultsDatabase db(file);
+  db.begin_run(kA, case_ground_truth("flatyre_jackal", 36.0, std::nullopt, 0.0, 150.0));
+  db.record_score(hand_score("flatyre_jackal", "two_tier", true, true, 1.0, true, "AbNormalFlatyre",
+                             0, 36.0, {}));
+  db.end_run();
+  const std::vector<RunScore> scores = db.load_scores();
+  ASSERT_EQ(scores.size(), 1u);
+  EXPECT_TRUE(scores[0].faults.empty());  // the hand score has none; the old run's are gone
+  db.begin_run(kB, two_fault_truth());
+  db.end_run();
+}
+
 TEST(ResultsDatabase, MetaValuesAreKeptAndReplaced) {
   const ScratchDir scratch("meta");
   const fs::path file = scratch.path / "results.sqlite";
