@@ -69,8 +69,8 @@ evaluation:
       severity: x
       grid: {x: [-0.4, 0.4]}
     # Two faults at once, in evaluation only (a training row takes one class): the left encoder
-    # drifts from lap 2 on a tyre deflated after lap 1, the scenario as its file has it, each
-    # fault at its own onset.
+    # drifts from 24 s while the tyre deflates after lap 1, the scenario as its file has it,
+    # each fault at its own onset.
     - scenario: drift_during_deflation_jackal
       onsets: [{own: true}]
 features:

@@ -112,19 +112,19 @@ class ScriptedDiagnoser : public diagnosis::Diagnoser {
   std::vector<base::CpuWallSeconds> tick_times_;
 };
 
-// The shipped two-fault scenario, live over 48 s: the tyre deflates after lap 1 and is flat
-// before the drift starts after lap 2. A scripted diagnoser names the tyre from 30 s, a lidar
-// loss (never injected) for 35-35.4 s and the drift beside the tyre from 44 s: each fault is
-// scored from the onset the simulator gave it.
+// The shipped two-fault scenario, live over 36 s: the tyre deflates after lap 1 and the drift
+// starts at 24 s, while it does. A scripted diagnoser names the tyre from 26 s, a lidar loss
+// (never injected) for 30-30.4 s and the drift beside the tyre from 32 s: each fault is scored
+// from the onset the simulator gave it.
 TEST(CampaignEvaluation, TwoFaultsAtOnceAreEachScoredFromTheirOwnOnsetOnALiveRun) {
   ScenarioSpec spec = load_scenario(kDir + "/drift_during_deflation_jackal.yaml");
-  spec.mission.duration = 48.0;
+  spec.mission.duration = 36.0;
   std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
   diagnosers.push_back(std::make_unique<ScriptedDiagnoser>([](double t) {
     std::vector<std::string> c;
-    if (t >= 30.0) c.push_back("AbNormalFlatyre");
-    if (t >= 35.0 && t < 35.45) c.push_back("AbNormalLidarIntercept");
-    if (t >= 44.0) c.push_back("AbNormalOdomDrift");
+    if (t >= 26.0) c.push_back("AbNormalFlatyre");
+    if (t >= 30.0 && t < 30.45) c.push_back("AbNormalLidarIntercept");
+    if (t >= 32.0) c.push_back("AbNormalOdomDrift");
     return c;
   }));
   DiagnoserPanel panel(std::move(diagnosers), false);
@@ -135,9 +135,10 @@ TEST(CampaignEvaluation, TwoFaultsAtOnceAreEachScoredFromTheirOwnOnsetOnALiveRun
   ASSERT_TRUE(done.summary.faults[0].onset && done.summary.faults[1].onset);
   const double tyre_onset = *done.summary.faults[0].onset;
   const double drift_onset = *done.summary.faults[1].onset;
-  EXPECT_LT(tyre_onset + 10.0, drift_onset) << "the drift starts on the flat tyre";
-  ASSERT_LT(tyre_onset, 30.0);
-  ASSERT_LT(drift_onset, 44.0);
+  EXPECT_LT(tyre_onset, drift_onset);
+  EXPECT_GT(tyre_onset + 10.0, drift_onset) << "the drift starts while the tyre deflates";
+  ASSERT_LT(tyre_onset, 26.0);
+  ASSERT_LT(drift_onset, 32.0);
 
   const diagnosis::GroundTruth& truth = done.truth;
   ASSERT_EQ(truth.faults.size(), 2u);
@@ -153,13 +154,13 @@ TEST(CampaignEvaluation, TwoFaultsAtOnceAreEachScoredFromTheirOwnOnsetOnALiveRun
   const diagnosis::RunScore& s = done.scores[0];
   ASSERT_EQ(s.faults.size(), 2u);
   EXPECT_TRUE(s.faults[0].detected);
-  EXPECT_NEAR(s.faults[0].latency_s, 30.0 - tyre_onset, 1e-9);
+  EXPECT_NEAR(s.faults[0].latency_s, 26.0 - tyre_onset, 1e-9);
   EXPECT_TRUE(s.faults[0].named_first);
   EXPECT_TRUE(s.faults[1].detected);
-  EXPECT_NEAR(s.faults[1].latency_s, 44.0 - drift_onset, 1e-9);
+  EXPECT_NEAR(s.faults[1].latency_s, 32.0 - drift_onset, 1e-9);
   EXPECT_FALSE(s.faults[1].named_first);
   EXPECT_TRUE(s.detected);
-  EXPECT_NEAR(s.latency_s, std::max(30.0 - tyre_onset, 44.0 - drift_onset), 1e-9);
+  EXPECT_NEAR(s.latency_s, std::max(26.0 - tyre_onset, 32.0 - drift_onset), 1e-9);
   EXPECT_TRUE(s.isolated);
   EXPECT_EQ(s.false_alarms, 0);
   EXPECT_EQ(s.wrong_class_episodes, 1);  // the lidar; the drift beside the tyre is right
@@ -510,7 +511,7 @@ evaluation:
   const ScenarioSpec spec = campaign_run_spec(c, runs[2]);
   ASSERT_EQ(spec.world.faults.size(), 2u);
   EXPECT_EQ(spec.world.faults[0].onset.lap, 1);
-  EXPECT_EQ(spec.world.faults[1].onset.lap, 2);
+  EXPECT_EQ(spec.world.faults[1].onset.time, 24.0);
   EXPECT_EQ(campaign_run_spec(c, runs[0]).world.faults[0].onset.lap, 2);
 
   const std::string head = "name: x\nscenarios: [flatyre_jackal]\ntraining: {seeds: [1]}\n";

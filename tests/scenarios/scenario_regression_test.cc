@@ -222,8 +222,8 @@ double encoder_over_truth(const RecordedRun& run, int side, double t0, double t1
 }  // namespace
 
 // Two faults at once, each with its own signature from its own onset: the front-right tyre
-// goes down after lap 1 exactly as in flatyre_jackal, and after lap 2, on the flat tyre, the left
-// encoder alone starts to over-read, as in odomDrift_jackal; the tyre leaves the encoders true.
+// goes down after lap 1 exactly as in flatyre_jackal, and at 24 s, while it does, the left encoder
+// alone starts to over-read, as in odomDrift_jackal; the tyre leaves the encoders true.
 TEST(DriftDuringDeflationScenario, TheTyreGoesDownFirstAndTheLeftEncoderDriftsFromItsOwnOnset) {
   const RecordedRun run = read_recorded("drift_during_deflation_jackal");
   ASSERT_EQ(run.summary.faults.size(), 2u);
@@ -233,7 +233,8 @@ TEST(DriftDuringDeflationScenario, TheTyreGoesDownFirstAndTheLeftEncoderDriftsFr
   const double drift = *run.summary.faults[1].onset;
   EXPECT_EQ(run.summary.faults[0].type, "deflated_tyre");
   EXPECT_EQ(run.summary.faults[1].type, "odometry_drift");
-  EXPECT_GT(drift, flat) << "the drift starts on the flat tyre";
+  EXPECT_GT(drift, tyre) << "the drift starts while the tyre deflates";
+  EXPECT_LT(drift, flat) << "the drift starts while the tyre deflates";
   for (const auto& s : run.truth) {
     for (const auto& w : s.msg.wheels) {
       if (w.joint != "front_right_wheel") continue;
@@ -244,18 +245,19 @@ TEST(DriftDuringDeflationScenario, TheTyreGoesDownFirstAndTheLeftEncoderDriftsFr
       }
     }
   }
-  // Before the drift both encoders read their wheels' true travel, flat tyre or not.
+  // Before the drift both encoders read their wheels' true speed, deflating tyre or not.
   for (int side : {0, 1}) {
     EXPECT_NEAR(encoder_over_truth(run, side, 5.0, tyre), 1.0, 0.005) << side;
-    EXPECT_NEAR(encoder_over_truth(run, side, flat, drift), 1.0, 0.005) << side;
+    EXPECT_NEAR(encoder_over_truth(run, side, tyre, drift), 1.0, 0.005) << side;
   }
-  // Left scale error 0.002/s: (1 + 0.002 t) over 70-90 s after the drift's onset, 1.16 (1.1598
-  // measured; before it 1.0001 and 1.0002).
+  // Left scale error 0.002/s: (1 + 0.002 t) over 70-90 s after the drift's onset, 1.16 (1.1612
+  // measured; before it 1.0002 and 1.0004).
   EXPECT_NEAR(encoder_over_truth(run, 0, drift + 70.0, drift + 90.0), 1.16, 0.005);
   EXPECT_NEAR(encoder_over_truth(run, 1, drift + 70.0, drift + 90.0), 1.0, 0.005);
-  // The controller holds the course on the flat tyre: the right side is driven faster.
+  // The controller holds the course on the flat tyre: the right side is driven faster (1.95
+  // against 1.48 rad/s measured, the drift's odometry error corrected by the lidar).
   const auto differential = [](const robots::Drive& d) { return d.drivers[1] - d.drivers[0]; };
-  EXPECT_GT(mean_over(run.cmd_drive, flat, drift, differential),
+  EXPECT_GT(mean_over(run.cmd_drive, flat, kDuration, differential),
             mean_over(run.cmd_drive, 0, tyre, differential) + 0.05);
 }
 
