@@ -29,7 +29,7 @@ CREATE TABLE IF NOT EXISTS runs (
 CREATE TABLE IF NOT EXISTS run_faults (
   run_id INTEGER NOT NULL REFERENCES runs (id), n INTEGER NOT NULL,
   fault_class TEXT NOT NULL, components TEXT NOT NULL, onset_s REAL NOT NULL, end_s REAL,
-  PRIMARY KEY (run_id, n));
+  params TEXT NOT NULL, PRIMARY KEY (run_id, n));
 CREATE TABLE IF NOT EXISTS detections (
   run_id INTEGER NOT NULL REFERENCES runs (id), diagnoser TEXT NOT NULL, time_s REAL NOT NULL,
   fault_class TEXT NOT NULL, component TEXT NOT NULL, action TEXT NOT NULL,
@@ -367,15 +367,17 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth,
     impl_->erase_children(file_, *impl_->open_run);
     // Every fault that acted, the first-fault columns above included.
     Statement fault(impl_->db, file_,
-                    "INSERT INTO run_faults (run_id, n, fault_class, components, onset_s, end_s) "
-                    "VALUES (?, ?, ?, ?, ?, ?)");
+                    "INSERT INTO run_faults (run_id, n, fault_class, components, onset_s, end_s, "
+                    "params) VALUES (?, ?, ?, ?, ?, ?, ?)");
     for (const TruthFault& f : truth.acting_faults()) {
+      const std::vector<std::string>& params = parameters.fault_params_json;
       fault.bind(1, *impl_->open_run)
           .bind(2, static_cast<std::int64_t>(f.index))
           .bind(3, f.fault_class)
           .bind(4, json_list(f.components))
           .bind(5, f.onset_s)
           .bind(6, f.end_s)
+          .bind(7, f.index < params.size() ? params[f.index] : std::string("{}"))
           .run_and_reset();
     }
   } catch (...) {
@@ -768,7 +770,7 @@ std::vector<RecordedTicks> ResultsDatabase::load_ticks() const {
                    "FROM tick_segments t JOIN runs r ON r.id = t.run_id "
                    "ORDER BY r.case_name, r.variant, r.seed, r.onset, r.steered_by, t.diagnoser");
   Statement faults(impl_->db, file_,
-                   "SELECT n, fault_class, components, onset_s, end_s FROM run_faults "
+                   "SELECT n, fault_class, components, onset_s, end_s, params FROM run_faults "
                    "WHERE run_id = ? ORDER BY n");
   while (select.step()) {
     RecordedTicks t;
@@ -791,6 +793,9 @@ std::vector<RecordedTicks> ResultsDatabase::load_ticks() const {
       TruthFault f{static_cast<std::size_t>(faults.integer(0)), faults.text(1),
                    from_json_list(faults.text(2)), faults.real(3), std::nullopt};
       if (!faults.is_null(4)) f.end_s = faults.real(4);
+      std::vector<std::string>& params = t.parameters.fault_params_json;
+      if (params.size() <= f.index) params.resize(f.index + 1, "{}");
+      params[f.index] = faults.text(5);
       t.truth.faults.push_back(std::move(f));
     }
     faults.run_and_reset();

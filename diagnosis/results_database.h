@@ -37,6 +37,9 @@ struct RunKey {
 // scenario as it is.
 struct RunParameters {
   std::string params_json = "{}";  // the fault's parameters, every one, as the run used them
+  // Every fault's parameters by its place in the schedule (run_faults.params): a run of two
+  // faults keeps both, whichever the sweep varied.
+  std::vector<std::string> fault_params_json;
   std::string severity_param;      // the parameter the sweep's curves are drawn against
   std::optional<double> severity;  // its value
   std::string coverage;            // trained, inside or outside training's values; or empty

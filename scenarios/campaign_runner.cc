@@ -29,11 +29,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // What a sweep varied in the run, as the database keeps it: every parameter of the fault the
-// variant changes (the scenario's first fault for a run as it is).
+// variant changes (the scenario's first fault for a run as it is), and every fault's own.
 diagnosis::RunParameters run_parameters(const CampaignRun& r, const ScenarioSpec& spec) {
   diagnosis::RunParameters p;
   if (r.variant.fault < spec.world.faults.size())
     p.params_json = fault_params_json(spec.world.faults[r.variant.fault]);
+  for (const sim::FaultSpec& f : spec.world.faults)
+    p.fault_params_json.push_back(fault_params_json(f));
   p.severity_param = r.variant.severity_param;
   p.severity = r.variant.severity;
   p.coverage = coverage_name(r.variant.coverage);

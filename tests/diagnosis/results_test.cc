@@ -336,7 +336,10 @@ TEST(ResultsDatabase, EveryFaultOfARunAndItsOwnScoreReadBackAndTravelWithTheRun)
   const fs::path file = scratch.path / "results.sqlite";
   {
     ResultsDatabase db(file);
-    db.begin_run(key, truth);
+    RunParameters parameters;
+    parameters.fault_params_json = {R"({"joint":"front_right_wheel","radius_loss":0.02})",
+                                    R"({"side":"left","scale_rate":0.002,"bias":0.0})"};
+    db.begin_run(key, truth, parameters);
     db.record_ticks("two_tier", tick_segments(events));
     db.record_score(live);
     db.end_run();
@@ -355,6 +358,10 @@ TEST(ResultsDatabase, EveryFaultOfARunAndItsOwnScoreReadBackAndTravelWithTheRun)
   EXPECT_DOUBLE_EQ(stored[1].onset_s, 36.0);
   EXPECT_DOUBLE_EQ(*stored[1].end_s, 50.0);
   EXPECT_FALSE(stored[0].end_s);
+  // Each fault's parameters, the one the sweep did not vary included.
+  EXPECT_EQ(ticks[0].parameters.fault_params_json,
+            std::vector<std::string>({R"({"joint":"front_right_wheel","radius_loss":0.02})",
+                                      R"({"side":"left","scale_rate":0.002,"bias":0.0})"}));
   // The stored truth and ticks score again to the live per-fault figures.
   expect_same_faults(
       score_run(ticks[0].truth, "two_tier", replay_events("two_tier", ticks[0].segments), {})
