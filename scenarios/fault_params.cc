@@ -1,95 +1,48 @@
 #include "scenarios/fault_params.h"
 
+#include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <utility>
+
+#include "base/check.h"
+#include "scenarios/internal/fault_param_fields.h"
 
 namespace faultbench::scenarios {
 
 namespace {
 
-const char* lidar_mode_name(sim::LidarLossMode mode) {
-  switch (mode) {
-    case sim::LidarLossMode::kNoMessages:
-      return "no_messages";
-    case sim::LidarLossMode::kInvalidRanges:
-      return "invalid_ranges";
-    case sim::LidarLossMode::kBlockedSector:
-      return "blocked_sector";
-    case sim::LidarLossMode::kFrozen:
-      return "frozen";
+// Lists a fault's parameters, as internal/fault_param_fields.h declares them.
+class FaultParamWriter {
+ public:
+  void number(const char* key, const double& field, double /*min*/, double /*max*/) {
+    out.push_back({key, field});
   }
-  return "unknown";
-}
+  void optional_number(const char* key, const std::optional<double>& field, double /*min*/,
+                       double /*max*/) {
+    if (field) out.push_back({key, *field});
+  }
+  void text(const char* key, const std::string& field) { out.push_back({key, field}); }
+  template <class E>
+  void choice(const char* key, const char* /*what*/, const E& field,
+              std::initializer_list<std::pair<const char*, E>> names) {
+    const char* name = nullptr;
+    for (const auto& [text, value] : names) {
+      if (value == field) name = text;
+    }
+    FB_CHECK(name != nullptr);  // every value of a choice has a name
+    out.push_back({key, std::string(name)});
+  }
 
-const char* imu_mode_name(sim::ImuLossMode mode) {
-  switch (mode) {
-    case sim::ImuLossMode::kNoMessages:
-      return "no_messages";
-    case sim::ImuLossMode::kFrozen:
-      return "frozen";
-    case sim::ImuLossMode::kBiasDrift:
-      return "bias_drift";
-  }
-  return "unknown";
-}
-
-const char* side_name(sim::WheelSide side) {
-  switch (side) {
-    case sim::WheelSide::kLeft:
-      return "left";
-    case sim::WheelSide::kRight:
-      return "right";
-    case sim::WheelSide::kBoth:
-      return "both";
-  }
-  return "unknown";
-}
+  std::vector<FaultParam> out;
+};
 
 }  // namespace
 
-std::vector<FaultParam> fault_params(const sim::FaultSpec& f) {
-  using P = std::vector<FaultParam>;
-  switch (f.type) {
-    case sim::FaultType::kLidarLoss: {
-      const sim::LidarLossParams& p = f.lidar_loss;
-      return P{{"mode", lidar_mode_name(p.mode)},
-               {"invalid_fraction", p.invalid_fraction},
-               {"sector_start", p.sector_start},
-               {"sector_end", p.sector_end},
-               {"blocker_range", p.blocker_range}};
-    }
-    case sim::FaultType::kImuLoss: {
-      const sim::ImuLossParams& p = f.imu_loss;
-      return P{{"mode", imu_mode_name(p.mode)},
-               {"gyro_bias_rate", p.gyro_bias_rate},
-               {"accel_bias_rate", p.accel_bias_rate}};
-    }
-    case sim::FaultType::kOdometryDrift: {
-      const sim::OdometryDriftParams& p = f.odometry_drift;
-      return P{{"side", side_name(p.side)}, {"scale_rate", p.scale_rate}, {"bias", p.bias}};
-    }
-    case sim::FaultType::kDeflatedTyre: {
-      const sim::DeflatedTyreParams& p = f.deflated_tyre;
-      return P{{"joint", p.joint},
-               {"radius_loss", p.radius_loss},
-               {"deflation_time", p.deflation_time},
-               {"rolling_resistance", p.rolling_resistance}};
-    }
-    case sim::FaultType::kUnseenObstacle: {
-      const sim::UnseenObstacleParams& p = f.unseen_obstacle;
-      P out;
-      if (p.x) out.push_back({"x", *p.x});
-      if (p.y) out.push_back({"y", *p.y});
-      for (FaultParam q : P{{"yaw", p.yaw},
-                            {"size_x", p.size_x},
-                            {"size_y", p.size_y},
-                            {"size_z", p.size_z},
-                            {"mass", p.mass},
-                            {"friction", p.friction}})
-        out.push_back(std::move(q));
-      return out;
-    }
-  }
-  return {};
+std::vector<FaultParam> fault_params(const sim::FaultSpec& fault) {
+  sim::FaultSpec visited = fault;  // the declarations visit fields the loader sets
+  FaultParamWriter writer;
+  internal::visit_fault_params(visited, writer);
+  return std::move(writer.out);
 }
 
 std::optional<double> numeric_fault_param(const sim::FaultSpec& fault, const std::string& name) {

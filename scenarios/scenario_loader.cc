@@ -4,12 +4,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "base/error.h"
 #include "base/sha256.h"
 #include "robots/config_node.h"
+#include "scenarios/internal/fault_param_fields.h"
 #include "scenarios/internal/navigation_loader.h"
 
 namespace faultbench::scenarios {
@@ -97,87 +101,53 @@ void read_payload(const ConfigNode& n, sim::Payload& p) {
   n.finish();
 }
 
+// Reads a fault's `params` strictly, as internal/fault_param_fields.h declares them.
+class FaultParamReader {
+ public:
+  explicit FaultParamReader(const ConfigNode& n) : n_(n) {}
+  void number(const char* key, double& field, double min, double max) {
+    n_.read(key, field, min, max);
+  }
+  void optional_number(const char* key, std::optional<double>& field, double min, double max) {
+    if (!n_.has(key)) return;
+    double value = 0.0;
+    n_.require(key, value, min, max);
+    field = value;
+  }
+  void text(const char* key, std::string& field) { n_.read(key, field); }
+  template <class E>
+  void choice(const char* key, const char* what, E& field,
+              std::initializer_list<std::pair<const char*, E>> names) {
+    if (!n_.has(key)) return;
+    std::string name;
+    n_.read(key, name);
+    std::string known;
+    for (const auto& [text, value] : names) {
+      if (name == text) {
+        field = value;
+        return;
+      }
+      known.append(known.empty() ? "" : ", ").append(text);
+    }
+    n_.fail_at(key, std::string("unknown ").append(what).append(" '").append(name).append("' (") +
+                        known + ")");
+  }
+
+ private:
+  const ConfigNode& n_;
+};
+
 void read_fault_params(const ConfigNode& n, sim::FaultSpec& f) {
-  switch (f.type) {
-    case sim::FaultType::kLidarLoss: {
-      std::string mode = "no_messages";
-      n.read("mode", mode);
-      if (mode == "no_messages") {
-        f.lidar_loss.mode = sim::LidarLossMode::kNoMessages;
-      } else if (mode == "invalid_ranges") {
-        f.lidar_loss.mode = sim::LidarLossMode::kInvalidRanges;
-      } else if (mode == "blocked_sector") {
-        f.lidar_loss.mode = sim::LidarLossMode::kBlockedSector;
-      } else if (mode == "frozen") {
-        f.lidar_loss.mode = sim::LidarLossMode::kFrozen;
-      } else {
-        n.fail_at("mode", "unknown lidar_loss mode '" + mode +
-                              "' (no_messages, invalid_ranges, blocked_sector, frozen)");
-      }
-      n.read("invalid_fraction", f.lidar_loss.invalid_fraction, 0.0, 1.0);
-      n.read("sector_start", f.lidar_loss.sector_start, -7.0, 7.0);
-      n.read("sector_end", f.lidar_loss.sector_end, -7.0, 7.0);
-      n.read("blocker_range", f.lidar_loss.blocker_range, 0.0, 100.0);
-      if (f.lidar_loss.sector_end < f.lidar_loss.sector_start)
-        n.fail_at("sector_end", "the sector ends before it starts (sector_start " +
-                                    std::to_string(f.lidar_loss.sector_start) + " rad)");
-      break;
-    }
-    case sim::FaultType::kImuLoss: {
-      std::string mode = "no_messages";
-      n.read("mode", mode);
-      if (mode == "no_messages") {
-        f.imu_loss.mode = sim::ImuLossMode::kNoMessages;
-      } else if (mode == "frozen") {
-        f.imu_loss.mode = sim::ImuLossMode::kFrozen;
-      } else if (mode == "bias_drift") {
-        f.imu_loss.mode = sim::ImuLossMode::kBiasDrift;
-      } else {
-        n.fail_at("mode", "unknown imu_loss mode '" + mode + "' (no_messages, frozen, bias_drift)");
-      }
-      n.read("gyro_bias_rate", f.imu_loss.gyro_bias_rate, -10.0, 10.0);
-      n.read("accel_bias_rate", f.imu_loss.accel_bias_rate, -100.0, 100.0);
-      break;
-    }
-    case sim::FaultType::kOdometryDrift: {
-      std::string side = "left";
-      n.read("side", side);
-      if (side == "left") {
-        f.odometry_drift.side = sim::WheelSide::kLeft;
-      } else if (side == "right") {
-        f.odometry_drift.side = sim::WheelSide::kRight;
-      } else if (side == "both") {
-        f.odometry_drift.side = sim::WheelSide::kBoth;
-      } else {
-        n.fail_at("side", "unknown side '" + side + "' (left, right, both)");
-      }
-      n.read("scale_rate", f.odometry_drift.scale_rate, -1.0, 1.0);
-      n.read("bias", f.odometry_drift.bias, -100.0, 100.0);
-      break;
-    }
-    case sim::FaultType::kDeflatedTyre:
-      n.read("joint", f.deflated_tyre.joint);
-      n.read("radius_loss", f.deflated_tyre.radius_loss, 0.0, 0.5);
-      n.read("deflation_time", f.deflated_tyre.deflation_time, 0.001, 1e5);
-      n.read("rolling_resistance", f.deflated_tyre.rolling_resistance, 0.0, 1.0);
-      break;
-    case sim::FaultType::kUnseenObstacle: {
-      auto& o = f.unseen_obstacle;
-      if (n.has("x") || n.has("y")) {
-        double x = 0.0, y = 0.0;
-        n.require("x", x, -100.0, 100.0);
-        n.require("y", y, -100.0, 100.0);
-        o.x = x;
-        o.y = y;
-      }
-      n.read("yaw", o.yaw, -10.0, 10.0);
-      n.read("size_x", o.size_x, 0.01, 10.0);
-      n.read("size_y", o.size_y, 0.01, 10.0);
-      n.read("size_z", o.size_z, 0.01, 10.0);
-      n.read("mass", o.mass, 0.01, 10000.0);
-      n.read("friction", o.friction, 0.0, 10.0);
-      break;
-    }
+  FaultParamReader reader(n);
+  internal::visit_fault_params(f, reader);
+  if (f.type == sim::FaultType::kLidarLoss && f.lidar_loss.sector_end < f.lidar_loss.sector_start)
+    n.fail_at("sector_end", "the sector ends before it starts (sector_start " +
+                                std::to_string(f.lidar_loss.sector_start) + " rad)");
+  // An obstacle's place is both coordinates or neither.
+  if (f.type == sim::FaultType::kUnseenObstacle && (n.has("x") || n.has("y"))) {
+    double coordinate = 0.0;
+    n.require("x", coordinate, -100.0, 100.0);
+    n.require("y", coordinate, -100.0, 100.0);
   }
   n.finish();
 }

@@ -1,5 +1,5 @@
 faultbench_add_test(scenarios_test
-  SOURCES scenario_loader_test.cc output_directory_test.cc
+  SOURCES scenario_loader_test.cc output_directory_test.cc fault_params_test.cc
   LIBS faultbench::scenarios)
 faultbench_add_test(scenarios_mission_test
   SOURCES determinism_test.cc campaign_test.cc campaign_runner_test.cc campaign_sweep_test.cc
