@@ -159,7 +159,10 @@ PlotSpec kb_scale_plot(const CampaignPlotData& d) {
 }
 
 // The curves of one case and parameter: a line per diagnoser with its band dashed (detection:
-// the Wilson interval; latency: the quartiles), and the held-out severities as dots.
+// the Wilson interval; latency: the quartiles), and the held-out severities as black dots on
+// every line, so that the legend's one "held out" entry stands for all of them.
+constexpr Colour kHeldOutColour{0, 0, 0};
+
 PlotSpec severity_plot(const std::vector<const CampaignPlotData::SeverityCurve*>& curves,
                        bool latency) {
   const CampaignPlotData::SeverityCurve& first = *curves.front();
@@ -179,7 +182,7 @@ PlotSpec severity_plot(const std::vector<const CampaignPlotData::SeverityCurve*>
     spec.series.push_back({c.diagnoser, c.severity, mid, colour});
     spec.series.push_back({"", c.severity, low, colour, true});
     spec.series.push_back({"", c.severity, high, colour, true});
-    Series held{k == 0 ? "held out" : "", {}, {}, colour, false, true};
+    Series held{k == 0 ? "held out" : "", {}, {}, kHeldOutColour, false, true};
     for (std::size_t i = 0; i < c.severity.size(); ++i) {
       if (!c.held_out[i] || std::isnan(mid[i])) continue;
       held.x.push_back(c.severity[i]);

@@ -87,14 +87,16 @@ TEST(CampaignPlots, ASweepGivesSeverityCurvesAndTheOperatingCurve) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   CampaignPlotData d;
   for (const char* diagnoser : {"two_tier", "ml_only"}) {
+    // Curves apart, so that neither line hides the other.
+    const double shift = std::string(diagnoser) == "ml_only" ? -0.15 : 0.0;
     CampaignPlotData::SeverityCurve c;
     c.case_name = "odomDrift_jackal";
     c.parameter = "scale_rate";
     c.diagnoser = diagnoser;
     c.severity = {0.0005, 0.002, 0.008};
-    c.detection = {0.2, 0.9, 1.0};
-    c.detection_lower = {0.05, 0.6, 0.7};
-    c.detection_upper = {0.5, 1.0, 1.0};
+    c.detection = {0.2 + shift, 0.9 + shift, 1.0 + shift};
+    c.detection_lower = {0.05, 0.6 + shift, 0.7 + shift};
+    c.detection_upper = {0.5 + shift, 1.0 + shift, 1.0 + shift};
     c.latency_median = {nan, 2.7, 1.2};
     c.latency_q1 = {nan, 2.5, 1.1};
     c.latency_q3 = {nan, 3.0, 1.4};
