@@ -196,15 +196,15 @@ TripleIndex::TripleIndex(const TripleIndex& other)
       size_(other.size_),
       slots_(other.slots_),
       used_slots_(other.used_slots_),
-      literal_heads_(other.literal_heads_) {
+      heads_(other.heads_),
+      literal_heads_(other.literal_heads_),
+      counts_(other.counts_) {
   pages_.reserve(other.pages_.size());
   for (const auto& page : other.pages_) {
     auto copy = std::make_unique<Row[]>(kPageSize);
     std::copy(page.get(), page.get() + kPageSize, copy.get());
     pages_.push_back(std::move(copy));
   }
-  for (int pos = 0; pos < 3; ++pos) heads_[pos] = other.heads_[pos];
-  for (int pos = 0; pos < 2; ++pos) counts_[pos] = other.counts_[pos];
 }
 
 TripleIndex& TripleIndex::operator=(const TripleIndex& other) {

@@ -4,6 +4,7 @@
 // and an open-addressing hash of the rows for membership. About 24 bytes a row plus the hash
 // and the per-term list heads, with O(1) insertion and removal.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -96,16 +97,16 @@ class TripleIndex {
   }
 
   std::vector<std::unique_ptr<Row[]>> pages_;
-  RowId row_count_ = 0;               // rows ever allocated since the last compaction
-  std::size_t size_ = 0;              // live rows
-  std::vector<RowId> slots_;          // kNoRow empty, kTombstone removed, else a live row
-  std::size_t used_slots_ = 0;        // live plus tombstone slots
-  std::vector<RowId> heads_[3];       // heads_[position][term id]: first row of that term's list
+  RowId row_count_ = 0;                      // rows ever allocated since the last compaction
+  std::size_t size_ = 0;                     // live rows
+  std::vector<RowId> slots_;                 // kNoRow empty, kTombstone removed, else a live row
+  std::size_t used_slots_ = 0;               // live plus tombstone slots
+  std::array<std::vector<RowId>, 3> heads_;  // [position][term id]: first row of its list
   std::vector<RowId> literal_heads_;  // objects that are literals, by id without kLiteralIdBit
   // Live rows per subject id and per predicate id (not per object: literal objects are about
   // one a triple). A pattern with a bound subject and predicate walks the shorter list without
   // racing them, and a membership test walks a short subject list instead of probing the hash.
-  std::vector<std::uint32_t> counts_[2];
+  std::array<std::vector<std::uint32_t>, 2> counts_;
 };
 
 template <typename Visit>
