@@ -439,6 +439,10 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
     commit_outputs(*output, recorder,
                    run_json(spec, summary, world.faults(), supervisor != nullptr));
     summary.output_dir = options.output_dir;
+    if (output->removed_stale_partial()) {
+      summary.notes.push_back(options.output_dir +
+                              ".partial was left by a run stopped before its end, and removed");
+    }
   }
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -74,6 +74,9 @@ struct RunSummary {
   std::vector<FaultRecord> faults;
   std::map<std::string, std::uint64_t> message_counts;  // per topic
   std::vector<ActionRecord> actions;                    // the supervisor's, in order
+  // What the run found in its way and dealt with, one sentence each (a DIR.partial that a
+  // killed run left, removed), for the user to read.
+  std::vector<std::string> notes;
 
   double real_time_factor() const {
     return wall_seconds > 0 ? simulated_seconds / wall_seconds : 0.0;

@@ -38,6 +38,41 @@ TEST(OutputDirectory, CommitReplacesAnEarlierRun) {
   EXPECT_FALSE(fs::exists(dir / "stale.csv"));
 }
 
+TEST(OutputDirectory, ASecondWriterIsRefusedWhileTheFirstHoldsTheDirectory) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "od_two_writers";
+  fs::remove_all(dir);
+  {
+    OutputDirectory first(dir.string());
+    std::ofstream(first.staging_path() + "/run.json") << "{\"first\": 1}";
+    try {
+      OutputDirectory second(dir.string());
+      FAIL() << "a second writer was let in";
+    } catch (const base::InputError& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("another faultbench run is writing it now"));
+    }
+    // The refused writer touched nothing of the first's.
+    EXPECT_TRUE(fs::exists(first.staging_path() + "/run.json"));
+    first.commit();
+  }
+  EXPECT_TRUE(fs::exists(dir / "run.json"));
+  EXPECT_FALSE(fs::exists(dir.string() + ".lock"));
+  // Once the first is done, the next one may write.
+  OutputDirectory next(dir.string());
+  EXPECT_FALSE(next.removed_stale_partial());
+}
+
+TEST(OutputDirectory, APartialDirectoryThatAKilledRunLeftIsRemovedAndSaidSo) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "od_stale";
+  fs::remove_all(dir);
+  fs::remove_all(dir.string() + ".partial");
+  fs::create_directories(dir.string() + ".partial");
+  std::ofstream(dir.string() + ".partial/feedback.csv") << "half";
+  std::ofstream(dir.string() + ".lock");  // a killed holder leaves its file, unlocked
+  OutputDirectory out(dir.string());
+  EXPECT_TRUE(out.removed_stale_partial());
+  EXPECT_FALSE(fs::exists(out.staging_path() + "/feedback.csv"));
+}
+
 TEST(OutputDirectory, RefusesToReplaceSomethingThatIsNotARun) {
   const fs::path dir = fs::path(::testing::TempDir()) / "od_precious";
   fs::remove_all(dir);
