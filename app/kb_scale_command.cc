@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/number_options.h"
 #include "experiments/kb_scale.h"
 
 namespace faultbench::app {
@@ -76,7 +77,8 @@ Command add_kb_scale_command(CLI::App& kb) {
   scale->add_option("--ontology", args->options.ontology_path, "The ontology to populate (Turtle)")
       ->capture_default_str();
   scale->add_option("--seed", args->options.seed, "Seed of the synthetic telemetry")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(seed_number());
   scale
       ->add_option("--timed-samples", args->options.timed_samples,
                    "Incremental additions timed per size (the median is reported)")

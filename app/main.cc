@@ -6,6 +6,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "app/campaign_command.h"
@@ -33,6 +34,21 @@ int run(int argc, char** argv) {
       faultbench::app::add_ml_command(app),
       faultbench::app::add_kb_command(
           app, {faultbench::app::add_kb_query_command, faultbench::app::add_kb_scale_command})};
+  // A first word that is no command and no option: CLI11 would only say that a command is
+  // required.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      found |= sub->check_name(argv[1]);
+      known.append(known.empty() ? "" : ", ").append(sub->get_name());
+    }
+    if (!found) {
+      std::cerr << "faultbench: error: unknown command '" << argv[1] << "' (the commands: " << known
+                << "; faultbench --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

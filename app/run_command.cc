@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/diagnose_command.h"
+#include "app/number_options.h"
 #include "base/number_text.h"
 #include "base/sim_time.h"
 #include "diagnosis/diagnosers.h"
@@ -86,6 +87,7 @@ void print_summary(const scenarios::RunSummary& s) {
   }
   if (s.faults.empty()) std::cout << "fault         none (base case)\n";
   if (!s.output_dir.empty()) std::cout << "output        " << s.output_dir << '\n';
+  for (const std::string& note : s.notes) std::cout << "note          " << note << '\n';
 }
 
 void print_table(const std::vector<scenarios::RunSummary>& runs) {
@@ -203,9 +205,9 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", args->out,
                   "Output directory (with several scenarios, one subdirectory each)");
-  cmd->add_option("--seed", args->seed, "Override the scenarios' seed");
+  cmd->add_option("--seed", args->seed, "Override the scenarios' seed")->check(seed_number());
   cmd->add_option("--duration", args->duration, "Override the mission duration (s)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_seconds());
   cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
   CLI::Option* no_render =

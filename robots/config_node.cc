@@ -2,13 +2,15 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 
 namespace faultbench::robots {
 
@@ -39,14 +41,44 @@ std::string join_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+// A value as one line for a message: YAML::Dump writes a list or mapping in block style,
+// over several lines.
+std::string one_line(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);
+  out.SetMapFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
+// A key given twice in one mapping is an error at its second place: YAML forbids it, and
+// yaml-cpp would quietly keep the first value.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& source,
+                           const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      refuse_duplicate_keys(node[i], source, path + "[" + std::to_string(i) + "]");
+    }
+  } else if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : node) {
+      const std::string key = one_line(kv.first);
+      const auto [first, fresh] = seen.emplace(key, kv.first.Mark());
+      if (!fresh) {
+        throw base::InputError(mark_text(source, kv.first.Mark()) + ": " + join_path(path, key) +
+                               ": duplicate key '" + key + "' (first at line " +
+                               std::to_string(first->second.line + 1) + ")");
+      }
+      refuse_duplicate_keys(kv.second, source, join_path(path, key));
+    }
+  }
+}
+
 }  // namespace
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw base::InputError(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_string(text.str(), path);
+  return load_string(base::read_input_file(path, "YAML file"), path);
 }
 
 ConfigNode ConfigNode::load_string(const std::string& text, const std::string& source_name) {
@@ -59,6 +91,7 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& s
   if (!node.IsMap()) {
     throw base::InputError(source_name + ": expected a mapping of keys at the top level");
   }
+  refuse_duplicate_keys(node, source_name, "");
   auto data = std::make_shared<ConfigNodeData>();
   data->node = node;
   data->source = source_name;
@@ -87,14 +120,23 @@ ConfigNode ConfigNode::at(const std::string& key) const {
   return ConfigNode(slot);
 }
 
-ConfigNode ConfigNode::child(const std::string& key) const { return at(key); }
+ConfigNode ConfigNode::child(const std::string& key) const {
+  ConfigNode section = at(key);
+  // A section given as one value (`mission: 42`) would otherwise read as an empty one, every
+  // field at its default.
+  if (section.is_scalar()) {
+    section.fail("expected a mapping of keys or a list, got '" + section.data_->node.Scalar() +
+                 "'");
+  }
+  return section;
+}
 
 std::optional<ConfigNode> ConfigNode::optional_child(const std::string& key) const {
   if (!has(key)) {
     if (data_->node.IsMap() && data_->node[key].IsDefined()) data_->used_keys.insert(key);
     return std::nullopt;
   }
-  return at(key);
+  return child(key);
 }
 
 std::vector<ConfigNode> ConfigNode::items() const {
@@ -138,7 +180,7 @@ void ConfigNode::read(const std::string& key, double& field, double min, double 
     if (!value.is_scalar()) throw YAML::Exception(YAML::Mark(), "not a scalar");
     parsed = value.data_->node.as<double>();
   } catch (const YAML::Exception&) {
-    value.fail("expected a number, got '" + YAML::Dump(value.data_->node) + "'");
+    value.fail("expected a number, got '" + one_line(value.data_->node) + "'");
   }
   if (std::isnan(parsed)) value.fail("expected a number, got NaN");
   if (parsed < min || parsed > max) {
@@ -157,7 +199,7 @@ void ConfigNode::read(const std::string& key, int& field, int min, int max) cons
     if (!value.is_scalar()) throw YAML::Exception(YAML::Mark(), "not a scalar");
     parsed = value.data_->node.as<long long>();
   } catch (const YAML::Exception&) {
-    value.fail("expected an integer, got '" + YAML::Dump(value.data_->node) + "'");
+    value.fail("expected an integer, got '" + one_line(value.data_->node) + "'");
   }
   if (parsed < min || parsed > max) {
     value.fail("value " + std::to_string(parsed) + " is out of range [" + std::to_string(min) +
@@ -175,7 +217,7 @@ void ConfigNode::read(const std::string& key, std::uint64_t& field) const {
     }
     field = value.data_->node.as<std::uint64_t>();
   } catch (const YAML::Exception&) {
-    value.fail("expected a non-negative integer, got '" + YAML::Dump(value.data_->node) + "'");
+    value.fail("expected a non-negative integer, got '" + one_line(value.data_->node) + "'");
   }
 }
 
@@ -186,13 +228,25 @@ void ConfigNode::read(const std::string& key, bool& field) const {
     if (!value.is_scalar()) throw YAML::Exception(YAML::Mark(), "not a scalar");
     field = value.data_->node.as<bool>();
   } catch (const YAML::Exception&) {
-    value.fail("expected true or false, got '" + YAML::Dump(value.data_->node) + "'");
+    value.fail("expected true or false, got '" + one_line(value.data_->node) + "'");
   }
 }
 
 void ConfigNode::read(const std::string& key, std::string& field) const {
   if (!has(key)) return (void)optional_child(key);
   field = at(key).scalar();
+}
+
+void ConfigNode::require_file_name(const std::string& key, std::string& field) const {
+  require(key, field);
+  const bool allowed = std::all_of(field.begin(), field.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+  if (field.empty() || field.front() == '.' || !allowed || field.size() > 200) {
+    at(key).fail("'" + field +
+                 "' cannot name a file: use letters, digits, '_', '-' and '.' (not first), at "
+                 "most 200");
+  }
 }
 
 void ConfigNode::read(const std::string& key, std::vector<double>& field) const {

@@ -39,6 +39,11 @@ class ConfigNode {
     read(key, field, range...);
   }
 
+  // A required name that becomes a file or directory name (a scenario's, a campaign's): one
+  // path component of letters, digits, '_', '-' and '.', not starting with '.', so that no
+  // name (`../x`) can write outside the directory it is meant for.
+  void require_file_name(const std::string& key, std::string& field) const;
+
   bool has(const std::string& key) const;
   // A child mapping or sequence; throws if absent.
   ConfigNode child(const std::string& key) const;

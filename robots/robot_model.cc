@@ -4,10 +4,9 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
-#include <fstream>
-#include <sstream>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 
 namespace faultbench::robots {
 
@@ -91,12 +90,19 @@ Joint::Type to_joint_type(int type, const std::string& where) {
   }
 }
 
+constexpr double kMaxLinkMass = 10000.0;  // kg
+
 Inertial to_inertial(const urdf::Inertial& in, const std::string& where) {
   Inertial out;
   out.mass = in.mass;
   out.X_LI = to_isometry(in.origin);
   out.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  if (!(out.mass > 0.0)) throw base::InputError(where + ": mass must be > 0");
+  // Above 10 t a link sinks through a floor the solver holds at 2 ms steps; no mobile robot's
+  // link weighs that.
+  if (!(out.mass > 0.0 && out.mass <= kMaxLinkMass)) {
+    throw base::InputError(where + ": mass must be > 0 and at most " +
+                           std::to_string(static_cast<int>(kMaxLinkMass)) + " kg");
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(out.inertia);
   const Eigen::Vector3d& d = eig.eigenvalues();
   // A physical inertia is positive definite and obeys the triangle inequality.
@@ -111,11 +117,7 @@ Inertial to_inertial(const urdf::Inertial& in, const std::string& where) {
 }  // namespace
 
 RobotModel RobotModel::from_urdf_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw base::InputError(path + ": cannot open URDF file");
-  std::ostringstream xml;
-  xml << in.rdbuf();
-  return from_urdf_string(xml.str(), path);
+  return from_urdf_string(base::read_input_file(path, "URDF file"), path);
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source_name) {

@@ -78,6 +78,12 @@ void read_power_params(const ConfigNode& n, PowerParams& p) {
   n.read("rate", p.rate, 0.01, 1000.0);
   n.read("open_circuit_full", p.open_circuit_full, 1.0, 100.0);
   n.read("open_circuit_empty", p.open_circuit_empty, 0.0, 100.0);
+  // A battery's voltage falls as it empties: an empty one reading above a full one has no
+  // discharge curve to follow.
+  if (p.open_circuit_empty >= p.open_circuit_full) {
+    n.fail_at(n.has("open_circuit_empty") ? "open_circuit_empty" : "open_circuit_full",
+              "open_circuit_empty must be below open_circuit_full");
+  }
   n.read("capacity", p.capacity, 1e-3, 1e6);
   n.read("internal_resistance", p.internal_resistance, 0.0, 10.0);
   n.read("computer_current", p.computer_current, 0.0, 100.0);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 #include "base/random.h"
 #include "base/sha256.h"
 #include "diagnosis/results.h"
@@ -171,14 +171,6 @@ void check_onset_places(const ConfigNode& set_node, const RunSet& set,
   for (const Sweep& s : set.sweeps) check(s.scenario, s.onsets.value_or(set.onsets));
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw base::InputError(path + ": cannot open campaign file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 const char* coverage_name(Coverage c) {
@@ -218,7 +210,7 @@ std::string CampaignOnset::key() const {
 }
 
 CampaignSpec load_campaign(const std::string& path) {
-  return load_campaign_text(read_file(path), path,
+  return load_campaign_text(base::read_input_file(path, "campaign file"), path,
                             std::filesystem::path(path).parent_path().string());
 }
 
@@ -228,7 +220,7 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
   CampaignSpec c;
   c.source_path = source_name;
   c.source_sha256 = base::sha256_hex(text);
-  root.require("name", c.name);
+  root.require_file_name("name", c.name);
   std::string dir = ".";
   root.read("scenario_dir", dir);
   c.scenario_dir =

@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <utility>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
+#include "base/number_text.h"
 #include "base/sha256.h"
 #include "robots/config_node.h"
 #include "scenarios/internal/fault_param_fields.h"
@@ -56,9 +56,12 @@ void read_arena(const ConfigNode& n, sim::ArenaSpec& a) {
 void read_physics(const ConfigNode& n, sim::PhysicsSpec& p) {
   n.read("rate", p.rate, 50.0, 10000.0);
   n.read("solver_iterations", p.solver_iterations, 1, 1000);
-  n.read("gravity", p.gravity, 0.0, 100.0);
+  // Without weight the tyres have nothing to grip with; the Moon's 1.62 m/s^2 is in range.
+  n.read("gravity", p.gravity, 1.0, 100.0);
   n.finish();
 }
+
+constexpr double kMinLegLength = 0.05;  // m: two waypoints closer than this are one place
 
 void read_mission(const ConfigNode& n, MissionSpec& m) {
   n.read("duration", m.duration, 1.0, 86400.0);
@@ -71,7 +74,20 @@ void read_mission(const ConfigNode& n, MissionSpec& m) {
       item.require("x", w.x, -100.0, 100.0);
       item.require("y", w.y, -100.0, 100.0);
       item.finish();
+      // A waypoint where the previous one is (the last's successor is the first) makes a leg
+      // of no length: the robot would arrive without moving, lap after lap.
+      if (!m.waypoints.empty() &&
+          std::hypot(w.x - m.waypoints.back().x, w.y - m.waypoints.back().y) < kMinLegLength) {
+        item.fail("at the same place as waypoint '" + m.waypoints.back().name +
+                  "': a leg must be at least " + base::fixed(kMinLegLength, 2) + " m long");
+      }
       m.waypoints.push_back(w);
+    }
+    if (m.waypoints.size() >= 2 &&
+        std::hypot(m.waypoints.front().x - m.waypoints.back().x,
+                   m.waypoints.front().y - m.waypoints.back().y) < kMinLegLength) {
+      list->fail("the last waypoint '" + m.waypoints.back().name + "' is at the first, '" +
+                 m.waypoints.front().name + "': the leg that closes the lap would have no length");
     }
     if (m.waypoints.size() < 2) list->fail("a route needs at least two waypoints");
   }
@@ -226,18 +242,10 @@ void read_sensors(const ConfigNode& n, robots::RobotParams& p) {
   n.finish();
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw base::InputError(path + ": cannot open scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 ScenarioSpec load_scenario(const std::string& path) {
-  const std::string text = read_file(path);
+  const std::string text = base::read_input_file(path, "scenario file");
   ScenarioSpec spec =
       load_scenario_text(text, path, std::filesystem::path(path).parent_path().string());
   return spec;
@@ -249,7 +257,7 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   ScenarioSpec spec;
   spec.source_path = source_name;
   spec.source_sha256 = base::sha256_hex(text);
-  root.require("name", spec.name);
+  root.require_file_name("name", spec.name);
   root.read("description", spec.description);
   std::string robot = "../robots/jackal.yaml";
   root.read("robot", robot);

@@ -1,18 +1,25 @@
 #include "scenarios/internal/navigation_loader.h"
 
+#include "base/number_text.h"
+
 namespace faultbench::scenarios::internal {
 
 namespace {
 
 using robots::ConfigNode;
 
+constexpr double kMaxVariance = 1e6;  // m^2, rad^2, (m/s)^2, (rad/s)^2
+
 void read_diagonal(const ConfigNode& n, const std::string& key, sim::nav::EkfStateDiagonal& d) {
   std::vector<double> v;
   n.read(key, v);
   if (v.empty()) return;
   if (v.size() != 6) n.fail_at(key, "expected 6 values: x, y, yaw, vx, vy, wz");
+  // A variance beyond kMaxVariance is no information at all, and its products overflow the
+  // filter's arithmetic into NaN; infinities and NaN are no variances.
   for (double x : v) {
-    if (!(x >= 0.0)) n.fail_at(key, "variances must be >= 0");
+    if (!(x >= 0.0 && x <= kMaxVariance))
+      n.fail_at(key, "variances must lie in [0, " + base::fixed(kMaxVariance, 0) + "]");
   }
   d = {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
@@ -51,6 +58,11 @@ void read_controller(const ConfigNode& n, sim::nav::FollowerConfig& c) {
   n.read("lookahead", c.lookahead, 0.01, 10.0);
   n.read("rotate_in_place_above", c.rotate_in_place_above, 0.0, 3.2);
   n.read("rotate_in_place_below", c.rotate_in_place_below, 0.0, 3.2);
+  // Turning in place starts above one heading error and stops below the other: the stop must
+  // not lie above the start.
+  if (c.rotate_in_place_below > c.rotate_in_place_above)
+    n.fail_at("rotate_in_place_below", "must not exceed rotate_in_place_above (" +
+                                           base::fixed(c.rotate_in_place_above, 3) + " rad)");
   n.read("linear_accel", c.linear_accel, 0.01, 20.0);
   n.read("angular_accel", c.angular_accel, 0.01, 25.0);
   n.read("goal_tolerance", c.goal_tolerance, 0.001, 10.0);

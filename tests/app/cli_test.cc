@@ -7,6 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/app/run_faultbench.h"
 
@@ -27,6 +30,7 @@ std::string write_file(const std::string& name, const std::string& text) {
 }
 
 const std::string kRobot = std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml";
+const std::string kScenarios = std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios";
 
 }  // namespace
 
@@ -52,6 +56,31 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(faultbench("run /nonexistent/scenario.yaml").exit_code, 2);
 }
 
+TEST(Cli, AnUnknownCommandIsNamed) {
+  const Result r = faultbench("bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output,
+              HasSubstr("faultbench: error: unknown command 'bogus' (the commands: run,"));
+}
+
+TEST(Cli, ADurationOrASeedThatIsNotOneIsRefusedSayingWhy) {
+  const std::string scenario = kScenarios + "/baseline_jackal.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--duration nan", "not a finite number of seconds: 'nan'"},
+      {"--duration abc", "not a number of seconds: 'abc'"},
+      {"--duration -5", "must be more than 0 s, not -5"},
+      {"--duration 0", "must be more than 0 s, not 0"},
+      {"--seed -1", "not '-1'"},
+      {"--seed 18446744073709551616", "at most 18446744073709551615 (2^64 - 1)"},
+      {"--seed 1e23", "not '1e23'"}};
+  for (const auto& [option, message] : cases) {
+    const Result r = faultbench("run " + scenario + " --no-telemetry " + option);
+    EXPECT_EQ(r.exit_code, 2) << option;
+    EXPECT_THAT(r.output, HasSubstr(message)) << option;
+    EXPECT_LT(r.output.size(), 400u) << option << ": " << r.output;
+  }
+}
+
 TEST(Cli, BadScenarioKeyIsOneLineNamingFileLineAndKeyAndWritesNothing) {
   const std::string path =
       write_file("typo.yaml", "name: typo\nrobot: " + kRobot +
@@ -64,6 +93,18 @@ TEST(Cli, BadScenarioKeyIsOneLineNamingFileLineAndKeyAndWritesNothing) {
             "faultbench: error: " + path + ":5:5: faults[0].onsett: unknown key 'onsett'\n");
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+TEST(Cli, ADeviceOrAFifoGivenAsAFileIsRefusedAtOnce) {
+  const Result zero = faultbench("run /dev/zero");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_EQ(zero.output,
+            "faultbench: error: /dev/zero: cannot read scenario file: not a regular file (a "
+            "directory, device or FIFO)\n");
+  const std::string scenario = write_file("robot_zero.yaml", "name: z\nrobot: /dev/urandom\n");
+  const Result r = faultbench("run " + scenario + " --duration 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("/dev/urandom: cannot read YAML file: not a regular file"));
 }
 
 TEST(Cli, BrokenUrdfIsNamedWithExitTwo) {

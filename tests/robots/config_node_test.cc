@@ -74,9 +74,43 @@ TEST(ConfigNode, SyntaxErrorNamesTheLine) {
               HasSubstr("YAML syntax error"));
 }
 
+TEST(ConfigNode, AKeyGivenTwiceIsRefusedAtItsSecondPlace) {
+  // yaml-cpp would keep the first value: `seed: 1` ... `seed: 99` ran seed 1.
+  EXPECT_EQ(error_of([] { ConfigNode::load_string("seed: 1\nname: x\nseed: 99\n", "s.yaml"); }),
+            "s.yaml:3:1: seed: duplicate key 'seed' (first at line 1)");
+  EXPECT_EQ(error_of([] {
+              ConfigNode::load_string(
+                  "mission:\n  duration: 300\n  laps: 2\n  duration: 7\n"
+                  "faults:\n  - {type: imu_loss, type: lidar_loss}\n",
+                  "s.yaml");
+            }),
+            "s.yaml:4:3: mission.duration: duplicate key 'duration' (first at line 2)");
+  EXPECT_EQ(error_of([] {
+              ConfigNode::load_string("faults:\n  - {type: imu_loss, type: lidar_loss}\n",
+                                      "s.yaml");
+            }),
+            "s.yaml:2:22: faults[0].type: duplicate key 'type' (first at line 2)");
+}
+
+TEST(ConfigNode, AValueWhereASectionBelongsIsRefused) {
+  // `mission: 42` read as an empty section, every field at its default.
+  const auto root = ConfigNode::load_string("mission: 42\nphysics: fast\n", "s.yaml");
+  EXPECT_EQ(error_of([&] { root.child("mission"); }),
+            "s.yaml:1:10: mission: expected a mapping of keys or a list, got '42'");
+  EXPECT_EQ(error_of([&] { root.optional_child("physics"); }),
+            "s.yaml:2:10: physics: expected a mapping of keys or a list, got 'fast'");
+}
+
+TEST(ConfigNode, AListWhereANumberBelongsIsQuotedOnOneLine) {
+  const auto root = ConfigNode::load_string("rate:\n  - 50\n  - {hz: 2}\n", "s.yaml");
+  double rate = 0.0;
+  EXPECT_EQ(error_of([&] { root.read("rate", rate); }),
+            "s.yaml:2:3: rate: expected a number, got '[50, {hz: 2}]'");
+}
+
 TEST(ConfigNode, MissingFileIsAnError) {
   EXPECT_THAT(error_of([] { ConfigNode::load_file("/nonexistent/robot.yaml"); }),
-              HasSubstr("/nonexistent/robot.yaml: cannot open file"));
+              HasSubstr("/nonexistent/robot.yaml: cannot open YAML file"));
 }
 
 }  // namespace faultbench::robots

@@ -89,6 +89,14 @@ TEST(RobotModel, NonPositiveMassNamesTheLink) {
   EXPECT_THAT(error_of(xml), HasSubstr("bad.urdf: link 'a': mass must be > 0"));
 }
 
+TEST(RobotModel, AMassNoMobileRobotsLinkHasNamesTheLink) {
+  // 1e30 kg ran, and the robot fell through the floor.
+  const std::string xml = R"(<robot name="x"><link name="a"><inertial><mass value="1e30"/>
+    <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link></robot>)";
+  EXPECT_THAT(error_of(xml),
+              HasSubstr("bad.urdf: link 'a': mass must be > 0 and at most 10000 kg"));
+}
+
 TEST(RobotModel, TheJackalUrdfHasItsPublishedFacts) {
   const RobotModel m =
       RobotModel::from_urdf_file(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.urdf");

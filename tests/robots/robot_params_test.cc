@@ -46,4 +46,18 @@ TEST(RobotParams, ScanRingMustExist) {
   }
 }
 
+TEST(RobotParams, AnEmptyBatteryAboveAFullOneIsRefused) {
+  const auto node =
+      ConfigNode::load_string("open_circuit_full: 24\nopen_circuit_empty: 26\n", "p.yaml");
+  PowerParams p;
+  try {
+    read_power_params(node, p);
+    FAIL() << "no error";
+  } catch (const base::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "p.yaml:2:21: open_circuit_empty: open_circuit_empty must be below "
+                 "open_circuit_full");
+  }
+}
+
 }  // namespace faultbench::robots

@@ -80,6 +80,56 @@ TEST(ScenarioLoader, WrongTypeAndOutOfRangeAreErrorsAtTheirKey) {
               HasSubstr("bad.yaml:3:13: mission.duration: expected a number"));
   EXPECT_THAT(error_of("name: x\nphysics:\n  rate: 5\n"),
               HasSubstr("bad.yaml:3:9: physics.rate: value 5 is out of range"));
+  // Without weight the robot floats off its wheels.
+  EXPECT_THAT(error_of("name: x\nphysics:\n  gravity: 0\n"),
+              HasSubstr("bad.yaml:3:12: physics.gravity: value 0 is out of range [1, 100]"));
+}
+
+TEST(ScenarioLoader, ATurnInPlaceThatWouldStopAboveWhereItStartsIsRefusedAtItsKey) {
+  // Each value is in range; the pair would abort the path follower.
+  EXPECT_THAT(error_of("name: x\nnavigation:\n  controller: {rotate_in_place_above: 0.1, "
+                       "rotate_in_place_below: 3.0}\n"),
+              HasSubstr("bad.yaml:3:67: navigation.controller.rotate_in_place_below: must not "
+                        "exceed rotate_in_place_above (0.100 rad)"));
+}
+
+TEST(ScenarioLoader, AnInfiniteOrOverflowingEkfVarianceIsRefused) {
+  for (const char* bad : {".inf", "1e308", ".nan", "-1"}) {
+    for (const char* key : {"initial_covariance", "process_noise"}) {
+      EXPECT_THAT(
+          error_of(std::string("name: x\nnavigation:\n  ekf: {") + key + ": [" + bad +
+                   ", 1, 1, 1, 1, 1]}\n"),
+          HasSubstr(std::string("navigation.ekf.") + key + ": variances must lie in [0, 1000000]"))
+          << key << " " << bad;
+    }
+  }
+}
+
+TEST(ScenarioLoader, ADuplicateKeyOrAValueForASectionIsRefusedNotDefaulted) {
+  EXPECT_EQ(error_of("name: x\nseed: 1\nseed: 99\n"),
+            "bad.yaml:3:1: seed: duplicate key 'seed' (first at line 2)");
+  EXPECT_EQ(error_of("name: x\nmission: 42\n"),
+            "bad.yaml:2:10: mission: expected a mapping of keys or a list, got '42'");
+  EXPECT_THAT(error_of("name: x\nfaults:\n  - type: imu_loss\n    params: abc\n"),
+              HasSubstr("faults[0].params: expected a mapping of keys or a list, got 'abc'"));
+}
+
+TEST(ScenarioLoader, TwoWaypointsAtOnePlaceAreRefused) {
+  const std::string route =
+      "name: x\nmission:\n  waypoints:\n    - {name: A, x: 0, y: 0}\n    - {name: B, x: 1, y: 0}\n";
+  EXPECT_THAT(error_of(route + "    - {name: C, x: 1, y: 0}\n    - {name: D, x: 0, y: 1}\n"),
+              HasSubstr("bad.yaml:6:7: mission.waypoints[2]: at the same place as waypoint 'B'"));
+  EXPECT_THAT(error_of(route + "    - {name: C, x: 1, y: 1}\n    - {name: D, x: 0, y: 0}\n"),
+              HasSubstr("mission.waypoints: the last waypoint 'D' is at the first, 'A'"));
+}
+
+TEST(ScenarioLoader, ANameThatIsNotOneFileNameIsRefused) {
+  // A scenario's name is its output subdirectory: `../x` wrote outside --out.
+  for (const char* name : {"../x", "a/b", ".hidden", "two words"}) {
+    EXPECT_THAT(error_of(std::string("name: '") + name + "'\n"),
+                HasSubstr(std::string("bad.yaml:1:7: name: '") + name + "' cannot name a file"))
+        << name;
+  }
 }
 
 TEST(ScenarioLoader, MissingNameIsAnError) {
@@ -112,7 +162,7 @@ TEST(ScenarioLoader, DeflatedTyreMustNameAWheelJoint) {
 TEST(ScenarioLoader, BadRobotFileIsNamedThroughTheRobotKey) {
   EXPECT_THAT(error_of("name: x\nrobot: missing.yaml\n"), HasSubstr("robot: "));
   EXPECT_THAT(error_of("name: x\nrobot: missing.yaml\n"),
-              HasSubstr("missing.yaml: cannot open file"));
+              HasSubstr("missing.yaml: cannot open YAML file"));
 }
 
 TEST(ScenarioLoader, IntermittentSensorFaultAndTimedOnsetAreRead) {

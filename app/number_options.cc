@@ -1,0 +1,44 @@
+#include "app/number_options.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace faultbench::app {
+
+CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (text.empty() || error != std::errc() || stop != end) {
+          return "not a number of seconds: '" + text + "'";
+        }
+        if (!std::isfinite(value)) return "not a finite number of seconds: '" + text + "'";
+        if (value <= 0.0) return "must be more than 0 s, not " + text;
+        return "";
+      },
+      "SECONDS > 0");
+}
+
+CLI::Validator seed_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (error == std::errc::result_out_of_range) {
+          return "a seed is at most 18446744073709551615 (2^64 - 1), not " + text;
+        }
+        if (text.empty() || error != std::errc() || stop != end) {
+          return "a seed is a whole number from 0 to 2^64 - 1 in decimal digits, not '" + text +
+                 "'";
+        }
+        return "";
+      },
+      "0 <= SEED < 2^64");
+}
+
+}  // namespace faultbench::app
