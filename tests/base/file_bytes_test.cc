@@ -43,8 +43,8 @@ class ReadInputFile : public ::testing::Test {
 
 TEST_F(ReadInputFile, ReadsARegularFileWhole) {
   const std::string path = (dir_ / "s.yaml").string();
-  write_file_bytes(path, std::string("name: x\n\0binary tail", 22));
-  EXPECT_EQ(read_input_file(path, "scenario file"), std::string("name: x\n\0binary tail", 22));
+  write_file_bytes(path, std::string("name: x\n\0binary tail", 20));
+  EXPECT_EQ(read_input_file(path, "scenario file"), std::string("name: x\n\0binary tail", 20));
   // A symbolic link to a regular file is that file.
   fs::create_symlink(path, dir_ / "link.yaml");
   EXPECT_EQ(refusal((dir_ / "link.yaml").string()), "");
