@@ -6,10 +6,18 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
 
+#include "base/error.h"
+#include "base/sim_time.h"
+#include "base/strings.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
 #include "diagnosis/telemetry_run.h"
+#include "robots/telemetry_csv.h"
+#include "robots/telemetry_csv_reader.h"
 #include "scenarios/campaign_evaluation.h"
 
 namespace faultbench::app {
@@ -19,8 +27,54 @@ namespace {
 struct DiagnoseArguments {
   std::string run_dir;
   std::string model;
+  std::vector<std::string> allow_missing;  // topics the model reads that the run may lack
   bool json = false;
 };
+
+// Stamps from this time on (2001-09-09) are read as UNIX time, a real robot's; a simulated run's
+// clock starts at 0.
+constexpr std::int64_t kEpochStampNs = 1'000'000'000LL * 1'000'000'000LL;
+
+// Checks that the directory holds telemetry and every topic the model reads (or one the user
+// allows to be missing); returns the notes to print: files skipped, topics allowed missing.
+std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
+                                            const diagnosis::ModelBundle& bundle) {
+  const diagnosis::RecordedRunContents contents = diagnosis::inspect_recorded_run(args.run_dir);
+  std::vector<std::string> notes;
+  for (const std::string& n : contents.notes) notes.push_back(args.run_dir + "/" + n);
+  // The skipped files explain an error below, so they are printed before it.
+  const auto refuse = [&notes](const std::string& message) {
+    for (const std::string& n : notes) std::cerr << "faultbench: note: " << n << '\n';
+    throw base::InputError(message);
+  };
+  if (contents.topics.empty()) {
+    refuse(args.run_dir +
+           ": no telemetry: no file is a known topic's CSV (a topic's file is its name with '/' "
+           "as '-': imu/data is imu-data.csv)");
+  }
+  const std::set<std::string> allowed(args.allow_missing.begin(), args.allow_missing.end());
+  for (const std::string& t : allowed) {
+    if (!robots::topic_prototype(t)) {
+      throw base::InputError("--allow-missing " + t + ": not a topic faultbench reads");
+    }
+  }
+  std::vector<std::string> missing;
+  for (const std::string& topic : diagnosis::feature_topics(bundle.feature_set)) {
+    if (contents.topics.count(topic)) continue;
+    if (allowed.count(topic)) {
+      notes.push_back("diagnosing without " + topic + " (--allow-missing): its features are " +
+                      "missing throughout");
+      continue;
+    }
+    missing.push_back(topic + " (" + robots::topic_csv_filename(topic) + ")");
+  }
+  if (!missing.empty()) {
+    refuse(args.run_dir + ": the model reads " + (missing.size() == 1 ? "a topic" : "topics") +
+           " the run lacks: " + base::join(missing, ", ") +
+           "; give --allow-missing TOPIC for each to diagnose without it");
+  }
+  return notes;
+}
 
 nlohmann::json event_json(const diagnosis::DiagnosisEvent& e) {
   return {{"time_s", e.time},
@@ -41,23 +95,36 @@ bool differs(const diagnosis::DiagnosisEvent& a, const diagnosis::DiagnosisEvent
 
 int diagnose(const DiagnoseArguments& args) {
   const diagnosis::ModelBundle bundle = diagnosis::load_model_bundle(args.model);
+  std::vector<std::string> notes = check_recorded_run(args, bundle);
   scenarios::DiagnoserPanel panel(diagnosis::make_diagnosers(bundle), false);
-  scenarios::diagnose_recorded_run(args.run_dir, panel);
+  const diagnosis::ReplayedSpan span = scenarios::diagnose_recorded_run(args.run_dir, panel);
+  // A real robot's stamps are UNIX time: its diagnoses are shown from the first message.
+  const std::int64_t origin_ns = span.first_ns >= kEpochStampNs ? span.first_ns : 0;
+  if (origin_ns != 0) {
+    notes.push_back("stamps are UNIX time; times are from the first message, at " +
+                    base::utc_text(origin_ns));
+  }
+  for (const std::string& n : notes) std::cerr << "faultbench: note: " << n << '\n';
   std::optional<diagnosis::RunGroundTruth> truth;
   if (std::filesystem::exists(std::filesystem::path(args.run_dir) / "run.json"))
     truth = diagnosis::read_ground_truth(args.run_dir);
 
   std::optional<diagnosis::GroundTruth> scored;
   if (truth) scored = diagnosis::case_ground_truth(*truth);
-  nlohmann::json out = {
-      {"run", args.run_dir}, {"model", args.model}, {"diagnosers", nlohmann::json::array()}};
+  nlohmann::json out = {{"run", args.run_dir},
+                        {"model", args.model},
+                        {"notes", notes},
+                        {"time_origin_ns", origin_ns},
+                        {"diagnosers", nlohmann::json::array()}};
   for (std::size_t i = 0; i < panel.size(); ++i) {
     const auto& events = panel.events(i);
     nlohmann::json changes = nlohmann::json::array();
     for (std::size_t k = 0; k < events.size(); ++k) {
       if (k > 0 && !differs(events[k - 1], events[k])) continue;
-      changes.push_back(event_json(events[k]));
-      if (!args.json) std::cout << diagnosis_line(events[k]) << '\n';
+      diagnosis::DiagnosisEvent shown = events[k];
+      shown.time -= base::seconds(origin_ns);
+      changes.push_back(event_json(shown));
+      if (!args.json) std::cout << diagnosis_line(shown) << '\n';
     }
     nlohmann::json d = {{"name", std::string(panel.diagnoser(i).name())},
                         {"ticks", events.size()},
@@ -113,6 +180,10 @@ Command add_diagnose_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--model", args->model, "Model directory (faultbench train)")->required();
+  cmd->add_option("--allow-missing", args->allow_missing,
+                  "A topic the model reads that the run may lack (its features are then missing); "
+                  "repeat for several")
+      ->type_name("TOPIC");
   cmd->add_flag("--json", args->json, "Print the diagnoses and scores as JSON");
   return {cmd, [args]() { return diagnose(*args); }};
 }

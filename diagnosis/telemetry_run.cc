@@ -1,5 +1,6 @@
 #include "diagnosis/telemetry_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -94,10 +95,23 @@ RunGroundTruth read_ground_truth(const std::string& run_directory) {
   return out;
 }
 
-void replay_recorded_run(const std::string& run_directory, const std::set<std::string>& topics,
-                         const std::function<void(const robots::TopicMessage&)>& handler) {
+RecordedRunContents inspect_recorded_run(const std::string& run_directory) {
+  const robots::TelemetryCsvReader reader(run_directory);
+  const std::vector<std::string> topics = reader.topics();
+  return {{topics.begin(), topics.end()}, reader.notes()};
+}
+
+ReplayedSpan replay_recorded_run(const std::string& run_directory,
+                                 const std::set<std::string>& topics,
+                                 const std::function<void(const robots::TopicMessage&)>& handler) {
   robots::TelemetryCsvReader reader(run_directory, topics);
-  while (auto msg = reader.next()) handler(*msg);
+  ReplayedSpan span;
+  while (auto msg = reader.next()) {
+    if (span.messages++ == 0) span.first_ns = span.last_ns = msg->time_ns;
+    span.last_ns = std::max(span.last_ns, msg->time_ns);
+    handler(*msg);
+  }
+  return span;
 }
 
 }  // namespace faultbench::diagnosis

@@ -44,9 +44,26 @@ std::string label_at(const RunGroundTruth& truth, std::int64_t t_ns);
 // key when it is missing or of the wrong type.
 RunGroundTruth read_ground_truth(const std::string& run_directory);
 
+// What a recorded run directory holds, read from its file names and headers alone.
+struct RecordedRunContents {
+  std::set<std::string> topics;    // the known topics with a readable CSV
+  std::vector<std::string> notes;  // the files skipped, one line each (the reader's notes)
+};
+
+// Throws base::InputError when the directory cannot be read or a header is unusable.
+RecordedRunContents inspect_recorded_run(const std::string& run_directory);
+
+// The stamps of the messages replayed.
+struct ReplayedSpan {
+  std::size_t messages = 0;
+  std::int64_t first_ns = 0;  // the first message's stamp (0 when there was none)
+  std::int64_t last_ns = 0;   // the latest stamp
+};
+
 // Replays the recorded messages of `topics` (every known topic when empty) in the reader's time
 // order (robots/telemetry_csv_reader.h). Throws base::InputError on malformed files.
-void replay_recorded_run(const std::string& run_directory, const std::set<std::string>& topics,
-                         const std::function<void(const robots::TopicMessage&)>& handler);
+ReplayedSpan replay_recorded_run(const std::string& run_directory,
+                                 const std::set<std::string>& topics,
+                                 const std::function<void(const robots::TopicMessage&)>& handler);
 
 }  // namespace faultbench::diagnosis

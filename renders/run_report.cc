@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "base/number_text.h"
+#include "base/strings.h"
 #include "renders/run_record.h"
 
 namespace faultbench::renders {
@@ -14,12 +15,6 @@ namespace fs = std::filesystem;
 
 std::string seconds_or(const std::optional<double>& t, const std::string& otherwise) {
   return t ? base::fixed(*t, 3) : otherwise;
-}
-
-std::string joined(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (const std::string& s : items) out.append(out.empty() ? "" : separator).append(s);
-  return out;
 }
 
 void add_scenario(const RunRecord& run, ReportDocument& doc) {
@@ -99,7 +94,7 @@ void add_diagnoses(const std::vector<ReportDiagnosis>& diagnoses, ReportDocument
     t.rows.push_back({base::fixed(d.time_s, 2), d.diagnoser,
                       d.fault_class + (d.intermittent ? " (intermittent)" : ""),
                       d.component.empty() ? "-" : d.component, d.action,
-                      base::fixed(d.confidence, 3), joined(d.cause_chain, " -> ")});
+                      base::fixed(d.confidence, 3), base::join(d.cause_chain, " -> ")});
   }
   doc.paragraph("Each change of class, component or action, per diagnoser.");
   doc.table(t);
@@ -108,7 +103,7 @@ void add_diagnoses(const std::vector<ReportDiagnosis>& diagnoses, ReportDocument
     doc.heading("Why " + d.diagnoser + " said " + d.fault_class + " at " +
                 base::fixed(d.time_s, 2) + " s");
     std::vector<std::string> why;
-    why.push_back("rules: " + (d.rules.empty() ? "-" : joined(d.rules, ", ")));
+    why.push_back("rules: " + (d.rules.empty() ? "-" : base::join(d.rules, ", ")));
     for (const std::string& f : d.facts) why.push_back("fact: " + f);
     doc.bullets(why);
   }

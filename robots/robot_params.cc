@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
+
+#include "base/error.h"
 
 namespace faultbench::robots {
 
@@ -92,8 +95,9 @@ void read_power_params(const ConfigNode& n, PowerParams& p) {
   n.finish();
 }
 
-RobotParams load_robot_params(const std::string& path) {
-  const ConfigNode root = ConfigNode::load_file(path);
+namespace {
+
+RobotParams read_robot_params(const ConfigNode& root, const std::string& path) {
   RobotParams p;
   root.require("urdf", p.urdf_path);
   const std::filesystem::path urdf(p.urdf_path);
@@ -107,6 +111,90 @@ RobotParams load_robot_params(const std::string& path) {
   if (auto n = root.optional_child("power")) read_power_params(*n, p.power);
   root.finish();
   return p;
+}
+
+// A link the simulator makes a rigid body of: it needs mass and a shape to touch the world.
+std::string body_link_problem(const RobotModel& model, const std::string& link) {
+  const Link& l = model.link(link);
+  if (!l.inertial) return "link '" + link + "' of " + model.source() + " has no <inertial>";
+  if (l.collisions.empty()) {
+    return "link '" + link + "' of " + model.source() + " has no <collision> to touch the world";
+  }
+  return "";
+}
+
+std::string wheel_joint_problem(const RobotModel& model, const std::string& name) {
+  bool found = false;
+  for (const Joint& j : model.joints()) found |= j.name == name;
+  if (!found) return "'" + name + "' is not a joint of " + model.source();
+  const Joint& joint = model.joint(name);
+  if (joint.parent_link != model.root_link()) {
+    return "wheel joint '" + name + "' must hang from the root link '" + model.root_link() + "'";
+  }
+  if (joint.type != Joint::Type::kContinuous && joint.type != Joint::Type::kRevolute) {
+    return "wheel joint '" + name + "' must be continuous";
+  }
+  if (std::string p = body_link_problem(model, joint.child_link); !p.empty()) return p;
+  for (const PlacedGeometry& c : model.link(joint.child_link).collisions) {
+    if (c.geometry.kind == Geometry::Kind::kCylinder) return "";
+  }
+  return "wheel link '" + joint.child_link + "' needs a cylinder collision";
+}
+
+}  // namespace
+
+RobotParams load_robot_params(const std::string& path) {
+  return read_robot_params(ConfigNode::load_file(path), path);
+}
+
+void check_sensor_frames(const ConfigNode& node, const RobotParams& params,
+                         const RobotModel& model) {
+  const std::pair<const char*, const std::string*> frames[] = {{"imu", &params.imu.frame},
+                                                               {"lidar", &params.lidar.frame}};
+  for (const auto& [section, frame] : frames) {
+    if (model.has_link(*frame)) continue;
+    const std::string message = "'" + *frame + "' is not a link of " + model.source();
+    if (auto n = node.optional_child(section); n && n->has("frame")) n->fail_at("frame", message);
+  }
+}
+
+Robot load_robot(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  Robot robot{read_robot_params(root, path), {}};
+  try {
+    robot.model = RobotModel::from_urdf_file(robot.params.urdf_path);
+  } catch (const base::InputError& e) {
+    root.fail_at("urdf", e.what());
+  }
+  const RobotModel& model = robot.model;
+  if (const std::string p = body_link_problem(model, model.root_link()); !p.empty()) {
+    root.fail_at("urdf", p);
+  }
+  if (!model.has_link(robot.params.base_link)) {
+    root.fail_at("base_link",
+                 "'" + robot.params.base_link + "' is not a link of " + model.source());
+  }
+  const DriveParams& d = robot.params.drive;
+  for (const auto& [key, joints] :
+       {std::pair{"left_joints", &d.left_joints}, std::pair{"right_joints", &d.right_joints}}) {
+    for (const std::string& name : *joints) {
+      if (const std::string p = wheel_joint_problem(model, name); !p.empty()) {
+        if (auto drive = root.optional_child("drive"); drive && drive->has(key)) {
+          drive->fail_at(key, p);
+        }
+        root.fail_at("drive", p);  // a default joint name the URDF lacks
+      }
+    }
+  }
+  check_sensor_frames(root, robot.params, model);
+  for (const auto& [section, frame] :
+       {std::pair{"imu", &robot.params.imu.frame}, std::pair{"lidar", &robot.params.lidar.frame}}) {
+    if (!model.has_link(*frame)) {
+      root.fail_at(section,
+                   "'" + *frame + "' (the default frame) is not a link of " + model.source());
+    }
+  }
+  return robot;
 }
 
 }  // namespace faultbench::robots

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "robots/config_node.h"
+#include "robots/robot_model.h"
 
 namespace faultbench::robots {
 
@@ -92,6 +93,24 @@ struct RobotParams {
 
 // Reads robots/<robot>.yaml strictly; throws base::InputError naming the file, line and key.
 RobotParams load_robot_params(const std::string& path);
+
+// A robot as the simulator builds it: its parameters and the URDF they name.
+struct Robot {
+  RobotParams params;
+  RobotModel model;
+};
+
+// Reads the robot YAML and its URDF, and checks that they agree: every wheel joint of `drive` a
+// continuous (or revolute) joint of the root link whose child link has mass and a cylinder
+// collision, the root link with mass and collision, and the sensor frames links of the URDF.
+// Throws base::InputError naming the YAML's file, line and key when they do not (or the URDF's
+// file for a URDF error).
+Robot load_robot(const std::string& path);
+
+// Checks that the sensor frames of `params` are links of `model`; `node` holds the sensors'
+// sections (imu, lidar) whose `frame` key an error names.
+void check_sensor_frames(const ConfigNode& node, const RobotParams& params,
+                         const RobotModel& model);
 
 // Readers for the sections, so a scenario can override sensor settings with the same keys.
 void read_drive_params(const ConfigNode& node, DriveParams& out);

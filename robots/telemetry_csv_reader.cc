@@ -1,6 +1,7 @@
 #include "robots/telemetry_csv_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <concepts>
 #include <filesystem>
@@ -21,6 +22,26 @@ using internal::visit_fields;
 namespace {
 
 namespace fs = std::filesystem;
+
+// A topic's file name spelt loosely: lower case, with '_' and '.' read as '-'.
+std::string loose_file_name(std::string name) {
+  for (char& c : name) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (c == '_' || c == '.') c = '-';
+  }
+  return name;
+}
+
+// The known topic file an unknown CSV's name looks like ("odometry_filtered.csv" is
+// "odometry-filtered.csv"), or "" when none does.
+std::string known_file_like(const std::string& file) {
+  const std::string loose = loose_file_name(fs::path(file).stem().string());
+  for (const KnownTopic& known : known_topics()) {
+    std::string name = topic_csv_filename(known.topic);
+    if (loose_file_name(fs::path(name).stem().string()) == loose) return name;
+  }
+  return "";
+}
 
 std::string at_line(const std::string& file, std::size_t line) {
   return std::string(file).append(":").append(std::to_string(line));
@@ -401,7 +422,11 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& directory,
     if (entry.path().extension() == ".csv" && !matched.count(name)) others.push_back(name);
   }
   std::sort(others.begin(), others.end());
-  for (const std::string& name : others) notes_.push_back(name + ": unknown topic, skipped");
+  for (const std::string& name : others) {
+    const std::string known = known_file_like(name);
+    notes_.push_back(name + ": unknown topic, skipped" +
+                     (known.empty() ? "" : " (did you mean " + known + "?)"));
+  }
 }
 
 TelemetryCsvReader::~TelemetryCsvReader() = default;

@@ -155,15 +155,17 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
   return out;
 }
 
-void diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel) {
-  std::int64_t last_ns = 0;
+diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel) {
+  diagnosis::ReplayedSpan span;
   diagnosis::replay_recorded_run(run_dir, {}, [&](const robots::TopicMessage& m) {
     if (m.topic == "ground_truth") return;  // the scorer's, never a diagnoser's
-    last_ns = std::max(last_ns, m.time_ns);
+    if (span.messages++ == 0) span.first_ns = span.last_ns = m.time_ns;
+    span.last_ns = std::max(span.last_ns, m.time_ns);
     panel.on_message(m);
   });
   const bool has_truth = std::filesystem::exists(std::filesystem::path(run_dir) / "run.json");
-  panel.finish(has_truth ? diagnosis::read_ground_truth(run_dir).duration_ns : last_ns);
+  panel.finish(has_truth ? diagnosis::read_ground_truth(run_dir).duration_ns : span.last_ns);
+  return span;
 }
 
 }  // namespace faultbench::scenarios

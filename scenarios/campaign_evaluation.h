@@ -12,6 +12,7 @@
 
 #include "diagnosis/diagnoser.h"
 #include "diagnosis/scoring.h"
+#include "diagnosis/telemetry_run.h"
 #include "scenarios/campaign.h"
 #include "scenarios/runner.h"
 #include "scenarios/supervisor.h"
@@ -84,6 +85,7 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
 // Replays a recorded run directory through the panel (every recorded topic but the ground truth,
 // in the reader's order) and closes the ticks at run.json's duration, or at the last message when
 // there is no run.json. The same calls as a live run: a recording gives the live run's events.
-void diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel);
+// Returns the stamps of the messages the panel was given.
+diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel);
 
 }  // namespace faultbench::scenarios

@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "base/directory_lock.h"
 #include "base/error.h"
 #include "diagnosis/results_database.h"
 #include "scenarios/internal/campaign_results.h"
@@ -112,6 +113,7 @@ CampaignResult merge_campaign_shards(const MergeOptions& options) {
   // beside the results; a model the shards were given stays where it is.
   CampaignResult result;
   fs::create_directories(options.out);
+  const base::DirectoryLock lock(options.out, "campaign");
   result.model_dir = first.model_dir;
   const fs::path own_model =
       fs::absolute(fs::path(shards.front().dir) / "model").lexically_normal();

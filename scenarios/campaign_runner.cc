@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "base/check.h"
+#include "base/directory_lock.h"
 #include "base/error.h"
 #include "diagnosis/diagnosers.h"
 #include "diagnosis/model_directory.h"
@@ -221,6 +222,8 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   const auto start = std::chrono::steady_clock::now();
   CampaignResult result;
   fs::create_directories(options.out);
+  // One campaign per directory: a second one would mix its runs and database into this one's.
+  const base::DirectoryLock lock(options.out, "campaign");
   result.model_dir = options.model;
   if (options.model.empty()) {
     result.model_dir = (fs::path(options.out) / "model").string();

@@ -250,6 +250,8 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
       {"localisation_error_mean_before_fault_m", summary.localisation_error_mean_before_fault},
       {"localisation_error_mean_after_fault_m", summary.localisation_error_mean_after_fault}};
   j["topics"] = summary.message_counts;
+  // Only when there is something to say, so the run.json of every shipped scenario stays as it was.
+  if (!summary.notes.empty()) j["notes"] = summary.notes;
   j["world"] = world_json(spec);
   // Only a supervised run has the key, so an open-loop run.json stays as it always was.
   if (supervised) j["actions"] = actions_json(summary.actions);
@@ -433,6 +435,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   summary.localisation_error_mean_after_fault = errors.after.mean();
   summary.faults = fault_records(world.faults());
   summary.message_counts = counts;
+  summary.notes = world.notes();
 
   // The outputs.
   if (output) {

@@ -15,6 +15,7 @@
 #include "robots/config_node.h"
 #include "scenarios/internal/fault_param_fields.h"
 #include "scenarios/internal/navigation_loader.h"
+#include "sim/floor_footprint.h"
 
 namespace faultbench::scenarios {
 
@@ -102,6 +103,22 @@ void read_mission(const ConfigNode& n, MissionSpec& m) {
     m.emergency_waypoint = {"emergency", m.waypoints[0].x, m.waypoints[0].y};
   }
   n.finish();
+}
+
+// An unseen obstacle must lie on the floor inside the arena, clear of its walls and obstacles:
+// one inside another solid is thrown out by the contact solver, or never meets the robot.
+void check_obstacle_place(const ConfigNode& item, const sim::UnseenObstacleParams& p,
+                          const ScenarioSpec& spec) {
+  std::vector<std::pair<double, double>> route;
+  for (const Waypoint& w : spec.mission.waypoints) route.emplace_back(w.x, w.y);
+  const sim::ObstaclePlacement at = sim::unseen_obstacle_placement(p, route);
+  const std::string in_the_way = sim::arena_solid_overlapping(
+      spec.world.arena, {at.x, at.y, at.yaw, p.size_x / 2, p.size_y / 2});
+  if (!in_the_way.empty()) {
+    item.fail("unseen_obstacle: the obstacle at (" + base::fixed(at.x, 2) + ", " +
+              base::fixed(at.y, 2) + ") m, " + base::fixed(p.size_x, 2) + " m x " +
+              base::fixed(p.size_y, 2) + " m, reaches into " + in_the_way);
+  }
 }
 
 void read_payload(const ConfigNode& n, sim::Payload& p) {
@@ -263,8 +280,9 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   root.read("robot", robot);
   spec.robot_path = resolve(base_dir, robot);
   try {
-    spec.world.params = robots::load_robot_params(spec.robot_path);
-    spec.world.robot = robots::RobotModel::from_urdf_file(spec.world.params.urdf_path);
+    robots::Robot loaded = robots::load_robot(spec.robot_path);
+    spec.world.params = std::move(loaded.params);
+    spec.world.robot = std::move(loaded.model);
   } catch (const base::InputError& e) {
     root.fail_at("robot", e.what());
   }
@@ -272,12 +290,19 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   if (auto n = root.optional_child("mission")) read_mission(*n, spec.mission);
   if (auto n = root.optional_child("arena")) read_arena(*n, spec.world.arena);
   if (auto n = root.optional_child("physics")) read_physics(*n, spec.world.physics);
-  if (auto n = root.optional_child("sensors")) read_sensors(*n, spec.world.params);
+  if (auto n = root.optional_child("sensors")) {
+    read_sensors(*n, spec.world.params);
+    robots::check_sensor_frames(*n, spec.world.params, spec.world.robot);
+  }
   if (auto n = root.optional_child("navigation")) read_navigation(*n, spec.navigation);
   if (auto n = root.optional_child("payloads")) {
     for (const ConfigNode& item : n->items()) {
       sim::Payload p;
       read_payload(item, p);
+      if (p.link != spec.world.robot.root_link()) {
+        item.fail_at("link", "'" + p.link + "': only the root link '" +
+                                 spec.world.robot.root_link() + "' can carry a payload");
+      }
       spec.world.payloads.push_back(p);
     }
   }
@@ -292,6 +317,9 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
                 d.right_joints.end()) {
           item.fail("deflated_tyre: '" + joint + "' is not one of the robot's wheel joints");
         }
+      }
+      if (f.type == sim::FaultType::kUnseenObstacle) {
+        check_obstacle_place(item, f.unseen_obstacle, spec);
       }
       spec.world.faults.push_back(f);
     }
@@ -328,6 +356,16 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   spec.world.start = {spec.mission.waypoints[0].x, spec.mission.waypoints[0].y,
                       std::atan2(spec.mission.waypoints[1].y - spec.mission.waypoints[0].y,
                                  spec.mission.waypoints[1].x - spec.mission.waypoints[0].x)};
+  const sim::FootprintBounds footprint = sim::footprint_bounds(spec.world.robot);
+  const std::string in_the_way = sim::arena_solid_overlapping(
+      spec.world.arena, sim::placed_footprint(footprint, spec.world.start.x, spec.world.start.y,
+                                              spec.world.start.yaw));
+  if (!in_the_way.empty()) {
+    root.fail_at("mission", "the robot (" + base::fixed(footprint.length(), 2) + " m x " +
+                                base::fixed(footprint.width(), 2) + " m) would start at " +
+                                spec.mission.waypoints[0].name + " reaching into " + in_the_way +
+                                "; move the first waypoint");
+  }
   return spec;
 }
 

@@ -1,6 +1,7 @@
 # The simulated world: Bullet physics, the robot's body, MCU and sensors, fault injection.
 add_library(faultbench_sim
   faults.cc
+  floor_footprint.cc
   internal/encoder_model.cc
   drive_model.cc
   internal/imu_model.cc

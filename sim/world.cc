@@ -6,6 +6,7 @@
 
 #include "base/check.h"
 #include "base/error.h"
+#include "base/number_text.h"
 #include "base/sim_time.h"
 #include "robots/topics.h"
 #include "sim/internal/bullet_scene.h"
@@ -28,6 +29,8 @@ namespace {
 
 using base::period_ns;
 
+// m around the robot's footprint that an unseen obstacle is never dropped into.
+constexpr double kDropClearance = 0.02;
 constexpr double kBoardTemperatureRise = 10.0;  // deg C above ambient, PCB and MCU
 
 robots::Pose to_pose(const Eigen::Isometry3d& X) {
@@ -57,6 +60,9 @@ World::World(WorldSpec spec)
         f.type == FaultType::kLidarLoss && f.lidar_loss.mode == LidarLossMode::kFrozen;
   }
   obstacle_box_.assign(faults_.size(), std::nullopt);
+  obstacle_held_since_.assign(faults_.size(), std::nullopt);
+  obstacle_held_ns_.assign(faults_.size(), 0);
+  footprint_ = footprint_bounds(spec_.robot);
   fault_wheel_.assign(faults_.size(), 0);
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     if (faults_[i].spec().type != FaultType::kDeflatedTyre) continue;
@@ -120,6 +126,16 @@ void World::apply_physical_faults() {
     } else if (f.spec().type == FaultType::kUnseenObstacle && active && !obstacle_box_[i]) {
       const UnseenObstacleParams& p = f.spec().unseen_obstacle;
       const ObstaclePlacement at = unseen_obstacle_placement(p, spec_.waypoints);
+      // Dropped onto the robot it would throw the robot over: it lands once the robot has left.
+      const Eigen::Isometry3d& X_WB = truth_.X_WB;
+      const FloorRect robot =
+          placed_footprint(footprint_, X_WB.translation().x(), X_WB.translation().y(),
+                           std::atan2(X_WB.linear()(1, 0), X_WB.linear()(0, 0)), kDropClearance);
+      if (rects_overlap(robot, {at.x, at.y, at.yaw, p.size_x / 2, p.size_y / 2})) {
+        if (!obstacle_held_since_[i]) obstacle_held_since_[i] = time_ns_;
+        continue;
+      }
+      if (obstacle_held_since_[i]) obstacle_held_ns_[i] = time_ns_ - *obstacle_held_since_[i];
       internal::DroppedBox box;
       box.name = "unseen_obstacle";
       box.X_WO.translation() = Eigen::Vector3d(at.x, at.y, p.size_z / 2 + 0.001);
@@ -131,6 +147,30 @@ void World::apply_physical_faults() {
       scene_->drop_box(box);
     }
   }
+}
+
+std::vector<std::string> World::notes() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const ScheduledFault& f = faults_[i];
+    if (f.spec().type != FaultType::kUnseenObstacle || !f.onset_ns()) continue;
+    const std::string onset = base::fixed(base::seconds(*f.onset_ns()), 3) + " s";
+    if (!obstacle_box_[i]) {
+      out.push_back("unseen_obstacle: due at " + onset +
+                    ", never dropped: the robot stood on its place to the end of the run");
+      continue;
+    }
+    if (obstacle_held_ns_[i] > 0) {
+      out.push_back("unseen_obstacle: due at " + onset + ", dropped " +
+                    base::fixed(base::seconds(obstacle_held_ns_[i]), 3) +
+                    " s later, once the robot had left its place");
+    }
+    if (!f.effect_onset_ns()) {
+      out.push_back("unseen_obstacle: dropped after " + onset +
+                    ", it never touched the robot: no fault acted in this run");
+    }
+  }
+  return out;
 }
 
 void World::record_obstacle_contacts() {

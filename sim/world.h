@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "robots/messages.h"
 #include "sim/drive_model.h"
 #include "sim/faults.h"
+#include "sim/floor_footprint.h"
 #include "sim/wheel_truth.h"
 #include "sim/world_spec.h"
 
@@ -70,6 +72,9 @@ class World {
   const std::vector<ScheduledFault>& faults() const { return faults_; }
   // The lidar's mount in base_link (from the URDF), for the robot's software.
   const Eigen::Isometry3d& X_BL() const { return X_BL_; }
+  // What the run should say of its faults, one sentence each: an unseen obstacle held back
+  // because it would have landed on the robot, or one that never touched it.
+  std::vector<std::string> notes() const;
 
  private:
   void apply_physical_faults();
@@ -99,6 +104,11 @@ class World {
   std::array<DriveModel, 2> drives_;
   std::vector<ScheduledFault> faults_;
   std::vector<std::optional<std::size_t>> obstacle_box_;  // per fault: its dropped box
+  // Per fault: since when an unseen obstacle waits for the robot to leave its place, and for
+  // how long it waited once dropped.
+  std::vector<std::optional<std::int64_t>> obstacle_held_since_;
+  std::vector<std::int64_t> obstacle_held_ns_;
+  FootprintBounds footprint_;             // the robot's, in base_link
   std::vector<std::size_t> fault_wheel_;  // per fault: the wheel a deflated tyre acts on
   base::Rng lidar_fault_rng_;
   TruthState truth_;

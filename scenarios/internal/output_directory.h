@@ -5,7 +5,10 @@
 // same DIR is refused rather than mixed in, and the lock dies with a killed process.
 
 #include <functional>
+#include <optional>
 #include <string>
+
+#include "base/directory_lock.h"
 
 namespace faultbench::scenarios::internal {
 
@@ -28,8 +31,7 @@ class OutputDirectory {
  private:
   std::string final_;
   std::string staging_;
-  std::string lock_path_;
-  int lock_fd_ = -1;
+  std::optional<base::DirectoryLock> lock_;  // taken first; the constructor throws without it
   bool committed_ = false;
   bool removed_stale_partial_ = false;
 };

@@ -3,8 +3,10 @@
 # cli_test and model_cli_test run missions and campaigns through the binary; kb_query_cli_test
 # queries small ontologies.
 # campaign_shards_cli_test splits small campaigns into shards and merges them;
+# campaign_kill_test kills one with SIGKILL at random moments and resumes it;
 # mpi_campaign_test (with MPI) runs one over 1, 2 and 3 ranks.
-set(cli_tests cli_test kb_query_cli_test model_cli_test campaign_shards_cli_test)
+set(cli_tests cli_test kb_query_cli_test model_cli_test campaign_shards_cli_test
+  campaign_kill_test)
 if(FAULTBENCH_WITH_MPI)
   list(APPEND cli_tests mpi_campaign_test)
 endif()
@@ -14,7 +16,7 @@ foreach(cli_test ${cli_tests})
     set(label unit)
   endif()
   faultbench_add_test(${cli_test} SOURCES ${cli_test}.cc
-    LIBS nlohmann_json::nlohmann_json PkgConfig::SQLITE3 LABEL ${label})
+    LIBS faultbench::base nlohmann_json::nlohmann_json PkgConfig::SQLITE3 LABEL ${label})
   target_include_directories(${cli_test} PRIVATE ${FAULTBENCH_ROOT})
   target_compile_definitions(${cli_test} PRIVATE FAULTBENCH_BINARY="$<TARGET_FILE:faultbench>")
   add_dependencies(${cli_test} faultbench)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/directory_lock.h"
 #include "tests/app/run_faultbench.h"
 #include "tests/renders/report_links.h"
 
@@ -141,12 +142,145 @@ TEST_F(ModelCli, ACampaignWithNoRenderWritesResultsOnly) {
   }
 }
 
+TEST_F(ModelCli, ASecondCampaignIntoADirectoryInUseIsRefusedAndTouchesNothing) {
+  const fs::path out = *root_ / "campaign_in_use";
+  fs::create_directories(out);
+  std::ofstream(out / "results.sqlite") << "the running campaign's";
+  const std::string campaign = "campaign " + (*root_ / "tiny.yaml").string() +
+                               " --no-train --no-render -q --model " + (*root_ / "model").string();
+  const fs::path done = *root_ / "campaign_done";  // a finished one, to merge
+  ASSERT_EQ(faultbench(campaign + " --out " + done.string()).exit_code, 0);
+  const faultbench::base::DirectoryLock running(out.string(), "campaign");  // as its holder
+  const Result r = faultbench(campaign + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output,
+              HasSubstr(out.string() + ": another faultbench campaign is writing it now"));
+  EXPECT_EQ(slurp(out / "results.sqlite"), "the running campaign's");
+  const Result merge = faultbench("campaign merge " + done.string() + " --out " + out.string());
+  EXPECT_EQ(merge.exit_code, 2) << merge.output;
+  EXPECT_THAT(merge.output, HasSubstr("another faultbench campaign is writing it now"));
+}
+
 TEST_F(ModelCli, AModelOfAnotherFeatureSetIsRefused) {
   const fs::path model = copy_model("other-set");
   nlohmann::json manifest = nlohmann::json::parse(slurp(model / "manifest.json"));
   manifest["feature_set"]["name"] = "paper";  // the extended set's fingerprint stays
   std::ofstream(model / "manifest.json") << manifest.dump(2);
   expect_refused(model, "manifest.json: feature fingerprint");
+}
+
+// A copy of the recorded run, without its run.json, as a real robot's export would come.
+fs::path copy_recording(const fs::path& from, const fs::path& to) {
+  fs::remove_all(to);
+  fs::create_directories(to);
+  for (const auto& entry : fs::directory_iterator(from)) {
+    if (entry.path().extension() == ".csv") fs::copy(entry.path(), to / entry.path().filename());
+  }
+  return to;
+}
+
+// Every stamp column (%time and each *.stamp) of every CSV of dir moved on by offset_ns.
+void shift_stamps(const fs::path& dir, std::int64_t offset_ns) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::istringstream in(slurp(entry.path()));
+    std::ostringstream out;
+    std::string line;
+    std::vector<bool> stamp;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream cs(line);
+      for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+      if (stamp.empty()) {
+        for (const std::string& c : cells) {
+          stamp.push_back(c == "%time" || (c.size() > 6 && c.ends_with(".stamp")));
+        }
+      } else {
+        for (std::size_t i = 0; i < cells.size() && i < stamp.size(); ++i) {
+          if (stamp[i] && !cells[i].empty()) {
+            cells[i] = std::to_string(std::stoll(cells[i]) + offset_ns);
+          }
+        }
+      }
+      for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+      out << '\n';
+    }
+    std::ofstream(entry.path()) << out.str();
+  }
+}
+
+TEST_F(ModelCli, DiagnoseRefusesADirectoryWithoutTelemetry) {
+  const fs::path dir = *root_ / "no_telemetry";
+  fs::create_directories(dir);
+  std::ofstream(dir / "notes.txt") << "not telemetry\n";
+  const Result r =
+      faultbench("diagnose " + dir.string() + " --model " + (*root_ / "model").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(dir.string() + ": no telemetry: no file is a known topic's CSV"));
+}
+
+TEST_F(ModelCli, DiagnoseListsMisnamedFilesAndRefusesMissingTopicsTheModelReads) {
+  const fs::path dir = copy_recording(*root_ / "recorded", *root_ / "misnamed");
+  fs::rename(dir / "odometry-filtered.csv", dir / "odometry_filtered.csv");
+  fs::rename(dir / "imu-data.csv", dir / "imu.csv");
+  const std::string diagnose =
+      "diagnose " + dir.string() + " --model " + (*root_ / "model").string();
+  const Result refused = faultbench(diagnose);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr("odometry_filtered.csv: unknown topic, skipped (did you "
+                                        "mean odometry-filtered.csv?)"));
+  EXPECT_THAT(refused.output, HasSubstr("imu.csv: unknown topic, skipped\n"));
+  EXPECT_THAT(refused.output,
+              HasSubstr(": the model reads topics the run lacks: imu/data (imu-data.csv), "
+                        "odometry/filtered (odometry-filtered.csv); give --allow-missing TOPIC"));
+
+  const Result one = faultbench(diagnose + " --allow-missing imu/data");
+  EXPECT_EQ(one.exit_code, 2) << one.output;
+  EXPECT_THAT(one.output, HasSubstr("reads a topic the run lacks: odometry/filtered ("));
+
+  const Result allowed =
+      faultbench(diagnose + " --allow-missing imu/data --allow-missing odometry/filtered");
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_THAT(allowed.output, HasSubstr("note: diagnosing without odometry/filtered"));
+  EXPECT_THAT(allowed.output, HasSubstr("ml_only"));
+
+  const Result unknown = faultbench(diagnose + " --allow-missing imu");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_THAT(unknown.output, HasSubstr("--allow-missing imu: not a topic faultbench reads"));
+}
+
+TEST_F(ModelCli, DiagnoseShowsUnixStampsFromTheFirstMessageWithTheSameDiagnoses) {
+  const fs::path sim = copy_recording(*root_ / "recorded", *root_ / "sim_clock");
+  const fs::path epoch = copy_recording(*root_ / "recorded", *root_ / "unix_clock");
+  // 2025-12-22T10:40:00Z, a whole number of ticks, so the ticks fall as on the simulated clock.
+  const std::int64_t offset_ns = 1'766'400'000'000'000'000;
+  shift_stamps(epoch, offset_ns);
+  const std::string model = " --model " + (*root_ / "model").string() + " --json";
+  const Result a = faultbench("diagnose " + sim.string() + model);
+  const Result b = faultbench("diagnose " + epoch.string() + model);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  // The notes go to stderr, before the JSON on stdout.
+  const nlohmann::json ja = nlohmann::json::parse(a.output.substr(a.output.find('{')));
+  const nlohmann::json jb = nlohmann::json::parse(b.output.substr(b.output.find('{')));
+  EXPECT_EQ(ja["time_origin_ns"], 0);
+  const std::int64_t origin = jb["time_origin_ns"];
+  EXPECT_GE(origin, offset_ns);
+  EXPECT_LT(origin, offset_ns + 1'000'000'000);
+  EXPECT_THAT(jb["notes"].dump(), HasSubstr("stamps are UNIX time; times are from the first "
+                                            "message, at 2025-12-22T10:40:00."));
+  const double origin_s = static_cast<double>(origin - offset_ns) * 1e-9;
+  ASSERT_EQ(ja["diagnosers"].size(), jb["diagnosers"].size());
+  for (std::size_t d = 0; d < ja["diagnosers"].size(); ++d) {
+    const nlohmann::json& ca = ja["diagnosers"][d]["changes"];
+    const nlohmann::json& cb = jb["diagnosers"][d]["changes"];
+    ASSERT_EQ(ca.size(), cb.size()) << d;
+    ASSERT_GT(ca.size(), 0u);
+    for (std::size_t k = 0; k < ca.size(); ++k) {
+      EXPECT_NEAR(cb[k]["time_s"].get<double>() + origin_s, ca[k]["time_s"].get<double>(), 1e-6);
+      EXPECT_EQ(cb[k]["fault_class"], ca[k]["fault_class"]);
+      EXPECT_EQ(cb[k]["confidence"], ca[k]["confidence"]) << ja["diagnosers"][d]["name"];
+    }
+  }
 }
 
 TEST_F(ModelCli, ACorruptModelFileIsRefused) {

@@ -3,6 +3,7 @@ faultbench_add_test(scenarios_test
   LIBS faultbench::scenarios)
 faultbench_add_test(scenarios_mission_test
   SOURCES determinism_test.cc campaign_test.cc campaign_runner_test.cc campaign_sweep_test.cc
+    obstacle_drop_test.cc
   LIBS faultbench::scenarios nlohmann_json::nlohmann_json LABEL mission)
 
 # The eight shipped scenarios over 150 s, simulated once per ctest run by the fixture tests

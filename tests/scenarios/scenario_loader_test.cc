@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include "base/error.h"
 
 namespace faultbench::scenarios {
@@ -163,6 +167,59 @@ TEST(ScenarioLoader, BadRobotFileIsNamedThroughTheRobotKey) {
   EXPECT_THAT(error_of("name: x\nrobot: missing.yaml\n"), HasSubstr("robot: "));
   EXPECT_THAT(error_of("name: x\nrobot: missing.yaml\n"),
               HasSubstr("missing.yaml: cannot open YAML file"));
+}
+
+TEST(ScenarioLoader, ARobotStartingInAWallIsRefused) {
+  // 5 cm from the west wall's inner face (x = -2.2): the footprint reaches into it.
+  EXPECT_THAT(error_of("name: x\nmission:\n  waypoints:\n    - {name: A, x: -2.15, y: 0}\n"
+                       "    - {name: B, x: 0, y: 0}\n    - {name: C, x: 0, y: 1}\n"),
+              HasSubstr("bad.yaml:3:3: mission: the robot (0.46 m x 0.42 m) would start at A "
+                        "reaching into the arena's walls"));
+  EXPECT_THAT(error_of("name: x\nmission:\n  waypoints:\n    - {name: A, x: 1.5, y: 1.5}\n"
+                       "    - {name: B, x: 0, y: 0}\n    - {name: C, x: 0, y: 1}\n"),
+              HasSubstr("reaching into obstacle crate_ne"));
+}
+
+TEST(ScenarioLoader, AnUnseenObstacleInAWallOrACrateIsRefused) {
+  const std::string fault = "name: x\nfaults:\n  - type: unseen_obstacle\n    params: ";
+  EXPECT_THAT(error_of(fault + "{x: 0, y: -0.8, size_x: 10, size_y: 10, mass: 10000}\n"),
+              HasSubstr("bad.yaml:3:5: faults[0]: unseen_obstacle: the obstacle at (0.00, "
+                        "-0.80) m, 10.00 m x 10.00 m, reaches into the arena's walls"));
+  EXPECT_THAT(error_of(fault + "{x: 1.9, y: 1.3}\n"), HasSubstr("reaches into obstacle crate_ne"));
+  EXPECT_EQ(error_of(fault + "{x: 0, y: -0.8}\n"), "(no error)");
+}
+
+TEST(ScenarioLoader, APayloadOnAnotherLinkIsRefusedAtItsLine) {
+  EXPECT_THAT(error_of("name: x\npayloads:\n  - {link: front_left_wheel_link, mass: 2}\n"),
+              HasSubstr("bad.yaml:3:12: payloads[0].link: 'front_left_wheel_link': only the root "
+                        "link 'base_link' can carry a payload"));
+}
+
+TEST(ScenarioLoader, ASensorFrameThatIsNoLinkIsRefusedAtItsLine) {
+  EXPECT_THAT(error_of("name: x\nsensors:\n  lidar: {frame: laser}\n"),
+              HasSubstr("bad.yaml:3:18: sensors.lidar.frame: 'laser' is not a link of "));
+}
+
+TEST(ScenarioLoader, ARobotWhoseWheelsTheUrdfLacksIsRefusedAtTheRobotFilesLine) {
+  const std::string dir = ::testing::TempDir() + "/loader_robot";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(FAULTBENCH_SOURCE_DIR "/robots/jackal.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("urdf: "), 6, "urdf: " FAULTBENCH_SOURCE_DIR "/robots/");
+  const auto write_robot = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(dir + "/robot.yaml") << t;
+  };
+  const std::string scenario = "name: x\nrobot: " + dir + "/robot.yaml\n";
+  write_robot("front_left_wheel,", "front_left_whee,");
+  EXPECT_THAT(error_of(scenario), HasSubstr("robot.yaml:8:16: drive.left_joints: "
+                                            "'front_left_whee' is not a joint of "));
+  write_robot("front_left_wheel,", "imu_joint,");
+  EXPECT_THAT(error_of(scenario),
+              HasSubstr("drive.left_joints: wheel joint 'imu_joint' must be continuous"));
+  write_robot("frame: imu_link", "frame: imu");
+  EXPECT_THAT(error_of(scenario), HasSubstr("imu.frame: 'imu' is not a link of "));
 }
 
 TEST(ScenarioLoader, IntermittentSensorFaultAndTimedOnsetAreRead) {
