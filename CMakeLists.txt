@@ -13,6 +13,9 @@ option(FAULTBENCH_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FAULTBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FAULTBENCH_BENCHMARKS "Build the Google Benchmarks of tests/bench" ON)
 option(FAULTBENCH_MPI "Run campaigns over MPI ranks when MPI is found (cluster/)" ON)
+option(FAULTBENCH_FUZZ
+       "Build the libFuzzer targets of tests/fuzz (clang), the input-reading libraries instrumented"
+       OFF)
 option(FAULTBENCH_EXTERNAL_TESTS
        "Build tools/ and register the tests whose subject is an outside tool (OWL API, Konclude)" ON)
 
@@ -26,6 +29,10 @@ if(FAULTBENCH_SANITIZE)
   # each frame's file and line (docs/performance.md, the test run).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FAULTBENCH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "FAULTBENCH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
 include(cmake/dependencies.cmake)
@@ -50,6 +57,14 @@ endif()
 add_subdirectory(app)
 if(FAULTBENCH_EXTERNAL_TESTS)
   add_subdirectory(tools)
+endif()
+if(FAULTBENCH_FUZZ)
+  # Coverage feedback for libFuzzer in the libraries that read what users write; the simulator
+  # and the diagnosers, which the other tests of this build spend their time in, stay as they
+  # are.
+  foreach(lib faultbench_base faultbench_robots faultbench_scenarios faultbench_ml faultbench_kb)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
 endif()
 
 enable_testing()

@@ -4,9 +4,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
 
 #include "base/error.h"
 #include "base/file_bytes.h"
+#include "base/utf8.h"
 
 namespace faultbench::robots {
 
@@ -121,6 +123,13 @@ RobotModel RobotModel::from_urdf_file(const std::string& path) {
 }
 
 RobotModel RobotModel::from_urdf_string(const std::string& xml, const std::string& source_name) {
+  // TinyXML, under urdfdom, reads past the end of text cut inside a multi-byte character.
+  if (const std::optional<std::size_t> at = base::first_invalid_utf8(xml)) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(xml[*at]));
+    throw base::InputError(source_name + ":" + base::line_and_column(xml, *at) +
+                           ": invalid URDF: not UTF-8 text (byte " + byte + ")");
+  }
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);

@@ -147,6 +147,10 @@ RobotParams load_robot_params(const std::string& path) {
   return read_robot_params(ConfigNode::load_file(path), path);
 }
 
+RobotParams parse_robot_params(const std::string& text, const std::string& source_path) {
+  return read_robot_params(ConfigNode::load_string(text, source_path), source_path);
+}
+
 void check_sensor_frames(const ConfigNode& node, const RobotParams& params,
                          const RobotModel& model) {
   const std::pair<const char*, const std::string*> frames[] = {{"imu", &params.imu.frame},

@@ -93,6 +93,8 @@ struct RobotParams {
 
 // Reads robots/<robot>.yaml strictly; throws base::InputError naming the file, line and key.
 RobotParams load_robot_params(const std::string& path);
+// The same for YAML text; `source_path` names it and resolves a relative urdf.
+RobotParams parse_robot_params(const std::string& text, const std::string& source_path);
 
 // A robot as the simulator builds it: its parameters and the URDF they name.
 struct Robot {

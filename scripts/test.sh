@@ -33,13 +33,8 @@ if [ "$lint" -eq 1 ]; then
 fi
 if [ "$sanitize" -eq 1 ]; then
   # Clang: it builds the instrumented code in half GCC's time (docs/performance.md), and a second
-  # compiler's warnings, as errors, come with it. No benchmarks and no outside tools here: their
-  # code is not under test in this pass. No MPI either: OpenMPI's own allocations, which it keeps
-  # to the end of the process, are not ours to report.
-  cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFAULTBENCH_SANITIZE=ON -DFAULTBENCH_WERROR=ON \
-    -DFAULTBENCH_BENCHMARKS=OFF -DFAULTBENCH_EXTERNAL_TESTS=OFF -DFAULTBENCH_MPI=OFF >/dev/null
-  cmake --build build-asan -j "$(nproc)"
+  # compiler's warnings, as errors, come with it.
+  scripts/sanitizer_build.sh
   phase "sanitizer build"
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$PWD/tests/sanitizer/lsan.supp" \

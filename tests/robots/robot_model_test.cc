@@ -70,6 +70,22 @@ TEST(RobotModel, MalformedXmlIsAnErrorNamingTheFile) {
   EXPECT_THAT(error_of("<robot name='x'><link name='a'>"), HasSubstr("bad.urdf: invalid URDF"));
 }
 
+TEST(RobotModel, TextCutInsideAUtf8CharacterIsRefusedBeforeTheXmlParserReadsPastItsEnd) {
+  // Found by tests/fuzz/urdf_fuzz: TinyXML skipped the 4 bytes a 0xf0 lead byte announces,
+  // past the end of the buffer (a heap overflow under ASan).
+  EXPECT_EQ(error_of("<robot name=\"r\">\n  <link name=\"a\">\n    <inein xyz=\"0.t\xf0"),
+            "bad.urdf:3:20: invalid URDF: not UTF-8 text (byte 0xf0)");
+  EXPECT_THAT(error_of(std::string("<robot name=\"r\">") + '\0' + "</robot>"),
+              HasSubstr("bad.urdf:1:17: invalid URDF: not UTF-8 text (byte 0x00)"));
+}
+
+TEST(RobotModel, AJointWhoseChildIsItsParentIsRefused) {
+  // Found by tests/fuzz/urdf_fuzz: a loop urdfdom refuses (and leaks, tests/sanitizer/lsan.supp).
+  EXPECT_THAT(error_of(R"(<robot name="x"><link name="a"/>
+    <joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)"),
+              HasSubstr("bad.urdf: invalid URDF"));
+}
+
 TEST(RobotModel, JointToUnknownLinkIsAnError) {
   const std::string xml = R"(<robot name="x"><link name="a"/>
     <joint name="j" type="fixed"><parent link="a"/><child link="ghost"/></joint></robot>)";

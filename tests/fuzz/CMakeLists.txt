@@ -1,0 +1,25 @@
+# libFuzzer targets for every reader of what a user or a real robot writes (FAULTBENCH_FUZZ,
+# clang, with FAULTBENCH_SANITIZE: ASan and UBSan). scripts/fuzz.sh [SECONDS] runs them on
+# corpora seeded from the shipped files; ctest runs each for a few seconds (test fuzz.<target>,
+# label unit) so that they keep building and their seeds keep passing.
+set(fuzz_targets scenario campaign robot urdf dataset telemetry_csv rdf swrl sparql)
+set(fuzz_libs_scenario faultbench::scenarios)
+set(fuzz_libs_campaign faultbench::scenarios)
+set(fuzz_libs_robot faultbench::robots)
+set(fuzz_libs_urdf faultbench::robots faultbench::sim)
+set(fuzz_libs_dataset faultbench::ml)
+set(fuzz_libs_telemetry_csv faultbench::robots)
+set(fuzz_libs_rdf faultbench::kb)
+set(fuzz_libs_swrl faultbench::kb)
+set(fuzz_libs_sparql faultbench::kb)
+foreach(target ${fuzz_targets})
+  add_executable(${target}_fuzz ${target}_fuzz.cc)
+  target_link_libraries(${target}_fuzz PRIVATE ${fuzz_libs_${target}})
+  target_include_directories(${target}_fuzz PRIVATE ${FAULTBENCH_ROOT})
+  target_compile_definitions(${target}_fuzz PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
+  target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.${target}
+           COMMAND ${FAULTBENCH_ROOT}/scripts/fuzz.sh --build ${CMAKE_BINARY_DIR} 3 ${target})
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS unit)
+endforeach()
