@@ -59,11 +59,25 @@ if(FAULTBENCH_EXTERNAL_TESTS)
   add_subdirectory(tools)
 endif()
 if(FAULTBENCH_FUZZ)
-  # Coverage feedback for libFuzzer in the libraries that read what users write; the simulator
-  # and the diagnosers, which the other tests of this build spend their time in, stay as they
-  # are.
-  foreach(lib faultbench_base faultbench_robots faultbench_scenarios faultbench_ml faultbench_kb)
-    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  # Coverage feedback for libFuzzer in the sources that read what users write, and in those
+  # alone: the learners, the reasoner's joins and the simulator, where the other tests of this
+  # build spend their time, run 3x slower with every comparison traced (Weka's Table 2 test took
+  # 30 s instead of 10 s).
+  set(fuzz_readers
+      base/file_bytes.cc base/utf8.cc
+      robots/config_node.cc robots/robot_model.cc robots/robot_params.cc
+      robots/telemetry_csv_reader.cc
+      scenarios/scenario_loader.cc scenarios/campaign.cc scenarios/fault_params.cc
+      scenarios/internal/navigation_loader.cc
+      ml/arff.cc ml/csv.cc ml/dataset.cc
+      kb/rdf_io.cc kb/internal/serd_io.cc kb/internal/raptor_io.cc kb/term.cc kb/dictionary.cc
+      kb/swrl.cc kb/rule.cc kb/internal/rule_text.cc kb/internal/builtins.cc kb/sparql.cc
+      kb/internal/rasqal_query.cc kb/internal/sparql_eval.cc)
+  foreach(source ${fuzz_readers})
+    get_filename_component(dir ${source} DIRECTORY)
+    string(REGEX REPLACE "/internal$" "" dir ${dir})  # the folder whose CMakeLists makes its library
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/${source} DIRECTORY ${dir}
+                                PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   endforeach()
 endif()
 

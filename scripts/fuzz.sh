@@ -4,11 +4,14 @@
 # rate, the corpus it grew and what it found. A finding (crash, hang, leak, UB) is written to
 # BUILD/fuzz/findings/TARGET/ and makes the script exit 1; turn it into a regression test.
 #
-#   scripts/fuzz.sh [--build DIR] [--runs N] [SECONDS] [TARGET...]
+#   scripts/fuzz.sh [--build DIR] [--fresh] [--runs N] [SECONDS] [TARGET...]
 #
 # Without --build it builds build-asan first (scripts/sanitizer_build.sh). --runs stops each
 # target after N executions (SECONDS, then default 86400, still caps it). The corpora in
-# BUILD/fuzz/corpus/ are kept from one run to the next.
+# BUILD/fuzz/corpus/ are kept from one run to the next; --fresh starts them from the seeds.
+# FAULTBENCH_FUZZ_WORK moves BUILD/fuzz elsewhere; FAULTBENCH_FUZZ_SEED fixes libFuzzer's seed
+# (ctest's fuzz.<target> runs from fresh corpora with seed 1, so they mutate the same way each
+# time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -16,6 +19,11 @@ build=
 if [ "${1:-}" = "--build" ]; then
   build=$2
   shift 2
+fi
+fresh=0
+if [ "${1:-}" = "--fresh" ]; then
+  fresh=1
+  shift
 fi
 runs=-1
 if [ "${1:-}" = "--runs" ]; then
@@ -29,14 +37,14 @@ if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
   seconds=$1
   shift
 fi
-all=(scenario campaign robot urdf dataset telemetry_csv rdf swrl sparql)
+all=(scenario scenario_run campaign robot urdf dataset telemetry_csv rdf swrl sparql)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 if [ -z "$build" ]; then
   build="build-asan"
   scripts/sanitizer_build.sh "${targets[@]/%/_fuzz}" faultbench
 fi
-work=$build/fuzz
+work=${FAULTBENCH_FUZZ_WORK:-$build/fuzz}
 mkdir -p "$work"
 
 # The seeds: the shipped files each target reads, a first byte or line naming the format where
@@ -50,7 +58,8 @@ make_seeds() {
   rm -rf "$work/seeds/$t"
   mkdir -p "$work/seeds/$t"
   case $t in
-    scenario) for f in scenarios/*_jackal.yaml; do seed "$t" "$(basename "$f")" '' "$f"; done ;;
+    scenario | scenario_run)
+      for f in scenarios/*_jackal.yaml; do seed "$t" "$(basename "$f")" '' "$f"; done ;;
     campaign)
       for f in scenarios/paper.yaml scenarios/sweep.yaml scenarios/sweep_small.yaml \
         tests/scenarios/regression_campaign.yaml; do seed "$t" "$(basename "$f")" '' "$f"; done ;;
@@ -87,6 +96,7 @@ printf '%-14s %8s %12s %10s %8s %8s  %s\n' target seconds executions per_s corpu
 for t in "${targets[@]}"; do
   make_seeds "$t"
   corpus=$work/corpus/$t findings=$work/findings/$t
+  [ "$fresh" -eq 0 ] || rm -rf "$corpus"
   mkdir -p "$corpus" "$findings"
   log=$work/$t.log
   # Rasqal has no frame pointers: its leak on malformed queries is matched (lsan.supp) only on
@@ -94,7 +104,7 @@ for t in "${targets[@]}"; do
   unwind=
   [ "$t" = sparql ] && unwind=:fast_unwind_on_malloc=0
   if ASAN_OPTIONS=$ASAN_OPTIONS$unwind "$build/tests/fuzz/${t}_fuzz" "$corpus" "$work/seeds/$t" \
-    -max_total_time="$seconds" -runs="$runs" \
+    -max_total_time="$seconds" -runs="$runs" -seed="${FAULTBENCH_FUZZ_SEED:-0}" \
     -max_len=16384 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1; then
     found=none

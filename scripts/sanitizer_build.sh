@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds build-asan: the project's own code with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer, warnings as errors, and the libFuzzer targets of tests/fuzz (the
-# libraries that read user input instrumented for them). No benchmarks and no outside tools: their
+# sources that read user input instrumented for them). No benchmarks and no outside tools: their
 # code is not under test here. No MPI either: OpenMPI's own allocations, which it keeps to the end
 # of the process, are not ours to report. Used by scripts/test.sh and scripts/fuzz.sh.
 #   scripts/sanitizer_build.sh [TARGET...]

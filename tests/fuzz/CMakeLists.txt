@@ -1,9 +1,11 @@
 # libFuzzer targets for every reader of what a user or a real robot writes (FAULTBENCH_FUZZ,
 # clang, with FAULTBENCH_SANITIZE: ASan and UBSan). scripts/fuzz.sh [SECONDS] runs them on
-# corpora seeded from the shipped files; ctest runs each for a few seconds (test fuzz.<target>,
-# label unit) so that they keep building and their seeds keep passing.
-set(fuzz_targets scenario campaign robot urdf dataset telemetry_csv rdf swrl sparql)
+# corpora seeded from the shipped files; ctest runs each for 5,000 executions or 3 s, from its
+# seeds with a fixed seed (test fuzz.<target>, label unit), so that they keep building and
+# their seeds keep passing.
+set(fuzz_targets scenario scenario_run campaign robot urdf dataset telemetry_csv rdf swrl sparql)
 set(fuzz_libs_scenario faultbench::scenarios)
+set(fuzz_libs_scenario_run faultbench::scenarios)
 set(fuzz_libs_campaign faultbench::scenarios)
 set(fuzz_libs_robot faultbench::robots)
 set(fuzz_libs_urdf faultbench::robots faultbench::sim)
@@ -19,7 +21,8 @@ foreach(target ${fuzz_targets})
   target_compile_definitions(${target}_fuzz PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
   target_compile_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
   target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
-  add_test(NAME fuzz.${target}
-           COMMAND ${FAULTBENCH_ROOT}/scripts/fuzz.sh --build ${CMAKE_BINARY_DIR} 3 ${target})
-  set_tests_properties(fuzz.${target} PROPERTIES LABELS unit)
+  add_test(NAME fuzz.${target} COMMAND ${FAULTBENCH_ROOT}/scripts/fuzz.sh --build ${CMAKE_BINARY_DIR}
+                                        --fresh --runs 5000 3 ${target})
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS unit ENVIRONMENT
+    "FAULTBENCH_FUZZ_WORK=${CMAKE_BINARY_DIR}/fuzz-smoke;FAULTBENCH_FUZZ_SEED=1")
 endforeach()
