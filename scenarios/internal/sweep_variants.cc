@@ -23,8 +23,9 @@ using robots::ConfigNode;
 
 namespace {
 
-// The scenario's text with faults[variant.fault].params[name] set to each value, parsed as YAML
-// scalars so that numbers stay numbers.
+// The scenario's text with faults[variant.fault].params[name] set to each value. A value goes in
+// as the scalar the grid held, never parsed again as YAML: a quoted '"\4' or '{a: 1}' in a grid
+// is one text value for the scenario loader to judge, not an escape error or a map.
 std::string patched_text(const std::string& text, const std::string& path,
                          const RunVariant& variant) {
   YAML::Node root;
@@ -52,7 +53,7 @@ std::string patched_text(const std::string& text, const std::string& path,
       if (!node[path[k]] || !node[path[k]].IsMap()) node[path[k]] = YAML::Node(YAML::NodeType::Map);
       node.reset(node[path[k]]);
     }
-    node[path.back()] = YAML::Load(p.value);
+    node[path.back()] = YAML::Node(p.value);
   }
   YAML::Emitter out;
   out << root;

@@ -472,6 +472,11 @@ TEST(CampaignSweep, MistakesNameTheSweepsKey) {
   EXPECT_NE(e.find("no scenario file"), std::string::npos) << e;
   e = sweep("{scenario: flatyre_jackal, grid: {radius_loss: [0.01]}, sample: {count: 1}}");
   EXPECT_NE(e.find("exactly one of grid or sample"), std::string::npos) << e;
+  // A grid value is the scalar it was, even when it reads as YAML: found by the campaign fuzzer,
+  // which made '"\4' abort the process with yaml-cpp's escape error.
+  e = sweep("{scenario: lidarIntercept_jackal, grid: {mode: ['\"\\4', '{a: 1}']}}");
+  EXPECT_NE(e.find("evaluation.sweeps[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("mode"), std::string::npos) << e;
   e = sweep("{scenario: flatyre_jackal, grid: {radius_loss: [0.01, 0.01]}}");
   EXPECT_NE(e.find("listed twice"), std::string::npos) << e;
   e = refusal(head +
