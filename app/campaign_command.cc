@@ -101,6 +101,12 @@ int campaign(const CampaignArguments& args) {
   const scenarios::CampaignSpec spec = scenarios::load_campaign(args.campaign);
   if (args.no_train && args.model.empty())
     throw base::InputError("--no-train needs --model MODELDIR");
+  // Else the campaign would train its own model into DIR/model and the one given go unused.
+  if (!args.no_train && !args.model.empty())
+    throw base::InputError("--model " + args.model +
+                           " is evaluated only with --no-train; give both, or neither to train "
+                           "the campaign's own model into " +
+                           args.out + "/model");
   scenarios::CampaignOptions options;
   options.out = args.out;
   options.resume = args.resume;
@@ -168,7 +174,7 @@ Command add_campaign_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume,
                 "Keep the runs already in DIR/results.sqlite (and DIR/model) and do the rest");
   cmd->add_flag("--no-train", args->no_train, "Evaluate the model given by --model");
-  cmd->add_option("--model", args->model, "Model directory for --no-train");
+  cmd->add_option("--model", args->model, "Model directory to evaluate (with --no-train)");
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs (default: the campaign's jobs)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--shard", args->shard,

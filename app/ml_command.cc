@@ -240,7 +240,7 @@ Command add_ml_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   tn->add_option("-a,--algorithm", args->algorithm, "j48, nb, svm, logistic or mlp")
       ->capture_default_str();
-  tn->add_option("-o,--model", args->model, "Model file to write")->required();
+  tn->add_option("-o,--out", args->model, "Model file to write")->required();
 
   // The MLP's settings (Weka's -H, -L, -M, -N) and the SVM's, for evaluate and train.
   for (CLI::App* cmd : {ev, tn}) {

@@ -86,7 +86,12 @@ void print_summary(const scenarios::RunSummary& s) {
     std::cout << '\n';
   }
   if (s.faults.empty()) std::cout << "fault         none (base case)\n";
-  if (!s.output_dir.empty()) std::cout << "output        " << s.output_dir << '\n';
+  if (s.output_dir.empty()) {
+    std::cout << "output        none: without --out DIR no telemetry, run.json or report is "
+                 "written\n";
+  } else {
+    std::cout << "output        " << s.output_dir << '\n';
+  }
   for (const std::string& note : s.notes) std::cout << "note          " << note << '\n';
 }
 

@@ -92,6 +92,29 @@ struct EvaluationQueue {
   std::vector<std::string> run_dirs;
 };
 
+// The campaign's wall time summed over its sessions: a resumed campaign adds its own to what the
+// earlier ones recorded, and each stored run brings the figure in the database up to date, so
+// that a session killed mid-campaign counts up to its last stored run.
+class CampaignWallClock {
+ public:
+  CampaignWallClock() : start_(std::chrono::steady_clock::now()) {}
+  // The time earlier sessions recorded in `db`, when the campaign resumes them.
+  void resume_from(const diagnosis::ResultsDatabase& db) {
+    if (const auto stored = db.meta("wall_seconds")) earlier_ = std::stod(*stored);
+  }
+  double seconds() const {
+    return earlier_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void record(diagnosis::ResultsDatabase& db) const {
+    db.set_meta("wall_seconds", std::to_string(seconds()));
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  double earlier_ = 0.0;
+};
+
 // Evaluates the queue on `jobs` threads, or over the farm's processes. Runs without a directory
 // are stored as they finish; the recorded ones are returned in run order, to be rendered and
 // stored afterwards.
@@ -99,6 +122,7 @@ std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const Evalu
                                        const std::string& model_dir,
                                        const diagnosis::ModelBundle& bundle, int jobs,
                                        RunFarm* farm, diagnosis::ResultsDatabase& db,
+                                       const CampaignWallClock& clock,
                                        const RunsProgress& progress) {
   std::vector<RecordedRun> recorded;
   std::mutex db_mutex;
@@ -112,6 +136,7 @@ std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const Evalu
       std::lock_guard<std::mutex> lock(db_mutex);
       if (dir.empty()) {
         store_run(db, run, spec, done);
+        clock.record(db);
       } else {
         recorded.push_back({i, dir, spec, std::move(done)});
       }
@@ -129,6 +154,7 @@ std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const Evalu
     const auto store = [&](const std::vector<unsigned char>& bytes, std::size_t i) {
       std::lock_guard<std::mutex> lock(db_mutex);
       db.import_runs(bytes, "the results of run " + std::to_string(queue.run_indices[i]));
+      clock.record(db);
     };
     farm->evaluate(model_dir, farmed, evaluate_here, store, progress);
   }
@@ -219,7 +245,7 @@ std::vector<unsigned char> evaluate_campaign_run(const CampaignSpec& campaign,
 }
 
 CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+  CampaignWallClock clock;
   CampaignResult result;
   fs::create_directories(options.out);
   // One campaign per directory: a second one would mix its runs and database into this one's.
@@ -246,7 +272,10 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   diagnosis::ResultsDatabase db(db_file);
   const CampaignProvenance provenance =
       internal::campaign_provenance(campaign, result.model_dir, options.shard);
-  if (options.resume) check_resumable(db, provenance);
+  if (options.resume) {
+    check_resumable(db, provenance);
+    clock.resume_from(db);
+  }
   internal::record_provenance(db, provenance);
 
   const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
@@ -267,18 +296,17 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   // time, in run order: the renders share PLplot's and OSMesa's process-wide state.
   const std::vector<RecordedRun> recorded = evaluate_runs(
       campaign, queue, result.model_dir, bundle, options.jobs > 0 ? options.jobs : campaign.jobs,
-      options.farm, db, options.progress.evaluation);
+      options.farm, db, clock, options.progress.evaluation);
   for (std::size_t k = 0; k < recorded.size(); ++k) {
     const RecordedRun& rec = recorded[k];
     write_run_renders(rec.dir, rec.spec.world.robot, {rec.done.events, rec.done.scores});
     store_run(db, queue.runs[rec.index], rec.spec, rec.done);
+    clock.record(db);
     if (options.progress.render) options.progress.render(k + 1, recorded.size(), rec.dir);
   }
 
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  internal::finish_campaign(campaign, options.out, result.model_dir, db, options.render, wall,
-                            result);
+  internal::finish_campaign(campaign, options.out, result.model_dir, db, options.render,
+                            clock.seconds(), result);
   return result;
 }
 

@@ -162,6 +162,23 @@ TEST(Cli, RunRefusesVideoWithNoRender) {
   EXPECT_THAT(r.output, HasSubstr("--no-render excludes --video"));
 }
 
+TEST(Cli, RunWithoutOutSaysThatNothingIsWritten) {
+  const Result r = faultbench("run " + kScenarios + "/baseline_jackal.yaml --duration 1 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("output        none: without --out DIR no telemetry"));
+}
+
+// A model given to a campaign that trains its own would go unused: refused before training.
+TEST(Cli, ACampaignGivenAModelToEvaluateButNotToldNoTrainIsRefused) {
+  const std::string out = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_no_train";
+  fs::remove_all(out);
+  const Result r =
+      faultbench("campaign " + kScenarios + "/paper.yaml --model some/model --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--model some/model is evaluated only with --no-train"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, RunWithNoRenderWritesNoPlotsRendersOrReport) {
   const std::string out = ::testing::TempDir() + "/cli_run_no_render";
   fs::remove_all(out);
@@ -215,7 +232,7 @@ TEST(CliMl, TreePrintsWekasGlassTree) {
 
 TEST(CliMl, TrainThenPredictAppliesTheSavedModel) {
   const std::string model = ::testing::TempDir() + "/glass.j48";
-  const Result t = faultbench("ml train " + kGlass + " -a j48 -o " + model);
+  const Result t = faultbench("ml train " + kGlass + " -a j48 --out " + model);
   EXPECT_EQ(t.exit_code, 0) << t.output;
   const Result p = faultbench("ml predict " + model + " " + kGlass);
   EXPECT_EQ(p.exit_code, 0) << p.output;

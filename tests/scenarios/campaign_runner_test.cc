@@ -76,6 +76,9 @@ TEST_F(CampaignRunner, TrainsEvaluatesAndResumesWithoutRedoingARun) {
   const CampaignResult b = run_campaign(campaign_, again);
   EXPECT_FALSE(b.trained.has_value()) << "the saved model is kept";
   EXPECT_EQ(b.evaluated_now, 0u);
+  // The wall time is the sessions' sum: resuming a finished campaign adds its own, it does not
+  // replace the training and six runs with a second of reading them back.
+  EXPECT_GT(b.wall_seconds, a.wall_seconds);
   for (const char* d : {"two_tier", "ml_only", "kb_only", "ros_baseline"}) {
     const diagnosis::Aggregate &x = a.score.diagnosers.at(d).all, &y = b.score.diagnosers.at(d).all;
     EXPECT_EQ(x.runs, y.runs) << d;
