@@ -1,14 +1,17 @@
 #include "app/campaign_command.h"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "app/progress_line.h"
 #include "app/train_command.h"
 #include "base/error.h"
+#include "base/number_text.h"
 #include "diagnosis/results.h"
 #include "scenarios/campaign_merge.h"
 #include "scenarios/campaign_runner.h"
@@ -60,29 +63,27 @@ void refuse_copies_of_one_step(int ranks) {
         "--mpi=pmix (scripts/slurm/campaign.sbatch), or one task per --shard");
 }
 
-// The resident set of this process (kB), from /proc: the check that memory stays flat per run.
-long resident_kb() {
-  std::ifstream in("/proc/self/status");
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
-
 scenarios::CampaignProgress progress_lines(bool quiet) {
   scenarios::CampaignProgress p;
   if (quiet) return p;
-  p.training = runs_printer("train");
-  p.evaluation_start = [](std::size_t to_do, std::size_t done_before) {
+  p.training = training_printer();
+  auto line = std::make_shared<ProgressLine>("evaluate");
+  p.evaluation_start = [line](std::size_t to_do, std::size_t done_before) {
     std::fprintf(stderr, "[evaluate] %zu runs to do (%zu done before)\n", to_do, done_before);
+    line->update("runs", 0, to_do);
   };
-  p.evaluation = [](std::size_t done, std::size_t count) {
-    std::fprintf(stderr, "[evaluate] runs %zu / %zu (VmRSS %ld kB)\n", done, count, resident_kb());
-  };
+  p.evaluation = [line](std::size_t done, std::size_t count) { line->update("runs", done, count); };
   p.render = [](std::size_t done, std::size_t count, const std::string& dir) {
     std::fprintf(stderr, "[render] runs %zu / %zu: %s\n", done, count, dir.c_str());
   };
   return p;
+}
+
+// The most memory this process held at once (its peak resident set), in MB.
+long peak_memory_mb() {
+  struct rusage usage {};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;  // kB on Linux
 }
 
 void print_result(const scenarios::CampaignResult& result, const std::string& name,
@@ -91,8 +92,8 @@ void print_result(const scenarios::CampaignResult& result, const std::string& na
     std::fprintf(stderr, "[report] %s\n", result.report_files.front().c_str());
   std::cout << diagnosis::results_markdown(result.score, result.wall_seconds);
   std::cout << "\ncampaign      " << name << ": " << result.evaluation_runs << " evaluation runs, "
-            << result.wall_seconds << " s wall; results in " << out
-            << "/results.{json,md,sqlite}\n";
+            << base::fixed(result.wall_seconds, 1) << " s wall, peak memory " << peak_memory_mb()
+            << " MB; results in " << out << "/results.{json,md,sqlite}\n";
 }
 
 int campaign(const CampaignArguments& args) {

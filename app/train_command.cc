@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/progress_line.h"
 #include "scenarios/campaign.h"
 #include "scenarios/model_training.h"
 
@@ -22,17 +23,14 @@ struct TrainArguments {
 
 }  // namespace
 
-scenarios::RunsProgress runs_printer(const std::string& what) {
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  return [what, tty](std::size_t done, std::size_t total) {
-    if (tty) {
-      std::fprintf(stderr, "\r[%s] runs %zu / %zu", what.c_str(), done, total);
-      if (done == total) std::fprintf(stderr, "\n");
-    } else {
-      std::fprintf(stderr, "[%s] runs %zu / %zu\n", what.c_str(), done, total);
-    }
-    std::fflush(stderr);
+scenarios::TrainingProgress training_printer() {
+  auto line = std::make_shared<ProgressLine>("train");
+  scenarios::TrainingProgress p;
+  p.runs = [line](std::size_t done, std::size_t total) { line->update("runs", done, total); };
+  p.models = [line](std::size_t done, std::size_t total, const std::string& model) {
+    line->update("models", done, total, model);
   };
+  return p;
 }
 
 Command add_train_command(CLI::App& app) {
@@ -51,7 +49,7 @@ Command add_train_command(CLI::App& app) {
   return {cmd, [args]() {
             const scenarios::TrainedModel trained = scenarios::train_model_directory(
                 scenarios::load_campaign(args->campaign), args->out, FAULTBENCH_ONTOLOGY_DIR,
-                args->jobs, args->quiet ? scenarios::RunsProgress{} : runs_printer("train"));
+                args->jobs, args->quiet ? scenarios::TrainingProgress{} : training_printer());
             std::cout << scenarios::trained_model_text(trained);
             return 0;
           }};

@@ -11,8 +11,9 @@ namespace faultbench::app {
 
 Command add_train_command(CLI::App& app);
 
-// Progress lines "[what] runs N / M" on stderr, rewritten in place on a terminal. Shared with
-// `faultbench campaign`.
-scenarios::RunsProgress runs_printer(const std::string& what);
+// Training's progress lines on stderr: "[train] runs N / M ..." as the runs are simulated, then
+// "[train] models N / M (extended/j48) ..." as the models are trained, each with its elapsed time
+// and an estimate of the time left (app/progress_line.h). Shared with `faultbench campaign`.
+scenarios::TrainingProgress training_printer();
 
 }  // namespace faultbench::app

@@ -26,7 +26,7 @@ namespace faultbench::scenarios {
 // Progress of a campaign, for the command line; every callback may be left empty. Each is called
 // from one thread at a time.
 struct CampaignProgress {
-  RunsProgress training;                             // training runs simulated
+  TrainingProgress training;                         // training runs simulated, models trained
   std::function<void(const TrainedModel&)> trained;  // the model is saved
   std::function<void(std::size_t to_do, std::size_t done_before)> evaluation_start;
   RunsProgress evaluation;  // evaluation runs done

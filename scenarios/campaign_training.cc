@@ -61,7 +61,7 @@ void run_in_parallel(std::size_t count, int jobs, const std::function<void(std::
 }
 
 TrainingOutcome train_campaign(const CampaignSpec& campaign, const std::string& datasets_dir,
-                               int jobs, const RunsProgress& progress) {
+                               int jobs, const TrainingProgress& progress) {
   TrainingOutcome out;
   const std::vector<CampaignRun> runs = campaign_runs(campaign, campaign.training);
   out.runs = runs.size();
@@ -70,12 +70,13 @@ TrainingOutcome train_campaign(const CampaignSpec& campaign, const std::string& 
   options.kinds = campaign.feature_sets;
   options.params = campaign.feature_params;
   auto start = std::chrono::steady_clock::now();
+  if (progress.runs) progress.runs(0, runs.size());
   run_in_parallel(
       runs.size(), jobs > 0 ? jobs : campaign.jobs,
       [&](std::size_t i) {
         labelled[i] = labelled_live_run(campaign_run_spec(campaign, runs[i]), options);
       },
-      progress);
+      progress.runs);
   out.simulate_seconds = seconds_since(start);
 
   std::map<diagnosis::FeatureSetKind, std::vector<diagnosis::LabelledRun>> by_set;
@@ -103,6 +104,9 @@ TrainingOutcome train_campaign(const CampaignSpec& campaign, const std::string& 
   std::vector<std::unique_ptr<ml::Classifier>> models(trainings.size());
   std::vector<double> seconds(trainings.size());
   start = std::chrono::steady_clock::now();
+  if (progress.models) progress.models(0, trainings.size(), "");
+  std::mutex progress_mutex;
+  std::size_t trained = 0;
   run_in_parallel(trainings.size(), jobs > 0 ? jobs : campaign.jobs, [&](std::size_t i) {
     const auto t0 = std::chrono::steady_clock::now();
     models[i] = ml::make_classifier(trainings[i].algorithm);
@@ -117,6 +121,12 @@ TrainingOutcome train_campaign(const CampaignSpec& campaign, const std::string& 
       models[i]->train(thinned);
     }
     seconds[i] = seconds_since(t0);
+    if (progress.models) {
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress.models(++trained, trainings.size(),
+                      std::string(diagnosis::feature_set_name(trainings[i].kind)) + "/" +
+                          trainings[i].algorithm);
+    }
   });
   out.train_seconds = seconds_since(start);
 

@@ -19,6 +19,14 @@ namespace faultbench::scenarios {
 // progress(runs done, runs in all): called from the worker threads, one call at a time.
 using RunsProgress = std::function<void(std::size_t, std::size_t)>;
 
+// What training reports as it goes: its runs simulated, then its models trained (done of total,
+// and the one finished last, "extended/j48"). Each stage is first reported with 0 done, as it
+// starts. Called from the worker threads, one call at a time.
+struct TrainingProgress {
+  RunsProgress runs;
+  std::function<void(std::size_t done, std::size_t total, const std::string& model)> models;
+};
+
 // Runs work(0) ... work(count - 1) on `jobs` threads; each index's result lands at that index,
 // so the output does not depend on which thread ran what, or when. The first exception thrown
 // by a work item is rethrown after every thread has stopped.
@@ -47,7 +55,7 @@ struct TrainingOutcome {
 // both data sets, writes them into datasets_dir (ARFF and CSV, train and test), and trains every
 // algorithm on every set.
 TrainingOutcome train_campaign(const CampaignSpec& campaign, const std::string& datasets_dir,
-                               int jobs = 0, const RunsProgress& progress = {});
+                               int jobs = 0, const TrainingProgress& progress = {});
 
 // Table 2 as text: per feature set, each algorithm's correct %, Kappa, MAE, RMSE, RAE, RRSE on
 // the test rows, and its training time.

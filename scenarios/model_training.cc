@@ -29,7 +29,7 @@ struct ScratchDirectory {
 
 TrainedModel train_model_directory(const CampaignSpec& campaign, const std::string& model_dir,
                                    const std::string& ontology_dir, int jobs,
-                                   const RunsProgress& progress) {
+                                   const TrainingProgress& progress) {
   const ScratchDirectory scratch{fs::path(model_dir + ".training")};
   std::error_code ec;
   fs::remove_all(scratch.path, ec);

@@ -24,7 +24,7 @@ struct TrainedModel {
 // the file at fault.
 TrainedModel train_model_directory(const CampaignSpec& campaign, const std::string& model_dir,
                                    const std::string& ontology_dir, int jobs = 0,
-                                   const RunsProgress& progress = {});
+                                   const TrainingProgress& progress = {});
 
 // The summary `faultbench train` prints: the runs and their time, Table 2, the rules and the
 // model.

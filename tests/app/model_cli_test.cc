@@ -43,9 +43,11 @@ class ModelCli : public ::testing::Test {
                             << "scenarios: [baseline_jackal, lidarIntercept_jackal]\n"
                             << "duration: 12\ntraining: {seeds: [1], onsets: [{time: 6}]}\n"
                             << "evaluation: {seeds: [2], onsets: [{time: 6}]}\nalgorithms: [j48]\n";
+    // Not quiet: TrainingPrintsItsProgress reads the progress lines.
     const Result train =
-        faultbench("train " + campaign.string() + " --out " + (*root_ / "model").string() + " -q");
+        faultbench("train " + campaign.string() + " --out " + (*root_ / "model").string());
     ASSERT_EQ(train.exit_code, 0) << train.output;
+    train_output_ = new std::string(train.output);
     const Result run = faultbench("run " FAULTBENCH_SOURCE_DIR
                                   "/scenarios/baseline_jackal.yaml "
                                   "--duration 3 -q --out " +
@@ -55,6 +57,7 @@ class ModelCli : public ::testing::Test {
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
     delete root_;
+    delete train_output_;
   }
   // A copy of the trained model to break.
   fs::path copy_model(const std::string& name) {
@@ -75,9 +78,27 @@ class ModelCli : public ::testing::Test {
     }
   }
   static fs::path* root_;
+  static std::string* train_output_;
 };
 
 fs::path* ModelCli::root_ = nullptr;
+std::string* ModelCli::train_output_ = nullptr;
+
+// Training reports each stage as it starts and each run and model as it ends, with the time so
+// far and the time left (one line each when stderr is not a terminal, as here).
+TEST_F(ModelCli, TrainingPrintsItsProgressWithElapsedAndLeftTimes) {
+  using ::testing::ContainsRegex;
+  const std::string& out = *train_output_;
+  EXPECT_THAT(out, HasSubstr("[train] runs 0 / 2\n"));
+  EXPECT_THAT(out, ContainsRegex("\\[train\\] runs 1 / 2, [0-9]+:[0-9]{2} elapsed, about "
+                                 "[0-9]+:[0-9]{2} left\n"));
+  EXPECT_THAT(out, ContainsRegex("\\[train\\] runs 2 / 2, [0-9]+:[0-9]{2} elapsed\n"));
+  EXPECT_THAT(out, HasSubstr("[train] models 0 / 2\n"));
+  EXPECT_THAT(out, ContainsRegex("\\[train\\] models 1 / 2 \\((paper|extended)/j48\\), "
+                                 "[0-9]+:[0-9]{2} elapsed, about [0-9]+:[0-9]{2} left\n"));
+  EXPECT_THAT(out, ContainsRegex("\\[train\\] models 2 / 2 \\((paper|extended)/j48\\), "
+                                 "[0-9]+:[0-9]{2} elapsed\n"));
+}
 
 TEST_F(ModelCli, TrainWritesTheModelDirectoryAndDiagnoseUsesIt) {
   EXPECT_TRUE(fs::exists(*root_ / "model" / "manifest.json"));
