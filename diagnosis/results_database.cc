@@ -14,7 +14,7 @@
 namespace faultbench::diagnosis {
 namespace {
 
-constexpr const char* kSchemaVersion = "faultbench-results-5";
+constexpr const char* kSchemaVersion = "faultbench-results-6";
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -22,8 +22,8 @@ CREATE TABLE IF NOT EXISTS runs (
   id INTEGER PRIMARY KEY,
   case_name TEXT NOT NULL, seed INTEGER NOT NULL, onset TEXT NOT NULL, steered_by TEXT NOT NULL,
   variant TEXT NOT NULL,
-  fault_class TEXT NOT NULL, components TEXT NOT NULL,
-  onset_s REAL NOT NULL, end_s REAL, run_start_s REAL NOT NULL, run_end_s REAL NOT NULL,
+  fault_class TEXT, components TEXT NOT NULL,
+  onset_s REAL, end_s REAL, run_start_s REAL NOT NULL, run_end_s REAL NOT NULL,
   params TEXT NOT NULL, severity_param TEXT NOT NULL, severity REAL, coverage TEXT NOT NULL,
   UNIQUE (case_name, seed, onset, steered_by, variant));
 CREATE TABLE IF NOT EXISTS run_faults (
@@ -105,6 +105,11 @@ class Statement {
   }
   Statement& bind(int index, std::optional<double> value) {
     if (value) return bind(index, *value);
+    check(sqlite3_bind_null(statement_, index));
+    return *this;
+  }
+  Statement& bind_text_or_null(int index, std::optional<std::string_view> text) {
+    if (text) return bind(index, *text);
     check(sqlite3_bind_null(statement_, index));
     return *this;
   }
@@ -347,14 +352,17 @@ void ResultsDatabase::begin_run(const RunKey& key, const GroundTruth& truth,
         "INSERT INTO runs (case_name, seed, onset, steered_by, variant, fault_class, components, "
         "onset_s, end_s, run_start_s, run_end_s, params, severity_param, severity, coverage) "
         "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    // A fault-free run has no fault class and no onset: NULL, not '' and 0.0.
+    const bool faulty = truth.faulty();
     insert.bind(1, key.case_name)
         .bind(2, key.seed)
         .bind(3, key.onset)
         .bind(4, key.steered_by)
         .bind(5, key.variant)
-        .bind(6, truth.fault_class)
+        .bind_text_or_null(
+            6, faulty ? std::optional<std::string_view>(truth.fault_class) : std::nullopt)
         .bind(7, json_list(truth.components))
-        .bind(8, truth.onset_s)
+        .bind(8, faulty ? std::optional<double>(truth.onset_s) : std::nullopt)
         .bind(9, truth.end_s)
         .bind(10, truth.run_start_s)
         .bind(11, truth.run_end_s)

@@ -425,6 +425,35 @@ TEST(ResultsDatabase, ARunDeletedByHandLeavesNothingToTheNextRunOfItsId) {
   db.end_run();
 }
 
+// A fault-free run has no fault class and no onset: a query for them finds NULL, as SQL means
+// "none", not '' and 0.0, which read as a class and an onset at 0 s.
+TEST(ResultsDatabase, AFaultFreeRunStoresNullForItsFaultClassAndOnset) {
+  const ScratchDir scratch("nulls");
+  const fs::path file = scratch.path / "results.sqlite";
+  const RunKey baseline{"baseline_jackal", 1, "lap 2", "", ""};
+  {
+    ResultsDatabase db(file);
+    db.begin_run(baseline, case_ground_truth("baseline_jackal", 36.0, std::nullopt, 0.0, 150.0));
+    db.end_run();
+    write_run(db, kA, 1.0);
+  }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  std::vector<std::string> rows;
+  const auto collect = [](void* out, int n, char** values, char**) {
+    std::string row;
+    for (int i = 0; i < n; ++i) row += std::string(i ? "|" : "") + (values[i] ? values[i] : "NULL");
+    static_cast<std::vector<std::string>*>(out)->push_back(row);
+    return 0;
+  };
+  ASSERT_EQ(sqlite3_exec(raw, "SELECT case_name, fault_class, onset_s FROM runs ORDER BY id",
+                         collect, &rows, nullptr),
+            SQLITE_OK);
+  sqlite3_close(raw);
+  EXPECT_EQ(rows, (std::vector<std::string>{"baseline_jackal|NULL|NULL",
+                                            "flatyre_jackal|AbNormalFlatyre|36.0"}));
+}
+
 TEST(ResultsDatabase, MetaValuesAreKeptAndReplaced) {
   const ScratchDir scratch("meta");
   const fs::path file = scratch.path / "results.sqlite";
