@@ -1,7 +1,8 @@
 # The faultbench command line: thin, it parses arguments and calls the libraries.
 add_executable(faultbench
   main.cc number_options.cc kb_command.cc kb_query_command.cc kb_scale_command.cc ml_command.cc run_command.cc
-  train_command.cc campaign_command.cc diagnose_command.cc progress_line.cc)
+  train_command.cc campaign_command.cc diagnose_command.cc progress_line.cc
+  command_line.cc)
 target_include_directories(faultbench PRIVATE ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench
   PRIVATE faultbench::scenarios faultbench::ml faultbench::kb faultbench::diagnosis

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "app/command_line.h"
 #include "app/progress_line.h"
 #include "app/train_command.h"
 #include "base/error.h"
@@ -117,6 +118,7 @@ int campaign(const CampaignArguments& args) {
   options.render = !args.no_render;
   if (!args.shard.empty()) options.shard = scenarios::parse_shard(args.shard);
   options.progress = progress_lines(args.quiet);
+  options.command_line = command_line();
   options.progress.trained = [](const scenarios::TrainedModel& trained) {
     std::cout << scenarios::trained_model_text(trained) << std::flush;
   };
@@ -155,6 +157,7 @@ int merge(const MergeArguments& args) {
   options.shard_dirs = args.shards;
   options.out = args.out;
   options.render = !args.no_render;
+  options.command_line = command_line();
   const scenarios::CampaignResult result = scenarios::merge_campaign_shards(options);
   print_result(result, result.campaign_name, args.out, args.quiet);
   return 0;

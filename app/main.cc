@@ -11,6 +11,7 @@
 
 #include "app/campaign_command.h"
 #include "app/command.h"
+#include "app/command_line.h"
 #include "app/diagnose_command.h"
 #include "app/kb_command.h"
 #include "app/kb_query_command.h"
@@ -18,13 +19,16 @@
 #include "app/ml_command.h"
 #include "app/run_command.h"
 #include "app/train_command.h"
+#include "base/build_info.h"
 #include "base/error.h"
 
 namespace {
 
 int run(int argc, char** argv) {
   CLI::App app{"faultbench: simulation-in-the-loop fault-injection test bench for mobile robots"};
-  app.set_version_flag("--version", std::string("faultbench ") + FAULTBENCH_VERSION);
+  app.set_version_flag("--version",
+                       "faultbench " + std::string(faultbench::base::faultbench_version()) +
+                           " (source " + std::string(faultbench::base::source_commit()) + ")");
   app.require_subcommand(1);
   const std::vector<faultbench::app::Command> commands = {
       faultbench::app::add_run_command(app),
@@ -64,6 +68,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  faultbench::app::set_command_line(argc, argv);
   try {
     return run(argc, argv);
   } catch (const faultbench::base::InputError& e) {

@@ -267,7 +267,48 @@ TextTable multi_fault_run_table(const CampaignScore& score) {
   return t;
 }
 
-std::string results_json(const CampaignScore& score, double wall_time_s) {
+std::string sessions_json(const std::vector<ResultsSession>& sessions) {
+  json out = json::array();
+  for (const ResultsSession& s : sessions) {
+    out.push_back({{"faultbench_version", s.faultbench_version},
+                   {"source_commit", s.source_commit},
+                   {"command_line", s.command_line}});
+  }
+  return out.dump();
+}
+
+std::vector<ResultsSession> sessions_from_json(const std::string& text, const std::string& where) {
+  std::vector<ResultsSession> out;
+  try {
+    const json j = json::parse(text);
+    if (!j.is_array()) throw base::InputError(where + ": sessions: not a JSON array");
+    for (const json& s : j) {
+      out.push_back({s.at("faultbench_version").get<std::string>(),
+                     s.at("source_commit").get<std::string>(),
+                     s.at("command_line").get<std::string>()});
+    }
+  } catch (const json::exception& e) {
+    throw base::InputError(where + ": sessions: " + e.what());
+  }
+  return out;
+}
+
+std::vector<std::string> provenance_lines(const ResultsProvenance& p) {
+  std::vector<std::string> lines = {
+      "campaign: " + p.campaign_name + ", " + p.campaign_file + " (SHA-256 " + p.campaign_sha256 +
+          ")",
+      "model: " + p.model_dir + " (fingerprint: SHA-256 of its manifest " + p.model_sha256 + ")",
+      "shard: " + p.shard};
+  for (std::size_t i = 0; i < p.sessions.size(); ++i) {
+    const ResultsSession& s = p.sessions[i];
+    lines.push_back("session " + std::to_string(i + 1) + ": faultbench " + s.faultbench_version +
+                    " (" + s.source_commit + "): " + s.command_line);
+  }
+  return lines;
+}
+
+std::string results_json(const CampaignScore& score, double wall_time_s,
+                         const ResultsProvenance& provenance) {
   json diagnosers = json::object();
   for (const std::string& name : diagnosers_of(score)) {
     const DiagnoserScore& d = diagnoser_or_empty(score, name);
@@ -293,14 +334,24 @@ std::string results_json(const CampaignScore& score, double wall_time_s) {
     }
     diagnosers[name] = std::move(entry);
   }
-  const json root{
+  json root{
       {"wall_time_s", wall_time_s},
       {"persistence", {{"min_ticks", score.rule.min_ticks}, {"min_hold_s", score.rule.min_hold_s}}},
       {"diagnosers", std::move(diagnosers)}};
+  if (!provenance.campaign_name.empty()) {
+    root["provenance"] = {{"campaign_name", provenance.campaign_name},
+                          {"campaign_file", provenance.campaign_file},
+                          {"campaign_sha256", provenance.campaign_sha256},
+                          {"model_dir", provenance.model_dir},
+                          {"model_sha256", provenance.model_sha256},
+                          {"shard", provenance.shard},
+                          {"sessions", json::parse(sessions_json(provenance.sessions))}};
+  }
   return root.dump(2).append("\n");
 }
 
-std::string results_markdown(const CampaignScore& score, double wall_time_s) {
+std::string results_markdown(const CampaignScore& score, double wall_time_s,
+                             const ResultsProvenance& provenance) {
   std::ostringstream out;
   const std::vector<std::string> diagnosers = diagnosers_of(score);
   const std::vector<std::string> cases = cases_of(score);
@@ -386,16 +437,20 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s) {
     out << "\n";
     markdown_table(out, multi_fault_run_table(score));
   }
+  if (!provenance.campaign_name.empty()) {
+    out << "\n## Provenance\n\n";
+    for (const std::string& line : provenance_lines(provenance)) out << "- " << line << "\n";
+  }
   return out.str();
 }
 
-void write_results(const std::filesystem::path& dir, const CampaignScore& score,
-                   double wall_time_s) {
+void write_results(const std::filesystem::path& dir, const CampaignScore& score, double wall_time_s,
+                   const ResultsProvenance& provenance) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   for (const auto& [file, text] :
-       {std::pair{dir / "results.json", results_json(score, wall_time_s)},
-        std::pair{dir / "results.md", results_markdown(score, wall_time_s)}}) {
+       {std::pair{dir / "results.json", results_json(score, wall_time_s, provenance)},
+        std::pair{dir / "results.md", results_markdown(score, wall_time_s, provenance)}}) {
     std::ofstream out(file, std::ios::binary);
     out << text;
     out.close();

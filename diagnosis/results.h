@@ -35,17 +35,45 @@ struct TextTable {
 TextTable multi_fault_fault_table(const CampaignScore& score);
 TextTable multi_fault_run_table(const CampaignScore& score);
 
-// results.json's text: absent figures (no detection, nothing to isolate) are null.
-std::string results_json(const CampaignScore& score, double wall_time_s);
+// One session of the command that stored a campaign's runs: its first run, each --resume, each
+// shard, a merge of shards.
+struct ResultsSession {
+  std::string faultbench_version;
+  std::string source_commit;  // base::source_commit()
+  std::string command_line;
+  bool operator==(const ResultsSession&) const = default;
+};
+
+// What made the results: the campaign file (and its SHA-256), the model (its directory and its
+// fingerprint, the SHA-256 of its manifest, which lists every model file's), the shard, and the
+// sessions in order. Empty (no campaign name) for results with no campaign behind them.
+struct ResultsProvenance {
+  std::string campaign_name, campaign_file, campaign_sha256, model_dir, model_sha256, shard;
+  std::vector<ResultsSession> sessions;
+};
+
+// The sessions as a JSON array of {faultbench_version, source_commit, command_line} (the
+// results database's meta `sessions`), and back; base::InputError naming `where` otherwise.
+std::string sessions_json(const std::vector<ResultsSession>& sessions);
+std::vector<ResultsSession> sessions_from_json(const std::string& text, const std::string& where);
+
+// The provenance as lines for a report's list ("campaign file: ...").
+std::vector<std::string> provenance_lines(const ResultsProvenance& provenance);
+
+// results.json's text: absent figures (no detection, nothing to isolate) are null; the
+// provenance under "provenance" unless it is empty.
+std::string results_json(const CampaignScore& score, double wall_time_s,
+                         const ResultsProvenance& provenance = {});
 
 // The tables as Markdown: per fault and diagnoser, the four diagnosers side by side, each
 // diagnoser's confusion matrix, and the two tables of several faults at once when any run had
-// them.
-std::string results_markdown(const CampaignScore& score, double wall_time_s);
+// them; then the provenance unless it is empty.
+std::string results_markdown(const CampaignScore& score, double wall_time_s,
+                             const ResultsProvenance& provenance = {});
 
 // Writes DIR/results.json and DIR/results.md (creating DIR); base::InputError naming the file
 // when it cannot be written.
-void write_results(const std::filesystem::path& dir, const CampaignScore& score,
-                   double wall_time_s);
+void write_results(const std::filesystem::path& dir, const CampaignScore& score, double wall_time_s,
+                   const ResultsProvenance& provenance = {});
 
 }  // namespace faultbench::diagnosis

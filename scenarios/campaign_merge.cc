@@ -133,7 +133,13 @@ CampaignResult merge_campaign_shards(const MergeOptions& options) {
       db.import_runs(fs::path(s.dir) / "results.sqlite");
       wall += s.wall_seconds;
     }
-    internal::record_provenance(db, internal::campaign_provenance(campaign, result.model_dir, {}));
+    // The shards' sessions in shard order, then this merge's.
+    CampaignProvenance merged = internal::campaign_provenance(campaign, result.model_dir, {});
+    for (const Shard& s : shards)
+      merged.sessions.insert(merged.sessions.end(), s.provenance.sessions.begin(),
+                             s.provenance.sessions.end());
+    merged.sessions.push_back(internal::this_session(options.command_line));
+    internal::record_provenance(db, merged);
     if (options.render) {
       for (const std::string& name : campaign.scenarios)
         for (const Shard& s : shards) {
@@ -142,8 +148,7 @@ CampaignResult merge_campaign_shards(const MergeOptions& options) {
             copy_tree(run, fs::path(options.out) / "runs" / name);
         }
     }
-    internal::finish_campaign(campaign, options.out, result.model_dir, db, options.render, wall,
-                              result);
+    internal::finish_campaign(campaign, options.out, merged, db, options.render, wall, result);
   }
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_file.string() + suffix);
   fs::rename(partial, db_file);

@@ -15,6 +15,7 @@ struct MergeOptions {
   std::vector<std::string> shard_dirs;  // one per shard, 1/N to N/N in any order
   std::string out;                      // the merged campaign directory
   bool render = true;                   // plots and reports
+  std::string command_line;             // the merge's, for the provenance
 };
 
 // Merges the shards. Throws base::InputError, before writing anything into out, when a

@@ -270,12 +270,14 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db_file.string() + suffix);
   }
   diagnosis::ResultsDatabase db(db_file);
-  const CampaignProvenance provenance =
+  CampaignProvenance provenance =
       internal::campaign_provenance(campaign, result.model_dir, options.shard);
   if (options.resume) {
     check_resumable(db, provenance);
+    if (const auto stored = internal::read_provenance(db)) provenance.sessions = stored->sessions;
     clock.resume_from(db);
   }
+  provenance.sessions.push_back(internal::this_session(options.command_line));
   internal::record_provenance(db, provenance);
 
   const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
@@ -305,8 +307,8 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
     if (options.progress.render) options.progress.render(k + 1, recorded.size(), rec.dir);
   }
 
-  internal::finish_campaign(campaign, options.out, result.model_dir, db, options.render,
-                            clock.seconds(), result);
+  internal::finish_campaign(campaign, options.out, provenance, db, options.render, clock.seconds(),
+                            result);
   return result;
 }
 

@@ -77,6 +77,7 @@ struct CampaignOptions {
   CampaignShard shard;       // this process's share of the evaluation runs
   RunFarm* farm = nullptr;   // spreads the runs over processes; null: `jobs` threads here
   CampaignProgress progress;
+  std::string command_line;  // the command that ran this session, for the provenance
 };
 
 struct CampaignResult {

@@ -315,6 +315,10 @@ std::vector<std::string> write_campaign_renders(const std::string& dir,
         doc.image(frame, run + ", from above", (fs::path(run) / "report.html").string());
     }
   }
+  if (!inputs.provenance.campaign_name.empty()) {
+    doc.heading("Provenance");
+    doc.bullets(diagnosis::provenance_lines(inputs.provenance));
+  }
   return renders::write_report(doc, dir);
 }
 

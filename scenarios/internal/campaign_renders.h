@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "diagnosis/results.h"
 #include "diagnosis/scoring.h"
 #include "diagnosis/sweep_curves.h"
 #include "experiments/kb_scale.h"
@@ -16,6 +17,7 @@ namespace faultbench::scenarios::internal {
 struct CampaignRenderInputs {
   std::string campaign_name;
   std::string campaign_file;
+  diagnosis::ResultsProvenance provenance;  // what made the results, listed at the end
   double wall_time_s = 0;
   diagnosis::CampaignScore score;
   std::vector<diagnosis::RunScore> run_scores;       // every diagnoser's score of every run

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "base/build_info.h"
 #include "base/error.h"
 #include "base/file_bytes.h"
 #include "base/sha256.h"
@@ -34,6 +35,17 @@ void record_provenance(diagnosis::ResultsDatabase& db, const CampaignProvenance&
   db.set_meta("model_dir", p.model_dir);
   db.set_meta("model_sha256", p.model_sha256);
   db.set_meta("shard", p.shard.text());
+  db.set_meta("sessions", diagnosis::sessions_json(p.sessions));
+}
+
+diagnosis::ResultsSession this_session(const std::string& command_line) {
+  return {std::string(base::faultbench_version()), std::string(base::source_commit()),
+          command_line};
+}
+
+diagnosis::ResultsProvenance results_provenance(const CampaignProvenance& p) {
+  return {p.campaign_name, p.campaign_file, p.campaign_sha256, p.model_dir,
+          p.model_sha256,  p.shard.text(),  p.sessions};
 }
 
 std::optional<CampaignProvenance> read_provenance(const diagnosis::ResultsDatabase& db) {
@@ -50,6 +62,8 @@ std::optional<CampaignProvenance> read_provenance(const diagnosis::ResultsDataba
   } catch (const base::InputError& e) {
     throw base::InputError(db.file().string() + ": meta shard: " + e.what());
   }
+  if (const auto sessions = db.meta("sessions"))
+    p.sessions = diagnosis::sessions_from_json(*sessions, db.file().string() + ": meta");
   return p;
 }
 
@@ -58,13 +72,15 @@ namespace {
 // DIR/plots and DIR/report.{md,html}: the scores, the reasoning time against the ontology's
 // size (the model's own ontology, measured now), and links to the runs rendered whole.
 std::vector<std::string> write_campaign_report(const CampaignSpec& campaign, const std::string& out,
-                                               const std::string& model_dir,
+                                               const CampaignProvenance& provenance,
                                                const CampaignResult& result,
                                                std::vector<diagnosis::RunScore> scores,
                                                double wall) {
+  const std::string& model_dir = provenance.model_dir;
   CampaignRenderInputs in;
   in.campaign_name = campaign.name;
   in.campaign_file = campaign.source_path;
+  in.provenance = results_provenance(provenance);
   in.wall_time_s = wall;
   in.score = result.score;
   in.run_scores = std::move(scores);
@@ -84,22 +100,22 @@ std::vector<std::string> write_campaign_report(const CampaignSpec& campaign, con
 }  // namespace
 
 void finish_campaign(const CampaignSpec& campaign, const std::string& out,
-                     const std::string& model_dir, diagnosis::ResultsDatabase& db, bool render,
-                     double wall_seconds, CampaignResult& result) {
+                     const CampaignProvenance& provenance, diagnosis::ResultsDatabase& db,
+                     bool render, double wall_seconds, CampaignResult& result) {
   std::vector<diagnosis::RunScore> scores = db.load_scores();
   result.score = diagnosis::score_campaign(scores, campaign.persistence);
   result.wall_seconds = wall_seconds;
   result.campaign_name = campaign.name;
   db.record_aggregates(result.score);
   db.set_meta("wall_seconds", std::to_string(wall_seconds));
-  diagnosis::write_results(out, result.score, wall_seconds);
+  diagnosis::write_results(out, result.score, wall_seconds, results_provenance(provenance));
   result.severity = diagnosis::severity_curves(scores);
   result.operating = diagnosis::operating_curves(
       db.load_ticks(), diagnosis::operating_rules(campaign.persistence.min_hold_s));
   diagnosis::write_sweep_results(out, result.severity, result.operating);
   if (render) {
     result.report_files =
-        write_campaign_report(campaign, out, model_dir, result, std::move(scores), wall_seconds);
+        write_campaign_report(campaign, out, provenance, result, std::move(scores), wall_seconds);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "diagnosis/results.h"
 #include "diagnosis/results_database.h"
 #include "scenarios/campaign.h"
 #include "scenarios/campaign_runner.h"
@@ -21,7 +22,13 @@ struct CampaignProvenance {
   std::string model_dir;     // absolute
   std::string model_sha256;  // of the model's manifest.json, which lists every file's SHA-256
   CampaignShard shard;
+  std::vector<diagnosis::ResultsSession> sessions;  // that stored its runs, in order
 };
+
+// This process's session: its faultbench, its sources' commit, its command line.
+diagnosis::ResultsSession this_session(const std::string& command_line);
+// The provenance as the results files and the report give it.
+diagnosis::ResultsProvenance results_provenance(const CampaignProvenance& provenance);
 
 // The provenance of a campaign run into model_dir's model as `shard`.
 CampaignProvenance campaign_provenance(const CampaignSpec& campaign, const std::string& model_dir,
@@ -34,7 +41,7 @@ std::optional<CampaignProvenance> read_provenance(const diagnosis::ResultsDataba
 // and wall_seconds, writes DIR/results.{json,md} and, with render, DIR/plots and the report.
 // Fills result.score and result.report_files.
 void finish_campaign(const CampaignSpec& campaign, const std::string& out,
-                     const std::string& model_dir, diagnosis::ResultsDatabase& db, bool render,
-                     double wall_seconds, CampaignResult& result);
+                     const CampaignProvenance& provenance, diagnosis::ResultsDatabase& db,
+                     bool render, double wall_seconds, CampaignResult& result);
 
 }  // namespace faultbench::scenarios::internal

@@ -24,11 +24,13 @@ inline std::string small_campaign_text() {
          "algorithms: [j48]\n";
 }
 
-// results.json without wall_time_s and the per-tick times (tick_cpu_s, tick_wall_s).
+// results.json without wall_time_s, the per-tick times (tick_cpu_s, tick_wall_s) and the
+// provenance (the command lines, and so the sessions, differ from one way of running to another).
 inline nlohmann::json timeless_results(const std::filesystem::path& dir) {
   std::ifstream in(dir / "results.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j.erase("wall_time_s");
+  j.erase("provenance");
   for (auto& [name, d] : j["diagnosers"].items()) {
     d.erase("tick_cpu_s");
     d.erase("tick_wall_s");

@@ -26,6 +26,8 @@ std::string location_free_run_json(const std::string& text, const fs::path& sour
 std::string timing_free_results_json(const std::string& text) {
   nlohmann::json j = nlohmann::json::parse(text);
   j.erase("wall_time_s");
+  // What made the results (paths, source commit, command line) is not what they are.
+  j.erase("provenance");
   // Every aggregate holds tick times: the diagnosers', each case's.
   const auto strip = [](nlohmann::json& node, const auto& self) -> void {
     if (!node.is_object()) return;

@@ -26,7 +26,7 @@ Digests run_directory_digests(const std::filesystem::path& run_dir, const std::s
 // run.json's text with scenario.file, scenario.robot and scenario.urdf relative to source_root.
 std::string location_free_run_json(const std::string& text,
                                    const std::filesystem::path& source_root);
-// results.json's text without wall_time_s and any tick_cpu_s or tick_wall_s.
+// results.json's text without wall_time_s, any tick_cpu_s or tick_wall_s, and the provenance.
 std::string timing_free_results_json(const std::string& text);
 
 // Reads and writes a digests file. read throws base::InputError naming the file and line of a

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "base/error.h"
 #include "base/file_bytes.h"
@@ -54,6 +56,7 @@ int scored_runs(const CampaignResult& r, const std::string& diagnoser) {
 TEST_F(CampaignRunner, TrainsEvaluatesAndResumesWithoutRedoingARun) {
   std::size_t trained_calls = 0, evaluated = 0;
   CampaignOptions first = options("c");
+  first.command_line = "faultbench campaign c.yaml";  // what main() would have recorded
   first.progress.trained = [&](const TrainedModel&) { ++trained_calls; };
   first.progress.evaluation = [&](std::size_t done, std::size_t) { evaluated = done; };
   const CampaignResult a = run_campaign(campaign_, first);
@@ -73,7 +76,23 @@ TEST_F(CampaignRunner, TrainsEvaluatesAndResumesWithoutRedoingARun) {
 
   CampaignOptions again = options("c");
   again.resume = true;
+  again.command_line = "faultbench campaign c.yaml --resume";
   const CampaignResult b = run_campaign(campaign_, again);
+  // Each session is in the provenance, in order, with what built it; the campaign and model by
+  // their digests.
+  std::ifstream results_file(scratch_ / "c" / "results.json");
+  const nlohmann::json provenance = nlohmann::json::parse(results_file)["provenance"];
+  ASSERT_EQ(provenance["sessions"].size(), 2u) << provenance.dump(2);
+  EXPECT_EQ(provenance["sessions"][0]["command_line"], "faultbench campaign c.yaml");
+  EXPECT_EQ(provenance["sessions"][1]["command_line"], "faultbench campaign c.yaml --resume");
+  EXPECT_EQ(provenance["sessions"][1]["faultbench_version"], FAULTBENCH_VERSION);
+  EXPECT_FALSE(provenance["sessions"][1]["source_commit"].get<std::string>().empty());
+  EXPECT_EQ(provenance["campaign_sha256"].get<std::string>().size(), 64u);
+  EXPECT_EQ(provenance["model_sha256"].get<std::string>().size(), 64u);
+  EXPECT_EQ(provenance["shard"], "1/1");
+  EXPECT_NE(base::read_file_bytes((scratch_ / "c" / "results.md").string())
+                .find("- session 2: faultbench " FAULTBENCH_VERSION " ("),
+            std::string::npos);
   EXPECT_FALSE(b.trained.has_value()) << "the saved model is kept";
   EXPECT_EQ(b.evaluated_now, 0u);
   // The wall time is the sessions' sum: resuming a finished campaign adds its own, it does not
