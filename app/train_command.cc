@@ -1,8 +1,5 @@
 #include "app/train_command.h"
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
