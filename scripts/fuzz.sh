@@ -9,9 +9,11 @@
 # Without --build it builds build-asan first (scripts/sanitizer_build.sh). --runs stops each
 # target after N executions (SECONDS, then default 86400, still caps it). The corpora in
 # BUILD/fuzz/corpus/ are kept from one run to the next; --fresh starts them from the seeds.
-# FAULTBENCH_FUZZ_WORK moves BUILD/fuzz elsewhere; FAULTBENCH_FUZZ_SEED fixes libFuzzer's seed
-# (ctest's fuzz.<target> runs from fresh corpora with seed 1, so they mutate the same way each
-# time).
+# FAULTBENCH_FUZZ_WORK moves BUILD/fuzz elsewhere; FAULTBENCH_FUZZ_TIMEOUT (default 10 s) is
+# how long one input may run before it counts as a hang (raise it where the fuzzer shares its
+# cores with other work, whose wall time it counts too); FAULTBENCH_FUZZ_SEED fixes libFuzzer's
+# seed (ctest's fuzz.<target> runs from fresh corpora with seed 1, so they mutate the same way
+# each time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -105,7 +107,7 @@ for t in "${targets[@]}"; do
   [ "$t" = sparql ] && unwind=:fast_unwind_on_malloc=0
   if ASAN_OPTIONS=$ASAN_OPTIONS$unwind "$build/tests/fuzz/${t}_fuzz" "$corpus" "$work/seeds/$t" \
     -max_total_time="$seconds" -runs="$runs" -seed="${FAULTBENCH_FUZZ_SEED:-0}" \
-    -max_len=16384 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
+    -max_len=16384 -timeout="${FAULTBENCH_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1; then
     found=none
   else
