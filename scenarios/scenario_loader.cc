@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <optional>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "base/error.h"
@@ -59,6 +60,15 @@ void read_physics(const ConfigNode& n, sim::PhysicsSpec& p) {
   n.read("solver_iterations", p.solver_iterations, 1, 1000);
   // Without weight the tyres have nothing to grip with; the Moon's 1.62 m/s^2 is in range.
   n.read("gravity", p.gravity, 1.0, 100.0);
+  std::string wheels = p.wheels == sim::WheelModel::kBodies ? "bodies" : "contacts";
+  n.read("wheels", wheels);
+  if (wheels == "bodies") {
+    p.wheels = sim::WheelModel::kBodies;
+  } else if (wheels == "contacts") {
+    p.wheels = sim::WheelModel::kContacts;
+  } else {
+    n.fail_at("wheels", "'" + wheels + "' is not a wheel model: bodies or contacts");
+  }
   n.finish();
 }
 

@@ -9,6 +9,8 @@ add_library(faultbench_sim
   internal/power_model.cc
   world.cc
   internal/bullet_scene.cc
+  internal/contact_wheels.cc
+  internal/wheel_solver.cc
 )
 add_library(faultbench::sim ALIAS faultbench_sim)
 target_include_directories(faultbench_sim PUBLIC ${FAULTBENCH_ROOT})

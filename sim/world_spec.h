@@ -33,11 +33,18 @@ struct ArenaSpec {
                                   {"crate_sw", -1.7, -1.5, 0.0, 0.4, 0.4, 0.5}};
 };
 
+// How the wheels meet the ground (docs/performance.md compares the two).
+enum class WheelModel {
+  kBodies,    // a rigid body per wheel on a motorised hinge, touching the world by Bullet contacts
+  kContacts,  // spin-only wheels fixed to the chassis, their tyre contacts solved per wheel
+};
+
 // The physics engine's settings.
 struct PhysicsSpec {
   double rate = 500.0;         // Hz, fixed step (one Bullet step each)
   int solver_iterations = 10;  // sequential-impulse iterations per step
   double gravity = 9.81;       // m/s^2, along -z
+  WheelModel wheels = WheelModel::kBodies;
 };
 
 // A mass fixed to a link: the weighted baseline's 5 kg on the front right of the chassis.

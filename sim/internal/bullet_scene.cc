@@ -1,52 +1,33 @@
 #include "sim/internal/bullet_scene.h"
 
+#include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <LinearMath/btAabbUtil2.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <mutex>
 
 #include "base/check.h"
 #include "base/error.h"
+#include "sim/internal/bullet_scene_impl.h"
 
 namespace faultbench::sim::internal {
 
 namespace {
 
-// Collision groups: rays ignore the robot's own bodies.
-constexpr int kGroupRobot = 1 << 6;
-constexpr int kGroupEnvironment = 1 << 7;
-constexpr int kGroupRay = 1 << 8;
-constexpr int kGroupFloorPlane = 1 << 9;
-constexpr int kMaskAll = -1;
-constexpr int kRayMask = ~kGroupRobot;
+// A contact wheel's tread is a child of the chassis' compound; its floor contact is the tyre
+// solver's, so Bullet skips that pair. Stateless, as Bullet's global callback must be.
+bool collide_compound_child(const btCollisionShape* a, const btCollisionShape* b) {
+  const int x = a->getUserIndex(), y = b->getUserIndex();
+  return !((x == kTreadShape && y == kFloorShape) || (x == kFloorShape && y == kTreadShape));
+}
 
 // Thin collision margins keep contact geometry within a few mm of the URDF's shapes.
 constexpr double kShapeMargin = 0.002;  // m
-// Speed scale below which rolling resistance fades out, so it never drives a wheel backwards.
-constexpr double kRollingResistanceSpeedScale = 0.5;  // rad/s
-
-btVector3 to_bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d to_eigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform to_bt(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  const btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
-                          R(2, 2));
-  return btTransform(basis, to_bt(Eigen::Vector3d(X.translation())));
-}
-
-Eigen::Isometry3d to_eigen(const btTransform& T) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const btMatrix3x3& B = T.getBasis();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) X.linear()(r, c) = B[r][c];
-  }
-  X.translation() = to_eigen(T.getOrigin());
-  return X;
-}
 
 Eigen::Matrix3d box_inertia(double mass, const Eigen::Vector3d& size) {
   const Eigen::Vector3d s2 = size.cwiseProduct(size);
@@ -61,27 +42,26 @@ struct MassProperties {
   Eigen::Matrix3d inertia_L = Eigen::Matrix3d::Zero();  // about com_L, link axes
 };
 
-MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<Payload>& payloads) {
-  struct Part {
-    double m;
-    Eigen::Vector3d c;
-    Eigen::Matrix3d I;
-  };
-  std::vector<Part> parts;
+MassPart link_part(const robots::Inertial& inertial) {
   const Eigen::Matrix3d R = inertial.X_LI.linear();
-  parts.push_back(
-      {inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()});
+  return {inertial.mass, inertial.X_LI.translation(), R * inertial.inertia * R.transpose()};
+}
+
+MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<Payload>& payloads,
+                           const std::vector<MassPart>& carried) {
+  std::vector<MassPart> parts{link_part(inertial)};
   for (const Payload& p : payloads) {
     parts.push_back({p.mass, Eigen::Vector3d(p.x, p.y, p.z),
                      box_inertia(p.mass, Eigen::Vector3d(p.size_x, p.size_y, p.size_z))});
   }
+  parts.insert(parts.end(), carried.begin(), carried.end());
   MassProperties out;
-  for (const Part& p : parts) {
+  for (const MassPart& p : parts) {
     out.mass += p.m;
     out.com_L += p.m * p.c;
   }
   out.com_L /= out.mass;
-  for (const Part& p : parts) {
+  for (const MassPart& p : parts) {
     const Eigen::Vector3d d = p.c - out.com_L;
     out.inertia_L +=
         p.I + p.m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
@@ -91,127 +71,81 @@ MassProperties merged_mass(const robots::Inertial& inertial, const std::vector<P
 
 }  // namespace
 
-struct BulletScene::Impl {
-  // Bullet objects are destroyed in ~Impl in an order Bullet accepts.
-  btDefaultCollisionConfiguration config;
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+btRigidBody* BulletScene::Impl::add_body(double mass, const Eigen::Vector3d& inertia,
+                                         btCollisionShape* shape, const Eigen::Isometry3d& X_W,
+                                         double friction, int group, int mask) {
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, to_bt(inertia));
+  info.m_friction = friction;
+  info.m_startWorldTransform = to_bt(X_W);
+  auto body = std::make_unique<btRigidBody>(info);
+  if (mass > 0.0) body->setActivationState(DISABLE_DEACTIVATION);
+  world.addRigidBody(body.get(), group, mask);
+  bodies.push_back(std::move(body));
+  return bodies.back().get();
+}
 
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btTypedConstraint>> constraints;
+btRigidBody* BulletScene::Impl::add_static_box(const Eigen::Isometry3d& X_W,
+                                               const Eigen::Vector3d& size, double friction,
+                                               int mask) {
+  auto box = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(size / 2.0)));
+  box->setMargin(kShapeMargin);
+  return add_body(0.0, Eigen::Vector3d::Zero(), own(std::move(box)), X_W, friction,
+                  kGroupEnvironment, mask);
+}
 
-  struct Wheel {
-    btRigidBody* body = nullptr;
-    btHingeConstraint* hinge = nullptr;
-    btJointFeedback feedback;
-    btCylinderShape* cylinder = nullptr;
-    btCompoundShape* compound = nullptr;
-    Eigen::Vector3d axis_C = Eigen::Vector3d::UnitY();  // axle in the chassis body frame
-    double urdf_radius = 0.0;
-    double rolling_resistance = 0.0;
-    int side_wheel_count = 1;
-  };
-  std::vector<std::unique_ptr<Wheel>> wheels;
-  btRigidBody* chassis = nullptr;
-  Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  // chassis body frame in base_link
-  std::vector<btRigidBody*> dropped;
-
-  ~Impl() {
-    for (auto& c : constraints) world.removeConstraint(c.get());
-    for (auto& b : bodies) world.removeRigidBody(b.get());
+btRigidBody* BulletScene::Impl::add_link(const robots::Link& link, const Eigen::Isometry3d& X_WL,
+                                         const std::vector<Payload>& payloads,
+                                         const std::vector<MassPart>& carried, double friction,
+                                         Eigen::Isometry3d* X_LB_out,
+                                         btCylinderShape** first_cylinder) {
+  if (!link.inertial) throw base::InputError("link '" + link.name + "' has no <inertial>");
+  if (link.collisions.empty()) {
+    throw base::InputError("link '" + link.name + "' has no <collision> to touch the world");
   }
-
-  btCollisionShape* own(std::unique_ptr<btCollisionShape> shape) {
-    shapes.push_back(std::move(shape));
-    return shapes.back().get();
+  const MassProperties mp = merged_mass(*link.inertial, payloads, carried);
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d principal = mp.inertia_L.diagonal();
+  const Eigen::Matrix3d off = mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
+  if (off.cwiseAbs().maxCoeff() > 1e-12 * mp.inertia_L.trace()) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mp.inertia_L);
+    R = eig.eigenvectors();
+    if (R.determinant() < 0.0) R.col(2) = -R.col(2);
+    principal = eig.eigenvalues();
   }
+  Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
+  X_LB.linear() = R;
+  X_LB.translation() = mp.com_L;
 
-  btRigidBody* add_body(double mass, const Eigen::Vector3d& inertia, btCollisionShape* shape,
-                        const Eigen::Isometry3d& X_W, double friction, int group,
-                        int mask = kMaskAll) {
-    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, to_bt(inertia));
-    info.m_friction = friction;
-    info.m_startWorldTransform = to_bt(X_W);
-    auto body = std::make_unique<btRigidBody>(info);
-    if (mass > 0.0) body->setActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(body.get(), group, mask);
-    bodies.push_back(std::move(body));
-    return bodies.back().get();
-  }
-
-  btRigidBody* add_static_box(const Eigen::Isometry3d& X_W, const Eigen::Vector3d& size,
-                              double friction, int mask = kMaskAll) {
-    auto box = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(size / 2.0)));
-    box->setMargin(kShapeMargin);
-    return add_body(0.0, Eigen::Vector3d::Zero(), own(std::move(box)), X_W, friction,
-                    kGroupEnvironment, mask);
-  }
-
-  // A URDF link as a rigid body: body frame at the CoM on the principal axes (as Bullet needs),
-  // collision shapes placed in a compound relative to it.
-  btRigidBody* add_link(const robots::Link& link, const Eigen::Isometry3d& X_WL,
-                        const std::vector<Payload>& payloads, double friction,
-                        Eigen::Isometry3d* X_LB_out, btCylinderShape** first_cylinder) {
-    if (!link.inertial) throw base::InputError("link '" + link.name + "' has no <inertial>");
-    if (link.collisions.empty()) {
-      throw base::InputError("link '" + link.name + "' has no <collision> to touch the world");
-    }
-    const MassProperties mp = merged_mass(*link.inertial, payloads);
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d principal = mp.inertia_L.diagonal();
-    const Eigen::Matrix3d off =
-        mp.inertia_L - Eigen::Matrix3d(mp.inertia_L.diagonal().asDiagonal());
-    if (off.cwiseAbs().maxCoeff() > 1e-12 * mp.inertia_L.trace()) {
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mp.inertia_L);
-      R = eig.eigenvectors();
-      if (R.determinant() < 0.0) R.col(2) = -R.col(2);
-      principal = eig.eigenvalues();
-    }
-    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
-    X_LB.linear() = R;
-    X_LB.translation() = mp.com_L;
-
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const robots::PlacedGeometry& c : link.collisions) {
-      std::unique_ptr<btCollisionShape> shape;
-      switch (c.geometry.kind) {
-        case robots::Geometry::Kind::kBox:
-          shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(c.geometry.box_size / 2.0)));
-          break;
-        case robots::Geometry::Kind::kCylinder: {
-          auto cyl = std::make_unique<btCylinderShapeZ>(
-              btVector3(c.geometry.radius, c.geometry.radius, c.geometry.length / 2.0));
-          if (first_cylinder != nullptr && *first_cylinder == nullptr) *first_cylinder = cyl.get();
-          shape = std::move(cyl);
-          break;
-        }
-        case robots::Geometry::Kind::kSphere:
-          shape = std::make_unique<btSphereShape>(c.geometry.radius);
-          break;
-        case robots::Geometry::Kind::kMesh:
-          throw base::InputError("link '" + link.name +
-                                 "': mesh collision geometry is not supported; use primitives");
+  auto compound = std::make_unique<btCompoundShape>();
+  for (const robots::PlacedGeometry& c : link.collisions) {
+    std::unique_ptr<btCollisionShape> shape;
+    switch (c.geometry.kind) {
+      case robots::Geometry::Kind::kBox:
+        shape = std::make_unique<btBoxShape>(to_bt(Eigen::Vector3d(c.geometry.box_size / 2.0)));
+        break;
+      case robots::Geometry::Kind::kCylinder: {
+        auto cyl = std::make_unique<btCylinderShapeZ>(
+            btVector3(c.geometry.radius, c.geometry.radius, c.geometry.length / 2.0));
+        if (first_cylinder != nullptr && *first_cylinder == nullptr) *first_cylinder = cyl.get();
+        shape = std::move(cyl);
+        break;
       }
-      shape->setMargin(kShapeMargin);
-      compound->addChildShape(to_bt(X_LB.inverse() * c.X_LS), own(std::move(shape)));
+      case robots::Geometry::Kind::kSphere:
+        shape = std::make_unique<btSphereShape>(c.geometry.radius);
+        break;
+      case robots::Geometry::Kind::kMesh:
+        throw base::InputError("link '" + link.name +
+                               "': mesh collision geometry is not supported; use primitives");
     }
-    btCollisionShape* shape = own(std::move(compound));
-    *X_LB_out = X_LB;
-    // The robot's links never touch one another (hinges hold the wheels clear of the chassis
-    // and of each other), so the broadphase pairs them with everything but the robot.
-    return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot, ~kGroupRobot);
+    shape->setMargin(kShapeMargin);
+    compound->addChildShape(to_bt(X_LB.inverse() * c.X_LS), own(std::move(shape)));
   }
-
-  void add_arena(const ArenaSpec& arena);
-  void add_chassis(const WorldSpec& spec, const Eigen::Isometry3d& X_WBase);
-  // Returns the wheel's truth as it starts.
-  WheelTruth add_wheel(const robots::RobotModel& model, const robots::DriveParams& drive,
-                       const std::string& joint_name, bool left, int side_wheel_count,
-                       const Eigen::Isometry3d& X_WBase);
-};
+  btCollisionShape* shape = own(std::move(compound));
+  *X_LB_out = X_LB;
+  // The robot's links never touch one another (hinges hold the wheels clear of the chassis
+  // and of each other), so the broadphase pairs them with everything but the robot.
+  return add_body(mp.mass, principal, shape, X_WL * X_LB, friction, kGroupRobot, ~kGroupRobot);
+}
 
 namespace {
 
@@ -232,11 +166,17 @@ Eigen::Isometry3d at(double x, double y, double z, double yaw) {
 // whose box-box manifolds hold a box resting on the floor as they always have.
 void BulletScene::Impl::add_arena(const ArenaSpec& a) {
   const double outer_x = a.size_x + 2 * a.wall_thickness, outer_y = a.size_y + 2 * a.wall_thickness;
-  add_body(0.0, Eigen::Vector3d::Zero(),
-           own(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0)),
-           Eigen::Isometry3d::Identity(), a.floor_friction, kGroupFloorPlane, kGroupRobot);
-  add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
-                 a.floor_friction, ~kGroupRobot);
+  if (!contact_wheels) {
+    add_body(0.0, Eigen::Vector3d::Zero(),
+             own(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0)),
+             Eigen::Isometry3d::Identity(), a.floor_friction, kGroupFloorPlane, kGroupRobot);
+  }
+  // With contact wheels the floor meets the chassis (should it tip over) but never a tread.
+  btRigidBody* floor =
+      add_static_box(at(0, 0, -0.05, 0), Eigen::Vector3d(outer_x + 1.0, outer_y + 1.0, 0.1),
+                     a.floor_friction, contact_wheels ? kMaskAll : ~kGroupRobot);
+  floor->getCollisionShape()->setUserIndex(kFloorShape);
+  floor_friction = a.floor_friction;
   const double hz = a.wall_height / 2, t = a.wall_thickness;
   add_static_box(at(0, (a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height), 0.5);
   add_static_box(at(0, -(a.size_y + t) / 2, hz, 0), Eigen::Vector3d(outer_x, t, a.wall_height),
@@ -262,14 +202,31 @@ void BulletScene::Impl::add_chassis(const WorldSpec& spec, const Eigen::Isometry
     }
     chassis_payloads.push_back(p);
   }
-  chassis = add_link(model.link(model.root_link()), X_WBase, chassis_payloads, 0.5, &X_LC, nullptr);
+  // Wheels fixed to the chassis but for their spin: their masses ride with it, and all their
+  // inertia but the spin's, which the solver gives the wheel alone.
+  std::vector<MassPart> wheel_parts;
+  if (contact_wheels) {
+    const robots::DriveParams& drive = spec.params.drive;
+    for (const auto* joints : {&drive.left_joints, &drive.right_joints}) {
+      for (const std::string& name : *joints) {
+        const robots::Joint& joint = model.joint(name);
+        const robots::Link& link = model.link(joint.child_link);
+        if (!link.inertial) throw base::InputError("link '" + link.name + "' has no <inertial>");
+        MassPart part = link_part(*link.inertial);
+        const Eigen::Matrix3d R = joint.X_PJ.linear();
+        const Eigen::Vector3d axle = R * joint.axis;
+        part.c = joint.X_PJ * part.c;
+        part.I = R * part.I * R.transpose();
+        part.I -= axle.dot(part.I * axle) * axle * axle.transpose();
+        wheel_parts.push_back(part);
+      }
+    }
+  }
+  chassis = add_link(model.link(model.root_link()), X_WBase, chassis_payloads, wheel_parts, 0.5,
+                     &X_LC, nullptr);
 }
 
-// One wheel: its body on a hinge to the chassis, about its joint's axis.
-WheelTruth BulletScene::Impl::add_wheel(const robots::RobotModel& model,
-                                        const robots::DriveParams& drive,
-                                        const std::string& joint_name, bool left,
-                                        int side_wheel_count, const Eigen::Isometry3d& X_WBase) {
+const robots::Joint& wheel_joint(const robots::RobotModel& model, const std::string& joint_name) {
   const robots::Joint& joint = model.joint(joint_name);
   if (joint.parent_link != model.root_link()) {
     throw base::InputError(model.source() + ": wheel joint '" + joint_name +
@@ -280,10 +237,19 @@ WheelTruth BulletScene::Impl::add_wheel(const robots::RobotModel& model,
     throw base::InputError(model.source() + ": wheel joint '" + joint_name +
                            "' must be continuous");
   }
+  return joint;
+}
+
+// One wheel: its body on a hinge to the chassis, about its joint's axis.
+WheelTruth BulletScene::Impl::add_wheel(const robots::RobotModel& model,
+                                        const robots::DriveParams& drive,
+                                        const std::string& joint_name, bool left,
+                                        int side_wheel_count, const Eigen::Isometry3d& X_WBase) {
+  const robots::Joint& joint = wheel_joint(model, joint_name);
   auto w = std::make_unique<Wheel>();
   Eigen::Isometry3d X_LB;
-  w->body = add_link(model.link(joint.child_link), X_WBase * joint.X_PJ, {}, drive.wheel_friction,
-                     &X_LB, &w->cylinder);
+  w->body = add_link(model.link(joint.child_link), X_WBase * joint.X_PJ, {}, {},
+                     drive.wheel_friction, &X_LB, &w->cylinder);
   if (w->cylinder == nullptr) {
     throw base::InputError(model.source() + ": wheel link '" + joint.child_link +
                            "' needs a cylinder collision");
@@ -316,12 +282,7 @@ WheelTruth BulletScene::Impl::add_wheel(const robots::RobotModel& model,
   world.addConstraint(hinge.get(), true);
   constraints.push_back(std::move(hinge));
   w->body->setUserIndex(static_cast<int>(wheels.size()));
-  WheelTruth state;
-  state.joint = joint_name;
-  state.left = left;
-  state.radius = w->urdf_radius;
-  wheels.push_back(std::move(w));
-  return state;
+  return keep_wheel(std::move(w), joint_name, left);
 }
 
 BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()) {
@@ -332,18 +293,35 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   s.world.getDispatchInfo().m_deterministicOverlappingPairs = true;
   // Static objects never move: only active bodies need their AABBs recomputed each step.
   s.world.setForceUpdateAllAabbs(false);
+  s.contact_wheels = spec.physics.wheels == WheelModel::kContacts;
+  static std::once_flag filter_installed;
+  std::call_once(filter_installed,
+                 [] { gCompoundChildShapePairCallback = &collide_compound_child; });
+  s.iterations = spec.physics.solver_iterations;
+  if (s.contact_wheels) {
+    s.world.getSolverInfo().m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+    s.world.before_solve = [&s] { s.drive_treads(); };
+    s.solver.after_iteration = [&s](int iteration) { return s.solve_tyres(iteration); };
+  }
   s.add_arena(spec.arena);
   // The robot: the chassis and one body per wheel joint, left side first; fixed links carry
   // no body.
   const Eigen::Isometry3d X_WBase =
       at(spec.start.x, spec.start.y, spec.params.base_height + 0.001, spec.start.yaw);
   s.add_chassis(spec, X_WBase);
+  if (s.contact_wheels) {
+    auto anchor = std::make_unique<TyreAnchor>(*s.chassis);
+    s.world.addConstraint(anchor.get());
+    s.constraints.push_back(std::move(anchor));
+  }
   const robots::DriveParams& drive = spec.params.drive;
   for (const auto& [joints, left] :
        {std::pair{&drive.left_joints, true}, std::pair{&drive.right_joints, false}}) {
     for (const std::string& joint : *joints) {
-      wheels_.push_back(
-          s.add_wheel(spec.robot, drive, joint, left, static_cast<int>(joints->size()), X_WBase));
+      const int count = static_cast<int>(joints->size());
+      wheels_.push_back(s.contact_wheels
+                            ? s.add_contact_wheel(spec.robot, drive, joint, left, count)
+                            : s.add_wheel(spec.robot, drive, joint, left, count, X_WBase));
     }
   }
   read_state();
@@ -355,6 +333,11 @@ void BulletScene::set_drive(double left, double right, double max_torque_per_sid
   for (std::size_t i = 0; i < impl_->wheels.size(); ++i) {
     Impl::Wheel& w = *impl_->wheels[i];
     const double target = wheels_[i].left ? left : right;
+    if (impl_->contact_wheels) {
+      w.solver.motor_target = target;
+      w.solver.max_motor_impulse = max_torque_per_side / w.side_wheel_count * dt_;
+      continue;
+    }
     // btHingeConstraint's motor drives body A relative to body B; the wheel is body B.
     w.hinge->enableAngularMotor(true, -target, max_torque_per_side / w.side_wheel_count * dt_);
   }
@@ -366,7 +349,7 @@ void BulletScene::set_wheel_radius_scale(std::size_t i, double scale) {
   if (w.cylinder->getLocalScaling().x() == scale) return;
   w.cylinder->setLocalScaling(btVector3(scale, scale, 1.0));
   w.compound->recalculateLocalAabb();
-  impl_->world.updateSingleAabb(w.body);
+  impl_->world.updateSingleAabb(w.body != nullptr ? w.body : impl_->chassis);
   wheels_[i].radius = w.urdf_radius * scale;
 }
 
@@ -394,6 +377,13 @@ Eigen::Isometry3d BulletScene::dropped_box_pose(std::size_t i) const {
 
 void BulletScene::step() {
   Impl& s = *impl_;
+  if (s.contact_wheels) {
+    s.prepare_tyres(dt_, wheels_);
+    s.world.stepSimulation(dt_, 0);
+    s.finish_tyres();
+    read_state();
+    return;
+  }
   const btMatrix3x3& R_WC = s.chassis->getWorldTransform().getBasis();
   for (std::size_t i = 0; i < s.wheels.size(); ++i) {
     Impl::Wheel& w = *s.wheels[i];
@@ -451,6 +441,13 @@ void BulletScene::read_state() {
     const Impl::Wheel& wheel = *s.wheels[i];
     const btVector3 axis = T_WC.getBasis() * to_bt(wheel.axis_C);
     WheelTruth& state = wheels_[i];
+    if (s.contact_wheels) {
+      state.angular_velocity = wheel.solver.spin - axis.dot(s.chassis->getAngularVelocity());
+      state.travel += state.angular_velocity * dt_;
+      state.motor_torque = wheel.solver.motor_impulse / dt_;
+      state.normal_force = i < s.tyre_load.size() ? s.tyre_load[i] : 0.0;
+      continue;
+    }
     state.angular_velocity =
         (wheel.body->getAngularVelocity() - s.chassis->getAngularVelocity()).dot(axis);
     state.travel += state.angular_velocity * dt_;

@@ -123,9 +123,11 @@ BENCHMARK(BM_LidarScan)->Unit(benchmark::kMicrosecond);
 
 // One fixed 2 ms Bullet step (wheel torques, stepSimulation, state read-back) of the Jackal
 // driving a circle about 1.6 m across from its start pose, on the floor and clear of the walls
-// and crates. A fresh scene every 10 s of simulated time (not timed) keeps it there.
+// and crates. A fresh scene every 10 s of simulated time (not timed) keeps it there. The
+// argument is the wheel model: 0 hinged wheel bodies (the default), 1 contact wheels.
 void BM_PhysicsStep(benchmark::State& state) {
-  const sim::WorldSpec& spec = baseline().world;
+  sim::WorldSpec spec = baseline().world;
+  spec.physics.wheels = state.range(0) == 0 ? sim::WheelModel::kBodies : sim::WheelModel::kContacts;
   const double max_torque = sim::DriveModel(spec.params.drive).max_wheel_torque();
   const int steps_per_scene = static_cast<int>(10.0 * spec.physics.rate);
   std::unique_ptr<sim::internal::BulletScene> scene;
@@ -143,7 +145,7 @@ void BM_PhysicsStep(benchmark::State& state) {
   }
   state.counters["rate_Hz"] = spec.physics.rate;
 }
-BENCHMARK(BM_PhysicsStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsStep)->ArgName("contact_wheels")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace faultbench

@@ -89,6 +89,16 @@ TEST(ScenarioLoader, WrongTypeAndOutOfRangeAreErrorsAtTheirKey) {
               HasSubstr("bad.yaml:3:12: physics.gravity: value 0 is out of range [1, 100]"));
 }
 
+TEST(ScenarioLoader, TheWheelModelIsReadAndAnUnknownOneRefusedAtItsKey) {
+  EXPECT_THAT(error_of("name: x\nphysics:\n  wheels: hinges\n"),
+              HasSubstr("bad.yaml:3:11: physics.wheels: 'hinges' is not a wheel model"));
+  const auto read = [](const std::string& yaml) {
+    return load_scenario_text(yaml, "ok.yaml", kScenarioDir).world.physics.wheels;
+  };
+  EXPECT_EQ(read("name: x\n"), sim::WheelModel::kBodies);
+  EXPECT_EQ(read("name: x\nphysics: {wheels: contacts}\n"), sim::WheelModel::kContacts);
+}
+
 TEST(ScenarioLoader, ATurnInPlaceThatWouldStopAboveWhereItStartsIsRefusedAtItsKey) {
   // Each value is in range; the pair would abort the path follower.
   EXPECT_THAT(error_of("name: x\nnavigation:\n  controller: {rotate_in_place_above: 0.1, "

@@ -11,8 +11,9 @@ namespace faultbench::sim {
 
 namespace {
 
-WorldSpec jackal_world() {
+WorldSpec jackal_world(WheelModel wheels = WheelModel::kBodies) {
   WorldSpec spec;
+  spec.physics.wheels = wheels;
   spec.params =
       robots::load_robot_params(std::string(FAULTBENCH_SOURCE_DIR) + "/robots/jackal.yaml");
   spec.robot = robots::RobotModel::from_urdf_file(spec.params.urdf_path);
@@ -45,10 +46,13 @@ double mean_side_current(World& world, int side, double left, double right, doub
   return sum / n;
 }
 
+// The physical behaviours below hold for either wheel model (docs/performance.md).
+class WheelModels : public ::testing::TestWithParam<WheelModel> {};
+
 }  // namespace
 
-TEST(World, RestsOnItsWheelsAtTheUrdfHeight) {
-  const WorldSpec spec = jackal_world();
+TEST_P(WheelModels, RestsOnItsWheelsAtTheUrdfHeight) {
+  const WorldSpec spec = jackal_world(GetParam());
   World world(spec);
   const TruthState t = drive(world, 0, 0, 1.0);
   // The tyres deflect, by no more than one contact spring carrying a quarter of the weight.
@@ -62,8 +66,8 @@ TEST(World, RestsOnItsWheelsAtTheUrdfHeight) {
   EXPECT_NEAR(load, weight, 0.05 * weight);
 }
 
-TEST(World, EqualWheelSpeedsDriveStraightAtRadiusTimesSpeed) {
-  World world(jackal_world());
+TEST_P(WheelModels, EqualWheelSpeedsDriveStraightAtRadiusTimesSpeed) {
+  World world(jackal_world(GetParam()));
   drive(world, 5, 5, 1.0);
   const double x0 = world.truth().X_WB.translation().x();
   const TruthState t = drive(world, 5, 5, 2.0);
@@ -72,8 +76,8 @@ TEST(World, EqualWheelSpeedsDriveStraightAtRadiusTimesSpeed) {
   EXPECT_NEAR(yaw_of(t.X_WB), 0.0, 0.02);
 }
 
-TEST(World, SkidSteerTurnsInPlaceSlowerThanAnIdealDifferentialDrive) {
-  World world(jackal_world());
+TEST_P(WheelModels, SkidSteerTurnsInPlaceSlowerThanAnIdealDifferentialDrive) {
+  World world(jackal_world(GetParam()));
   drive(world, -4, 4, 0.5);
   const double yaw0 = yaw_of(world.truth().X_WB);
   const TruthState t = drive(world, -4, 4, 0.25);
@@ -85,9 +89,9 @@ TEST(World, SkidSteerTurnsInPlaceSlowerThanAnIdealDifferentialDrive) {
   EXPECT_NEAR(t.X_WB.translation().x(), -0.8, 0.05);
 }
 
-TEST(World, MotorCurrentRisesWithLoad) {
-  World light(jackal_world());
-  WorldSpec heavy_spec = jackal_world();
+TEST_P(WheelModels, MotorCurrentRisesWithLoad) {
+  World light(jackal_world(GetParam()));
+  WorldSpec heavy_spec = jackal_world(GetParam());
   heavy_spec.payloads.push_back(Payload{});
   World heavy(heavy_spec);
   drive(light, -4, 4, 0.5);
@@ -129,15 +133,15 @@ TEST(World, LidarSeesTheArenaWallsAtTheirDistance) {
   EXPECT_NEAR(scan.ranges[128], 1.2 / std::cos(1.1067 * M_PI / 180), 0.12);
 }
 
-TEST(DeflatedTyre, ShrinksTheWheelAndPullsTheRobotToTheRight) {
-  WorldSpec spec = jackal_world();
+TEST_P(WheelModels, ADeflatedTyreShrinksTheWheelAndPullsTheRobotToTheRight) {
+  WorldSpec spec = jackal_world(GetParam());
   FaultSpec f;
   f.type = FaultType::kDeflatedTyre;
   f.onset.time = 0.5;
   f.deflated_tyre.deflation_time = 1.0;
   spec.faults.push_back(f);
   World flat(spec);
-  World nominal(jackal_world());
+  World nominal(jackal_world(GetParam()));
   const TruthState a = drive(flat, 5, 5, 4.0);
   const TruthState b = drive(nominal, 5, 5, 4.0);
   double fr_radius = 0.0;
@@ -150,8 +154,8 @@ TEST(DeflatedTyre, ShrinksTheWheelAndPullsTheRobotToTheRight) {
   EXPECT_LT(a.X_WB.translation().y(), b.X_WB.translation().y());
 }
 
-TEST(UnseenObstacle, StopsTheRobotWhileItsWheelsTurn) {
-  WorldSpec spec = jackal_world();
+TEST_P(WheelModels, AnUnseenObstacleStopsTheRobotWhileItsWheelsTurn) {
+  WorldSpec spec = jackal_world(GetParam());
   spec.start = {-0.8, 0.8, -M_PI / 2};  // at WP4, facing WP1
   FaultSpec f;
   f.type = FaultType::kUnseenObstacle;
@@ -167,12 +171,28 @@ TEST(UnseenObstacle, StopsTheRobotWhileItsWheelsTurn) {
   EXPECT_GT(std::abs(t.wheels[0].angular_velocity), 2.0);
 }
 
-TEST(Determinism, SameSeedGivesTheSameTrajectoryBitForBit) {
-  World a(jackal_world()), b(jackal_world());
+TEST_P(WheelModels, SameSeedGivesTheSameTrajectoryBitForBit) {
+  World a(jackal_world(GetParam())), b(jackal_world(GetParam()));
   const TruthState ta = drive(a, 3, 5, 3.0);
   const TruthState tb = drive(b, 3, 5, 3.0);
   EXPECT_EQ(ta.X_WB.matrix(), tb.X_WB.matrix());
 }
+
+// The two formulations are different physics: each must move the robot, and differently.
+TEST(WheelModel, ContactWheelsAreNotTheHingedBodies) {
+  World bodies(jackal_world(WheelModel::kBodies)), contacts(jackal_world(WheelModel::kContacts));
+  const TruthState a = drive(bodies, 3, 5, 2.0);
+  const TruthState b = drive(contacts, 3, 5, 2.0);
+  EXPECT_GT(a.X_WB.translation().x(), -0.5);
+  EXPECT_GT(b.X_WB.translation().x(), -0.5);
+  EXPECT_NE(a.X_WB.matrix(), b.X_WB.matrix());
+}
+
+INSTANTIATE_TEST_SUITE_P(Formulations, WheelModels,
+                         ::testing::Values(WheelModel::kBodies, WheelModel::kContacts),
+                         [](const ::testing::TestParamInfo<WheelModel>& info) {
+                           return info.param == WheelModel::kBodies ? "bodies" : "contacts";
+                         });
 
 }  // namespace faultbench::sim
 
