@@ -297,7 +297,6 @@ BulletScene::BulletScene(const WorldSpec& spec) : impl_(std::make_unique<Impl>()
   static std::once_flag filter_installed;
   std::call_once(filter_installed,
                  [] { gCompoundChildShapePairCallback = &collide_compound_child; });
-  s.iterations = spec.physics.solver_iterations;
   if (s.contact_wheels) {
     s.world.getSolverInfo().m_solverMode |= SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
     s.world.before_solve = [&s] { s.drive_treads(); };
@@ -334,8 +333,9 @@ void BulletScene::set_drive(double left, double right, double max_torque_per_sid
     Impl::Wheel& w = *impl_->wheels[i];
     const double target = wheels_[i].left ? left : right;
     if (impl_->contact_wheels) {
-      w.solver.motor_target = target;
-      w.solver.max_motor_impulse = max_torque_per_side / w.side_wheel_count * dt_;
+      SolverWheel& spin = impl_->tyre_spins[i];
+      spin.motor_target = target;
+      spin.max_motor_impulse = max_torque_per_side / w.side_wheel_count * dt_;
       continue;
     }
     // btHingeConstraint's motor drives body A relative to body B; the wheel is body B.
@@ -442,9 +442,10 @@ void BulletScene::read_state() {
     const btVector3 axis = T_WC.getBasis() * to_bt(wheel.axis_C);
     WheelTruth& state = wheels_[i];
     if (s.contact_wheels) {
-      state.angular_velocity = wheel.solver.spin - axis.dot(s.chassis->getAngularVelocity());
+      const SolverWheel& spin = s.tyre_spins[i];
+      state.angular_velocity = spin.spin - axis.dot(s.chassis->getAngularVelocity());
       state.travel += state.angular_velocity * dt_;
-      state.motor_torque = wheel.solver.motor_impulse / dt_;
+      state.motor_torque = spin.motor_impulse / dt_;
       state.normal_force = i < s.tyre_load.size() ? s.tyre_load[i] : 0.0;
       continue;
     }

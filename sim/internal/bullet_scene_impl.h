@@ -143,7 +143,6 @@ struct BulletScene::Impl {
     Eigen::Vector3d hub_C = Eigen::Vector3d::Zero();  // chassis body frame
     double half_width = 0.0;
     double stiffness = 0.0, damping = 0.0, friction = 1.0;
-    SolverWheel solver;
     // N m s about the axle that Bullet's tread contacts gave the chassis in the last step and
     // that belongs to the spin.
     double tread_spin_impulse = 0.0;
@@ -156,11 +155,12 @@ struct BulletScene::Impl {
   double floor_friction = 0.8;
   std::vector<SolverContact> contacts;  // the last step's floor contacts, for warm starting
   std::vector<double> tyre_load;        // N per wheel, the last step's normal force
-  int iterations = 10;
-  std::vector<int> tread_wheel;  // chassis compound child index -> wheel index, or -1
+  std::vector<int> tread_wheel;         // chassis compound child index -> wheel index, or -1
   // This step's tyre rows, run inside Bullet's solver.
   TyreSolver tyres;
   SolverBody tyre_chassis;
+  // WheelModel::kContacts: each wheel's spin and motor, by wheel index, kept from step to step
+  // (prepare_tyres sets the hub and axle where the chassis has them).
   std::vector<SolverWheel> tyre_spins;
   double tyre_dt = 0.0;
   bool tyres_solved = false;

@@ -64,10 +64,12 @@ WheelTruth BulletScene::Impl::add_contact_wheel(const robots::RobotModel& model,
   world.updateSingleAabb(chassis);
   const robots::Inertial& inertial = *link.inertial;
   const Eigen::Matrix3d R = joint.X_PJ.linear() * inertial.X_LI.linear();
-  w->solver.spin_inertia = axis_base.dot(R * inertial.inertia * R.transpose() * axis_base);
-  if (!(w->solver.spin_inertia > 0.0)) {
+  SolverWheel spin;
+  spin.spin_inertia = axis_base.dot(R * inertial.inertia * R.transpose() * axis_base);
+  if (!(spin.spin_inertia > 0.0)) {
     throw base::InputError("link '" + link.name + "': no inertia about its wheel axle");
   }
+  tyre_spins.push_back(spin);
   return keep_wheel(std::move(w), joint_name, left);
 }
 
@@ -193,12 +195,11 @@ void BulletScene::Impl::prepare_tyres(double dt, const std::vector<WheelTruth>& 
   }
   chassis->setAngularVelocity(to_bt(w_chassis));
 
-  tyre_spins.clear();
   const std::vector<SolverContact> previous = std::move(contacts);
   contacts.clear();
   for (std::size_t i = 0; i < wheels.size(); ++i) {
-    Wheel& w = *wheels[i];
-    SolverWheel sw = w.solver;
+    const Wheel& w = *wheels[i];
+    SolverWheel& sw = tyre_spins[i];
     sw.hub = to_eigen(T_WC * to_bt(w.hub_C));
     sw.axle = to_eigen(T_WC.getBasis() * to_bt(w.axis_C));
     // Rolling resistance: the ground's torque against the wheel's spin, proportional to load.
@@ -206,7 +207,6 @@ void BulletScene::Impl::prepare_tyres(double dt, const std::vector<WheelTruth>& 
                        std::tanh(truth[i].angular_velocity / kRollingResistanceSpeedScale);
     sw.spin += (tau * dt + w.tread_spin_impulse) / sw.spin_inertia;
     sw.motor_impulse *= kWarmStartingFactor;
-    tyre_spins.push_back(sw);
     find_floor_contact(static_cast<int>(i), T_WC, contacts);
   }
   for (SolverContact& c : contacts) {
@@ -240,7 +240,6 @@ void BulletScene::Impl::finish_tyres() {
   FB_CHECK(tyres_solved);
   tyre_load.assign(wheels.size(), 0.0);
   for (const SolverContact& c : contacts) tyre_load[c.wheel] += c.normal_impulse / tyre_dt;
-  for (std::size_t i = 0; i < wheels.size(); ++i) wheels[i]->solver = tyre_spins[i];
   collect_tread_friction();
 }
 
