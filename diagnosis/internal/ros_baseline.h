@@ -70,6 +70,9 @@ class RosBaseline {
 
   // Evaluates every tick due at or before time_ns (the end of a run, or a silent stretch).
   std::vector<DiagnosisEvent> advance_to(std::int64_t time_ns);
+  // Whether on_message at time_ns, or advance_to(time_ns), would evaluate a tick.
+  bool tick_due_before(std::int64_t time_ns) const { return start_ns_ && next_tick_ns_ < time_ns; }
+  bool tick_due_by(std::int64_t time_ns) const { return start_ns_ && next_tick_ns_ <= time_ns; }
 
   // The DiagnosticArray of the last tick (empty before the first).
   const robots::DiagnosticArray& last_diagnostics() const { return last_diagnostics_; }

@@ -12,11 +12,13 @@ std::string_view RosBaselineDiagnoser::name() const { return RosBaseline::kDiagn
 std::vector<DiagnosisEvent> RosBaselineDiagnoser::on_message(const robots::TopicMessage& msg) {
   // The robot's own jackal_node array is the monitor's output in ROS, not its input.
   if (msg.topic == "diagnostics") return {};
+  if (!monitor_.tick_due_before(msg.time_ns)) return monitor_.on_message(msg);
   const base::Stopwatch stopwatch;
   return account(monitor_.on_message(msg), stopwatch);
 }
 
 std::vector<DiagnosisEvent> RosBaselineDiagnoser::advance_to(std::int64_t time_ns) {
+  if (!monitor_.tick_due_by(time_ns)) return {};
   const base::Stopwatch stopwatch;
   return account(monitor_.advance_to(time_ns), stopwatch);
 }
@@ -32,14 +34,9 @@ const std::vector<base::CpuWallSeconds>& RosBaselineDiagnoser::tick_times() cons
 std::vector<DiagnosisEvent> RosBaselineDiagnoser::account(std::vector<DiagnosisEvent> events,
                                                           const base::Stopwatch& stopwatch) {
   const base::CpuWallSeconds spent = stopwatch.elapsed();
-  pending_.cpu += spent.cpu;
-  pending_.wall += spent.wall;
-  if (!events.empty()) {
-    const auto n = static_cast<double>(events.size());
-    for (std::size_t i = 0; i < events.size(); ++i) {
-      tick_times_.push_back({pending_.cpu / n, pending_.wall / n});
-    }
-    pending_ = {};
+  const auto n = static_cast<double>(events.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    tick_times_.push_back({spent.cpu / n, spent.wall / n});
   }
   return events;
 }

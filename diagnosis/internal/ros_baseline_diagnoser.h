@@ -23,13 +23,14 @@ class RosBaselineDiagnoser : public Diagnoser {
   const std::vector<base::CpuWallSeconds>& tick_times() const override;
 
  private:
-  // A tick's time is every call's time since the previous tick closed (the messages it took
-  // in, and its evaluation), shared evenly among the ticks one call closes.
+  // A tick's time is the time of the call that evaluates it (with the one message that call
+  // takes in), shared evenly among the ticks one call evaluates. The calls in between, which
+  // only take a message in, are not timed: the thread's CPU clock is a system call, and reading
+  // it twice per message cost more than the messages did (docs/performance.md).
   std::vector<DiagnosisEvent> account(std::vector<DiagnosisEvent> events,
                                       const base::Stopwatch& stopwatch);
 
   RosBaseline monitor_;
-  base::CpuWallSeconds pending_;
   std::vector<base::CpuWallSeconds> tick_times_;
 };
 

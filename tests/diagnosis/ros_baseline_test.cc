@@ -1,5 +1,6 @@
 #include "diagnosis/internal/ros_baseline.h"
 #include "base/sim_time.h"
+#include "diagnosis/internal/ros_baseline_diagnoser.h"
 
 #include <gtest/gtest.h>
 
@@ -279,6 +280,38 @@ TEST(RosBaseline, NanReadingsAndOutOfOrderStampsAreSymptomsNotCrashes) {
             DiagnosticStatus::kError);
   EXPECT_EQ(status_named(monitor.last_diagnostics(), "jackal_node: scan topic status").level,
             DiagnosticStatus::kOk);
+}
+
+// The diagnoser times only the calls that evaluate a tick, so tick_due_before and tick_due_by
+// must say exactly which calls those are: on time, late (out of order) and across a silence.
+TEST(RosBaseline, TickDueSaysWhichCallEvaluatesATick) {
+  std::vector<TopicMessage> messages = merge(nominal_sources());
+  messages.insert(messages.begin() + 400, TopicMessage{"scan", 2'500'000'000, robots::LaserScan{}});
+  std::erase_if(messages, [](const TopicMessage& m) {
+    return m.time_ns > 12 * kS && m.time_ns < 17'300'000'000;  // 5.3 s of silence
+  });
+  RosBaseline monitor;
+  EXPECT_FALSE(monitor.tick_due_by(100 * kS));  // no clock before the first message
+  std::size_t evaluating = 0;
+  for (const TopicMessage& m : messages) {
+    const bool due = monitor.tick_due_before(m.time_ns);
+    const std::size_t ticks = monitor.on_message(m).size();
+    EXPECT_EQ(due, ticks > 0) << m.topic << " at " << m.time_ns;
+    evaluating += due ? 1 : 0;
+  }
+  EXPECT_TRUE(monitor.tick_due_by(30 * kS));
+  EXPECT_EQ(monitor.advance_to(30 * kS).size(), 1u);
+  EXPECT_FALSE(monitor.tick_due_by(30 * kS));
+  // Ticks 1 to 11 one call each, 12 to 17 in the one call at 17.3 s, 18 to 29 one call each.
+  EXPECT_EQ(evaluating, 11u + 1u + 12u);
+
+  internal::RosBaselineDiagnoser diagnoser;
+  std::size_t events = 0;
+  for (const TopicMessage& m : messages) events += diagnoser.on_message(m).size();
+  events += diagnoser.advance_to(30 * kS).size();
+  EXPECT_EQ(events, 30u);
+  ASSERT_EQ(diagnoser.tick_times().size(), 30u);  // one per tick, the silence's shared
+  for (const base::CpuWallSeconds& t : diagnoser.tick_times()) EXPECT_GE(t.wall, 0.0);
 }
 
 }  // namespace
