@@ -5,8 +5,9 @@
 // tree of about 140 leaves, the size that made the reference campaign's ticks slow when each
 // leaf was a rule over its whole path). A 60 s flatyre run of another seed (fault at 20 s) is
 // kept in memory and fed to a fresh diagnoser per iteration. Counters: the mean, median and p99 of
-// the wall time the diagnoser itself records per tick (features, ML, KB update, conclusions,
-// publishing), and the median and p99 of the thread CPU time of the calls that close a tick.
+// the wall time the diagnoser itself records per tick (from its feature row: ML, KB update,
+// conclusions, publishing), and the median and p99 of the thread CPU time of the calls that close a
+// tick.
 
 #include <benchmark/benchmark.h>
 
