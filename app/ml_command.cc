@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,11 +12,13 @@
 #include <vector>
 
 #include "base/error.h"
+#include "ml/class_statistics.h"
 #include "ml/csv.h"
 #include "ml/evaluation.h"
 #include "ml/j48.h"
 #include "ml/mlp.h"
 #include "ml/svm.h"
+#include "ml/weka_text.h"
 
 namespace faultbench::app {
 
@@ -29,13 +32,42 @@ struct MlArguments {
   std::string test;
   std::optional<double> split;
   bool json = false;
+  bool weka = false;
   std::string algorithm = "j48";
   ml::J48Options j48;
   ml::MlpOptions mlp;
   std::string mlp_hidden;  // comma-separated units per hidden layer
   ml::SvmOptions svm;
   std::string model;
+  std::string class_attribute = "last";  // Weka's -c: first, last or a 1-based index
 };
+
+// A data set with the class attribute the command line names (Weka's -c), the last by default.
+ml::Dataset read_with_class(const std::string& path, const MlArguments& args) {
+  ml::Dataset data = ml::read_dataset(path);
+  const std::string& c = args.class_attribute;
+  const std::size_t n = data.num_attributes();
+  std::size_t index = n - 1;
+  if (c == "first") {
+    index = 0;
+  } else if (c != "last") {
+    std::size_t used = 0;
+    long long value = 0;
+    try {
+      value = std::stoll(c, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != c.size() || value < 1 || static_cast<unsigned long long>(value) > n) {
+      throw base::InputError("--class: '" + c + "' is not first, last or an attribute number of " +
+                             path + " (1 to " + std::to_string(n) + ")");
+    }
+    index = static_cast<std::size_t>(value - 1);
+  }
+  data.class_index = index;
+  ml::require_classifiable(data, path);
+  return data;
+}
 
 // A classifier by name, the MLP and the SVM with the options given on the command line.
 std::unique_ptr<ml::Classifier> make(const std::string& name, const MlArguments& args) {
@@ -69,6 +101,15 @@ std::vector<std::string> split_list(const std::string& list) {
   return out;
 }
 
+// A class's figures (or their weighted averages) under Weka's names; an undefined one is null.
+nlohmann::json statistics_json(const ml::ClassStatistics& s) {
+  const auto value = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  return {{"tp_rate", value(s.tp_rate)},     {"fp_rate", value(s.fp_rate)},
+          {"precision", value(s.precision)}, {"recall", value(s.recall)},
+          {"f_measure", value(s.f_measure)}, {"mcc", value(s.mcc)},
+          {"roc_area", value(s.roc_area)},   {"prc_area", value(s.prc_area)}};
+}
+
 struct Row {
   std::string algorithm;
   ml::Evaluation eval;
@@ -76,11 +117,11 @@ struct Row {
 };
 
 int evaluate(const MlArguments& args) {
-  const ml::Dataset data = ml::read_dataset(args.data);
+  const ml::Dataset data = read_with_class(args.data, args);
   const std::vector<std::string> names = split_list(args.algorithms);
   for (const auto& n : names) make(n, args);  // unknown names and options fail before any work
   std::optional<ml::Dataset> test;
-  if (!args.test.empty()) test = ml::read_dataset(args.test);
+  if (!args.test.empty()) test = read_with_class(args.test, args);
   std::string protocol;
   if (test) {
     protocol = "test set " + args.test;
@@ -104,10 +145,9 @@ int evaluate(const MlArguments& args) {
     for (const Row& r : rows) {
       nlohmann::json classes = nlohmann::json::array();
       for (std::size_t k = 0; k < r.eval.num_classes(); ++k) {
-        classes.push_back({{"class", r.eval.class_names()[k]},
-                           {"precision", r.eval.precision(k)},
-                           {"recall", r.eval.recall(k)},
-                           {"f_measure", r.eval.f_measure(k)}});
+        nlohmann::json c = statistics_json(ml::class_statistics(r.eval, k));
+        c["class"] = r.eval.class_names()[k];
+        classes.push_back(std::move(c));
       }
       out.push_back({{"algorithm", r.algorithm},
                      {"correct_pct", r.eval.correct_pct()},
@@ -119,9 +159,20 @@ int evaluate(const MlArguments& args) {
                      {"rrse_pct", r.eval.root_relative_squared_error_pct()},
                      {"build_seconds", r.build_seconds},
                      {"confusion", r.eval.confusion()},
-                     {"classes", classes}});
+                     {"classes", classes},
+                     {"weighted", statistics_json(ml::weighted_class_statistics(r.eval))}});
     }
     std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+  if (args.weka) {
+    const char* title = test         ? ml::kWekaTestSetTitle
+                        : args.split ? ml::kWekaTestSplitTitle
+                                     : ml::kWekaCrossValidationTitle;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::cout << (i > 0 ? "\n" : "") << "=== " << rows[i].algorithm << " ===\n\n"
+                << ml::weka_evaluation_text(rows[i].eval, title);
+    }
     return 0;
   }
   std::printf("%s: %zu instances, %zu attributes, class '%s'; %s\n\n", args.data.c_str(),
@@ -145,13 +196,13 @@ int evaluate(const MlArguments& args) {
 
 int tree(const MlArguments& args) {
   ml::J48 j48(args.j48);
-  j48.train(ml::read_dataset(args.data));
+  j48.train(read_with_class(args.data, args));
   std::cout << j48.to_string();
   return 0;
 }
 
 int train(const MlArguments& args) {
-  const ml::Dataset data = ml::read_dataset(args.data);
+  const ml::Dataset data = read_with_class(args.data, args);
   auto model = make(args.algorithm, args);
   model->train(data);
   model->save(args.model);
@@ -200,7 +251,7 @@ Command add_ml_command(CLI::App& app) {
       "evaluate",
       "Table 2 figures (correct %, incorrect %, Kappa, MAE, RMSE, RAE %, RRSE %) "
       "and build times, per algorithm");
-  ev->add_option("data", args->data, "Data set (.arff or .csv; the class is the last attribute)")
+  ev->add_option("data", args->data, "Data set (.arff or .csv)")
       ->required()
       ->check(CLI::ExistingFile);
   ev->add_option("--algorithms", args->algorithms, "Comma-separated: j48, nb, svm, logistic, mlp")
@@ -215,7 +266,12 @@ Command add_ml_command(CLI::App& app) {
   ev->add_option("--split", args->split, "Percentage split (train %) instead of CV")
       ->check(CLI::Range(0.0, 100.0))
       ->excludes(test);
-  ev->add_flag("--json", args->json, "JSON list of objects instead of text");
+  auto* json = ev->add_flag("--json", args->json, "JSON list of objects instead of text");
+  ev->add_flag("--weka", args->weka,
+               "Weka 3.8's layout for each algorithm: summary, detailed accuracy by class (TP "
+               "and FP rate, precision, recall, F-measure, MCC, ROC and PRC area), confusion "
+               "matrix")
+      ->excludes(json);
 
   CLI::App* tr = ml->add_subcommand("tree", "Print the J48 pruned tree in Weka's layout");
   tr->add_option("data", args->data, "Data set (.arff or .csv)")
@@ -241,6 +297,12 @@ Command add_ml_command(CLI::App& app) {
   tn->add_option("-a,--algorithm", args->algorithm, "j48, nb, svm, logistic or mlp")
       ->capture_default_str();
   tn->add_option("-o,--out", args->model, "Model file to write")->required();
+
+  for (CLI::App* cmd : {ev, tr, tn}) {
+    cmd->add_option("-c,--class", args->class_attribute,
+                    "The class attribute: first, last or its number from 1 (Weka's -c)")
+        ->capture_default_str();
+  }
 
   // The MLP's settings (Weka's -H, -L, -M, -N) and the SVM's, for evaluate and train.
   for (CLI::App* cmd : {ev, tn}) {

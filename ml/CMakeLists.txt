@@ -3,6 +3,7 @@
 add_library(faultbench_ml
   arff.cc
   csv.cc
+  class_statistics.cc
   classifier.cc
   dataset.cc
   evaluation.cc
@@ -16,6 +17,7 @@ add_library(faultbench_ml
   mlp.cc
   internal/naive_bayes.cc
   svm.cc
+  weka_text.cc
 )
 add_library(faultbench::ml ALIAS faultbench_ml)
 target_include_directories(faultbench_ml PUBLIC ${FAULTBENCH_ROOT})

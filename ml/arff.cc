@@ -157,6 +157,97 @@ double parse_value(Attribute& att, const Token& token, const std::string& source
   return kMissing;
 }
 
+// The instance weight of a row's last cell, `{w}`.
+double parse_weight(std::string_view cell, const std::string& source, int line) {
+  const std::string w(cell.substr(1, cell.size() - 2));
+  const auto v = internal::parse_number(w);
+  if (!v || *v < 0) fail(source, line, "instance weight '" + w + "' is not a number >= 0");
+  return *v;
+}
+
+// Weka's sparse row: `{index value, index value, ...}`, indexes from 0 in increasing order, every
+// attribute left out 0 (a nominal attribute's first value), then optionally `,{weight}`.
+std::vector<double> parse_sparse_row(Dataset& data, std::string_view text,
+                                     const std::string& source, int line, double* weight) {
+  const std::size_t n = data.attributes.size();
+  std::vector<double> row(n, 0.0);
+  std::vector<bool> given(n, false);
+  std::size_t i = 1;
+  const auto skip_spaces = [&] {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+  };
+  long long previous = -1;
+  skip_spaces();
+  bool closed = i < text.size() && text[i] == '}';
+  if (closed) ++i;  // `{}`: every value 0
+  while (!closed) {
+    skip_spaces();
+    const std::size_t start = i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+    if (i == start || i - start > 9) {
+      fail(source, line,
+           "sparse row: expected an attribute index (from 0) at character " +
+               std::to_string(start + 1));
+    }
+    const long long index = std::stoll(std::string(text.substr(start, i - start)));
+    if (index >= static_cast<long long>(n)) {
+      fail(source, line,
+           "sparse row: attribute index " + std::to_string(index) + " is out of range (0 to " +
+               std::to_string(n - 1) + ")");
+    }
+    if (index <= previous) {
+      fail(source, line,
+           "sparse row: attribute index " + std::to_string(index) + " after " +
+               std::to_string(previous) + "; indexes must increase");
+    }
+    previous = index;
+    skip_spaces();
+    // The value: quoted (ARFF escapes) or up to the next comma or closing brace.
+    const std::size_t value_start = i;
+    if (i < text.size() && (text[i] == '\'' || text[i] == '"')) {
+      const char quote = text[i++];
+      while (i < text.size() && text[i] != quote) i += text[i] == '\\' ? 2 : 1;
+      if (i >= text.size()) fail(source, line, "sparse row: unterminated quote");
+      ++i;
+    } else {
+      while (i < text.size() && text[i] != ',' && text[i] != '}') ++i;
+    }
+    std::string error;
+    const auto cell = internal::split_cells(text.substr(value_start, i - value_start), ',', &error);
+    if (!cell || cell->size() != 1 || (cell->front().text.empty() && !cell->front().quoted)) {
+      fail(source, line,
+           "sparse row: attribute index " + std::to_string(index) +
+               (error.empty() ? " has no value" : ": " + error));
+    }
+    const auto a = static_cast<std::size_t>(index);
+    row[a] = parse_value(data.attributes[a], cell->front(), source, line, a);
+    given[a] = true;
+    skip_spaces();
+    if (i >= text.size()) fail(source, line, "sparse row: no closing '}'");
+    closed = text[i] == '}';
+    ++i;
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    const Attribute& att = data.attributes[a];
+    if (!given[a] && att.type == AttributeType::kString && att.values.empty()) {
+      fail(source, line,
+           "sparse row: string attribute '" + att.name +
+               "' is left out (value 0) before any of its values was given");
+    }
+  }
+  const std::string_view rest = trim(text.substr(std::min(i, text.size())));
+  *weight = 1.0;
+  if (!rest.empty()) {
+    const std::string_view cell = trim(rest.substr(1));
+    if (rest.front() != ',' || cell.size() < 2 || cell.front() != '{' || cell.back() != '}') {
+      fail(source, line,
+           "sparse row: after its closing '}' only an instance weight ({w}) may come");
+    }
+    *weight = parse_weight(cell, source, line);
+  }
+  return row;
+}
+
 }  // namespace
 
 Dataset parse_arff(std::istream& in, const std::string& source) {
@@ -196,7 +287,10 @@ Dataset parse_arff(std::istream& in, const std::string& source) {
       continue;
     }
     if (text.front() == '{') {
-      fail(source, line, "sparse rows ({index value, ...}) are not supported; write the row dense");
+      double weight = 1.0;
+      std::vector<double> row = parse_sparse_row(data, text, source, line, &weight);
+      data.add_row(std::move(row), weight);
+      continue;
     }
     std::string error;
     auto cells = internal::split_cells(text, ',', &error);
@@ -205,10 +299,7 @@ Dataset parse_arff(std::istream& in, const std::string& source) {
     const std::size_t n = data.attributes.size();
     if (cells->size() == n + 1 && !cells->back().quoted && cells->back().text.size() >= 2 &&
         cells->back().text.front() == '{' && cells->back().text.back() == '}') {
-      const std::string w = cells->back().text.substr(1, cells->back().text.size() - 2);
-      const auto v = internal::parse_number(w);
-      if (!v || *v < 0) fail(source, line, "instance weight '" + w + "' is not a number >= 0");
-      weight = *v;
+      weight = parse_weight(cells->back().text, source, line);
       cells->pop_back();
     }
     if (cells->size() != n) {

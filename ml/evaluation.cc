@@ -70,6 +70,7 @@ void Evaluation::add(const std::vector<double>& predicted, std::size_t actual, d
     }
   }
   with_class_ += weight;
+  predictions_.push_back({predicted, actual, weight});
   if (predicted_class < 0) {
     unclassified_ += weight;
     return;
@@ -101,7 +102,10 @@ void Evaluation::add(const std::vector<double>& predicted, std::size_t actual, d
 void Evaluation::add_predictions(const Classifier& model, const Dataset& test) {
   for (std::size_t i = 0; i < test.num_rows(); ++i) {
     const int c = test.class_of(i);
-    if (c < 0) continue;
+    if (c < 0) {
+      missing_class_ += test.weights[i];
+      continue;
+    }
     add(model.distribution(test.rows[i]), static_cast<std::size_t>(c), test.weights[i]);
   }
 }

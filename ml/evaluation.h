@@ -16,6 +16,13 @@
 
 namespace faultbench::ml {
 
+// One recorded prediction: what ROC and precision-recall curves are drawn from.
+struct Prediction {
+  std::vector<double> distribution;  // the classifier's class distribution
+  std::size_t actual = 0;            // the instance's class
+  double weight = 1.0;
+};
+
 // Accumulated predictions and the statistics Weka derives from them.
 class Evaluation {
  public:
@@ -41,8 +48,14 @@ class Evaluation {
   double root_mean_squared_error() const;
   double relative_absolute_error_pct() const;
   double root_relative_squared_error_pct() const;
+  double incorrect() const { return incorrect_; }
+  double unclassified() const { return unclassified_; }
+  // The weight of the test instances with no class, left out of every figure.
+  double missing_class() const { return missing_class_; }
   // confusion()[actual][predicted], in instance weights.
   const std::vector<std::vector<double>>& confusion() const { return confusion_; }
+  // Every prediction recorded, unclassified ones included, in the order they came.
+  const std::vector<Prediction>& predictions() const { return predictions_; }
   double precision(std::size_t cls) const;
   double recall(std::size_t cls) const;
   double f_measure(std::size_t cls) const;
@@ -60,6 +73,7 @@ class Evaluation {
   double priors_sum_ = 0.0;
   double with_class_ = 0.0;
   double unclassified_ = 0.0;
+  double missing_class_ = 0.0;
   double correct_ = 0.0;
   double incorrect_ = 0.0;
   double sum_abs_err_ = 0.0;
@@ -67,6 +81,7 @@ class Evaluation {
   double sum_prior_abs_err_ = 0.0;
   double sum_prior_sqr_err_ = 0.0;
   std::vector<std::vector<double>> confusion_;
+  std::vector<Prediction> predictions_;
 };
 
 // Makes a fresh, untrained classifier.

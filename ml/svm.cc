@@ -9,7 +9,9 @@
 #include <ostream>
 
 #include "base/check.h"
+#include "base/error.h"
 #include "ml/internal/model_io.h"
+#include "ml/internal/text.h"
 
 namespace faultbench::ml {
 
@@ -67,6 +69,16 @@ void Svm::do_train(const Dataset& data) {
   std::vector<int> y;
   std::vector<double> weights;
   const Eigen::MatrixXd x = encoder_.encode_all(data, &y, &weights);
+  // LIBSVM's C-SVC has no instance weights; training as if every weight were 1 would be wrong.
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    if (weights[i] != 1.0) {
+      throw base::InputError(
+          (data.relation.empty() ? std::string("training data") : data.relation) +
+          ": an instance has weight " + internal::format_number(weights[i]) +
+          "; the SVM (LIBSVM's C-SVC) takes no instance weights: use j48, nb, logistic or mlp, "
+          "or data without weights");
+    }
+  }
   auto handle = std::make_unique<internal::SvmModelHandle>();
   model_.reset();
   std::vector<int> present;

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -219,6 +220,57 @@ TEST(CliMl, EvaluateJsonHasTheTable2Keys) {
   // Weka's per-class detail for J48 on glass: headlamps recall 23 / 29.
   EXPECT_THAT(r.output, HasSubstr("\"class\": \"headlamps\""));
   EXPECT_THAT(r.output, HasSubstr("\"recall\": 0.793103448"));
+}
+
+// Weka 3.8's blocks, in its order, for each algorithm; with --json as well it is one or the other.
+TEST(CliMl, EvaluateWekaPrintsWekasBlocksAndTheJsonHasMccRocAndPrc) {
+  const Result r = faultbench("ml evaluate " + kGlass + " --algorithms j48,nb --weka");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::size_t at = 0;
+  for (const char* heading :
+       {"=== j48 ===", "=== Stratified cross-validation ===\n=== Summary ===",
+        "Correctly Classified Instances         143               66.8224 %",
+        "=== Detailed Accuracy By Class ===", "MCC      ROC Area  PRC Area  Class",
+        "=== Confusion Matrix ===", " 50 15  3  0  0  1  1 |  a = build wind float",
+        "=== nb ===", "Correctly Classified Instances         104               48.5981 %"}) {
+    const std::size_t next = r.output.find(heading, at);
+    EXPECT_NE(next, std::string::npos) << heading;
+    if (next != std::string::npos) at = next;
+  }
+  const Result split = faultbench("ml evaluate " + kGlass + " --algorithms nb --split 66 --weka");
+  EXPECT_THAT(split.output, HasSubstr("=== Evaluation on test split ===\n=== Summary ==="));
+  const Result json = faultbench("ml evaluate " + kGlass + " --algorithms j48 --json");
+  for (const char* key :
+       {"\"tp_rate\"", "\"fp_rate\"", "\"mcc\"", "\"roc_area\"", "\"prc_area\"", "\"weighted\""}) {
+    EXPECT_THAT(json.output, HasSubstr(key));
+  }
+  EXPECT_THAT(json.output, HasSubstr("\"precision\": null"));  // the class with no instance
+  EXPECT_EQ(faultbench("ml evaluate " + kGlass + " --weka --json").exit_code, 2);
+}
+
+// Weka's -c: the class attribute by number from 1, or first or last; one that cannot be a class
+// is refused naming the file and why.
+TEST(CliMl, TheClassAttributeIsChosenAsWekasDashC) {
+  const std::string vote = std::string(FAULTBENCH_SOURCE_DIR) + "/ml/data/vote.arff";
+  const Result first = faultbench("ml evaluate " + vote + " --algorithms nb -c first");
+  EXPECT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_THAT(first.output, HasSubstr("class 'handicapped-infants'"));
+  // Weka 3.6's `J48 -t vote.arff -c 2 -no-cv`, its tree as printed.
+  const Result second = faultbench("ml tree " + vote + " --class 2");
+  EXPECT_EQ(second.exit_code, 0) << second.output;
+  std::ifstream weka(FAULTBENCH_SOURCE_DIR "/tests/ml/weka36/j48-vote-class2-tree.txt");
+  const std::string weka_tree((std::istreambuf_iterator<char>(weka)),
+                              std::istreambuf_iterator<char>());
+  EXPECT_EQ(second.output, weka_tree);
+  EXPECT_THAT(faultbench("ml evaluate " + vote + " --algorithms nb -c last").output,
+              HasSubstr("class 'Class'"));
+  const Result zero = faultbench("ml evaluate " + kGlass + " -c 0");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_THAT(zero.output, HasSubstr("--class: '0' is not first, last or an attribute number of " +
+                                     kGlass + " (1 to 10)"));
+  const Result numeric = faultbench("ml tree " + kGlass + " -c first");
+  EXPECT_EQ(numeric.exit_code, 2);
+  EXPECT_THAT(numeric.output, HasSubstr(kGlass + ": the class attribute 'RI' must be nominal"));
 }
 
 TEST(CliMl, TreePrintsWekasGlassTree) {

@@ -4,3 +4,4 @@ faultbench_add_test(ml_evaluation_test SOURCES evaluation_test.cc LIBS faultbenc
 faultbench_add_test(ml_naive_bayes_test SOURCES naive_bayes_test.cc LIBS faultbench::ml PREFIX ml.)
 faultbench_add_test(ml_numeric_learners_test SOURCES numeric_learners_test.cc LIBS faultbench::ml PREFIX ml.)
 faultbench_add_test(ml_table2_test SOURCES table2_test.cc LIBS faultbench::ml PREFIX ml.)
+faultbench_add_test(ml_weka_text_test SOURCES weka_text_test.cc LIBS faultbench::ml PREFIX ml.)

@@ -128,10 +128,56 @@ TEST(ArffBadInput, NonNumberInNumericColumn) {
   EXPECT_EQ(e, "t.arff:5: column 1 ('a'): '1.5x' is not a number");
 }
 
-TEST(ArffBadInput, SparseRowsAreRejectedClearly) {
-  const std::string e =
-      error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n{0 1, 1 y}\n");
-  EXPECT_NE(e.find("t.arff:5: sparse rows"), std::string::npos) << e;
+// Weka's sparse rows: indexes from 0, what is left out is 0 (a nominal attribute's first value),
+// `?` missing, quoted values and a trailing weight as in dense rows; the same data written dense
+// read the same.
+TEST(Arff, SparseRowsReadAsTheirDenseForm) {
+  const Dataset sparse = parse(
+      "@relation r\n@attribute a numeric\n@attribute b {x,y,'z w'}\n@attribute c numeric\n"
+      "@attribute d string\n@data\n"
+      "0,x,0,first\n"
+      "{0 1.5, 1 y, 3 'a, b'}\n"
+      "{1 'z w', 2 ?}\n");
+  ASSERT_EQ(sparse.num_rows(), 3u);
+  EXPECT_EQ(sparse.rows[1][0], 1.5);
+  EXPECT_EQ(sparse.rows[1][1], 1.0);  // y
+  EXPECT_EQ(sparse.rows[1][2], 0.0);  // left out
+  EXPECT_EQ(sparse.attributes[3].values[static_cast<std::size_t>(sparse.rows[1][3])], "a, b");
+  EXPECT_EQ(sparse.rows[2][0], 0.0);
+  EXPECT_EQ(sparse.rows[2][1], 2.0);  // 'z w'
+  EXPECT_TRUE(is_missing(sparse.rows[2][2]));
+  EXPECT_EQ(sparse.attributes[3].values[static_cast<std::size_t>(sparse.rows[2][3])], "first");
+  EXPECT_EQ(error_of("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n"
+                     "{1 y, 0 2}\n"),
+            "t.arff:5: sparse row: attribute index 0 after 1; indexes must increase");
+  const Dataset weighted =
+      parse("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n{}\n{1 y}, {2.5}\n");
+  ASSERT_EQ(weighted.num_rows(), 2u);
+  EXPECT_EQ(weighted.rows[0], (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(weighted.weights[0], 1.0);
+  EXPECT_EQ(weighted.rows[1], (std::vector<double>{0.0, 1.0}));
+  EXPECT_EQ(weighted.weights[1], 2.5);
+  const Dataset dense =
+      parse("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n0,x\n0,y,{2.5}\n");
+  EXPECT_EQ(dense.rows, weighted.rows);
+  EXPECT_EQ(dense.weights, weighted.weights);
+}
+
+TEST(ArffBadInput, SparseRowFaultsNameTheLineAndWhat) {
+  const std::string h = "@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n";
+  EXPECT_EQ(error_of(h + "{2 1}\n"),
+            "t.arff:5: sparse row: attribute index 2 is out of range (0 to 1)");
+  EXPECT_EQ(error_of(h + "{0 1, 1 y\n"), "t.arff:5: sparse row: no closing '}'");
+  EXPECT_EQ(error_of(h + "{0}\n"), "t.arff:5: sparse row: attribute index 0 has no value");
+  EXPECT_EQ(error_of(h + "{a 1}\n"),
+            "t.arff:5: sparse row: expected an attribute index (from 0) at character 2");
+  EXPECT_EQ(error_of(h + "{1 q}\n"),
+            "t.arff:5: column 2 ('b'): 'q' is not one of its nominal values");
+  EXPECT_EQ(error_of(h + "{0 1} x\n"),
+            "t.arff:5: sparse row: after its closing '}' only an instance weight ({w}) may come");
+  EXPECT_EQ(error_of("@relation r\n@attribute s string\n@attribute b {x,y}\n@data\n{1 y}\n"),
+            "t.arff:5: sparse row: string attribute 's' is left out (value 0) before any of its "
+            "values was given");
 }
 
 TEST(ArffBadInput, HeaderFaults) {

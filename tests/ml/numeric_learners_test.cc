@@ -93,6 +93,21 @@ TEST(Svm, SeparatesALine) {
   EXPECT_LT(with_probabilities.distribution({1.0, 0, kMissing})[1], 0.2);
 }
 
+// LIBSVM's C-SVC has no instance weights: weighted data is refused, never trained unweighted.
+TEST(SvmBadInput, InstanceWeightsAreRefusedSayingWhy) {
+  Dataset weighted = parse(kLine);
+  weighted.weights[3] = 2.0;
+  Svm model;
+  try {
+    model.train(weighted);
+    FAIL() << "trained on weighted data";
+  } catch (const base::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "line: an instance has weight 2; the SVM (LIBSVM's C-SVC) takes no instance "
+              "weights: use j48, nb, logistic or mlp, or data without weights");
+  }
+}
+
 TEST(Mlp, SeparatesALineWithWekasDefaultLayout) {
   Mlp model;
   expect_separates_the_line(model);
