@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "experiments/glass_experiment.h"
 #include "experiments/glass_ontology.h"
+#include "kb/ontology_catalog.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/swrl.h"
@@ -37,6 +38,7 @@ struct KbArguments {
 // An ontology loaded with its SWRL rules and materialised.
 struct Reasoned {
   kb::Store store;
+  kb::OntologyClosure closure;  // the file and the ontologies it imports
   std::vector<kb::SwrlRule> rules;
   std::unique_ptr<kb::Reasoner> reasoner;
   kb::MaterialiseStats stats;
@@ -45,7 +47,7 @@ struct Reasoned {
 
 std::unique_ptr<Reasoned> load_and_reason(const std::string& file) {
   auto r = std::make_unique<Reasoned>();
-  kb::read_rdf_file(r->store, kb::Graph::kAsserted, file);
+  r->closure = kb::read_ontology_closure(r->store, kb::Graph::kAsserted, file);
   r->rules = kb::read_swrl_rules(r->store, kb::Graph::kAsserted);
   r->reasoner = std::make_unique<kb::Reasoner>(r->store);
   r->reasoner->add_rules(kb::enabled_rules(r->rules));
@@ -53,6 +55,20 @@ std::unique_ptr<Reasoned> load_and_reason(const std::string& file) {
   r->stats = r->reasoner->materialise();
   r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+// The imports read with the file, and those no catalog resolved, one line each.
+void print_imports(const kb::OntologyClosure& c) {
+  for (std::size_t i = 1; i < c.files.size(); ++i) std::printf("imports %s\n", c.files[i].c_str());
+  for (const std::string& iri : c.unresolved) {
+    std::printf("import not resolved: %s (no %s entry beside the file importing it)\n", iri.c_str(),
+                kb::kCatalogFileName);
+  }
+}
+
+void add_imports(const kb::OntologyClosure& c, nlohmann::json& out) {
+  out["imports"] = std::vector<std::string>(c.files.begin() + 1, c.files.end());
+  out["unresolved_imports"] = c.unresolved;
 }
 
 std::string text_of(const kb::Store& store, const kb::Triple& t) {
@@ -86,6 +102,7 @@ int reason(const KbArguments& args) {
                           {"rounds", r->stats.rounds},
                           {"inconsistencies", r->reasoner->inconsistencies().size()},
                           {"seconds", r->seconds}};
+    add_imports(r->closure, out);
     if (args.explain) {
       nlohmann::json triples = nlohmann::json::array();
       for (const kb::Triple& t : inferred) {
@@ -104,6 +121,7 @@ int reason(const KbArguments& args) {
               asserted, r->rules.size(), enabled_count(r->rules));
   std::printf("inferred %zu triples in %zu rounds, %.6f s\n", r->stats.inferred, r->stats.rounds,
               r->seconds);
+  print_imports(r->closure);
   if (!r->reasoner->inconsistencies().empty()) {
     std::printf("inconsistent: %zu %s (see `faultbench kb check`)\n",
                 r->reasoner->inconsistencies().size(),
@@ -158,16 +176,21 @@ int check(const KbArguments& args) {
       }
       list.push_back({{"rule", c.rule}, {"facts", facts}, {"derivations", derivations}});
     }
-    const nlohmann::json out = {
+    nlohmann::json out = {
         {"file", args.file}, {"consistent", clashes.empty()}, {"inconsistencies", list}};
+    add_imports(r->closure, out);
     std::cout << out.dump(2) << '\n';
-  } else if (clashes.empty()) {
+    return clashes.empty() ? 0 : kInconsistent;
+  }
+  if (clashes.empty()) {
     std::printf("%s: consistent (%zu asserted, %zu inferred triples, %zu SWRL rules)\n",
                 args.file.c_str(), r->store.size(kb::Graph::kAsserted), r->stats.inferred,
                 r->rules.size());
+    print_imports(r->closure);
   } else {
     std::printf("%s: inconsistent, %zu %s\n", args.file.c_str(), clashes.size(),
                 clashes.size() == 1 ? "clash" : "clashes");
+    print_imports(r->closure);
     for (const kb::Inconsistency& c : clashes) {
       std::printf("\n%s:\n", c.rule.c_str());
       std::set<kb::Triple> shown;

@@ -15,6 +15,31 @@ inline std::string join(const std::vector<std::string>& items, const std::string
   return out;
 }
 
+// The text with &, <, > and " as character references: for HTML or XML, in text or in a
+// double-quoted attribute value.
+inline std::string markup_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 // A UNIX time in ns as ISO 8601 UTC to the millisecond: "2025-12-22T10:40:00.020Z".
 inline std::string utc_text(std::int64_t unix_ns) {
   const std::int64_t ms = unix_ns / 1'000'000;

@@ -13,6 +13,8 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
 pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
 pkg_check_modules(RASQAL REQUIRED IMPORTED_TARGET rasqal)
+# The XML catalogs beside ontologies (kb/ontology_catalog.cc): libxml2, Raptor's own XML parser.
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # A campaign's results database (diagnosis/results_database.cc).
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 # Plots (renders/plot.cc): PLplot, whose PNG and SVG devices come from plplot-driver-cairo;

@@ -8,6 +8,7 @@
 #include "base/file_bytes.h"
 #include "base/replaceable_directory.h"
 #include "base/sha256.h"
+#include "kb/ontology_catalog.h"
 #include "ml/classifier.h"
 
 namespace faultbench::diagnosis {
@@ -76,11 +77,19 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir_name) {
     models[algorithm] = relative;
   }
   json ontology = json::array();
+  std::vector<std::string> copies;
   for (const std::string& source : bundle.ontology_files) {
     const std::string relative = "ontology/" + fs::path(source).filename().string();
-    base::write_file_bytes((staging.path / relative).string(), base::read_file_bytes(source));
+    copies.push_back((staging.path / relative).string());
+    base::write_file_bytes(copies.back(), base::read_file_bytes(source));
     add_file(relative, "ontology");
     ontology.push_back(relative);
+  }
+  // Protégé's catalog, so that each file's owl:imports opens its neighbour, offline.
+  if (!copies.empty()) {
+    const std::string catalog = std::string("ontology/") + kb::kCatalogFileName;
+    base::write_file_bytes((staging.path / catalog).string(), kb::xml_catalog(copies));
+    add_file(catalog, "catalog");
   }
   json features = json::array();
   for (const FeatureDefinition& d : feature_definitions(bundle.feature_set))

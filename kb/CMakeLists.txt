@@ -18,6 +18,7 @@ add_library(faultbench_kb
   sparql.cc
   store.cc
   swrl.cc
+  ontology_catalog.cc
   swrl_write.cc
   term.cc
   tree_rules.cc
@@ -25,5 +26,6 @@ add_library(faultbench_kb
 add_library(faultbench::kb ALIAS faultbench_kb)
 target_include_directories(faultbench_kb PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_kb PUBLIC faultbench::base)
-# Serd, Raptor and Rasqal stay private: no type of theirs appears in a public header.
-target_link_libraries(faultbench_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2 PkgConfig::RASQAL)
+# Serd, Raptor, Rasqal and libxml2 stay private: no type of theirs appears in a public header.
+target_link_libraries(faultbench_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2 PkgConfig::RASQAL
+                                            PkgConfig::LIBXML2)

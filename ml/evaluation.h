@@ -56,6 +56,8 @@ class Evaluation {
   const std::vector<std::vector<double>>& confusion() const { return confusion_; }
   // Every prediction recorded, unclassified ones included, in the order they came.
   const std::vector<Prediction>& predictions() const { return predictions_; }
+  // Weka 3.6's: 0 when nothing was predicted (precision) or is (recall) of the class.
+  // class_statistics.h has Weka 3.8's, undefined then, with the rest of its per-class table.
   double precision(std::size_t cls) const;
   double recall(std::size_t cls) const;
   double f_measure(std::size_t cls) const;

@@ -5,35 +5,13 @@
 
 #include "base/check.h"
 #include "base/error.h"
+#include "base/strings.h"
 
 namespace faultbench::renders {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // A table cell on one line, its pipes escaped.
 std::string markdown_cell(const std::string& text) {
@@ -160,47 +138,49 @@ std::string ReportDocument::markdown() const {
 std::string ReportDocument::html() const {
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
-      html_escape(title_) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>" +
-      html_escape(title_) + "</h1>\n";
+      base::markup_escape(title_) + "</title>\n<style>" + kStyle +
+      "</style>\n</head>\n<body>\n<h1>" + base::markup_escape(title_) + "</h1>\n";
   for (const Block& b : blocks_) {
     switch (b.kind) {
       case Block::Kind::kHeading:
-        out += "<h2>" + html_escape(b.text[0]) + "</h2>\n";
+        out += "<h2>" + base::markup_escape(b.text[0]) + "</h2>\n";
         break;
       case Block::Kind::kParagraph:
-        out += "<p>" + html_escape(b.text[0]) + "</p>\n";
+        out += "<p>" + base::markup_escape(b.text[0]) + "</p>\n";
         break;
       case Block::Kind::kBullets:
         out += "<ul>\n";
-        for (const std::string& item : b.text) out += "<li>" + html_escape(item) + "</li>\n";
+        for (const std::string& item : b.text)
+          out += "<li>" + base::markup_escape(item) + "</li>\n";
         out += "</ul>\n";
         break;
       case Block::Kind::kTable:
         out += "<table>\n<tr>";
-        for (const std::string& h : b.table.header) out += "<th>" + html_escape(h) + "</th>";
+        for (const std::string& h : b.table.header)
+          out += "<th>" + base::markup_escape(h) + "</th>";
         out += "</tr>\n";
         for (const auto& r : b.table.rows) {
           out += "<tr>";
-          for (const std::string& c : r) out += "<td>" + html_escape(c) + "</td>";
+          for (const std::string& c : r) out += "<td>" + base::markup_escape(c) + "</td>";
           out += "</tr>\n";
         }
         out += "</table>\n";
         break;
       case Block::Kind::kImage: {
-        const std::string img = "<img src=\"" + html_escape(link_path(b.text[0])) + "\" alt=\"" +
-                                html_escape(b.text[1]) + "\">";
+        const std::string img = "<img src=\"" + base::markup_escape(link_path(b.text[0])) +
+                                "\" alt=\"" + base::markup_escape(b.text[1]) + "\">";
         out += "<figure>" +
-               (b.text[2].empty()
-                    ? img
-                    : "<a href=\"" + html_escape(link_path(b.text[2])) + "\">" + img + "</a>") +
-               "<figcaption>" + html_escape(b.text[1]) + "</figcaption></figure>\n";
+               (b.text[2].empty() ? img
+                                  : "<a href=\"" + base::markup_escape(link_path(b.text[2])) +
+                                        "\">" + img + "</a>") +
+               "<figcaption>" + base::markup_escape(b.text[1]) + "</figcaption></figure>\n";
         break;
       }
       case Block::Kind::kLinks:
         out += "<ul>\n";
         for (std::size_t i = 0; i + 1 < b.text.size(); i += 2) {
-          out += "<li><a href=\"" + html_escape(link_path(b.text[i])) + "\">" +
-                 html_escape(b.text[i + 1]) + "</a></li>\n";
+          out += "<li><a href=\"" + base::markup_escape(link_path(b.text[i])) + "\">" +
+                 base::markup_escape(b.text[i + 1]) + "</a></li>\n";
         }
         out += "</ul>\n";
         break;

@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libpng-dev libplplot-dev plplot-driver-cairo
   libsvm-dev
-  libserd-dev libraptor2-dev librasqal3-dev
+  libserd-dev libraptor2-dev librasqal3-dev libxml2-dev
   openmpi-bin libopenmpi-dev
   konclude libowlapi-java default-jdk-headless weka
 )

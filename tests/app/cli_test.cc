@@ -392,6 +392,31 @@ TEST(CliKb, ReasonAppliesTheFilesSwrlRulesAndExplainsEachInferredTriple) {
   EXPECT_THAT(explained.output, HasSubstr("\"premises\": ["));
 }
 
+// The shipped expert rules with the ontologies they import, found through the catalog beside
+// them as Protégé finds them; an import no catalog maps is named, not fetched.
+TEST(CliKb, ReasonAndCheckReadTheImportsTheCatalogResolves) {
+  const std::string shipped = std::string(FAULTBENCH_SOURCE_DIR) + "/kb/ontologies/";
+  const Result r = faultbench("kb reason " + shipped + "expert_rules.ttl");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("36 SWRL rules (36 enabled)"));
+  EXPECT_THAT(r.output, HasSubstr("imports " + shipped + "jackal_features.ttl\n"));
+  EXPECT_THAT(r.output, HasSubstr("imports " + shipped + "jackal.ttl\n"));
+  const Result json = faultbench("kb check " + shipped + "jackal_features.ttl --json");
+  EXPECT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_THAT(json.output, HasSubstr("\"imports\": [\n    \"" + shipped + "jackal.ttl\""));
+  EXPECT_THAT(json.output, HasSubstr("\"unresolved_imports\": []"));
+  const std::string lone = write_file(
+      "kb_imports.ttl",
+      kTurtlePrefixes +
+          "<http://example.org/o> a <http://www.w3.org/2002/07/owl#Ontology> ;\n"
+          "  <http://www.w3.org/2002/07/owl#imports> <http://example.org/elsewhere> .\n");
+  const Result unresolved = faultbench("kb check " + lone);
+  EXPECT_EQ(unresolved.exit_code, 0) << unresolved.output;
+  EXPECT_THAT(unresolved.output,
+              HasSubstr("import not resolved: http://example.org/elsewhere (no catalog-v001.xml "
+                        "entry beside the file importing it)"));
+}
+
 TEST(CliKb, CheckReportsEachClashWithItsFactsAndExitsThree) {
   const std::string clash = R"ttl(
 :w a :Wheel , :Motor .

@@ -29,8 +29,10 @@ class ModelDirectory : public ::testing::Test {
     fs::create_directories(root_);
     base::write_file_bytes(root_ / "jackal.ttl",
                            "@prefix j: <http://example.org/j#> .\nj:a j:b j:c .\n");
-    base::write_file_bytes(root_ / "tree_rules.ttl",
-                           "@prefix j: <http://example.org/j#> .\nj:r j:s j:t .\n");
+    base::write_file_bytes(
+        root_ / "tree_rules.ttl",
+        "@prefix j: <http://example.org/j#> .\nj:r j:s j:t .\n"
+        "<http://example.org/j/tree> a <http://www.w3.org/2002/07/owl#Ontology> .\n");
     const ml::Dataset glass = ml::read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/glass.arff");
     for (const char* algorithm : {"j48", "nb"}) {
       auto c = ml::make_classifier(algorithm);
@@ -88,6 +90,23 @@ TEST_F(ModelDirectory, LoadsBackWhatWasSaved) {
             base::read_file_bytes(root_ / "tree_rules.ttl"));
   EXPECT_FALSE(fs::exists(dir_.string() + ".partial"));
   EXPECT_EQ(manifest().at("feature_set").at("features").size(), 11u);
+}
+
+// Protégé's catalog beside the ontology files: an entry for each file that declares an
+// ontology (jackal.ttl here declares none), listed in the manifest with its digest.
+TEST_F(ModelDirectory, TheOntologyFolderHasProtegesCatalog) {
+  EXPECT_EQ(base::read_file_bytes(dir_ / "ontology" / "catalog-v001.xml"),
+            "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n"
+            "<catalog prefer=\"public\" xmlns=\"urn:oasis:names:tc:entity:xmlns:xml:catalog\">\n"
+            "  <uri name=\"http://example.org/j/tree\" uri=\"tree_rules.ttl\"/>\n"
+            "</catalog>\n");
+  bool listed = false;
+  const nlohmann::json m = manifest();
+  for (const auto& f : m.at("files")) {
+    listed |= f.at("path") == "ontology/catalog-v001.xml" && f.at("role") == "catalog";
+  }
+  EXPECT_TRUE(listed);
+  EXPECT_EQ(load_model_bundle(dir_.string()).ontology_files.size(), 2u);
 }
 
 TEST_F(ModelDirectory, AFailedSaveLeavesTheEarlierModelAndNoPartialDirectory) {

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Experiment One's files load in the OWL API (Protégé's loader) with every SWRL rule intact, the
-# Turtle and RDF/XML files give the same axioms, and the files the OWL API saves from them (as
+# Experiment One's files load in the OWL API (Protégé's loader) with every SWRL rule intact and
+# in the OWL 2 DL profile (SWRL aside), the Turtle and RDF/XML files give the same axioms, and the files the OWL API saves from them (as
 # Protégé would) give the bench the same rules and the same conclusions.
 # Usage: check_glass_files.sh FAULTBENCH GLASS_ARFF WORK_DIR
 set -eu
@@ -9,12 +9,13 @@ classpath="/usr/share/java/*"
 rm -rf "$work" && mkdir -p "$work/classes" "$work/saved"
 "$faultbench" kb glass --data "$data" --out "$work/out" > /dev/null
 javac -nowarn -d "$work/classes" -cp "$classpath" "$(dirname "$0")/LoadSwrlRules.java"
-result=$(java -cp "$classpath:$work/classes" LoadSwrlRules --save "$work/saved" \
+result=$(java -cp "$classpath:$work/classes" LoadSwrlRules --require-dl --save "$work/saved" \
   "$work/out/glass.ttl" "$work/out/glass.owl" 2> /dev/null)
 echo "$result"
 turtle=$(echo "$result" | sed -n 1p)
 rdfxml=$(echo "$result" | sed -n 2p)
-case "$turtle" in "rules 30 empty 0 "*) ;; *) echo "glass.ttl: expected 30 whole rules"; exit 1 ;; esac
+case "$turtle" in "rules 30 empty 0 "*" dl 0") ;;
+  *) echo "glass.ttl: expected 30 whole rules and no OWL 2 DL violation"; exit 1 ;; esac
 [ "$turtle" = "$rdfxml" ] || { echo "glass.ttl and glass.owl differ"; exit 1; }
 # The bench's own conclusions from its file, then from the OWL API's two saves of it.
 summary() { "$faultbench" kb reason "$1" | sed -n 2p | sed 's/ in .*//'; }
