@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/command_line.h"
 #include "app/diagnose_command.h"
 #include "app/number_options.h"
 #include "base/number_text.h"
@@ -179,6 +180,12 @@ int run(const RunArguments& args) {
       options.output_dir = specs.size() == 1 ? args.out : args.out + "/" + spec.name;
     }
     options.progress = progress_printer(spec.name, args.quiet);
+    options.provenance.command_line = command_line();
+    if (bundle) {
+      options.provenance.model_dir =
+          std::filesystem::absolute(args.model).lexically_normal().string();
+      options.provenance.model_sha256 = diagnosis::model_fingerprint(args.model);
+    }
     runs.push_back(scenarios::run_scenario(spec, options));
     if (!args.quiet && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
     if (specs.size() > 1) std::cout << '\n';

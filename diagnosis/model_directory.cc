@@ -198,4 +198,8 @@ ModelBundle load_model_bundle(const std::string& dir_name) {
   return bundle;
 }
 
+std::string model_fingerprint(const std::string& dir) {
+  return base::sha256_hex(base::read_file_bytes((fs::path(dir) / "manifest.json").string()));
+}
+
 }  // namespace faultbench::diagnosis

@@ -25,4 +25,8 @@ void save_model_bundle(const ModelBundle& bundle, const std::string& dir);
 // what this build computes for its feature set and parameters (a model of other features).
 ModelBundle load_model_bundle(const std::string& dir);
 
+// The model's fingerprint: the SHA-256 of dir/manifest.json, which lists every model file's
+// SHA-256. Throws base::InputError naming the file when it cannot be read.
+std::string model_fingerprint(const std::string& dir);
+
 }  // namespace faultbench::diagnosis

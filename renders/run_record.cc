@@ -164,6 +164,18 @@ RunRecord read_run_json(const std::string& run_dir) {
   }
   // Runs recorded before the world was written to run.json draw without the arena.
   if (run.contains("world")) read_world(r, run["world"], out);
+  if (run.contains("provenance")) {
+    const json& p = run["provenance"];
+    RecordedProvenance& to = out.provenance;
+    to.faultbench_version = r.optional_text(p, "faultbench_version");
+    to.source_commit = r.optional_text(p, "source_commit");
+    to.command_line = r.optional_text(p, "command_line");
+    to.campaign = r.optional_text(p, "campaign");
+    if (p.contains("model") && p["model"].is_object()) {
+      to.model_dir = r.optional_text(p["model"], "dir");
+      to.model_sha256 = r.optional_text(p["model"], "sha256");
+    }
+  }
   return out;
 }
 

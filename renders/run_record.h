@@ -77,6 +77,12 @@ struct MissionSummary {
   double localisation_error_mean_m = 0, localisation_error_max_m = 0;
 };
 
+// run.json's provenance: what made the run. Empty where it recorded null, and all empty for a
+// run.json written before faultbench recorded it.
+struct RecordedProvenance {
+  std::string faultbench_version, source_commit, command_line, campaign, model_dir, model_sha256;
+};
+
 struct RunRecord {
   std::string scenario;
   std::string description;
@@ -93,6 +99,7 @@ struct RunRecord {
   std::vector<TimedPose> estimate;  // amcl_pose: the robot's own belief, map frame
   std::vector<TimedScan> scans;
   std::vector<DiagnosisChange> diagnoses;
+  RecordedProvenance provenance;
 };
 
 // run.json alone: scenario, world and faults. Throws base::InputError naming the file and key.

@@ -109,6 +109,22 @@ void add_diagnoses(const std::vector<ReportDiagnosis>& diagnoses, ReportDocument
   }
 }
 
+// What made the run, as run.json records it; nothing for a run.json from before it did.
+void add_provenance(const RecordedProvenance& p, ReportDocument& doc) {
+  if (p.faultbench_version.empty()) return;
+  const auto or_none = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
+  std::vector<std::string> lines = {
+      "faultbench " + p.faultbench_version + " (source " + p.source_commit + ")",
+      "command line: " + or_none(p.command_line)};
+  if (!p.campaign.empty()) lines.push_back("campaign: " + p.campaign);
+  lines.push_back(p.model_dir.empty()
+                      ? std::string("model: none in the loop")
+                      : "model: " + p.model_dir + " (fingerprint: SHA-256 of its manifest " +
+                            p.model_sha256 + ")");
+  doc.heading("Provenance");
+  doc.bullets(lines);
+}
+
 }  // namespace
 
 std::vector<std::string> write_run_report(const std::string& run_dir,
@@ -131,6 +147,7 @@ std::vector<std::string> write_run_report(const std::string& run_dir,
     doc.heading(t.title);
     doc.table(t.table);
   }
+  add_provenance(run.provenance, doc);
   return write_report(doc, run_dir);
 }
 

@@ -135,9 +135,11 @@ diagnosis::ClosedLoop closed_loop(const diagnosis::GroundTruth& truth, const Run
 }
 
 EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, DiagnoserPanel& panel,
-                          const diagnosis::PersistenceRule& rule, const std::string& output_dir) {
+                          const diagnosis::PersistenceRule& rule, const std::string& output_dir,
+                          const RunProvenance& provenance) {
   RunOptions options;
   options.output_dir = output_dir;
+  options.provenance = provenance;
   options.supervisor = &panel;
   EvaluatedRun out;
   out.run = run;

@@ -77,10 +77,10 @@ struct EvaluatedRun {
 };
 
 // Runs spec once with the panel in the loop (or watching only, when it is not) and scores each
-// diagnoser with rule. output_dir as RunOptions::output_dir.
+// diagnoser with rule. output_dir and provenance as RunOptions has them.
 EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, DiagnoserPanel& panel,
                           const diagnosis::PersistenceRule& rule,
-                          const std::string& output_dir = "");
+                          const std::string& output_dir = "", const RunProvenance& provenance = {});
 
 // Replays a recorded run directory through the panel (every recorded topic but the ground truth,
 // in the reader's order) and closes the ticks at run.json's duration, or at the last message when

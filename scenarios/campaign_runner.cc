@@ -116,14 +116,12 @@ class CampaignWallClock {
 };
 
 // Evaluates the queue on `jobs` threads, or over the farm's processes. Runs without a directory
-// are stored as they finish; the recorded ones are returned in run order, to be rendered and
-// stored afterwards.
-std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const EvaluationQueue& queue,
-                                       const std::string& model_dir,
-                                       const diagnosis::ModelBundle& bundle, int jobs,
-                                       RunFarm* farm, diagnosis::ResultsDatabase& db,
-                                       const CampaignWallClock& clock,
-                                       const RunsProgress& progress) {
+// are stored as they finish; the recorded ones (run.json with `recorded_as` for provenance) are
+// returned in run order, to be rendered and stored afterwards.
+std::vector<RecordedRun> evaluate_runs(
+    const CampaignSpec& campaign, const EvaluationQueue& queue, const std::string& model_dir,
+    const RunProvenance& recorded_as, const diagnosis::ModelBundle& bundle, int jobs, RunFarm* farm,
+    diagnosis::ResultsDatabase& db, const CampaignWallClock& clock, const RunsProgress& progress) {
   std::vector<RecordedRun> recorded;
   std::mutex db_mutex;
   const auto evaluate_here = [&](std::size_t i) {
@@ -131,7 +129,7 @@ std::vector<RecordedRun> evaluate_runs(const CampaignSpec& campaign, const Evalu
     const std::string& dir = queue.run_dirs[i];
     DiagnoserPanel panel(run_diagnosers(bundle, run, !dir.empty()));
     const ScenarioSpec spec = campaign_run_spec(campaign, run);
-    EvaluatedRun done = evaluate_run(spec, run, panel, campaign.persistence, dir);
+    EvaluatedRun done = evaluate_run(spec, run, panel, campaign.persistence, dir, recorded_as);
     {
       std::lock_guard<std::mutex> lock(db_mutex);
       if (dir.empty()) {
@@ -296,9 +294,12 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   // diagnosers mid-tick, and their tick times would be the renderer's. Such a run is stored
   // after its renders, so that a resumed campaign evaluates and renders it again. One at a
   // time, in run order: the renders share PLplot's and OSMesa's process-wide state.
-  const std::vector<RecordedRun> recorded = evaluate_runs(
-      campaign, queue, result.model_dir, bundle, options.jobs > 0 ? options.jobs : campaign.jobs,
-      options.farm, db, clock, options.progress.evaluation);
+  const RunProvenance recorded_as{options.command_line, campaign.name, provenance.model_dir,
+                                  provenance.model_sha256};
+  const std::vector<RecordedRun> recorded =
+      evaluate_runs(campaign, queue, result.model_dir, recorded_as, bundle,
+                    options.jobs > 0 ? options.jobs : campaign.jobs, options.farm, db, clock,
+                    options.progress.evaluation);
   for (std::size_t k = 0; k < recorded.size(); ++k) {
     const RecordedRun& rec = recorded[k];
     write_run_renders(rec.dir, rec.spec.world.robot, {rec.done.events, rec.done.scores});

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 
+#include "base/build_info.h"
 #include "base/check.h"
 #include "base/error.h"
 #include "base/sim_time.h"
@@ -192,8 +193,25 @@ nlohmann::json world_json(const ScenarioSpec& spec) {
           {"payloads", payloads}};
 }
 
+// What made the run: the one key that differs between two runs of the same scenario and seed
+// from other commands or builds (the golden digests leave it out).
+nlohmann::json provenance_json(const RunProvenance& p) {
+  const auto text_or_null = [](const std::string& s) -> nlohmann::json {
+    if (s.empty()) return nullptr;
+    return s;
+  };
+  nlohmann::json model = nullptr;
+  if (!p.model_dir.empty()) model = {{"dir", p.model_dir}, {"sha256", p.model_sha256}};
+  return {{"faultbench_version", std::string(base::faultbench_version())},
+          {"source_commit", std::string(base::source_commit())},
+          {"command_line", text_or_null(p.command_line)},
+          {"campaign", text_or_null(p.campaign_name)},
+          {"model", model}};
+}
+
 nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
-                        const std::vector<sim::ScheduledFault>& faults, bool supervised) {
+                        const std::vector<sim::ScheduledFault>& faults, bool supervised,
+                        const RunProvenance& provenance) {
   nlohmann::json j;
   j["faultbench_version"] = FAULTBENCH_VERSION;
   j["scenario"] = {{"name", spec.name},        {"description", spec.description},
@@ -255,6 +273,7 @@ nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,
   j["world"] = world_json(spec);
   // Only a supervised run has the key, so an open-loop run.json stays as it always was.
   if (supervised) j["actions"] = actions_json(summary.actions);
+  j["provenance"] = provenance_json(provenance);
   return j;
 }
 
@@ -439,8 +458,9 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
 
   // The outputs.
   if (output) {
-    commit_outputs(*output, recorder,
-                   run_json(spec, summary, world.faults(), supervisor != nullptr));
+    commit_outputs(
+        *output, recorder,
+        run_json(spec, summary, world.faults(), supervisor != nullptr, options.provenance));
     summary.output_dir = options.output_dir;
     if (output->removed_stale_partial()) {
       summary.notes.push_back(options.output_dir +

@@ -83,6 +83,15 @@ struct RunSummary {
   }
 };
 
+// What made a run besides its scenario, for run.json's "provenance" (which also gives this
+// faultbench's version and source commit): empty fields are recorded as null.
+struct RunProvenance {
+  std::string command_line;   // the command that ran it
+  std::string campaign_name;  // the campaign it is an evaluation run of
+  std::string model_dir;      // absolute: the model whose diagnosers were in the loop
+  std::string model_sha256;   // diagnosis::model_fingerprint of model_dir
+};
+
 // progress(simulated seconds so far, total simulated seconds).
 using ProgressCallback = std::function<void(double, double)>;
 
@@ -98,6 +107,7 @@ struct RunOptions {
   // In the loop when set (not owned; it must outlive the run): sees the telemetry, publishes,
   // and acts on the mission. Without one the run is exactly the open-loop run.
   Supervisor* supervisor = nullptr;
+  RunProvenance provenance;
 };
 
 // Runs the scenario to its duration. Throws base::InputError for unusable outputs.

@@ -4,8 +4,7 @@
 
 #include "base/build_info.h"
 #include "base/error.h"
-#include "base/file_bytes.h"
-#include "base/sha256.h"
+#include "diagnosis/model_directory.h"
 #include "diagnosis/results.h"
 #include "diagnosis/sweep_curves.h"
 #include "experiments/kb_scale.h"
@@ -22,8 +21,7 @@ CampaignProvenance campaign_provenance(const CampaignSpec& campaign, const std::
   p.campaign_file = fs::absolute(campaign.source_path).lexically_normal().string();
   p.campaign_sha256 = campaign.source_sha256;
   p.model_dir = fs::absolute(model_dir).lexically_normal().string();
-  p.model_sha256 =
-      base::sha256_hex(base::read_file_bytes((fs::path(model_dir) / "manifest.json").string()));
+  p.model_sha256 = diagnosis::model_fingerprint(model_dir);
   p.shard = shard;
   return p;
 }

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "base/directory_lock.h"
+#include "base/sha256.h"
 #include "tests/app/run_faultbench.h"
 #include "tests/renders/report_links.h"
 
@@ -117,6 +118,31 @@ TEST_F(ModelCli, TrainWritesTheModelDirectoryAndDiagnoseUsesIt) {
   EXPECT_EQ(out["diagnosers"][0]["score"]["diagnosed_class"], "Normal");
 }
 
+// run.json and the run's report say what made the run: this faultbench, the command, the model.
+TEST_F(ModelCli, ARunRecordsItsProvenanceInRunJsonAndItsReport) {
+  const fs::path out = *root_ / "run_with_model";
+  const std::string command = "run " FAULTBENCH_SOURCE_DIR
+                              "/scenarios/baseline_jackal.yaml --duration 2 -q --model " +
+                              (*root_ / "model").string() + " --out " + out.string();
+  const Result r = faultbench(command);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json p = nlohmann::json::parse(slurp(out / "run.json")).at("provenance");
+  EXPECT_EQ(p["faultbench_version"], FAULTBENCH_VERSION);
+  EXPECT_FALSE(p["source_commit"].get<std::string>().empty());
+  EXPECT_THAT(p["command_line"].get<std::string>(), HasSubstr(command));
+  EXPECT_TRUE(p["campaign"].is_null());
+  EXPECT_EQ(p["model"]["dir"], (*root_ / "model").string());
+  EXPECT_EQ(p["model"]["sha256"],
+            faultbench::base::sha256_hex(slurp(*root_ / "model" / "manifest.json")));
+  const std::string report = slurp(out / "report.md");
+  EXPECT_THAT(report, HasSubstr("## Provenance"));
+  EXPECT_THAT(report, HasSubstr("- command line: "));
+  EXPECT_THAT(report, HasSubstr(p["model"]["sha256"].get<std::string>()));
+  // Without a model nothing was in the loop, and run.json says so.
+  const nlohmann::json recorded = nlohmann::json::parse(slurp(*root_ / "recorded" / "run.json"));
+  EXPECT_TRUE(recorded.at("provenance").at("model").is_null());
+}
+
 TEST_F(ModelCli, ACampaignEvaluatesEveryDiagnoserAndResumesWhereItStopped) {
   const std::string args = (*root_ / "tiny.yaml").string() + " --no-train --model " +
                            (*root_ / "model").string() + " --out " + (*root_ / "campaign").string();
@@ -144,6 +170,13 @@ TEST_F(ModelCli, ACampaignEvaluatesEveryDiagnoserAndResumesWhereItStopped) {
   EXPECT_THAT(report, HasSubstr("[runs/lidarIntercept_jackal: report]"
                                 "(runs/lidarIntercept_jackal/report.html)"));
   EXPECT_THAT(report, HasSubstr("| lidarIntercept_jackal | two_tier | 1 |"));
+  // A recorded run names its campaign and model, as the campaign's results do.
+  const nlohmann::json run_provenance =
+      nlohmann::json::parse(slurp(out / "runs" / "lidarIntercept_jackal" / "run.json"))
+          .at("provenance");
+  EXPECT_EQ(run_provenance["campaign"], "tiny");
+  EXPECT_EQ(run_provenance["model"]["sha256"], results["provenance"]["model_sha256"]);
+  EXPECT_THAT(run_provenance["command_line"].get<std::string>(), HasSubstr("campaign "));
   const Result again = faultbench("campaign " + args + " --resume");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("0 runs to do (2 done before)"));

@@ -20,6 +20,8 @@ std::string location_free_run_json(const std::string& text, const fs::path& sour
     if (!value.is_string()) continue;
     value = fs::path(value.get<std::string>()).lexically_relative(source_root).generic_string();
   }
+  // What made the run (source commit, command line, model) is not what it did.
+  j.erase("provenance");
   return j.dump(2);
 }
 

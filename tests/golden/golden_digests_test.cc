@@ -63,6 +63,22 @@ TEST_F(GoldenDigests, ACheckoutElsewhereGivesTheSameRunJsonDigest) {
   EXPECT_NE(text.find("\"scenarios/s.yaml\""), std::string::npos) << text;
 }
 
+// The same run made by another command or build: its provenance differs, its digest does not;
+// a change of what it did still shows.
+TEST_F(GoldenDigests, TheRunJsonProvenanceIsLeftOut) {
+  const std::string run = with_root(kRunJson, "/src");
+  const auto made_by = [&run](const std::string& provenance) {
+    return run.substr(0, run.size() - 1) + R"(, "provenance": )" + provenance + "}";
+  };
+  const std::string a = made_by(R"({"source_commit": "abc", "command_line": "faultbench run"})");
+  const std::string b = made_by(R"({"source_commit": "def", "command_line": null})");
+  EXPECT_EQ(location_free_run_json(a, "/src"), location_free_run_json(b, "/src"));
+  EXPECT_EQ(location_free_run_json(a, "/src").find("provenance"), std::string::npos);
+  std::string other_seed = a;
+  other_seed.replace(other_seed.find("\"seed\": 1"), 9, "\"seed\": 2");
+  EXPECT_NE(location_free_run_json(a, "/src"), location_free_run_json(other_seed, "/src"));
+}
+
 TEST_F(GoldenDigests, WallClockFiguresAreLeftOutOfResults) {
   const std::string a = R"({"wall_time_s": 3.5, "diagnosers": {"two_tier": {"detected": 5,
     "tick_cpu_s": {"p99": 0.0007}, "tick_wall_s": {"p99": 0.0009},
