@@ -197,23 +197,87 @@ void markdown_table(std::ostringstream& out, const TextTable& t) {
   }
 }
 
+// Each column of an Aggregate's row with what it counts, together so that neither drifts.
+struct AggregateColumn {
+  const char* name;
+  const char* definition;
+};
+
+const std::vector<AggregateColumn>& aggregate_table() {
+  static const std::vector<AggregateColumn> kColumns = {
+      {"runs", "evaluation runs scored, faulty and fault-free"},
+      {"detected",
+       "faulty runs in which a hold of the injected class, starting at or after the onset, "
+       "persisted / faulty runs"},
+      {"latency median (s)",
+       "onset to the first tick of that hold, the median over the detected runs [bootstrap]"},
+      {"latency max (s)", "the longest of those latencies"},
+      {"isolation",
+       "faulty runs whose first persistent fault class after the onset is the injected one, share "
+       "of the faulty runs [Wilson]"},
+      {"correct time",
+       "per faulty run, the share of the time from the first diagnosis to the end in which the "
+       "tick's class is the injected one (0 for a missed fault); their mean [bootstrap]"},
+      {"class changes / min",
+       "changes of the tick's class per minute after the first diagnosis, every flicker counted; "
+       "the median over the runs with a diagnosis [bootstrap]"},
+      {"wrong-class episodes",
+       "runs of ticks after the first diagnosis naming a fault that was not injected: how many "
+       "(their total time)"},
+      {"false alarms / h",
+       "persistent diagnoses of a fault in nominal driving (before the onset, or a whole "
+       "fault-free run), per hour of it [Garwood]"},
+      {"actions after onset / runs in the loop",
+       "actions the diagnoser sent after the onset, summed over the runs it steered / those runs"},
+      {"emergency waypoint reached",
+       "runs it steered in which a return to the emergency waypoint, ordered after the onset, "
+       "reached it / runs that ordered one"},
+      {"tick CPU p99 (ms)",
+       "the 99th percentile of the diagnoser's thread CPU time per tick: its cost"},
+      {"tick wall p99 (ms)",
+       "the same in wall time: what a real-time caller waits, the machine's load included"},
+  };
+  return kColumns;
+}
+
 }  // namespace
 
 const std::vector<std::string>& aggregate_columns() {
-  static const std::vector<std::string> kColumns = {"runs",
-                                                    "detected",
-                                                    "latency median (s)",
-                                                    "latency max (s)",
-                                                    "isolation",
-                                                    "correct time",
-                                                    "class changes / min",
-                                                    "wrong-class episodes",
-                                                    "false alarms / h",
-                                                    "actions after onset / runs in the loop",
-                                                    "emergency waypoint reached",
-                                                    "tick CPU p99 (ms)",
-                                                    "tick wall p99 (ms)"};
-  return kColumns;
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> out;
+    for (const AggregateColumn& c : aggregate_table()) out.emplace_back(c.name);
+    return out;
+  }();
+  return kNames;
+}
+
+const std::vector<std::string>& aggregate_column_definitions() {
+  static const std::vector<std::string> kDefinitions = [] {
+    std::vector<std::string> out;
+    for (const AggregateColumn& c : aggregate_table()) out.emplace_back(c.definition);
+    return out;
+  }();
+  return kDefinitions;
+}
+
+TextTable latency_target_table(const CampaignScore& score) {
+  const std::vector<std::string> diagnosers = diagnosers_of(score);
+  TextTable t{{"case", "target median latency (s)"}, {}};
+  for (const std::string& name : diagnosers) t.header.push_back(name + ": median (s), runs");
+  for (const std::string& case_name : kCaseNames) {
+    const std::optional<double> target = latency_target_s(case_name);
+    bool ran = false;
+    for (const auto& [unused, d] : score.diagnosers) ran = ran || d.cases.count(case_name) > 0;
+    if (!target || !ran) continue;
+    std::vector<std::string> row{case_name, "<= " + fixed(target, "%.1f")};
+    for (const std::string& name : diagnosers) {
+      const Aggregate& a = case_or_empty(diagnoser_or_empty(score, name), case_name);
+      row.push_back(with_interval(a.latency_median_s, a.latency_median_interval, 2) + ", " +
+                    count_of(a.detected, a.faulty_runs) + " detected");
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
 }
 
 std::vector<std::string> aggregate_cells(const Aggregate& a) {
@@ -366,7 +430,18 @@ std::string results_markdown(const CampaignScore& score, double wall_time_s,
       << "steered (all of its runs when each steers its own, else the first diagnoser's). Tick "
       << "times are thread CPU and wall p99. "
       << "Brackets: 95 % intervals (Wilson for shares, Garwood for rates, a seeded bootstrap for "
-      << "medians and means). Definitions: docs/diagnosis.md#scoring.\n";
+      << "medians and means). Definitions: docs/diagnosis.md#scoring.\n\n"
+      << "The columns of each diagnoser's table:\n\n";
+  for (std::size_t c = 0; c < aggregate_columns().size(); ++c)
+    out << "- **" << aggregate_columns()[c] << "**: " << aggregate_column_definitions()[c] << "\n";
+  const TextTable targets = latency_target_table(score);
+  if (!targets.rows.empty()) {
+    out << "\n## Latency targets\n\n"
+        << "Each fault case's target for the median latency (1 s for a lost sensor, 3 s for the "
+        << "other faults) beside each diagnoser's median over its detected runs, its bootstrap "
+        << "95 % interval and the runs behind it.\n\n";
+    markdown_table(out, targets);
+  }
 
   for (const std::string& name : diagnosers) {
     const DiagnoserScore& d = diagnoser_or_empty(score, name);

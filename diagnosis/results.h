@@ -20,12 +20,20 @@ extern const std::vector<std::string> kDiagnoserNames;  // two_tier, ml_only, kb
 // brackets, shares in %, tick times in ms), and its cells; "–" where a figure is absent.
 const std::vector<std::string>& aggregate_columns();
 std::vector<std::string> aggregate_cells(const Aggregate& a);
+// What each of those columns counts, in the same order, as the results files and the campaign
+// report list them beside the tables (docs/diagnosis.md#scoring has them in full).
+const std::vector<std::string>& aggregate_column_definitions();
 
 // A table as text: its header and rows of cells.
 struct TextTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
 };
+
+// The latency targets beside what was measured: one row per paper fault case that ran (the
+// cases latency_target_s has a target for): the target, then per diagnoser its median latency
+// over its detected runs with the bootstrap interval and how many runs it stands on.
+TextTable latency_target_table(const CampaignScore& score);
 
 // Several faults at once, as results.md and the campaign report show them: one row per case,
 // diagnoser and fault (its runs, detection with its Wilson interval, median latency with its

@@ -2,6 +2,7 @@
 add_library(faultbench_renders
   internal/camera.cc
   campaign_plots.cc
+  internal/class_colours.cc
   internal/image.cc
   internal/offscreen_renderer.cc
   internal/plot.cc
@@ -10,6 +11,7 @@ add_library(faultbench_renders
   run_plots.cc
   run_record.cc
   run_report.cc
+  run_timeline.cc
   internal/run_scene.cc
   run_video.cc
 )

@@ -60,7 +60,7 @@ constexpr const char* kStyle =
     "table{border-collapse:collapse;margin:1em 0}"
     "th,td{border:1px solid #bbb;padding:.3em .6em;text-align:left}"
     "th{background:#eee}figure{margin:1em 0}img{max-width:100%;border:1px solid #ccc}"
-    "figcaption{color:#555;font-size:.9em}";
+    "figcaption{color:#555;font-size:.9em}details{margin:.3em 0}summary{cursor:pointer}";
 
 }  // namespace
 
@@ -76,6 +76,12 @@ void ReportDocument::paragraph(const std::string& text) {
 
 void ReportDocument::bullets(const std::vector<std::string>& items) {
   blocks_.push_back({Block::Kind::kBullets, items, {}});
+}
+
+void ReportDocument::details(const std::string& summary, const std::vector<std::string>& items) {
+  Block b{Block::Kind::kDetails, {summary}, {}};
+  b.text.insert(b.text.end(), items.begin(), items.end());
+  blocks_.push_back(std::move(b));
 }
 
 void ReportDocument::table(const ReportTable& table) {
@@ -107,6 +113,11 @@ std::string ReportDocument::markdown() const {
         break;
       case Block::Kind::kBullets:
         for (const std::string& item : b.text) out += "- " + item + "\n";
+        break;
+      case Block::Kind::kDetails:
+        out += "<details><summary>" + base::markup_escape(b.text[0]) + "</summary>\n\n";
+        for (std::size_t i = 1; i < b.text.size(); ++i) out += "- " + b.text[i] + "\n";
+        out += "\n</details>\n";
         break;
       case Block::Kind::kTable: {
         auto row = [&](const std::vector<std::string>& cells) {
@@ -153,6 +164,12 @@ std::string ReportDocument::html() const {
         for (const std::string& item : b.text)
           out += "<li>" + base::markup_escape(item) + "</li>\n";
         out += "</ul>\n";
+        break;
+      case Block::Kind::kDetails:
+        out += "<details><summary>" + base::markup_escape(b.text[0]) + "</summary>\n<ul>\n";
+        for (std::size_t i = 1; i < b.text.size(); ++i)
+          out += "<li>" + base::markup_escape(b.text[i]) + "</li>\n";
+        out += "</ul>\n</details>\n";
         break;
       case Block::Kind::kTable:
         out += "<table>\n<tr>";

@@ -21,6 +21,9 @@ class ReportDocument {
   void heading(const std::string& text);  // a section
   void paragraph(const std::string& text);
   void bullets(const std::vector<std::string>& items);
+  // A folded list: only `summary` shows until the reader opens it (HTML's <details>, which
+  // GitHub's Markdown renders too).
+  void details(const std::string& summary, const std::vector<std::string>& items);
   void table(const ReportTable& table);
   // An image by its path relative to the report's directory, with a caption; `link`, if given,
   // is what a click opens (an SVG of the same plot).
@@ -35,10 +38,11 @@ class ReportDocument {
 
  private:
   struct Block {
-    enum class Kind { kHeading, kParagraph, kBullets, kTable, kImage, kLinks };
+    enum class Kind { kHeading, kParagraph, kBullets, kDetails, kTable, kImage, kLinks };
     Kind kind;
-    std::vector<std::string>
-        text;  // heading/paragraph: one; bullets: each; image: path, caption, link
+    // heading/paragraph: one; bullets: each; details: the summary, then each item; image: path,
+    // caption, link
+    std::vector<std::string> text;
     ReportTable table;
   };
   std::string title_;

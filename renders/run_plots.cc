@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "base/sim_time.h"
+#include "renders/internal/class_colours.h"
 #include "renders/internal/plot.h"
 #include "renders/run_record.h"
 #include "robots/telemetry_csv_reader.h"
@@ -13,6 +14,7 @@
 
 namespace faultbench::renders {
 
+using internal::Band;
 using internal::Colour;
 using internal::Marker;
 using internal::PlotSpec;
@@ -24,8 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace topics = robots::topics;
 
-constexpr Colour kBlue{31, 119, 180}, kOrange{255, 127, 14}, kGreen{44, 160, 44}, kRed{214, 39, 40},
-    kPurple{148, 103, 189}, kGrey{110, 110, 110};
+constexpr Colour kBlue{31, 119, 180}, kOrange{255, 127, 14}, kRed{214, 39, 40};
 
 // What the plots need of a run, gathered in one pass over its files.
 struct RunData {
@@ -37,22 +38,33 @@ struct RunData {
       yaw_var{"yaw variance (rad^2)", {}, {}, kOrange};
   Series scan_valid{"valid beams", {}, {}, kBlue};
   Series goal{"current goal", {}, {}, kBlue};
-  Series truth{"ground truth", {}, {}, kGrey}, amcl{"estimate (amcl_pose)", {}, {}, kBlue};
-  std::vector<Marker> markers;  // fault onsets, then diagnosis changes
+  // The truth a wide pale line, the estimate a thin dark one over it: where they part shows.
+  Series truth{"ground truth", {}, {}, {175, 175, 175}, false, false, 6.0},
+      amcl{"estimate (amcl_pose)", {}, {}, kBlue, false, false, 1.2};
+  std::vector<Marker> markers;  // fault onsets
+  std::vector<Band> bands;      // the episodes of a published fault class
 };
+
+// An episode of the class published on `diagnostics`, from `start` on, as a band.
+void close_episode(const std::string& cls, double start, double end, RunData& d) {
+  if (cls == "Normal" || !(end > start)) return;
+  d.bands.push_back(
+      {start, end, "diagnosis: " + cls, internal::tint(internal::class_colour(cls), 0.35)});
+}
 
 void add(Series& s, double x, double y) {
   s.x.push_back(x);
   s.y.push_back(y);
 }
 
-void read_telemetry(const std::string& run_dir, RunData& d) {
+void read_telemetry(const std::string& run_dir, double duration_s, RunData& d) {
   // Only the topics the plots draw: the run's other files are not read at all.
   robots::TelemetryCsvReader reader(
       run_dir,
       {topics::kCmdDrive, topics::kFeedback, topics::kOdometryFiltered, topics::kGroundTruth,
        topics::kAmclPose, topics::kScan, topics::kMoveBaseStatus, topics::kDiagnostics});
   std::string last_class = "Normal";
+  double since = 0.0;
   while (auto m = reader.next()) {
     const double t = base::seconds(m->time_ns);
     if (const auto* drive = std::get_if<robots::Drive>(&m->message);
@@ -82,23 +94,23 @@ void read_telemetry(const std::string& run_dir, RunData& d) {
     } else if (const auto* status = std::get_if<robots::GoalStatusArray>(&m->message)) {
       if (!status->status_list.empty()) add(d.goal, t, status->status_list.back().status);
     } else if (auto published = published_class(*m)) {
-      // A marker where the published class changes: the diagnosis a user would have seen.
-      const std::string& cls = *published;
-      if (cls != last_class) {
-        d.markers.push_back({t, cls == "Normal" ? "diagnosis: Normal" : "diagnosis: " + cls,
-                             cls == "Normal" ? kGreen : kPurple});
-        last_class = cls;
+      // The published class's episodes: the diagnosis a user would have seen.
+      if (*published != last_class) {
+        close_episode(last_class, since, t, d);
+        last_class = *published;
+        since = t;
       }
     }
   }
+  close_episode(last_class, since, duration_s, d);
 }
 
-void read_onsets(const std::string& run_dir, RunData& d) {
-  std::vector<Marker> onsets;
-  for (const RecordedFault& f : read_run_json(run_dir).faults) {
-    if (f.onset_s) onsets.push_back({*f.onset_s, "onset: " + f.type, kRed});  // else never acted
+double read_onsets(const std::string& run_dir, RunData& d) {
+  const RunRecord run = read_run_json(run_dir);
+  for (const RecordedFault& f : run.faults) {
+    if (f.onset_s) d.markers.push_back({*f.onset_s, "onset: " + f.type, kRed});  // else never acted
   }
-  d.markers.insert(d.markers.begin(), onsets.begin(), onsets.end());
+  return run.duration_s;
 }
 
 }  // namespace
@@ -106,8 +118,8 @@ void read_onsets(const std::string& run_dir, RunData& d) {
 std::vector<std::string> write_run_plots(const std::string& run_dir, const std::string& out_dir,
                                          const RunPlotOptions& options) {
   RunData d;
-  read_onsets(run_dir, d);
-  read_telemetry(run_dir, d);
+  const double duration_s = read_onsets(run_dir, d);
+  read_telemetry(run_dir, duration_s, d);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw base::InputError(out_dir + ": cannot create: " + ec.message());
@@ -138,6 +150,7 @@ std::vector<std::string> write_run_plots(const std::string& run_dir, const std::
   };
   std::vector<std::string> written;
   for (auto& [name, spec] : plots) {
+    if (!spec.equal_axes) spec.bands = d.bands;  // the time plots
     std::erase_if(spec.series, [](const Series& s) { return s.x.empty(); });
     if (spec.series.empty()) continue;  // none of its topics was recorded
     for (const char* ext : {".png", ".svg"}) {

@@ -1,7 +1,8 @@
 #pragma once
 // The plots of one recorded run, read from its directory (the topic CSVs and run.json that
-// `faultbench run` writes): telemetry over time with the fault onset and each change of the
-// diagnosis marked, and the path in the plane. A read-only consumer: it never runs a simulation.
+// `faultbench run` writes): telemetry over time with the fault onset marked and the episodes of
+// the published diagnosis shaded, and the path in the plane. A read-only consumer: it never runs
+// a simulation.
 
 #include <string>
 #include <vector>

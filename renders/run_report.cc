@@ -17,7 +17,7 @@ std::string seconds_or(const std::optional<double>& t, const std::string& otherw
   return t ? base::fixed(*t, 3) : otherwise;
 }
 
-void add_scenario(const RunRecord& run, ReportDocument& doc) {
+void add_summary(const RunRecord& run, ReportDocument& doc) {
   if (!run.description.empty()) doc.paragraph(run.description);
   doc.bullets({"scenario file: " + (run.scenario_file.empty() ? "-" : run.scenario_file),
                "seed: " + std::to_string(run.seed),
@@ -26,6 +26,9 @@ void add_scenario(const RunRecord& run, ReportDocument& doc) {
                    ", goals aborted: " + std::to_string(run.summary.goals_aborted),
                "localisation error: mean " + base::fixed(run.summary.localisation_error_mean_m, 3) +
                    " m, max " + base::fixed(run.summary.localisation_error_max_m, 3) + " m"});
+}
+
+void add_fault_schedule(const RunRecord& run, ReportDocument& doc) {
   doc.heading("Fault schedule");
   if (run.faults.empty()) {
     doc.paragraph("None: a fault-free run.");
@@ -98,15 +101,67 @@ void add_diagnoses(const std::vector<ReportDiagnosis>& diagnoses, ReportDocument
   }
   doc.paragraph("Each change of class, component or action, per diagnoser.");
   doc.table(t);
-  for (const ReportDiagnosis& d : diagnoses) {
+}
+
+// One diagnoser's stretch of one fault class: the changes of component or action within it.
+struct Episode {
+  std::vector<const ReportDiagnosis*> changes;
+  double end_s = 0;  // the next class's start, or the run's end
+  bool to_the_end = false;
+};
+
+// The episodes of a fault class, per diagnoser in the order the diagnoses list them.
+std::vector<Episode> fault_episodes(const std::vector<ReportDiagnosis>& diagnoses,
+                                    double duration_s) {
+  std::vector<Episode> out;
+  for (std::size_t i = 0; i < diagnoses.size(); ++i) {
+    const ReportDiagnosis& d = diagnoses[i];
+    const bool continues = i > 0 && diagnoses[i - 1].diagnoser == d.diagnoser &&
+                           diagnoses[i - 1].fault_class == d.fault_class;
     if (d.fault_class == "Normal") continue;
-    doc.heading("Why " + d.diagnoser + " said " + d.fault_class + " at " +
-                base::fixed(d.time_s, 2) + " s");
-    std::vector<std::string> why;
-    why.push_back("rules: " + (d.rules.empty() ? "-" : base::join(d.rules, ", ")));
-    for (const std::string& f : d.facts) why.push_back("fact: " + f);
-    doc.bullets(why);
+    if (!continues) out.push_back({{}, duration_s, true});
+    out.back().changes.push_back(&d);
+    const bool next_same_diagnoser =
+        i + 1 < diagnoses.size() && diagnoses[i + 1].diagnoser == d.diagnoser;
+    if (next_same_diagnoser && diagnoses[i + 1].fault_class != d.fault_class) {
+      out.back().end_s = diagnoses[i + 1].time_s;
+      out.back().to_the_end = false;
+    }
   }
+  return out;
+}
+
+// An episode's fold: each of its diagnoses with its rules and the facts they matched.
+std::vector<std::string> episode_items(const Episode& e) {
+  std::vector<std::string> items;
+  for (const ReportDiagnosis* d : e.changes) {
+    items.push_back("at " + base::fixed(d->time_s, 2) + " s: component " +
+                    (d->component.empty() ? "-" : d->component) + ", action " + d->action +
+                    "; rules: " + (d->rules.empty() ? "-" : base::join(d->rules, ", ")));
+    for (const std::string& f : d->facts) items.push_back("fact: " + f);
+  }
+  return items;
+}
+
+std::string episode_summary(const Episode& e) {
+  const ReportDiagnosis& first = *e.changes.front();
+  const std::string end =
+      e.to_the_end ? "the end (" + base::fixed(e.end_s, 2) + " s)" : base::fixed(e.end_s, 2) + " s";
+  const std::size_t n = e.changes.size();
+  return first.diagnoser + ": " + first.fault_class + " from " + base::fixed(first.time_s, 2) +
+         " s to " + end + (n > 1 ? ", " + std::to_string(n) + " diagnoses" : std::string());
+}
+
+// Why each diagnosis of a fault was made, one fold per episode, so the report stays short.
+void add_explanations(const std::vector<ReportDiagnosis>& diagnoses, double duration_s,
+                      ReportDocument& doc) {
+  const std::vector<Episode> episodes = fault_episodes(diagnoses, duration_s);
+  if (episodes.empty()) return;
+  doc.heading("Why each diagnosis was made");
+  doc.paragraph(
+      "One entry per episode (a diagnoser giving one fault class until it gives another); open "
+      "it for the rules that concluded each of its diagnoses and the facts they matched.");
+  for (const Episode& e : episodes) doc.details(episode_summary(e), episode_items(e));
 }
 
 // What made the run, as run.json records it; nothing for a run.json from before it did.
@@ -131,7 +186,19 @@ std::vector<std::string> write_run_report(const std::string& run_dir,
                                           const RunReportInputs& inputs) {
   const RunRecord run = read_run_json(run_dir);
   ReportDocument doc("Run report: " + run.scenario + " (seed " + std::to_string(run.seed) + ")");
-  add_scenario(run, doc);
+  add_summary(run, doc);
+  for (const TitledTable& t : inputs.tables) {
+    doc.heading(t.title);
+    doc.table(t.table);
+  }
+  if (!inputs.timeline.empty()) {
+    doc.heading("Timeline");
+    doc.image(inputs.timeline,
+              "timeline: the ground truth's class against each diagnoser's, actions marked",
+              inputs.timeline_svg);
+  }
+  add_fault_schedule(run, doc);
+  add_diagnoses(inputs.diagnoses, doc);
   add_renders(inputs.moments, doc);
   if (!inputs.video.empty()) {
     doc.heading("Video");
@@ -142,11 +209,7 @@ std::vector<std::string> write_run_report(const std::string& run_dir,
                           " PNG frames (ffmpeg was not found to encode them)"}});
   }
   add_plots(inputs.plots, doc);
-  add_diagnoses(inputs.diagnoses, doc);
-  for (const TitledTable& t : inputs.tables) {
-    doc.heading(t.title);
-    doc.table(t.table);
-  }
+  add_explanations(inputs.diagnoses, run.duration_s, doc);
   add_provenance(run.provenance, doc);
   return write_report(doc, run_dir);
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The report of one run, report.md and report.html in its directory: the scenario and its
-// fault schedule from run.json, the mission's summary, the renders and the plots, the
-// diagnoses with the rules and facts behind each, and the scoring tables the caller gives.
+// The report of one run, report.md and report.html in its directory, what a reader wants first
+// first: the mission's summary, the scoring tables the caller gives, the timeline strip, the
+// fault schedule and the diagnoses; then the renders and plots; then, folded per diagnosis
+// episode, the rules and facts behind each diagnosis; last, what made the run.
 
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ struct RunReportInputs {
   std::vector<std::string> plots;  // PNG and SVG files; each PNG links to its SVG when listed
   std::vector<ReportDiagnosis> diagnoses;
   std::vector<TitledTable> tables;  // the scores, as the caller words them
+  // The timeline strip (plots/timeline.png, renders/run_timeline.h) and its SVG; empty: none.
+  std::string timeline, timeline_svg;
   // The run's video (video/run.mp4) or, without ffmpeg, its frame sequence's directory; empty
   // when none was made.
   std::string video;

@@ -7,6 +7,7 @@
 #include "renders/run_frames.h"
 #include "renders/run_plots.h"
 #include "renders/run_report.h"
+#include "renders/run_timeline.h"
 #include "renders/run_video.h"
 #include "scenarios/internal/output_directory.h"
 
@@ -42,6 +43,26 @@ std::vector<renders::ReportDiagnosis> changes(const RunDiagnoses& d) {
     for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(events)) {
       out.push_back(report_diagnosis(*e));
     }
+  }
+  return out;
+}
+
+// Each diagnoser's class changes, and the actions of the one in the loop, for the timeline.
+std::vector<renders::DiagnoserTimeline> timelines(const RunDiagnoses& d) {
+  std::vector<renders::DiagnoserTimeline> out;
+  for (std::size_t i = 0; i < d.events.size(); ++i) {
+    renders::DiagnoserTimeline t;
+    for (const diagnosis::DiagnosisEvent* e : diagnosis::diagnosis_changes(d.events[i])) {
+      t.diagnoser = e->diagnoser;
+      if (t.changes.empty() || t.changes.back().fault_class != e->fault_class)
+        t.changes.push_back({e->time, e->fault_class});
+    }
+    if (i < d.scores.size()) {
+      if (t.diagnoser.empty()) t.diagnoser = d.scores[i].diagnoser;
+      for (const diagnosis::ActionOutcome& a : d.scores[i].loop.actions)
+        t.actions.push_back({a.time, a.action});
+    }
+    out.push_back(std::move(t));
   }
   return out;
 }
@@ -85,6 +106,10 @@ RunRenderFiles write_run_renders(const std::string& run_dir, const robots::Robot
     for (const std::string& f : renders::write_run_plots(run_dir, dir)) {
       report.plots.push_back(final_relative("plots", f));
     }
+    if (diagnoses.events.empty()) return;
+    const auto strip = renders::write_run_timeline(run_dir, timelines(diagnoses), dir);
+    report.timeline = final_relative("plots", strip.at(0));
+    report.timeline_svg = final_relative("plots", strip.at(1));
   });
   // One reading of the record for the frames and the video.
   const renders::RunRecord record = renders::read_run_record(run_dir);
@@ -102,7 +127,7 @@ RunRenderFiles write_run_renders(const std::string& run_dir, const robots::Robot
     });
     out.video = (fs::path(run_dir) / report.video).string();
   }
-  out.plots = report.plots.size();
+  out.plots = report.plots.size() + (report.timeline.empty() ? 0 : 2);
   for (const renders::RenderedMoment& m : report.moments) out.frames += m.files.size();
   report.diagnoses = changes(diagnoses);
   if (!diagnoses.scores.empty()) {

@@ -85,30 +85,72 @@ void draw_series(const Series& s) {
   flush();
 }
 
-// The legend: one entry per series with a label (an unlabelled one, a band, has none).
-void draw_legend(const PlotSpec& spec) {
-  std::vector<PLINT> labelled;
-  for (std::size_t i = 0; i < spec.series.size(); ++i)
-    if (!spec.series[i].label.empty()) labelled.push_back(static_cast<PLINT>(i));
-  const auto n = static_cast<PLINT>(labelled.size());
+// A legend entry: a line (a series), a dot (a points series) or a box (a band's label).
+struct LegendEntry {
+  PLINT opt = PL_LEGEND_LINE;
+  PLINT colour = kInk;
+  PLINT style = 1;
+  PLFLT width = 1.0;
+  const char* text = "";
+};
+
+// The legend, outside the plot on its right, where it hides no line.
+void draw_legend(const std::vector<LegendEntry>& entries) {
+  const auto n = static_cast<PLINT>(entries.size());
   if (n == 0) return;
-  std::vector<PLINT> opt(n, PL_LEGEND_LINE), colours(n), styles(n), symbol_numbers(n, 1);
-  std::vector<PLFLT> widths(n, 1.0), symbol_scales(n, kDotScale);
+  std::vector<PLINT> opt(n), colours(n), styles(n), symbol_numbers(n, 1), patterns(n, 0);
+  std::vector<PLFLT> widths(n), symbol_scales(n, kDotScale), box_scales(n, 0.8), box_widths(n, 1.0);
   std::vector<const char*> texts(n), symbols(n, kDot);
   for (PLINT k = 0; k < n; ++k) {
-    const Series& s = spec.series[static_cast<std::size_t>(labelled[k])];
-    if (s.points) opt[k] = PL_LEGEND_SYMBOL;
-    colours[k] = kFirstFree + labelled[k];
-    styles[k] = s.dashed ? 2 : 1;
-    texts[k] = s.label.c_str();
+    const LegendEntry& e = entries[static_cast<std::size_t>(k)];
+    opt[k] = e.opt;
+    colours[k] = e.colour;
+    styles[k] = e.style;
+    widths[k] = e.width;
+    texts[k] = e.text;
   }
   std::vector<PLINT> text_colours(n, kInk);
   PLFLT width = 0, height = 0;
   pllegend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
            PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.06, kBackground, kInk, 1, 0, 0, n,
-           opt.data(), 1.0, 0.8, 2.0, 0.0, text_colours.data(), texts.data(), nullptr, nullptr,
-           nullptr, nullptr, colours.data(), styles.data(), widths.data(), colours.data(),
-           symbol_scales.data(), symbol_numbers.data(), symbols.data());
+           opt.data(), 1.0, 0.8, 2.0, 0.0, text_colours.data(), texts.data(), colours.data(),
+           patterns.data(), box_scales.data(), box_widths.data(), colours.data(), styles.data(),
+           widths.data(), colours.data(), symbol_scales.data(), symbol_numbers.data(),
+           symbols.data());
+}
+
+// One colour map entry per distinct band label, from `first` on, in the order they appear.
+class BandColours {
+ public:
+  BandColours(const std::vector<Band>& bands, PLINT first) {
+    for (const Band& b : bands) {
+      if (index_.try_emplace(b.label, first + static_cast<PLINT>(labels_.size())).second)
+        labels_.push_back(&b);
+    }
+  }
+  std::size_t size() const { return labels_.size(); }
+  PLINT of(const std::string& label) const { return index_.at(label); }
+  void set_colours() const {
+    for (const Band* b : labels_) plscol0(of(b->label), b->colour.r, b->colour.g, b->colour.b);
+  }
+  void add_legend(std::vector<LegendEntry>& entries) const {
+    for (const Band* b : labels_)
+      entries.push_back({PL_LEGEND_COLOR_BOX, of(b->label), 1, 1.0, b->label.c_str()});
+  }
+
+ private:
+  std::map<std::string, PLINT> index_;
+  std::vector<const Band*> labels_;  // the first band of each label
+};
+
+// Where the plot ends on the right so that a legend of labels this long fits beside it.
+PLFLT plot_right_edge(std::size_t longest_label) {
+  return 0.76 - 0.013 * static_cast<double>(std::max<std::size_t>(longest_label, 16) - 16);
+}
+
+void fill_rectangle(double x0, double x1, double y0, double y1) {
+  PLFLT xs[4] = {x0, x1, x1, x0}, ys[4] = {y0, y0, y1, y1};
+  plfill(4, xs, ys);
 }
 
 // Cairo numbers its surfaces across the process ("surface72"), so the same plot would not give
@@ -196,23 +238,32 @@ void write_plot(const PlotSpec& given, const std::string& path, int width, int h
   const Range px = categories > 0 ? Range{-0.5, categories - 0.5} : x.padded();
   const Range py = spec.y_range ? Range{spec.y_range->first, spec.y_range->second} : y.padded();
 
+  for (Band& b : spec.bands) {
+    b.x0 = on_axis(b.x0, spec.log_x);
+    b.x1 = on_axis(b.x1, spec.log_x);
+  }
+  const PLINT first_marker = kFirstFree + static_cast<PLINT>(spec.series.size());
+  const BandColours band_colours(spec.bands,
+                                 first_marker + static_cast<PLINT>(spec.markers.size()));
+
   std::lock_guard<std::mutex> lock(plplot_mutex());
-  // One colour per series and per marker: a run's timeline plot has more than 14.
+  // One colour per series, per marker and per band label: a run's plot may have more than 14.
   open_stream(format, path, width, height,
-              kFirstFree + static_cast<PLINT>(spec.series.size() + spec.markers.size()));
+              kFirstFree + static_cast<PLINT>(spec.series.size() + spec.markers.size() +
+                                              band_colours.size()));
   PLINT next = kFirstFree;
   for (const Series& s : spec.series) plscol0(next++, s.colour.r, s.colour.g, s.colour.b);
-  const PLINT first_marker = next;
   for (const Marker& m : spec.markers) plscol0(next++, m.colour.r, m.colour.g, m.colour.b);
+  band_colours.set_colours();
   plinit();
   pladv(0);
   // The plot on the left three quarters, the legend to its right where it hides no line.
   // A long legend entry takes room from the plot; category names on two lines from below it.
   std::size_t longest_label = 0;
   for (const Series& s : spec.series) longest_label = std::max(longest_label, s.label.size());
+  for (const Band& b : spec.bands) longest_label = std::max(longest_label, b.label.size());
   constexpr PLFLT kLeft = 0.09, kTop = 0.9;
-  const PLFLT right =
-      0.76 - 0.009 * static_cast<double>(std::max<std::size_t>(longest_label, 16) - 16);
+  const PLFLT right = plot_right_edge(longest_label);
   const PLFLT bottom = categories > 0 ? 0.17 : 0.12;
   if (spec.equal_axes) {
     plvpas(kLeft, right, bottom, kTop, (py.high - py.low) / (px.high - px.low));
@@ -220,6 +271,13 @@ void write_plot(const PlotSpec& given, const std::string& path, int width, int h
     plvpor(kLeft, right, bottom, kTop);
   }
   plwind(px.low, px.high, py.low, py.high);
+  // The bands first, under the axes and lines, each clipped to the plot.
+  for (const Band& b : spec.bands) {
+    const double x0 = std::max(b.x0, px.low), x1 = std::min(b.x1, px.high);
+    if (!(x1 > x0)) continue;
+    plcol0(band_colours.of(b.label));
+    fill_rectangle(x0, x1, py.low, py.high);
+  }
   plcol0(kInk);
   const char* x_box = categories > 0 ? "bc" : spec.log_x ? "bcnstl" : "bcnst";
   plbox(x_box, 0, 0, spec.log_y ? "bcnstvl" : "bcnstv", 0, 0);
@@ -257,13 +315,77 @@ void write_plot(const PlotSpec& given, const std::string& path, int width, int h
     }
   }
   plschr(0.0, 1.0);
+  std::vector<LegendEntry> legend;
   for (std::size_t i = 0; i < spec.series.size(); ++i) {
-    plcol0(kFirstFree + static_cast<PLINT>(i));
-    pllsty(spec.series[i].dashed ? 2 : 1);
-    draw_series(spec.series[i]);
+    const Series& s = spec.series[i];
+    const PLINT colour = kFirstFree + static_cast<PLINT>(i);
+    plcol0(colour);
+    pllsty(s.dashed ? 2 : 1);
+    plwidth(s.width);
+    draw_series(s);
+    // An unlabelled series (a band's edge) has no entry.
+    if (!s.label.empty()) {
+      legend.push_back({s.points ? PL_LEGEND_SYMBOL : PL_LEGEND_LINE, colour, s.dashed ? 2 : 1,
+                        s.width, s.label.c_str()});
+    }
   }
   pllsty(1);
-  draw_legend(spec);
+  plwidth(1.0);
+  band_colours.add_legend(legend);
+  draw_legend(legend);
+  close_stream(format, path);
+}
+
+void write_timeline_plot(const TimelinePlotSpec& spec, const std::string& path, int width,
+                         int height) {
+  const PlotFormat format = plot_format_of(path);
+  if (spec.rows.empty() || !(spec.x_max > spec.x_min)) {
+    throw base::InputError(path + ": '" + spec.title + "' has no row or no time span");
+  }
+  std::vector<Band> all_spans;
+  for (const TimelineRow& row : spec.rows)
+    all_spans.insert(all_spans.end(), row.spans.begin(), row.spans.end());
+  const BandColours colours(all_spans, kFirstFree);
+  const auto rows = static_cast<double>(spec.rows.size());
+
+  std::lock_guard<std::mutex> lock(plplot_mutex());
+  open_stream(format, path, width, height, kFirstFree + static_cast<PLINT>(colours.size()));
+  colours.set_colours();
+  plinit();
+  pladv(0);
+  // Row names on the left, the legend on the right.
+  std::size_t longest_label = 0;
+  for (const Band& b : all_spans) longest_label = std::max(longest_label, b.label.size());
+  plvpor(0.14, plot_right_edge(longest_label), 0.2, 0.86);
+  plwind(spec.x_min, spec.x_max, 0.0, rows);
+  for (std::size_t r = 0; r < spec.rows.size(); ++r) {
+    const TimelineRow& row = spec.rows[r];
+    const double y0 = rows - 1.0 - static_cast<double>(r);  // the first row on top
+    for (const Band& b : row.spans) {
+      const double x0 = std::max(b.x0, spec.x_min), x1 = std::min(b.x1, spec.x_max);
+      if (!(x1 > x0)) continue;
+      plcol0(colours.of(b.label));
+      fill_rectangle(x0, x1, y0 + 0.15, y0 + 0.85);
+    }
+    plcol0(kInk);
+    plschr(0.0, 0.7);
+    for (const Marker& t : row.ticks) {
+      const PLFLT tx[2] = {t.x, t.x}, ty[2] = {y0 + 0.05, y0 + 0.95};
+      plwidth(2.0);
+      plline(2, tx, ty);
+      plwidth(1.0);
+      plptex(t.x + 0.004 * (spec.x_max - spec.x_min), y0 + 0.75, 1.0, 0.0, 0.0, t.label.c_str());
+    }
+    plschr(0.0, 0.85);
+    plmtex("lv", 0.8, (y0 + 0.5) / rows, 1.0, row.name.c_str());
+    plschr(0.0, 1.0);
+  }
+  plcol0(kInk);
+  plbox("bcnst", 0, 0, "bc", 0, 0);
+  pllab(spec.x_label.c_str(), "", spec.title.c_str());
+  std::vector<LegendEntry> legend;
+  colours.add_legend(legend);
+  draw_legend(legend);
   close_stream(format, path);
 }
 
@@ -297,8 +419,7 @@ void write_matrix_plot(const MatrixPlotSpec& spec, const std::string& path, int 
       plscol0(kFirstFree, shade(spec.colour.r), shade(spec.colour.g), shade(spec.colour.b));
       plcol0(kFirstFree);
       const double x0 = static_cast<double>(c);
-      PLFLT xs[4] = {x0, x0 + 1, x0 + 1, x0}, ys[4] = {y0, y0, y0 + 1, y0 + 1};
-      plfill(4, xs, ys);
+      fill_rectangle(x0, x0 + 1, y0, y0 + 1);
       plcol0(share > 0.6 ? kBackground : kInk);  // white on a dark cell
       plptex(x0 + 0.5, y0 + 0.4, 1.0, 0.0, 0.5, std::to_string(count).c_str());
     }

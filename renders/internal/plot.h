@@ -22,6 +22,7 @@ struct Series {
   Colour colour;
   bool dashed = false;
   bool points = false;
+  double width = 1.0;  // of the line, in PLplot's units (about a pixel at 90 dpi)
 };
 
 // A vertical line across the plot at x, labelled at its top (fault onset, a diagnosis).
@@ -29,6 +30,15 @@ struct Marker {
   double x = 0.0;
   std::string label;
   Colour colour;
+};
+
+// A span of x shaded behind the series, from x0 to x1 (a diagnosis episode). Spans with one
+// label share one legend entry, a box of their colour; none is labelled on the plot itself, so
+// many short spans never pile up into unreadable text.
+struct Band {
+  double x0 = 0.0, x1 = 0.0;
+  std::string label;
+  Colour colour;  // drawn as given: a light tint keeps the lines over it readable
 };
 
 struct PlotSpec {
@@ -43,6 +53,24 @@ struct PlotSpec {
   std::vector<std::string> x_categories{};
   // A fixed y axis (a share: 0 to 1); none: the data's range, padded.
   std::optional<std::pair<double, double>> y_range{};
+  std::vector<Band> bands{};
+};
+
+// One row of a timeline strip: spans of time, each filled with its label's colour, and ticks
+// at moments in the row (an action sent), each with a short label beside it.
+struct TimelineRow {
+  std::string name;
+  std::vector<Band> spans;
+  std::vector<Marker> ticks;
+};
+
+// Rows of spans over one time axis, top to bottom, the spans' labels in a legend (one entry a
+// label): what each diagnoser said against the ground truth, at a glance.
+struct TimelinePlotSpec {
+  std::string title;
+  std::string x_label;  // "time (s)"
+  double x_min = 0.0, x_max = 0.0;
+  std::vector<TimelineRow> rows;
 };
 
 // A table of counts drawn as coloured cells (a confusion matrix): each cell's shade is its
@@ -64,6 +92,10 @@ PlotFormat plot_format_of(const std::string& path);
 // SVG), dark lines on white. Throws base::InputError when the spec has no finite point or the
 // file cannot be written. PLplot keeps global state: calls are serialised.
 void write_plot(const PlotSpec& spec, const std::string& path, int width, int height);
+
+// The same for a timeline; throws base::InputError when it has no row or x_max <= x_min.
+void write_timeline_plot(const TimelinePlotSpec& spec, const std::string& path, int width,
+                         int height);
 
 // The same for a matrix; throws base::InputError when it is empty or ragged.
 void write_matrix_plot(const MatrixPlotSpec& spec, const std::string& path, int width, int height);

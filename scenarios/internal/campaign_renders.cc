@@ -209,17 +209,26 @@ void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& 
   doc.table(overall);
   doc.heading("Each case and diagnoser");
   doc.paragraph(
-      "Latency: onset to the first tick of the first persistent correct diagnosis. "
-      "Isolation: the first persistent fault class after the onset is the injected one, over "
-      "the faulty runs. Correct time: the share of the time from that first diagnosis to the "
-      "end in which the diagnosed class is the injected one. Wrong-class episodes: runs of "
-      "ticks naming a fault not injected. False alarms: persistent diagnoses of a fault in "
-      "nominal driving, per hour of it. Emergency waypoint: runs in which the diagnoser in the "
-      "loop ordered the return and the robot reached it. Tick times: thread CPU (the cost) and "
-      "wall (what a real-time caller waits, load included). Intervals: Wilson for shares, "
-      "Garwood for rates, a seeded bootstrap for medians and means; definitions in "
-      "docs/diagnosis.md#scoring.");
+      "Intervals in brackets are 95 %: Wilson for shares, Garwood for rates, a seeded bootstrap "
+      "for medians and means. A diagnosis counts once its class holds on the campaign's "
+      "persistence rule (consecutive ticks); definitions in full in docs/diagnosis.md#scoring.");
   doc.table(per_case);
+  renders::ReportTable columns{{"column", "what it counts"}, {}};
+  for (std::size_t c = 0; c < diagnosis::aggregate_columns().size(); ++c) {
+    columns.rows.push_back(
+        {diagnosis::aggregate_columns()[c], diagnosis::aggregate_column_definitions()[c]});
+  }
+  doc.heading("What each column counts");
+  doc.table(columns);
+  const diagnosis::TextTable targets = diagnosis::latency_target_table(score);
+  if (!targets.rows.empty()) {
+    doc.heading("Latency targets");
+    doc.paragraph(
+        "Each fault case's target for the median latency (1 s for a lost sensor, 3 s for the "
+        "other faults) beside each diagnoser's median over its detected runs, its bootstrap 95 % "
+        "interval and the runs behind it.");
+    doc.table(renders::ReportTable{targets.header, targets.rows});
+  }
 }
 
 std::string plot_caption(const std::string& name) {

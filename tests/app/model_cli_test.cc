@@ -170,6 +170,11 @@ TEST_F(ModelCli, ACampaignEvaluatesEveryDiagnoserAndResumesWhereItStopped) {
   EXPECT_THAT(report, HasSubstr("[runs/lidarIntercept_jackal: report]"
                                 "(runs/lidarIntercept_jackal/report.html)"));
   EXPECT_THAT(report, HasSubstr("| lidarIntercept_jackal | two_tier | 1 |"));
+  // What each column counts, and the lidar's 1 s target beside its medians.
+  EXPECT_THAT(report, HasSubstr("## What each column counts"));
+  EXPECT_THAT(report, HasSubstr("| false alarms / h | persistent diagnoses of a fault"));
+  EXPECT_THAT(report, HasSubstr("## Latency targets"));
+  EXPECT_THAT(report, HasSubstr("| lidarIntercept_jackal | <= 1.0 |"));
   // A recorded run names its campaign and model, as the campaign's results do.
   const nlohmann::json run_provenance =
       nlohmann::json::parse(slurp(out / "runs" / "lidarIntercept_jackal" / "run.json"))

@@ -569,6 +569,26 @@ TEST(Results, MarkdownHasThePerFaultSideBySideAndConfusionTables) {
   EXPECT_EQ(md.find("## Confusion: ml_only"), std::string::npos);  // it did not run
 }
 
+// results.md says what each column counts, and sets the latency targets beside the medians.
+TEST(Results, MarkdownDefinesItsColumnsAndGivesTheLatencyTargets) {
+  const std::string md = results_markdown(hand_campaign(), 1.0);
+  ASSERT_EQ(aggregate_columns().size(), aggregate_column_definitions().size());
+  for (std::size_t c = 0; c < aggregate_columns().size(); ++c) {
+    EXPECT_NE(md.find("- **" + aggregate_columns()[c] + "**: " + aggregate_column_definitions()[c]),
+              std::string::npos)
+        << aggregate_columns()[c];
+  }
+  EXPECT_NE(md.find("## Latency targets"), std::string::npos) << md;
+  EXPECT_NE(md.find("| flatyre_jackal | <= 3.0 | 0.80 [0.80, 0.80], 1 / 2 detected | "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 6.00 [6.00, 6.00], 1 / 1 detected |"), std::string::npos) << md;
+  // Only the cases that ran, and a fault-free case has no target.
+  const TextTable targets = latency_target_table(hand_campaign());
+  ASSERT_EQ(targets.rows.size(), 1u);
+  EXPECT_EQ(targets.header.at(2), "two_tier: median (s), runs");
+}
+
 // Three runs of two faults at once for two_tier: both found in one (the drift first), the tyre
 // alone in another, neither in the third.
 CampaignScore two_fault_campaign() {

@@ -88,6 +88,37 @@ TEST(Plot, TwentySeriesAreEachDrawnInTheirColour) {
   EXPECT_GT(png.count(blue.r, blue.g, blue.b, 40), 100u) << "the twentieth";
 }
 
+// A band shades its span of x only, in its colour, under the series.
+TEST(Plot, ABandShadesItsSpanInItsColour) {
+  PlotSpec spec = sine_and_marker();
+  spec.bands.push_back({2.0, 4.0, "diagnosis: X", {250, 200, 230}});
+  const std::string path = temp("band.png");
+  write_plot(spec, path, 640, 480);
+  const PngImage png = read_png(path);
+  ASSERT_TRUE(png.ok);
+  // The span is a fifth of the axis (of 0 to 10) across most of the plot's height.
+  const std::size_t shaded = png.count(250, 200, 230, 4);
+  EXPECT_GT(shaded, 640u * 480u / 30) << "the band";
+  EXPECT_LT(shaded, 640u * 480u / 8) << "only its span";
+  EXPECT_GT(png.count(200, 30, 30, 40), 200u) << "the series still shows over it";
+}
+
+TEST(Plot, ATimelineHasItsSizeAndEachSpansColourAndRefusesNoRows) {
+  internal::TimelinePlotSpec spec{"t", "time (s)", 0.0, 10.0, {}};
+  spec.rows.push_back({"a", {{0.0, 5.0, "A", {200, 30, 30}}, {5.0, 10.0, "B", {30, 30, 200}}}, {}});
+  spec.rows.push_back({"b", {{0.0, 10.0, "B", {30, 30, 200}}}, {{5.0, "stop", {}}}});
+  const std::string path = temp("timeline.png");
+  internal::write_timeline_plot(spec, path, 800, 240);
+  const PngImage png = read_png(path);
+  ASSERT_TRUE(png.ok);
+  EXPECT_EQ(png.width, 800);
+  EXPECT_EQ(png.height, 240);
+  EXPECT_GT(png.count(200, 30, 30, 4), 2000u) << "A";
+  EXPECT_GT(png.count(30, 30, 200, 4), 2u * png.count(200, 30, 30, 4)) << "B, three times A";
+  spec.rows.clear();
+  EXPECT_THROW(internal::write_timeline_plot(spec, temp("none.png"), 800, 240), base::InputError);
+}
+
 TEST(Plot, AnSvgHasTheSizeAskedFor) {
   const std::string path = temp("sine.svg");
   write_plot(sine_and_marker(), path, 800, 450);

@@ -1,6 +1,6 @@
 // The plots of a recorded run: every plot whose topics were recorded, as PNG and SVG of the
-// size asked for, with the fault onset from run.json and each change of the published diagnosis
-// marked in their colours.
+// size asked for, with the fault onset from run.json marked and the published diagnosis's
+// episodes shaded in their class's colour; the timeline strip of the diagnosers' classes.
 #include "renders/run_plots.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,8 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "renders/internal/class_colours.h"
+#include "renders/run_timeline.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
 #include "tests/renders/hand_made_run.h"
@@ -48,7 +50,7 @@ std::string small_run() {
   return dir;
 }
 
-TEST(RunPlots, OnlyThePlotsOfRecordedTopicsWithTheOnsetAndTheDiagnosisMarked) {
+TEST(RunPlots, OnlyThePlotsOfRecordedTopicsWithTheOnsetMarkedAndTheDiagnosisShaded) {
   const std::string run = small_run();
   const auto files = write_run_plots(run, run + "/plots", {640, 360});
   EXPECT_EQ(names_of(files), (std::vector<std::string>{"wheels.png", "wheels.svg"}));
@@ -57,8 +59,31 @@ TEST(RunPlots, OnlyThePlotsOfRecordedTopicsWithTheOnsetAndTheDiagnosisMarked) {
   EXPECT_EQ(png.width, 640);
   EXPECT_EQ(png.height, 360);
   EXPECT_GT(png.count(214, 39, 40, 40), 50u) << "the onset marker (red)";
-  EXPECT_GT(png.count(148, 103, 189, 40), 50u) << "the diagnosis marker (purple)";
-  EXPECT_GT(png.count(44, 160, 44, 40), 50u) << "the diagnosis back to Normal (green)";
+  // The episode from 3 s to 4 s, a sixth of the time axis, in the tyre's tint.
+  const internal::Colour band = internal::tint(internal::class_colour("AbNormalFlatyre"), 0.35);
+  EXPECT_GT(png.count(band.r, band.g, band.b, 6), 640u * 360u / 40) << "the diagnosis band";
+  EXPECT_LT(png.count(band.r, band.g, band.b, 6), 640u * 360u / 6) << "only its episode";
+}
+
+// One row per diagnoser under the ground truth's, each span in its class's colour; the strip's
+// height grows with its rows.
+TEST(RunPlots, TheTimelineShowsTheTruthAndEachDiagnosersClassOverTime) {
+  const std::string run = small_run();
+  const std::vector<DiagnoserTimeline> diagnosers = {
+      {"two_tier", {{0.1, "Normal"}, {3.0, "AbNormalFlatyre"}}, {{3.0, "stop"}}},
+      {"ml_only", {{0.1, "AbNormalOdomDrift"}}, {}}};
+  const auto files = write_run_timeline(run, diagnosers, run + "/plots");
+  EXPECT_EQ(names_of(files), (std::vector<std::string>{"timeline.png", "timeline.svg"}));
+  const PngImage png = read_png(files[0]);
+  ASSERT_TRUE(png.ok);
+  EXPECT_EQ(png.width, 1280);
+  EXPECT_EQ(png.height, 130 + 46 * 3);
+  for (const char* cls : {"Normal", "AbNormalFlatyre", "AbNormalOdomDrift"}) {
+    const internal::Colour c = internal::class_colour(cls);
+    EXPECT_GT(png.count(c.r, c.g, c.b, 4), 2000u) << cls;
+  }
+  EXPECT_THROW(write_run_timeline(fresh_dir("timeline_no_run"), diagnosers, run + "/x"),
+               base::InputError);
 }
 
 TEST(RunPlots, ASimulatedRunGivesEveryPlot) {
