@@ -36,6 +36,7 @@ if(FAULTBENCH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 include(cmake/dependencies.cmake)
+include(GNUInstallDirs)
 
 # Includes are rooted at the repository root: #include "sim/world.h".
 set(FAULTBENCH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
@@ -55,6 +56,15 @@ if(FAULTBENCH_WITH_MPI)
   add_subdirectory(cluster)
 endif()
 add_subdirectory(app)
+# `cmake --install build` puts faultbench in PREFIX/bin and the data it ships under
+# PREFIX/share/faultbench in the source tree's layout, so the scenarios' relative paths (robot:
+# ../robots/jackal.yaml) and the campaigns' scenario_dir hold there too (app/data_files.h).
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/scenarios
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "internal" EXCLUDE)
+install(FILES robots/jackal.yaml robots/jackal.urdf
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/robots)
+install(DIRECTORY kb/ontologies/ DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/kb/ontologies)
+install(DIRECTORY ml/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/ml/data)
 if(FAULTBENCH_EXTERNAL_TESTS)
   add_subdirectory(tools)
 endif()

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/command_line.h"
+#include "app/data_files.h"
 #include "app/progress_line.h"
 #include "app/train_command.h"
 #include "base/error.h"
@@ -113,7 +114,7 @@ int campaign(const CampaignArguments& args) {
   options.out = args.out;
   options.resume = args.resume;
   if (args.no_train) options.model = args.model;
-  options.ontology_dir = FAULTBENCH_ONTOLOGY_DIR;
+  options.ontology_dir = data_dir() + "/kb/ontologies";
   options.jobs = args.jobs;
   options.render = !args.no_render;
   if (!args.shard.empty()) options.shard = scenarios::parse_shard(args.shard);
@@ -173,7 +174,8 @@ Command add_campaign_command(CLI::App& app) {
       "baseline on its held-out runs and print the scoring tables. Under mpirun (or srun) the "
       "runs are spread over the ranks");
   // Required unless `campaign merge` is given: checked in campaign().
-  cmd->add_option("campaign", args->campaign, "Campaign YAML file")->check(CLI::ExistingFile);
+  cmd->add_option("campaign", args->campaign, "Campaign YAML file")
+      ->transform(existing_data_file());
   cmd->add_option("-o,--out", args->out, "Campaign directory (model/, results.*)");
   cmd->add_flag("--resume", args->resume,
                 "Keep the runs already in DIR/results.sqlite (and DIR/model) and do the rest");

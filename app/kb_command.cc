@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/data_files.h"
 #include "base/error.h"
 #include "experiments/glass_experiment.h"
 #include "experiments/glass_ontology.h"
@@ -218,7 +219,8 @@ void write_glass(const kb::Store& store, const experiments::GlassRun& run, const
 }
 
 int glass(const KbArguments& args) {
-  const ml::Dataset data = ml::read_arff(args.data);
+  const std::string data_file = data_path(args.data);  // the default is a shipped file
+  const ml::Dataset data = ml::read_arff(data_file);
   kb::Store store;
   const experiments::GlassRun run = experiments::classify_glass(data, store);
   if (!args.out.empty()) write_glass(store, run, args.out);
@@ -238,7 +240,7 @@ int glass(const KbArguments& args) {
     std::cout << out.dump(2) << '\n';
     return 0;
   }
-  std::printf("Experiment One on %s: %zu instances\n", args.data.c_str(), run.instances);
+  std::printf("Experiment One on %s: %zu instances\n", data_file.c_str(), run.instances);
   std::printf("J48 tree -> %zu SWRL rules; the tree classifies %zu/%zu as recorded\n", run.rules,
               run.tree_correct, run.instances);
   std::printf("knowledge base agrees with the tree on %zu/%zu instances (%.2f %%)\n", run.agreement,
@@ -274,7 +276,7 @@ Command add_kb_command(CLI::App& app, const std::vector<KbSubcommandAdder>& more
       "reason", "Materialise an ontology (Turtle, N-Triples or RDF/XML) with its SWRL rules");
   re->add_option("file", args->file, "Ontology file (.ttl, .nt, .rdf, .owl, .xml)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   re->add_flag("--explain", args->explain, "Print each inferred triple with its rule and premises");
   re->add_flag("--json", args->json, "JSON instead of text");
   commands.push_back({re, [args] { return reason(*args); }});
@@ -285,7 +287,7 @@ Command add_kb_command(CLI::App& app, const std::vector<KbSubcommandAdder>& more
       "consistent, 3 inconsistent, 2 bad input");
   ch->add_option("file", args->file, "Ontology file (.ttl, .nt, .rdf, .owl, .xml)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   ch->add_flag("--json", args->json, "JSON instead of text");
   commands.push_back({ch, [args] { return check(*args); }});
 
@@ -295,7 +297,7 @@ Command add_kb_command(CLI::App& app, const std::vector<KbSubcommandAdder>& more
       "every sample classified by the reasoner and compared with the tree");
   gl->add_option("--data", args->data, "Glass data set (ARFF)")
       ->capture_default_str()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   gl->add_option("--out", args->out,
                  "Directory for the populated ontology with its rules (glass.ttl, glass.owl), "
                  "the inferred triples and the rules in Protégé's syntax");

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "app/data_files.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/sparql.h"
@@ -94,7 +95,7 @@ Command add_kb_query_command(CLI::App& kb_parent) {
       "Answer a SPARQL SELECT or ASK query over an ontology's asserted and inferred facts");
   query->add_option("file", args->file, "Ontology (.ttl, .nt, or RDF/XML .rdf/.owl/.xml)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   query->add_option("query", args->query, "The SPARQL query")->required();
   query->add_flag("--json", args->json, "SPARQL 1.1 Query Results JSON instead of a table");
   return {query, [args]() { return run_query(*args); }};

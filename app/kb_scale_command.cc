@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/data_files.h"
 #include "app/number_options.h"
 #include "experiments/kb_scale.h"
 
@@ -68,7 +69,7 @@ int run_scale(const ScaleArguments& args) {
 
 Command add_kb_scale_command(CLI::App& kb) {
   auto args = std::make_shared<ScaleArguments>();
-  args->options.ontology_path = FAULTBENCH_ONTOLOGY_DIR "/jackal.ttl";
+  args->options.ontology_path = data_dir() + "/kb/ontologies/jackal.ttl";
   CLI::App* scale = kb.add_subcommand(
       "scale", "Populate the Jackal ontology with telemetry to each size; time reasoning on it");
   scale->add_option("--sizes", args->options.sizes_mb, "Turtle sizes to reach, in MB")

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/data_files.h"
 #include "base/error.h"
 #include "ml/class_statistics.h"
 #include "ml/csv.h"
@@ -253,7 +254,7 @@ Command add_ml_command(CLI::App& app) {
       "and build times, per algorithm");
   ev->add_option("data", args->data, "Data set (.arff or .csv)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   ev->add_option("--algorithms", args->algorithms, "Comma-separated: j48, nb, svm, logistic, mlp")
       ->capture_default_str();
   ev->add_option("--folds", args->folds, "Cross-validation folds")
@@ -262,7 +263,7 @@ Command add_ml_command(CLI::App& app) {
   ev->add_option("--seed", args->seed, "Seed of the fold assignment (Weka's -s)")
       ->capture_default_str();
   auto* test = ev->add_option("--test", args->test, "Separate test set instead of CV")
-                   ->check(CLI::ExistingFile);
+                   ->transform(existing_data_file());
   ev->add_option("--split", args->split, "Percentage split (train %) instead of CV")
       ->check(CLI::Range(0.0, 100.0))
       ->excludes(test);
@@ -276,7 +277,7 @@ Command add_ml_command(CLI::App& app) {
   CLI::App* tr = ml->add_subcommand("tree", "Print the J48 pruned tree in Weka's layout");
   tr->add_option("data", args->data, "Data set (.arff or .csv)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   tr->add_option("-C,--confidence", args->j48.confidence, "Pruning confidence (Weka's -C)")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 0.5));
@@ -293,7 +294,7 @@ Command add_ml_command(CLI::App& app) {
   CLI::App* tn = ml->add_subcommand("train", "Train a classifier and save it to a model file");
   tn->add_option("data", args->data, "Data set (.arff or .csv)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   tn->add_option("-a,--algorithm", args->algorithm, "j48, nb, svm, logistic or mlp")
       ->capture_default_str();
   tn->add_option("-o,--out", args->model, "Model file to write")->required();
@@ -333,10 +334,10 @@ Command add_ml_command(CLI::App& app) {
   CLI::App* pr = ml->add_subcommand("predict", "Apply a saved model to a data set");
   pr->add_option("model", args->model, "Model file from `ml train`")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   pr->add_option("data", args->data, "Data set with the model's attributes")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   pr->add_flag("--json", args->json, "JSON list of predictions");
 
   return {ml, [args, ev, tr, tn, pr]() {

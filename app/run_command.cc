@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/command_line.h"
+#include "app/data_files.h"
 #include "app/diagnose_command.h"
 #include "app/number_options.h"
 #include "base/number_text.h"
@@ -214,7 +215,7 @@ Command add_run_command(CLI::App& app) {
       "run", "Run scenarios headless and write their telemetry (one CSV per topic) and run.json");
   cmd->add_option("scenarios", args->scenarios, "Scenario YAML files")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   cmd->add_option("-o,--out", args->out,
                   "Output directory (with several scenarios, one subdirectory each)");
   cmd->add_option("--seed", args->seed, "Override the scenarios' seed")->check(seed_number());

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/data_files.h"
 #include "app/progress_line.h"
 #include "scenarios/campaign.h"
 #include "scenarios/model_training.h"
@@ -38,14 +39,14 @@ Command add_train_command(CLI::App& app) {
       "algorithm, print Table 2 and save the model directory");
   cmd->add_option("campaign", args->campaign, "Campaign YAML file")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(existing_data_file());
   cmd->add_option("-o,--out", args->out, "Model directory to write")->required();
   cmd->add_option("-j,--jobs", args->jobs, "Parallel runs (default: the campaign's jobs)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "No progress lines");
   return {cmd, [args]() {
             const scenarios::TrainedModel trained = scenarios::train_model_directory(
-                scenarios::load_campaign(args->campaign), args->out, FAULTBENCH_ONTOLOGY_DIR,
+                scenarios::load_campaign(args->campaign), args->out, data_dir() + "/kb/ontologies",
                 args->jobs, args->quiet ? scenarios::TrainingProgress{} : training_printer());
             std::cout << scenarios::trained_model_text(trained);
             return 0;
