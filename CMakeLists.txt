@@ -65,6 +65,8 @@ install(FILES robots/jackal.yaml robots/jackal.urdf
         DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/robots)
 install(DIRECTORY kb/ontologies/ DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/kb/ontologies)
 install(DIRECTORY ml/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/ml/data)
+install(PROGRAMS examples/diagnosers/topic_rate_watchdog.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/faultbench/examples/diagnosers)
 if(FAULTBENCH_EXTERNAL_TESTS)
   add_subdirectory(tools)
 endif()

@@ -2,7 +2,7 @@
 add_executable(faultbench
   main.cc number_options.cc kb_command.cc kb_query_command.cc kb_scale_command.cc ml_command.cc run_command.cc
   train_command.cc campaign_command.cc diagnose_command.cc progress_line.cc
-  command_line.cc data_files.cc)
+  command_line.cc data_files.cc external_diagnoser_options.cc)
 target_include_directories(faultbench PRIVATE ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench
   PRIVATE faultbench::scenarios faultbench::ml faultbench::kb faultbench::diagnosis

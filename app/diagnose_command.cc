@@ -6,10 +6,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "app/external_diagnoser_options.h"
 #include "base/error.h"
 #include "base/sim_time.h"
 #include "base/strings.h"
@@ -29,6 +31,7 @@ struct DiagnoseArguments {
   std::string model;
   std::vector<std::string> allow_missing;  // topics the model reads that the run may lack
   bool json = false;
+  ExternalDiagnoserArguments external;
 };
 
 // Stamps from this time on (2001-09-09) are read as UNIX time, a real robot's; a simulated run's
@@ -38,7 +41,7 @@ constexpr std::int64_t kEpochStampNs = 1'000'000'000LL * 1'000'000'000LL;
 // Checks that the directory holds telemetry and every topic the model reads (or one the user
 // allows to be missing); returns the notes to print: files skipped, topics allowed missing.
 std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
-                                            const diagnosis::ModelBundle& bundle) {
+                                            const diagnosis::ModelBundle* bundle) {
   const diagnosis::RecordedRunContents contents = diagnosis::inspect_recorded_run(args.run_dir);
   std::vector<std::string> notes;
   for (const std::string& n : contents.notes) notes.push_back(args.run_dir + "/" + n);
@@ -59,7 +62,8 @@ std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
     }
   }
   std::vector<std::string> missing;
-  for (const std::string& topic : diagnosis::feature_topics(bundle.feature_set)) {
+  if (bundle == nullptr) return notes;  // an external diagnoser reads what there is
+  for (const std::string& topic : diagnosis::feature_topics(bundle->feature_set)) {
     if (contents.topics.count(topic)) continue;
     if (allowed.count(topic)) {
       notes.push_back("diagnosing without " + topic + " (--allow-missing): its features are " +
@@ -94,10 +98,18 @@ bool differs(const diagnosis::DiagnosisEvent& a, const diagnosis::DiagnosisEvent
 }
 
 int diagnose(const DiagnoseArguments& args) {
-  const diagnosis::ModelBundle bundle = diagnosis::load_model_bundle(args.model);
-  std::vector<std::string> notes = check_recorded_run(args, bundle);
-  scenarios::DiagnoserPanel panel(diagnosis::make_diagnosers(bundle), false);
+  if (args.model.empty() && args.external.command.empty())
+    throw base::InputError("diagnose: give --model MODELDIR, --diagnoser-cmd COMMAND or both");
+  std::optional<diagnosis::ModelBundle> bundle;
+  if (!args.model.empty()) bundle = diagnosis::load_model_bundle(args.model);
+  std::vector<std::string> notes = check_recorded_run(args, bundle ? &*bundle : nullptr);
+  std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
+  if (bundle) diagnosers = diagnosis::make_diagnosers(*bundle);
+  if (auto external = make_external_diagnoser(args.external))
+    diagnosers.push_back(std::move(external));
+  scenarios::DiagnoserPanel panel(std::move(diagnosers), false);
   const diagnosis::ReplayedSpan span = scenarios::diagnose_recorded_run(args.run_dir, panel);
+  for (const std::string& p : external_diagnoser_problems(panel)) notes.push_back(p);
   // A real robot's stamps are UNIX time: its diagnoses are shown from the first message.
   const std::int64_t origin_ns = span.first_ns >= kEpochStampNs ? span.first_ns : 0;
   if (origin_ns != 0) {
@@ -111,11 +123,14 @@ int diagnose(const DiagnoseArguments& args) {
 
   std::optional<diagnosis::GroundTruth> scored;
   if (truth) scored = diagnosis::case_ground_truth(*truth);
-  nlohmann::json out = {{"run", args.run_dir},
-                        {"model", args.model},
-                        {"notes", notes},
-                        {"time_origin_ns", origin_ns},
-                        {"diagnosers", nlohmann::json::array()}};
+  nlohmann::json out = {
+      {"run", args.run_dir},
+      {"model", args.model.empty() ? nlohmann::json() : nlohmann::json(args.model)},
+      {"diagnoser_command",
+       args.external.command.empty() ? nlohmann::json() : nlohmann::json(args.external.command)},
+      {"notes", notes},
+      {"time_origin_ns", origin_ns},
+      {"diagnosers", nlohmann::json::array()}};
   for (std::size_t i = 0; i < panel.size(); ++i) {
     const auto& events = panel.events(i);
     nlohmann::json changes = nlohmann::json::array();
@@ -179,12 +194,15 @@ Command add_diagnose_command(CLI::App& app) {
   cmd->add_option("csvdir", args->run_dir, "Recorded run directory (topic CSVs)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--model", args->model, "Model directory (faultbench train)")->required();
+  cmd->add_option("--model", args->model,
+                  "Model directory (faultbench train): its four diagnosers (--model, "
+                  "--diagnoser-cmd or both)");
   cmd->add_option("--allow-missing", args->allow_missing,
                   "A topic the model reads that the run may lack (its features are then missing); "
                   "repeat for several")
       ->type_name("TOPIC");
   cmd->add_flag("--json", args->json, "Print the diagnoses and scores as JSON");
+  add_external_diagnoser_options(*cmd, args->external);
   return {cmd, [args]() { return diagnose(*args); }};
 }
 

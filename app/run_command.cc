@@ -13,6 +13,7 @@
 #include "app/command_line.h"
 #include "app/data_files.h"
 #include "app/diagnose_command.h"
+#include "app/external_diagnoser_options.h"
 #include "app/number_options.h"
 #include "base/number_text.h"
 #include "base/sim_time.h"
@@ -37,6 +38,7 @@ struct RunArguments {
   bool no_render = false;
   bool video = false;
   std::string model;
+  ExternalDiagnoserArguments external;
 };
 
 scenarios::ProgressCallback progress_printer(const std::string& name, bool quiet) {
@@ -169,8 +171,13 @@ int run(const RunArguments& args) {
   for (const scenarios::ScenarioSpec& spec : specs) {
     scenarios::RunOptions options;
     std::unique_ptr<scenarios::DiagnoserPanel> panel;
-    if (bundle) {
-      panel = std::make_unique<scenarios::DiagnoserPanel>(diagnosis::make_diagnosers(*bundle));
+    std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
+    if (bundle) diagnosers = diagnosis::make_diagnosers(*bundle);
+    // Beside two_tier it watches; alone it is the one in the loop.
+    if (auto external = make_external_diagnoser(args.external))
+      diagnosers.push_back(std::move(external));
+    if (!diagnosers.empty()) {
+      panel = std::make_unique<scenarios::DiagnoserPanel>(std::move(diagnosers));
       panel->on_change([&args](const diagnosis::DiagnosisEvent& e) {
         if (!args.quiet && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
         std::cout << diagnosis_line(e) << '\n';
@@ -182,6 +189,7 @@ int run(const RunArguments& args) {
     }
     options.progress = progress_printer(spec.name, args.quiet);
     options.provenance.command_line = command_line();
+    options.provenance.diagnoser_command = args.external.command;
     if (bundle) {
       options.provenance.model_dir =
           std::filesystem::absolute(args.model).lexically_normal().string();
@@ -192,7 +200,11 @@ int run(const RunArguments& args) {
     if (specs.size() > 1) std::cout << '\n';
     print_summary(runs.back());
     scenarios::RunDiagnoses diagnoses;
-    if (panel) diagnoses = score_and_print(spec, runs.back(), *panel);
+    if (panel) {
+      diagnoses = score_and_print(spec, runs.back(), *panel);
+      for (const std::string& p : external_diagnoser_problems(*panel))
+        std::cout << "problem       " << p << '\n';
+    }
     if (!options.output_dir.empty() && spec.outputs.telemetry && !args.no_render) {
       const scenarios::RunRenderFiles files = scenarios::write_run_renders(
           options.output_dir, spec.world.robot, diagnoses, {args.video});
@@ -237,6 +249,7 @@ Command add_run_command(CLI::App& app) {
       "--model", args->model,
       "Model directory (faultbench train): its diagnosers run live in the loop, "
       "their diagnoses on diagnostics (beside the robot's own) and printed as they change");
+  add_external_diagnoser_options(*cmd, args->external);
   return {cmd, [args]() { return run(*args); }};
 }
 

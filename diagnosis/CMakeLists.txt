@@ -7,6 +7,8 @@ add_library(faultbench_diagnosis
   diagnoser.cc
   diagnosers.cc
   diagnosis_event.cc
+  external_diagnoser.cc
+  internal/child_process.cc
   fault_rules.cc
   features.cc
   model_directory.cc

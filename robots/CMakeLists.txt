@@ -7,9 +7,10 @@ add_library(faultbench_robots
   telemetry_bus.cc
   telemetry_csv.cc
   telemetry_csv_reader.cc
+  telemetry_json.cc
 )
 add_library(faultbench::robots ALIAS faultbench_robots)
 target_include_directories(faultbench_robots PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_robots
   PUBLIC faultbench::base Eigen3::Eigen
-  PRIVATE PkgConfig::URDFDOM yaml-cpp)
+  PRIVATE PkgConfig::URDFDOM yaml-cpp nlohmann_json::nlohmann_json)

@@ -295,7 +295,7 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   // after its renders, so that a resumed campaign evaluates and renders it again. One at a
   // time, in run order: the renders share PLplot's and OSMesa's process-wide state.
   const RunProvenance recorded_as{options.command_line, campaign.name, provenance.model_dir,
-                                  provenance.model_sha256};
+                                  provenance.model_sha256, ""};
   const std::vector<RecordedRun> recorded =
       evaluate_runs(campaign, queue, result.model_dir, recorded_as, bundle,
                     options.jobs > 0 ? options.jobs : campaign.jobs, options.farm, db, clock,

@@ -206,7 +206,8 @@ nlohmann::json provenance_json(const RunProvenance& p) {
           {"source_commit", std::string(base::source_commit())},
           {"command_line", text_or_null(p.command_line)},
           {"campaign", text_or_null(p.campaign_name)},
-          {"model", model}};
+          {"model", model},
+          {"diagnoser_command", text_or_null(p.diagnoser_command)}};
 }
 
 nlohmann::json run_json(const ScenarioSpec& spec, const RunSummary& summary,

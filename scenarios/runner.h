@@ -86,10 +86,11 @@ struct RunSummary {
 // What made a run besides its scenario, for run.json's "provenance" (which also gives this
 // faultbench's version and source commit): empty fields are recorded as null.
 struct RunProvenance {
-  std::string command_line;   // the command that ran it
-  std::string campaign_name;  // the campaign it is an evaluation run of
-  std::string model_dir;      // absolute: the model whose diagnosers were in the loop
-  std::string model_sha256;   // diagnosis::model_fingerprint of model_dir
+  std::string command_line;       // the command that ran it
+  std::string campaign_name;      // the campaign it is an evaluation run of
+  std::string model_dir;          // absolute: the model whose diagnosers were in the loop
+  std::string model_sha256;       // diagnosis::model_fingerprint of model_dir
+  std::string diagnoser_command;  // an external diagnoser's (--diagnoser-cmd)
 };
 
 // progress(simulated seconds so far, total simulated seconds).

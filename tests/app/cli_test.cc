@@ -180,6 +180,42 @@ TEST(Cli, ACampaignGivenAModelToEvaluateButNotToldNoTrainIsRefused) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The shipped example diagnoser, in the loop of a live run and on its recording offline: the
+// same diagnosis both times, scored as the bench's own are.
+TEST(Cli, AnExternalDiagnoserIsScoredLiveAndOfflineAlike) {
+  const std::string out = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_external";
+  fs::remove_all(out);
+  const std::string diagnoser = "--diagnoser-cmd '/usr/bin/python3 " FAULTBENCH_SOURCE_DIR
+                                "/examples/diagnosers/topic_rate_watchdog.py'";
+  const Result live =
+      faultbench("run " + kScenarios + "/lidarIntercept_jackal.yaml --duration 40 " +
+                 "-q --no-render --out " + out + " " + diagnoser);
+  ASSERT_EQ(live.exit_code, 0) << live.output;
+  EXPECT_THAT(live.output, HasSubstr("diagnoser     external: detected, latency 0.52 s, isolated, "
+                                     "diagnosed AbNormalLidarIntercept, false alarms 0"));
+  // Alone, it was the one in the loop: its change of plan reached the robot.
+  EXPECT_THAT(live.output, HasSubstr("closed loop   1 actions sent"));
+  EXPECT_THAT(fs::exists(out + "/run.json") ? std::string("run.json") : "", HasSubstr("run.json"));
+  const Result offline = faultbench("diagnose " + out + " " + diagnoser + " --json");
+  ASSERT_EQ(offline.exit_code, 0) << offline.output;
+  EXPECT_THAT(offline.output, HasSubstr("\"name\": \"external\""));
+  EXPECT_THAT(offline.output, HasSubstr("\"latency_s\": 0.518"));
+  fs::remove_all(out);
+}
+
+// One that fails never fails the run: it is named, and its ticks are scored as Normal.
+TEST(Cli, AnExternalDiagnoserThatCrashesIsReportedAndTheRunGoesOn) {
+  const Result r = faultbench("run " + kScenarios + "/baseline_jackal.yaml --duration 2 -q " +
+                              "--diagnoser-cmd 'exit 3'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("problem       external: ended before the "));
+  EXPECT_THAT(r.output, HasSubstr("exit status 3"));
+  EXPECT_THAT(r.output, HasSubstr("diagnoser     external: fault-free run"));
+  const Result neither = faultbench("diagnose " + kScenarios);
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_THAT(neither.output, HasSubstr("give --model MODELDIR, --diagnoser-cmd COMMAND or both"));
+}
+
 TEST(Cli, RunWithNoRenderWritesNoPlotsRendersOrReport) {
   const std::string out = ::testing::TempDir() + "/cli_run_no_render";
   fs::remove_all(out);

@@ -11,6 +11,8 @@ faultbench_add_test(diagnosis_tick_segments_test SOURCES tick_segments_test.cc
 faultbench_add_test(diagnosis_results_test SOURCES results_test.cc
   LIBS faultbench::diagnosis nlohmann_json::nlohmann_json PkgConfig::SQLITE3 PREFIX diagnosis.)
 
+faultbench_add_test(diagnosis_external_diagnoser_test SOURCES external_diagnoser_test.cc
+  LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_nominal_envelope_test SOURCES nominal_envelope_test.cc
   LIBS faultbench::diagnosis PREFIX diagnosis.)
 faultbench_add_test(diagnosis_features_test SOURCES features_test.cc
