@@ -10,6 +10,7 @@
 
 #include "app/command_line.h"
 #include "app/data_files.h"
+#include "app/external_diagnoser_options.h"
 #include "app/progress_line.h"
 #include "app/train_command.h"
 #include "base/error.h"
@@ -36,6 +37,7 @@ struct CampaignArguments {
   bool quiet = false;
   bool no_render = false;
   std::string shard;
+  ExternalDiagnoserArguments external;
 };
 
 struct MergeArguments {
@@ -120,6 +122,13 @@ int campaign(const CampaignArguments& args) {
   if (!args.shard.empty()) options.shard = scenarios::parse_shard(args.shard);
   options.progress = progress_lines(args.quiet);
   options.command_line = command_line();
+  if (!args.external.command.empty()) {
+    options.external = diagnosis::ExternalDiagnoserOptions{};
+    options.external->command = args.external.command;
+    options.external->name = args.external.name;
+    options.external->answer_timeout_s = args.external.timeout_s;
+    diagnosis::check_external_diagnoser(*options.external);  // before any training
+  }
   options.progress.trained = [](const scenarios::TrainedModel& trained) {
     std::cout << scenarios::trained_model_text(trained) << std::flush;
   };
@@ -191,6 +200,7 @@ Command add_campaign_command(CLI::App& app) {
                 "Write no plots, renders or reports (by default DIR/plots, DIR/report.md and "
                 "report.html, and the first evaluation run of each case whole in DIR/runs/<case> "
                 "with its own plots, renders and report)");
+  add_external_diagnoser_options(*cmd, args->external);
 
   auto merge_args = std::make_shared<MergeArguments>();
   CLI::App* merge_cmd = cmd->add_subcommand(

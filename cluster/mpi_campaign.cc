@@ -189,7 +189,8 @@ class MpiRunFarm : public scenarios::RunFarm {
 };
 
 // Every rank but 0: waits for the model, then evaluates the runs it is given until told to stop.
-void serve_as_worker(const CampaignSpec& campaign) {
+void serve_as_worker(const CampaignSpec& campaign,
+                     const std::optional<diagnosis::ExternalDiagnoserOptions>& external) {
   const std::vector<unsigned char> model = receive_bytes(wait_for_message(0, kTagModel));
   if (model.empty()) return;
   try {
@@ -202,7 +203,7 @@ void serve_as_worker(const CampaignSpec& campaign) {
       MPI_Recv(&index, 1, MPI_UINT64_T, 0, kTagRun, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (index == kNoMoreRuns) return;
       const std::vector<unsigned char> db =
-          scenarios::evaluate_campaign_run(campaign, index, bundle);
+          scenarios::evaluate_campaign_run(campaign, index, bundle, external);
       std::vector<unsigned char> message(sizeof index);
       std::memcpy(message.data(), &index, sizeof index);
       message.insert(message.end(), db.begin(), db.end());
@@ -238,7 +239,7 @@ std::optional<CampaignResult> run_campaign_on_ranks(const CampaignSpec& campaign
                                                     scenarios::CampaignOptions options,
                                                     const MpiSession& session) {
   if (session.rank() != 0) {
-    serve_as_worker(campaign);
+    serve_as_worker(campaign, options.external);
     return std::nullopt;
   }
   MpiRunFarm farm(session.size());

@@ -59,6 +59,14 @@ std::string quoted(const std::string& line) {
 
 }  // namespace
 
+void check_external_diagnoser(const ExternalDiagnoserOptions& options) {
+  for (const char* built_in : kBuiltIn) {
+    if (options.name == built_in)
+      throw base::InputError("--diagnoser-name " + options.name + ": a built-in diagnoser's name");
+  }
+  if (options.command.empty()) throw base::InputError("--diagnoser-cmd: empty command");
+}
+
 struct ExternalDiagnoser::Process {
   explicit Process(const std::string& command) : child(command) {}
   internal::ChildProcess child;
@@ -66,11 +74,7 @@ struct ExternalDiagnoser::Process {
 
 ExternalDiagnoser::ExternalDiagnoser(ExternalDiagnoserOptions options)
     : options_(std::move(options)), period_ns_(base::nanoseconds(options_.tick_period_s)) {
-  for (const char* built_in : kBuiltIn) {
-    if (options_.name == built_in)
-      throw base::InputError("--diagnoser-name " + options_.name + ": a built-in diagnoser's name");
-  }
-  if (options_.command.empty()) throw base::InputError("--diagnoser-cmd: empty command");
+  check_external_diagnoser(options_);
   process_ = std::make_unique<Process>(options_.command);
 }
 

@@ -28,6 +28,10 @@ struct ExternalDiagnoserOptions {
   double answer_timeout_s = 10.0;  // wall time a tick's answer (or a write) may take
 };
 
+// Throws base::InputError when the options cannot make a diagnoser: an empty command, or a
+// built-in diagnoser's name.
+void check_external_diagnoser(const ExternalDiagnoserOptions& options);
+
 // What went wrong with an external diagnoser's process, for the user.
 struct ExternalDiagnoserProblems {
   int unanswered_ticks = 0;        // after it crashed or hung

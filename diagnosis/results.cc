@@ -100,15 +100,6 @@ bool has_multi_fault(const CampaignScore& score) {
                      [](const auto& d) { return !d.second.multi_fault.empty(); });
 }
 
-// The diagnosers to list: the four standard ones, then any other that ran.
-std::vector<std::string> diagnosers_of(const CampaignScore& score) {
-  std::vector<std::string> names = kDiagnoserNames;
-  for (const auto& [name, unused] : score.diagnosers) {
-    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-  }
-  return names;
-}
-
 // The cases to list: the seven, then any other that ran.
 std::vector<std::string> cases_of(const CampaignScore& score) {
   std::vector<std::string> names = kCaseNames;
@@ -241,6 +232,14 @@ const std::vector<AggregateColumn>& aggregate_table() {
 }
 
 }  // namespace
+
+std::vector<std::string> diagnosers_of(const CampaignScore& score) {
+  std::vector<std::string> names = kDiagnoserNames;
+  for (const auto& [name, unused] : score.diagnosers) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  return names;
+}
 
 const std::vector<std::string>& aggregate_columns() {
   static const std::vector<std::string> kNames = [] {

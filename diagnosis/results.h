@@ -15,6 +15,9 @@ namespace faultbench::diagnosis {
 
 // The diagnosers every results file lists, in this order, whether or not they ran.
 extern const std::vector<std::string> kDiagnoserNames;  // two_tier, ml_only, kb_only, ros_baseline
+// The diagnosers a campaign's tables list: the four, then any other that ran (a user's, from
+// --diagnoser-cmd), by name.
+std::vector<std::string> diagnosers_of(const CampaignScore& score);
 
 // The columns of one Aggregate as results.md and the campaign report show it (intervals in
 // brackets, shares in %, tick times in ms), and its cells; "–" where a figure is absent.

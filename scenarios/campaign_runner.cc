@@ -43,13 +43,19 @@ diagnosis::RunParameters run_parameters(const CampaignRun& r, const ScenarioSpec
   return p;
 }
 
+bool is_built_in(const std::string& diagnoser) {
+  const auto& names = diagnosis::kDiagnoserNames;
+  return std::find(names.begin(), names.end(), diagnoser) != names.end();
+}
+
 // Commits one evaluated run, its diagnosis changes and its scores, in one transaction: a killed
-// campaign keeps every run stored. A run one diagnoser steered keeps only that one's: the
-// others may have watched it for its report, and are scored on their own runs.
+// campaign keeps every run stored. A run one diagnoser steered keeps only that one's of the
+// four (the others may have watched it for its report, and are scored on their own runs) and
+// the user's diagnoser's, which watches only the runs it is scored on.
 void store_run(diagnosis::ResultsDatabase& db, const CampaignRun& r, const ScenarioSpec& spec,
                const EvaluatedRun& done) {
   const auto kept = [&](const std::string& diagnoser) {
-    return r.steered_by.empty() || diagnoser == r.steered_by;
+    return r.steered_by.empty() || diagnoser == r.steered_by || !is_built_in(diagnoser);
   };
   db.begin_run(campaign_run_key(r), done.truth, run_parameters(r, spec));
   for (std::size_t i = 0; i < done.events.size() && i < done.scores.size(); ++i)
@@ -64,15 +70,21 @@ void store_run(diagnosis::ResultsDatabase& db, const CampaignRun& r, const Scena
 }
 
 // The diagnosers of a run: all four when they share it, or when it is recorded whole for its
-// report (the one steering first, the others watching); else the one that steers, alone.
+// report (the one steering first, the others watching); else the one that steers, alone. The
+// user's diagnoser, when there is one, watches the runs the first of the four steers (or
+// shares), so that it is scored once on each mission.
 std::vector<std::unique_ptr<diagnosis::Diagnoser>> run_diagnosers(
-    const diagnosis::ModelBundle& bundle, const CampaignRun& r, bool recorded) {
+    const diagnosis::ModelBundle& bundle, const CampaignRun& r, bool recorded,
+    const std::optional<diagnosis::ExternalDiagnoserOptions>& external) {
   std::vector<std::unique_ptr<diagnosis::Diagnoser>> out;
   if (!r.steered_by.empty()) out.push_back(diagnosis::make_diagnoser(bundle, r.steered_by));
-  if (!r.steered_by.empty() && !recorded) return out;
-  for (const std::string& name : diagnosis::kDiagnoserNames) {
-    if (name != r.steered_by) out.push_back(diagnosis::make_diagnoser(bundle, name));
+  if (r.steered_by.empty() || recorded) {
+    for (const std::string& name : diagnosis::kDiagnoserNames) {
+      if (name != r.steered_by) out.push_back(diagnosis::make_diagnoser(bundle, name));
+    }
   }
+  if (external && (r.steered_by.empty() || r.steered_by == diagnosis::kDiagnoserNames.front()))
+    out.push_back(std::make_unique<diagnosis::ExternalDiagnoser>(*external));
   return out;
 }
 
@@ -115,21 +127,29 @@ class CampaignWallClock {
   double earlier_ = 0.0;
 };
 
+// What every evaluation run of this process is given beside its spec: the provenance a recorded
+// run's run.json keeps, and the user's diagnoser.
+struct EvaluationContext {
+  RunProvenance recorded_as;
+  std::optional<diagnosis::ExternalDiagnoserOptions> external;
+};
+
 // Evaluates the queue on `jobs` threads, or over the farm's processes. Runs without a directory
-// are stored as they finish; the recorded ones (run.json with `recorded_as` for provenance) are
-// returned in run order, to be rendered and stored afterwards.
+// are stored as they finish; the recorded ones are returned in run order, to be rendered and
+// stored afterwards.
 std::vector<RecordedRun> evaluate_runs(
     const CampaignSpec& campaign, const EvaluationQueue& queue, const std::string& model_dir,
-    const RunProvenance& recorded_as, const diagnosis::ModelBundle& bundle, int jobs, RunFarm* farm,
+    const EvaluationContext& context, const diagnosis::ModelBundle& bundle, int jobs, RunFarm* farm,
     diagnosis::ResultsDatabase& db, const CampaignWallClock& clock, const RunsProgress& progress) {
   std::vector<RecordedRun> recorded;
   std::mutex db_mutex;
   const auto evaluate_here = [&](std::size_t i) {
     const CampaignRun& run = queue.runs[i];
     const std::string& dir = queue.run_dirs[i];
-    DiagnoserPanel panel(run_diagnosers(bundle, run, !dir.empty()));
+    DiagnoserPanel panel(run_diagnosers(bundle, run, !dir.empty(), context.external));
     const ScenarioSpec spec = campaign_run_spec(campaign, run);
-    EvaluatedRun done = evaluate_run(spec, run, panel, campaign.persistence, dir, recorded_as);
+    EvaluatedRun done =
+        evaluate_run(spec, run, panel, campaign.persistence, dir, context.recorded_as);
     {
       std::lock_guard<std::mutex> lock(db_mutex);
       if (dir.empty()) {
@@ -228,13 +248,13 @@ CampaignShard parse_shard(const std::string& text) {
   return shard;
 }
 
-std::vector<unsigned char> evaluate_campaign_run(const CampaignSpec& campaign,
-                                                 std::size_t run_index,
-                                                 const diagnosis::ModelBundle& bundle) {
+std::vector<unsigned char> evaluate_campaign_run(
+    const CampaignSpec& campaign, std::size_t run_index, const diagnosis::ModelBundle& bundle,
+    const std::optional<diagnosis::ExternalDiagnoserOptions>& external) {
   const std::vector<CampaignRun> all = campaign_runs(campaign, campaign.evaluation);
   FB_CHECK(run_index < all.size());
   const CampaignRun& run = all[run_index];
-  DiagnoserPanel panel(run_diagnosers(bundle, run, false));
+  DiagnoserPanel panel(run_diagnosers(bundle, run, false, external));
   const ScenarioSpec spec = campaign_run_spec(campaign, run);
   const EvaluatedRun done = evaluate_run(spec, run, panel, campaign.persistence);
   diagnosis::ResultsDatabase db(":memory:");
@@ -294,10 +314,12 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   // diagnosers mid-tick, and their tick times would be the renderer's. Such a run is stored
   // after its renders, so that a resumed campaign evaluates and renders it again. One at a
   // time, in run order: the renders share PLplot's and OSMesa's process-wide state.
-  const RunProvenance recorded_as{options.command_line, campaign.name, provenance.model_dir,
-                                  provenance.model_sha256, ""};
+  const EvaluationContext context{
+      {options.command_line, campaign.name, provenance.model_dir, provenance.model_sha256,
+       options.external ? options.external->command : ""},
+      options.external};
   const std::vector<RecordedRun> recorded =
-      evaluate_runs(campaign, queue, result.model_dir, recorded_as, bundle,
+      evaluate_runs(campaign, queue, result.model_dir, context, bundle,
                     options.jobs > 0 ? options.jobs : campaign.jobs, options.farm, db, clock,
                     options.progress.evaluation);
   for (std::size_t k = 0; k < recorded.size(); ++k) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "diagnosis/external_diagnoser.h"
 #include "diagnosis/model_bundle.h"
 #include "diagnosis/results_database.h"
 #include "diagnosis/scoring.h"
@@ -78,6 +79,9 @@ struct CampaignOptions {
   RunFarm* farm = nullptr;   // spreads the runs over processes; null: `jobs` threads here
   CampaignProgress progress;
   std::string command_line;  // the command that ran this session, for the provenance
+  // A diagnoser of the user's (--diagnoser-cmd), watching the runs the first diagnoser steers
+  // (with closed_loop: each; every run with first), scored beside the four: one process a run.
+  std::optional<diagnosis::ExternalDiagnoserOptions> external;
 };
 
 struct CampaignResult {
@@ -103,8 +107,8 @@ diagnosis::RunKey campaign_run_key(const CampaignRun& run);
 // What another process of a RunFarm does with one run: evaluates
 // campaign_runs(campaign, campaign.evaluation)[run_index] with the bundle's diagnosers and
 // returns the run as a results database's bytes (ResultsDatabase::serialize).
-std::vector<unsigned char> evaluate_campaign_run(const CampaignSpec& campaign,
-                                                 std::size_t run_index,
-                                                 const diagnosis::ModelBundle& bundle);
+std::vector<unsigned char> evaluate_campaign_run(
+    const CampaignSpec& campaign, std::size_t run_index, const diagnosis::ModelBundle& bundle,
+    const std::optional<diagnosis::ExternalDiagnoserOptions>& external = std::nullopt);
 
 }  // namespace faultbench::scenarios

@@ -30,7 +30,7 @@ renders::CampaignPlotData plot_data(const CampaignRenderInputs& in) {
   d.fault_cases = fault_cases();
   for (const std::string& c : d.fault_cases)
     d.latency_targets_s.push_back(*diagnosis::latency_target_s(c));
-  for (const std::string& name : diagnosis::kDiagnoserNames) {
+  for (const std::string& name : diagnosis::diagnosers_of(in.score)) {
     const auto it = in.score.diagnosers.find(name);
     if (it == in.score.diagnosers.end()) continue;  // it did not run
     const diagnosis::ConfusionMatrix& m = it->second.confusion;
@@ -186,7 +186,7 @@ void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& 
   renders::ReportTable per_case{{"case", "diagnoser"}, {}};
   per_case.header.insert(per_case.header.end(), diagnosis::aggregate_columns().begin(),
                          diagnosis::aggregate_columns().end());
-  for (const std::string& name : diagnosis::kDiagnoserNames) {
+  for (const std::string& name : diagnosis::diagnosers_of(score)) {
     const auto it = score.diagnosers.find(name);
     if (it == score.diagnosers.end()) continue;
     std::vector<std::string> row{name};
@@ -194,7 +194,7 @@ void add_tables(const diagnosis::CampaignScore& score, renders::ReportDocument& 
     overall.rows.push_back(std::move(row));
   }
   for (const std::string& c : scored_cases(score)) {
-    for (const std::string& name : diagnosis::kDiagnoserNames) {
+    for (const std::string& name : diagnosis::diagnosers_of(score)) {
       const auto it = score.diagnosers.find(name);
       if (it == score.diagnosers.end()) continue;
       const auto found = it->second.cases.find(c);

@@ -201,6 +201,30 @@ TEST_F(ModelCli, ACampaignWithNoRenderWritesResultsOnly) {
   }
 }
 
+// The user's diagnoser in a campaign: scored on every mission beside the four, in every table.
+TEST_F(ModelCli, ACampaignScoresAnExternalDiagnoserBesideTheFour) {
+  const fs::path out = *root_ / "campaign_external";
+  const Result r = faultbench(
+      "campaign " + (*root_ / "tiny.yaml").string() + " --no-train --no-render -q --model " +
+      (*root_ / "model").string() + " --out " + out.string() +
+      " --diagnoser-cmd '/usr/bin/python3 " FAULTBENCH_SOURCE_DIR
+      "/examples/diagnosers/topic_rate_watchdog.py' --diagnoser-name watchdog");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json results = nlohmann::json::parse(slurp(out / "results.json"));
+  const nlohmann::json& watchdog = results.at("diagnosers").at("watchdog");
+  EXPECT_EQ(watchdog.at("runs"), 2);
+  EXPECT_EQ(watchdog.at("cases").at("lidarIntercept_jackal").at("detected"), 1);
+  EXPECT_EQ(watchdog.at("cases").at("baseline_jackal").at("false_alarms_per_hour"), 0.0);
+  EXPECT_EQ(results.at("diagnosers").at("two_tier").at("runs"), 2);
+  EXPECT_THAT(slurp(out / "results.md"), HasSubstr("\n## watchdog\n"));
+  const Result named = faultbench("campaign " + (*root_ / "tiny.yaml").string() +
+                                  " --out " + (*root_ / "never").string() +
+                                  " --diagnoser-cmd cat --diagnoser-name kb_only");
+  EXPECT_EQ(named.exit_code, 2) << named.output;
+  EXPECT_THAT(named.output, HasSubstr("--diagnoser-name kb_only: a built-in diagnoser's name"));
+  EXPECT_FALSE(fs::exists(*root_ / "never" / "model")) << "refused before any training";
+}
+
 TEST_F(ModelCli, ASecondCampaignIntoADirectoryInUseIsRefusedAndTouchesNothing) {
   const fs::path out = *root_ / "campaign_in_use";
   fs::create_directories(out);
