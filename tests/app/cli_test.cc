@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/app/run_faultbench.h"
+#include "tests/scratch.h"
 
 namespace {
 
@@ -25,7 +26,7 @@ Result faultbench(const std::string& args) { return cli_tests::run_faultbench(ar
 // Files are named by this process too: ctest runs these tests side by side, each in its own
 // process, and two tests writing one path would race.
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name;
+  const std::string path = test_scratch::scratch_path(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -171,7 +172,7 @@ TEST(Cli, RunWithoutOutSaysThatNothingIsWritten) {
 
 // A model given to a campaign that trains its own would go unused: refused before training.
 TEST(Cli, ACampaignGivenAModelToEvaluateButNotToldNoTrainIsRefused) {
-  const std::string out = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_no_train";
+  const std::string out = test_scratch::scratch_path("no_train");
   fs::remove_all(out);
   const Result r =
       faultbench("campaign " + kScenarios + "/paper.yaml --model some/model --out " + out);
@@ -183,7 +184,7 @@ TEST(Cli, ACampaignGivenAModelToEvaluateButNotToldNoTrainIsRefused) {
 // The shipped example diagnoser, in the loop of a live run and on its recording offline: the
 // same diagnosis both times, scored as the bench's own are.
 TEST(Cli, AnExternalDiagnoserIsScoredLiveAndOfflineAlike) {
-  const std::string out = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_external";
+  const std::string out = test_scratch::scratch_path("external");
   fs::remove_all(out);
   const std::string diagnoser = "--diagnoser-cmd '/usr/bin/python3 " FAULTBENCH_SOURCE_DIR
                                 "/examples/diagnosers/topic_rate_watchdog.py'";

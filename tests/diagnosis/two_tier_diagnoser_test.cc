@@ -38,6 +38,7 @@
 #include "robots/topics.h"
 #include "scenarios/internal/training_datasets.h"
 #include "scenarios/scenario_loader.h"
+#include "tests/scratch.h"
 
 namespace faultbench::diagnosis {
 
@@ -88,7 +89,7 @@ struct Model {
 const Model& model() {
   static const Model m = [] {
     Model out;
-    out.dir = ::testing::TempDir() + "/two_tier_" + std::to_string(::getpid());
+    out.dir = test_scratch::scratch_path("two_tier");
     fs::remove_all(out.dir);
     fs::create_directories(out.dir);
     if (!fs::exists(fs::path(FAULTBENCH_REGRESSION_MODEL_DIR) / "manifest.json")) {

@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "renders/internal/plot.h"
 #include "tests/renders/png_file.h"
+#include "tests/scratch.h"
 
 namespace faultbench::renders {
 
@@ -25,8 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("campaign_plots_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path dir = test_scratch::scratch_path("campaign_plots_" + name);
   fs::remove_all(dir);
   return dir.string();
 }

@@ -20,6 +20,7 @@
 #include "scenarios/internal/training_datasets.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
+#include "tests/scratch.h"
 
 namespace faultbench::renders::test_runs {
 
@@ -29,8 +30,7 @@ namespace topics = robots::topics;
 inline constexpr const char* kUrdf = FAULTBENCH_SOURCE_DIR "/robots/jackal.urdf";
 
 inline std::string fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("renders_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path dir = fs::path(test_scratch::scratch_path("renders_" + name));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

@@ -13,6 +13,7 @@
 
 #include "base/error.h"
 #include "tests/renders/png_file.h"
+#include "tests/scratch.h"
 
 namespace faultbench::renders {
 
@@ -26,8 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string temp(const std::string& name) {
-  return (fs::path(::testing::TempDir()) / ("plot_" + std::to_string(::getpid()) + "_" + name))
-      .string();
+  return fs::path(test_scratch::scratch_path("plot_" + name)).string();
 }
 
 std::string bytes_of(const std::string& path) {

@@ -17,6 +17,7 @@
 #include "diagnosis/diagnosis_event.h"
 #include "ml/arff.h"
 #include "scenarios/scenario_loader.h"
+#include "tests/scratch.h"
 
 namespace faultbench::scenarios {
 
@@ -65,7 +66,7 @@ struct TwoRuns {
 const TwoRuns& two_runs() {
   static const TwoRuns runs = [] {
     TwoRuns r;
-    r.root = ::testing::TempDir() + "/training_datasets_" + std::to_string(::getpid());
+    r.root = test_scratch::scratch_path("training_datasets");
     fs::remove_all(r.root);
     DatasetRunOptions options;
     options.seed = 5;
@@ -181,7 +182,7 @@ TEST(ReferenceDatasets, TheSevenScenariosGiveTheirOwnLabels) {
   options.seed = 3;
   options.duration = 6.0;
   options.onset_time = 3.0;
-  options.record_root = ::testing::TempDir() + "/reference_" + std::to_string(::getpid());
+  options.record_root = test_scratch::scratch_path("reference");
   fs::remove_all(options.record_root);
   const auto runs =
       build_reference_datasets(std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios", options);
@@ -229,8 +230,7 @@ TEST(IntermittentFault, LabelsOnlyItsOnPhasesLiveAndRecorded) {
   spec.world.faults[0].intermittent_on = 1.0;
   spec.world.faults[0].intermittent_off = 0.5;
   spec.world.faults[0].duration = 4.0;
-  const std::string dir =
-      ::testing::TempDir() + "/training_datasets_intermittent_" + std::to_string(::getpid());
+  const std::string dir = test_scratch::scratch_path("training_datasets_intermittent");
   fs::remove_all(dir);
   const LabelledRun live = labelled_live_run(spec, options, dir).at(0);
   const diagnosis::RunGroundTruth truth = diagnosis::read_ground_truth(dir);
