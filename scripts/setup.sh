@@ -14,6 +14,7 @@ packages=(
   libserd-dev libraptor2-dev librasqal3-dev libxml2-dev
   openmpi-bin libopenmpi-dev
   konclude libowlapi-java default-jdk-headless weka
+  python3
 )
 
 missing=()
