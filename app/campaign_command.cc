@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "app/command_line.h"
@@ -69,6 +70,12 @@ void refuse_copies_of_one_step(int ranks) {
 
 scenarios::CampaignProgress progress_lines(bool quiet) {
   scenarios::CampaignProgress p;
+  // Even when quiet: a diagnoser that failed is no progress, and its runs are scored as Normal.
+  auto problems = std::make_shared<std::mutex>();
+  p.problem = [problems](const std::string& run, const std::string& problem) {
+    const std::lock_guard<std::mutex> lock(*problems);
+    std::fprintf(stderr, "faultbench: note: %s: %s\n", run.c_str(), problem.c_str());
+  };
   if (quiet) return p;
   p.training = training_printer();
   auto line = std::make_shared<ProgressLine>("evaluate");

@@ -109,7 +109,7 @@ int diagnose(const DiagnoseArguments& args) {
     diagnosers.push_back(std::move(external));
   scenarios::DiagnoserPanel panel(std::move(diagnosers), false);
   const diagnosis::ReplayedSpan span = scenarios::diagnose_recorded_run(args.run_dir, panel);
-  for (const std::string& p : external_diagnoser_problems(panel)) notes.push_back(p);
+  for (const std::string& p : panel.problems()) notes.push_back(p);
   // A real robot's stamps are UNIX time: its diagnoses are shown from the first message.
   const std::int64_t origin_ns = span.first_ns >= kEpochStampNs ? span.first_ns : 0;
   if (origin_ns != 0) {

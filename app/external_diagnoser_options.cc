@@ -28,20 +28,4 @@ std::unique_ptr<diagnosis::Diagnoser> make_external_diagnoser(
   return std::make_unique<diagnosis::ExternalDiagnoser>(options);
 }
 
-std::vector<std::string> external_diagnoser_problems(scenarios::DiagnoserPanel& panel) {
-  std::vector<std::string> out;
-  for (std::size_t i = 0; i < panel.size(); ++i) {
-    const auto* external = dynamic_cast<const diagnosis::ExternalDiagnoser*>(&panel.diagnoser(i));
-    if (external == nullptr) continue;
-    const diagnosis::ExternalDiagnoserProblems& p = external->problems();
-    out.insert(out.end(), p.notes.begin(), p.notes.end());
-    if (p.bad_answers > 0 || p.unanswered_ticks > 0) {
-      out.push_back(std::string(external->name()) + ": " + std::to_string(p.bad_answers) +
-                    " bad answers, " + std::to_string(p.unanswered_ticks) +
-                    " ticks unanswered after it ended; each such tick scored as Normal");
-    }
-  }
-  return out;
-}
-
 }  // namespace faultbench::app

@@ -5,10 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "diagnosis/diagnoser.h"
-#include "scenarios/campaign_evaluation.h"
 
 namespace faultbench::app {
 
@@ -23,9 +21,5 @@ void add_external_diagnoser_options(CLI::App& cmd, ExternalDiagnoserArguments& a
 // The diagnoser the options name; null when no command was given.
 std::unique_ptr<diagnosis::Diagnoser> make_external_diagnoser(
     const ExternalDiagnoserArguments& args);
-
-// What went wrong with the panel's external diagnosers (crashed, hung, bad answers), one
-// sentence each.
-std::vector<std::string> external_diagnoser_problems(scenarios::DiagnoserPanel& panel);
 
 }  // namespace faultbench::app

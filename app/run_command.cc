@@ -202,8 +202,8 @@ int run(const RunArguments& args) {
     scenarios::RunDiagnoses diagnoses;
     if (panel) {
       diagnoses = score_and_print(spec, runs.back(), *panel);
-      for (const std::string& p : external_diagnoser_problems(*panel))
-        std::cout << "problem       " << p << '\n';
+      diagnoses.problems = panel->problems();
+      for (const std::string& p : diagnoses.problems) std::cout << "problem       " << p << '\n';
     }
     if (!options.output_dir.empty() && spec.outputs.telemetry && !args.no_render) {
       const scenarios::RunRenderFiles files = scenarios::write_run_renders(

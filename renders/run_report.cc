@@ -191,6 +191,10 @@ std::vector<std::string> write_run_report(const std::string& run_dir,
     doc.heading(t.title);
     doc.table(t.table);
   }
+  if (!inputs.problems.empty()) {
+    doc.heading("Problems of the diagnosers");
+    doc.bullets(inputs.problems);
+  }
   if (!inputs.timeline.empty()) {
     doc.heading("Timeline");
     doc.image(inputs.timeline,

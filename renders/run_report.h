@@ -35,7 +35,8 @@ struct RunReportInputs {
   std::vector<RenderedMoment> moments;
   std::vector<std::string> plots;  // PNG and SVG files; each PNG links to its SVG when listed
   std::vector<ReportDiagnosis> diagnoses;
-  std::vector<TitledTable> tables;  // the scores, as the caller words them
+  std::vector<TitledTable> tables;    // the scores, as the caller words them
+  std::vector<std::string> problems;  // of the diagnosers (one crashed, ...), after the scores
   // The timeline strip (plots/timeline.png, renders/run_timeline.h) and its SVG; empty: none.
   std::string timeline, timeline_svg;
   // The run's video (video/run.mp4) or, without ffmpeg, its frame sequence's directory; empty

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "base/sim_time.h"
+#include "diagnosis/external_diagnoser.h"
 #include "diagnosis/telemetry_run.h"
 #include "robots/diagnoser_arrays.h"
 #include "scenarios/fault_truth.h"
@@ -49,6 +50,22 @@ std::vector<robots::TopicMessage> DiagnoserPanel::take_outputs() {
       // The ROS baseline's own arrays read like the robot's (jackal_node: ...): on the bus they
       // would be taken for its telemetry, so only faultbench's diagnosis arrays go out.
       if (robots::is_diagnoser_array(m)) out.push_back(std::move(m));
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> DiagnoserPanel::problems() const {
+  std::vector<std::string> out;
+  for (const auto& d : diagnosers_) {
+    const auto* external = dynamic_cast<const diagnosis::ExternalDiagnoser*>(d.get());
+    if (external == nullptr) continue;
+    const diagnosis::ExternalDiagnoserProblems& p = external->problems();
+    out.insert(out.end(), p.notes.begin(), p.notes.end());
+    if (p.bad_answers > 0 || p.unanswered_ticks > 0) {
+      out.push_back(std::string(external->name()) + ": " + std::to_string(p.bad_answers) +
+                    " bad answers, " + std::to_string(p.unanswered_ticks) +
+                    " ticks unanswered after it ended; each such tick scored as Normal");
     }
   }
   return out;
@@ -154,6 +171,7 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
   if (panel.size() > 0 && panel.in_the_loop()) {
     out.scores[0].loop = closed_loop(out.truth, out.summary, panel.events(0));
   }
+  out.problems = panel.problems();
   return out;
 }
 

@@ -41,6 +41,9 @@ class DiagnoserPanel : public Supervisor {
   bool in_the_loop() const { return in_the_loop_; }
   diagnosis::Diagnoser& diagnoser(std::size_t i) { return *diagnosers_[i]; }
   const std::vector<diagnosis::DiagnosisEvent>& events(std::size_t i) const { return events_[i]; }
+  // What went wrong with its diagnosers from outside the bench (diagnosis::ExternalDiagnoser:
+  // crashed, hung, bad answers), one sentence each.
+  std::vector<std::string> problems() const;
   // Called with each event of the first diagnoser whose class, component or action differs from
   // the one before (for printing diagnoses as they change).
   void on_change(std::function<void(const diagnosis::DiagnosisEvent&)> callback) {
@@ -74,6 +77,7 @@ struct EvaluatedRun {
   RunSummary summary;
   std::vector<std::vector<diagnosis::DiagnosisEvent>> events;  // per diagnoser, panel order
   std::vector<diagnosis::RunScore> scores;                     // per diagnoser, panel order
+  std::vector<std::string> problems;                           // DiagnoserPanel::problems()
 };
 
 // Runs spec once with the panel in the loop (or watching only, when it is not) and scores each

@@ -132,6 +132,7 @@ class CampaignWallClock {
 struct EvaluationContext {
   RunProvenance recorded_as;
   std::optional<diagnosis::ExternalDiagnoserOptions> external;
+  std::function<void(const std::string&, const std::string&)> on_problem;  // from any thread
 };
 
 // Evaluates the queue on `jobs` threads, or over the farm's processes. Runs without a directory
@@ -150,6 +151,10 @@ std::vector<RecordedRun> evaluate_runs(
     const ScenarioSpec spec = campaign_run_spec(campaign, run);
     EvaluatedRun done =
         evaluate_run(spec, run, panel, campaign.persistence, dir, context.recorded_as);
+    if (context.on_problem) {
+      for (const std::string& p : done.problems)
+        context.on_problem(run.scenario + " seed " + std::to_string(run.seed), p);
+    }
     {
       std::lock_guard<std::mutex> lock(db_mutex);
       if (dir.empty()) {
@@ -317,14 +322,15 @@ CampaignResult run_campaign(const CampaignSpec& campaign, const CampaignOptions&
   const EvaluationContext context{
       {options.command_line, campaign.name, provenance.model_dir, provenance.model_sha256,
        options.external ? options.external->command : ""},
-      options.external};
+      options.external,
+      options.progress.problem};
   const std::vector<RecordedRun> recorded =
       evaluate_runs(campaign, queue, result.model_dir, context, bundle,
                     options.jobs > 0 ? options.jobs : campaign.jobs, options.farm, db, clock,
                     options.progress.evaluation);
   for (std::size_t k = 0; k < recorded.size(); ++k) {
     const RecordedRun& rec = recorded[k];
-    write_run_renders(rec.dir, rec.spec.world.robot, {rec.done.events, rec.done.scores});
+    write_run_renders(rec.dir, rec.spec.world.robot, {rec.done.events, rec.done.scores, {}});
     store_run(db, queue.runs[rec.index], rec.spec, rec.done);
     clock.record(db);
     if (options.progress.render) options.progress.render(k + 1, recorded.size(), rec.dir);

@@ -32,6 +32,9 @@ struct CampaignProgress {
   std::function<void(std::size_t to_do, std::size_t done_before)> evaluation_start;
   RunsProgress evaluation;  // evaluation runs done
   std::function<void(std::size_t done, std::size_t count, const std::string& run_dir)> render;
+  // A problem of a diagnoser from outside the bench in one run evaluated here (it crashed, hung
+  // or answered garbage): the run's key and the sentence.
+  std::function<void(const std::string& run, const std::string& problem)> problem;
 };
 
 // Which share of a campaign's evaluation runs one process does: shard K of N (1-based) takes

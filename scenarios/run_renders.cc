@@ -130,6 +130,7 @@ RunRenderFiles write_run_renders(const std::string& run_dir, const robots::Robot
   out.plots = report.plots.size() + (report.timeline.empty() ? 0 : 2);
   for (const renders::RenderedMoment& m : report.moments) out.frames += m.files.size();
   report.diagnoses = changes(diagnoses);
+  report.problems = diagnoses.problems;
   if (!diagnoses.scores.empty()) {
     report.tables.push_back({"Scores against the ground truth", run_score_table(diagnoses.scores)});
     const diagnosis::RunScore& in_loop = diagnoses.scores.front();

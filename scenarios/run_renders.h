@@ -17,6 +17,9 @@ namespace faultbench::scenarios {
 struct RunDiagnoses {
   std::vector<std::vector<diagnosis::DiagnosisEvent>> events;
   std::vector<diagnosis::RunScore> scores;
+  // What went wrong with a diagnoser outside the bench (it crashed, hung, answered garbage),
+  // one sentence each, for the report.
+  std::vector<std::string> problems;
 };
 
 struct RunRenderOptions {

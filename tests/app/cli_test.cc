@@ -206,9 +206,13 @@ TEST(Cli, AnExternalDiagnoserIsScoredLiveAndOfflineAlike) {
 
 // One that fails never fails the run: it is named, and its ticks are scored as Normal.
 TEST(Cli, AnExternalDiagnoserThatCrashesIsReportedAndTheRunGoesOn) {
+  const std::string out = test_scratch::scratch_path("crashing");
   const Result r = faultbench("run " + kScenarios + "/baseline_jackal.yaml --duration 2 -q " +
-                              "--diagnoser-cmd 'exit 3'");
+                              "--diagnoser-cmd 'exit 3' --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream report(out + "/report.md");
+  const std::string text((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_THAT(text, HasSubstr("## Problems of the diagnosers\n\n- external: ended before the "));
   EXPECT_THAT(r.output, HasSubstr("problem       external: ended before the "));
   EXPECT_THAT(r.output, HasSubstr("exit status 3"));
   EXPECT_THAT(r.output, HasSubstr("diagnoser     external: fault-free run"));

@@ -217,9 +217,20 @@ TEST_F(ModelCli, ACampaignScoresAnExternalDiagnoserBesideTheFour) {
   EXPECT_EQ(watchdog.at("cases").at("baseline_jackal").at("false_alarms_per_hour"), 0.0);
   EXPECT_EQ(results.at("diagnosers").at("two_tier").at("runs"), 2);
   EXPECT_THAT(slurp(out / "results.md"), HasSubstr("\n## watchdog\n"));
-  const Result named = faultbench("campaign " + (*root_ / "tiny.yaml").string() +
-                                  " --out " + (*root_ / "never").string() +
-                                  " --diagnoser-cmd cat --diagnoser-name kb_only");
+  // One that crashes is named for each run, quiet or not, and scored as it did: no detection.
+  const fs::path crashed = *root_ / "campaign_crashing";
+  const Result c = faultbench("campaign " + (*root_ / "tiny.yaml").string() +
+                              " --no-train --no-render -q --model " + (*root_ / "model").string() +
+                              " --out " + crashed.string() + " --diagnoser-cmd 'exit 3'");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_THAT(c.output,
+              HasSubstr("faultbench: note: lidarIntercept_jackal seed 2: external: ended"));
+  const nlohmann::json crashed_results = nlohmann::json::parse(slurp(crashed / "results.json"));
+  EXPECT_EQ(crashed_results.at("diagnosers").at("external").at("runs"), 2);
+  EXPECT_EQ(crashed_results.at("diagnosers").at("external").at("detected"), 0);
+  const Result named =
+      faultbench("campaign " + (*root_ / "tiny.yaml").string() + " --out " +
+                 (*root_ / "never").string() + " --diagnoser-cmd cat --diagnoser-name kb_only");
   EXPECT_EQ(named.exit_code, 2) << named.output;
   EXPECT_THAT(named.output, HasSubstr("--diagnoser-name kb_only: a built-in diagnoser's name"));
   EXPECT_FALSE(fs::exists(*root_ / "never" / "model")) << "refused before any training";
