@@ -23,9 +23,7 @@ Result faultbench(const std::string& args) { return cli_tests::run_faultbench(ar
 
 // A path of this process's own: ctest runs the tests of this file side by side, each in its
 // process, and a shared file would be rewritten under another test's feet.
-std::string scratch_path(const std::string& name) {
-  return test_scratch::scratch_path(name);
-}
+std::string scratch_path(const std::string& name) { return test_scratch::scratch_path(name); }
 
 // A small robot ontology: two motors by type, a third by the domain of ex:drives.
 std::string robot_file() {
