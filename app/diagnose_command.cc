@@ -30,6 +30,7 @@ struct DiagnoseArguments {
   std::string run_dir;
   std::string model;
   std::vector<std::string> allow_missing;  // topics the model reads that the run may lack
+  std::vector<std::string> remaps;         // FROM:=TO, as ROS remaps
   bool json = false;
   ExternalDiagnoserArguments external;
 };
@@ -41,10 +42,14 @@ constexpr std::int64_t kEpochStampNs = 1'000'000'000LL * 1'000'000'000LL;
 // Checks that the directory holds telemetry and every topic the model reads (or one the user
 // allows to be missing); returns the notes to print: files skipped, topics allowed missing.
 std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
+                                            const robots::TopicRemap& remap,
                                             const diagnosis::ModelBundle* bundle) {
-  const diagnosis::RecordedRunContents contents = diagnosis::inspect_recorded_run(args.run_dir);
+  const diagnosis::RecordedRunContents contents =
+      diagnosis::inspect_recorded_run(args.run_dir, remap);
+  const bool bag = !std::filesystem::is_directory(args.run_dir);
   std::vector<std::string> notes;
-  for (const std::string& n : contents.notes) notes.push_back(args.run_dir + "/" + n);
+  for (const std::string& n : contents.notes)
+    notes.push_back(args.run_dir + (bag ? ": " : "/") + n);
   // The skipped files explain an error below, so they are printed before it.
   const auto refuse = [&notes](const std::string& message) {
     for (const std::string& n : notes) std::cerr << "faultbench: note: " << n << '\n';
@@ -52,8 +57,10 @@ std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
   };
   if (contents.topics.empty()) {
     refuse(args.run_dir +
-           ": no telemetry: no file is a known topic's CSV (a topic's file is its name with '/' "
-           "as '-': imu/data is imu-data.csv)");
+           (bag ? ": no telemetry: no topic of the bag is one faultbench reads (docs/telemetry.md; "
+                  "--remap FROM:=TO reads a topic under another name)"
+                : ": no telemetry: no file is a known topic's CSV (a topic's file is its name with "
+                  "'/' as '-': imu/data is imu-data.csv)"));
   }
   const std::set<std::string> allowed(args.allow_missing.begin(), args.allow_missing.end());
   for (const std::string& t : allowed) {
@@ -70,12 +77,13 @@ std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
                       "missing throughout");
       continue;
     }
-    missing.push_back(topic + " (" + robots::topic_csv_filename(topic) + ")");
+    missing.push_back(topic + " (" + contents.recorded_names.at(topic) + ")");
   }
   if (!missing.empty()) {
     refuse(args.run_dir + ": the model reads " + (missing.size() == 1 ? "a topic" : "topics") +
            " the run lacks: " + base::join(missing, ", ") +
-           "; give --allow-missing TOPIC for each to diagnose without it");
+           "; give --allow-missing TOPIC for each to diagnose without it" +
+           (bag ? ", or --remap TOPIC:=/NAME where the bag has it under another name" : ""));
   }
   return notes;
 }
@@ -102,13 +110,14 @@ int diagnose(const DiagnoseArguments& args) {
     throw base::InputError("diagnose: give --model MODELDIR, --diagnoser-cmd COMMAND or both");
   std::optional<diagnosis::ModelBundle> bundle;
   if (!args.model.empty()) bundle = diagnosis::load_model_bundle(args.model);
-  std::vector<std::string> notes = check_recorded_run(args, bundle ? &*bundle : nullptr);
+  const robots::TopicRemap remap = robots::parse_topic_remaps(args.remaps);
+  std::vector<std::string> notes = check_recorded_run(args, remap, bundle ? &*bundle : nullptr);
   std::vector<std::unique_ptr<diagnosis::Diagnoser>> diagnosers;
   if (bundle) diagnosers = diagnosis::make_diagnosers(*bundle);
   if (auto external = make_external_diagnoser(args.external))
     diagnosers.push_back(std::move(external));
   scenarios::DiagnoserPanel panel(std::move(diagnosers), false);
-  const diagnosis::ReplayedSpan span = scenarios::diagnose_recorded_run(args.run_dir, panel);
+  const diagnosis::ReplayedSpan span = scenarios::diagnose_recorded_run(args.run_dir, panel, remap);
   for (const std::string& p : panel.problems()) notes.push_back(p);
   // A real robot's stamps are UNIX time: its diagnoses are shown from the first message.
   const std::int64_t origin_ns = span.first_ns >= kEpochStampNs ? span.first_ns : 0;
@@ -118,8 +127,9 @@ int diagnose(const DiagnoseArguments& args) {
   }
   for (const std::string& n : notes) std::cerr << "faultbench: note: " << n << '\n';
   std::optional<diagnosis::RunGroundTruth> truth;
-  if (std::filesystem::exists(std::filesystem::path(args.run_dir) / "run.json"))
-    truth = diagnosis::read_ground_truth(args.run_dir);
+  const std::string truth_dir = diagnosis::ground_truth_directory(args.run_dir);
+  if (!truth_dir.empty() && std::filesystem::exists(std::filesystem::path(truth_dir) / "run.json"))
+    truth = diagnosis::read_ground_truth(truth_dir);
 
   std::optional<diagnosis::GroundTruth> scored;
   if (truth) scored = diagnosis::case_ground_truth(*truth);
@@ -189,11 +199,13 @@ Command add_diagnose_command(CLI::App& app) {
   auto args = std::make_shared<DiagnoseArguments>();
   CLI::App* cmd = app.add_subcommand(
       "diagnose",
-      "Replay a recorded run (its CSV directory) through a model's diagnosers; scored against "
-      "run.json when present");
-  cmd->add_option("csvdir", args->run_dir, "Recorded run directory (topic CSVs)")
+      "Replay a recorded run (its CSV directory or a ROS 1 bag) through a model's diagnosers; "
+      "scored against run.json when present");
+  cmd->add_option("recording", args->run_dir,
+                  "Recorded run: a directory of topic CSVs, or a ROS 1 bag (a run's run.bag is "
+                  "scored against the run.json beside it)")
       ->required()
-      ->check(CLI::ExistingDirectory);
+      ->check(CLI::ExistingPath);
   cmd->add_option("--model", args->model,
                   "Model directory (faultbench train): its four diagnosers (--model, "
                   "--diagnoser-cmd or both)");
@@ -201,6 +213,11 @@ Command add_diagnose_command(CLI::App& app) {
                   "A topic the model reads that the run may lack (its features are then missing); "
                   "repeat for several")
       ->type_name("TOPIC");
+  cmd->add_option("--remap", args->remaps,
+                  "Read a topic under another recorded name, as ROS remaps: "
+                  "/odometry/filtered:=/odom reads odometry/filtered from the bag's /odom (or "
+                  "odom.csv); repeat for several")
+      ->type_name("FROM:=TO");
   cmd->add_flag("--json", args->json, "Print the diagnoses and scores as JSON");
   add_external_diagnoser_options(*cmd, args->external);
   return {cmd, [args]() { return diagnose(*args); }};

@@ -34,6 +34,7 @@ struct RunArguments {
   std::optional<std::uint64_t> seed;
   std::optional<double> duration;
   bool no_telemetry = false;
+  bool no_bag = false;
   bool quiet = false;
   bool no_render = false;
   bool video = false;
@@ -160,7 +161,8 @@ int run(const RunArguments& args) {
     specs.push_back(scenarios::load_scenario(path));
     if (args.seed) specs.back().world.seed = *args.seed;
     if (args.duration) specs.back().mission.duration = *args.duration;
-    if (args.no_telemetry) specs.back().outputs.telemetry = false;
+    if (args.no_telemetry) specs.back().outputs.telemetry = specs.back().outputs.bag = false;
+    if (args.no_bag) specs.back().outputs.bag = false;
   }
   std::optional<diagnosis::ModelBundle> bundle;
   if (!args.model.empty()) {
@@ -233,7 +235,9 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Override the scenarios' seed")->check(seed_number());
   cmd->add_option("--duration", args->duration, "Override the mission duration (s)")
       ->check(positive_seconds());
-  cmd->add_flag("--no-telemetry", args->no_telemetry, "Write run.json only, no topic CSVs");
+  cmd->add_flag("--no-telemetry", args->no_telemetry,
+                "Write run.json only, no topic CSVs and no bag");
+  cmd->add_flag("--no-bag", args->no_bag, "Write the topic CSVs without run.bag (a ROS 1 bag)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress line");
   CLI::Option* no_render =
       cmd->add_flag("--no-render", args->no_render,

@@ -9,9 +9,9 @@ execute_process(COMMAND ${source_commit_command})
 add_custom_target(faultbench_source_commit COMMAND ${source_commit_command}
                   BYPRODUCTS ${source_commit_file} VERBATIM)
 add_library(faultbench_base build_info.cc directory_lock.cc file_bytes.cc random.cc
-  replaceable_directory.cc sha256.cc utf8.cc ${source_commit_file})
+  replaceable_directory.cc digest.cc utf8.cc ${source_commit_file})
 add_dependencies(faultbench_base faultbench_source_commit)
 add_library(faultbench::base ALIAS faultbench_base)
 target_include_directories(faultbench_base PUBLIC ${FAULTBENCH_ROOT})
-# SHA-256 from OpenSSL's libcrypto (EVP), behind base/sha256.h.
+# SHA-256 and MD5 from OpenSSL's libcrypto (EVP), behind base/digest.h.
 target_link_libraries(faultbench_base PRIVATE PkgConfig::LIBCRYPTO)

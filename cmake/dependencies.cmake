@@ -23,8 +23,26 @@ pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
-# SHA-256 (base/sha256.cc): OpenSSL's libcrypto.
+# SHA-256 and MD5 (base/digest.cc): OpenSSL's libcrypto.
 pkg_check_modules(LIBCRYPTO REQUIRED IMPORTED_TARGET libcrypto)
+# ROS 1 bags (robots/telemetry_bag.cc): Debian's rosbag_storage writes and reads format 2.0, the
+# message packages' generated headers give the standard types (robots/ros1_types.h). Debian's
+# rosbag/bag.h includes ROS 2-era pluginlib headers from folders of their own, and the
+# rosbag_storage.pc names a pluginlib.pc that does not exist: the library is found by name.
+pkg_check_modules(ROSCPP_SERIALIZATION REQUIRED IMPORTED_TARGET roscpp_serialization rostime)
+find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
+find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
+find_package(Boost REQUIRED COMPONENTS filesystem)
+set(faultbench_rosbag_includes)
+foreach(dir pluginlib class_loader rcpputils rcutils ament_index_cpp)
+  find_path(faultbench_${dir}_include NAMES ${dir} PATHS /usr/include REQUIRED NO_DEFAULT_PATH)
+  list(APPEND faultbench_rosbag_includes /usr/include/${dir})
+endforeach()
+find_path(faultbench_rosbag_header rosbag/bag.h REQUIRED)
+add_library(faultbench_rosbag INTERFACE)
+target_include_directories(faultbench_rosbag SYSTEM INTERFACE ${faultbench_rosbag_includes})
+target_link_libraries(faultbench_rosbag INTERFACE ${ROSBAG_STORAGE_LIBRARY}
+                      ${CONSOLE_BRIDGE_LIBRARY} Boost::filesystem PkgConfig::ROSCPP_SERIALIZATION)
 # Campaigns over MPI ranks (cluster/): Debian's OpenMPI, optional. Without it `faultbench
 # campaign` runs on threads of one process, and refuses to start under mpirun.
 set(FAULTBENCH_WITH_MPI OFF)

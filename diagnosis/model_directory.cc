@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
+#include "base/digest.h"
 #include "base/error.h"
 #include "base/file_bytes.h"
 #include "base/replaceable_directory.h"
-#include "base/sha256.h"
 #include "kb/ontology_catalog.h"
 #include "ml/classifier.h"
 

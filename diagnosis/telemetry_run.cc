@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
 #include "base/sim_time.h"
 #include "diagnosis/diagnosis_event.h"
+#include "robots/recorded_telemetry.h"
 #include "robots/telemetry_csv_reader.h"
 
 namespace faultbench::diagnosis {
@@ -95,16 +97,28 @@ RunGroundTruth read_ground_truth(const std::string& run_directory) {
   return out;
 }
 
-RecordedRunContents inspect_recorded_run(const std::string& run_directory) {
-  const robots::TelemetryCsvReader reader(run_directory);
-  const std::vector<std::string> topics = reader.topics();
-  return {{topics.begin(), topics.end()}, reader.notes()};
+std::string ground_truth_directory(const std::string& recording) {
+  const std::filesystem::path path(recording);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return recording;
+  if (path.filename() != "run.bag") return "";
+  return path.has_parent_path() ? path.parent_path().string() : ".";
 }
 
-ReplayedSpan replay_recorded_run(const std::string& run_directory,
-                                 const std::set<std::string>& topics,
-                                 const std::function<void(const robots::TopicMessage&)>& handler) {
-  robots::TelemetryCsvReader reader(run_directory, topics);
+RecordedRunContents inspect_recorded_run(const std::string& recording,
+                                         const robots::TopicRemap& remap) {
+  const robots::RecordedTelemetry reader(recording, {}, remap);
+  const std::vector<std::string> topics = reader.topics();
+  RecordedRunContents out{{topics.begin(), topics.end()}, reader.notes(), {}};
+  for (const robots::KnownTopic& k : robots::known_topics())
+    out.recorded_names[k.topic] = reader.recorded_name(k.topic);
+  return out;
+}
+
+ReplayedSpan replay_recorded_run(const std::string& recording, const std::set<std::string>& topics,
+                                 const std::function<void(const robots::TopicMessage&)>& handler,
+                                 const robots::TopicRemap& remap) {
+  robots::RecordedTelemetry reader(recording, topics, remap);
   ReplayedSpan span;
   while (auto msg = reader.next()) {
     if (span.messages++ == 0) span.first_ns = span.last_ns = msg->time_ns;

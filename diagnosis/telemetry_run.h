@@ -1,15 +1,18 @@
 #pragma once
 // A run as the diagnosis tier sees it: its ground-truth fault schedule (from the runner live, or
-// from a recorded run's run.json) and its messages replayed from the recorded CSVs.
+// from a recorded run's run.json) and its messages replayed from the recorded CSVs or bag
+// (robots/recorded_telemetry.h).
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "robots/messages.h"
+#include "robots/telemetry_bag.h"
 
 namespace faultbench::diagnosis {
 
@@ -44,14 +47,22 @@ std::string label_at(const RunGroundTruth& truth, std::int64_t t_ns);
 // key when it is missing or of the wrong type.
 RunGroundTruth read_ground_truth(const std::string& run_directory);
 
-// What a recorded run directory holds, read from its file names and headers alone.
+// Where a recording's run.json would be: in a run directory, or beside a bag named run.bag (a
+// faultbench run's); empty for any other bag (a real robot's has no ground truth).
+std::string ground_truth_directory(const std::string& recording);
+
+// What a recorded run (a CSV directory or a bag) holds, read from its file names and headers or
+// its bag's connections alone.
 struct RecordedRunContents {
-  std::set<std::string> topics;    // the known topics with a readable CSV
-  std::vector<std::string> notes;  // the files skipped, one line each (the reader's notes)
+  std::set<std::string> topics;    // the known topics it holds
+  std::vector<std::string> notes;  // what was skipped, one line each (the reader's notes)
+  // How the recording names each known topic, held or not: its CSV file or its bag topic.
+  std::map<std::string, std::string> recorded_names;
 };
 
-// Throws base::InputError when the directory cannot be read or a header is unusable.
-RecordedRunContents inspect_recorded_run(const std::string& run_directory);
+// Throws base::InputError when the recording cannot be read or a header or type is unusable.
+RecordedRunContents inspect_recorded_run(const std::string& recording,
+                                         const robots::TopicRemap& remap = {});
 
 // The stamps of the messages replayed.
 struct ReplayedSpan {
@@ -62,8 +73,8 @@ struct ReplayedSpan {
 
 // Replays the recorded messages of `topics` (every known topic when empty) in the reader's time
 // order (robots/telemetry_csv_reader.h). Throws base::InputError on malformed files.
-ReplayedSpan replay_recorded_run(const std::string& run_directory,
-                                 const std::set<std::string>& topics,
-                                 const std::function<void(const robots::TopicMessage&)>& handler);
+ReplayedSpan replay_recorded_run(const std::string& recording, const std::set<std::string>& topics,
+                                 const std::function<void(const robots::TopicMessage&)>& handler,
+                                 const robots::TopicRemap& remap = {});
 
 }  // namespace faultbench::diagnosis

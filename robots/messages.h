@@ -209,6 +209,38 @@ struct DiagnosticArray {
   std::vector<DiagnosticStatus> status;
 };
 
+// The messages a run's bag holds besides the telemetry (robots/telemetry_bag.h): what ROS tools
+// need to replay a robot. They are derived from the telemetry and the URDF, never on the bus.
+
+// geometry_msgs/Transform and TransformStamped: child_frame_id's pose in header.frame_id.
+struct Transform {
+  Vector3 translation;  // m
+  Quaternion rotation;
+};
+
+struct TransformStamped {
+  Header header;
+  std::string child_frame_id;
+  Transform transform;
+};
+
+// tf2_msgs/TFMessage (/tf and /tf_static).
+struct TFMessage {
+  std::vector<TransformStamped> transforms;
+};
+
+// sensor_msgs/JointState: per joint name its position (rad), velocity (rad/s) and effort (N m).
+struct JointState {
+  Header header;
+  std::vector<std::string> name;
+  std::vector<double> position, velocity, effort;
+};
+
+// rosgraph_msgs/Clock: the simulated time.
+struct Clock {
+  std::int64_t clock_ns = 0;
+};
+
 // Any one telemetry message.
 using AnyMessage = std::variant<Drive, Twist, Odometry, PoseStamped, PoseWithCovarianceStamped, Imu,
                                 LaserScan, PointCloud2, Feedback, Status, GoalStatusArray,

@@ -388,14 +388,17 @@ struct TelemetryCsvReader::TopicFile {
 };
 
 TelemetryCsvReader::TelemetryCsvReader(const std::string& directory,
-                                       const std::set<std::string>& topics) {
+                                       const std::set<std::string>& topics,
+                                       const std::map<std::string, std::string>& remap) {
   std::error_code ec;
   if (!fs::is_directory(directory, ec)) {
     throw base::InputError(directory + ": not a telemetry directory");
   }
   std::set<std::string> matched;
   for (const KnownTopic& known : known_topics()) {
-    const std::string name = topic_csv_filename(known.topic);
+    const auto remapped = remap.find(known.topic);
+    const std::string name =
+        topic_csv_filename(remapped == remap.end() ? known.topic : remapped->second);
     const fs::path path = fs::path(directory) / name;
     if (!fs::exists(path)) continue;
     matched.insert(name);

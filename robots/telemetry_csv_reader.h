@@ -63,9 +63,12 @@ class TelemetryCsvReader {
  public:
   // Opens every *.csv of `directory` whose name is a known topic's (an empty `topics` reads all
   // known topics, otherwise only those). Other CSV files are skipped and listed in notes().
-  // Throws base::InputError when the directory cannot be read or a header is unusable.
+  // `remap` reads a topic from another topic's file (odometry/filtered from odom.csv for
+  // {"odometry/filtered", "odom"}). Throws base::InputError when the directory cannot be read or
+  // a header is unusable.
   explicit TelemetryCsvReader(const std::string& directory,
-                              const std::set<std::string>& topics = {});
+                              const std::set<std::string>& topics = {},
+                              const std::map<std::string, std::string>& remap = {});
   ~TelemetryCsvReader();
   TelemetryCsvReader(const TelemetryCsvReader&) = delete;
   TelemetryCsvReader& operator=(const TelemetryCsvReader&) = delete;

@@ -6,10 +6,10 @@
 #include <set>
 #include <sstream>
 
+#include "base/digest.h"
 #include "base/error.h"
 #include "base/file_bytes.h"
 #include "base/random.h"
-#include "base/sha256.h"
 #include "diagnosis/results.h"
 #include "ml/classifier.h"
 #include "robots/config_node.h"

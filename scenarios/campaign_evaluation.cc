@@ -175,16 +175,22 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
   return out;
 }
 
-diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel) {
+diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& recording, DiagnoserPanel& panel,
+                                              const robots::TopicRemap& remap) {
   diagnosis::ReplayedSpan span;
-  diagnosis::replay_recorded_run(run_dir, {}, [&](const robots::TopicMessage& m) {
-    if (m.topic == "ground_truth") return;  // the scorer's, never a diagnoser's
-    if (span.messages++ == 0) span.first_ns = span.last_ns = m.time_ns;
-    span.last_ns = std::max(span.last_ns, m.time_ns);
-    panel.on_message(m);
-  });
-  const bool has_truth = std::filesystem::exists(std::filesystem::path(run_dir) / "run.json");
-  panel.finish(has_truth ? diagnosis::read_ground_truth(run_dir).duration_ns : span.last_ns);
+  diagnosis::replay_recorded_run(
+      recording, {},
+      [&](const robots::TopicMessage& m) {
+        if (m.topic == "ground_truth") return;  // the scorer's, never a diagnoser's
+        if (span.messages++ == 0) span.first_ns = span.last_ns = m.time_ns;
+        span.last_ns = std::max(span.last_ns, m.time_ns);
+        panel.on_message(m);
+      },
+      remap);
+  const std::string truth_dir = diagnosis::ground_truth_directory(recording);
+  const bool has_truth =
+      !truth_dir.empty() && std::filesystem::exists(std::filesystem::path(truth_dir) / "run.json");
+  panel.finish(has_truth ? diagnosis::read_ground_truth(truth_dir).duration_ns : span.last_ns);
   return span;
 }
 

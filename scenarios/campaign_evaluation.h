@@ -86,10 +86,12 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
                           const diagnosis::PersistenceRule& rule,
                           const std::string& output_dir = "", const RunProvenance& provenance = {});
 
-// Replays a recorded run directory through the panel (every recorded topic but the ground truth,
-// in the reader's order) and closes the ticks at run.json's duration, or at the last message when
-// there is no run.json. The same calls as a live run: a recording gives the live run's events.
-// Returns the stamps of the messages the panel was given.
-diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& run_dir, DiagnoserPanel& panel);
+// Replays a recorded run (a CSV directory or a bag) through the panel (every recorded topic but
+// the ground truth, in the reader's order) and closes the ticks at run.json's duration
+// (diagnosis::ground_truth_directory), or at the last message when there is no run.json. The
+// same calls as a live run: a recording gives the live run's events. Returns the stamps of the
+// messages the panel was given.
+diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& recording, DiagnoserPanel& panel,
+                                              const robots::TopicRemap& remap = {});
 
 }  // namespace faultbench::scenarios

@@ -14,6 +14,7 @@
 #include "base/check.h"
 #include "base/error.h"
 #include "base/sim_time.h"
+#include "robots/telemetry_bag.h"
 #include "robots/telemetry_bus.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
@@ -327,8 +328,9 @@ std::vector<FaultRecord> fault_records(const std::vector<sim::ScheduledFault>& f
 
 // Closes the telemetry, writes run.json and moves the staged directory into place.
 void commit_outputs(OutputDirectory& output, std::optional<robots::TelemetryRecorder>& recorder,
-                    const nlohmann::json& run) {
+                    std::optional<robots::TelemetryBagWriter>& bag, const nlohmann::json& run) {
   if (recorder) recorder->close();
+  if (bag) bag->close();
   std::ofstream json(output.staging_path() + "/run.json");
   json << run.dump(2) << '\n';
   json.close();
@@ -358,6 +360,11 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   if (output && spec.outputs.telemetry) {
     recorder.emplace(output->staging_path());
     bus.subscribe_all([&](const robots::TopicMessage& m) { recorder->record(m); });
+  }
+  std::optional<robots::TelemetryBagWriter> bag;
+  if (output && spec.outputs.bag) {
+    bag.emplace(output->staging_path() + "/run.bag", spec.world.robot);
+    bus.subscribe_all([&](const robots::TopicMessage& m) { bag->record(m); });
   }
   std::map<std::string, std::uint64_t> counts;
   bus.subscribe_all([&](const robots::TopicMessage& m) { ++counts[m.topic]; });
@@ -460,7 +467,7 @@ RunSummary run_scenario(const ScenarioSpec& spec, const RunOptions& options) {
   // The outputs.
   if (output) {
     commit_outputs(
-        *output, recorder,
+        *output, recorder, bag,
         run_json(spec, summary, world.faults(), supervisor != nullptr, options.provenance));
     summary.output_dir = options.output_dir;
     if (output->removed_stale_partial()) {

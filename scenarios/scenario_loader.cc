@@ -9,10 +9,10 @@
 #include <string>
 #include <utility>
 
+#include "base/digest.h"
 #include "base/error.h"
 #include "base/file_bytes.h"
 #include "base/number_text.h"
-#include "base/sha256.h"
 #include "robots/config_node.h"
 #include "scenarios/internal/fault_param_fields.h"
 #include "scenarios/internal/navigation_loader.h"
@@ -336,6 +336,7 @@ ScenarioSpec load_scenario_text(const std::string& text, const std::string& sour
   }
   if (auto n = root.optional_child("outputs")) {
     n->read("telemetry", spec.outputs.telemetry);
+    n->read("bag", spec.outputs.bag);
     n->finish();
   }
   root.finish();

@@ -34,6 +34,7 @@ struct MissionSpec {
 // What a run writes besides its summary.
 struct OutputSpec {
   bool telemetry = true;  // one CSV per topic
+  bool bag = true;        // run.bag, a ROS 1 bag of the same topics (robots/telemetry_bag.h)
 };
 
 struct ScenarioSpec {

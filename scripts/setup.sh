@@ -12,6 +12,10 @@ packages=(
   libosmesa6-dev libpng-dev libplplot-dev plplot-driver-cairo
   libsvm-dev
   libserd-dev libraptor2-dev librasqal3-dev libxml2-dev
+  librosbag-storage-dev pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev
+  libament-index-cpp-dev
+  libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev libactionlib-msgs-dev
+  libdiagnostic-msgs-dev libtf2-msgs-dev libros-rosgraph-msgs-dev python3-rosbag
   openmpi-bin libopenmpi-dev
   konclude libowlapi-java default-jdk-headless weka
   python3

@@ -157,9 +157,12 @@ void visit_fields(V& v, M& m) {
   v("driver_fault", m.driver_fault);
 }
 
-// Visits each element of an array of messages as name0, name1, ...
+// Visits each element of an array of messages as name0, name1, ... A visitor that needs the array
+// itself first (a wire format writes a variable array's length, its reader sizes the array) gets
+// it through v.message_array(name, elements).
 template <class V, class Container>
 void visit_message_array(V& v, const char* name, Container& elements) {
+  if constexpr (requires { v.message_array(name, elements); }) v.message_array(name, elements);
   for (std::size_t i = 0; i < elements.size(); ++i) {
     v.enter(name, i);
     visit_fields(v, elements[i]);
@@ -250,6 +253,38 @@ template <class V, MessageOf<DiagnosticArray> M>
 void visit_fields(V& v, M& m) {
   visit_nested(v, "header", m.header);
   visit_message_array(v, "status", m.status);
+}
+
+template <class V, MessageOf<Transform> M>
+void visit_fields(V& v, M& m) {
+  visit_nested(v, "translation", m.translation);
+  visit_nested(v, "rotation", m.rotation);
+}
+
+template <class V, MessageOf<TransformStamped> M>
+void visit_fields(V& v, M& m) {
+  visit_nested(v, "header", m.header);
+  v("child_frame_id", m.child_frame_id);
+  visit_nested(v, "transform", m.transform);
+}
+
+template <class V, MessageOf<TFMessage> M>
+void visit_fields(V& v, M& m) {
+  visit_message_array(v, "transforms", m.transforms);
+}
+
+template <class V, MessageOf<JointState> M>
+void visit_fields(V& v, M& m) {
+  visit_nested(v, "header", m.header);
+  v("name", m.name);
+  v("position", m.position);
+  v("velocity", m.velocity);
+  v("effort", m.effort);
+}
+
+template <class V, MessageOf<Clock> M>
+void visit_fields(V& v, M& m) {
+  v("clock", m.clock_ns);
 }
 
 }  // namespace faultbench::robots::internal

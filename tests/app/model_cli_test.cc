@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/digest.h"
 #include "base/directory_lock.h"
-#include "base/sha256.h"
 #include "tests/app/run_faultbench.h"
 #include "tests/renders/report_links.h"
 
@@ -375,6 +375,65 @@ TEST_F(ModelCli, DiagnoseShowsUnixStampsFromTheFirstMessageWithTheSameDiagnoses)
       EXPECT_EQ(cb[k]["confidence"], ca[k]["confidence"]) << ja["diagnosers"][d]["name"];
     }
   }
+}
+
+// The diagnoses and scores of a --json diagnose, without the CPU and wall times of the ticks.
+nlohmann::json diagnoses(const Result& r) {
+  nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{'))).at("diagnosers");
+  for (auto& d : j) {
+    if (!d.contains("score")) continue;
+    d["score"].erase("tick_cpu_p99_s");
+    d["score"].erase("tick_wall_p99_s");
+  }
+  return j;
+}
+
+// A run's run.bag replays as its CSV directory does, and is scored against the run.json beside it.
+TEST_F(ModelCli, DiagnoseReadsARunsBagAsItsCsvDirectory) {
+  const std::string model = " --model " + (*root_ / "model").string() + " --json";
+  const Result csv = faultbench("diagnose " + (*root_ / "recorded").string() + model);
+  const Result bag = faultbench("diagnose " + (*root_ / "recorded" / "run.bag").string() + model);
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  ASSERT_EQ(bag.exit_code, 0) << bag.output;
+  ASSERT_GT(diagnoses(csv)[0]["ticks"].get<int>(), 20);
+  EXPECT_TRUE(diagnoses(bag)[0].contains("score"));
+  EXPECT_EQ(diagnoses(bag), diagnoses(csv));
+}
+
+// A real robot's bag, written by python3-rosbag, with its EKF's output under /odom: refused with
+// the topic named, then read with --remap as the bench's own recording.
+TEST_F(ModelCli, DiagnoseReadsABagOfAnotherWriterWithItsTopicsRemapped) {
+  const fs::path robot = *root_ / "robot_log";
+  fs::create_directories(robot);
+  const fs::path bag = robot / "jackal_2025-12-22.bag";
+  const Result rewrite = cli_tests::run_command(
+      "/usr/bin/python3 -c \"import rosbag, sys\n"
+      "with rosbag.Bag(sys.argv[2], 'w') as out:\n"
+      "    for topic, msg, t in rosbag.Bag(sys.argv[1]).read_messages():\n"
+      "        if topic != '/ground_truth':\n"
+      "            out.write('/odom' if topic == '/odometry/filtered' else topic, msg, t)\" " +
+      (*root_ / "recorded" / "run.bag").string() + " " + bag.string());
+  ASSERT_EQ(rewrite.exit_code, 0) << rewrite.output;
+  const std::string diagnose =
+      "diagnose " + bag.string() + " --model " + (*root_ / "model").string() + " --json";
+  const Result refused = faultbench(diagnose);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr(bag.string() + ": the model reads a topic the run lacks: "
+                                                       "odometry/filtered (/odometry/filtered)"));
+  EXPECT_THAT(refused.output, HasSubstr("--remap TOPIC:=/NAME"));
+  EXPECT_THAT(refused.output, HasSubstr("/odom, /tf, /tf_static"));
+
+  const Result read = faultbench(diagnose + " --remap /odometry/filtered:=/odom");
+  ASSERT_EQ(read.exit_code, 0) << read.output;
+  const Result csv = faultbench("diagnose " + (*root_ / "recorded").string() + " --model " +
+                                (*root_ / "model").string() + " --json");
+  nlohmann::json expected = diagnoses(csv);
+  for (auto& d : expected) d.erase("score");  // no run.json beside a robot's bag
+  EXPECT_EQ(diagnoses(read), expected);
+
+  const Result bad = faultbench(diagnose + " --remap /odom");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--remap /odom: not FROM:=TO"));
 }
 
 TEST_F(ModelCli, ACorruptModelFileIsRefused) {

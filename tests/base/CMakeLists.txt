@@ -1,2 +1,2 @@
-faultbench_add_test(base_test SOURCES random_test.cc sha256_test.cc file_bytes_test.cc utf8_test.cc
+faultbench_add_test(base_test SOURCES random_test.cc digest_test.cc file_bytes_test.cc utf8_test.cc
   LIBS faultbench::base)

@@ -56,3 +56,10 @@ target_compile_definitions(faultbench_bench_renders PRIVATE FAULTBENCH_SOURCE_DI
 add_executable(faultbench_bench_results results_bench.cc)
 target_link_libraries(faultbench_bench_results
   PRIVATE faultbench::diagnosis benchmark::benchmark benchmark::benchmark_main)
+
+# Recording benchmarks: a run's messages written as CSVs and as a ROS 1 bag.
+add_executable(faultbench_bench_telemetry telemetry_bench.cc)
+target_link_libraries(faultbench_bench_telemetry
+  PRIVATE faultbench::scenarios benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(faultbench_bench_telemetry
+  PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")

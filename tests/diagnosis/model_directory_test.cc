@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "base/digest.h"
 #include "base/error.h"
 #include "base/file_bytes.h"
-#include "base/sha256.h"
 #include "ml/arff.h"
 
 namespace faultbench::diagnosis {

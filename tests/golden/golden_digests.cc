@@ -3,9 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/digest.h"
 #include "base/error.h"
 #include "base/file_bytes.h"
-#include "base/sha256.h"
 #include "robots/telemetry_csv.h"
 #include "robots/telemetry_csv_reader.h"
 

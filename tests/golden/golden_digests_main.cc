@@ -7,8 +7,8 @@
 #include <iostream>
 #include <string>
 
+#include "base/digest.h"
 #include "base/file_bytes.h"
-#include "base/sha256.h"
 #include "tests/golden/golden_digests.h"
 
 int main(int argc, char** argv) {

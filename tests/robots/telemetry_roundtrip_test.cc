@@ -1,5 +1,5 @@
-// A short simulated run recorded to CSV and read back: every message equals, field by field,
-// the one the observer saw live.
+// A short simulated run recorded to CSV and to its bag and read back: every message equals, field
+// by field, the one the observer saw live, and the bag's replay is the CSVs'.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "robots/telemetry_bag.h"
 #include "robots/telemetry_csv_reader.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
@@ -53,6 +54,21 @@ TEST(TelemetryRoundTrip, ARecordedRunReadsBackAsTheLiveMessages) {
     }
   }
   EXPECT_EQ(total, live_total);
+
+  // The bag gives the same stream in the same order, but for ROS's time 0 at 1 ns.
+  TelemetryCsvReader csv(dir);
+  TelemetryBagReader bag(dir + "/run.bag");
+  std::size_t compared = 0;
+  while (auto from_csv = csv.next()) {
+    const auto from_bag = bag.next();
+    ASSERT_TRUE(from_bag) << "the bag ends after " << compared << " messages";
+    ASSERT_EQ(from_bag->topic, from_csv->topic) << "#" << compared;
+    ASSERT_EQ(from_bag->time_ns, std::max<std::int64_t>(from_csv->time_ns, 1)) << "#" << compared;
+    ASSERT_EQ(flatten(from_bag->message), flatten(from_csv->message)) << from_csv->topic;
+    ++compared;
+  }
+  EXPECT_FALSE(bag.next());
+  EXPECT_EQ(compared, live_total);
 }
 
 }  // namespace faultbench::robots

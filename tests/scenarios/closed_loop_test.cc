@@ -11,6 +11,7 @@
 #include "base/sim_time.h"
 #include "directory_files.h"
 #include "robots/diagnoser_arrays.h"
+#include "robots/telemetry_bag.h"
 #include "robots/telemetry_csv_reader.h"
 #include "robots/topics.h"
 #include "scenarios/campaign_evaluation.h"
@@ -380,6 +381,7 @@ TEST(ClosedLoop, ASupervisorThatNeverActsLeavesTheRobotsTelemetryByteIdentical) 
   for (const auto& [name, bytes] : a) {
     if (name == "run.json") continue;         // gains the (empty) actions list
     if (name == "diagnostics.csv") continue;  // gains the supervisor's arrays, compared below
+    if (name == "run.bag") continue;          // the same, on /diagnostics: compared below
     ASSERT_TRUE(b.count(name)) << name;
     EXPECT_TRUE(bytes == b.at(name)) << name << " changed under a silent supervisor";
   }
@@ -395,6 +397,21 @@ TEST(ClosedLoop, ASupervisorThatNeverActsLeavesTheRobotsTelemetryByteIdentical) 
               robots::flatten(supervised_arrays.first[i].message))
         << i;
   }
+  // The bags hold the same messages but for the supervisor's arrays.
+  robots::TelemetryBagReader open_bag(root + "/open/run.bag");
+  robots::TelemetryBagReader supervised_bag(root + "/supervised/run.bag");
+  std::size_t compared = 0;
+  for (auto m = open_bag.next(); m; m = open_bag.next(), ++compared) {
+    auto s = supervised_bag.next();
+    while (s && robots::is_diagnoser_array(*s)) s = supervised_bag.next();
+    ASSERT_TRUE(s) << "the supervised bag ends after " << compared << " messages";
+    ASSERT_EQ(s->topic, m->topic) << compared;
+    ASSERT_EQ(s->time_ns, m->time_ns) << compared;
+    ASSERT_EQ(robots::flatten(s->message), robots::flatten(m->message)) << m->topic;
+  }
+  std::size_t recorded = 0;
+  for (robots::TelemetryCsvReader csv(root + "/open"); csv.next();) ++recorded;
+  EXPECT_EQ(compared, recorded);
 }
 
 }  // namespace faultbench::scenarios
