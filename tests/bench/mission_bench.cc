@@ -63,10 +63,15 @@ std::uintmax_t directory_bytes(const std::filesystem::path& dir) {
   return total;
 }
 
+enum class Recording { kNone, kCsv, kCsvAndBag };
+
 // The full baseline mission, once per iteration. real_time_factor is simulated seconds over
-// wall seconds of the run (one thread); peak_rss_MiB is VmHWM after the run.
-void BM_BaselineMission(benchmark::State& state, bool telemetry) {
-  const scenarios::ScenarioSpec& spec = baseline();
+// wall seconds of the run (one thread, but for the bag's writer thread with kCsvAndBag);
+// peak_rss_MiB is VmHWM after the run.
+void BM_BaselineMission(benchmark::State& state, Recording recording) {
+  const bool telemetry = recording != Recording::kNone;
+  scenarios::ScenarioSpec spec = baseline();
+  spec.outputs.bag = recording == Recording::kCsvAndBag;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("faultbench_bench_mission_" + std::to_string(::getpid()));
   for (auto _ : state) {
@@ -91,12 +96,17 @@ void BM_BaselineMission(benchmark::State& state, bool telemetry) {
     state.ResumeTiming();
   }
 }
-BENCHMARK_CAPTURE(BM_BaselineMission, telemetry, true)
+BENCHMARK_CAPTURE(BM_BaselineMission, telemetry, Recording::kCsv)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->Repetitions(3)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_BaselineMission, no_telemetry, false)
+BENCHMARK_CAPTURE(BM_BaselineMission, telemetry_and_bag, Recording::kCsvAndBag)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_BaselineMission, no_telemetry, Recording::kNone)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->Repetitions(3)
