@@ -14,6 +14,7 @@ add_library(faultbench_ml
   internal/text.cc
   j48.cc
   internal/logistic.cc
+  internal/quasi_newton.cc
   mlp.cc
   internal/naive_bayes.cc
   svm.cc

@@ -1,8 +1,8 @@
 #include "ml/internal/logistic.h"
 #include "ml/internal/model_io.h"
+#include "ml/internal/quasi_newton.h"
 
-#include <Eigen/Cholesky>
-
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -24,17 +24,6 @@ Eigen::MatrixXd probabilities(const Eigen::MatrixXd& x1, const Eigen::MatrixXd& 
   return scores;
 }
 
-// The penalised log-likelihood that the fit maximises.
-double objective(const Eigen::MatrixXd& x1, const std::vector<int>& y, const Eigen::VectorXd& w,
-                 const Eigen::MatrixXd& beta, double ridge) {
-  const Eigen::MatrixXd p = probabilities(x1, beta);
-  double ll = 0.0;
-  for (Eigen::Index i = 0; i < x1.rows(); ++i) {
-    ll += w(i) * std::log(std::max(p(i, y[static_cast<std::size_t>(i)]), 1e-300));
-  }
-  return ll - ridge * beta.bottomRows(beta.rows() - 1).squaredNorm();
-}
-
 }  // namespace
 
 void Logistic::do_train(const Dataset& data) {
@@ -50,50 +39,83 @@ void Logistic::do_train(const Dataset& data) {
   x1.col(0).setOnes();
   x1.rightCols(d - 1) = x;
   const Eigen::VectorXd w = Eigen::Map<const Eigen::VectorXd>(weights.data(), n);
-  double current = objective(x1, y, w, beta_, options_.ridge);
-  for (int iteration = 0; iteration < options_.max_iterations; ++iteration) {
-    const Eigen::MatrixXd p = probabilities(x1, beta_);
-    // Gradient and negative Hessian of the penalised log-likelihood, class blocks of size d.
-    Eigen::MatrixXd residual = -p.leftCols(k);
+  const double ridge = options_.ridge;
+  // The parameters as Weka lays them out: class c's d weights at c * d, its intercept first.
+  const auto as_beta = [d, k](const Eigen::VectorXd& v) {
+    return Eigen::Map<const Eigen::MatrixXd>(v.data(), d, k);
+  };
+  // Weka's objective and gradient (Logistic.OptEng), summed in its order, instance by instance:
+  // on a nearly flat likelihood the search's path follows the last bits of both.
+  const Eigen::MatrixXd rows = x1.transpose();  // one instance per column, contiguous
+  std::vector<double> score(static_cast<std::size_t>(k));
+  const auto scores_of = [&](const Eigen::VectorXd& v, Eigen::Index i) {
+    for (Eigen::Index c = 0; c < k; ++c) {
+      double sum = 0.0;
+      for (Eigen::Index j = 0; j < d; ++j) sum += rows(j, i) * v(c * d + j);
+      score[static_cast<std::size_t>(c)] = sum;
+    }
+    return *std::max_element(score.begin(), score.end());
+  };
+  const ObjectiveFunction negative_objective = [&](const Eigen::VectorXd& v) {
+    double nll = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
-      const int c = y[static_cast<std::size_t>(i)];
-      if (c < k) residual(i, c) += 1.0;
+      const double max = scores_of(v, i);
+      const int cls = y[static_cast<std::size_t>(i)];
+      const double num = cls == k ? -max : score[static_cast<std::size_t>(cls)] - max;
+      double denom = std::exp(-max);
+      for (double s : score) denom += std::exp(s - max);
+      nll -= w(i) * (num - std::log(denom));
     }
-    residual = residual.array().colwise() * w.array();
-    Eigen::MatrixXd gradient = x1.transpose() * residual;
-    gradient.bottomRows(d - 1) -= 2.0 * options_.ridge * beta_.bottomRows(d - 1);
-    Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(d * k, d * k);
-    for (Eigen::Index j = 0; j < k; ++j) {
-      for (Eigen::Index l = j; l < k; ++l) {
-        Eigen::VectorXd s = -(p.col(j).array() * p.col(l).array()).matrix();
-        if (j == l) s += p.col(j);
-        s = s.cwiseProduct(w);
-        const Eigen::MatrixXd block = x1.transpose() * s.asDiagonal() * x1;
-        hessian.block(j * d, l * d, d, d) = block;
-        if (l != j) hessian.block(l * d, j * d, d, d) = block.transpose();
+    for (Eigen::Index c = 0; c < k; ++c) {
+      for (Eigen::Index j = 1; j < d; ++j) nll += ridge * v(c * d + j) * v(c * d + j);
+    }
+    return nll;
+  };
+  const GradientFunction gradient = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(d * k);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double max = scores_of(v, i);
+      double denom = std::exp(-max);
+      for (double& s : score) {
+        s = std::exp(s - max);
+        denom += s;
       }
-      for (Eigen::Index i = 1; i < d; ++i) hessian(j * d + i, j * d + i) += 2.0 * options_.ridge;
+      for (double& s : score) s /= denom;
+      for (Eigen::Index c = 0; c < k; ++c) {
+        const double first = w(i) * score[static_cast<std::size_t>(c)];
+        for (Eigen::Index j = 0; j < d; ++j) g(c * d + j) += first * rows(j, i);
+      }
+      const int cls = y[static_cast<std::size_t>(i)];
+      if (cls != k) {
+        for (Eigen::Index j = 0; j < d; ++j) g(cls * d + j) -= w(i) * rows(j, i);
+      }
     }
-    const Eigen::VectorXd g = Eigen::Map<const Eigen::VectorXd>(gradient.data(), d * k);
-    // Damping keeps the step defined when a class is (nearly) separable or empty.
-    const double damping = 1e-10 * (1.0 + hessian.diagonal().maxCoeff());
-    hessian.diagonal().array() += damping;
-    const Eigen::VectorXd step = hessian.ldlt().solve(g);
-    // Backtracking: halve the step until the objective does not fall.
-    double t = 1.0;
-    Eigen::MatrixXd next;
-    double value = 0.0;
-    for (int halvings = 0; halvings < 30; ++halvings, t /= 2) {
-      next = beta_ + t * Eigen::Map<const Eigen::MatrixXd>(step.data(), d, k);
-      value = objective(x1, y, w, next, options_.ridge);
-      if (value >= current) break;
+    for (Eigen::Index c = 0; c < k; ++c) {
+      for (Eigen::Index j = 1; j < d; ++j) g(c * d + j) += 2 * ridge * v(c * d + j);
     }
-    if (!(value >= current)) break;
-    const double gain = value - current;
-    beta_ = next;
-    current = value;
-    if (gain <= 1e-10 * (1.0 + std::fabs(current))) break;
+    return g;
+  };
+  // Weka's start: the null model, each class's log-odds against the reference from its count
+  // plus one; the weights 0.
+  std::vector<double> count(static_cast<std::size_t>(k) + 1, 0.0);
+  for (int c : y) count[static_cast<std::size_t>(c)] += 1.0;
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(d * k);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    start(c * d) = std::log(count[static_cast<std::size_t>(c)] + 1.0) -
+                   std::log(count[static_cast<std::size_t>(k)] + 1.0);
   }
+  // -1, Weka's default: searches of 200 steps, each from where the last stopped with a fresh
+  // Hessian, until one converges; kMaxSearches bounds it (Weka has no bound).
+  constexpr int kMaxSearches = 50;
+  const bool until_converged = options_.max_iterations < 0;
+  QuasiNewtonResult result;
+  for (int search = 0; search < (until_converged ? kMaxSearches : 1); ++search) {
+    result = minimise_quasi_newton(negative_objective, gradient, start,
+                                   until_converged ? 200 : options_.max_iterations);
+    start = result.x;
+    if (result.converged) break;
+  }
+  beta_ = as_beta(result.x);
 }
 
 std::vector<double> Logistic::do_distribution(const std::vector<double>& row) const {

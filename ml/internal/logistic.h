@@ -1,8 +1,9 @@
 #pragma once
 // Multinomial logistic regression with a ridge, as Weka's Logistic (le Cessie and van
 // Houwelingen): inputs standardised, nominal ones as indicators, missing values filled, the last
-// class the reference, the penalty ridge * |w|^2 on the standardised weights. Fitted on Eigen by
-// damped Newton-Raphson (docs/ml.md says why not LIBLINEAR).
+// class the reference, the penalty ridge * |w|^2 on the standardised weights. Fitted from Weka's
+// start by Weka's quasi-Newton search (ml/internal/quasi_newton.h), on Eigen (docs/ml.md says
+// why not LIBLINEAR).
 
 #include <Eigen/Core>
 
@@ -13,8 +14,9 @@ namespace faultbench::ml::internal {
 
 // Options of the logistic regression (Weka's defaults).
 struct LogisticOptions {
-  double ridge = 1e-8;       // penalty on the squared standardised weights (not the intercepts)
-  int max_iterations = 200;  // Newton steps at most
+  double ridge = 1e-8;  // penalty on the squared standardised weights (not the intercepts)
+  // Weka's -M: the quasi-Newton steps at most; -1 searches until converged.
+  int max_iterations = -1;
 };
 
 // The logistic regression classifier.

@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <cmath>
 #include <sstream>
 
 #include "base/error.h"
 #include "ml/arff.h"
 #include "ml/internal/logistic.h"
+#include "ml/internal/quasi_newton.h"
 #include "ml/mlp.h"
 #include "ml/svm.h"
 
@@ -70,10 +73,44 @@ TEST(Logistic, UnpenalisedFitReproducesObservedShares) {
   const Dataset d = parse(
       "@relation r\n@attribute f {no,yes}\n@attribute c {a,b}\n@data\n"
       "no,a\nno,a\nno,a\nno,b\nyes,a\nyes,b\nyes,b\n");
-  Logistic model(LogisticOptions{0.0, 200});
+  Logistic model(LogisticOptions{0.0, -1});
   model.train(d);
-  EXPECT_NEAR(model.distribution({0, kMissing})[1], 1.0 / 4, 1e-6);
-  EXPECT_NEAR(model.distribution({1, kMissing})[1], 2.0 / 3, 1e-6);
+  // Weka's search stops at a relative gradient of sqrt(machine epsilon): the shares to 1e-5.
+  EXPECT_NEAR(model.distribution({0, kMissing})[1], 1.0 / 4, 1e-5);
+  EXPECT_NEAR(model.distribution({1, kMissing})[1], 2.0 / 3, 1e-5);
+}
+
+// The minimiser on Rosenbrock's valley from its classic start, and on a quadratic whose Hessian
+// the BFGS factor must learn: both to the minimum, the quadratic in a few steps.
+TEST(QuasiNewton, FindsTheMinimaOfRosenbrocksValleyAndOfAQuadratic) {
+  using internal::minimise_quasi_newton;
+  const auto rosenbrock = [](const Eigen::VectorXd& v) {
+    return 100.0 * std::pow(v(1) - v(0) * v(0), 2) + std::pow(1.0 - v(0), 2);
+  };
+  const auto rosenbrock_gradient = [](const Eigen::VectorXd& v) {
+    Eigen::VectorXd g(2);
+    g(0) = -400.0 * v(0) * (v(1) - v(0) * v(0)) - 2.0 * (1.0 - v(0));
+    g(1) = 200.0 * (v(1) - v(0) * v(0));
+    return g;
+  };
+  const auto r =
+      minimise_quasi_newton(rosenbrock, rosenbrock_gradient, Eigen::Vector2d(-1.2, 1.0), 1000);
+  EXPECT_TRUE(r.converged);
+  EXPECT_NEAR(r.x(0), 1.0, 1e-4);
+  EXPECT_NEAR(r.x(1), 1.0, 1e-4);
+  EXPECT_LT(r.value, 1e-8);
+
+  Eigen::MatrixXd a(3, 3);
+  a << 4, 1, 0, 1, 3, 1, 0, 1, 2;
+  const Eigen::Vector3d b(1, -2, 3);
+  const auto quadratic = [&](const Eigen::VectorXd& v) { return 0.5 * v.dot(a * v) - b.dot(v); };
+  const auto quadratic_gradient = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    return a * v - b;
+  };
+  const auto q = minimise_quasi_newton(quadratic, quadratic_gradient, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(q.converged);
+  EXPECT_LT((q.x - a.ldlt().solve(b)).norm(), 1e-6);
+  EXPECT_LE(q.iterations, 10);
 }
 
 TEST(Svm, SeparatesALine) {

@@ -1,6 +1,7 @@
 // Weka's layout and figures. tests/ml/weka36/ holds Weka 3.6.14's own output (Debian's weka
 // package: `java -cp /usr/share/java/weka.jar weka.classifiers.trees.J48 -t DATA.arff -i -o`,
-// and weka.classifiers.bayes.NaiveBayes likewise), from its cross-validation heading on. Weka 3.8
+// and weka.classifiers.bayes.NaiveBayes and weka.classifiers.functions.Logistic likewise), from
+// its cross-validation heading on. Weka 3.8
 // prints the summary and the confusion matrix with the same code, so those blocks must match to
 // the byte; its per-class table adds MCC and PRC area and prints every figure with three
 // decimals, so each figure Weka 3.6 prints must be ours rounded as it rounds.
@@ -117,7 +118,10 @@ INSTANTIATE_TEST_SUITE_P(
     CrossValidation, Weka36Output,
     ::testing::Values(WekaRun{"j48-glass", "glass", "j48"}, WekaRun{"j48-vote", "vote", "j48"},
                       WekaRun{"j48-labor", "labor", "j48"}, WekaRun{"nb-glass", "glass", "nb"},
-                      WekaRun{"nb-vote", "vote", "nb"}, WekaRun{"nb-labor", "labor", "nb"}),
+                      WekaRun{"nb-vote", "vote", "nb"}, WekaRun{"nb-labor", "labor", "nb"},
+                      WekaRun{"logistic-glass", "glass", "logistic"},
+                      WekaRun{"logistic-vote", "vote", "logistic"},
+                      WekaRun{"logistic-labor", "labor", "logistic"}),
     [](const auto& info) {
       std::string name = info.param.file;
       for (char& c : name) c = c == '-' ? '_' : c;
