@@ -1,7 +1,7 @@
 #pragma once
 // Weka's ARFF format: reading (numeric, nominal, string and date attributes, `?` missing values,
-// quoted names, `%` comments, `{w}` instance weights) and writing, so that every data set the
-// bench makes opens in Weka unchanged. Sparse rows are rejected with a clear error.
+// quoted names, `%` comments, `{w}` instance weights, Weka's sparse rows `{index value, ...}`)
+// and writing, so that every data set the bench makes opens in Weka unchanged.
 
 #include <iosfwd>
 #include <string>
@@ -11,7 +11,8 @@
 namespace faultbench::ml {
 
 // Reads an ARFF file; the class is the last attribute. Throws base::InputError naming the file
-// and line of the first fault (short row, unknown nominal value, non-number, sparse row, ...).
+// and line of the first fault (short row, unknown nominal value, non-number, a sparse row's
+// index out of order, ...).
 Dataset read_arff(const std::string& path);
 
 // Parses ARFF text; `source` names it in error messages (a file name, or "<string>").
