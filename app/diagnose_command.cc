@@ -119,6 +119,13 @@ int diagnose(const DiagnoseArguments& args) {
   scenarios::DiagnoserPanel panel(std::move(diagnosers), false);
   const diagnosis::ReplayedSpan span = scenarios::diagnose_recorded_run(args.run_dir, panel, remap);
   for (const std::string& p : panel.problems()) notes.push_back(p);
+  if (span.skipped > 0) {
+    char first[64];
+    std::snprintf(first, sizeof first, "%.3f s", base::seconds(span.first_skipped_ns));
+    notes.push_back(std::to_string(span.skipped) + " message" + (span.skipped == 1 ? "" : "s") +
+                    " stamped more than an hour after all before (the first at " + first +
+                    ") left out as corrupt stamps, or a second log joined on");
+  }
   // A real robot's stamps are UNIX time: its diagnoses are shown from the first message.
   const std::int64_t origin_ns = span.first_ns >= kEpochStampNs ? span.first_ns : 0;
   if (origin_ns != 0) {

@@ -69,6 +69,10 @@ struct ReplayedSpan {
   std::size_t messages = 0;
   std::int64_t first_ns = 0;  // the first message's stamp (0 when there was none)
   std::int64_t last_ns = 0;   // the latest stamp
+  // Messages left out as stamped too far after all before them (scenarios::kMaxClockJumpNs),
+  // and the first such stamp.
+  std::size_t skipped = 0;
+  std::int64_t first_skipped_ns = 0;
 };
 
 // Replays the recorded messages of `topics` (every known topic when empty) in the reader's time

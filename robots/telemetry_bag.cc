@@ -3,11 +3,16 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <Eigen/Geometry>
 #include <algorithm>
+
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <thread>
@@ -361,6 +366,82 @@ TopicRemap parse_topic_remaps(const std::vector<std::string>& values) {
   return out;
 }
 
+namespace {
+
+// Every message of a bag read as rosbag_storage reads it; what went wrong, or empty.
+std::string read_every_message(const std::string& path) {
+  try {
+    rosbag::Bag bag;
+    bag.open(path, rosbag::bagmode::Read);
+    rosbag::View view(bag);
+    std::vector<std::uint8_t> buffer;
+    for (const rosbag::MessageInstance& m : view) {
+      buffer.resize(m.size());
+      ros::serialization::OStream stream(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
+      m.write(stream);
+    }
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
+
+void check_bag_in_child_process(const std::string& path, std::chrono::milliseconds deadline) {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) throw base::InputError(path + ": cannot check the bag (no pipe)");
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    throw base::InputError(path + ": cannot check the bag (no process)");
+  }
+  if (pid == 0) {
+    ::close(pipe_fds[0]);
+    const std::string problem = read_every_message(path);
+    if (!problem.empty() && ::write(pipe_fds[1], problem.data(), problem.size()) < 0) _exit(3);
+    _exit(problem.empty() ? 0 : 2);
+  }
+  ::close(pipe_fds[1]);
+  int status = 0;
+  const auto end = std::chrono::steady_clock::now() + deadline;
+  bool done = false;
+  while (!done) {
+    const pid_t r = ::waitpid(pid, &status, WNOHANG);
+    if (r == pid) {
+      done = true;
+    } else if (std::chrono::steady_clock::now() >= end) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      ::close(pipe_fds[0]);
+      throw base::InputError(path + ": a corrupt bag: reading it did not end within " +
+                             std::to_string(deadline.count() / 1000) + " s");
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  std::string problem;
+  char chunk[512];
+  for (ssize_t n; (n = ::read(pipe_fds[0], chunk, sizeof chunk)) > 0;) problem.append(chunk, n);
+  ::close(pipe_fds[0]);
+  if (WIFSIGNALED(status)) {
+    throw base::InputError(path + ": a corrupt bag: reading it crashed rosbag_storage (signal " +
+                           std::to_string(WTERMSIG(status)) + ")");
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw base::InputError(path + ": not a readable ROS 1 bag: " +
+                           (problem.empty() ? "the check could not report" : problem));
+  }
+}
+
+std::chrono::milliseconds bag_check_deadline(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  // rosbag_storage reads hundreds of MB a second here: 10 MB a second is a hang.
+  return std::chrono::milliseconds(10'000 + (ec ? 0 : bytes / 10'000));
+}
+
 struct TelemetryBagReader::Impl {
   std::string path;
   BagPtr bag;
@@ -403,6 +484,7 @@ TelemetryBagReader::TelemetryBagReader(const std::string& path, const std::set<s
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
   r.path = path;
+  check_bag_in_child_process(path, bag_check_deadline(path));
   std::map<std::string, std::string> from_recorded;  // recorded name -> telemetry topic
   for (const auto& [topic, recorded] : remap) from_recorded[recorded] = topic;
   try {

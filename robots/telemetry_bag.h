@@ -14,6 +14,7 @@
 // A message's bag time is its %time, but ROS has no time 0 (ros::TIME_MIN is 1 ns): what the
 // CSVs hold at %time 0 the bag holds at 1 ns. Stamps in the messages are the CSVs'.
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -92,5 +93,14 @@ class TelemetryBagReader {
 
 // True when a file starts as a ROS 1 bag of format 2.0 ("#ROSBAG V2.0").
 bool is_ros1_bag(const std::string& path);
+
+// rosbag_storage trusts a bag's index and record lengths: a corrupt bag can crash it or make it
+// loop. Before a TelemetryBagReader reads a bag in this process, a child process reads every
+// message of it; its crash, its error or its running past `deadline` becomes a
+// base::InputError naming the file ("a corrupt bag: reading it crashed rosbag_storage (signal
+// 11)"). Not to be called while other threads of this process open bags (it forks).
+void check_bag_in_child_process(const std::string& path, std::chrono::milliseconds deadline);
+// 10 s and a second for each 10 MB of the file.
+std::chrono::milliseconds bag_check_deadline(const std::string& path);
 
 }  // namespace faultbench::robots

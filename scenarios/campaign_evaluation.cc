@@ -182,6 +182,10 @@ diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& recording, Diag
       recording, {},
       [&](const robots::TopicMessage& m) {
         if (m.topic == "ground_truth") return;  // the scorer's, never a diagnoser's
+        if (span.messages > 0 && m.time_ns > span.last_ns + kMaxClockJumpNs) {
+          if (span.skipped++ == 0) span.first_skipped_ns = m.time_ns;
+          return;
+        }
         if (span.messages++ == 0) span.first_ns = span.last_ns = m.time_ns;
         span.last_ns = std::max(span.last_ns, m.time_ns);
         panel.on_message(m);

@@ -86,11 +86,16 @@ EvaluatedRun evaluate_run(const ScenarioSpec& spec, const CampaignRun& run, Diag
                           const diagnosis::PersistenceRule& rule,
                           const std::string& output_dir = "", const RunProvenance& provenance = {});
 
+// A recorded message stamped more than this after every message before it is taken for a corrupt
+// stamp (or a second log joined on), not a gap to tick the diagnosers through: ticking every
+// 0.1 s up to a stamp a century ahead would never end. One hour.
+inline constexpr std::int64_t kMaxClockJumpNs = 3'600'000'000'000;
+
 // Replays a recorded run (a CSV directory or a bag) through the panel (every recorded topic but
 // the ground truth, in the reader's order) and closes the ticks at run.json's duration
 // (diagnosis::ground_truth_directory), or at the last message when there is no run.json. The
 // same calls as a live run: a recording gives the live run's events. Returns the stamps of the
-// messages the panel was given.
+// messages the panel was given, and how many it was not (kMaxClockJumpNs).
 diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& recording, DiagnoserPanel& panel,
                                               const robots::TopicRemap& remap = {});
 

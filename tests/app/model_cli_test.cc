@@ -436,6 +436,22 @@ TEST_F(ModelCli, DiagnoseReadsABagOfAnotherWriterWithItsTopicsRemapped) {
   EXPECT_THAT(bad.output, HasSubstr("--remap /odom: not FROM:=TO"));
 }
 
+// A stamp a century ahead (a corrupt bag's or CSV's) is left out with a note, not ticked
+// through: 0.1 s ticks up to it would never end.
+TEST_F(ModelCli, DiagnoseLeavesOutAStampFarAheadOfTheRest) {
+  const fs::path dir = copy_recording(*root_ / "recorded", *root_ / "far_stamp");
+  std::string text = slurp(dir / "status.csv");
+  const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
+  std::ofstream(dir / "status.csv", std::ios::app)
+      << "3155760000000000000" << last.substr(last.find(','));
+  const Result r = faultbench("diagnose " + dir.string() + " --model " +
+                              (*root_ / "model").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1 message stamped more than an hour after all before (the first "
+                                  "at 3155760000.000 s) left out as corrupt stamps"));
+  EXPECT_LT(diagnoses(r)[0]["ticks"].get<int>(), 100);
+}
+
 TEST_F(ModelCli, ACorruptModelFileIsRefused) {
   const fs::path model = copy_model("corrupt");
   std::string text = slurp(model / "models" / "j48.model");

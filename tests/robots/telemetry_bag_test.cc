@@ -7,6 +7,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <random>
 
 #include "base/error.h"
 #include "robots/recorded_telemetry.h"
@@ -139,6 +143,54 @@ TEST(TelemetryBag, BadRemapsAndFilesAreRefusedByName) {
     EXPECT_EQ(std::string(e.what()),
               other + ": neither a directory of topic CSVs nor a ROS 1 bag (format 2.0)");
   }
+}
+
+// rosbag_storage trusts a bag's index: corrupt bytes can crash it (three of 80 randomly
+// corrupted run bags did, in readHeaderFromBuffer). Reading one is an error or a success, never
+// a crash of this process: the bag is read in a child process first.
+TEST(TelemetryBag, ACorruptBagIsAnErrorNeverACrash) {
+  const std::string clean = test_scratch::scratch_path("clean.bag");
+  {
+    TelemetryBagWriter writer(clean, jackal());
+    for (int second = 0; second < 20; ++second) {
+      for (TopicMessage m : telemetry()) {
+        m.time_ns += second * 1'000'000'000LL;
+        writer.record(m);
+      }
+    }
+    writer.close();
+  }
+  std::string bytes;
+  {
+    std::ifstream in(clean, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(bytes.size(), 10'000u);
+  std::mt19937 rng(3);
+  std::map<std::string, int> outcomes;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::string corrupt = bytes;
+    for (int flips = 1 + static_cast<int>(rng() % 8); flips > 0; --flips)
+      corrupt[13 + rng() % (corrupt.size() - 13)] = static_cast<char>(rng() % 256);
+    const std::string path = test_scratch::scratch_path("corrupt.bag");
+    std::ofstream(path, std::ios::binary) << corrupt;
+    try {
+      TelemetryBagReader reader(path);
+      while (reader.next()) {
+      }
+      ++outcomes["read"];
+    } catch (const base::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+      ++outcomes[what.find("crashed rosbag_storage") != std::string::npos ? "crash caught"
+                                                                          : "error"];
+    }
+  }
+  // Seeded: these 20 corruptions make each outcome at least once (3 crashes caught, 8 errors).
+  for (const auto& [outcome, count] : outcomes) std::cout << outcome << ": " << count << '\n';
+  EXPECT_GT(outcomes["crash caught"], 0);
+  EXPECT_GT(outcomes["error"], 0);
+  EXPECT_GT(outcomes["read"], 0);
 }
 
 }  // namespace faultbench::robots
