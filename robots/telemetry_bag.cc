@@ -425,13 +425,18 @@ void check_bag_in_child_process(const std::string& path, std::chrono::millisecon
   char chunk[512];
   for (ssize_t n; (n = ::read(pipe_fds[0], chunk, sizeof chunk)) > 0;) problem.append(chunk, n);
   ::close(pipe_fds[0]);
+  // Exit 2 is rosbag_storage's own error; a signal, or another status (a sanitizer's report of
+  // the fault ends the child with 1), is a crash.
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+    throw base::InputError(path + ": not a readable ROS 1 bag: " + problem);
+  }
   if (WIFSIGNALED(status)) {
     throw base::InputError(path + ": a corrupt bag: reading it crashed rosbag_storage (signal " +
                            std::to_string(WTERMSIG(status)) + ")");
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw base::InputError(path + ": not a readable ROS 1 bag: " +
-                           (problem.empty() ? "the check could not report" : problem));
+    throw base::InputError(path + ": a corrupt bag: reading it crashed rosbag_storage (exit " +
+                           "status " + std::to_string(WEXITSTATUS(status)) + ")");
   }
 }
 

@@ -186,7 +186,8 @@ TEST(TelemetryBag, ACorruptBagIsAnErrorNeverACrash) {
                                                                           : "error"];
     }
   }
-  // Seeded: these 20 corruptions make each outcome at least once (3 crashes caught, 8 errors).
+  // Seeded: these 20 corruptions make each outcome at least once (3 crashes caught and 8 errors
+  // in the Release build; 2 and 9 under AddressSanitizer, which stops one fault sooner).
   for (const auto& [outcome, count] : outcomes) std::cout << outcome << ": " << count << '\n';
   EXPECT_GT(outcomes["crash caught"], 0);
   EXPECT_GT(outcomes["error"], 0);
