@@ -133,10 +133,8 @@ int diagnose(const DiagnoseArguments& args) {
                     base::utc_text(origin_ns));
   }
   for (const std::string& n : notes) std::cerr << "faultbench: note: " << n << '\n';
-  std::optional<diagnosis::RunGroundTruth> truth;
-  const std::string truth_dir = diagnosis::ground_truth_directory(args.run_dir);
-  if (!truth_dir.empty() && std::filesystem::exists(std::filesystem::path(truth_dir) / "run.json"))
-    truth = diagnosis::read_ground_truth(truth_dir);
+  const std::optional<diagnosis::RunGroundTruth> truth =
+      diagnosis::recorded_ground_truth(args.run_dir);
 
   std::optional<diagnosis::GroundTruth> scored;
   if (truth) scored = diagnosis::case_ground_truth(*truth);

@@ -105,6 +105,13 @@ std::string ground_truth_directory(const std::string& recording) {
   return path.has_parent_path() ? path.parent_path().string() : ".";
 }
 
+std::optional<RunGroundTruth> recorded_ground_truth(const std::string& recording) {
+  const std::string dir = ground_truth_directory(recording);
+  if (dir.empty() || !std::filesystem::exists(std::filesystem::path(dir) / "run.json"))
+    return std::nullopt;
+  return read_ground_truth(dir);
+}
+
 RecordedRunContents inspect_recorded_run(const std::string& recording,
                                          const robots::TopicRemap& remap) {
   const robots::RecordedTelemetry reader(recording, {}, remap);

@@ -51,6 +51,9 @@ RunGroundTruth read_ground_truth(const std::string& run_directory);
 // faultbench run's); empty for any other bag (a real robot's has no ground truth).
 std::string ground_truth_directory(const std::string& recording);
 
+// The recording's run.json read, or nullopt where it has none (ground_truth_directory).
+std::optional<RunGroundTruth> recorded_ground_truth(const std::string& recording);
+
 // What a recorded run (a CSV directory or a bag) holds, read from its file names and headers or
 // its bag's connections alone.
 struct RecordedRunContents {

@@ -191,10 +191,9 @@ diagnosis::ReplayedSpan diagnose_recorded_run(const std::string& recording, Diag
         panel.on_message(m);
       },
       remap);
-  const std::string truth_dir = diagnosis::ground_truth_directory(recording);
-  const bool has_truth =
-      !truth_dir.empty() && std::filesystem::exists(std::filesystem::path(truth_dir) / "run.json");
-  panel.finish(has_truth ? diagnosis::read_ground_truth(truth_dir).duration_ns : span.last_ns);
+  const std::optional<diagnosis::RunGroundTruth> truth =
+      diagnosis::recorded_ground_truth(recording);
+  panel.finish(truth ? truth->duration_ns : span.last_ns);
   return span;
 }
 

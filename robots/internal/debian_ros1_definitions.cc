@@ -48,11 +48,4 @@ std::vector<DebianRos1Definition> debian_ros1_definitions() {
           of<rosgraph_msgs::Clock>()};
 }
 
-std::optional<DebianRos1Definition> debian_ros1_definition(std::string_view datatype) {
-  for (DebianRos1Definition& d : debian_ros1_definitions()) {
-    if (d.datatype == datatype) return std::move(d);
-  }
-  return std::nullopt;
-}
-
 }  // namespace faultbench::robots::internal

@@ -5,9 +5,7 @@
 // define them. Those headers need C++17 (std::allocator<void>::rebind), so the one source that
 // includes them is built as C++17 and this header includes nothing of ROS.
 
-#include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace faultbench::robots::internal {
@@ -17,9 +15,6 @@ struct DebianRos1Definition {
   std::string md5sum;      // ros::message_traits::MD5Sum
   std::string definition;  // ros::message_traits::Definition: the full text, dependencies after
 };
-
-// The type named datatype, or nullopt when faultbench takes it from none of those packages.
-std::optional<DebianRos1Definition> debian_ros1_definition(std::string_view datatype);
 
 // Every type faultbench takes from them.
 std::vector<DebianRos1Definition> debian_ros1_definitions();
