@@ -32,4 +32,9 @@ class Stopwatch {
   std::chrono::steady_clock::time_point wall_start_;
 };
 
+// Seconds of steady-clock time since `start`.
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace faultbench::base

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "base/error.h"
+#include "diagnosis/internal/figure_json.h"
 #include "diagnosis/intervals.h"
 
 namespace faultbench::diagnosis {
@@ -17,15 +18,9 @@ const std::vector<std::string> kDiagnoserNames = {"two_tier", "ml_only", "kb_onl
 
 namespace {
 
+using internal::interval_json;
+using internal::optional_json;
 using nlohmann::json;
-
-json optional_number(const std::optional<double>& value) {
-  return value ? json(*value) : json(nullptr);
-}
-
-json interval_json(const std::optional<Interval>& i) {
-  return i ? json::array({i->lower, i->upper}) : json(nullptr);
-}
 
 json tick_json(const std::optional<TickTimeStats>& t) {
   return t ? json{{"p50", t->p50}, {"p99", t->p99}, {"max", t->max}} : json(nullptr);
@@ -37,19 +32,19 @@ json aggregate_json(const Aggregate& a) {
       {"faulty_runs", a.faulty_runs},
       {"detected", a.detected},
       {"missed", a.missed},
-      {"detection_rate", optional_number(a.detection_rate)},
+      {"detection_rate", optional_json(a.detection_rate)},
       {"detection_rate_ci95", interval_json(a.detection_interval)},
-      {"latency_median_s", optional_number(a.latency_median_s)},
+      {"latency_median_s", optional_json(a.latency_median_s)},
       {"latency_median_s_ci95", interval_json(a.latency_median_interval)},
-      {"latency_max_s", optional_number(a.latency_max_s)},
+      {"latency_max_s", optional_json(a.latency_max_s)},
       {"isolated", a.isolated},
-      {"isolation_accuracy", optional_number(a.isolation_accuracy)},
+      {"isolation_accuracy", optional_json(a.isolation_accuracy)},
       {"isolation_accuracy_ci95", interval_json(a.isolation_interval)},
       {"component_right", a.component_right},
-      {"correct_time_mean", optional_number(a.correct_time_mean)},
+      {"correct_time_mean", optional_json(a.correct_time_mean)},
       {"correct_time_mean_ci95", interval_json(a.correct_time_interval)},
       {"class_change_runs", a.class_change_runs},
-      {"class_changes_per_minute_median", optional_number(a.class_changes_per_minute_median)},
+      {"class_changes_per_minute_median", optional_json(a.class_changes_per_minute_median)},
       {"class_changes_per_minute_median_ci95", interval_json(a.class_changes_per_minute_interval)},
       {"wrong_class_episodes", a.wrong_class_episodes},
       {"wrong_class_s", a.wrong_class_s},
@@ -57,13 +52,13 @@ json aggregate_json(const Aggregate& a) {
       {"normal_lapse_s", a.normal_lapse_s},
       {"false_alarms", a.false_alarms},
       {"nominal_hours", a.nominal_hours},
-      {"false_alarms_per_hour", optional_number(a.false_alarms_per_hour)},
+      {"false_alarms_per_hour", optional_json(a.false_alarms_per_hour)},
       {"false_alarms_per_hour_ci95", interval_json(a.false_alarm_interval)},
       {"loop_runs", a.loop_runs},
       {"actions_after_onset", a.actions_after_onset},
       {"returns_ordered", a.returns_ordered},
       {"returns_reached", a.returns_reached},
-      {"return_reached_share", optional_number(a.return_reached_share)},
+      {"return_reached_share", optional_json(a.return_reached_share)},
       {"return_reached_share_ci95", interval_json(a.return_reached_interval)},
       {"tick_cpu_s", tick_json(a.tick_cpu)},
       {"tick_wall_s", tick_json(a.tick_wall)}};
@@ -77,18 +72,18 @@ json multi_fault_json(const MultiFaultAggregate& m) {
                           {"runs", f.runs},
                           {"detected", f.detected},
                           {"missed", f.missed},
-                          {"detection_rate", optional_number(f.detection_rate)},
+                          {"detection_rate", optional_json(f.detection_rate)},
                           {"detection_rate_ci95", interval_json(f.detection_interval)},
-                          {"latency_median_s", optional_number(f.latency_median_s)},
+                          {"latency_median_s", optional_json(f.latency_median_s)},
                           {"latency_median_s_ci95", interval_json(f.latency_median_interval)},
-                          {"latency_max_s", optional_number(f.latency_max_s)},
+                          {"latency_max_s", optional_json(f.latency_max_s)},
                           {"named_first", f.named_first},
-                          {"named_first_share", optional_number(f.named_first_share)},
+                          {"named_first_share", optional_json(f.named_first_share)},
                           {"named_first_share_ci95", interval_json(f.named_first_interval)}});
   }
   return json{{"runs", m.runs},
               {"all_detected", m.all_detected},
-              {"all_detected_rate", optional_number(m.all_detected_rate)},
+              {"all_detected_rate", optional_json(m.all_detected_rate)},
               {"all_detected_rate_ci95", interval_json(m.all_detected_interval)},
               {"named_together", m.named_together},
               {"none_detected", m.none_detected},

@@ -9,6 +9,7 @@
 
 #include "base/error.h"
 #include "base/file_bytes.h"
+#include "diagnosis/internal/figure_json.h"
 
 namespace faultbench::diagnosis {
 
@@ -67,13 +68,8 @@ std::vector<OperatingPoint> operating_curves(const std::vector<RecordedTicks>& t
 
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json interval_json(const std::optional<Interval>& i) {
-  return i ? nlohmann::json::array({i->lower, i->upper}) : nlohmann::json(nullptr);
-}
+using internal::interval_json;
+using internal::optional_json;
 
 std::string sweep_json(const std::vector<SeverityPoint>& severity,
                        const std::vector<OperatingPoint>& operating) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "base/stopwatch.h"
 #include "diagnosis/tree_to_rules.h"
 #include "experiments/glass_ontology.h"
 #include "kb/reasoner.h"
@@ -16,11 +17,8 @@ namespace faultbench::experiments {
 
 namespace {
 
+using base::seconds_since;
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 }  // namespace
 

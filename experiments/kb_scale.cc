@@ -12,6 +12,7 @@
 #include "base/error.h"
 #include "base/random.h"
 #include "base/sim_time.h"
+#include "base/stopwatch.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/store.h"
@@ -19,6 +20,8 @@
 namespace faultbench::experiments {
 
 namespace {
+
+using base::seconds_since;
 
 constexpr const char* kJackal = "http://faultbench.org/ontology/jackal#";
 constexpr double kBytesPerMb = 1e6;
@@ -53,10 +56,6 @@ std::string shortest(double value) {
   char buf[32];
   const auto result = std::to_chars(buf, buf + sizeof buf, value);
   return {buf, result.ptr};
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // Ids of the vocabulary a row uses, interned once.

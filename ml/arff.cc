@@ -17,10 +17,6 @@ using internal::trim;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& source, int line, const std::string& what) {
-  throw base::InputError(source + ":" + std::to_string(line) + ": " + what);
-}
-
 // Cuts a `%` comment that starts outside quotes.
 std::string_view strip_comment(std::string_view line) {
   char quote = 0;
@@ -44,7 +40,7 @@ std::string_view strip_comment(std::string_view line) {
 // Reads a name (quoted or up to a blank) from the front of `rest`, which it advances.
 std::string read_name(std::string_view* rest, const std::string& source, int line) {
   std::string_view s = trim(*rest);
-  if (s.empty()) fail(source, line, "a name is missing");
+  if (s.empty()) internal::throw_line_error(source, line, "a name is missing");
   std::string name;
   if (s.front() == '\'' || s.front() == '"') {
     const char quote = s.front();
@@ -61,7 +57,7 @@ std::string read_name(std::string_view* rest, const std::string& source, int lin
         name += c;
       }
     }
-    if (!closed) fail(source, line, "unterminated quote in a name");
+    if (!closed) internal::throw_line_error(source, line, "unterminated quote in a name");
     *rest = s.substr(i);
   } else {
     std::size_t i = 0;
@@ -76,17 +72,21 @@ Attribute parse_attribute(std::string_view rest, const std::string& source, int 
   Attribute att;
   att.name = read_name(&rest, source, line);
   std::string_view type = trim(rest);
-  if (type.empty()) fail(source, line, "attribute '" + att.name + "' has no type");
+  if (type.empty())
+    internal::throw_line_error(source, line, "attribute '" + att.name + "' has no type");
   if (type.front() == '{') {
-    if (type.back() != '}') fail(source, line, "nominal values of '" + att.name + "' lack a '}'");
+    if (type.back() != '}')
+      internal::throw_line_error(source, line, "nominal values of '" + att.name + "' lack a '}'");
     std::string error;
     const auto cells = internal::split_cells(type.substr(1, type.size() - 2), ',', &error);
-    if (!cells) fail(source, line, error + " in the values of '" + att.name + "'");
+    if (!cells)
+      internal::throw_line_error(source, line, error + " in the values of '" + att.name + "'");
     att.type = AttributeType::kNominal;
     for (const Token& t : *cells) {
       if (t.text.empty() && !t.quoted) continue;  // `{}` or a trailing comma
       if (att.index_of(t.text)) {
-        fail(source, line, "nominal value '" + t.text + "' of '" + att.name + "' is repeated");
+        internal::throw_line_error(
+            source, line, "nominal value '" + t.text + "' of '" + att.name + "' is repeated");
       }
       att.values.push_back(t.text);
     }
@@ -111,17 +111,20 @@ Attribute parse_attribute(std::string_view rest, const std::string& source, int 
     }
     att.date_format = format.empty() ? std::string(internal::kDefaultDateFormat) : format;
     if (!internal::is_supported_date_format(att.date_format)) {
-      fail(source, line,
-           "date format '" + att.date_format + "' of '" + att.name +
-               "' uses letters other than y M d H m s S");
+      internal::throw_line_error(source, line,
+                                 "date format '" + att.date_format + "' of '" + att.name +
+                                     "' uses letters other than y M d H m s S");
     }
     return att;
   } else if (word == "relational") {
-    fail(source, line, "relational attributes ('" + att.name + "') are not supported");
+    internal::throw_line_error(source, line,
+                               "relational attributes ('" + att.name + "') are not supported");
   } else {
-    fail(source, line, "unknown type '" + std::string(type) + "' of attribute '" + att.name + "'");
+    internal::throw_line_error(
+        source, line, "unknown type '" + std::string(type) + "' of attribute '" + att.name + "'");
   }
-  if (!tail.empty()) fail(source, line, "text after the type of '" + att.name + "'");
+  if (!tail.empty())
+    internal::throw_line_error(source, line, "text after the type of '" + att.name + "'");
   return att;
 }
 
@@ -132,12 +135,15 @@ double parse_value(Attribute& att, const Token& token, const std::string& source
   switch (att.type) {
     case AttributeType::kNumeric: {
       const auto v = internal::parse_number(token.text);
-      if (!v) fail(source, line, where + ": '" + token.text + "' is not a number");
+      if (!v)
+        internal::throw_line_error(source, line, where + ": '" + token.text + "' is not a number");
       return *v;
     }
     case AttributeType::kNominal: {
       const auto i = att.index_of(token.text);
-      if (!i) fail(source, line, where + ": '" + token.text + "' is not one of its nominal values");
+      if (!i)
+        internal::throw_line_error(
+            source, line, where + ": '" + token.text + "' is not one of its nominal values");
       return static_cast<double>(*i);
     }
     case AttributeType::kString: {
@@ -148,8 +154,9 @@ double parse_value(Attribute& att, const Token& token, const std::string& source
     case AttributeType::kDate: {
       const auto v = internal::parse_date(token.text, att.date_format);
       if (!v) {
-        fail(source, line,
-             where + ": '" + token.text + "' is not a date of format '" + att.date_format + "'");
+        internal::throw_line_error(
+            source, line,
+            where + ": '" + token.text + "' is not a date of format '" + att.date_format + "'");
       }
       return *v;
     }
@@ -161,7 +168,8 @@ double parse_value(Attribute& att, const Token& token, const std::string& source
 double parse_weight(std::string_view cell, const std::string& source, int line) {
   const std::string w(cell.substr(1, cell.size() - 2));
   const auto v = internal::parse_number(w);
-  if (!v || *v < 0) fail(source, line, "instance weight '" + w + "' is not a number >= 0");
+  if (!v || *v < 0)
+    internal::throw_line_error(source, line, "instance weight '" + w + "' is not a number >= 0");
   return *v;
 }
 
@@ -185,20 +193,21 @@ std::vector<double> parse_sparse_row(Dataset& data, std::string_view text,
     const std::size_t start = i;
     while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
     if (i == start || i - start > 9) {
-      fail(source, line,
-           "sparse row: expected an attribute index (from 0) at character " +
-               std::to_string(start + 1));
+      internal::throw_line_error(source, line,
+                                 "sparse row: expected an attribute index (from 0) at character " +
+                                     std::to_string(start + 1));
     }
     const long long index = std::stoll(std::string(text.substr(start, i - start)));
     if (index >= static_cast<long long>(n)) {
-      fail(source, line,
-           "sparse row: attribute index " + std::to_string(index) + " is out of range (0 to " +
-               std::to_string(n - 1) + ")");
+      internal::throw_line_error(source, line,
+                                 "sparse row: attribute index " + std::to_string(index) +
+                                     " is out of range (0 to " + std::to_string(n - 1) + ")");
     }
     if (index <= previous) {
-      fail(source, line,
-           "sparse row: attribute index " + std::to_string(index) + " after " +
-               std::to_string(previous) + "; indexes must increase");
+      internal::throw_line_error(source, line,
+                                 "sparse row: attribute index " + std::to_string(index) +
+                                     " after " + std::to_string(previous) +
+                                     "; indexes must increase");
     }
     previous = index;
     skip_spaces();
@@ -207,7 +216,8 @@ std::vector<double> parse_sparse_row(Dataset& data, std::string_view text,
     if (i < text.size() && (text[i] == '\'' || text[i] == '"')) {
       const char quote = text[i++];
       while (i < text.size() && text[i] != quote) i += text[i] == '\\' ? 2 : 1;
-      if (i >= text.size()) fail(source, line, "sparse row: unterminated quote");
+      if (i >= text.size())
+        internal::throw_line_error(source, line, "sparse row: unterminated quote");
       ++i;
     } else {
       while (i < text.size() && text[i] != ',' && text[i] != '}') ++i;
@@ -215,24 +225,24 @@ std::vector<double> parse_sparse_row(Dataset& data, std::string_view text,
     std::string error;
     const auto cell = internal::split_cells(text.substr(value_start, i - value_start), ',', &error);
     if (!cell || cell->size() != 1 || (cell->front().text.empty() && !cell->front().quoted)) {
-      fail(source, line,
-           "sparse row: attribute index " + std::to_string(index) +
-               (error.empty() ? " has no value" : ": " + error));
+      internal::throw_line_error(source, line,
+                                 "sparse row: attribute index " + std::to_string(index) +
+                                     (error.empty() ? " has no value" : ": " + error));
     }
     const auto a = static_cast<std::size_t>(index);
     row[a] = parse_value(data.attributes[a], cell->front(), source, line, a);
     given[a] = true;
     skip_spaces();
-    if (i >= text.size()) fail(source, line, "sparse row: no closing '}'");
+    if (i >= text.size()) internal::throw_line_error(source, line, "sparse row: no closing '}'");
     closed = text[i] == '}';
     ++i;
   }
   for (std::size_t a = 0; a < n; ++a) {
     const Attribute& att = data.attributes[a];
     if (!given[a] && att.type == AttributeType::kString && att.values.empty()) {
-      fail(source, line,
-           "sparse row: string attribute '" + att.name +
-               "' is left out (value 0) before any of its values was given");
+      internal::throw_line_error(source, line,
+                                 "sparse row: string attribute '" + att.name +
+                                     "' is left out (value 0) before any of its values was given");
     }
   }
   const std::string_view rest = trim(text.substr(std::min(i, text.size())));
@@ -240,8 +250,8 @@ std::vector<double> parse_sparse_row(Dataset& data, std::string_view text,
   if (!rest.empty()) {
     const std::string_view cell = trim(rest.substr(1));
     if (rest.front() != ',' || cell.size() < 2 || cell.front() != '{' || cell.back() != '}') {
-      fail(source, line,
-           "sparse row: after its closing '}' only an instance weight ({w}) may come");
+      internal::throw_line_error(
+          source, line, "sparse row: after its closing '}' only an instance weight ({w}) may come");
     }
     *weight = parse_weight(cell, source, line);
   }
@@ -262,27 +272,30 @@ Dataset parse_arff(std::istream& in, const std::string& source) {
     const std::string_view text = trim(strip_comment(raw));
     if (text.empty()) continue;
     if (!in_data) {
-      if (text.front() != '@') fail(source, line, "expected @relation, @attribute or @data");
+      if (text.front() != '@')
+        internal::throw_line_error(source, line, "expected @relation, @attribute or @data");
       std::size_t k = 1;
       while (k < text.size() && std::isalpha(static_cast<unsigned char>(text[k]))) ++k;
       const std::string keyword = lower(text.substr(0, k));
       std::string_view rest = text.substr(k);
       if (keyword == "@relation") {
-        if (have_relation) fail(source, line, "a second @relation");
+        if (have_relation) internal::throw_line_error(source, line, "a second @relation");
         data.relation = read_name(&rest, source, line);
         have_relation = true;
       } else if (keyword == "@attribute") {
-        if (!have_relation) fail(source, line, "@attribute before @relation");
+        if (!have_relation) internal::throw_line_error(source, line, "@attribute before @relation");
         Attribute att = parse_attribute(rest, source, line);
         for (const Attribute& other : data.attributes) {
-          if (other.name == att.name) fail(source, line, "attribute '" + att.name + "' repeated");
+          if (other.name == att.name)
+            internal::throw_line_error(source, line, "attribute '" + att.name + "' repeated");
         }
         data.attributes.push_back(std::move(att));
       } else if (keyword == "@data") {
-        if (data.attributes.empty()) fail(source, line, "@data before any @attribute");
+        if (data.attributes.empty())
+          internal::throw_line_error(source, line, "@data before any @attribute");
         in_data = true;
       } else {
-        fail(source, line, "unknown keyword '" + keyword + "'");
+        internal::throw_line_error(source, line, "unknown keyword '" + keyword + "'");
       }
       continue;
     }
@@ -294,7 +307,7 @@ Dataset parse_arff(std::istream& in, const std::string& source) {
     }
     std::string error;
     auto cells = internal::split_cells(text, ',', &error);
-    if (!cells) fail(source, line, error);
+    if (!cells) internal::throw_line_error(source, line, error);
     double weight = 1.0;
     const std::size_t n = data.attributes.size();
     if (cells->size() == n + 1 && !cells->back().quoted && cells->back().text.size() >= 2 &&
@@ -303,7 +316,8 @@ Dataset parse_arff(std::istream& in, const std::string& source) {
       cells->pop_back();
     }
     if (cells->size() != n) {
-      fail(source, line, std::to_string(cells->size()) + " values, expected " + std::to_string(n));
+      internal::throw_line_error(
+          source, line, std::to_string(cells->size()) + " values, expected " + std::to_string(n));
     }
     std::vector<double> row(n);
     for (std::size_t a = 0; a < n; ++a) {
@@ -311,7 +325,7 @@ Dataset parse_arff(std::istream& in, const std::string& source) {
     }
     data.add_row(std::move(row), weight);
   }
-  if (!in_data) fail(source, line, "no @data section");
+  if (!in_data) internal::throw_line_error(source, line, "no @data section");
   data.class_index = data.attributes.size() - 1;
   return data;
 }

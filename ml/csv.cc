@@ -10,10 +10,6 @@ namespace faultbench::ml {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& source, int line, const std::string& what) {
-  throw base::InputError(source + ":" + std::to_string(line) + ": " + what);
-}
-
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && internal::lower(s.substr(s.size() - suffix.size())) == suffix;
 }
@@ -34,12 +30,14 @@ Dataset parse_csv(std::istream& in, const std::string& source) {
     if (internal::trim(raw).empty()) continue;
     std::string error;
     auto row = internal::split_cells(raw, ',', &error, internal::Quoting::kCsv);
-    if (!row) fail(source, line, error);
+    if (!row) internal::throw_line_error(source, line, error);
     if (!have_header) {
       for (const auto& t : *row) {
-        if (t.text.empty()) fail(source, line, "an empty column name in the header");
+        if (t.text.empty())
+          internal::throw_line_error(source, line, "an empty column name in the header");
         for (const Attribute& a : data.attributes) {
-          if (a.name == t.text) fail(source, line, "column '" + t.text + "' repeated");
+          if (a.name == t.text)
+            internal::throw_line_error(source, line, "column '" + t.text + "' repeated");
         }
         data.attributes.push_back(Attribute{t.text, AttributeType::kNumeric, {}, {}});
       }
@@ -47,14 +45,14 @@ Dataset parse_csv(std::istream& in, const std::string& source) {
       continue;
     }
     if (row->size() != data.attributes.size()) {
-      fail(source, line,
-           std::to_string(row->size()) + " values, expected " +
-               std::to_string(data.attributes.size()));
+      internal::throw_line_error(source, line,
+                                 std::to_string(row->size()) + " values, expected " +
+                                     std::to_string(data.attributes.size()));
     }
     cells.push_back(std::move(*row));
     lines.push_back(line);
   }
-  if (!have_header) fail(source, line, "no header line");
+  if (!have_header) internal::throw_line_error(source, line, "no header line");
   const auto missing = [](const internal::Token& t) {
     return !t.quoted && (t.text.empty() || t.text == "?");
   };
@@ -86,7 +84,7 @@ Dataset parse_csv(std::istream& in, const std::string& source) {
     }
     data.add_row(std::move(row));
   }
-  if (data.attributes.empty()) fail(source, line, "no columns");
+  if (data.attributes.empty()) internal::throw_line_error(source, line, "no columns");
   data.class_index = data.attributes.size() - 1;
   return data;
 }

@@ -15,6 +15,14 @@ function(faultbench_add_test name)
     set(ARG_LABEL unit)
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  # One translation unit per executable: GoogleTest's and the project's headers parsed once, not
+  # once per source (docs/performance.md, the test run).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC takes every source of a unity build for a header and warns that a fixture in an
+    # anonymous namespace is a base of a test class: true of headers, not of these sources.
+    target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE FAULTBENCH_SOURCE_DIR="${FAULTBENCH_ROOT}")
   gtest_discover_tests(${name} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60

@@ -12,7 +12,7 @@ namespace faultbench::kb::internal {
 
 namespace {
 
-const unsigned char* bytes(const std::string& s) {
+const unsigned char* raptor_bytes(const std::string& s) {
   return reinterpret_cast<const unsigned char*>(s.c_str());
 }
 
@@ -32,13 +32,13 @@ using UriPtr = std::unique_ptr<raptor_uri, decltype(&raptor_free_uri)>;
 using SerializerPtr = std::unique_ptr<raptor_serializer, decltype(&raptor_free_serializer)>;
 
 // One parse's destination and its first error (Raptor reports errors through a callback).
-struct ReadContext {
+struct RaptorReadContext {
   TripleSink* sink = nullptr;
   raptor_parser* parser = nullptr;
   std::string error;  // "line: message", empty while none
 };
 
-TermId term_id(ReadContext& ctx, const raptor_term* term) {
+TermId term_id(RaptorReadContext& ctx, const raptor_term* term) {
   switch (term->type) {
     case RAPTOR_TERM_TYPE_URI:
       return ctx.sink->term(Term::iri(uri_text(term->value.uri)));
@@ -61,7 +61,7 @@ TermId term_id(ReadContext& ctx, const raptor_term* term) {
 }
 
 void on_statement(void* user_data, raptor_statement* statement) {
-  auto& ctx = *static_cast<ReadContext*>(user_data);
+  auto& ctx = *static_cast<RaptorReadContext*>(user_data);
   if (!ctx.error.empty()) return;
   // No exception may cross Raptor's C frames.
   try {
@@ -79,7 +79,7 @@ void on_statement(void* user_data, raptor_statement* statement) {
 }
 
 void on_log(void* user_data, raptor_log_message* message) {
-  auto& ctx = *static_cast<ReadContext*>(user_data);
+  auto& ctx = *static_cast<RaptorReadContext*>(user_data);
   if (message->level < RAPTOR_LOG_LEVEL_ERROR || !ctx.error.empty()) return;
   raptor_locator* locator = message->locator;
   if (locator == nullptr && ctx.parser != nullptr) locator = raptor_parser_get_locator(ctx.parser);
@@ -87,7 +87,7 @@ void on_log(void* user_data, raptor_log_message* message) {
   ctx.error = std::to_string(line < 0 ? 0 : line) + ": " + (message->text ? message->text : "");
 }
 
-WorldPtr open_world(ReadContext* ctx) {
+WorldPtr open_world(RaptorReadContext* ctx) {
   WorldPtr world(raptor_new_world(), &raptor_free_world);
   if (!world || raptor_world_open(world.get()) != 0) throw std::runtime_error("raptor: no world");
   if (ctx != nullptr) raptor_world_set_log_handler(world.get(), ctx, &on_log);
@@ -98,7 +98,7 @@ WorldPtr open_world(ReadContext* ctx) {
 
 void raptor_read(std::string_view text, const std::string& source, const std::string& base_iri,
                  TripleSink& sink) {
-  ReadContext ctx{&sink, nullptr, {}};
+  RaptorReadContext ctx{&sink, nullptr, {}};
   WorldPtr world = open_world(&ctx);
   ParserPtr parser(raptor_new_parser(world.get(), "rdfxml"), &raptor_free_parser);
   if (!parser) throw std::runtime_error("raptor: no rdfxml parser");
@@ -108,7 +108,7 @@ void raptor_read(std::string_view text, const std::string& source, const std::st
   raptor_parser_set_option(parser.get(), RAPTOR_OPTION_NO_FILE, nullptr, 1);
   raptor_parser_set_option(parser.get(), RAPTOR_OPTION_LOAD_EXTERNAL_ENTITIES, nullptr, 0);
   raptor_parser_set_statement_handler(parser.get(), &ctx, &on_statement);
-  UriPtr base(raptor_new_uri(world.get(), bytes(base_iri)), &raptor_free_uri);
+  UriPtr base(raptor_new_uri(world.get(), raptor_bytes(base_iri)), &raptor_free_uri);
   int failed = raptor_parser_parse_start(parser.get(), base.get());
   // libxml2 refuses one huge push ("Huge input lookup"), so feed the text in pieces.
   constexpr std::size_t kChunk = 64 * 1024;
@@ -135,26 +135,26 @@ std::string raptor_write(const Store& store, Graph graph, const std::vector<Pref
   if (stream == nullptr) throw std::runtime_error("raptor: no string stream");
   raptor_serializer_start_to_iostream(serializer.get(), nullptr, stream);
   for (const Prefix& prefix : prefixes) {
-    UriPtr iri(raptor_new_uri(world.get(), bytes(prefix.iri)), &raptor_free_uri);
-    raptor_serializer_set_namespace(serializer.get(), iri.get(), bytes(prefix.name));
+    UriPtr iri(raptor_new_uri(world.get(), raptor_bytes(prefix.iri)), &raptor_free_uri);
+    raptor_serializer_set_namespace(serializer.get(), iri.get(), raptor_bytes(prefix.name));
   }
   const Dictionary& dictionary = store.dictionary();
   const auto make_term = [&world](const Term& term) -> raptor_term* {
     switch (term.kind) {
       case TermKind::kIri:
-        return raptor_new_term_from_uri_string(world.get(), bytes(term.value));
+        return raptor_new_term_from_uri_string(world.get(), raptor_bytes(term.value));
       case TermKind::kBlank:
-        return raptor_new_term_from_blank(world.get(), bytes(term.value));
+        return raptor_new_term_from_blank(world.get(), raptor_bytes(term.value));
       case TermKind::kLiteral:
         break;
     }
     if (!term.language.empty()) {
-      return raptor_new_term_from_literal(world.get(), bytes(term.value), nullptr,
-                                          bytes(term.language));
+      return raptor_new_term_from_literal(world.get(), raptor_bytes(term.value), nullptr,
+                                          raptor_bytes(term.language));
     }
-    UriPtr datatype(raptor_new_uri(world.get(), bytes(term.datatype)), &raptor_free_uri);
+    UriPtr datatype(raptor_new_uri(world.get(), raptor_bytes(term.datatype)), &raptor_free_uri);
     // A plain literal and an xsd:string are the same term in RDF 1.1; write the shorter form.
-    return raptor_new_term_from_literal(world.get(), bytes(term.value),
+    return raptor_new_term_from_literal(world.get(), raptor_bytes(term.value),
                                         term.datatype == kXsdString ? nullptr : datatype.get(),
                                         nullptr);
   };

@@ -9,11 +9,11 @@ namespace faultbench::kb::internal {
 
 namespace {
 
-struct Prefix {
+struct RulePrefix {
   const char* name;
   const char* iri;
 };
-constexpr Prefix kPrefixes[] = {
+constexpr RulePrefix kPrefixes[] = {
     {"rdf", "http://www.w3.org/1999/02/22-rdf-syntax-ns#"},
     {"rdfs", "http://www.w3.org/2000/01/rdf-schema#"},
     {"owl", "http://www.w3.org/2002/07/owl#"},
@@ -91,7 +91,7 @@ class Parser {
     const std::size_t colon = curie.find(':');
     if (colon != std::string::npos) {
       const std::string prefix = curie.substr(0, colon);
-      for (const Prefix& p : kPrefixes) {
+      for (const RulePrefix& p : kPrefixes) {
         if (prefix == p.name) return std::string(p.iri).append(curie.substr(colon + 1));
       }
     }

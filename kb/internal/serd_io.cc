@@ -15,7 +15,9 @@ namespace faultbench::kb::internal {
 
 namespace {
 
-const uint8_t* bytes(const std::string& s) { return reinterpret_cast<const uint8_t*>(s.c_str()); }
+const uint8_t* serd_bytes(const std::string& s) {
+  return reinterpret_cast<const uint8_t*>(s.c_str());
+}
 
 std::string text_of(const SerdNode& node) {
   return std::string(reinterpret_cast<const char*>(node.buf), node.n_bytes);
@@ -23,7 +25,7 @@ std::string text_of(const SerdNode& node) {
 
 // The state of one parse: the prefixes and base seen so far, where the triples go, and the
 // first error, which Serd reports through a callback.
-struct ReadContext {
+struct SerdReadContext {
   SerdEnv* env = nullptr;
   TripleSink* sink = nullptr;
   std::string error;       // "line:column: message", empty while none
@@ -31,7 +33,7 @@ struct ReadContext {
 };
 
 // A URI or CURIE node as a full IRI, resolved against the base and prefixes.
-bool expand_iri(const ReadContext& ctx, const SerdNode& node, std::string* iri) {
+bool expand_iri(const SerdReadContext& ctx, const SerdNode& node, std::string* iri) {
   SerdNode expanded = serd_env_expand_node(ctx.env, &node);
   if (expanded.buf == nullptr) return false;
   *iri = text_of(expanded);
@@ -40,7 +42,7 @@ bool expand_iri(const ReadContext& ctx, const SerdNode& node, std::string* iri) 
 }
 
 // The store id of a subject, predicate or object node; 0 with ctx.error set when it is invalid.
-TermId node_id(ReadContext& ctx, const SerdNode& node, const SerdNode* datatype,
+TermId node_id(SerdReadContext& ctx, const SerdNode& node, const SerdNode* datatype,
                const SerdNode* lang) {
   switch (node.type) {
     case SERD_BLANK:
@@ -74,17 +76,17 @@ TermId node_id(ReadContext& ctx, const SerdNode& node, const SerdNode* datatype,
 }
 
 SerdStatus on_base(void* handle, const SerdNode* uri) {
-  return serd_env_set_base_uri(static_cast<ReadContext*>(handle)->env, uri);
+  return serd_env_set_base_uri(static_cast<SerdReadContext*>(handle)->env, uri);
 }
 
 SerdStatus on_prefix(void* handle, const SerdNode* name, const SerdNode* uri) {
-  return serd_env_set_prefix(static_cast<ReadContext*>(handle)->env, name, uri);
+  return serd_env_set_prefix(static_cast<SerdReadContext*>(handle)->env, name, uri);
 }
 
 SerdStatus on_statement(void* handle, SerdStatementFlags /*flags*/, const SerdNode* /*graph*/,
                         const SerdNode* subject, const SerdNode* predicate, const SerdNode* object,
                         const SerdNode* datatype, const SerdNode* lang) {
-  auto& ctx = *static_cast<ReadContext*>(handle);
+  auto& ctx = *static_cast<SerdReadContext*>(handle);
   // No exception may cross Serd's C frames: failures become a status and ctx.error.
   try {
     const TermId s = node_id(ctx, *subject, nullptr, nullptr);
@@ -100,7 +102,7 @@ SerdStatus on_statement(void* handle, SerdStatementFlags /*flags*/, const SerdNo
 }
 
 SerdStatus on_error(void* handle, const SerdError* error) {
-  auto& ctx = *static_cast<ReadContext*>(handle);
+  auto& ctx = *static_cast<SerdReadContext*>(handle);
   if (!ctx.error.empty()) return SERD_SUCCESS;  // the first error is the one to report
   char message[512];
   va_list args;
@@ -143,11 +145,11 @@ size_t read_bytes(void* buf, size_t size, size_t count, void* stream) {
 int no_stream_error(void* /*stream*/) { return 0; }
 
 // Parses `text` into `sink`, from a string, or byte by byte through `bytes_read` when given.
-ReadContext parse(std::string_view text, bool ntriples, const std::string& base_iri,
-                  TripleSink& sink, SerdStatus* status, ByteSource* bytes_read) {
-  const SerdNode base = serd_node_from_string(SERD_URI, bytes(base_iri));
+SerdReadContext parse(std::string_view text, bool ntriples, const std::string& base_iri,
+                      TripleSink& sink, SerdStatus* status, ByteSource* bytes_read) {
+  const SerdNode base = serd_node_from_string(SERD_URI, serd_bytes(base_iri));
   EnvPtr env(serd_env_new(&base), &serd_env_free);
-  ReadContext ctx{env.get(), &sink, {}, {}};
+  SerdReadContext ctx{env.get(), &sink, {}, {}};
   ReaderPtr reader(serd_reader_new(ntriples ? SERD_NTRIPLES : SERD_TURTLE, &ctx, nullptr, &on_base,
                                    &on_prefix, &on_statement, nullptr),
                    &serd_reader_free);
@@ -158,7 +160,7 @@ ReadContext parse(std::string_view text, bool ntriples, const std::string& base_
                                       nullptr, 1);
   } else {
     const std::string owned(text);  // Serd reads a NUL-terminated string
-    *status = serd_reader_read_string(reader.get(), bytes(owned));
+    *status = serd_reader_read_string(reader.get(), serd_bytes(owned));
   }
   ctx.env = nullptr;  // the environment dies here
   return ctx;
@@ -169,7 +171,7 @@ ReadContext parse(std::string_view text, bool ntriples, const std::string& base_
 void serd_read(std::string_view text, bool ntriples, const std::string& source,
                const std::string& base_iri, TripleSink& sink) {
   SerdStatus status = SERD_SUCCESS;
-  const ReadContext ctx = parse(text, ntriples, base_iri, sink, &status, nullptr);
+  const SerdReadContext ctx = parse(text, ntriples, base_iri, sink, &status, nullptr);
   if (!ctx.error.empty()) throw base::InputError(source + ":" + ctx.error);
   if (!ctx.sink_error.empty()) {
     // Serd does not say where a statement our sink refused (an undefined prefix) was; parse
@@ -198,15 +200,15 @@ std::string serd_write(const Store& store, Graph graph, bool ntriples,
                    &serd_writer_free);
   if (!ntriples) {
     for (const Prefix& prefix : prefixes) {
-      const SerdNode name = serd_node_from_string(SERD_LITERAL, bytes(prefix.name));
-      const SerdNode iri = serd_node_from_string(SERD_URI, bytes(prefix.iri));
+      const SerdNode name = serd_node_from_string(SERD_LITERAL, serd_bytes(prefix.name));
+      const SerdNode iri = serd_node_from_string(SERD_URI, serd_bytes(prefix.iri));
       serd_writer_set_prefix(writer.get(), &name, &iri);
     }
   }
   const Dictionary& dictionary = store.dictionary();
   const auto node_of = [](const Term& term) {
     const SerdType type = term.is_iri() ? SERD_URI : term.is_blank() ? SERD_BLANK : SERD_LITERAL;
-    return serd_node_from_string(type, bytes(term.value));
+    return serd_node_from_string(type, serd_bytes(term.value));
   };
   // triples() is sorted by subject id, so each subject's statements come together.
   for (const Triple& t : store.triples(graph)) {
@@ -219,9 +221,9 @@ std::string serd_write(const Store& store, Graph graph, bool ntriples,
     SerdNode datatype = SERD_NODE_NULL;
     SerdNode lang = SERD_NODE_NULL;
     if (o.is_literal() && !o.language.empty()) {
-      lang = serd_node_from_string(SERD_LITERAL, bytes(o.language));
+      lang = serd_node_from_string(SERD_LITERAL, serd_bytes(o.language));
     } else if (o.is_literal() && o.datatype != kXsdString) {
-      datatype = serd_node_from_string(SERD_URI, bytes(o.datatype));
+      datatype = serd_node_from_string(SERD_URI, serd_bytes(o.datatype));
     }
     serd_writer_write_statement(writer.get(), 0, nullptr, &sn, &pn, &on,
                                 datatype.buf ? &datatype : nullptr, lang.buf ? &lang : nullptr);

@@ -5,7 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "base/error.h"
+
 namespace faultbench::ml::internal {
+
+void throw_line_error(const std::string& source, int line, const std::string& what) {
+  throw base::InputError(source + ":" + std::to_string(line) + ": " + what);
+}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);

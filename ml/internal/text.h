@@ -23,6 +23,9 @@ struct Token {
 // by doubling it (`"say ""hi"""`, backslashes literal).
 enum class Quoting { kArff, kCsv };
 
+// Throws base::InputError "source:line: what": a data file's error at one of its lines.
+[[noreturn]] void throw_line_error(const std::string& source, int line, const std::string& what);
+
 // Splits a line at `separator` outside quotes (' or "), trimming blanks around unquoted cells.
 // Returns nullopt with `error` set when a quote is not closed.
 std::optional<std::vector<Token>> split_cells(std::string_view line, char separator,

@@ -7,19 +7,17 @@
 #include <string>
 
 #include "base/error.h"
+#include "tests/ml/text_datasets.h"
 
 namespace faultbench::ml {
 namespace {
 
-Dataset parse(const std::string& text) {
-  std::istringstream in(text);
-  return parse_arff(in, "t.arff");
-}
+using test_data::arff_text;
 
 // The message of the InputError that parsing `text` throws, or "" when it does not throw.
 std::string error_of(const std::string& text) {
   try {
-    parse(text);
+    arff_text(text);
   } catch (const base::InputError& e) {
     return e.what();
   }
@@ -42,7 +40,7 @@ overcast,?,86,x,?,yes % comment after a row
 )";
 
 TEST(Arff, ReadsAllAttributeKindsMissingValuesAndWeights) {
-  const Dataset d = parse(kWeather);
+  const Dataset d = arff_text(kWeather);
   EXPECT_EQ(d.relation, "weather test");
   ASSERT_EQ(d.num_attributes(), 6u);
   EXPECT_EQ(d.attributes[0].values, (std::vector<std::string>{"sunny", "overcast", "rainy day"}));
@@ -65,10 +63,10 @@ TEST(Arff, ReadsAllAttributeKindsMissingValuesAndWeights) {
 }
 
 TEST(Arff, WrittenFileReadsBackIdentically) {
-  const Dataset d = parse(kWeather);
+  const Dataset d = arff_text(kWeather);
   std::ostringstream out;
   write_arff(d, out);
-  const Dataset e = parse(out.str());
+  const Dataset e = arff_text(out.str());
   ASSERT_EQ(e.num_attributes(), d.num_attributes());
   for (std::size_t a = 0; a < d.num_attributes(); ++a) {
     EXPECT_EQ(e.attributes[a].name, d.attributes[a].name);
@@ -92,11 +90,12 @@ TEST(Arff, WrittenFileReadsBackIdentically) {
 
 // Lidar ranges can be infinite: written as Java spells them, so that Weka reads them.
 TEST(Arff, InfinitiesAreWrittenAsJavaSpellsThem) {
-  const Dataset d = parse("@relation r\n@attribute range numeric\n@data\ninf\n-Infinity\n0.5\n");
+  const Dataset d =
+      arff_text("@relation r\n@attribute range numeric\n@data\ninf\n-Infinity\n0.5\n");
   std::ostringstream out;
   write_arff(d, out);
   EXPECT_NE(out.str().find("@data\nInfinity\n-Infinity\n0.5\n"), std::string::npos) << out.str();
-  const Dataset e = parse(out.str());
+  const Dataset e = arff_text(out.str());
   EXPECT_EQ(e.rows[0][0], std::numeric_limits<double>::infinity());
   EXPECT_EQ(e.rows[1][0], -std::numeric_limits<double>::infinity());
 }
@@ -132,7 +131,7 @@ TEST(ArffBadInput, NonNumberInNumericColumn) {
 // `?` missing, quoted values and a trailing weight as in dense rows; the same data written dense
 // read the same.
 TEST(Arff, SparseRowsReadAsTheirDenseForm) {
-  const Dataset sparse = parse(
+  const Dataset sparse = arff_text(
       "@relation r\n@attribute a numeric\n@attribute b {x,y,'z w'}\n@attribute c numeric\n"
       "@attribute d string\n@data\n"
       "0,x,0,first\n"
@@ -151,14 +150,14 @@ TEST(Arff, SparseRowsReadAsTheirDenseForm) {
                      "{1 y, 0 2}\n"),
             "t.arff:5: sparse row: attribute index 0 after 1; indexes must increase");
   const Dataset weighted =
-      parse("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n{}\n{1 y}, {2.5}\n");
+      arff_text("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n{}\n{1 y}, {2.5}\n");
   ASSERT_EQ(weighted.num_rows(), 2u);
   EXPECT_EQ(weighted.rows[0], (std::vector<double>{0.0, 0.0}));
   EXPECT_EQ(weighted.weights[0], 1.0);
   EXPECT_EQ(weighted.rows[1], (std::vector<double>{0.0, 1.0}));
   EXPECT_EQ(weighted.weights[1], 2.5);
   const Dataset dense =
-      parse("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n0,x\n0,y,{2.5}\n");
+      arff_text("@relation r\n@attribute a numeric\n@attribute b {x,y}\n@data\n0,x\n0,y,{2.5}\n");
   EXPECT_EQ(dense.rows, weighted.rows);
   EXPECT_EQ(dense.weights, weighted.weights);
 }

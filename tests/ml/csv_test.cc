@@ -5,17 +5,15 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "tests/ml/text_datasets.h"
 
 namespace faultbench::ml {
 namespace {
 
-Dataset parse(const std::string& text) {
-  std::istringstream in(text);
-  return parse_csv(in, "t.csv");
-}
+using test_data::csv_text;
 
 TEST(Csv, InfersNumericAndNominalColumnsWithMissingValues) {
-  const Dataset d = parse("speed,\"fault label\",x\n0.5,none,1\n?,lidar,\n2e-1,\"none\",3\n");
+  const Dataset d = csv_text("speed,\"fault label\",x\n0.5,none,1\n?,lidar,\n2e-1,\"none\",3\n");
   ASSERT_EQ(d.num_attributes(), 3u);
   EXPECT_EQ(d.attributes[0].type, AttributeType::kNumeric);
   EXPECT_EQ(d.attributes[1].type, AttributeType::kNominal);
@@ -32,7 +30,7 @@ TEST(Csv, InfersNumericAndNominalColumnsWithMissingValues) {
 
 // Quotes as the telemetry recorder writes them (RFC 4180): doubled inside a quoted cell.
 TEST(Csv, QuotedCellsDoubleTheirQuotes) {
-  const Dataset d = parse(
+  const Dataset d = csv_text(
       "%time,field.header.frame_id,x\n1,\"os1,sensor\",2\n"
       "2,\"say \"\"hi\"\" C:\\tmp\",3\n");
   ASSERT_EQ(d.num_rows(), 2u);
@@ -43,14 +41,14 @@ TEST(Csv, QuotedCellsDoubleTheirQuotes) {
 // Two CSV files of one kind list their nominal values in different orders: a test set is
 // conformed to the training header by label.
 TEST(Csv, TestSetsConformToTheTrainingHeaderByLabel) {
-  const Dataset train = parse("x,fault\n1,none\n2,lidar\n");
-  const Dataset test = parse("x,fault\n3,lidar\n4,none\n5,?\n");
+  const Dataset train = csv_text("x,fault\n1,none\n2,lidar\n");
+  const Dataset test = csv_text("x,fault\n3,lidar\n4,none\n5,?\n");
   const Dataset t = conform_to(train, test, "test.csv");
   EXPECT_EQ(t.attributes[1].values, train.attributes[1].values);
   EXPECT_EQ(t.rows[0][1], 1.0);
   EXPECT_EQ(t.rows[1][1], 0.0);
   EXPECT_TRUE(is_missing(t.rows[2][1]));
-  const Dataset unknown = parse("x,fault\n3,imu\n");
+  const Dataset unknown = csv_text("x,fault\n3,imu\n");
   try {
     conform_to(train, unknown, "test.csv");
     FAIL();
@@ -62,13 +60,13 @@ TEST(Csv, TestSetsConformToTheTrainingHeaderByLabel) {
 
 TEST(CsvBadInput, ShortAndLongRowsNameFileAndLine) {
   try {
-    parse("a,b\n1,2\n\n3\n");
+    csv_text("a,b\n1,2\n\n3\n");
     FAIL();
   } catch (const base::InputError& e) {
     EXPECT_STREQ(e.what(), "t.csv:4: 1 values, expected 2");
   }
   try {
-    parse("a,b\n1,2,3\n");
+    csv_text("a,b\n1,2,3\n");
     FAIL();
   } catch (const base::InputError& e) {
     EXPECT_STREQ(e.what(), "t.csv:2: 3 values, expected 2");
@@ -76,10 +74,10 @@ TEST(CsvBadInput, ShortAndLongRowsNameFileAndLine) {
 }
 
 TEST(CsvBadInput, HeaderFaults) {
-  EXPECT_THROW(parse(""), base::InputError);
-  EXPECT_THROW(parse("a,,b\n1,2,3\n"), base::InputError);
-  EXPECT_THROW(parse("a,a\n1,2\n"), base::InputError);
-  EXPECT_THROW(parse("a,b\n1,\"2\n"), base::InputError);
+  EXPECT_THROW(csv_text(""), base::InputError);
+  EXPECT_THROW(csv_text("a,,b\n1,2,3\n"), base::InputError);
+  EXPECT_THROW(csv_text("a,a\n1,2\n"), base::InputError);
+  EXPECT_THROW(csv_text("a,b\n1,\"2\n"), base::InputError);
 }
 
 TEST(CsvBadInput, UnknownExtension) { EXPECT_THROW(read_dataset("data.xlsx"), base::InputError); }

@@ -8,14 +8,12 @@
 #include "ml/arff.h"
 #include "ml/internal/java_random.h"
 #include "ml/j48.h"
+#include "tests/ml/text_datasets.h"
 
 namespace faultbench::ml {
 namespace {
 
-Dataset parse(const std::string& text) {
-  std::istringstream in(text);
-  return parse_arff(in, "t.arff");
-}
+using test_data::arff_text;
 
 Dataset glass() { return read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/glass.arff"); }
 
@@ -38,7 +36,7 @@ TEST(JavaRandom, MatchesJavaUtilRandom) {
 
 // Figures worked by hand: priors (3 + 1, 1 + 1) / 6 from the training data, three predictions.
 TEST(Evaluation, SevenFiguresAgainstTheClassPriorPredictor) {
-  const Dataset train = parse("@relation r\n@attribute c {a,b}\n@data\na\na\na\nb\n");
+  const Dataset train = arff_text("@relation r\n@attribute c {a,b}\n@data\na\na\na\nb\n");
   Evaluation e(train);
   e.set_priors(train);
   e.add({0.8, 0.2}, 0);

@@ -10,14 +10,12 @@
 #include "ml/arff.h"
 #include "ml/evaluation.h"
 #include "ml/internal/c45.h"
+#include "tests/ml/text_datasets.h"
 
 namespace faultbench::ml {
 namespace {
 
-Dataset parse(const std::string& text) {
-  std::istringstream in(text);
-  return parse_arff(in, "t.arff");
-}
+using test_data::arff_text;
 
 Dataset glass() { return read_arff(FAULTBENCH_SOURCE_DIR "/ml/data/glass.arff"); }
 
@@ -149,7 +147,7 @@ rainy,71,91,TRUE,no
 
 TEST(J48, WeatherTreeIsQuinlans) {
   J48 j48;
-  j48.train(parse(kWeather));
+  j48.train(arff_text(kWeather));
   EXPECT_EQ(j48.to_string(), R"(J48 pruned tree
 ------------------
 
@@ -174,7 +172,7 @@ TEST(J48, MissingValuesAreFractionalInstances) {
   std::string text = kWeather;
   text.replace(text.find("overcast,83,86"), 8, 1, '?');  // C4.5 book's example: row 3 unknown
   J48 j48;
-  j48.train(parse(text));
+  j48.train(arff_text(text));
   const auto leaves = j48.leaves();
   ASSERT_FALSE(leaves.empty());
   EXPECT_EQ(leaves[0].conditions[0].text(), "outlook = sunny");
@@ -198,7 +196,8 @@ TEST(J48, MissingValuesAreFractionalInstances) {
 
 TEST(J48, TooFewInstancesGiveALeaf) {
   J48 j48;
-  j48.train(parse("@relation r\n@attribute x numeric\n@attribute c {a,b}\n@data\n1,a\n2,b\n3,a\n"));
+  j48.train(
+      arff_text("@relation r\n@attribute x numeric\n@attribute c {a,b}\n@data\n1,a\n2,b\n3,a\n"));
   EXPECT_EQ(j48.num_leaves(), 1u);
   EXPECT_EQ(j48.to_string(),
             "J48 pruned tree\n------------------\n: a (3.0/1.0)\n\nNumber of Leaves  : \t1\n\n"
@@ -211,11 +210,11 @@ TEST(J48, TooFewInstancesGiveALeaf) {
 // put the threshold on the smaller one, below this node's left rows, and split nothing for ever.
 TEST(J48, ValuesCloserThanWekasToleranceStillSplit) {
   J48 j48;
-  j48.train(
-      parse("@relation r\n@attribute y numeric\n@attribute x numeric\n@attribute c {A,B,C}\n@data\n"
-            "0,-0.030260419845581588,C\n0,-0.030260419845581588,C\n0,-0.030260419845581588,C\n"
-            "1,-0.030260419845580699,A\n1,-0.030260419845580699,A\n"
-            "1,-0.030190038681030096,B\n1,-0.030190038681030096,B\n1,-0.030190038681030096,B\n"));
+  j48.train(arff_text(
+      "@relation r\n@attribute y numeric\n@attribute x numeric\n@attribute c {A,B,C}\n@data\n"
+      "0,-0.030260419845581588,C\n0,-0.030260419845581588,C\n0,-0.030260419845581588,C\n"
+      "1,-0.030260419845580699,A\n1,-0.030260419845580699,A\n"
+      "1,-0.030190038681030096,B\n1,-0.030190038681030096,B\n1,-0.030190038681030096,B\n"));
   EXPECT_EQ(j48.num_leaves(), 3u);
   EXPECT_EQ(j48.predict({1, -0.030260419845580699, kMissing}), 0u);
   EXPECT_EQ(j48.predict({1, -0.030190038681030096, kMissing}), 1u);

@@ -7,6 +7,7 @@
 
 #include "ml/arff.h"
 #include "ml/evaluation.h"
+#include "tests/ml/text_datasets.h"
 
 namespace faultbench::ml {
 
@@ -16,10 +17,7 @@ using internal::NormalEstimator;
 
 namespace {
 
-Dataset parse(const std::string& text) {
-  std::istringstream in(text);
-  return parse_arff(in, "t.arff");
-}
+using test_data::arff_text;
 
 constexpr const char* kSmall = R"(@relation small
 @attribute colour {red, blue}
@@ -37,7 +35,7 @@ blue,4,b
 // inputs missing still counts for its class); P(red|a) = (1+2)/(2+3), P(red|b) = (1+0)/(2+1).
 TEST(NaiveBayes, NominalPosteriorsAreLaplaceCorrectedCounts) {
   NaiveBayes nb;
-  nb.train(parse(kSmall));
+  nb.train(arff_text(kSmall));
   const auto d = nb.distribution({0, kMissing, kMissing});
   const double a = 4.0 / 7 * 3.0 / 5, b = 3.0 / 7 * 1.0 / 3;
   EXPECT_NEAR(d[0], a / (a + b), 1e-12);
@@ -48,7 +46,7 @@ TEST(NaiveBayes, NominalPosteriorsAreLaplaceCorrectedCounts) {
 // mean 2 and standard deviation sqrt(2/3); class b's single value keeps the default 1/6.
 TEST(NaiveBayes, NumericAttributesArePrecisionIntervalsOfAGaussian) {
   NaiveBayes nb;
-  nb.train(parse(kSmall));
+  nb.train(arff_text(kSmall));
   const NormalEstimator& a = nb.normal(1, 0);
   EXPECT_DOUBLE_EQ(a.precision, 1.0);
   EXPECT_NEAR(a.mean, 2.0, 1e-12);
@@ -62,7 +60,7 @@ TEST(NaiveBayes, NumericAttributesArePrecisionIntervalsOfAGaussian) {
 }
 
 TEST(NaiveBayes, SavedModelPredictsIdentically) {
-  const Dataset d = parse(kSmall);
+  const Dataset d = arff_text(kSmall);
   NaiveBayes nb;
   nb.train(d);
   const std::string path = ::testing::TempDir() + "/small_nb.model";

@@ -13,6 +13,7 @@
 #include "ml/internal/quasi_newton.h"
 #include "ml/mlp.h"
 #include "ml/svm.h"
+#include "tests/ml/text_datasets.h"
 
 namespace faultbench::ml {
 
@@ -21,10 +22,7 @@ using internal::LogisticOptions;
 
 namespace {
 
-Dataset parse(const std::string& text) {
-  std::istringstream in(text);
-  return parse_arff(in, "t.arff");
-}
+using test_data::arff_text;
 
 // Two classes split at x = 5, with a nominal input that says nothing and a missing value.
 constexpr const char* kLine = R"(@relation line
@@ -45,7 +43,7 @@ constexpr const char* kLine = R"(@relation line
 
 template <typename T>
 void expect_separates_the_line(T& model) {
-  model.train(parse(kLine));
+  model.train(arff_text(kLine));
   for (double x : {0.0, 1.0, 2.5, 4.0}) {
     EXPECT_EQ(model.predict({x, 0, kMissing}), 0u) << model.algorithm() << " x=" << x;
   }
@@ -70,7 +68,7 @@ TEST(Logistic, SeparatesALineAndItsProbabilityRisesWithX) {
 // Without a ridge the unpenalised fit on overlapping classes is the closed form: one binary
 // input, P(high | flag) equals the observed share of high among rows with that flag.
 TEST(Logistic, UnpenalisedFitReproducesObservedShares) {
-  const Dataset d = parse(
+  const Dataset d = arff_text(
       "@relation r\n@attribute f {no,yes}\n@attribute c {a,b}\n@data\n"
       "no,a\nno,a\nno,a\nno,b\nyes,a\nyes,b\nyes,b\n");
   Logistic model(LogisticOptions{0.0, -1});
@@ -117,7 +115,7 @@ TEST(Svm, SeparatesALine) {
   Svm model;
   expect_separates_the_line(model);
   // Platt scaling fits on LIBSVM's internal 5-fold CV, which needs more than nine rows.
-  Dataset more = parse(kLine);
+  Dataset more = arff_text(kLine);
   const Dataset once = more;
   for (int rep = 0; rep < 5; ++rep) {
     for (const auto& row : once.rows) more.add_row(row);
@@ -132,7 +130,7 @@ TEST(Svm, SeparatesALine) {
 
 // LIBSVM's C-SVC has no instance weights: weighted data is refused, never trained unweighted.
 TEST(SvmBadInput, InstanceWeightsAreRefusedSayingWhy) {
-  Dataset weighted = parse(kLine);
+  Dataset weighted = arff_text(kLine);
   weighted.weights[3] = 2.0;
   Svm model;
   try {
@@ -161,7 +159,7 @@ TEST(Mlp, LearnsXor) {
   o.hidden = {4};
   o.epochs = 2000;
   Mlp model(o);
-  model.train(parse(text));
+  model.train(arff_text(text));
   EXPECT_EQ(model.predict({0, 0, kMissing}), 0u);
   EXPECT_EQ(model.predict({0, 1, kMissing}), 1u);
   EXPECT_EQ(model.predict({1, 0, kMissing}), 1u);
@@ -169,7 +167,7 @@ TEST(Mlp, LearnsXor) {
 }
 
 TEST(Mlp, SameSeedGivesTheSameModelAndBatchesAlsoLearn) {
-  const Dataset d = parse(kLine);
+  const Dataset d = arff_text(kLine);
   Mlp a, b;
   a.train(d);
   b.train(d);
@@ -187,11 +185,11 @@ TEST(MlpBadInput, OptionsOutOfRange) {
   MlpOptions o;
   o.batch_size = 0;
   Mlp model(o);
-  EXPECT_THROW(model.train(parse(kLine)), base::InputError);
+  EXPECT_THROW(model.train(arff_text(kLine)), base::InputError);
 }
 
 TEST(NumericLearners, SavedModelsPredictIdentically) {
-  const Dataset d = parse(kLine);
+  const Dataset d = arff_text(kLine);
   for (const char* name : {"logistic", "svm", "mlp"}) {
     auto model = make_classifier(name);
     model->train(d);
@@ -212,8 +210,9 @@ TEST(NumericLearners, SavedModelsPredictIdentically) {
 }
 
 TEST(NumericLearnersBadInput, StringAttributesAndNumericClassesAreRejected) {
-  const Dataset s = parse("@relation r\n@attribute s string\n@attribute c {a,b}\n@data\nx,a\n");
-  const Dataset n = parse("@relation r\n@attribute x numeric\n@attribute y numeric\n@data\n1,2\n");
+  const Dataset s = arff_text("@relation r\n@attribute s string\n@attribute c {a,b}\n@data\nx,a\n");
+  const Dataset n =
+      arff_text("@relation r\n@attribute x numeric\n@attribute y numeric\n@data\n1,2\n");
   for (const char* name : {"j48", "nb", "logistic", "svm", "mlp"}) {
     EXPECT_THROW(make_classifier(name)->train(s), base::InputError) << name;
     EXPECT_THROW(make_classifier(name)->train(n), base::InputError) << name;

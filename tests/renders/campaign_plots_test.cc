@@ -25,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fresh_dir(const std::string& name) {
+std::string empty_plot_dir(const std::string& name) {
   const fs::path dir = test_scratch::scratch_path("campaign_plots_" + name);
   fs::remove_all(dir);
   return dir.string();
@@ -52,7 +52,7 @@ std::vector<std::string> names(const std::vector<std::string>& paths) {
 }
 
 TEST(CampaignPlots, EachPlotIsWrittenAsPngAndSvgInItsColours) {
-  const std::string dir = fresh_dir("all");
+  const std::string dir = empty_plot_dir("all");
   const auto files = write_campaign_plots(two_diagnosers(), dir);
   EXPECT_EQ(names(files),
             (std::vector<std::string>{"confusion_two_tier.png", "confusion_two_tier.svg",
@@ -83,7 +83,7 @@ TEST(CampaignPlots, EachPlotIsWrittenAsPngAndSvgInItsColours) {
 // A sweep's curves: one detection and one latency plot per case and parameter with each
 // diagnoser's line in its colour, and the operating curve.
 TEST(CampaignPlots, ASweepGivesSeverityCurvesAndTheOperatingCurve) {
-  const std::string dir = fresh_dir("sweep");
+  const std::string dir = empty_plot_dir("sweep");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   CampaignPlotData d;
   for (const char* diagnoser : {"two_tier", "ml_only"}) {
@@ -121,7 +121,7 @@ TEST(CampaignPlots, ASweepGivesSeverityCurvesAndTheOperatingCurve) {
 }
 
 TEST(CampaignPlots, NothingToDrawGivesNoFile) {
-  const std::string dir = fresh_dir("none");
+  const std::string dir = empty_plot_dir("none");
   CampaignPlotData d;
   d.fault_cases = {"flatyre_jackal"};
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -131,7 +131,7 @@ TEST(CampaignPlots, NothingToDrawGivesNoFile) {
 }
 
 TEST(CampaignPlots, ARaggedMatrixIsRefusedByName) {
-  const std::string dir = fresh_dir("ragged");
+  const std::string dir = empty_plot_dir("ragged");
   fs::create_directories(dir);
   MatrixPlotSpec spec{"m", "rows", "columns", {"a", "b"}, {"x", "y"}, {{1, 2}, {3}}};
   try {

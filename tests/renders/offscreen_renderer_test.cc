@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "base/error.h"
+#include "tests/renders/colour_near.h"
 
 namespace faultbench::renders {
 
@@ -24,13 +25,10 @@ using internal::top_down_camera;
 
 namespace {
 
+using test_colours::kLitTolerance, test_colours::near;
+
 constexpr Colour kBackground{10, 20, 30}, kFloor{200, 200, 200}, kRed{220, 30, 30},
     kLine{0, 200, 0};
-
-bool near(const Colour& a, const Colour& b, int tolerance) {
-  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
-         std::abs(a.b - b.b) <= tolerance;
-}
 
 ::testing::AssertionResult colour_is(const Image& image, const Eigen::Vector2d& px,
                                      const Colour& want, int tolerance) {
@@ -61,9 +59,6 @@ Scene known_scene() {
   s.lines.push_back({Lines::Kind::kStrip, {{-1.5, 1.0, 0.01}, {1.5, 1.0, 0.01}}, kLine, 3.0f});
   return s;
 }
-
-// Tops face the light almost squarely: they keep their colour within this many levels.
-constexpr int kLitTolerance = 16;
 
 TEST(OffscreenRenderer, TopDownDrawsEachThingWhereTheCameraProjectsIt) {
   OffscreenRenderer renderer(640, 360);

@@ -16,6 +16,7 @@
 #include "renders/internal/offscreen_renderer.h"
 #include "renders/internal/run_scene.h"
 #include "renders/run_record.h"
+#include "tests/renders/colour_near.h"
 #include "tests/renders/hand_made_run.h"
 #include "tests/renders/png_file.h"
 
@@ -36,19 +37,13 @@ using internal::top_down_camera;
 namespace {
 
 namespace fs = std::filesystem;
+using test_colours::kLitTolerance, test_colours::near;
 using test_runs::fresh_dir, test_runs::hand_made_run, test_runs::kUrdf, test_runs::truth_xy;
-
-bool near(const Colour& a, const Colour& b, int tolerance) {
-  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
-         std::abs(a.b - b.b) <= tolerance;
-}
 
 Colour pixel(const Image& image, const Camera& camera, const Eigen::Vector3d& p) {
   const Eigen::Vector2d px = pixel_of(camera, p);
   return image.at(static_cast<int>(px.x()), static_cast<int>(px.y()));
 }
-
-constexpr int kLitTolerance = 16;  // a top facing the light keeps its colour within this
 
 TEST(RunFrames, TheTopDownViewPutsTheRobotWhereTheGroundTruthIs) {
   const RunRecord run = read_run_record(hand_made_run());

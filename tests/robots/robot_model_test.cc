@@ -30,7 +30,7 @@ constexpr const char* kTwoLinkUrdf = R"(<?xml version="1.0"?>
   <joint name="mount" type="fixed"><parent link="base"/><child link="sensor"/><origin xyz="0 0 0.3"/></joint>
 </robot>)";
 
-std::string error_of(const std::string& xml) {
+std::string urdf_error(const std::string& xml) {
   try {
     RobotModel::from_urdf_string(xml, "bad.urdf");
   } catch (const base::InputError& e) {
@@ -67,21 +67,21 @@ TEST(RobotModel, FixedFramesComposeThroughTheTree) {
 }
 
 TEST(RobotModel, MalformedXmlIsAnErrorNamingTheFile) {
-  EXPECT_THAT(error_of("<robot name='x'><link name='a'>"), HasSubstr("bad.urdf: invalid URDF"));
+  EXPECT_THAT(urdf_error("<robot name='x'><link name='a'>"), HasSubstr("bad.urdf: invalid URDF"));
 }
 
 TEST(RobotModel, TextCutInsideAUtf8CharacterIsRefusedBeforeTheXmlParserReadsPastItsEnd) {
   // Found by tests/fuzz/urdf_fuzz: TinyXML skipped the 4 bytes a 0xf0 lead byte announces,
   // past the end of the buffer (a heap overflow under ASan).
-  EXPECT_EQ(error_of("<robot name=\"r\">\n  <link name=\"a\">\n    <inein xyz=\"0.t\xf0"),
+  EXPECT_EQ(urdf_error("<robot name=\"r\">\n  <link name=\"a\">\n    <inein xyz=\"0.t\xf0"),
             "bad.urdf:3:20: invalid URDF: not UTF-8 text (byte 0xf0)");
-  EXPECT_THAT(error_of(std::string("<robot name=\"r\">") + '\0' + "</robot>"),
+  EXPECT_THAT(urdf_error(std::string("<robot name=\"r\">") + '\0' + "</robot>"),
               HasSubstr("bad.urdf:1:17: invalid URDF: not UTF-8 text (byte 0x00)"));
 }
 
 TEST(RobotModel, AJointWhoseChildIsItsParentIsRefused) {
   // Found by tests/fuzz/urdf_fuzz: a loop urdfdom refuses (and leaks, tests/sanitizer/lsan.supp).
-  EXPECT_THAT(error_of(R"(<robot name="x"><link name="a"/>
+  EXPECT_THAT(urdf_error(R"(<robot name="x"><link name="a"/>
     <joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)"),
               HasSubstr("bad.urdf: invalid URDF"));
 }
@@ -89,27 +89,27 @@ TEST(RobotModel, AJointWhoseChildIsItsParentIsRefused) {
 TEST(RobotModel, JointToUnknownLinkIsAnError) {
   const std::string xml = R"(<robot name="x"><link name="a"/>
     <joint name="j" type="fixed"><parent link="a"/><child link="ghost"/></joint></robot>)";
-  EXPECT_THAT(error_of(xml), HasSubstr("bad.urdf: invalid URDF"));
-  EXPECT_THAT(error_of(xml), HasSubstr("ghost"));
+  EXPECT_THAT(urdf_error(xml), HasSubstr("bad.urdf: invalid URDF"));
+  EXPECT_THAT(urdf_error(xml), HasSubstr("ghost"));
 }
 
 TEST(RobotModel, NonPhysicalInertiaNamesTheLink) {
   const std::string xml = R"(<robot name="x"><link name="a"><inertial><mass value="1"/>
     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.5"/></inertial></link></robot>)";
-  EXPECT_THAT(error_of(xml), HasSubstr("bad.urdf: link 'a': inertia is not physically valid"));
+  EXPECT_THAT(urdf_error(xml), HasSubstr("bad.urdf: link 'a': inertia is not physically valid"));
 }
 
 TEST(RobotModel, NonPositiveMassNamesTheLink) {
   const std::string xml = R"(<robot name="x"><link name="a"><inertial><mass value="0"/>
     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link></robot>)";
-  EXPECT_THAT(error_of(xml), HasSubstr("bad.urdf: link 'a': mass must be > 0"));
+  EXPECT_THAT(urdf_error(xml), HasSubstr("bad.urdf: link 'a': mass must be > 0"));
 }
 
 TEST(RobotModel, AMassNoMobileRobotsLinkHasNamesTheLink) {
   // 1e30 kg ran, and the robot fell through the floor.
   const std::string xml = R"(<robot name="x"><link name="a"><inertial><mass value="1e30"/>
     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link></robot>)";
-  EXPECT_THAT(error_of(xml),
+  EXPECT_THAT(urdf_error(xml),
               HasSubstr("bad.urdf: link 'a': mass must be > 0 and at most 10000 kg"));
 }
 

@@ -20,6 +20,7 @@
 #include "scenarios/scenario_loader.h"
 #include "scripted_supervisor.h"
 #include "tests/robots/message_flatten.h"
+#include "tests/scenarios/shipped_scenarios.h"
 
 namespace faultbench::scenarios {
 
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 namespace topics = robots::topics;
 using diagnosis::Action;
 
-const std::string kScenarioDir = std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios";
+using test_files::kScenarioDir;
 constexpr double kControllerPeriod = 1.0 / 20.0;  // s, the default controller_rate
 
 // The baseline mission with an emergency waypoint of its own, near the arena's centre.

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "scenarios/scenario_loader.h"
+#include "tests/scenarios/shipped_scenarios.h"
 
 namespace faultbench::scenarios {
 namespace {
 
-const std::string kScenarioDir = std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios";
+using test_files::kScenarioDir;
 
 sim::FaultSpec load_fault(const std::string& type, const std::string& params) {
   const std::string yaml = "name: x\nfaults:\n  - type: " + type + "\n    params: " + params + "\n";

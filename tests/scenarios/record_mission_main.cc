@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   try {
     scenarios::ScenarioSpec spec = scenarios::load_scenario(argv[1]);
     spec.mission.duration = std::stod(argv[2]);
+    spec.outputs.bag = false;  // the tests that read these missions read their CSVs
     const std::string out = argv[3];
     std::vector<sim::TruthState> truth;
     std::int64_t next_truth_ns = 0;

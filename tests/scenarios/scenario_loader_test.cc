@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "base/error.h"
+#include "tests/scenarios/shipped_scenarios.h"
 
 namespace faultbench::scenarios {
 
@@ -15,7 +16,7 @@ using ::testing::HasSubstr;
 
 namespace {
 
-const std::string kScenarioDir = std::string(FAULTBENCH_SOURCE_DIR) + "/scenarios";
+using test_files::kScenarioDir;
 
 std::string error_of(const std::string& yaml) {
   try {

@@ -13,7 +13,7 @@ namespace faultbench::sim::nav {
 namespace {
 
 constexpr int kYaw = 2;
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -122,9 +122,9 @@ TEST(Ekf, YawMeasurementAcrossPiIsASmallInnovation) {
   EkfConfig config;
   config.imu_yaw_relative = false;
   config.initial_covariance.yaw = 0.01;
-  Ekf ekf(config, 3.0, {0.0, 0.0, -kPi + 0.01});
-  ASSERT_TRUE(ekf.update_imu(3.0, kPi - 0.01, 0.0, 0.03, kVarGyro));
-  const double expected = -kPi + 0.01 - 0.25 * 0.02;
+  Ekf ekf(config, 3.0, {0.0, 0.0, -pi + 0.01});
+  ASSERT_TRUE(ekf.update_imu(3.0, pi - 0.01, 0.0, 0.03, kVarGyro));
+  const double expected = -pi + 0.01 - 0.25 * 0.02;
   EXPECT_NEAR(wrap_angle(ekf.state().X_OB.yaw - expected), 0.0, 1e-12);
   EXPECT_NEAR(ekf.state().covariance(kYaw, kYaw), 0.01 * 0.03 / 0.04, 1e-12);
 }
@@ -178,7 +178,7 @@ TEST(Ekf, CovarianceStaysSymmetricPositiveDefiniteOverLongRandomSequence) {
                                         rng.normal(0.0, 0.5), rng.uniform(1e-6, 0.5),
                                         rng.uniform(1e-6, 0.5), rng.uniform(1e-6, 0.5));
     } else {
-      accepted = ekf.update_imu(t, rng.uniform(-kPi, kPi), rng.normal(0.0, 0.5),
+      accepted = ekf.update_imu(t, rng.uniform(-pi, pi), rng.normal(0.0, 0.5),
                                 rng.uniform(1e-6, 0.5), rng.uniform(1e-6, 0.5));
     }
     ASSERT_TRUE(accepted);

@@ -18,7 +18,7 @@ using test_support::cast_scan;
 using test_support::LidarModel;
 using test_support::view_of;
 
-constexpr double kPi = std::numbers::pi;
+using std::numbers::pi;
 // The lidar sits 12 cm ahead of the base origin.
 constexpr Pose2 kX_BL{0.12, 0.0, 0.0};
 // Poses spread over the arena, clear of the crates, each seeing walls and a crate.
@@ -215,7 +215,7 @@ TEST(ScanMatcher, LidarMountedBackwardsIsHandledThroughX_BL) {
   const KnownMap map = bench_arena();
   const ScanMatcher matcher(map, ScanMatcherConfig{});
   const LidarModel lidar;
-  const Pose2 X_BL{-0.1, 0.05, kPi};
+  const Pose2 X_BL{-0.1, 0.05, pi};
   const Pose2 truth = kTruePoses[2];
   const std::vector<float> ranges = cast_scan(map, truth, X_BL, lidar);
   const ScanMatch m = matcher.match(view_of(lidar, ranges), X_BL, offset(truth, kGuessError));
