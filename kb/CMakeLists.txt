@@ -21,6 +21,7 @@ add_library(faultbench_kb
   ontology_catalog.cc
   swrl_write.cc
   term.cc
+  xsd_number.cc
   tree_rules.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)

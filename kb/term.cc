@@ -8,6 +8,8 @@
 #include <string_view>
 #include <utility>
 
+#include "kb/xsd_number.h"
+
 namespace faultbench::kb {
 
 Term Term::iri(std::string iri) { return Term{TermKind::kIri, std::move(iri), {}, {}}; }
@@ -24,42 +26,11 @@ Term Term::lang_literal(std::string lexical, std::string language) {
   return Term{TermKind::kLiteral, std::move(lexical), kRdfLangString, std::move(language)};
 }
 
-namespace {
-
-// Parses the whole of `text` as a number; XSD allows a leading '+', from_chars does not.
-std::optional<double> parse_number(std::string_view text, bool integer_only) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return std::nullopt;
-  if (integer_only) {
-    const bool all_digits = std::all_of(text.begin() + (text.front() == '-' ? 1 : 0), text.end(),
-                                        [](unsigned char c) { return std::isdigit(c) != 0; });
-    if (!all_digits || text == "-") return std::nullopt;
-  }
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
-}  // namespace
-
 std::optional<double> numeric_value(const Term& term) {
   if (!term.is_literal()) return std::nullopt;
-  const std::string_view text = term.value;
-  if (term.datatype == kXsdDouble || term.datatype == kXsdFloat) {
-    // XSD spells the special values in upper case, which from_chars does not accept.
-    if (text == "INF" || text == "+INF") return std::numeric_limits<double>::infinity();
-    if (text == "-INF") return -std::numeric_limits<double>::infinity();
-    if (text == "NaN") return std::numeric_limits<double>::quiet_NaN();
-    if (text.find_first_of("iInN") != std::string_view::npos) return std::nullopt;
-    return parse_number(text, false);
-  }
-  if (term.datatype == kXsdDecimal) {
-    if (text.find_first_of("eEiInN") != std::string_view::npos) return std::nullopt;
-    return parse_number(text, false);
-  }
-  if (term.datatype == kXsdInteger) return parse_number(text, true);
-  return std::nullopt;
+  const std::optional<XsdNumber> n = parse_xsd_number(term.value, term.datatype);
+  if (!n) return std::nullopt;
+  return n->value;
 }
 
 std::optional<bool> boolean_value(const Term& term) {

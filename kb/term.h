@@ -48,8 +48,9 @@ struct Term {
   bool operator==(const Term&) const = default;
 };
 
-// The number a literal of type xsd:double, float, decimal or integer denotes (INF, -INF and NaN
-// included); nullopt for other terms or a lexical form that is not valid for its type.
+// The number a literal of one of XSD's numeric types denotes (xsd:double, float, decimal, integer
+// and the types derived from integer; INF, -INF and NaN included), as the nearest double; nullopt
+// for other terms or a lexical form that is not valid for its type (kb/xsd_number.h).
 std::optional<double> numeric_value(const Term& term);
 
 // The truth value of an xsd:boolean literal ("true", "false", "1", "0"); nullopt otherwise.

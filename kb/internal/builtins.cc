@@ -8,13 +8,9 @@
 
 namespace faultbench::kb::internal {
 
-std::optional<Number> number_of(const Term& term) {
-  const std::optional<double> value = numeric_value(term);
-  if (!value) return std::nullopt;
-  if (term.datatype == kXsdInteger) return Number{*value, NumericType::kInteger};
-  if (term.datatype == kXsdDecimal) return Number{*value, NumericType::kDecimal};
-  if (term.datatype == kXsdFloat) return Number{*value, NumericType::kFloat};
-  return Number{*value, NumericType::kDouble};
+std::optional<XsdNumber> number_of(const Term& term) {
+  if (!term.is_literal()) return std::nullopt;
+  return parse_xsd_number(term.value, term.datatype);
 }
 
 namespace {
@@ -27,20 +23,19 @@ TermId value_of(const RuleTerm& arg, const std::vector<TermId>& bindings) {
   return arg.is_variable ? bindings[arg.variable] : arg.constant;
 }
 
-// The number of the literal `id`, from `memo` when given.
-std::optional<Number> literal_number(const Dictionary& dictionary, TermId id, LiteralMemo* memo) {
-  if (!is_literal_id(id)) return std::nullopt;
-  return memo != nullptr ? memo->number(dictionary, id) : number_of(dictionary.term(id));
+// The number of the literal `id`, from `memo` when given (then `scratch` is unused).
+const XsdNumber* literal_number(const Dictionary& dictionary, TermId id, LiteralMemo* memo,
+                                std::optional<XsdNumber>& scratch) {
+  if (!is_literal_id(id)) return nullptr;
+  if (memo != nullptr) return memo->number(dictionary, id);
+  scratch = number_of(dictionary.term(id));
+  return scratch ? &*scratch : nullptr;
 }
 
 // -1, 0, 1 for a < b, a == b, a > b; nullopt when the two cannot be ordered (Pellet: the
-// comparison then fails). `na` and `nb` are the numbers of `a` and `b`.
-std::optional<int> order(const Term& a, const Term& b, const std::optional<Number>& na,
-                         const std::optional<Number>& nb) {
-  if (na && nb) {
-    if (std::isnan(na->value) || std::isnan(nb->value)) return std::nullopt;
-    return na->value < nb->value ? -1 : na->value > nb->value ? 1 : 0;
-  }
+// comparison then fails). `na` and `nb` are the numbers of `a` and `b`, null when not numbers.
+std::optional<int> order(const Term& a, const Term& b, const XsdNumber* na, const XsdNumber* nb) {
+  if (na != nullptr && nb != nullptr) return compare_numbers(*na, *nb);
   if (is_string(a) && is_string(b)) {
     const int c = a.value.compare(b.value);
     return c < 0 ? -1 : c > 0 ? 1 : 0;
@@ -94,7 +89,7 @@ const char* datatype_iri(NumericType type) {
 bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
                 std::vector<std::uint32_t>& trail) {
   const Dictionary& dictionary = store.dictionary();
-  std::vector<Number> inputs;
+  std::vector<XsdNumber> inputs;
   NumericType type = NumericType::kInteger;
   for (std::size_t i = 1; i < builtin.args.size(); ++i) {
     const TermId id = value_of(builtin.args[i], bindings);
@@ -107,11 +102,11 @@ bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& b
   double result = 0;
   switch (builtin.op) {
     case Builtin::kAdd:
-      for (const Number& n : inputs) result += n.value;
+      for (const XsdNumber& n : inputs) result += n.value;
       break;
     case Builtin::kMultiply:
       result = 1;
-      for (const Number& n : inputs) result *= n.value;
+      for (const XsdNumber& n : inputs) result *= n.value;
       break;
     case Builtin::kSubtract:
       result = inputs[0].value - inputs[1].value;
@@ -154,7 +149,7 @@ bool different_values(const Term& a, const Term& b) {
   if (na && nb) {
     if (value_space(na->type) != value_space(nb->type)) return true;
     if (std::isnan(na->value) && std::isnan(nb->value)) return false;
-    return na->value != nb->value;
+    return compare_numbers(*na, *nb) != 0;
   }
   const auto ba = boolean_value(a), bb = boolean_value(b);
   if (ba && bb) return *ba != *bb;
@@ -165,28 +160,26 @@ bool different_values(const Term& a, const Term& b) {
 bool ill_typed(const Term& term) {
   if (!term.is_literal()) return false;
   const std::string& dt = term.datatype;
-  if (dt == kXsdDouble || dt == kXsdFloat || dt == kXsdDecimal || dt == kXsdInteger) {
-    return !numeric_value(term).has_value();
-  }
+  if (is_numeric_datatype(dt)) return !parse_xsd_number(term.value, dt).has_value();
   if (dt == kXsdBoolean) return !boolean_value(term).has_value();
   return false;
 }
 
 }  // namespace
 
-std::optional<Number> LiteralMemo::number(const Dictionary& dictionary, TermId literal) {
+const XsdNumber* LiteralMemo::number(const Dictionary& dictionary, TermId literal) {
   const std::size_t index = literal & ~kLiteralIdBit;
   if (index >= is_number_.size()) {
     is_number_.resize(index + index / 2 + 64, 0);
     numbers_.resize(is_number_.size());
   }
   if (is_number_[index] == 0) {
-    const std::optional<Number> n = number_of(dictionary.term(literal));
+    std::optional<XsdNumber> n = number_of(dictionary.term(literal));
     is_number_[index] = n ? 2 : 1;
-    if (n) numbers_[index] = *n;
+    if (n) numbers_[index] = std::move(*n);
   }
-  if (is_number_[index] == 1) return std::nullopt;
-  return numbers_[index];
+  if (is_number_[index] == 1) return nullptr;
+  return &numbers_[index];
 }
 
 bool LiteralMemo::ill_typed(const Dictionary& dictionary, TermId literal) {
@@ -224,16 +217,19 @@ bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<Term
   switch (builtin.op) {
     case Builtin::kEqual:
     case Builtin::kNotEqual: {
-      const auto na = literal_number(dictionary, a, memo), nb = literal_number(dictionary, b, memo);
-      const bool equal = na && nb ? na->value == nb->value : a == b;
+      std::optional<XsdNumber> scratch_a, scratch_b;
+      const XsdNumber* na = literal_number(dictionary, a, memo, scratch_a);
+      const XsdNumber* nb = literal_number(dictionary, b, memo, scratch_b);
+      const bool equal = na != nullptr && nb != nullptr ? compare_numbers(*na, *nb) == 0 : a == b;
       return builtin.op == Builtin::kEqual ? equal : !equal;
     }
     case Builtin::kLessThan:
     case Builtin::kLessThanOrEqual:
     case Builtin::kGreaterThan:
     case Builtin::kGreaterThanOrEqual: {
-      const std::optional<int> c =
-          order(ta, tb, literal_number(dictionary, a, memo), literal_number(dictionary, b, memo));
+      std::optional<XsdNumber> scratch_a, scratch_b;
+      const std::optional<int> c = order(ta, tb, literal_number(dictionary, a, memo, scratch_a),
+                                         literal_number(dictionary, b, memo, scratch_b));
       if (!c) return false;
       if (builtin.op == Builtin::kLessThan) return *c < 0;
       if (builtin.op == Builtin::kLessThanOrEqual) return *c <= 0;

@@ -3,11 +3,13 @@
 // on a rule's variable bindings once the body has bound their inputs.
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <vector>
 
 #include "kb/rule.h"
 #include "kb/store.h"
+#include "kb/xsd_number.h"
 
 namespace faultbench::kb::internal {
 
@@ -22,18 +24,9 @@ class LiteralMemo;
 bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
                       std::vector<std::uint32_t>& trail, LiteralMemo* memo = nullptr);
 
-// XPath's numeric type promotion order: integer < decimal < float < double.
-enum class NumericType : unsigned char { kInteger, kDecimal, kFloat, kDouble };
-
-// A numeric literal's value and type.
-struct Number {
-  double value = 0;
-  NumericType type = NumericType::kInteger;
-};
-
-// The number `term` stands for; nullopt for a non-numeric or ill-typed literal and for any other
-// term.
-std::optional<Number> number_of(const Term& term);
+// The number `term` stands for (kb/xsd_number.h); nullopt for a non-numeric or ill-typed
+// literal and for any other term.
+std::optional<XsdNumber> number_of(const Term& term);
 
 // What the built-ins need of literals, by id, each found once: their number (a comparison
 // against a rule's threshold reads the lexical form of both sides every time otherwise) and
@@ -41,12 +34,15 @@ std::optional<Number> number_of(const Term& term);
 class LiteralMemo {
  public:
   bool ill_typed(const Dictionary& dictionary, TermId literal);
-  std::optional<Number> number(const Dictionary& dictionary, TermId literal);
+  // The literal's number, null when it is none; it stays valid as long as the memo.
+  const XsdNumber* number(const Dictionary& dictionary, TermId literal);
 
  private:
   std::vector<std::uint8_t> ill_typed_;  // [id without kLiteralIdBit]: 0 unknown, 1 no, 2 yes
   std::vector<std::uint8_t> is_number_;  // the same for "is a number"
-  std::vector<Number> numbers_;          // [id without kLiteralIdBit], where is_number_ is 2
+  // [id without kLiteralIdBit], where is_number_ is 2; a deque, so that growing it keeps the
+  // numbers handed out in place.
+  std::deque<XsdNumber> numbers_;
 };
 
 }  // namespace faultbench::kb::internal

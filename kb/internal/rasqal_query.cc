@@ -332,7 +332,8 @@ struct RasqalQuery::Impl {
       out.variable = variable(e->literal->value.variable);
       return true;
     }
-    out.number = numeric_value(term_of(e->literal));
+    const Term constant = term_of(e->literal);
+    if (constant.is_literal()) out.number = parse_xsd_number(constant.value, constant.datatype);
     return true;
   }
 

@@ -11,6 +11,7 @@
 
 #include "kb/dictionary.h"
 #include "kb/term.h"
+#include "kb/xsd_number.h"
 
 namespace faultbench::kb::internal {
 
@@ -39,7 +40,7 @@ struct FilterExpr {
   // An operand of a comparison: a variable, or a constant with its numeric value (if any).
   struct Operand {
     int variable = -1;
-    std::optional<double> number;  // constants only
+    std::optional<XsdNumber> number;  // constants only
   };
 
   Op op = Op::kFallback;

@@ -115,22 +115,24 @@ class Evaluator {
       case FilterExpr::Op::kBound:
         return truth_of(row[e.bound_variable] != kAnyTerm);
       case FilterExpr::Op::kCompare: {
-        const std::optional<double> a = operand_number(e.lhs, row);
-        const std::optional<double> b = operand_number(e.rhs, row);
-        if (!a || !b) break;  // not two numbers: the parser's evaluator knows the other types
+        const XsdNumber* a = operand_number(e.lhs, row);
+        const XsdNumber* b = operand_number(e.rhs, row);
+        if (a == nullptr || b == nullptr) break;  // the parser's evaluator knows the other types
+        // XPath's op:numeric-equal and -less-than: NaN is equal to nothing, less than nothing.
+        const std::optional<int> c = compare_numbers(*a, *b);
         switch (e.compare) {
           case FilterExpr::Compare::kEq:
-            return truth_of(*a == *b);
+            return truth_of(c == 0);
           case FilterExpr::Compare::kNe:
-            return truth_of(*a != *b);
+            return truth_of(c != 0);
           case FilterExpr::Compare::kLt:
-            return truth_of(*a < *b);
+            return truth_of(c && *c < 0);
           case FilterExpr::Compare::kGt:
-            return truth_of(*a > *b);
+            return truth_of(c && *c > 0);
           case FilterExpr::Compare::kLe:
-            return truth_of(*a <= *b);
+            return truth_of(c && *c <= 0);
           case FilterExpr::Compare::kGe:
-            return truth_of(*a >= *b);
+            return truth_of(c && *c >= 0);
         }
         break;
       }
@@ -149,23 +151,17 @@ class Evaluator {
     return out;
   }
 
-  // The number a comparison operand holds on `row`; nullopt for unbound, non-numeric terms and
-  // integers too large for a double to hold exactly (those the parser's evaluator compares).
-  std::optional<double> operand_number(const FilterExpr::Operand& x, const TermId* row) {
-    if (x.variable < 0) return x.number;
+  // The number a comparison operand holds on `row`; null for unbound and non-numeric terms.
+  const XsdNumber* operand_number(const FilterExpr::Operand& x, const TermId* row) {
+    if (x.variable < 0) return x.number ? &*x.number : nullptr;
     const TermId id = row[x.variable];
-    if (id == kAnyTerm || !is_literal_id(id)) return std::nullopt;
+    if (id == kAnyTerm || !is_literal_id(id)) return nullptr;
     const auto [it, fresh] = numbers_.try_emplace(id);
     if (fresh) {
       const Term& term = store_.dictionary().term(id);
-      std::optional<double> v = numeric_value(term);
-      if (v && term.datatype != kXsdDouble && term.datatype != kXsdFloat &&
-          std::fabs(*v) > 9007199254740992.0) {
-        v.reset();
-      }
-      it->second = v;
+      it->second = parse_xsd_number(term.value, term.datatype);
     }
-    return it->second;
+    return it->second ? &*it->second : nullptr;
   }
 
   // A group: its elements joined left to right (OPTIONAL as a left join), then its filters.
@@ -440,11 +436,12 @@ class Evaluator {
   std::size_t width_;
   FilterFallback& fallback_;
   std::vector<Graph> graphs_;  // the non-empty graphs, in kAllGraphs order
-  std::unordered_map<TermId, std::optional<double>> numbers_;
+  std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
 };
 
-// SPARQL's ORDER BY order of terms: unbound, blank nodes, IRIs, literals; numbers by value,
-// other literals by lexical form, then datatype.
+// SPARQL's ORDER BY order of terms: unbound, blank nodes, IRIs, literals; numbers by value (NaN
+// after every other number: it has no order, and a sort needs one), other literals by lexical
+// form, then datatype.
 class TermOrder {
  public:
   explicit TermOrder(const Dictionary& dictionary) : dictionary_(dictionary) {}
@@ -457,9 +454,15 @@ class TermOrder {
     const int rank_x = rank(x), rank_y = rank(y);
     if (rank_x != rank_y) return rank_x < rank_y ? -1 : 1;
     if (x.is_literal()) {
-      const std::optional<double> nx = number(a, x), ny = number(b, y);
-      if (nx && ny && *nx != *ny) return *nx < *ny ? -1 : 1;
-      if (nx.has_value() != ny.has_value()) return nx ? -1 : 1;
+      const XsdNumber* nx = number(a, x);
+      const XsdNumber* ny = number(b, y);
+      if (nx != nullptr && ny != nullptr) {
+        const bool nan_x = std::isnan(nx->value), nan_y = std::isnan(ny->value);
+        if (nan_x != nan_y) return nan_x ? 1 : -1;
+        if (const std::optional<int> c = compare_numbers(*nx, *ny); c && *c != 0) return *c;
+      } else if ((nx != nullptr) != (ny != nullptr)) {
+        return nx != nullptr ? -1 : 1;
+      }
     }
     if (const int c = x.value.compare(y.value); c != 0) return c < 0 ? -1 : 1;
     if (const int c = x.datatype.compare(y.datatype); c != 0) return c < 0 ? -1 : 1;
@@ -468,14 +471,14 @@ class TermOrder {
 
  private:
   static int rank(const Term& t) { return t.is_blank() ? 0 : t.is_iri() ? 1 : 2; }
-  std::optional<double> number(TermId id, const Term& t) {
+  const XsdNumber* number(TermId id, const Term& t) {
     const auto [it, fresh] = numbers_.try_emplace(id);
-    if (fresh) it->second = numeric_value(t);
-    return it->second;
+    if (fresh && t.is_literal()) it->second = parse_xsd_number(t.value, t.datatype);
+    return it->second ? &*it->second : nullptr;
   }
 
   const Dictionary& dictionary_;
-  std::unordered_map<TermId, std::optional<double>> numbers_;
+  std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
 };
 
 struct RowHash {

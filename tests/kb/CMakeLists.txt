@@ -15,3 +15,4 @@ faultbench_add_test(kb_incremental_test SOURCES incremental_test.cc LIBS faultbe
 faultbench_add_test(kb_swrl_test SOURCES swrl_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_tree_rules_test SOURCES tree_rules_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_ontology_catalog_test SOURCES ontology_catalog_test.cc LIBS faultbench::kb PREFIX kb.)
+faultbench_add_test(kb_xsd_number_test SOURCES xsd_number_test.cc LIBS faultbench::kb PREFIX kb.)

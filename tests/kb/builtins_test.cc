@@ -82,6 +82,38 @@ TEST_F(BuiltinsTest, ComparesNumbersByValueAcrossDatatypes) {
   EXPECT_TRUE(holds("swrlb:notEqual ?a ?b", i1, d027));
 }
 
+// Protégé users write xsd:int: "has_temp(?m, ?t) ^ swrlb:greaterThan(?t, 40) -> Hot(?m)" holds for
+// 50 of every type derived from integer, and an integer out of its type's range is no number.
+TEST_F(BuiltinsTest, ComparesEveryTypeDerivedFromIntegerAsAnInteger) {
+  const TermId forty = lit("40", kXsdInteger);
+  for (const char* type : {"int", "long", "short", "byte", "nonNegativeInteger", "positiveInteger",
+                           "unsignedInt", "unsignedLong", "unsignedShort", "unsignedByte"}) {
+    const std::string datatype = kXsd + type;
+    const TermId fifty = lit("50", datatype.c_str());
+    EXPECT_TRUE(holds("swrlb:greaterThan ?a ?b", fifty, forty)) << type;
+    EXPECT_FALSE(holds("swrlb:lessThan ?a ?b", fifty, forty)) << type;
+    EXPECT_TRUE(holds("swrlb:equal ?a ?b", fifty, lit("50.0", kXsdDecimal))) << type;
+    EXPECT_EQ(computed("swrlb:add ?r ?a ?b", fifty, forty), typed("90", "integer")) << type;
+  }
+  const std::string byte = kXsd + "byte";
+  EXPECT_FALSE(holds("swrlb:greaterThan ?a ?b", lit("300", byte.c_str()), forty));
+}
+
+// Integers and decimals compare exactly: 2^53 + 1 is not 2^53, 0.30000000000000001 not 0.3.
+TEST_F(BuiltinsTest, ComparesIntegersAndDecimalsExactly) {
+  const TermId two53 = lit("9007199254740992", kXsdInteger);
+  const TermId two53_1 = lit("9007199254740993", kXsdInteger);
+  EXPECT_TRUE(holds("swrlb:greaterThan ?a ?b", two53_1, two53));
+  EXPECT_TRUE(holds("swrlb:notEqual ?a ?b", two53_1, two53));
+  EXPECT_FALSE(
+      holds("swrlb:equal ?a ?b", lit("0.3", kXsdDecimal), lit("0.30000000000000001", kXsdDecimal)));
+  EXPECT_TRUE(holds("swrlb:lessThan ?a ?b", lit("0.3", kXsdDecimal),
+                    lit("0.30000000000000001", kXsdDecimal)));
+  // A double among them compares as doubles, as XPath promotes the decimal.
+  EXPECT_TRUE(
+      holds("swrlb:equal ?a ?b", lit("0.3", kXsdDouble), lit("0.30000000000000001", kXsdDecimal)));
+}
+
 TEST_F(BuiltinsTest, ComparesStringsLexicographicallyAndFailsOnMixedKinds) {
   const TermId abc = lit("abc", kXsdString), abd = lit("abd", kXsdString);
   const TermId one = lit("1", kXsdInteger), iri = ex("motor");

@@ -216,6 +216,49 @@ TEST(Sparql, NoAnswersIsAnEmptyTableWithItsVariables) {
   EXPECT_TRUE(sparql_query(Store(), "SELECT * WHERE { ?s ?p ?o }").rows.empty());
 }
 
+// Every type derived from integer is a number, integers and decimals compare exactly (as
+// decimals, past a double's 53 bits), and ORDER BY gives NaN a place after every other number.
+TEST(Sparql, ComparesAndOrdersEveryNumericTypeExactly) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, R"(
+@prefix ex: <http://example.org/robot#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+ex:a ex:n "50"^^xsd:int .
+ex:b ex:n "-3"^^xsd:byte .
+ex:c ex:n "7"^^xsd:unsignedLong .
+ex:d ex:n "9007199254740992"^^xsd:integer .
+ex:e ex:n "9007199254740993"^^xsd:long .
+ex:f ex:n "0.30000000000000001"^^xsd:decimal .
+ex:g ex:n "NaN"^^xsd:double .
+ex:h ex:n "0.3"^^xsd:decimal .
+ex:i ex:n "20"^^xsd:short .
+)",
+                  RdfSyntax::kTurtle, "numbers.ttl", "http://example.org/");
+  const auto subjects = [&store](const std::string& condition) {
+    std::vector<std::string> out;
+    const SparqlResult r =
+        query(store, "SELECT ?s WHERE { ?s ex:n ?n FILTER(" + condition + ") } ORDER BY ?s");
+    for (const auto& row : r.rows) out.push_back(row[0]->value.substr(kEx.size()));
+    return out;
+  };
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(subjects("?n > 10 && ?n < 100"), (Names{"a", "i"}));
+  EXPECT_EQ(subjects("?n < 0"), (Names{"b"}));
+  EXPECT_EQ(subjects("?n = 9007199254740992"), (Names{"d"}));
+  EXPECT_EQ(subjects("?n > 9007199254740992"), (Names{"e"}));
+  EXPECT_EQ(subjects("?n = 0.3"), (Names{"h"}));
+  EXPECT_EQ(subjects("?n > 0.3 && ?n < 1"), (Names{"f"}));
+  EXPECT_EQ(subjects("?n != ?n"), (Names{"g"}));  // NaN equals nothing, itself included
+  const SparqlResult ordered = query(store, "SELECT ?s WHERE { ?s ex:n ?n } ORDER BY ?n");
+  Names order;
+  for (const auto& row : ordered.rows) order.push_back(row[0]->value.substr(kEx.size()));
+  EXPECT_EQ(order, (Names{"b", "h", "f", "c", "i", "a", "d", "e", "g"}));
+  const SparqlResult descending = query(store, "SELECT ?s WHERE { ?s ex:n ?n } ORDER BY DESC(?n)");
+  Names reverse;
+  for (const auto& row : descending.rows) reverse.push_back(row[0]->value.substr(kEx.size()));
+  EXPECT_EQ(reverse, (Names{"g", "e", "d", "a", "i", "c", "f", "h", "b"}));
+}
+
 TEST(Sparql, SelectStarDistinctOrderLimitOffset) {
   const Store store = robot_store();
   const SparqlResult star = query(store, "SELECT * WHERE { ?m ex:drives ?w }");
