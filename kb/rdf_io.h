@@ -11,6 +11,11 @@
 
 namespace faultbench::kb {
 
+// The deepest nesting of Turtle collections and blank nodes, `( ( ... ) )` and `[ ex:p [ ... ] ]`,
+// that is read; deeper text is refused before Serd, which reads each level by recursion and
+// overflows the stack at about 40,000 of them, sees it. No ontology nests more than a few.
+inline constexpr int kMaxTurtleNesting = 1000;
+
 // The file syntaxes the knowledge tier reads and writes.
 enum class RdfSyntax { kTurtle, kNTriples, kRdfXml };
 

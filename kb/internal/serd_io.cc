@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "base/error.h"
+#include "base/utf8.h"
 
 namespace faultbench::kb::internal {
 
@@ -41,9 +43,27 @@ bool expand_iri(const SerdReadContext& ctx, const SerdNode& node, std::string* i
   return true;
 }
 
+// Whether a node's text is valid UTF-8 without NUL; sets ctx.sink_error when not. Serd passes
+// an escape such as \uD800, a lone surrogate, through as bytes that encode no character, which
+// nothing after the reader (JSON, Raptor, Rasqal) can take.
+bool valid_text(SerdReadContext& ctx, const std::string& text, const char* what) {
+  const std::optional<std::size_t> bad = base::first_invalid_utf8(text);
+  if (!bad) return true;
+  // What comes before the fault: about its last 40 bytes, cut where a character starts.
+  std::size_t from = *bad > 40 ? *bad - 40 : 0;
+  while (from > 0 && (static_cast<unsigned char>(text[from]) & 0xC0) == 0x80) --from;
+  ctx.sink_error = std::string(what) + " '" + text.substr(from, *bad - from) +
+                   "...' holds a character that is not valid UTF-8 (a NUL, or a surrogate such "
+                   "as \\uD800 escaped alone, encodes no character)";
+  return false;
+}
+
 // The store id of a subject, predicate or object node; 0 with ctx.error set when it is invalid.
 TermId node_id(SerdReadContext& ctx, const SerdNode& node, const SerdNode* datatype,
                const SerdNode* lang) {
+  if (!valid_text(ctx, text_of(node), node.type == SERD_LITERAL ? "literal" : "name")) {
+    return kAnyTerm;
+  }
   switch (node.type) {
     case SERD_BLANK:
       return ctx.sink->blank(text_of(node));
@@ -144,6 +164,30 @@ size_t read_bytes(void* buf, size_t size, size_t count, void* stream) {
 
 int no_stream_error(void* /*stream*/) { return 0; }
 
+// Where Turtle `text` first nests collections and blank nodes deeper than kMaxTurtleNesting,
+// skipping comments, IRIs and strings; nullopt when it never does.
+std::optional<std::size_t> too_deep(std::string_view text) {
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '#' || c == '<') {
+      i = text.find(c == '#' ? '\n' : '>', i);
+      if (i == std::string_view::npos) break;
+    } else if (c == '"' || c == '\'') {
+      const std::string_view quote =
+          text.substr(i, 3) == std::string(3, c) ? text.substr(i, 3) : text.substr(i, 1);
+      std::size_t j = i + quote.size();
+      while (j < text.size() && text.substr(j, quote.size()) != quote) j += text[j] == '\\' ? 2 : 1;
+      i = j + quote.size() - 1;
+    } else if (c == '(' || c == '[') {
+      if (++depth > kMaxTurtleNesting) return i;
+    } else if (c == ')' || c == ']') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 // Parses `text` into `sink`, from a string, or byte by byte through `bytes_read` when given.
 SerdReadContext parse(std::string_view text, bool ntriples, const std::string& base_iri,
                       TripleSink& sink, SerdStatus* status, ByteSource* bytes_read) {
@@ -170,6 +214,13 @@ SerdReadContext parse(std::string_view text, bool ntriples, const std::string& b
 
 void serd_read(std::string_view text, bool ntriples, const std::string& source,
                const std::string& base_iri, TripleSink& sink) {
+  if (!ntriples) {
+    if (const std::optional<std::size_t> at = too_deep(text)) {
+      throw base::InputError(source + ":" + base::line_and_column(text, *at) +
+                             ": collections and blank nodes nested deeper than " +
+                             std::to_string(kMaxTurtleNesting) + " levels");
+    }
+  }
   SerdStatus status = SERD_SUCCESS;
   const SerdReadContext ctx = parse(text, ntriples, base_iri, sink, &status, nullptr);
   if (!ctx.error.empty()) throw base::InputError(source + ":" + ctx.error);

@@ -188,6 +188,64 @@ TEST(RdfIo, NamesFileAndLineOfMalformedTurtle) {
   EXPECT_THAT(undefined, ::testing::StartsWith("prefix.ttl:4: undefined prefix")) << undefined;
 }
 
+// "\uD800" escapes half a surrogate pair, no character: Serd passes it on as bytes that are not
+// UTF-8, which JSON and the RDF/XML writer then cannot take. It is refused, with its line.
+TEST(RdfIo, RefusesALiteralThatIsNotUnicodeNamingItsLine) {
+  for (const char* bad : {"\"x\\uD800y\"", "\"\\uDFFF\"@en", "\"\\u0000\""}) {
+    Store store;
+    const std::string message = error_of([&] {
+      read_rdf_string(
+          store, Graph::kAsserted,
+          std::string("@prefix ex: <urn:ex#> .\nex:a ex:b ex:c .\nex:a ex:p ") + bad + " .\n",
+          RdfSyntax::kTurtle, "surrogate.ttl", "urn:base");
+    });
+    EXPECT_THAT(message, ::testing::StartsWith("surrogate.ttl:3: literal '")) << message;
+    EXPECT_THAT(message, ::testing::HasSubstr("not valid UTF-8")) << message;
+  }
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, "<urn:a> <urn:p> \"\\u00fc \\U0001F600\" .\n",
+                  RdfSyntax::kTurtle, "fine.ttl", "urn:base");
+  EXPECT_TRUE(store.contains(Graph::kAsserted, Term::iri("urn:a"), Term::iri("urn:p"),
+                             Term::literal("\xc3\xbc \xf0\x9f\x98\x80")));
+}
+
+// Serd reads nested collections and blank nodes by recursion: 40,000 levels overflowed its
+// stack. Past kMaxTurtleNesting the text is refused, naming where; up to it, it is read.
+TEST(RdfIo, RefusesTurtleNestedDeeperThanTheLimitAndReadsItUpToIt) {
+  const auto nested = [](int depth, bool collections) {
+    std::string text = "<urn:a> <urn:p> ";
+    for (int i = 0; i < depth; ++i) text += collections ? "( " : "[ <urn:q> ";
+    text += "<urn:z>";
+    for (int i = 0; i < depth; ++i) text += collections ? " )" : " ]";
+    return text + " .\n";
+  };
+  for (const bool collections : {true, false}) {
+    SCOPED_TRACE(collections ? "collections" : "blank nodes");
+    Store at_limit;
+    read_rdf_string(at_limit, Graph::kAsserted, nested(kMaxTurtleNesting, collections),
+                    RdfSyntax::kTurtle, "deep.ttl", "urn:base");
+    EXPECT_GT(at_limit.size(Graph::kAsserted), static_cast<std::size_t>(kMaxTurtleNesting));
+    for (const int depth : {kMaxTurtleNesting + 1, 40000}) {
+      Store store;
+      const std::string message = error_of([&] {
+        read_rdf_string(store, Graph::kAsserted, "# two lines\n" + nested(depth, collections),
+                        RdfSyntax::kTurtle, "deep.ttl", "urn:base");
+      });
+      EXPECT_THAT(message, ::testing::StartsWith("deep.ttl:2:")) << message.substr(0, 200);
+      EXPECT_THAT(message, ::testing::HasSubstr("nested deeper than 1000 levels"));
+      EXPECT_EQ(store.size(Graph::kAsserted), 0u);
+    }
+  }
+  // Brackets in comments, IRIs and strings are no nesting.
+  const std::string many(3 * kMaxTurtleNesting, '(');
+  Store store;
+  read_rdf_string(store, Graph::kAsserted,
+                  "# " + many + "\n<urn:a> <urn:p> \"" + many + "\" , '''" + many +
+                      "!''' , <urn:x" + std::string(2000, '[') + "> .\n",
+                  RdfSyntax::kTurtle, "strings.ttl", "urn:base");
+  EXPECT_EQ(store.size(Graph::kAsserted), 3u);
+}
+
 TEST(RdfIo, NamesFileAndLineOfMalformedRdfXml) {
   Store store;
   const std::string message = error_of([&] {
