@@ -41,6 +41,7 @@ struct Reasoned {
   kb::Store store;
   kb::OntologyClosure closure;  // the file and the ontologies it imports
   std::vector<kb::SwrlRule> rules;
+  std::vector<std::string> rules_left_out;  // the errors of the rules that could not be read
   std::unique_ptr<kb::Reasoner> reasoner;
   kb::MaterialiseStats stats;
   double seconds = 0.0;
@@ -49,7 +50,10 @@ struct Reasoned {
 std::unique_ptr<Reasoned> load_and_reason(const std::string& file) {
   auto r = std::make_unique<Reasoned>();
   r->closure = kb::read_ontology_closure(r->store, kb::Graph::kAsserted, file);
-  r->rules = kb::read_swrl_rules(r->store, kb::Graph::kAsserted);
+  r->rules = kb::read_swrl_rules(r->store, kb::Graph::kAsserted, &r->rules_left_out);
+  for (const std::string& why : r->rules_left_out) {
+    std::fprintf(stderr, "faultbench: warning: %s (the rule is left out)\n", why.c_str());
+  }
   r->reasoner = std::make_unique<kb::Reasoner>(r->store);
   r->reasoner->add_rules(kb::enabled_rules(r->rules));
   const auto start = std::chrono::steady_clock::now();
@@ -67,9 +71,11 @@ void print_imports(const kb::OntologyClosure& c) {
   }
 }
 
-void add_imports(const kb::OntologyClosure& c, nlohmann::json& out) {
-  out["imports"] = std::vector<std::string>(c.files.begin() + 1, c.files.end());
-  out["unresolved_imports"] = c.unresolved;
+// The imports read and not resolved, and the rules left out, for JSON.
+void add_loading(const Reasoned& r, nlohmann::json& out) {
+  out["imports"] = std::vector<std::string>(r.closure.files.begin() + 1, r.closure.files.end());
+  out["unresolved_imports"] = r.closure.unresolved;
+  out["rules_left_out"] = r.rules_left_out;
 }
 
 std::string text_of(const kb::Store& store, const kb::Triple& t) {
@@ -103,7 +109,7 @@ int reason(const KbArguments& args) {
                           {"rounds", r->stats.rounds},
                           {"inconsistencies", r->reasoner->inconsistencies().size()},
                           {"seconds", r->seconds}};
-    add_imports(r->closure, out);
+    add_loading(*r, out);
     if (args.explain) {
       nlohmann::json triples = nlohmann::json::array();
       for (const kb::Triple& t : inferred) {
@@ -179,7 +185,7 @@ int check(const KbArguments& args) {
     }
     nlohmann::json out = {
         {"file", args.file}, {"consistent", clashes.empty()}, {"inconsistencies", list}};
-    add_imports(r->closure, out);
+    add_loading(*r, out);
     std::cout << out.dump(2) << '\n';
     return clashes.empty() ? 0 : kInconsistent;
   }

@@ -80,13 +80,23 @@ class RuleReader {
                     {id(kSwrlNs + "SameIndividualAtom"), AtomKind::kSame},
                     {id(kSwrlNs + "DifferentIndividualsAtom"), AtomKind::kDifferent}} {}
 
-  std::vector<SwrlRule> read_all() {
+  std::vector<SwrlRule> read_all(std::vector<std::string>* left_out) {
     std::vector<TermId> imps;
     for (const Triple& t : store_.match(graph_, {kAnyTerm, type_, imp_})) imps.push_back(t.s);
     std::sort(imps.begin(), imps.end());
     std::vector<SwrlRule> rules;
     rules.reserve(imps.size());
-    for (TermId imp : imps) rules.push_back(read_rule(imp));
+    for (TermId imp : imps) {
+      if (left_out == nullptr) {
+        rules.push_back(read_rule(imp));
+        continue;
+      }
+      try {
+        rules.push_back(read_rule(imp));
+      } catch (const base::InputError& e) {
+        left_out->push_back(e.what());
+      }
+    }
     return rules;
   }
 
@@ -267,8 +277,9 @@ class RuleReader {
 
 }  // namespace
 
-std::vector<SwrlRule> read_swrl_rules(Store& store, Graph graph) {
-  return RuleReader(store, graph).read_all();
+std::vector<SwrlRule> read_swrl_rules(Store& store, Graph graph,
+                                      std::vector<std::string>* left_out) {
+  return RuleReader(store, graph).read_all(left_out);
 }
 
 std::vector<DatalogRule> enabled_rules(const std::vector<SwrlRule>& rules) {

@@ -29,8 +29,11 @@ struct SwrlRule {
 // followed as rdf:Lists (rdf:first / rdf:rest; swrl:AtomList types are not needed); variables
 // are the IRIs typed swrl:Variable there, named by their local names and numbered in order of
 // first use (body, then head). Interns the vocabulary it needs. Throws base::InputError naming
-// the rule for a malformed list or atom, an unknown built-in or an unsafe rule (validate_rule).
-std::vector<SwrlRule> read_swrl_rules(Store& store, Graph graph);
+// the rule for a malformed list or atom, an unknown built-in or an unsafe rule (validate_rule);
+// with `left_out` given, such a rule is left out instead and the error's message appended there,
+// so that one rule the reasoner cannot apply does not cost a user's ontology all the others.
+std::vector<SwrlRule> read_swrl_rules(Store& store, Graph graph,
+                                      std::vector<std::string>* left_out = nullptr);
 
 // The datalog rules of the enabled ones.
 std::vector<DatalogRule> enabled_rules(const std::vector<SwrlRule>& rules);

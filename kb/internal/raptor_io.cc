@@ -36,7 +36,21 @@ struct RaptorReadContext {
   TripleSink* sink = nullptr;
   raptor_parser* parser = nullptr;
   std::string error;  // "line: message", empty while none
+  // What the parser has been fed so far: where an error is when Raptor knows no line
+  // (libxml2's "Document is empty", a statement our sink refused).
+  std::string_view fed;
 };
+
+// The line Raptor is at or, when it says none, the line of the last character fed to it that is
+// not a line end (1 for an empty document).
+int current_line(const RaptorReadContext& ctx, raptor_locator* locator) {
+  if (locator == nullptr && ctx.parser != nullptr) locator = raptor_parser_get_locator(ctx.parser);
+  const int line = locator != nullptr ? raptor_locator_line(locator) : 0;
+  if (line > 0) return line;
+  std::string_view text = ctx.fed;
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
+  return 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TermId term_id(RaptorReadContext& ctx, const raptor_term* term) {
   switch (term->type) {
@@ -69,22 +83,21 @@ void on_statement(void* user_data, raptor_statement* statement) {
     const TermId p = term_id(ctx, statement->predicate);
     const TermId o = term_id(ctx, statement->object);
     if (s == kAnyTerm || p == kAnyTerm || o == kAnyTerm) {
-      ctx.error = "0: statement with an unknown term type";
+      ctx.error =
+          std::to_string(current_line(ctx, nullptr)) + ": statement with an unknown term type";
       return;
     }
     ctx.sink->add(s, p, o);
   } catch (const std::exception& e) {
-    ctx.error = std::string("0: ") + e.what();
+    ctx.error = std::to_string(current_line(ctx, nullptr)) + ": " + e.what();
   }
 }
 
 void on_log(void* user_data, raptor_log_message* message) {
   auto& ctx = *static_cast<RaptorReadContext*>(user_data);
   if (message->level < RAPTOR_LOG_LEVEL_ERROR || !ctx.error.empty()) return;
-  raptor_locator* locator = message->locator;
-  if (locator == nullptr && ctx.parser != nullptr) locator = raptor_parser_get_locator(ctx.parser);
-  const int line = locator ? raptor_locator_line(locator) : 0;
-  ctx.error = std::to_string(line < 0 ? 0 : line) + ": " + (message->text ? message->text : "");
+  ctx.error = std::to_string(current_line(ctx, message->locator)) + ": " +
+              (message->text ? message->text : "");
 }
 
 WorldPtr open_world(RaptorReadContext* ctx) {
@@ -98,7 +111,7 @@ WorldPtr open_world(RaptorReadContext* ctx) {
 
 void raptor_read(std::string_view text, const std::string& source, const std::string& base_iri,
                  TripleSink& sink) {
-  RaptorReadContext ctx{&sink, nullptr, {}};
+  RaptorReadContext ctx{&sink, nullptr, {}, {}};
   WorldPtr world = open_world(&ctx);
   ParserPtr parser(raptor_new_parser(world.get(), "rdfxml"), &raptor_free_parser);
   if (!parser) throw std::runtime_error("raptor: no rdfxml parser");
@@ -115,6 +128,7 @@ void raptor_read(std::string_view text, const std::string& source, const std::st
   for (std::size_t at = 0; failed == 0 && ctx.error.empty();) {
     const std::size_t n = std::min(kChunk, text.size() - at);
     const bool last = at + n == text.size();
+    ctx.fed = text.substr(0, at + n);
     failed = raptor_parser_parse_chunk(
         parser.get(), reinterpret_cast<const unsigned char*>(text.data() + at), n, last ? 1 : 0);
     at += n;

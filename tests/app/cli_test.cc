@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -543,15 +544,32 @@ TEST(CliKb, BadInputIsOneLineAndExitCodeTwo) {
       faultbench("kb reason " + write_file("kb_bad.ttl", kTurtlePrefixes + ":a :b .\n"));
   EXPECT_EQ(malformed.exit_code, 2);
   EXPECT_THAT(malformed.output, HasSubstr("kb_bad.ttl:7"));
-  std::string unknown = kMotorRule;
-  unknown.replace(unknown.find("swrlb:greaterThan"), 17, "swrlb:hotterThan");
-  const Result builtin =
-      faultbench("kb check " + write_file("kb_unknown_builtin.ttl", kTurtlePrefixes + unknown));
-  EXPECT_EQ(builtin.exit_code, 2);
-  EXPECT_THAT(builtin.output, HasSubstr("SWRL rule 'hot motor'"));
-  EXPECT_THAT(builtin.output, HasSubstr("unknown built-in"));
   EXPECT_EQ(faultbench("kb reason /nonexistent.ttl").exit_code, 2);
   EXPECT_EQ(faultbench("kb").exit_code, 2);
+}
+
+// A rule the reasoner cannot apply (an unknown built-in) is left out with a warning naming it,
+// and counted in the JSON; the file's other rules still apply.
+TEST(CliKb, ARuleWithAnUnknownBuiltInIsLeftOutAndTheOthersApply) {
+  std::string unknown = kMotorRule;
+  unknown.replace(unknown.find("swrlb:greaterThan"), 17, "swrlb:hotterThan");
+  unknown.replace(unknown.find(":hot a"), 6, ":hotter a");
+  unknown.replace(unknown.find("\"hot motor\""), 11, "\"hotter motor\"");
+  const std::string path =
+      write_file("kb_unknown_builtin.ttl", kTurtlePrefixes + kMotorRule + unknown);
+  const Result text = faultbench("kb reason " + path);
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_THAT(text.output, HasSubstr("warning: SWRL rule 'hotter motor'"));
+  EXPECT_THAT(text.output,
+              HasSubstr("unknown built-in <http://www.w3.org/2003/11/swrlb#hotterThan>"));
+  EXPECT_THAT(text.output, HasSubstr("(the rule is left out)"));
+  EXPECT_THAT(text.output, HasSubstr("1 SWRL rules (1 enabled)"));
+  EXPECT_THAT(text.output, HasSubstr("inferred 2 triples"));  // hot motor's, and its superclass
+  const Result json = faultbench("kb check " + path + " --json");
+  EXPECT_EQ(json.exit_code, 0) << json.output;
+  const nlohmann::json j = nlohmann::json::parse(json.output.substr(json.output.find('{')));
+  ASSERT_EQ(j["rules_left_out"].size(), 1u);
+  EXPECT_THAT(j["rules_left_out"][0].get<std::string>(), HasSubstr("'hotter motor'"));
 }
 
 TEST(CliKb, ScalePrintsOneRowPerSizeAndJsonWithTheIssuesKeys) {

@@ -258,6 +258,16 @@ TEST(RdfIo, NamesFileAndLineOfMalformedRdfXml) {
                     RdfSyntax::kRdfXml, "bad.rdf", "urn:base");
   });
   EXPECT_THAT(message, ::testing::StartsWith("bad.rdf:4:")) << message;
+  // Where libxml2 gives no line (no document at all), the error is at the last line read, never
+  // "line 0".
+  const std::pair<const char*, const char*> lineless[] = {
+      {"", "empty.rdf:1: "}, {"not xml at all\n", "empty.rdf:1: "}, {"\n\n  \n", "empty.rdf:3: "}};
+  for (const auto& [text, where] : lineless) {
+    const std::string empty = error_of([&] {
+      read_rdf_string(store, Graph::kAsserted, text, RdfSyntax::kRdfXml, "empty.rdf", "urn:base");
+    });
+    EXPECT_THAT(empty, ::testing::StartsWith(where)) << empty;
+  }
 }
 
 TEST(RdfIo, NeverLoadsExternalXmlEntities) {

@@ -237,6 +237,12 @@ TEST(Swrl, RejectsAnUnknownBuiltinNamingTheRule) {
   EXPECT_THAT(error_of(text), HasSubstr("SWRL rule 'tableware rule'"));
   EXPECT_THAT(error_of(text),
               HasSubstr("unknown built-in <http://www.w3.org/2003/11/swrlb#roughlyEqual>"));
+  // Asked to, the reader leaves that rule out, says why, and keeps reading.
+  Store store = load(text);
+  std::vector<std::string> left_out;
+  EXPECT_TRUE(read_swrl_rules(store, Graph::kAsserted, &left_out).empty());
+  ASSERT_EQ(left_out.size(), 1u);
+  EXPECT_THAT(left_out[0], HasSubstr("SWRL rule 'tableware rule'"));
 }
 
 TEST(Swrl, RejectsAnUnsafeRuleNamingTheRule) {
