@@ -334,6 +334,7 @@ struct RasqalQuery::Impl {
     }
     const Term constant = term_of(e->literal);
     if (constant.is_literal()) out.number = parse_xsd_number(constant.value, constant.datatype);
+    out.language_tagged = constant.is_literal() && !constant.language.empty();
     return true;
   }
 

@@ -41,6 +41,7 @@ struct FilterExpr {
   struct Operand {
     int variable = -1;
     std::optional<XsdNumber> number;  // constants only
+    bool language_tagged = false;     // constants only: a literal with a language tag
   };
 
   Op op = Op::kFallback;

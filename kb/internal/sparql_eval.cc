@@ -117,7 +117,16 @@ class Evaluator {
       case FilterExpr::Op::kCompare: {
         const XsdNumber* a = operand_number(e.lhs, row);
         const XsdNumber* b = operand_number(e.rhs, row);
-        if (a == nullptr || b == nullptr) break;  // the parser's evaluator knows the other types
+        if (a == nullptr || b == nullptr) {
+          // SPARQL 1.1's operator table orders simple literals, xsd:strings, numbers, booleans
+          // and dates: < on a language-tagged literal is a type error (Rasqal says true).
+          const bool ordering =
+              e.compare != FilterExpr::Compare::kEq && e.compare != FilterExpr::Compare::kNe;
+          if (ordering && (language_tagged(e.lhs, row) || language_tagged(e.rhs, row))) {
+            return Truth::kError;
+          }
+          break;  // the parser's evaluator knows the other types
+        }
         // XPath's op:numeric-equal and -less-than: NaN is equal to nothing, less than nothing.
         const std::optional<int> c = compare_numbers(*a, *b);
         switch (e.compare) {
@@ -149,6 +158,12 @@ class Evaluator {
     out.reserve(nodes.size());
     for (const auto& n : nodes) out.push_back(n.get());
     return out;
+  }
+
+  bool language_tagged(const FilterExpr::Operand& x, const TermId* row) const {
+    if (x.variable < 0) return x.language_tagged;
+    const TermId id = row[x.variable];
+    return id != kAnyTerm && is_literal_id(id) && !store_.dictionary().term(id).language.empty();
   }
 
   // The number a comparison operand holds on `row`; null for unbound and non-numeric terms.

@@ -182,6 +182,16 @@ ex:run2 ex:started "2026-03-01T08:30:00Z"^^xsd:dateTime ; ex:name "trial"@en .
       query(store, "SELECT ?n WHERE { ?r ex:name ?n FILTER(lang(?n) = \"en\") }");
   ASSERT_EQ(english.rows.size(), 1u);
   EXPECT_EQ(*english.rows[0][0], Term::lang_literal("trial", "en"));
+  // < on a language-tagged literal is a type error (SPARQL 1.1, 17.3): no row, and under ! no
+  // row either; plain strings order by code point.
+  const auto names = [&store](const std::string& condition) {
+    return query(store, "SELECT ?n WHERE { ?r ex:name ?n FILTER(" + condition + ") }").rows.size();
+  };
+  EXPECT_EQ(names("?n < \"zzz\""), 0u);
+  EXPECT_EQ(names("!(?n < \"zzz\")"), 0u);
+  EXPECT_EQ(names("\"a\"@en < ?n"), 0u);
+  EXPECT_EQ(names("str(?n) < \"zzz\""), 2u);
+  EXPECT_EQ(names("\"a\" < \"b\""), 2u);
 }
 
 TEST(Sparql, TypedLiteralsComeBackWithTheirDatatype) {
