@@ -26,6 +26,14 @@ constexpr RuleText kRules[] = {
     {"scm-dom2", "?p2 rdfs:domain ?c . ?p1 rdfs:subPropertyOf ?p2 -> ?p1 rdfs:domain ?c"},
     {"scm-rng1", "?p rdfs:range ?c1 . ?c1 rdfs:subClassOf ?c2 -> ?p rdfs:range ?c2"},
     {"scm-rng2", "?p2 rdfs:range ?c . ?p1 rdfs:subPropertyOf ?p2 -> ?p1 rdfs:range ?c"},
+    {"scm-eqc1",
+     "?c1 owl:equivalentClass ?c2 -> ?c1 rdfs:subClassOf ?c2 . ?c2 rdfs:subClassOf ?c1"},
+    {"scm-eqc2",
+     "?c1 rdfs:subClassOf ?c2 . ?c2 rdfs:subClassOf ?c1 -> ?c1 owl:equivalentClass ?c2"},
+    {"scm-eqp1",
+     "?p1 owl:equivalentProperty ?p2 -> ?p1 rdfs:subPropertyOf ?p2 . ?p2 rdfs:subPropertyOf ?p1"},
+    {"scm-eqp2",
+     "?p1 rdfs:subPropertyOf ?p2 . ?p2 rdfs:subPropertyOf ?p1 -> ?p1 owl:equivalentProperty ?p2"},
     // Table 7: classes.
     {"cax-sco", "?c1 rdfs:subClassOf ?c2 . ?x rdf:type ?c1 -> ?x rdf:type ?c2"},
     {"cax-eqc1", "?c1 owl:equivalentClass ?c2 . ?x rdf:type ?c1 -> ?x rdf:type ?c2"},
@@ -58,6 +66,16 @@ constexpr RuleText kRules[] = {
     {"cls-avf",
      "?x owl:allValuesFrom ?y . ?x owl:onProperty ?p . ?u rdf:type ?x . ?u ?p ?v -> "
      "?v rdf:type ?y"},
+    {"cls-maxc2",
+     "?x owl:maxCardinality \"1\"^^xsd:nonNegativeInteger . ?x owl:onProperty ?p . "
+     "?u rdf:type ?x . ?u ?p ?y1 . ?u ?p ?y2 -> ?y1 owl:sameAs ?y2"},
+    {"cls-maxqc3",
+     "?x owl:maxQualifiedCardinality \"1\"^^xsd:nonNegativeInteger . ?x owl:onProperty ?p . "
+     "?x owl:onClass ?c . ?u rdf:type ?x . ?u ?p ?y1 . ?y1 rdf:type ?c . ?u ?p ?y2 . "
+     "?y2 rdf:type ?c -> ?y1 owl:sameAs ?y2"},
+    {"cls-maxqc4",
+     "?x owl:maxQualifiedCardinality \"1\"^^xsd:nonNegativeInteger . ?x owl:onProperty ?p . "
+     "?x owl:onClass owl:Thing . ?u rdf:type ?x . ?u ?p ?y1 . ?u ?p ?y2 -> ?y1 owl:sameAs ?y2"},
     // The rules that conclude false (tables 4-8): each match is an inconsistency.
     {"eq-diff1", "?x owl:sameAs ?y . ?x owl:differentFrom ?y ->"},
     {"eq-diff1", "?x owl:differentFrom ?x ->"},  // with the implicit (x owl:sameAs x)
@@ -66,6 +84,16 @@ constexpr RuleText kRules[] = {
     {"prp-pdw", "?p1 owl:propertyDisjointWith ?p2 . ?x ?p1 ?y . ?x ?p2 ?y ->"},
     {"cls-nothing2", "?x rdf:type owl:Nothing ->"},
     {"cax-dw", "?c1 owl:disjointWith ?c2 . ?x rdf:type ?c1 . ?x rdf:type ?c2 ->"},
+    {"cls-com", "?c1 owl:complementOf ?c2 . ?x rdf:type ?c1 . ?x rdf:type ?c2 ->"},
+    {"cls-maxc1",
+     "?x owl:maxCardinality \"0\"^^xsd:nonNegativeInteger . ?x owl:onProperty ?p . "
+     "?u rdf:type ?x . ?u ?p ?y ->"},
+    {"cls-maxqc1",
+     "?x owl:maxQualifiedCardinality \"0\"^^xsd:nonNegativeInteger . ?x owl:onProperty ?p . "
+     "?x owl:onClass ?c . ?u rdf:type ?x . ?u ?p ?y . ?y rdf:type ?c ->"},
+    {"cls-maxqc2",
+     "?x owl:maxQualifiedCardinality \"0\"^^xsd:nonNegativeInteger . ?x owl:onProperty ?p . "
+     "?x owl:onClass owl:Thing . ?u rdf:type ?x . ?u ?p ?y ->"},
     // dt-diff, for the literals prp-fp would make the same (never stored: literal subjects).
     {"dt-diff",
      "?p rdf:type owl:FunctionalProperty . ?x ?p ?y1 . ?x ?p ?y2 . "
@@ -76,6 +104,7 @@ constexpr RuleText kRules[] = {
 
 constexpr const char* kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
 constexpr const char* kOwl = "http://www.w3.org/2002/07/owl#";
+constexpr const char* kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
 
 TermId vocabulary(Store& store, const char* ns, const char* local) {
   return store.intern(Term::iri(std::string(ns).append(local)));
@@ -118,6 +147,17 @@ std::vector<std::pair<TermId, TermId>> axioms(const Store& store, TermId type, T
           found.insert({t.s, u.o});
         });
       }
+    });
+  }
+  return {found.begin(), found.end()};
+}
+
+// Every (x, list) of a triple (x `property` list), asserted or live.
+std::vector<std::pair<TermId, TermId>> list_axioms(const Store& store, TermId property) {
+  std::set<std::pair<TermId, TermId>> found;
+  for (Graph g : {Graph::kAsserted, Graph::kLive}) {
+    store.for_each_match(g, TriplePattern{kAnyTerm, property, kAnyTerm}, [&](const Triple& t) {
+      found.insert({t.s, t.o});
     });
   }
   return {found.begin(), found.end()};
@@ -180,6 +220,77 @@ std::vector<DatalogRule> owl_rl_list_rules(Store& store) {
       }
     }
   }
+  const auto rule = [&rules](const char* name, std::vector<std::string> variables,
+                             std::vector<TripleAtom> body, std::vector<TripleAtom> head) {
+    DatalogRule r;
+    r.name = name;
+    r.variable_names = std::move(variables);
+    r.body = std::move(body);
+    r.head = std::move(head);
+    rules.push_back(std::move(r));
+  };
+  const auto var = [](std::uint32_t i) { return RuleTerm::var(i); };
+  const auto term = [](TermId t) { return RuleTerm::term(t); };
+  const TermId sub_class = vocabulary(store, kRdfs, "subClassOf");
+  // Class intersections and unions (table 6: cls-int1, cls-int2, cls-uni; table 9: scm-int,
+  // scm-uni), for c owl:intersectionOf / owl:unionOf (c1 ... cn).
+  const TermId intersection = vocabulary(store, kOwl, "intersectionOf");
+  for (const auto& [c, list] : list_axioms(store, intersection)) {
+    const auto classes = list_members(store, list, first, rest, nil);
+    if (!classes || classes->empty()) continue;
+    const TripleAtom axiom = constant_atom(c, intersection, list);
+    std::vector<TripleAtom> every = {axiom};
+    for (TermId ci : *classes) every.push_back({var(0), term(type), term(ci)});
+    rule("cls-int1", {"y"}, every, {{var(0), term(type), term(c)}});
+    for (TermId ci : *classes) {
+      rule("cls-int2", {"y"}, {axiom, {var(0), term(type), term(c)}},
+           {{var(0), term(type), term(ci)}});
+      rule("scm-int", {}, {axiom}, {constant_atom(c, sub_class, ci)});
+    }
+  }
+  const TermId union_of = vocabulary(store, kOwl, "unionOf");
+  for (const auto& [c, list] : list_axioms(store, union_of)) {
+    const auto classes = list_members(store, list, first, rest, nil);
+    if (!classes) continue;
+    const TripleAtom axiom = constant_atom(c, union_of, list);
+    for (TermId ci : *classes) {
+      rule("cls-uni", {"y"}, {axiom, {var(0), term(type), term(ci)}},
+           {{var(0), term(type), term(c)}});
+      rule("scm-uni", {}, {axiom}, {constant_atom(ci, sub_class, c)});
+    }
+  }
+  // prp-spo2: p owl:propertyChainAxiom (p1 ... pn), u1 p1 u2 ... un pn un+1 -> u1 p un+1.
+  const TermId chain = vocabulary(store, kOwl, "propertyChainAxiom");
+  for (const auto& [p, list] : list_axioms(store, chain)) {
+    const auto links = list_members(store, list, first, rest, nil);
+    if (!links || links->empty()) continue;
+    std::vector<std::string> names;
+    std::vector<TripleAtom> body = {constant_atom(p, chain, list)};
+    for (std::uint32_t i = 0; i <= links->size(); ++i) names.push_back("u" + std::to_string(i + 1));
+    for (std::uint32_t i = 0; i < links->size(); ++i) {
+      body.push_back({var(i), term((*links)[i]), var(i + 1)});
+    }
+    const auto last = static_cast<std::uint32_t>(links->size());
+    rule("prp-spo2", names, body, {{var(0), term(p), var(last)}});
+  }
+  // prp-key: c owl:hasKey (p1 ... pn), x and y both a c with equal values of every pi -> x
+  // owl:sameAs y.
+  const TermId has_key = vocabulary(store, kOwl, "hasKey");
+  for (const auto& [c, list] : list_axioms(store, has_key)) {
+    const auto keys = list_members(store, list, first, rest, nil);
+    if (!keys || keys->empty()) continue;
+    std::vector<std::string> names = {"x", "y"};
+    std::vector<TripleAtom> body = {constant_atom(c, has_key, list), {var(0), term(type), term(c)}};
+    for (std::uint32_t i = 0; i < keys->size(); ++i) {
+      names.push_back("z" + std::to_string(i + 1));
+      body.push_back({var(0), term((*keys)[i]), var(2 + i)});
+    }
+    body.push_back({var(1), term(type), term(c)});
+    for (std::uint32_t i = 0; i < keys->size(); ++i) {
+      body.push_back({var(1), term((*keys)[i]), var(2 + i)});
+    }
+    rule("prp-key", names, body, {{var(0), term(same_as), var(1)}});
+  }
   for (const DatalogRule& r : rules) validate_rule(r);
   return rules;
 }
@@ -191,10 +302,16 @@ ListVocabulary::ListVocabulary(Store& store)
       members_(vocabulary(store, kOwl, "members")),
       distinct_members_(vocabulary(store, kOwl, "distinctMembers")),
       all_disjoint_(vocabulary(store, kOwl, "AllDisjointClasses")),
-      all_different_(vocabulary(store, kOwl, "AllDifferent")) {}
+      all_different_(vocabulary(store, kOwl, "AllDifferent")),
+      list_properties_{
+          vocabulary(store, kOwl, "intersectionOf"), vocabulary(store, kOwl, "unionOf"),
+          vocabulary(store, kOwl, "propertyChainAxiom"), vocabulary(store, kOwl, "hasKey")} {}
 
 bool ListVocabulary::touches(const Triple& t) const {
   if (t.p == first_ || t.p == rest_ || t.p == members_ || t.p == distinct_members_) return true;
+  for (TermId p : list_properties_) {
+    if (t.p == p) return true;
+  }
   return t.p == type_ && (t.o == all_disjoint_ || t.o == all_different_);
 }
 

@@ -15,7 +15,9 @@ std::vector<DatalogRule> owl_rl_rules(Store& store);
 
 // The rules over RDF lists, instantiated from the lists the asserted and live graphs hold now:
 // cax-adc for each owl:AllDisjointClasses (one rule per pair of members), eq-diff2 and eq-diff3
-// for each owl:AllDifferent (owl:members, owl:distinctMembers). A malformed list gives no rule.
+// for each owl:AllDifferent (owl:members, owl:distinctMembers), cls-int1, cls-int2 and scm-int
+// for each owl:intersectionOf, cls-uni and scm-uni for each owl:unionOf, prp-spo2 for each
+// owl:propertyChainAxiom and prp-key for each owl:hasKey. A malformed list gives no rule.
 std::vector<DatalogRule> owl_rl_list_rules(Store& store);
 
 // The terms whose triples owl_rl_list_rules reads, interned once.
@@ -23,11 +25,13 @@ class ListVocabulary {
  public:
   explicit ListVocabulary(Store& store);
   // Whether a change to `t` can change what owl_rl_list_rules builds (a list triple, owl:members,
-  // owl:distinctMembers, or the type AllDisjointClasses / AllDifferent).
+  // owl:distinctMembers, intersectionOf, unionOf, propertyChainAxiom, hasKey, or the type
+  // AllDisjointClasses / AllDifferent).
   bool touches(const Triple& t) const;
 
  private:
   TermId type_, first_, rest_, members_, distinct_members_, all_disjoint_, all_different_;
+  TermId list_properties_[4];  // intersectionOf, unionOf, propertyChainAxiom, hasKey
 };
 
 }  // namespace faultbench::kb::internal

@@ -1,5 +1,5 @@
-// Each family of OWL 2 RL rules beyond the first sixteen, and each kind of inconsistency, on
-// small hand-worked ontologies written as Turtle.
+// Each family of OWL 2 RL rules beyond the first sixteen (the list rules among them), and each
+// kind of inconsistency, on small hand-worked ontologies written as Turtle.
 #include "kb/internal/owl_rl_rules.h"
 
 #include <gtest/gtest.h>
@@ -263,6 +263,102 @@ TEST_F(OwlRlRules, AnIllTypedLiteralClashes) {
                                         store_.intern(Term::literal("yes", kXsdBoolean))}));
 }
 
+TEST_F(OwlRlRules, IntersectionsAndUnionsClassifyBothWays) {
+  reason(R"(
+    ex:DriveMotor owl:intersectionOf ( ex:Motor ex:Driven ) .
+    ex:Actuator owl:unionOf ( ex:Motor ex:Servo ) .
+    ex:m1 a ex:Motor , ex:Driven .
+    ex:m2 a ex:DriveMotor .
+    ex:s1 a ex:Servo .
+    ex:m3 a ex:Motor .
+  )");
+  EXPECT_TRUE(inferred(t("ex:m1", "rdf:type", "ex:DriveMotor")));  // every member's type
+  EXPECT_EQ(rule_of(t("ex:m1", "rdf:type", "ex:DriveMotor")), "cls-int1");
+  EXPECT_FALSE(inferred(t("ex:m3", "rdf:type", "ex:DriveMotor")));  // one member is not enough
+  EXPECT_TRUE(inferred(t("ex:m2", "rdf:type", "ex:Motor")));        // and back to each member
+  EXPECT_TRUE(inferred(t("ex:m2", "rdf:type", "ex:Driven")));
+  EXPECT_EQ(rule_of(t("ex:m2", "rdf:type", "ex:Driven")), "cls-int2");
+  EXPECT_TRUE(inferred(t("ex:s1", "rdf:type", "ex:Actuator")));
+  EXPECT_EQ(rule_of(t("ex:s1", "rdf:type", "ex:Actuator")), "cls-uni");
+  EXPECT_TRUE(inferred(t("ex:m3", "rdf:type", "ex:Actuator")));
+  // The schema: an intersection is a subclass of each member, each member of a union a subclass.
+  EXPECT_EQ(rule_of(t("ex:DriveMotor", "rdfs:subClassOf", "ex:Driven")), "scm-int");
+  EXPECT_EQ(rule_of(t("ex:Servo", "rdfs:subClassOf", "ex:Actuator")), "scm-uni");
+  EXPECT_TRUE(reasoner_.inconsistencies().empty());
+}
+
+TEST_F(OwlRlRules, AComplementClashes) {
+  reason(R"(
+    ex:Healthy owl:complementOf ex:Faulty .
+    ex:Overheating rdfs:subClassOf ex:Faulty .
+    ex:m1 a ex:Healthy , ex:Overheating .
+    ex:m2 a ex:Healthy .
+  )");
+  ASSERT_EQ(clashes(), (std::multiset<std::string>{"cls-com"}));
+  const std::set<Triple> facts(reasoner_.inconsistencies()[0].facts.begin(),
+                               reasoner_.inconsistencies()[0].facts.end());
+  EXPECT_EQ(facts.count(t("ex:m1", "rdf:type", "ex:Faulty")), 1u);
+}
+
+TEST_F(OwlRlRules, AtMostOneValueMakesTwoValuesTheSameAndAtMostNoneClashes) {
+  reason(R"(
+    ex:OneMount owl:maxCardinality "1"^^xsd:nonNegativeInteger ; owl:onProperty ex:mount .
+    ex:NoMount owl:maxCardinality "0"^^xsd:nonNegativeInteger ; owl:onProperty ex:mount .
+    ex:OneWheel owl:maxQualifiedCardinality "1"^^xsd:nonNegativeInteger ;
+      owl:onProperty ex:part ; owl:onClass ex:Wheel .
+    ex:OnePart owl:maxQualifiedCardinality "1"^^xsd:nonNegativeInteger ;
+      owl:onProperty ex:holds ; owl:onClass owl:Thing .
+    ex:NoLidar owl:maxQualifiedCardinality "0"^^xsd:nonNegativeInteger ;
+      owl:onProperty ex:part ; owl:onClass ex:Lidar .
+    ex:lidar a ex:OneMount ; ex:mount ex:bracket1 , ex:bracket2 .
+    ex:axle a ex:OneWheel ; ex:part ex:w1 , ex:w2 , ex:nut .
+    ex:w1 a ex:Wheel . ex:w2 a ex:Wheel .
+    ex:box a ex:OnePart ; ex:holds ex:h1 , ex:h2 .
+    ex:imu a ex:NoMount ; ex:mount ex:bracket3 .
+    ex:base a ex:NoLidar ; ex:part ex:scanner , ex:plate .
+    ex:scanner a ex:Lidar .
+  )");
+  EXPECT_EQ(rule_of(t("ex:bracket1", "owl:sameAs", "ex:bracket2")), "cls-maxc2");
+  EXPECT_EQ(rule_of(t("ex:w1", "owl:sameAs", "ex:w2")), "cls-maxqc3");
+  EXPECT_FALSE(inferred(t("ex:w1", "owl:sameAs", "ex:nut")));  // the nut is no wheel
+  EXPECT_EQ(rule_of(t("ex:h1", "owl:sameAs", "ex:h2")), "cls-maxqc4");
+  EXPECT_EQ(clashes(), (std::multiset<std::string>{"cls-maxc1", "cls-maxqc1"}));
+}
+
+TEST_F(OwlRlRules, PropertyChainsAndKeys) {
+  reason(R"(
+    ex:drives_wheel_of owl:propertyChainAxiom ( ex:drives ex:part_of ) .
+    ex:three owl:propertyChainAxiom ( ex:a ex:b ex:c ) .
+    ex:Wheel owl:hasKey ( ex:side ex:axle ) .
+    ex:motor ex:drives ex:w ; ex:a ex:n1 . ex:w ex:part_of ex:jackal .
+    ex:n1 ex:b ex:n2 . ex:n2 ex:c ex:n3 .
+    ex:fl a ex:Wheel ; ex:side "left" ; ex:axle ex:front .
+    ex:front_left a ex:Wheel ; ex:side "left" ; ex:axle ex:front .
+    ex:fr a ex:Wheel ; ex:side "right" ; ex:axle ex:front .
+  )");
+  EXPECT_EQ(rule_of(t("ex:motor", "ex:drives_wheel_of", "ex:jackal")), "prp-spo2");
+  EXPECT_EQ(rule_of(t("ex:motor", "ex:three", "ex:n3")), "prp-spo2");
+  EXPECT_EQ(rule_of(t("ex:fl", "owl:sameAs", "ex:front_left")), "prp-key");
+  EXPECT_FALSE(inferred(t("ex:fl", "owl:sameAs", "ex:fr")));  // one key differs
+}
+
+// The list rules are rebuilt when a list axiom comes or goes, and follow incremental updates of
+// the facts they read.
+TEST_F(OwlRlRules, AnIntersectionFollowsIncrementalUpdates) {
+  reason("ex:DriveMotor owl:intersectionOf ( ex:Motor ex:Driven ) .\n");
+  const Triple motor = t("ex:m", "rdf:type", "ex:Motor"),
+               driven = t("ex:m", "rdf:type", "ex:Driven");
+  const Triple both = t("ex:m", "rdf:type", "ex:DriveMotor");
+  reasoner_.add(Graph::kLive, {motor});
+  EXPECT_FALSE(inferred(both));
+  EXPECT_FALSE(reasoner_.add(Graph::kLive, {driven}).recomputed);
+  EXPECT_TRUE(inferred(both));
+  reasoner_.remove(Graph::kLive, {motor});
+  EXPECT_FALSE(inferred(both));
+  const Triple axiom = t("ex:DriveMotor", "owl:intersectionOf", "ex:x");
+  EXPECT_TRUE(reasoner_.add(Graph::kAsserted, {axiom}).recomputed);
+}
+
 TEST_F(OwlRlRules, ListRulesAreBuiltFromTheStoresLists) {
   Store store;
   read_rdf_string(store, Graph::kAsserted,
@@ -270,12 +366,16 @@ TEST_F(OwlRlRules, ListRulesAreBuiltFromTheStoresLists) {
                       "[] a owl:AllDisjointClasses ; owl:members ( ex:A ex:B ex:C ) .\n"
                       "[] a owl:AllDifferent ; owl:members ( ex:x ex:y ) .\n"
                       "[] a owl:AllDifferent ; owl:distinctMembers ( ex:x ex:y ) .\n"
-                      "[] a owl:AllDisjointClasses ; owl:members ex:not_a_list .\n",
+                      "[] a owl:AllDisjointClasses ; owl:members ex:not_a_list .\n"
+                      "ex:C owl:intersectionOf ( ex:A ex:B ) . ex:U owl:unionOf ( ex:A ) .\n"
+                      "ex:p owl:propertyChainAxiom ( ex:q ex:r ) . ex:A owl:hasKey ( ex:k ) .\n",
                   RdfSyntax::kTurtle, "lists.ttl", "http://example.org/");
   std::multiset<std::string> names;
   for (const DatalogRule& r : owl_rl_list_rules(store)) names.insert(r.name);
   EXPECT_EQ(names,
-            (std::multiset<std::string>{"cax-adc", "cax-adc", "cax-adc", "eq-diff2", "eq-diff3"}));
+            (std::multiset<std::string>{"cax-adc", "cax-adc", "cax-adc", "eq-diff2", "eq-diff3",
+                                        "cls-int1", "cls-int2", "cls-int2", "scm-int", "scm-int",
+                                        "cls-uni", "scm-uni", "prp-spo2", "prp-key"}));
 }
 
 }  // namespace

@@ -28,12 +28,13 @@ struct Vocab {
         range(s.intern(Term::iri(kRdfs + "range"))),
         inverse(s.intern(Term::iri(kOwl + "inverseOf"))),
         eqc(s.intern(Term::iri(kOwl + "equivalentClass"))),
+        eqp(s.intern(Term::iri(kOwl + "equivalentProperty"))),
         symmetric(s.intern(Term::iri(kOwl + "SymmetricProperty"))),
         transitive(s.intern(Term::iri(kOwl + "TransitiveProperty"))) {}
-  TermId type, sco, spo, domain, range, inverse, eqc, symmetric, transitive;
+  TermId type, sco, spo, domain, range, inverse, eqc, eqp, symmetric, transitive;
 };
 
-// The 16 OWL 2 RL rules this file restates by brute force, by their W3C names.
+// The 20 OWL 2 RL rules this file restates by brute force, by their W3C names.
 enum class Rule : unsigned char {
   kCaxSco,
   kScmSco,
@@ -51,16 +52,22 @@ enum class Rule : unsigned char {
   kScmDom2,
   kScmRng1,
   kScmRng2,
+  kScmEqc1,
+  kScmEqc2,
+  kScmEqp1,
+  kScmEqp2,
 };
 
 constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,  Rule::kPrpRng,
                            Rule::kPrpSpo1, Rule::kPrpInv1, Rule::kPrpInv2, Rule::kPrpSymp,
                            Rule::kPrpTrp,  Rule::kCaxEqc1, Rule::kCaxEqc2, Rule::kScmSpo,
-                           Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2};
+                           Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2,
+                           Rule::kScmEqc1, Rule::kScmEqc2, Rule::kScmEqp1, Rule::kScmEqp2};
 
-constexpr const char* kRuleNames[] = {
-    "cax-sco", "scm-sco",  "prp-dom",  "prp-rng", "prp-spo1", "prp-inv1", "prp-inv2", "prp-symp",
-    "prp-trp", "cax-eqc1", "cax-eqc2", "scm-spo", "scm-dom1", "scm-dom2", "scm-rng1", "scm-rng2"};
+constexpr const char* kRuleNames[] = {"cax-sco",  "scm-sco",  "prp-dom",  "prp-rng",  "prp-spo1",
+                                      "prp-inv1", "prp-inv2", "prp-symp", "prp-trp",  "cax-eqc1",
+                                      "cax-eqc2", "scm-spo",  "scm-dom1", "scm-dom2", "scm-rng1",
+                                      "scm-rng2", "scm-eqc1", "scm-eqc2", "scm-eqp1", "scm-eqp2"};
 
 // The rule an explanation names; fails the test on a name this file does not know.
 Rule rule_named(const std::string& name) {
@@ -132,6 +139,24 @@ std::set<Triple> consequences(Rule rule, const std::set<Triple>& facts, const Vo
           break;
         case Rule::kScmRng2:
           if (a.p == v.range && b.p == v.spo && b.o == a.s) add({b.s, v.range, a.o});
+          break;
+        case Rule::kScmEqc1:
+          if (a.p == v.eqc) {
+            add({a.s, v.sco, a.o});
+            add({a.o, v.sco, a.s});
+          }
+          break;
+        case Rule::kScmEqc2:
+          if (a.p == v.sco && b.p == v.sco && a.s == b.o && a.o == b.s) add({a.s, v.eqc, a.o});
+          break;
+        case Rule::kScmEqp1:
+          if (a.p == v.eqp) {
+            add({a.s, v.spo, a.o});
+            add({a.o, v.spo, a.s});
+          }
+          break;
+        case Rule::kScmEqp2:
+          if (a.p == v.spo && b.p == v.spo && a.s == b.o && a.o == b.s) add({a.s, v.eqp, a.o});
           break;
         case Rule::kPrpTrp:
           if (a.p == v.type && a.o == v.transitive && b.p == a.s) {
@@ -285,7 +310,15 @@ TEST(Reasoner, CarriesDomainsAlongSchemaChainsAndEquivalentClasses) {
                                            {has_part, v.domain, thing},
                                            {has_motor, v.domain, device},
                                            {has_motor, v.domain, thing},
-                                           {m, v.type, motor}}));
+                                           {m, v.type, motor},
+                                           // scm-eqc1, then scm-sco and scm-eqc2 on the cycle
+                                           {motor, v.sco, engine},
+                                           {engine, v.sco, motor},
+                                           {engine, v.eqc, motor},
+                                           {motor, v.sco, motor},
+                                           {engine, v.sco, engine},
+                                           {motor, v.eqc, motor},
+                                           {engine, v.eqc, engine}}));
   EXPECT_EQ(reasoner.explain({m, v.type, motor})->rule, "cax-eqc2");
   EXPECT_EQ(reasoner.explain({has_motor, v.spo, connected})->rule, "scm-spo");
   expect_sound_explanations(s, reasoner, v);
