@@ -16,6 +16,7 @@
 #include "experiments/glass_experiment.h"
 #include "experiments/glass_ontology.h"
 #include "kb/ontology_catalog.h"
+#include "kb/owl_rl_profile.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/swrl.h"
@@ -36,12 +37,25 @@ struct KbArguments {
   std::string out;
 };
 
+std::string text_of(const kb::Store& store, const kb::Triple& t) {
+  const kb::Dictionary& d = store.dictionary();
+  return kb::to_ntriples(d.term(t.s)) + " " + kb::to_ntriples(d.term(t.p)) + " " +
+         kb::to_ntriples(d.term(t.o)) + " .";
+}
+
+nlohmann::json json_of(const kb::Store& store, const kb::Triple& t) {
+  const kb::Dictionary& d = store.dictionary();
+  return nlohmann::json::array(
+      {kb::to_ntriples(d.term(t.s)), kb::to_ntriples(d.term(t.p)), kb::to_ntriples(d.term(t.o))});
+}
+
 // An ontology loaded with its SWRL rules and materialised.
 struct Reasoned {
   kb::Store store;
   kb::OntologyClosure closure;  // the file and the ontologies it imports
   std::vector<kb::SwrlRule> rules;
-  std::vector<std::string> rules_left_out;  // the errors of the rules that could not be read
+  std::vector<std::string> rules_left_out;    // the errors of the rules that could not be read
+  std::vector<kb::UnappliedAxiom> unapplied;  // axioms the reasoner does not apply
   std::unique_ptr<kb::Reasoner> reasoner;
   kb::MaterialiseStats stats;
   double seconds = 0.0;
@@ -53,6 +67,13 @@ std::unique_ptr<Reasoned> load_and_reason(const std::string& file) {
   r->rules = kb::read_swrl_rules(r->store, kb::Graph::kAsserted, &r->rules_left_out);
   for (const std::string& why : r->rules_left_out) {
     std::fprintf(stderr, "faultbench: warning: %s (the rule is left out)\n", why.c_str());
+  }
+  r->unapplied = kb::unapplied_axioms(r->store, kb::Graph::kAsserted);
+  for (const kb::UnappliedAxiom& a : r->unapplied) {
+    std::string triple = text_of(r->store, a.triple);
+    triple.resize(triple.size() - 2);  // its " ."
+    std::fprintf(stderr, "faultbench: warning: not applied: %s (%s)\n", triple.c_str(),
+                 a.why.c_str());
   }
   r->reasoner = std::make_unique<kb::Reasoner>(r->store);
   r->reasoner->add_rules(kb::enabled_rules(r->rules));
@@ -76,18 +97,12 @@ void add_loading(const Reasoned& r, nlohmann::json& out) {
   out["imports"] = std::vector<std::string>(r.closure.files.begin() + 1, r.closure.files.end());
   out["unresolved_imports"] = r.closure.unresolved;
   out["rules_left_out"] = r.rules_left_out;
-}
-
-std::string text_of(const kb::Store& store, const kb::Triple& t) {
-  const kb::Dictionary& d = store.dictionary();
-  return kb::to_ntriples(d.term(t.s)) + " " + kb::to_ntriples(d.term(t.p)) + " " +
-         kb::to_ntriples(d.term(t.o)) + " .";
-}
-
-nlohmann::json json_of(const kb::Store& store, const kb::Triple& t) {
-  const kb::Dictionary& d = store.dictionary();
-  return nlohmann::json::array(
-      {kb::to_ntriples(d.term(t.s)), kb::to_ntriples(d.term(t.p)), kb::to_ntriples(d.term(t.o))});
+  nlohmann::json unapplied = nlohmann::json::array();
+  for (const kb::UnappliedAxiom& a : r.unapplied) {
+    unapplied.push_back({{"triple", json_of(r.store, a.triple)}, {"why", a.why}});
+  }
+  out["unapplied_axioms"] = unapplied;
+  out["unapplied_axiom_count"] = r.unapplied.size();
 }
 
 std::size_t enabled_count(const std::vector<kb::SwrlRule>& rules) {

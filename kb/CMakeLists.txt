@@ -19,6 +19,7 @@ add_library(faultbench_kb
   store.cc
   swrl.cc
   ontology_catalog.cc
+  owl_rl_profile.cc
   swrl_write.cc
   term.cc
   xsd_number.cc

@@ -572,6 +572,26 @@ TEST(CliKb, ARuleWithAnUnknownBuiltInIsLeftOutAndTheOthersApply) {
   EXPECT_THAT(j["rules_left_out"][0].get<std::string>(), HasSubstr("'hotter motor'"));
 }
 
+// An axiom outside OWL 2 RL is named in a warning and counted in the JSON, never dropped
+// silently; the Jackal ontology has none.
+TEST(CliKb, AnAxiomTheReasonerDoesNotApplyIsNamedAndCounted) {
+  const std::string path = write_file(
+      "kb_outside_rl.ttl", kTurtlePrefixes + "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n" +
+                               ":Jackal rdfs:subClassOf [ owl:onProperty :wheel ; "
+                               "owl:minCardinality \"4\"^^xsd:nonNegativeInteger ] .\n");
+  const Result text = faultbench("kb check " + path);
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_THAT(text.output, HasSubstr("warning: not applied: _:"));
+  EXPECT_THAT(text.output, HasSubstr("(a minimum cardinality is outside OWL 2 RL)"));
+  const Result json = faultbench("kb reason " + path + " --json");
+  const nlohmann::json j = nlohmann::json::parse(json.output.substr(json.output.find('{')));
+  EXPECT_EQ(j["unapplied_axiom_count"], 1);
+  EXPECT_EQ(j["unapplied_axioms"][0]["why"], "a minimum cardinality is outside OWL 2 RL");
+  const Result jackal =
+      faultbench("kb check " + std::string(FAULTBENCH_SOURCE_DIR) + "/kb/ontologies/jackal.ttl");
+  EXPECT_THAT(jackal.output, ::testing::Not(HasSubstr("warning")));
+}
+
 TEST(CliKb, ScalePrintsOneRowPerSizeAndJsonWithTheIssuesKeys) {
   const Result table = faultbench("kb scale --sizes 0.2,0.4 --timed-samples 3");
   ASSERT_EQ(table.exit_code, 0) << table.output;

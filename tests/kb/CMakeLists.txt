@@ -16,3 +16,4 @@ faultbench_add_test(kb_swrl_test SOURCES swrl_test.cc LIBS faultbench::kb PREFIX
 faultbench_add_test(kb_tree_rules_test SOURCES tree_rules_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_ontology_catalog_test SOURCES ontology_catalog_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_xsd_number_test SOURCES xsd_number_test.cc LIBS faultbench::kb PREFIX kb.)
+faultbench_add_test(kb_owl_rl_profile_test SOURCES owl_rl_profile_test.cc LIBS faultbench::kb PREFIX kb.)
