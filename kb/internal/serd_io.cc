@@ -170,7 +170,9 @@ std::optional<std::size_t> too_deep(std::string_view text) {
   int depth = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
-    if (c == '#' || c == '<') {
+    if (c == '\\') {
+      ++i;  // a local name's escape, `ex:a\#b`: no comment starts there
+    } else if (c == '#' || c == '<') {
       i = text.find(c == '#' ? '\n' : '>', i);
       if (i == std::string_view::npos) break;
     } else if (c == '"' || c == '\'') {

@@ -236,6 +236,16 @@ TEST(RdfIo, RefusesTurtleNestedDeeperThanTheLimitAndReadsItUpToIt) {
       EXPECT_EQ(store.size(Graph::kAsserted), 0u);
     }
   }
+  // An escaped '#' in a local name starts no comment that would hide the nesting after it.
+  {
+    Store store;
+    std::string text = "@prefix ex: <urn:ex#> .\nex:a\\#b <urn:p> ";
+    for (int i = 0; i < 40000; ++i) text += "( ";
+    const std::string message = error_of([&] {
+      read_rdf_string(store, Graph::kAsserted, text, RdfSyntax::kTurtle, "escaped.ttl", "urn:base");
+    });
+    EXPECT_THAT(message, ::testing::StartsWith("escaped.ttl:2:")) << message.substr(0, 200);
+  }
   // Brackets in comments, IRIs and strings are no nesting.
   const std::string many(3 * kMaxTurtleNesting, '(');
   Store store;
@@ -262,11 +272,12 @@ TEST(RdfIo, NamesFileAndLineOfMalformedRdfXml) {
   // "line 0".
   const std::pair<const char*, const char*> lineless[] = {
       {"", "empty.rdf:1: "}, {"not xml at all\n", "empty.rdf:1: "}, {"\n\n  \n", "empty.rdf:3: "}};
-  for (const auto& [text, where] : lineless) {
+  for (const auto& document : lineless) {
     const std::string empty = error_of([&] {
-      read_rdf_string(store, Graph::kAsserted, text, RdfSyntax::kRdfXml, "empty.rdf", "urn:base");
+      read_rdf_string(store, Graph::kAsserted, document.first, RdfSyntax::kRdfXml, "empty.rdf",
+                      "urn:base");
     });
-    EXPECT_THAT(empty, ::testing::StartsWith(where)) << empty;
+    EXPECT_THAT(empty, ::testing::StartsWith(document.second)) << empty;
   }
 }
 
