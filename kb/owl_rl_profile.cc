@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 #include "kb/internal/swrl_vocabulary.h"
 #include "kb/xsd_number.h"
@@ -78,13 +79,18 @@ std::vector<UnappliedAxiom> unapplied_axioms(const Store& store, Graph graph) {
       }
     });
   }
-  for (const std::string& local : {std::string("subClassOf"), std::string("equivalentClass")}) {
-    const std::optional<TermId> p = id((local == "subClassOf" ? kRdfsNs : kOwlNs) + local);
-    if (!p) continue;
+  std::vector<std::pair<TermId, const char*>> subclass_only;  // the kinds this store names
+  for (const Unapplied& u : kSubclassOnly) {
+    if (const std::optional<TermId> kind = id(kOwlNs + u.local)) {
+      subclass_only.emplace_back(*kind, u.why);
+    }
+  }
+  for (const std::optional<TermId> p :
+       {id(kRdfsNs + "subClassOf"), id(kOwlNs + "equivalentClass")}) {
+    if (!p || subclass_only.empty()) continue;
     store.for_each_match(graph, {kAnyTerm, *p, kAnyTerm}, [&](const Triple& t) {
-      for (const Unapplied& u : kSubclassOnly) {
-        const std::optional<TermId> kind = id(kOwlNs + u.local);
-        if (kind && store.any_match(graph, {t.o, *kind, kAnyTerm})) out.push_back({t, u.why});
+      for (const auto& [kind, why] : subclass_only) {
+        if (store.any_match(graph, {t.o, kind, kAnyTerm})) out.push_back({t, why});
       }
     });
   }
