@@ -16,7 +16,9 @@ folders=$(git ls-files '*.h' | cut -d/ -f1 | sort -u | paste -sd'|')
 mapfile -t sources < <(git ls-files '*.cc' | grep -v '^tests/')
 units_dir=build/lint
 rm -rf "$units_dir"
-read -r -a units < <(scripts/lint_units.py build "$units_dir" "${sources[@]}")
+# An assignment, so that set -e stops the lint when the units cannot be written.
+unit_list=$(scripts/lint_units.py build "$units_dir" "${sources[@]}")
+read -r -a units <<<"$unit_list"
 mapfile -t using_sources < <(grep -l -E '^using (::)?[A-Za-z_][A-Za-z_0-9]*::' "${sources[@]}")
 report=$(mktemp)
 trap 'rm -f "$report"' EXIT
