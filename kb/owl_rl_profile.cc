@@ -31,14 +31,11 @@ constexpr Unapplied kPredicates[] = {
     {"withRestrictions", "a datatype restriction is outside OWL 2 RL"},
     {"datatypeComplementOf", "a datatype complement is outside OWL 2 RL"},
     {"onProperties", "an n-ary data range is outside OWL 2 RL"},
-    {"oneOf", "an enumeration (cls-oo) is not applied by this reasoner"},
-    {"sourceIndividual", "a negative property assertion (prp-npa) is not applied by this reasoner"},
 };
 
 // Types whose every member states an axiom the reasoner does not apply.
 constexpr Unapplied kTypes[] = {
     {"ReflexiveProperty", "a reflexive property is outside OWL 2 RL"},
-    {"AllDisjointProperties", "disjoint properties (prp-adp) are not applied by this reasoner"},
 };
 
 // The kinds of class expression that OWL 2 RL allows as a subclass only: as a superclass (or in
@@ -46,6 +43,7 @@ constexpr Unapplied kTypes[] = {
 constexpr Unapplied kSubclassOnly[] = {
     {"someValuesFrom", "an existential restriction as a superclass is outside OWL 2 RL"},
     {"unionOf", "a union as a superclass is outside OWL 2 RL"},
+    {"oneOf", "an enumeration as a superclass is outside OWL 2 RL"},
 };
 
 }  // namespace

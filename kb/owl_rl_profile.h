@@ -1,10 +1,9 @@
 #pragma once
 // The axioms of an ontology that the reasoner does not apply, so that none is dropped silently:
 // OWL constructs outside the OWL 2 RL profile (W3C OWL 2 Profiles, section 4.2: no minimum or
-// exact cardinalities, maxima of 0 and 1 only, no existentials or unions as superclasses, no
-// reflexive properties, no self restrictions, no disjoint unions, no datatype restrictions),
-// and those of its rules the reasoner leaves out (docs/kb.md: owl:oneOf, negative property
-// assertions, owl:AllDisjointProperties).
+// exact cardinalities, maxima of 0 and 1 only, no existentials, unions or enumerations as
+// superclasses, no reflexive properties, no self restrictions, no disjoint unions, no datatype
+// restrictions).
 
 #include <string>
 #include <vector>

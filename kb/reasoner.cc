@@ -480,6 +480,28 @@ class Reasoner::Engine {
            (h.p.is_variable && h.p.variable == o.variable);
   }
 
+  // Whether, with a prefix match's `bindings`, every head atom of `rule` is its body atom `atom`:
+  // then each match concludes the very fact that fired it (cax-sco through (c rdfs:subClassOf c)
+  // and prp-spo1 through (p rdfs:subPropertyOf p), which scm-cls and scm-op state for every class
+  // and property), and the prefix match is not kept.
+  static bool concludes_its_seed(const DatalogRule& rule, std::uint32_t atom,
+                                 const std::vector<TermId>& bindings) {
+    if (rule.head.empty()) return false;
+    const auto value = [&bindings](const RuleTerm& term) -> std::pair<bool, TermId> {
+      if (!term.is_variable) return {true, term.constant};
+      const TermId bound = bindings[term.variable];
+      return bound == kAnyTerm ? std::pair{false, TermId{term.variable}} : std::pair{true, bound};
+    };
+    const TripleAtom& seed = rule.body[atom];
+    for (const TripleAtom& h : rule.head) {
+      if (value(h.s) != value(seed.s) || value(h.p) != value(seed.p) ||
+          value(h.o) != value(seed.o)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
   const std::vector<Candidate>& candidates(const Triple& t) {
     const Triple signature = internal::signature_of(t, type_);
     const auto [it, fresh] =
@@ -499,13 +521,15 @@ class Reasoner::Engine {
         return;
       }
       const std::size_t first = tuples_.size();
-      prefix_joiner_.prefix(rule, ref.atom, signature,
-                            [&](const std::vector<Triple>& premises, const std::vector<TermId>&) {
-                              for (const internal::PlanStep& s : prefix.steps) {
-                                tuples_.push_back(premises[s.atom]);
-                              }
-                              return true;
-                            });
+      prefix_joiner_.prefix(
+          rule, ref.atom, signature,
+          [&](const std::vector<Triple>& premises, const std::vector<TermId>& bindings) {
+            if (concludes_its_seed(rule.rule, ref.atom, bindings)) return true;
+            for (const internal::PlanStep& s : prefix.steps) {
+              tuples_.push_back(premises[s.atom]);
+            }
+            return true;
+          });
       const std::size_t count = (tuples_.size() - first) / prefix.steps.size();
       if (count == 0) return;
       out.push_back(Candidate{ref.rule, ref.atom, static_cast<std::uint32_t>(first),

@@ -56,6 +56,10 @@ class Store {
   bool any_match(Graph graph, const TriplePattern& pattern) const {
     return index(graph).any(pattern);
   }
+  // At most how many triples of `graph` a walk for `pattern` reads (TripleIndex::walk_bound).
+  std::size_t walk_bound(Graph graph, const TriplePattern& pattern) const {
+    return index(graph).walk_bound(pattern);
+  }
   // The triples of `graph` matching `pattern`, in the index's order.
   std::vector<Triple> match(Graph graph, const TriplePattern& pattern) const;
   // Every triple of `graph`, sorted by (s, p, o) id.

@@ -168,6 +168,13 @@ int TripleIndex::walk_position(const TriplePattern& pattern) const {
   return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
 }
 
+std::size_t TripleIndex::walk_bound(const TriplePattern& pattern) const {
+  std::size_t bound = size_;
+  if (pattern.s != kAnyTerm) bound = std::min(bound, count(0, pattern.s));
+  if (pattern.p != kAnyTerm) bound = std::min(bound, count(1, pattern.p));
+  return bound;
+}
+
 void TripleIndex::for_each(const TriplePattern& pattern,
                            const std::function<void(const Triple&)>& visit) const {
   visit_matches(pattern, visit);

@@ -40,6 +40,9 @@ class TripleIndex {
   void visit_matches(const TriplePattern& pattern, Visit&& visit) const;
   // True when some triple matches `pattern`; stops at the first.
   bool any(const TriplePattern& pattern) const;
+  // At most how many rows a walk for `pattern` reads, from the kept subject and predicate counts
+  // alone (O(1); with neither bound, the index's size).
+  std::size_t walk_bound(const TriplePattern& pattern) const;
   // How many triples are present.
   std::size_t size() const { return size_; }
   // Removes every triple.

@@ -41,6 +41,12 @@ bool FactView::any(const TriplePattern& pattern) const {
   return extra_ != nullptr && extra_->any(pattern);
 }
 
+std::size_t FactView::walk_bound(const TriplePattern& pattern) const {
+  std::size_t n = 0;
+  for (Graph g : kAllGraphs) n += store_.walk_bound(g, pattern);
+  return n;
+}
+
 void Joiner::begin(const CompiledRule& rule) {
   // Every walk undoes what it bound, so the bindings are all unbound here; the premises are
   // all overwritten before a match is reported.
@@ -193,7 +199,22 @@ void Joiner::from_head(const CompiledRule& rule, std::uint32_t head_atom, const 
                        const OnMatch& on_match) {
   begin(rule);
   if (unify(rule.rule.head[head_atom], fact, bindings_, trail_)) {
-    start(rule, rule.from_head[head_atom], on_match);
+    const Plan& planned = rule.from_head[head_atom];
+    const Plan& other = rule.from_head_alternative[head_atom];
+    // Two first atoms tied at planning: a first walk of up to kShort facts is cheap either way
+    // (and the planned order, the W3C tables', usually finds a derivation soonest); a longer one
+    // (cax-sco re-deriving (x rdf:type owl:Thing) through every subclass of owl:Thing) gives way
+    // to the other atom's when that is shorter (x's few types).
+    constexpr std::size_t kShort = 64;
+    bool swap = false;
+    if (!other.steps.empty()) {
+      const auto walk = [&](const Plan& p) {
+        return view_.walk_bound(instantiate(rule.rule.body[p.steps[0].atom], bindings_));
+      };
+      const std::size_t planned_walk = walk(planned);
+      swap = planned_walk > kShort && walk(other) < planned_walk;
+    }
+    start(rule, swap ? other : planned, on_match);
   }
   undo(0);
 }

@@ -64,6 +64,8 @@ class FactView {
   }
   bool contains(const Triple& t) const;
   bool any(const TriplePattern& pattern) const;
+  // At most how many facts a walk for `pattern` reads in the store's graphs.
+  std::size_t walk_bound(const TriplePattern& pattern) const;
 
  private:
   const Store& store_;

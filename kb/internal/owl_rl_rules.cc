@@ -34,6 +34,29 @@ constexpr RuleText kRules[] = {
      "?p1 owl:equivalentProperty ?p2 -> ?p1 rdfs:subPropertyOf ?p2 . ?p2 rdfs:subPropertyOf ?p1"},
     {"scm-eqp2",
      "?p1 rdfs:subPropertyOf ?p2 . ?p2 rdfs:subPropertyOf ?p1 -> ?p1 owl:equivalentProperty ?p2"},
+    {"scm-cls",
+     "?c rdf:type owl:Class -> ?c rdfs:subClassOf ?c . ?c owl:equivalentClass ?c . "
+     "?c rdfs:subClassOf owl:Thing . owl:Nothing rdfs:subClassOf ?c"},
+    {"scm-op",
+     "?p rdf:type owl:ObjectProperty -> ?p rdfs:subPropertyOf ?p . ?p owl:equivalentProperty ?p"},
+    {"scm-dp",
+     "?p rdf:type owl:DatatypeProperty -> ?p rdfs:subPropertyOf ?p . "
+     "?p owl:equivalentProperty ?p"},
+    {"scm-hv",
+     "?c1 owl:hasValue ?i . ?c1 owl:onProperty ?p1 . ?c2 owl:hasValue ?i . "
+     "?c2 owl:onProperty ?p2 . ?p1 rdfs:subPropertyOf ?p2 -> ?c1 rdfs:subClassOf ?c2"},
+    {"scm-svf1",
+     "?c1 owl:someValuesFrom ?y1 . ?c1 owl:onProperty ?p . ?c2 owl:someValuesFrom ?y2 . "
+     "?c2 owl:onProperty ?p . ?y1 rdfs:subClassOf ?y2 -> ?c1 rdfs:subClassOf ?c2"},
+    {"scm-svf2",
+     "?c1 owl:someValuesFrom ?y . ?c1 owl:onProperty ?p1 . ?c2 owl:someValuesFrom ?y . "
+     "?c2 owl:onProperty ?p2 . ?p1 rdfs:subPropertyOf ?p2 -> ?c1 rdfs:subClassOf ?c2"},
+    {"scm-avf1",
+     "?c1 owl:allValuesFrom ?y1 . ?c1 owl:onProperty ?p . ?c2 owl:allValuesFrom ?y2 . "
+     "?c2 owl:onProperty ?p . ?y1 rdfs:subClassOf ?y2 -> ?c1 rdfs:subClassOf ?c2"},
+    {"scm-avf2",
+     "?c1 owl:allValuesFrom ?y . ?c1 owl:onProperty ?p1 . ?c2 owl:allValuesFrom ?y . "
+     "?c2 owl:onProperty ?p2 . ?p1 rdfs:subPropertyOf ?p2 -> ?c2 rdfs:subClassOf ?c1"},
     // Table 7: classes.
     {"cax-sco", "?c1 rdfs:subClassOf ?c2 . ?x rdf:type ?c1 -> ?x rdf:type ?c2"},
     {"cax-eqc1", "?c1 owl:equivalentClass ?c2 . ?x rdf:type ?c1 -> ?x rdf:type ?c2"},
@@ -49,6 +72,18 @@ constexpr RuleText kRules[] = {
     {"prp-fp", "?p rdf:type owl:FunctionalProperty . ?x ?p ?y1 . ?x ?p ?y2 -> ?y1 owl:sameAs ?y2"},
     {"prp-ifp",
      "?p rdf:type owl:InverseFunctionalProperty . ?x1 ?p ?y . ?x2 ?p ?y -> ?x1 owl:sameAs ?x2"},
+    {"prp-eqp1", "?p1 owl:equivalentProperty ?p2 . ?x ?p1 ?y -> ?x ?p2 ?y"},
+    {"prp-eqp2", "?p1 owl:equivalentProperty ?p2 . ?x ?p2 ?y -> ?x ?p1 ?y"},
+    // The built-in annotation properties.
+    {"prp-ap",
+     "-> rdfs:label rdf:type owl:AnnotationProperty . rdfs:comment rdf:type owl:AnnotationProperty"
+     " . rdfs:seeAlso rdf:type owl:AnnotationProperty . "
+     "rdfs:isDefinedBy rdf:type owl:AnnotationProperty . "
+     "owl:deprecated rdf:type owl:AnnotationProperty . "
+     "owl:versionInfo rdf:type owl:AnnotationProperty . "
+     "owl:priorVersion rdf:type owl:AnnotationProperty . "
+     "owl:backwardCompatibleWith rdf:type owl:AnnotationProperty . "
+     "owl:incompatibleWith rdf:type owl:AnnotationProperty"},
     // Table 4: equality (eq-ref is left implicit: every term is the same as itself).
     {"eq-sym", "?x owl:sameAs ?y -> ?y owl:sameAs ?x"},
     {"eq-trans", "?x owl:sameAs ?y . ?y owl:sameAs ?z -> ?x owl:sameAs ?z"},
@@ -56,6 +91,8 @@ constexpr RuleText kRules[] = {
     {"eq-rep-p", "?p owl:sameAs ?p2 . ?s ?p ?o -> ?s ?p2 ?o"},
     {"eq-rep-o", "?o owl:sameAs ?o2 . ?s ?p ?o -> ?s ?p ?o2"},
     // Table 6: class expressions.
+    {"cls-thing", "-> owl:Thing rdf:type owl:Class"},
+    {"cls-nothing1", "-> owl:Nothing rdf:type owl:Class"},
     {"cls-hv1", "?x owl:hasValue ?y . ?x owl:onProperty ?p . ?u rdf:type ?x -> ?u ?p ?y"},
     {"cls-hv2", "?x owl:hasValue ?y . ?x owl:onProperty ?p . ?u ?p ?y -> ?u rdf:type ?x"},
     {"cls-svf1",
@@ -82,6 +119,12 @@ constexpr RuleText kRules[] = {
     {"prp-irp", "?p rdf:type owl:IrreflexiveProperty . ?x ?p ?x ->"},
     {"prp-asyp", "?p rdf:type owl:AsymmetricProperty . ?x ?p ?y . ?y ?p ?x ->"},
     {"prp-pdw", "?p1 owl:propertyDisjointWith ?p2 . ?x ?p1 ?y . ?x ?p2 ?y ->"},
+    {"prp-npa1",
+     "?x owl:sourceIndividual ?i1 . ?x owl:assertionProperty ?p . ?x owl:targetIndividual ?i2 . "
+     "?i1 ?p ?i2 ->"},
+    {"prp-npa2",
+     "?x owl:sourceIndividual ?i . ?x owl:assertionProperty ?p . ?x owl:targetValue ?lt . "
+     "?i ?p ?lt ->"},
     {"cls-nothing2", "?x rdf:type owl:Nothing ->"},
     {"cax-dw", "?c1 owl:disjointWith ?c2 . ?x rdf:type ?c1 . ?x rdf:type ?c2 ->"},
     {"cls-com", "?c1 owl:complementOf ?c2 . ?x rdf:type ?c1 . ?x rdf:type ?c2 ->"},
@@ -105,6 +148,39 @@ constexpr RuleText kRules[] = {
 constexpr const char* kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
 constexpr const char* kOwl = "http://www.w3.org/2002/07/owl#";
 constexpr const char* kRdfs = "http://www.w3.org/2000/01/rdf-schema#";
+constexpr const char* kXsd = "http://www.w3.org/2001/XMLSchema#";
+
+// The datatypes of OWL 2 RL (Profiles, section 4.2), which dt-type1 declares: rdf:PlainLiteral,
+// rdf:XMLLiteral and rdfs:Literal, then these of XML Schema.
+constexpr const char* kXsdDatatypes[] = {"decimal",
+                                         "integer",
+                                         "nonNegativeInteger",
+                                         "nonPositiveInteger",
+                                         "positiveInteger",
+                                         "negativeInteger",
+                                         "long",
+                                         "int",
+                                         "short",
+                                         "byte",
+                                         "unsignedLong",
+                                         "unsignedInt",
+                                         "unsignedShort",
+                                         "unsignedByte",
+                                         "float",
+                                         "double",
+                                         "string",
+                                         "normalizedString",
+                                         "token",
+                                         "language",
+                                         "Name",
+                                         "NCName",
+                                         "NMTOKEN",
+                                         "boolean",
+                                         "hexBinary",
+                                         "base64Binary",
+                                         "anyURI",
+                                         "dateTime",
+                                         "dateTimeStamp"};
 
 TermId vocabulary(Store& store, const char* ns, const char* local) {
   return store.intern(Term::iri(std::string(ns).append(local)));
@@ -172,6 +248,20 @@ TripleAtom constant_atom(TermId s, TermId p, TermId o) {
 std::vector<DatalogRule> owl_rl_rules(Store& store) {
   std::vector<DatalogRule> rules;
   for (const RuleText& r : kRules) rules.push_back(internal::parse_rule(store, r.name, r.text));
+  // dt-type1: every datatype of OWL 2 RL is an rdfs:Datatype.
+  DatalogRule datatypes;
+  datatypes.name = "dt-type1";
+  const TermId type = vocabulary(store, kRdf, "type");
+  const TermId datatype = vocabulary(store, kRdfs, "Datatype");
+  for (const TermId dt :
+       {vocabulary(store, kRdf, "PlainLiteral"), vocabulary(store, kRdf, "XMLLiteral"),
+        vocabulary(store, kRdfs, "Literal")}) {
+    datatypes.head.push_back(constant_atom(dt, type, datatype));
+  }
+  for (const char* local : kXsdDatatypes) {
+    datatypes.head.push_back(constant_atom(vocabulary(store, kXsd, local), type, datatype));
+  }
+  rules.push_back(std::move(datatypes));
   return rules;
 }
 
@@ -259,6 +349,32 @@ std::vector<DatalogRule> owl_rl_list_rules(Store& store) {
       rule("scm-uni", {}, {axiom}, {constant_atom(ci, sub_class, c)});
     }
   }
+  // cls-oo: c owl:oneOf (y1 ... yn) -> each yi a c.
+  const TermId one_of = vocabulary(store, kOwl, "oneOf");
+  for (const auto& [c, list] : list_axioms(store, one_of)) {
+    const auto individuals = list_members(store, list, first, rest, nil);
+    if (!individuals || individuals->empty()) continue;
+    std::vector<TripleAtom> head;
+    for (TermId yi : *individuals) head.push_back(constant_atom(yi, type, c));
+    rule("cls-oo", {}, {constant_atom(c, one_of, list)}, std::move(head));
+  }
+  // prp-adp: x AllDisjointProperties with members (p1 ... pn), u pi y and u pj y (i != j) ->
+  // false.
+  const TermId all_disjoint_properties = vocabulary(store, kOwl, "AllDisjointProperties");
+  for (const auto& [x, list] : axioms(store, type, all_disjoint_properties, members)) {
+    const auto properties = list_members(store, list, first, rest, nil);
+    if (!properties) continue;
+    for (std::size_t i = 0; i < properties->size(); ++i) {
+      for (std::size_t j = i + 1; j < properties->size(); ++j) {
+        rule("prp-adp", {"u", "y"},
+             {constant_atom(x, type, all_disjoint_properties),
+              constant_atom(x, members, list),
+              {var(0), term((*properties)[i]), var(1)},
+              {var(0), term((*properties)[j]), var(1)}},
+             {});
+      }
+    }
+  }
   // prp-spo2: p owl:propertyChainAxiom (p1 ... pn), u1 p1 u2 ... un pn un+1 -> u1 p un+1.
   const TermId chain = vocabulary(store, kOwl, "propertyChainAxiom");
   for (const auto& [p, list] : list_axioms(store, chain)) {
@@ -303,16 +419,19 @@ ListVocabulary::ListVocabulary(Store& store)
       distinct_members_(vocabulary(store, kOwl, "distinctMembers")),
       all_disjoint_(vocabulary(store, kOwl, "AllDisjointClasses")),
       all_different_(vocabulary(store, kOwl, "AllDifferent")),
-      list_properties_{
-          vocabulary(store, kOwl, "intersectionOf"), vocabulary(store, kOwl, "unionOf"),
-          vocabulary(store, kOwl, "propertyChainAxiom"), vocabulary(store, kOwl, "hasKey")} {}
+      all_disjoint_properties_(vocabulary(store, kOwl, "AllDisjointProperties")),
+      list_properties_{vocabulary(store, kOwl, "intersectionOf"),
+                       vocabulary(store, kOwl, "unionOf"),
+                       vocabulary(store, kOwl, "propertyChainAxiom"),
+                       vocabulary(store, kOwl, "hasKey"), vocabulary(store, kOwl, "oneOf")} {}
 
 bool ListVocabulary::touches(const Triple& t) const {
   if (t.p == first_ || t.p == rest_ || t.p == members_ || t.p == distinct_members_) return true;
   for (TermId p : list_properties_) {
     if (t.p == p) return true;
   }
-  return t.p == type_ && (t.o == all_disjoint_ || t.o == all_different_);
+  return t.p == type_ &&
+         (t.o == all_disjoint_ || t.o == all_different_ || t.o == all_disjoint_properties_);
 }
 
 }  // namespace faultbench::kb::internal

@@ -47,7 +47,9 @@ void place_builtins(const DatalogRule& rule, std::vector<bool>& bound, std::size
   }
 }
 
-Plan plan(const DatalogRule& rule, std::vector<bool> bound, std::vector<bool> done) {
+// The atoms, most selective first (ties in body order); with `first` >= 0, that atom first.
+Plan plan(const DatalogRule& rule, std::vector<bool> bound, std::vector<bool> done,
+          int first = -1) {
   Plan result;
   std::size_t next_builtin = 0;
   place_builtins(rule, bound, next_builtin, result.first_builtins);
@@ -58,6 +60,7 @@ Plan plan(const DatalogRule& rule, std::vector<bool> bound, std::vector<bool> do
       const int score = selectivity(rule.body[i], bound);
       if (score > best_score) best = static_cast<int>(i), best_score = score;
     }
+    if (first >= 0 && best >= 0) best = std::exchange(first, -1);
     if (best < 0) break;
     done[best] = true;
     bind_variables(rule.body[best], bound);
@@ -84,6 +87,20 @@ bool prefix_atom(const TripleAtom& atom, TermId type, const std::vector<bool>& b
     if (t->is_variable && bound[t->variable]) linked = true;
   }
   return linked;
+}
+
+// The plan starting with the first atom after `planned`'s first that scores as high, or an
+// empty plan when none does.
+Plan tied_alternative(const DatalogRule& rule, const std::vector<bool>& bound,
+                      const std::vector<bool>& done, const Plan& planned) {
+  if (planned.steps.empty()) return {};
+  const std::uint32_t chosen = planned.steps[0].atom;
+  const int score = selectivity(rule.body[chosen], bound);
+  for (std::size_t i = 0; i < rule.body.size(); ++i) {
+    if (done[i] || i == chosen || selectivity(rule.body[i], bound) != score) continue;
+    return plan(rule, bound, done, static_cast<int>(i));
+  }
+  return {};
 }
 
 SignaturePlan signature_plan(const DatalogRule& rule, std::size_t seed, TermId type) {
@@ -140,6 +157,8 @@ CompiledRule compile_rule(DatalogRule rule, TermId type) {
     std::vector<bool> bound(n, false);
     bind_variables(head, bound);
     compiled.from_head.push_back(plan(rule, bound, none));
+    compiled.from_head_alternative.push_back(
+        tied_alternative(rule, bound, none, compiled.from_head.back()));
     compiled.head_origin.push_back({head.s.is_variable && in_body[head.s.variable],
                                     head.o.is_variable && in_body[head.o.variable]});
   }

@@ -60,8 +60,12 @@ struct CompiledRule {
   std::vector<Plan> from_body;  // [i]: body atom i is the seed (the new or removed fact)
   std::vector<SignaturePlan> from_signature;  // [i]: the same, with the prefix cached
   std::vector<Plan> from_head;                // [k]: head atom k is bound to the fact to re-derive
-  std::vector<HeadOrigin> head_origin;        // [k]
-  Plan from_nothing;  // no seed: every atom (a rule whose body is all constants)
+  // [k]: when another atom tied with from_head[k]'s first (cax-sco re-deriving (x rdf:type C):
+  // C's subclasses or x's types), the plan that starts with it; the joiner takes the one whose
+  // first walk is shorter in the facts at hand. No steps: no tie.
+  std::vector<Plan> from_head_alternative;
+  std::vector<HeadOrigin> head_origin;  // [k]
+  Plan from_nothing;                    // no seed: every atom (a rule whose body is all constants)
 };
 
 // Plans the rule, which validate_rule accepts; `type` is rdf:type's id.

@@ -426,7 +426,9 @@ TEST(CliKb, ReasonAppliesTheFilesSwrlRulesAndExplainsEachInferredTriple) {
   EXPECT_THAT(r.output, HasSubstr("<http://example.org/robot#Faulty> .\n  by cax-sco from"));
   const Result json = faultbench("kb reason " + path + " --json");
   EXPECT_EQ(json.exit_code, 0);
-  EXPECT_THAT(json.output, HasSubstr("\"inferred\": 2"));
+  // 2 from the rule and 48 that every closure holds (cls-thing, cls-nothing1, prp-ap, dt-type1
+  // and scm-cls on owl:Thing and owl:Nothing).
+  EXPECT_THAT(json.output, HasSubstr("\"inferred\": 50"));
   EXPECT_THAT(json.output, HasSubstr("\"swrl_rules\": 1"));
   const Result explained = faultbench("kb reason " + path + " --explain --json");
   EXPECT_EQ(explained.exit_code, 0);
@@ -564,7 +566,8 @@ TEST(CliKb, ARuleWithAnUnknownBuiltInIsLeftOutAndTheOthersApply) {
               HasSubstr("unknown built-in <http://www.w3.org/2003/11/swrlb#hotterThan>"));
   EXPECT_THAT(text.output, HasSubstr("(the rule is left out)"));
   EXPECT_THAT(text.output, HasSubstr("1 SWRL rules (1 enabled)"));
-  EXPECT_THAT(text.output, HasSubstr("inferred 2 triples"));  // hot motor's, and its superclass
+  // Hot motor's and its superclass, and the 48 axiomatic triples and their scm-cls ones.
+  EXPECT_THAT(text.output, HasSubstr("inferred 50 triples"));
   const Result json = faultbench("kb check " + path + " --json");
   EXPECT_EQ(json.exit_code, 0) << json.output;
   const nlohmann::json j = nlohmann::json::parse(json.output.substr(json.output.find('{')));

@@ -402,9 +402,10 @@ TEST_F(JackalOntology, TheDeflatedTyreAffectsTheFrontRightWheel) {
 
 // Each live reading property is functional (one value per message) and its domain is a kind of
 // Observation, so a reading lives on its own observation individual and a new one never gives
-// an old individual a second value.
+// an old individual a second value. (Each data property is its own sub-property: scm-dp.)
 TEST_F(JackalOntology, ReadingsAreFunctionalPropertiesOfObservations) {
-  const auto readings = subjects(rdfs("subPropertyOf"), j("has_live_value"));
+  auto readings = subjects(rdfs("subPropertyOf"), j("has_live_value"));
+  EXPECT_EQ(readings.erase(j("has_live_value")), 1u);
   ASSERT_GE(readings.size(), 25u);
   EXPECT_TRUE(readings.count(j("has_feedback_l_m_temperature")));
   for (TermId p : readings) {
@@ -413,6 +414,7 @@ TEST_F(JackalOntology, ReadingsAreFunctionalPropertiesOfObservations) {
     EXPECT_TRUE(holds(p, rdfs("domain"), j("Observation"))) << text(p);
   }
   for (TermId p : subjects(rdfs("subPropertyOf"), j("has_reference_value"))) {
+    if (p == j("has_reference_value")) continue;
     EXPECT_TRUE(holds(p, rdf("type"), owl("FunctionalProperty"))) << text(p);
     EXPECT_EQ(text(p).rfind(kJackal + "has_REF_", 0), 0u) << text(p);
   }

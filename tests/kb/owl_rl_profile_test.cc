@@ -39,22 +39,19 @@ TEST(OwlRlProfile, NamesEachConstructOutsideTheProfileOrLeftOut) {
     ex:touches a owl:ReflexiveProperty .
     ex:Narcissist rdfs:subClassOf [ owl:onProperty ex:likes ; owl:hasSelf true ] .
     ex:Wheel owl:disjointUnionOf ( ex:FrontWheel ex:RearWheel ) .
-    ex:Side owl:oneOf ( ex:left ex:right ) .
-    [] owl:sourceIndividual ex:a ; owl:assertionProperty ex:p ; owl:targetIndividual ex:b .
+    ex:Hand rdfs:subClassOf [ owl:oneOf ( ex:left ex:right ) ] .
   )");
-  EXPECT_EQ(found,
-            (std::map<std::string, int>{
-                {"a minimum cardinality is outside OWL 2 RL", 1},
-                {"an exact cardinality is outside OWL 2 RL", 1},
-                {"a maximum cardinality other than 0 or 1 is outside OWL 2 RL", 1},
-                {"an existential restriction as a superclass is outside OWL 2 RL", 2},
-                {"a union as a superclass is outside OWL 2 RL", 1},
-                {"a reflexive property is outside OWL 2 RL", 1},
-                {"a self restriction is outside OWL 2 RL", 1},
-                {"a disjoint union is outside OWL 2 RL", 1},
-                {"an enumeration (cls-oo) is not applied by this reasoner", 1},
-                {"a negative property assertion (prp-npa) is not applied by this reasoner", 1},
-            }));
+  EXPECT_EQ(found, (std::map<std::string, int>{
+                       {"a minimum cardinality is outside OWL 2 RL", 1},
+                       {"an exact cardinality is outside OWL 2 RL", 1},
+                       {"a maximum cardinality other than 0 or 1 is outside OWL 2 RL", 1},
+                       {"an existential restriction as a superclass is outside OWL 2 RL", 2},
+                       {"a union as a superclass is outside OWL 2 RL", 1},
+                       {"a reflexive property is outside OWL 2 RL", 1},
+                       {"a self restriction is outside OWL 2 RL", 1},
+                       {"a disjoint union is outside OWL 2 RL", 1},
+                       {"an enumeration as a superclass is outside OWL 2 RL", 1},
+                   }));
 }
 
 TEST(OwlRlProfile, AnOntologyInsideTheProfileHasNone) {
@@ -66,6 +63,9 @@ TEST(OwlRlProfile, AnOntologyInsideTheProfileHasNone) {
     [ owl:unionOf ( ex:Motor ex:Servo ) ] rdfs:subClassOf ex:Actuator .
     ex:DriveMotor owl:intersectionOf ( ex:Motor ex:Driver ) .
     ex:part_of a owl:TransitiveProperty .
+    ex:Side owl:oneOf ( ex:left ex:right ) .
+    [] owl:sourceIndividual ex:a ; owl:assertionProperty ex:p ; owl:targetIndividual ex:b .
+    [] a owl:AllDisjointProperties ; owl:members ( ex:left_of ex:right_of ) .
   )")
                   .empty());
   Store store;

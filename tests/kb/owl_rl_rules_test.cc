@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -41,6 +42,7 @@ class OwlRlRules : public ::testing::Test {
     if (prefix == "owl") ns = "http://www.w3.org/2002/07/owl#";
     if (prefix == "rdf") ns = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
     if (prefix == "rdfs") ns = "http://www.w3.org/2000/01/rdf-schema#";
+    if (prefix == "xsd") ns = "http://www.w3.org/2001/XMLSchema#";
     return store_.intern(Term::iri(ns + local));
   }
   Triple t(const std::string& s, const std::string& p, const std::string& o) {
@@ -368,14 +370,140 @@ TEST_F(OwlRlRules, ListRulesAreBuiltFromTheStoresLists) {
                       "[] a owl:AllDifferent ; owl:distinctMembers ( ex:x ex:y ) .\n"
                       "[] a owl:AllDisjointClasses ; owl:members ex:not_a_list .\n"
                       "ex:C owl:intersectionOf ( ex:A ex:B ) . ex:U owl:unionOf ( ex:A ) .\n"
-                      "ex:p owl:propertyChainAxiom ( ex:q ex:r ) . ex:A owl:hasKey ( ex:k ) .\n",
+                      "ex:p owl:propertyChainAxiom ( ex:q ex:r ) . ex:A owl:hasKey ( ex:k ) .\n"
+                      "ex:Side owl:oneOf ( ex:left ex:right ) .\n"
+                      "[] a owl:AllDisjointProperties ; owl:members ( ex:p ex:q ex:r ) .\n",
                   RdfSyntax::kTurtle, "lists.ttl", "http://example.org/");
   std::multiset<std::string> names;
   for (const DatalogRule& r : owl_rl_list_rules(store)) names.insert(r.name);
-  EXPECT_EQ(names,
-            (std::multiset<std::string>{"cax-adc", "cax-adc", "cax-adc", "eq-diff2", "eq-diff3",
-                                        "cls-int1", "cls-int2", "cls-int2", "scm-int", "scm-int",
-                                        "cls-uni", "scm-uni", "prp-spo2", "prp-key"}));
+  EXPECT_EQ(names, (std::multiset<std::string>{
+                       "cax-adc", "cax-adc", "cax-adc", "eq-diff2", "eq-diff3", "cls-int1",
+                       "cls-int2", "cls-int2", "scm-int", "scm-int", "cls-uni", "scm-uni",
+                       "prp-spo2", "prp-key", "cls-oo", "prp-adp", "prp-adp", "prp-adp"}));
+}
+
+// The rules with an empty body hold in every closure: owl:Thing and owl:Nothing are classes
+// (cls-thing, cls-nothing1), the nine built-in annotation properties are annotation properties
+// (prp-ap), the 32 datatypes of OWL 2 RL are datatypes (dt-type1); scm-cls adds five triples
+// about the two classes. Nothing else.
+TEST_F(OwlRlRules, AnEmptyOntologyHoldsTheAxiomaticTriplesOnly) {
+  reason("");
+  std::map<std::string, int> by_rule;
+  for (const Triple& triple : store_.triples(Graph::kInferred)) ++by_rule[rule_of(triple)];
+  EXPECT_EQ(
+      by_rule,
+      (std::map<std::string, int>{
+          {"cls-thing", 1}, {"cls-nothing1", 1}, {"prp-ap", 9}, {"dt-type1", 32}, {"scm-cls", 5}}));
+  EXPECT_TRUE(inferred(t("owl:Thing", "rdf:type", "owl:Class")));
+  EXPECT_TRUE(inferred(t("owl:Nothing", "rdfs:subClassOf", "owl:Thing")));
+  EXPECT_TRUE(inferred(t("rdfs:label", "rdf:type", "owl:AnnotationProperty")));
+  EXPECT_TRUE(inferred(t("owl:deprecated", "rdf:type", "owl:AnnotationProperty")));
+  EXPECT_TRUE(inferred(t("xsd:dateTimeStamp", "rdf:type", "rdfs:Datatype")));
+  EXPECT_TRUE(inferred(t("rdf:PlainLiteral", "rdf:type", "rdfs:Datatype")));
+  EXPECT_EQ(reasoner_.explain(t("xsd:int", "rdf:type", "rdfs:Datatype"))->premises.size(), 0u);
+  // They are never withdrawn: no removal can take away a rule without premises.
+  reasoner_.add(Graph::kLive, {t("ex:m", "rdf:type", "ex:Motor")});
+  reasoner_.remove(Graph::kLive, {t("ex:m", "rdf:type", "ex:Motor")});
+  EXPECT_TRUE(inferred(t("owl:Thing", "rdf:type", "owl:Class")));
+  EXPECT_EQ(store_.size(Graph::kInferred), 48u);
+}
+
+// scm-cls, scm-op and scm-dp: each declared class is its own subclass and equivalent, a
+// subclass of owl:Thing and a superclass of owl:Nothing, so its members are things; each
+// declared property is its own sub-property and equivalent.
+TEST_F(OwlRlRules, DeclaredClassesAndPropertiesAreReflexiveAndUnderThing) {
+  reason(R"(
+    ex:Motor a owl:Class .
+    ex:drives a owl:ObjectProperty .
+    ex:temperature a owl:DatatypeProperty .
+    ex:m a ex:Motor ; ex:drives ex:w ; ex:temperature 41.5 .
+  )");
+  EXPECT_EQ(rule_of(t("ex:Motor", "rdfs:subClassOf", "ex:Motor")), "scm-cls");
+  EXPECT_EQ(rule_of(t("ex:Motor", "owl:equivalentClass", "ex:Motor")), "scm-cls");
+  EXPECT_EQ(rule_of(t("ex:Motor", "rdfs:subClassOf", "owl:Thing")), "scm-cls");
+  EXPECT_EQ(rule_of(t("owl:Nothing", "rdfs:subClassOf", "ex:Motor")), "scm-cls");
+  EXPECT_EQ(rule_of(t("ex:m", "rdf:type", "owl:Thing")), "cax-sco");
+  EXPECT_EQ(rule_of(t("ex:drives", "rdfs:subPropertyOf", "ex:drives")), "scm-op");
+  EXPECT_EQ(rule_of(t("ex:drives", "owl:equivalentProperty", "ex:drives")), "scm-op");
+  EXPECT_EQ(rule_of(t("ex:temperature", "rdfs:subPropertyOf", "ex:temperature")), "scm-dp");
+  EXPECT_EQ(rule_of(t("ex:temperature", "owl:equivalentProperty", "ex:temperature")), "scm-dp");
+  EXPECT_FALSE(inferred(t("ex:w", "rdf:type", "owl:Thing")));  // w's kind is not declared
+  // The reflexive schema triples conclude nothing new, and nothing is explained by itself.
+  for (const Triple& triple : store_.triples(Graph::kInferred)) {
+    const Explanation* why = reasoner_.explain(triple);
+    ASSERT_NE(why, nullptr);
+    EXPECT_EQ(std::count(why->premises.begin(), why->premises.end(), triple), 0) << why->rule;
+  }
+}
+
+// scm-hv, scm-svf1/2, scm-avf1/2: restrictions on one property (or a sub-property) with one
+// value, or with values from classes in a subclass relation, are subclasses of each other.
+TEST_F(OwlRlRules, RestrictionsFollowTheirPropertiesAndFillersIntoTheHierarchy) {
+  reason(R"(
+    ex:drives_front rdfs:subPropertyOf ex:drives .
+    ex:FrontWheel rdfs:subClassOf ex:Wheel .
+    ex:HvFront owl:onProperty ex:drives_front ; owl:hasValue ex:w1 .
+    ex:HvAny owl:onProperty ex:drives ; owl:hasValue ex:w1 .
+    ex:SomeFront owl:onProperty ex:drives ; owl:someValuesFrom ex:FrontWheel .
+    ex:SomeWheel owl:onProperty ex:drives ; owl:someValuesFrom ex:Wheel .
+    ex:SomeFrontBy owl:onProperty ex:drives_front ; owl:someValuesFrom ex:Wheel .
+    ex:AllFront owl:onProperty ex:drives ; owl:allValuesFrom ex:FrontWheel .
+    ex:AllWheel owl:onProperty ex:drives ; owl:allValuesFrom ex:Wheel .
+    ex:AllWheelBy owl:onProperty ex:drives_front ; owl:allValuesFrom ex:Wheel .
+  )");
+  EXPECT_EQ(rule_of(t("ex:HvFront", "rdfs:subClassOf", "ex:HvAny")), "scm-hv");
+  EXPECT_FALSE(inferred(t("ex:HvAny", "rdfs:subClassOf", "ex:HvFront")));
+  EXPECT_EQ(rule_of(t("ex:SomeFront", "rdfs:subClassOf", "ex:SomeWheel")), "scm-svf1");
+  EXPECT_FALSE(inferred(t("ex:SomeWheel", "rdfs:subClassOf", "ex:SomeFront")));
+  EXPECT_EQ(rule_of(t("ex:SomeFrontBy", "rdfs:subClassOf", "ex:SomeWheel")), "scm-svf2");
+  EXPECT_EQ(rule_of(t("ex:AllFront", "rdfs:subClassOf", "ex:AllWheel")), "scm-avf1");
+  // allValuesFrom turns the property hierarchy around: all values along drives are in
+  // particular all values along drives_front.
+  EXPECT_EQ(rule_of(t("ex:AllWheel", "rdfs:subClassOf", "ex:AllWheelBy")), "scm-avf2");
+  EXPECT_FALSE(inferred(t("ex:AllWheelBy", "rdfs:subClassOf", "ex:AllWheel")));
+}
+
+TEST_F(OwlRlRules, EquivalentPropertiesShareTheirFactsBothWays) {
+  reason(R"(
+    ex:drives owl:equivalentProperty ex:powers .
+    ex:m1 ex:drives ex:w1 . ex:m2 ex:powers ex:w2 .
+  )");
+  EXPECT_TRUE(inferred(t("ex:m1", "ex:powers", "ex:w1")));
+  EXPECT_TRUE(inferred(t("ex:m2", "ex:drives", "ex:w2")));
+  const std::string first = rule_of(t("ex:m1", "ex:powers", "ex:w1"));
+  EXPECT_TRUE(first == "prp-eqp1" || first == "prp-spo1") << first;
+}
+
+// cls-oo: the members of an enumeration are instances of it.
+TEST_F(OwlRlRules, AnEnumerationTypesItsMembers) {
+  reason("ex:Side owl:oneOf ( ex:left ex:right ) .\n");
+  EXPECT_EQ(rule_of(t("ex:left", "rdf:type", "ex:Side")), "cls-oo");
+  EXPECT_EQ(rule_of(t("ex:right", "rdf:type", "ex:Side")), "cls-oo");
+  // A new enumeration is a list axiom: the rules are rebuilt.
+  EXPECT_TRUE(reasoner_.add(Graph::kAsserted, {t("ex:Axle", "owl:oneOf", "rdf:nil")}).recomputed);
+  EXPECT_TRUE(inferred(t("ex:left", "rdf:type", "ex:Side")));
+}
+
+// prp-npa1/2 (a negative property assertion contradicted) and prp-adp (two of a set of
+// disjoint properties relating the same pair) conclude false.
+TEST_F(OwlRlRules, NegativeAssertionsAndDisjointPropertiesClash) {
+  reason(R"(
+    [] owl:sourceIndividual ex:m1 ; owl:assertionProperty ex:drives ;
+       owl:targetIndividual ex:w1 .
+    [] owl:sourceIndividual ex:m1 ; owl:assertionProperty ex:temperature ;
+       owl:targetValue "99.0"^^xsd:double .
+    [] owl:sourceIndividual ex:m2 ; owl:assertionProperty ex:drives ;
+       owl:targetIndividual ex:w1 .
+    [] a owl:AllDisjointProperties ; owl:members ( ex:left_of ex:right_of ex:above ) .
+    ex:m1 ex:drives ex:w1 ; ex:temperature "99.0"^^xsd:double .
+    ex:m2 ex:drives ex:w2 .
+    ex:a ex:left_of ex:b ; ex:above ex:b .
+    ex:c ex:left_of ex:d . ex:d ex:right_of ex:c .
+  )");
+  EXPECT_EQ(clashes(), (std::multiset<std::string>{"prp-npa1", "prp-npa2", "prp-adp"}));
+  // Taking the fact away withdraws the clash.
+  reasoner_.remove(Graph::kAsserted, {t("ex:m1", "ex:drives", "ex:w1")});
+  EXPECT_EQ(clashes(), (std::multiset<std::string>{"prp-npa2", "prp-adp"}));
 }
 
 }  // namespace

@@ -30,11 +30,18 @@ struct Vocab {
         eqc(s.intern(Term::iri(kOwl + "equivalentClass"))),
         eqp(s.intern(Term::iri(kOwl + "equivalentProperty"))),
         symmetric(s.intern(Term::iri(kOwl + "SymmetricProperty"))),
-        transitive(s.intern(Term::iri(kOwl + "TransitiveProperty"))) {}
-  TermId type, sco, spo, domain, range, inverse, eqc, eqp, symmetric, transitive;
+        transitive(s.intern(Term::iri(kOwl + "TransitiveProperty"))),
+        owl_class(s.intern(Term::iri(kOwl + "Class"))),
+        object_property(s.intern(Term::iri(kOwl + "ObjectProperty"))),
+        thing(s.intern(Term::iri(kOwl + "Thing"))),
+        nothing(s.intern(Term::iri(kOwl + "Nothing"))) {}
+  TermId type, sco, spo, domain, range, inverse, eqc, eqp, symmetric, transitive, owl_class,
+      object_property, thing, nothing;
 };
 
-// The 20 OWL 2 RL rules this file restates by brute force, by their W3C names.
+// The 24 OWL 2 RL rules this file restates by brute force, by their W3C names. The rules with an
+// empty body (cls-thing, cls-nothing1, prp-ap, dt-type1) are the oracle's input instead: the
+// inferred triples with no premises.
 enum class Rule : unsigned char {
   kCaxSco,
   kScmSco,
@@ -56,18 +63,27 @@ enum class Rule : unsigned char {
   kScmEqc2,
   kScmEqp1,
   kScmEqp2,
+  kScmCls,
+  kScmOp,
+  kPrpEqp1,
+  kPrpEqp2,
 };
 
-constexpr Rule kRules[] = {Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,  Rule::kPrpRng,
-                           Rule::kPrpSpo1, Rule::kPrpInv1, Rule::kPrpInv2, Rule::kPrpSymp,
-                           Rule::kPrpTrp,  Rule::kCaxEqc1, Rule::kCaxEqc2, Rule::kScmSpo,
-                           Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2,
-                           Rule::kScmEqc1, Rule::kScmEqc2, Rule::kScmEqp1, Rule::kScmEqp2};
+constexpr Rule kRules[] = {
+    Rule::kCaxSco,  Rule::kScmSco,  Rule::kPrpDom,  Rule::kPrpRng,  Rule::kPrpSpo1, Rule::kPrpInv1,
+    Rule::kPrpInv2, Rule::kPrpSymp, Rule::kPrpTrp,  Rule::kCaxEqc1, Rule::kCaxEqc2, Rule::kScmSpo,
+    Rule::kScmDom1, Rule::kScmDom2, Rule::kScmRng1, Rule::kScmRng2, Rule::kScmEqc1, Rule::kScmEqc2,
+    Rule::kScmEqp1, Rule::kScmEqp2, Rule::kScmCls,  Rule::kScmOp,   Rule::kPrpEqp1, Rule::kPrpEqp2};
 
-constexpr const char* kRuleNames[] = {"cax-sco",  "scm-sco",  "prp-dom",  "prp-rng",  "prp-spo1",
-                                      "prp-inv1", "prp-inv2", "prp-symp", "prp-trp",  "cax-eqc1",
-                                      "cax-eqc2", "scm-spo",  "scm-dom1", "scm-dom2", "scm-rng1",
-                                      "scm-rng2", "scm-eqc1", "scm-eqc2", "scm-eqp1", "scm-eqp2"};
+constexpr const char* kRuleNames[] = {
+    "cax-sco",  "scm-sco",  "prp-dom",  "prp-rng",  "prp-spo1", "prp-inv1", "prp-inv2", "prp-symp",
+    "prp-trp",  "cax-eqc1", "cax-eqc2", "scm-spo",  "scm-dom1", "scm-dom2", "scm-rng1", "scm-rng2",
+    "scm-eqc1", "scm-eqc2", "scm-eqp1", "scm-eqp2", "scm-cls",  "scm-op",   "prp-eqp1", "prp-eqp2"};
+
+// The rules with an empty body: each of their triples holds in every closure.
+bool is_axiomatic(const std::string& rule) {
+  return rule == "cls-thing" || rule == "cls-nothing1" || rule == "prp-ap" || rule == "dt-type1";
+}
 
 // The rule an explanation names; fails the test on a name this file does not know.
 Rule rule_named(const std::string& name) {
@@ -80,9 +96,32 @@ Rule rule_named(const std::string& name) {
 
 TermId ex(Store& s, const std::string& local) { return s.intern(Term::iri(kEx + local)); }
 
+// The inferred triples about terms other than RDF's, RDFS's, OWL's and XML Schema's own: those
+// are the axiomatic triples and what scm-cls makes of owl:Thing and owl:Nothing, the same in
+// every closure (OwlRlRules.AnEmptyOntologyHoldsTheAxiomaticTriplesOnly).
 std::set<Triple> inferred(const Store& s) {
-  const auto v = s.triples(Graph::kInferred);
-  return {v.begin(), v.end()};
+  std::set<Triple> out;
+  for (const Triple& t : s.triples(Graph::kInferred)) {
+    const std::string& subject = s.dictionary().term(t.s).value;
+    bool w3c = false;
+    for (const char* ns :
+         {"http://www.w3.org/1999/02/22-rdf-syntax-ns#", "http://www.w3.org/2000/01/rdf-schema#",
+          "http://www.w3.org/2002/07/owl#", "http://www.w3.org/2001/XMLSchema#"}) {
+      w3c = w3c || subject.rfind(ns, 0) == 0;
+    }
+    if (!w3c) out.insert(t);
+  }
+  return out;
+}
+
+// The axiomatic triples the reasoner stored: those explained with no premises.
+std::set<Triple> axiomatic(const Store& s, const Reasoner& reasoner) {
+  std::set<Triple> out;
+  for (const Triple& t : s.triples(Graph::kInferred)) {
+    const Explanation* why = reasoner.explain(t);
+    if (why != nullptr && why->premises.empty()) out.insert(t);
+  }
+  return out;
 }
 
 // One step of one rule over a set of facts, by brute force over all pairs (an independent
@@ -158,6 +197,26 @@ std::set<Triple> consequences(Rule rule, const std::set<Triple>& facts, const Vo
         case Rule::kScmEqp2:
           if (a.p == v.spo && b.p == v.spo && a.s == b.o && a.o == b.s) add({a.s, v.eqp, a.o});
           break;
+        case Rule::kScmCls:
+          if (a.p == v.type && a.o == v.owl_class) {
+            add({a.s, v.sco, a.s});
+            add({a.s, v.eqc, a.s});
+            add({a.s, v.sco, v.thing});
+            add({v.nothing, v.sco, a.s});
+          }
+          break;
+        case Rule::kScmOp:
+          if (a.p == v.type && a.o == v.object_property) {
+            add({a.s, v.spo, a.s});
+            add({a.s, v.eqp, a.s});
+          }
+          break;
+        case Rule::kPrpEqp1:
+          if (a.p == v.eqp && b.p == a.s) add({b.s, a.o, b.o});
+          break;
+        case Rule::kPrpEqp2:
+          if (a.p == v.eqp && b.p == a.o) add({b.s, a.s, b.o});
+          break;
         case Rule::kPrpTrp:
           if (a.p == v.type && a.o == v.transitive && b.p == a.s) {
             for (const Triple& c : facts) {
@@ -187,6 +246,10 @@ void expect_sound_explanations(const Store& store, const Reasoner& reasoner, con
   for (const Triple& t : store.triples(Graph::kInferred)) {
     const Explanation* why = reasoner.explain(t);
     ASSERT_NE(why, nullptr);
+    if (why->premises.empty()) {
+      EXPECT_TRUE(is_axiomatic(why->rule)) << why->rule;
+      continue;
+    }
     const std::set<Triple> premises(why->premises.begin(), why->premises.end());
     for (const Triple& p : premises) {
       EXPECT_TRUE(store.contains(Graph::kAsserted, p) || store.contains(Graph::kInferred, p));
@@ -208,7 +271,7 @@ TEST(Reasoner, ClosesAClassHierarchy) {
   EXPECT_EQ(
       inferred(s),
       (std::set<Triple>{{motor, v.sco, device}, {left, v.type, actuator}, {left, v.type, device}}));
-  EXPECT_EQ(stats.inferred, 3u);
+  EXPECT_EQ(stats.inferred, 3u + s.size(Graph::kInferred) - inferred(s).size());
   const Explanation* why = reasoner.explain({left, v.type, actuator});
   ASSERT_NE(why, nullptr);
   EXPECT_EQ(why->rule, "cax-sco");
@@ -365,7 +428,7 @@ TEST(Reasoner, RematerialisingDropsWhatNoLongerFollows) {
   EXPECT_TRUE(s.contains(Graph::kInferred, {left, v.type, device}));
   s.clear(Graph::kLive);
   reasoner.materialise();
-  EXPECT_EQ(s.size(Graph::kInferred), 0u);
+  EXPECT_TRUE(inferred(s).empty());
   EXPECT_EQ(reasoner.explain({left, v.type, device}), nullptr);
 }
 
@@ -389,12 +452,18 @@ TEST(Reasoner, EqualsTheNaiveFixpointOnRandomOntologies) {
     const int facts = 6 + static_cast<int>(rng.next_u64() % 12);
     for (int k = 0; k < facts; ++k) {
       Triple t;
-      switch (rng.next_u64() % 11) {
+      switch (rng.next_u64() % 13) {
         case 0:
           t = {pick(classes), v.sco, pick(classes)};
           break;
         case 10:
           t = {pick(classes), v.eqc, pick(classes)};
+          break;
+        case 11:
+          t = {pick(classes), v.type, v.owl_class};
+          break;
+        case 12:
+          t = {pick(properties), v.type, v.object_property};
           break;
         case 1:
           t = {pick(properties), v.domain, pick(classes)};
@@ -429,15 +498,22 @@ TEST(Reasoner, EqualsTheNaiveFixpointOnRandomOntologies) {
     }
     Reasoner reasoner(s);
     reasoner.materialise();
+    std::set<Triple> with_axioms = asserted;
+    for (const Triple& t : axiomatic(s, reasoner)) with_axioms.insert(t);
     std::set<Triple> expected;
-    const std::set<Triple> closure = naive_closure(asserted, v);
+    const std::set<Triple> closure = naive_closure(with_axioms, v);
     for (const Triple& t : closure) {
       if (!asserted.count(t)) expected.insert(t);
     }
-    ASSERT_EQ(inferred(s), expected) << "trial " << trial;
-    for (const Triple& t : s.triples(Graph::kInferred)) {
+    const std::vector<Triple> stored = s.triples(Graph::kInferred);
+    ASSERT_EQ(std::set<Triple>(stored.begin(), stored.end()), expected) << "trial " << trial;
+    for (const Triple& t : stored) {
       const Explanation* why = reasoner.explain(t);
       ASSERT_NE(why, nullptr);
+      if (why->premises.empty()) {
+        EXPECT_TRUE(is_axiomatic(why->rule)) << why->rule;
+        continue;
+      }
       for (const Triple& p : why->premises) EXPECT_EQ(closure.count(p), 1u);
       const std::set<Triple> premises(why->premises.begin(), why->premises.end());
       EXPECT_EQ(consequences(rule_named(why->rule), premises, v).count(t), 1u) << why->rule;
