@@ -1,6 +1,6 @@
 # The faultbench command line: thin, it parses arguments and calls the libraries.
 add_executable(faultbench
-  main.cc number_options.cc kb_command.cc kb_query_command.cc kb_scale_command.cc ml_command.cc run_command.cc
+  main.cc number_options.cc kb_command.cc kb_loading.cc kb_query_command.cc kb_scale_command.cc ml_command.cc run_command.cc
   train_command.cc campaign_command.cc diagnose_command.cc progress_line.cc
   command_line.cc data_files.cc external_diagnoser_options.cc)
 target_include_directories(faultbench PRIVATE ${FAULTBENCH_ROOT})

@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "app/data_files.h"
+#include "app/kb_loading.h"
 #include "base/error.h"
 #include "experiments/glass_experiment.h"
 #include "experiments/glass_ontology.h"
@@ -37,69 +37,19 @@ struct KbArguments {
   std::string out;
 };
 
-std::string text_of(const kb::Store& store, const kb::Triple& t) {
-  const kb::Dictionary& d = store.dictionary();
-  return kb::to_ntriples(d.term(t.s)) + " " + kb::to_ntriples(d.term(t.p)) + " " +
-         kb::to_ntriples(d.term(t.o)) + " .";
-}
-
-nlohmann::json json_of(const kb::Store& store, const kb::Triple& t) {
-  const kb::Dictionary& d = store.dictionary();
-  return nlohmann::json::array(
-      {kb::to_ntriples(d.term(t.s)), kb::to_ntriples(d.term(t.p)), kb::to_ntriples(d.term(t.o))});
-}
-
-// An ontology loaded with its SWRL rules and materialised.
-struct Reasoned {
-  kb::Store store;
-  kb::OntologyClosure closure;  // the file and the ontologies it imports
-  std::vector<kb::SwrlRule> rules;
-  std::vector<std::string> rules_left_out;    // the errors of the rules that could not be read
-  std::vector<kb::UnappliedAxiom> unapplied;  // axioms the reasoner does not apply
-  std::unique_ptr<kb::Reasoner> reasoner;
-  kb::MaterialiseStats stats;
-  double seconds = 0.0;
-};
-
-std::unique_ptr<Reasoned> load_and_reason(const std::string& file) {
-  auto r = std::make_unique<Reasoned>();
-  r->closure = kb::read_ontology_closure(r->store, kb::Graph::kAsserted, file);
-  r->rules = kb::read_swrl_rules(r->store, kb::Graph::kAsserted, &r->rules_left_out);
-  for (const std::string& why : r->rules_left_out) {
-    std::fprintf(stderr, "faultbench: warning: %s (the rule is left out)\n", why.c_str());
-  }
-  r->unapplied = kb::unapplied_axioms(r->store, kb::Graph::kAsserted);
-  for (const kb::UnappliedAxiom& a : r->unapplied) {
-    std::string triple = text_of(r->store, a.triple);
-    triple.resize(triple.size() - 2);  // its " ."
-    std::fprintf(stderr, "faultbench: warning: not applied: %s (%s)\n", triple.c_str(),
-                 a.why.c_str());
-  }
-  r->reasoner = std::make_unique<kb::Reasoner>(r->store);
-  r->reasoner->add_rules(kb::enabled_rules(r->rules));
-  const auto start = std::chrono::steady_clock::now();
-  r->stats = r->reasoner->materialise();
-  r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r;
-}
-
-// The imports read with the file, and those no catalog resolved, one line each.
+// The imports read with the file, one line each (those not resolved were warned of).
 void print_imports(const kb::OntologyClosure& c) {
   for (std::size_t i = 1; i < c.files.size(); ++i) std::printf("imports %s\n", c.files[i].c_str());
-  for (const std::string& iri : c.unresolved) {
-    std::printf("import not resolved: %s (no %s entry beside the file importing it)\n", iri.c_str(),
-                kb::kCatalogFileName);
-  }
 }
 
 // The imports read and not resolved, and the rules left out, for JSON.
-void add_loading(const Reasoned& r, nlohmann::json& out) {
+void add_loading(const ReasonedOntology& r, nlohmann::json& out) {
   out["imports"] = std::vector<std::string>(r.closure.files.begin() + 1, r.closure.files.end());
   out["unresolved_imports"] = r.closure.unresolved;
   out["rules_left_out"] = r.rules_left_out;
   nlohmann::json unapplied = nlohmann::json::array();
   for (const kb::UnappliedAxiom& a : r.unapplied) {
-    unapplied.push_back({{"triple", json_of(r.store, a.triple)}, {"why", a.why}});
+    unapplied.push_back({{"triple", triple_json(r.store, a.triple)}, {"why", a.why}});
   }
   out["unapplied_axioms"] = unapplied;
   out["unapplied_axiom_count"] = r.unapplied.size();
@@ -130,9 +80,9 @@ int reason(const KbArguments& args) {
       for (const kb::Triple& t : inferred) {
         const kb::Explanation* why = r->reasoner->explain(t);
         nlohmann::json premises = nlohmann::json::array();
-        for (const kb::Triple& p : why->premises) premises.push_back(json_of(r->store, p));
+        for (const kb::Triple& p : why->premises) premises.push_back(triple_json(r->store, p));
         triples.push_back(
-            {{"triple", json_of(r->store, t)}, {"rule", why->rule}, {"premises", premises}});
+            {{"triple", triple_json(r->store, t)}, {"rule", why->rule}, {"premises", premises}});
       }
       out["explanations"] = triples;
     }
@@ -152,9 +102,9 @@ int reason(const KbArguments& args) {
   if (!args.explain) return 0;
   for (const kb::Triple& t : inferred) {
     const kb::Explanation* why = r->reasoner->explain(t);
-    std::printf("\n%s\n  by %s from\n", text_of(r->store, t).c_str(), why->rule.c_str());
+    std::printf("\n%s\n  by %s from\n", triple_text(r->store, t).c_str(), why->rule.c_str());
     for (const kb::Triple& p : why->premises) {
-      std::printf("    %s\n", text_of(r->store, p).c_str());
+      std::printf("    %s\n", triple_text(r->store, p).c_str());
     }
   }
   return 0;
@@ -162,10 +112,10 @@ int reason(const KbArguments& args) {
 
 // Prints `fact` and, when it was inferred, how: its rule and premises, each derived the same
 // way, indented one level per step. `shown` stops a fact from being derived twice.
-void print_derivation(const Reasoned& r, const kb::Triple& fact, int depth,
+void print_derivation(const ReasonedOntology& r, const kb::Triple& fact, int depth,
                       std::set<kb::Triple>& shown) {
   const std::string indent(static_cast<std::size_t>(4 + 4 * depth), ' ');
-  std::printf("%s%s\n", indent.c_str(), text_of(r.store, fact).c_str());
+  std::printf("%s%s\n", indent.c_str(), triple_text(r.store, fact).c_str());
   const kb::Explanation* why = r.reasoner->explain(fact);
   if (why == nullptr || !shown.insert(fact).second) return;
   std::printf("%s  by %s from\n", indent.c_str(), why->rule.c_str());
@@ -173,13 +123,14 @@ void print_derivation(const Reasoned& r, const kb::Triple& fact, int depth,
 }
 
 // Every inferred fact under `fact`'s derivation, with its rule and premises, for JSON.
-void json_derivations(const Reasoned& r, const kb::Triple& fact, std::set<kb::Triple>& shown,
-                      nlohmann::json& out) {
+void json_derivations(const ReasonedOntology& r, const kb::Triple& fact,
+                      std::set<kb::Triple>& shown, nlohmann::json& out) {
   const kb::Explanation* why = r.reasoner->explain(fact);
   if (why == nullptr || !shown.insert(fact).second) return;
   nlohmann::json premises = nlohmann::json::array();
-  for (const kb::Triple& p : why->premises) premises.push_back(json_of(r.store, p));
-  out.push_back({{"triple", json_of(r.store, fact)}, {"rule", why->rule}, {"premises", premises}});
+  for (const kb::Triple& p : why->premises) premises.push_back(triple_json(r.store, p));
+  out.push_back(
+      {{"triple", triple_json(r.store, fact)}, {"rule", why->rule}, {"premises", premises}});
   for (const kb::Triple& p : why->premises) json_derivations(r, p, shown, out);
 }
 
@@ -193,7 +144,7 @@ int check(const KbArguments& args) {
       nlohmann::json derivations = nlohmann::json::array();
       std::set<kb::Triple> shown;
       for (const kb::Triple& f : c.facts) {
-        facts.push_back(json_of(r->store, f));
+        facts.push_back(triple_json(r->store, f));
         json_derivations(*r, f, shown, derivations);
       }
       list.push_back({{"rule", c.rule}, {"facts", facts}, {"derivations", derivations}});

@@ -5,10 +5,11 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/data_files.h"
+#include "app/kb_loading.h"
 #include "kb/rdf_io.h"
-#include "kb/reasoner.h"
 #include "kb/sparql.h"
 #include "kb/store.h"
 
@@ -19,8 +20,17 @@ namespace {
 struct KbQueryArguments {
   std::string file;
   std::string query;
+  std::string graph = "all";
   bool json = false;
 };
+
+// The graphs `--graph` names: the file's own facts (and its imports'), what the reasoner
+// concluded from them, or both.
+std::vector<kb::Graph> graphs_named(const std::string& name) {
+  if (name == "asserted") return {kb::Graph::kAsserted};
+  if (name == "inferred") return {kb::Graph::kInferred};
+  return {kb::kAllGraphs.begin(), kb::kAllGraphs.end()};
+}
 
 // A term in the SPARQL 1.1 Query Results JSON Format: IRIs as "uri", blank nodes as "bnode",
 // literals with their datatype (none for xsd:string) or language.
@@ -74,10 +84,9 @@ void print_table(const kb::SparqlResult& result) {
 }
 
 int run_query(const KbQueryArguments& args) {
-  kb::Store store;
-  kb::read_rdf_file(store, kb::Graph::kAsserted, args.file);
-  kb::Reasoner(store).materialise();
-  const kb::SparqlResult result = kb::sparql_query(store, args.query);
+  const auto ontology = load_and_reason(args.file);
+  const kb::SparqlResult result =
+      kb::sparql_query(ontology->store, args.query, graphs_named(args.graph));
   if (args.json) {
     print_json(result);
   } else {
@@ -92,11 +101,17 @@ Command add_kb_query_command(CLI::App& kb_parent) {
   auto args = std::make_shared<KbQueryArguments>();
   CLI::App* query = kb_parent.add_subcommand(
       "query",
-      "Answer a SPARQL SELECT or ASK query over an ontology's asserted and inferred facts");
+      "Answer a SPARQL SELECT or ASK query over an ontology (with its imports) and what OWL 2 RL "
+      "and its SWRL rules infer from it");
   query->add_option("file", args->file, "Ontology (.ttl, .nt, or RDF/XML .rdf/.owl/.xml)")
       ->required()
       ->transform(existing_data_file());
   query->add_option("query", args->query, "The SPARQL query")->required();
+  query
+      ->add_option("--graph", args->graph,
+                   "The facts that answer: asserted (the files'), inferred (the reasoner's) or all")
+      ->check(CLI::IsMember({"asserted", "inferred", "all"}))
+      ->default_val("all");
   query->add_flag("--json", args->json, "SPARQL 1.1 Query Results JSON instead of a table");
   return {query, [args]() { return run_query(*args); }};
 }

@@ -1,6 +1,7 @@
 #pragma once
-// `faultbench kb query FILE 'SPARQL'`: loads an ontology, materialises it and answers a SELECT
-// or ASK query over the asserted and inferred facts.
+// `faultbench kb query FILE 'SPARQL' [--graph asserted|inferred|all]`: loads an ontology with
+// its imports and SWRL rules (app/kb_loading.h), materialises it and answers a SELECT or ASK
+// query over the asserted facts, the inferred ones or both.
 
 #include <CLI/CLI.hpp>
 

@@ -6,9 +6,14 @@
 namespace faultbench::kb {
 
 SparqlResult sparql_query(const Store& store, std::string_view query) {
+  return sparql_query(store, query, {kAllGraphs.begin(), kAllGraphs.end()});
+}
+
+SparqlResult sparql_query(const Store& store, std::string_view query,
+                          const std::vector<Graph>& graphs) {
   internal::RasqalQuery parsed(query, store.dictionary());
   const internal::Query& q = parsed.query();
-  const std::vector<std::vector<TermId>> rows = internal::evaluate_query(store, q, parsed);
+  const std::vector<std::vector<TermId>> rows = internal::evaluate_query(store, q, parsed, graphs);
   SparqlResult result;
   result.is_ask = q.is_ask;
   if (q.is_ask) {

@@ -31,4 +31,9 @@ struct SparqlResult {
 // aggregates, ORDER BY an expression).
 SparqlResult sparql_query(const Store& store, std::string_view query);
 
+// The same over some of the graphs only (`kb query --graph inferred`): a fact holds when one of
+// `graphs` has it.
+SparqlResult sparql_query(const Store& store, std::string_view query,
+                          const std::vector<Graph>& graphs);
+
 }  // namespace faultbench::kb

@@ -83,10 +83,13 @@ bool covers(const std::vector<bool>& bound, const std::vector<int>& needed) {
 
 class Evaluator {
  public:
-  Evaluator(const Store& store, const Query& query, FilterFallback& fallback)
+  Evaluator(const Store& store, const Query& query, FilterFallback& fallback,
+            const std::vector<Graph>& graphs)
       : store_(store), width_(query.variables.size()), fallback_(fallback) {
     for (Graph g : kAllGraphs) {
-      if (store.size(g) > 0) graphs_.push_back(g);
+      if (store.size(g) > 0 && std::find(graphs.begin(), graphs.end(), g) != graphs.end()) {
+        graphs_.push_back(g);
+      }
     }
   }
 
@@ -450,7 +453,7 @@ class Evaluator {
   const Store& store_;
   std::size_t width_;
   FilterFallback& fallback_;
-  std::vector<Graph> graphs_;  // the non-empty graphs, in kAllGraphs order
+  std::vector<Graph> graphs_;  // the non-empty graphs asked for, in kAllGraphs order
   std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
 };
 
@@ -507,8 +510,9 @@ struct RowHash {
 }  // namespace
 
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
-                                                FilterFallback& fallback) {
-  Evaluator evaluator(store, query, fallback);
+                                                FilterFallback& fallback,
+                                                const std::vector<Graph>& graphs) {
+  Evaluator evaluator(store, query, fallback, graphs);
   const Table solutions = evaluator.eval(*query.where);
   std::vector<std::vector<TermId>> rows;
   if (query.is_ask) {

@@ -10,11 +10,12 @@
 
 namespace faultbench::kb::internal {
 
-// The answers of `query` over the union of the store's graphs (a triple holds when any graph
-// has it; one held by two graphs counts once): one row per solution with the projected
+// The answers of `query` over the union of `graphs` of the store (a triple holds when any of
+// them has it; one held by two counts once): one row per solution with the projected
 // variables' ids in order (kAnyTerm when unbound), after ORDER BY, DISTINCT, OFFSET and LIMIT.
 // For an ASK query, at most one (empty) row: whether the pattern has a solution.
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
-                                                FilterFallback& fallback);
+                                                FilterFallback& fallback,
+                                                const std::vector<Graph>& graphs);
 
 }  // namespace faultbench::kb::internal

@@ -98,3 +98,56 @@ TEST(CliKbQuery, BadQueryOrFileExitsWithTwo) {
   EXPECT_EQ(malformed.exit_code, 2);
   EXPECT_THAT(malformed.output, HasSubstr("kb_query_broken.ttl:2"));
 }
+
+// --graph: the file's facts, the reasoner's, or both (the default). Two motors are stated, the
+// third follows from ex:drives' domain; every actuator follows.
+TEST(CliKbQuery, GraphChoosesTheAssertedTheInferredOrAllFacts) {
+  const std::string motors =
+      "'PREFIX ex: <http://example.org/robot#> SELECT ?m WHERE { ?m a ex:Motor } ORDER BY ?m'";
+  const std::string header = "?m\n";
+  const std::string front = "<http://example.org/robot#front_motor>\n";
+  const std::string left = "<http://example.org/robot#left_motor>\n";
+  const std::string right = "<http://example.org/robot#right_motor>\n";
+  const Result asserted =
+      faultbench("kb query " + robot_file() + " " + motors + " --graph asserted");
+  ASSERT_EQ(asserted.exit_code, 0) << asserted.output;
+  EXPECT_EQ(asserted.output, header + left + right);
+  const Result inferred =
+      faultbench("kb query " + robot_file() + " " + motors + " --graph inferred");
+  EXPECT_EQ(inferred.output, header + front);
+  const Result all = faultbench("kb query " + robot_file() + " " + motors + " --graph all");
+  EXPECT_EQ(all.output, header + front + left + right);
+  EXPECT_EQ(faultbench("kb query " + robot_file() + " " + motors).output, all.output);
+  const Result bad = faultbench("kb query " + robot_file() + " " + motors + " --graph live");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--graph"));
+}
+
+// A query sees what kb reason sees: the imports the catalog beside the file resolves, and the
+// conclusions of the file's SWRL rules.
+TEST(CliKbQuery, AnswersOverTheImportsAndTheSwrlRulesConclusions) {
+  const std::string shipped = std::string(FAULTBENCH_SOURCE_DIR) + "/kb/ontologies/";
+  const Result wheels =
+      faultbench("kb query " + shipped +
+                 "expert_rules.ttl 'PREFIX jackal: <http://faultbench.org/ontology/jackal#> "
+                 "SELECT ?w WHERE { ?w a jackal:Wheel }' --graph asserted");
+  ASSERT_EQ(wheels.exit_code, 0) << wheels.output;
+  EXPECT_THAT(wheels.output, HasSubstr("<http://faultbench.org/ontology/jackal#front_left_wheel>"));
+  const std::string rule = scratch_path("kb_query_rule.ttl");
+  std::ofstream(rule) << R"(
+@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+@prefix swrl: <http://www.w3.org/2003/11/swrl#> .
+@prefix : <http://example.org/robot#> .
+:m a :Motor .
+:x a swrl:Variable .
+:checked a swrl:Imp ; rdfs:label "every motor is checked" ;
+  swrl:body ( [ a swrl:ClassAtom ; swrl:classPredicate :Motor ; swrl:argument1 :x ] ) ;
+  swrl:head ( [ a swrl:ClassAtom ; swrl:classPredicate :Checked ; swrl:argument1 :x ] ) .
+)";
+  const Result checked =
+      faultbench("kb query " + rule +
+                 " 'ASK { <http://example.org/robot#m> a <http://example.org/robot#Checked> }' "
+                 "--graph inferred");
+  ASSERT_EQ(checked.exit_code, 0) << checked.output;
+  EXPECT_EQ(checked.output, "true\n");
+}
