@@ -15,6 +15,8 @@ pkg_check_modules(RAPTOR2 REQUIRED IMPORTED_TARGET raptor2)
 pkg_check_modules(RASQAL REQUIRED IMPORTED_TARGET rasqal)
 # The XML catalogs beside ontologies (kb/ontology_catalog.cc): libxml2, Raptor's own XML parser.
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+# The SWRL string built-ins (kb/internal/string_builtins.cc): ICU for Unicode case and regexes.
+pkg_check_modules(ICU REQUIRED IMPORTED_TARGET icu-uc icu-i18n)
 # A campaign's results database (diagnosis/results_database.cc).
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 # Plots (renders/plot.cc): PLplot, whose PNG and SVG devices come from plplot-driver-cairo;

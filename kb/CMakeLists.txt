@@ -3,6 +3,7 @@
 add_library(faultbench_kb
   dictionary.cc
   internal/builtins.cc
+  internal/string_builtins.cc
   internal/join.cc
   internal/raptor_io.cc
   internal/rasqal_query.cc
@@ -28,6 +29,7 @@ add_library(faultbench_kb
 add_library(faultbench::kb ALIAS faultbench_kb)
 target_include_directories(faultbench_kb PUBLIC ${FAULTBENCH_ROOT})
 target_link_libraries(faultbench_kb PUBLIC faultbench::base)
-# Serd, Raptor, Rasqal and libxml2 stay private: no type of theirs appears in a public header.
+# Serd, Raptor, Rasqal, libxml2 and ICU stay private: no type of theirs appears in a public
+# header.
 target_link_libraries(faultbench_kb PRIVATE PkgConfig::SERD PkgConfig::RAPTOR2 PkgConfig::RASQAL
-                                            PkgConfig::LIBXML2)
+                                            PkgConfig::LIBXML2 PkgConfig::ICU)

@@ -10,36 +10,64 @@ namespace faultbench::kb {
 
 namespace {
 
-// Whether the built-in computes its first argument from the others (then that one may be unbound).
-bool binds_first_argument(Builtin op) {
-  switch (op) {
-    case Builtin::kAdd:
-    case Builtin::kSubtract:
-    case Builtin::kMultiply:
-    case Builtin::kDivide:
-    case Builtin::kAbs:
-      return true;
-    default:
-      return false;
-  }
-}
+// Every built-in once: its name, its argument counts and whether it computes its first argument.
+struct BuiltinInfo {
+  Builtin op;
+  const char* name;
+  std::size_t min_args, max_args;
+  bool binds_first;
+};
+constexpr std::size_t kMany = 64;
+constexpr BuiltinInfo kBuiltins[] = {
+    {Builtin::kEqual, "swrlb:equal", 2, 2, false},
+    {Builtin::kNotEqual, "swrlb:notEqual", 2, 2, false},
+    {Builtin::kLessThan, "swrlb:lessThan", 2, 2, false},
+    {Builtin::kLessThanOrEqual, "swrlb:lessThanOrEqual", 2, 2, false},
+    {Builtin::kGreaterThan, "swrlb:greaterThan", 2, 2, false},
+    {Builtin::kGreaterThanOrEqual, "swrlb:greaterThanOrEqual", 2, 2, false},
+    {Builtin::kAdd, "swrlb:add", 3, kMany, true},
+    {Builtin::kSubtract, "swrlb:subtract", 3, 3, true},
+    {Builtin::kMultiply, "swrlb:multiply", 3, kMany, true},
+    {Builtin::kDivide, "swrlb:divide", 3, 3, true},
+    {Builtin::kIntegerDivide, "swrlb:integerDivide", 3, 3, true},
+    {Builtin::kMod, "swrlb:mod", 3, 3, true},
+    {Builtin::kPow, "swrlb:pow", 3, 3, true},
+    {Builtin::kUnaryPlus, "swrlb:unaryPlus", 2, 2, true},
+    {Builtin::kUnaryMinus, "swrlb:unaryMinus", 2, 2, true},
+    {Builtin::kAbs, "swrlb:abs", 2, 2, true},
+    {Builtin::kCeiling, "swrlb:ceiling", 2, 2, true},
+    {Builtin::kFloor, "swrlb:floor", 2, 2, true},
+    {Builtin::kRound, "swrlb:round", 2, 2, true},
+    {Builtin::kRoundHalfToEven, "swrlb:roundHalfToEven", 2, 3, true},
+    {Builtin::kSin, "swrlb:sin", 2, 2, true},
+    {Builtin::kCos, "swrlb:cos", 2, 2, true},
+    {Builtin::kTan, "swrlb:tan", 2, 2, true},
+    {Builtin::kBooleanNot, "swrlb:booleanNot", 2, 2, true},
+    {Builtin::kStringEqualIgnoreCase, "swrlb:stringEqualIgnoreCase", 2, 2, false},
+    {Builtin::kStringConcat, "swrlb:stringConcat", 2, kMany, true},
+    {Builtin::kSubstring, "swrlb:substring", 3, 4, true},
+    {Builtin::kStringLength, "swrlb:stringLength", 2, 2, true},
+    {Builtin::kNormalizeSpace, "swrlb:normalizeSpace", 2, 2, true},
+    {Builtin::kUpperCase, "swrlb:upperCase", 2, 2, true},
+    {Builtin::kLowerCase, "swrlb:lowerCase", 2, 2, true},
+    {Builtin::kTranslate, "swrlb:translate", 4, 4, true},
+    {Builtin::kContains, "swrlb:contains", 2, 2, false},
+    {Builtin::kContainsIgnoreCase, "swrlb:containsIgnoreCase", 2, 2, false},
+    {Builtin::kStartsWith, "swrlb:startsWith", 2, 2, false},
+    {Builtin::kEndsWith, "swrlb:endsWith", 2, 2, false},
+    {Builtin::kSubstringBefore, "swrlb:substringBefore", 3, 3, true},
+    {Builtin::kSubstringAfter, "swrlb:substringAfter", 3, 3, true},
+    {Builtin::kMatches, "swrlb:matches", 2, 3, false},
+    {Builtin::kReplace, "swrlb:replace", 4, 5, true},
+    {Builtin::kDifferentLiteralValues, "different-literal-values", 2, 2, false},
+    {Builtin::kIllTypedLiteral, "ill-typed-literal", 1, 1, false},
+};
 
-// The argument counts the built-in accepts: [min, max].
-std::pair<std::size_t, std::size_t> arity(Builtin op) {
-  switch (op) {
-    case Builtin::kAdd:
-    case Builtin::kMultiply:
-      return {3, 64};
-    case Builtin::kSubtract:
-    case Builtin::kDivide:
-      return {3, 3};
-    case Builtin::kAbs:
-      return {2, 2};
-    case Builtin::kIllTypedLiteral:
-      return {1, 1};
-    default:
-      return {2, 2};
+const BuiltinInfo& info(Builtin op) {
+  for (const BuiltinInfo& b : kBuiltins) {
+    if (b.op == op) return b;
   }
+  return kBuiltins[0];  // unreachable: every enumerator is in the table (RuleBuiltins test)
 }
 
 [[noreturn]] void fail(const DatalogRule& rule, const std::string& why) {
@@ -52,37 +80,16 @@ std::string variable_label(const DatalogRule& rule, std::uint32_t v) {
 
 }  // namespace
 
-std::string_view builtin_name(Builtin op) {
-  switch (op) {
-    case Builtin::kEqual:
-      return "swrlb:equal";
-    case Builtin::kNotEqual:
-      return "swrlb:notEqual";
-    case Builtin::kLessThan:
-      return "swrlb:lessThan";
-    case Builtin::kLessThanOrEqual:
-      return "swrlb:lessThanOrEqual";
-    case Builtin::kGreaterThan:
-      return "swrlb:greaterThan";
-    case Builtin::kGreaterThanOrEqual:
-      return "swrlb:greaterThanOrEqual";
-    case Builtin::kAdd:
-      return "swrlb:add";
-    case Builtin::kSubtract:
-      return "swrlb:subtract";
-    case Builtin::kMultiply:
-      return "swrlb:multiply";
-    case Builtin::kDivide:
-      return "swrlb:divide";
-    case Builtin::kAbs:
-      return "swrlb:abs";
-    case Builtin::kDifferentLiteralValues:
-      return "different-literal-values";
-    case Builtin::kIllTypedLiteral:
-      return "ill-typed-literal";
+std::string_view builtin_name(Builtin op) { return info(op).name; }
+
+std::optional<Builtin> builtin_named(std::string_view name) {
+  for (const BuiltinInfo& b : kBuiltins) {
+    if (name == b.name) return b.op;
   }
-  return "?";
+  return std::nullopt;
 }
+
+bool builtin_binds_first_argument(Builtin op) { return info(op).binds_first; }
 
 void validate_rule(const DatalogRule& rule) {
   std::vector<bool> bound(rule.variable_names.size(), false);
@@ -99,17 +106,21 @@ void validate_rule(const DatalogRule& rule) {
   }
   // Built-ins run in order once the body is matched: each needs its inputs bound by then.
   for (const BuiltinAtom& builtin : rule.builtins) {
-    const auto [low, high] = arity(builtin.op);
+    const BuiltinInfo& about = info(builtin.op);
+    const std::size_t low = about.min_args, high = about.max_args;
     if (builtin.args.size() < low || builtin.args.size() > high) {
-      fail(rule, std::string(builtin_name(builtin.op)) + " takes " + std::to_string(low) +
-                     (low == high ? "" : " or more") + " arguments, not " +
+      const std::string counts = low == high ? std::to_string(low)
+                                 : high == kMany
+                                     ? std::to_string(low) + " or more"
+                                     : std::to_string(low) + " to " + std::to_string(high);
+      fail(rule, std::string(about.name) + " takes " + counts + " arguments, not " +
                      std::to_string(builtin.args.size()));
     }
     for (std::size_t i = 0; i < builtin.args.size(); ++i) {
       const RuleTerm& arg = builtin.args[i];
       check_index(arg);
       if (!arg.is_variable || bound[arg.variable]) continue;
-      if (i == 0 && binds_first_argument(builtin.op)) continue;
+      if (i == 0 && about.binds_first) continue;
       fail(rule, std::string(builtin_name(builtin.op)) + " argument " +
                      variable_label(rule, arg.variable) +
                      " is not bound by the body (unsafe rule)");

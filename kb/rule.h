@@ -4,6 +4,7 @@
 // explains and incrementally maintains them all.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,19 +31,54 @@ struct TripleAtom {
 };
 
 // The SWRL built-ins (namespace http://www.w3.org/2003/11/swrlb#) the reasoner evaluates, with
-// Pellet's semantics, plus the reasoner's own tests that the OWL 2 RL datatype rules need.
+// the XPath 2.0 functions' semantics the SWRL submission gives them (section 8), plus the
+// reasoner's own tests that the OWL 2 RL datatype rules need. A built-in that computes its first
+// argument (r) binds it when it is unbound and tests it otherwise.
 enum class Builtin : unsigned char {
+  // Comparisons (numbers by value across all numeric types, strings by code point).
   kEqual,               // swrlb:equal(a, b)
   kNotEqual,            // swrlb:notEqual(a, b)
   kLessThan,            // swrlb:lessThan(a, b): a < b
   kLessThanOrEqual,     // swrlb:lessThanOrEqual(a, b)
   kGreaterThan,         // swrlb:greaterThan(a, b)
   kGreaterThanOrEqual,  // swrlb:greaterThanOrEqual(a, b)
-  kAdd,                 // swrlb:add(r, a, b...): r = a + b + ... (binds r when unbound)
-  kSubtract,            // swrlb:subtract(r, a, b): r = a - b
-  kMultiply,            // swrlb:multiply(r, a, b...): r = a * b * ...
-  kDivide,              // swrlb:divide(r, a, b): r = a / b
-  kAbs,                 // swrlb:abs(r, a): r = |a|
+  // Math, the result in the promoted type of the arguments (integer < decimal < float < double).
+  kAdd,              // swrlb:add(r, a, b...): r = a + b + ...
+  kSubtract,         // swrlb:subtract(r, a, b): r = a - b
+  kMultiply,         // swrlb:multiply(r, a, b...): r = a * b * ...
+  kDivide,           // swrlb:divide(r, a, b): r = a / b (integers give a decimal)
+  kIntegerDivide,    // swrlb:integerDivide(r, a, b): a / b truncated, an integer
+  kMod,              // swrlb:mod(r, a, b): a - b * trunc(a / b)
+  kPow,              // swrlb:pow(r, a, b): a to the power b
+  kUnaryPlus,        // swrlb:unaryPlus(r, a)
+  kUnaryMinus,       // swrlb:unaryMinus(r, a)
+  kAbs,              // swrlb:abs(r, a): r = |a|
+  kCeiling,          // swrlb:ceiling(r, a)
+  kFloor,            // swrlb:floor(r, a)
+  kRound,            // swrlb:round(r, a): half up (floor(a + 0.5))
+  kRoundHalfToEven,  // swrlb:roundHalfToEven(r, a [, precision])
+  kSin,              // swrlb:sin(r, a), a double
+  kCos,              // swrlb:cos(r, a)
+  kTan,              // swrlb:tan(r, a)
+  // Booleans.
+  kBooleanNot,  // swrlb:booleanNot(r, a)
+  // Strings (kb/internal/string_builtins.h: Unicode by ICU), results xsd:string.
+  kStringEqualIgnoreCase,  // swrlb:stringEqualIgnoreCase(a, b): equal after case folding
+  kStringConcat,           // swrlb:stringConcat(r, a, b...): each literal's lexical form
+  kSubstring,              // swrlb:substring(r, s, start [, length]): 1-based code points
+  kStringLength,           // swrlb:stringLength(r, s): code points
+  kNormalizeSpace,         // swrlb:normalizeSpace(r, s)
+  kUpperCase,              // swrlb:upperCase(r, s)
+  kLowerCase,              // swrlb:lowerCase(r, s)
+  kTranslate,              // swrlb:translate(r, s, from, to)
+  kContains,               // swrlb:contains(s, t)
+  kContainsIgnoreCase,     // swrlb:containsIgnoreCase(s, t)
+  kStartsWith,             // swrlb:startsWith(s, t)
+  kEndsWith,               // swrlb:endsWith(s, t)
+  kSubstringBefore,        // swrlb:substringBefore(r, s, t)
+  kSubstringAfter,         // swrlb:substringAfter(r, s, t)
+  kMatches,                // swrlb:matches(s, pattern [, flags]): XPath fn:matches
+  kReplace,                // swrlb:replace(r, s, pattern, replacement [, flags])
   // Internal tests (no SWRL name), for dt-diff and dt-not-type.
   kDifferentLiteralValues,  // (a, b): both literals, with different data values
   kIllTypedLiteral,         // (a): a literal not in its datatype's value space
@@ -68,6 +104,12 @@ struct DatalogRule {
 
 // The built-in's SWRL name ("swrlb:lessThan"), or its internal name for the reasoner's own tests.
 std::string_view builtin_name(Builtin op);
+
+// The built-in of that name ("swrlb:lessThan", or an internal test's name), or nullopt.
+std::optional<Builtin> builtin_named(std::string_view name);
+
+// Whether the built-in computes its first argument from the others (which may then be unbound).
+bool builtin_binds_first_argument(Builtin op);
 
 // Throws base::InputError naming the rule when it cannot be evaluated safely (Pellet's DL-safety
 // for SWRL): a head variable or a built-in argument that no body atom binds and no earlier

@@ -23,22 +23,6 @@ using internal::kSwrlNs;
 
 namespace {
 
-// The built-ins SWRL can name, by local name in the swrlb namespace.
-const std::map<std::string, Builtin>& swrl_builtins() {
-  static const std::map<std::string, Builtin> kByName = [] {
-    std::map<std::string, Builtin> m;
-    for (Builtin op :
-         {Builtin::kEqual, Builtin::kNotEqual, Builtin::kLessThan, Builtin::kLessThanOrEqual,
-          Builtin::kGreaterThan, Builtin::kGreaterThanOrEqual, Builtin::kAdd, Builtin::kSubtract,
-          Builtin::kMultiply, Builtin::kDivide, Builtin::kAbs}) {
-      const std::string_view name = builtin_name(op);  // "swrlb:equal"
-      m.emplace(std::string(name.substr(name.find(':') + 1)), op);
-    }
-    return m;
-  }();
-  return kByName;
-}
-
 enum class AtomKind {
   kClass,
   kIndividualProperty,
@@ -227,10 +211,10 @@ class RuleReader {
     if (in_head) fail(where + ": a built-in cannot be a conclusion");
     const Term& iri = term_of(required_object(atom, builtin_, where));
     const bool in_swrlb = iri.is_iri() && iri.value.rfind(kSwrlbNs, 0) == 0;
-    const auto known =
-        in_swrlb ? swrl_builtins().find(iri.value.substr(kSwrlbNs.size())) : swrl_builtins().end();
-    if (known == swrl_builtins().end()) fail(where + ": unknown built-in " + to_ntriples(iri));
-    BuiltinAtom builtin{known->second, {}};
+    const std::optional<Builtin> known =
+        in_swrlb ? builtin_named("swrlb:" + iri.value.substr(kSwrlbNs.size())) : std::nullopt;
+    if (!known) fail(where + ": unknown built-in " + to_ntriples(iri));
+    BuiltinAtom builtin{*known, {}};
     const std::optional<TermId> args = optional_object(atom, arguments_);
     if (args) {
       for (TermId arg : list(*args, where + " swrl:arguments")) {

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "kb/internal/string_builtins.h"
+
 namespace faultbench::kb::internal {
 
 std::optional<XsdNumber> number_of(const Term& term) {
@@ -84,8 +86,33 @@ const char* datatype_iri(NumericType type) {
   return kXsdDouble;
 }
 
-// add, subtract, multiply, divide, abs: the value of arguments 1.. combined, tested against or
-// bound to argument 0.
+// Binds argument 0 of `builtin` to `result` (interned), or, when it is bound, tests that it
+// holds the same value: numbers by value, strings by code point, anything else as a term.
+bool bind_or_test(Store& store, const BuiltinAtom& builtin, const Term& result,
+                  std::vector<TermId>& bindings, std::vector<std::uint32_t>& trail) {
+  const RuleTerm& target = builtin.args[0];
+  const TermId bound = value_of(target, bindings);
+  if (bound == kAnyTerm) {
+    bindings[target.variable] = store.intern(result);
+    trail.push_back(target.variable);
+    return true;
+  }
+  const Term& held = store.dictionary().term(bound);
+  const auto a = number_of(held), b = number_of(result);
+  if (a || b) return a && b && compare_numbers(*a, *b) == 0;
+  if (is_string(held) && is_string(result)) return held.value == result.value;
+  return held == result;
+}
+
+// XPath's fn:round-half-to-even at `precision` decimal places (in binary floating point).
+double round_half_to_even(double value, double precision) {
+  const double scale = std::pow(10.0, precision);
+  return std::nearbyint(value * scale) / scale;  // the default rounding mode: half to even
+}
+
+// The math built-ins: the value of arguments 1.. combined, in their promoted type (trigonometry
+// in double, integerDivide an integer, an integer divided a decimal), tested against or bound
+// to argument 0. A division by zero or a value the type cannot hold fails.
 bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
                 std::vector<std::uint32_t>& trail) {
   const Dictionary& dictionary = store.dictionary();
@@ -99,6 +126,8 @@ bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& b
     inputs.push_back(*number);
     if (number->type > type) type = number->type;
   }
+  const double a = inputs[0].value, b = inputs.size() > 1 ? inputs[1].value : 0.0;
+  const bool exact = type == NumericType::kInteger || type == NumericType::kDecimal;
   double result = 0;
   switch (builtin.op) {
     case Builtin::kAdd:
@@ -109,33 +138,91 @@ bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& b
       for (const XsdNumber& n : inputs) result *= n.value;
       break;
     case Builtin::kSubtract:
-      result = inputs[0].value - inputs[1].value;
+      result = a - b;
       break;
     case Builtin::kDivide:
-      if (inputs[1].value == 0) return false;
-      result = inputs[0].value / inputs[1].value;
+      if (exact && b == 0) return false;
+      result = a / b;
       // XPath op:numeric-divide: integer by integer is a decimal.
       if (type == NumericType::kInteger) type = NumericType::kDecimal;
       break;
+    case Builtin::kIntegerDivide:
+      if (b == 0 || !std::isfinite(a) || std::isnan(b)) return false;
+      result = std::trunc(a / b);
+      type = NumericType::kInteger;
+      break;
+    case Builtin::kMod:
+      if (exact && b == 0) return false;
+      result = std::fmod(a, b);  // the dividend's sign, as op:numeric-mod
+      break;
+    case Builtin::kPow:
+      result = std::pow(a, b);
+      if (type == NumericType::kInteger && b < 0) type = NumericType::kDecimal;
+      break;
+    case Builtin::kUnaryPlus:
+      result = a;
+      break;
+    case Builtin::kUnaryMinus:
+      result = -a;
+      break;
     case Builtin::kAbs:
-      result = std::fabs(inputs[0].value);
+      result = std::fabs(a);
+      break;
+    case Builtin::kCeiling:
+      result = std::ceil(a);
+      break;
+    case Builtin::kFloor:
+      result = std::floor(a);
+      break;
+    case Builtin::kRound:
+      result = std::floor(a + 0.5);
+      break;
+    case Builtin::kRoundHalfToEven:
+      if (inputs.size() > 1 && inputs[1].type != NumericType::kInteger) return false;
+      result = round_half_to_even(a, b);
+      type = inputs[0].type;
+      break;
+    case Builtin::kSin:
+    case Builtin::kCos:
+    case Builtin::kTan:
+      result = builtin.op == Builtin::kSin   ? std::sin(a)
+               : builtin.op == Builtin::kCos ? std::cos(a)
+                                             : std::tan(a);
+      type = NumericType::kDouble;
       break;
     default:
       return false;
   }
   if (type == NumericType::kFloat) result = static_cast<float>(result);
-  const RuleTerm& target = builtin.args[0];
-  const TermId bound = value_of(target, bindings);
-  if (bound != kAnyTerm) {
-    if (!is_literal_id(bound)) return false;
-    const auto number = number_of(dictionary.term(bound));
-    return number && number->value == result;
-  }
   const std::optional<std::string> lexical = lexical_form(result, type);
   if (!lexical) return false;
-  bindings[target.variable] = store.intern(Term::literal(*lexical, datatype_iri(type)));
-  trail.push_back(target.variable);
-  return true;
+  return bind_or_test(store, builtin, Term::literal(*lexical, datatype_iri(type)), bindings, trail);
+}
+
+// swrlb:booleanNot(r, a).
+bool boolean_not(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
+                 std::vector<std::uint32_t>& trail) {
+  const TermId id = value_of(builtin.args[1], bindings);
+  if (id == kAnyTerm || !is_literal_id(id)) return false;
+  const std::optional<bool> a = boolean_value(store.dictionary().term(id));
+  if (!a) return false;
+  return bind_or_test(store, builtin, Term::literal(*a ? "false" : "true", kXsdBoolean), bindings,
+                      trail);
+}
+
+// The string built-ins (kb/internal/string_builtins.h), their arguments all bound.
+bool strings(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
+             std::vector<std::uint32_t>& trail) {
+  const bool function = builtin_binds_first_argument(builtin.op);
+  std::vector<const Term*> args;
+  for (std::size_t i = function ? 1 : 0; i < builtin.args.size(); ++i) {
+    const TermId id = value_of(builtin.args[i], bindings);
+    if (id == kAnyTerm) return false;
+    args.push_back(&store.dictionary().term(id));
+  }
+  if (!function) return string_test(builtin.op, args);
+  const std::optional<Term> result = string_function(builtin.op, args);
+  return result && bind_or_test(store, builtin, *result, bindings, trail);
 }
 
 // OWL 2's value spaces: integer and decimal share owl:real; float and double are disjoint from it
@@ -194,13 +281,28 @@ bool LiteralMemo::ill_typed(const Dictionary& dictionary, TermId literal) {
 bool evaluate_builtin(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& bindings,
                       std::vector<std::uint32_t>& trail, LiteralMemo* memo) {
   const Dictionary& dictionary = store.dictionary();
+  if (is_string_builtin(builtin.op)) return strings(store, builtin, bindings, trail);
   switch (builtin.op) {
     case Builtin::kAdd:
     case Builtin::kSubtract:
     case Builtin::kMultiply:
     case Builtin::kDivide:
+    case Builtin::kIntegerDivide:
+    case Builtin::kMod:
+    case Builtin::kPow:
+    case Builtin::kUnaryPlus:
+    case Builtin::kUnaryMinus:
     case Builtin::kAbs:
+    case Builtin::kCeiling:
+    case Builtin::kFloor:
+    case Builtin::kRound:
+    case Builtin::kRoundHalfToEven:
+    case Builtin::kSin:
+    case Builtin::kCos:
+    case Builtin::kTan:
       return arithmetic(store, builtin, bindings, trail);
+    case Builtin::kBooleanNot:
+      return boolean_not(store, builtin, bindings, trail);
     case Builtin::kIllTypedLiteral: {
       const TermId id = value_of(builtin.args[0], bindings);
       if (id == kAnyTerm || !is_literal_id(id)) return false;

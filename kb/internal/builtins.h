@@ -1,5 +1,5 @@
 #pragma once
-// The SWRL built-ins with Pellet's semantics, and the reasoner's own literal tests: evaluated
+// The SWRL built-ins (kb/rule.h), and the reasoner's own literal tests: evaluated
 // on a rule's variable bindings once the body has bound their inputs.
 
 #include <cstdint>
@@ -13,10 +13,11 @@
 
 namespace faultbench::kb::internal {
 
-// Evaluates `builtin` under `bindings` (variable -> term id, kAnyTerm when unbound). A binding
-// built-in (add, subtract, multiply, divide, abs) whose first argument is unbound binds it to a
-// new literal interned into `store`, and appends that variable to `trail`. False when the
-// built-in does not hold; never throws for well-formed rules (validate_rule).
+// Evaluates `builtin` under `bindings` (variable -> term id, kAnyTerm when unbound). A built-in
+// that computes its first argument (builtin_binds_first_argument: math, booleanNot, the string
+// functions) binds it, when unbound, to a new literal interned into `store`, and appends that
+// variable to `trail`. False when the built-in does not hold or an argument has the wrong type;
+// never throws for well-formed rules (validate_rule).
 //
 // `memo`, when given, keeps what is found out about one literal (its number, whether it is
 // ill-typed), which never changes: a literal is met by every fact and rule holding it.

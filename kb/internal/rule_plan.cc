@@ -23,14 +23,9 @@ int selectivity(const TripleAtom& atom, const std::vector<bool>& bound) {
   return 4 * (s + o) + 2 * p + (s && o ? 4 : 0);
 }
 
-bool binds_result(Builtin op) {
-  return op == Builtin::kAdd || op == Builtin::kSubtract || op == Builtin::kMultiply ||
-         op == Builtin::kDivide || op == Builtin::kAbs;
-}
-
 // Whether every input of the built-in is bound (a binding built-in's first argument need not be).
 bool ready(const BuiltinAtom& b, const std::vector<bool>& bound) {
-  const bool binds = binds_result(b.op);
+  const bool binds = builtin_binds_first_argument(b.op);
   for (std::size_t i = binds ? 1 : 0; i < b.args.size(); ++i) {
     if (!is_bound(b.args[i], bound)) return false;
   }
@@ -114,7 +109,8 @@ SignaturePlan signature_plan(const DatalogRule& rule, std::size_t seed, TermId t
   if (result.class_in_signature) bound[atom.o.variable] = true;
   for (std::size_t v = 0; v < n; ++v) seed_only[v] = seed_only[v] && !bound[v];
   for (const BuiltinAtom& b : rule.builtins) {
-    if (binds_result(b.op) && b.args.front().is_variable) built[b.args.front().variable] = true;
+    if (builtin_binds_first_argument(b.op) && b.args.front().is_variable)
+      built[b.args.front().variable] = true;
   }
   std::vector<bool> done(rule.body.size(), false);
   done[seed] = true;

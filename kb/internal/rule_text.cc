@@ -21,20 +21,6 @@ constexpr RulePrefix kPrefixes[] = {
     {"ex", "http://example.org/robot#"},
 };
 
-constexpr Builtin kBuiltins[] = {Builtin::kEqual,
-                                 Builtin::kNotEqual,
-                                 Builtin::kLessThan,
-                                 Builtin::kLessThanOrEqual,
-                                 Builtin::kGreaterThan,
-                                 Builtin::kGreaterThanOrEqual,
-                                 Builtin::kAdd,
-                                 Builtin::kSubtract,
-                                 Builtin::kMultiply,
-                                 Builtin::kDivide,
-                                 Builtin::kAbs,
-                                 Builtin::kDifferentLiteralValues,
-                                 Builtin::kIllTypedLiteral};
-
 class Parser {
  public:
   Parser(Store& store, std::string name) : store_(store) { rule_.name = std::move(name); }
@@ -73,11 +59,10 @@ class Parser {
   }
 
   void atom(const std::vector<std::string>& tokens, bool body) {
-    for (Builtin op : kBuiltins) {
-      if (tokens[0] != builtin_name(op)) continue;
+    if (const std::optional<Builtin> op = builtin_named(tokens[0])) {
       if (!body) fail("a built-in in the head");
       BuiltinAtom b;
-      b.op = op;
+      b.op = *op;
       for (std::size_t i = 1; i < tokens.size(); ++i) b.args.push_back(term(tokens[i]));
       rule_.builtins.push_back(std::move(b));
       return;

@@ -148,7 +148,8 @@ TEST_F(BuiltinsTest, ArithmeticBindsTheWidestTypeInCanonicalForm) {
   EXPECT_EQ(computed("swrlb:multiply ?r ?a ?b", dec, i2), typed("3.0", "decimal"));
   EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", i3, i2), typed("1.5", "decimal"));
   EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", d, f), typed("5", "double"));
-  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", d, zero), "");  // by zero: fails
+  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", i2, zero), "");  // an integer by zero: fails
+  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", d, zero), typed("INF", "double"));  // XPath
   EXPECT_EQ(computed("swrlb:abs ?r ?a", lit("-2.5", kXsdDouble), zero), typed("2.5", "double"));
   EXPECT_EQ(computed("swrlb:add ?r ?a ?b", i2, lit("x", kXsdString)), "");  // not a number
 }
@@ -162,6 +163,56 @@ TEST_F(BuiltinsTest, ArithmeticWithABoundResultTestsIt) {
   EXPECT_TRUE(holds("swrlb:abs ?b \"-3\"^^xsd:integer", i2, i3));
   EXPECT_FALSE(holds("swrlb:abs ?a \"-3\"^^xsd:integer", i2, i3));
   EXPECT_FALSE(holds("swrlb:divide ?a ?b \"0\"^^xsd:integer", i2, i3));
+}
+
+// The rest of the SWRL math built-ins, after XPath's op:numeric-* and fn: functions.
+TEST_F(BuiltinsTest, MathBuiltinsFollowXPath) {
+  const TermId i7 = lit("7", kXsdInteger), i2 = lit("2", kXsdInteger);
+  const TermId neg7 = lit("-7", kXsdInteger), zero = lit("0", kXsdInteger);
+  const TermId half = lit("2.5", kXsdDecimal), neg_half = lit("-2.5", kXsdDecimal);
+  const TermId d = lit("3.14159", kXsdDouble), minus_one = lit("-1", kXsdInteger);
+  EXPECT_EQ(computed("swrlb:integerDivide ?r ?a ?b", i7, i2), typed("3", "integer"));
+  EXPECT_EQ(computed("swrlb:integerDivide ?r ?a ?b", neg7, i2), typed("-3", "integer"));
+  EXPECT_EQ(computed("swrlb:integerDivide ?r ?a ?b", half, lit("0.5", kXsdDecimal)),
+            typed("5", "integer"));
+  EXPECT_EQ(computed("swrlb:integerDivide ?r ?a ?b", i7, zero), "");
+  EXPECT_EQ(computed("swrlb:mod ?r ?a ?b", i7, i2), typed("1", "integer"));
+  EXPECT_EQ(computed("swrlb:mod ?r ?a ?b", neg7, i2), typed("-1", "integer"));  // dividend's sign
+  EXPECT_EQ(computed("swrlb:mod ?r ?a ?b", i7, zero), "");
+  EXPECT_EQ(computed("swrlb:pow ?r ?a ?b", i2, lit("10", kXsdInteger)), typed("1024", "integer"));
+  EXPECT_EQ(computed("swrlb:pow ?r ?a ?b", i2, minus_one), typed("0.5", "decimal"));
+  EXPECT_EQ(computed("swrlb:unaryMinus ?r ?a", i7, zero), typed("-7", "integer"));
+  EXPECT_EQ(computed("swrlb:unaryPlus ?r ?a", half, zero), typed("2.5", "decimal"));
+  EXPECT_EQ(computed("swrlb:ceiling ?r ?a", lit("2.1", kXsdDecimal), zero),
+            typed("3.0", "decimal"));
+  EXPECT_EQ(computed("swrlb:floor ?r ?a", lit("-2.1", kXsdDouble), zero), typed("-3", "double"));
+  EXPECT_EQ(computed("swrlb:round ?r ?a", half, zero), typed("3.0", "decimal"));
+  EXPECT_EQ(computed("swrlb:round ?r ?a", neg_half, zero), typed("-2.0", "decimal"));  // half up
+  EXPECT_EQ(computed("swrlb:roundHalfToEven ?r ?a", half, zero), typed("2.0", "decimal"));
+  EXPECT_EQ(computed("swrlb:roundHalfToEven ?r ?a ?b", d, i2), typed("3.14", "double"));
+  EXPECT_EQ(computed("swrlb:sin ?r ?a", zero, zero), typed("0", "double"));
+  EXPECT_EQ(computed("swrlb:cos ?r ?a", zero, zero), typed("1", "double"));
+  EXPECT_EQ(computed("swrlb:tan ?r ?a", zero, zero), typed("0", "double"));
+  EXPECT_EQ(computed("swrlb:booleanNot ?r ?a", lit("true", kXsdBoolean), zero),
+            typed("false", "boolean"));
+  EXPECT_EQ(computed("swrlb:booleanNot ?r ?a", lit("0", kXsdBoolean), zero),
+            typed("true", "boolean"));
+  EXPECT_EQ(computed("swrlb:booleanNot ?r ?a", i7, zero), "");       // not a boolean
+  EXPECT_TRUE(holds("swrlb:mod \"1\"^^xsd:integer ?a ?b", i7, i2));  // a bound result is tested
+  EXPECT_FALSE(holds("swrlb:mod \"2\"^^xsd:integer ?a ?b", i7, i2));
+}
+
+// Every built-in has one name, and the name leads back to it.
+TEST_F(BuiltinsTest, EachBuiltinHasItsOwnName) {
+  std::set<std::string> names;
+  for (int op = 0; op <= static_cast<int>(Builtin::kIllTypedLiteral); ++op) {
+    const auto b = static_cast<Builtin>(op);
+    const std::string name(builtin_name(b));
+    EXPECT_TRUE(names.insert(name).second) << name;
+    EXPECT_EQ(builtin_named(name), b) << name;
+  }
+  EXPECT_EQ(names.count("swrlb:stringConcat"), 1u);
+  EXPECT_FALSE(builtin_named("swrlb:hotterThan").has_value());
 }
 
 TEST_F(BuiltinsTest, RuleWithAnUnboundHeadVariableIsRejectedByName) {
