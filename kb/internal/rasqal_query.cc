@@ -338,6 +338,37 @@ struct RasqalQuery::Impl {
     return true;
   }
 
+  // A constant simple or xsd:string literal's text, or nullopt.
+  std::optional<std::string> constant_string(rasqal_expression* e) {
+    if (e == nullptr || e->op != RASQAL_EXPR_LITERAL || e->literal == nullptr) return std::nullopt;
+    if (e->literal->type != RASQAL_LITERAL_STRING &&
+        e->literal->type != RASQAL_LITERAL_XSD_STRING) {
+      return std::nullopt;
+    }
+    const Term t = term_of(e->literal);
+    if (!t.language.empty()) return std::nullopt;
+    return t.value;
+  }
+
+  // regex(?v, "pattern" [, "flags"]) or regex(str(?v), ...): matched here (ICU, with Unicode
+  // case folding for "i"), not by Rasqal, whose "i" folds ASCII only.
+  bool regex(rasqal_expression* e, FilterExpr::Regex& out) {
+    rasqal_expression* text = e->arg1;
+    if (text != nullptr && text->op == RASQAL_EXPR_STR) {
+      out.of_str = true;
+      text = text->arg1;
+    }
+    if (!is_variable(text)) return false;
+    const std::optional<std::string> pattern = constant_string(e->arg2);
+    const std::optional<std::string> flags =
+        e->arg3 == nullptr ? std::optional<std::string>("") : constant_string(e->arg3);
+    if (!pattern || !flags) return false;
+    out.variable = variable(text->literal->value.variable);
+    out.pattern = *pattern;
+    out.flags = *flags;
+    return true;
+  }
+
   std::unique_ptr<FilterExpr> expression(rasqal_expression* e) {
     auto node = std::make_unique<FilterExpr>();
     mentioned(e, node->variables);
@@ -356,6 +387,12 @@ struct RasqalQuery::Impl {
         if (is_variable(e->arg1)) {
           node->op = FilterExpr::Op::kBound;
           node->bound_variable = variable(e->arg1->literal->value.variable);
+          return node;
+        }
+        break;
+      case RASQAL_EXPR_REGEX:
+        if (regex(e, node->regex)) {
+          node->op = FilterExpr::Op::kRegex;
           return node;
         }
         break;

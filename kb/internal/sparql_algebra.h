@@ -31,11 +31,12 @@ struct TriplePatternSlots {
 // is neither true nor false; || and && absorb it where the other side decides.
 enum class Truth : unsigned char { kFalse, kTrue, kError };
 
-// One node of a filter expression. The comparisons, the connectives and bound() are computed
-// here; anything else (regex, str, arithmetic, a comparison of non-numbers) is handed to the
-// parser's own evaluator through `fallback`.
+// One node of a filter expression. The comparisons, the connectives, bound() and regex() of a
+// variable (or its str()) with a constant pattern and flags are computed here; anything else
+// (str, arithmetic, a comparison of non-numbers, a computed pattern) is handed to the parser's
+// own evaluator through `fallback`.
 struct FilterExpr {
-  enum class Op : unsigned char { kAnd, kOr, kNot, kBound, kCompare, kFallback };
+  enum class Op : unsigned char { kAnd, kOr, kNot, kBound, kCompare, kRegex, kFallback };
   enum class Compare : unsigned char { kEq, kNe, kLt, kGt, kLe, kGe };
   // An operand of a comparison: a variable, or a constant with its numeric value (if any).
   struct Operand {
@@ -49,9 +50,14 @@ struct FilterExpr {
   std::vector<std::unique_ptr<FilterExpr>> args;  // kAnd, kOr (two), kNot (one)
   Operand lhs, rhs;                               // kCompare
   int bound_variable = -1;                        // kBound
-  int fallback = -1;                              // the parser's expression, for kFallback and
-                                                  // for kCompare on operands that are not numbers
-  std::vector<int> variables;                     // every variable the expression mentions
+  struct Regex {
+    int variable = -1;    // the text matched: this variable's value
+    bool of_str = false;  // regex(str(?v), ...): an IRI's text too
+    std::string pattern, flags;
+  } regex;                     // kRegex
+  int fallback = -1;           // the parser's expression, for kFallback and
+                               // for kCompare on operands that are not numbers
+  std::vector<int> variables;  // every variable the expression mentions
 };
 
 // A graph pattern: the algebra of SPARQL 1.1 section 18 restricted to what is supported.

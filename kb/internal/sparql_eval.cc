@@ -9,6 +9,8 @@
 #include <unordered_set>
 #include <utility>
 
+#include "kb/internal/string_builtins.h"
+
 namespace faultbench::kb::internal {
 
 namespace {
@@ -148,6 +150,8 @@ class Evaluator {
         }
         break;
       }
+      case FilterExpr::Op::kRegex:
+        return regex(e.regex, row);
       case FilterExpr::Op::kFallback:
         break;
     }
@@ -155,6 +159,20 @@ class Evaluator {
   }
 
  private:
+  // SPARQL's REGEX: a string literal (simple, xsd:string or language-tagged) or, under str(), an
+  // IRI's text or any literal's lexical form; anything else, or a bad pattern or flag, is an
+  // error.
+  Truth regex(const FilterExpr::Regex& r, const TermId* row) const {
+    const TermId id = row[r.variable];
+    if (id == kAnyTerm) return Truth::kError;
+    const Term& t = store_.dictionary().term(id);
+    const bool string_literal =
+        t.is_literal() && (t.datatype == kXsdString || t.datatype == kRdfLangString);
+    if (!string_literal && !(r.of_str && (t.is_iri() || t.is_literal()))) return Truth::kError;
+    const std::optional<bool> found = xpath_matches(t.value, r.pattern, r.flags);
+    return found ? truth_of(*found) : Truth::kError;
+  }
+
   static std::vector<const PatternNode*> pointers(
       const std::vector<std::unique_ptr<PatternNode>>& nodes) {
     std::vector<const PatternNode*> out;

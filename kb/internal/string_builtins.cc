@@ -142,25 +142,11 @@ const icu::RegexPattern* compiled(const std::string& pattern, const std::string&
   return cache.emplace(key, std::move(p)).first->second.get();
 }
 
-// fn:matches: whether the pattern matches anywhere in `s`.
-std::optional<bool> regex_matches(const std::string& s, const std::string& pattern,
-                                  const std::string& flags) {
-  const icu::RegexPattern* p = compiled(pattern, flags);
-  if (p == nullptr) return std::nullopt;
-  UErrorCode status = U_ZERO_ERROR;
-  const icu::UnicodeString text = unicode(s);
-  std::unique_ptr<icu::RegexMatcher> m(p->matcher(text, status));
-  if (U_FAILURE(status)) return std::nullopt;
-  const bool found = m->find(0, status);
-  if (U_FAILURE(status)) return std::nullopt;
-  return found;
-}
-
 // fn:replace, with $1..$9 and the escapes \$ and \\ in the replacement; a pattern that matches
 // the empty string is an error there (FORX0003).
 std::optional<std::string> regex_replace(const std::string& s, const std::string& pattern,
                                          const std::string& replacement, const std::string& flags) {
-  const std::optional<bool> empty = regex_matches("", pattern, flags);
+  const std::optional<bool> empty = xpath_matches("", pattern, flags);
   if (!empty || *empty) return std::nullopt;
   const icu::RegexPattern* p = compiled(pattern, flags);
   UErrorCode status = U_ZERO_ERROR;
@@ -175,6 +161,19 @@ std::optional<std::string> regex_replace(const std::string& s, const std::string
 Term string_literal(std::string value) { return Term::literal(std::move(value), kXsdString); }
 
 }  // namespace
+
+std::optional<bool> xpath_matches(const std::string& s, const std::string& pattern,
+                                  const std::string& flags) {
+  const icu::RegexPattern* p = compiled(pattern, flags);
+  if (p == nullptr) return std::nullopt;
+  UErrorCode status = U_ZERO_ERROR;
+  const icu::UnicodeString text = unicode(s);
+  std::unique_ptr<icu::RegexMatcher> m(p->matcher(text, status));
+  if (U_FAILURE(status)) return std::nullopt;
+  const bool found = m->find(0, status);
+  if (U_FAILURE(status)) return std::nullopt;
+  return found;
+}
 
 bool is_string_builtin(Builtin op) {
   switch (op) {
@@ -283,7 +282,7 @@ bool string_test(Builtin op, const std::vector<const Term*>& args) {
     case Builtin::kEndsWith:
       return a.size() >= b.size() && a.substr(a.size() - b.size()) == b;
     case Builtin::kMatches:
-      return regex_matches(*s[0], *s[1], s.size() > 2 ? *s[2] : "").value_or(false);
+      return xpath_matches(*s[0], *s[1], s.size() > 2 ? *s[2] : "").value_or(false);
     default:
       return false;
   }

@@ -4,12 +4,19 @@
 // ICU, the library Unicode itself maintains.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "kb/rule.h"
 #include "kb/term.h"
 
 namespace faultbench::kb::internal {
+
+// XPath's fn:matches: whether `pattern` (ICU's syntax, a superset of XPath's) matches anywhere in
+// `text`, with XPath's flags (s, m, i with Unicode case folding, x); nullopt for a bad pattern
+// or flag. Compiled patterns are kept per thread. SPARQL's REGEX is this function too.
+std::optional<bool> xpath_matches(const std::string& text, const std::string& pattern,
+                                  const std::string& flags);
 
 // Whether `op` is one of the string built-ins below.
 bool is_string_builtin(Builtin op);

@@ -165,6 +165,36 @@ TEST(Sparql, FiltersOnStringsRegexAndBound) {
   EXPECT_EQ(strings(unbound), (std::vector<std::vector<std::string>>{{iri("front_motor")}}));
 }
 
+// REGEX with Unicode case folding (ICU), on strings and, under str(), on IRIs; anything else
+// is an error that filters the row out, as is a bad flag.
+TEST(Sparql, RegexFoldsCaseInEveryScriptAndErrsOnNonStrings) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, R"(
+    @prefix ex: <http://example.org/robot#> .
+    ex:a ex:note "Überhitzung"@de . ex:b ex:note "überlastet" . ex:c ex:note "Motor" .
+    ex:d ex:note 42 . ex:e ex:note ex:ueber_motor .
+  )",
+                  RdfSyntax::kTurtle, "notes.ttl", "http://example.org/");
+  const auto matching = [&store](const std::string& filter) {
+    std::set<std::string> out;
+    for (const auto& row :
+         query(store, "SELECT ?x WHERE { ?x ex:note ?n FILTER " + filter + " }").rows) {
+      out.insert(row[0]->value.substr(kEx.size()));
+    }
+    return out;
+  };
+  EXPECT_EQ(matching("regex(?n, \"^über\", \"i\")"), (std::set<std::string>{"a", "b"}));
+  EXPECT_EQ(matching("regex(?n, \"^über\")"), (std::set<std::string>{"b"}));
+  EXPECT_EQ(matching("regex(?n, \"^ÜBERHITZUNG$\", \"i\")"), (std::set<std::string>{"a"}));
+  EXPECT_EQ(matching("regex(?n, \"4\")"), (std::set<std::string>{}));  // 42 is no string
+  EXPECT_EQ(matching("regex(str(?n), \"4|motor\", \"i\")"),
+            (std::set<std::string>{"c", "d", "e"}));  // str(): a number's and an IRI's text
+  EXPECT_EQ(matching("regex(?n, \"o\", \"q\")"), (std::set<std::string>{}));     // bad flag
+  EXPECT_EQ(matching("(!regex(?n, \"o\", \"q\"))"), (std::set<std::string>{}));  // an error
+  EXPECT_EQ(matching("(regex(?n, \"^m\", \"i\") || regex(str(?n), \"^4\"))"),
+            (std::set<std::string>{"c", "d"}));
+}
+
 TEST(Sparql, FiltersOnDatesAndLanguagesThroughRasqal) {
   Store store;
   read_rdf_string(store, Graph::kAsserted, R"(
