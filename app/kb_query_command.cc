@@ -9,6 +9,7 @@
 
 #include "app/data_files.h"
 #include "app/kb_loading.h"
+#include "app/number_options.h"
 #include "kb/rdf_io.h"
 #include "kb/sparql.h"
 #include "kb/store.h"
@@ -21,6 +22,8 @@ struct KbQueryArguments {
   std::string file;
   std::string query;
   std::string graph = "all";
+  double timeout_seconds = 0;  // none
+  std::size_t max_solutions = 10'000'000;
   bool json = false;
 };
 
@@ -85,8 +88,11 @@ void print_table(const kb::SparqlResult& result) {
 
 int run_query(const KbQueryArguments& args) {
   const auto ontology = load_and_reason(args.file);
-  const kb::SparqlResult result =
-      kb::sparql_query(ontology->store, args.query, graphs_named(args.graph));
+  kb::SparqlOptions options;
+  options.graphs = graphs_named(args.graph);
+  options.timeout_seconds = args.timeout_seconds;
+  options.max_solutions = args.max_solutions;
+  const kb::SparqlResult result = kb::sparql_query(ontology->store, args.query, options);
   if (args.json) {
     print_json(result);
   } else {
@@ -112,6 +118,16 @@ Command add_kb_query_command(CLI::App& kb_parent) {
                    "The facts that answer: asserted (the files'), inferred (the reasoner's) or all")
       ->check(CLI::IsMember({"asserted", "inferred", "all"}))
       ->default_val("all");
+  query
+      ->add_option("--timeout", args->timeout_seconds,
+                   "Stop the query with an error after this many seconds (default: no limit)")
+      ->check(positive_seconds());
+  query
+      ->add_option("--max-solutions", args->max_solutions,
+                   "Stop the query with an error once the solutions made on the way to the "
+                   "answer exceed this many (a memory budget)")
+      ->check(positive_count())
+      ->default_val(10'000'000);
   query->add_flag("--json", args->json, "SPARQL 1.1 Query Results JSON instead of a table");
   return {query, [args]() { return run_query(*args); }};
 }

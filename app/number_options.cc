@@ -41,4 +41,19 @@ CLI::Validator seed_number() {
       "0 <= SEED < 2^64");
 }
 
+CLI::Validator positive_count() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (text.empty() || error != std::errc() || stop != end || value == 0) {
+          return "a count is a whole number from 1 to 2^64 - 1 in decimal digits, not '" + text +
+                 "'";
+        }
+        return "";
+      },
+      "COUNT >= 1");
+}
+
 }  // namespace faultbench::app

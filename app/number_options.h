@@ -12,4 +12,7 @@ CLI::Validator positive_seconds();
 // A seed: an integer from 0 to 2^64 - 1, written in decimal digits.
 CLI::Validator seed_number();
 
+// A count: a whole number from 1 to 2^64 - 1, written in decimal digits.
+CLI::Validator positive_count();
+
 }  // namespace faultbench::app

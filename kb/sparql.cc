@@ -6,14 +6,15 @@
 namespace faultbench::kb {
 
 SparqlResult sparql_query(const Store& store, std::string_view query) {
-  return sparql_query(store, query, {kAllGraphs.begin(), kAllGraphs.end()});
+  return sparql_query(store, query, SparqlOptions{});
 }
 
 SparqlResult sparql_query(const Store& store, std::string_view query,
-                          const std::vector<Graph>& graphs) {
+                          const SparqlOptions& options) {
   internal::RasqalQuery parsed(query, store.dictionary());
   const internal::Query& q = parsed.query();
-  const std::vector<std::vector<TermId>> rows = internal::evaluate_query(store, q, parsed, graphs);
+  const std::vector<std::vector<TermId>> rows = internal::evaluate_query(
+      store, q, parsed, {options.graphs, options.timeout_seconds, options.max_solutions});
   SparqlResult result;
   result.is_ask = q.is_ask;
   if (q.is_ask) {

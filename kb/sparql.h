@@ -3,6 +3,7 @@
 // has it), so asserted, inferred and live facts answer together. Rasqal parses the query; the
 // store's own indexes evaluate it.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,9 +32,18 @@ struct SparqlResult {
 // aggregates, ORDER BY an expression).
 SparqlResult sparql_query(const Store& store, std::string_view query);
 
-// The same over some of the graphs only (`kb query --graph inferred`): a fact holds when one of
-// `graphs` has it.
-SparqlResult sparql_query(const Store& store, std::string_view query,
-                          const std::vector<Graph>& graphs);
+// What a query may read and spend.
+struct SparqlOptions {
+  // The graphs that answer (`kb query --graph inferred`): a fact holds when one of them has it.
+  std::vector<Graph> graphs = {kAllGraphs.begin(), kAllGraphs.end()};
+  double timeout_seconds = 0;     // > 0: stop with base::InputError after this long
+  std::size_t max_solutions = 0;  // > 0: stop once the solutions made on the way (every join's
+                                  // rows, not just the answer's) exceed this many
+};
+
+// The same with `options`. A query that runs out of time or solutions throws base::InputError
+// saying which; LIMIT (without ORDER BY or DISTINCT) and ASK stop as soon as they have their
+// rows when the query is one basic graph pattern with its filters.
+SparqlResult sparql_query(const Store& store, std::string_view query, const SparqlOptions& options);
 
 }  // namespace faultbench::kb

@@ -1,14 +1,18 @@
 #include "kb/internal/sparql_eval.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <limits>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
+#include "base/error.h"
 #include "kb/internal/string_builtins.h"
 
 namespace faultbench::kb::internal {
@@ -86,19 +90,31 @@ bool covers(const std::vector<bool>& bound, const std::vector<int>& needed) {
 class Evaluator {
  public:
   Evaluator(const Store& store, const Query& query, FilterFallback& fallback,
-            const std::vector<Graph>& graphs)
-      : store_(store), width_(query.variables.size()), fallback_(fallback) {
+            const QueryBudget& budget)
+      : store_(store),
+        width_(query.variables.size()),
+        fallback_(fallback),
+        timeout_seconds_(budget.timeout_seconds),
+        max_solutions_(budget.max_solutions),
+        start_(std::chrono::steady_clock::now()) {
     for (Graph g : kAllGraphs) {
-      if (store.size(g) > 0 && std::find(graphs.begin(), graphs.end(), g) != graphs.end()) {
+      const auto& asked = budget.graphs;
+      if (store.size(g) > 0 && std::find(asked.begin(), asked.end(), g) != asked.end()) {
         graphs_.push_back(g);
       }
     }
   }
 
-  Table eval(const PatternNode& node) {
-    if (node.kind == PatternNode::Kind::kGroup) return eval_group(pointers(node.children), nullptr);
-    return eval_group({&node}, nullptr);
+  // The solutions of `node`; with `enough`, possibly only the first `enough` of them (LIMIT and
+  // ASK need no more).
+  Table eval(const PatternNode& node, std::size_t enough = kAll) {
+    if (node.kind == PatternNode::Kind::kGroup) {
+      return eval_group(pointers(node.children), nullptr, enough);
+    }
+    return eval_group({&node}, nullptr, enough);
   }
+
+  static constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
 
   // SPARQL's effective boolean value of a filter on a row.
   Truth test(const FilterExpr& e, const TermId* row) {
@@ -206,8 +222,11 @@ class Evaluator {
   // Join(A, Filter(e, B)) when B binds every variable of e, and likewise for LeftJoin. When
   // `conditions` is given (the group of an OPTIONAL), the remaining filters are returned there,
   // as the left join's condition, instead of being applied.
+  //
+  // With `enough`, a group that is one basic pattern and its filters stops once it has that
+  // many solutions; any other group makes them all.
   Table eval_group(const std::vector<const PatternNode*>& children,
-                   std::vector<const FilterExpr*>* conditions) {
+                   std::vector<const FilterExpr*>* conditions, std::size_t enough = kAll) {
     std::vector<std::vector<const FilterExpr*>> pushed(children.size());
     std::vector<const FilterExpr*> late;
     for (const PatternNode* child : children) {
@@ -223,6 +242,9 @@ class Evaluator {
       }
       if (!placed) late.push_back(f);
     }
+    std::size_t patterns = 0;
+    for (const PatternNode* child : children) patterns += child->kind != PatternNode::Kind::kFilter;
+    if (patterns != 1 || !late.empty() || conditions != nullptr) enough = kAll;
     Table result = Table::unit(width_);
     for (std::size_t i = 0; i < children.size(); ++i) {
       const PatternNode& child = *children[i];
@@ -230,7 +252,7 @@ class Evaluator {
         case PatternNode::Kind::kFilter:
           break;
         case PatternNode::Kind::kBasic:
-          result = join(std::move(result), eval_basic(child.triples, pushed[i]));
+          result = join(std::move(result), eval_basic(child.triples, pushed[i], enough));
           break;
         case PatternNode::Kind::kGroup:
           result = join(std::move(result), eval_group(pointers(child.children), nullptr));
@@ -243,6 +265,7 @@ class Evaluator {
             const Table t = eval(*branch);
             all.cells.insert(all.cells.end(), t.cells.begin(), t.cells.end());
             all.rows += t.rows;
+            made(t.rows);
           }
           result = join(std::move(result), std::move(all));
           break;
@@ -265,7 +288,7 @@ class Evaluator {
     if (late.empty()) return result;
     Table kept{width_, 0, {}};
     for (std::size_t i = 0; i < result.rows; ++i) {
-      if (passes(late, result.row(i))) kept.add(result.row(i));
+      if (passes(late, result.row(i))) emit(kept, result.row(i));
     }
     return kept;
   }
@@ -334,7 +357,7 @@ class Evaluator {
   // A basic graph pattern by index nested-loop joins, with `filters` (each over variables the
   // pattern binds) tested at the first step where they can be.
   Table eval_basic(const std::vector<TriplePatternSlots>& triples,
-                   const std::vector<const FilterExpr*>& filters) {
+                   const std::vector<const FilterExpr*>& filters, std::size_t enough) {
     Table out{width_, 0, {}};
     std::vector<TermId> row(width_, kAnyTerm);
     for (const auto& t : triples) {
@@ -343,18 +366,18 @@ class Evaluator {
       }
     }
     if (triples.empty()) {
-      if (passes(filters, row.data())) out.add(row.data());
+      if (passes(filters, row.data())) emit(out, row.data());
       return out;
     }
     const std::vector<JoinStep> steps = plan(triples, filters);
-    match_step(steps, 0, row, out);
+    match_step(steps, 0, row, out, enough);
     return out;
   }
 
   void match_step(const std::vector<JoinStep>& steps, std::size_t k, std::vector<TermId>& row,
-                  Table& out) {
+                  Table& out, std::size_t enough) {
     if (k == steps.size()) {
-      out.add(row.data());
+      emit(out, row.data());
       return;
     }
     const JoinStep& step = steps[k];
@@ -377,6 +400,8 @@ class Evaluator {
     }
     for (std::size_t gi = 0; gi < graphs_.size(); ++gi) {
       store_.for_each_match(graphs_[gi], pattern, [&](const Triple& t) {
+        if (out.rows >= enough) return;  // the walk cannot stop; its rest costs a compare each
+        visited();
         for (std::size_t earlier = 0; earlier < gi; ++earlier) {
           if (store_.contains(graphs_[earlier], t)) return;  // counted in that graph already
         }
@@ -392,7 +417,9 @@ class Evaluator {
             consistent = false;  // ?x p ?x meeting a triple with two different ends
           }
         }
-        if (consistent && passes(step.filters, row.data())) match_step(steps, k + 1, row, out);
+        if (consistent && passes(step.filters, row.data())) {
+          match_step(steps, k + 1, row, out, enough);
+        }
         for (int i = 0; i < open_count; ++i) row[opened[i]] = kAnyTerm;
       });
     }
@@ -437,7 +464,7 @@ class Evaluator {
         const TermId* r = right.row(it->second);
         if (!compatible(l, r, width_)) continue;
         merge(l, r, merged);
-        out.add(merged.data());
+        emit(out, merged.data());
       }
     }
     return out;
@@ -460,10 +487,10 @@ class Evaluator {
         if (!compatible(l, r, width_)) continue;
         merge(l, r, merged);
         if (!passes(condition, merged.data())) continue;
-        out.add(merged.data());
+        emit(out, merged.data());
         extended = true;
       }
-      if (!extended) out.add(l);
+      if (!extended) emit(out, l);
     }
     return out;
   }
@@ -471,6 +498,43 @@ class Evaluator {
   const Store& store_;
   std::size_t width_;
   FilterFallback& fallback_;
+  // Adds a solution to `t`, counted against the budget.
+  void emit(Table& t, const TermId* row) {
+    t.add(row);
+    made(1);
+  }
+
+  void made(std::size_t rows) {
+    made_ += rows;
+    if (max_solutions_ > 0 && made_ > max_solutions_) {
+      throw base::InputError("SPARQL query: stopped after " + std::to_string(max_solutions_) +
+                             " solutions on the way to the answer (the limit; kb query "
+                             "--max-solutions)");
+    }
+    if ((made_ & 1023) == 0) check_time();
+  }
+
+  // One triple read; the clock is looked at every 4096.
+  void visited() {
+    if ((++visited_ & 4095) == 0) check_time();
+  }
+
+  void check_time() const {
+    if (timeout_seconds_ <= 0) return;
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (spent > timeout_seconds_) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%g s", timeout_seconds_);
+      throw base::InputError(std::string("SPARQL query: stopped after ") + text +
+                             " (the time limit; kb query --timeout)");
+    }
+  }
+
+  double timeout_seconds_;
+  std::size_t max_solutions_;
+  std::chrono::steady_clock::time_point start_;
+  std::size_t made_ = 0, visited_ = 0;
   std::vector<Graph> graphs_;  // the non-empty graphs asked for, in kAllGraphs order
   std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
 };
@@ -529,9 +593,17 @@ struct RowHash {
 
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
                                                 FilterFallback& fallback,
-                                                const std::vector<Graph>& graphs) {
-  Evaluator evaluator(store, query, fallback, graphs);
-  const Table solutions = evaluator.eval(*query.where);
+                                                const QueryBudget& budget) {
+  Evaluator evaluator(store, query, fallback, budget);
+  // ASK needs one solution, LIMIT (in the pattern's order) its offset and limit.
+  std::size_t enough = Evaluator::kAll;
+  if (query.is_ask) {
+    enough = 1;
+  } else if (query.limit && query.order.empty() && !query.distinct) {
+    enough = *query.limit > Evaluator::kAll - query.offset ? Evaluator::kAll
+                                                           : query.offset + *query.limit;
+  }
+  const Table solutions = evaluator.eval(*query.where, enough);
   std::vector<std::vector<TermId>> rows;
   if (query.is_ask) {
     if (solutions.rows > 0) rows.emplace_back();

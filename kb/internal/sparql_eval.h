@@ -3,6 +3,7 @@
 // nested-loop joins in a greedy order, filters as soon as their variables are bound, groups,
 // OPTIONAL and UNION by the SPARQL 1.1 algebra (Join, LeftJoin, Union, Filter).
 
+#include <cstddef>
 #include <vector>
 
 #include "kb/internal/sparql_algebra.h"
@@ -10,12 +11,20 @@
 
 namespace faultbench::kb::internal {
 
-// The answers of `query` over the union of `graphs` of the store (a triple holds when any of
-// them has it; one held by two counts once): one row per solution with the projected
+// Which graphs answer, and what a query may spend (kb::SparqlOptions).
+struct QueryBudget {
+  std::vector<Graph> graphs;
+  double timeout_seconds = 0;     // > 0: a limit
+  std::size_t max_solutions = 0;  // > 0: a limit on the rows of all intermediate tables
+};
+
+// The answers of `query` over the union of `budget.graphs` of the store (a triple holds when
+// any of them has it; one held by two counts once): one row per solution with the projected
 // variables' ids in order (kAnyTerm when unbound), after ORDER BY, DISTINCT, OFFSET and LIMIT.
-// For an ASK query, at most one (empty) row: whether the pattern has a solution.
+// For an ASK query, at most one (empty) row: whether the pattern has a solution. Throws
+// base::InputError when the budget runs out.
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
                                                 FilterFallback& fallback,
-                                                const std::vector<Graph>& graphs);
+                                                const QueryBudget& budget);
 
 }  // namespace faultbench::kb::internal

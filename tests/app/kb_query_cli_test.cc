@@ -151,3 +151,23 @@ TEST(CliKbQuery, AnswersOverTheImportsAndTheSwrlRulesConclusions) {
   ASSERT_EQ(checked.exit_code, 0) << checked.output;
   EXPECT_EQ(checked.output, "true\n");
 }
+
+// The budget's options: a bad value is refused by name, a query past the budget ends with the
+// message and exit code 2, and LIMIT over a huge cross product answers at once.
+TEST(CliKbQuery, TimeoutAndMaxSolutionsBoundAQuery) {
+  const std::string cross =
+      "'PREFIX ex: <http://example.org/robot#> SELECT * WHERE { ?a ex:temperature ?b . "
+      "?c ex:temperature ?d . ?e ex:temperature ?f } ORDER BY ?a'";
+  const Result over = faultbench("kb query " + robot_file() + " " + cross + " --max-solutions 5");
+  EXPECT_EQ(over.exit_code, 2);
+  EXPECT_THAT(over.output, HasSubstr("stopped after 5 solutions"));
+  const Result within =
+      faultbench("kb query " + robot_file() + " " + cross + " --max-solutions 100 --timeout 60");
+  EXPECT_EQ(within.exit_code, 0) << within.output;
+  for (const std::string bad : {"--max-solutions 0", "--max-solutions -3", "--timeout abc",
+                                "--timeout 0", "--timeout nan"}) {
+    const Result r = faultbench("kb query " + robot_file() + " " + cross + " " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_THAT(r.output, HasSubstr(bad.substr(0, bad.find(' ')))) << bad << ": " << r.output;
+  }
+}

@@ -195,6 +195,46 @@ TEST(Sparql, RegexFoldsCaseInEveryScriptAndErrsOnNonStrings) {
             (std::set<std::string>{"c", "d"}));
 }
 
+// LIMIT and ASK over one basic pattern stop at their rows: a three-way cross product of 2,000
+// triples each (8e9 solutions) answers within a budget of 20 solutions made. Anything that
+// needs every solution first (ORDER BY) runs into the budget and says so, as a query that runs
+// out of time does.
+TEST(Sparql, LimitAndAskStopEarlyAndABudgetEndsAQueryWithAMessage) {
+  Store store;
+  const TermId p = store.intern(Term::iri(kEx + "p"));
+  for (int i = 0; i < 2000; ++i) {
+    store.add(Graph::kAsserted, {store.intern(Term::iri(kEx + "s" + std::to_string(i))), p,
+                                 store.intern(Term::iri(kEx + "o" + std::to_string(i)))});
+  }
+  const std::string cross = "{ ?a ex:p ?b . ?c ex:p ?d . ?e ex:p ?f }";
+  SparqlOptions budget;
+  budget.max_solutions = 20;
+  EXPECT_EQ(
+      sparql_query(store, kPrefixes + "SELECT * WHERE " + cross + " LIMIT 5", budget).rows.size(),
+      5u);
+  EXPECT_EQ(
+      sparql_query(store, kPrefixes + "SELECT * WHERE " + cross + " LIMIT 5 OFFSET 10", budget)
+          .rows.size(),
+      5u);
+  EXPECT_TRUE(sparql_query(store, kPrefixes + "ASK " + cross, budget).ask);
+  const auto message = [&](const std::string& text, const SparqlOptions& options) {
+    try {
+      sparql_query(store, kPrefixes + text, options);
+    } catch (const base::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("SELECT * WHERE " + cross + " ORDER BY ?a LIMIT 5", budget),
+            "SPARQL query: stopped after 20 solutions on the way to the answer (the limit; kb "
+            "query --max-solutions)");
+  SparqlOptions quick;
+  quick.timeout_seconds = 0.05;  // the filter never holds: 8e9 triples to read
+  EXPECT_EQ(
+      message("SELECT * WHERE { ?a ex:p ?b . ?c ex:p ?d . ?e ex:p ?f FILTER(?f = 3) }", quick),
+      "SPARQL query: stopped after 0.05 s (the time limit; kb query --timeout)");
+}
+
 TEST(Sparql, FiltersOnDatesAndLanguagesThroughRasqal) {
   Store store;
   read_rdf_string(store, Graph::kAsserted, R"(
