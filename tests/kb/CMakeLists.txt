@@ -18,3 +18,7 @@ faultbench_add_test(kb_tree_rules_test SOURCES tree_rules_test.cc LIBS faultbenc
 faultbench_add_test(kb_ontology_catalog_test SOURCES ontology_catalog_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_xsd_number_test SOURCES xsd_number_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_owl_rl_profile_test SOURCES owl_rl_profile_test.cc LIBS faultbench::kb PREFIX kb.)
+# The W3C SPARQL test suites, run from their manifests (tests/kb/w3c/w3c_sparql_test.cc).
+faultbench_add_test(kb_w3c_sparql_test SOURCES w3c/w3c_sparql_test.cc w3c/manifest.cc
+                    w3c/expected_results.cc
+                    LIBS faultbench::kb PkgConfig::LIBXML2 nlohmann_json::nlohmann_json PREFIX kb.)
