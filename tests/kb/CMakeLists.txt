@@ -21,4 +21,8 @@ faultbench_add_test(kb_owl_rl_profile_test SOURCES owl_rl_profile_test.cc LIBS f
 # The W3C SPARQL test suites, run from their manifests (tests/kb/w3c/w3c_sparql_test.cc).
 faultbench_add_test(kb_w3c_sparql_test SOURCES w3c/w3c_sparql_test.cc w3c/manifest.cc
                     w3c/expected_results.cc
-                    LIBS faultbench::kb PkgConfig::LIBXML2 nlohmann_json::nlohmann_json PREFIX kb.)
+                    LIBS faultbench::kb PkgConfig::LIBXML2 nlohmann_json::nlohmann_json PREFIX kb.
+                    # Rasqal has no frame pointers: its parser's leaks on the suites' odd queries
+                    # match lsan.supp's rasqal_query_prepare only on the whole stack, which the
+                    # slow unwinder gives (as scripts/fuzz.sh does for the sparql target).
+                    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
