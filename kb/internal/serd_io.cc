@@ -216,6 +216,10 @@ SerdReadContext parse(std::string_view text, bool ntriples, const std::string& b
 
 void serd_read(std::string_view text, bool ntriples, const std::string& source,
                const std::string& base_iri, TripleSink& sink) {
+  // An empty document has no triples. Serd 0.30 reads past the terminator of an empty string
+  // and reports whatever follows ("1:7: bad verb", an invalid UTF-8 byte): the W3C suites'
+  // empty data files showed it in a process that had read other files before.
+  if (text.empty()) return;
   if (!ntriples) {
     if (const std::optional<std::size_t> at = too_deep(text)) {
       throw base::InputError(source + ":" + base::line_and_column(text, *at) +

@@ -317,3 +317,27 @@ TEST(RdfIo, RejectsUnknownFileExtensions) {
 
 }  // namespace
 }  // namespace faultbench::kb
+
+namespace faultbench::kb {
+namespace {
+
+// An empty Turtle or N-Triples document holds no triples, however much was read before it
+// (Serd reads past an empty string's end: the W3C suites' empty data files met other bytes).
+TEST(RdfIo, AnEmptyDocumentHasNoTriples) {
+  Store store;
+  std::string before;
+  for (int i = 0; i < 200; ++i) {
+    before += "<http://e/s" + std::to_string(i) + "> <http://e/p> \"v\" .\n";
+  }
+  for (int round = 0; round < 20; ++round) {
+    read_rdf_string(store, Graph::kAsserted, before, RdfSyntax::kNTriples, "before.nt",
+                    "http://e/");
+    for (const RdfSyntax syntax : {RdfSyntax::kTurtle, RdfSyntax::kNTriples}) {
+      EXPECT_EQ(read_rdf_string(store, Graph::kLive, "", syntax, "empty", "http://e/"), 0u);
+    }
+  }
+  EXPECT_EQ(store.size(Graph::kLive), 0u);
+}
+
+}  // namespace
+}  // namespace faultbench::kb

@@ -81,7 +81,8 @@ Verdict evaluate(const TestCase& t) {
     for (const std::string& d : t.data)
       faultbench::kb::read_rdf_file(store, faultbench::kb::Graph::kAsserted, d);
   } catch (const faultbench::base::InputError& e) {
-    return {Outcome::kFail, "data not read"};
+    const std::string what = e.what();
+    return {Outcome::kFail, "data not read: " + what.substr(what.rfind(": ") + 2)};
   }
   const std::string query = read_text(t.query);
   faultbench::kb::SparqlOptions options;
