@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "app/external_diagnoser_options.h"
@@ -46,7 +47,8 @@ std::vector<std::string> check_recorded_run(const DiagnoseArguments& args,
                                             const diagnosis::ModelBundle* bundle) {
   const diagnosis::RecordedRunContents contents =
       diagnosis::inspect_recorded_run(args.run_dir, remap);
-  const bool bag = !std::filesystem::is_directory(args.run_dir);
+  std::error_code unreadable;
+  const bool bag = !std::filesystem::is_directory(args.run_dir, unreadable);
   std::vector<std::string> notes;
   for (const std::string& n : contents.notes)
     notes.push_back(args.run_dir + (bag ? ": " : "/") + n);

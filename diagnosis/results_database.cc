@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string_view>
+#include <system_error>
 #include <utility>
 
 #include "base/check.h"
@@ -617,7 +618,8 @@ std::optional<std::string> ResultsDatabase::meta(const std::string& key) const {
 
 void ResultsDatabase::import_runs(const std::filesystem::path& other) {
   FB_CHECK(!impl_->open_run);
-  if (!std::filesystem::is_regular_file(other))
+  std::error_code unreadable;  // a path the file system refuses (too long) holds none either
+  if (!std::filesystem::is_regular_file(other, unreadable))
     throw base::InputError(other.string() + ": no results database here");
   Statement attach(impl_->db, file_, "ATTACH DATABASE ? AS src");
   attach.bind(1, std::string_view(other.string())).run_and_reset();

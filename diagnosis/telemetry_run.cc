@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <system_error>
 
 #include "base/error.h"
 #include "base/sim_time.h"
@@ -107,7 +108,8 @@ std::string ground_truth_directory(const std::string& recording) {
 
 std::optional<RunGroundTruth> recorded_ground_truth(const std::string& recording) {
   const std::string dir = ground_truth_directory(recording);
-  if (dir.empty() || !std::filesystem::exists(std::filesystem::path(dir) / "run.json"))
+  std::error_code unreadable;  // a path the file system refuses (too long) has no run.json
+  if (dir.empty() || !std::filesystem::exists(std::filesystem::path(dir) / "run.json", unreadable))
     return std::nullopt;
   return read_ground_truth(dir);
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <system_error>
 #include <unordered_map>
 
 #include "base/error.h"
@@ -400,7 +401,8 @@ TelemetryCsvReader::TelemetryCsvReader(const std::string& directory,
     const std::string name =
         topic_csv_filename(remapped == remap.end() ? known.topic : remapped->second);
     const fs::path path = fs::path(directory) / name;
-    if (!fs::exists(path)) continue;
+    std::error_code unreadable;
+    if (!fs::exists(path, unreadable)) continue;
     matched.insert(name);
     if (!topics.empty() && !topics.count(known.topic)) continue;
     auto file = std::make_unique<TopicFile>();

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 #include "base/digest.h"
 #include "base/error.h"
@@ -231,7 +232,8 @@ CampaignSpec load_campaign_text(const std::string& text, const std::string& sour
   root.read("scenarios", c.scenarios);
   if (c.scenarios.empty()) root.fail_at("scenarios", "at least one scenario is needed");
   for (const std::string& s : c.scenarios) {
-    if (!std::filesystem::exists(c.scenario_dir + "/" + s + ".yaml"))
+    std::error_code unreadable;  // a name too long for the file system is no file either
+    if (!std::filesystem::exists(c.scenario_dir + "/" + s + ".yaml", unreadable))
       root.fail_at("scenarios", "no scenario file " + c.scenario_dir + "/" + s + ".yaml");
   }
   if (root.has("duration")) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <system_error>
 
 #include "base/directory_lock.h"
 #include "base/error.h"
@@ -25,7 +26,8 @@ struct Shard {
 
 Shard read_shard(const std::string& dir) {
   const fs::path file = fs::path(dir) / "results.sqlite";
-  if (!fs::is_regular_file(file))
+  std::error_code unreadable;  // a path the file system refuses (too long) is not one either
+  if (!fs::is_regular_file(file, unreadable))
     throw base::InputError(dir + ": not a campaign directory (no results.sqlite)");
   const diagnosis::ResultsDatabase db(file);
   const std::optional<CampaignProvenance> provenance = internal::read_provenance(db);

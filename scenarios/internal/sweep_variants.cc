@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <system_error>
 #include <variant>
 
 #include "base/error.h"
@@ -134,7 +135,11 @@ Sweep read_sweep(const ConfigNode& item, const std::string& scenario_dir) {
   Sweep sweep;
   item.require("scenario", sweep.scenario);
   const std::string path = scenario_file(scenario_dir, sweep.scenario);
-  if (!std::filesystem::is_regular_file(path)) item.fail_at("scenario", "no scenario file " + path);
+  // The error_code form: a name the file system refuses (too long) is a missing file too.
+  std::error_code unreadable;
+  if (!std::filesystem::is_regular_file(path, unreadable)) {
+    item.fail_at("scenario", "no scenario file " + path);
+  }
   int fault = 0;
   item.read("fault", fault, 0, 1000);
   sweep.fault = static_cast<std::size_t>(fault);

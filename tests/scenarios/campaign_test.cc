@@ -470,6 +470,15 @@ TEST(CampaignSweep, MistakesNameTheSweepsKey) {
   EXPECT_NE(e.find("'mass' is not a parameter of the grid"), std::string::npos) << e;
   e = sweep("{scenario: nosuch, grid: {x: [1]}}");
   EXPECT_NE(e.find("no scenario file"), std::string::npos) << e;
+  // A name longer than the file system allows: found by the campaign fuzzer, where
+  // std::filesystem's ENAMETOOLONG escaped as an uncaught filesystem_error and aborted.
+  const std::string long_name(5000, 'x');
+  e = sweep("{scenario: " + long_name + ", grid: {x: [1]}}");
+  EXPECT_NE(e.find("evaluation.sweeps[0].scenario"), std::string::npos) << e.substr(0, 200);
+  EXPECT_NE(e.find("no scenario file"), std::string::npos) << e.substr(0, 200);
+  e = refusal("name: x\nscenarios: [" + long_name + "]\ntraining: {seeds: [1]}\n" +
+              "evaluation: {seeds: [2]}\n");
+  EXPECT_NE(e.find("no scenario file"), std::string::npos) << e.substr(0, 200);
   e = sweep("{scenario: flatyre_jackal, grid: {radius_loss: [0.01]}, sample: {count: 1}}");
   EXPECT_NE(e.find("exactly one of grid or sample"), std::string::npos) << e;
   // A grid value is the scalar it was, even when it reads as YAML: found by the campaign fuzzer,
