@@ -5,12 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <sstream>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 #include "kb/rdf_io.h"
 #include "kb/store.h"
 
@@ -27,14 +27,6 @@ using faultbench::kb::Triple;
 
 const std::string kRs = "http://www.w3.org/2001/sw/DataAccess/tests/result-set#";
 const std::string kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be read");
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 Term literal(const std::string& value, const std::string& datatype, const std::string& language) {
   if (!language.empty()) return Term::lang_literal(value, language);
@@ -64,7 +56,7 @@ bool named(xmlNode* node, const char* name) {
 }
 
 ResultSet read_srx(const std::string& path) {
-  const std::string text = file_text(path);
+  const std::string text = faultbench::base::read_file_bytes(path);
   std::unique_ptr<xmlDoc, void (*)(xmlDoc*)> doc(
       xmlReadMemory(text.data(), static_cast<int>(text.size()), path.c_str(), nullptr,
                     XML_PARSE_NONET | XML_PARSE_NOBLANKS),
@@ -101,7 +93,7 @@ ResultSet read_srx(const std::string& path) {
 }
 
 ResultSet read_srj(const std::string& path) {
-  const nlohmann::json j = nlohmann::json::parse(file_text(path));
+  const nlohmann::json j = nlohmann::json::parse(faultbench::base::read_file_bytes(path));
   ResultSet out;
   if (j.contains("boolean")) {
     out.is_boolean = true;
@@ -132,7 +124,7 @@ Term tsv_term(const std::string& cell, const std::string& path) {
 }
 
 ResultSet read_tsv(const std::string& path) {
-  std::istringstream in(file_text(path));
+  std::istringstream in(faultbench::base::read_file_bytes(path));
   std::string line;
   std::vector<std::string> names;
   ResultSet out;
@@ -163,7 +155,7 @@ ResultSet read_tsv(const std::string& path) {
 
 ResultSet read_result_set_turtle(const std::string& path) {
   Store s;
-  faultbench::kb::read_rdf_string(s, Graph::kAsserted, file_text(path),
+  faultbench::kb::read_rdf_string(s, Graph::kAsserted, faultbench::base::read_file_bytes(path),
                                   faultbench::kb::RdfSyntax::kTurtle, path, "file://" + path);
   const auto id = [&s](const std::string& iri) { return s.intern(Term::iri(iri)); };
   const auto objects = [&s](TermId subject, TermId p) {

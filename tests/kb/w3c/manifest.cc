@@ -1,11 +1,9 @@
 #include "tests/kb/w3c/manifest.h"
 
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
-#include "base/error.h"
+#include "base/file_bytes.h"
 #include "kb/rdf_io.h"
 #include "kb/store.h"
 
@@ -24,18 +22,11 @@ const std::string kQt = "http://www.w3.org/2001/sw/DataAccess/tests/test-query#"
 const std::string kDawgt = "http://www.w3.org/2001/sw/DataAccess/tests/test-dawg#";
 const std::string kRdf = "http://www.w3.org/1999/02/22-rdf-syntax-ns#";
 
-std::string manifest_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw faultbench::base::InputError(path + ": cannot be read");
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
 class Manifest {
  public:
   explicit Manifest(const std::string& path) : path_(path) {
-    faultbench::kb::read_rdf_string(store_, Graph::kAsserted, manifest_text(path),
+    faultbench::kb::read_rdf_string(store_, Graph::kAsserted,
+                                    faultbench::base::read_file_bytes(path),
                                     faultbench::kb::RdfSyntax::kTurtle, path, "file://" + path);
   }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/file_bytes.h"
 #include "kb/rdf_io.h"
 #include "kb/sparql.h"
 #include "kb/store.h"
@@ -36,14 +37,6 @@ struct Verdict {
   Outcome outcome = Outcome::kFail;
   std::string why;  // a failure's kind, or the scope left out
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw faultbench::base::InputError(path + ": cannot be read");
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 // Why the project does not run a test, or "" when it does (docs/kb.md: out of scope).
 std::string out_of_scope(const TestCase& t) {
@@ -84,7 +77,7 @@ Verdict evaluate(const TestCase& t) {
     const std::string what = e.what();
     return {Outcome::kFail, "data not read: " + what.substr(what.rfind(": ") + 2)};
   }
-  const std::string query = read_text(t.query);
+  const std::string query = faultbench::base::read_file_bytes(t.query);
   faultbench::kb::SparqlOptions options;
   options.timeout_seconds = 10;
   ResultSet actual;
@@ -109,7 +102,7 @@ Verdict syntax(const TestCase& t, bool positive) {
   const faultbench::kb::Store empty;
   std::string error;
   try {
-    faultbench::kb::sparql_query(empty, read_text(t.query));
+    faultbench::kb::sparql_query(empty, faultbench::base::read_file_bytes(t.query));
   } catch (const faultbench::base::InputError& e) {
     error = e.what();
   }
@@ -130,8 +123,8 @@ Verdict run_test(const TestCase& t) {
 
 std::set<std::string> passing_list() {
   std::set<std::string> out;
-  std::istringstream in(
-      read_text(std::string(FAULTBENCH_SOURCE_DIR) + "/tests/kb/w3c/passing.txt"));
+  std::istringstream in(faultbench::base::read_file_bytes(std::string(FAULTBENCH_SOURCE_DIR) +
+                                                          "/tests/kb/w3c/passing.txt"));
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line[0] != '#') out.insert(line);
   }
