@@ -23,16 +23,27 @@ CLI::Validator positive_seconds() {
       "SECONDS > 0");
 }
 
+namespace {
+
+// The whole text as an unsigned 64-bit decimal integer, or the from_chars error.
+std::errc whole_u64(const std::string& text, std::uint64_t& value) {
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc()) return error;
+  return text.empty() || stop != end ? std::errc::invalid_argument : std::errc();
+}
+
+}  // namespace
+
 CLI::Validator seed_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::uint64_t value = 0;
-        const char* end = text.data() + text.size();
-        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        const std::errc error = whole_u64(text, value);
         if (error == std::errc::result_out_of_range) {
           return "a seed is at most 18446744073709551615 (2^64 - 1), not " + text;
         }
-        if (text.empty() || error != std::errc() || stop != end) {
+        if (error != std::errc()) {
           return "a seed is a whole number from 0 to 2^64 - 1 in decimal digits, not '" + text +
                  "'";
         }
@@ -45,9 +56,7 @@ CLI::Validator positive_count() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::uint64_t value = 0;
-        const char* end = text.data() + text.size();
-        const auto [stop, error] = std::from_chars(text.data(), end, value);
-        if (text.empty() || error != std::errc() || stop != end || value == 0) {
+        if (whole_u64(text, value) != std::errc() || value == 0) {
           return "a count is a whole number from 1 to 2^64 - 1 in decimal digits, not '" + text +
                  "'";
         }
