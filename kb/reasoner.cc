@@ -272,7 +272,7 @@ class Reasoner::Engine {
         const std::vector<Candidate>& list = candidates(t);
         for (std::size_t c = 0; c < list.size(); ++c) {
           const Candidate cand = list[c];
-          if (cand.needs_resource_object && is_literal_id(t.o)) continue;
+          if (!object_fits(cand, t)) continue;
           if (concludes_only_about(vanishing, rules_[cand.rule], cand.atom, t)) continue;
           if (rules_[cand.rule].rule.head.empty()) continue;
           rule = cand.rule;
@@ -467,6 +467,7 @@ class Reasoner::Engine {
     std::uint32_t rule, atom;
     std::uint32_t first, count;  // prefix matches: `count` of them from tuples_[first]
     bool needs_resource_object;  // a literal object makes every conclusion unstorable
+    bool needs_literal_object;   // a resource object makes a literal test false
   };
 
   // Whether the one head atom of `rule` puts the object of its body atom `atom` in subject or
@@ -478,6 +479,21 @@ class Reasoner::Engine {
     const TripleAtom& h = rule.head.front();
     return (h.s.is_variable && h.s.variable == o.variable) ||
            (h.p.is_variable && h.p.variable == o.variable);
+  }
+
+  // Whether the object of body atom `atom` of `rule` is an argument of a test that only a
+  // literal passes (dt-not-type's ill-typed-literal, dt-diff's different-literal-values): then a
+  // fact with an IRI or blank node object cannot match through it.
+  static bool needs_literal_object(const DatalogRule& rule, std::uint32_t atom) {
+    const RuleTerm& o = rule.body[atom].o;
+    if (!o.is_variable) return false;
+    for (const BuiltinAtom& b : rule.builtins) {
+      if (b.op != Builtin::kIllTypedLiteral && b.op != Builtin::kDifferentLiteralValues) continue;
+      for (const RuleTerm& arg : b.args) {
+        if (arg.is_variable && arg.variable == o.variable) return true;
+      }
+    }
+    return false;
   }
 
   // Whether, with a prefix match's `bindings`, every head atom of `rule` is its body atom `atom`:
@@ -502,6 +518,10 @@ class Reasoner::Engine {
     return true;
   }
 
+  static bool object_fits(const Candidate& c, const Triple& t) {
+    return is_literal_id(t.o) ? !c.needs_resource_object : !c.needs_literal_object;
+  }
+
   const std::vector<Candidate>& candidates(const Triple& t) {
     const Triple signature = internal::signature_of(t, type_);
     const auto [it, fresh] =
@@ -515,9 +535,10 @@ class Reasoner::Engine {
       if (!atom.p.is_variable && atom.p.constant != signature.p) return;
       if (signature.o != kAnyTerm && !atom.o.is_variable && atom.o.constant != signature.o) return;
       const internal::Plan& prefix = rule.from_signature[ref.atom].prefix;
+      const bool resource = needs_resource_object(rule.rule, ref.atom);
+      const bool literal = needs_literal_object(rule.rule, ref.atom);
       if (prefix.steps.empty()) {
-        out.push_back(
-            Candidate{ref.rule, ref.atom, 0, 0, needs_resource_object(rule.rule, ref.atom)});
+        out.push_back(Candidate{ref.rule, ref.atom, 0, 0, resource, literal});
         return;
       }
       const std::size_t first = tuples_.size();
@@ -533,8 +554,7 @@ class Reasoner::Engine {
       const std::size_t count = (tuples_.size() - first) / prefix.steps.size();
       if (count == 0) return;
       out.push_back(Candidate{ref.rule, ref.atom, static_cast<std::uint32_t>(first),
-                              static_cast<std::uint32_t>(count),
-                              needs_resource_object(rule.rule, ref.atom)});
+                              static_cast<std::uint32_t>(count), resource, literal});
     });
     return out;
   }
@@ -628,7 +648,7 @@ class Reasoner::Engine {
       for (const Triple& t : delta) {
         pending.clear();
         for (const Candidate& c : candidates(t)) {
-          if (c.needs_resource_object && is_literal_id(t.o)) continue;
+          if (!object_fits(c, t)) continue;
           ctx.rule = c.rule;
           const internal::CompiledRule& rule = rules_[c.rule];
           if (c.count == 0) {

@@ -116,9 +116,11 @@ bool TripleIndex::contains(const Triple& t) const {
   // linked), or an object no row has (a tree node class in the live graph): no probe.
   const std::size_t rows = count(0, t.s);
   if (rows == 0 || first_row(2, t.o) == kNoRow) return false;
-  // A subject with few triples answers from its list: its rows were just read by the join
-  // asking (the same subject's other atoms), where a hash probe is a cache miss or two.
-  if (rows <= kShortList) {
+  // In a large index a subject with few triples answers from its list: its rows were just read
+  // by the join asking (the same subject's other atoms), where a hash probe is a cache miss or
+  // two. A small index's hash stays in cache and wins (docs/kb.md: with the hash alone the
+  // diagnoser's ticks were 12 % cheaper and materialising 4 MB of telemetry 37 % dearer).
+  if (rows <= kShortList && slots_.size() > kCachedSlots) {
     for (RowId id = first_row(0, t.s); id != kNoRow;) {
       const Row& r = row(id);
       if (r.s == t.s && r.p == t.p && r.o == t.o) return true;

@@ -59,7 +59,8 @@ class TripleIndex {
   static constexpr RowId kNoRow = 0xffffffffu;
   static constexpr std::size_t kPageBits = 12;  // rows are allocated 4096 at a time
   static constexpr std::size_t kPageSize = std::size_t{1} << kPageBits;
-  static constexpr std::size_t kShortList = 16;  // contains() walks a list up to this long
+  static constexpr std::size_t kShortList = 16;  // contains() walks a list up to this long...
+  static constexpr std::size_t kCachedSlots = std::size_t{1} << 15;  // ...past this many slots
 
   // A removed row keeps its links (other rows point through it) and has s == kAnyTerm.
   struct Row {

@@ -114,6 +114,37 @@ TEST(Store, EveryPatternMatchesABruteForceReference) {
             std::vector<Triple>(reference.begin(), reference.end()));
 }
 
+// Membership is answered by a hash probe in a small index and, in a large one, by walking a
+// subject's short list: both must agree with a reference, removed rows included.
+TEST(TripleIndex, MembershipAgreesWithAReferenceInSmallAndLargeIndexes) {
+  for (const int terms : {12, 3000}) {
+    SCOPED_TRACE(terms);
+    base::Rng rng(23);
+    TripleIndex index;
+    std::set<Triple> reference;
+    const auto draw = [&rng, terms]() { return static_cast<TermId>(1 + rng.next_u64() % terms); };
+    // About ten triples a subject in the large index: lists short enough to be walked.
+    const int adds = terms == 12 ? 600 : 40000;
+    for (int i = 0; i < adds; ++i) {
+      const Triple t{draw(), static_cast<TermId>(1 + rng.next_u64() % 4), draw()};
+      EXPECT_EQ(index.insert(t), reference.insert(t).second);
+    }
+    std::vector<Triple> present(reference.begin(), reference.end());
+    for (int i = 0; i < adds / 3; ++i) {
+      const std::size_t k = rng.next_u64() % present.size();
+      EXPECT_TRUE(index.erase(present[k]));
+      reference.erase(present[k]);
+      present[k] = present.back();
+      present.pop_back();
+    }
+    for (int i = 0; i < 4000; ++i) {
+      const Triple t{draw(), static_cast<TermId>(1 + rng.next_u64() % 4), draw()};
+      EXPECT_EQ(index.contains(t), reference.count(t) == 1);
+    }
+    for (const Triple& t : reference) ASSERT_TRUE(index.contains(t));
+  }
+}
+
 // Every pattern's matches, in the order the index gives them.
 std::vector<std::vector<Triple>> all_matches(const Store& store, TermId terms) {
   std::vector<std::vector<Triple>> out;
