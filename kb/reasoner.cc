@@ -226,6 +226,20 @@ class Reasoner::Engine {
     return true;
   }
 
+  // Whether a match of `rule` may conclude a triple the inferred graph holds, which is all that
+  // over-deletion withdraws: not when it has no head, nor when each head atom's predicate is a
+  // constant that no inferred triple has (prp-fp's owl:sameAs, where nothing is inferred the
+  // same as anything else). The inferred graph does not change while over-deletion looks.
+  bool may_withdraw(const internal::CompiledRule& rule) const {
+    for (const TripleAtom& h : rule.rule.head) {
+      if (h.p.is_variable ||
+          store_.any_match(Graph::kInferred, {kAnyTerm, h.p.constant, kAnyTerm})) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   // DRed's over-deletion: the inferred triples with a derivation, in the state before the removal
   // (the store plus `removed`), that uses a seed or another over-deleted triple; in the order
   // found. The inferred triples naming a `vanishing` term are taken first, without a join, and
@@ -273,8 +287,8 @@ class Reasoner::Engine {
         for (std::size_t c = 0; c < list.size(); ++c) {
           const Candidate cand = list[c];
           if (!object_fits(cand, t)) continue;
+          if (!may_withdraw(rules_[cand.rule])) continue;
           if (concludes_only_about(vanishing, rules_[cand.rule], cand.atom, t)) continue;
-          if (rules_[cand.rule].rule.head.empty()) continue;
           rule = cand.rule;
           if (cand.count == 0) {
             joiner.from_body(rules_[rule], cand.atom, t, on_match);
@@ -286,7 +300,7 @@ class Reasoner::Engine {
         continue;
       }
       body_index_.for_each(t, type_, [&](const internal::AtomRef& ref) {
-        if (!active_[ref.rule] || rules_[ref.rule].rule.head.empty()) return;
+        if (!active_[ref.rule] || !may_withdraw(rules_[ref.rule])) return;
         if (concludes_only_about(vanishing, rules_[ref.rule], ref.atom, t)) return;
         rule = ref.rule;
         joiner.from_body(rules_[ref.rule], ref.atom, t, on_match);
