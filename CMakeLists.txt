@@ -18,6 +18,9 @@ option(FAULTBENCH_FUZZ
        OFF)
 option(FAULTBENCH_EXTERNAL_TESTS
        "Build tools/ and register the tests whose subject is an outside tool (OWL API, Konclude)" ON)
+option(FAULTBENCH_UNITY_BUILD
+       "Compile each library and executable as one translation unit (OFF: one per source, for quick rebuilds while editing)"
+       ON)
 
 # Determinism: no fused multiply-add contraction, never fast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
@@ -29,6 +32,20 @@ if(FAULTBENCH_SANITIZE)
   # each frame's file and line (docs/performance.md, the test run).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FAULTBENCH_UNITY_BUILD)
+  # Each library's sources read their common headers (the standard library, Eigen, Bullet,
+  # nlohmann/json, CLI11) once instead of once a source: a build from scratch in 60 % of the
+  # time (docs/performance.md, the test run). Names in anonymous namespaces differ within a
+  # library, as scripts/lint.sh checks.
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC takes every source of a unity build for a header, and warns that a class of a named
+    # namespace has a member whose type is in an anonymous namespace: true of headers only.
+    add_compile_options(-Wno-subobject-linkage)
+  endif()
 endif()
 
 if(FAULTBENCH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

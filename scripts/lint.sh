@@ -24,7 +24,7 @@ report=$(mktemp)
 trap 'rm -f "$report"' EXIT
 run-clang-tidy -quiet -p "$units_dir" -j "$(nproc)" -header-filter="^$PWD/($folders)/" \
   "${units[@]}" >"$report" 2>/dev/null || true
-run-clang-tidy -quiet -p build -j "$(nproc)" -checks='-*,misc-unused-using-decls' \
+run-clang-tidy -quiet -p "$units_dir" -j "$(nproc)" -checks='-*,misc-unused-using-decls' \
   "${using_sources[@]}" >>"$report" 2>/dev/null || true
 # The units' own lines are the includes of their sources, which bugprone-suspicious-include
 # would name.

@@ -11,8 +11,10 @@ the same name in an anonymous namespace.
 
   scripts/lint_units.py BUILD_DIR OUT_DIR SOURCE...
 
-reads BUILD_DIR/compile_commands.json and writes OUT_DIR/<target>[_<n>].cc and
-OUT_DIR/compile_commands.json, whose entries are the units.
+reads BUILD_DIR/compile_commands.json (whose entries are sources, or the unity files of a
+unity build, each including its target's sources) and writes OUT_DIR/<target>[_<n>].cc and
+OUT_DIR/compile_commands.json, whose entries are the units and then each source on its own, with
+its target's flags. It prints the units.
 """
 
 import json
@@ -27,7 +29,10 @@ def main():
         sys.exit("usage: scripts/lint_units.py BUILD_DIR OUT_DIR SOURCE...")
     build_dir, out_dir, sources = sys.argv[1], sys.argv[2], sys.argv[3:]
     with open(os.path.join(build_dir, "compile_commands.json")) as f:
-        entries = {os.path.realpath(e["file"]): e for e in json.load(f)}
+        entries = {}
+        for e in json.load(f):
+            for path in unity_sources(e) or [e["file"]]:
+                entries[os.path.realpath(path)] = e
 
     # (target, flags) -> the unit's sources, in the order given.
     units = {}
@@ -44,6 +49,8 @@ def main():
                 skip = False
             elif word in ("-o", "-c"):
                 skip = True
+            elif word == "-Wno-subobject-linkage":
+                pass  # GCC's, for unity builds (CMakeLists.txt); clang has no such warning
             else:
                 flags.append(word)
         key = (target, tuple(flags), entry["directory"])
@@ -60,9 +67,23 @@ def main():
             f.write(text)
         command = " ".join(shlex.quote(w) for w in flags) + " -c " + shlex.quote(unit)
         database.append({"directory": directory, "command": command, "file": unit})
+    printed = " ".join(e["file"] for e in database)
+    # The sources alone, for the checks that look at a unit's main file only.
+    for (target, flags, directory), paths in units.items():
+        for path in paths:
+            command = " ".join(shlex.quote(w) for w in flags) + " -c " + shlex.quote(path)
+            database.append({"directory": directory, "command": command, "file": path})
     with open(os.path.join(out_dir, "compile_commands.json"), "w") as f:
         json.dump(database, f, indent=1)
-    print(" ".join(e["file"] for e in database))
+    print(printed)
+
+
+def unity_sources(entry):
+    """The sources a unity build's file includes, or None for any other entry."""
+    if "/Unity/unity_" not in entry["file"]:
+        return None
+    with open(entry["file"]) as f:
+        return re.findall(r'^#include "([^"]+)"', f.read(), re.MULTILINE)
 
 
 if __name__ == "__main__":

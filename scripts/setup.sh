@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential clang cmake ninja-build pkg-config clang-format clang-tidy
+  build-essential clang lld cmake ninja-build pkg-config clang-format clang-tidy
   libbullet-dev liburdfdom-dev libeigen3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev libssl-dev
