@@ -88,7 +88,7 @@ TEST(Cli, BadScenarioKeyIsOneLineNamingFileLineAndKeyAndWritesNothing) {
   const std::string path =
       write_file("typo.yaml", "name: typo\nrobot: " + kRobot +
                                   "\nfaults:\n  - type: imu_loss\n    onsett: {lap: 1}\n");
-  const std::string out = ::testing::TempDir() + "/typo_out";
+  const std::string out = test_scratch::scratch_path("typo_out");
   fs::remove_all(out);
   const Result r = faultbench("run " + path + " --out " + out);
   EXPECT_EQ(r.exit_code, 2);
@@ -121,7 +121,7 @@ TEST(Cli, BrokenUrdfIsNamedWithExitTwo) {
 }
 
 TEST(Cli, RunWritesRosbagStyleCsvPerTopicAndRunJson) {
-  const std::string out = ::testing::TempDir() + "/cli_run";
+  const std::string out = test_scratch::scratch_path("cli_run");
   fs::remove_all(out);
   const Result r = faultbench("run " + std::string(FAULTBENCH_SOURCE_DIR) +
                               "/scenarios/imuIntercept_jackal.yaml --duration 3 -q --out " + out);
@@ -223,7 +223,7 @@ TEST(Cli, AnExternalDiagnoserThatCrashesIsReportedAndTheRunGoesOn) {
 }
 
 TEST(Cli, RunWithNoRenderWritesNoPlotsRendersOrReport) {
-  const std::string out = ::testing::TempDir() + "/cli_run_no_render";
+  const std::string out = test_scratch::scratch_path("cli_run_no_render");
   fs::remove_all(out);
   const Result r =
       faultbench("run " + std::string(FAULTBENCH_SOURCE_DIR) +
@@ -325,7 +325,7 @@ TEST(CliMl, TreePrintsWekasGlassTree) {
 }
 
 TEST(CliMl, TrainThenPredictAppliesTheSavedModel) {
-  const std::string model = ::testing::TempDir() + "/glass.j48";
+  const std::string model = test_scratch::scratch_path("glass.j48");
   const Result t = faultbench("ml train " + kGlass + " -a j48 --out " + model);
   EXPECT_EQ(t.exit_code, 0) << t.output;
   const Result p = faultbench("ml predict " + model + " " + kGlass);
@@ -363,7 +363,7 @@ TEST(CliMl, TreeTakesWekasJ48Options) {
 }
 
 TEST(CliMl, MlpSettingsShapeTheTrainedNetwork) {
-  const std::string model = ::testing::TempDir() + "/glass.mlp";
+  const std::string model = test_scratch::scratch_path("glass.mlp");
   const Result t =
       faultbench("ml train " + kGlass + " -a mlp --mlp-hidden 7,4 --mlp-epochs 20 -o " + model);
   ASSERT_EQ(t.exit_code, 0) << t.output;
@@ -526,7 +526,7 @@ TEST(CliKb, GlassAgreesWithTheTreeOnEverySample) {
 }
 
 TEST(CliKb, GlassOutWritesAnOntologyThatReasonsAgainInBothSyntaxes) {
-  const std::string out = ::testing::TempDir() + "/kb_glass_out";
+  const std::string out = test_scratch::scratch_path("kb_glass_out");
   fs::remove_all(out);
   const Result r = faultbench("kb glass --data " + kGlass + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;

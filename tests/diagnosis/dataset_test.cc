@@ -1,7 +1,6 @@
 #include "diagnosis/dataset.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include "ml/csv.h"
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
+#include "tests/scratch.h"
 
 namespace faultbench::diagnosis {
 
@@ -50,8 +50,7 @@ RunGroundTruth fault_at(std::int64_t onset_ns, const std::string& label = "AbNor
 }
 
 std::string fresh_dir(const std::string& name) {
-  const std::string dir =
-      ::testing::TempDir() + "/dataset_" + std::to_string(::getpid()) + "_" + name;
+  const std::string dir = test_scratch::scratch_path("dataset_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -11,6 +11,7 @@
 #include "ml/evaluation.h"
 #include "ml/internal/c45.h"
 #include "tests/ml/text_datasets.h"
+#include "tests/scratch.h"
 
 namespace faultbench::ml {
 namespace {
@@ -225,7 +226,7 @@ TEST(J48, SavedModelPredictsIdentically) {
   const Dataset g = glass();
   J48 j48;
   j48.train(g);
-  const std::string path = ::testing::TempDir() + "/glass_j48.model";
+  const std::string path = test_scratch::scratch_path("glass_j48.model");
   j48.save(path);
   const auto loaded = load_classifier(path);
   ASSERT_EQ(loaded->algorithm(), "j48");
@@ -236,7 +237,7 @@ TEST(J48, SavedModelPredictsIdentically) {
 }
 
 TEST(J48, ModelOfAnUnknownAlgorithmNamesTheFile) {
-  const std::string path = ::testing::TempDir() + "/c45.model";
+  const std::string path = test_scratch::scratch_path("c45.model");
   std::ofstream(path) << "faultbench-ml-model 1 c45\n";
   try {
     load_classifier(path);
@@ -247,7 +248,7 @@ TEST(J48, ModelOfAnUnknownAlgorithmNamesTheFile) {
 }
 
 TEST(J48, CorruptModelFileNamesFileAndLine) {
-  const std::string path = ::testing::TempDir() + "/bad.model";
+  const std::string path = test_scratch::scratch_path("bad.model");
   std::ofstream(path) << "faultbench-ml-model 1 j48\nclass_index 0\nheader_lines 1\n@relation x\n";
   try {
     load_classifier(path);

@@ -8,6 +8,7 @@
 #include "ml/arff.h"
 #include "ml/evaluation.h"
 #include "tests/ml/text_datasets.h"
+#include "tests/scratch.h"
 
 namespace faultbench::ml {
 
@@ -63,7 +64,7 @@ TEST(NaiveBayes, SavedModelPredictsIdentically) {
   const Dataset d = arff_text(kSmall);
   NaiveBayes nb;
   nb.train(d);
-  const std::string path = ::testing::TempDir() + "/small_nb.model";
+  const std::string path = test_scratch::scratch_path("small_nb.model");
   nb.save(path);
   const auto loaded = load_classifier(path);
   for (const auto& row : d.rows) EXPECT_EQ(loaded->distribution(row), nb.distribution(row));

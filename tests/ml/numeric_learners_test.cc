@@ -14,6 +14,7 @@
 #include "ml/mlp.h"
 #include "ml/svm.h"
 #include "tests/ml/text_datasets.h"
+#include "tests/scratch.h"
 
 namespace faultbench::ml {
 
@@ -193,7 +194,7 @@ TEST(NumericLearners, SavedModelsPredictIdentically) {
   for (const char* name : {"logistic", "svm", "mlp"}) {
     auto model = make_classifier(name);
     model->train(d);
-    const std::string path = ::testing::TempDir() + "/line_" + name + ".model";
+    const std::string path = test_scratch::scratch_path(std::string("line_") + name + ".model");
     model->save(path);
     const auto loaded = load_classifier(path);
     EXPECT_EQ(loaded->algorithm(), name);
@@ -204,8 +205,8 @@ TEST(NumericLearners, SavedModelsPredictIdentically) {
   p.probability = true;
   Svm svm(p);
   svm.train(d);
-  svm.save(::testing::TempDir() + "/line_svm_p.model");
-  const auto loaded = load_classifier(::testing::TempDir() + "/line_svm_p.model");
+  svm.save(test_scratch::scratch_path("line_svm_p.model"));
+  const auto loaded = load_classifier(test_scratch::scratch_path("line_svm_p.model"));
   for (const auto& row : d.rows) EXPECT_EQ(loaded->distribution(row), svm.distribution(row));
 }
 

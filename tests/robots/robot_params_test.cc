@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "tests/scratch.h"
 
 namespace faultbench::robots {
 
@@ -25,7 +26,7 @@ TEST(RobotParams, TheJackalFileLoadsAndPointsAtItsUrdf) {
 }
 
 TEST(RobotParams, MisspeltSensorKeyFailsWithItsPath) {
-  const std::string path = ::testing::TempDir() + "/robot_bad.yaml";
+  const std::string path = test_scratch::scratch_path("robot_bad.yaml");
   std::ofstream(path) << "urdf: jackal.urdf\nlidar:\n  colums: 1024\n";
   try {
     load_robot_params(path);

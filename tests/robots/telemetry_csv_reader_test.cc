@@ -1,7 +1,6 @@
 #include "robots/telemetry_csv_reader.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "robots/telemetry_csv.h"
 #include "robots/topics.h"
 #include "tests/robots/message_flatten.h"
+#include "tests/scratch.h"
 
 namespace faultbench::robots {
 
@@ -19,8 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& name) {
-  const std::string dir =
-      ::testing::TempDir() + "/csv_reader_" + std::to_string(::getpid()) + "_" + name;
+  const std::string dir = test_scratch::scratch_path("csv_reader_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

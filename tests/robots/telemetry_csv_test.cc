@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "tests/scratch.h"
 
 namespace faultbench::robots {
 
@@ -65,7 +68,8 @@ TEST(TelemetryCsv, InvalidRangesAndTextAreWrittenAsRosDoes) {
 }
 
 TEST(TelemetryCsv, RecorderStreamsOneFilePerTopicWithOneHeader) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = test_scratch::scratch_path("recorder");
+  std::filesystem::create_directories(dir);
   {
     TelemetryRecorder rec(dir);
     Twist t;

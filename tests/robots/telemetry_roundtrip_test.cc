@@ -2,7 +2,6 @@
 // by field, the one the observer saw live, and the bag's replay is the CSVs'.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -12,13 +11,13 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
 #include "tests/robots/message_flatten.h"
+#include "tests/scratch.h"
 
 namespace faultbench::robots {
 
 TEST(TelemetryRoundTrip, ARecordedRunReadsBackAsTheLiveMessages) {
   namespace fs = std::filesystem;
-  const std::string dir =
-      ::testing::TempDir() + "/telemetry_roundtrip_" + std::to_string(::getpid());
+  const std::string dir = test_scratch::scratch_path("telemetry_roundtrip");
   fs::remove_all(dir);
   scenarios::ScenarioSpec spec = scenarios::load_scenario(std::string(FAULTBENCH_SOURCE_DIR) +
                                                           "/scenarios/flatyre_jackal.yaml");

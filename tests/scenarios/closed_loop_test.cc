@@ -21,6 +21,7 @@
 #include "scripted_supervisor.h"
 #include "tests/robots/message_flatten.h"
 #include "tests/scenarios/shipped_scenarios.h"
+#include "tests/scratch.h"
 
 namespace faultbench::scenarios {
 
@@ -331,7 +332,7 @@ TEST(ClosedLoop, TheScorerJudgesWhatEachActionAchieved) {
 }
 
 TEST(ClosedLoop, SupervisorDiagnosticsAndActionsAreRecorded) {
-  const std::string dir = ::testing::TempDir() + "/closed_loop_recorded";
+  const std::string dir = test_scratch::scratch_path("closed_loop_recorded");
   fs::remove_all(dir);
   ScenarioSpec spec = closed_loop_spec(12.0);
   ScriptedSupervisor supervisor({{5.0, Action::kStop}});
@@ -367,7 +368,7 @@ TEST(ClosedLoop, SupervisorSeesTheTelemetryButNeverTheGroundTruth) {
 }
 
 TEST(ClosedLoop, ASupervisorThatNeverActsLeavesTheRobotsTelemetryByteIdentical) {
-  const std::string root = ::testing::TempDir() + "/closed_loop_silent";
+  const std::string root = test_scratch::scratch_path("closed_loop_silent");
   fs::remove_all(root);
   ScenarioSpec spec = closed_loop_spec(20.0);
   ScriptedSupervisor silent({});

@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +7,7 @@
 #include "directory_files.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario_loader.h"
+#include "tests/scratch.h"
 
 namespace faultbench::scenarios {
 
@@ -28,9 +27,7 @@ std::map<std::string, std::string> run_into(const std::string& dir, std::uint64_
 }
 
 // A scratch directory of this process: builds testing side by side never share one.
-std::string scratch(const std::string& name) {
-  return ::testing::TempDir() + "/" + name + "_" + std::to_string(::getpid());
-}
+std::string scratch(const std::string& name) { return test_scratch::scratch_path(name); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "base/error.h"
+#include "tests/scratch.h"
 
 namespace faultbench::scenarios {
 
@@ -15,7 +16,7 @@ using internal::OutputDirectory;
 namespace fs = std::filesystem;
 
 TEST(OutputDirectory, NothingIsLeftWhenTheRunDoesNotCommit) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "od_abandoned";
+  const fs::path dir = fs::path(test_scratch::scratch_path("od_abandoned"));
   fs::remove_all(dir);
   {
     OutputDirectory out(dir.string());
@@ -26,7 +27,7 @@ TEST(OutputDirectory, NothingIsLeftWhenTheRunDoesNotCommit) {
 }
 
 TEST(OutputDirectory, CommitReplacesAnEarlierRun) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "od_replace";
+  const fs::path dir = fs::path(test_scratch::scratch_path("od_replace"));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "run.json") << "{}";
@@ -39,7 +40,7 @@ TEST(OutputDirectory, CommitReplacesAnEarlierRun) {
 }
 
 TEST(OutputDirectory, ASecondWriterIsRefusedWhileTheFirstHoldsTheDirectory) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "od_two_writers";
+  const fs::path dir = fs::path(test_scratch::scratch_path("od_two_writers"));
   fs::remove_all(dir);
   {
     OutputDirectory first(dir.string());
@@ -62,7 +63,7 @@ TEST(OutputDirectory, ASecondWriterIsRefusedWhileTheFirstHoldsTheDirectory) {
 }
 
 TEST(OutputDirectory, APartialDirectoryThatAKilledRunLeftIsRemovedAndSaidSo) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "od_stale";
+  const fs::path dir = fs::path(test_scratch::scratch_path("od_stale"));
   fs::remove_all(dir);
   fs::remove_all(dir.string() + ".partial");
   fs::create_directories(dir.string() + ".partial");
@@ -74,7 +75,7 @@ TEST(OutputDirectory, APartialDirectoryThatAKilledRunLeftIsRemovedAndSaidSo) {
 }
 
 TEST(OutputDirectory, RefusesToReplaceSomethingThatIsNotARun) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "od_precious";
+  const fs::path dir = fs::path(test_scratch::scratch_path("od_precious"));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "thesis.tex") << "precious";

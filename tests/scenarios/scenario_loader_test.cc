@@ -9,6 +9,7 @@
 
 #include "base/error.h"
 #include "tests/scenarios/shipped_scenarios.h"
+#include "tests/scratch.h"
 
 namespace faultbench::scenarios {
 
@@ -212,7 +213,7 @@ TEST(ScenarioLoader, ASensorFrameThatIsNoLinkIsRefusedAtItsLine) {
 }
 
 TEST(ScenarioLoader, ARobotWhoseWheelsTheUrdfLacksIsRefusedAtTheRobotFilesLine) {
-  const std::string dir = ::testing::TempDir() + "/loader_robot";
+  const std::string dir = test_scratch::scratch_path("loader_robot");
   std::filesystem::create_directories(dir);
   std::ifstream in(FAULTBENCH_SOURCE_DIR "/robots/jackal.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
