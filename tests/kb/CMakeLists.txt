@@ -26,3 +26,6 @@ faultbench_add_test(kb_w3c_sparql_test SOURCES w3c/w3c_sparql_test.cc w3c/manife
                     # match lsan.supp's rasqal_query_prepare only on the whole stack, which the
                     # slow unwinder gives (as scripts/fuzz.sh does for the sparql target).
                     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+# Its report goes beside the executable wherever it is run from.
+target_compile_definitions(kb_w3c_sparql_test PRIVATE
+  FAULTBENCH_W3C_REPORT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -145,7 +145,7 @@ TEST(W3cSparql, EveryTestOnThePassingListStillPasses) {
   std::map<std::string, Tally> by_folder;
   std::map<std::string, int> failures, scopes;
   std::set<std::string> passed;
-  std::ofstream failed_file("w3c_sparql_failed.txt");
+  std::ofstream failed_file(std::string(FAULTBENCH_W3C_REPORT_DIR) + "/w3c_sparql_failed.txt");
   for (const TestCase& t : tests) {
     if (t.withdrawn) continue;
     const Verdict r = run_test(t);
@@ -183,8 +183,8 @@ TEST(W3cSparql, EveryTestOnThePassingListStillPasses) {
   report << "\nOut of scope:\n\n";
   for (const auto& [why, n] : scopes) report << "- " << why << ": " << n << "\n";
   std::cout << report.str();
-  std::ofstream("w3c_sparql_report.md") << report.str();
-  std::ofstream passed_file("w3c_sparql_passed.txt");
+  std::ofstream(std::string(FAULTBENCH_W3C_REPORT_DIR) + "/w3c_sparql_report.md") << report.str();
+  std::ofstream passed_file(std::string(FAULTBENCH_W3C_REPORT_DIR) + "/w3c_sparql_passed.txt");
   for (const std::string& id : passed) passed_file << id << "\n";
 
   const std::set<std::string> expected = passing_list();
