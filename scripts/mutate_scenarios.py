@@ -31,6 +31,25 @@ NASTY = ["0", "-1", "-0.0", "1e308", "-1e308", "1e-308", ".inf", "-.inf", ".nan"
          "/dev/zero", "/dev/urandom", "../x", "../../etc/passwd", "3.0", "0.1", "1e9"]
 
 
+# Factors and offsets for a number that stays a well-formed value of its key: what reaches the
+# checks past the loader (waypoints against the walls, battery levels against each other, an
+# obstacle dropped onto the robot, a deflation of nothing).
+SCALES = [0.0, 0.01, 0.1, 0.5, 0.9, 1.1, 2.0, 10.0, 1000.0, -1.0]
+OFFSETS = [-1.0, -0.1, -0.01, 0.01, 0.1, 1.0]
+
+
+def nudge(number, rng):
+    """`number` (its text) scaled or moved a little, written as YAML would read it back."""
+    x = float(number)
+    x = x * rng.choice(SCALES) if rng.randrange(2) else x + rng.choice(OFFSETS)
+    return ("%d" % x) if x == int(x) and "." not in number and abs(x) < 1e15 else repr(x)
+
+
+def numbers_in(line):
+    """The numbers of a line outside its comment."""
+    return list(re.finditer(r"(?<![\w.])-?\d+(\.\d+)?(?![\w.])", line.split(" #")[0]))
+
+
 def mutate(lines, rng):
     """One text-level mutation of a YAML file's lines (so that duplicate keys and broken
     structure are reachable, not only values a YAML library would write)."""
@@ -38,18 +57,45 @@ def mutate(lines, rng):
     candidates = [i for i, l in enumerate(out) if l.strip() and not l.lstrip().startswith("#")]
     if not candidates:
         return out
+    kind = rng.randrange(14)
+    numbered = [i for i in candidates if numbers_in(out[i])]
+    if kind >= 10 and numbered:  # a number scaled or moved: the run goes past the loader
+        i = rng.choice(numbered)
+        n = rng.choice(numbers_in(out[i]))
+        out[i] = out[i][:n.start()] + nudge(n.group(0), rng) + out[i][n.end():]
+        return out
     i = rng.choice(candidates)
     line = out[i]
-    kind = rng.randrange(10)
     value = re.match(r"^(\s*-?\s*[\w.]+\s*:\s*)([^#{}\[\]\n]+?)(\s*(#.*)?)$", line)
+    numbers = numbers_in(line)
     if kind <= 5 and value:  # a scalar value replaced
         out[i] = value.group(1) + rng.choice(NASTY) + value.group(3)
     elif kind == 8:  # a line repeated (duplicate keys, repeated waypoints)
         out.insert(i, line)
     elif kind == 9:  # a line dropped
         del out[i]
+    elif numbers:  # a number inside a flow mapping or list replaced
+        n = rng.choice(numbers)
+        out[i] = line[:n.start()] + rng.choice(NASTY) + line[n.end():]
+    else:
+        out.insert(i, line)
+    return out
+    i = rng.choice(candidates)
+    line = out[i]
+    kind = rng.randrange(14)
+    value = re.match(r"^(\s*-?\s*[\w.]+\s*:\s*)([^#{}\[\]\n]+?)(\s*(#.*)?)$", line)
+    code = line.split(" #")[0]  # numbers in a comment change nothing
+    numbers = list(re.finditer(r"(?<![\w.])-?\d+(\.\d+)?(?![\w.])", code))
+    if kind >= 10 and numbers:  # a number scaled or moved: the run goes past the loader
+        n = rng.choice(numbers)
+        out[i] = line[:n.start()] + nudge(n.group(0), rng) + line[n.end():]
+    elif kind <= 5 and value:  # a scalar value replaced
+        out[i] = value.group(1) + rng.choice(NASTY) + value.group(3)
+    elif kind == 8:  # a line repeated (duplicate keys, repeated waypoints)
+        out.insert(i, line)
+    elif kind == 9:  # a line dropped
+        del out[i]
     else:  # a number inside a flow mapping or list replaced
-        numbers = list(re.finditer(r"-?\d+(\.\d+)?", line))
         if numbers:
             n = rng.choice(numbers)
             out[i] = line[:n.start()] + rng.choice(NASTY) + line[n.end():]
@@ -67,7 +113,9 @@ def classify(rc, output, out_dir, seconds, timeout, mutant):
     if rc == 0:
         if not os.path.exists(os.path.join(out_dir, "run.json")):
             return "finding: exit 0 without run.json"
-        if re.search(r"\b-?(nan|inf)\b", output, re.IGNORECASE):
+        # The figures, not the scenario's name that the summary's first line echoes.
+        figures = "\n".join(l for l in output.splitlines() if not l.startswith("scenario "))
+        if re.search(r"\b-?(nan|inf)\b", figures, re.IGNORECASE):
             return "finding: a non-finite figure printed"
         return "ok: ran"
     if rc == 2:
