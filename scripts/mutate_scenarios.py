@@ -19,6 +19,7 @@ import os
 import random
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -139,6 +140,9 @@ def main():
     parser.add_argument("--work", default=os.path.join(ROOT, "build", "mutants"))
     parser.add_argument("--verbose", action="store_true", help="print each outcome")
     args = parser.parse_args()
+    # Stopped with SIGTERM (kill, a CI timeout), the run unwinds as on Ctrl-C: the mutant
+    # written beside the shipped scenarios is removed by the `finally` below.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))
     scenarios = args.scenarios or sorted(
         os.path.join(ROOT, "scenarios", f) for f in os.listdir(os.path.join(ROOT, "scenarios"))
         if f.endswith("_jackal.yaml"))
