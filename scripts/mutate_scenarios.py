@@ -81,28 +81,6 @@ def mutate(lines, rng):
     else:
         out.insert(i, line)
     return out
-    i = rng.choice(candidates)
-    line = out[i]
-    kind = rng.randrange(14)
-    value = re.match(r"^(\s*-?\s*[\w.]+\s*:\s*)([^#{}\[\]\n]+?)(\s*(#.*)?)$", line)
-    code = line.split(" #")[0]  # numbers in a comment change nothing
-    numbers = list(re.finditer(r"(?<![\w.])-?\d+(\.\d+)?(?![\w.])", code))
-    if kind >= 10 and numbers:  # a number scaled or moved: the run goes past the loader
-        n = rng.choice(numbers)
-        out[i] = line[:n.start()] + nudge(n.group(0), rng) + line[n.end():]
-    elif kind <= 5 and value:  # a scalar value replaced
-        out[i] = value.group(1) + rng.choice(NASTY) + value.group(3)
-    elif kind == 8:  # a line repeated (duplicate keys, repeated waypoints)
-        out.insert(i, line)
-    elif kind == 9:  # a line dropped
-        del out[i]
-    else:  # a number inside a flow mapping or list replaced
-        if numbers:
-            n = rng.choice(numbers)
-            out[i] = line[:n.start()] + rng.choice(NASTY) + line[n.end():]
-        else:
-            out.insert(i, line)
-    return out
 
 
 def classify(rc, output, out_dir, seconds, timeout, mutant):
