@@ -6,7 +6,6 @@ add_library(faultbench_kb
   internal/string_builtins.cc
   internal/join.cc
   internal/raptor_io.cc
-  internal/query_terms.cc
   internal/rasqal_query.cc
   internal/rule_plan.cc
   internal/rule_text.cc

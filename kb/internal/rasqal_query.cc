@@ -6,8 +6,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <optional>
-#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -65,35 +63,6 @@ Term term_of(rasqal_literal* l) {
   }
 }
 
-// The RDF term an expression computed; nullopt for a value that is no RDF term.
-std::optional<Term> value_term(rasqal_literal* l) {
-  if (l->string == nullptr && l->type != RASQAL_LITERAL_URI) return std::nullopt;
-  switch (l->type) {
-    case RASQAL_LITERAL_URI:
-    case RASQAL_LITERAL_BLANK:
-    case RASQAL_LITERAL_STRING:
-    case RASQAL_LITERAL_XSD_STRING:
-    case RASQAL_LITERAL_BOOLEAN:
-    case RASQAL_LITERAL_INTEGER:
-    case RASQAL_LITERAL_FLOAT:
-    case RASQAL_LITERAL_DOUBLE:
-    case RASQAL_LITERAL_DECIMAL:
-    case RASQAL_LITERAL_DATETIME:
-    case RASQAL_LITERAL_DATE:
-    case RASQAL_LITERAL_UDT:
-    case RASQAL_LITERAL_INTEGER_SUBTYPE:
-      break;
-    default:
-      return std::nullopt;
-  }
-  if (l->type != RASQAL_LITERAL_URI && l->type != RASQAL_LITERAL_BLANK &&
-      l->type != RASQAL_LITERAL_STRING && l->datatype == nullptr &&
-      rasqal_literal_datatype(l) == nullptr) {
-    return std::nullopt;
-  }
-  return term_of(l);
-}
-
 // SPARQL's effective boolean value of an expression's result.
 Truth effective_boolean(rasqal_literal* l) {
   switch (l->type) {
@@ -123,7 +92,7 @@ bool is_variable(rasqal_expression* e) {
 }  // namespace
 
 struct RasqalQuery::Impl {
-  explicit Impl(QueryTerms& t) : terms(t) {}
+  explicit Impl(const Dictionary& d) : dictionary(d) {}
   ~Impl() {
     for (const auto& [variable, index] : variables) {
       if (variable->value != nullptr) rasqal_variable_set_value(variable, nullptr);
@@ -149,18 +118,6 @@ struct RasqalQuery::Impl {
       if (column >= 0) where.append(", column ").append(std::to_string(column));
     }
     self->error = where.append(": ").append(text);
-  }
-
-  // Refuses the query with `message`, placed as Rasqal's errors are (log, locate_quoted).
-  [[noreturn]] void refuse(const std::string& message) const {
-    int line = -1, column = -1;
-    locate_quoted(message, line, column);
-    std::string where = "SPARQL query";
-    if (line > 0) {
-      where.append(", line ").append(std::to_string(line));
-      if (column >= 0) where.append(", column ").append(std::to_string(column));
-    }
-    throw base::InputError(where.append(": ").append(message));
   }
 
   // Rasqal reports some errors (an undeclared prefix) without a place but quoting the token:
@@ -202,30 +159,13 @@ struct RasqalQuery::Impl {
     if (rasqal_query_get_group_condition(rasqal, 0) != nullptr) unsupported("GROUP BY");
     if (rasqal_query_get_having_condition(rasqal, 0) != nullptr) unsupported("HAVING");
     if (rasqal_query_get_bindings_variable(rasqal, 0) != nullptr) unsupported("VALUES");
-    rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
-    if (where != nullptr) {
-      query.where = pattern(where);
-    } else {
-      query.where = std::make_unique<PatternNode>();
-      query.where->kind = PatternNode::Kind::kGroup;
-    }
     if (!query.is_ask) {
       raptor_sequence* projected = rasqal_query_get_bound_variable_sequence(rasqal);
       const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
-      std::set<int> in_scope;
-      add_in_scope(*query.where, in_scope);
       for (int i = 0; i < n; ++i) {
         auto* v = static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
-        const int index = variable(v);
-        if (v->expression != nullptr) {
-          // SPARQL 1.1 section 18.2.1: the variable of (expr AS ?v) is new to the query.
-          if (!in_scope.insert(index).second) {
-            refuse("\"?" + query.variables[index] +
-                   "\" of a SELECT expression is in scope already (SPARQL 1.1, 18.2.1)");
-          }
-          query.select.push_back({index, value_of(v->expression)});
-        }
-        query.projection.push_back(index);
+        if (v->expression != nullptr) unsupported("a SELECT expression (... AS ?var)");
+        query.projection.push_back(variable(v));
       }
     }
     query.distinct = rasqal_query_get_distinct(rasqal) != 0;
@@ -238,32 +178,16 @@ struct RasqalQuery::Impl {
         key.descending = e->op == RASQAL_EXPR_ORDER_COND_DESC;
         target = e->arg1;
       }
-      if (is_variable(target)) {
-        key.variable = variable(target->literal->value.variable);
-      } else {
-        key.expression = value_of(target);
-      }
+      if (!is_variable(target)) unsupported("ORDER BY an expression (only variables)");
+      key.variable = variable(target->literal->value.variable);
       query.order.push_back(key);
     }
-  }
-
-  // The variables in scope of `node` (SPARQL 1.1 section 18.2.1), into `out`.
-  static void add_in_scope(const PatternNode& node, std::set<int>& out) {
-    switch (node.kind) {
-      case PatternNode::Kind::kBasic:
-        for (const TriplePatternSlots& t : node.triples) {
-          for (const Slot* s : {&t.s, &t.p, &t.o}) {
-            if (s->is_variable()) out.insert(s->variable);
-          }
-        }
-        return;
-      case PatternNode::Kind::kBind:
-        out.insert(node.bind.variable);
-        return;
-      case PatternNode::Kind::kFilter:
-        return;
-      default:
-        for (const auto& child : node.children) add_in_scope(*child, out);
+    rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
+    if (where != nullptr) {
+      query.where = pattern(where);
+    } else {
+      query.where = std::make_unique<PatternNode>();
+      query.where->kind = PatternNode::Kind::kGroup;
     }
   }
 
@@ -278,7 +202,7 @@ struct RasqalQuery::Impl {
     Slot s;
     if (l->type == RASQAL_LITERAL_VARIABLE) {
       s.variable = variable(l->value.variable);
-    } else if (const auto id = terms.dictionary().find(term_of(l))) {
+    } else if (const auto id = dictionary.find(term_of(l))) {
       s.constant = *id;
     }
     return s;
@@ -331,15 +255,8 @@ struct RasqalQuery::Impl {
         return node;
       case RASQAL_GRAPH_PATTERN_OPERATOR_GRAPH:
         unsupported("GRAPH");
-      case RASQAL_GRAPH_PATTERN_OPERATOR_LET: {
-        // BIND(expr AS ?v): Rasqal keeps the expression where a filter's would be.
-        rasqal_expression* e = rasqal_graph_pattern_get_filter_expression(gp);
-        rasqal_variable* v = rasqal_graph_pattern_get_variable(gp);
-        if (e == nullptr || v == nullptr) unsupported("this BIND");
-        node->kind = PatternNode::Kind::kBind;
-        node->bind = {variable(v), value_of(e)};
-        return node;
-      }
+      case RASQAL_GRAPH_PATTERN_OPERATOR_LET:
+        unsupported("BIND");
       case RASQAL_GRAPH_PATTERN_OPERATOR_SELECT:
         unsupported("a sub-query");
       case RASQAL_GRAPH_PATTERN_OPERATOR_SERVICE:
@@ -406,13 +323,6 @@ struct RasqalQuery::Impl {
     }
     fallbacks.push_back(Fallback{e, std::move(bindings)});
     return static_cast<int>(fallbacks.size()) - 1;
-  }
-
-  // Registers `e`, whose value (not its truth) is wanted: BIND, (expr AS ?v), ORDER BY expr.
-  int value_of(rasqal_expression* e) {
-    std::vector<int> vars;
-    mentioned(e, vars);
-    return fallback(e, vars);
   }
 
   // A comparison operand the algebra can compute: a variable or a constant.
@@ -514,7 +424,7 @@ struct RasqalQuery::Impl {
   rasqal_literal* literal(TermId id) {
     const auto [it, fresh] = literals.try_emplace(id, nullptr);
     if (!fresh) return it->second;
-    const Term& t = terms.term(id);
+    const Term& t = dictionary.term(id);
     raptor_world* raptor = rasqal_world_get_raptor(world);
     const auto bytes = [](const std::string& s) {
       return reinterpret_cast<const unsigned char*>(s.c_str());
@@ -536,12 +446,11 @@ struct RasqalQuery::Impl {
     return l;
   }
 
-  // The result of expression `index` on `row` (the caller frees it), or null on an error.
-  rasqal_literal* compute(int index, const TermId* row) {
+  Truth evaluate(int index, const TermId* row) {
     const Fallback& f = fallbacks[static_cast<std::size_t>(index)];
     for (const auto& [v, column] : f.bindings) {
       rasqal_literal* value = row[column] != kAnyTerm ? literal(row[column]) : nullptr;
-      if (row[column] != kAnyTerm && value == nullptr) return nullptr;
+      if (row[column] != kAnyTerm && value == nullptr) return Truth::kError;
       rasqal_variable_set_value(
           v, value != nullptr ? rasqal_new_literal_from_literal(value) : nullptr);
     }
@@ -551,27 +460,9 @@ struct RasqalQuery::Impl {
     }
     int error = 0;
     rasqal_literal* result = rasqal_expression_evaluate2(f.expression, context, &error);
-    if (error != 0 && result != nullptr) {
-      rasqal_free_literal(result);
-      return nullptr;
-    }
-    return result;
-  }
-
-  Truth evaluate(int index, const TermId* row) {
-    rasqal_literal* result = compute(index, row);
-    if (result == nullptr) return Truth::kError;
-    const Truth truth = effective_boolean(result);
-    rasqal_free_literal(result);
+    const Truth truth = error != 0 || result == nullptr ? Truth::kError : effective_boolean(result);
+    if (result != nullptr) rasqal_free_literal(result);
     return truth;
-  }
-
-  std::optional<Term> value(int index, const TermId* row) {
-    rasqal_literal* result = compute(index, row);
-    if (result == nullptr) return std::nullopt;
-    std::optional<Term> term = value_term(result);
-    rasqal_free_literal(result);
-    return term;
   }
 
   struct Fallback {
@@ -579,7 +470,7 @@ struct RasqalQuery::Impl {
     std::vector<std::pair<rasqal_variable*, int>> bindings;  // its variables and their columns
   };
 
-  QueryTerms& terms;
+  const Dictionary& dictionary;
   rasqal_world* world = nullptr;
   rasqal_query* rasqal = nullptr;
   rasqal_evaluation_context* context = nullptr;
@@ -591,8 +482,8 @@ struct RasqalQuery::Impl {
   std::unordered_map<TermId, rasqal_literal*> literals;
 };
 
-RasqalQuery::RasqalQuery(std::string_view text, QueryTerms& terms)
-    : impl_(std::make_unique<Impl>(terms)) {
+RasqalQuery::RasqalQuery(std::string_view text, const Dictionary& dictionary)
+    : impl_(std::make_unique<Impl>(dictionary)) {
   impl_->parse(text);
 }
 
@@ -602,10 +493,6 @@ const Query& RasqalQuery::query() const { return impl_->query; }
 
 Truth RasqalQuery::evaluate(int fallback, const TermId* row) {
   return impl_->evaluate(fallback, row);
-}
-
-std::optional<Term> RasqalQuery::value(int fallback, const TermId* row) {
-  return impl_->value(fallback, row);
 }
 
 }  // namespace faultbench::kb::internal

@@ -1,12 +1,11 @@
 #pragma once
 // Evaluates a parsed SPARQL query on the store's indexes: basic graph patterns by index
 // nested-loop joins in a greedy order, filters as soon as their variables are bound, groups,
-// OPTIONAL, UNION and BIND by the SPARQL 1.1 algebra (Join, LeftJoin, Union, Filter, Extend).
+// OPTIONAL and UNION by the SPARQL 1.1 algebra (Join, LeftJoin, Union, Filter).
 
 #include <cstddef>
 #include <vector>
 
-#include "kb/internal/query_terms.h"
 #include "kb/internal/sparql_algebra.h"
 #include "kb/store.h"
 
@@ -21,12 +20,11 @@ struct QueryBudget {
 
 // The answers of `query` over the union of `budget.graphs` of the store (a triple holds when
 // any of them has it; one held by two counts once): one row per solution with the projected
-// variables' ids in order (kAnyTerm when unbound), after SELECT's expressions, ORDER BY,
-// DISTINCT, OFFSET and LIMIT; the ids of computed values are made in `terms`.
+// variables' ids in order (kAnyTerm when unbound), after ORDER BY, DISTINCT, OFFSET and LIMIT.
 // For an ASK query, at most one (empty) row: whether the pattern has a solution. Throws
 // base::InputError when the budget runs out.
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
-                                                FilterFallback& fallback, const QueryBudget& budget,
-                                                QueryTerms& terms);
+                                                FilterFallback& fallback,
+                                                const QueryBudget& budget);
 
 }  // namespace faultbench::kb::internal
