@@ -22,7 +22,53 @@ std::size_t hash_of(const Triple& t) {
   return static_cast<std::size_t>(h);
 }
 
+std::size_t hash_of_pair(TermId s, TermId p) {
+  std::uint64_t h = (std::uint64_t{s} << 32) ^ p;
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  return static_cast<std::size_t>(h);
+}
+
 }  // namespace
+
+std::size_t TripleIndex::find_pair(TermId s, TermId p) const {
+  const std::size_t mask = pairs_.size() - 1;
+  for (std::size_t i = hash_of_pair(s, p) & mask;; i = (i + 1) & mask) {
+    const Pair& e = pairs_[i];
+    if (e.s == kAnyTerm || (e.s == s && e.p == p)) return i;
+  }
+}
+
+const TripleIndex::Pair* TripleIndex::pair(TermId s, TermId p) const {
+  if (pairs_.empty()) return nullptr;
+  const Pair& e = pairs_[find_pair(s, p)];
+  return e.s == kAnyTerm ? nullptr : &e;
+}
+
+TripleIndex::Pair& TripleIndex::pair_entry(TermId s, TermId p) {
+  if ((used_pairs_ + 1) * 2 > pairs_.size()) grow_pairs();
+  Pair& e = pairs_[find_pair(s, p)];
+  if (e.s == kAnyTerm) {
+    e = Pair{s, p, kNoRow, 0};
+    ++used_pairs_;
+  }
+  return e;
+}
+
+void TripleIndex::grow_pairs() {
+  // Entries with no live row are dropped: their removed rows need no list.
+  std::vector<Pair> old = std::move(pairs_);
+  std::size_t live = 0;
+  for (const Pair& e : old) live += e.s != kAnyTerm && e.count != 0;
+  std::size_t capacity = 16;
+  while (capacity < (live + 1) * 4) capacity *= 2;
+  pairs_.assign(capacity, Pair{});
+  used_pairs_ = live;
+  for (const Pair& e : old) {
+    if (e.s != kAnyTerm && e.count != 0) pairs_[find_pair(e.s, e.p)] = e;
+  }
+}
 
 std::size_t TripleIndex::find_slot(const Triple& t) const {
   const std::size_t mask = slots_.size() - 1;
@@ -69,6 +115,24 @@ void TripleIndex::link(RowId id) {
     r.next[pos] = heads[term];
     heads[term] = id;
   }
+  if (paired(t.s)) link_pair(id);
+}
+
+void TripleIndex::link_pair(RowId id) {
+  const Row& r = row(id);
+  Pair& entry = pair_entry(r.s, r.p);
+  if (id >= pair_next_.size()) pair_next_.resize(std::size_t{id} + id / 2 + 64, kNoRow);
+  pair_next_[id] = entry.head;
+  entry.head = id;
+  ++entry.count;
+}
+
+void TripleIndex::pair_subject(TermId s) {
+  if (s >= paired_.size()) paired_.resize(std::size_t{s} + s / 4 + 16, 0);
+  paired_[s] = 1;
+  for (RowId id = first_row(0, s); id != kNoRow; id = row(id).next[0]) {
+    if (row(id).s == s) link_pair(id);  // removed rows (s == kAnyTerm) stay out
+  }
 }
 
 bool TripleIndex::insert(const Triple& t) {
@@ -93,6 +157,7 @@ bool TripleIndex::insert(const Triple& t) {
     if (term >= counts_[pos].size()) counts_[pos].resize(std::size_t{term} + term / 4 + 16, 0);
     ++counts_[pos][term];
   }
+  if (!paired(t.s) && count(0, t.s) > kShortList) pair_subject(t.s);
   return true;
 }
 
@@ -106,6 +171,7 @@ bool TripleIndex::erase(const Triple& t) {
   --size_;
   --counts_[0][t.s];
   --counts_[1][t.p];
+  if (paired(t.s)) --pairs_[find_pair(t.s, t.p)].count;
   if (row_count_ >= 1024 && size_ * 2 < row_count_) compact();
   return true;
 }
@@ -142,6 +208,16 @@ void TripleIndex::compact() {
   pages_.resize((std::size_t{kept} + kPageSize - 1) >> kPageBits);
   for (auto& heads : heads_) heads.assign(heads.size(), kNoRow);
   literal_heads_.assign(literal_heads_.size(), kNoRow);
+  pairs_.assign(pairs_.size(), Pair{});
+  used_pairs_ = 0;
+  std::fill(paired_.begin(), paired_.end(), 0);
+  for (RowId id = 0; id < row_count_; ++id) {
+    const TermId s = row(id).s;
+    if (count(0, s) > kShortList) {  // was paired: its count passed the mark
+      if (s >= paired_.size()) paired_.resize(std::size_t{s} + s / 4 + 16, 0);
+      paired_[s] = 1;
+    }
+  }
   for (RowId id = 0; id < row_count_; ++id) link(id);
   grow_hash();
 }
@@ -165,7 +241,10 @@ int TripleIndex::walk_position(const TriplePattern& pattern) const {
   const bool s_bound = pattern.s != kAnyTerm, p_bound = pattern.p != kAnyTerm;
   const bool o_bound = pattern.o != kAnyTerm;
   if (s_bound && o_bound) return list_at_most(2, pattern.o, count(0, pattern.s)) ? 2 : 0;
-  if (s_bound && p_bound) return count(0, pattern.s) <= count(1, pattern.p) ? 0 : 1;
+  if (s_bound && p_bound) {
+    if (paired(pattern.s)) return kPairList;
+    return count(0, pattern.s) <= count(1, pattern.p) ? 0 : 1;
+  }
   if (p_bound && o_bound) return list_at_most(2, pattern.o, count(1, pattern.p)) ? 2 : 1;
   return s_bound ? 0 : o_bound ? 2 : p_bound ? 1 : -1;
 }
@@ -174,6 +253,10 @@ std::size_t TripleIndex::walk_bound(const TriplePattern& pattern) const {
   std::size_t bound = size_;
   if (pattern.s != kAnyTerm) bound = std::min(bound, count(0, pattern.s));
   if (pattern.p != kAnyTerm) bound = std::min(bound, count(1, pattern.p));
+  if (pattern.s != kAnyTerm && pattern.p != kAnyTerm && paired(pattern.s)) {
+    const Pair* entry = pair(pattern.s, pattern.p);
+    bound = std::min<std::size_t>(bound, entry == nullptr ? 0 : entry->count);
+  }
   return bound;
 }
 
@@ -190,9 +273,13 @@ bool TripleIndex::any(const TriplePattern& pattern) const {
   if (pattern.o == kAnyTerm && (pattern.s == kAnyTerm) != (pattern.p == kAnyTerm)) {
     return pattern.s != kAnyTerm ? count(0, pattern.s) != 0 : count(1, pattern.p) != 0;
   }
+  if (pattern.o == kAnyTerm && pattern.p != kAnyTerm && paired(pattern.s)) {
+    const Pair* entry = pair(pattern.s, pattern.p);
+    return entry != nullptr && entry->count != 0;
+  }
   const int pos = walk_position(pattern);
   if (pos < 0) return size_ != 0;
-  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+  for (RowId id = first_row(pattern, pos); id != kNoRow;) {
     const Row& r = row(id);
     if (row_matches(pattern, r)) return true;
     id = r.next[pos];
@@ -207,7 +294,11 @@ TripleIndex::TripleIndex(const TripleIndex& other)
       used_slots_(other.used_slots_),
       heads_(other.heads_),
       literal_heads_(other.literal_heads_),
-      counts_(other.counts_) {
+      counts_(other.counts_),
+      pairs_(other.pairs_),
+      used_pairs_(other.used_pairs_),
+      paired_(other.paired_),
+      pair_next_(other.pair_next_) {
   pages_.reserve(other.pages_.size());
   for (const auto& page : other.pages_) {
     auto copy = std::make_unique<Row[]>(kPageSize);
@@ -236,8 +327,11 @@ void TripleIndex::reset() {
     }
     counts_[0][t.s] = 0;
     counts_[1][t.p] = 0;
+    if (t.s < paired_.size()) paired_[t.s] = 0;
   }
   std::fill(slots_.begin(), slots_.end(), kNoRow);
+  std::fill(pairs_.begin(), pairs_.end(), Pair{});
+  used_pairs_ = 0;
   row_count_ = 0;
   size_ = 0;
   used_slots_ = 0;
@@ -252,12 +346,18 @@ void TripleIndex::clear() {
   for (auto& heads : heads_) heads.clear();
   literal_heads_.clear();
   for (auto& counts : counts_) counts.clear();
+  pairs_.clear();
+  used_pairs_ = 0;
+  paired_.clear();
+  pair_next_.clear();
 }
 
 std::size_t TripleIndex::memory_bytes() const {
   std::size_t bytes = pages_.size() * kPageSize * sizeof(Row) + slots_.capacity() * sizeof(RowId);
   for (const auto& heads : heads_) bytes += heads.capacity() * sizeof(RowId);
   for (const auto& counts : counts_) bytes += counts.capacity() * sizeof(std::uint32_t);
+  bytes +=
+      pairs_.capacity() * sizeof(Pair) + paired_.capacity() + pair_next_.capacity() * sizeof(RowId);
   return bytes + literal_heads_.capacity() * sizeof(RowId);
 }
 

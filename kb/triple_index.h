@@ -1,8 +1,9 @@
 #pragma once
 // One graph's triples in the layout of RDFox's triple table: rows of (s, p, o) with three
 // "next" links that thread every row into one list per subject, per predicate and per object,
-// and an open-addressing hash of the rows for membership. About 24 bytes a row plus the hash
-// and the per-term list heads, with O(1) insertion and removal.
+// and an open-addressing hash of the rows for membership; the rows of a subject with many
+// triples are threaded besides into one list per (subject, predicate) pair. About 24 bytes a
+// row plus the hash and the per-term list heads, with O(1) insertion and removal.
 
 #include <array>
 #include <cstddef>
@@ -67,8 +68,31 @@ class TripleIndex {
     TermId s, p, o;
     RowId next[3];  // the next row with the same s, p, o respectively
   };
+  static constexpr int kPairList = 3;  // walk_position's answer for the (s, p) pair's list
+
+  // A (subject, predicate) pair's list, kept for the subjects with more than kShortList
+  // triples: a tick's hundred features each join the tick's others, and its subject list alone
+  // made every such join walk the hundred. Subjects with fewer (telemetry observations of ten)
+  // take no entry and their rows no pair link (pair_next_), so the index stays small. An entry
+  // stays, its count at 0, after its last row is removed, until the table next grows or the rows
+  // are compacted.
+  struct Pair {
+    TermId s = kAnyTerm, p = kAnyTerm;  // s == kAnyTerm: an empty entry
+    RowId head = kNoRow;
+    std::uint32_t count = 0;  // live rows
+  };
 
   static TermId position(const Triple& t, int pos) { return pos == 0 ? t.s : pos == 1 ? t.p : t.o; }
+  // The entry of the pair (s, p), or the empty entry where it would go.
+  std::size_t find_pair(TermId s, TermId p) const;
+  const Pair* pair(TermId s, TermId p) const;
+  // The entry of (s, p), made when absent (growing the table).
+  Pair& pair_entry(TermId s, TermId p);
+  void grow_pairs();
+  bool paired(TermId s) const { return s < paired_.size() && paired_[s] != 0; }
+  // Threads the live rows of subject `s` into pair lists, from now on.
+  void pair_subject(TermId s);
+  void link_pair(RowId id);
   static bool row_matches(const TriplePattern& pattern, const Row& r) {
     return r.s != kAnyTerm && (pattern.p == kAnyTerm || r.p == pattern.p) &&
            (pattern.o == kAnyTerm || r.o == pattern.o) &&
@@ -88,7 +112,14 @@ class TripleIndex {
   }
   // The first row of the list of `term` in position `pos`, or kNoRow.
   RowId first_row(int pos, TermId term) const;
-  // The position whose list answers `pattern` (-1: no position bound, scan the rows).
+  // The first row of the list that walk_position(pattern) chose.
+  RowId first_row(const TriplePattern& pattern, int pos) const {
+    if (pos != kPairList) return first_row(pos, position(pattern, pos));
+    const Pair* entry = pair(pattern.s, pattern.p);
+    return entry == nullptr ? kNoRow : entry->head;
+  }
+  // The position whose list answers `pattern` (kPairList when subject and predicate are bound
+  // and the object is not; -1: no position bound, scan the rows).
   int walk_position(const TriplePattern& pattern) const;
   // Whether the list of `term` in position `pos` has at most `n` rows (walking at most n + 1).
   bool list_at_most(int pos, TermId term, std::size_t n) const;
@@ -111,6 +142,10 @@ class TripleIndex {
   // one a triple). A pattern with a bound subject and predicate walks the shorter list without
   // racing them, and a membership test walks a short subject list instead of probing the hash.
   std::array<std::vector<std::uint32_t>, 2> counts_;
+  std::vector<Pair> pairs_;  // open addressing, a power of two in size
+  std::size_t used_pairs_ = 0;
+  std::vector<char> paired_;      // [subject id]: its rows are in pair lists
+  std::vector<RowId> pair_next_;  // [row]: the next row of its pair's list, for paired rows
 };
 
 template <typename Visit>
@@ -127,7 +162,14 @@ void TripleIndex::visit_matches(const TriplePattern& pattern, Visit&& visit) con
     }
     return;
   }
-  for (RowId id = first_row(pos, position(pattern, pos)); id != kNoRow;) {
+  if (pos == kPairList) {
+    for (RowId id = first_row(pattern, pos); id != kNoRow; id = pair_next_[id]) {
+      const Row& r = row(id);
+      if (r.s != kAnyTerm) visit(Triple{r.s, r.p, r.o});
+    }
+    return;
+  }
+  for (RowId id = first_row(pattern, pos); id != kNoRow;) {
     const Row& r = row(id);
     if (row_matches(pattern, r)) visit(Triple{r.s, r.p, r.o});
     id = r.next[pos];

@@ -145,6 +145,63 @@ TEST(TripleIndex, MembershipAgreesWithAReferenceInSmallAndLargeIndexes) {
   }
 }
 
+// A subject past sixteen triples has its (subject, predicate) lists: walks of a bound subject
+// and predicate, any() and walk_bound must agree with a reference as subjects cross that mark
+// both ways, through removals, compactions, a copy and a reset.
+TEST(TripleIndex, SubjectPredicateWalksAgreeWithAReferenceAcrossCompactions) {
+  base::Rng rng(31);
+  TripleIndex index;
+  std::set<Triple> reference;
+  const auto check = [&](const TripleIndex& idx, const char* when) {
+    SCOPED_TRACE(when);
+    for (TermId s = 1; s <= 60; ++s) {
+      for (TermId p = 1; p <= 6; ++p) {
+        const TriplePattern pattern{s, p, kAnyTerm};
+        std::vector<Triple> walked;
+        idx.for_each(pattern, [&walked](const Triple& t) { walked.push_back(t); });
+        std::sort(walked.begin(), walked.end());
+        const auto lo = reference.lower_bound(Triple{s, p, 0});
+        const auto hi = reference.lower_bound(Triple{s, p + 1, 0});
+        ASSERT_EQ(walked, std::vector<Triple>(lo, hi)) << s << " " << p;
+        EXPECT_EQ(idx.any(pattern), lo != hi);
+        EXPECT_GE(idx.walk_bound(pattern), walked.size());
+      }
+    }
+  };
+  // Subjects 1-10 get about 100 triples each (paired), 11-60 about 4 (not).
+  for (int round = 0; round < 3; ++round) {
+    for (int i = 0; i < 1200; ++i) {
+      const TermId s =
+          static_cast<TermId>(i % 6 == 0 ? 11 + rng.next_u64() % 50 : 1 + rng.next_u64() % 10);
+      const Triple t{s, static_cast<TermId>(1 + rng.next_u64() % 6),
+                     static_cast<TermId>(1 + rng.next_u64() % 40)};
+      EXPECT_EQ(index.insert(t), reference.insert(t).second);
+    }
+    check(index, "after inserting");
+    // Remove most of the rows of half the heavy subjects (below the mark again) and enough in
+    // all to force a compaction.
+    std::vector<Triple> present(reference.begin(), reference.end());
+    for (const Triple& t : present) {
+      const bool heavy_dropped = t.s <= 5 && rng.next_u64() % 10 != 0;
+      if (heavy_dropped || rng.next_u64() % 3 == 0) {
+        EXPECT_TRUE(index.erase(t));
+        reference.erase(t);
+      }
+    }
+    check(index, "after removing");
+  }
+  const TripleIndex copy = index;
+  check(copy, "a copy");
+  index.reset();
+  reference.clear();
+  check(index, "after a reset");
+  for (TermId o = 1; o <= 30; ++o) {
+    index.insert({1, 2, o});
+    reference.insert({1, 2, o});
+  }
+  check(index, "refilled after a reset");
+}
+
 // Every pattern's matches, in the order the index gives them.
 std::vector<std::vector<Triple>> all_matches(const Store& store, TermId terms) {
   std::vector<std::vector<Triple>> out;
