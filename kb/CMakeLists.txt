@@ -6,7 +6,10 @@ add_library(faultbench_kb
   internal/string_builtins.cc
   internal/join.cc
   internal/raptor_io.cc
+  internal/query_terms.cc
+  internal/rasqal_functions.cc
   internal/rasqal_query.cc
+  internal/rasqal_terms.cc
   internal/rule_plan.cc
   internal/rule_text.cc
   internal/serd_io.cc

@@ -1,5 +1,6 @@
 #include "kb/sparql.h"
 
+#include "kb/internal/query_terms.h"
 #include "kb/internal/rasqal_query.h"
 #include "kb/internal/sparql_eval.h"
 
@@ -11,10 +12,11 @@ SparqlResult sparql_query(const Store& store, std::string_view query) {
 
 SparqlResult sparql_query(const Store& store, std::string_view query,
                           const SparqlOptions& options) {
-  internal::RasqalQuery parsed(query, store.dictionary());
+  internal::QueryTerms terms(store.dictionary());
+  internal::RasqalQuery parsed(query, terms);
   const internal::Query& q = parsed.query();
   const std::vector<std::vector<TermId>> rows = internal::evaluate_query(
-      store, q, parsed, {options.graphs, options.timeout_seconds, options.max_solutions});
+      store, q, parsed, {options.graphs, options.timeout_seconds, options.max_solutions}, terms);
   SparqlResult result;
   result.is_ask = q.is_ask;
   if (q.is_ask) {
@@ -30,7 +32,7 @@ SparqlResult sparql_query(const Store& store, std::string_view query,
       if (id == kAnyTerm) {
         row.emplace_back();
       } else {
-        row.emplace_back(store.dictionary().term(id));
+        row.emplace_back(terms.term(id));
       }
     }
   }

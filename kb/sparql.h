@@ -24,12 +24,12 @@ struct SparqlResult {
 };
 
 // Runs a SELECT or ASK query over every graph of `store`. Supported: PREFIX/BASE, SELECT (with
-// *, DISTINCT, REDUCED, projection), ASK, basic graph patterns, groups, OPTIONAL, UNION,
-// FILTER (any SPARQL expression Rasqal evaluates: comparisons, regex, bound, &&, ||, !, str,
-// arithmetic ...), ORDER BY variables, LIMIT, OFFSET. Throws base::InputError with Rasqal's
-// line and message for a malformed query, and naming the construct for one that parses but is
-// not supported (CONSTRUCT, DESCRIBE, GRAPH, FROM, MINUS, BIND, VALUES, sub-queries,
-// aggregates, ORDER BY an expression).
+// *, DISTINCT, REDUCED, projection, (expr AS ?v)), ASK, basic graph patterns, groups,
+// OPTIONAL, UNION, BIND, FILTER (any SPARQL expression Rasqal evaluates: comparisons, regex,
+// bound, &&, ||, !, str, arithmetic, the SPARQL 1.1 functions ...), ORDER BY variables and
+// expressions, LIMIT, OFFSET. Throws base::InputError with Rasqal's line and message for a
+// malformed query, and naming the construct for one that parses but is not supported
+// (CONSTRUCT, DESCRIBE, GRAPH, FROM, MINUS, VALUES, sub-queries, aggregates).
 SparqlResult sparql_query(const Store& store, std::string_view query);
 
 // What a query may read and spend.

@@ -4,64 +4,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
+#include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "base/error.h"
+#include "kb/internal/rasqal_functions.h"
+#include "kb/internal/rasqal_terms.h"
 
 namespace faultbench::kb::internal {
 
 namespace {
-
-[[noreturn]] void unsupported(const std::string& what) {
-  throw base::InputError(std::string("SPARQL query: ").append(what).append(" is not supported"));
-}
-
-// A malloc'd copy of `s`: Rasqal frees the strings it is given with free().
-unsigned char* rasqal_copy(const std::string& s) {
-  auto* out = static_cast<unsigned char*>(std::malloc(s.size() + 1));
-  std::memcpy(out, s.c_str(), s.size() + 1);
-  return out;
-}
-
-const char* uri_string(raptor_uri* uri) {
-  return reinterpret_cast<const char*>(raptor_uri_as_string(uri));
-}
-
-// The RDF term a constant of the query denotes.
-Term term_of(rasqal_literal* l) {
-  const auto text = [l] { return std::string(reinterpret_cast<const char*>(l->string)); };
-  switch (l->type) {
-    case RASQAL_LITERAL_URI:
-      return Term::iri(uri_string(l->value.uri));
-    case RASQAL_LITERAL_BLANK:
-      return Term::blank(text());
-    case RASQAL_LITERAL_STRING:
-      if (l->language != nullptr) return Term::lang_literal(text(), l->language);
-      if (l->datatype != nullptr) return Term::literal(text(), uri_string(l->datatype));
-      return Term::literal(text());
-    case RASQAL_LITERAL_XSD_STRING:
-    case RASQAL_LITERAL_BOOLEAN:
-    case RASQAL_LITERAL_INTEGER:
-    case RASQAL_LITERAL_FLOAT:
-    case RASQAL_LITERAL_DOUBLE:
-    case RASQAL_LITERAL_DECIMAL:
-    case RASQAL_LITERAL_DATETIME:
-    case RASQAL_LITERAL_DATE:
-    case RASQAL_LITERAL_UDT:
-    case RASQAL_LITERAL_INTEGER_SUBTYPE: {
-      raptor_uri* datatype = l->datatype != nullptr ? l->datatype : rasqal_literal_datatype(l);
-      if (datatype == nullptr) unsupported("a literal without a datatype");
-      return Term::literal(text(), uri_string(datatype));
-    }
-    default:
-      unsupported("this kind of constant");
-  }
-}
 
 // SPARQL's effective boolean value of an expression's result.
 Truth effective_boolean(rasqal_literal* l) {
@@ -92,12 +48,13 @@ bool is_variable(rasqal_expression* e) {
 }  // namespace
 
 struct RasqalQuery::Impl {
-  explicit Impl(const Dictionary& d) : dictionary(d) {}
+  explicit Impl(QueryTerms& t) : terms(t) {}
   ~Impl() {
     for (const auto& [variable, index] : variables) {
       if (variable->value != nullptr) rasqal_variable_set_value(variable, nullptr);
     }
     for (const auto& [id, literal] : literals) rasqal_free_literal(literal);
+    evaluator.reset();
     if (context != nullptr) rasqal_free_evaluation_context(context);
     if (rasqal != nullptr) rasqal_free_query(rasqal);
     if (world != nullptr) rasqal_free_world(world);
@@ -118,6 +75,18 @@ struct RasqalQuery::Impl {
       if (column >= 0) where.append(", column ").append(std::to_string(column));
     }
     self->error = where.append(": ").append(text);
+  }
+
+  // Refuses the query with `message`, placed as Rasqal's errors are (log, locate_quoted).
+  [[noreturn]] void refuse(const std::string& message) const {
+    int line = -1, column = -1;
+    locate_quoted(message, line, column);
+    std::string where = "SPARQL query";
+    if (line > 0) {
+      where.append(", line ").append(std::to_string(line));
+      if (column >= 0) where.append(", column ").append(std::to_string(column));
+    }
+    throw base::InputError(where.append(": ").append(message));
   }
 
   // Rasqal reports some errors (an undeclared prefix) without a place but quoting the token:
@@ -159,13 +128,30 @@ struct RasqalQuery::Impl {
     if (rasqal_query_get_group_condition(rasqal, 0) != nullptr) unsupported("GROUP BY");
     if (rasqal_query_get_having_condition(rasqal, 0) != nullptr) unsupported("HAVING");
     if (rasqal_query_get_bindings_variable(rasqal, 0) != nullptr) unsupported("VALUES");
+    rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
+    if (where != nullptr) {
+      query.where = pattern(where);
+    } else {
+      query.where = std::make_unique<PatternNode>();
+      query.where->kind = PatternNode::Kind::kGroup;
+    }
     if (!query.is_ask) {
       raptor_sequence* projected = rasqal_query_get_bound_variable_sequence(rasqal);
       const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
+      std::set<int> in_scope;
+      add_in_scope(*query.where, in_scope);
       for (int i = 0; i < n; ++i) {
         auto* v = static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
-        if (v->expression != nullptr) unsupported("a SELECT expression (... AS ?var)");
-        query.projection.push_back(variable(v));
+        const int index = variable(v);
+        if (v->expression != nullptr) {
+          // SPARQL 1.1 section 18.2.1: the variable of (expr AS ?v) is new to the query.
+          if (!in_scope.insert(index).second) {
+            refuse("\"?" + query.variables[index] +
+                   "\" of a SELECT expression is in scope already (SPARQL 1.1, 18.2.1)");
+          }
+          query.select.push_back({index, value_of(v->expression)});
+        }
+        query.projection.push_back(index);
       }
     }
     query.distinct = rasqal_query_get_distinct(rasqal) != 0;
@@ -178,16 +164,32 @@ struct RasqalQuery::Impl {
         key.descending = e->op == RASQAL_EXPR_ORDER_COND_DESC;
         target = e->arg1;
       }
-      if (!is_variable(target)) unsupported("ORDER BY an expression (only variables)");
-      key.variable = variable(target->literal->value.variable);
+      if (is_variable(target)) {
+        key.variable = variable(target->literal->value.variable);
+      } else {
+        key.expression = value_of(target);
+      }
       query.order.push_back(key);
     }
-    rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
-    if (where != nullptr) {
-      query.where = pattern(where);
-    } else {
-      query.where = std::make_unique<PatternNode>();
-      query.where->kind = PatternNode::Kind::kGroup;
+  }
+
+  // The variables in scope of `node` (SPARQL 1.1 section 18.2.1), into `out`.
+  static void add_in_scope(const PatternNode& node, std::set<int>& out) {
+    switch (node.kind) {
+      case PatternNode::Kind::kBasic:
+        for (const TriplePatternSlots& t : node.triples) {
+          for (const Slot* s : {&t.s, &t.p, &t.o}) {
+            if (s->is_variable()) out.insert(s->variable);
+          }
+        }
+        return;
+      case PatternNode::Kind::kBind:
+        out.insert(node.bind.variable);
+        return;
+      case PatternNode::Kind::kFilter:
+        return;
+      default:
+        for (const auto& child : node.children) add_in_scope(*child, out);
     }
   }
 
@@ -202,7 +204,7 @@ struct RasqalQuery::Impl {
     Slot s;
     if (l->type == RASQAL_LITERAL_VARIABLE) {
       s.variable = variable(l->value.variable);
-    } else if (const auto id = dictionary.find(term_of(l))) {
+    } else if (const auto id = terms.dictionary().find(term_of(l))) {
       s.constant = *id;
     }
     return s;
@@ -255,8 +257,15 @@ struct RasqalQuery::Impl {
         return node;
       case RASQAL_GRAPH_PATTERN_OPERATOR_GRAPH:
         unsupported("GRAPH");
-      case RASQAL_GRAPH_PATTERN_OPERATOR_LET:
-        unsupported("BIND");
+      case RASQAL_GRAPH_PATTERN_OPERATOR_LET: {
+        // BIND(expr AS ?v): Rasqal keeps the expression where a filter's would be.
+        rasqal_expression* e = rasqal_graph_pattern_get_filter_expression(gp);
+        rasqal_variable* v = rasqal_graph_pattern_get_variable(gp);
+        if (e == nullptr || v == nullptr) unsupported("this BIND");
+        node->kind = PatternNode::Kind::kBind;
+        node->bind = {variable(v), value_of(e)};
+        return node;
+      }
       case RASQAL_GRAPH_PATTERN_OPERATOR_SELECT:
         unsupported("a sub-query");
       case RASQAL_GRAPH_PATTERN_OPERATOR_SERVICE:
@@ -323,6 +332,13 @@ struct RasqalQuery::Impl {
     }
     fallbacks.push_back(Fallback{e, std::move(bindings)});
     return static_cast<int>(fallbacks.size()) - 1;
+  }
+
+  // Registers `e`, whose value (not its truth) is wanted: BIND, (expr AS ?v), ORDER BY expr.
+  int value_of(rasqal_expression* e) {
+    std::vector<int> vars;
+    mentioned(e, vars);
+    return fallback(e, vars);
   }
 
   // A comparison operand the algebra can compute: a variable or a constant.
@@ -423,34 +439,16 @@ struct RasqalQuery::Impl {
   // The Rasqal form of a stored term, made once per term and query.
   rasqal_literal* literal(TermId id) {
     const auto [it, fresh] = literals.try_emplace(id, nullptr);
-    if (!fresh) return it->second;
-    const Term& t = dictionary.term(id);
-    raptor_world* raptor = rasqal_world_get_raptor(world);
-    const auto bytes = [](const std::string& s) {
-      return reinterpret_cast<const unsigned char*>(s.c_str());
-    };
-    rasqal_literal* l = nullptr;
-    if (t.is_iri()) {
-      l = rasqal_new_uri_literal(world, raptor_new_uri(raptor, bytes(t.value)));
-    } else if (t.is_blank()) {
-      l = rasqal_new_simple_literal(world, RASQAL_LITERAL_BLANK, rasqal_copy(t.value));
-    } else {
-      // xsd:string and language-tagged literals go in plain, as RDF 1.1 equates them.
-      const bool plain = t.datatype == kXsdString || t.datatype == kRdfLangString;
-      char* language =
-          t.language.empty() ? nullptr : reinterpret_cast<char*>(rasqal_copy(t.language));
-      raptor_uri* datatype = plain ? nullptr : raptor_new_uri(raptor, bytes(t.datatype));
-      l = rasqal_new_string_literal(world, rasqal_copy(t.value), language, datatype, nullptr);
-    }
-    it->second = l;
-    return l;
+    if (fresh) it->second = new_rasqal_literal(world, terms.term(id));
+    return it->second;
   }
 
-  Truth evaluate(int index, const TermId* row) {
+  // The result of expression `index` on `row` (the caller frees it), or null on an error.
+  rasqal_literal* compute(int index, const TermId* row) {
     const Fallback& f = fallbacks[static_cast<std::size_t>(index)];
     for (const auto& [v, column] : f.bindings) {
       rasqal_literal* value = row[column] != kAnyTerm ? literal(row[column]) : nullptr;
-      if (row[column] != kAnyTerm && value == nullptr) return Truth::kError;
+      if (row[column] != kAnyTerm && value == nullptr) return nullptr;
       rasqal_variable_set_value(
           v, value != nullptr ? rasqal_new_literal_from_literal(value) : nullptr);
     }
@@ -458,11 +456,24 @@ struct RasqalQuery::Impl {
       context =
           rasqal_new_evaluation_context(world, nullptr, RASQAL_COMPARE_XQUERY | RASQAL_COMPARE_URI);
     }
-    int error = 0;
-    rasqal_literal* result = rasqal_expression_evaluate2(f.expression, context, &error);
-    const Truth truth = error != 0 || result == nullptr ? Truth::kError : effective_boolean(result);
-    if (result != nullptr) rasqal_free_literal(result);
+    if (evaluator == nullptr) evaluator = std::make_unique<ExpressionEvaluator>(world);
+    return evaluator->evaluate(f.expression, context);
+  }
+
+  Truth evaluate(int index, const TermId* row) {
+    rasqal_literal* result = compute(index, row);
+    if (result == nullptr) return Truth::kError;
+    const Truth truth = effective_boolean(result);
+    rasqal_free_literal(result);
     return truth;
+  }
+
+  std::optional<Term> value(int index, const TermId* row) {
+    rasqal_literal* result = compute(index, row);
+    if (result == nullptr) return std::nullopt;
+    std::optional<Term> term = value_term(result);
+    rasqal_free_literal(result);
+    return term;
   }
 
   struct Fallback {
@@ -470,10 +481,11 @@ struct RasqalQuery::Impl {
     std::vector<std::pair<rasqal_variable*, int>> bindings;  // its variables and their columns
   };
 
-  const Dictionary& dictionary;
+  QueryTerms& terms;
   rasqal_world* world = nullptr;
   rasqal_query* rasqal = nullptr;
   rasqal_evaluation_context* context = nullptr;
+  std::unique_ptr<ExpressionEvaluator> evaluator;
   std::string text;   // the query
   std::string error;  // Rasqal's first error
   Query query;
@@ -482,8 +494,8 @@ struct RasqalQuery::Impl {
   std::unordered_map<TermId, rasqal_literal*> literals;
 };
 
-RasqalQuery::RasqalQuery(std::string_view text, const Dictionary& dictionary)
-    : impl_(std::make_unique<Impl>(dictionary)) {
+RasqalQuery::RasqalQuery(std::string_view text, QueryTerms& terms)
+    : impl_(std::make_unique<Impl>(terms)) {
   impl_->parse(text);
 }
 
@@ -493,6 +505,10 @@ const Query& RasqalQuery::query() const { return impl_->query; }
 
 Truth RasqalQuery::evaluate(int fallback, const TermId* row) {
   return impl_->evaluate(fallback, row);
+}
+
+std::optional<Term> RasqalQuery::value(int fallback, const TermId* row) {
+  return impl_->value(fallback, row);
 }
 
 }  // namespace faultbench::kb::internal

@@ -1,23 +1,25 @@
 #pragma once
 // A SPARQL query parsed by Rasqal and translated into the store's algebra
 // (sparql_algebra.h). Rasqal also evaluates the filter expressions the algebra does not compute
-// itself (regex, str, arithmetic, comparisons of non-numbers).
+// itself (regex, str, arithmetic, comparisons of non-numbers), and the values of BIND, SELECT's
+// (expr AS ?v) and ORDER BY's expressions.
 
 #include <memory>
+#include <optional>
 #include <string_view>
 
-#include "kb/dictionary.h"
+#include "kb/internal/query_terms.h"
 #include "kb/internal/sparql_algebra.h"
 
 namespace faultbench::kb::internal {
 
 class RasqalQuery : public FilterFallback {
  public:
-  // Parses `text` as SPARQL 1.1. Constants are looked up in `dictionary` (never added: a term
-  // it lacks matches nothing); `dictionary` must outlive this object. Throws base::InputError
-  // with Rasqal's line and message when the query is malformed, and naming the construct when
-  // it parses but is not supported.
-  RasqalQuery(std::string_view text, const Dictionary& dictionary);
+  // Parses `text` as SPARQL 1.1. Constants are looked up in the dictionary of `terms` (never
+  // added: a term it lacks matches nothing); `terms` must outlive this object. Throws
+  // base::InputError with Rasqal's line and message when the query is malformed, and naming the
+  // construct when it parses but is not supported.
+  RasqalQuery(std::string_view text, QueryTerms& terms);
   ~RasqalQuery() override;
   RasqalQuery(const RasqalQuery&) = delete;
   RasqalQuery& operator=(const RasqalQuery&) = delete;
@@ -25,8 +27,9 @@ class RasqalQuery : public FilterFallback {
   // The translated query.
   const Query& query() const;
 
-  // Evaluates the expression `fallback` with Rasqal on `row`.
+  // Evaluates the expression `fallback` with Rasqal on `row`: its truth, or its value.
   Truth evaluate(int fallback, const TermId* row) override;
+  std::optional<Term> value(int fallback, const TermId* row) override;
 
  private:
   struct Impl;

@@ -60,19 +60,28 @@ struct FilterExpr {
   std::vector<int> variables;  // every variable the expression mentions
 };
 
+// SPARQL's Extend: a variable bound to an expression's value, left unbound where the
+// expression is an error (BIND, and SELECT's (expr AS ?v)).
+struct Extension {
+  int variable = -1;
+  int expression = -1;  // the parser's expression (FilterFallback::value)
+};
+
 // A graph pattern: the algebra of SPARQL 1.1 section 18 restricted to what is supported.
 struct PatternNode {
-  enum class Kind : unsigned char { kBasic, kGroup, kOptional, kUnion, kFilter };
+  enum class Kind : unsigned char { kBasic, kGroup, kOptional, kUnion, kFilter, kBind };
   Kind kind = Kind::kBasic;
   std::vector<TriplePatternSlots> triples;             // kBasic
   std::vector<std::unique_ptr<PatternNode>> children;  // kGroup (in order), kOptional (one),
                                                        // kUnion (the alternatives)
   std::unique_ptr<FilterExpr> filter;                  // kFilter
+  Extension bind;                                      // kBind: of the group's rows so far
 };
 
-// A sort key of ORDER BY.
+// A sort key of ORDER BY: a variable, or an expression's value.
 struct OrderKey {
   int variable = -1;
+  int expression = -1;  // the parser's expression (FilterFallback::value), when not a variable
   bool descending = false;
 };
 
@@ -81,6 +90,7 @@ struct Query {
   bool is_ask = false;
   std::vector<std::string> variables;  // every variable; anonymous ones too (names unused)
   std::vector<int> projection;         // SELECT: the variables returned, in order
+  std::vector<Extension> select;       // SELECT's (expr AS ?v), in order, before ORDER BY
   bool distinct = false;               // DISTINCT or REDUCED
   std::vector<OrderKey> order;
   std::optional<std::size_t> limit;
@@ -88,12 +98,16 @@ struct Query {
   std::unique_ptr<PatternNode> where;
 };
 
-// Evaluates the expressions the algebra could not: `fallback` is FilterExpr::fallback,
-// `row` holds a term id (or kAnyTerm when unbound) per variable of the query.
+// Evaluates the expressions the algebra could not: `fallback` is FilterExpr::fallback (or an
+// Extension's or OrderKey's expression), `row` holds a term id (or kAnyTerm when unbound) per
+// variable of the query: ids of the query's QueryTerms.
 class FilterFallback {
  public:
   virtual ~FilterFallback() = default;
+  // The effective boolean value.
   virtual Truth evaluate(int fallback, const TermId* row) = 0;
+  // The value; nullopt when the expression is an error on `row`.
+  virtual std::optional<Term> value(int fallback, const TermId* row) = 0;
 };
 
 }  // namespace faultbench::kb::internal

@@ -90,8 +90,9 @@ bool covers(const std::vector<bool>& bound, const std::vector<int>& needed) {
 class Evaluator {
  public:
   Evaluator(const Store& store, const Query& query, FilterFallback& fallback,
-            const QueryBudget& budget)
+            const QueryBudget& budget, QueryTerms& terms)
       : store_(store),
+        terms_(terms),
         width_(query.variables.size()),
         fallback_(fallback),
         timeout_seconds_(budget.timeout_seconds),
@@ -115,6 +116,26 @@ class Evaluator {
   }
 
   static constexpr std::size_t kAll = std::numeric_limits<std::size_t>::max();
+
+  // SPARQL's Extend on each row of `t`: the variable bound to the expression's value, unbound
+  // where it is an error. A variable bound already keeps its value (SPARQL refuses such a
+  // query; Rasqal's parser lets some through).
+  Table extend(Table t, const Extension& x) {
+    for (std::size_t i = 0; i < t.rows; ++i) {
+      TermId* r = t.cells.data() + i * t.width;
+      if (r[x.variable] != kAnyTerm) continue;
+      if (const std::optional<Term> v = fallback_.value(x.expression, r)) {
+        r[x.variable] = terms_.id(*v);
+      }
+    }
+    return t;
+  }
+
+  // An expression's value on `row`, as an id of the query's terms (kAnyTerm on an error).
+  TermId value(int expression, const TermId* row) {
+    const std::optional<Term> v = fallback_.value(expression, row);
+    return v ? terms_.id(*v) : kAnyTerm;
+  }
 
   // SPARQL's effective boolean value of a filter on a row.
   Truth test(const FilterExpr& e, const TermId* row) {
@@ -181,7 +202,7 @@ class Evaluator {
   Truth regex(const FilterExpr::Regex& r, const TermId* row) const {
     const TermId id = row[r.variable];
     if (id == kAnyTerm) return Truth::kError;
-    const Term& t = store_.dictionary().term(id);
+    const Term& t = terms_.term(id);
     const bool string_literal =
         t.is_literal() && (t.datatype == kXsdString || t.datatype == kRdfLangString);
     if (!string_literal && !(r.of_str && (t.is_iri() || t.is_literal()))) return Truth::kError;
@@ -200,7 +221,7 @@ class Evaluator {
   bool language_tagged(const FilterExpr::Operand& x, const TermId* row) const {
     if (x.variable < 0) return x.language_tagged;
     const TermId id = row[x.variable];
-    return id != kAnyTerm && is_literal_id(id) && !store_.dictionary().term(id).language.empty();
+    return id != kAnyTerm && is_literal_id(id) && !terms_.term(id).language.empty();
   }
 
   // The number a comparison operand holds on `row`; null for unbound and non-numeric terms.
@@ -210,7 +231,7 @@ class Evaluator {
     if (id == kAnyTerm || !is_literal_id(id)) return nullptr;
     const auto [it, fresh] = numbers_.try_emplace(id);
     if (fresh) {
-      const Term& term = store_.dictionary().term(id);
+      const Term& term = terms_.term(id);
       it->second = parse_xsd_number(term.value, term.datatype);
     }
     return it->second ? &*it->second : nullptr;
@@ -250,6 +271,9 @@ class Evaluator {
       const PatternNode& child = *children[i];
       switch (child.kind) {
         case PatternNode::Kind::kFilter:
+          break;
+        case PatternNode::Kind::kBind:
+          result = extend(std::move(result), child.bind);
           break;
         case PatternNode::Kind::kBasic:
           result = join(std::move(result), eval_basic(child.triples, pushed[i], enough));
@@ -496,6 +520,7 @@ class Evaluator {
   }
 
   const Store& store_;
+  QueryTerms& terms_;
   std::size_t width_;
   FilterFallback& fallback_;
   // Adds a solution to `t`, counted against the budget.
@@ -544,13 +569,13 @@ class Evaluator {
 // form, then datatype.
 class TermOrder {
  public:
-  explicit TermOrder(const Dictionary& dictionary) : dictionary_(dictionary) {}
+  explicit TermOrder(const QueryTerms& terms) : terms_(terms) {}
 
   int compare(TermId a, TermId b) {
     if (a == b) return 0;
     if (a == kAnyTerm || b == kAnyTerm) return a == kAnyTerm ? -1 : 1;
-    const Term& x = dictionary_.term(a);
-    const Term& y = dictionary_.term(b);
+    const Term& x = terms_.term(a);
+    const Term& y = terms_.term(b);
     const int rank_x = rank(x), rank_y = rank(y);
     if (rank_x != rank_y) return rank_x < rank_y ? -1 : 1;
     if (x.is_literal()) {
@@ -577,7 +602,7 @@ class TermOrder {
     return it->second ? &*it->second : nullptr;
   }
 
-  const Dictionary& dictionary_;
+  const QueryTerms& terms_;
   std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
 };
 
@@ -592,9 +617,9 @@ struct RowHash {
 }  // namespace
 
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
-                                                FilterFallback& fallback,
-                                                const QueryBudget& budget) {
-  Evaluator evaluator(store, query, fallback, budget);
+                                                FilterFallback& fallback, const QueryBudget& budget,
+                                                QueryTerms& terms) {
+  Evaluator evaluator(store, query, fallback, budget, terms);
   // ASK needs one solution, LIMIT (in the pattern's order) its offset and limit.
   std::size_t enough = Evaluator::kAll;
   if (query.is_ask) {
@@ -603,21 +628,33 @@ std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query&
     enough = *query.limit > Evaluator::kAll - query.offset ? Evaluator::kAll
                                                            : query.offset + *query.limit;
   }
-  const Table solutions = evaluator.eval(*query.where, enough);
+  Table solutions = evaluator.eval(*query.where, enough);
   std::vector<std::vector<TermId>> rows;
   if (query.is_ask) {
     if (solutions.rows > 0) rows.emplace_back();
     return rows;
   }
+  // SPARQL 1.1 section 18.2.4.4: the select expressions extend the solutions before ORDER BY,
+  // which may sort by them.
+  for (const Extension& x : query.select) solutions = evaluator.extend(std::move(solutions), x);
   std::vector<std::size_t> order(solutions.rows);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   if (!query.order.empty()) {
-    TermOrder term_order(store.dictionary());
+    // Each row's sort keys, an expression's computed once per row.
+    const std::size_t n = query.order.size();
+    std::vector<TermId> keys(solutions.rows * n);
+    for (std::size_t i = 0; i < solutions.rows; ++i) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const OrderKey& key = query.order[k];
+        keys[i * n + k] = key.expression >= 0 ? evaluator.value(key.expression, solutions.row(i))
+                                              : solutions.row(i)[key.variable];
+      }
+    }
+    TermOrder term_order(terms);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      for (const OrderKey& key : query.order) {
-        const int c =
-            term_order.compare(solutions.row(a)[key.variable], solutions.row(b)[key.variable]);
-        if (c != 0) return key.descending ? c > 0 : c < 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const int c = term_order.compare(keys[a * n + k], keys[b * n + k]);
+        if (c != 0) return query.order[k].descending ? c > 0 : c < 0;
       }
       return false;
     });

@@ -1,11 +1,12 @@
 #pragma once
 // Evaluates a parsed SPARQL query on the store's indexes: basic graph patterns by index
 // nested-loop joins in a greedy order, filters as soon as their variables are bound, groups,
-// OPTIONAL and UNION by the SPARQL 1.1 algebra (Join, LeftJoin, Union, Filter).
+// OPTIONAL, UNION and BIND by the SPARQL 1.1 algebra (Join, LeftJoin, Union, Filter, Extend).
 
 #include <cstddef>
 #include <vector>
 
+#include "kb/internal/query_terms.h"
 #include "kb/internal/sparql_algebra.h"
 #include "kb/store.h"
 
@@ -20,11 +21,12 @@ struct QueryBudget {
 
 // The answers of `query` over the union of `budget.graphs` of the store (a triple holds when
 // any of them has it; one held by two counts once): one row per solution with the projected
-// variables' ids in order (kAnyTerm when unbound), after ORDER BY, DISTINCT, OFFSET and LIMIT.
+// variables' ids in order (kAnyTerm when unbound), after SELECT's expressions, ORDER BY,
+// DISTINCT, OFFSET and LIMIT; the ids of computed values are made in `terms`.
 // For an ASK query, at most one (empty) row: whether the pattern has a solution. Throws
 // base::InputError when the budget runs out.
 std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query& query,
-                                                FilterFallback& fallback,
-                                                const QueryBudget& budget);
+                                                FilterFallback& fallback, const QueryBudget& budget,
+                                                QueryTerms& terms);
 
 }  // namespace faultbench::kb::internal

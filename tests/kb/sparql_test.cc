@@ -382,6 +382,85 @@ TEST(Sparql, OptionalLeavesUnboundAndUnionAddsAlternatives) {
             (std::multiset<std::vector<std::string>>{{iri("lidar")}, {iri("front_motor")}}));
 }
 
+// SPARQL's Extend: BIND and (expr AS ?v) bind a computed value, or leave the variable unbound
+// where the expression is an error; a computed term the store holds is the store's term, so
+// it joins; ORDER BY sorts by an expression's value.
+TEST(Sparql, BindAndSelectExpressionsComputeValuesAndOrderBySortsByThem) {
+  const Store store = robot_store();
+  const SparqlResult hotter = query(store,
+                                    "SELECT ?m (?t + 10 AS ?hot) (STRLEN(?l) AS ?n) WHERE { "
+                                    "?m ex:temperature ?t . OPTIONAL { ?m ex:label ?l } } "
+                                    "ORDER BY ?m");
+  const std::string integer = "^^<http://www.w3.org/2001/XMLSchema#integer>";
+  ASSERT_EQ(hotter.rows.size(), 3u);
+  EXPECT_EQ(hotter.variables, (std::vector<std::string>{"m", "hot", "n"}));
+  EXPECT_EQ(strings(hotter)[0][0], iri("front_motor"));
+  EXPECT_EQ(hotter.rows[0][1]->datatype, "http://www.w3.org/2001/XMLSchema#double");
+  EXPECT_DOUBLE_EQ(*numeric_value(*hotter.rows[0][1]), 65.25);
+  EXPECT_EQ(strings(hotter)[0][2], "-");  // no label: STRLEN of an unbound is an error
+  EXPECT_EQ(strings(hotter)[1][2], "\"4\"" + integer);
+  EXPECT_EQ(strings(hotter)[2][1], "\"48\"" + integer);
+  // BIND in a group, then used by the patterns and the filter after it.
+  const SparqlResult bound = query(store,
+                                   "SELECT ?m WHERE { BIND(ex:left_wheel AS ?w) "
+                                   "?m ex:drives ?w . BIND(CONCAT(\"x\", \"y\") AS ?s) "
+                                   "FILTER(?s = \"xy\") }");
+  EXPECT_EQ(strings(bound), (std::vector<std::vector<std::string>>{{iri("left_motor")}}));
+  // A computed value equal to a stored literal joins with it; DISTINCT sees them as one.
+  const SparqlResult joined = query(store,
+                                    "SELECT ?m WHERE { ?x ex:rate ?r . "
+                                    "BIND(?r * 4 - 2 AS ?t) ?m ex:temperature ?t }");
+  EXPECT_EQ(strings(joined), (std::vector<std::vector<std::string>>{{iri("right_motor")}}));
+  EXPECT_TRUE(query(store,
+                    "SELECT ?m WHERE { ?x ex:rate ?r . "
+                    "BIND(?r * 5 AS ?t) ?m ex:temperature ?t }")
+                  .rows.empty());
+  const SparqlResult same = query(store,
+                                  "SELECT DISTINCT ?c WHERE { ?m ex:drives ?w . "
+                                  "BIND(STR(\"one\") AS ?c) }");
+  EXPECT_EQ(same.rows.size(), 1u);
+  // ORDER BY an expression: by the distance from 40 degrees.
+  const SparqlResult near = query(store,
+                                  "SELECT ?m WHERE { ?m ex:temperature ?t } "
+                                  "ORDER BY ABS(?t - 40)");
+  EXPECT_EQ(strings(near), (std::vector<std::vector<std::string>>{
+                               {iri("left_motor")}, {iri("right_motor")}, {iri("front_motor")}}));
+}
+
+// SUBSTR is computed by the bench (Rasqal cuts bytes, not characters, past the Basic
+// Multilingual Plane, and leaks on the way out): by code point, keeping the language tag,
+// within expressions Rasqal computes, and as an error where its source is not a string.
+TEST(Sparql, SubstrCutsCodePointsInsideAnyExpression) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted,
+                  "@prefix ex: <http://example.org/robot#> .\n"
+                  "ex:a ex:name \"\\U0001D4B3\\U0001D4AE-\\U0001D4B8\\U0001D4B7\"@en .\n"
+                  "ex:b ex:name \"wheel\" .\n"
+                  "ex:c ex:name ex:not_a_string .\n",
+                  RdfSyntax::kTurtle, "names.ttl", "http://example.org/");
+  const SparqlResult cut = query(store,
+                                 "SELECT ?x (SUBSTR(?n, 2, 3) AS ?s) "
+                                 "(STRLEN(SUBSTR(?n, 3)) AS ?len) "
+                                 "(COALESCE(SUBSTR(?n, 1, 1), \"none\") AS ?first) "
+                                 "(CONCAT(\"<\", UCASE(SUBSTR(?n, 1, 2)), \">\") AS ?tag) "
+                                 "WHERE { ?x ex:name ?n } ORDER BY ?x");
+  const std::string integer = "^^<http://www.w3.org/2001/XMLSchema#integer>";
+  ASSERT_EQ(cut.rows.size(), 3u);
+  // Four mathematical script letters, each a code point past the BMP (four UTF-8 bytes).
+  const std::string x = "\U0001D4B3", s = "\U0001D4AE", c = "\U0001D4B8";
+  EXPECT_EQ(strings(cut)[0],
+            (std::vector<std::string>{iri("a"), "\"" + s + "-" + c + "\"@en", "\"3\"" + integer,
+                                      "\"" + x + "\"@en", "\"<" + x + s + ">\""}));
+  EXPECT_EQ(strings(cut)[1], (std::vector<std::string>{iri("b"), "\"hee\"", "\"3\"" + integer,
+                                                       "\"w\"", "\"<WH>\""}));
+  // An IRI is no string: SUBSTR is an error, COALESCE takes the next, CONCAT errs with it.
+  EXPECT_EQ(strings(cut)[2], (std::vector<std::string>{iri("c"), "-", "-", "\"none\"", "-"}));
+  // In a filter too.
+  EXPECT_EQ(
+      strings(query(store, "SELECT ?x WHERE { ?x ex:name ?n FILTER(SUBSTR(?n, 4) = \"el\") }")),
+      (std::vector<std::vector<std::string>>{{iri("b")}}));
+}
+
 TEST(Sparql, MalformedQueryIsAnInputErrorWithItsLine) {
   const Store store = robot_store();
   try {
@@ -415,12 +494,9 @@ TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
               HasSubstr("MINUS is not supported"));
   EXPECT_THAT(error_of("SELECT (COUNT(?x) AS ?n) WHERE { ?x a ex:Motor }"),
               HasSubstr("not supported"));
-  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ex:temperature ?t } ORDER BY (?t + 1)"),
-              HasSubstr("ORDER BY an expression"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o FILTER(COUNT(?o) > 1) }"),
               HasSubstr("an aggregate is not supported"));
-  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o . BIND(1 AS ?y) }"), HasSubstr("BIND"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o } GROUP BY ?x"), HasSubstr("GROUP BY"));
 }
 

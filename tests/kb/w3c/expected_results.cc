@@ -13,6 +13,7 @@
 #include "base/file_bytes.h"
 #include "kb/rdf_io.h"
 #include "kb/store.h"
+#include "kb/xsd_number.h"
 
 namespace w3c_sparql {
 
@@ -199,11 +200,26 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Literals of one datatype compared by value, as the suites' own page defines a pass (W3C
+// rdf-tests, sparql11/index.html, "Query Evaluation Tests": "equal literal nodes that are
+// compared by value"): "6"^^xsd:double is "6.0E0"^^xsd:double, and "1"^^xsd:boolean "true";
+// other literals, and literals of two datatypes, by their lexical form.
+bool literals_equal(const Term& a, const Term& b) {
+  if (a == b) return true;
+  if (a.datatype != b.datatype || a.language != b.language) return false;
+  const auto x = faultbench::kb::parse_xsd_number(a.value, a.datatype);
+  const auto y = faultbench::kb::parse_xsd_number(b.value, b.datatype);
+  if (x && y) return faultbench::kb::compare_numbers(*x, *y) == 0;
+  const auto p = faultbench::kb::boolean_value(a), q = faultbench::kb::boolean_value(b);
+  return p && q && a.datatype == faultbench::kb::kXsdBoolean && *p == *q;
+}
+
 // Whether `a` and `b` match under the blank-node renaming `map` (expected label -> actual),
 // extended as needed; `used` holds the actual labels taken.
 bool terms_match(const Term& a, const Term& b, std::map<std::string, std::string>& map,
                  std::map<std::string, std::string>& used) {
   if (a.is_blank() != b.is_blank()) return false;
+  if (a.is_literal() && b.is_literal()) return literals_equal(a, b);
   if (!a.is_blank()) return a == b;
   const auto it = map.find(a.value);
   if (it != map.end()) return it->second == b.value;

@@ -1,0 +1,169 @@
+#include "kb/internal/rasqal_functions.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kb/internal/rasqal_terms.h"
+#include "kb/internal/string_builtins.h"
+#include "kb/rule.h"
+
+namespace faultbench::kb::internal {
+
+ExpressionEvaluator::ExpressionEvaluator(rasqal_world* world)
+    : world_(world), table_(rasqal_new_variables_table(world)) {
+  // UCASE of an unbound variable: an error wherever Rasqal meets it (an unbound variable alone
+  // is not: Rasqal's CONCAT reads it as the empty string).
+  const unsigned char name[] = "faultbench_error";
+  rasqal_variable* unbound =
+      rasqal_variables_table_add2(table_, RASQAL_VARIABLE_TYPE_NORMAL, name, 0, nullptr);
+  error_ = rasqal_new_1op_expression(
+      world, RASQAL_EXPR_UCASE,
+      rasqal_new_literal_expression(world, rasqal_new_variable_literal(world, unbound)));
+}
+
+ExpressionEvaluator::~ExpressionEvaluator() {
+  rasqal_free_expression(error_);
+  rasqal_free_variables_table(table_);
+}
+
+bool ExpressionEvaluator::computed_within(rasqal_expression* e) {
+  if (e == nullptr) return false;
+  if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_CONCAT) return true;
+  for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
+    if (computed_within(arg)) return true;
+  }
+  if (e->args != nullptr) {
+    for (int i = 0; i < raptor_sequence_size(e->args); ++i) {
+      if (computed_within(static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, i)))) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+rasqal_literal* ExpressionEvaluator::evaluate(rasqal_expression* e,
+                                              rasqal_evaluation_context* context) {
+  if (!computed_within(e)) {
+    int error = 0;
+    rasqal_literal* result = rasqal_expression_evaluate2(e, context, &error);
+    if (error != 0 && result != nullptr) {
+      rasqal_free_literal(result);
+      return nullptr;
+    }
+    return result;
+  }
+  if (e->op == RASQAL_EXPR_SUBSTR) return substr(e, context);
+  if (e->op == RASQAL_EXPR_CONCAT) return concat(e, context);
+  // Rasqal evaluates `e` with each child that holds a computed node standing in as its value.
+  // The stand-ins are made first (a child evaluated twice, for a lazy operator, would be
+  // evaluated once here: these functions have no side effects).
+  struct FieldSwap {
+    rasqal_expression** field;
+    rasqal_expression* original;
+  };
+  struct ArgSwap {
+    int index;
+    rasqal_expression* original;
+  };
+  std::vector<FieldSwap> fields;
+  std::vector<ArgSwap> args;
+  for (rasqal_expression** field : {&e->arg1, &e->arg2, &e->arg3, &e->arg4}) {
+    if (!computed_within(*field)) continue;
+    fields.push_back({field, *field});
+    *field = stand_in(*field, context);
+  }
+  if (e->args != nullptr) {
+    for (int i = 0; i < raptor_sequence_size(e->args); ++i) {
+      auto* arg = static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, i));
+      if (!computed_within(arg)) continue;
+      // The sequence frees what it replaces: hold a reference to the original meanwhile.
+      args.push_back({i, rasqal_new_expression_from_expression(arg)});
+      raptor_sequence_set_at(e->args, i, stand_in(arg, context));
+    }
+  }
+  rasqal_literal* result = evaluate(e, context);  // no computed node left in `e` itself
+  for (const FieldSwap& swap : fields) {
+    rasqal_free_expression(*swap.field);
+    *swap.field = swap.original;
+  }
+  // Setting the original back frees the stand-in and hands the held reference to the sequence.
+  for (const ArgSwap& swap : args) raptor_sequence_set_at(e->args, swap.index, swap.original);
+  return result;
+}
+
+rasqal_expression* ExpressionEvaluator::stand_in(rasqal_expression* e,
+                                                 rasqal_evaluation_context* context) {
+  rasqal_literal* value = evaluate(e, context);
+  if (value == nullptr) return rasqal_new_expression_from_expression(error_);
+  return rasqal_new_literal_expression(world_, value);
+}
+
+std::optional<Term> ExpressionEvaluator::value_of(rasqal_expression* e,
+                                                  rasqal_evaluation_context* context) {
+  rasqal_literal* value = evaluate(e, context);
+  if (value == nullptr) return std::nullopt;
+  std::optional<Term> term = value_term(value);
+  rasqal_free_literal(value);
+  return term;
+}
+
+namespace {
+
+// A string literal: simple, xsd:string or language-tagged (SPARQL 1.1 section 17.4.3.1.1).
+bool is_string_literal(const Term& t) {
+  return t.is_literal() && (t.datatype == kXsdString || t.datatype == kRdfLangString);
+}
+
+}  // namespace
+
+rasqal_literal* ExpressionEvaluator::concat(rasqal_expression* e,
+                                            rasqal_evaluation_context* context) {
+  // SPARQL 1.1 section 17.4.3.12: the lexical forms joined; the language tag when every
+  // argument has that one tag, else a simple literal. An argument that is an error or no
+  // string literal makes the whole an error.
+  std::string text;
+  std::optional<std::string> language;
+  bool first = true;
+  const int n = e->args != nullptr ? raptor_sequence_size(e->args) : 0;
+  for (int i = 0; i < n; ++i) {
+    const std::optional<Term> arg =
+        value_of(static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, i)), context);
+    if (!arg || !is_string_literal(*arg)) return nullptr;
+    text += arg->value;
+    if (first) {
+      language = arg->language;
+    } else if (language && *language != arg->language) {
+      language.reset();
+    }
+    first = false;
+  }
+  const Term result =
+      language && !language->empty() ? Term::lang_literal(text, *language) : Term::literal(text);
+  return new_rasqal_literal(world_, result);
+}
+
+rasqal_literal* ExpressionEvaluator::substr(rasqal_expression* e,
+                                            rasqal_evaluation_context* context) {
+  std::vector<Term> values;
+  for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3}) {
+    if (arg == nullptr) break;
+    std::optional<Term> value = value_of(arg, context);
+    if (!value) return nullptr;
+    values.push_back(std::move(*value));
+  }
+  if (values.size() < 2 || !is_string_literal(values[0])) return nullptr;
+  const Term& source = values[0];
+  std::vector<const Term*> args;
+  for (const Term& v : values) args.push_back(&v);
+  const std::optional<Term> cut = string_function(Builtin::kSubstring, args);
+  if (!cut) return nullptr;
+  // The result keeps the source's language tag, or its xsd:string.
+  const Term result =
+      source.language.empty() ? *cut : Term::lang_literal(cut->value, source.language);
+  return new_rasqal_literal(world_, result);
+}
+
+}  // namespace faultbench::kb::internal

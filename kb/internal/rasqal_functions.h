@@ -1,0 +1,44 @@
+#pragma once
+// Rasqal's expression evaluator with the SPARQL functions it gets wrong computed by the bench
+// instead, inside Rasqal's own tree. Rasqal 0.9.33 cannot cut SUBSTR (SPARQL 1.1 section
+// 17.4.3.3) past the Basic Multilingual Plane, and its error path leaks the string it was
+// building; its CONCAT (17.4.3.12) leaks a reference to each argument and reads an unbound
+// one as the empty string. A node the bench computes is evaluated here, its
+// arguments through this evaluator again; a node above one is Rasqal's, evaluated with that
+// child standing in as its value (or as an error). Every other tree goes to Rasqal whole.
+
+#include <rasqal.h>
+
+#include <optional>
+
+#include "kb/term.h"
+
+namespace faultbench::kb::internal {
+
+class ExpressionEvaluator {
+ public:
+  explicit ExpressionEvaluator(rasqal_world* world);
+  ~ExpressionEvaluator();
+  ExpressionEvaluator(const ExpressionEvaluator&) = delete;
+  ExpressionEvaluator& operator=(const ExpressionEvaluator&) = delete;
+
+  // The value of `e` in `context`, its variables set (the caller frees it), or null where the
+  // expression is an error.
+  rasqal_literal* evaluate(rasqal_expression* e, rasqal_evaluation_context* context);
+
+ private:
+  // Whether `e` or an expression below it is computed here.
+  static bool computed_within(rasqal_expression* e);
+  // The value of `e` as a term; nullopt for an error or a value that is no RDF term.
+  std::optional<Term> value_of(rasqal_expression* e, rasqal_evaluation_context* context);
+  rasqal_literal* substr(rasqal_expression* e, rasqal_evaluation_context* context);
+  rasqal_literal* concat(rasqal_expression* e, rasqal_evaluation_context* context);
+  // What stands in for child `e` while Rasqal evaluates its parent: its value, or an error.
+  rasqal_expression* stand_in(rasqal_expression* e, rasqal_evaluation_context* context);
+
+  rasqal_world* world_;
+  rasqal_variables_table* table_;  // holds the unbound variable of error_
+  rasqal_expression* error_;       // every evaluation of it is an error, in any operator
+};
+
+}  // namespace faultbench::kb::internal
