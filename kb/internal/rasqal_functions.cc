@@ -157,6 +157,7 @@ rasqal_literal* ExpressionEvaluator::substr(rasqal_expression* e,
   if (values.size() < 2 || !is_string_literal(values[0])) return nullptr;
   const Term& source = values[0];
   std::vector<const Term*> args;
+  args.reserve(values.size());
   for (const Term& v : values) args.push_back(&v);
   const std::optional<Term> cut = string_function(Builtin::kSubstring, args);
   if (!cut) return nullptr;

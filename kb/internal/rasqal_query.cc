@@ -140,9 +140,12 @@ struct RasqalQuery::Impl {
       const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
       std::set<int> in_scope;
       add_in_scope(*query.where, in_scope);
+      // SELECT *: the variables in scope (Rasqal's list also has those of a MINUS).
+      const bool star = rasqal_query_get_wildcard(rasqal) != 0;
       for (int i = 0; i < n; ++i) {
         auto* v = static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
         const int index = variable(v);
+        if (star && in_scope.count(index) == 0) continue;
         if (v->expression != nullptr) {
           // SPARQL 1.1 section 18.2.1: the variable of (expr AS ?v) is new to the query.
           if (!in_scope.insert(index).second) {
@@ -187,6 +190,7 @@ struct RasqalQuery::Impl {
         out.insert(node.bind.variable);
         return;
       case PatternNode::Kind::kFilter:
+      case PatternNode::Kind::kMinus:  // the subtracted pattern binds nothing of the result
         return;
       default:
         for (const auto& child : node.children) add_in_scope(*child, out);
@@ -240,10 +244,12 @@ struct RasqalQuery::Impl {
         children();
         break;
       case RASQAL_GRAPH_PATTERN_OPERATOR_OPTIONAL:
-        node->kind = PatternNode::Kind::kOptional;
+      case RASQAL_GRAPH_PATTERN_OPERATOR_MINUS:
+        node->kind = op == RASQAL_GRAPH_PATTERN_OPERATOR_OPTIONAL ? PatternNode::Kind::kOptional
+                                                                  : PatternNode::Kind::kMinus;
         children();
         if (node->children.size() != 1) {
-          // OPTIONAL over several patterns: their group.
+          // OPTIONAL or MINUS over several patterns: their group.
           auto group = std::make_unique<PatternNode>();
           group->kind = PatternNode::Kind::kGroup;
           group->children = std::move(node->children);
@@ -270,8 +276,6 @@ struct RasqalQuery::Impl {
         unsupported("a sub-query");
       case RASQAL_GRAPH_PATTERN_OPERATOR_SERVICE:
         unsupported("SERVICE");
-      case RASQAL_GRAPH_PATTERN_OPERATOR_MINUS:
-        unsupported("MINUS");
       case RASQAL_GRAPH_PATTERN_OPERATOR_VALUES:
         unsupported("VALUES");
       default:

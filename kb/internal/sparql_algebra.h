@@ -69,11 +69,12 @@ struct Extension {
 
 // A graph pattern: the algebra of SPARQL 1.1 section 18 restricted to what is supported.
 struct PatternNode {
-  enum class Kind : unsigned char { kBasic, kGroup, kOptional, kUnion, kFilter, kBind };
+  enum class Kind : unsigned char { kBasic, kGroup, kOptional, kUnion, kFilter, kBind, kMinus };
   Kind kind = Kind::kBasic;
   std::vector<TriplePatternSlots> triples;             // kBasic
   std::vector<std::unique_ptr<PatternNode>> children;  // kGroup (in order), kOptional (one),
-                                                       // kUnion (the alternatives)
+                                                       // kUnion (the alternatives), kMinus (the
+                                                       // one subtracted from the group so far)
   std::unique_ptr<FilterExpr> filter;                  // kFilter
   Extension bind;                                      // kBind: of the group's rows so far
 };

@@ -294,6 +294,9 @@ class Evaluator {
           result = join(std::move(result), std::move(all));
           break;
         }
+        case PatternNode::Kind::kMinus:
+          result = minus(result, eval(*child.children[0]));
+          break;
         case PatternNode::Kind::kOptional: {
           const PatternNode& inner = *child.children[0];
           std::vector<const FilterExpr*> condition;
@@ -524,6 +527,26 @@ class Evaluator {
   std::size_t width_;
   FilterFallback& fallback_;
   // Adds a solution to `t`, counted against the budget.
+  // SPARQL's Minus (section 18.5): the rows of `left` that no row of `right` is compatible
+  // with while sharing a bound variable (a row with no variable in common removes nothing).
+  Table minus(const Table& left, const Table& right) {
+    Table out{width_, 0, {}};
+    for (std::size_t i = 0; i < left.rows; ++i) {
+      const TermId* l = left.row(i);
+      bool removed = false;
+      for (std::size_t j = 0; j < right.rows && !removed; ++j) {
+        const TermId* r = right.row(j);
+        bool shared = false;
+        for (std::size_t v = 0; v < width_ && !shared; ++v) {
+          shared = l[v] != kAnyTerm && r[v] != kAnyTerm;
+        }
+        removed = shared && compatible(l, r, width_);
+      }
+      if (!removed) emit(out, l);
+    }
+    return out;
+  }
+
   void emit(Table& t, const TermId* row) {
     t.add(row);
     made(1);

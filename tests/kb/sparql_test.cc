@@ -478,6 +478,25 @@ TEST(Sparql, MalformedQueryIsAnInputErrorWithItsLine) {
   }
 }
 
+// MINUS removes a row that some subtracted row is compatible with while sharing a variable; a
+// subtracted row sharing none, or a variable unbound on one side, removes nothing.
+TEST(Sparql, MinusRemovesCompatibleRowsThatShareAVariable) {
+  const Store store = robot_store();
+  const auto rows = [&store](const std::string& q) { return bag(query(store, q)); };
+  using Rows = std::multiset<std::vector<std::string>>;
+  EXPECT_EQ(rows("SELECT ?m WHERE { ?m ex:drives ?w MINUS { ?m ex:label \"left\" } }"),
+            (Rows{{iri("right_motor")}, {iri("front_motor")}}));
+  // No variable in common: nothing is removed (where NOT EXISTS would remove everything).
+  EXPECT_EQ(rows("SELECT ?m WHERE { ?m ex:drives ?w MINUS { ?x ex:label \"left\" } }").size(), 3u);
+  // The label is unbound on the left for the front motor: only the shared ?m counts.
+  EXPECT_EQ(rows("SELECT ?m ?l WHERE { ?m ex:drives ?w OPTIONAL { ?m ex:label ?l } "
+                 "MINUS { ?m ex:temperature ?t FILTER(?t > 40) } }"),
+            (Rows{{iri("right_motor"), "\"right\""}}));
+  // Its variables stay out of the result.
+  EXPECT_EQ(query(store, "SELECT * WHERE { ?m ex:drives ?w MINUS { ?m ex:label ?l } }").variables,
+            (std::vector<std::string>{"m", "w"}));
+}
+
 TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
   const Store store = robot_store();
   const auto error_of = [&store](const std::string& q) -> std::string {
@@ -490,8 +509,8 @@ TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
   };
   EXPECT_THAT(error_of("CONSTRUCT { ?x a ex:Thing } WHERE { ?x a ex:Motor }"),
               HasSubstr("SELECT or ASK"));
-  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x a ex:Motor MINUS { ?x ex:label \"left\" } }"),
-              HasSubstr("MINUS is not supported"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x a ex:Motor } VALUES ?x { ex:left_motor }"),
+              HasSubstr("VALUES is not supported"));
   EXPECT_THAT(error_of("SELECT (COUNT(?x) AS ?n) WHERE { ?x a ex:Motor }"),
               HasSubstr("not supported"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
