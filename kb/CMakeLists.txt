@@ -7,6 +7,7 @@ add_library(faultbench_kb
   internal/join.cc
   internal/raptor_io.cc
   internal/query_terms.cc
+  internal/rasqal_aggregates.cc
   internal/rasqal_functions.cc
   internal/rasqal_query.cc
   internal/rasqal_terms.cc
@@ -14,6 +15,7 @@ add_library(faultbench_kb
   internal/rule_text.cc
   internal/serd_io.cc
   internal/sparql_eval.cc
+  internal/sparql_group.cc
   triple_index.cc
   internal/owl_rl_rules.cc
   rdf_io.cc

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "kb/internal/rasqal_aggregates.h"
 #include "kb/internal/rasqal_functions.h"
 #include "kb/internal/rasqal_terms.h"
 
@@ -55,6 +56,7 @@ struct RasqalQuery::Impl {
     }
     for (const auto& [id, literal] : literals) rasqal_free_literal(literal);
     evaluator.reset();
+    lifter.reset();
     if (context != nullptr) rasqal_free_evaluation_context(context);
     if (rasqal != nullptr) rasqal_free_query(rasqal);
     if (world != nullptr) rasqal_free_world(world);
@@ -125,8 +127,6 @@ struct RasqalQuery::Impl {
     }
     query.is_ask = verb == RASQAL_QUERY_VERB_ASK;
     if (rasqal_query_get_data_graph(rasqal, 0) != nullptr) unsupported("FROM");
-    if (rasqal_query_get_group_condition(rasqal, 0) != nullptr) unsupported("GROUP BY");
-    if (rasqal_query_get_having_condition(rasqal, 0) != nullptr) unsupported("HAVING");
     if (rasqal_query_get_bindings_variable(rasqal, 0) != nullptr) unsupported("VALUES");
     rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
     if (where != nullptr) {
@@ -135,27 +135,66 @@ struct RasqalQuery::Impl {
       query.where = std::make_unique<PatternNode>();
       query.where->kind = PatternNode::Kind::kGroup;
     }
+    raptor_sequence* projected =
+        query.is_ask ? nullptr : rasqal_query_get_bound_variable_sequence(rasqal);
+    const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
+    const auto projected_at = [projected](int i) {
+      return static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
+    };
+    query.grouped = rasqal_query_get_group_condition(rasqal, 0) != nullptr ||
+                    rasqal_query_get_having_condition(rasqal, 0) != nullptr;
+    for (int i = 0; i < n; ++i) query.grouped |= has_aggregate(projected_at(i)->expression);
+    for (int i = 0; rasqal_expression* e = rasqal_query_get_order_condition(rasqal, i); ++i) {
+      query.grouped |= has_aggregate(e);
+    }
+    // The variables a group's row binds: its keys', then the select expressions' in turn.
+    std::set<int> grouped_variables;
+    std::set<rasqal_variable*> key_variables;
+    if (query.grouped) {
+      lifter = std::make_unique<AggregateLifter>(world);
+      for (int i = 0; rasqal_expression* e = rasqal_query_get_group_condition(rasqal, i); ++i) {
+        GroupKey key;
+        if (is_variable(e)) {
+          rasqal_variable* v = e->literal->value.variable;
+          key.variable = variable(v);
+          if (v->expression != nullptr) key.expression = value_of(v->expression);
+          grouped_variables.insert(key.variable);
+          key_variables.insert(v);
+        } else {
+          key.expression = value_of(e);
+        }
+        query.group_by.push_back(key);
+      }
+    }
     if (!query.is_ask) {
-      raptor_sequence* projected = rasqal_query_get_bound_variable_sequence(rasqal);
-      const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
       std::set<int> in_scope;
       add_in_scope(*query.where, in_scope);
       // SELECT *: the variables in scope (Rasqal's list also has those of a MINUS).
       const bool star = rasqal_query_get_wildcard(rasqal) != 0;
+      if (star && query.grouped) refuse("\"*\" (SELECT *) with GROUP BY (SPARQL 1.1, 18.2.4.1)");
       for (int i = 0; i < n; ++i) {
-        auto* v = static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
+        rasqal_variable* v = projected_at(i);
         const int index = variable(v);
         if (star && in_scope.count(index) == 0) continue;
-        if (v->expression != nullptr) {
+        if (v->expression != nullptr && key_variables.count(v) == 0) {
           // SPARQL 1.1 section 18.2.1: the variable of (expr AS ?v) is new to the query.
           if (!in_scope.insert(index).second) {
             refuse("\"?" + query.variables[index] +
                    "\" of a SELECT expression is in scope already (SPARQL 1.1, 18.2.1)");
           }
-          query.select.push_back({index, value_of(v->expression)});
+          rasqal_expression* e = query.grouped ? lifter->lift(v->expression) : v->expression;
+          if (query.grouped) require_grouped(e, grouped_variables);
+          query.select.push_back({index, value_of(e)});
+          grouped_variables.insert(index);
+        } else if (query.grouped && grouped_variables.count(index) == 0) {
+          refuse("\"?" + query.variables[index] +
+                 "\" is neither grouped nor computed from the groups (SPARQL 1.1, 18.2.4.1)");
         }
         query.projection.push_back(index);
       }
+    }
+    for (int i = 0; rasqal_expression* e = rasqal_query_get_having_condition(rasqal, i); ++i) {
+      query.having.push_back(value_of(lifter->lift(e)));
     }
     query.distinct = rasqal_query_get_distinct(rasqal) != 0;
     if (const int limit = rasqal_query_get_limit(rasqal); limit >= 0) query.limit = limit;
@@ -170,10 +209,90 @@ struct RasqalQuery::Impl {
       if (is_variable(target)) {
         key.variable = variable(target->literal->value.variable);
       } else {
-        key.expression = value_of(target);
+        key.expression = value_of(query.grouped ? lifter->lift(target) : target);
       }
       query.order.push_back(key);
     }
+    if (query.grouped) {
+      for (const AggregateLifter::Lifted& l : lifter->lifted())
+        query.aggregates.push_back(aggregate(l));
+    }
+  }
+
+  static bool has_aggregate(rasqal_expression* e) {
+    if (e == nullptr) return false;
+    if (AggregateLifter::is_aggregate(e)) return true;
+    for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
+      if (has_aggregate(arg)) return true;
+    }
+    const int n = e->args != nullptr ? raptor_sequence_size(e->args) : 0;
+    for (int i = 0; i < n; ++i) {
+      if (has_aggregate(static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, i)))) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A select expression of a grouped query reads, outside its aggregates, only variables a
+  // group's row binds (SPARQL 1.1 section 18.2.4.1). `e` has its aggregates lifted already.
+  void require_grouped(rasqal_expression* e, const std::set<int>& grouped) {
+    std::vector<int> used;
+    mentioned(e, used);
+    for (const int v : used) {
+      if (grouped.count(v) != 0 || is_aggregate_column(v)) continue;
+      refuse("\"?" + query.variables[v] +
+             "\" in a SELECT expression is neither grouped nor aggregated (SPARQL 1.1, 18.2.4.1)");
+    }
+  }
+
+  bool is_aggregate_column(int index) {
+    for (const AggregateLifter::Lifted& l : lifter->lifted()) {
+      if (variable(l.variable) == index) return true;
+    }
+    return false;
+  }
+
+  // The algebra's form of a lifted aggregate.
+  Aggregate aggregate(const AggregateLifter::Lifted& l) {
+    rasqal_expression* e = l.aggregate;
+    Aggregate a;
+    switch (e->op) {
+      case RASQAL_EXPR_SUM:
+        a.kind = Aggregate::Kind::kSum;
+        break;
+      case RASQAL_EXPR_AVG:
+        a.kind = Aggregate::Kind::kAvg;
+        break;
+      case RASQAL_EXPR_MIN:
+        a.kind = Aggregate::Kind::kMin;
+        break;
+      case RASQAL_EXPR_MAX:
+        a.kind = Aggregate::Kind::kMax;
+        break;
+      case RASQAL_EXPR_SAMPLE:
+        a.kind = Aggregate::Kind::kSample;
+        break;
+      case RASQAL_EXPR_GROUP_CONCAT:
+        a.kind = Aggregate::Kind::kGroupConcat;
+        if (e->literal != nullptr && e->literal->string != nullptr) {
+          a.separator = reinterpret_cast<const char*>(e->literal->string);
+        }
+        break;
+      default:
+        a.kind = Aggregate::Kind::kCount;
+        break;
+    }
+    a.distinct = (e->flags & RASQAL_EXPR_FLAG_DISTINCT) != 0;
+    rasqal_expression* argument = e->arg1;
+    if (argument == nullptr && e->args != nullptr && raptor_sequence_size(e->args) > 0) {
+      if (raptor_sequence_size(e->args) > 1) unsupported("an aggregate of several expressions");
+      argument = static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, 0));
+    }
+    if (argument == nullptr) unsupported("an aggregate without an argument");
+    if (argument->op != RASQAL_EXPR_VARSTAR) a.argument = value_of(argument);
+    a.column = variable(l.variable);
+    return a;
   }
 
   // The variables in scope of `node` (SPARQL 1.1 section 18.2.1), into `out`.
@@ -298,22 +417,13 @@ struct RasqalQuery::Impl {
     return node;
   }
 
-  // Every variable `e` mentions, into `out` (once each). Aggregates have no meaning outside
-  // GROUP BY, which is not supported: they are refused here rather than evaluated to an error.
+  // Every variable `e` mentions, into `out` (once each). An aggregate still here is outside
+  // SELECT, HAVING and ORDER BY (in a FILTER, or inside another aggregate), where it has no
+  // meaning: it is refused rather than evaluated to an error.
   void mentioned(rasqal_expression* e, std::vector<int>& out) {
     if (e == nullptr) return;
-    switch (e->op) {
-      case RASQAL_EXPR_COUNT:
-      case RASQAL_EXPR_SUM:
-      case RASQAL_EXPR_AVG:
-      case RASQAL_EXPR_MIN:
-      case RASQAL_EXPR_MAX:
-      case RASQAL_EXPR_SAMPLE:
-      case RASQAL_EXPR_GROUP_CONCAT:
-      case RASQAL_EXPR_VARSTAR:
-        unsupported("an aggregate");
-      default:
-        break;
+    if (AggregateLifter::is_aggregate(e) || e->op == RASQAL_EXPR_VARSTAR) {
+      unsupported("an aggregate");
     }
     if (e->literal != nullptr && e->literal->type == RASQAL_LITERAL_VARIABLE) {
       const int v = variable(e->literal->value.variable);
@@ -456,12 +566,8 @@ struct RasqalQuery::Impl {
       rasqal_variable_set_value(
           v, value != nullptr ? rasqal_new_literal_from_literal(value) : nullptr);
     }
-    if (context == nullptr) {
-      context =
-          rasqal_new_evaluation_context(world, nullptr, RASQAL_COMPARE_XQUERY | RASQAL_COMPARE_URI);
-    }
     if (evaluator == nullptr) evaluator = std::make_unique<ExpressionEvaluator>(world);
-    return evaluator->evaluate(f.expression, context);
+    return evaluator->evaluate(f.expression, evaluation_context());
   }
 
   Truth evaluate(int index, const TermId* row) {
@@ -480,6 +586,30 @@ struct RasqalQuery::Impl {
     return term;
   }
 
+  rasqal_evaluation_context* evaluation_context() {
+    if (context == nullptr) {
+      context =
+          rasqal_new_evaluation_context(world, nullptr, RASQAL_COMPARE_XQUERY | RASQAL_COMPARE_URI);
+    }
+    return context;
+  }
+
+  std::optional<Term> arithmetic(char op, const Term& a, const Term& b) {
+    rasqal_expression* e = rasqal_new_2op_expression(
+        world, op == '+' ? RASQAL_EXPR_PLUS : RASQAL_EXPR_SLASH,
+        rasqal_new_literal_expression(world, new_rasqal_literal(world, a)),
+        rasqal_new_literal_expression(world, new_rasqal_literal(world, b)));
+    int error = 0;
+    rasqal_literal* result = rasqal_expression_evaluate2(e, evaluation_context(), &error);
+    std::optional<Term> term;
+    if (result != nullptr) {
+      if (error == 0) term = value_term(result);
+      rasqal_free_literal(result);
+    }
+    rasqal_free_expression(e);
+    return term;
+  }
+
   struct Fallback {
     rasqal_expression* expression;
     std::vector<std::pair<rasqal_variable*, int>> bindings;  // its variables and their columns
@@ -490,8 +620,9 @@ struct RasqalQuery::Impl {
   rasqal_query* rasqal = nullptr;
   rasqal_evaluation_context* context = nullptr;
   std::unique_ptr<ExpressionEvaluator> evaluator;
-  std::string text;   // the query
-  std::string error;  // Rasqal's first error
+  std::unique_ptr<AggregateLifter> lifter;  // a grouped query's
+  std::string text;                         // the query
+  std::string error;                        // Rasqal's first error
   Query query;
   std::unordered_map<rasqal_variable*, int> variables;
   std::vector<Fallback> fallbacks;
@@ -513,6 +644,10 @@ Truth RasqalQuery::evaluate(int fallback, const TermId* row) {
 
 std::optional<Term> RasqalQuery::value(int fallback, const TermId* row) {
   return impl_->value(fallback, row);
+}
+
+std::optional<Term> RasqalQuery::arithmetic(char op, const Term& a, const Term& b) {
+  return impl_->arithmetic(op, a, b);
 }
 
 }  // namespace faultbench::kb::internal

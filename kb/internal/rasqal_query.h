@@ -30,6 +30,7 @@ class RasqalQuery : public FilterFallback {
   // Evaluates the expression `fallback` with Rasqal on `row`: its truth, or its value.
   Truth evaluate(int fallback, const TermId* row) override;
   std::optional<Term> value(int fallback, const TermId* row) override;
+  std::optional<Term> arithmetic(char op, const Term& a, const Term& b) override;
 
  private:
   struct Impl;

@@ -86,13 +86,37 @@ struct OrderKey {
   bool descending = false;
 };
 
+// One key of GROUP BY: a variable, or an expression's value (bound to `variable` when it is
+// (expr AS ?v); an unnamed key groups but binds nothing).
+struct GroupKey {
+  int variable = -1;
+  int expression = -1;  // the parser's expression (FilterFallback::value), or -1: the variable
+};
+
+// One aggregate of a grouped query (SPARQL 1.1 section 18.5.1): its value over each group is
+// bound to `column`, a variable of the query's own that the expressions using it read.
+struct Aggregate {
+  enum class Kind : unsigned char { kCount, kSum, kAvg, kMin, kMax, kSample, kGroupConcat };
+  Kind kind = Kind::kCount;
+  bool distinct = false;
+  int argument = -1;            // the parser's expression; -1 for COUNT(*)
+  std::string separator = " ";  // GROUP_CONCAT's
+  int column = -1;
+};
+
 // A whole SELECT or ASK query.
 struct Query {
   bool is_ask = false;
   std::vector<std::string> variables;  // every variable; anonymous ones too (names unused)
   std::vector<int> projection;         // SELECT: the variables returned, in order
-  std::vector<Extension> select;       // SELECT's (expr AS ?v), in order, before ORDER BY
-  bool distinct = false;               // DISTINCT or REDUCED
+  // Grouping (GROUP BY, or an aggregate anywhere): the solutions become one row per group
+  // before HAVING, the select expressions and ORDER BY (section 18.2.4.1).
+  bool grouped = false;
+  std::vector<GroupKey> group_by;  // none: one group of every solution
+  std::vector<Aggregate> aggregates;
+  std::vector<int> having;        // the parser's expressions (FilterFallback::evaluate)
+  std::vector<Extension> select;  // SELECT's (expr AS ?v), in order, before ORDER BY
+  bool distinct = false;          // DISTINCT or REDUCED
   std::vector<OrderKey> order;
   std::optional<std::size_t> limit;
   std::size_t offset = 0;
@@ -109,6 +133,8 @@ class FilterFallback {
   virtual Truth evaluate(int fallback, const TermId* row) = 0;
   // The value; nullopt when the expression is an error on `row`.
   virtual std::optional<Term> value(int fallback, const TermId* row) = 0;
+  // SPARQL's `a + b` ('+') or `a / b` ('/') on two terms, for SUM and AVG; nullopt on an error.
+  virtual std::optional<Term> arithmetic(char op, const Term& a, const Term& b) = 0;
 };
 
 }  // namespace faultbench::kb::internal

@@ -13,7 +13,9 @@
 #include <utility>
 
 #include "base/error.h"
+#include "kb/internal/sparql_group.h"
 #include "kb/internal/string_builtins.h"
+#include "kb/internal/term_order.h"
 
 namespace faultbench::kb::internal {
 
@@ -587,48 +589,6 @@ class Evaluator {
   std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
 };
 
-// SPARQL's ORDER BY order of terms: unbound, blank nodes, IRIs, literals; numbers by value (NaN
-// after every other number: it has no order, and a sort needs one), other literals by lexical
-// form, then datatype.
-class TermOrder {
- public:
-  explicit TermOrder(const QueryTerms& terms) : terms_(terms) {}
-
-  int compare(TermId a, TermId b) {
-    if (a == b) return 0;
-    if (a == kAnyTerm || b == kAnyTerm) return a == kAnyTerm ? -1 : 1;
-    const Term& x = terms_.term(a);
-    const Term& y = terms_.term(b);
-    const int rank_x = rank(x), rank_y = rank(y);
-    if (rank_x != rank_y) return rank_x < rank_y ? -1 : 1;
-    if (x.is_literal()) {
-      const XsdNumber* nx = number(a, x);
-      const XsdNumber* ny = number(b, y);
-      if (nx != nullptr && ny != nullptr) {
-        const bool nan_x = std::isnan(nx->value), nan_y = std::isnan(ny->value);
-        if (nan_x != nan_y) return nan_x ? 1 : -1;
-        if (const std::optional<int> c = compare_numbers(*nx, *ny); c && *c != 0) return *c;
-      } else if ((nx != nullptr) != (ny != nullptr)) {
-        return nx != nullptr ? -1 : 1;
-      }
-    }
-    if (const int c = x.value.compare(y.value); c != 0) return c < 0 ? -1 : 1;
-    if (const int c = x.datatype.compare(y.datatype); c != 0) return c < 0 ? -1 : 1;
-    return x.language.compare(y.language) < 0 ? -1 : 1;
-  }
-
- private:
-  static int rank(const Term& t) { return t.is_blank() ? 0 : t.is_iri() ? 1 : 2; }
-  const XsdNumber* number(TermId id, const Term& t) {
-    const auto [it, fresh] = numbers_.try_emplace(id);
-    if (fresh && t.is_literal()) it->second = parse_xsd_number(t.value, t.datatype);
-    return it->second ? &*it->second : nullptr;
-  }
-
-  const QueryTerms& terms_;
-  std::unordered_map<TermId, std::optional<XsdNumber>> numbers_;  // nodes: stable addresses
-};
-
 struct RowHash {
   std::size_t operator()(const std::vector<TermId>& r) const {
     std::uint64_t h = 0x9e3779b97f4a7c15ull;
@@ -645,13 +605,22 @@ std::vector<std::vector<TermId>> evaluate_query(const Store& store, const Query&
   Evaluator evaluator(store, query, fallback, budget, terms);
   // ASK needs one solution, LIMIT (in the pattern's order) its offset and limit.
   std::size_t enough = Evaluator::kAll;
-  if (query.is_ask) {
+  if (query.grouped) {
+    // Every solution counts towards its group.
+  } else if (query.is_ask) {
     enough = 1;
   } else if (query.limit && query.order.empty() && !query.distinct) {
     enough = *query.limit > Evaluator::kAll - query.offset ? Evaluator::kAll
                                                            : query.offset + *query.limit;
   }
   Table solutions = evaluator.eval(*query.where, enough);
+  if (query.grouped) {
+    Solutions grouped = group_solutions(
+        query, Solutions{solutions.width, solutions.rows, std::move(solutions.cells)}, fallback,
+        terms);
+    solutions.rows = grouped.rows;
+    solutions.cells = std::move(grouped.cells);
+  }
   std::vector<std::vector<TermId>> rows;
   if (query.is_ask) {
     if (solutions.rows > 0) rows.emplace_back();

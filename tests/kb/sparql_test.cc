@@ -70,6 +70,16 @@ std::multiset<std::vector<std::string>> bag(const SparqlResult& r) {
 
 std::string iri(const std::string& local) { return "<" + kEx + local + ">"; }
 
+// The message of the error a query ends with, or "no error".
+std::string query_error(const Store& store, const std::string& text) {
+  try {
+    query(store, text);
+  } catch (const base::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(Sparql, SelectsAssertedFacts) {
   const Store store = robot_store();
   const SparqlResult r = query(store, "SELECT ?m WHERE { ?m a ex:Motor }");
@@ -497,26 +507,70 @@ TEST(Sparql, MinusRemovesCompatibleRowsThatShareAVariable) {
             (std::vector<std::string>{"m", "w"}));
 }
 
+// GROUP BY and the aggregates (SPARQL 1.1 section 18.5): one row per group with its keys and
+// aggregates, HAVING over them, expressions of them; one group of all without GROUP BY, even of
+// no solution; an error in SUM or MIN makes it unbound, COUNT passes over one.
+TEST(Sparql, GroupByComputesAggregatesPerGroupAndHavingKeepsSome) {
+  const Store store = robot_store();
+  const auto rows = [&store](const std::string& q) { return strings(query(store, q)); };
+  using Rows = std::vector<std::vector<std::string>>;
+  const std::string integer = "^^<http://www.w3.org/2001/XMLSchema#integer>";
+  const std::string decimal = "^^<http://www.w3.org/2001/XMLSchema#decimal>";
+  // Per motor type (the front motor has none): how many, and their temperatures.
+  EXPECT_EQ(rows("SELECT ?c (COUNT(?m) AS ?n) (MAX(?t) AS ?hot) WHERE { ?m ex:temperature ?t "
+                 "OPTIONAL { ?m a ?c } } GROUP BY ?c ORDER BY ?c"),
+            (Rows{{"-", "\"1\"" + integer, "\"55.25\"^^<http://www.w3.org/2001/XMLSchema#double>"},
+                  {iri("Motor"), "\"2\"" + integer,
+                   "\"41.5\"^^<http://www.w3.org/2001/XMLSchema#double>"}}));
+  EXPECT_EQ(rows("SELECT ?c WHERE { ?m ex:temperature ?t OPTIONAL { ?m a ?c } } GROUP BY ?c "
+                 "HAVING (COUNT(*) > 1)"),
+            (Rows{{iri("Motor")}}));
+  // No GROUP BY: one group; of no solution, COUNT is 0 and AVG 0, MAX unbound.
+  EXPECT_EQ(rows("SELECT (COUNT(*) AS ?n) (AVG(?r) AS ?a) (MAX(?r) AS ?m) "
+                 "WHERE { ?x ex:rate ?r FILTER(?r > 100) }"),
+            (Rows{{"\"0\"" + integer, "\"0\"" + integer, "-"}}));
+  // Integers summed exactly, averaged as decimals; an expression over aggregates.
+  EXPECT_EQ(rows("SELECT (SUM(?r) AS ?s) (AVG(?r) AS ?a) (SUM(?r) * 2 + COUNT(?r) AS ?e) "
+                 "WHERE { { ?x ex:rate ?r } UNION { BIND(5 AS ?r) } }"),
+            (Rows{{"\"15\"" + integer, "\"7.5\"" + decimal, "\"32\"" + integer}}));
+  // A label is no number: SUM is an error (unbound), COUNT counts them all.
+  EXPECT_EQ(rows("SELECT (SUM(?l) AS ?s) (COUNT(DISTINCT ?l) AS ?n) "
+                 "(GROUP_CONCAT(?l; SEPARATOR=\"|\") AS ?all) WHERE { ?x ex:label ?l }")[0]
+                .size(),
+            3u);
+  const auto labels = rows(
+      "SELECT (SUM(?l) AS ?s) (COUNT(DISTINCT ?l) AS ?n) "
+      "WHERE { ?x ex:label ?l }");
+  EXPECT_EQ(labels, (Rows{{"-", "\"3\"" + integer}}));
+  // GROUP BY an expression bound to a variable.
+  EXPECT_EQ(rows("SELECT ?big (COUNT(*) AS ?n) WHERE { ?m ex:temperature ?t } "
+                 "GROUP BY ((?t > 40) AS ?big) ORDER BY ?big"),
+            (Rows{{"\"false\"^^<http://www.w3.org/2001/XMLSchema#boolean>", "\"1\"" + integer},
+                  {"\"true\"^^<http://www.w3.org/2001/XMLSchema#boolean>", "\"2\"" + integer}}));
+}
+
+// A grouped query projects only what the groups bind (SPARQL 1.1 section 18.2.4.1).
+TEST(Sparql, AGroupedQueryRefusesVariablesItDoesNotGroup) {
+  const Store store = robot_store();
+  const auto error_of = [&store](const std::string& q) { return query_error(store, q); };
+  EXPECT_THAT(error_of("SELECT ?m (COUNT(?t) AS ?n) WHERE { ?m ex:temperature ?t }"),
+              HasSubstr("\"?m\" is neither grouped nor computed from the groups"));
+  EXPECT_THAT(error_of("SELECT (?t + 1 AS ?u) WHERE { ?m ex:temperature ?t } GROUP BY ?m"),
+              HasSubstr("\"?t\" in a SELECT expression is neither grouped nor aggregated"));
+  EXPECT_THAT(error_of("SELECT * WHERE { ?m ex:temperature ?t } GROUP BY ?m"),
+              HasSubstr("line 4, column 8"));
+}
+
 TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
   const Store store = robot_store();
-  const auto error_of = [&store](const std::string& q) -> std::string {
-    try {
-      query(store, q);
-    } catch (const base::InputError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+  const auto error_of = [&store](const std::string& q) { return query_error(store, q); };
   EXPECT_THAT(error_of("CONSTRUCT { ?x a ex:Thing } WHERE { ?x a ex:Motor }"),
               HasSubstr("SELECT or ASK"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { ?x a ex:Motor } VALUES ?x { ex:left_motor }"),
               HasSubstr("VALUES is not supported"));
-  EXPECT_THAT(error_of("SELECT (COUNT(?x) AS ?n) WHERE { ?x a ex:Motor }"),
-              HasSubstr("not supported"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o FILTER(COUNT(?o) > 1) }"),
               HasSubstr("an aggregate is not supported"));
-  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o } GROUP BY ?x"), HasSubstr("GROUP BY"));
 }
 
 // 20 k observations of ten facts: 200 k triples, readings p0 = i / 1000, p1 = i / 1000 + 1.
