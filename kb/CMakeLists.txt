@@ -29,6 +29,7 @@ add_library(faultbench_kb
   swrl_write.cc
   term.cc
   xsd_number.cc
+  internal/xsd_cast.cc
   tree_rules.cc
 )
 add_library(faultbench::kb ALIAS faultbench_kb)

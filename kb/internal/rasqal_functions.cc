@@ -7,6 +7,7 @@
 
 #include "kb/internal/rasqal_terms.h"
 #include "kb/internal/string_builtins.h"
+#include "kb/internal/xsd_cast.h"
 #include "kb/rule.h"
 
 namespace faultbench::kb::internal {
@@ -30,7 +31,7 @@ ExpressionEvaluator::~ExpressionEvaluator() {
 
 bool ExpressionEvaluator::computed_within(rasqal_expression* e) {
   if (e == nullptr) return false;
-  if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_CONCAT) return true;
+  if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_CONCAT || is_cast(e)) return true;
   for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
     if (computed_within(arg)) return true;
   }
@@ -57,6 +58,7 @@ rasqal_literal* ExpressionEvaluator::evaluate(rasqal_expression* e,
   }
   if (e->op == RASQAL_EXPR_SUBSTR) return substr(e, context);
   if (e->op == RASQAL_EXPR_CONCAT) return concat(e, context);
+  if (is_cast(e)) return cast(e, context);
   // Rasqal evaluates `e` with each child that holds a computed node standing in as its value.
   // The stand-ins are made first (a child evaluated twice, for a lazy operator, would be
   // evaluated once here: these functions have no side effects).
@@ -118,6 +120,20 @@ bool is_string_literal(const Term& t) {
 }
 
 }  // namespace
+
+bool ExpressionEvaluator::is_cast(rasqal_expression* e) {
+  return e->op == RASQAL_EXPR_CAST && e->name != nullptr &&
+         is_xsd_cast(reinterpret_cast<const char*>(raptor_uri_as_string(e->name)));
+}
+
+rasqal_literal* ExpressionEvaluator::cast(rasqal_expression* e,
+                                          rasqal_evaluation_context* context) {
+  const std::optional<Term> v = value_of(e->arg1, context);
+  if (!v) return nullptr;
+  const std::optional<Term> out =
+      xsd_cast(*v, reinterpret_cast<const char*>(raptor_uri_as_string(e->name)));
+  return out ? new_rasqal_literal(world_, *out) : nullptr;
+}
 
 rasqal_literal* ExpressionEvaluator::concat(rasqal_expression* e,
                                             rasqal_evaluation_context* context) {

@@ -3,9 +3,11 @@
 // instead, inside Rasqal's own tree. Rasqal 0.9.33 cannot cut SUBSTR (SPARQL 1.1 section
 // 17.4.3.3) past the Basic Multilingual Plane, and its error path leaks the string it was
 // building; its CONCAT (17.4.3.12) leaks a reference to each argument and reads an unbound
-// one as the empty string. A node the bench computes is evaluated here, its
-// arguments through this evaluator again; a node above one is Rasqal's, evaluated with that
-// child standing in as its value (or as an error). Every other tree goes to Rasqal whole.
+// one as the empty string; its casts to the XSD types (17.5) err where XPath gives a value
+// (xsd:integer of 2.5, of "true"^^xsd:boolean) and print non-canonical strings (xsd_cast.h). A node
+// the bench computes is evaluated here, its arguments through this evaluator again; a node above
+// one is Rasqal's, evaluated with that child standing in as its value (or as an error). Every other
+// tree goes to Rasqal whole.
 
 #include <rasqal.h>
 
@@ -33,6 +35,8 @@ class ExpressionEvaluator {
   std::optional<Term> value_of(rasqal_expression* e, rasqal_evaluation_context* context);
   rasqal_literal* substr(rasqal_expression* e, rasqal_evaluation_context* context);
   rasqal_literal* concat(rasqal_expression* e, rasqal_evaluation_context* context);
+  static bool is_cast(rasqal_expression* e);
+  rasqal_literal* cast(rasqal_expression* e, rasqal_evaluation_context* context);
   // What stands in for child `e` while Rasqal evaluates its parent: its value, or an error.
   rasqal_expression* stand_in(rasqal_expression* e, rasqal_evaluation_context* context);
 

@@ -471,6 +471,27 @@ TEST(Sparql, SubstrCutsCodePointsInsideAnyExpression) {
       (std::vector<std::vector<std::string>>{{iri("b")}}));
 }
 
+// The XSD casts as XPath 3.1 defines them (the bench's, not Rasqal's): a decimal truncates to
+// an integer, a boolean is 1 or 0, a string must be in the target's lexical space, a double
+// prints in plain notation between 1e-6 and 1e6 and with an exponent beyond; NaN to an integer
+// is an error.
+TEST(Sparql, CastsFollowXPath) {
+  const Store store = robot_store();
+  const SparqlResult r =
+      query(store,
+            "SELECT (xsd:integer(-2.5) AS ?a) (xsd:integer(\"true\"^^xsd:boolean) AS ?b) "
+            "(xsd:string(1.0E7) AS ?c) (xsd:string(0.5e0) AS ?d) (xsd:decimal(1.25e0) AS ?e) "
+            "(xsd:integer(\"1.5\") AS ?f) (xsd:boolean(\"0\") AS ?g) (xsd:double(\"INF\") AS ?h) "
+            "(xsd:integer(xsd:double(\"NaN\")) AS ?i) (xsd:string(ex:lidar) AS ?j) "
+            "(xsd:string(\"1\"^^xsd:boolean) AS ?k) (xsd:string(2.50) AS ?l) WHERE {}");
+  const std::string xsd = "^^<http://www.w3.org/2001/XMLSchema#";
+  EXPECT_EQ(strings(r), (std::vector<std::vector<std::string>>{
+                            {"\"-2\"" + xsd + "integer>", "\"1\"" + xsd + "integer>", "\"1.0E7\"",
+                             "\"0.5\"", "\"1.25\"" + xsd + "decimal>", "-",
+                             "\"false\"" + xsd + "boolean>", "\"INF\"" + xsd + "double>", "-",
+                             "\"" + kEx + "lidar\"", "\"true\"", "\"2.5\""}}));
+}
+
 TEST(Sparql, MalformedQueryIsAnInputErrorWithItsLine) {
   const Store store = robot_store();
   try {
