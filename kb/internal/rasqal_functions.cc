@@ -31,7 +31,10 @@ ExpressionEvaluator::~ExpressionEvaluator() {
 
 bool ExpressionEvaluator::computed_within(rasqal_expression* e) {
   if (e == nullptr) return false;
-  if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_CONCAT || is_cast(e)) return true;
+  if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_REPLACE || e->op == RASQAL_EXPR_CONCAT ||
+      is_cast(e)) {
+    return true;
+  }
   for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
     if (computed_within(arg)) return true;
   }
@@ -56,7 +59,8 @@ rasqal_literal* ExpressionEvaluator::evaluate(rasqal_expression* e,
     }
     return result;
   }
-  if (e->op == RASQAL_EXPR_SUBSTR) return substr(e, context);
+  if (e->op == RASQAL_EXPR_SUBSTR) return tagged_string_function(e, Builtin::kSubstring, context);
+  if (e->op == RASQAL_EXPR_REPLACE) return tagged_string_function(e, Builtin::kReplace, context);
   if (e->op == RASQAL_EXPR_CONCAT) return concat(e, context);
   if (is_cast(e)) return cast(e, context);
   // Rasqal evaluates `e` with each child that holds a computed node standing in as its value.
@@ -161,10 +165,10 @@ rasqal_literal* ExpressionEvaluator::concat(rasqal_expression* e,
   return new_rasqal_literal(world_, result);
 }
 
-rasqal_literal* ExpressionEvaluator::substr(rasqal_expression* e,
-                                            rasqal_evaluation_context* context) {
+rasqal_literal* ExpressionEvaluator::tagged_string_function(rasqal_expression* e, Builtin op,
+                                                            rasqal_evaluation_context* context) {
   std::vector<Term> values;
-  for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3}) {
+  for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
     if (arg == nullptr) break;
     std::optional<Term> value = value_of(arg, context);
     if (!value) return nullptr;
@@ -175,11 +179,11 @@ rasqal_literal* ExpressionEvaluator::substr(rasqal_expression* e,
   std::vector<const Term*> args;
   args.reserve(values.size());
   for (const Term& v : values) args.push_back(&v);
-  const std::optional<Term> cut = string_function(Builtin::kSubstring, args);
-  if (!cut) return nullptr;
+  const std::optional<Term> out = string_function(op, args);
+  if (!out) return nullptr;
   // The result keeps the source's language tag, or its xsd:string.
   const Term result =
-      source.language.empty() ? *cut : Term::lang_literal(cut->value, source.language);
+      source.language.empty() ? *out : Term::lang_literal(out->value, source.language);
   return new_rasqal_literal(world_, result);
 }
 

@@ -3,16 +3,17 @@
 // instead, inside Rasqal's own tree. Rasqal 0.9.33 cannot cut SUBSTR (SPARQL 1.1 section
 // 17.4.3.3) past the Basic Multilingual Plane, and its error path leaks the string it was
 // building; its CONCAT (17.4.3.12) leaks a reference to each argument and reads an unbound
-// one as the empty string; its casts to the XSD types (17.5) err where XPath gives a value
-// (xsd:integer of 2.5, of "true"^^xsd:boolean) and print non-canonical strings (xsd_cast.h). A node
-// the bench computes is evaluated here, its arguments through this evaluator again; a node above
-// one is Rasqal's, evaluated with that child standing in as its value (or as an error). Every other
-// tree goes to Rasqal whole.
+// one as the empty string; its REPLACE drops the language tag; its casts to the XSD
+// types (17.5) err where XPath gives a value (xsd:integer of 2.5, of "true"^^xsd:boolean) and print
+// non-canonical strings (xsd_cast.h). A node the bench computes is evaluated here, its arguments
+// through this evaluator again; a node above one is Rasqal's, evaluated with that child standing in
+// as its value (or as an error). Every other tree goes to Rasqal whole.
 
 #include <rasqal.h>
 
 #include <optional>
 
+#include "kb/rule.h"
 #include "kb/term.h"
 
 namespace faultbench::kb::internal {
@@ -33,7 +34,10 @@ class ExpressionEvaluator {
   static bool computed_within(rasqal_expression* e);
   // The value of `e` as a term; nullopt for an error or a value that is no RDF term.
   std::optional<Term> value_of(rasqal_expression* e, rasqal_evaluation_context* context);
-  rasqal_literal* substr(rasqal_expression* e, rasqal_evaluation_context* context);
+  // SUBSTR or REPLACE (SPARQL 1.1 sections 17.4.3.3, 17.4.3.15) as the SWRL built-in `op`
+  // computes it (ICU: code points, XPath's regular expressions), the source's language tag kept.
+  rasqal_literal* tagged_string_function(rasqal_expression* e, Builtin op,
+                                         rasqal_evaluation_context* context);
   rasqal_literal* concat(rasqal_expression* e, rasqal_evaluation_context* context);
   static bool is_cast(rasqal_expression* e);
   rasqal_literal* cast(rasqal_expression* e, rasqal_evaluation_context* context);

@@ -471,6 +471,24 @@ TEST(Sparql, SubstrCutsCodePointsInsideAnyExpression) {
       (std::vector<std::vector<std::string>>{{iri("b")}}));
 }
 
+// REPLACE is the bench's too (Rasqal drops the language tag): XPath's fn:replace by ICU, one
+// match a code point, groups referenced by $n, an unmatched group empty.
+TEST(Sparql, ReplaceKeepsTheLanguageTagAndReplacesCodePoints) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted,
+                  "@prefix ex: <http://example.org/robot#> .\n"
+                  "ex:a ex:name \"Fran\u00E7ais\"@fr .\n",
+                  RdfSyntax::kTurtle, "names.ttl", "http://example.org/");
+  const SparqlResult r = query(store,
+                               "SELECT (REPLACE(?n, \"[^a-z]\", \"-\") AS ?a) "
+                               "(REPLACE(?n, \"(ai)|(x)\", \"[$1$2]\") AS ?b) "
+                               "(REPLACE(?n, \"FRAN\", \"\", \"i\") AS ?c) "
+                               "(REPLACE(?n, \"(\", \"\") AS ?d) WHERE { ?x ex:name ?n }");
+  EXPECT_EQ(strings(r),
+            (std::vector<std::vector<std::string>>{
+                {"\"-ran-ais\"@fr", "\"Fran\u00E7[ai]s\"@fr", "\"\u00E7ais\"@fr", "-"}}));
+}
+
 // The XSD casts as XPath 3.1 defines them (the bench's, not Rasqal's): a decimal truncates to
 // an integer, a boolean is 1 or 0, a string must be in the target's lexical space, a double
 // prints in plain notation between 1e-6 and 1e6 and with an exponent beyond; NaN to an integer
