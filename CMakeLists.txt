@@ -101,13 +101,18 @@ if(FAULTBENCH_FUZZ)
       ml/arff.cc ml/csv.cc ml/dataset.cc
       kb/rdf_io.cc kb/internal/serd_io.cc kb/internal/raptor_io.cc kb/term.cc kb/dictionary.cc
       kb/swrl.cc kb/rule.cc kb/internal/rule_text.cc kb/internal/builtins.cc kb/sparql.cc
-      kb/internal/rasqal_query.cc kb/internal/sparql_eval.cc)
+      kb/internal/rasqal_query.cc kb/internal/sparql_eval.cc kb/internal/sparql_lexer.cc
+      kb/internal/sparql_parser.cc kb/internal/sparql_rules.cc kb/internal/sparql_syntax.cc
+      kb/internal/sparql_translate.cc kb/internal/sparql_paths.cc)
   foreach(source ${fuzz_readers})
     get_filename_component(dir ${source} DIRECTORY)
     string(REGEX REPLACE "/internal$" "" dir ${dir})  # the folder whose CMakeLists makes its library
     set_source_files_properties(${CMAKE_SOURCE_DIR}/${source} DIRECTORY ${dir}
                                 PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   endforeach()
+  # The parser Bison generates from kb/internal/sparql_grammar.yy.
+  set_source_files_properties(${CMAKE_BINARY_DIR}/kb/generated/kb/internal/sparql_grammar.cc
+                              DIRECTORY kb PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
 enable_testing()

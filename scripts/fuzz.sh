@@ -39,7 +39,7 @@ if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
   seconds=$1
   shift
 fi
-all=(scenario scenario_run campaign robot urdf dataset telemetry_csv rdf swrl sparql)
+all=(scenario scenario_run campaign robot urdf dataset telemetry_csv rdf swrl sparql sparql_parser)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 if [ -z "$build" ]; then
@@ -86,6 +86,10 @@ make_seeds() {
     swrl) for f in kb/ontologies/expert_rules.ttl tests/fuzz/seeds/swrl/*.ttl; do
         seed "$t" "$(basename "$f")" '' "$f"; done ;;
     sparql) for f in tests/fuzz/seeds/sparql/*.rq; do seed "$t" "$(basename "$f")" '' "$f"; done ;;
+    sparql_parser)
+      for f in tests/fuzz/seeds/sparql/*.rq tests/kb/w3c-sparql/*/*/*.rq; do
+        seed "$t" "$(echo "$f" | tr / _)" '' "$f"
+      done ;;
     *) echo "fuzz.sh: unknown target '$t' (targets: ${all[*]})" >&2; exit 2 ;;
   esac
 }

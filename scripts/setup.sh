@@ -11,7 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libpng-dev libplplot-dev plplot-driver-cairo
   libsvm-dev
-  libserd-dev libraptor2-dev librasqal3-dev libxml2-dev libicu-dev
+  libserd-dev libraptor2-dev librasqal3-dev libxml2-dev libicu-dev bison
   librosbag-storage-dev pluginlib-dev libclass-loader-dev librcpputils-dev librcutils-dev
   libament-index-cpp-dev
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev libactionlib-msgs-dev

@@ -15,6 +15,8 @@
 #include "kb/internal/rasqal_aggregates.h"
 #include "kb/internal/rasqal_functions.h"
 #include "kb/internal/rasqal_terms.h"
+#include "kb/internal/sparql_parser.h"
+#include "kb/internal/sparql_translate.h"
 
 namespace faultbench::kb::internal {
 
@@ -41,216 +43,455 @@ Truth effective_boolean(rasqal_literal* l) {
   }
 }
 
-bool is_variable(rasqal_expression* e) {
-  return e != nullptr && e->op == RASQAL_EXPR_LITERAL && e->literal != nullptr &&
-         e->literal->type == RASQAL_LITERAL_VARIABLE;
+struct Operator {
+  rasqal_op op;
+  bool list;  // its arguments as one sequence (CONCAT, COALESCE)
+};
+
+// The built-ins of SPARQL 1.1 section 17.4 by the grammar's upper-case names, as Rasqal's
+// operators (isIRI and isURI are one).
+const std::unordered_map<std::string, Operator>& builtins() {
+  static const auto* table = new std::unordered_map<std::string, Operator>{
+      {"STR", {RASQAL_EXPR_STR, false}},
+      {"LANG", {RASQAL_EXPR_LANG, false}},
+      {"LANGMATCHES", {RASQAL_EXPR_LANGMATCHES, false}},
+      {"DATATYPE", {RASQAL_EXPR_DATATYPE, false}},
+      {"BOUND", {RASQAL_EXPR_BOUND, false}},
+      {"IRI", {RASQAL_EXPR_IRI, false}},
+      {"URI", {RASQAL_EXPR_URI, false}},
+      {"BNODE", {RASQAL_EXPR_BNODE, false}},
+      {"RAND", {RASQAL_EXPR_RAND, false}},
+      {"ABS", {RASQAL_EXPR_ABS, false}},
+      {"CEIL", {RASQAL_EXPR_CEIL, false}},
+      {"FLOOR", {RASQAL_EXPR_FLOOR, false}},
+      {"ROUND", {RASQAL_EXPR_ROUND, false}},
+      {"CONCAT", {RASQAL_EXPR_CONCAT, true}},
+      {"SUBSTR", {RASQAL_EXPR_SUBSTR, false}},
+      {"STRLEN", {RASQAL_EXPR_STRLEN, false}},
+      {"REPLACE", {RASQAL_EXPR_REPLACE, false}},
+      {"UCASE", {RASQAL_EXPR_UCASE, false}},
+      {"LCASE", {RASQAL_EXPR_LCASE, false}},
+      {"ENCODE_FOR_URI", {RASQAL_EXPR_ENCODE_FOR_URI, false}},
+      {"CONTAINS", {RASQAL_EXPR_CONTAINS, false}},
+      {"STRSTARTS", {RASQAL_EXPR_STRSTARTS, false}},
+      {"STRENDS", {RASQAL_EXPR_STRENDS, false}},
+      {"STRBEFORE", {RASQAL_EXPR_STRBEFORE, false}},
+      {"STRAFTER", {RASQAL_EXPR_STRAFTER, false}},
+      {"YEAR", {RASQAL_EXPR_YEAR, false}},
+      {"MONTH", {RASQAL_EXPR_MONTH, false}},
+      {"DAY", {RASQAL_EXPR_DAY, false}},
+      {"HOURS", {RASQAL_EXPR_HOURS, false}},
+      {"MINUTES", {RASQAL_EXPR_MINUTES, false}},
+      {"SECONDS", {RASQAL_EXPR_SECONDS, false}},
+      {"TIMEZONE", {RASQAL_EXPR_TIMEZONE, false}},
+      {"TZ", {RASQAL_EXPR_TZ, false}},
+      {"NOW", {RASQAL_EXPR_NOW, false}},
+      {"UUID", {RASQAL_EXPR_UUID, false}},
+      {"STRUUID", {RASQAL_EXPR_STRUUID, false}},
+      {"MD5", {RASQAL_EXPR_MD5, false}},
+      {"SHA1", {RASQAL_EXPR_SHA1, false}},
+      {"SHA224", {RASQAL_EXPR_SHA224, false}},
+      {"SHA256", {RASQAL_EXPR_SHA256, false}},
+      {"SHA384", {RASQAL_EXPR_SHA384, false}},
+      {"SHA512", {RASQAL_EXPR_SHA512, false}},
+      {"COALESCE", {RASQAL_EXPR_COALESCE, true}},
+      {"IF", {RASQAL_EXPR_IF, false}},
+      {"STRLANG", {RASQAL_EXPR_STRLANG, false}},
+      {"STRDT", {RASQAL_EXPR_STRDT, false}},
+      {"SAMETERM", {RASQAL_EXPR_SAMETERM, false}},
+      {"ISIRI", {RASQAL_EXPR_ISURI, false}},
+      {"ISURI", {RASQAL_EXPR_ISURI, false}},
+      {"ISBLANK", {RASQAL_EXPR_ISBLANK, false}},
+      {"ISLITERAL", {RASQAL_EXPR_ISLITERAL, false}},
+      {"ISNUMERIC", {RASQAL_EXPR_ISNUMERIC, false}},
+      {"REGEX", {RASQAL_EXPR_REGEX, false}},
+  };
+  return *table;
+}
+
+const std::unordered_map<std::string, rasqal_op>& aggregate_operators() {
+  static const auto* table = new std::unordered_map<std::string, rasqal_op>{
+      {"COUNT", RASQAL_EXPR_COUNT},
+      {"SUM", RASQAL_EXPR_SUM},
+      {"AVG", RASQAL_EXPR_AVG},
+      {"MIN", RASQAL_EXPR_MIN},
+      {"MAX", RASQAL_EXPR_MAX},
+      {"SAMPLE", RASQAL_EXPR_SAMPLE},
+      {"GROUP_CONCAT", RASQAL_EXPR_GROUP_CONCAT},
+  };
+  return *table;
+}
+
+constexpr std::string_view kXsdNamespace = "http://www.w3.org/2001/XMLSchema#";
+
+raptor_sequence* new_expression_sequence() {
+  return raptor_new_sequence(reinterpret_cast<raptor_data_free_handler>(rasqal_free_expression),
+                             reinterpret_cast<raptor_data_print_handler>(rasqal_expression_print));
 }
 
 }  // namespace
 
-struct RasqalQuery::Impl {
-  explicit Impl(QueryTerms& t) : terms(t) {}
-  ~Impl() {
-    for (const auto& [variable, index] : variables) {
+struct RasqalQuery::Impl : ExpressionCompiler {
+  explicit Impl(QueryTerms& t) : terms(t), variables(query) { scopes.push_back({&variables, {}}); }
+  ~Impl() override {
+    for (rasqal_variable* variable : bound) {
       if (variable->value != nullptr) rasqal_variable_set_value(variable, nullptr);
     }
     for (const auto& [id, literal] : literals) rasqal_free_literal(literal);
+    for (rasqal_expression* e : roots) rasqal_free_expression(e);
     evaluator.reset();
-    lifter.reset();
+    scopes.clear();
+    retired.clear();
     if (context != nullptr) rasqal_free_evaluation_context(context);
-    if (rasqal != nullptr) rasqal_free_query(rasqal);
+    if (table != nullptr) rasqal_free_variables_table(table);
     if (world != nullptr) rasqal_free_world(world);
   }
 
-  // Collects Rasqal's error messages (warnings, such as unused variables, are dropped).
-  static void log(void* user_data, raptor_log_message* message) {
-    if (message->level < RAPTOR_LOG_LEVEL_ERROR) return;
-    auto* self = static_cast<Impl*>(user_data);
-    if (!self->error.empty()) return;
-    const std::string text = message->text != nullptr ? message->text : "error";
-    int line = message->locator != nullptr ? message->locator->line : -1;
-    int column = message->locator != nullptr ? message->locator->column : -1;
-    if (line <= 0) self->locate_quoted(text, line, column);
-    std::string where = "SPARQL query";
-    if (line > 0) {
-      where.append(", line ").append(std::to_string(line));
-      if (column >= 0) where.append(", column ").append(std::to_string(column));
-    }
-    self->error = where.append(": ").append(text);
-  }
-
-  // Refuses the query with `message`, placed as Rasqal's errors are (log, locate_quoted).
-  [[noreturn]] void refuse(const std::string& message) const {
-    int line = -1, column = -1;
-    locate_quoted(message, line, column);
-    std::string where = "SPARQL query";
-    if (line > 0) {
-      where.append(", line ").append(std::to_string(line));
-      if (column >= 0) where.append(", column ").append(std::to_string(column));
-    }
-    throw base::InputError(where.append(": ").append(message));
-  }
-
-  // Rasqal reports some errors (an undeclared prefix) without a place but quoting the token:
-  // the line and column of the token's first occurrence in the query.
-  void locate_quoted(const std::string& message, int& line, int& column) const {
-    const std::size_t open = message.find('"');
-    const std::size_t close = open == std::string::npos ? open : message.find('"', open + 1);
-    if (close == std::string::npos || close == open + 1) return;
-    const std::size_t at = text.find(message.substr(open + 1, close - open - 1));
-    if (at == std::string::npos) return;
-    const std::size_t line_start = text.rfind('\n', at);
-    line =
-        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    column = 1 + static_cast<int>(line_start == std::string::npos ? at : at - line_start - 1);
-  }
-
-  void parse(std::string_view query_text) {
+  void parse(std::string_view text) {
+    tree = parse_sparql(text);
     world = rasqal_new_world();
     if (world == nullptr || rasqal_world_open(world) != 0) {
       throw base::InputError("SPARQL query: Rasqal could not start");
     }
-    rasqal_world_set_log_handler(world, this, &Impl::log);
-    rasqal = rasqal_new_query(world, "sparql", nullptr);
-    text = query_text;
-    if (rasqal_query_prepare(rasqal, reinterpret_cast<const unsigned char*>(text.c_str()),
-                             nullptr) != 0) {
-      throw base::InputError(error.empty() ? "SPARQL query: Rasqal could not parse it" : error);
-    }
-    translate();
+    table = rasqal_new_variables_table(world);
+    constants = std::make_unique<QueryConstants>(tree, tree.node(tree.root()).children[0]);
+    translate_query(tree, *constants, variables, terms, *this, query);
   }
 
-  void translate() {
-    const rasqal_query_verb verb = rasqal_query_get_verb(rasqal);
-    if (verb != RASQAL_QUERY_VERB_SELECT && verb != RASQAL_QUERY_VERB_ASK) {
-      unsupported("a query other than SELECT or ASK");
+  const SyntaxNode& node(int id) const { return tree.node(id); }
+  // The variables of the query whose expressions are being compiled: the query's, or a
+  // sub-query's.
+  QueryVariables& vars() { return *scopes.back().variables; }
+
+  // The Rasqal variable named `name`: one per name, whichever query or sub-query uses it (the
+  // row being evaluated sets its value).
+  rasqal_variable* rasqal_variable_of(const std::string& name) {
+    const auto [at, added] = by_name.try_emplace(name, nullptr);
+    if (added) {
+      at->second = rasqal_variables_table_add2(table, RASQAL_VARIABLE_TYPE_NORMAL,
+                                               reinterpret_cast<const unsigned char*>(name.c_str()),
+                                               0, nullptr);
     }
-    query.is_ask = verb == RASQAL_QUERY_VERB_ASK;
-    if (rasqal_query_get_data_graph(rasqal, 0) != nullptr) unsupported("FROM");
-    if (rasqal_query_get_bindings_variable(rasqal, 0) != nullptr) unsupported("VALUES");
-    rasqal_graph_pattern* where = rasqal_query_get_query_graph_pattern(rasqal);
-    if (where != nullptr) {
-      query.where = pattern(where);
-    } else {
-      query.where = std::make_unique<PatternNode>();
-      query.where->kind = PatternNode::Kind::kGroup;
-    }
-    raptor_sequence* projected =
-        query.is_ask ? nullptr : rasqal_query_get_bound_variable_sequence(rasqal);
-    const int n = projected != nullptr ? raptor_sequence_size(projected) : 0;
-    const auto projected_at = [projected](int i) {
-      return static_cast<rasqal_variable*>(raptor_sequence_get_at(projected, i));
+    return at->second;
+  }
+
+  // The column of a Rasqal variable in the rows of the query being compiled: one of
+  // rasqal_variable_of's, or an aggregate's stand-in, whose name the lifter gave ("aggregate
+  // 0": a space, which no SPARQL variable can hold).
+  int index_of(rasqal_variable* v) {
+    bound.insert(v);
+    return vars().of(reinterpret_cast<const char*>(v->name));
+  }
+
+  rasqal_expression* literal_expression(const Term& t) {
+    return rasqal_new_literal_expression(world, new_rasqal_literal(world, t));
+  }
+
+  // The Rasqal expression of syntax node `id` (the caller owns it).
+  rasqal_expression* build(int id) {
+    const SyntaxNode& n = node(id);
+    const auto arg = [&](std::size_t i) {
+      return i < n.children.size() ? build(n.children[i]) : nullptr;
     };
-    query.grouped = rasqal_query_get_group_condition(rasqal, 0) != nullptr ||
-                    rasqal_query_get_having_condition(rasqal, 0) != nullptr;
-    for (int i = 0; i < n; ++i) query.grouped |= has_aggregate(projected_at(i)->expression);
-    for (int i = 0; rasqal_expression* e = rasqal_query_get_order_condition(rasqal, i); ++i) {
-      query.grouped |= has_aggregate(e);
-    }
-    // The variables a group's row binds: its keys', then the select expressions' in turn.
-    std::set<int> grouped_variables;
-    std::set<rasqal_variable*> key_variables;
-    if (query.grouped) {
-      lifter = std::make_unique<AggregateLifter>(world);
-      for (int i = 0; rasqal_expression* e = rasqal_query_get_group_condition(rasqal, i); ++i) {
-        GroupKey key;
-        if (is_variable(e)) {
-          rasqal_variable* v = e->literal->value.variable;
-          key.variable = variable(v);
-          if (v->expression != nullptr) key.expression = value_of(v->expression);
-          grouped_variables.insert(key.variable);
-          key_variables.insert(v);
-        } else {
-          key.expression = value_of(e);
-        }
-        query.group_by.push_back(key);
+    switch (n.kind) {
+      case Syntax::kVar:
+        return rasqal_new_literal_expression(
+            world, rasqal_new_variable_literal(world, rasqal_variable_of(n.text)));
+      case Syntax::kOr:
+      case Syntax::kAnd:
+        return rasqal_new_2op_expression(
+            world, n.kind == Syntax::kOr ? RASQAL_EXPR_OR : RASQAL_EXPR_AND, arg(0), arg(1));
+      case Syntax::kCompare: {
+        const rasqal_op op = n.text == "="    ? RASQAL_EXPR_EQ
+                             : n.text == "!=" ? RASQAL_EXPR_NEQ
+                             : n.text == "<"  ? RASQAL_EXPR_LT
+                             : n.text == ">"  ? RASQAL_EXPR_GT
+                             : n.text == "<=" ? RASQAL_EXPR_LE
+                                              : RASQAL_EXPR_GE;
+        return rasqal_new_2op_expression(world, op, arg(0), arg(1));
       }
-    }
-    if (!query.is_ask) {
-      std::set<int> in_scope;
-      add_in_scope(*query.where, in_scope);
-      // SELECT *: the variables in scope (Rasqal's list also has those of a MINUS).
-      const bool star = rasqal_query_get_wildcard(rasqal) != 0;
-      if (star && query.grouped) refuse("\"*\" (SELECT *) with GROUP BY (SPARQL 1.1, 18.2.4.1)");
-      for (int i = 0; i < n; ++i) {
-        rasqal_variable* v = projected_at(i);
-        const int index = variable(v);
-        if (star && in_scope.count(index) == 0) continue;
-        if (v->expression != nullptr && key_variables.count(v) == 0) {
-          // SPARQL 1.1 section 18.2.1: the variable of (expr AS ?v) is new to the query.
-          if (!in_scope.insert(index).second) {
-            refuse("\"?" + query.variables[index] +
-                   "\" of a SELECT expression is in scope already (SPARQL 1.1, 18.2.1)");
-          }
-          rasqal_expression* e = query.grouped ? lifter->lift(v->expression) : v->expression;
-          if (query.grouped) require_grouped(e, grouped_variables);
-          query.select.push_back({index, value_of(e)});
-          grouped_variables.insert(index);
-        } else if (query.grouped && grouped_variables.count(index) == 0) {
-          refuse("\"?" + query.variables[index] +
-                 "\" is neither grouped nor computed from the groups (SPARQL 1.1, 18.2.4.1)");
-        }
-        query.projection.push_back(index);
+      case Syntax::kArithmetic: {
+        const rasqal_op op = n.text == "+"   ? RASQAL_EXPR_PLUS
+                             : n.text == "-" ? RASQAL_EXPR_MINUS
+                             : n.text == "*" ? RASQAL_EXPR_STAR
+                                             : RASQAL_EXPR_SLASH;
+        return rasqal_new_2op_expression(world, op, arg(0), arg(1));
       }
-    }
-    for (int i = 0; rasqal_expression* e = rasqal_query_get_having_condition(rasqal, i); ++i) {
-      query.having.push_back(value_of(lifter->lift(e)));
-    }
-    query.distinct = rasqal_query_get_distinct(rasqal) != 0;
-    if (const int limit = rasqal_query_get_limit(rasqal); limit >= 0) query.limit = limit;
-    if (const int offset = rasqal_query_get_offset(rasqal); offset > 0) query.offset = offset;
-    for (int i = 0; rasqal_expression* e = rasqal_query_get_order_condition(rasqal, i); ++i) {
-      OrderKey key;
-      rasqal_expression* target = e;
-      if (e->op == RASQAL_EXPR_ORDER_COND_ASC || e->op == RASQAL_EXPR_ORDER_COND_DESC) {
-        key.descending = e->op == RASQAL_EXPR_ORDER_COND_DESC;
-        target = e->arg1;
+      case Syntax::kUnary:
+        if (n.text == "+") return arg(0);
+        return rasqal_new_1op_expression(
+            world, n.text == "!" ? RASQAL_EXPR_BANG : RASQAL_EXPR_UMINUS, arg(0));
+      case Syntax::kIn: {
+        raptor_sequence* members = new_expression_sequence();
+        for (std::size_t i = 1; i < n.children.size(); ++i) raptor_sequence_push(members, arg(i));
+        return rasqal_new_set_expression(
+            world, n.text == "IN" ? RASQAL_EXPR_IN : RASQAL_EXPR_NOT_IN, arg(0), members);
       }
-      if (is_variable(target)) {
-        key.variable = variable(target->literal->value.variable);
-      } else {
-        key.expression = value_of(query.grouped ? lifter->lift(target) : target);
-      }
-      query.order.push_back(key);
-    }
-    if (query.grouped) {
-      for (const AggregateLifter::Lifted& l : lifter->lifted())
-        query.aggregates.push_back(aggregate(l));
+      case Syntax::kCall:
+        return call(n);
+      case Syntax::kFunction:
+        return function(n);
+      case Syntax::kAggregate:
+        return aggregate_expression(n);
+      case Syntax::kExists:
+        unsupported("EXISTS");
+      default:
+        return literal_expression(constants->term(id));
     }
   }
 
-  static bool has_aggregate(rasqal_expression* e) {
-    if (e == nullptr) return false;
-    if (AggregateLifter::is_aggregate(e)) return true;
-    for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
-      if (has_aggregate(arg)) return true;
+  rasqal_expression* call(const SyntaxNode& n) {
+    const auto found = builtins().find(n.text);
+    if (found == builtins().end()) unsupported(n.text);
+    const Operator& o = found->second;
+    std::vector<rasqal_expression*> args;
+    for (int child : n.children) args.push_back(build(child));
+    if (o.list) {
+      raptor_sequence* sequence = new_expression_sequence();
+      for (rasqal_expression* a : args) raptor_sequence_push(sequence, a);
+      return rasqal_new_expr_seq_expression(world, o.op, sequence);
     }
-    const int n = e->args != nullptr ? raptor_sequence_size(e->args) : 0;
-    for (int i = 0; i < n; ++i) {
-      if (has_aggregate(static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, i)))) {
+    args.resize(4, nullptr);
+    switch (n.children.size()) {
+      case 0:
+        if (o.op == RASQAL_EXPR_BNODE) return rasqal_new_1op_expression(world, o.op, nullptr);
+        return rasqal_new_0op_expression(world, o.op);
+      case 1:
+        return rasqal_new_1op_expression(world, o.op, args[0]);
+      case 2:
+        if (o.op == RASQAL_EXPR_REGEX || o.op == RASQAL_EXPR_SUBSTR)
+          return rasqal_new_3op_expression(world, o.op, args[0], args[1], nullptr);
+        return rasqal_new_2op_expression(world, o.op, args[0], args[1]);
+      case 3:
+        if (o.op == RASQAL_EXPR_REPLACE)
+          return rasqal_new_4op_expression(world, o.op, args[0], args[1], args[2], nullptr);
+        return rasqal_new_3op_expression(world, o.op, args[0], args[1], args[2]);
+      default:
+        return rasqal_new_4op_expression(world, o.op, args[0], args[1], args[2], args[3]);
+    }
+  }
+
+  // iri(args): an XSD cast (section 17.5) when the IRI is an XSD datatype's and there is one
+  // argument, as Rasqal's own parser reads it; any other function is Rasqal's to know.
+  rasqal_expression* function(const SyntaxNode& n) {
+    const std::string name = constants->iri(n.children[0]);
+    raptor_uri* uri = raptor_new_uri(rasqal_world_get_raptor(world),
+                                     reinterpret_cast<const unsigned char*>(name.c_str()));
+    if (n.children.size() == 2 && name.rfind(kXsdNamespace, 0) == 0) {
+      return rasqal_new_cast_expression(world, uri, build(n.children[1]));
+    }
+    raptor_sequence* args = new_expression_sequence();
+    for (std::size_t i = 1; i < n.children.size(); ++i)
+      raptor_sequence_push(args, build(n.children[i]));
+    return rasqal_new_function_expression(world, uri, args, nullptr,
+                                          n.text == "DISTINCT" ? RASQAL_EXPR_FLAG_DISTINCT : 0);
+  }
+
+  rasqal_expression* aggregate_expression(const SyntaxNode& n) {
+    const rasqal_op op = aggregate_operators().at(n.text);
+    const unsigned int flags =
+        node(n.children[0]).kind == Syntax::kName ? RASQAL_EXPR_FLAG_DISTINCT : 0;
+    const int argument = n.children[1];
+    rasqal_expression* value = node(argument).kind == Syntax::kName
+                                   ? rasqal_new_0op_expression(world, RASQAL_EXPR_VARSTAR)
+                                   : build(argument);
+    if (op != RASQAL_EXPR_GROUP_CONCAT) {
+      return rasqal_new_aggregate_function_expression(world, op, value, nullptr, flags);
+    }
+    raptor_sequence* args = new_expression_sequence();
+    raptor_sequence_push(args, value);
+    rasqal_literal* separator =
+        n.children.size() > 2 ? new_rasqal_literal(world, Term::literal(node(n.children[2]).text))
+                              : nullptr;
+    return rasqal_new_group_concat_expression(world, flags, args, separator);
+  }
+
+  // ExpressionCompiler
+  bool has_aggregate(int id) const override {
+    const SyntaxNode& n = node(id);
+    if (n.kind == Syntax::kAggregate) return true;
+    if (n.kind == Syntax::kExists) return false;
+    for (int child : n.children) {
+      if (has_aggregate(child)) return true;
+    }
+    return false;
+  }
+
+  int value(int id, bool grouped) override {
+    rasqal_expression* e = build(id);
+    roots.push_back(e);
+    if (grouped) {
+      std::unique_ptr<AggregateLifter>& lifter = scopes.back().lifter;
+      if (lifter == nullptr) lifter = std::make_unique<AggregateLifter>(world);
+      e = lifter->lift(e);
+    }
+    return fallback(e);
+  }
+
+  std::vector<Aggregate> aggregates() override {
+    std::vector<Aggregate> out;
+    if (const auto& lifter = scopes.back().lifter) {
+      for (const AggregateLifter::Lifted& l : lifter->lifted()) out.push_back(aggregate(l));
+    }
+    return out;
+  }
+
+  void enter(QueryVariables& inner) override { scopes.push_back({&inner, {}}); }
+
+  void leave() override {
+    // Its aggregates stay: the fallbacks read them.
+    retired.push_back(std::move(scopes.back().lifter));
+    scopes.pop_back();
+  }
+
+  // The variables syntax node `id` mentions, EXISTS's patterns included, once each: a filter
+  // is tested early only where all of them are bound.
+  void read_variables(int id, std::vector<int>& out) {
+    const SyntaxNode& n = node(id);
+    if (n.kind == Syntax::kVar) {
+      const int v = vars().of(n.text);
+      if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+    }
+    for (int child : n.children) read_variables(child, out);
+  }
+
+  // A comparison operand the algebra can compute: a variable or a constant.
+  bool operand(int id, FilterExpr::Operand& out) {
+    const SyntaxNode& n = node(id);
+    if (n.kind == Syntax::kVar) {
+      out.variable = vars().of(n.text);
+      return true;
+    }
+    switch (n.kind) {
+      case Syntax::kIri:
+      case Syntax::kPrefixedName:
+        return true;
+      case Syntax::kLiteral:
+      case Syntax::kInteger:
+      case Syntax::kDecimal:
+      case Syntax::kDouble:
+      case Syntax::kBoolean: {
+        const Term constant = constants->term(id);
+        out.number = parse_xsd_number(constant.value, constant.datatype);
+        out.language_tagged = !constant.language.empty();
         return true;
       }
-    }
-    return false;
-  }
-
-  // A select expression of a grouped query reads, outside its aggregates, only variables a
-  // group's row binds (SPARQL 1.1 section 18.2.4.1). `e` has its aggregates lifted already.
-  void require_grouped(rasqal_expression* e, const std::set<int>& grouped) {
-    std::vector<int> used;
-    mentioned(e, used);
-    for (const int v : used) {
-      if (grouped.count(v) != 0 || is_aggregate_column(v)) continue;
-      refuse("\"?" + query.variables[v] +
-             "\" in a SELECT expression is neither grouped nor aggregated (SPARQL 1.1, 18.2.4.1)");
+      default:
+        return false;
     }
   }
 
-  bool is_aggregate_column(int index) {
-    for (const AggregateLifter::Lifted& l : lifter->lifted()) {
-      if (variable(l.variable) == index) return true;
+  // A constant simple or xsd:string literal's text, or nullopt.
+  std::optional<std::string> constant_string(int id) {
+    if (node(id).kind != Syntax::kLiteral) return std::nullopt;
+    const Term t = constants->term(id);
+    if (!t.language.empty() || t.datatype != kXsdString) return std::nullopt;
+    return t.value;
+  }
+
+  // regex(?v, "pattern" [, "flags"]) or regex(str(?v), ...): matched here (ICU, with Unicode
+  // case folding for "i"), not by Rasqal, whose "i" folds ASCII only.
+  bool regex(const SyntaxNode& n, FilterExpr::Regex& out) {
+    int text = n.children[0];
+    if (node(text).kind == Syntax::kCall && node(text).text == "STR") {
+      out.of_str = true;
+      text = node(text).children[0];
     }
-    return false;
+    if (node(text).kind != Syntax::kVar) return false;
+    const std::optional<std::string> pattern = constant_string(n.children[1]);
+    const std::optional<std::string> flags =
+        n.children.size() < 3 ? std::optional<std::string>("") : constant_string(n.children[2]);
+    if (!pattern || !flags) return false;
+    out.variable = vars().of(node(text).text);
+    out.pattern = *pattern;
+    out.flags = *flags;
+    return true;
+  }
+
+  std::unique_ptr<FilterExpr> filter(int id) override {
+    auto out = std::make_unique<FilterExpr>();
+    read_variables(id, out->variables);
+    const SyntaxNode& n = node(id);
+    switch (n.kind) {
+      case Syntax::kExists: {
+        out->op = FilterExpr::Op::kExists;
+        out->exists = translate_group(n.children[0]);
+        if (n.text == "EXISTS") return out;
+        auto negation = std::make_unique<FilterExpr>();
+        negation->op = FilterExpr::Op::kNot;
+        negation->variables = out->variables;
+        negation->args.push_back(std::move(out));
+        return negation;
+      }
+      case Syntax::kOr:
+      case Syntax::kAnd:
+        out->op = n.kind == Syntax::kAnd ? FilterExpr::Op::kAnd : FilterExpr::Op::kOr;
+        out->args.push_back(filter(n.children[0]));
+        out->args.push_back(filter(n.children[1]));
+        return out;
+      case Syntax::kUnary:
+        if (n.text == "!") {
+          out->op = FilterExpr::Op::kNot;
+          out->args.push_back(filter(n.children[0]));
+          return out;
+        }
+        break;
+      case Syntax::kCall:
+        if (n.text == "BOUND" && node(n.children[0]).kind == Syntax::kVar) {
+          out->op = FilterExpr::Op::kBound;
+          out->bound_variable = vars().of(node(n.children[0]).text);
+          return out;
+        }
+        if (n.text == "REGEX" && regex(n, out->regex)) {
+          out->op = FilterExpr::Op::kRegex;
+          return out;
+        }
+        break;
+      case Syntax::kCompare:
+        if (operand(n.children[0], out->lhs) && operand(n.children[1], out->rhs)) {
+          out->op = FilterExpr::Op::kCompare;
+          out->compare = n.text == "="    ? FilterExpr::Compare::kEq
+                         : n.text == "!=" ? FilterExpr::Compare::kNe
+                         : n.text == "<"  ? FilterExpr::Compare::kLt
+                         : n.text == ">"  ? FilterExpr::Compare::kGt
+                         : n.text == "<=" ? FilterExpr::Compare::kLe
+                                          : FilterExpr::Compare::kGe;
+        }
+        break;
+      default:
+        break;
+    }
+    // Computed by Rasqal: everything else, and comparisons whose operands are not numbers.
+    rasqal_expression* e = build(id);
+    roots.push_back(e);
+    out->fallback = fallback(e);
+    return out;
+  }
+
+  // Registers `e` for Rasqal to evaluate; returns its number.
+  int fallback(rasqal_expression* e) {
+    Fallback f{e, {}};
+    bindings_of(e, f.bindings);
+    fallbacks.push_back(std::move(f));
+    return static_cast<int>(fallbacks.size()) - 1;
+  }
+
+  // The variables of Rasqal expression `e` and their columns, once each.
+  void bindings_of(rasqal_expression* e, std::vector<std::pair<rasqal_variable*, int>>& out) {
+    if (e == nullptr) return;
+    if (e->literal != nullptr && e->literal->type == RASQAL_LITERAL_VARIABLE) {
+      rasqal_variable* v = e->literal->value.variable;
+      const bool seen =
+          std::any_of(out.begin(), out.end(), [v](const auto& b) { return b.first == v; });
+      if (!seen) out.emplace_back(v, index_of(v));
+    }
+    for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) bindings_of(arg, out);
+    for (raptor_sequence* seq : {e->args, e->params}) {
+      const int n = seq != nullptr ? raptor_sequence_size(seq) : 0;
+      for (int i = 0; i < n; ++i) {
+        bindings_of(static_cast<rasqal_expression*>(raptor_sequence_get_at(seq, i)), out);
+      }
+    }
   }
 
   // The algebra's form of a lifted aggregate.
@@ -290,264 +531,9 @@ struct RasqalQuery::Impl {
       argument = static_cast<rasqal_expression*>(raptor_sequence_get_at(e->args, 0));
     }
     if (argument == nullptr) unsupported("an aggregate without an argument");
-    if (argument->op != RASQAL_EXPR_VARSTAR) a.argument = value_of(argument);
-    a.column = variable(l.variable);
+    if (argument->op != RASQAL_EXPR_VARSTAR) a.argument = fallback(argument);
+    a.column = index_of(l.variable);
     return a;
-  }
-
-  // The variables in scope of `node` (SPARQL 1.1 section 18.2.1), into `out`.
-  static void add_in_scope(const PatternNode& node, std::set<int>& out) {
-    switch (node.kind) {
-      case PatternNode::Kind::kBasic:
-        for (const TriplePatternSlots& t : node.triples) {
-          for (const Slot* s : {&t.s, &t.p, &t.o}) {
-            if (s->is_variable()) out.insert(s->variable);
-          }
-        }
-        return;
-      case PatternNode::Kind::kBind:
-        out.insert(node.bind.variable);
-        return;
-      case PatternNode::Kind::kFilter:
-      case PatternNode::Kind::kMinus:  // the subtracted pattern binds nothing of the result
-        return;
-      default:
-        for (const auto& child : node.children) add_in_scope(*child, out);
-    }
-  }
-
-  // The index of a Rasqal variable in Query::variables, adding it when new.
-  int variable(rasqal_variable* v) {
-    const auto [it, fresh] = variables.try_emplace(v, static_cast<int>(query.variables.size()));
-    if (fresh) query.variables.emplace_back(reinterpret_cast<const char*>(v->name));
-    return it->second;
-  }
-
-  Slot slot(rasqal_literal* l) {
-    Slot s;
-    if (l->type == RASQAL_LITERAL_VARIABLE) {
-      s.variable = variable(l->value.variable);
-    } else if (const auto id = terms.dictionary().find(term_of(l))) {
-      s.constant = *id;
-    }
-    return s;
-  }
-
-  std::unique_ptr<PatternNode> pattern(rasqal_graph_pattern* gp) {
-    auto node = std::make_unique<PatternNode>();
-    const auto children = [&] {
-      for (int i = 0; rasqal_graph_pattern* sub = rasqal_graph_pattern_get_sub_graph_pattern(gp, i);
-           ++i) {
-        node->children.push_back(pattern(sub));
-      }
-    };
-    const rasqal_graph_pattern_operator op = rasqal_graph_pattern_get_operator(gp);
-    switch (op) {
-      case RASQAL_GRAPH_PATTERN_OPERATOR_BASIC:
-        node->kind = PatternNode::Kind::kBasic;
-        for (int i = 0; rasqal_triple* t = rasqal_graph_pattern_get_triple(gp, i); ++i) {
-          if (t->origin != nullptr) unsupported("GRAPH");
-          node->triples.push_back(
-              TriplePatternSlots{slot(t->subject), slot(t->predicate), slot(t->object)});
-        }
-        if (rasqal_graph_pattern_get_sub_graph_pattern(gp, 0) != nullptr) {
-          unsupported("a nested pattern in a basic graph pattern");
-        }
-        break;
-      case RASQAL_GRAPH_PATTERN_OPERATOR_GROUP:
-        node->kind = PatternNode::Kind::kGroup;
-        children();
-        break;
-      case RASQAL_GRAPH_PATTERN_OPERATOR_UNION:
-        node->kind = PatternNode::Kind::kUnion;
-        children();
-        break;
-      case RASQAL_GRAPH_PATTERN_OPERATOR_OPTIONAL:
-      case RASQAL_GRAPH_PATTERN_OPERATOR_MINUS:
-        node->kind = op == RASQAL_GRAPH_PATTERN_OPERATOR_OPTIONAL ? PatternNode::Kind::kOptional
-                                                                  : PatternNode::Kind::kMinus;
-        children();
-        if (node->children.size() != 1) {
-          // OPTIONAL or MINUS over several patterns: their group.
-          auto group = std::make_unique<PatternNode>();
-          group->kind = PatternNode::Kind::kGroup;
-          group->children = std::move(node->children);
-          node->children.clear();
-          node->children.push_back(std::move(group));
-        }
-        break;
-      case RASQAL_GRAPH_PATTERN_OPERATOR_FILTER:
-        node->kind = PatternNode::Kind::kFilter;
-        node->filter = expression(rasqal_graph_pattern_get_filter_expression(gp));
-        return node;
-      case RASQAL_GRAPH_PATTERN_OPERATOR_GRAPH:
-        unsupported("GRAPH");
-      case RASQAL_GRAPH_PATTERN_OPERATOR_LET: {
-        // BIND(expr AS ?v): Rasqal keeps the expression where a filter's would be.
-        rasqal_expression* e = rasqal_graph_pattern_get_filter_expression(gp);
-        rasqal_variable* v = rasqal_graph_pattern_get_variable(gp);
-        if (e == nullptr || v == nullptr) unsupported("this BIND");
-        node->kind = PatternNode::Kind::kBind;
-        node->bind = {variable(v), value_of(e)};
-        return node;
-      }
-      case RASQAL_GRAPH_PATTERN_OPERATOR_SELECT:
-        unsupported("a sub-query");
-      case RASQAL_GRAPH_PATTERN_OPERATOR_SERVICE:
-        unsupported("SERVICE");
-      case RASQAL_GRAPH_PATTERN_OPERATOR_VALUES:
-        unsupported("VALUES");
-      default:
-        unsupported("this graph pattern");
-    }
-    if (rasqal_expression* f = rasqal_graph_pattern_get_filter_expression(gp)) {
-      // A filter attached to the pattern itself: the group of the pattern and the filter.
-      if (node->kind != PatternNode::Kind::kBasic && node->kind != PatternNode::Kind::kGroup) {
-        unsupported("a filter attached to OPTIONAL or UNION");
-      }
-      auto filter = std::make_unique<PatternNode>();
-      filter->kind = PatternNode::Kind::kFilter;
-      filter->filter = expression(f);
-      auto group = std::make_unique<PatternNode>();
-      group->kind = PatternNode::Kind::kGroup;
-      group->children.push_back(std::move(node));
-      group->children.push_back(std::move(filter));
-      return group;
-    }
-    return node;
-  }
-
-  // Every variable `e` mentions, into `out` (once each). An aggregate still here is outside
-  // SELECT, HAVING and ORDER BY (in a FILTER, or inside another aggregate), where it has no
-  // meaning: it is refused rather than evaluated to an error.
-  void mentioned(rasqal_expression* e, std::vector<int>& out) {
-    if (e == nullptr) return;
-    if (AggregateLifter::is_aggregate(e) || e->op == RASQAL_EXPR_VARSTAR) {
-      unsupported("an aggregate");
-    }
-    if (e->literal != nullptr && e->literal->type == RASQAL_LITERAL_VARIABLE) {
-      const int v = variable(e->literal->value.variable);
-      if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
-    }
-    for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) mentioned(arg, out);
-    for (raptor_sequence* seq : {e->args, e->params}) {
-      const int n = seq != nullptr ? raptor_sequence_size(seq) : 0;
-      for (int i = 0; i < n; ++i) {
-        mentioned(static_cast<rasqal_expression*>(raptor_sequence_get_at(seq, i)), out);
-      }
-    }
-  }
-
-  // Registers `e` for Rasqal to evaluate; returns its number.
-  int fallback(rasqal_expression* e, const std::vector<int>& vars) {
-    std::vector<std::pair<rasqal_variable*, int>> bindings;
-    for (const auto& [v, index] : variables) {
-      if (std::find(vars.begin(), vars.end(), index) != vars.end()) bindings.emplace_back(v, index);
-    }
-    fallbacks.push_back(Fallback{e, std::move(bindings)});
-    return static_cast<int>(fallbacks.size()) - 1;
-  }
-
-  // Registers `e`, whose value (not its truth) is wanted: BIND, (expr AS ?v), ORDER BY expr.
-  int value_of(rasqal_expression* e) {
-    std::vector<int> vars;
-    mentioned(e, vars);
-    return fallback(e, vars);
-  }
-
-  // A comparison operand the algebra can compute: a variable or a constant.
-  bool operand(rasqal_expression* e, FilterExpr::Operand& out) {
-    if (e == nullptr || e->op != RASQAL_EXPR_LITERAL || e->literal == nullptr) return false;
-    if (e->literal->type == RASQAL_LITERAL_VARIABLE) {
-      out.variable = variable(e->literal->value.variable);
-      return true;
-    }
-    const Term constant = term_of(e->literal);
-    if (constant.is_literal()) out.number = parse_xsd_number(constant.value, constant.datatype);
-    out.language_tagged = constant.is_literal() && !constant.language.empty();
-    return true;
-  }
-
-  // A constant simple or xsd:string literal's text, or nullopt.
-  std::optional<std::string> constant_string(rasqal_expression* e) {
-    if (e == nullptr || e->op != RASQAL_EXPR_LITERAL || e->literal == nullptr) return std::nullopt;
-    if (e->literal->type != RASQAL_LITERAL_STRING &&
-        e->literal->type != RASQAL_LITERAL_XSD_STRING) {
-      return std::nullopt;
-    }
-    const Term t = term_of(e->literal);
-    if (!t.language.empty()) return std::nullopt;
-    return t.value;
-  }
-
-  // regex(?v, "pattern" [, "flags"]) or regex(str(?v), ...): matched here (ICU, with Unicode
-  // case folding for "i"), not by Rasqal, whose "i" folds ASCII only.
-  bool regex(rasqal_expression* e, FilterExpr::Regex& out) {
-    rasqal_expression* text = e->arg1;
-    if (text != nullptr && text->op == RASQAL_EXPR_STR) {
-      out.of_str = true;
-      text = text->arg1;
-    }
-    if (!is_variable(text)) return false;
-    const std::optional<std::string> pattern = constant_string(e->arg2);
-    const std::optional<std::string> flags =
-        e->arg3 == nullptr ? std::optional<std::string>("") : constant_string(e->arg3);
-    if (!pattern || !flags) return false;
-    out.variable = variable(text->literal->value.variable);
-    out.pattern = *pattern;
-    out.flags = *flags;
-    return true;
-  }
-
-  std::unique_ptr<FilterExpr> expression(rasqal_expression* e) {
-    auto node = std::make_unique<FilterExpr>();
-    mentioned(e, node->variables);
-    switch (e->op) {
-      case RASQAL_EXPR_AND:
-      case RASQAL_EXPR_OR:
-        node->op = e->op == RASQAL_EXPR_AND ? FilterExpr::Op::kAnd : FilterExpr::Op::kOr;
-        node->args.push_back(expression(e->arg1));
-        node->args.push_back(expression(e->arg2));
-        return node;
-      case RASQAL_EXPR_BANG:
-        node->op = FilterExpr::Op::kNot;
-        node->args.push_back(expression(e->arg1));
-        return node;
-      case RASQAL_EXPR_BOUND:
-        if (is_variable(e->arg1)) {
-          node->op = FilterExpr::Op::kBound;
-          node->bound_variable = variable(e->arg1->literal->value.variable);
-          return node;
-        }
-        break;
-      case RASQAL_EXPR_REGEX:
-        if (regex(e, node->regex)) {
-          node->op = FilterExpr::Op::kRegex;
-          return node;
-        }
-        break;
-      case RASQAL_EXPR_EQ:
-      case RASQAL_EXPR_NEQ:
-      case RASQAL_EXPR_LT:
-      case RASQAL_EXPR_GT:
-      case RASQAL_EXPR_LE:
-      case RASQAL_EXPR_GE:
-        if (operand(e->arg1, node->lhs) && operand(e->arg2, node->rhs)) {
-          node->op = FilterExpr::Op::kCompare;
-          node->compare = e->op == RASQAL_EXPR_EQ    ? FilterExpr::Compare::kEq
-                          : e->op == RASQAL_EXPR_NEQ ? FilterExpr::Compare::kNe
-                          : e->op == RASQAL_EXPR_LT  ? FilterExpr::Compare::kLt
-                          : e->op == RASQAL_EXPR_GT  ? FilterExpr::Compare::kGt
-                          : e->op == RASQAL_EXPR_LE  ? FilterExpr::Compare::kLe
-                                                     : FilterExpr::Compare::kGe;
-        }
-        break;
-      default:
-        break;
-    }
-    // Computed by Rasqal: everything else, and comparisons whose operands are not numbers.
-    node->fallback = fallback(e, node->variables);
-    return node;
   }
 
   // The Rasqal form of a stored term, made once per term and query.
@@ -590,6 +576,16 @@ struct RasqalQuery::Impl {
     if (context == nullptr) {
       context =
           rasqal_new_evaluation_context(world, nullptr, RASQAL_COMPARE_XQUERY | RASQAL_COMPARE_URI);
+      // IRI() and URI() resolve against the query's BASE (SPARQL 1.1 section 17.4.2.8); RAND()
+      // draws the same numbers on every run.
+      if (!constants->base().empty()) {
+        raptor_uri* base =
+            raptor_new_uri(rasqal_world_get_raptor(world),
+                           reinterpret_cast<const unsigned char*>(constants->base().c_str()));
+        rasqal_evaluation_context_set_base_uri(context, base);  // Rasqal keeps a copy
+        raptor_free_uri(base);
+      }
+      rasqal_evaluation_context_set_rand_seed(context, 1);
     }
     return context;
   }
@@ -616,15 +612,24 @@ struct RasqalQuery::Impl {
   };
 
   QueryTerms& terms;
+  Query query;
+  QueryVariables variables;
+  SyntaxTree tree;
+  std::unique_ptr<QueryConstants> constants;
   rasqal_world* world = nullptr;
-  rasqal_query* rasqal = nullptr;
+  rasqal_variables_table* table = nullptr;  // the query's variables
   rasqal_evaluation_context* context = nullptr;
   std::unique_ptr<ExpressionEvaluator> evaluator;
-  std::unique_ptr<AggregateLifter> lifter;  // a grouped query's
-  std::string text;                         // the query
-  std::string error;                        // Rasqal's first error
-  Query query;
-  std::unordered_map<rasqal_variable*, int> variables;
+  // The query, then each sub-query being compiled, with the lifter of its aggregates.
+  struct Scope {
+    QueryVariables* variables;
+    std::unique_ptr<AggregateLifter> lifter;
+  };
+  std::vector<Scope> scopes;
+  std::vector<std::unique_ptr<AggregateLifter>> retired;  // the sub-queries' lifters
+  std::vector<rasqal_expression*> roots;  // every expression built, freed at the end
+  std::unordered_map<std::string, rasqal_variable*> by_name;
+  std::set<rasqal_variable*> bound;  // every variable a fallback sets
   std::vector<Fallback> fallbacks;
   std::unordered_map<TermId, rasqal_literal*> literals;
 };

@@ -1,8 +1,9 @@
 #pragma once
-// A SPARQL query parsed by Rasqal and translated into the store's algebra
-// (sparql_algebra.h). Rasqal also evaluates the filter expressions the algebra does not compute
-// itself (regex, str, arithmetic, comparisons of non-numbers), and the values of BIND, SELECT's
-// (expr AS ?v) and ORDER BY's expressions.
+// A SPARQL query read by the bench's parser (sparql_parser.h) and translated into the store's
+// algebra (sparql_translate.h), its expressions built as Rasqal expression trees through
+// Rasqal's constructors: Rasqal evaluates the filter expressions the algebra does not compute
+// itself (str, arithmetic, comparisons of non-numbers, the long tail of functions), and the
+// values of BIND, SELECT's (expr AS ?v), GROUP BY, HAVING and ORDER BY's expressions.
 
 #include <memory>
 #include <optional>
@@ -17,7 +18,7 @@ class RasqalQuery : public FilterFallback {
  public:
   // Parses `text` as SPARQL 1.1. Constants are looked up in the dictionary of `terms` (never
   // added: a term it lacks matches nothing); `terms` must outlive this object. Throws
-  // base::InputError with Rasqal's line and message when the query is malformed, and naming the
+  // base::InputError with the line and column when the query is malformed, and naming the
   // construct when it parses but is not supported.
   RasqalQuery(std::string_view text, QueryTerms& terms);
   ~RasqalQuery() override;

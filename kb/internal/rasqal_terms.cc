@@ -22,10 +22,6 @@ const char* uri_string(raptor_uri* uri) {
 
 }  // namespace
 
-[[noreturn]] void unsupported(const std::string& what) {
-  throw base::InputError(std::string("SPARQL query: ").append(what).append(" is not supported"));
-}
-
 namespace {
 
 // Whether a literal of this kind stands for an RDF term (not a variable, a pattern or a query's

@@ -8,12 +8,10 @@
 #include <optional>
 #include <string>
 
+#include "kb/internal/sparql_algebra.h"
 #include "kb/term.h"
 
 namespace faultbench::kb::internal {
-
-// Throws base::InputError "SPARQL query: WHAT is not supported".
-[[noreturn]] void unsupported(const std::string& what);
 
 // The RDF term a constant of the query denotes; unsupported() for a kind that has none.
 Term term_of(rasqal_literal* l);

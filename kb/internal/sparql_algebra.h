@@ -1,7 +1,8 @@
 #pragma once
 // A parsed SPARQL query in the store's own terms: graph patterns over term ids and variable
-// slots, filters as small expression trees. The parser (rasqal_query.cc) builds it; the
-// evaluator (sparql_eval.cc) runs it on the store. No Rasqal type appears here.
+// slots, filters as small expression trees. The translator (sparql_translate.cc) builds it from
+// the parser's syntax tree, with rasqal_query.cc for the expressions; the evaluator
+// (sparql_eval.cc) runs it on the store. No Rasqal type appears here.
 
 #include <cstddef>
 #include <memory>
@@ -18,7 +19,8 @@ namespace faultbench::kb::internal {
 // One position of a triple pattern: a variable, or a constant term.
 struct Slot {
   int variable = -1;           // index into Query::variables, or -1 for a constant
-  TermId constant = kAnyTerm;  // the constant's id; kAnyTerm when the store lacks the term
+  TermId constant = kAnyTerm;  // the constant's id (QueryTerms': a term the store lacks has one
+                               // of the query's own, which matches nothing)
   bool is_variable() const { return variable >= 0; }
 };
 
@@ -31,12 +33,14 @@ struct TriplePatternSlots {
 // is neither true nor false; || and && absorb it where the other side decides.
 enum class Truth : unsigned char { kFalse, kTrue, kError };
 
+struct PatternNode;
+
 // One node of a filter expression. The comparisons, the connectives, bound() and regex() of a
 // variable (or its str()) with a constant pattern and flags are computed here; anything else
 // (str, arithmetic, a comparison of non-numbers, a computed pattern) is handed to the parser's
 // own evaluator through `fallback`.
 struct FilterExpr {
-  enum class Op : unsigned char { kAnd, kOr, kNot, kBound, kCompare, kRegex, kFallback };
+  enum class Op : unsigned char { kAnd, kOr, kNot, kBound, kCompare, kRegex, kExists, kFallback };
   enum class Compare : unsigned char { kEq, kNe, kLt, kGt, kLe, kGe };
   // An operand of a comparison: a variable, or a constant with its numeric value (if any).
   struct Operand {
@@ -54,10 +58,13 @@ struct FilterExpr {
     int variable = -1;    // the text matched: this variable's value
     bool of_str = false;  // regex(str(?v), ...): an IRI's text too
     std::string pattern, flags;
-  } regex;                     // kRegex
+  } regex;  // kRegex
+  // kExists (section 18.6): whether the pattern has a solution with the row's bindings
+  // substituted (NOT EXISTS is kNot of it).
+  std::unique_ptr<PatternNode> exists;
   int fallback = -1;           // the parser's expression, for kFallback and
                                // for kCompare on operands that are not numbers
-  std::vector<int> variables;  // every variable the expression mentions
+  std::vector<int> variables;  // every variable the expression mentions (EXISTS's too)
 };
 
 // SPARQL's Extend: a variable bound to an expression's value, left unbound where the
@@ -67,9 +74,43 @@ struct Extension {
   int expression = -1;  // the parser's expression (FilterFallback::value)
 };
 
+struct Query;
+
+// A property path (SPARQL 1.1 section 9) beyond the IRIs, inverses and sequences the translator
+// makes triples of.
+struct PathExpr {
+  enum class Kind : unsigned char {
+    kLink,         // one IRI: `link`
+    kInverse,      // ^P
+    kSequence,     // P1 / P2 / ...
+    kAlternative,  // P1 | P2 | ...
+    kZeroOrMore,   // P*
+    kOneOrMore,    // P+
+    kZeroOrOne,    // P?
+    kNegated,      // !(a | ^b ...): any IRI but these, forward and backward
+  };
+  Kind kind = Kind::kLink;
+  TermId link = kAnyTerm;  // kLink; kAnyTerm: an IRI the store lacks, which links nothing
+  std::vector<std::unique_ptr<PathExpr>> args;
+  std::vector<TermId> forward, backward;  // kNegated: the IRIs left out each way
+  bool any_backward = false;              // kNegated: a ^iri among them
+  bool any_forward = false;               // kNegated: an iri among them, or none at all
+};
+
 // A graph pattern: the algebra of SPARQL 1.1 section 18 restricted to what is supported.
 struct PatternNode {
-  enum class Kind : unsigned char { kBasic, kGroup, kOptional, kUnion, kFilter, kBind, kMinus };
+  enum class Kind : unsigned char {
+    kBasic,
+    kGroup,
+    kOptional,
+    kUnion,
+    kFilter,
+    kBind,
+    kMinus,
+    kValues,
+    kSubQuery,
+    kPath
+  };
   Kind kind = Kind::kBasic;
   std::vector<TriplePatternSlots> triples;             // kBasic
   std::vector<std::unique_ptr<PatternNode>> children;  // kGroup (in order), kOptional (one),
@@ -77,6 +118,18 @@ struct PatternNode {
                                                        // one subtracted from the group so far)
   std::unique_ptr<FilterExpr> filter;                  // kFilter
   Extension bind;                                      // kBind: of the group's rows so far
+  // kValues (VALUES, section 18.2.2.8): a table joined with the group so far, value_rows rows
+  // of value_variables.size() ids each, kAnyTerm where a row leaves a variable UNDEF.
+  std::vector<int> value_variables;
+  std::vector<TermId> values;
+  std::size_t value_rows = 0;
+  // kSubQuery (a SELECT in a group, section 18.2.1): evaluated on its own, its projection
+  // joined with the group so far, each projected variable as the outer query's sub_columns[i].
+  std::unique_ptr<Query> sub;
+  std::vector<int> sub_columns;
+  // kPath (section 18.5): the pairs `path` links, from path_subject to path_object.
+  Slot path_subject, path_object;
+  std::unique_ptr<PathExpr> path;
 };
 
 // A sort key of ORDER BY: a variable, or an expression's value.
@@ -122,6 +175,10 @@ struct Query {
   std::size_t offset = 0;
   std::unique_ptr<PatternNode> where;
 };
+
+// Throws base::InputError "SPARQL query: WHAT is not supported", for a construct of SPARQL the
+// algebra lacks.
+[[noreturn]] void unsupported(const std::string& what);
 
 // Evaluates the expressions the algebra could not: `fallback` is FilterExpr::fallback (or an
 // Extension's or OrderKey's expression), `row` holds a term id (or kAnyTerm when unbound) per

@@ -14,6 +14,7 @@
 
 #include "base/error.h"
 #include "kb/internal/sparql_group.h"
+#include "kb/internal/sparql_paths.h"
 #include "kb/internal/string_builtins.h"
 #include "kb/internal/term_order.h"
 
@@ -191,6 +192,14 @@ class Evaluator {
       }
       case FilterExpr::Op::kRegex:
         return regex(e.regex, row);
+      case FilterExpr::Op::kExists: {
+        // Every basic pattern below starts from the row: its bindings are substituted.
+        const TermId* outer = seed_;
+        seed_ = row;
+        const std::size_t found = eval(*e.exists, 1).rows;
+        seed_ = outer;
+        return truth_of(found > 0);
+      }
       case FilterExpr::Op::kFallback:
         break;
     }
@@ -299,6 +308,15 @@ class Evaluator {
         case PatternNode::Kind::kMinus:
           result = minus(result, eval(*child.children[0]));
           break;
+        case PatternNode::Kind::kValues:
+          result = join(std::move(result), values_table(child));
+          break;
+        case PatternNode::Kind::kSubQuery:
+          result = join(std::move(result), sub_query_table(child));
+          break;
+        case PatternNode::Kind::kPath:
+          result = join(std::move(result), path_table(child));
+          break;
         case PatternNode::Kind::kOptional: {
           const PatternNode& inner = *child.children[0];
           std::vector<const FilterExpr*> condition;
@@ -320,6 +338,92 @@ class Evaluator {
       if (passes(late, result.row(i))) emit(kept, result.row(i));
     }
     return kept;
+  }
+
+  // A sub-query's answers as a table of the query's width: its own evaluation, within what is
+  // left of this one's budget.
+  Table sub_query_table(const PatternNode& node) {
+    QueryBudget budget{graphs_, 0, max_solutions_};
+    if (timeout_seconds_ > 0) {
+      const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start_;
+      budget.timeout_seconds = std::max(timeout_seconds_ - spent.count(), 1e-3);
+    }
+    const std::vector<std::vector<TermId>> answers =
+        evaluate_query(store_, *node.sub, fallback_, budget, terms_);
+    Table t{width_, 0, {}};
+    std::vector<TermId> row(width_);
+    for (const std::vector<TermId>& answer : answers) {
+      std::fill(row.begin(), row.end(), kAnyTerm);
+      for (std::size_t k = 0; k < answer.size(); ++k) {
+        row[static_cast<std::size_t>(node.sub_columns[k])] = answer[k];
+      }
+      t.add(row.data());
+    }
+    made(t.rows);
+    return t;
+  }
+
+  // The pairs a property path links, as rows binding its ends' variables (section 18.5). An end
+  // that is a constant, or bound by the row EXISTS substitutes, is walked from.
+  Table path_table(const PatternNode& node) {
+    Table t{width_, 0, {}};
+    PathWalker walker(store_, graphs_, [this] { visited(); });
+    std::vector<TermId> row(width_, kAnyTerm);
+    if (seed_ != nullptr) row.assign(seed_, seed_ + width_);
+    const auto fixed = [&](const Slot& s) -> std::optional<TermId> {
+      if (!s.is_variable()) return s.constant;
+      if (row[s.variable] != kAnyTerm) return row[s.variable];
+      return std::nullopt;
+    };
+    const std::optional<TermId> from = fixed(node.path_subject);
+    const std::optional<TermId> to = fixed(node.path_object);
+    const auto put = [&](TermId subject, TermId object) {
+      const std::vector<TermId> before = row;
+      if (node.path_subject.is_variable()) row[node.path_subject.variable] = subject;
+      if (node.path_object.is_variable()) {
+        const TermId bound = row[node.path_object.variable];
+        if (bound != kAnyTerm && bound != object) {  // ?x P ?x, or a substituted end
+          row = before;
+          return;
+        }
+        row[node.path_object.variable] = object;
+      }
+      emit(t, row.data());
+      row = before;
+    };
+    std::vector<TermId> reached;
+    if (from) {
+      walker.reach(*node.path, *from, true, reached);
+      for (TermId x : reached) {
+        if (!to || x == *to) put(*from, x);
+      }
+    } else if (to) {
+      walker.reach(*node.path, *to, false, reached);
+      for (TermId x : reached) put(x, *to);
+    } else {
+      for (TermId start : walker.nodes()) {
+        reached.clear();
+        walker.reach(*node.path, start, true, reached);
+        for (TermId x : reached) put(start, x);
+      }
+    }
+    return t;
+  }
+
+  // The rows of a VALUES block as a table of the query's width.
+  Table values_table(const PatternNode& node) {
+    Table t{width_, 0, {}};
+    const std::size_t n = node.value_variables.size();
+    std::vector<TermId> row(width_);
+    for (std::size_t r = 0; r < node.value_rows; ++r) {
+      std::fill(row.begin(), row.end(), kAnyTerm);
+      for (std::size_t k = 0; k < n; ++k) {
+        row[static_cast<std::size_t>(node.value_variables[k])] = node.values[r * n + k];
+      }
+      t.add(row.data());
+    }
+    made(t.rows);
+    return t;
   }
 
   bool passes(const std::vector<const FilterExpr*>& filters, const TermId* row) {
@@ -389,6 +493,7 @@ class Evaluator {
                    const std::vector<const FilterExpr*>& filters, std::size_t enough) {
     Table out{width_, 0, {}};
     std::vector<TermId> row(width_, kAnyTerm);
+    if (seed_ != nullptr) row.assign(seed_, seed_ + width_);
     for (const auto& t : triples) {
       for (const Slot* s : {&t.s, &t.p, &t.o}) {
         if (!s->is_variable() && s->constant == kAnyTerm) return out;  // a term the store lacks
@@ -581,6 +686,7 @@ class Evaluator {
     }
   }
 
+  const TermId* seed_ = nullptr;  // inside EXISTS: the row whose bindings it substitutes
   double timeout_seconds_;
   std::size_t max_solutions_;
   std::chrono::steady_clock::time_point start_;

@@ -3,7 +3,8 @@
 # corpora seeded from the shipped files; ctest runs each for 5,000 executions or 3 s, from its
 # seeds with a fixed seed (test fuzz.<target>, label unit), so that they keep building and
 # their seeds keep passing.
-set(fuzz_targets scenario scenario_run campaign robot urdf dataset telemetry_csv rdf swrl sparql)
+set(fuzz_targets scenario scenario_run campaign robot urdf dataset telemetry_csv rdf swrl sparql
+    sparql_parser)
 set(fuzz_libs_scenario faultbench::scenarios)
 set(fuzz_libs_scenario_run faultbench::scenarios)
 set(fuzz_libs_campaign faultbench::scenarios)
@@ -14,6 +15,7 @@ set(fuzz_libs_telemetry_csv faultbench::robots)
 set(fuzz_libs_rdf faultbench::kb)
 set(fuzz_libs_swrl faultbench::kb)
 set(fuzz_libs_sparql faultbench::kb)
+set(fuzz_libs_sparql_parser faultbench::kb)
 foreach(target ${fuzz_targets})
   add_executable(${target}_fuzz ${target}_fuzz.cc)
   target_link_libraries(${target}_fuzz PRIVATE ${fuzz_libs_${target}})

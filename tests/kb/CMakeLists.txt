@@ -18,6 +18,7 @@ faultbench_add_test(kb_tree_rules_test SOURCES tree_rules_test.cc LIBS faultbenc
 faultbench_add_test(kb_ontology_catalog_test SOURCES ontology_catalog_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_xsd_number_test SOURCES xsd_number_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_owl_rl_profile_test SOURCES owl_rl_profile_test.cc LIBS faultbench::kb PREFIX kb.)
+faultbench_add_test(kb_sparql_parser_test SOURCES sparql_parser_test.cc LIBS faultbench::kb PREFIX kb.)
 # The W3C SPARQL test suites, run from their manifests (tests/kb/w3c/w3c_sparql_test.cc).
 faultbench_add_test(kb_w3c_sparql_test SOURCES w3c/w3c_sparql_test.cc w3c/manifest.cc
                     w3c/expected_results.cc
@@ -26,6 +27,9 @@ faultbench_add_test(kb_w3c_sparql_test SOURCES w3c/w3c_sparql_test.cc w3c/manife
                     # match lsan.supp's rasqal_query_prepare only on the whole stack, which the
                     # slow unwinder gives (as scripts/fuzz.sh does for the sparql target).
                     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+# The SPARQL grammar alone on the same suites' queries.
+faultbench_add_test(kb_w3c_sparql_grammar_test SOURCES w3c/w3c_sparql_grammar_test.cc
+                    w3c/manifest.cc LIBS faultbench::kb PREFIX kb.)
 # Its report goes beside the executable wherever it is run from.
 target_compile_definitions(kb_w3c_sparql_test PRIVATE
   FAULTBENCH_W3C_REPORT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

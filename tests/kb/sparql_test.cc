@@ -588,16 +588,66 @@ TEST(Sparql, GroupByComputesAggregatesPerGroupAndHavingKeepsSome) {
                   {"\"true\"^^<http://www.w3.org/2001/XMLSchema#boolean>", "\"2\"" + integer}}));
 }
 
+// VALUES (SPARQL 1.1 section 10.2) joins its rows with the pattern: UNDEF matches anything, a
+// term the store lacks joins nothing but is returned where nothing else binds its variable, and
+// a trailing VALUES joins after the WHERE clause's filters.
+TEST(Sparql, ValuesJoinsItsRowsWithThePattern) {
+  const Store store = robot_store();
+  const auto rows = [&store](const std::string& q) { return bag(query(store, q)); };
+  using Rows = std::multiset<std::vector<std::string>>;
+  const std::string integer = "^^<http://www.w3.org/2001/XMLSchema#integer>";
+  EXPECT_EQ(rows("SELECT ?m ?n WHERE { ?m a ex:Motor } "
+                 "VALUES (?m ?n) { (ex:left_motor 1) (ex:no_motor 2) (UNDEF 3) }"),
+            (Rows{{iri("left_motor"), "\"1\"" + integer},
+                  {iri("left_motor"), "\"3\"" + integer},
+                  {iri("right_motor"), "\"3\"" + integer}}));
+  EXPECT_EQ(rows("SELECT ?m ?x WHERE { VALUES ?x { ex:unknown } ?m ex:label \"left\" }"),
+            (Rows{{iri("left_motor"), iri("unknown")}}));
+  // The filter sees ?n unbound (an error) inside the WHERE clause: nothing passes it.
+  EXPECT_EQ(rows("SELECT ?m WHERE { ?m a ex:Motor FILTER(?n = 1) } VALUES ?n { 1 }"), Rows{});
+  EXPECT_EQ(rows("SELECT ?m WHERE { ?m a ex:Motor } VALUES () { }"), Rows{});
+  EXPECT_EQ(rows("SELECT ?m WHERE { ?m a ex:Motor } VALUES () { () }").size(), 2u);
+}
+
+// Property paths (SPARQL 1.1 section 9): sequences and inverses as triples, the others walked
+// (section 18.5): * and + give each node once, a zero-length path reaches its own start, even a
+// term the store lacks, and ! leaves out the IRIs it names.
+TEST(Sparql, PropertyPathsWalkTheGraph) {
+  const Store store = robot_store();
+  const auto rows = [&store](const std::string& q) { return bag(query(store, q)); };
+  using Rows = std::multiset<std::vector<std::string>>;
+  const std::string dbl = "^^<http://www.w3.org/2001/XMLSchema#double>";
+  EXPECT_EQ(rows("SELECT ?d WHERE { ex:left_motor ex:drives/ex:diameter ?d }"),
+            (Rows{{"\"0.196\"" + dbl}}));
+  EXPECT_EQ(rows("SELECT ?m WHERE { ex:left_wheel ^ex:drives ?m }"), (Rows{{iri("left_motor")}}));
+  EXPECT_EQ(rows("SELECT ?c WHERE { ex:Motor rdfs:subClassOf+ ?c }"),
+            (Rows{{iri("Actuator")}, {iri("Component")}}));
+  EXPECT_EQ(rows("SELECT ?c WHERE { ?c rdfs:subClassOf* ex:Component }"),
+            (Rows{{iri("Component")}, {iri("Actuator")}, {iri("Motor")}}));
+  EXPECT_EQ(rows("SELECT ?x WHERE { ex:nowhere ex:drives* ?x }"), (Rows{{iri("nowhere")}}));
+  EXPECT_EQ(rows("SELECT ?o WHERE { ex:left_motor ex:drives? ?o }"),
+            (Rows{{iri("left_motor")}, {iri("left_wheel")}}));
+  // An alternative keeps both ways to the same node, as a union does.
+  EXPECT_EQ(rows("SELECT ?w WHERE { ex:left_motor (ex:drives|ex:drives) ?w }"),
+            (Rows{{iri("left_wheel")}, {iri("left_wheel")}}));
+  EXPECT_EQ(rows("SELECT ?o WHERE { ex:left_motor !(ex:drives|ex:label|ex:temperature) ?o }"),
+            (Rows{{iri("Motor")}}));
+  // ?s !^ex:drives ex:left_motor: ex:left_motor links to ?s by anything but ex:drives.
+  EXPECT_EQ(rows("SELECT ?s WHERE { ?s !^ex:drives ex:left_motor }"),
+            (Rows{{"\"41.5\"" + dbl}, {"\"left\""}, {iri("Motor")}}));
+}
+
 // A grouped query projects only what the groups bind (SPARQL 1.1 section 18.2.4.1).
 TEST(Sparql, AGroupedQueryRefusesVariablesItDoesNotGroup) {
   const Store store = robot_store();
   const auto error_of = [&store](const std::string& q) { return query_error(store, q); };
   EXPECT_THAT(error_of("SELECT ?m (COUNT(?t) AS ?n) WHERE { ?m ex:temperature ?t }"),
-              HasSubstr("\"?m\" is neither grouped nor computed from the groups"));
+              HasSubstr("line 4, column 8: ?m is read in the SELECT of a grouped query but is "
+                        "no group key"));
   EXPECT_THAT(error_of("SELECT (?t + 1 AS ?u) WHERE { ?m ex:temperature ?t } GROUP BY ?m"),
-              HasSubstr("\"?t\" in a SELECT expression is neither grouped nor aggregated"));
+              HasSubstr("line 4, column 8: ?t is read in the SELECT of a grouped query"));
   EXPECT_THAT(error_of("SELECT * WHERE { ?m ex:temperature ?t } GROUP BY ?m"),
-              HasSubstr("line 4, column 8"));
+              HasSubstr("line 4, column 1: SELECT * in a query with GROUP BY or an aggregate"));
 }
 
 TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
@@ -605,11 +655,11 @@ TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
   const auto error_of = [&store](const std::string& q) { return query_error(store, q); };
   EXPECT_THAT(error_of("CONSTRUCT { ?x a ex:Thing } WHERE { ?x a ex:Motor }"),
               HasSubstr("SELECT or ASK"));
-  EXPECT_THAT(error_of("SELECT ?x WHERE { ?x a ex:Motor } VALUES ?x { ex:left_motor }"),
-              HasSubstr("VALUES is not supported"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
+  EXPECT_THAT(error_of("SELECT ?x FROM <http://example.org/g> WHERE { ?x a ex:Motor }"),
+              HasSubstr("FROM is not supported"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { ?x ?p ?o FILTER(COUNT(?o) > 1) }"),
-              HasSubstr("an aggregate is not supported"));
+              HasSubstr("COUNT is an aggregate, which only SELECT, HAVING and ORDER BY may hold"));
 }
 
 // 20 k observations of ten facts: 200 k triples, readings p0 = i / 1000, p1 = i / 1000 + 1.

@@ -154,10 +154,11 @@ ResultSet read_tsv(const std::string& path) {
   return out;
 }
 
-ResultSet read_result_set_turtle(const std::string& path) {
+// The result-set vocabulary (rs:ResultSet) in Turtle or RDF/XML.
+ResultSet read_result_set_rdf(const std::string& path, faultbench::kb::RdfSyntax syntax) {
   Store s;
   faultbench::kb::read_rdf_string(s, Graph::kAsserted, faultbench::base::read_file_bytes(path),
-                                  faultbench::kb::RdfSyntax::kTurtle, path, "file://" + path);
+                                  syntax, path, "file://" + path);
   const auto id = [&s](const std::string& iri) { return s.intern(Term::iri(iri)); };
   const auto objects = [&s](TermId subject, TermId p) {
     std::vector<TermId> o;
@@ -264,7 +265,8 @@ ResultSet read_expected(const std::string& path) {
   if (ends_with(path, ".srx")) return read_srx(path);
   if (ends_with(path, ".srj")) return read_srj(path);
   if (ends_with(path, ".tsv")) return read_tsv(path);
-  if (ends_with(path, ".ttl")) return read_result_set_turtle(path);
+  if (ends_with(path, ".ttl")) return read_result_set_rdf(path, faultbench::kb::RdfSyntax::kTurtle);
+  if (ends_with(path, ".rdf")) return read_result_set_rdf(path, faultbench::kb::RdfSyntax::kRdfXml);
   throw InputError(path + ": a result format the runner does not read");
 }
 

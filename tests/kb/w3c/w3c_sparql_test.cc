@@ -49,10 +49,10 @@ std::string out_of_scope(const TestCase& t) {
   return "";
 }
 
-// A failure's kind, from the error it raised: a query Rasqal cannot parse, a construct the
+// A failure's kind, from the error it raised: a query the parser refuses, a construct the
 // evaluator refuses (by name), or anything else.
 std::string kind_of(const std::string& error) {
-  if (error.rfind("SPARQL query, line", 0) == 0) return "query not parsed (Rasqal 0.9.33)";
+  if (error.rfind("SPARQL query, line", 0) == 0) return "query not parsed";
   const std::size_t not_supported = error.find(" is not supported");
   if (error.rfind("SPARQL query: ", 0) == 0 && not_supported != std::string::npos) {
     return "not supported: " + error.substr(14, not_supported - 14);
