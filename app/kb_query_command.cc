@@ -10,6 +10,7 @@
 #include "app/data_files.h"
 #include "app/kb_loading.h"
 #include "app/number_options.h"
+#include "base/error.h"
 #include "kb/rdf_io.h"
 #include "kb/sparql.h"
 #include "kb/store.h"
@@ -86,6 +87,14 @@ void print_table(const kb::SparqlResult& result) {
   }
 }
 
+// A CONSTRUCT or DESCRIBE's graph as N-Triples, one triple a line.
+void print_graph(const kb::SparqlResult& result) {
+  for (const kb::SparqlTriple& t : result.triples) {
+    std::cout << kb::to_ntriples(t.s) << ' ' << kb::to_ntriples(t.p) << ' ' << kb::to_ntriples(t.o)
+              << " .\n";
+  }
+}
+
 int run_query(const KbQueryArguments& args) {
   const auto ontology = load_and_reason(args.file);
   kb::SparqlOptions options;
@@ -93,6 +102,15 @@ int run_query(const KbQueryArguments& args) {
   options.timeout_seconds = args.timeout_seconds;
   options.max_solutions = args.max_solutions;
   const kb::SparqlResult result = kb::sparql_query(ontology->store, args.query, options);
+  if (result.is_graph) {
+    if (args.json) {
+      throw base::InputError(
+          "kb query: --json is the results format of SELECT and ASK; a CONSTRUCT or DESCRIBE "
+          "answers a graph, which prints as N-Triples");
+    }
+    print_graph(result);
+    return 0;
+  }
   if (args.json) {
     print_json(result);
   } else {
@@ -107,8 +125,8 @@ Command add_kb_query_command(CLI::App& kb_parent) {
   auto args = std::make_shared<KbQueryArguments>();
   CLI::App* query = kb_parent.add_subcommand(
       "query",
-      "Answer a SPARQL SELECT or ASK query over an ontology (with its imports) and what OWL 2 RL "
-      "and its SWRL rules infer from it");
+      "Answer a SPARQL SELECT, ASK, CONSTRUCT or DESCRIBE query over an ontology (with its "
+      "imports) and what OWL 2 RL and its SWRL rules infer from it");
   query->add_option("file", args->file, "Ontology (.ttl, .nt, or RDF/XML .rdf/.owl/.xml)")
       ->required()
       ->transform(existing_data_file());

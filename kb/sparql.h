@@ -1,7 +1,8 @@
 #pragma once
-// SPARQL 1.1 SELECT and ASK over the store: every graph at once (a fact holds when any graph
-// has it), so asserted, inferred and live facts answer together. Rasqal parses the query; the
-// store's own indexes evaluate it.
+// SPARQL 1.1 SELECT, ASK and CONSTRUCT over the store: every graph at once (a fact holds when
+// any graph has it), so asserted, inferred and live facts answer together. The bench's parser
+// reads the query (the W3C grammar, with Bison); the store's own indexes evaluate it, and
+// Rasqal computes the expressions the store's algebra does not (docs/kb.md).
 
 #include <cstddef>
 #include <optional>
@@ -14,22 +15,31 @@
 
 namespace faultbench::kb {
 
-// The answer of a query: a truth value for ASK, a table of bindings for SELECT.
+// One triple of a CONSTRUCT's graph.
+struct SparqlTriple {
+  Term s, p, o;
+  bool operator==(const SparqlTriple&) const = default;
+};
+
+// The answer of a query: a truth value for ASK, a table of bindings for SELECT, a graph for
+// CONSTRUCT.
 struct SparqlResult {
   bool is_ask = false;
   bool ask = false;                    // ASK: whether the pattern has a solution
   std::vector<std::string> variables;  // SELECT: the projected variables (names without '?')
   std::vector<std::vector<std::optional<Term>>> rows;  // SELECT: one per solution; nullopt is
                                                        // an unbound variable
+  bool is_graph = false;
+  std::vector<SparqlTriple> triples;  // CONSTRUCT: each once, in the order first made
 };
 
-// Runs a SELECT or ASK query over every graph of `store`. Supported: PREFIX/BASE, SELECT (with
-// *, DISTINCT, REDUCED, projection, (expr AS ?v)), ASK, basic graph patterns, groups,
-// OPTIONAL, UNION, BIND, FILTER (any SPARQL expression Rasqal evaluates: comparisons, regex,
-// bound, &&, ||, !, str, arithmetic, the SPARQL 1.1 functions ...), ORDER BY variables and
-// expressions, LIMIT, OFFSET. Throws base::InputError with Rasqal's line and message for a
-// malformed query, and naming the construct for one that parses but is not supported
-// (CONSTRUCT, DESCRIBE, GRAPH, FROM, MINUS, VALUES, sub-queries, aggregates).
+// Runs a query over every graph of `store`. Supported: PREFIX/BASE, SELECT (with *, DISTINCT,
+// REDUCED, projection, (expr AS ?v)), ASK, CONSTRUCT, basic graph patterns, groups, OPTIONAL,
+// UNION, MINUS, BIND, VALUES, sub-queries, property paths, FILTER (with EXISTS, and any SPARQL
+// expression Rasqal evaluates: comparisons, regex, bound, &&, ||, !, str, arithmetic, the SPARQL
+// 1.1 functions ...), GROUP BY, HAVING and the aggregates, ORDER BY, LIMIT, OFFSET. Throws
+// base::InputError with the line and column for a malformed query, and naming the construct for
+// one that parses but is not supported (DESCRIBE, GRAPH, FROM, SERVICE).
 SparqlResult sparql_query(const Store& store, std::string_view query);
 
 // What a query may read and spend.

@@ -105,11 +105,7 @@ for t in "${targets[@]}"; do
   [ "$fresh" -eq 0 ] || rm -rf "$corpus"
   mkdir -p "$corpus" "$findings"
   log=$work/$t.log
-  # Rasqal has no frame pointers: its leak on malformed queries is matched (lsan.supp) only on
-  # the whole stack, which the slow unwinder gives.
-  unwind=
-  [ "$t" = sparql ] && unwind=:fast_unwind_on_malloc=0
-  if ASAN_OPTIONS=$ASAN_OPTIONS$unwind "$build/tests/fuzz/${t}_fuzz" "$corpus" "$work/seeds/$t" \
+  if "$build/tests/fuzz/${t}_fuzz" "$corpus" "$work/seeds/$t" \
     -max_total_time="$seconds" -runs="$runs" -seed="${FAULTBENCH_FUZZ_SEED:-0}" \
     -max_len=16384 -timeout="${FAULTBENCH_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -print_final_stats=1 -close_fd_mask=1 \
     -artifact_prefix="$findings/" >"$log" 2>&1; then

@@ -157,9 +157,19 @@ struct Aggregate {
   int column = -1;
 };
 
-// A whole SELECT or ASK query.
+// A whole SELECT, ASK or CONSTRUCT query.
 struct Query {
   bool is_ask = false;
+  // CONSTRUCT (section 16.2): the template, instantiated with each solution; `projection` holds
+  // the template's variables. A variable of template_blanks is a blank node of the template,
+  // a new one for each solution.
+  bool is_construct = false;
+  std::vector<TriplePatternSlots> construct_template;
+  std::vector<int> template_blanks;
+  // DESCRIBE (section 16.4): the resources named, and the values of the projected variables;
+  // the answer is each one's concise bounded description.
+  bool is_describe = false;
+  std::vector<TermId> described;
   std::vector<std::string> variables;  // every variable; anonymous ones too (names unused)
   std::vector<int> projection;         // SELECT: the variables returned, in order
   // Grouping (GROUP BY, or an aggregate anywhere): the solutions become one row per group

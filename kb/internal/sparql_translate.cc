@@ -2,6 +2,7 @@
 
 #include <raptor2.h>
 
+#include <algorithm>
 #include <charconv>
 #include <limits>
 #include <set>
@@ -46,8 +47,8 @@ std::string unescape_local(const std::string& local) {
   return out;
 }
 
-std::string blank_name(const std::string& label) {
-  std::string name = "_:";
+std::string blank_name(const std::string& label, bool in_template) {
+  std::string name = in_template ? "_t:" : "_:";
   name += label;
   return name;
 }
@@ -149,8 +150,16 @@ class Translator {
   void query(int root) {
     const SyntaxNode& top = node(root);
     const SyntaxNode& form = node(top.children[1]);
-    if (form.kind != Syntax::kSelectQuery && form.kind != Syntax::kAskQuery) {
-      unsupported("a query other than SELECT or ASK");
+    if (form.kind == Syntax::kConstructQuery || form.kind == Syntax::kDescribeQuery) {
+      if (!node(form.children[1]).children.empty()) unsupported("FROM");
+      if (form.kind == Syntax::kConstructQuery) {
+        query_.is_construct = true;
+        select(-1, form.children[2], form.children[3], top.children[2]);
+        construct_template(form.children[0]);
+      } else {
+        describe(form, top.children[2]);
+      }
+      return;
     }
     query_.is_ask = form.kind == Syntax::kAskQuery;
     const int offset = query_.is_ask ? 0 : 1;  // ASK has no select clause
@@ -168,7 +177,9 @@ class Translator {
   // A SELECT (or, with `clause` -1, an ASK): its WHERE clause, its modifiers and the VALUES
   // after it.
   void select(int clause, int where, int modifier, int values_clause) {
-    query_.where = group(node(where).children[0]);
+    query_.where =
+        where >= 0 ? group(node(where).children[0]) : pattern_of(PatternNode::Kind::kGroup);
+    where_group_ = query_.where.get();
     if (kind(values_clause) == Syntax::kValues) {
       // A trailing VALUES joins the WHERE clause's solutions (section 18.2.4.3), after the
       // group's own filters.
@@ -263,6 +274,59 @@ class Translator {
     return out;
   }
 
+  // A CONSTRUCT's template (`id`; None for CONSTRUCT WHERE, whose pattern's triples are its
+  // template), and the variables it reads as the projection.
+  void construct_template(int id) {
+    std::vector<TriplePatternSlots>& out = query_.construct_template;
+    if (kind(id) == Syntax::kConstructTemplate) {
+      in_template_ = true;
+      for (int triples : node(id).children) subject_triples(triples, out);
+      in_template_ = false;
+    } else {
+      for (const auto& child : where_group_->children) {
+        if (child->kind == PatternNode::Kind::kBasic) {
+          out.insert(out.end(), child->triples.begin(), child->triples.end());
+        }
+      }
+    }
+    std::set<int> seen;
+    for (const TriplePatternSlots& t : out) {
+      for (const Slot* slot : {&t.s, &t.p, &t.o}) {
+        if (!slot->is_variable() || is_template_blank(slot->variable)) continue;
+        if (seen.insert(slot->variable).second) query_.projection.push_back(slot->variable);
+      }
+    }
+  }
+
+  bool is_template_blank(int v) const {
+    const auto& b = query_.template_blanks;
+    return std::find(b.begin(), b.end(), v) != b.end();
+  }
+
+  // DESCRIBE: its targets' variables projected, its constants described whatever the pattern.
+  void describe(const SyntaxNode& form, int values_clause) {
+    query_.is_describe = true;
+    const int where = kind(form.children[2]) == Syntax::kWhere ? form.children[2] : -1;
+    select(-1, where, form.children[3], values_clause);
+    const SyntaxNode& targets = node(form.children[0]);
+    if (kind(targets.children[0]) == Syntax::kName) {  // DESCRIBE *
+      std::set<int> scope;
+      in_scope(*query_.where, scope);
+      for (int v : scope) {
+        if (!QueryVariables::hidden(query_.variables[static_cast<std::size_t>(v)]))
+          query_.projection.push_back(v);
+      }
+      return;
+    }
+    for (int target : targets.children) {
+      if (kind(target) == Syntax::kVar) {
+        query_.projection.push_back(variables_.of(node(target).text));
+      } else {
+        query_.described.push_back(terms_.id(constants_.term(target)));
+      }
+    }
+  }
+
   // A sub-query: a query of its own, with its own variables, whose projection joins the group.
   std::unique_ptr<PatternNode> sub_query(int id) {
     auto p = pattern_of(PatternNode::Kind::kSubQuery);
@@ -319,6 +383,12 @@ class Translator {
     return s;
   }
 
+  // A blank node's slot: a variable of the pattern, or a blank node of a CONSTRUCT template.
+  Slot blank(int index) {
+    if (in_template_ && !is_template_blank(index)) query_.template_blanks.push_back(index);
+    return variable(index);
+  }
+
   // The slot of a subject or object node, adding the triples a blank node property list or a
   // collection stands for.
   Slot graph_node(int id, std::vector<TriplePatternSlots>& out) {
@@ -327,11 +397,12 @@ class Translator {
       case Syntax::kVar:
         return variable(variables_.of(n.text));
       case Syntax::kBlankLabel:
-        return variable(variables_.of(blank_name(n.text)));
+        // A template's labels are its own: new blank nodes, not the pattern's.
+        return blank(variables_.of(blank_name(n.text, in_template_)));
       case Syntax::kAnon:
-        return variable(variables_.fresh());
+        return blank(variables_.fresh());
       case Syntax::kBlankNodeList: {
-        const Slot self = variable(variables_.fresh());
+        const Slot self = blank(variables_.fresh());
         properties(self, n.children, 0, out);
         return self;
       }
@@ -339,12 +410,12 @@ class Translator {
         // (a b): _:1 rdf:first a; rdf:rest _:2. _:2 rdf:first b; rdf:rest rdf:nil.
         const Slot first = constant(Term::iri(std::string(kRdfNamespace) + "first"));
         const Slot rest = constant(Term::iri(std::string(kRdfNamespace) + "rest"));
-        const Slot head = variable(variables_.fresh());
+        const Slot head = blank(variables_.fresh());
         Slot cell = head;
         for (std::size_t i = 0; i < n.children.size(); ++i) {
           out.push_back({cell, first, graph_node(n.children[i], out)});
           const Slot next = i + 1 < n.children.size()
-                                ? variable(variables_.fresh())
+                                ? blank(variables_.fresh())
                                 : constant(Term::iri(std::string(kRdfNamespace) + "nil"));
           out.push_back({cell, rest, next});
           cell = next;
@@ -571,6 +642,8 @@ class Translator {
   Query& query_;
   std::function<std::unique_ptr<PatternNode>(int)> outer_group_;  // the enclosing query's
   std::vector<std::unique_ptr<PatternNode>>* paths_ = nullptr;    // the triples block's paths
+  const PatternNode* where_group_ = nullptr;  // the WHERE clause's group, before a VALUES
+  bool in_template_ = false;                  // reading a CONSTRUCT template
 };
 
 }  // namespace

@@ -171,3 +171,21 @@ TEST(CliKbQuery, TimeoutAndMaxSolutionsBoundAQuery) {
     EXPECT_THAT(r.output, HasSubstr(bad.substr(0, bad.find(' ')))) << bad << ": " << r.output;
   }
 }
+
+// CONSTRUCT prints its graph as N-Triples, each triple once; --json, a results format, is
+// refused for it.
+TEST(CliKbQuery, ConstructPrintsItsGraphAsNTriples) {
+  const std::string construct =
+      "'PREFIX ex: <http://example.org/robot#> CONSTRUCT { ?m ex:hot true } "
+      "WHERE { ?m ex:temperature ?t FILTER(?t > 40) } ORDER BY ?t'";
+  const Result r = faultbench("kb query " + robot_file() + " " + construct);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output,
+            "<http://example.org/robot#left_motor> <http://example.org/robot#hot> "
+            "\"true\"^^<http://www.w3.org/2001/XMLSchema#boolean> .\n"
+            "<http://example.org/robot#front_motor> <http://example.org/robot#hot> "
+            "\"true\"^^<http://www.w3.org/2001/XMLSchema#boolean> .\n");
+  const Result json = faultbench("kb query " + robot_file() + " " + construct + " --json");
+  EXPECT_EQ(json.exit_code, 2);
+  EXPECT_THAT(json.output, HasSubstr("a CONSTRUCT or DESCRIBE answers a graph"));
+}

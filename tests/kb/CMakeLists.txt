@@ -22,11 +22,7 @@ faultbench_add_test(kb_sparql_parser_test SOURCES sparql_parser_test.cc LIBS fau
 # The W3C SPARQL test suites, run from their manifests (tests/kb/w3c/w3c_sparql_test.cc).
 faultbench_add_test(kb_w3c_sparql_test SOURCES w3c/w3c_sparql_test.cc w3c/manifest.cc
                     w3c/expected_results.cc
-                    LIBS faultbench::kb PkgConfig::LIBXML2 nlohmann_json::nlohmann_json PREFIX kb.
-                    # Rasqal has no frame pointers: its parser's leaks on the suites' odd queries
-                    # match lsan.supp's rasqal_query_prepare only on the whole stack, which the
-                    # slow unwinder gives (as scripts/fuzz.sh does for the sparql target).
-                    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0")
+                    LIBS faultbench::kb PkgConfig::LIBXML2 nlohmann_json::nlohmann_json PREFIX kb.)
 # The SPARQL grammar alone on the same suites' queries.
 faultbench_add_test(kb_w3c_sparql_grammar_test SOURCES w3c/w3c_sparql_grammar_test.cc
                     w3c/manifest.cc LIBS faultbench::kb PREFIX kb.)

@@ -637,6 +637,51 @@ TEST(Sparql, PropertyPathsWalkTheGraph) {
             (Rows{{"\"41.5\"" + dbl}, {"\"left\""}, {iri("Motor")}}));
 }
 
+// CONSTRUCT (section 16.2): the template per solution, a template blank node new each time, a
+// triple with an unbound variable or a literal subject left out, each triple once; CONSTRUCT
+// WHERE's template is its pattern.
+TEST(Sparql, ConstructInstantiatesItsTemplatePerSolution) {
+  const Store store = robot_store();
+  const auto graph = [&store](const std::string& q) {
+    std::multiset<std::string> out;
+    const SparqlResult r = query(store, q);
+    EXPECT_TRUE(r.is_graph);
+    for (const SparqlTriple& t : r.triples) {
+      out.insert(to_ntriples(t.s) + " " + to_ntriples(t.p) + " " + to_ntriples(t.o));
+    }
+    return out;
+  };
+  using Graph = std::multiset<std::string>;
+  EXPECT_EQ(graph("CONSTRUCT { ?w ex:drivenBy ?m . ?m ex:named ?l } WHERE { ?m ex:drives ?w "
+                  "OPTIONAL { ?m ex:label ?l } FILTER(?m != ex:right_motor) }"),
+            (Graph{iri("left_wheel") + " " + iri("drivenBy") + " " + iri("left_motor"),
+                   iri("front_wheel") + " " + iri("drivenBy") + " " + iri("front_motor"),
+                   iri("left_motor") + " " + iri("named") + " \"left\""}));
+  // One new blank node per solution, the same within it.
+  const SparqlResult r = query(store,
+                               "CONSTRUCT { _:r ex:of ?m ; ex:at ?t } WHERE { ?m "
+                               "ex:temperature ?t }");
+  ASSERT_EQ(r.triples.size(), 6u);
+  std::set<std::string> blanks;
+  for (const SparqlTriple& t : r.triples) blanks.insert(t.s.value);
+  EXPECT_EQ(blanks.size(), 3u);
+  // Each triple once; a literal subject is no triple.
+  EXPECT_EQ(graph("CONSTRUCT { ex:a ex:b ex:c . ?l ex:p ex:q } WHERE { ?m ex:label ?l }"),
+            (Graph{iri("a") + " " + iri("b") + " " + iri("c")}));
+  EXPECT_EQ(graph("CONSTRUCT WHERE { ?m ex:label \"left\" }"),
+            (Graph{iri("left_motor") + " " + iri("label") + " \"left\""}));
+}
+
+// DESCRIBE (section 16.4): here each resource's concise bounded description.
+TEST(Sparql, DescribeGivesEachResourcesTriples) {
+  const Store store = robot_store();
+  const SparqlResult r = query(store, "DESCRIBE ?w WHERE { ex:left_motor ex:drives ?w }");
+  ASSERT_TRUE(r.is_graph);
+  ASSERT_EQ(r.triples.size(), 1u);
+  EXPECT_EQ(to_ntriples(r.triples[0].p), iri("diameter"));
+  EXPECT_EQ(query(store, "DESCRIBE ex:lidar").triples.size(), 3u);
+}
+
 // A grouped query projects only what the groups bind (SPARQL 1.1 section 18.2.4.1).
 TEST(Sparql, AGroupedQueryRefusesVariablesItDoesNotGroup) {
   const Store store = robot_store();
@@ -653,8 +698,8 @@ TEST(Sparql, AGroupedQueryRefusesVariablesItDoesNotGroup) {
 TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
   const Store store = robot_store();
   const auto error_of = [&store](const std::string& q) { return query_error(store, q); };
-  EXPECT_THAT(error_of("CONSTRUCT { ?x a ex:Thing } WHERE { ?x a ex:Motor }"),
-              HasSubstr("SELECT or ASK"));
+  EXPECT_THAT(error_of("SELECT ?x WHERE { SERVICE <http://example.org/s> { ?x a ex:Motor } }"),
+              HasSubstr("SERVICE is not supported"));
   EXPECT_THAT(error_of("SELECT ?x WHERE { GRAPH ?g { ?x a ex:Motor } }"), HasSubstr("GRAPH"));
   EXPECT_THAT(error_of("SELECT ?x FROM <http://example.org/g> WHERE { ?x a ex:Motor }"),
               HasSubstr("FROM is not supported"));

@@ -270,8 +270,25 @@ ResultSet read_expected(const std::string& path) {
   throw InputError(path + ": a result format the runner does not read");
 }
 
+ResultSet read_expected_graph(const std::string& path) {
+  Store s;
+  faultbench::kb::read_rdf_file(s, Graph::kAsserted, path);
+  ResultSet out;
+  for (const Triple& t :
+       s.match(Graph::kAsserted,
+               {faultbench::kb::kAnyTerm, faultbench::kb::kAnyTerm, faultbench::kb::kAnyTerm})) {
+    const auto& d = s.dictionary();
+    out.rows.push_back({{"s", d.term(t.s)}, {"p", d.term(t.p)}, {"o", d.term(t.o)}});
+  }
+  return out;
+}
+
 ResultSet from_answer(const faultbench::kb::SparqlResult& answer) {
   ResultSet out;
+  if (answer.is_graph) {
+    for (const auto& t : answer.triples) out.rows.push_back({{"s", t.s}, {"p", t.p}, {"o", t.o}});
+    return out;
+  }
   out.is_boolean = answer.is_ask;
   out.boolean = answer.ask;
   for (const auto& row : answer.rows) {

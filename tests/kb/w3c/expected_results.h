@@ -24,7 +24,12 @@ struct ResultSet {
 // Turtle file that holds a graph rather than a result set (a CONSTRUCT's answer).
 ResultSet read_expected(const std::string& path);
 
-// The answer in the same form.
+// The graph a CONSTRUCT or DESCRIBE test expects (Turtle, N-Triples or RDF/XML, by extension),
+// one row {s, p, o} per triple, so that same_answer compares graphs up to a renaming of blank
+// nodes.
+ResultSet read_expected_graph(const std::string& path);
+
+// The answer in the same form (a graph's triples as rows {s, p, o}).
 ResultSet from_answer(const faultbench::kb::SparqlResult& answer);
 
 // Whether the two are the same answer; `ordered`: the rows in the same order too; `lax`: as

@@ -80,19 +80,21 @@ Verdict evaluate(const TestCase& t) {
   const std::string query = faultbench::base::read_file_bytes(t.query);
   faultbench::kb::SparqlOptions options;
   options.timeout_seconds = 10;
-  ResultSet actual;
+  faultbench::kb::SparqlResult answer;
   try {
-    actual = from_answer(faultbench::kb::sparql_query(store, query, options));
+    answer = faultbench::kb::sparql_query(store, query, options);
   } catch (const faultbench::base::InputError& e) {
     return {Outcome::kFail, kind_of(e.what())};
   }
+  const ResultSet actual = from_answer(answer);
   ResultSet expected;
   try {
-    expected = read_expected(t.result);
+    expected = answer.is_graph ? read_expected_graph(t.result) : read_expected(t.result);
   } catch (const faultbench::base::InputError& e) {
-    return {Outcome::kFail, "expected a graph (CONSTRUCT, DESCRIBE)"};
+    return {Outcome::kFail, "expected answer not read: " + std::string(e.what()).substr(0, 60)};
   }
-  if (same_answer(expected, actual, orders(query), t.lax_cardinality)) {
+  // A graph is a set: its triples in no order.
+  if (same_answer(expected, actual, orders(query) && !answer.is_graph, t.lax_cardinality)) {
     return {Outcome::kPass, ""};
   }
   return {Outcome::kFail, "wrong answer"};
