@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -32,7 +33,7 @@ ExpressionEvaluator::~ExpressionEvaluator() {
 bool ExpressionEvaluator::computed_within(rasqal_expression* e) {
   if (e == nullptr) return false;
   if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_REPLACE || e->op == RASQAL_EXPR_CONCAT ||
-      is_cast(e)) {
+      e->op == RASQAL_EXPR_IRI || e->op == RASQAL_EXPR_URI || is_cast(e)) {
     return true;
   }
   for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
@@ -50,18 +51,15 @@ bool ExpressionEvaluator::computed_within(rasqal_expression* e) {
 
 rasqal_literal* ExpressionEvaluator::evaluate(rasqal_expression* e,
                                               rasqal_evaluation_context* context) {
-  if (!computed_within(e)) {
-    int error = 0;
-    rasqal_literal* result = rasqal_expression_evaluate2(e, context, &error);
-    if (error != 0 && result != nullptr) {
-      rasqal_free_literal(result);
-      return nullptr;
-    }
-    return result;
-  }
+  // Whether a node is computed here is known once per node: the trees are fixed once built
+  // (a stand-in replaces a child only while its parent is evaluated).
+  const auto [known, added] = computed_.try_emplace(e, false);
+  if (added) known->second = computed_within(e);
+  if (!known->second) return rasqal_value(e, context);
   if (e->op == RASQAL_EXPR_SUBSTR) return tagged_string_function(e, Builtin::kSubstring, context);
   if (e->op == RASQAL_EXPR_REPLACE) return tagged_string_function(e, Builtin::kReplace, context);
   if (e->op == RASQAL_EXPR_CONCAT) return concat(e, context);
+  if (e->op == RASQAL_EXPR_IRI || e->op == RASQAL_EXPR_URI) return iri(e, context);
   if (is_cast(e)) return cast(e, context);
   // Rasqal evaluates `e` with each child that holds a computed node standing in as its value.
   // The stand-ins are made first (a child evaluated twice, for a lazy operator, would be
@@ -90,13 +88,24 @@ rasqal_literal* ExpressionEvaluator::evaluate(rasqal_expression* e,
       raptor_sequence_set_at(e->args, i, stand_in(arg, context));
     }
   }
-  rasqal_literal* result = evaluate(e, context);  // no computed node left in `e` itself
+  rasqal_literal* result = rasqal_value(e, context);  // no computed node left in `e` itself
   for (const FieldSwap& swap : fields) {
     rasqal_free_expression(*swap.field);
     *swap.field = swap.original;
   }
   // Setting the original back frees the stand-in and hands the held reference to the sequence.
   for (const ArgSwap& swap : args) raptor_sequence_set_at(e->args, swap.index, swap.original);
+  return result;
+}
+
+rasqal_literal* ExpressionEvaluator::rasqal_value(rasqal_expression* e,
+                                                  rasqal_evaluation_context* context) {
+  int error = 0;
+  rasqal_literal* result = rasqal_expression_evaluate2(e, context, &error);
+  if (error != 0 && result != nullptr) {
+    rasqal_free_literal(result);
+    return nullptr;
+  }
   return result;
 }
 
@@ -137,6 +146,27 @@ rasqal_literal* ExpressionEvaluator::cast(rasqal_expression* e,
   const std::optional<Term> out =
       xsd_cast(*v, reinterpret_cast<const char*>(raptor_uri_as_string(e->name)));
   return out ? new_rasqal_literal(world_, *out) : nullptr;
+}
+
+rasqal_literal* ExpressionEvaluator::iri(rasqal_expression* e, rasqal_evaluation_context* context) {
+  // SPARQL 1.1 section 17.4.2.8: an IRI as it is (Rasqal's is an error), a simple literal or
+  // xsd:string resolved against the query's BASE; anything else an error.
+  const std::optional<Term> v = value_of(e->arg1, context);
+  if (!v) return nullptr;
+  if (v->is_iri()) return new_rasqal_literal(world_, *v);
+  if (!v->is_literal() || v->datatype != kXsdString || !v->language.empty()) return nullptr;
+  std::string resolved = v->value;
+  if (context->base_uri != nullptr) {
+    const unsigned char* base = raptor_uri_as_string(context->base_uri);
+    std::string buffer(
+        std::char_traits<char>::length(reinterpret_cast<const char*>(base)) + v->value.size() + 16,
+        '\0');
+    const std::size_t n = raptor_uri_resolve_uri_reference(
+        base, reinterpret_cast<const unsigned char*>(v->value.c_str()),
+        reinterpret_cast<unsigned char*>(buffer.data()), buffer.size());
+    if (n > 0) resolved = buffer.substr(0, n);
+  }
+  return new_rasqal_literal(world_, Term::iri(resolved));
 }
 
 rasqal_literal* ExpressionEvaluator::concat(rasqal_expression* e,

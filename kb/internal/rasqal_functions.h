@@ -3,7 +3,8 @@
 // instead, inside Rasqal's own tree. Rasqal 0.9.33 cannot cut SUBSTR (SPARQL 1.1 section
 // 17.4.3.3) past the Basic Multilingual Plane, and its error path leaks the string it was
 // building; its CONCAT (17.4.3.12) leaks a reference to each argument and reads an unbound
-// one as the empty string; its REPLACE drops the language tag; its casts to the XSD
+// one as the empty string; its REPLACE drops the language tag; its IRI() and URI() are an error
+// on an IRI, which they should return as it is; its casts to the XSD
 // types (17.5) err where XPath gives a value (xsd:integer of 2.5, of "true"^^xsd:boolean) and print
 // non-canonical strings (xsd_cast.h). A node the bench computes is evaluated here, its arguments
 // through this evaluator again; a node above one is Rasqal's, evaluated with that child standing in
@@ -12,6 +13,7 @@
 #include <rasqal.h>
 
 #include <optional>
+#include <unordered_map>
 
 #include "kb/rule.h"
 #include "kb/term.h"
@@ -39,14 +41,18 @@ class ExpressionEvaluator {
   rasqal_literal* tagged_string_function(rasqal_expression* e, Builtin op,
                                          rasqal_evaluation_context* context);
   rasqal_literal* concat(rasqal_expression* e, rasqal_evaluation_context* context);
+  rasqal_literal* iri(rasqal_expression* e, rasqal_evaluation_context* context);
   static bool is_cast(rasqal_expression* e);
   rasqal_literal* cast(rasqal_expression* e, rasqal_evaluation_context* context);
+  // Rasqal's value of `e`, or null for an error.
+  static rasqal_literal* rasqal_value(rasqal_expression* e, rasqal_evaluation_context* context);
   // What stands in for child `e` while Rasqal evaluates its parent: its value, or an error.
   rasqal_expression* stand_in(rasqal_expression* e, rasqal_evaluation_context* context);
 
   rasqal_world* world_;
   rasqal_variables_table* table_;  // holds the unbound variable of error_
   rasqal_expression* error_;       // every evaluation of it is an error, in any operator
+  std::unordered_map<const rasqal_expression*, bool> computed_;  // computed_within, per node
 };
 
 }  // namespace faultbench::kb::internal

@@ -229,7 +229,26 @@ void BM_SparqlJoinFilter(benchmark::State& state) {
 }
 BENCHMARK(BM_SparqlJoinFilter)->Arg(200000)->Unit(benchmark::kMillisecond);
 
-// The fixed cost of one query: Rasqal's start-up and parse, translation, one index lookup.
+// A filter the algebra cannot compute, so Rasqal evaluates it on every row, with a function
+// the bench computes inside Rasqal's tree (CONCAT): the cost of the expression path per row.
+void BM_SparqlComputedFilter(benchmark::State& state) {
+  Store store;
+  read_rdf_string(store, Graph::kAsserted, telemetry_turtle(static_cast<int>(state.range(0) / 10)),
+                  RdfSyntax::kTurtle, "bench.ttl", "http://example.org/");
+  const std::string query =
+      "PREFIX ex: <http://example.org/jackal#>\n"
+      "SELECT ?obs WHERE { ?obs ex:p0 ?a FILTER(STRLEN(CONCAT(STR(?a), \"x\")) > 5) }";
+  std::size_t rows = 0;
+  for (auto _ : state) {
+    const SparqlResult result = sparql_query(store, query);
+    rows = result.rows.size();
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["rows"] = static_cast<double>(rows);
+}
+BENCHMARK(BM_SparqlComputedFilter)->Arg(200000)->Unit(benchmark::kMillisecond);
+
+// The fixed cost of one query: parse, translation, Rasqal's start-up, one index lookup.
 void BM_SparqlAskOneFact(benchmark::State& state) {
   Store store;
   read_rdf_string(store, Graph::kAsserted, telemetry_turtle(1000), RdfSyntax::kTurtle, "bench.ttl",

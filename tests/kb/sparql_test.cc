@@ -682,6 +682,17 @@ TEST(Sparql, DescribeGivesEachResourcesTriples) {
   EXPECT_EQ(query(store, "DESCRIBE ex:lidar").triples.size(), 3u);
 }
 
+// IRI() (section 17.4.2.8): a string resolved against BASE, an IRI as it is, anything else an
+// error.
+TEST(Sparql, IriResolvesAStringAgainstTheBaseAndKeepsAnIri) {
+  const Store store = robot_store();
+  const auto rows = [&store](const std::string& q) { return bag(query(store, q)); };
+  using Rows = std::multiset<std::vector<std::string>>;
+  EXPECT_EQ(rows("BASE <http://example.org/robot/> SELECT (IRI(\"left_motor\") AS ?a) "
+                 "(URI(ex:x) AS ?b) (IRI(1) AS ?c) WHERE {}"),
+            (Rows{{"<http://example.org/robot/left_motor>", iri("x"), "-"}}));
+}
+
 // A grouped query projects only what the groups bind (SPARQL 1.1 section 18.2.4.1).
 TEST(Sparql, AGroupedQueryRefusesVariablesItDoesNotGroup) {
   const Store store = robot_store();
