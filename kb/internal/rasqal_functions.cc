@@ -33,7 +33,8 @@ ExpressionEvaluator::~ExpressionEvaluator() {
 bool ExpressionEvaluator::computed_within(rasqal_expression* e) {
   if (e == nullptr) return false;
   if (e->op == RASQAL_EXPR_SUBSTR || e->op == RASQAL_EXPR_REPLACE || e->op == RASQAL_EXPR_CONCAT ||
-      e->op == RASQAL_EXPR_IRI || e->op == RASQAL_EXPR_URI || is_cast(e)) {
+      e->op == RASQAL_EXPR_IRI || e->op == RASQAL_EXPR_URI || e->op == RASQAL_EXPR_BNODE ||
+      is_cast(e)) {
     return true;
   }
   for (rasqal_expression* arg : {e->arg1, e->arg2, e->arg3, e->arg4}) {
@@ -60,6 +61,7 @@ rasqal_literal* ExpressionEvaluator::evaluate(rasqal_expression* e,
   if (e->op == RASQAL_EXPR_REPLACE) return tagged_string_function(e, Builtin::kReplace, context);
   if (e->op == RASQAL_EXPR_CONCAT) return concat(e, context);
   if (e->op == RASQAL_EXPR_IRI || e->op == RASQAL_EXPR_URI) return iri(e, context);
+  if (e->op == RASQAL_EXPR_BNODE) return bnode(e, context);
   if (is_cast(e)) return cast(e, context);
   // Rasqal evaluates `e` with each child that holds a computed node standing in as its value.
   // The stand-ins are made first (a child evaluated twice, for a lazy operator, would be
@@ -167,6 +169,28 @@ rasqal_literal* ExpressionEvaluator::iri(rasqal_expression* e, rasqal_evaluation
     if (n > 0) resolved = buffer.substr(0, n);
   }
   return new_rasqal_literal(world_, Term::iri(resolved));
+}
+
+rasqal_literal* ExpressionEvaluator::bnode(rasqal_expression* e,
+                                           rasqal_evaluation_context* context) {
+  // SPARQL 1.1 section 17.4.2.9: BNODE() a new blank node at each call; BNODE(str) one per
+  // simple literal or xsd:string and solution. The labels ("sparql-" and a number) are the
+  // query's own.
+  std::uint64_t key = 0;
+  if (e->arg1 == nullptr) {
+    key = ++fresh_nodes_;
+  } else {
+    const std::optional<Term> v = value_of(e->arg1, context);
+    if (!v || !v->is_literal() || v->datatype != kXsdString || !v->language.empty()) {
+      return nullptr;
+    }
+    key = solution_;
+    for (char c : v->value) key = (key ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
+    key |= 1ull << 63;  // apart from BNODE()'s
+  }
+  std::string label = "sparql-";
+  label += std::to_string(key);
+  return new_rasqal_literal(world_, Term::blank(std::move(label)));
 }
 
 rasqal_literal* ExpressionEvaluator::concat(rasqal_expression* e,

@@ -4,7 +4,8 @@
 // 17.4.3.3) past the Basic Multilingual Plane, and its error path leaks the string it was
 // building; its CONCAT (17.4.3.12) leaks a reference to each argument and reads an unbound
 // one as the empty string; its REPLACE drops the language tag; its IRI() and URI() are an error
-// on an IRI, which they should return as it is; its casts to the XSD
+// on an IRI, which they should return as it is; its BNODE(str) gives one node per string, not
+// per string and solution; its casts to the XSD
 // types (17.5) err where XPath gives a value (xsd:integer of 2.5, of "true"^^xsd:boolean) and print
 // non-canonical strings (xsd_cast.h). A node the bench computes is evaluated here, its arguments
 // through this evaluator again; a node above one is Rasqal's, evaluated with that child standing in
@@ -12,6 +13,7 @@
 
 #include <rasqal.h>
 
+#include <cstdint>
 #include <optional>
 #include <unordered_map>
 
@@ -26,6 +28,10 @@ class ExpressionEvaluator {
   ~ExpressionEvaluator();
   ExpressionEvaluator(const ExpressionEvaluator&) = delete;
   ExpressionEvaluator& operator=(const ExpressionEvaluator&) = delete;
+
+  // The solution the next evaluations are of: BNODE(str) gives one blank node per string and
+  // solution (SPARQL 1.1 section 17.4.2.9).
+  void set_solution(std::uint64_t solution) { solution_ = solution; }
 
   // The value of `e` in `context`, its variables set (the caller frees it), or null where the
   // expression is an error.
@@ -42,6 +48,7 @@ class ExpressionEvaluator {
                                          rasqal_evaluation_context* context);
   rasqal_literal* concat(rasqal_expression* e, rasqal_evaluation_context* context);
   rasqal_literal* iri(rasqal_expression* e, rasqal_evaluation_context* context);
+  rasqal_literal* bnode(rasqal_expression* e, rasqal_evaluation_context* context);
   static bool is_cast(rasqal_expression* e);
   rasqal_literal* cast(rasqal_expression* e, rasqal_evaluation_context* context);
   // Rasqal's value of `e`, or null for an error.
@@ -53,6 +60,8 @@ class ExpressionEvaluator {
   rasqal_variables_table* table_;  // holds the unbound variable of error_
   rasqal_expression* error_;       // every evaluation of it is an error, in any operator
   std::unordered_map<const rasqal_expression*, bool> computed_;  // computed_within, per node
+  std::uint64_t solution_ = 0;
+  std::uint64_t fresh_nodes_ = 0;  // BNODE()'s, each call a new one
 };
 
 }  // namespace faultbench::kb::internal

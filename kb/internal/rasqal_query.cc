@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -156,6 +157,16 @@ struct RasqalQuery::Impl : ExpressionCompiler {
     table = rasqal_new_variables_table(world);
     constants = std::make_unique<QueryConstants>(tree, tree.node(tree.root()).children[0]);
     translate_query(tree, *constants, variables, terms, *this, query);
+    // Every variable of every query is known now: which columns identify a solution.
+    for (std::size_t i = 0; i < fallbacks.size(); ++i) {
+      const Query& q = *scope_of[i];
+      for (int c = 0; c < static_cast<int>(q.variables.size()); ++c) {
+        const bool selected = std::any_of(q.select.begin(), q.select.end(),
+                                          [c](const Extension& x) { return x.variable == c; });
+        if (!selected) fallbacks[i].solution_columns.push_back(c);
+      }
+    }
+    scope_of.clear();
   }
 
   const SyntaxNode& node(int id) const { return tree.node(id); }
@@ -470,9 +481,10 @@ struct RasqalQuery::Impl : ExpressionCompiler {
 
   // Registers `e` for Rasqal to evaluate; returns its number.
   int fallback(rasqal_expression* e) {
-    Fallback f{e, {}};
+    Fallback f{e, {}, {}};
     bindings_of(e, f.bindings);
     fallbacks.push_back(std::move(f));
+    scope_of.push_back(&vars().query());
     return static_cast<int>(fallbacks.size()) - 1;
   }
 
@@ -553,6 +565,11 @@ struct RasqalQuery::Impl : ExpressionCompiler {
           v, value != nullptr ? rasqal_new_literal_from_literal(value) : nullptr);
     }
     if (evaluator == nullptr) evaluator = std::make_unique<ExpressionEvaluator>(world);
+    // The solution, for BNODE(str): one blank node per string and solution (FNV-1a of its
+    // row, but for what SELECT's expressions add to it).
+    std::uint64_t solution = 0xcbf29ce484222325ull;
+    for (int c : f.solution_columns) solution = (solution ^ row[c]) * 0x100000001b3ull;
+    evaluator->set_solution(solution);
     return evaluator->evaluate(f.expression, evaluation_context());
   }
 
@@ -609,6 +626,7 @@ struct RasqalQuery::Impl : ExpressionCompiler {
   struct Fallback {
     rasqal_expression* expression;
     std::vector<std::pair<rasqal_variable*, int>> bindings;  // its variables and their columns
+    std::vector<int> solution_columns;  // what identifies its row's solution (BNODE)
   };
 
   QueryTerms& terms;
@@ -631,6 +649,8 @@ struct RasqalQuery::Impl : ExpressionCompiler {
   std::unordered_map<std::string, rasqal_variable*> by_name;
   std::set<rasqal_variable*> bound;  // every variable a fallback sets
   std::vector<Fallback> fallbacks;
+  // Each fallback's query (or sub-query), until its solution_columns are known.
+  std::vector<const Query*> scope_of;
   std::unordered_map<TermId, rasqal_literal*> literals;
 };
 

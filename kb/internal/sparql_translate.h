@@ -25,6 +25,8 @@ class QueryVariables {
   explicit QueryVariables(Query& query) : query_(query) {}
   int of(const std::string& name);
   int fresh();  // a new variable of the translator's own
+  // The query these are the variables of (which outlives this object).
+  const Query& query() const { return query_; }
   static bool hidden(const std::string& name) {
     return name.find_first_of(": ") != std::string::npos;
   }

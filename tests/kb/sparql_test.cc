@@ -693,6 +693,28 @@ TEST(Sparql, IriResolvesAStringAgainstTheBaseAndKeepsAnIri) {
             (Rows{{"<http://example.org/robot/left_motor>", iri("x"), "-"}}));
 }
 
+// BNODE (section 17.4.2.9): BNODE(str) one blank node per string and solution, BNODE() a new
+// one at each call.
+TEST(Sparql, BnodeMakesOneNodePerStringAndSolution) {
+  const Store store = robot_store();
+  const SparqlResult r = query(store,
+                               "SELECT ?m (BNODE(\"a\") AS ?x) (BNODE(\"a\") AS ?y) "
+                               "(BNODE(\"b\") AS ?v) (BNODE() AS ?z) (BNODE() AS ?w) "
+                               "WHERE { ?m a ex:Motor }");
+  ASSERT_EQ(r.rows.size(), 2u);
+  std::set<std::string> labels;
+  for (const auto& row : r.rows) {
+    for (std::size_t i = 1; i < row.size(); ++i) {
+      ASSERT_TRUE(row[i] && row[i]->is_blank());
+    }
+    EXPECT_EQ(row[1]->value, row[2]->value);
+    EXPECT_NE(row[1]->value, row[3]->value);
+    EXPECT_NE(row[4]->value, row[5]->value);
+    for (std::size_t i : {1u, 3u, 4u, 5u}) labels.insert(row[i]->value);
+  }
+  EXPECT_EQ(labels.size(), 8u);  // nothing shared between the two solutions
+}
+
 // A grouped query projects only what the groups bind (SPARQL 1.1 section 18.2.4.1).
 TEST(Sparql, AGroupedQueryRefusesVariablesItDoesNotGroup) {
   const Store store = robot_store();
