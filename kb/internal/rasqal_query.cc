@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -198,20 +199,39 @@ struct RasqalQuery::Impl : ExpressionCompiler {
     return rasqal_new_literal_expression(world, new_rasqal_literal(world, t));
   }
 
-  // The Rasqal expression of syntax node `id` (the caller owns it).
-  rasqal_expression* build(int id) {
+  // An expression being built, freed if what contains it is never made (an error part way).
+  struct ExpressionFree {
+    void operator()(rasqal_expression* e) const { rasqal_free_expression(e); }
+  };
+  using Owned = std::unique_ptr<rasqal_expression, ExpressionFree>;
+
+  // The Rasqal expression of syntax node `id` (the caller owns it). Every part is built before
+  // the node that takes them over, so that an error (a prefix not declared, EXISTS inside a
+  // computed expression) leaves nothing behind.
+  rasqal_expression* build(int id) { return owned(id).release(); }
+
+  Owned owned(int id) {
     const SyntaxNode& n = node(id);
-    const auto arg = [&](std::size_t i) {
-      return i < n.children.size() ? build(n.children[i]) : nullptr;
+    std::vector<Owned> args;
+    const bool operator_node = n.kind == Syntax::kOr || n.kind == Syntax::kAnd ||
+                               n.kind == Syntax::kCompare || n.kind == Syntax::kArithmetic ||
+                               n.kind == Syntax::kUnary || n.kind == Syntax::kIn;
+    if (operator_node) {
+      for (int child : n.children) args.push_back(owned(child));
+    }
+    const auto take = [&args](std::size_t i) {
+      return i < args.size() ? args[i].release() : nullptr;
     };
     switch (n.kind) {
       case Syntax::kVar:
-        return rasqal_new_literal_expression(
-            world, rasqal_new_variable_literal(world, rasqal_variable_of(n.text)));
+        return Owned(rasqal_new_literal_expression(
+            world, rasqal_new_variable_literal(world, rasqal_variable_of(n.text))));
       case Syntax::kOr:
-      case Syntax::kAnd:
-        return rasqal_new_2op_expression(
-            world, n.kind == Syntax::kOr ? RASQAL_EXPR_OR : RASQAL_EXPR_AND, arg(0), arg(1));
+      case Syntax::kAnd: {
+        const rasqal_op op = n.kind == Syntax::kOr ? RASQAL_EXPR_OR : RASQAL_EXPR_AND;
+        rasqal_expression* a = take(0);
+        return Owned(rasqal_new_2op_expression(world, op, a, take(1)));
+      }
       case Syntax::kCompare: {
         const rasqal_op op = n.text == "="    ? RASQAL_EXPR_EQ
                              : n.text == "!=" ? RASQAL_EXPR_NEQ
@@ -219,24 +239,26 @@ struct RasqalQuery::Impl : ExpressionCompiler {
                              : n.text == ">"  ? RASQAL_EXPR_GT
                              : n.text == "<=" ? RASQAL_EXPR_LE
                                               : RASQAL_EXPR_GE;
-        return rasqal_new_2op_expression(world, op, arg(0), arg(1));
+        rasqal_expression* a = take(0);
+        return Owned(rasqal_new_2op_expression(world, op, a, take(1)));
       }
       case Syntax::kArithmetic: {
         const rasqal_op op = n.text == "+"   ? RASQAL_EXPR_PLUS
                              : n.text == "-" ? RASQAL_EXPR_MINUS
                              : n.text == "*" ? RASQAL_EXPR_STAR
                                              : RASQAL_EXPR_SLASH;
-        return rasqal_new_2op_expression(world, op, arg(0), arg(1));
+        rasqal_expression* a = take(0);
+        return Owned(rasqal_new_2op_expression(world, op, a, take(1)));
       }
       case Syntax::kUnary:
-        if (n.text == "+") return arg(0);
-        return rasqal_new_1op_expression(
-            world, n.text == "!" ? RASQAL_EXPR_BANG : RASQAL_EXPR_UMINUS, arg(0));
+        if (n.text == "+") return std::move(args[0]);
+        return Owned(rasqal_new_1op_expression(
+            world, n.text == "!" ? RASQAL_EXPR_BANG : RASQAL_EXPR_UMINUS, take(0)));
       case Syntax::kIn: {
         raptor_sequence* members = new_expression_sequence();
-        for (std::size_t i = 1; i < n.children.size(); ++i) raptor_sequence_push(members, arg(i));
-        return rasqal_new_set_expression(
-            world, n.text == "IN" ? RASQAL_EXPR_IN : RASQAL_EXPR_NOT_IN, arg(0), members);
+        for (std::size_t i = 1; i < args.size(); ++i) raptor_sequence_push(members, take(i));
+        return Owned(rasqal_new_set_expression(
+            world, n.text == "IN" ? RASQAL_EXPR_IN : RASQAL_EXPR_NOT_IN, take(0), members));
       }
       case Syntax::kCall:
         return call(n);
@@ -245,76 +267,81 @@ struct RasqalQuery::Impl : ExpressionCompiler {
       case Syntax::kAggregate:
         return aggregate_expression(n);
       case Syntax::kExists:
-        unsupported("EXISTS");
+        unsupported("EXISTS inside a computed expression");
       default:
-        return literal_expression(constants->term(id));
+        return Owned(literal_expression(constants->term(id)));
     }
   }
 
-  rasqal_expression* call(const SyntaxNode& n) {
+  Owned call(const SyntaxNode& n) {
     const auto found = builtins().find(n.text);
     if (found == builtins().end()) unsupported(n.text);
     const Operator& o = found->second;
-    std::vector<rasqal_expression*> args;
-    for (int child : n.children) args.push_back(build(child));
+    std::vector<Owned> args;
+    for (int child : n.children) args.push_back(owned(child));
     if (o.list) {
       raptor_sequence* sequence = new_expression_sequence();
-      for (rasqal_expression* a : args) raptor_sequence_push(sequence, a);
-      return rasqal_new_expr_seq_expression(world, o.op, sequence);
+      for (Owned& a : args) raptor_sequence_push(sequence, a.release());
+      return Owned(rasqal_new_expr_seq_expression(world, o.op, sequence));
     }
-    args.resize(4, nullptr);
+    args.resize(4);
+    rasqal_expression* a[4] = {args[0].release(), args[1].release(), args[2].release(),
+                               args[3].release()};
     switch (n.children.size()) {
       case 0:
-        if (o.op == RASQAL_EXPR_BNODE) return rasqal_new_1op_expression(world, o.op, nullptr);
-        return rasqal_new_0op_expression(world, o.op);
+        if (o.op == RASQAL_EXPR_BNODE)
+          return Owned(rasqal_new_1op_expression(world, o.op, nullptr));
+        return Owned(rasqal_new_0op_expression(world, o.op));
       case 1:
-        return rasqal_new_1op_expression(world, o.op, args[0]);
+        return Owned(rasqal_new_1op_expression(world, o.op, a[0]));
       case 2:
         if (o.op == RASQAL_EXPR_REGEX || o.op == RASQAL_EXPR_SUBSTR)
-          return rasqal_new_3op_expression(world, o.op, args[0], args[1], nullptr);
-        return rasqal_new_2op_expression(world, o.op, args[0], args[1]);
+          return Owned(rasqal_new_3op_expression(world, o.op, a[0], a[1], nullptr));
+        return Owned(rasqal_new_2op_expression(world, o.op, a[0], a[1]));
       case 3:
         if (o.op == RASQAL_EXPR_REPLACE)
-          return rasqal_new_4op_expression(world, o.op, args[0], args[1], args[2], nullptr);
-        return rasqal_new_3op_expression(world, o.op, args[0], args[1], args[2]);
+          return Owned(rasqal_new_4op_expression(world, o.op, a[0], a[1], a[2], nullptr));
+        return Owned(rasqal_new_3op_expression(world, o.op, a[0], a[1], a[2]));
       default:
-        return rasqal_new_4op_expression(world, o.op, args[0], args[1], args[2], args[3]);
+        return Owned(rasqal_new_4op_expression(world, o.op, a[0], a[1], a[2], a[3]));
     }
   }
 
   // iri(args): an XSD cast (section 17.5) when the IRI is an XSD datatype's and there is one
   // argument, as Rasqal's own parser reads it; any other function is Rasqal's to know.
-  rasqal_expression* function(const SyntaxNode& n) {
+  Owned function(const SyntaxNode& n) {
     const std::string name = constants->iri(n.children[0]);
+    std::vector<Owned> args;
+    for (std::size_t i = 1; i < n.children.size(); ++i) args.push_back(owned(n.children[i]));
     raptor_uri* uri = raptor_new_uri(rasqal_world_get_raptor(world),
                                      reinterpret_cast<const unsigned char*>(name.c_str()));
-    if (n.children.size() == 2 && name.rfind(kXsdNamespace, 0) == 0) {
-      return rasqal_new_cast_expression(world, uri, build(n.children[1]));
+    if (args.size() == 1 && name.rfind(kXsdNamespace, 0) == 0) {
+      return Owned(rasqal_new_cast_expression(world, uri, args[0].release()));
     }
-    raptor_sequence* args = new_expression_sequence();
-    for (std::size_t i = 1; i < n.children.size(); ++i)
-      raptor_sequence_push(args, build(n.children[i]));
-    return rasqal_new_function_expression(world, uri, args, nullptr,
-                                          n.text == "DISTINCT" ? RASQAL_EXPR_FLAG_DISTINCT : 0);
+    raptor_sequence* sequence = new_expression_sequence();
+    for (Owned& a : args) raptor_sequence_push(sequence, a.release());
+    return Owned(rasqal_new_function_expression(
+        world, uri, sequence, nullptr, n.text == "DISTINCT" ? RASQAL_EXPR_FLAG_DISTINCT : 0));
   }
 
-  rasqal_expression* aggregate_expression(const SyntaxNode& n) {
+  Owned aggregate_expression(const SyntaxNode& n) {
     const rasqal_op op = aggregate_operators().at(n.text);
     const unsigned int flags =
         node(n.children[0]).kind == Syntax::kName ? RASQAL_EXPR_FLAG_DISTINCT : 0;
     const int argument = n.children[1];
-    rasqal_expression* value = node(argument).kind == Syntax::kName
-                                   ? rasqal_new_0op_expression(world, RASQAL_EXPR_VARSTAR)
-                                   : build(argument);
+    Owned value = node(argument).kind == Syntax::kName
+                      ? Owned(rasqal_new_0op_expression(world, RASQAL_EXPR_VARSTAR))
+                      : owned(argument);
     if (op != RASQAL_EXPR_GROUP_CONCAT) {
-      return rasqal_new_aggregate_function_expression(world, op, value, nullptr, flags);
+      return Owned(
+          rasqal_new_aggregate_function_expression(world, op, value.release(), nullptr, flags));
     }
     raptor_sequence* args = new_expression_sequence();
-    raptor_sequence_push(args, value);
+    raptor_sequence_push(args, value.release());
     rasqal_literal* separator =
         n.children.size() > 2 ? new_rasqal_literal(world, Term::literal(node(n.children[2]).text))
                               : nullptr;
-    return rasqal_new_group_concat_expression(world, flags, args, separator);
+    return Owned(rasqal_new_group_concat_expression(world, flags, args, separator));
   }
 
   // ExpressionCompiler

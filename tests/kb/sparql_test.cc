@@ -740,6 +740,20 @@ TEST(Sparql, UnsupportedConstructsAreInputErrorsNamingThem) {
               HasSubstr("COUNT is an aggregate, which only SELECT, HAVING and ORDER BY may hold"));
 }
 
+// A query refused part way through building its expressions frees what it had built (the
+// sparql fuzz target's leak: the ?z of `?z * rex:` was left when rex: turned out undeclared).
+// The sanitizer pass of the tests (LeakSanitizer) is what watches this.
+TEST(Sparql, AQueryRefusedWhileItsExpressionsAreBuiltLeavesNothingBehind) {
+  const Store store = robot_store();
+  const auto error_of = [&store](const std::string& q) { return query_error(store, q); };
+  EXPECT_THAT(error_of("ASK { { ?x ex:p ?z } UNION { ?x ex:rate ?r FILTER (?z * rex:= 100) } }"),
+              HasSubstr("the prefix rex: of rex: is not declared"));
+  EXPECT_THAT(error_of("ASK { ?x ex:p ?z FILTER(STR(?z) + (EXISTS { ?z ?p ?o }) > 1) }"),
+              HasSubstr("EXISTS inside a computed expression is not supported"));
+  EXPECT_THAT(error_of("SELECT (CONCAT(?x, undeclared:y) AS ?c) WHERE { ?x ex:p ?z }"),
+              HasSubstr("the prefix undeclared: of undeclared:y is not declared"));
+}
+
 // 20 k observations of ten facts: 200 k triples, readings p0 = i / 1000, p1 = i / 1000 + 1.
 Store observations(int n) {
   Store store;
