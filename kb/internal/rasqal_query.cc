@@ -345,15 +345,7 @@ struct RasqalQuery::Impl : ExpressionCompiler {
   }
 
   // ExpressionCompiler
-  bool has_aggregate(int id) const override {
-    const SyntaxNode& n = node(id);
-    if (n.kind == Syntax::kAggregate) return true;
-    if (n.kind == Syntax::kExists) return false;
-    for (int child : n.children) {
-      if (has_aggregate(child)) return true;
-    }
-    return false;
-  }
+  bool has_aggregate(int id) const override { return internal::has_aggregate(tree, id); }
 
   int value(int id, bool grouped) override {
     rasqal_expression* e = build(id);

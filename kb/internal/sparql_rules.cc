@@ -60,15 +60,7 @@ class RuleChecker {
     for (int child : n.children) variables_outside_aggregates(child, out);
   }
 
-  bool has_aggregate(int id) const {
-    const SyntaxNode& n = node(id);
-    if (n.kind == Syntax::kAggregate) return true;
-    if (n.kind == Syntax::kExists) return false;
-    for (int child : n.children) {
-      if (has_aggregate(child)) return true;
-    }
-    return false;
-  }
+  bool has_aggregate(int id) const { return internal::has_aggregate(tree_, id); }
 
   // Checks the groups under EXISTS, and where aggregates may be.
   void expression(int id, bool aggregates_allowed) {

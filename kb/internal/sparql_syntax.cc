@@ -113,6 +113,16 @@ int SyntaxTree::append(int parent, int child) {
   return parent;
 }
 
+bool has_aggregate(const SyntaxTree& tree, int id) {
+  const SyntaxNode& n = tree.node(id);
+  if (n.kind == Syntax::kAggregate) return true;
+  if (n.kind == Syntax::kExists) return false;
+  for (int child : n.children) {
+    if (has_aggregate(tree, child)) return true;
+  }
+  return false;
+}
+
 std::string SyntaxTree::dump(int id) const {
   if (id < 0) id = root_;
   if (id < 0) return "()";

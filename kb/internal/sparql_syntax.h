@@ -133,4 +133,8 @@ class SyntaxTree {
 
 std::string_view syntax_name(Syntax kind);
 
+// Whether the expression under `id` holds an aggregate (not looking into EXISTS, whose pattern
+// is a query part of its own).
+bool has_aggregate(const SyntaxTree& tree, int id);
+
 }  // namespace faultbench::kb::internal

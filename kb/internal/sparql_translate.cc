@@ -310,12 +310,7 @@ class Translator {
     select(-1, where, form.children[3], values_clause);
     const SyntaxNode& targets = node(form.children[0]);
     if (kind(targets.children[0]) == Syntax::kName) {  // DESCRIBE *
-      std::set<int> scope;
-      in_scope(*query_.where, scope);
-      for (int v : scope) {
-        if (!QueryVariables::hidden(query_.variables[static_cast<std::size_t>(v)]))
-          query_.projection.push_back(v);
-      }
+      project_in_scope();
       return;
     }
     for (int target : targets.children) {
@@ -611,16 +606,21 @@ class Translator {
     if (query_.grouped) query_.aggregates = compiler_.aggregates();
   }
 
+  // `*`: every variable in scope in the WHERE clause but the translator's own and blank nodes.
+  void project_in_scope() {
+    std::set<int> scope;
+    in_scope(*query_.where, scope);
+    for (int v : scope) {
+      if (!QueryVariables::hidden(query_.variables[static_cast<std::size_t>(v)]))
+        query_.projection.push_back(v);
+    }
+  }
+
   void projection(int clause) {
     const SyntaxNode& c = node(clause);
     query_.distinct = !c.text.empty();           // DISTINCT or REDUCED
     if (kind(c.children[0]) == Syntax::kName) {  // SELECT *
-      std::set<int> scope;
-      in_scope(*query_.where, scope);
-      for (int v : scope) {
-        if (!QueryVariables::hidden(query_.variables[static_cast<std::size_t>(v)]))
-          query_.projection.push_back(v);
-      }
+      project_in_scope();
       return;
     }
     for (int item : c.children) {
