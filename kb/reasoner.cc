@@ -468,7 +468,7 @@ class Reasoner::Engine {
       matched = 1;
       if (--unmatched_[ref.rule] == 0) {
         active_[ref.rule] = 1;
-        forget_signatures();  // the rule now belongs among the candidates
+        forget_signatures_of(ref.rule);  // the rule now belongs among their candidates
       }
     });
     prefix_fact_changed(t);
@@ -538,8 +538,7 @@ class Reasoner::Engine {
 
   const std::vector<Candidate>& candidates(const Triple& t) {
     const Triple signature = internal::signature_of(t, type_);
-    const auto [it, fresh] =
-        candidates_.try_emplace((std::uint64_t{signature.p} << 32) | signature.o);
+    const auto [it, fresh] = candidates_.try_emplace(signature_key(signature.p, signature.o));
     if (!fresh) return it->second;
     std::vector<Candidate>& out = it->second;
     body_index_.for_each(signature, type_, [&](const internal::AtomRef& ref) {
@@ -576,7 +575,35 @@ class Reasoner::Engine {
   void forget_signatures() {
     candidates_.clear();
     tuples_.clear();
+    stale_tuples_ = 0;
   }
+
+  // Forgets the cached candidates of the signatures a body atom of rule `r` meets, as `r` has
+  // just become active: a tree's rules become active one by one as the ticks first reach their
+  // nodes, and forgetting every signature each time cost a run a tenth of its reasoning. The
+  // forgotten lists' prefix matches stay in tuples_ until they are half of it.
+  void forget_signatures_of(std::uint32_t r) {
+    const std::vector<TripleAtom>& body = rules_[r].rule.body;
+    for (const TripleAtom& atom : body) {
+      // A variable predicate meets every signature, a variable class every rdf:type one.
+      if (atom.p.is_variable || (atom.p.constant == type_ && atom.o.is_variable)) {
+        forget_signatures();
+        return;
+      }
+    }
+    for (const TripleAtom& atom : body) {
+      const TermId o = atom.p.constant == type_ ? atom.o.constant : kAnyTerm;
+      const auto it = candidates_.find(signature_key(atom.p.constant, o));
+      if (it == candidates_.end()) continue;
+      for (const Candidate& c : it->second) {
+        stale_tuples_ += std::size_t{c.count} * rules_[c.rule].from_signature[c.atom].prefix.steps.size();
+      }
+      candidates_.erase(it);
+    }
+    if (2 * stale_tuples_ > tuples_.size()) forget_signatures();
+  }
+
+  static std::uint64_t signature_key(TermId p, TermId o) { return (std::uint64_t{p} << 32) | o; }
 
   // `t` was just stored or withdrawn: when some prefix atom can match it, the cached prefix
   // matches may be stale (and are forgotten). Returns whether they were.
@@ -702,6 +729,7 @@ class Reasoner::Engine {
   internal::Joiner prefix_joiner_;
   std::unordered_map<std::uint64_t, std::vector<Candidate>> candidates_;  // by signature
   std::vector<Triple> tuples_;          // the candidates' prefix matches
+  std::size_t stale_tuples_ = 0;        // of them, those of forgotten signatures
   internal::LiteralMemo literal_memo_;  // literal ids never change meaning
   internal::ExtraFacts removed_;        // remove()'s seeds, its memory kept between calls
   std::vector<TermId> unbound_;

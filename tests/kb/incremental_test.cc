@@ -439,17 +439,35 @@ TEST_F(IncrementalCase, ASchemaFactRemovedAfterTheDataNoLongerReachesLaterData) 
 }
 
 // A rule that had no match for one of its atoms joins the facts fired after that atom's first
-// match, though their predicate's rules were cached without it.
+// match, though their predicate's rules were cached without it. (No rdf:type fact: the OWL 2 RL
+// rules it would meet forget the cache anyway and hide a stale one.)
 TEST_F(IncrementalCase, ARuleSwitchedOnByAFactReachesLaterFactsOfCachedPredicates) {
   reasoner_.add_rules({internal::parse_rule(
-      store_, "hot-motor", "?x ex:temperature ?v . ?x rdf:type ex:Motor -> ?x rdf:type ex:Hot")});
-  const TermId temperature = v_.ex("temperature"), hot = v_.ex("t1");
-  store_.add(Graph::kLive, {v_.ex("m1"), temperature, hot});
-  reasoner_.materialise();  // no Motor yet: the rule cannot fire
-  reasoner_.add(Graph::kLive, {type("m2", "Motor")});
-  reasoner_.add(Graph::kLive, {{v_.ex("m2"), temperature, hot}});
-  EXPECT_TRUE(store_.contains(Graph::kInferred, type("m2", "Hot")));
-  EXPECT_FALSE(store_.contains(Graph::kInferred, type("m1", "Hot")));
+      store_, "hot-part", "?x ex:temperature ?v . ?x ex:part_of ?m -> ?m ex:has_hot_part ?x")});
+  const TermId temperature = v_.ex("temperature"), part_of = v_.ex("part_of");
+  const TermId has_hot_part = v_.ex("has_hot_part"), hot = v_.ex("t1");
+  reasoner_.materialise();  // nothing is part of anything yet: the rule cannot fire
+  reasoner_.add(Graph::kLive, {{v_.ex("p1"), temperature, hot}});  // cached without the rule
+  reasoner_.add(Graph::kLive, {{v_.ex("p2"), part_of, v_.ex("motor")}});
+  reasoner_.add(Graph::kLive, {{v_.ex("p2"), temperature, hot}});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, {v_.ex("motor"), has_hot_part, v_.ex("p2")}));
+  EXPECT_FALSE(store_.contains(Graph::kInferred, {v_.ex("motor"), has_hot_part, v_.ex("p1")}));
+}
+
+// A rule switched on forgets only the cached rules of its own predicates: the others, with
+// the schema facts their prefixes matched (prp-dom's domain here), still fire.
+TEST_F(IncrementalCase, ARuleSwitchedOnLeavesTheOtherCachedRulesFiring) {
+  reasoner_.add_rules({internal::parse_rule(
+      store_, "hot-part", "?x ex:temperature ?v . ?x ex:part_of ?m -> ?m ex:has_hot_part ?x")});
+  const TermId noise = v_.ex("noise"), temperature = v_.ex("temperature"), level = v_.ex("n1");
+  store_.add(Graph::kAsserted, {noise, v_.rdfs("domain"), v_.ex("Device")});
+  reasoner_.materialise();
+  reasoner_.add(Graph::kLive, {{v_.ex("p1"), noise, level}, {v_.ex("p1"), temperature, level}});
+  reasoner_.add(Graph::kLive, {{v_.ex("p2"), v_.ex("part_of"), v_.ex("motor")}});
+  reasoner_.add(Graph::kLive, {{v_.ex("p2"), noise, level}, {v_.ex("p2"), temperature, level}});
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("p1", "Device")));
+  EXPECT_TRUE(store_.contains(Graph::kInferred, type("p2", "Device")));
+  EXPECT_TRUE(store_.contains(Graph::kInferred, {v_.ex("motor"), v_.ex("has_hot_part"), v_.ex("p2")}));
 }
 
 }  // namespace
