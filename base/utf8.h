@@ -14,6 +14,9 @@ namespace faultbench::base {
 // NUL, which no text file holds), or nullopt when the whole text is valid.
 std::optional<std::size_t> first_invalid_utf8(std::string_view text);
 
+// The code points of `text`, or nullopt when first_invalid_utf8 finds an invalid byte (or NUL).
+std::optional<std::u32string> utf8_code_points(std::string_view text);
+
 // "line:column" (both from 1, the column in bytes) of `offset` in `text`.
 std::string line_and_column(std::string_view text, std::size_t offset);
 

@@ -20,6 +20,7 @@ add_library(faultbench_kb
   internal/temporal_builtins.cc
   internal/uri_builtins.cc
   internal/xsd_datetime.cc
+  internal/xsd_lexical.cc
   internal/iri_resolution.cc
   internal/join.cc
   internal/raptor_io.cc

@@ -596,7 +596,8 @@ class Reasoner::Engine {
       const auto it = candidates_.find(signature_key(atom.p.constant, o));
       if (it == candidates_.end()) continue;
       for (const Candidate& c : it->second) {
-        stale_tuples_ += std::size_t{c.count} * rules_[c.rule].from_signature[c.atom].prefix.steps.size();
+        stale_tuples_ +=
+            std::size_t{c.count} * rules_[c.rule].from_signature[c.atom].prefix.steps.size();
       }
       candidates_.erase(it);
     }

@@ -10,6 +10,7 @@
 #include "kb/internal/string_builtins.h"
 #include "kb/internal/temporal_builtins.h"
 #include "kb/internal/uri_builtins.h"
+#include "kb/internal/xsd_lexical.h"
 
 namespace faultbench::kb::internal {
 
@@ -273,7 +274,7 @@ bool ill_typed(const Term& term) {
   const std::string& dt = term.datatype;
   if (is_numeric_datatype(dt)) return !parse_xsd_number(term.value, dt).has_value();
   if (dt == kXsdBoolean) return !boolean_value(term).has_value();
-  return false;
+  return !in_lexical_space(term.value, dt);
 }
 
 }  // namespace

@@ -23,6 +23,13 @@ TEST(Utf8, TheFirstBadByteIsFound) {
   EXPECT_EQ(first_invalid_utf8(std::string("a\0b", 3)), 1u);  // NUL
 }
 
+TEST(Utf8, CodePointsOfEveryLength) {
+  EXPECT_EQ(utf8_code_points("a\xc3\xbc\xe2\x82\xac\xf0\x9f\xa4\x96\xf4\x8f\xbf\xbf"),
+            (std::u32string{U'a', 0xFC, 0x20AC, 0x1F916, 0x10FFFF}));
+  EXPECT_EQ(utf8_code_points(""), std::u32string());
+  EXPECT_EQ(utf8_code_points("ab\xf0\x9f\xa4"), std::nullopt);
+}
+
 TEST(Utf8, LineAndColumnCountFromOne) {
   EXPECT_EQ(line_and_column("abc", 0), "1:1");
   EXPECT_EQ(line_and_column("ab\ncd\nef", 7), "3:2");

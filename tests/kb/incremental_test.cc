@@ -467,7 +467,8 @@ TEST_F(IncrementalCase, ARuleSwitchedOnLeavesTheOtherCachedRulesFiring) {
   reasoner_.add(Graph::kLive, {{v_.ex("p2"), noise, level}, {v_.ex("p2"), temperature, level}});
   EXPECT_TRUE(store_.contains(Graph::kInferred, type("p1", "Device")));
   EXPECT_TRUE(store_.contains(Graph::kInferred, type("p2", "Device")));
-  EXPECT_TRUE(store_.contains(Graph::kInferred, {v_.ex("motor"), v_.ex("has_hot_part"), v_.ex("p2")}));
+  EXPECT_TRUE(
+      store_.contains(Graph::kInferred, {v_.ex("motor"), v_.ex("has_hot_part"), v_.ex("p2")}));
 }
 
 }  // namespace

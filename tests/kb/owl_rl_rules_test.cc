@@ -265,6 +265,25 @@ TEST_F(OwlRlRules, AnIllTypedLiteralClashes) {
                                         store_.intern(Term::literal("yes", kXsdBoolean))}));
 }
 
+// Beyond numbers and booleans: a 29 February of a year that is no leap year, a dateTimeStamp
+// without its timezone, an odd number of hex digits, a string with a control character.
+TEST_F(OwlRlRules, IllTypedDatesBinariesAndStringsClash) {
+  reason(R"(
+    ex:r1 ex:at "2024-02-29T10:00:00Z"^^xsd:dateTime , "2023-02-29T10:00:00Z"^^xsd:dateTime ;
+          ex:stamped "2024-02-29T10:00:00"^^xsd:dateTimeStamp ;
+          ex:raw "0FB7"^^xsd:hexBinary , "0FB"^^xsd:hexBinary ;
+          ex:note "tab\tis fine"^^xsd:string , "bell\u0007"^^xsd:string ;
+          ex:uri "not checked"^^xsd:anyURI .
+  )");
+  std::set<std::string> ill;
+  for (const Inconsistency& clash : reasoner_.inconsistencies()) {
+    ASSERT_EQ(clash.rule, "dt-not-type");
+    ill.insert(store_.dictionary().term(clash.facts.at(0).o).value);
+  }
+  EXPECT_EQ(
+      ill, (std::set<std::string>{"2023-02-29T10:00:00Z", "2024-02-29T10:00:00", "0FB", "bell\a"}));
+}
+
 TEST_F(OwlRlRules, IntersectionsAndUnionsClassifyBothWays) {
   reason(R"(
     ex:DriveMotor owl:intersectionOf ( ex:Motor ex:Driven ) .
