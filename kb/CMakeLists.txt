@@ -16,6 +16,7 @@ add_library(faultbench_kb
   ${BISON_sparql_grammar_OUTPUTS}
   dictionary.cc
   internal/builtins.cc
+  internal/exact_decimal.cc
   internal/string_builtins.cc
   internal/temporal_builtins.cc
   internal/uri_builtins.cc

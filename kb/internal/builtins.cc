@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "kb/internal/exact_decimal.h"
 #include "kb/internal/string_builtins.h"
 #include "kb/internal/temporal_builtins.h"
 #include "kb/internal/uri_builtins.h"
@@ -115,6 +116,73 @@ double round_half_to_even(double value, double precision) {
   return std::nearbyint(value * scale) / scale;  // the default rounding mode: half to even
 }
 
+// The math built-ins on integers and decimals, exactly (kb/internal/exact_decimal.h); `type`
+// is the promoted type and becomes the result's. nullopt when a value has more digits than
+// exact_decimal keeps, an operation overflows, or the built-in computes in doubles (sin, a
+// power of a fractional exponent): arithmetic() then computes in doubles.
+std::optional<ExactDecimal> exact_result(Builtin op, const std::vector<XsdNumber>& inputs,
+                                         NumericType* type) {
+  std::vector<ExactDecimal> x;
+  for (const XsdNumber& n : inputs) {
+    const std::optional<ExactDecimal> d = exact_decimal(n);
+    if (!d) return std::nullopt;
+    x.push_back(*d);
+  }
+  const auto integer_argument = [&](std::size_t i) -> std::optional<long long> {
+    if (inputs.size() <= i || inputs[i].type != NumericType::kInteger) return std::nullopt;
+    constexpr Int128 kMax = 1'000'000'000'000'000'000;  // 10^18: any sensible exponent
+    if (x[i].mantissa > kMax || x[i].mantissa < -kMax) return std::nullopt;
+    return static_cast<long long>(x[i].mantissa);
+  };
+  std::optional<ExactDecimal> r;
+  switch (op) {
+    case Builtin::kAdd:
+    case Builtin::kMultiply:
+      r = x[0];
+      for (std::size_t i = 1; i < x.size() && r; ++i) {
+        r = op == Builtin::kAdd ? exact_add(*r, x[i]) : exact_multiply(*r, x[i]);
+      }
+      return r;
+    case Builtin::kSubtract:
+      return exact_subtract(x[0], x[1]);
+    case Builtin::kDivide:
+      if (*type == NumericType::kInteger) *type = NumericType::kDecimal;
+      return exact_divide(x[0], x[1]);
+    case Builtin::kIntegerDivide:
+      *type = NumericType::kInteger;
+      return exact_integer_divide(x[0], x[1]);
+    case Builtin::kMod:
+      return exact_mod(x[0], x[1]);
+    case Builtin::kPow: {
+      const std::optional<long long> e = integer_argument(1);
+      if (!e) return std::nullopt;
+      if (*type == NumericType::kInteger && *e < 0) *type = NumericType::kDecimal;
+      return exact_pow(x[0], *e);
+    }
+    case Builtin::kUnaryPlus:
+      return x[0];
+    case Builtin::kUnaryMinus:
+      return exact_negate(x[0]);
+    case Builtin::kAbs:
+      return exact_abs(x[0]);
+    case Builtin::kCeiling:
+      return exact_ceiling(x[0]);
+    case Builtin::kFloor:
+      return exact_floor(x[0]);
+    case Builtin::kRound:
+      return exact_round(x[0]);
+    case Builtin::kRoundHalfToEven: {
+      const std::optional<long long> precision =
+          inputs.size() > 1 ? integer_argument(1) : std::optional<long long>(0);
+      if (!precision) return std::nullopt;
+      *type = inputs[0].type;
+      return exact_round_half_to_even(x[0], *precision);
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
 // The math built-ins: the value of arguments 1.. combined, in their promoted type (trigonometry
 // in double, integerDivide an integer, an integer divided a decimal), tested against or bound
 // to argument 0. A division by zero or a value the type cannot hold fails.
@@ -133,6 +201,14 @@ bool arithmetic(Store& store, const BuiltinAtom& builtin, std::vector<TermId>& b
   }
   const double a = inputs[0].value, b = inputs.size() > 1 ? inputs[1].value : 0.0;
   const bool exact = type == NumericType::kInteger || type == NumericType::kDecimal;
+  if (exact) {
+    NumericType exact_type = type;
+    if (const std::optional<ExactDecimal> r = exact_result(builtin.op, inputs, &exact_type)) {
+      return bind_or_test(store, builtin,
+                          Term::literal(exact_lexical(*r, exact_type), datatype_iri(exact_type)),
+                          bindings, trail);
+    }
+  }
   double result = 0;
   switch (builtin.op) {
     case Builtin::kAdd:

@@ -14,6 +14,7 @@ faultbench_add_test(kb_builtins_test SOURCES builtins_test.cc LIBS faultbench::k
 faultbench_add_test(kb_string_builtins_test SOURCES string_builtins_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_temporal_builtins_test SOURCES temporal_builtins_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_uri_builtins_test SOURCES uri_builtins_test.cc LIBS faultbench::kb PREFIX kb.)
+faultbench_add_test(kb_exact_decimal_test SOURCES exact_decimal_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_xsd_lexical_test SOURCES xsd_lexical_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_owl_rl_rules_test SOURCES owl_rl_rules_test.cc LIBS faultbench::kb PREFIX kb.)
 faultbench_add_test(kb_incremental_test SOURCES incremental_test.cc LIBS faultbench::kb PREFIX kb.)

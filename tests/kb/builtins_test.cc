@@ -202,6 +202,35 @@ TEST_F(BuiltinsTest, MathBuiltinsFollowXPath) {
   EXPECT_FALSE(holds("swrlb:mod \"2\"^^xsd:integer ?a ?b", i7, i2));
 }
 
+// Integers and decimals are computed exactly (XPath's xs:integer and xs:decimal arithmetic),
+// where doubles would round: two ROS stamps in nanoseconds, 0.1 + 0.2, a half at 2.675.
+TEST_F(BuiltinsTest, IntegerAndDecimalArithmeticIsExact) {
+  const auto integer = [&](const char* v) { return lit(v, kXsdInteger); };
+  const auto decimal = [&](const char* v) { return lit(v, kXsdDecimal); };
+  const TermId zero = integer("0");
+  EXPECT_EQ(computed("swrlb:subtract ?r ?a ?b", integer("1735000000123456789"),
+                     integer("1735000000000000000")),
+            typed("123456789", "integer"));  // doubles: 123456768
+  EXPECT_EQ(computed("swrlb:add ?r ?a ?b", decimal("0.1"), decimal("0.2")),
+            typed("0.3", "decimal"));
+  EXPECT_EQ(computed("swrlb:multiply ?r ?a ?b", integer("9007199254740993"), integer("3")),
+            typed("27021597764222979", "integer"));
+  EXPECT_EQ(computed("swrlb:divide ?r ?a ?b", integer("1"), integer("3")),
+            typed("0.333333333333333333", "decimal"));  // 18 fraction digits, truncated
+  EXPECT_EQ(computed("swrlb:integerDivide ?r ?a ?b", integer("9007199254740993"), integer("2")),
+            typed("4503599627370496", "integer"));
+  EXPECT_EQ(computed("swrlb:mod ?r ?a ?b", decimal("7.5"), integer("2")), typed("1.5", "decimal"));
+  EXPECT_EQ(computed("swrlb:roundHalfToEven ?r ?a ?b", decimal("2.675"), integer("2")),
+            typed("2.68", "decimal"));  // doubles: 2.67, 2.675 being 2.67499...
+  EXPECT_EQ(computed("swrlb:roundHalfToEven ?r ?a ?b", integer("12450"), integer("-2")),
+            typed("12400", "integer"));
+  EXPECT_EQ(computed("swrlb:pow ?r ?a ?b", integer("10"), integer("20")),
+            typed("100000000000000000000", "integer"));
+  EXPECT_EQ(computed("swrlb:floor ?r ?a", decimal("-1.5"), zero), typed("-2.0", "decimal"));
+  // A bound result is tested by value: 0.30 is 0.3.
+  EXPECT_TRUE(holds("swrlb:add \"0.30\"^^xsd:decimal ?a ?b", decimal("0.1"), decimal("0.2")));
+}
+
 // Every built-in has one name, and the name leads back to it.
 TEST_F(BuiltinsTest, EachBuiltinHasItsOwnName) {
   std::set<std::string> names;
