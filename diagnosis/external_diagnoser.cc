@@ -11,6 +11,7 @@
 #include "base/number_text.h"
 #include "base/sim_time.h"
 #include "diagnosis/internal/child_process.h"
+#include "diagnosis/results.h"
 #include "robots/diagnoser_arrays.h"
 #include "robots/telemetry_json.h"
 #include "robots/topics.h"
@@ -20,8 +21,6 @@ namespace faultbench::diagnosis {
 namespace {
 
 using nlohmann::json;
-
-constexpr const char* kBuiltIn[] = {"two_tier", "ml_only", "kb_only", "ros_baseline"};
 
 std::optional<Action> action_named(const std::string& name) {
   for (Action a : {Action::kContinue, Action::kSlowDown, Action::kChangePlan,
@@ -60,7 +59,7 @@ std::string quoted(const std::string& line) {
 }  // namespace
 
 void check_external_diagnoser(const ExternalDiagnoserOptions& options) {
-  for (const char* built_in : kBuiltIn) {
+  for (const std::string& built_in : kDiagnoserNames) {
     if (options.name == built_in)
       throw base::InputError("--diagnoser-name " + options.name + ": a built-in diagnoser's name");
   }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -23,6 +24,26 @@
 namespace faultbench::kb::internal {
 
 namespace {
+
+// A comparison operator's text, Rasqal's operator and the bench's own.
+struct Comparison {
+  std::string_view text;
+  rasqal_op rasqal;
+  FilterExpr::Compare compare;
+};
+constexpr Comparison kComparisons[] = {{"=", RASQAL_EXPR_EQ, FilterExpr::Compare::kEq},
+                                       {"!=", RASQAL_EXPR_NEQ, FilterExpr::Compare::kNe},
+                                       {"<", RASQAL_EXPR_LT, FilterExpr::Compare::kLt},
+                                       {">", RASQAL_EXPR_GT, FilterExpr::Compare::kGt},
+                                       {"<=", RASQAL_EXPR_LE, FilterExpr::Compare::kLe},
+                                       {">=", RASQAL_EXPR_GE, FilterExpr::Compare::kGe}};
+
+const Comparison& comparison_named(std::string_view text) {
+  for (const Comparison& c : kComparisons) {
+    if (c.text == text) return c;
+  }
+  return kComparisons[5];  // the parser gives no other text
+}
 
 // SPARQL's effective boolean value of an expression's result.
 Truth effective_boolean(rasqal_literal* l) {
@@ -233,12 +254,7 @@ struct RasqalQuery::Impl : ExpressionCompiler {
         return Owned(rasqal_new_2op_expression(world, op, a, take(1)));
       }
       case Syntax::kCompare: {
-        const rasqal_op op = n.text == "="    ? RASQAL_EXPR_EQ
-                             : n.text == "!=" ? RASQAL_EXPR_NEQ
-                             : n.text == "<"  ? RASQAL_EXPR_LT
-                             : n.text == ">"  ? RASQAL_EXPR_GT
-                             : n.text == "<=" ? RASQAL_EXPR_LE
-                                              : RASQAL_EXPR_GE;
+        const rasqal_op op = comparison_named(n.text).rasqal;
         rasqal_expression* a = take(0);
         return Owned(rasqal_new_2op_expression(world, op, a, take(1)));
       }
@@ -481,12 +497,7 @@ struct RasqalQuery::Impl : ExpressionCompiler {
       case Syntax::kCompare:
         if (operand(n.children[0], out->lhs) && operand(n.children[1], out->rhs)) {
           out->op = FilterExpr::Op::kCompare;
-          out->compare = n.text == "="    ? FilterExpr::Compare::kEq
-                         : n.text == "!=" ? FilterExpr::Compare::kNe
-                         : n.text == "<"  ? FilterExpr::Compare::kLt
-                         : n.text == ">"  ? FilterExpr::Compare::kGt
-                         : n.text == "<=" ? FilterExpr::Compare::kLe
-                                          : FilterExpr::Compare::kGe;
+          out->compare = comparison_named(n.text).compare;
         }
         break;
       default:
