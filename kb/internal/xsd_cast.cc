@@ -12,15 +12,23 @@ namespace {
 
 bool is(std::string_view a, const char* b) { return a == b; }
 
-// The shortest digits that read back as `x`, in plain decimal notation ("1.25", "-7", "0.001").
-std::string plain_decimal(double x) {
-  char buf[1100];  // the longest: a subnormal's 1,074 fraction digits
+// The shortest digits that read back as `x` (a float's own shortest, for a float), in fixed
+// notation without the fraction's trailing zeros or a bare point ("1.25", "-7", "0.001").
+template <typename Number>
+std::string fixed_notation(Number x) {
+  char buf[1100];  // the longest: a subnormal double's 1,074 fraction digits
   const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed);
   std::string s(buf, r.ptr);
   if (s.find('.') != std::string::npos) {
     while (s.back() == '0') s.pop_back();
     if (s.back() == '.') s.pop_back();
   }
+  return s;
+}
+
+// The same for a double, with no negative zero.
+std::string plain_decimal(double x) {
+  std::string s = fixed_notation(x);
   return s == "-0" ? "0" : s;
 }
 
@@ -32,18 +40,7 @@ std::string double_string(double x, bool single) {
   if (x == 0) return std::signbit(x) ? "-0" : "0";
   const double magnitude = std::fabs(x);
   if (magnitude >= 1e-6 && magnitude < 1e6) {
-    if (single) {
-      char buf[64];
-      const auto r =
-          std::to_chars(buf, buf + sizeof buf, static_cast<float>(x), std::chars_format::fixed);
-      std::string s(buf, r.ptr);
-      if (s.find('.') != std::string::npos) {
-        while (s.back() == '0') s.pop_back();
-        if (s.back() == '.') s.pop_back();
-      }
-      return s;
-    }
-    return plain_decimal(x);
+    return single ? fixed_notation(static_cast<float>(x)) : plain_decimal(x);
   }
   char buf[64];
   const auto r = single ? std::to_chars(buf, buf + sizeof buf, static_cast<float>(x),
