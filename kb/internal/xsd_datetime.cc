@@ -99,6 +99,10 @@ std::optional<XsdMoment> from_local(XsdMoment::Kind kind, std::int64_t micros,
   return m;
 }
 
+// What a reader accepts: the values kept here (years -9999..9999, microseconds), or the whole
+// lexical space (XSD 1.1 Part 2), as an ill-typed-literal test needs.
+enum class Span { kKept, kLexical };
+
 // A cursor over a lexical form.
 class LexicalReader {
  public:
@@ -135,20 +139,24 @@ class LexicalReader {
     return n > 0;
   }
   // After a '.', the fraction of a second in microseconds: one or more digits, any past the
-  // sixth zero (finer values are not kept, so not read).
-  bool fraction(std::int64_t& micros) {
+  // sixth zero (finer values are not kept, so not read). Over the whole lexical space a finer
+  // digit is read too, as one microsecond more (so 24:00:00 still refuses it).
+  bool fraction(std::int64_t& micros, Span span) {
     micros = 0;
     std::size_t n = 0;
+    bool finer = false;
     while (i_ < s_.size() && s_[i_] >= '0' && s_[i_] <= '9') {
       const int digit = s_[i_++] - '0';
       if (n < 6) {
         micros = micros * 10 + digit;
       } else if (digit != 0) {
-        return false;
+        if (span == Span::kKept) return false;
+        finer = true;
       }
       ++n;
     }
     for (std::size_t k = n; k < 6; ++k) micros *= 10;
+    if (finer) ++micros;
     return n > 0;
   }
 
@@ -157,11 +165,18 @@ class LexicalReader {
   std::size_t i_ = 0;
 };
 
-// yearFrag (XSD 1.1 Part 2, D.3.1) within the kept range: '-'? and four digits.
-bool read_year(LexicalReader& r, std::int64_t& year) {
+// yearFrag (XSD 1.1 Part 2, D.3.1): '-'? and four digits, or more without a leading zero. Within
+// the kept range, four; over the whole lexical space a longer year is read as its last four
+// digits, which decide its leap years (10,000 is a multiple of 400).
+bool read_year(LexicalReader& r, std::int64_t& year, Span span) {
   const bool negative = r.take('-');
+  const bool leading_zero = r.peek() == '0';
   if (!r.fixed(4, year)) return false;
-  if (r.peek() >= '0' && r.peek() <= '9') return false;  // five digits: past the kept range
+  if (r.peek() >= '0' && r.peek() <= '9') {
+    if (span == Span::kKept || leading_zero) return false;  // five digits: past the kept range
+    std::int64_t digit = 0;
+    while (r.fixed(1, digit)) year = (year * 10 + digit) % 10000;
+  }
   if (negative) year = -year;
   return true;
 }
@@ -183,12 +198,12 @@ bool read_timezone(LexicalReader& r, std::optional<int>& tz) {
 }
 
 // hh:mm:ss(.s+)? into `m`; 24:00:00 is allowed (the caller moves it to the next day).
-bool read_time(LexicalReader& r, XsdMoment& m, bool& end_of_day) {
+bool read_time(LexicalReader& r, XsdMoment& m, bool& end_of_day, Span span) {
   std::int64_t hh = 0, mm = 0, ss = 0, micros = 0;
   if (!r.fixed(2, hh) || !r.take(':') || !r.fixed(2, mm) || !r.take(':') || !r.fixed(2, ss)) {
     return false;
   }
-  if (r.take('.') && !r.fraction(micros)) return false;
+  if (r.take('.') && !r.fraction(micros, span)) return false;
   if (mm > 59 || ss > 59) return false;
   end_of_day = hh == 24;
   if (hh > 24 || (end_of_day && (mm != 0 || ss != 0 || micros != 0))) return false;
@@ -198,9 +213,9 @@ bool read_time(LexicalReader& r, XsdMoment& m, bool& end_of_day) {
   return true;
 }
 
-bool read_date(LexicalReader& r, XsdMoment& m) {
+bool read_date(LexicalReader& r, XsdMoment& m, Span span) {
   std::int64_t month = 0, day = 0;
-  if (!read_year(r, m.year) || !r.take('-') || !r.fixed(2, month) || !r.take('-') ||
+  if (!read_year(r, m.year, span) || !r.take('-') || !r.fixed(2, month) || !r.take('-') ||
       !r.fixed(2, day)) {
     return false;
   }
@@ -259,28 +274,42 @@ std::optional<XsdMoment> add_months(XsdMoment m, std::int64_t months) {
   return m;
 }
 
-}  // namespace
-
-std::optional<XsdMoment> parse_moment(std::string_view lexical, std::string_view datatype) {
-  XsdMoment m;
+// Reads a whole dateTime, dateTimeStamp, date or time literal into `m`.
+bool read_moment(std::string_view lexical, std::string_view datatype, Span span, XsdMoment& m,
+                 bool& end_of_day) {
   LexicalReader r(lexical);
-  bool end_of_day = false;
   if (is_xsd_type(datatype, "dateTime") || is_xsd_type(datatype, "dateTimeStamp")) {
     m.kind = XsdMoment::Kind::kDateTime;
-    if (!read_date(r, m) || !r.take('T') || !read_time(r, m, end_of_day)) return std::nullopt;
+    if (!read_date(r, m, span) || !r.take('T') || !read_time(r, m, end_of_day, span)) {
+      return false;
+    }
   } else if (is_xsd_type(datatype, "date")) {
     m.kind = XsdMoment::Kind::kDate;
-    if (!read_date(r, m)) return std::nullopt;
+    if (!read_date(r, m, span)) return false;
   } else if (is_xsd_type(datatype, "time")) {
     m.kind = XsdMoment::Kind::kTime;
     m.year = 0;
     m.month = m.day = 0;
-    if (!read_time(r, m, end_of_day)) return std::nullopt;
+    if (!read_time(r, m, end_of_day, span)) return false;
   } else {
-    return std::nullopt;
+    return false;
   }
-  if (!read_timezone(r, m.timezone_minutes)) return std::nullopt;
-  if (is_xsd_type(datatype, "dateTimeStamp") && !m.timezone_minutes) return std::nullopt;
+  if (!read_timezone(r, m.timezone_minutes)) return false;
+  return !is_xsd_type(datatype, "dateTimeStamp") || m.timezone_minutes.has_value();
+}
+
+}  // namespace
+
+bool in_moment_lexical_space(std::string_view lexical, std::string_view datatype) {
+  XsdMoment m;
+  bool end_of_day = false;
+  return read_moment(lexical, datatype, Span::kLexical, m, end_of_day);
+}
+
+std::optional<XsdMoment> parse_moment(std::string_view lexical, std::string_view datatype) {
+  XsdMoment m;
+  bool end_of_day = false;
+  if (!read_moment(lexical, datatype, Span::kKept, m, end_of_day)) return std::nullopt;
   if (end_of_day && m.kind == XsdMoment::Kind::kDateTime) {
     return from_local(m.kind, local_micros(m) + kMicrosPerDay, m.timezone_minutes);
   }
@@ -318,7 +347,7 @@ std::optional<XsdDuration> parse_duration(std::string_view lexical, std::string_
     std::int64_t n = 0, micros = 0;
     if (!r.number(n)) return std::nullopt;
     const bool fraction = in_time && r.take('.');
-    if (fraction && !r.fraction(micros)) return std::nullopt;
+    if (fraction && !r.fraction(micros, Span::kKept)) return std::nullopt;
     const char* letters = in_time ? kTimeParts : kDateParts;
     std::size_t part = next;
     while (part < 3 && !r.take(letters[part])) ++part;

@@ -39,6 +39,10 @@ struct XsdDuration {
 // denotes; nullopt for another datatype or a lexical form outside its space. "24:00:00" is the
 // next day's midnight (a time's 00:00:00).
 std::optional<XsdMoment> parse_moment(std::string_view lexical, std::string_view datatype);
+// Whether `lexical` is in the lexical space of `datatype` (one of parse_moment's): the same
+// grammar and calendar, but years of any length and fractions of any precision, which
+// parse_moment does not keep.
+bool in_moment_lexical_space(std::string_view lexical, std::string_view datatype);
 // The duration a literal of xsd:duration, xsd:yearMonthDuration or xsd:dayTimeDuration denotes.
 std::optional<XsdDuration> parse_duration(std::string_view lexical, std::string_view datatype);
 

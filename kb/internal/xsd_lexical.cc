@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/utf8.h"
+#include "kb/internal/xsd_datetime.h"
 
 namespace faultbench::kb::internal {
 
@@ -88,57 +89,6 @@ bool is_hex_binary(std::string_view s) {
     if (!is_digit(c) && !((c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'))) return false;
   }
   return true;
-}
-
-// Reads `n` digits at `at`; nullopt when there are not n.
-std::optional<int> digits(std::string_view s, std::size_t at, std::size_t n) {
-  if (at + n > s.size()) return std::nullopt;
-  int v = 0;
-  for (std::size_t i = at; i < at + n; ++i) {
-    if (!is_digit(s[i])) return std::nullopt;
-    v = v * 10 + (s[i] - '0');
-  }
-  return v;
-}
-
-// XSD 1.1 Part 2, 3.3.7.1: dateTimeLexicalRep, with the day within its month (a 29 February
-// only in a leap year: the year's last four digits decide, 10,000 being a multiple of 400).
-bool is_date_time(std::string_view s, bool timezone_required) {
-  std::size_t i = s.starts_with('-') ? 1 : 0;
-  const std::size_t year_start = i;
-  while (i < s.size() && is_digit(s[i])) ++i;
-  const std::size_t year_digits = i - year_start;
-  if (year_digits < 4 || (year_digits > 4 && s[year_start] == '0')) return false;
-  const int year_mod = *digits(s, i - 4, 4);  // the year modulo 10,000
-  if (i >= s.size() || s[i] != '-') return false;
-  const auto month = digits(s, i + 1, 2);
-  if (!month || *month < 1 || *month > 12 || i + 3 >= s.size() || s[i + 3] != '-') return false;
-  const auto day = digits(s, i + 4, 2);
-  if (!day || *day < 1 || i + 6 >= s.size() || s[i + 6] != 'T') return false;
-  const bool leap = year_mod % 4 == 0 && (year_mod % 100 != 0 || year_mod % 400 == 0);
-  static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (*day > kDays[*month - 1] + (*month == 2 && leap ? 1 : 0)) return false;
-  i += 7;
-  const auto hour = digits(s, i, 2), minute = digits(s, i + 3, 2), second = digits(s, i + 6, 2);
-  if (!hour || !minute || !second || s[i + 2] != ':' || s[i + 5] != ':') return false;
-  if (*minute > 59 || *second > 59) return false;
-  const bool end_of_day = *hour == 24;
-  if (*hour > 24 || (end_of_day && (*minute != 0 || *second != 0))) return false;
-  i += 8;
-  if (i < s.size() && s[i] == '.') {
-    const std::size_t fraction = ++i;
-    while (i < s.size() && is_digit(s[i])) {
-      if (end_of_day && s[i] != '0') return false;
-      ++i;
-    }
-    if (i == fraction) return false;
-  }
-  if (i == s.size()) return !timezone_required;
-  if (s.substr(i) == "Z") return true;
-  if (s[i] != '+' && s[i] != '-') return false;
-  const auto tz_hour = digits(s, i + 1, 2), tz_minute = digits(s, i + 4, 2);
-  if (!tz_hour || !tz_minute || s[i + 3] != ':' || i + 6 != s.size()) return false;
-  return *tz_minute <= 59 && (*tz_hour < 14 || (*tz_hour == 14 && *tz_minute == 0));
 }
 
 // RDF 1.1 Concepts, 5.1: rdf:XMLLiteral's lexical space, well-balanced XML content that is
@@ -241,7 +191,7 @@ bool in_lexical_space(std::string_view lexical, std::string_view datatype) {
       return is_base64(lexical);
     case Checked::kDateTime:
     case Checked::kDateTimeStamp:
-      return is_date_time(lexical, type == Checked::kDateTimeStamp);
+      return in_moment_lexical_space(lexical, datatype);
     case Checked::kLanguage:
       return is_language_tag(lexical);
     case Checked::kXmlLiteral:
