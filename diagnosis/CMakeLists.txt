@@ -8,6 +8,7 @@ add_library(faultbench_diagnosis
   diagnosers.cc
   diagnosis_event.cc
   external_diagnoser.cc
+  internal/chained_tree_rules.cc
   internal/child_process.cc
   fault_rules.cc
   features.cc

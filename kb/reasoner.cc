@@ -40,6 +40,45 @@ class Reasoner::Engine {
         view_(store),
         prefix_joiner_(store, view_) {}
 
+  // `store` holds what other.store_ does, term ids and all: every member but the views of the
+  // store is copied as it is; the clash lists point into this engine's own clashes_.
+  Engine(const Engine& other, Store& store)
+      : store_(store),
+        type_(other.type_),
+        same_as_(other.same_as_),
+        owl_rules_(other.owl_rules_),
+        list_vocabulary_(other.list_vocabulary_),
+        extra_rules_(other.extra_rules_),
+        rules_(other.rules_),
+        compiled_valid_(other.compiled_valid_),
+        body_index_(other.body_index_),
+        head_index_(other.head_index_),
+        materialised_(other.materialised_),
+        rule_constants_(other.rule_constants_),
+        active_(other.active_),
+        atom_matched_(other.atom_matched_),
+        unmatched_(other.unmatched_),
+        unmatched_index_(other.unmatched_index_),
+        prefix_index_(other.prefix_index_),
+        view_(store),
+        prefix_joiner_(store, view_),
+        candidates_(other.candidates_),
+        tuples_(other.tuples_),
+        stale_tuples_(other.stale_tuples_),
+        literal_memo_(other.literal_memo_),
+        unbound_(other.unbound_),
+        explanations_(other.explanations_),
+        clashes_(other.clashes_),
+        listed_(other.listed_),
+        listed_valid_(other.listed_valid_) {
+    for (Graph g : kAllGraphs) FB_CHECK(store.size(g) == other.store_.size(g));
+    FB_CHECK(store.dictionary().size() == other.store_.dictionary().size());
+    for (const auto& [fact, list] : other.clashes_by_fact_) {
+      std::vector<const Inconsistency*>& mine = clashes_by_fact_[fact];
+      for (const Inconsistency* c : list) mine.push_back(&*clashes_.find(*c));
+    }
+  }
+
   void add_rules(std::vector<DatalogRule> rules) {
     for (const DatalogRule& r : rules) validate_rule(r);
     for (DatalogRule& r : rules) extra_rules_.push_back(std::move(r));
@@ -744,6 +783,8 @@ class Reasoner::Engine {
 };
 
 Reasoner::Reasoner(Store& store) : engine_(std::make_unique<Engine>(store)) {}
+Reasoner::Reasoner(const Reasoner& other, Store& store)
+    : engine_(std::make_unique<Engine>(*other.engine_, store)) {}
 Reasoner::~Reasoner() = default;
 
 void Reasoner::add_rules(std::vector<DatalogRule> rules) { engine_->add_rules(std::move(rules)); }

@@ -55,6 +55,10 @@ class Reasoner {
  public:
   // Reasons over `store`, which must outlive the reasoner, with the OWL 2 RL rules.
   explicit Reasoner(Store& store);
+  // A reasoner over `store` in the state `other` is in: its rules compiled, its closure and
+  // explanations, without materialising again. `store` must be a copy of other's store, made
+  // while other held its present state (a knowledge base built once, then copied per user).
+  Reasoner(const Reasoner& other, Store& store);
   ~Reasoner();
   Reasoner(const Reasoner&) = delete;
   Reasoner& operator=(const Reasoner&) = delete;

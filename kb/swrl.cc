@@ -266,6 +266,48 @@ std::vector<SwrlRule> read_swrl_rules(Store& store, Graph graph,
   return RuleReader(store, graph).read_all(left_out);
 }
 
+std::vector<Triple> swrl_rule_encoding(const Store& store, Graph graph) {
+  const Dictionary& d = store.dictionary();
+  auto id = [&d](const std::string& iri) { return d.find(Term::iri(iri)).value_or(kAnyTerm); };
+  const TermId type = id(kRdfNs + "type"), first = id(kRdfNs + "first"), rest = id(kRdfNs + "rest"),
+               nil = id(kRdfNs + "nil"), body = id(kSwrlNs + "body"), head = id(kSwrlNs + "head"),
+               arguments = id(kSwrlNs + "arguments");
+  std::vector<Triple> out;
+  const TermId imp = id(kSwrlNs + "Imp"), variable = id(kSwrlNs + "Variable");
+  if (type == kAnyTerm || imp == kAnyTerm) return out;
+  // Each node with the part it plays, so that a built-in's arguments (rdf:first of its list)
+  // stay: they are the ontology's terms.
+  enum class Part { kRule, kAtomList, kAtom, kArgumentList };
+  std::vector<std::pair<TermId, Part>> todo;
+  for (const Triple& t : store.match(graph, {kAnyTerm, type, imp}))
+    todo.emplace_back(t.s, Part::kRule);
+  std::set<TermId> seen;
+  while (!todo.empty()) {
+    const auto [node, part] = todo.back();
+    todo.pop_back();
+    if (!seen.insert(node).second) continue;
+    for (const Triple& t : store.match(graph, {node, kAnyTerm, kAnyTerm})) {
+      out.push_back(t);
+      if (is_literal_id(t.o) || t.o == nil) continue;
+      if (part == Part::kRule && (t.p == body || t.p == head)) {
+        todo.emplace_back(t.o, Part::kAtomList);
+      } else if (part == Part::kAtomList && t.p == first) {
+        todo.emplace_back(t.o, Part::kAtom);
+      } else if (t.p == rest && (part == Part::kAtomList || part == Part::kArgumentList)) {
+        todo.emplace_back(t.o, part);
+      } else if (part == Part::kAtom && t.p == arguments) {
+        todo.emplace_back(t.o, Part::kArgumentList);
+      }
+    }
+  }
+  if (variable != kAnyTerm) {
+    for (const Triple& t : store.match(graph, {kAnyTerm, type, variable})) out.push_back(t);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::vector<DatalogRule> enabled_rules(const std::vector<SwrlRule>& rules) {
   std::vector<DatalogRule> out;
   for (const SwrlRule& r : rules) {

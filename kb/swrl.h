@@ -35,6 +35,12 @@ struct SwrlRule {
 std::vector<SwrlRule> read_swrl_rules(Store& store, Graph graph,
                                       std::vector<std::string>* left_out = nullptr);
 
+// The triples of `graph` that encode its swrl:Imps, as read_swrl_rules follows them: each rule
+// node's own triples, its body and head lists with their atoms, each built-in's argument list
+// (not the arguments), and the swrl:Variable type of every variable; sorted, each once. What is
+// left is the ontology the rules reason over (a reasoner needs the rules, not their syntax).
+std::vector<Triple> swrl_rule_encoding(const Store& store, Graph graph);
+
 // The datalog rules of the enabled ones.
 std::vector<DatalogRule> enabled_rules(const std::vector<SwrlRule>& rules);
 

@@ -20,15 +20,13 @@
 #include <utility>
 #include <vector>
 
+#include "diagnosis/internal/chained_tree_rules.h"
 #include "diagnosis/internal/two_tier_diagnoser.h"
 #include "diagnosis/model_bundle.h"
 #include "kb/reasoner.h"
 #include "kb/store.h"
 
 namespace faultbench::diagnosis::internal {
-
-// The name prefix of the rules that evaluate the tree edge by edge (tree_node_<n>).
-inline constexpr const char* kTreeNodePrefix = "tree_node_";
 
 // The learning tier's answer for one tick.
 struct MlResult {

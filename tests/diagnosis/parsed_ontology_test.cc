@@ -1,5 +1,6 @@
-// A model bundle's ontology files are parsed once for all the diagnosers built from it, and the
-// copy each starts from holds what a parse of its own would: the same triples, terms and rules.
+// A model bundle's ontology files are parsed and reasoned over once for all the diagnosers built
+// from it, and the copy each starts from holds what a parse and a materialisation of its own
+// would: the same triples, terms, rules and closure, and it reasons on as a fresh one does.
 
 #include "diagnosis/parsed_ontology.h"
 
@@ -7,13 +8,16 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "base/error.h"
 #include "base/file_bytes.h"
+#include "diagnosis/internal/chained_tree_rules.h"
 #include "kb/rdf_io.h"
+#include "kb/reasoner.h"
 #include "kb/store.h"
 
 namespace faultbench::diagnosis {
@@ -40,6 +44,7 @@ j:part_rule a swrl:Imp ; rdfs:label "part_rule" ;
     rdf:first [ a swrl:ClassAtom ; swrl:classPredicate j:Assembly ; swrl:argument1 j:x ] ;
     rdf:rest rdf:nil ] .
 j:y a swrl:Variable .
+j:Assembly a <http://www.w3.org/2002/07/owl#Class> .
 )ttl";
 
 class ParsedOntologyTest : public ::testing::Test {
@@ -61,38 +66,99 @@ class ParsedOntologyTest : public ::testing::Test {
   std::string robot_, rule_;
 };
 
-TEST_F(ParsedOntologyTest, ParsesOnceAndHoldsWhatAParseOfItsOwnWould) {
+// Triples as N-Triples lines, to compare graphs of two dictionaries.
+std::set<std::string> text(const kb::Store& store, const std::vector<kb::Triple>& triples) {
+  std::set<std::string> out;
+  const kb::Dictionary& d = store.dictionary();
+  for (const kb::Triple& t : triples) {
+    out.insert(kb::to_ntriples(d.term(t.s)) + " " + kb::to_ntriples(d.term(t.p)) + " " +
+               kb::to_ntriples(d.term(t.o)));
+  }
+  return out;
+}
+
+TEST_F(ParsedOntologyTest, ParsesOnceAndHoldsWhatAParseOfItsOwnWouldButTheRulesEncoding) {
   ParsedOntology cache;
   const ParsedOntology::Parsed first = cache.get({robot_, rule_});
   const ParsedOntology::Parsed again = cache.get({robot_, rule_});
-  EXPECT_EQ(first.store.get(), again.store.get());
+  EXPECT_EQ(first.knowledge.get(), again.knowledge.get());
   EXPECT_EQ(first.rules.get(), again.rules.get());
 
   kb::Store own;
   kb::read_rdf_file(own, kb::Graph::kAsserted, robot_);
   kb::read_rdf_file(own, kb::Graph::kAsserted, rule_);
   const std::vector<kb::SwrlRule> own_rules = kb::read_swrl_rules(own, kb::Graph::kAsserted);
-  const kb::Store copy = *first.store;
-  EXPECT_EQ(copy.triples(kb::Graph::kAsserted), own.triples(kb::Graph::kAsserted));
-  ASSERT_EQ(copy.dictionary().size(), own.dictionary().size());
-  for (const kb::Triple& t : own.triples(kb::Graph::kAsserted)) {
-    for (kb::TermId id : {t.s, t.p, t.o}) {
-      EXPECT_EQ(copy.dictionary().term(id), own.dictionary().term(id));
-    }
+  kb::Reasoner own_reasoner(own);
+  own_reasoner.add_rules(internal::chained_tree_rules(kb::enabled_rules(own_rules), own));
+  own_reasoner.materialise();
+  const kb::Store& kept = first.knowledge->store;
+  // The ontology's four triples stay; the rule's thirteen are read into `rules` and left out.
+  std::set<std::string> ontology = text(own, own.triples(kb::Graph::kAsserted));
+  for (const std::string& line : text(own, kb::swrl_rule_encoding(own, kb::Graph::kAsserted))) {
+    ontology.erase(line);
   }
+  EXPECT_EQ(ontology.size(), 4u);
+  EXPECT_EQ(text(kept, kept.triples(kb::Graph::kAsserted)), ontology);
+  EXPECT_EQ(text(kept, kept.triples(kb::Graph::kInferred)),
+            text(own, own.triples(kb::Graph::kInferred)));
+  // Only the ontology's terms and those the rules and the reasoner name are in the dictionary.
+  EXPECT_LT(kept.dictionary().size(), own.dictionary().size());
+  // The rule's conclusion is in the closure, explained by the rule.
+  const auto assembly_of = [](const kb::Dictionary& in) {
+    return kb::Triple{in.find(kb::Term::iri("http://example.org/j#jackal")).value(),
+                      in.find(kb::Term::iri(kb::kRdfType)).value(),
+                      in.find(kb::Term::iri("http://example.org/j#Assembly")).value()};
+  };
+  const kb::Dictionary& d = kept.dictionary();
+  const kb::Triple assembly = assembly_of(d);
+  EXPECT_TRUE(kept.contains(kb::Graph::kInferred, assembly));
+  const kb::Explanation* why = first.knowledge->reasoner->explain(assembly);
+  ASSERT_NE(why, nullptr);
+  EXPECT_EQ(why->rule, "part_rule");
+  EXPECT_EQ(text(kept, why->premises),
+            text(own, own_reasoner.explain(assembly_of(own.dictionary()))->premises));
   ASSERT_EQ(first.rules->size(), 1u);
   ASSERT_EQ(own_rules.size(), 1u);
   EXPECT_EQ((*first.rules)[0].label, "part_rule");
-  EXPECT_EQ((*first.rules)[0].rule.body.size(), own_rules[0].rule.body.size());
-  EXPECT_EQ((*first.rules)[0].rule.head[0].o.constant, own_rules[0].rule.head[0].o.constant);
+  EXPECT_EQ(kb::to_protege_syntax((*first.rules)[0].rule, d),
+            kb::to_protege_syntax(own_rules[0].rule, own.dictionary()));
+  EXPECT_EQ(d.term((*first.rules)[0].rule.head[0].o.constant),
+            kb::Term::iri("http://example.org/j#Assembly"));
+}
+
+// What a diagnoser does with it: copy the store, then the reasoner onto the copy, and reason on.
+TEST_F(ParsedOntologyTest, ACopyReasonsOnAndLeavesTheSharedKnowledgeAsItWas) {
+  ParsedOntology cache;
+  const ParsedOntology::Parsed parsed = cache.get({robot_, rule_});
+  const kb::Store& shared = parsed.knowledge->store;
+  const std::vector<kb::Triple> shared_inferred = shared.triples(kb::Graph::kInferred);
+  kb::Store store = shared;
+  kb::Reasoner reasoner(*parsed.knowledge->reasoner, store);
+  const kb::Term j_has_part = kb::Term::iri("http://example.org/j#has_part");
+  const kb::Triple part{store.intern(kb::Term::iri("http://example.org/j#rover")),
+                        store.intern(j_has_part),
+                        store.intern(kb::Term::iri("http://example.org/j#wheel"))};
+  const kb::Triple assembly{part.s, store.intern(kb::Term::iri(kb::kRdfType)),
+                            store.intern(kb::Term::iri("http://example.org/j#Assembly"))};
+  // The rule's conclusion, and OWL 2 RL's that the rover is an owl:Thing.
+  EXPECT_EQ(reasoner.add(kb::Graph::kLive, {part}).inferred, 2u);
+  EXPECT_TRUE(store.contains(kb::Graph::kInferred, assembly));
+  ASSERT_NE(reasoner.explain(assembly), nullptr);
+  EXPECT_EQ(reasoner.explain(assembly)->premises, std::vector<kb::Triple>{part});
+  EXPECT_EQ(reasoner.remove(kb::Graph::kLive, {part}).withdrawn, 2u);
+  EXPECT_FALSE(store.contains(kb::Graph::kInferred, assembly));
+  EXPECT_EQ(store.triples(kb::Graph::kInferred), shared_inferred);
+  EXPECT_EQ(shared.triples(kb::Graph::kInferred), shared_inferred);
+  EXPECT_EQ(shared.size(kb::Graph::kLive), 0u);
 }
 
 TEST_F(ParsedOntologyTest, AnotherListOfFilesIsParsedAgain) {
   ParsedOntology cache;
-  const std::size_t both = cache.get({robot_, rule_}).store->size(kb::Graph::kAsserted);
+  const std::size_t both = cache.get({robot_, rule_}).knowledge->store.size(kb::Graph::kAsserted);
   const ParsedOntology::Parsed robot_only = cache.get({robot_});
-  EXPECT_EQ(robot_only.store->size(kb::Graph::kAsserted), 3u);
-  EXPECT_LT(robot_only.store->size(kb::Graph::kAsserted), both);
+  EXPECT_EQ(robot_only.knowledge->store.size(kb::Graph::kAsserted), 3u);
+  EXPECT_EQ(both, 4u);
+  EXPECT_LT(robot_only.knowledge->store.size(kb::Graph::kAsserted), both);
   EXPECT_TRUE(robot_only.rules->empty());
 }
 
@@ -106,7 +172,7 @@ TEST_F(ParsedOntologyTest, AFileThatFailsIsNamedAndTheNextCallParsesAgain) {
   } catch (const base::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("broken.ttl"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(cache.get({robot_}).store->size(kb::Graph::kAsserted), 3u);
+  EXPECT_EQ(cache.get({robot_}).knowledge->store.size(kb::Graph::kAsserted), 3u);
 }
 
 TEST_F(ParsedOntologyTest, ThreadsBuildingDiagnosersAtOnceShareOneParse) {
@@ -114,7 +180,7 @@ TEST_F(ParsedOntologyTest, ThreadsBuildingDiagnosersAtOnceShareOneParse) {
   std::vector<const kb::Store*> seen(4, nullptr);
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    threads.emplace_back([&, i] { seen[i] = cache.get({robot_, rule_}).store.get(); });
+    threads.emplace_back([&, i] { seen[i] = &cache.get({robot_, rule_}).knowledge->store; });
   }
   for (std::thread& t : threads) t.join();
   for (const kb::Store* s : seen) EXPECT_EQ(s, seen[0]);

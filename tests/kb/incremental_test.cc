@@ -290,6 +290,70 @@ TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
   EXPECT_GT(swrl_conclusions, 100u);
 }
 
+// A reasoner copied onto a copy of its store (a knowledge base reasoned over once and copied per
+// diagnoser, diagnosis/parsed_ontology.h) goes on exactly as the original would: after every
+// later batch the same closure, explanations and clashes, term ids and all; and what the copy
+// does leaves the original as it was.
+TEST(Incremental, ACopyOnACopiedStoreGoesOnAsTheOriginal) {
+  base::Rng rng(9);
+  std::size_t clashes = 0, rederived = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    Store store;
+    RandomOntology ontology(store, rng);
+    Reasoner reasoner(store);
+    const bool with_swrl = trial % 2 == 1;
+    if (with_swrl) reasoner.add_rules(swrl_rules(store));
+    const int initial = 4 + static_cast<int>(rng.next_u64() % 10);
+    for (int k = 0; k < initial; ++k) {
+      store.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, ontology.next());
+    }
+    reasoner.materialise();
+    Store copied_store = store;
+    Reasoner copy(reasoner, copied_store);
+    for (int step = 0; step < 10; ++step) {
+      const std::string when = "trial " + std::to_string(trial) + " step " + std::to_string(step);
+      const Graph graph = rng.next_u64() % 2 == 0 ? Graph::kAsserted : Graph::kLive;
+      const bool adding = rng.next_u64() % 2 == 0;
+      std::vector<Triple> batch;
+      for (int k = 0, size = 1 + static_cast<int>(rng.next_u64() % 4); k < size; ++k) {
+        if (adding) {
+          batch.push_back(ontology.next());
+        } else if (const auto held = store.triples(graph); !held.empty()) {
+          batch.push_back(held[rng.next_u64() % held.size()]);
+        }
+      }
+      // Terms new to the original (the vocabulary is interned on first use) get the same ids.
+      for (const Triple& t : batch) {
+        for (TermId id : {t.s, t.p, t.o}) {
+          ASSERT_EQ(copied_store.intern(store.dictionary().term(id)), id) << when;
+        }
+      }
+      const UpdateStats mine = adding ? reasoner.add(graph, batch) : reasoner.remove(graph, batch);
+      const UpdateStats theirs = adding ? copy.add(graph, batch) : copy.remove(graph, batch);
+      EXPECT_EQ(mine.inferred, theirs.inferred) << when;
+      EXPECT_EQ(mine.withdrawn, theirs.withdrawn) << when;
+      rederived += mine.rederived;
+      clashes += reasoner.inconsistencies().size();
+      ASSERT_EQ(copied_store.triples(Graph::kInferred), store.triples(Graph::kInferred)) << when;
+      ASSERT_EQ(copy.inconsistencies(), reasoner.inconsistencies()) << when;
+      for (const Triple& t : store.triples(Graph::kInferred)) {
+        ASSERT_EQ(copy.explain(t)->rule, reasoner.explain(t)->rule) << when;
+        ASSERT_EQ(copy.explain(t)->premises, reasoner.explain(t)->premises) << when;
+      }
+      expect_equals_recomputation(copied_store, copy, with_swrl, when);
+      if (testing::Test::HasFatalFailure()) return;
+    }
+    // The copy withdrawing everything live leaves the original's closure and clashes alone.
+    const std::vector<Triple> inferred = store.triples(Graph::kInferred);
+    const std::vector<Inconsistency> original_clashes = reasoner.inconsistencies();
+    copy.remove(Graph::kLive, copied_store.triples(Graph::kLive));
+    EXPECT_EQ(store.triples(Graph::kInferred), inferred);
+    EXPECT_EQ(reasoner.inconsistencies(), original_clashes);
+  }
+  EXPECT_GT(rederived, 10u);
+  EXPECT_GT(clashes, 30u);
+}
+
 class IncrementalCase : public ::testing::Test {
  protected:
   IncrementalCase() : v_(store_) {}

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -366,6 +367,50 @@ void expect_round_trip(RdfSyntax syntax) {
 TEST(Swrl, RoundTripsThroughTurtle) { expect_round_trip(RdfSyntax::kTurtle); }
 
 TEST(Swrl, RoundTripsThroughRdfXml) { expect_round_trip(RdfSyntax::kRdfXml); }
+
+// A rule's encoding is all that read_swrl_rules reads (a store of it alone gives the same rules)
+// and nothing of the ontology: not the individuals a built-in or an atom names, nor the
+// ontology's own lists or blank nodes.
+TEST(Swrl, TheRulesEncodingIsWhatTheReaderReadsAndNoMore) {
+  Store store = load(kProtegeRule + R"ttl(
+:Tableware a owl:Class ; owl:disjointWith :Window .
+:AllGlass owl:unionOf ( :Tableware :Window ) .
+[] a owl:AllDifferent ; owl:distinctMembers ( :g1 :g2 ) .
+:g1 :has_Ba "0.1"^^xsd:float .
+:named a swrl:Imp ; rdfs:label "named" ;
+  swrl:body ( [ a swrl:IndividualPropertyAtom ; swrl:propertyPredicate :next ;
+                swrl:argument1 :x ; swrl:argument2 :g1 ]
+              [ a swrl:BuiltinAtom ; swrl:builtin swrlb:equal ;
+                swrl:arguments ( :x :g2 ) ] ) ;
+  swrl:head ( [ a swrl:ClassAtom ; swrl:classPredicate :Window ; swrl:argument1 :x ] ) .
+)ttl");
+  const std::vector<Triple> encoding = swrl_rule_encoding(store, Graph::kAsserted);
+  EXPECT_TRUE(std::is_sorted(encoding.begin(), encoding.end()));
+  Store alone;
+  Store rest;
+  for (const Triple& t : store.triples(Graph::kAsserted)) {
+    const bool in = std::binary_search(encoding.begin(), encoding.end(), t);
+    const Dictionary& d = store.dictionary();
+    (in ? alone : rest).add(Graph::kAsserted, d.term(t.s), d.term(t.p), d.term(t.o));
+  }
+  const std::vector<SwrlRule> from_all = read_swrl_rules(store, Graph::kAsserted);
+  const std::vector<SwrlRule> from_encoding = read_swrl_rules(alone, Graph::kAsserted);
+  ASSERT_EQ(from_encoding.size(), 2u);
+  ASSERT_EQ(from_all.size(), 2u);
+  for (std::size_t i = 0; i < from_all.size(); ++i) {
+    EXPECT_EQ(spelt(from_encoding[i].rule, alone.dictionary()),
+              spelt(from_all[i].rule, store.dictionary()));
+    EXPECT_EQ(from_encoding[i].comment, from_all[i].comment);
+  }
+  EXPECT_TRUE(read_swrl_rules(rest, Graph::kAsserted).empty());
+  // What stays: the three ontology statements, the union's list of two, the AllDifferent axiom
+  // with its list of two, the individual's value, the property's declaration.
+  EXPECT_EQ(rest.size(Graph::kAsserted), 3u + 5u + 6u + 1u);
+  EXPECT_TRUE(rest.contains(Graph::kAsserted, Term::iri("http://example.org/glass#g1"),
+                            Term::iri("http://example.org/glass#has_Ba"),
+                            Term::literal("0.1", kXsdFloat)));
+  EXPECT_TRUE(swrl_rule_encoding(rest, Graph::kAsserted).empty());
+}
 
 TEST(Swrl, WritesTheVocabularyProtegeWrites) {
   Store store;
