@@ -325,7 +325,7 @@ class Reasoner::Engine {
         const std::vector<Candidate>& list = candidates(t);
         for (std::size_t c = 0; c < list.size(); ++c) {
           const Candidate cand = list[c];
-          if (!object_fits(cand, t)) continue;
+          if (!object_fits(cand, t) || !subject_fits(cand, t, before)) continue;
           if (!may_withdraw(rules_[cand.rule])) continue;
           if (concludes_only_about(vanishing, rules_[cand.rule], cand.atom, t)) continue;
           rule = cand.rule;
@@ -521,7 +521,30 @@ class Reasoner::Engine {
     std::uint32_t first, count;  // prefix matches: `count` of them from tuples_[first]
     bool needs_resource_object;  // a literal object makes every conclusion unstorable
     bool needs_literal_object;   // a resource object makes a literal test false
+    TermId subject_class;        // a class the fact's subject must have to match, or kAnyTerm
   };
+
+  // A class that another body atom, (?s rdf:type C) with the subject variable of atom `atom`,
+  // asks that subject to have: a fact whose subject lacks it matches nothing there. The tree's
+  // edge rules (tree_node_<p>(?x) ^ feature(?x, ?v) ^ test(?v) -> ...) each have one: a tick's
+  // feature meets every edge testing it, and the tick is at one of their nodes at most.
+  TermId subject_class(const DatalogRule& rule, std::uint32_t atom) const {
+    const RuleTerm& s = rule.body[atom].s;
+    if (!s.is_variable) return kAnyTerm;
+    for (std::uint32_t j = 0; j < rule.body.size(); ++j) {
+      const TripleAtom& other = rule.body[j];
+      if (j != atom && other.s == s && !other.p.is_variable && other.p.constant == type_ &&
+          !other.o.is_variable) {
+        return other.o.constant;
+      }
+    }
+    return kAnyTerm;
+  }
+
+  // Whether the fact may match the candidate's atom as far as its subject's class goes.
+  bool subject_fits(const Candidate& c, const Triple& t, const internal::FactView& view) const {
+    return c.subject_class == kAnyTerm || view.contains({t.s, type_, c.subject_class});
+  }
 
   // Whether the one head atom of `rule` puts the object of its body atom `atom` in subject or
   // predicate position (prp-rng: ?y rdf:type ?c from ?x ?p ?y), so that a fact with a literal
@@ -589,8 +612,9 @@ class Reasoner::Engine {
       const internal::Plan& prefix = rule.from_signature[ref.atom].prefix;
       const bool resource = needs_resource_object(rule.rule, ref.atom);
       const bool literal = needs_literal_object(rule.rule, ref.atom);
+      const TermId subject = subject_class(rule.rule, ref.atom);
       if (prefix.steps.empty()) {
-        out.push_back(Candidate{ref.rule, ref.atom, 0, 0, resource, literal});
+        out.push_back(Candidate{ref.rule, ref.atom, 0, 0, resource, literal, subject});
         return;
       }
       const std::size_t first = tuples_.size();
@@ -606,7 +630,7 @@ class Reasoner::Engine {
       const std::size_t count = (tuples_.size() - first) / prefix.steps.size();
       if (count == 0) return;
       out.push_back(Candidate{ref.rule, ref.atom, static_cast<std::uint32_t>(first),
-                              static_cast<std::uint32_t>(count), resource, literal});
+                              static_cast<std::uint32_t>(count), resource, literal, subject});
     });
     return out;
   }
@@ -729,7 +753,7 @@ class Reasoner::Engine {
       for (const Triple& t : delta) {
         pending.clear();
         for (const Candidate& c : candidates(t)) {
-          if (!object_fits(c, t)) continue;
+          if (!object_fits(c, t) || !subject_fits(c, t, view)) continue;
           ctx.rule = c.rule;
           const internal::CompiledRule& rule = rules_[c.rule];
           if (c.count == 0) {

@@ -60,15 +60,18 @@ std::set<std::pair<std::string, std::set<std::string>>> clash_text(const Store& 
   return out;
 }
 
-// SWRL-style rules for the random ontologies: a threshold, and arithmetic binding a new literal
-// into a property no other rule reads (so the rules stay finite).
+// SWRL-style rules for the random ontologies: a threshold, arithmetic binding a new literal
+// into a property no other rule reads (so the rules stay finite), and a rule whose property atom
+// needs its subject in a class (as the tree's edge rules do: the reasoner skips a fact whose
+// subject lacks the class, and must not skip one whose subject has it in any graph).
 std::vector<DatalogRule> swrl_rules(Store& store) {
   return {
       internal::parse_rule(
           store, "hot",
           "?x ex:P0 ?v . swrlb:greaterThan ?v \"2.0\"^^xsd:double -> ?x rdf:type ex:C1"),
       internal::parse_rule(store, "offset",
-                           "?x ex:P1 ?v . swrlb:add ?r ?v \"1\"^^xsd:integer -> ?x ex:offset ?r")};
+                           "?x ex:P1 ?v . swrlb:add ?r ?v \"1\"^^xsd:integer -> ?x ex:offset ?r"),
+      internal::parse_rule(store, "tagged", "?x rdf:type ex:C2 . ?x ex:P2 ?v -> ?x ex:tagged ?v")};
 }
 
 // Whether some rule named `name` derives `fact` from exactly `premises` (in body order), its
@@ -232,7 +235,7 @@ class RandomOntology {
 
 TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
   base::Rng rng(4);
-  std::size_t rederived = 0, recomputed = 0, clashes = 0, swrl_conclusions = 0;
+  std::size_t rederived = 0, recomputed = 0, clashes = 0, swrl_conclusions = 0, tagged = 0;
   for (int trial = 0; trial < 250; ++trial) {
     Store store;
     RandomOntology ontology(store, rng);
@@ -274,6 +277,7 @@ TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
       for (const Triple& t : store.triples(Graph::kInferred)) {
         const std::string& rule = reasoner.explain(t)->rule;
         swrl_conclusions += rule == "hot" || rule == "offset";
+        tagged += rule == "tagged";
       }
       expect_equals_recomputation(store, reasoner, with_swrl,
                                   std::string("trial ")
@@ -288,6 +292,7 @@ TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
   EXPECT_GT(recomputed, 20u);
   EXPECT_GT(clashes, 100u);
   EXPECT_GT(swrl_conclusions, 100u);
+  EXPECT_GT(tagged, 100u);
 }
 
 // A reasoner copied onto a copy of its store (a knowledge base reasoned over once and copied per
