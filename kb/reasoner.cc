@@ -164,7 +164,8 @@ class Reasoner::Engine {
     // that uses a removed or over-deleted triple.
     removed_.assign(seeds);
     const internal::ExtraFacts& removed = removed_;
-    std::vector<Triple> doomed = overdelete(seeds, removed, !seeds_in_prefixes, vanishing(seeds));
+    const std::vector<TermId> gone_terms = vanishing(seeds);
+    std::vector<Triple> doomed = overdelete(seeds, removed, !seeds_in_prefixes, gone_terms);
     stats.overdeleted = doomed.size();
     for (const Triple& t : doomed) {
       store_.remove(Graph::kInferred, t);
@@ -175,7 +176,7 @@ class Reasoner::Engine {
     // one, which may still follow) that has another derivation.
     std::vector<Triple> delta;
     for (const Triple& t : seeds) doomed.push_back(t);
-    rederive(doomed, &delta);
+    rederive(doomed, gone_terms, &delta);
     stats.rederived = delta.size();
     // 3. Propagate the re-derived triples: what they derive, over-deleted or not, follows again.
     const std::size_t propagated = saturate(delta).first;
@@ -349,7 +350,8 @@ class Reasoner::Engine {
   }
 
   // Stores each candidate that has a derivation from the facts stored now; they join `delta`.
-  void rederive(const std::vector<Triple>& candidates, std::vector<Triple>* delta) {
+  void rederive(const std::vector<Triple>& candidates, const std::vector<TermId>& vanishing,
+                std::vector<Triple>* delta) {
     const internal::FactView now(store_);
     internal::Joiner joiner(store_, now, &literal_memo_);
     std::uint32_t rule = 0;
@@ -376,8 +378,13 @@ class Reasoner::Engine {
       asked.emplace_back(term, answer);
       return answer;
     };
+    const auto vanished = [&vanishing](TermId term) {
+      return std::find(vanishing.begin(), vanishing.end(), term) != vanishing.end();
+    };
     for (const Triple& t : candidates) {
       if (!storable(t) || now.contains(t)) continue;
+      // Naming a term that vanished (vanishing()), it has no derivation left.
+      if (vanished(t.s) || vanished(t.p) || vanished(t.o)) continue;
       found = false;
       const bool subject_named = named(t.s);
       const bool object_named = named(t.o);
