@@ -233,6 +233,19 @@ class RandomOntology {
   TermId ill_typed_, list_, list_tail_, axiom_;
 };
 
+// A trial's start: the SWRL rules on odd trials, and 4 to 13 random facts, one in three live.
+// Returns whether the rules were added.
+bool start_random(Store& store, RandomOntology& ontology, Reasoner& reasoner, base::Rng& rng,
+                  int trial) {
+  const bool with_swrl = trial % 2 == 1;
+  if (with_swrl) reasoner.add_rules(swrl_rules(store));
+  const int initial = 4 + static_cast<int>(rng.next_u64() % 10);
+  for (int k = 0; k < initial; ++k) {
+    store.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, ontology.next());
+  }
+  return with_swrl;
+}
+
 TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
   base::Rng rng(4);
   std::size_t rederived = 0, recomputed = 0, clashes = 0, swrl_conclusions = 0, tagged = 0;
@@ -240,12 +253,7 @@ TEST(Incremental, EqualsFullRecomputationOnRandomUpdateSequences) {
     Store store;
     RandomOntology ontology(store, rng);
     Reasoner reasoner(store);
-    const bool with_swrl = trial % 2 == 1;
-    if (with_swrl) reasoner.add_rules(swrl_rules(store));
-    const int initial = 4 + static_cast<int>(rng.next_u64() % 10);
-    for (int k = 0; k < initial; ++k) {
-      store.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, ontology.next());
-    }
+    const bool with_swrl = start_random(store, ontology, reasoner, rng, trial);
     if (trial % 5 == 0) {
       for (const Triple& t : ontology.list_axiom()) store.add(Graph::kAsserted, t);
     }
@@ -306,12 +314,7 @@ TEST(Incremental, ACopyOnACopiedStoreGoesOnAsTheOriginal) {
     Store store;
     RandomOntology ontology(store, rng);
     Reasoner reasoner(store);
-    const bool with_swrl = trial % 2 == 1;
-    if (with_swrl) reasoner.add_rules(swrl_rules(store));
-    const int initial = 4 + static_cast<int>(rng.next_u64() % 10);
-    for (int k = 0; k < initial; ++k) {
-      store.add(k % 3 == 0 ? Graph::kLive : Graph::kAsserted, ontology.next());
-    }
+    const bool with_swrl = start_random(store, ontology, reasoner, rng, trial);
     reasoner.materialise();
     Store copied_store = store;
     Reasoner copy(reasoner, copied_store);
