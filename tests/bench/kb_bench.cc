@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "kb/dictionary.h"
 #include "kb/rdf_io.h"
 #include "kb/reasoner.h"
 #include "kb/rule.h"
 #include "kb/sparql.h"
 #include "kb/store.h"
+#include "kb/term.h"
 #include "tests/bench/kb_bench_data.h"
 
 namespace faultbench::kb {
@@ -363,6 +365,35 @@ void BM_MaterialiseTelemetry(benchmark::State& state) {
 BENCHMARK(BM_MaterialiseTelemetry)->Arg(8000)->Unit(benchmark::kMillisecond);
 
 constexpr int kWindowSamples = 2200;  // 26 k live triples, 50 k with what follows
+
+// Interning a tick's terms as the diagnosers write them: 40 IRIs the dictionary knows (the
+// tick's properties and individuals) and 40 new xsd:double literals (its feature values), in a
+// dictionary that starts with the 2,441 terms of a copied knowledge base and grows by each tick,
+// over the 600 ticks of a 60 s run.
+void BM_InternTickTerms(benchmark::State& state) {
+  constexpr int kTicks = 600;
+  Dictionary dictionary;
+  std::vector<Term> known;
+  for (int i = 0; i < 2441; ++i) {
+    known.push_back(Term::iri("http://faultbench.org/ontology/jackal#term_" + std::to_string(i)));
+    dictionary.intern(known.back());
+  }
+  std::vector<std::vector<Term>> ticks(kTicks);
+  std::uint64_t value = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    for (int i = 0; i < 40; ++i) ticks[k].push_back(known[(k * 7 + i * 61) % known.size()]);
+    for (int i = 0; i < 40; ++i) {
+      ticks[k].push_back(Term::literal("0." + std::to_string(1000003 * ++value), kXsdDouble));
+    }
+  }
+  int k = 0;
+  for (auto _ : state) {
+    for (const Term& t : ticks[k++]) benchmark::DoNotOptimize(dictionary.intern(t));
+  }
+  state.SetItemsProcessed(state.iterations() * 80);
+  state.counters["terms"] = static_cast<double>(dictionary.size());
+}
+BENCHMARK(BM_InternTickTerms)->Iterations(600)->Unit(benchmark::kMicrosecond);
 
 // One telemetry sample entering a sliding window of samples, added incrementally to the live
 // graph of the materialised store; the oldest sample leaves, untimed, so the store stays the

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -51,6 +52,48 @@ TEST(Dictionary, FreshBlankNodesAvoidLabelsInUse) {
   const TermId fresh = dictionary.fresh_blank();
   EXPECT_NE(fresh, taken);
   EXPECT_EQ(dictionary.term(fresh), Term::blank("g2"));
+}
+
+// The id set looks terms up through the terms it holds, so a copy and a move must each look in
+// their own: a copy that looked in the original would find the original's later terms, or
+// freed memory once the original is gone.
+TEST(Dictionary, CopiesAndMovesKeepTheirIdsAndGoTheirOwnWays) {
+  auto original = std::make_unique<Dictionary>();
+  std::vector<Term> terms;
+  for (int i = 0; i < 500; ++i) {
+    terms.push_back(i % 2 ? Term::iri("http://example.org/t" + std::to_string(i))
+                          : Term::literal(std::to_string(i) + ".5", kXsdDouble));
+    original->intern(terms.back());
+  }
+  Dictionary copy(*original);
+  const TermId only_in_original = original->intern(Term::iri("http://example.org/original"));
+  const TermId only_in_copy = copy.intern(Term::iri("http://example.org/copy"));
+  EXPECT_EQ(only_in_original, only_in_copy);  // the next id of each, for different terms
+  Dictionary moved(std::move(*original));
+  original.reset();
+  for (const Term& t : terms) {
+    EXPECT_EQ(copy.find(t), moved.find(t));
+    EXPECT_EQ(copy.term(*copy.find(t)), t);
+  }
+  EXPECT_FALSE(copy.find(Term::iri("http://example.org/original")));
+  EXPECT_EQ(moved.find(Term::iri("http://example.org/original")), only_in_original);
+  EXPECT_FALSE(moved.find(Term::iri("http://example.org/copy")));
+  // Growing past a rehash, each finds every term it has.
+  for (int i = 0; i < 5000; ++i) copy.intern(Term::literal(std::to_string(i), kXsdInteger));
+  for (const Term& t : terms) EXPECT_TRUE(copy.find(t)) << to_ntriples(t);
+
+  Dictionary assigned;
+  assigned.intern(Term::iri("http://example.org/gone"));
+  assigned = moved;
+  EXPECT_EQ(assigned.size(), moved.size());
+  EXPECT_FALSE(assigned.find(Term::iri("http://example.org/gone")));
+  Dictionary source(moved);
+  assigned = std::move(source);
+  EXPECT_EQ(assigned.find(terms[7]), moved.find(terms[7]));
+  EXPECT_EQ(source.size(), 0u);  // a moved-from dictionary is empty and still usable
+  const TermId again = source.intern(terms[7]);
+  EXPECT_EQ(source.find(terms[7]), again);
+  EXPECT_EQ(source.term(again), terms[7]);
 }
 
 TEST(Term, ReadsNumericAndBooleanValues) {
