@@ -1,6 +1,7 @@
 #include "diagnosis/parsed_ontology.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "diagnosis/internal/chained_tree_rules.h"
 #include "kb/rdf_io.h"
@@ -54,7 +55,17 @@ ParsedOntology::Parsed ParsedOntology::get(const std::vector<std::string>& files
       if (!std::binary_search(encoding.begin(), encoding.end(), t))
         store.add(kb::Graph::kAsserted, {copy(t.s), copy(t.p), copy(t.o)});
     }
-    for (kb::SwrlRule& r : rules) copy.rule(r.rule);
+    for (kb::SwrlRule& r : rules) {
+      copy.rule(r.rule);
+      for (const kb::TripleAtom& atom : r.rule.body) {
+        if (!atom.p.is_variable) knowledge->read_by_rules.insert(atom.p.constant);
+      }
+      double weight = 0.0, errors = 0.0;
+      if (r.label.rfind("tree_rule_", 0) == 0 &&
+          std::sscanf(r.comment.c_str(), "(%lf/%lf)", &weight, &errors) >= 1 && weight > 0.0) {
+        knowledge->leaf_accuracy[r.label] = std::clamp(1.0 - errors / weight, 0.0, 1.0);
+      }
+    }
     auto shared_rules = std::make_shared<const std::vector<kb::SwrlRule>>(std::move(rules));
     auto reasoner = std::make_unique<kb::Reasoner>(store);
     reasoner->add_rules(internal::chained_tree_rules(kb::enabled_rules(*shared_rules), store));

@@ -6,8 +6,10 @@
 // a learned tree's rules run to megabytes of Turtle. A campaign's parallel runs share one bundle,
 // so access is locked.
 
+#include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,12 @@ class ParsedOntology {
   struct Knowledge {
     kb::Store store;
     std::unique_ptr<const kb::Reasoner> reasoner;  // over `store`, materialised
+    // What the rules say of themselves, for the diagnosers: the predicates some rule's body
+    // names (only those features enter a tick's graph), and each tree rule's share of correct
+    // training rows at its leaf, by label (from Weka's "(weight)" or "(weight/errors)" in its
+    // comment).
+    std::set<kb::TermId> read_by_rules;
+    std::map<std::string, double> leaf_accuracy;
   };
   struct Parsed {
     std::shared_ptr<const std::vector<kb::SwrlRule>> rules;  // kb::read_swrl_rules of the files

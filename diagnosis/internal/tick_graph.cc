@@ -44,25 +44,7 @@ void TickGraph::build() {
   const ParsedOntology::Parsed parsed = bundle_.parsed_ontology->get(bundle_.ontology_files);
   store_ = std::make_unique<kb::Store>(parsed.knowledge->store);
   reasoner_ = std::make_unique<kb::Reasoner>(*parsed.knowledge->reasoner, *store_);
-  const std::vector<kb::SwrlRule>& rules = *parsed.rules;
-  leaf_accuracy_.clear();
-  for (const kb::SwrlRule& r : rules) {
-    // Tree rules carry Weka's leaf counts as comment: "(weight)" or "(weight/errors)".
-    double weight = 0.0, errors = 0.0;
-    if (r.label.rfind("tree_rule_", 0) == 0 &&
-        std::sscanf(r.comment.c_str(), "(%lf/%lf)", &weight, &errors) >= 1 && weight > 0.0) {
-      leaf_accuracy_[r.label] = std::clamp(1.0 - errors / weight, 0.0, 1.0);
-    }
-  }
-  // The features some rule reads: only they go into the live graph (options.all_features puts
-  // every one in), since each triple costs the OWL 2 RL rules a join when it comes and when it
-  // goes.
-  std::set<kb::TermId> read_by_rules;
-  for (const kb::SwrlRule& r : rules) {
-    for (const kb::TripleAtom& atom : r.rule.body) {
-      if (!atom.p.is_variable) read_by_rules.insert(atom.p.constant);
-    }
-  }
+  knowledge_ = parsed.knowledge;
   // Found again after each rebuild; the run lengths live on, by class IRI.
   const kb::TermId run_length = iri(j("run_length_property"));
   std::vector<CarriedRun> carried;
@@ -77,11 +59,11 @@ void TickGraph::build() {
   std::sort(carried.begin(), carried.end(),
             [](const CarriedRun& a, const CarriedRun& b) { return a.class_iri < b.class_iri; });
   carried_runs_ = std::move(carried);
-  find_ids(read_by_rules);
+  find_ids();
   base_terms_ = store_->dictionary().size();
 }
 
-void TickGraph::find_ids(const std::set<kb::TermId>& read_by_rules) {
+void TickGraph::find_ids() {
   ids_.type = iri(kb::kRdfType);
   ids_.tick = iri(j("Tick"));
   ids_.stamp = iri(j("has_stamp_ns"));
@@ -104,7 +86,10 @@ void TickGraph::find_ids(const std::set<kb::TermId>& read_by_rules) {
   ids_.features.clear();
   for (const std::string& name : feature_names_) {
     const kb::TermId p = iri(feature_property_iri(name));
-    ids_.features.push_back(options_.all_features || read_by_rules.count(p) ? p : kb::kAnyTerm);
+    // Only the features some rule reads go into the live graph (options.all_features puts every
+    // one in): each triple costs the OWL 2 RL rules a join when it comes and when it goes.
+    const bool read = options_.all_features || knowledge_->read_by_rules.count(p);
+    ids_.features.push_back(read ? p : kb::kAnyTerm);
   }
   ids_.symptoms.clear();
   for (const char* s :
@@ -170,8 +155,8 @@ void TickGraph::find_episode_ids() {
 }
 
 std::optional<double> TickGraph::leaf_accuracy(const std::string& rule) const {
-  const auto it = leaf_accuracy_.find(rule);
-  if (it == leaf_accuracy_.end()) return std::nullopt;
+  const auto it = knowledge_->leaf_accuracy.find(rule);
+  if (it == knowledge_->leaf_accuracy.end()) return std::nullopt;
   return it->second;
 }
 

@@ -136,7 +136,7 @@ class TickGraph {
   };
 
   void build();
-  void find_ids(const std::set<kb::TermId>& read_by_rules);
+  void find_ids();
   void make_triples(TickRecord& rec);
   void assert_tick(TickRecord& rec);
   void rebuild();
@@ -155,7 +155,7 @@ class TickGraph {
   std::unique_ptr<kb::Reasoner> reasoner_;
   TickGraphIds ids_{};
   std::size_t base_terms_ = 0;
-  std::map<std::string, double> leaf_accuracy_;  // tree rule label -> share of its leaf correct
+  std::shared_ptr<const ParsedOntology::Knowledge> knowledge_;  // what store_ was copied from
   std::deque<TickRecord> window_;
   std::uint64_t seq_ = 0;                               // ticks added so far
   std::map<kb::TermId, std::string> live_names_;        // a tick or assessment -> its text

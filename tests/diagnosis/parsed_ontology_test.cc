@@ -126,6 +126,39 @@ TEST_F(ParsedOntologyTest, ParsesOnceAndHoldsWhatAParseOfItsOwnWouldButTheRulesE
             kb::Term::iri("http://example.org/j#Assembly"));
 }
 
+// A tree rule as `faultbench train` writes one: Weka's leaf counts in its comment.
+constexpr const char* kTreeRule = R"ttl(@prefix j: <http://example.org/j#> .
+@prefix swrl: <http://www.w3.org/2003/11/swrl#> .
+@prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .
+@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+j:t a swrl:Variable .
+j:v a swrl:Variable .
+j:tree_rule_7 a swrl:Imp ; rdfs:label "tree_rule_7" ; rdfs:comment "(12.0/3.0)" ;
+  swrl:body [ a swrl:AtomList ;
+    rdf:first [ a swrl:DatavaluedPropertyAtom ; swrl:propertyPredicate j:has_current ;
+                swrl:argument1 j:t ; swrl:argument2 j:v ] ;
+    rdf:rest rdf:nil ] ;
+  swrl:head [ a swrl:AtomList ;
+    rdf:first [ a swrl:ClassAtom ; swrl:classPredicate j:Loaded ; swrl:argument1 j:t ] ;
+    rdf:rest rdf:nil ] .
+)ttl";
+
+// What the diagnosers read of the rules once, not at every build: the predicates the bodies
+// name, and a tree rule's share of correct rows at its leaf (a rule of another kind has none).
+TEST_F(ParsedOntologyTest, KnowsThePredicatesTheRulesReadAndEachTreeLeafsAccuracy) {
+  const std::string tree = (root_ / "tree.ttl").string();
+  base::write_file_bytes(tree, kTreeRule);
+  ParsedOntology cache;
+  const ParsedOntology::Parsed parsed = cache.get({robot_, rule_, tree});
+  const kb::Dictionary& d = parsed.knowledge->store.dictionary();
+  std::set<std::string> read;
+  for (kb::TermId p : parsed.knowledge->read_by_rules) read.insert(d.term(p).value);
+  EXPECT_EQ(read, (std::set<std::string>{"http://example.org/j#has_part",
+                                         "http://example.org/j#has_current"}));
+  ASSERT_EQ(parsed.knowledge->leaf_accuracy.size(), 1u);
+  EXPECT_DOUBLE_EQ(parsed.knowledge->leaf_accuracy.at("tree_rule_7"), 0.75);
+}
+
 // What a diagnoser does with it: copy the store, then the reasoner onto the copy, and reason on.
 TEST_F(ParsedOntologyTest, ACopyReasonsOnAndLeavesTheSharedKnowledgeAsItWas) {
   ParsedOntology cache;
