@@ -17,6 +17,7 @@ drive:                       # one motor and driver per side; left = front + rea
   rolling_resistance: 0.01
   tyre_stiffness: 20000.0    # N/m: about 2 mm of tyre deflection under the robot's weight
   tyre_damping: 400.0
+  tyre_slip_damping: 500.0   # N s/m, contact wheels only: friction below its limit grows with slip
   motor_thermal_resistance: 3.0
   motor_thermal_capacity: 150.0
   bridge_resistance: 0.02

@@ -21,6 +21,7 @@ void read_drive_params(const ConfigNode& n, DriveParams& p) {
   n.read("rolling_resistance", p.rolling_resistance, 0.0, 1.0);
   n.read("tyre_stiffness", p.tyre_stiffness, 100.0, 1e9);
   n.read("tyre_damping", p.tyre_damping, 0.0, 1e7);
+  n.read("tyre_slip_damping", p.tyre_slip_damping, 0.0, 1e7);
   n.read("motor_thermal_resistance", p.motor_thermal_resistance, 1e-3, 1e3);
   n.read("motor_thermal_capacity", p.motor_thermal_capacity, 1e-3, 1e6);
   n.read("bridge_resistance", p.bridge_resistance, 0.0, 10.0);

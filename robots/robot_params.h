@@ -24,6 +24,7 @@ struct DriveParams {
   double rolling_resistance = 0.01;        // rolling resistance coefficient (force / load)
   double tyre_stiffness = 20000.0;         // N/m, radial stiffness of one tyre
   double tyre_damping = 400.0;             // N s/m, radial damping of one tyre
+  double tyre_slip_damping = 500.0;        // N s/m per tyre, contact wheels: friction below limit
   double motor_thermal_resistance = 3.0;   // K/W, winding to ambient
   double motor_thermal_capacity = 150.0;   // J/K
   double bridge_resistance = 0.02;         // ohm, H-bridge conduction losses

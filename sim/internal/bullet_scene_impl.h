@@ -142,7 +142,7 @@ struct BulletScene::Impl {
     // WheelModel::kContacts: the wheel fixed to the chassis but for its spin.
     Eigen::Vector3d hub_C = Eigen::Vector3d::Zero();  // chassis body frame
     double half_width = 0.0;
-    double stiffness = 0.0, damping = 0.0, friction = 1.0;
+    double stiffness = 0.0, damping = 0.0, friction = 1.0, slip_damping = 0.0;
     // N m s about the axle that Bullet's tread contacts gave the chassis in the last step and
     // that belongs to the spin.
     double tread_spin_impulse = 0.0;

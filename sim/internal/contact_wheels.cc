@@ -49,6 +49,7 @@ WheelTruth BulletScene::Impl::add_contact_wheel(const robots::RobotModel& model,
   w->side_wheel_count = side_wheel_count;
   w->stiffness = drive.tyre_stiffness;
   w->damping = drive.tyre_damping;
+  w->slip_damping = drive.tyre_slip_damping;
   w->friction = drive.wheel_friction;
   const Eigen::Vector3d axis_base = joint.X_PJ.linear() * joint.axis;
   w->axis_C = X_LC.linear().transpose() * axis_base;
@@ -109,6 +110,7 @@ void BulletScene::Impl::find_floor_contact(int i, const btTransform& T_WC,
   c.friction = w.friction * floor_friction;
   c.stiffness = w.stiffness;
   c.damping = w.damping;
+  c.slip_damping = w.slip_damping;
   out.push_back(c);
 }
 

@@ -58,7 +58,10 @@ void TyreSolver::begin(double dt, SolverBody& chassis, std::vector<SolverWheel>&
   for (const SolverContact& c : contacts) {
     const SolverWheel& wheel = wheels[c.wheel];
     const Eigen::Vector3d& a = wheel.axle;
-    const Eigen::Vector3d r = c.point - wheel.hub;  // hub to contact
+    // Hub to the tread's lowest point, pressed into the floor: Bullet's contact point on a wheel
+    // body. Its length is the tyre's radius whatever the load, so equal spins roll equally; to the
+    // floor under it the lever would shrink with each wheel's load and a side's wheels fight.
+    const Eigen::Vector3d r = c.point - c.depth * c.normal - wheel.hub;
     const Eigen::Vector3d arm = wheel.hub - chassis.com;
     const Eigen::Matrix3d across_axle = Eigen::Matrix3d::Identity() - a * a.transpose();
     // The tyre's material at the contact moves with the chassis and the wheel's spin:
@@ -73,7 +76,10 @@ void TyreSolver::begin(double dt, SolverBody& chassis, std::vector<SolverWheel>&
     normal.target = dt * c.stiffness / spring * c.depth / dt;
     normals_.push_back(normal);
     // Friction as Bullet's solver has it: one row along the contact's slip as the step starts
-    // (along the rolling direction when there is none), within friction x normal impulse.
+    // (along the rolling direction when there is none), within friction x normal impulse. It is
+    // soft: a damper of slip_damping on the slip speed (softness 1 / (c dt)) until the limit, so
+    // a tyre at a small slip, a gentle turn's scrub, takes a force that grows with the slip, as
+    // a compliant tyre's does, not the limit at once.
     Eigen::Vector3d rolling = a.cross(c.normal);
     if (rolling.squaredNorm() < 1e-12) rolling = c.normal.unitOrthogonal();
     rolling.normalize();
@@ -84,7 +90,7 @@ void TyreSolver::begin(double dt, SolverBody& chassis, std::vector<SolverWheel>&
     if (std::hypot(slip_rolling, slip_lateral) > 0.0) {
       slip = (slip_rolling * rolling + slip_lateral * lateral).normalized();
     }
-    frictions_.push_back(row(slip, 0.0));
+    frictions_.push_back(row(slip, c.slip_damping > 0.0 ? 1.0 / (c.slip_damping * dt) : 0.0));
   }
   // Warm start from the last step's impulses.
   for (std::size_t i = 0; i < wheels.size(); ++i) apply(motors_[i], wheels[i].motor_impulse);

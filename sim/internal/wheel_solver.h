@@ -44,6 +44,7 @@ struct SolverContact {
   double friction = 1.0;                              // Coulomb coefficient
   double stiffness = 0.0;                             // N/m
   double damping = 0.0;                               // N s/m
+  double slip_damping = 0.0;  // N s/m: friction per m/s of slip below its limit (0: rigid)
   // Impulses (N s): the warm start in, this step's out.
   double normal_impulse = 0.0;
   double friction_impulse = 0.0;

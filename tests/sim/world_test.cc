@@ -188,6 +188,47 @@ TEST(WheelModel, ContactWheelsAreNotTheHingedBodies) {
   EXPECT_NE(a.X_WB.matrix(), b.X_WB.matrix());
 }
 
+// Driving straight, the two sides share the rolling resistance, and the contact wheels load the
+// motors as the hinged bodies do: a tread's surface speed is its spin times the radius from the
+// hub to the tread, as Bullet takes it for a wheel body, not to the floor under the compressed
+// tyre (that lever changes with each wheel's load, and two wheels of a side then fought:
+// 0.26 A left against 0.62 A right).
+TEST(WheelModel, ContactWheelsDrawTheHingedBodiesCurrentsDrivingStraight) {
+  double current[2][2];  // [model][side]
+  for (int side = 0; side < 2; ++side) {
+    World a(jackal_world(WheelModel::kBodies)), b(jackal_world(WheelModel::kContacts));
+    drive(a, 5, 5, 1.5);
+    drive(b, 5, 5, 1.5);
+    current[0][side] = mean_side_current(a, side, 5, 5, 2.0);
+    current[1][side] = mean_side_current(b, side, 5, 5, 2.0);
+  }
+  for (int model = 0; model < 2; ++model) {
+    SCOPED_TRACE(model == 0 ? "bodies" : "contacts");
+    EXPECT_GT(current[model][0], 0.2);
+    EXPECT_NEAR(current[model][0], current[model][1], 0.05);
+  }
+  EXPECT_NEAR(current[1][0], current[0][0], 0.05);
+  EXPECT_NEAR(current[1][1], current[0][1], 0.05);
+}
+
+// A skid-steer turn scrubs its tyres sideways. A compliant tyre's force grows with its slip
+// before it saturates, so a gentle turn takes less current than a sharp one; contact wheels'
+// friction rows get that from the robot file's tyre_slip_damping (with none they are at
+// Coulomb's limit from any slip, and drew in the gentlest turn what the sharpest takes).
+TEST(WheelModel, ContactWheelsScrubAGentleTurnAsTheHingedBodiesDo) {
+  const auto outer_current = [](WheelModel m, double left, double right) {
+    World world(jackal_world(m));
+    drive(world, left, right, 1.5);
+    return mean_side_current(world, 0, left, right, 2.0);
+  };
+  for (WheelModel m : {WheelModel::kBodies, WheelModel::kContacts}) {
+    SCOPED_TRACE(m == WheelModel::kBodies ? "bodies" : "contacts");
+    EXPECT_LT(outer_current(m, 5, 4), 0.6 * outer_current(m, 6, 2));
+  }
+  EXPECT_NEAR(outer_current(WheelModel::kContacts, 5, 4), outer_current(WheelModel::kBodies, 5, 4),
+              0.3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Formulations, WheelModels,
                          ::testing::Values(WheelModel::kBodies, WheelModel::kContacts),
                          [](const ::testing::TestParamInfo<WheelModel>& info) {
