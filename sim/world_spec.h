@@ -44,7 +44,7 @@ struct PhysicsSpec {
   double rate = 500.0;         // Hz, fixed step (one Bullet step each)
   int solver_iterations = 10;  // sequential-impulse iterations per step
   double gravity = 9.81;       // m/s^2, along -z
-  WheelModel wheels = WheelModel::kBodies;
+  WheelModel wheels = WheelModel::kContacts;
 };
 
 // A mass fixed to a link: the weighted baseline's 5 kg on the front right of the chassis.

@@ -97,8 +97,8 @@ TEST(ScenarioLoader, TheWheelModelIsReadAndAnUnknownOneRefusedAtItsKey) {
   const auto read = [](const std::string& yaml) {
     return load_scenario_text(yaml, "ok.yaml", kScenarioDir).world.physics.wheels;
   };
-  EXPECT_EQ(read("name: x\n"), sim::WheelModel::kBodies);
-  EXPECT_EQ(read("name: x\nphysics: {wheels: contacts}\n"), sim::WheelModel::kContacts);
+  EXPECT_EQ(read("name: x\n"), sim::WheelModel::kContacts);
+  EXPECT_EQ(read("name: x\nphysics: {wheels: bodies}\n"), sim::WheelModel::kBodies);
 }
 
 TEST(ScenarioLoader, ATurnInPlaceThatWouldStopAboveWhereItStartsIsRefusedAtItsKey) {

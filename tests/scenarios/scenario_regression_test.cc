@@ -73,7 +73,8 @@ TEST(BaselineScenario, CompletesItsLapsWithBoundedLocalisationError) {
 // A chassis driving on a flat floor shakes the IMU no more than its own noise: on flat
 // cylinders the contact point jumped across the tread whenever the chassis rolled through level,
 // and the rocking gave 0.42 m/s^2 (0.60 weighted), 14x the noise (docs/robot.md). Measured with
-// the crowned tread: 0.031 and 0.040 m/s^2 (a 20 Hz trace of 0.026 under the payload).
+// the crowned tread on contact wheels: 0.031 and 0.036 m/s^2 (hinged wheel bodies 0.031 and 0.040,
+// a 20 Hz trace of 0.026 under the payload).
 TEST(BaselineScenario, TheImuShakesNoMoreThanItsOwnNoise) {
   for (const char* name : {"baseline_jackal", "weightedbaseline_jackal"}) {
     const RecordedRun run = read_recorded(name);
@@ -251,11 +252,11 @@ TEST(DriftDuringDeflationScenario, TheTyreGoesDownFirstAndTheLeftEncoderDriftsFr
     EXPECT_NEAR(encoder_over_truth(run, side, tyre, drift), 1.0, 0.005) << side;
   }
   // Left scale error 0.002/s: (1 + 0.002 t) over 70-90 s after the drift's onset, 1.16 (1.1612
-  // measured; before it 1.0002 and 1.0004).
+  // measured; before it 1.0001 and 1.0003).
   EXPECT_NEAR(encoder_over_truth(run, 0, drift + 70.0, drift + 90.0), 1.16, 0.005);
   EXPECT_NEAR(encoder_over_truth(run, 1, drift + 70.0, drift + 90.0), 1.0, 0.005);
-  // The controller holds the course on the flat tyre: the right side is driven faster (1.95
-  // against 1.48 rad/s measured, the drift's odometry error corrected by the lidar).
+  // The controller holds the course on the flat tyre: the right side is driven faster (1.97
+  // against 1.49 rad/s measured, the drift's odometry error corrected by the lidar).
   const auto differential = [](const robots::Drive& d) { return d.drivers[1] - d.drivers[0]; };
   EXPECT_GT(mean_over(run.cmd_drive, flat, kDuration, differential),
             mean_over(run.cmd_drive, 0, tyre, differential) + 0.05);

@@ -11,7 +11,7 @@ namespace faultbench::sim {
 
 namespace {
 
-WorldSpec jackal_world(WheelModel wheels = WheelModel::kBodies) {
+WorldSpec jackal_world(WheelModel wheels = PhysicsSpec{}.wheels) {
   WorldSpec spec;
   spec.physics.wheels = wheels;
   spec.params =
