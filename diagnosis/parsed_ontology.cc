@@ -1,10 +1,11 @@
 #include "diagnosis/parsed_ontology.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <optional>
 
 #include "diagnosis/internal/chained_tree_rules.h"
 #include "kb/rdf_io.h"
+#include "kb/tree_rules.h"
 
 namespace faultbench::diagnosis {
 
@@ -60,11 +61,9 @@ ParsedOntology::Parsed ParsedOntology::get(const std::vector<std::string>& files
       for (const kb::TripleAtom& atom : r.rule.body) {
         if (!atom.p.is_variable) knowledge->read_by_rules.insert(atom.p.constant);
       }
-      double weight = 0.0, errors = 0.0;
-      if (r.label.rfind("tree_rule_", 0) == 0 &&
-          std::sscanf(r.comment.c_str(), "(%lf/%lf)", &weight, &errors) >= 1 && weight > 0.0) {
-        knowledge->leaf_accuracy[r.label] = std::clamp(1.0 - errors / weight, 0.0, 1.0);
-      }
+      if (r.label.rfind("tree_rule_", 0) != 0) continue;
+      if (const std::optional<double> accuracy = kb::leaf_accuracy(r.comment))
+        knowledge->leaf_accuracy[r.label] = *accuracy;
     }
     auto shared_rules = std::make_shared<const std::vector<kb::SwrlRule>>(std::move(rules));
     auto reasoner = std::make_unique<kb::Reasoner>(store);

@@ -5,7 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -125,6 +127,13 @@ std::vector<SwrlRule> rules_from_tree(Store& store, const std::vector<DecisionPa
     rules.push_back(rule_of(store, paths[i], i + 1, options));
   }
   return rules;
+}
+
+std::optional<double> leaf_accuracy(const std::string& comment) {
+  double weight = 0.0, errors = 0.0;
+  if (std::sscanf(comment.c_str(), "(%lf/%lf)", &weight, &errors) < 1 || !(weight > 0.0))
+    return std::nullopt;
+  return std::clamp(1.0 - errors / weight, 0.0, 1.0);
 }
 
 }  // namespace faultbench::kb

@@ -3,6 +3,7 @@
 // data-property atoms and swrlb comparisons, the leaf's class the head. The tree arrives in a
 // neutral form, so kb/ does not depend on the learning tier.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,5 +59,10 @@ Term number_literal(double value, const std::string& datatype);
 // base::InputError for a leaf with no condition and no subject_class.
 std::vector<SwrlRule> rules_from_tree(Store& store, const std::vector<DecisionPath>& paths,
                                       const TreeRuleOptions& options);
+
+// The share of a leaf's training weight that is of its class, 1 - errors / weight, read back from
+// the comment rules_from_tree gives its rule ("(9.0/1.0)" -> 0.889, "(70.0)" -> 1); nullopt for a
+// comment of another form or a weight of 0.
+std::optional<double> leaf_accuracy(const std::string& comment);
 
 }  // namespace faultbench::kb

@@ -70,6 +70,17 @@ TEST(TreeRules, NamesRulesAndKeepsTheLeafCountsAsWekaPrintsThem) {
   EXPECT_EQ(limit, Term::literal("0.27", kXsdFloat));
 }
 
+TEST(TreeRules, ReadsEachLeafsAccuracyBackFromItsRulesComment) {
+  Store store;
+  const std::vector<SwrlRule> rules = rules_from_tree(store, hand_made_tree(), kGlass);
+  ASSERT_TRUE(leaf_accuracy(rules[0].comment).has_value());
+  EXPECT_DOUBLE_EQ(*leaf_accuracy(rules[0].comment), 1.0 - 1.0 / 9.0);  // (9.0/1.0)
+  EXPECT_EQ(leaf_accuracy(rules[1].comment), 1.0);                      // (70.0)
+  EXPECT_EQ(leaf_accuracy("(0.0)"), std::nullopt);                      // no weight, no share of it
+  EXPECT_EQ(leaf_accuracy("an expert's note"), std::nullopt);
+  EXPECT_EQ(leaf_accuracy("(2.0/3.0)"), 0.0);  // more errors than weight cannot be below 0
+}
+
 TEST(TreeRules, SurvivesARoundTripThroughTheStore) {
   Store store;
   const std::vector<SwrlRule> rules = rules_from_tree(store, hand_made_tree(), kGlass);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "base/sim_time.h"
@@ -32,18 +33,30 @@ TruthState drive(World& world, double left, double right, double seconds) {
   return world.truth();
 }
 
-double mean_side_current(World& world, int side, double left, double right, double seconds) {
+// Drives constant wheel speeds for a time; returns each side's mean motor current (A), left first.
+std::array<double, 2> mean_side_currents(World& world, double left, double right, double seconds) {
   Inputs in;
   in.cmd_drive.drivers = {static_cast<float>(left), static_cast<float>(right)};
   const std::int64_t end = world.time_ns() + base::nanoseconds(seconds);
-  double sum = 0.0;
+  std::array<double, 2> sum{};
   int n = 0;
   while (world.time_ns() < end) {
     world.step(in);
-    sum += world.truth().drives[side].current;
+    for (int side = 0; side < 2; ++side) sum[side] += world.truth().drives[side].current;
     ++n;
   }
-  return sum / n;
+  return {sum[0] / n, sum[1] / n};
+}
+
+double mean_side_current(World& world, int side, double left, double right, double seconds) {
+  return mean_side_currents(world, left, right, seconds)[side];
+}
+
+// Both sides' mean currents at constant wheel speeds, after 1.5 s to settle, over 2 s.
+std::array<double, 2> settled_currents(WheelModel model, double left, double right) {
+  World world(jackal_world(model));
+  drive(world, left, right, 1.5);
+  return mean_side_currents(world, left, right, 2.0);
 }
 
 // The physical behaviours below hold for either wheel model (docs/performance.md).
@@ -194,14 +207,8 @@ TEST(WheelModel, ContactWheelsAreNotTheHingedBodies) {
 // tyre (that lever changes with each wheel's load, and two wheels of a side then fought:
 // 0.26 A left against 0.62 A right).
 TEST(WheelModel, ContactWheelsDrawTheHingedBodiesCurrentsDrivingStraight) {
-  double current[2][2];  // [model][side]
-  for (int side = 0; side < 2; ++side) {
-    World a(jackal_world(WheelModel::kBodies)), b(jackal_world(WheelModel::kContacts));
-    drive(a, 5, 5, 1.5);
-    drive(b, 5, 5, 1.5);
-    current[0][side] = mean_side_current(a, side, 5, 5, 2.0);
-    current[1][side] = mean_side_current(b, side, 5, 5, 2.0);
-  }
+  const std::array<double, 2> current[2] = {settled_currents(WheelModel::kBodies, 5, 5),
+                                            settled_currents(WheelModel::kContacts, 5, 5)};
   for (int model = 0; model < 2; ++model) {
     SCOPED_TRACE(model == 0 ? "bodies" : "contacts");
     EXPECT_GT(current[model][0], 0.2);
@@ -217,9 +224,7 @@ TEST(WheelModel, ContactWheelsDrawTheHingedBodiesCurrentsDrivingStraight) {
 // Coulomb's limit from any slip, and drew in the gentlest turn what the sharpest takes).
 TEST(WheelModel, ContactWheelsScrubAGentleTurnAsTheHingedBodiesDo) {
   const auto outer_current = [](WheelModel m, double left, double right) {
-    World world(jackal_world(m));
-    drive(world, left, right, 1.5);
-    return mean_side_current(world, 0, left, right, 2.0);
+    return settled_currents(m, left, right)[0];
   };
   for (WheelModel m : {WheelModel::kBodies, WheelModel::kContacts}) {
     SCOPED_TRACE(m == WheelModel::kBodies ? "bodies" : "contacts");
